@@ -1,0 +1,95 @@
+// The editor's document edits, each one transaction (one undo step) on the store.
+import type {
+  Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject,
+} from '../model/types.ts';
+import type { Draft, DocumentStore } from './store.ts';
+
+export const MAX_NAME_LENGTH = 200;
+
+const TYPE_LABEL: Record<PrimitiveType, string> = { cube: 'Cube', sphere: 'Sphere', cone: 'Cone' };
+
+/** `cube-3` / `Cube 3`: the next number not used by any object of that type. */
+export function nextObjectName(doc: SceneDocument, type: PrimitiveType): { id: ObjectId; name: string } {
+  const used = new Set(doc.objects.map((o) => o.id as string));
+  let n = 1;
+  for (const o of doc.objects) {
+    const m = /^([a-z]+)-(\d+)$/.exec(o.id);
+    if (m && m[1] === type) n = Math.max(n, Number(m[2]) + 1);
+  }
+  while (used.has(`${type}-${n}`)) n++;
+  return { id: `${type}-${n}` as ObjectId, name: `${TYPE_LABEL[type]} ${n}` };
+}
+
+export function addObject(store: DocumentStore, object: SceneObject, index = store.doc.objects.length): void {
+  store.transact(`Add ${object.name}`, (d) => d.insert(index, object));
+}
+
+export function deleteObject(store: DocumentStore, id: ObjectId): boolean {
+  return store.transact('Delete object', (d) => void d.remove(id));
+}
+
+/** Renames an object; names are cut to the file format's 200 characters. */
+export function renameObject(store: DocumentStore, id: ObjectId, name: string): boolean {
+  const clean = name.slice(0, MAX_NAME_LENGTH);
+  return store.transact('Rename', (d) =>
+    d.update(id, (o) => (o.name === clean ? o : { ...o, name: clean })),
+  );
+}
+
+export function setInterpolation(store: DocumentStore, id: ObjectId, patch: Partial<Interpolation>): boolean {
+  return store.transact('Interpolation', (d) =>
+    d.update(id, (o) => {
+      const next = { ...o.interpolation, ...patch };
+      if (next.path === o.interpolation.path && next.rotation === o.interpolation.rotation) return o;
+      return { ...o, interpolation: next };
+    }),
+  );
+}
+
+/** Changes fields of one key inside a draft (used by transactions and by drag gestures). */
+export function patchKeyframe(draft: Draft, id: ObjectId, key: number, patch: Partial<Keyframe>): void {
+  draft.update(id, (o) => {
+    const old = o.keyframes[key];
+    if (!old) return o;
+    const next: Keyframe = { ...old, ...patch };
+    if (sameKeyframe(old, next)) return o;
+    const keyframes = o.keyframes.slice();
+    keyframes[key] = next;
+    return { ...o, keyframes };
+  });
+}
+
+export function setKeyframe(store: DocumentStore, id: ObjectId, key: number, patch: Partial<Keyframe>): boolean {
+  return store.transact('Edit keyframe', (d) => patchKeyframe(d, id, key, patch));
+}
+
+/** Inserts `keyframe` after key `after` (SPEC §1: new keys go after the current one). */
+export function insertKeyframe(store: DocumentStore, id: ObjectId, after: number, keyframe: Keyframe): boolean {
+  return store.transact('Add keyframe', (d) =>
+    d.update(id, (o) => {
+      const keyframes = o.keyframes.slice();
+      keyframes.splice(Math.max(0, Math.min(after + 1, keyframes.length)), 0, keyframe);
+      return { ...o, keyframes };
+    }),
+  );
+}
+
+/** Deletes a key; an object keeps at least one, so deleting the only key does nothing. */
+export function deleteKeyframe(store: DocumentStore, id: ObjectId, key: number): boolean {
+  return store.transact('Delete keyframe', (d) =>
+    d.update(id, (o) => {
+      if (o.keyframes.length <= 1 || key < 0 || key >= o.keyframes.length) return o;
+      const keyframes = o.keyframes.slice();
+      keyframes.splice(key, 1);
+      return { ...o, keyframes };
+    }),
+  );
+}
+
+function sameKeyframe(a: Keyframe, b: Keyframe): boolean {
+  return (
+    a.speed === b.speed && a.tangent === b.tangent && a.hold === b.hold &&
+    a.position[0] === b.position[0] && a.position[1] === b.position[1] && a.position[2] === b.position[2] &&
+    a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2]
+  );
+}

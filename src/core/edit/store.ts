@@ -1,0 +1,200 @@
+// The document store: the one place the scene document changes. Each change is a transaction of
+// recorded diffs (history.ts); undo and redo replay them backwards and forwards. A gesture (a drag)
+// is a temporary transaction that is replaced on every move and committed once (Theatre.js).
+import type { ObjectId, SceneDocument, SceneObject } from '../model/types.ts';
+import { applyChanges, invertChanges, type Change, type DocumentMeta, type Transaction } from './history.ts';
+
+export const DEFAULT_HISTORY_LIMIT = 500;
+
+export type StoreListener = (doc: SceneDocument, previous: SceneDocument) => void;
+
+/** Builds the changes of one transaction against the document as it stands. */
+export class Draft {
+  readonly changes: Change[] = [];
+  private objects: SceneObject[];
+  private meta: DocumentMeta;
+
+  constructor(doc: SceneDocument) {
+    this.objects = doc.objects.slice();
+    const { objects: _objects, ...meta } = doc;
+    this.meta = meta;
+  }
+
+  get doc(): SceneDocument {
+    return { ...this.meta, objects: this.objects };
+  }
+
+  get objectList(): readonly SceneObject[] {
+    return this.objects;
+  }
+
+  indexOf(id: ObjectId): number {
+    return this.objects.findIndex((o) => o.id === id);
+  }
+
+  get(id: ObjectId): SceneObject | undefined {
+    return this.objects[this.indexOf(id)];
+  }
+
+  insert(index: number, object: SceneObject): void {
+    const at = Math.max(0, Math.min(index, this.objects.length));
+    this.objects.splice(at, 0, object);
+    this.changes.push({ kind: 'insert', index: at, object });
+  }
+
+  remove(id: ObjectId): SceneObject | undefined {
+    const index = this.indexOf(id);
+    if (index < 0) return undefined;
+    const object = this.objects[index] as SceneObject;
+    this.objects.splice(index, 1);
+    this.changes.push({ kind: 'remove', index, object });
+    return object;
+  }
+
+  /** Replaces an object's record with what `fn` returns; a no-op when `fn` returns the same record. */
+  update(id: ObjectId, fn: (object: SceneObject) => SceneObject): void {
+    const index = this.indexOf(id);
+    if (index < 0) return;
+    const before = this.objects[index] as SceneObject;
+    const after = fn(before);
+    if (after === before) return;
+    this.objects[index] = after;
+    this.changes.push({ kind: 'update', index, before, after });
+  }
+
+  setMeta(fn: (meta: DocumentMeta) => DocumentMeta): void {
+    const before = this.meta;
+    const after = fn(before);
+    if (after === before) return;
+    this.meta = after;
+    this.changes.push({ kind: 'meta', before, after });
+  }
+}
+
+export interface Gesture {
+  /** Replaces whatever this gesture changed so far with what `fn` does to the document before it. */
+  update(fn: (draft: Draft) => void): void;
+  /** Keeps the current result as one undo step. */
+  commit(): void;
+  /** Rolls back to the document before the gesture (Escape). */
+  cancel(): void;
+}
+
+export class DocumentStore {
+  private current: SceneDocument;
+  private readonly undoStack: Transaction[] = [];
+  private readonly redoStack: Transaction[] = [];
+  private readonly listeners = new Set<StoreListener>();
+  private gesture: { label: string; base: SceneDocument; changes: Change[] } | undefined;
+
+  constructor(doc: SceneDocument, readonly historyLimit = DEFAULT_HISTORY_LIMIT) {
+    this.current = doc;
+  }
+
+  get doc(): SceneDocument {
+    return this.current;
+  }
+
+  get canUndo(): boolean {
+    return this.undoStack.length > 0 && !this.gesture;
+  }
+
+  get canRedo(): boolean {
+    return this.redoStack.length > 0 && !this.gesture;
+  }
+
+  get undoLabel(): string | undefined {
+    return this.undoStack[this.undoStack.length - 1]?.label;
+  }
+
+  get redoLabel(): string | undefined {
+    return this.redoStack[this.redoStack.length - 1]?.label;
+  }
+
+  subscribe(listener: StoreListener): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  /** Runs one transaction; returns false (and records nothing) when it changed nothing. */
+  transact(label: string, fn: (draft: Draft) => void): boolean {
+    this.commitGesture();
+    const draft = new Draft(this.current);
+    fn(draft);
+    if (draft.changes.length === 0) return false;
+    this.push({ label, changes: draft.changes });
+    this.setDoc(draft.doc);
+    return true;
+  }
+
+  /** Starts a gesture: changes show at once, and become one undo step on commit. */
+  beginGesture(label: string): Gesture {
+    this.commitGesture();
+    const state = { label, base: this.current, changes: [] as Change[] };
+    this.gesture = state;
+    const live = () => this.gesture === state;
+    return {
+      update: (fn) => {
+        if (!live()) return;
+        const draft = new Draft(state.base);
+        fn(draft);
+        state.changes = draft.changes;
+        this.setDoc(draft.doc);
+      },
+      commit: () => {
+        if (live()) this.commitGesture();
+      },
+      cancel: () => {
+        if (!live()) return;
+        this.gesture = undefined;
+        this.setDoc(state.base);
+      },
+    };
+  }
+
+  undo(): boolean {
+    this.commitGesture();
+    const tx = this.undoStack.pop();
+    if (!tx) return false;
+    this.redoStack.push(tx);
+    this.setDoc(applyChanges(this.current, invertChanges(tx.changes)));
+    return true;
+  }
+
+  redo(): boolean {
+    this.commitGesture();
+    const tx = this.redoStack.pop();
+    if (!tx) return false;
+    this.undoStack.push(tx);
+    this.setDoc(applyChanges(this.current, tx.changes));
+    return true;
+  }
+
+  /** Replaces the whole document (New, Open) and forgets the history: that is not an edit. */
+  reset(doc: SceneDocument): void {
+    this.gesture = undefined;
+    this.undoStack.length = 0;
+    this.redoStack.length = 0;
+    this.setDoc(doc);
+  }
+
+  private commitGesture(): void {
+    const g = this.gesture;
+    if (!g) return;
+    this.gesture = undefined;
+    if (g.changes.length > 0) this.push({ label: g.label, changes: g.changes });
+  }
+
+  private push(tx: Transaction): void {
+    this.undoStack.push(tx);
+    if (this.undoStack.length > this.historyLimit) this.undoStack.shift();
+    this.redoStack.length = 0;
+  }
+
+  private setDoc(doc: SceneDocument): void {
+    const previous = this.current;
+    if (doc === previous) return;
+    this.current = doc;
+    for (const listener of this.listeners) listener(doc, previous);
+  }
+}
