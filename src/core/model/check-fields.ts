@@ -1,0 +1,204 @@
+// The validator generated from the schema description: walks a JSON value along a Field, reports
+// every problem with its path, and builds the record with defaults filled in and unknown fields
+// moved into `extra`.
+import { describeValue, displayPath, joinPath, plural, SceneError } from './errors.ts';
+import type { Field, ListField, RecordField } from './schema-dsl.ts';
+
+/** Errors beyond this many are counted, not kept: a broken 64 MB file must not make 10⁷ errors. */
+export const MAX_ERRORS = 1000;
+/** Unknown fields may hold any JSON, nested up to this deep. */
+export const MAX_EXTRA_DEPTH = 100;
+
+export class Report {
+  readonly errors: SceneError[] = [];
+  total = 0;
+
+  add(path: string, message: string): void {
+    this.total++;
+    if (this.errors.length < MAX_ERRORS) this.errors.push(new SceneError(displayPath(path), message));
+  }
+
+  /** The kept errors, with a last line that counts the ones left out. */
+  list(): SceneError[] {
+    const left = this.total - this.errors.length;
+    return left > 0 ? [...this.errors, new SceneError('(root)', `${plural(left, 'more error')} not shown`)] : this.errors;
+  }
+}
+
+export const INVALID: unique symbol = Symbol('invalid');
+type Checked = unknown;
+
+export type JsonObject = Record<string, unknown>;
+
+export function isPlainObject(v: unknown): v is JsonObject {
+  if (typeof v !== 'object' || v === null || Array.isArray(v)) return false;
+  const proto: unknown = Object.getPrototypeOf(v);
+  return proto === Object.prototype || proto === null;
+}
+
+/** "a number from 0 to 1000", "one of "cube", "sphere", "cone"": what a field must be. */
+export function expected(field: Field): string {
+  switch (field.kind) {
+    case 'literal': return JSON.stringify(field.value);
+    case 'integer': return field.min === field.max ? `the integer ${field.min}` : `an integer from ${field.min} to ${field.max}`;
+    case 'number':
+      return field.min === -Number.MAX_VALUE ? 'a finite number' : `a number from ${field.min} to ${field.max}`;
+    case 'string':
+      if (field.maxLength !== undefined) return `a string of at most ${field.maxLength} characters`;
+      return field.minLength > 0 ? 'a non-empty string' : 'a string';
+    case 'enum': return `one of ${field.values.map((v) => JSON.stringify(v)).join(', ')}`;
+    case 'vec3': return 'an array of 3 finite numbers';
+    case 'record': return 'an object';
+    case 'list': return 'an array';
+  }
+}
+
+const has = (o: JsonObject, key: string): boolean => Object.hasOwn(o, key);
+
+/** Checks `value` against `field`; returns the checked value or INVALID (after reporting why). */
+export function checkField(field: Field, value: unknown, path: string, r: Report, owner: JsonObject): Checked {
+  if (value === undefined) {
+    if (field.kind === 'record' && !field.required) return checkRecord(field, {}, path, r);
+    if (field.kind === 'string' && field.defaultFrom !== undefined) {
+      const from = owner[field.defaultFrom];
+      return typeof from === 'string' ? from : INVALID; // the source field reports its own error
+    }
+    if ('default' in field && field.default !== undefined) {
+      return Array.isArray(field.default) ? [...field.default] : field.default;
+    }
+    r.add(path, `is missing (must be ${expected(field)})`);
+    return INVALID;
+  }
+  const bad = (): typeof INVALID => {
+    r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
+    return INVALID;
+  };
+  switch (field.kind) {
+    case 'literal':
+      return value === field.value ? value : bad();
+    case 'integer':
+      return typeof value === 'number' && Number.isInteger(value) && value >= field.min && value <= field.max
+        ? value + 0 : bad();
+    case 'number':
+      // `+ 0` turns -0 into 0, so what is read always writes back the same.
+      return typeof value === 'number' && Number.isFinite(value) && value >= field.min && value <= field.max
+        ? value + 0 : bad();
+    case 'string':
+      if (typeof value !== 'string' || value.length < field.minLength) return bad();
+      if (field.maxLength !== undefined && value.length > field.maxLength) {
+        r.add(path, `must be ${expected(field)} (got ${value.length} characters)`);
+        return INVALID;
+      }
+      return value;
+    case 'enum':
+      return typeof value === 'string' && field.values.includes(value) ? value : bad();
+    case 'vec3':
+      return checkVec3(value, path, r, bad);
+    case 'record':
+      return checkRecord(field, value, path, r);
+    case 'list':
+      return checkList(field, value, path, r);
+  }
+}
+
+function checkVec3(value: unknown, path: string, r: Report, bad: () => typeof INVALID): Checked {
+  if (!Array.isArray(value)) return bad();
+  if (value.length !== 3) {
+    r.add(path, `must be an array of 3 finite numbers (got ${plural(value.length, 'item')})`);
+    return INVALID;
+  }
+  let ok = true;
+  const out = value.map((c: unknown, i) => {
+    if (typeof c === 'number' && Number.isFinite(c)) return c + 0;
+    r.add(joinPath(path, i), `must be a finite number (got ${describeValue(c)})`);
+    ok = false;
+    return 0;
+  });
+  return ok ? out : INVALID;
+}
+
+export function checkRecord(field: RecordField, value: unknown, path: string, r: Report): Checked {
+  if (!isPlainObject(value)) {
+    r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
+    return INVALID;
+  }
+  const out: JsonObject = {};
+  let ok = true;
+  for (const [name, f] of Object.entries(field.fields)) {
+    const v = checkField(f, has(value, name) ? value[name] : undefined, joinPath(path, name), r, value);
+    if (v === INVALID) ok = false;
+    else out[name] = v;
+  }
+  const extra: [string, unknown][] = [];
+  for (const key of Object.keys(value)) {
+    if (has(field.fields, key)) continue;
+    if (!checkJson(value[key], joinPath(path, key), r, 1, new Set())) ok = false;
+    extra.push([key, value[key]]);
+  }
+  // fromEntries defines own properties, so a key such as "__proto__" stays data.
+  if (extra.length > 0) out['extra'] = Object.fromEntries(extra);
+  return ok ? out : INVALID;
+}
+
+function checkList(field: ListField, value: unknown, path: string, r: Report): Checked {
+  if (!Array.isArray(value)) {
+    r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
+    return INVALID;
+  }
+  if (value.length > field.maxItems) {
+    r.add(path, `must have at most ${plural(field.maxItems, field.itemNoun)} (got ${value.length})`);
+    return INVALID;
+  }
+  let ok = true;
+  if (value.length < field.minItems) {
+    r.add(path, `must have at least ${plural(field.minItems, field.itemNoun)} (got ${value.length})`);
+    ok = false;
+  }
+  const seen = new Map<string, number>();
+  const out: unknown[] = [];
+  for (let i = 0; i < value.length; i++) {
+    const itemPath = joinPath(path, i);
+    const v = checkRecord(field.item, value[i], itemPath, r);
+    if (v === INVALID) ok = false;
+    else out.push(v);
+    const key = field.uniqueBy;
+    const item: unknown = value[i];
+    if (key !== undefined && isPlainObject(item) && typeof item[key] === 'string' && item[key] !== '') {
+      const id = item[key];
+      const first = seen.get(id);
+      if (first === undefined) seen.set(id, i);
+      else {
+        r.add(joinPath(itemPath, key), `${describeValue(id)} is already the ${key} of ${joinPath(path, first)}`);
+        ok = false;
+      }
+    }
+  }
+  return ok ? out : INVALID;
+}
+
+/** Unknown fields are kept as they are, so they must be JSON that writes back the same. */
+function checkJson(value: unknown, path: string, r: Report, depth: number, open: Set<object>): boolean {
+  if (value === null || typeof value === 'string' || typeof value === 'boolean') return true;
+  if (typeof value === 'number') {
+    if (Number.isFinite(value)) return true;
+    r.add(path, `must be a finite number (got ${describeValue(value)})`);
+    return false;
+  }
+  if (!Array.isArray(value) && !isPlainObject(value)) {
+    r.add(path, `must be a JSON value (got ${describeValue(value)})`);
+    return false;
+  }
+  if (depth > MAX_EXTRA_DEPTH || open.has(value)) {
+    r.add(path, open.has(value) ? 'contains itself' : `is nested more than ${MAX_EXTRA_DEPTH} levels deep`);
+    return false;
+  }
+  open.add(value);
+  let ok = true;
+  if (Array.isArray(value)) {
+    for (let i = 0; i < value.length; i++) ok = checkJson(value[i], joinPath(path, i), r, depth + 1, open) && ok;
+  } else {
+    for (const k of Object.keys(value)) ok = checkJson(value[k], joinPath(path, k), r, depth + 1, open) && ok;
+  }
+  open.delete(value);
+  return ok;
+}

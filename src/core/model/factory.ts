@@ -1,0 +1,54 @@
+// Building new records for the editor ("Add cube", "Add keyframe"), with the defaults of schema.ts.
+import { DEFAULTS, SCENE_FORMAT } from './schema.ts';
+import {
+  CURRENT_VERSION, type Keyframe, type ObjectId, type PrimitiveType, type SceneDocument, type SceneObject,
+  type Vec3Tuple,
+} from './types.ts';
+
+export const asObjectId = (id: string): ObjectId => id as ObjectId;
+
+export function defaultKeyframe(position: Vec3Tuple = [0, 0, 0]): Keyframe {
+  return {
+    position: [position[0], position[1], position[2]],
+    rotation: [...DEFAULTS.rotation],
+    speed: DEFAULTS.speed,
+    tangent: DEFAULTS.tangent,
+    hold: DEFAULTS.hold,
+  };
+}
+
+export function createObject(
+  type: PrimitiveType,
+  id: string,
+  name: string = id,
+  keyframes: readonly Keyframe[] = [defaultKeyframe()],
+): SceneObject {
+  return {
+    id: asObjectId(id),
+    name,
+    type,
+    interpolation: { path: DEFAULTS.path, rotation: DEFAULTS.rotationInterpolation },
+    keyframes,
+  };
+}
+
+export function createScene(objects: readonly SceneObject[] = [], fps: number = DEFAULTS.fps): SceneDocument {
+  return { format: SCENE_FORMAT, version: CURRENT_VERSION, fps, objects };
+}
+
+const TITLES: Readonly<Record<PrimitiveType, string>> = { cube: 'Cube', sphere: 'Sphere', cone: 'Cone' };
+
+/**
+ * The next free id and name for a new object of `type`: `cube-1` / `Cube 1`, then `cube-2`, …
+ * One past the highest number in use, so it never collides with an existing id.
+ */
+export function nextObjectId(type: PrimitiveType, existing: Iterable<string>): { id: ObjectId; name: string } {
+  const pattern = new RegExp(`^${type}-(\\d+)$`);
+  let highest = 0;
+  for (const id of existing) {
+    const m = pattern.exec(id);
+    if (m?.[1] !== undefined) highest = Math.max(highest, Number(m[1]));
+  }
+  const n = highest + 1;
+  return { id: asObjectId(`${type}-${n}`), name: `${TITLES[type]} ${n}` };
+}

@@ -1,0 +1,132 @@
+// A tiny declarative schema language. One description of the scene file (schema.ts) drives the
+// validator (validate.ts), the writer (write.ts) and the JSON Schema (json-schema.ts), so the three
+// cannot drift apart. Only the kinds the format needs exist; add one when the format needs it.
+
+export type Vec3Default = readonly [number, number, number];
+
+interface FieldBase {
+  /** One sentence for people: ends up in the JSON Schema and in docs. */
+  readonly description: string;
+  /** Missing is an error. Fields with a default (or `defaultFrom`) are not required. */
+  readonly required: boolean;
+}
+
+export interface LiteralField extends FieldBase {
+  readonly kind: 'literal';
+  readonly value: string;
+}
+
+export interface IntegerField extends FieldBase {
+  readonly kind: 'integer';
+  readonly min: number;
+  readonly max: number;
+}
+
+export interface NumberField extends FieldBase {
+  readonly kind: 'number';
+  readonly min: number;
+  readonly max: number;
+  readonly default?: number;
+}
+
+export interface StringField extends FieldBase {
+  readonly kind: 'string';
+  readonly minLength: number;
+  readonly maxLength?: number;
+  /** When missing, take the value of this sibling field (the object's name defaults to its id). */
+  readonly defaultFrom?: string;
+}
+
+export interface EnumField extends FieldBase {
+  readonly kind: 'enum';
+  readonly values: readonly string[];
+  readonly default?: string;
+}
+
+/** Three finite numbers. */
+export interface Vec3Field extends FieldBase {
+  readonly kind: 'vec3';
+  readonly default?: Vec3Default;
+}
+
+export type FieldMap = Readonly<Record<string, Field>>;
+
+/** A JSON object with known fields; unknown fields are kept in `extra`. */
+export interface RecordField<F extends FieldMap = FieldMap> extends FieldBase {
+  readonly kind: 'record';
+  /** Name of the definition in the JSON Schema (`$defs`). */
+  readonly title: string;
+  readonly fields: F;
+}
+
+export interface ListField extends FieldBase {
+  readonly kind: 'list';
+  readonly item: RecordField;
+  /** Singular noun for messages: "must have at least 1 keyframe". */
+  readonly itemNoun: string;
+  readonly minItems: number;
+  readonly maxItems: number;
+  /** A string field of the items whose values must differ between items. */
+  readonly uniqueBy?: string;
+}
+
+export type Field =
+  | LiteralField
+  | IntegerField
+  | NumberField
+  | StringField
+  | EnumField
+  | Vec3Field
+  | RecordField
+  | ListField;
+
+export const literal = (value: string, description: string): LiteralField => ({
+  kind: 'literal', value, required: true, description,
+});
+
+export const integer = (o: { min: number; max: number }, description: string): IntegerField => ({
+  kind: 'integer', required: true, ...o, description,
+});
+
+export const number = (
+  o: { min?: number; max?: number; default?: number },
+  description: string,
+): NumberField => ({
+  kind: 'number',
+  min: o.min ?? -Number.MAX_VALUE,
+  max: o.max ?? Number.MAX_VALUE,
+  ...(o.default === undefined ? {} : { default: o.default }),
+  required: o.default === undefined,
+  description,
+});
+
+export const text = (
+  o: { minLength?: number; maxLength?: number; defaultFrom?: string },
+  description: string,
+): StringField => ({
+  kind: 'string', ...o, minLength: o.minLength ?? 0, required: o.defaultFrom === undefined, description,
+});
+
+export const oneOf = (
+  values: readonly string[],
+  o: { default?: string },
+  description: string,
+): EnumField => ({ kind: 'enum', values, ...o, required: o.default === undefined, description });
+
+export const vec3 = (o: { default?: Vec3Default }, description: string): Vec3Field => ({
+  kind: 'vec3', ...o, required: o.default === undefined, description,
+});
+
+/** A record; `optional` records that are missing are read as `{}`, so every field takes its default. */
+export const record = <F extends FieldMap>(
+  title: string,
+  fields: F,
+  o: { optional?: boolean },
+  description: string,
+): RecordField<F> => ({ kind: 'record', title, fields, required: !o.optional, description });
+
+export const list = (
+  item: RecordField,
+  o: { itemNoun: string; minItems: number; maxItems: number; uniqueBy?: string },
+  description: string,
+): ListField => ({ kind: 'list', item, ...o, required: true, description });

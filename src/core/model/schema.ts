@@ -1,0 +1,64 @@
+// The scene file, version 1 (SPEC §1), described once. validate.ts, write.ts and json-schema.ts
+// are generated from this; factory.ts takes its defaults from here.
+import { integer, list, literal, number, oneOf, record, text, vec3 } from './schema-dsl.ts';
+import { CURRENT_VERSION } from './types.ts';
+
+export const SCENE_FORMAT = 'inbetween.scene';
+
+export const DEFAULTS = {
+  fps: 25,
+  path: 'catmull-rom',
+  rotationInterpolation: 'euler',
+  rotation: [0, 0, 0],
+  speed: 1,
+  tangent: 1,
+  hold: 0,
+} as const;
+
+export const LIMITS = {
+  maxObjects: 100_000,
+  maxKeyframesPerObject: 100_000,
+  maxNameLength: 200,
+  /** Text longer than this is refused before it is parsed. */
+  maxFileBytes: 64 * 1024 * 1024,
+} as const;
+
+export const keyframeSchema = record('Keyframe', {
+  position: vec3({}, 'Position in world units.'),
+  rotation: vec3({ default: DEFAULTS.rotation },
+    'Euler XYZ in degrees: R = Rx · Ry · Rz (three.js order "XYZ").'),
+  speed: number({ min: 0, max: 1000, default: DEFAULTS.speed },
+    'World units per second with which the object passes this key. Two consecutive keys that both have speed 0 must lie at the same position.'),
+  tangent: number({ min: 0, max: 10, default: DEFAULTS.tangent },
+    'Scales this key\'s tangent (the thesis\' "tangent length").'),
+  hold: number({ min: 0, max: 3600, default: DEFAULTS.hold },
+    'Seconds the object waits at this key after arriving.'),
+}, {}, 'One key of an object\'s path. Unknown fields are kept.');
+
+export const interpolationSchema = record('Interpolation', {
+  path: oneOf(['linear', 'catmull-rom', 'natural'], { default: DEFAULTS.path },
+    'How the path runs through the keys.'),
+  rotation: oneOf(['euler', 'quaternion'], { default: DEFAULTS.rotationInterpolation },
+    'How orientation is interpolated between keys.'),
+}, { optional: true }, 'How an object moves between its keys.');
+
+export const objectSchema = record('SceneObject', {
+  id: text({ minLength: 1 }, 'Stable identity; unique within the scene.'),
+  name: text({ maxLength: LIMITS.maxNameLength, defaultFrom: 'id' },
+    'Shown in the object list, always as text. Defaults to the id.'),
+  type: oneOf(['cube', 'sphere', 'cone'], {}, 'The primitive.'),
+  interpolation: interpolationSchema,
+  keyframes: list(keyframeSchema,
+    { itemNoun: 'keyframe', minItems: 1, maxItems: LIMITS.maxKeyframesPerObject },
+    'The keys in path order.'),
+}, {}, 'One animated primitive. Unknown fields are kept.');
+
+export const sceneSchema = record('Scene', {
+  format: literal(SCENE_FORMAT, 'Marks the file as an Inbetween scene.'),
+  version: integer({ min: 1, max: CURRENT_VERSION },
+    'Format version. Newer versions are refused; older ones are migrated when read.'),
+  fps: number({ min: 1, max: 240, default: DEFAULTS.fps }, 'Frame rate used for export and bake.'),
+  objects: list(objectSchema,
+    { itemNoun: 'object', minItems: 0, maxItems: LIMITS.maxObjects, uniqueBy: 'id' },
+    'The animated objects, in order. Their ids are unique.'),
+}, {}, 'An Inbetween scene file (*.inbetween.json). Unknown fields are kept.');

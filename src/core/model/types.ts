@@ -1,0 +1,48 @@
+// The scene document as records for editing (SPEC §1). The playback shape lives in core/motion.
+
+/** Branded id so an object id cannot be mixed up with any other string by accident. */
+export type ObjectId = string & { readonly __brand: 'ObjectId' };
+
+export type PrimitiveType = 'cube' | 'sphere' | 'cone';
+export type PathInterpolation = 'linear' | 'catmull-rom' | 'natural';
+export type RotationInterpolation = 'euler' | 'quaternion';
+
+export type Vec3Tuple = readonly [number, number, number];
+
+export interface Keyframe {
+  readonly position: Vec3Tuple;
+  /** Euler XYZ in degrees (three.js order 'XYZ': R = Rx · Ry · Rz). */
+  readonly rotation: Vec3Tuple;
+  /** World units per second with which the object passes this key. */
+  readonly speed: number;
+  /** Scales this key's tangent (the thesis' "tangent length"). */
+  readonly tangent: number;
+  /** Seconds the object waits at this key after arriving. */
+  readonly hold: number;
+  /** Fields this version does not know are kept, so a round trip never drops them. */
+  readonly extra?: Readonly<Record<string, unknown>>;
+}
+
+export interface Interpolation {
+  readonly path: PathInterpolation;
+  readonly rotation: RotationInterpolation;
+}
+
+export interface SceneObject {
+  readonly id: ObjectId;
+  readonly name: string;
+  readonly type: PrimitiveType;
+  readonly interpolation: Interpolation;
+  readonly keyframes: readonly Keyframe[];
+  readonly extra?: Readonly<Record<string, unknown>>;
+}
+
+export interface SceneDocument {
+  readonly format: 'inbetween.scene';
+  readonly version: number;
+  readonly fps: number;
+  readonly objects: readonly SceneObject[];
+  readonly extra?: Readonly<Record<string, unknown>>;
+}
+
+export const CURRENT_VERSION = 1;

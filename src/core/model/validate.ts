@@ -1,0 +1,117 @@
+// Reading a scene file (SPEC §1): text → JSON → version gate and migrations → schema check →
+// the rules a schema cannot say (a segment that never ends). All errors are collected; a file
+// either loads completely or not at all. Never throws for bad input.
+import { checkField, checkRecord, INVALID, isPlainObject, Report, type JsonObject } from './check-fields.ts';
+import { describeValue, ROOT, SceneError } from './errors.ts';
+import { locateJsonError } from './json-error.ts';
+import { migrate, MIGRATIONS, type Migration } from './migrations.ts';
+import { LIMITS, sceneSchema } from './schema.ts';
+import { CURRENT_VERSION, type SceneDocument } from './types.ts';
+
+export type SceneResult =
+  | { readonly ok: true; readonly scene: SceneDocument; readonly warnings: readonly SceneError[] }
+  | { readonly ok: false; readonly errors: readonly SceneError[] };
+
+export interface ReadOptions {
+  /** The migration steps to use; tests inject their own. */
+  readonly migrations?: readonly Migration[];
+}
+
+const fail = (errors: readonly SceneError[]): SceneResult => ({ ok: false, errors });
+
+/** Parses and validates the text of a `*.inbetween.json` file. */
+export function parseScene(text: string, options: ReadOptions = {}): SceneResult {
+  if (typeof text !== 'string') return fail([new SceneError(ROOT, `must be text (got ${describeValue(text)})`)]);
+  if (exceedsUtf8Bytes(text, LIMITS.maxFileBytes)) {
+    return fail([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytes / 2 ** 20} MB (the limit for a scene file)`)]);
+  }
+  const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text; // a UTF-8 byte order mark
+  let json: unknown;
+  try {
+    json = JSON.parse(body);
+  } catch (e) {
+    const at = locateJsonError(body);
+    const message = body.trim() === '' ? 'the text is empty' : at === null
+      ? (e instanceof Error ? e.message : String(e))
+      : `${at.message} at line ${at.line}, column ${at.column}`;
+    return fail([new SceneError(ROOT, `not valid JSON: ${message}`)]);
+  }
+  return validateSceneJson(json, options);
+}
+
+/** Validates an already parsed value (a file's JSON, or a document handed over by other code). */
+export function validateSceneJson(value: unknown, options: ReadOptions = {}): SceneResult {
+  const r = new Report();
+  if (!isPlainObject(value)) {
+    r.add('', `must be an object (got ${describeValue(value)})`);
+    return fail(r.list());
+  }
+  const warnings: SceneError[] = [];
+  let json: JsonObject;
+  const m = migrate(value, options.migrations ?? MIGRATIONS);
+  if (m.ok) {
+    json = m.json;
+    if (m.from !== CURRENT_VERSION) {
+      warnings.push(new SceneError('version', `migrated from version ${m.from} to ${CURRENT_VERSION}; saving writes version ${CURRENT_VERSION}`));
+    }
+  } else {
+    const v = value['version'];
+    const malformed = typeof v !== 'number' || !Number.isInteger(v);
+    // A newer or unmigratable file would be checked against the wrong rules: stop here. A missing
+    // or malformed version is checked against the current rules, so every error is listed.
+    if (!malformed) {
+      checkField(sceneSchema.fields.format, value['format'], 'format', r, value);
+      r.add(m.error.path, m.error.message);
+      return fail(r.list());
+    }
+    r.add(m.error.path, m.error.message);
+    json = { ...value, version: CURRENT_VERSION };
+  }
+  const checked = checkRecord(sceneSchema, json, '', r);
+  checkStandstill(json, r);
+  if (checked === INVALID || r.total > 0) return fail(r.list());
+  return { ok: true, scene: checked as SceneDocument, warnings };
+}
+
+/**
+ * Two consecutive keys that both have speed 0 but lie apart make a segment that takes forever
+ * (T_i = 2 L_i / (v_i + v_{i+1}), SPEC §2). Checked on the raw JSON so it is reported alongside
+ * any other error; only keys whose speed and position are themselves valid take part.
+ */
+function checkStandstill(json: JsonObject, r: Report): void {
+  const objects = json['objects'];
+  if (!Array.isArray(objects) || objects.length > LIMITS.maxObjects) return;
+  objects.forEach((o: unknown, oi) => {
+    const keys = isPlainObject(o) ? o['keyframes'] : undefined;
+    if (!Array.isArray(keys) || keys.length > LIMITS.maxKeyframesPerObject) return;
+    for (let i = 1; i < keys.length; i++) {
+      const a: unknown = keys[i - 1];
+      const b: unknown = keys[i];
+      if (!isPlainObject(a) || !isPlainObject(b) || a['speed'] !== 0 || b['speed'] !== 0) continue;
+      const pa = a['position'];
+      const pb = b['position'];
+      if (!isVec3(pa) || !isVec3(pb) || (pa[0] === pb[0] && pa[1] === pb[1] && pa[2] === pb[2])) continue;
+      r.add(`objects[${oi}].keyframes[${i}].speed`,
+        `keys ${i - 1} and ${i} both have speed 0 but lie apart, so the object would never arrive`);
+    }
+  });
+}
+
+const isVec3 = (v: unknown): v is [number, number, number] =>
+  Array.isArray(v) && v.length === 3 && v.every((c) => typeof c === 'number' && Number.isFinite(c));
+
+/** Whether `text` takes more than `limit` bytes as UTF-8, without encoding it. */
+export function exceedsUtf8Bytes(text: string, limit: number): boolean {
+  if (text.length > limit) return true;
+  if (text.length * 3 <= limit) return false;
+  let n = 0;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c < 0x80) n += 1;
+    else if (c < 0x800) n += 2;
+    else if (c >= 0xd800 && c <= 0xdbff && i + 1 < text.length) { n += 4; i++; }
+    else n += 3;
+    if (n > limit) return true;
+  }
+  return false;
+}
