@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DocumentStore } from './store.ts';
 import {
-  addObject, deleteKeyframe, insertKeyframe, nextObjectName, renameObject, setInterpolation, setKeyframe,
+  addObject, deleteKeyframe, insertKeyframe, renameObject, setInterpolation, setKeyframe,
 } from './commands.ts';
 import { doc, key, obj } from './test-helpers.ts';
 import type { ObjectId } from '../model/types.ts';
@@ -9,12 +9,6 @@ import type { ObjectId } from '../model/types.ts';
 const A = 'a' as ObjectId;
 
 describe('commands', () => {
-  it('names new objects after their type with the next free number', () => {
-    const d = doc([obj('cube-1'), obj('cube-4'), obj('sphere-1', 'sphere')]);
-    expect(nextObjectName(d, 'cube')).toEqual({ id: 'cube-5', name: 'Cube 5' });
-    expect(nextObjectName(d, 'cone')).toEqual({ id: 'cone-1', name: 'Cone 1' });
-  });
-
   it('inserts a key after the current one', () => {
     const s = new DocumentStore(doc([obj('a', 'cube', [key(0), key(10)])]));
     insertKeyframe(s, A, 0, key(5));

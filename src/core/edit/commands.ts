@@ -1,24 +1,8 @@
 // The editor's document edits, each one transaction (one undo step) on the store.
-import type {
-  Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject,
-} from '../model/types.ts';
+import type { Interpolation, Keyframe, ObjectId, SceneObject } from '../model/types.ts';
 import type { Draft, DocumentStore } from './store.ts';
 
 export const MAX_NAME_LENGTH = 200;
-
-const TYPE_LABEL: Record<PrimitiveType, string> = { cube: 'Cube', sphere: 'Sphere', cone: 'Cone' };
-
-/** `cube-3` / `Cube 3`: the next number not used by any object of that type. */
-export function nextObjectName(doc: SceneDocument, type: PrimitiveType): { id: ObjectId; name: string } {
-  const used = new Set(doc.objects.map((o) => o.id as string));
-  let n = 1;
-  for (const o of doc.objects) {
-    const m = /^([a-z]+)-(\d+)$/.exec(o.id);
-    if (m && m[1] === type) n = Math.max(n, Number(m[2]) + 1);
-  }
-  while (used.has(`${type}-${n}`)) n++;
-  return { id: `${type}-${n}` as ObjectId, name: `${TYPE_LABEL[type]} ${n}` };
-}
 
 export function addObject(store: DocumentStore, object: SceneObject, index = store.doc.objects.length): void {
   store.transact(`Add ${object.name}`, (d) => d.insert(index, object));

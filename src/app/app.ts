@@ -1,0 +1,93 @@
+// Wiring: the viewport, the editor, the panels, the global shortcuts and window.inbetween.
+import { createScene } from '../core/model/factory.ts';
+import { serializeScene, toSceneJson } from '../core/model/write.ts';
+import { download, SceneFiles } from '../io/files.ts';
+import { commandForKey } from '../ui/commands.ts';
+import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs.ts';
+import { isTyping } from '../ui/dom.ts';
+import { createKeyframePanel } from '../ui/keyframe-panel.ts';
+import { createMenubar } from '../ui/menubar.ts';
+import { createObjectList } from '../ui/object-list.ts';
+import { createTimeline } from '../ui/timeline.ts';
+import { createToolbar } from '../ui/toolbar.ts';
+import { Viewport } from '../viewport/viewport.ts';
+import { installBenchHooks } from './bench-hooks.ts';
+import { demoScene } from './demo.ts';
+import { Editor } from './editor.ts';
+
+export interface InbetweenAutomation {
+  getScene(): Record<string, unknown>;
+  getTime(): number;
+  getState(): string;
+}
+
+declare global {
+  interface Window {
+    inbetween: InbetweenAutomation;
+  }
+}
+
+const el = (id: string): HTMLElement => {
+  const e = document.getElementById(id);
+  if (!e) throw new Error(`missing #${id}`);
+  return e;
+};
+
+export function startApp(): Editor {
+  const viewport = new Viewport(el('viewport'));
+  const editor = new Editor(demoScene(), viewport);
+  const files = new SceneFiles();
+
+  createMenubar(el('menubar'), editor);
+  createToolbar(el('toolbar'), editor);
+  const list = createObjectList(el('objects-panel'), editor);
+  createKeyframePanel(el('keyframe-panel'), editor);
+  createTimeline(el('timeline'), editor);
+
+  const status = el('status');
+  const say = (text: string) => { status.textContent = text; };
+
+  editor.hooks = {
+    newScene: () => { editor.load(createScene()); say('New scene'); },
+    open: () => {
+      void files.open().then((r) => {
+        if (!r) return;
+        if (r.ok) { editor.load(r.doc); say(`Opened ${r.name}`); }
+        else showMessage(`Could not open ${r.name}`, r.errors.join('\n'));
+      });
+    },
+    save: (saveAs) => { void files.save(editor.doc, saveAs).then((name) => { if (name) say(`Saved ${name}`); }); },
+    exportJson: () => download(serializeScene(editor.doc), files.fileName),
+    showManual, showShortcuts, showAbout,
+    startRename: () => list.startRename(),
+  };
+
+  document.addEventListener('keydown', (e) => {
+    if (e.defaultPrevented || isTyping(e.target) || document.querySelector('dialog[open]')) return;
+    // Space and Enter on a focused button press that button.
+    if ((e.key === ' ' || e.key === 'Enter') && e.target instanceof HTMLButtonElement) return;
+    const inView = e.target === viewport.element || viewport.element.contains(e.target as Node);
+    const c = commandForKey(e, inView);
+    if (!c || (c.enabled && !c.enabled(editor))) return;
+    e.preventDefault();
+    c.run(editor);
+  });
+
+  window.inbetween = Object.freeze({
+    getScene: () => toSceneJson(editor.doc),
+    getTime: () => editor.timeSec,
+    getState: () => editor.playState,
+  });
+  // The benchmark drives the frames itself.
+  if (new URLSearchParams(location.search).has('bench')) {
+    installBenchHooks(editor);
+    return editor;
+  }
+
+  const loop = (now: number) => {
+    editor.frame(now);
+    requestAnimationFrame(loop);
+  };
+  requestAnimationFrame(loop);
+  return editor;
+}

@@ -1,0 +1,290 @@
+// The editor: owns the document store (undoable), the session (selection, playhead, view
+// settings: not undoable) and the frame loop, and implements what the panels ask for.
+import {
+  addObject, deleteKeyframe, deleteObject, insertKeyframe, patchKeyframe, renameObject, setInterpolation, setKeyframe,
+} from '../core/edit/commands.ts';
+import type { FieldName } from '../core/edit/fields.ts';
+import { DocumentStore, type Gesture } from '../core/edit/store.ts';
+import { nextObjectId } from '../core/model/factory.ts';
+import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import { keyArrivalSec } from '../core/motion/query.ts';
+import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
+import type { Changes, EditorApi, PlayState } from '../ui/editor-api.ts';
+import type { ShowKeyframes } from '../viewport/overlays.ts';
+import type { ToolMode, Viewport } from '../viewport/viewport.ts';
+import { placeNewKey } from './key-placement.ts';
+import { Player } from './player.ts';
+import { newObject } from './records.ts';
+
+export interface EditorHooks {
+  newScene(): void;
+  open(): void;
+  save(saveAs: boolean): void;
+  exportJson(): void;
+  showManual(): void;
+  showShortcuts(): void;
+  showAbout(): void;
+  startRename(): void;
+}
+
+const round3 = (v: number) => Math.round(v * 1000) / 1000;
+
+export class Editor implements EditorApi {
+  readonly store: DocumentStore;
+  readonly motion = new SceneMotion();
+  readonly player = new Player(() => this.motion.durationSec);
+  private poses = new Float32Array(0);
+  private selectedId: ObjectId | undefined;
+  private selIndex = -1;
+  private key = 0;
+  private show: ShowKeyframes = 'active';
+  private mode: ToolMode = 'translate';
+  private wire = false;
+  private readonly listeners: ((c: Changes) => void)[] = [];
+  private gesture: Gesture | undefined;
+  private lastFrameMs = -1;
+  hooks: EditorHooks | undefined;
+
+  constructor(doc: SceneDocument, readonly viewport: Viewport) {
+    this.store = new DocumentStore(doc);
+    this.store.subscribe((d, prev) => this.onDocument(d, prev));
+    this.onDocument(doc, undefined);
+    if (doc.objects.length > 0) this.selectObject(0);
+    viewport.onGizmo({
+      start: () => { this.gesture = this.store.beginGesture(this.mode === 'translate' ? 'Move keyframe' : 'Rotate keyframe'); },
+      change: (position, rotation) => this.dragKey(position, rotation),
+      end: () => { this.gesture?.commit(); this.gesture = undefined; },
+    });
+    window.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && this.gesture) { this.gesture.cancel(); this.gesture = undefined; }
+    });
+  }
+
+  // --- state the panels read ---
+  get doc(): SceneDocument { return this.store.doc; }
+  get selectedIndex(): number { return this.selIndex; }
+  get currentKey(): number { return this.key; }
+  get timeSec(): number { return this.player.timeSec; }
+  get durationSec(): number { return this.motion.durationSec; }
+  get playState(): PlayState { return this.player.state; }
+  get loop(): boolean { return this.player.loop; }
+  get showKeyframes(): ShowKeyframes { return this.show; }
+  get toolMode(): ToolMode { return this.mode; }
+  get wireframe(): boolean { return this.wire; }
+  get canUndo(): boolean { return this.store.canUndo; }
+  get canRedo(): boolean { return this.store.canRedo; }
+
+  keyTimes(): readonly number[] {
+    if (this.selIndex < 0) return [];
+    const m = this.motion.motion(this.selIndex);
+    const out: number[] = [];
+    for (let k = 0; k < m.keyCount; k++) out.push(keyArrivalSec(m, k));
+    return out;
+  }
+
+  onChange(listener: (c: Changes) => void): void {
+    this.listeners.push(listener);
+  }
+
+  private emit(c: Changes): void {
+    for (const l of this.listeners) l(c);
+  }
+
+  private get selected(): SceneObject | undefined {
+    return this.store.doc.objects[this.selIndex];
+  }
+
+  // --- objects ---
+  addObject(type: PrimitiveType): void {
+    const { id, name } = nextObjectId(type, this.doc.objects.map((o) => o.id));
+    const t = this.viewport.controls.target;
+    const at: Vec3Tuple = [Math.round(t.x), 0, Math.round(t.z)];
+    addObject(this.store, newObject(type, id, name, at));
+    this.selectObject(this.doc.objects.length - 1);
+  }
+
+  deleteObject(index: number): void {
+    const o = this.doc.objects[index];
+    if (o) deleteObject(this.store, o.id);
+  }
+
+  renameObject(index: number, name: string): void {
+    const o = this.doc.objects[index];
+    if (o) renameObject(this.store, o.id, name);
+  }
+
+  selectObject(index: number): void {
+    const o = this.doc.objects[index];
+    this.selectedId = o?.id;
+    this.selIndex = o ? index : -1;
+    // The key the object last reached at the playhead, so nothing jumps.
+    this.key = 0;
+    if (o) {
+      const m = this.motion.motion(index);
+      for (let k = 0; k < m.keyCount; k++) if (keyArrivalSec(m, k) <= this.player.timeSec) this.key = k;
+    }
+    this.viewport.setSelection(this.doc.objects, this.selIndex, this.key);
+    this.emit({ selection: true });
+  }
+
+  // --- keyframes ---
+  /** Choosing a key moves the playhead to the moment its object reaches it. */
+  selectKey(key: number): void {
+    const o = this.selected;
+    if (!o) return;
+    this.key = Math.max(0, Math.min(o.keyframes.length - 1, key));
+    this.player.seek(keyArrivalSec(this.motion.motion(this.selIndex), this.key));
+    this.refreshPoses();
+    this.viewport.setSelection(this.doc.objects, this.selIndex, this.key);
+    this.emit({ selection: true, time: true, player: true });
+  }
+
+  addKeyframe(): void {
+    const o = this.selected;
+    if (!o) return;
+    const key = placeNewKey(o, this.motion.motion(this.selIndex), this.key);
+    if (insertKeyframe(this.store, o.id, this.key, key)) this.selectKey(this.key + 1);
+  }
+
+  deleteKeyframe(): void {
+    const o = this.selected;
+    if (!o || o.keyframes.length <= 1) return;
+    const k = this.key;
+    if (deleteKeyframe(this.store, o.id, k)) this.selectKey(Math.min(k, o.keyframes.length - 2));
+  }
+
+  setKeyField(field: FieldName, value: number): void {
+    const o = this.selected;
+    const k = o?.keyframes[this.key];
+    if (!o || !k) return;
+    setKeyframe(this.store, o.id, this.key, keyPatch(k, field, value));
+  }
+
+  setInterpolation(patch: Partial<Interpolation>): void {
+    const o = this.selected;
+    if (o) setInterpolation(this.store, o.id, patch);
+  }
+
+  private dragKey(position: Vec3Tuple, rotation: Vec3Tuple): void {
+    const o = this.selected;
+    const g = this.gesture;
+    if (!o || !g) return;
+    const key = this.key;
+    const patch: Partial<Keyframe> = this.mode === 'translate'
+      ? { position: [round3(position[0]), round3(position[1]), round3(position[2])] }
+      : { rotation: [round3(rotation[0]), round3(rotation[1]), round3(rotation[2])] };
+    g.update((d) => patchKeyframe(d, o.id, key, patch));
+  }
+
+  // --- player ---
+  play(): void { this.player.play(); this.playerChanged(); }
+  playBackward(): void { this.player.playBackward(); this.playerChanged(); }
+  pause(): void { this.player.pause(); this.playerChanged(); }
+  stop(): void { this.player.stop(); this.playerChanged(); }
+  rewind(): void { this.player.rewind(); this.playerChanged(); }
+  forward(): void { this.player.forward(); this.playerChanged(); }
+  togglePlay(): void { if (this.player.playing) this.pause(); else this.play(); }
+  setLoop(on: boolean): void { this.player.loop = on; this.emit({ player: true }); }
+  seek(tSec: number): void { this.player.seek(tSec); this.playerChanged(); }
+
+  private playerChanged(): void {
+    this.lastFrameMs = -1;
+    this.viewport.setGizmoEnabled(!this.player.playing);
+    this.refreshPoses();
+    this.emit({ player: true, time: true });
+  }
+
+  // --- history ---
+  undo(): void { this.store.undo(); }
+  redo(): void { this.store.redo(); }
+
+  // --- view ---
+  setShowKeyframes(show: ShowKeyframes): void { this.show = show; this.viewport.setShowKeyframes(show); this.emit({ view: true }); }
+  setToolMode(mode: ToolMode): void { this.mode = mode; this.viewport.setToolMode(mode); this.emit({ view: true }); }
+  setWireframe(on: boolean): void { this.wire = on; this.viewport.setWireframe(on); this.emit({ view: true }); }
+  cameraKey(key: string): void { this.viewport.cameraKey(key); }
+  focusView(): void { this.viewport.element.focus(); }
+
+  // --- files and help (the app provides them) ---
+  newScene(): void { this.hooks?.newScene(); }
+  open(): void { this.hooks?.open(); }
+  save(): void { this.hooks?.save(false); }
+  saveAs(): void { this.hooks?.save(true); }
+  exportJson(): void { this.hooks?.exportJson(); }
+  showManual(): void { this.hooks?.showManual(); }
+  showShortcuts(): void { this.hooks?.showShortcuts(); }
+  showAbout(): void { this.hooks?.showAbout(); }
+  startRename(): void { this.hooks?.startRename(); }
+
+  /** Replaces the document (New, Open): not an edit, so the history starts afresh. */
+  load(doc: SceneDocument): void {
+    this.player.stop();
+    this.store.reset(doc);
+    this.selectObject(doc.objects.length > 0 ? 0 : -1);
+    this.playerChanged();
+  }
+
+  /** One animation frame: advance the playhead in real time, pose every object, render. */
+  frame(nowMs: number): void {
+    if (this.player.playing) {
+      const dt = this.lastFrameMs < 0 ? 0 : Math.min(0.25, (nowMs - this.lastFrameMs) / 1000);
+      this.lastFrameMs = nowMs;
+      const wasPlaying = this.player.state;
+      this.player.tick(dt);
+      this.motion.evaluate(this.player.timeSec, this.poses);
+      this.viewport.setPoses(this.poses);
+      if (this.player.state !== wasPlaying) this.viewport.setGizmoEnabled(true);
+      this.emit({ time: true, player: this.player.state !== wasPlaying });
+    }
+    this.viewport.frame();
+  }
+
+  private refreshPoses(): void {
+    this.motion.evaluate(this.player.timeSec, this.poses);
+    this.viewport.setPoses(this.poses);
+  }
+
+  private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
+    const objects = doc.objects;
+    const structural = !previous || isStructural(previous.objects, objects);
+    this.motion.sync(objects);
+    if (this.poses.length < objects.length * POSE_STRIDE) this.poses = new Float32Array(Math.max(64, objects.length * 2) * POSE_STRIDE);
+    // Keep the selection on the same object; if it went away, on its neighbour in the list.
+    let index = this.selectedId === undefined ? -1 : objects.findIndex((o) => o.id === this.selectedId);
+    if (index < 0 && this.selectedId !== undefined && objects.length > 0) index = Math.min(this.selIndex, objects.length - 1);
+    const o = objects[index];
+    this.selIndex = o ? index : -1;
+    this.selectedId = o?.id;
+    this.key = o ? Math.min(this.key, o.keyframes.length - 1) : 0;
+    this.viewport.setScene(objects, this.motion, structural);
+    this.viewport.setSelection(objects, this.selIndex, this.key);
+    if (this.player.timeSec > this.motion.durationSec) this.player.seek(this.motion.durationSec);
+    this.refreshPoses();
+    if (previous) this.emit({ doc: true, history: true, selection: true, time: true });
+  }
+}
+
+function isStructural(a: readonly SceneObject[], b: readonly SceneObject[]): boolean {
+  if (a.length !== b.length) return true;
+  for (let i = 0; i < a.length; i++) {
+    const x = a[i] as SceneObject, y = b[i] as SceneObject;
+    if (x !== y && (x.id !== y.id || x.type !== y.type)) return true;
+  }
+  return false;
+}
+
+function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
+  const p = k.position;
+  const r = k.rotation;
+  switch (field) {
+    case 'positionX': return { position: [v, p[1], p[2]] };
+    case 'positionY': return { position: [p[0], v, p[2]] };
+    case 'positionZ': return { position: [p[0], p[1], v] };
+    case 'rotationX': return { rotation: [v, r[1], r[2]] };
+    case 'rotationY': return { rotation: [r[0], v, r[2]] };
+    case 'rotationZ': return { rotation: [r[0], r[1], v] };
+    case 'speed': return { speed: v };
+    case 'tangent': return { tangent: v };
+    case 'hold': return { hold: v };
+  }
+}

@@ -1,0 +1,13 @@
+// New records for the editor, built on the model's factory defaults.
+import { createObject, defaultKeyframe } from '../core/model/factory.ts';
+import type { Keyframe, ObjectId, PrimitiveType, SceneObject, Vec3Tuple } from '../core/model/types.ts';
+
+/** A key at `position` that takes rotation, speed and tangent from `from` (hold starts at 0). */
+export function newKeyframe(position: Vec3Tuple, from?: Keyframe): Keyframe {
+  const k = defaultKeyframe(position);
+  return from ? { ...k, rotation: from.rotation, speed: from.speed, tangent: from.tangent } : k;
+}
+
+export function newObject(type: PrimitiveType, id: ObjectId, name: string, position: Vec3Tuple = [0, 0, 0]): SceneObject {
+  return createObject(type, id, name, [defaultKeyframe(position)]);
+}

@@ -1,0 +1,4 @@
+import './ui/styles.css';
+import { startApp } from './app/app.ts';
+
+startApp();

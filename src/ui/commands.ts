@@ -1,0 +1,102 @@
+// Every command with its menu label and shortcut, in one table: the menu bar shows the shortcuts
+// beside the entries, the shortcut dialog lists them and the key handler runs them from here.
+import type { EditorApi } from './editor-api.ts';
+
+export interface Command {
+  readonly id: string;
+  readonly label: string;
+  /** As shown beside the menu entry. */
+  readonly shortcut?: string;
+  /** Matches a keydown event (outside text fields). */
+  readonly keys?: (e: KeyboardEvent) => boolean;
+  /** Only when the 3D view has focus (the thesis' camera keys). */
+  readonly viewOnly?: boolean;
+  run(api: EditorApi): void;
+  checked?(api: EditorApi): boolean;
+  enabled?(api: EditorApi): boolean;
+}
+
+const ctrl = (e: KeyboardEvent) => e.ctrlKey || e.metaKey;
+const plain = (e: KeyboardEvent) => !e.ctrlKey && !e.metaKey && !e.altKey;
+const key = (k: string, shift = false) => (e: KeyboardEvent) =>
+  plain(e) && e.shiftKey === shift && e.key.toLowerCase() === k.toLowerCase();
+const ctrlKey = (k: string, shift = false) => (e: KeyboardEvent) =>
+  ctrl(e) && !e.altKey && e.shiftKey === shift && e.key.toLowerCase() === k;
+const hasObject = (api: EditorApi) => api.selectedIndex >= 0;
+
+function camera(id: string, label: string, k: string, shown = k): Command {
+  return { id, label, shortcut: shown, viewOnly: true, keys: key(k), run: (api) => api.cameraKey(k) };
+}
+
+export const COMMANDS: readonly Command[] = [
+  { id: 'new', label: 'New', shortcut: 'Ctrl+Alt+N', keys: (e) => ctrl(e) && e.altKey && e.key.toLowerCase() === 'n', run: (a) => a.newScene() },
+  { id: 'open', label: 'Open…', shortcut: 'Ctrl+O', keys: ctrlKey('o'), run: (a) => a.open() },
+  { id: 'save', label: 'Save', shortcut: 'Ctrl+S', keys: ctrlKey('s'), run: (a) => a.save() },
+  { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (a) => a.saveAs() },
+  { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (a) => a.exportJson() },
+
+  { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
+  { id: 'redo', label: 'Redo', shortcut: 'Ctrl+Shift+Z', keys: (e) => ctrlKey('z', true)(e) || ctrlKey('y')(e), run: (a) => a.redo(), enabled: (a) => a.canRedo },
+  { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (a) => a.startRename(), enabled: hasObject },
+  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: key('Delete'), run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
+
+  { id: 'add-cube', label: 'Cube', shortcut: 'Shift+C', keys: key('c', true), run: (a) => a.addObject('cube') },
+  { id: 'add-sphere', label: 'Sphere', shortcut: 'Shift+S', keys: key('s', true), run: (a) => a.addObject('sphere') },
+  { id: 'add-cone', label: 'Cone', shortcut: 'Shift+N', keys: key('n', true), run: (a) => a.addObject('cone') },
+  { id: 'add-key', label: 'Add keyframe', shortcut: 'I', keys: key('i'), run: (a) => a.addKeyframe(), enabled: hasObject },
+  { id: 'delete-key', label: 'Delete keyframe', shortcut: 'Alt+I', keys: (e) => e.altKey && !ctrl(e) && e.key.toLowerCase() === 'i', run: (a) => a.deleteKeyframe(), enabled: hasObject },
+  { id: 'prev-key', label: 'Previous keyframe', shortcut: 'Page Up', keys: key('PageUp'), run: (a) => a.selectKey(a.currentKey - 1), enabled: hasObject },
+  { id: 'next-key', label: 'Next keyframe', shortcut: 'Page Down', keys: key('PageDown'), run: (a) => a.selectKey(a.currentKey + 1), enabled: hasObject },
+  { id: 'translate', label: 'Translate mode', shortcut: 'W', keys: key('w'), run: (a) => a.setToolMode('translate'), checked: (a) => a.toolMode === 'translate' },
+  { id: 'rotate', label: 'Rotate mode', shortcut: 'E', keys: key('e'), run: (a) => a.setToolMode('rotate'), checked: (a) => a.toolMode === 'rotate' },
+
+  { id: 'play', label: 'Play', shortcut: 'L', keys: key('l'), run: (a) => a.play() },
+  { id: 'toggle-play', label: 'Play / Pause', shortcut: 'Space', keys: key(' '), run: (a) => a.togglePlay() },
+  { id: 'play-backward', label: 'Play backward', shortcut: 'J', keys: key('j'), run: (a) => a.playBackward() },
+  { id: 'pause', label: 'Pause', shortcut: 'K', keys: key('k'), run: (a) => a.pause() },
+  { id: 'stop', label: 'Stop', shortcut: 'S', keys: key('s'), run: (a) => a.stop() },
+  { id: 'rewind', label: 'Rewind', shortcut: 'Shift+←', keys: key('ArrowLeft', true), run: (a) => a.rewind() },
+  { id: 'forward', label: 'Forward', shortcut: 'Shift+→', keys: key('ArrowRight', true), run: (a) => a.forward() },
+  { id: 'loop', label: 'Loop', shortcut: 'Shift+L', keys: key('l', true), run: (a) => a.setLoop(!a.loop), checked: (a) => a.loop },
+
+  { id: 'show-active', label: 'Keyframes of the active object', run: (a) => a.setShowKeyframes('active'), checked: (a) => a.showKeyframes === 'active' },
+  { id: 'show-all', label: 'Keyframes of all objects', run: (a) => a.setShowKeyframes('all'), checked: (a) => a.showKeyframes === 'all' },
+  { id: 'show-none', label: 'No keyframes', run: (a) => a.setShowKeyframes('none'), checked: (a) => a.showKeyframes === 'none' },
+  camera('view-front', 'Front view', '1'),
+  camera('view-right', 'Right view', '2'),
+  camera('view-back', 'Back view', '3'),
+  camera('view-left', 'Left view', '4'),
+  camera('tilt-up', 'Tilt up', '5'),
+  camera('tilt-down', 'Tilt down', '6'),
+  camera('view-level', 'Level view', '7'),
+  camera('view-30', 'View from 30° above', '8'),
+  camera('view-60', 'View from 60° above', '9'),
+  camera('view-top', 'Top view', '0'),
+  camera('move-left', 'Move camera left (−x)', 'ArrowLeft', '←'),
+  camera('move-right', 'Move camera right (+x)', 'ArrowRight', '→'),
+  camera('zoom-in', 'Zoom in', 'ArrowUp', '↑'),
+  camera('zoom-out', 'Zoom out', 'ArrowDown', '↓'),
+  camera('reset-view', 'Reset view', 'Home'),
+  { id: 'wireframe', label: 'Wireframe', shortcut: 'Shift+Z', keys: key('z', true), run: (a) => a.setWireframe(!a.wireframe), checked: (a) => a.wireframe },
+  { id: 'focus-view', label: 'Focus 3D view', shortcut: 'Ctrl+Shift+V', keys: ctrlKey('v', true), run: (a) => a.focusView() },
+
+  { id: 'manual', label: 'User manual', shortcut: 'F1', keys: key('F1'), run: (a) => a.showManual() },
+  { id: 'shortcuts', label: 'Keyboard shortcuts', shortcut: '?', keys: (e) => plain(e) && e.key === '?', run: (a) => a.showShortcuts() },
+  { id: 'about', label: 'About Inbetween', run: (a) => a.showAbout() },
+];
+
+export function command(id: string): Command {
+  const c = COMMANDS.find((x) => x.id === id);
+  if (!c) throw new Error(`unknown command ${id}`);
+  return c;
+}
+
+/** Finds the command for a key press; camera keys only count when the 3D view has focus. */
+export function commandForKey(e: KeyboardEvent, inView: boolean): Command | undefined {
+  for (const c of COMMANDS) {
+    if (!c.keys || !c.keys(e)) continue;
+    if (c.viewOnly && !inView) continue;
+    return c;
+  }
+  return undefined;
+}

@@ -1,0 +1,43 @@
+// Help dialogs: the user manual (bundled from docs/manual.md), the shortcut list and About.
+import manual from '../../docs/manual.md?raw';
+import { COMMANDS } from './commands.ts';
+import { h } from './dom.ts';
+import { renderMarkdown } from './markdown.ts';
+
+function showDialog(title: string, body: Node, cls = ''): void {
+  const close = h('button', { type: 'button', class: 'dialog-close', 'aria-label': 'Close' }, '×');
+  const dialog = h('dialog', { class: `dialog ${cls}`, 'aria-label': title },
+    h('header', { class: 'dialog-head' }, h('h2', {}, title), close),
+    h('div', { class: 'dialog-body' }, body));
+  close.addEventListener('click', () => dialog.close());
+  dialog.addEventListener('close', () => dialog.remove());
+  dialog.addEventListener('keydown', (e) => e.stopPropagation());
+  document.body.append(dialog);
+  dialog.showModal();
+}
+
+export function showManual(): void {
+  showDialog('User manual', renderMarkdown(manual), 'manual');
+}
+
+export function showShortcuts(): void {
+  const table = h('table', { class: 'shortcuts' }, h('tr', {}, h('th', {}, 'Command'), h('th', {}, 'Key'), h('th', {}, 'Where')));
+  for (const c of COMMANDS) {
+    if (!c.shortcut) continue;
+    table.append(h('tr', {}, h('td', {}, c.label), h('td', {}, h('kbd', {}, c.shortcut)), h('td', {}, c.viewOnly ? '3D view has focus' : 'anywhere but text fields')));
+  }
+  showDialog('Keyboard shortcuts', table);
+}
+
+export function showAbout(): void {
+  showDialog('About Inbetween', h('div', {},
+    h('p', {}, 'Inbetween is a keyframe path-animation editor for the browser.'),
+    h('p', {}, 'It brings "The Animator" (a diploma thesis on keyframe animation along Hermite paths with arc-length timing) to today\'s standards.'),
+    h('p', {}, 'Built with TypeScript and three.js. MIT licence.')));
+}
+
+export function showMessage(title: string, text: string): void {
+  const p = h('pre', { class: 'message' });
+  p.textContent = text;
+  showDialog(title, p);
+}

@@ -1,0 +1,76 @@
+// What the panels need from the editor. The app implements it; ui never imports app.
+import type { FieldName } from '../core/edit/fields.ts';
+import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
+import type { ShowKeyframes } from '../viewport/overlays.ts';
+import type { ToolMode } from '../viewport/viewport.ts';
+
+export type PlayState = 'playing' | 'playing-backward' | 'paused' | 'stopped';
+
+export interface Changes {
+  doc?: boolean;
+  selection?: boolean;
+  time?: boolean;
+  player?: boolean;
+  view?: boolean;
+  history?: boolean;
+}
+
+export interface EditorApi {
+  readonly doc: SceneDocument;
+  readonly selectedIndex: number;
+  readonly currentKey: number;
+  readonly timeSec: number;
+  readonly durationSec: number;
+  readonly playState: PlayState;
+  readonly loop: boolean;
+  readonly showKeyframes: ShowKeyframes;
+  readonly toolMode: ToolMode;
+  readonly wireframe: boolean;
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+  /** Arrival times of the selected object's keys, for the timeline ticks. */
+  keyTimes(): readonly number[];
+
+  onChange(listener: (changes: Changes) => void): void;
+
+  addObject(type: PrimitiveType): void;
+  deleteObject(index: number): void;
+  renameObject(index: number, name: string): void;
+  selectObject(index: number): void;
+
+  selectKey(key: number): void;
+  addKeyframe(): void;
+  deleteKeyframe(): void;
+  setKeyField(field: FieldName, value: number): void;
+  setInterpolation(patch: Partial<Interpolation>): void;
+
+  play(): void;
+  playBackward(): void;
+  pause(): void;
+  stop(): void;
+  rewind(): void;
+  forward(): void;
+  togglePlay(): void;
+  setLoop(on: boolean): void;
+  seek(tSec: number): void;
+
+  undo(): void;
+  redo(): void;
+
+  setShowKeyframes(show: ShowKeyframes): void;
+  setToolMode(mode: ToolMode): void;
+  setWireframe(on: boolean): void;
+  cameraKey(key: string): void;
+  focusView(): void;
+
+  newScene(): void;
+  open(): void;
+  save(): void;
+  saveAs(): void;
+  exportJson(): void;
+
+  showManual(): void;
+  showShortcuts(): void;
+  showAbout(): void;
+  startRename(): void;
+}

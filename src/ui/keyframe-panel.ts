@@ -1,0 +1,124 @@
+// The keyframe window (thesis fig. 2.4): the current key's number, position, rotation, speed,
+// tangent length and hold; path and rotation interpolation; which keyframes the view shows;
+// and the keyframe buttons below.
+import { FIELD_RANGES, type FieldName } from '../core/edit/fields.ts';
+import type { PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
+import type { ShowKeyframes } from '../viewport/overlays.ts';
+import { command } from './commands.ts';
+import { h, uniqueId } from './dom.ts';
+import type { EditorApi } from './editor-api.ts';
+import { createNumberField, type NumberField } from './number-field.ts';
+
+const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: string }[] = [
+  { field: 'positionX', label: 'Position X', step: 0.5 },
+  { field: 'positionY', label: 'Position Y', step: 0.5 },
+  { field: 'positionZ', label: 'Position Z', step: 0.5 },
+  { field: 'rotationX', label: 'Rotation X', step: 5, unit: '°' },
+  { field: 'rotationY', label: 'Rotation Y', step: 5, unit: '°' },
+  { field: 'rotationZ', label: 'Rotation Z', step: 5, unit: '°' },
+];
+
+export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
+  const title = h('h2', { class: 'panel-title' }, 'Keyframe');
+  const objectName = h('p', { class: 'keyframe-object' });
+
+  const keyNumber = createNumberField({
+    label: 'Keyframe number', range: { min: 1, max: 100000 }, step: 1, integer: true,
+    commit: (v) => api.selectKey(v - 1),
+  });
+  const keyCount = h('span', { class: 'key-count' });
+  keyNumber.element.querySelector('.field-input')?.append(keyCount);
+
+  const fields = new Map<FieldName, NumberField>();
+  const make = (field: FieldName, label: string, step: number, unit?: string) => {
+    const f = createNumberField({ label, range: FIELD_RANGES[field], step, unit, commit: (v) => api.setKeyField(field, v) });
+    fields.set(field, f);
+    return f.element;
+  };
+
+  const position = h('fieldset', { class: 'group' }, h('legend', {}, 'Position'));
+  const rotation = h('fieldset', { class: 'group' }, h('legend', {}, 'Rotation (degrees)'));
+  for (const f of FIELDS) (f.field.startsWith('position') ? position : rotation).append(make(f.field, f.label, f.step, f.unit));
+
+  // Speed: the thesis' 1–10 slider beside a number field that takes the file format's 0–1000.
+  const sliderId = uniqueId('speed-slider');
+  const slider = h('input', { id: sliderId, type: 'range', min: 1, max: 10, step: 0.5, class: 'speed-slider', 'aria-label': 'Velocity (1–10)', title: 'Speed on the thesis\' scale of 1 to 10' });
+  const speed = make('speed', 'Speed', 0.5, 'u/s');
+  speed.classList.add('speed-field');
+  speed.querySelector('.field-input')?.prepend(slider);
+  let sliderGesture = false;
+  slider.addEventListener('input', () => { sliderGesture = true; api.setKeyField('speed', Number(slider.value)); });
+  slider.addEventListener('change', () => { sliderGesture = false; });
+  const motionGroup = h('fieldset', { class: 'group' }, h('legend', {}, 'Motion'),
+    speed, make('tangent', 'Tangent length', 0.1), make('hold', 'Hold', 0.5, 's'));
+
+  const select = (label: string, options: readonly string[], onChange: (v: string) => void) => {
+    const id = uniqueId('select');
+    const s = h('select', { id });
+    for (const o of options) s.append(h('option', { value: o }, o));
+    s.addEventListener('change', () => onChange(s.value));
+    return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
+  };
+  const pathSel = select('Path', ['linear', 'catmull-rom', 'natural'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
+  const rotSel = select('Rotation interpolation', ['euler', 'quaternion'], (v) => api.setInterpolation({ rotation: v as RotationInterpolation }));
+  const interp = h('fieldset', { class: 'group' }, h('legend', {}, 'Interpolation'), pathSel.element, rotSel.element);
+
+  const radioName = uniqueId('show');
+  const show = h('fieldset', { class: 'group show-keyframes', role: 'radiogroup', 'aria-label': 'Show keyframes' }, h('legend', {}, 'Show keyframes'));
+  const radios = new Map<ShowKeyframes, HTMLInputElement>();
+  for (const [value, label] of [['active', 'Active object'], ['all', 'All objects'], ['none', 'None']] as const) {
+    const id = uniqueId('radio');
+    const r = h('input', { type: 'radio', name: radioName, id, value });
+    r.addEventListener('change', () => { if (r.checked) api.setShowKeyframes(value); });
+    radios.set(value, r);
+    show.append(h('span', { class: 'radio' }, r, h('label', { for: id }, label)));
+  }
+
+  const buttons = h('div', { class: 'key-buttons', role: 'group', 'aria-label': 'Keyframe buttons' });
+  const keyButtons = new Map<string, HTMLButtonElement>();
+  for (const [id, name, icon] of [['prev-key', 'Previous keyframe', '⟨'], ['add-key', 'Add keyframe', '+'], ['delete-key', 'Delete keyframe', '−'], ['next-key', 'Next keyframe', '⟩']] as const) {
+    const c = command(id);
+    const b = h('button', { type: 'button', class: 'key-button', 'aria-label': name, title: `${name} (${c.shortcut ?? ''})` }, h('span', { 'aria-hidden': 'true' }, icon));
+    b.addEventListener('click', () => c.run(api));
+    keyButtons.set(id, b);
+    buttons.append(b);
+  }
+
+  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, interp);
+  root.append(title, objectName, body, show, buttons);
+
+  const refresh = () => {
+    const o = api.doc.objects[api.selectedIndex];
+    const k = o?.keyframes[api.currentKey];
+    objectName.textContent = o ? o.name : 'No object selected';
+    objectName.classList.toggle('none', !o);
+    keyNumber.setEnabled(!!o);
+    keyNumber.set(o ? api.currentKey + 1 : undefined);
+    keyNumber.input.setAttribute('aria-valuemax', String(o?.keyframes.length ?? 1));
+    keyCount.textContent = o ? `of ${o.keyframes.length}` : '';
+    const values: Record<FieldName, number | undefined> = {
+      positionX: k?.position[0], positionY: k?.position[1], positionZ: k?.position[2],
+      rotationX: k?.rotation[0], rotationY: k?.rotation[1], rotationZ: k?.rotation[2],
+      speed: k?.speed, tangent: k?.tangent, hold: k?.hold,
+    };
+    for (const [name, f] of fields) {
+      f.setEnabled(!!k);
+      f.set(values[name]);
+    }
+    slider.disabled = !k;
+    if (k && !sliderGesture) slider.value = String(Math.min(10, Math.max(1, k.speed)));
+    pathSel.select.disabled = rotSel.select.disabled = !o;
+    if (o) {
+      pathSel.select.value = o.interpolation.path;
+      rotSel.select.value = o.interpolation.rotation;
+    }
+    for (const [value, r] of radios) r.checked = api.showKeyframes === value;
+    for (const [id, b] of keyButtons) {
+      const n = o?.keyframes.length ?? 0;
+      // Dimmed, not disabled: a click on a button that cannot act simply does nothing.
+      b.classList.toggle('dim', !o || (id === 'delete-key' && n <= 1) || (id === 'prev-key' && api.currentKey <= 0) || (id === 'next-key' && api.currentKey >= n - 1));
+    }
+  };
+  api.onChange((c) => { if (c.doc || c.selection || c.view) refresh(); });
+  refresh();
+}

@@ -1,0 +1,95 @@
+// A number field that takes its value on Enter or when it loses focus. A value that is not a
+// number or out of range is refused with a message beside the field and never stored.
+import { parseFieldValue, type FieldRange } from '../core/edit/fields.ts';
+import { formatNumber, h, uniqueId } from './dom.ts';
+
+export interface NumberField {
+  readonly element: HTMLElement;
+  readonly input: HTMLInputElement;
+  set(value: number | undefined): void;
+  setEnabled(on: boolean): void;
+}
+
+export interface NumberFieldOptions {
+  readonly label: string;
+  readonly range: FieldRange;
+  readonly step: number;
+  readonly integer?: boolean;
+  readonly unit?: string;
+  commit(value: number): void;
+}
+
+export function createNumberField(o: NumberFieldOptions): NumberField {
+  const id = uniqueId('field');
+  const errorId = `${id}-error`;
+  const input = h('input', {
+    id, type: 'text', inputmode: 'decimal', role: 'spinbutton', autocomplete: 'off', spellcheck: 'false',
+    class: 'number-input', 'aria-valuemin': o.range.min, 'aria-valuemax': o.range.max, 'aria-describedby': errorId,
+  });
+  const error = h('span', { class: 'field-error', id: errorId, role: 'status', 'aria-live': 'polite' });
+  const element = h('div', { class: 'field' },
+    h('label', { for: id }, o.label),
+    h('span', { class: 'field-input' }, input, o.unit ? h('span', { class: 'unit', 'aria-hidden': 'true' }, o.unit) : null),
+    error);
+  let stored: number | undefined;
+
+  const showError = (message: string) => {
+    error.textContent = message;
+    input.setAttribute('aria-invalid', 'true');
+    element.classList.add('invalid');
+  };
+  const clearError = () => {
+    error.textContent = '';
+    input.removeAttribute('aria-invalid');
+    element.classList.remove('invalid');
+  };
+
+  const commit = (): boolean => {
+    if (stored === undefined || input.disabled) return true;
+    const text = input.value;
+    if (text === formatNumber(stored)) { clearError(); return true; }
+    const parsed = parseFieldValue(text, o.range);
+    if (!parsed.ok) { showError(parsed.message); return false; }
+    if (o.integer && !Number.isInteger(parsed.value)) { showError('Must be a whole number'); return false; }
+    clearError();
+    if (parsed.value !== stored) o.commit(parsed.value);
+    return true;
+  };
+
+  input.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter') {
+      e.preventDefault();
+      if (commit()) input.select();
+    } else if (e.key === 'Escape') {
+      e.preventDefault();
+      clearError();
+      if (stored !== undefined) input.value = formatNumber(stored);
+      input.select();
+    } else if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && stored !== undefined) {
+      e.preventDefault();
+      const d = (e.key === 'ArrowUp' ? 1 : -1) * o.step * (e.shiftKey ? 10 : 1);
+      const next = Math.min(o.range.max, Math.max(o.range.min, Math.round((stored + d) * 1e6) / 1e6));
+      clearError();
+      if (next !== stored) o.commit(next);
+    }
+  });
+  input.addEventListener('blur', () => {
+    // Leaving a bad value keeps the message but shows the stored value again: it was not taken.
+    if (!commit() && stored !== undefined) input.value = formatNumber(stored);
+  });
+
+  return {
+    element, input,
+    set(value) {
+      stored = value;
+      const text = value === undefined ? '' : formatNumber(value);
+      if (document.activeElement !== input || !element.classList.contains('invalid')) input.value = text;
+      if (value === undefined) input.removeAttribute('aria-valuenow');
+      else input.setAttribute('aria-valuenow', String(value));
+    },
+    setEnabled(on) {
+      input.disabled = !on;
+      if (!on) clearError();
+    },
+  };
+}

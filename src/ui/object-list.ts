@@ -1,0 +1,191 @@
+// The object list: a virtualised listbox (only the visible rows exist, so 10,000 objects stay
+// fast). Type marker in the thesis' colours, rename by double-click or F2, delete from the
+// right-click menu or with Delete. Names are set with textContent, never parsed as markup.
+import type { SceneObject } from '../core/model/types.ts';
+import { h } from './dom.ts';
+import type { EditorApi } from './editor-api.ts';
+
+const ROW_HEIGHT = 26;
+const OVERSCAN = 6;
+
+export interface ObjectList {
+  startRename(): void;
+}
+
+export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList {
+  const heading = h('h2', { class: 'panel-title', id: 'objects-title' }, 'Objects');
+  const list = h('div', {
+    class: 'object-list', role: 'listbox', 'aria-label': 'Objects', tabindex: 0,
+  });
+  const spacer = h('div', { class: 'object-spacer', role: 'presentation' });
+  const empty = h('p', { class: 'object-empty' }, 'No objects yet. Add a cube, sphere or cone from the toolbar.');
+  list.append(spacer);
+  root.append(heading, list, empty);
+
+  let rendered: { from: number; to: number; doc: unknown; selected: number } = { from: 0, to: 0, doc: undefined, selected: -2 };
+  let renaming: { index: number; input: HTMLInputElement } | undefined;
+  let contextMenu: HTMLElement | undefined;
+
+  const objects = (): readonly SceneObject[] => api.doc.objects;
+
+  const render = (force = false) => {
+    const all = objects();
+    const n = all.length;
+    empty.hidden = n > 0;
+    spacer.style.height = `${n * ROW_HEIGHT}px`;
+    const top = list.scrollTop;
+    const height = list.clientHeight || 300;
+    const from = Math.max(0, Math.floor(top / ROW_HEIGHT) - OVERSCAN);
+    const to = Math.min(n, Math.ceil((top + height) / ROW_HEIGHT) + OVERSCAN);
+    if (!force && rendered.from === from && rendered.to === to && rendered.doc === all && rendered.selected === api.selectedIndex) return;
+    rendered = { from, to, doc: all, selected: api.selectedIndex };
+    const rows: HTMLElement[] = [];
+    for (let i = from; i < to; i++) rows.push(row(all[i] as SceneObject, i));
+    spacer.replaceChildren(...rows);
+    if (renaming && renaming.index >= from && renaming.index < to) {
+      const label = spacer.querySelector(`[data-index="${renaming.index}"] .object-name`);
+      label?.replaceWith(renaming.input);
+    }
+    const sel = api.selectedIndex;
+    if (sel >= 0 && sel < n) list.setAttribute('aria-activedescendant', `object-option-${sel}`);
+    else list.removeAttribute('aria-activedescendant');
+  };
+
+  const row = (o: SceneObject, i: number): HTMLElement => {
+    const selected = i === api.selectedIndex;
+    const name = h('span', { class: 'object-name' });
+    name.textContent = o.name;
+    const option = h('div', {
+      class: `object-row${selected ? ' selected' : ''}`, role: 'option', id: `object-option-${i}`,
+      'aria-selected': String(selected), 'aria-setsize': objects().length, 'aria-posinset': i + 1,
+      'data-index': i, title: `${o.name} (${o.type}, ${o.keyframes.length} keyframe${o.keyframes.length === 1 ? '' : 's'})`,
+    }, h('span', { class: `type-marker ${o.type}`, 'aria-hidden': 'true' }), name,
+    h('span', { class: 'object-type' }, o.type));
+    option.setAttribute('aria-label', o.name);
+    option.style.top = `${i * ROW_HEIGHT}px`;
+    return option;
+  };
+
+  const indexOf = (target: EventTarget | null): number => {
+    const el = target instanceof HTMLElement ? target.closest<HTMLElement>('[role=option]') : null;
+    return el ? Number(el.dataset.index) : -1;
+  };
+
+  const scrollIntoView = (i: number) => {
+    const top = i * ROW_HEIGHT;
+    if (top < list.scrollTop) list.scrollTop = top;
+    else if (top + ROW_HEIGHT > list.scrollTop + list.clientHeight) list.scrollTop = top + ROW_HEIGHT - list.clientHeight;
+  };
+
+  const startRename = (index = api.selectedIndex) => {
+    const o = objects()[index];
+    if (!o) return;
+    finishRename(false);
+    scrollIntoView(index);
+    const input = h('input', { class: 'rename-input', type: 'text', 'aria-label': 'Object name', maxlength: 200 });
+    input.value = o.name;
+    renaming = { index, input };
+    input.addEventListener('keydown', (e) => {
+      e.stopPropagation();
+      if (e.key === 'Enter') { e.preventDefault(); finishRename(true); list.focus(); }
+      else if (e.key === 'Escape') { e.preventDefault(); finishRename(false); list.focus(); }
+    });
+    input.addEventListener('blur', () => finishRename(true));
+    input.addEventListener('click', (e) => e.stopPropagation());
+    input.addEventListener('dblclick', (e) => e.stopPropagation());
+    render(true);
+    input.focus();
+    input.select();
+  };
+
+  const finishRename = (commit: boolean) => {
+    const r = renaming;
+    if (!r) return;
+    renaming = undefined;
+    if (commit && r.input.value !== objects()[r.index]?.name) api.renameObject(r.index, r.input.value);
+    render(true);
+  };
+
+  const closeContextMenu = () => {
+    contextMenu?.remove();
+    contextMenu = undefined;
+  };
+
+  const openContextMenu = (index: number, x: number, y: number) => {
+    closeContextMenu();
+    const item = (label: string, run: () => void) => {
+      const b = h('button', { type: 'button', role: 'menuitem', class: 'menu-item', tabindex: -1 }, h('span', { class: 'menu-label' }, label));
+      b.addEventListener('click', (e) => { e.stopPropagation(); closeContextMenu(); run(); });
+      return b;
+    };
+    const menu = h('div', { class: 'menu context-menu', role: 'menu', 'aria-label': 'Object' },
+      item('Rename', () => startRename(index)),
+      item('Delete', () => api.deleteObject(index)));
+    menu.style.left = `${x}px`;
+    menu.style.top = `${y}px`;
+    menu.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape') { closeContextMenu(); list.focus(); }
+      if (e.key === 'ArrowDown' || e.key === 'ArrowUp') {
+        const items = [...menu.querySelectorAll<HTMLElement>('[role=menuitem]')];
+        const at = items.indexOf(document.activeElement as HTMLElement);
+        items[(at + (e.key === 'ArrowDown' ? 1 : items.length - 1)) % items.length]?.focus();
+        e.preventDefault();
+      }
+    });
+    document.body.append(menu);
+    contextMenu = menu;
+    menu.querySelector<HTMLElement>('[role=menuitem]')?.focus();
+  };
+
+  list.addEventListener('scroll', () => render());
+  list.addEventListener('click', (e) => {
+    const i = indexOf(e.target);
+    if (i >= 0) api.selectObject(i);
+  });
+  list.addEventListener('dblclick', (e) => {
+    const i = indexOf(e.target);
+    if (i >= 0) startRename(i);
+  });
+  list.addEventListener('contextmenu', (e) => {
+    const i = indexOf(e.target);
+    if (i < 0) return;
+    e.preventDefault();
+    api.selectObject(i);
+    openContextMenu(i, e.clientX, e.clientY);
+  });
+  list.addEventListener('keydown', (e) => {
+    if (e.target !== list) return;
+    const n = objects().length;
+    const sel = api.selectedIndex;
+    let next: number;
+    if (e.key === 'ArrowDown') next = Math.min(n - 1, sel + 1);
+    else if (e.key === 'ArrowUp') next = Math.max(0, sel - 1);
+    else if (e.key === 'Home') next = 0;
+    else if (e.key === 'End') next = n - 1;
+    else if (e.key === 'PageDown') next = Math.min(n - 1, sel + Math.max(1, Math.floor(list.clientHeight / ROW_HEIGHT)));
+    else if (e.key === 'PageUp') next = Math.max(0, sel - Math.max(1, Math.floor(list.clientHeight / ROW_HEIGHT)));
+    else if (e.key === 'ContextMenu' && sel >= 0) {
+      const r = list.getBoundingClientRect();
+      openContextMenu(sel, r.left + 20, r.top + (sel * ROW_HEIGHT - list.scrollTop) + ROW_HEIGHT);
+      e.preventDefault();
+      return;
+    } else return;
+    e.preventDefault();
+    e.stopPropagation();
+    if (next >= 0) {
+      api.selectObject(next);
+      scrollIntoView(next);
+    }
+  });
+  document.addEventListener('click', closeContextMenu);
+
+  api.onChange((c) => {
+    if (c.doc || c.selection) {
+      if (c.selection && api.selectedIndex >= 0) scrollIntoView(api.selectedIndex);
+      render();
+    }
+  });
+  new ResizeObserver(() => render(true)).observe(list);
+  render(true);
+  return { startRename: () => startRename() };
+}

@@ -1,0 +1,110 @@
+// One InstancedMesh per primitive type, so draw calls stay at three however many objects there are.
+import {
+  BoxGeometry, ConeGeometry, DynamicDrawUsage, InstancedMesh, MeshLambertMaterial, SphereGeometry,
+  type BufferGeometry,
+} from 'three';
+import type { PrimitiveType, SceneObject } from '../core/model/types.ts';
+import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
+import { TYPE_COLOR } from './colors.ts';
+
+export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
+
+export function primitiveGeometry(type: PrimitiveType): BufferGeometry {
+  switch (type) {
+    case 'cube': return new BoxGeometry(1.6, 1.6, 1.6);
+    case 'sphere': return new SphereGeometry(0.95, 24, 16);
+    case 'cone': return new ConeGeometry(0.95, 1.9, 24);
+  }
+}
+
+export class InstanceLayer {
+  readonly meshes: InstancedMesh[] = [];
+  readonly materials: MeshLambertMaterial[] = [];
+  /** Per object index: which mesh (0 cube, 1 sphere, 2 cone) and which instance slot. */
+  private typeOf = new Uint8Array(0);
+  private slotOf = new Uint32Array(0);
+  private count = 0;
+
+  constructor(private readonly onMeshesChanged: (old: InstancedMesh, next: InstancedMesh) => void) {
+    for (let t = 0; t < TYPES.length; t++) {
+      const type = TYPES[t] as PrimitiveType;
+      const material = new MeshLambertMaterial({ color: TYPE_COLOR[type] });
+      this.materials.push(material);
+      this.meshes.push(this.makeMesh(t, 16));
+    }
+  }
+
+  /** Assigns every object its mesh and slot; called when objects are added, removed or retyped. */
+  layout(objects: readonly SceneObject[]): void {
+    const n = objects.length;
+    if (this.typeOf.length < n) {
+      this.typeOf = new Uint8Array(n * 2);
+      this.slotOf = new Uint32Array(n * 2);
+    }
+    const perType = [0, 0, 0];
+    for (let i = 0; i < n; i++) {
+      const t = TYPES.indexOf((objects[i] as SceneObject).type);
+      this.typeOf[i] = t;
+      this.slotOf[i] = perType[t] as number;
+      perType[t] = (perType[t] as number) + 1;
+    }
+    for (let t = 0; t < TYPES.length; t++) {
+      const need = perType[t] as number;
+      let mesh = this.meshes[t] as InstancedMesh;
+      if (mesh.instanceMatrix.count < need) {
+        const next = this.makeMesh(t, Math.max(16, need * 2));
+        this.onMeshesChanged(mesh, next);
+        mesh.dispose();
+        this.meshes[t] = next;
+        mesh = next;
+      }
+      mesh.count = need;
+    }
+    this.count = n;
+  }
+
+  /** Copies the poses (POSE_STRIDE per object) into the instance matrices; no allocation. */
+  writePoses(poses: Float32Array): void {
+    const typeOf = this.typeOf;
+    const slotOf = this.slotOf;
+    const a0 = (this.meshes[0] as InstancedMesh).instanceMatrix.array as Float32Array;
+    const a1 = (this.meshes[1] as InstancedMesh).instanceMatrix.array as Float32Array;
+    const a2 = (this.meshes[2] as InstancedMesh).instanceMatrix.array as Float32Array;
+    for (let i = 0; i < this.count; i++) {
+      const t = typeOf[i];
+      writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, (slotOf[i] as number) * 16, poses, i * POSE_STRIDE);
+    }
+    for (let t = 0; t < 3; t++) (this.meshes[t] as InstancedMesh).instanceMatrix.needsUpdate = true;
+  }
+
+  typeIndexOf(objectIndex: number): number {
+    return this.typeOf[objectIndex] ?? 0;
+  }
+
+  setWireframe(on: boolean): void {
+    for (const m of this.materials) m.wireframe = on;
+  }
+
+  private makeMesh(t: number, capacity: number): InstancedMesh {
+    const type = TYPES[t] as PrimitiveType;
+    const mesh = new InstancedMesh(primitiveGeometry(type), this.materials[t], capacity);
+    mesh.instanceMatrix.setUsage(DynamicDrawUsage);
+    // The poses move every frame; a stale bounding sphere would cull visible objects.
+    mesh.frustumCulled = false;
+    mesh.count = 0;
+    mesh.name = `instances-${type}`;
+    return mesh;
+  }
+}
+
+/** Column-major rotation-translation matrix from position + unit quaternion (scale 1). */
+export function writeMatrix(m: Float32Array, o: number, p: Float32Array, po: number): void {
+  const x = p[po + 3] as number, y = p[po + 4] as number, z = p[po + 5] as number, w = p[po + 6] as number;
+  const x2 = x + x, y2 = y + y, z2 = z + z;
+  const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
+  const wx = w * x2, wy = w * y2, wz = w * z2;
+  m[o] = 1 - (yy + zz); m[o + 1] = xy + wz; m[o + 2] = xz - wy; m[o + 3] = 0;
+  m[o + 4] = xy - wz; m[o + 5] = 1 - (xx + zz); m[o + 6] = yz + wx; m[o + 7] = 0;
+  m[o + 8] = xz + wy; m[o + 9] = yz - wx; m[o + 10] = 1 - (xx + yy); m[o + 11] = 0;
+  m[o + 12] = p[po] as number; m[o + 13] = p[po + 1] as number; m[o + 14] = p[po + 2] as number; m[o + 15] = 1;
+}

@@ -1,0 +1,186 @@
+// Paths, keyframe markers and tangent lines, each one shared buffer for all objects, so their draw
+// calls do not grow with the scene. Paths come from the engine's own motion (samplePath), so what
+// is drawn is what plays.
+import {
+  BufferAttribute, BufferGeometry, DynamicDrawUsage, LineBasicMaterial, LineSegments, Points, PointsMaterial,
+} from 'three';
+import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
+import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
+import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
+import type { SceneMotion } from '../core/motion/scene-motion.ts';
+import { CURRENT_KEY_COLOR, MARKER_COLOR, PATH_COLOR, SELECTED_PATH_COLOR, TANGENT_COLOR } from './colors.ts';
+
+export type ShowKeyframes = 'active' | 'all' | 'none';
+
+/** Fewer samples per segment for huge scenes keeps the buffer (and the rebuild after an edit) small. */
+export function samplesPerSegment(objectCount: number): number {
+  return objectCount > 2000 ? 6 : objectCount > 200 ? 12 : 24;
+}
+
+function growable(itemSize: number): BufferAttribute {
+  const a = new BufferAttribute(new Float32Array(itemSize * 64), itemSize);
+  a.setUsage(DynamicDrawUsage);
+  return a;
+}
+
+function ensure(geometry: BufferGeometry, name: string, items: number, itemSize: number): Float32Array {
+  const attr = geometry.getAttribute(name) as BufferAttribute;
+  if (attr.count >= items) return attr.array as Float32Array;
+  const next = new BufferAttribute(new Float32Array(Math.max(items * 2, 64) * itemSize), itemSize);
+  next.setUsage(DynamicDrawUsage);
+  geometry.setAttribute(name, next);
+  return next.array as Float32Array;
+}
+
+export class OverlayLayer {
+  readonly paths: LineSegments;
+  readonly selectedPath: LineSegments;
+  readonly markers: Points;
+  readonly currentKey: Points;
+  readonly tangents: LineSegments;
+  private pathStart = new Uint32Array(0); // first index-buffer entry of object i's path
+  private pathCount = new Uint32Array(0);
+  private readonly tangent = new Float64Array(3);
+
+  constructor() {
+    const pathGeometry = new BufferGeometry();
+    pathGeometry.setAttribute('position', growable(3));
+    pathGeometry.setIndex(new BufferAttribute(new Uint32Array(128), 1));
+    this.paths = new LineSegments(pathGeometry, new LineBasicMaterial({ color: PATH_COLOR, transparent: true, opacity: 0.75 }));
+    this.paths.name = 'paths';
+
+    // Shares the path buffers and draws only the selected object's range.
+    const selected = new BufferGeometry();
+    this.selectedPath = new LineSegments(selected, new LineBasicMaterial({ color: SELECTED_PATH_COLOR }));
+    this.selectedPath.name = 'selected-path';
+    this.selectedPath.renderOrder = 2;
+
+    const markerGeometry = new BufferGeometry();
+    markerGeometry.setAttribute('position', growable(3));
+    this.markers = new Points(markerGeometry, new PointsMaterial({ color: MARKER_COLOR, size: 7, sizeAttenuation: false }));
+    this.markers.name = 'markers';
+
+    const currentGeometry = new BufferGeometry();
+    currentGeometry.setAttribute('position', growable(3));
+    this.currentKey = new Points(currentGeometry, new PointsMaterial({ color: CURRENT_KEY_COLOR, size: 13, sizeAttenuation: false, depthTest: false }));
+    this.currentKey.name = 'current-key';
+    this.currentKey.renderOrder = 3;
+
+    const tangentGeometry = new BufferGeometry();
+    tangentGeometry.setAttribute('position', growable(3));
+    this.tangents = new LineSegments(tangentGeometry, new LineBasicMaterial({ color: TANGENT_COLOR }));
+    this.tangents.name = 'tangents';
+
+    for (const o of [this.paths, this.selectedPath, this.markers, this.currentKey, this.tangents]) o.frustumCulled = false;
+  }
+
+  /** Re-samples every path from the prepared motion into the shared line buffer. */
+  rebuildPaths(motion: SceneMotion): void {
+    const n = motion.count;
+    const s = samplesPerSegment(n);
+    let points = 0;
+    let segments = 0;
+    for (let i = 0; i < n; i++) {
+      const segs = segmentCount(motion.motion(i));
+      if (segs > 0) {
+        points += segs * s + 1;
+        segments += segs * s;
+      }
+    }
+    const geometry = this.paths.geometry;
+    const pos = ensure(geometry, 'position', points, 3);
+    let index = geometry.getIndex() as BufferAttribute;
+    if (index.count < segments * 2) {
+      index = new BufferAttribute(new Uint32Array(Math.max(segments * 4, 128)), 1);
+      geometry.setIndex(index);
+    }
+    if (this.pathStart.length < n) {
+      this.pathStart = new Uint32Array(n * 2);
+      this.pathCount = new Uint32Array(n * 2);
+    }
+    const idx = index.array as Uint32Array;
+    let p = 0;
+    let e = 0;
+    for (let i = 0; i < n; i++) {
+      const m = motion.motion(i);
+      this.pathStart[i] = e;
+      if (segmentCount(m) === 0) {
+        this.pathCount[i] = 0;
+        continue;
+      }
+      const written = samplePath(m, s, pos, p * 3);
+      for (let k = 0; k < written - 1; k++) {
+        idx[e++] = p + k;
+        idx[e++] = p + k + 1;
+      }
+      this.pathCount[i] = e - (this.pathStart[i] as number);
+      p += written;
+    }
+    (geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
+    index.needsUpdate = true;
+    geometry.setDrawRange(0, e);
+    const sel = this.selectedPath.geometry;
+    sel.setAttribute('position', geometry.getAttribute('position'));
+    sel.setIndex(index);
+  }
+
+  /** The selected object's path in the highlight colour (a range of the shared buffers). */
+  selectPath(index: number): void {
+    const ok = index >= 0 && index < this.pathStart.length;
+    this.selectedPath.visible = ok && (this.pathCount[index] ?? 0) > 0;
+    if (ok) this.selectedPath.geometry.setDrawRange(this.pathStart[index] as number, this.pathCount[index] as number);
+  }
+
+  /** Key markers and tangent lines for the objects `show` asks for; the current key stands out. */
+  rebuildKeys(motion: SceneMotion, show: ShowKeyframes, selected: number, currentKey: number): void {
+    const n = motion.count;
+    const from = show === 'all' ? 0 : selected;
+    const to = show === 'all' ? n : show === 'active' && selected >= 0 && selected < n ? selected + 1 : from;
+    let keys = 0;
+    for (let i = from; i < to; i++) keys += motion.motion(i).keyCount;
+    const markerPos = ensure(this.markers.geometry, 'position', keys, 3);
+    const tangentPos = ensure(this.tangents.geometry, 'position', keys * 2, 3);
+    let k = 0;
+    let t = 0;
+    for (let i = from; i < to; i++) {
+      const m = motion.motion(i);
+      const hasTangents = segmentCount(m) > 0;
+      for (let j = 0; j < m.keyCount; j++) {
+        const x = m.keyPose[j * KEY_STRIDE] as number, y = m.keyPose[j * KEY_STRIDE + 1] as number, z = m.keyPose[j * KEY_STRIDE + 2] as number;
+        markerPos[k * 3] = x; markerPos[k * 3 + 1] = y; markerPos[k * 3 + 2] = z;
+        k++;
+        if (hasTangents) t = this.writeTangent(m, j, x, y, z, tangentPos, t);
+      }
+    }
+    this.finish(this.markers.geometry, k);
+    this.finish(this.tangents.geometry, t);
+    this.markers.visible = k > 0;
+    this.tangents.visible = t > 0;
+
+    const cur = this.currentKey.geometry.getAttribute('position') as BufferAttribute;
+    const m = selected >= 0 && selected < n && show !== 'none' ? motion.motion(selected) : undefined;
+    if (m && currentKey >= 0 && currentKey < m.keyCount) {
+      cur.setXYZ(0, m.keyPose[currentKey * KEY_STRIDE] as number, m.keyPose[currentKey * KEY_STRIDE + 1] as number, m.keyPose[currentKey * KEY_STRIDE + 2] as number);
+      cur.needsUpdate = true;
+      this.currentKey.geometry.setDrawRange(0, 1);
+      this.currentKey.visible = true;
+    } else {
+      this.currentKey.visible = false;
+    }
+  }
+
+  /** Draws the tangent m as a handle from P − m/3 to P + m/3: the Bézier control points of the Hermite segment. */
+  private writeTangent(m: PreparedMotion, j: number, x: number, y: number, z: number, out: Float32Array, t: number): number {
+    keyTangent(m, j, this.tangent);
+    const tx = (this.tangent[0] as number) / 3, ty = (this.tangent[1] as number) / 3, tz = (this.tangent[2] as number) / 3;
+    if (tx === 0 && ty === 0 && tz === 0) return t;
+    out[t * 3] = x - tx; out[t * 3 + 1] = y - ty; out[t * 3 + 2] = z - tz;
+    out[t * 3 + 3] = x + tx; out[t * 3 + 4] = y + ty; out[t * 3 + 5] = z + tz;
+    return t + 2;
+  }
+
+  private finish(geometry: BufferGeometry, count: number): void {
+    (geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
+    geometry.setDrawRange(0, count);
+  }
+}
