@@ -24,7 +24,7 @@ export interface Served {
 }
 
 export async function buildAndServe(options: { skipBuild?: boolean } = {}): Promise<Served> {
-  if (!options.skipBuild) await build({ root, logLevel: 'warn', build: { sourcemap: false } });
+  if (!options.skipBuild) await build({ root, logLevel: 'warn', build: { sourcemap: false, chunkSizeWarningLimit: 1500 } });
   const port = await freePort();
   const server: PreviewServer = await preview({ root, logLevel: 'warn', preview: { host: '127.0.0.1', port, strictPort: true } });
   return {

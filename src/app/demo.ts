@@ -24,7 +24,7 @@ export function demoScene(): SceneDocument {
         id: 'sphere-1' as ObjectId, name: 'Sphere 1', type: 'sphere',
         interpolation: { path: 'natural', rotation: 'quaternion' },
         keyframes: [
-          k([-20, 1, -20], 6), k([-10, 12, -10], 6), k([0, 1, 0], 10), k([10, 12, 10], 6), k([22, 1, 20], 3),
+          k([-26, 2, -18], 6), k([-13, 10, -12], 6), k([0, 2, -6], 10), k([13, 10, 0], 6), k([26, 2, 6], 3),
         ],
       },
       {

@@ -6,6 +6,7 @@ import type { PathInterpolation, RotationInterpolation } from '../core/model/typ
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
 import { h, uniqueId } from './dom.ts';
+import { icon } from './icons.ts';
 import type { EditorApi } from './editor-api.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
 
@@ -76,9 +77,9 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
 
   const buttons = h('div', { class: 'key-buttons', role: 'group', 'aria-label': 'Keyframe buttons' });
   const keyButtons = new Map<string, HTMLButtonElement>();
-  for (const [id, name, icon] of [['prev-key', 'Previous keyframe', '⟨'], ['add-key', 'Add keyframe', '+'], ['delete-key', 'Delete keyframe', '−'], ['next-key', 'Next keyframe', '⟩']] as const) {
+  for (const [id, name, glyph] of [['prev-key', 'Previous keyframe', 'prev'], ['add-key', 'Add keyframe', 'plus'], ['delete-key', 'Delete keyframe', 'minus'], ['next-key', 'Next keyframe', 'next']] as const) {
     const c = command(id);
-    const b = h('button', { type: 'button', class: 'key-button', 'aria-label': name, title: `${name} (${c.shortcut ?? ''})` }, h('span', { 'aria-hidden': 'true' }, icon));
+    const b = h('button', { type: 'button', class: 'key-button', 'aria-label': name, title: `${name} (${c.shortcut ?? ''})` }, icon(glyph));
     b.addEventListener('click', () => c.run(api));
     keyButtons.set(id, b);
     buttons.append(b);

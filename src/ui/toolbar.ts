@@ -1,6 +1,7 @@
 // The toolbar: add objects, translate/rotate mode, undo/redo and the player (thesis fig. 2.5).
 import { command } from './commands.ts';
 import { h } from './dom.ts';
+import { icon } from './icons.ts';
 import type { EditorApi } from './editor-api.ts';
 
 interface Tool {
@@ -12,26 +13,26 @@ interface Tool {
 
 const GROUPS: readonly (readonly Tool[])[] = [
   [
-    { name: 'Add cube', icon: '■', commandId: 'add-cube', cls: 'cube' },
-    { name: 'Add sphere', icon: '●', commandId: 'add-sphere', cls: 'sphere' },
-    { name: 'Add cone', icon: '▲', commandId: 'add-cone', cls: 'cone' },
+    { name: 'Add cube', icon: 'cube', commandId: 'add-cube', cls: 'cube' },
+    { name: 'Add sphere', icon: 'sphere', commandId: 'add-sphere', cls: 'sphere' },
+    { name: 'Add cone', icon: 'cone', commandId: 'add-cone', cls: 'cone' },
   ],
   [
-    { name: 'Translate', icon: '✥', commandId: 'translate' },
-    { name: 'Rotate', icon: '⟳', commandId: 'rotate' },
+    { name: 'Translate', icon: 'translate', commandId: 'translate' },
+    { name: 'Rotate', icon: 'rotate', commandId: 'rotate' },
   ],
   [
-    { name: 'Undo', icon: '↶', commandId: 'undo' },
-    { name: 'Redo', icon: '↷', commandId: 'redo' },
+    { name: 'Undo', icon: 'undo', commandId: 'undo' },
+    { name: 'Redo', icon: 'redo', commandId: 'redo' },
   ],
   [
-    { name: 'Rewind', icon: '⏮', commandId: 'rewind' },
-    { name: 'Play backward', icon: '◀', commandId: 'play-backward' },
-    { name: 'Play', icon: '▶', commandId: 'play' },
-    { name: 'Pause', icon: '⏸', commandId: 'pause' },
-    { name: 'Stop', icon: '⏹', commandId: 'stop' },
-    { name: 'Forward', icon: '⏭', commandId: 'forward' },
-    { name: 'Loop', icon: '🔁', commandId: 'loop' },
+    { name: 'Rewind', icon: 'rewind', commandId: 'rewind' },
+    { name: 'Play backward', icon: 'back', commandId: 'play-backward' },
+    { name: 'Play', icon: 'play', commandId: 'play' },
+    { name: 'Pause', icon: 'pause', commandId: 'pause' },
+    { name: 'Stop', icon: 'stop', commandId: 'stop' },
+    { name: 'Forward', icon: 'forward', commandId: 'forward' },
+    { name: 'Loop', icon: 'loop', commandId: 'loop' },
   ],
 ];
 
@@ -46,7 +47,7 @@ export function createToolbar(root: HTMLElement, api: EditorApi): void {
       const b = h('button', {
         type: 'button', class: `tool ${t.cls ?? ''}`, 'aria-label': t.name,
         title: c.shortcut ? `${t.name} (${c.shortcut})` : t.name,
-      }, h('span', { 'aria-hidden': 'true' }, t.icon));
+      }, icon(t.icon));
       b.addEventListener('click', () => c.run(api));
       buttons.set(t.commandId, b);
       g.append(b);

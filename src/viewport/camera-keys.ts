@@ -2,7 +2,7 @@
 // the view direction, 5–0 tilt. Home resets. Works on the OrbitControls' camera and target.
 import { Spherical, Vector3, type PerspectiveCamera } from 'three';
 
-export const HOME_POSITION: readonly [number, number, number] = [34, 26, 44];
+export const HOME_POSITION: readonly [number, number, number] = [30, 24, 40];
 export const HOME_TARGET: readonly [number, number, number] = [0, 0, 0];
 
 const offset = new Vector3();

@@ -4,7 +4,8 @@ import {
   Sprite, SpriteMaterial,
 } from 'three';
 
-const AXIS_LENGTH = 52;
+// Axes as long as a few grid cells, so the labels stay in view; the grid shows the extent.
+const AXIS_LENGTH = 14;
 
 export function createGridAndAxes(): Group {
   const group = new Group();
@@ -21,9 +22,9 @@ export function createGridAndAxes(): Group {
   axes.renderOrder = 1;
   group.add(axes);
 
-  group.add(label('X', '#ff6b6b', AXIS_LENGTH + 2, 0, 0));
-  group.add(label('Y', '#6be07a', 0, AXIS_LENGTH + 2, 0));
-  group.add(label('Z', '#6b9bff', 0, 0, AXIS_LENGTH + 2));
+  group.add(label('X', '#ff6b6b', AXIS_LENGTH + 1.5, 0, 0));
+  group.add(label('Y', '#6be07a', 0, AXIS_LENGTH + 1.5, 0));
+  group.add(label('Z', '#6b9bff', 0, 0, AXIS_LENGTH + 1.5));
   return group;
 }
 
@@ -41,7 +42,7 @@ function label(text: string, color: string, x: number, y: number, z: number): Sp
   }
   const sprite = new Sprite(new SpriteMaterial({ map: new CanvasTexture(canvas), depthTest: false }));
   sprite.position.set(x, y, z);
-  sprite.scale.set(4, 4, 1);
+  sprite.scale.set(3, 3, 1);
   sprite.name = `axis-${text}`;
   return sprite;
 }

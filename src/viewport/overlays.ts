@@ -51,7 +51,8 @@ export class OverlayLayer {
 
     // Shares the path buffers and draws only the selected object's range.
     const selected = new BufferGeometry();
-    this.selectedPath = new LineSegments(selected, new LineBasicMaterial({ color: SELECTED_PATH_COLOR }));
+    // Transparent like the other paths, so it is drawn after them and stays on top.
+    this.selectedPath = new LineSegments(selected, new LineBasicMaterial({ color: SELECTED_PATH_COLOR, transparent: true }));
     this.selectedPath.name = 'selected-path';
     this.selectedPath.renderOrder = 2;
 

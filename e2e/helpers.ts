@@ -1,0 +1,84 @@
+// What the browser tests share: opening the editor, reading the scene, looking at the pixels.
+import { expect } from 'vitest';
+import type { Page } from 'playwright-core';
+
+export interface SceneJson {
+  objects: {
+    id: string; name: string; type: string;
+    interpolation: { path: string; rotation: string };
+    keyframes: { position: number[]; rotation: number[]; speed: number; tangent: number; hold: number }[];
+  }[];
+}
+
+export async function openEditor(page: Page, url: string): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page.goto(url);
+  await page.waitForFunction(() => window.inbetween !== undefined);
+  return errors;
+}
+
+export const scene = (page: Page): Promise<SceneJson> => page.evaluate(() => window.inbetween.getScene() as unknown as SceneJson);
+export const time = (page: Page): Promise<number> => page.evaluate(() => window.inbetween.getTime());
+export const state = (page: Page): Promise<string> => page.evaluate(() => window.inbetween.getState());
+
+export const button = (page: Page, name: string) => page.getByRole('button', { name, exact: true });
+export const field = (page: Page, name: string) => page.getByRole('spinbutton', { name, exact: true });
+export const options = (page: Page) => page.getByRole('listbox', { name: 'Objects' }).getByRole('option');
+
+/** Types a value into a number field and presses Enter. */
+export async function typeValue(page: Page, name: string, value: string): Promise<void> {
+  const f = field(page, name);
+  await f.fill(value);
+  await f.press('Enter');
+}
+
+/** Waits for two animation frames, so what changed has been drawn. */
+export async function frames(page: Page, n = 2): Promise<void> {
+  await page.evaluate((count) => new Promise<void>((resolve) => {
+    let left = count;
+    const step = () => (--left <= 0 ? resolve() : requestAnimationFrame(step));
+    requestAnimationFrame(step);
+  }), n);
+}
+
+/**
+ * The 3D view's pixels, shrunk to 96×60 grey levels, and the share of pixels that differ from
+ * the background: enough to say "not blank" and "changed".
+ */
+export async function viewPixels(page: Page): Promise<{ grey: number[]; nonBackground: number }> {
+  await frames(page);
+  return page.evaluate(() => {
+    const gl = document.querySelector<HTMLCanvasElement>('#viewport canvas');
+    if (!gl) throw new Error('no canvas');
+    const w = 96, h = 60;
+    const c = document.createElement('canvas');
+    c.width = w;
+    c.height = h;
+    const ctx = c.getContext('2d', { willReadFrequently: true });
+    if (!ctx) throw new Error('no 2d context');
+    ctx.drawImage(gl, 0, 0, w, h);
+    const data = ctx.getImageData(0, 0, w, h).data;
+    const grey: number[] = [];
+    let differ = 0;
+    const [br, bg, bb] = [data[0] ?? 0, data[1] ?? 0, data[2] ?? 0];
+    for (let i = 0; i < data.length; i += 4) {
+      const r = data[i] ?? 0, g = data[i + 1] ?? 0, b = data[i + 2] ?? 0;
+      grey.push(Math.round(r * 0.3 + g * 0.59 + b * 0.11));
+      if (Math.abs(r - br) + Math.abs(g - bg) + Math.abs(b - bb) > 30) differ++;
+    }
+    return { grey, nonBackground: differ / (w * h) };
+  });
+}
+
+/** How many of the shrunk pixels changed by more than a few grey levels. */
+export function changedPixels(a: { grey: number[] }, b: { grey: number[] }): number {
+  let n = 0;
+  for (let i = 0; i < a.grey.length; i++) if (Math.abs((a.grey[i] ?? 0) - (b.grey[i] ?? 0)) > 8) n++;
+  return n;
+}
+
+export function expectNoErrors(errors: string[]): void {
+  expect(errors.filter((e) => !/favicon/.test(e))).toEqual([]);
+}

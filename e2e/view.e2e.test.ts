@@ -1,0 +1,86 @@
+// A user looks around: the thesis' camera keys change the view when it has focus and never while
+// typing; the keyframe display, wireframe and the menus.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launch, type Browser } from './browser.ts';
+import { changedPixels, expectNoErrors, field, openEditor, viewPixels } from './helpers.ts';
+
+let b: Browser;
+let errors: string[];
+
+beforeAll(async () => {
+  b = await launch();
+  errors = await openEditor(b.page, inject('baseUrl'));
+});
+afterAll(async () => {
+  await b?.close();
+});
+
+describe('the 3D view', () => {
+  it('camera keys change the view when it has focus', async () => {
+    const p = b.page;
+    const view = p.getByRole('application', { name: '3D view' });
+    await view.focus();
+    let last = await viewPixels(p);
+    for (const key of ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '1', '2', '3', '4', '5', '6', '7', '8', '9', '0', 'Home']) {
+      await p.keyboard.press(key);
+      const now = await viewPixels(p);
+      expect(changedPixels(last, now), key).toBeGreaterThan(20);
+      last = now;
+    }
+  });
+
+  it('Home returns to the starting view', async () => {
+    const p = b.page;
+    const view = p.getByRole('application', { name: '3D view' });
+    await view.focus();
+    const home = await viewPixels(p);
+    await p.keyboard.press('2');
+    await p.keyboard.press('ArrowUp');
+    await p.keyboard.press('Home');
+    expect(changedPixels(home, await viewPixels(p))).toBe(0);
+  });
+
+  it('camera keys do nothing while typing in a field', async () => {
+    const p = b.page;
+    const before = await viewPixels(p);
+    await field(p, 'Position X').focus();
+    for (const key of ['ArrowLeft', 'ArrowRight', '1', '5', 'Home']) await p.keyboard.press(key);
+    expect(changedPixels(before, await viewPixels(p))).toBe(0);
+    await p.keyboard.press('Escape');
+  });
+
+  it('the Show keyframes choice and wireframe change what is drawn', async () => {
+    const p = b.page;
+    const group = p.getByRole('radiogroup', { name: 'Show keyframes' });
+    await expect(group.getByRole('radio', { name: 'Active object' }).isChecked()).resolves.toBe(true);
+    const active = await viewPixels(p);
+    await group.getByRole('radio', { name: 'All objects' }).check();
+    const all = await viewPixels(p);
+    expect(changedPixels(active, all)).toBeGreaterThan(0);
+    await group.getByRole('radio', { name: 'None' }).check();
+    expect(changedPixels(all, await viewPixels(p))).toBeGreaterThan(0);
+    await group.getByRole('radio', { name: 'Active object' }).check();
+
+    const shaded = await viewPixels(p);
+    await p.getByRole('menuitem', { name: 'View' }).click();
+    await p.getByRole('menuitemcheckbox', { name: /Wireframe/ }).click();
+    expect(changedPixels(shaded, await viewPixels(p))).toBeGreaterThan(0);
+    await p.getByRole('application', { name: '3D view' }).focus();
+    await p.keyboard.press('Shift+Z');
+    expect(changedPixels(shaded, await viewPixels(p))).toBe(0);
+  });
+
+  it('menus show their shortcuts, and Help opens the manual', async () => {
+    const p = b.page;
+    await p.getByRole('menuitem', { name: 'Edit' }).click();
+    await expect(p.getByRole('menuitem', { name: /Undo/ }).textContent()).resolves.toContain('Ctrl+Z');
+    await p.keyboard.press('Escape');
+    await p.getByRole('menuitem', { name: 'Help' }).click();
+    await p.getByRole('menuitem', { name: /User manual/ }).click();
+    const dialog = p.getByRole('dialog', { name: 'User manual' });
+    await expect(dialog.getByRole('heading', { name: /Keyboard/ }).count()).resolves.toBeGreaterThan(0);
+    await dialog.getByRole('button', { name: 'Close' }).click();
+    expect(await p.getByRole('dialog').count()).toBe(0);
+    expectNoErrors(errors);
+  });
+});
