@@ -26,6 +26,7 @@ export interface Keyframe {
 export interface Interpolation {
   readonly path: PathInterpolation;
   readonly rotation: RotationInterpolation;
+  readonly extra?: Readonly<Record<string, unknown>>;
 }
 
 export interface SceneObject {

@@ -1,0 +1,182 @@
+// `npm run bench [-- --json]`: the motion engine against three.js, side by side in one run (SPEC §5).
+// Machines are noisy: read the ratios. Timings take the best of several rounds.
+
+import * as THREE from 'three';
+import { SceneMotion, POSE_STRIDE } from '../src/core/motion/index.ts';
+import type { Keyframe, SceneObject } from '../src/core/model/types.ts';
+import { refPose, refTimeline, type RefObject } from '../test-support/reference-motion.ts';
+import { randomObject, randomObjects, rng } from './scenes.ts';
+
+const OBJECTS = 10_000;
+const KEYS = 8;
+const json = process.argv.includes('--json');
+const log = (line: string) => { if (!json) console.log(line); else console.error(line); };
+
+function bestOf(rounds: number, run: () => number): number {
+  let best = Infinity;
+  for (let r = 0; r < rounds; r++) best = Math.min(best, run());
+  return best;
+}
+
+function engineNsPerObject(objects: SceneObject[]): number {
+  const motion = new SceneMotion(objects);
+  const out = new Float32Array(objects.length * POSE_STRIDE);
+  let t = 0;
+  const frames = 200;
+  for (let f = 0; f < 100; f++) motion.evaluate((t += 1 / 60), out); // warm up
+  return bestOf(5, () => {
+    const start = process.hrtime.bigint();
+    for (let f = 0; f < frames; f++) motion.evaluate((t += 1 / 60), out);
+    return Number(process.hrtime.bigint() - start) / frames / objects.length;
+  });
+}
+
+/** The same keys as AnimationMixer tracks: position (InterpolateSmooth) and quaternion, at the engine's key times. */
+function threeMixerNsPerObject(objects: SceneObject[], motion: SceneMotion): number {
+  const root = new THREE.Object3D();
+  const mixer = new THREE.AnimationMixer(root);
+  objects.forEach((object, i) => {
+    const node = new THREE.Object3D();
+    node.name = object.id;
+    root.add(node);
+    const m = motion.motion(i);
+    const times = Array.from(m.arrivalSec);
+    const positions = object.keyframes.flatMap((k) => [...k.position]);
+    const quats = object.keyframes.flatMap((k) => {
+      const q = new THREE.Quaternion().setFromEuler(new THREE.Euler(...k.rotation.map(THREE.MathUtils.degToRad) as [number, number, number], 'XYZ'));
+      return [q.x, q.y, q.z, q.w];
+    });
+    const clip = new THREE.AnimationClip(object.id, -1, [
+      new THREE.VectorKeyframeTrack(`${object.id}.position`, times, positions, THREE.InterpolateSmooth),
+      new THREE.QuaternionKeyframeTrack(`${object.id}.quaternion`, times, quats),
+    ]);
+    mixer.clipAction(clip).play();
+  });
+  const frames = 100;
+  for (let f = 0; f < 50; f++) mixer.update(1 / 60);
+  return bestOf(5, () => {
+    const start = process.hrtime.bigint();
+    for (let f = 0; f < frames; f++) mixer.update(1 / 60);
+    return Number(process.hrtime.bigint() - start) / frames / objects.length;
+  });
+}
+
+function threeGetPointAtNsPerCall(object: SceneObject): number {
+  const curve = new THREE.CatmullRomCurve3(object.keyframes.map((k) => new THREE.Vector3(...k.position)), false, 'catmullrom', 0.5);
+  const target = new THREE.Vector3();
+  const calls = 200_000;
+  curve.getPointAt(0.5, target);
+  return bestOf(5, () => {
+    const start = process.hrtime.bigint();
+    for (let i = 0; i < calls; i++) curve.getPointAt((i * 0.618033988749895) % 1, target);
+    return Number(process.hrtime.bigint() - start) / calls;
+  });
+}
+
+/** Engine position error against the independent reference, as a fraction of the path length. */
+function engineArcLengthError(keys: number, samples: number): number {
+  const object = randomObject(0, keys, rng(keys * 7 + 3));
+  const motion = new SceneMotion([object]);
+  const ref: RefObject = { path: 'catmull-rom', rotation: 'euler', keys: object.keyframes.map(toRefKey) };
+  const tl = refTimeline(ref);
+  const out = new Float64Array(POSE_STRIDE);
+  let worst = 0;
+  for (let k = 0; k <= samples; k++) {
+    const t = (tl.duration * (k + 0.37 * (k % 3))) / samples;
+    motion.evaluate(t, out);
+    const p = refPose(ref, t, tl).position;
+    worst = Math.max(worst, Math.hypot(out[0]! - p[0], out[1]! - p[1], out[2]! - p[2]) / tl.pathLength);
+  }
+  return worst;
+}
+
+const toRefKey = (k: Keyframe) => ({
+  position: [...k.position] as [number, number, number], rotation: [...k.rotation] as [number, number, number],
+  speed: k.speed, tangent: k.tangent, hold: k.hold,
+});
+
+/** getPointAt's distance-along-path error, against a dense polyline (2^20 chords) of the same curve. */
+function threeArcLengthError(keys: number, samples: number): number {
+  const object = randomObject(0, keys, rng(keys * 7 + 3));
+  const curve = new THREE.CatmullRomCurve3(object.keyframes.map((k) => new THREE.Vector3(...k.position)), false, 'catmullrom', 0.5);
+  const N = 1 << 20;
+  const cumulative = new Float64Array(N + 1);
+  const a = new THREE.Vector3(), b = new THREE.Vector3();
+  curve.getPoint(0, a);
+  for (let i = 1; i <= N; i++) {
+    curve.getPoint(i / N, b);
+    cumulative[i] = cumulative[i - 1]! + a.distanceTo(b);
+    a.copy(b);
+  }
+  const total = cumulative[N]!;
+  let worst = 0;
+  for (let k = 0; k <= samples; k++) {
+    const sigma = k / samples;
+    const t = curve.getUtoTmapping(sigma, 0);
+    const x = t * N, i = Math.min(N - 1, Math.floor(x));
+    const sTrue = cumulative[i]! + (x - i) * (cumulative[i + 1]! - cumulative[i]!);
+    worst = Math.max(worst, Math.abs(sTrue - sigma * total) / total);
+  }
+  return worst;
+}
+
+/** Move one key of one object, then bring the playback data and that object's pose up to date. */
+function editMs(count: number): { dirty: number; fullFrame: number } {
+  const objects = randomObjects(count, KEYS, 11);
+  const motion = new SceneMotion(objects);
+  const out = new Float32Array(count * POSE_STRIDE);
+  motion.evaluate(1, out);
+  const edits = 40;
+  const run = (fullFrame: boolean) => bestOf(3, () => {
+    const start = process.hrtime.bigint();
+    for (let e = 0; e < edits; e++) {
+      const target = objects[0]!;
+      const keyframes = target.keyframes.map((k, i) => (i === 3 ? { ...k, position: [k.position[0] + 0.01, k.position[1], k.position[2]] as const } : k));
+      objects[0] = { ...target, keyframes };
+      motion.sync(objects);
+      if (fullFrame) motion.evaluate(1, out);
+      else motion.evaluateObject(0, 1, out);
+    }
+    return Number(process.hrtime.bigint() - start) / 1e6 / edits;
+  });
+  return { dirty: run(false), fullFrame: run(true) };
+}
+
+function heapMb(objects: SceneObject[]): number {
+  const gc = (globalThis as { gc?: () => void }).gc;
+  if (gc === undefined) throw new Error('run with node --expose-gc (npm run bench does)');
+  const used = () => { gc(); gc(); const m = process.memoryUsage(); return m.heapUsed + m.arrayBuffers; };
+  const before = used();
+  const motion = new SceneMotion(objects);
+  const after = used();
+  if (motion.count !== objects.length) throw new Error('unreachable');
+  return (after - before) / (1 << 20);
+}
+
+const objects = randomObjects(OBJECTS, KEYS, 1);
+const t0 = performance.now();
+const motion = new SceneMotion(objects);
+const prepareMs = performance.now() - t0;
+log(`prepared ${OBJECTS} objects × ${KEYS} keys in ${prepareMs.toFixed(0)} ms`);
+const results: Record<string, number> = {};
+results.engine_ns_per_object = engineNsPerObject(objects);
+results.three_mixer_ns_per_object = threeMixerNsPerObject(objects, motion);
+results.mixer_over_engine = results.three_mixer_ns_per_object / results.engine_ns_per_object;
+results.three_getpointat_ns_per_call = threeGetPointAtNsPerCall(objects[0]!);
+const e16 = engineArcLengthError(16, 400), e256 = engineArcLengthError(256, 300);
+results.arclength_error_max = Math.max(e16, e256);
+results.arclength_error_16_keys = e16;
+results.arclength_error_256_keys = e256;
+const t16 = threeArcLengthError(16, 2000), t256 = threeArcLengthError(256, 2000);
+results.three_arclength_error_max = Math.max(t16, t256);
+results.three_arclength_error_16_keys = t16;
+results.three_arclength_error_256_keys = t256;
+const edit10 = editMs(10), edit10k = editMs(OBJECTS);
+results.edit_ms_10_objects = edit10.dirty;
+results.edit_ms_10000_objects = edit10k.dirty;
+results.edit_full_frame_ms_10_objects = edit10.fullFrame;
+results.edit_full_frame_ms_10000_objects = edit10k.fullFrame;
+results.heap_mb_10000_objects = heapMb(objects);
+results.prepare_ms_10000_objects = prepareMs;
+for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);
+console.log(JSON.stringify(results));

@@ -1,0 +1,34 @@
+// Deterministic scenes for the benchmarks: objects with random keys (a fixed seed), so every run
+// measures the same work.
+
+import type { ObjectId, PathInterpolation, SceneObject } from '../src/core/model/types.ts';
+
+export function rng(seed: number): () => number {
+  let state = seed >>> 0;
+  return () => {
+    state = (Math.imul(state, 1664525) + 1013904223) >>> 0;
+    return state / 2 ** 32;
+  };
+}
+
+export function randomObject(index: number, keyCount: number, random: () => number, path: PathInterpolation = 'catmull-rom'): SceneObject {
+  const keyframes = Array.from({ length: keyCount }, () => ({
+    position: [random() * 80 - 40, random() * 20, random() * 80 - 40] as const,
+    rotation: [random() * 360 - 180, random() * 180 - 90, random() * 360 - 180] as const,
+    speed: 1 + random() * 9,
+    tangent: 1,
+    hold: 0,
+  }));
+  return {
+    id: `obj-${index}` as ObjectId,
+    name: `Object ${index}`,
+    type: (['cube', 'sphere', 'cone'] as const)[index % 3]!,
+    interpolation: { path, rotation: 'euler' },
+    keyframes,
+  };
+}
+
+export function randomObjects(count: number, keyCount: number, seed = 1): SceneObject[] {
+  const random = rng(seed);
+  return Array.from({ length: count }, (_, i) => randomObject(i, keyCount, random));
+}

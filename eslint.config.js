@@ -1,0 +1,36 @@
+// Lint is part of `npm test`. The import rules below keep the layers honest (docs/architecture.md):
+// core imports nothing of ours and no three.js; viewport and io build on core only; ui may use
+// viewport and io; app wires everything.
+import js from '@eslint/js';
+import tseslint from 'typescript-eslint';
+import globals from 'globals';
+
+const layer = (files, forbidden, message) => ({
+  files,
+  ignores: ['**/*.test.ts'],
+  rules: {
+    'no-restricted-imports': ['error', { patterns: forbidden.map((group) => ({ group: [group], message })) }],
+  },
+});
+
+export default tseslint.config(
+  { ignores: ['dist/**', 'node_modules/**', 'test-results/**'] },
+  js.configs.recommended,
+  ...tseslint.configs.recommended,
+  {
+    languageOptions: { globals: { ...globals.browser, ...globals.node } },
+    rules: {
+      'no-eval': 'error',
+      'no-implied-eval': 'error',
+      'no-new-func': 'error',
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+    },
+  },
+  layer(['src/core/**/*.ts'], ['three', 'three/*', '**/viewport/**', '**/ui/**', '**/io/**', '**/app/**', '**/cli/**', 'node:*'],
+    'src/core is pure TypeScript: no three.js, no DOM, no Node, nothing outside core.'),
+  layer(['src/viewport/**/*.ts'], ['**/ui/**', '**/io/**', '**/app/**', '**/cli/**'],
+    'viewport builds on core only.'),
+  layer(['src/io/**/*.ts'], ['**/ui/**', '**/app/**', '**/cli/**'],
+    'io builds on core (and viewport for rendering) only.'),
+  layer(['src/ui/**/*.ts'], ['**/app/**', '**/cli/**'], 'ui must not import app or cli.'),
+);

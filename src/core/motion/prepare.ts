@@ -1,0 +1,150 @@
+// Records → typed arrays for one object (SPEC §2). Work that depends only on the path (the
+// arc-length tables, the expensive part) is reused per segment when the segment's cubic did not
+// change, so moving one key of a catmull-rom path rebuilds only the segments that key touches.
+
+import type { SceneObject } from '../model/types.ts';
+import { quatDot, quatFromEulerXYZDeg } from '../math/quat.ts';
+import { computeTangents } from '../path/tangents.ts';
+import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/hermite.ts';
+import { segmentLength } from '../timing/arc-length.ts';
+import { PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
+import { halfAcceleration, segmentDurationSec } from '../timing/speed-profile.ts';
+import {
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_INV_DURATION, SEG_LENGTH, SEG_ROT, SEG_ROT_CONST,
+  SEG_START, SEG_STRIDE, SEG_V0, type PreparedMotion,
+} from './prepared-motion.ts';
+
+const HALF_DEG_TO_RAD = Math.PI / 360;
+
+/**
+ * Prepares one object for playback. `previous`, when given, is the same object's last preparation:
+ * segments whose cubic is unchanged keep their arc-length tables.
+ * Throws RangeError for a segment that could never end (both speeds 0, keys apart); the scene
+ * validator refuses such files first.
+ */
+export function prepareMotion(object: SceneObject, previous?: PreparedMotion): PreparedMotion {
+  const keys = object.keyframes;
+  const n = keys.length;
+  const segCount = Math.max(0, n - 1);
+  const positions = new Float64Array(3 * n);
+  const scales = new Float64Array(n);
+  const keyPose = new Float64Array(KEY_STRIDE * n);
+  for (let i = 0; i < n; i++) {
+    const k = keys[i]!;
+    positions.set(k.position, 3 * i);
+    scales[i] = k.tangent;
+    keyPose.set(k.position, KEY_STRIDE * i);
+    quatFromEulerXYZDeg(keyPose, KEY_STRIDE * i + 3, k.rotation[0], k.rotation[1], k.rotation[2]);
+  }
+  const tangents = new Float64Array(3 * n);
+  computeTangents(object.interpolation.path, positions, scales, n, tangents, new Float64Array(n));
+
+  const straight = n < 3 || object.interpolation.path === 'linear';
+  const seg = new Float64Array(SEG_STRIDE * segCount);
+  const pieceStart = new Int32Array(segCount + 1);
+  const list = new PieceList();
+  let pathLength = 0;
+  for (let i = 0; i < segCount; i++) {
+    const so = i * SEG_STRIDE;
+    if (straight) linearCoefficients(positions, 3 * i, seg, so + SEG_CUBIC);
+    else hermiteCoefficients(positions, 3 * i, tangents, 3 * i, seg, so + SEG_CUBIC);
+    pieceStart[i] = list.count;
+    if (previous === undefined || !reusePieces(previous, i, seg, so, list)) {
+      seg[so + SEG_LENGTH] = segmentLength(seg, so + SEG_CUBIC);
+      buildInverseTable(seg, so + SEG_CUBIC, seg[so + SEG_LENGTH]!, list);
+    }
+    pathLength += seg[so + SEG_LENGTH]!;
+  }
+  pieceStart[segCount] = list.count;
+
+  const arrivalSec = new Float64Array(n);
+  const durationSec = layOutTiming(object, seg, arrivalSec);
+  for (let i = 0; i < segCount; i++) prepareRotation(object, keyPose, i, seg, i * SEG_STRIDE);
+
+  return {
+    source: object,
+    keyCount: n,
+    rotation: object.interpolation.rotation,
+    keyPose,
+    tangents,
+    seg,
+    pieces: list.data.slice(0, list.count * PIECE_STRIDE),
+    pieceStart,
+    arrivalSec,
+    pathLength,
+    durationSec,
+    cachedSegment: 0,
+    cachedPiece: 0,
+  };
+}
+
+/**
+ * Copies segment i's pieces from `previous` when one of its segments near i (same index, or one
+ * off after a key was inserted or deleted) has bit-for-bit the same cubic.
+ */
+function reusePieces(previous: PreparedMotion, i: number, seg: Float64Array, so: number, list: PieceList): boolean {
+  for (let j = i - 1; j <= i + 1; j++) {
+    if (j >= 0 && j < previous.keyCount - 1 && sameCubic(previous.seg, j * SEG_STRIDE, seg, so)) {
+      const first = previous.pieceStart[j]!, end = previous.pieceStart[j + 1]!;
+      for (let p = first; p < end; p++) {
+        const o = p * PIECE_STRIDE;
+        list.push(previous.pieces[o]!, previous.pieces[o + 1]!, previous.pieces.subarray(o + 2, o + PIECE_STRIDE));
+      }
+      seg[so + SEG_LENGTH] = previous.seg[j * SEG_STRIDE + SEG_LENGTH]!;
+      return true;
+    }
+  }
+  return false;
+}
+
+function sameCubic(a: Float64Array, ao: number, b: Float64Array, bo: number): boolean {
+  for (let k = 0; k < CUBIC_STRIDE; k++) if (a[ao + SEG_CUBIC + k] !== b[bo + SEG_CUBIC + k]) return false;
+  return true;
+}
+
+/** Hold h_0, segment 0, hold h_1, …, hold h_{n−1}: start times, durations, speeds. Returns the duration. */
+function layOutTiming(object: SceneObject, seg: Float64Array, arrivalSec: Float64Array): number {
+  const keys = object.keyframes;
+  let t = 0;
+  for (let i = 0; i < keys.length; i++) {
+    arrivalSec[i] = t;
+    t += keys[i]!.hold;
+    if (i === keys.length - 1) break;
+    const so = i * SEG_STRIDE;
+    const v0 = keys[i]!.speed, v1 = keys[i + 1]!.speed;
+    const duration = segmentDurationSec(seg[so + SEG_LENGTH]!, v0, v1);
+    seg[so + SEG_START] = t;
+    seg[so + SEG_DURATION] = duration;
+    seg[so + SEG_INV_DURATION] = duration > 0 ? 1 / duration : 0;
+    seg[so + SEG_V0] = v0;
+    seg[so + SEG_HALF_ACCEL] = halfAcceleration(duration, v0, v1);
+    t += duration;
+  }
+  return t;
+}
+
+/** Euler: half angles linear in f. Quaternion: slerp data along the shorter arc. */
+function prepareRotation(object: SceneObject, keyPose: Float64Array, i: number, seg: Float64Array, so: number): void {
+  const r0 = object.keyframes[i]!.rotation, r1 = object.keyframes[i + 1]!.rotation;
+  const r = so + SEG_ROT;
+  const q0 = KEY_STRIDE * i + 3, q1 = KEY_STRIDE * (i + 1) + 3;
+  if (object.interpolation.rotation === 'euler') {
+    for (let a = 0; a < 3; a++) {
+      seg[r + a] = r0[a]! * HALF_DEG_TO_RAD;
+      seg[r + 3 + a] = (r1[a]! - r0[a]!) * HALF_DEG_TO_RAD;
+    }
+    seg[so + SEG_ROT_CONST] = r0[0] === r1[0] && r0[1] === r1[1] && r0[2] === r1[2] ? 1 : 0;
+    return;
+  }
+  const dot = quatDot(keyPose, q0, keyPose, q1);
+  const sign = dot < 0 ? -1 : 1;
+  for (let a = 0; a < 4; a++) {
+    seg[r + a] = keyPose[q0 + a]!;
+    seg[r + 4 + a] = sign * keyPose[q1 + a]!;
+  }
+  const theta = Math.acos(Math.min(1, Math.abs(dot)));
+  seg[r + 8] = theta;
+  // Below ~1e-6 rad sin θ loses its digits; a normalised lerp is exact to double precision there.
+  seg[r + 9] = theta > 1e-6 ? 1 / Math.sin(theta) : 0;
+  seg[so + SEG_ROT_CONST] = theta === 0 ? 1 : 0;
+}

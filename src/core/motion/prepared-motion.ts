@@ -1,0 +1,41 @@
+// The playback shape of one object: flat typed arrays prepared from its record once per edit,
+// read by evaluate every frame. Layout constants are shared by prepare, evaluate and query.
+
+import type { RotationInterpolation, SceneObject } from '../model/types.ts';
+
+/** Per key: x, y, z, qx, qy, qz, qw: the pose while holding at the key. */
+export const KEY_STRIDE = 7;
+
+// One segment record (segment i runs from key i to key i + 1).
+export const SEG_START = 0; // playhead second at which travel on the segment begins
+export const SEG_DURATION = 1; // T_i
+export const SEG_INV_DURATION = 2; // 1 / T_i (0 for a point segment)
+export const SEG_V0 = 3; // speed at key i
+export const SEG_HALF_ACCEL = 4; // (v_{i+1} − v_i) / (2 T_i)
+export const SEG_LENGTH = 5; // L_i
+export const SEG_ROT_CONST = 6; // 1 when the orientation does not change along the segment
+export const SEG_CUBIC = 7; // 12 power-basis coefficients (path/hermite.ts)
+export const SEG_ROT = 19; // rotation: euler: half-angle start (3), half-angle delta (3) in radians;
+//                             quaternion: q0 (4), q1 on q0's side (4), angle θ, 1 / sin θ
+export const SEG_STRIDE = 29;
+
+export interface PreparedMotion {
+  readonly source: SceneObject;
+  readonly keyCount: number;
+  readonly rotation: RotationInterpolation;
+  readonly keyPose: Float64Array;
+  /** Scaled tangents m_i, xyz per key (zero for straight paths). */
+  readonly tangents: Float64Array;
+  readonly seg: Float64Array;
+  /** Pieces of u(s), PIECE_STRIDE numbers each (timing/inverse-table.ts), all segments in order. */
+  readonly pieces: Float64Array;
+  /** Segment i's pieces are [pieceStart[i], pieceStart[i + 1]). */
+  readonly pieceStart: Int32Array;
+  /** Moment the object arrives at each key (before its hold). */
+  readonly arrivalSec: Float64Array;
+  readonly pathLength: number;
+  readonly durationSec: number;
+  /** Lookup caches: playback asks for nearby times, so the last answer is usually right again. */
+  cachedSegment: number;
+  cachedPiece: number;
+}

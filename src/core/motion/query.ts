@@ -1,0 +1,45 @@
+// Read-only questions the editor asks of a prepared motion: when keys are reached, the path's
+// shape for drawing, the tangents for the handles.
+
+import { cubicPoint } from '../path/hermite.ts';
+import { KEY_STRIDE, SEG_CUBIC, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+
+/** The moment the object reaches key `key` (before its hold). */
+export function keyArrivalSec(m: PreparedMotion, key: number): number {
+  if (key < 0 || key >= m.keyCount) throw new RangeError(`no key ${key} (object has ${m.keyCount})`);
+  return m.arrivalSec[key]!;
+}
+
+export function objectDurationSec(m: PreparedMotion): number {
+  return m.durationSec;
+}
+
+export function segmentCount(m: PreparedMotion): number {
+  return m.keyCount - 1;
+}
+
+/**
+ * Points of the path at uniform curve parameter: samplesPerSegment per segment, then the last key;
+ * xyz into out from offset (room for segmentCount · samplesPerSegment + 1 points). Returns the count.
+ * A one-key object gives its single point.
+ */
+export function samplePath(m: PreparedMotion, samplesPerSegment: number, out: Float32Array | Float64Array, offset: number): number {
+  const segs = m.keyCount - 1;
+  let o = offset;
+  for (let i = 0; i < segs; i++) {
+    const c = i * SEG_STRIDE + SEG_CUBIC;
+    for (let k = 0; k < samplesPerSegment; k++, o += 3) cubicPoint(m.seg, c, k / samplesPerSegment, out, o);
+  }
+  const last = (m.keyCount - 1) * KEY_STRIDE;
+  out[o] = m.keyPose[last]!;
+  out[o + 1] = m.keyPose[last + 1]!;
+  out[o + 2] = m.keyPose[last + 2]!;
+  return segs * samplesPerSegment + 1;
+}
+
+/** The scaled Hermite tangent m_i at key `key` into out[0..2] (zero on straight paths). */
+export function keyTangent(m: PreparedMotion, key: number, out: Float64Array): void {
+  out[0] = m.tangents[3 * key]!;
+  out[1] = m.tangents[3 * key + 1]!;
+  out[2] = m.tangents[3 * key + 2]!;
+}
