@@ -64,8 +64,10 @@ export function startApp(): Editor {
 
   document.addEventListener('keydown', (e) => {
     if (e.defaultPrevented || isTyping(e.target) || document.querySelector('dialog[open]')) return;
-    // Space and Enter on a focused button press that button.
+    // Space and Enter on a focused button press that button; sliders, radios and checkboxes keep
+    // their own keys.
     if ((e.key === ' ' || e.key === 'Enter') && e.target instanceof HTMLButtonElement) return;
+    if (e.target instanceof HTMLInputElement && !e.ctrlKey && !e.metaKey && !/^F\d+$/.test(e.key)) return;
     const inView = e.target === viewport.element || viewport.element.contains(e.target as Node);
     const c = commandForKey(e, inView);
     if (!c || (c.enabled && !c.enabled(editor))) return;

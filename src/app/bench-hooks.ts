@@ -10,6 +10,10 @@ export interface BenchResult {
   frames: number;
   jsMsPerFrame: number;
   jsMsPerFrameP95: number;
+  /** Of which: evaluating the poses and writing the instance matrices. */
+  updateMs: number;
+  /** Of which: three.js' render call (scene traversal, uniform and buffer uploads, GL calls). */
+  renderMs: number;
   drawCalls: number;
   triangles: number;
 }
@@ -44,20 +48,32 @@ export function installBenchHooks(editor: Editor): void {
     },
     measure: (frames) => new Promise((resolve) => {
       const times: number[] = [];
+      const viewport = editor.viewport;
+      const render = viewport.frame.bind(viewport);
+      let renderMs = 0;
+      viewport.frame = () => {
+        const r0 = performance.now();
+        const drawn = render();
+        renderMs += performance.now() - r0;
+        return drawn;
+      };
       editor.play();
       const step = () => {
         const t0 = performance.now();
         editor.frame(t0);
         times.push(performance.now() - t0);
+        if (times.length === 5) renderMs = 0;
         if (times.length < frames) requestAnimationFrame(step);
         else {
           editor.pause();
+          viewport.frame = render;
           const info = editor.viewport.renderer.info.render;
           const sorted = times.slice(5).sort((a, b) => a - b);
           const mean = sorted.reduce((a, b) => a + b, 0) / sorted.length;
           resolve({
             objects: editor.doc.objects.length, frames: sorted.length, jsMsPerFrame: mean,
             jsMsPerFrameP95: sorted[Math.floor(sorted.length * 0.95)] ?? mean,
+            updateMs: mean - renderMs / sorted.length, renderMs: renderMs / sorted.length,
             drawCalls: info.calls, triangles: info.triangles,
           });
         }

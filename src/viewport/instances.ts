@@ -9,11 +9,14 @@ import { TYPE_COLOR } from './colors.ts';
 
 export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
 
-export function primitiveGeometry(type: PrimitiveType): BufferGeometry {
+/** Above this many objects the spheres and cones get fewer facets (they are small on screen then). */
+export const LOW_DETAIL_FROM = 1000;
+
+export function primitiveGeometry(type: PrimitiveType, low = false): BufferGeometry {
   switch (type) {
     case 'cube': return new BoxGeometry(1.6, 1.6, 1.6);
-    case 'sphere': return new SphereGeometry(0.95, 24, 16);
-    case 'cone': return new ConeGeometry(0.95, 1.9, 24);
+    case 'sphere': return low ? new SphereGeometry(0.95, 12, 8) : new SphereGeometry(0.95, 24, 16);
+    case 'cone': return new ConeGeometry(0.95, 1.9, low ? 12 : 24);
   }
 }
 
@@ -24,6 +27,9 @@ export class InstanceLayer {
   private typeOf = new Uint8Array(0);
   private slotOf = new Uint32Array(0);
   private count = 0;
+  private low = false;
+  /** Reused each frame: only the instances in use are uploaded, without allocating a range. */
+  private readonly ranges = [{ start: 0, count: 0 }, { start: 0, count: 0 }, { start: 0, count: 0 }];
 
   constructor(private readonly onMeshesChanged: (old: InstancedMesh, next: InstancedMesh) => void) {
     for (let t = 0; t < TYPES.length; t++) {
@@ -48,6 +54,9 @@ export class InstanceLayer {
       this.slotOf[i] = perType[t] as number;
       perType[t] = (perType[t] as number) + 1;
     }
+    const low = n > LOW_DETAIL_FROM;
+    const detailChanged = low !== this.low;
+    this.low = low;
     for (let t = 0; t < TYPES.length; t++) {
       const need = perType[t] as number;
       let mesh = this.meshes[t] as InstancedMesh;
@@ -57,6 +66,10 @@ export class InstanceLayer {
         mesh.dispose();
         this.meshes[t] = next;
         mesh = next;
+      }
+      if (detailChanged) {
+        mesh.geometry.dispose();
+        mesh.geometry = primitiveGeometry(TYPES[t] as PrimitiveType, low);
       }
       mesh.count = need;
     }
@@ -74,7 +87,16 @@ export class InstanceLayer {
       const t = typeOf[i];
       writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, (slotOf[i] as number) * 16, poses, i * POSE_STRIDE);
     }
-    for (let t = 0; t < 3; t++) (this.meshes[t] as InstancedMesh).instanceMatrix.needsUpdate = true;
+    for (let t = 0; t < 3; t++) {
+      const mesh = this.meshes[t] as InstancedMesh;
+      const range = this.ranges[t] as { start: number; count: number };
+      // A zero-length range would mean "to the end of the array" to bufferSubData.
+      if (mesh.count === 0) continue;
+      range.count = mesh.count * 16;
+      mesh.instanceMatrix.clearUpdateRanges();
+      mesh.instanceMatrix.updateRanges.push(range);
+      mesh.instanceMatrix.needsUpdate = true;
+    }
   }
 
   typeIndexOf(objectIndex: number): number {
@@ -87,7 +109,7 @@ export class InstanceLayer {
 
   private makeMesh(t: number, capacity: number): InstancedMesh {
     const type = TYPES[t] as PrimitiveType;
-    const mesh = new InstancedMesh(primitiveGeometry(type), this.materials[t], capacity);
+    const mesh = new InstancedMesh(primitiveGeometry(type, this.low), this.materials[t], capacity);
     mesh.instanceMatrix.setUsage(DynamicDrawUsage);
     // The poses move every frame; a stale bounding sphere would cull visible objects.
     mesh.frustumCulled = false;
