@@ -133,7 +133,7 @@ export function checkRecord(field: RecordField, value: unknown, path: string, r:
   for (const key of Object.keys(value)) {
     if (has(field.fields, key)) continue;
     if (!checkJson(value[key], joinPath(path, key), r, 1, new Set())) ok = false;
-    extra.push([key, value[key]]);
+    extra.push([key, copyJson(value[key])]);
   }
   // fromEntries defines own properties, so a key such as "__proto__" stays data.
   if (extra.length > 0) out['extra'] = Object.fromEntries(extra);
@@ -201,4 +201,15 @@ function checkJson(value: unknown, path: string, r: Report, depth: number, open:
   }
   open.delete(value);
   return ok;
+}
+
+/**
+ * A deep copy of checked JSON with -0 read as 0 (JSON writes both as 0, so only this way does
+ * what is read write back the same). Own keys are defined, so "__proto__" stays data.
+ */
+export function copyJson(value: unknown): unknown {
+  if (typeof value === 'number') return value + 0;
+  if (Array.isArray(value)) return value.map(copyJson);
+  if (typeof value !== 'object' || value === null) return value;
+  return Object.fromEntries(Object.keys(value).map((k) => [k, copyJson((value as JsonObject)[k])]));
 }

@@ -1,5 +1,6 @@
 // Writing a scene file: fields in schema order, every field explicit (defaults written out),
 // unknown fields (`extra`) merged back at their level after the known ones.
+import { copyJson } from './check-fields.ts';
 import type { Field, RecordField } from './schema-dsl.ts';
 import { sceneSchema } from './schema.ts';
 import type { SceneDocument } from './types.ts';
@@ -48,14 +49,6 @@ function writeField(field: Field, value: unknown, owner: JsonObject): unknown {
     case 'vec3': return [...(value as readonly number[])];
     default: return value;
   }
-}
-
-/** A deep copy of a JSON value, so the caller cannot change the document through the result. */
-function copyJson(value: unknown): unknown {
-  if (Array.isArray(value)) return value.map(copyJson);
-  if (typeof value !== 'object' || value === null) return value;
-  const entries = Object.keys(value).map((k): [string, unknown] => [k, copyJson((value as JsonObject)[k])]);
-  return Object.fromEntries(entries);
 }
 
 // JSON.stringify never puts a raw line break inside a string, so a "[" followed by a line break
