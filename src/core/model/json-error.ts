@@ -92,7 +92,7 @@ function scanString(text: string, start: number): number | JsonSyntaxError {
         i += 6;
         continue;
       }
-      if (e === undefined || !'"\\/bfnrt'.includes(e)) return located(text, i, `bad escape ${shown(text, i)}`);
+      if (e === undefined || !'"\\/bfnrt'.includes(e)) return located(text, i, `bad escape "\\${e ?? ''}"`);
       i += 2;
       continue;
     }

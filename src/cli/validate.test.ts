@@ -1,0 +1,118 @@
+import { spawnSync } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { runValidate, type ValidateIo } from './validate.ts';
+
+const fixture = (name: string) => fileURLToPath(new URL(`fixtures/${name}`, import.meta.url));
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+
+/** Fake io over the fixtures folder; a readFile that fails like node:fs does. */
+function run(args: string[]) {
+  const out: string[] = [];
+  const err: string[] = [];
+  const io: ValidateIo = {
+    readFile: (path) => readFileSync(fixture(path), 'utf8'),
+    stdout: (line) => out.push(line),
+    stderr: (line) => err.push(line),
+  };
+  const code = runValidate(args, io);
+  return { code, out, err };
+}
+
+/** Every error line is `path: message` in the §1 form. */
+const SPEC_LINE = /^(\(root\)|[A-Za-z_$][\w$]*(\[\d+\]|\.[A-Za-z_$][\w$]*)*): \S/;
+
+describe('runValidate', () => {
+  it('summarises a valid file on one line', () => {
+    expect(run(['demo.inbetween.json'])).toEqual({
+      code: 0, out: ['demo.inbetween.json: valid (3 objects, 14 keyframes, fps 25)'], err: [],
+    });
+    expect(run(['minimal.inbetween.json']).out).toEqual(['minimal.inbetween.json: valid (1 object, 1 keyframe, fps 25)']);
+    expect(run(['extra-fields.inbetween.json']).out).toEqual(['extra-fields.inbetween.json: valid (1 object, 2 keyframes, fps 30)']);
+  });
+
+  const bad: [string, string[]][] = [
+    ['bad-json.inbetween.json', ['(root): not valid JSON: expected "," or "}" but found a string (a missing comma?) at line 4, column 3']],
+    ['wrong-format.inbetween.json', ['format: must be "inbetween.scene" (got "blender.scene")']],
+    ['newer-version.inbetween.json', ['version: version 2 is newer than this editor reads (1); update Inbetween']],
+    ['negative-speed.inbetween.json', ['objects[0].keyframes[2].speed: must be a number from 0 to 1000 (got -2)']],
+    ['duplicate-id.inbetween.json', ['objects[2].id: "cube-1" is already the id of objects[0]']],
+    ['empty-keyframes.inbetween.json', ['objects[0].keyframes: must have at least 1 keyframe (got 0)']],
+    ['huge-number.inbetween.json', ['objects[0].keyframes[0].position[1]: must be a finite number (got Infinity, a number too large to store)']],
+    ['zero-speed-segment.inbetween.json', ['objects[1].keyframes[3].speed: keys 2 and 3 both have speed 0 but lie apart, so the object would never arrive']],
+  ];
+  it.each(bad)('%s: exit 1, every error on stderr', (file, errors) => {
+    const r = run([file]);
+    expect(r.code).toBe(1);
+    expect(r.out).toEqual([]);
+    expect(r.err).toEqual([...errors, `${file}: invalid (${errors.length} error${errors.length === 1 ? '' : 's'})`]);
+  });
+
+  it('lists every error of a file with many', () => {
+    const r = run(['many-errors.inbetween.json']);
+    expect(r.code).toBe(1);
+    expect(r.err).toEqual([
+      'fps: must be a number from 1 to 240 (got 0)',
+      'objects[0].id: must be a non-empty string (got "")',
+      'objects[0].type: must be one of "cube", "sphere", "cone" (got "cylinder")',
+      'objects[0].interpolation.path: must be one of "linear", "catmull-rom", "natural" (got "bezier")',
+      'objects[0].keyframes[0].position: must be an array of 3 finite numbers (got 2 items)',
+      'objects[0].keyframes[0].speed: must be a number from 0 to 1000 (got 1001)',
+      'objects[0].keyframes[0].tangent: must be a number from 0 to 10 (got -1)',
+      'objects[0].keyframes[0].hold: must be a number from 0 to 3600 (got "long")',
+      'objects[1].name: must be a string of at most 200 characters (got 7)',
+      'objects[1].keyframes: must be an array (got object)',
+      'many-errors.inbetween.json: invalid (10 errors)',
+    ]);
+    for (const line of r.err.slice(0, -1)) expect(line).toMatch(SPEC_LINE);
+  });
+
+  it('says clearly when a file cannot be read, without a stack trace', () => {
+    const r = run(['no-such.inbetween.json']);
+    expect(r).toEqual({ code: 1, out: [], err: ['no-such.inbetween.json: cannot read the file: no such file'] });
+    const dir = run(['.']);
+    expect(dir.err).toEqual(['.: cannot read the file: it is a directory']);
+    const odd = runValidate(['x'], { readFile: () => { throw new Error('disk on fire'); }, stdout: () => {}, stderr: (l) => expect(l).toBe('x: cannot read the file: disk on fire') });
+    expect(odd).toBe(1);
+  });
+
+  it('checks several files and fails if any fails', () => {
+    const r = run(['demo.inbetween.json', 'duplicate-id.inbetween.json', 'minimal.inbetween.json']);
+    expect(r.code).toBe(1);
+    expect(r.out).toHaveLength(2);
+    expect(r.err).toHaveLength(2);
+  });
+
+  it('explains its usage', () => {
+    expect(run([])).toEqual({ code: 1, out: [], err: ['inbetween validate: no file given', 'usage: inbetween validate FILE...'] });
+    expect(run(['--frobnicate', 'demo.inbetween.json']).code).toBe(1);
+    const help = run(['--help']);
+    expect(help.code).toBe(0);
+    expect(help.out[0]).toBe('usage: inbetween validate FILE...');
+  });
+});
+
+// The real command line, once src/cli/main.ts wires `validate` into bin/inbetween.mjs.
+describe.skipIf(!existsSync(new URL('main.ts', import.meta.url)))('npx inbetween validate', () => {
+  const cli = (...args: string[]) =>
+    spawnSync(process.execPath, ['bin/inbetween.mjs', 'validate', ...args], { cwd: ROOT, encoding: 'utf8', timeout: 30_000 });
+
+  it('exits 0 with a summary for a valid file', () => {
+    const r = cli('src/cli/fixtures/demo.inbetween.json');
+    expect(r.stdout.trim()).toBe('src/cli/fixtures/demo.inbetween.json: valid (3 objects, 14 keyframes, fps 25)');
+    expect(r.status).toBe(0);
+  });
+
+  it('exits 1 with every error on stderr and no stack trace', () => {
+    const r = cli('src/cli/fixtures/many-errors.inbetween.json');
+    expect(r.status).toBe(1);
+    const lines = r.stderr.trim().split('\n');
+    expect(lines).toHaveLength(11);
+    expect(lines[0]).toBe('fps: must be a number from 1 to 240 (got 0)');
+    expect(r.stderr).not.toMatch(/\n\s+at /);
+    const missing = cli('src/cli/fixtures/absent.json');
+    expect(missing.status).toBe(1);
+    expect(missing.stderr.trim()).toBe('src/cli/fixtures/absent.json: cannot read the file: no such file');
+  });
+});
