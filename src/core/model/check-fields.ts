@@ -132,8 +132,8 @@ export function checkRecord(field: RecordField, value: unknown, path: string, r:
   const extra: [string, unknown][] = [];
   for (const key of Object.keys(value)) {
     if (has(field.fields, key)) continue;
-    if (!checkJson(value[key], joinPath(path, key), r, 1, new Set())) ok = false;
-    extra.push([key, copyJson(value[key])]);
+    if (checkJson(value[key], joinPath(path, key), r, 1, new Set())) extra.push([key, copyJson(value[key])]);
+    else ok = false; // and not copied: it may be cyclic
   }
   // fromEntries defines own properties, so a key such as "__proto__" stays data.
   if (extra.length > 0) out['extra'] = Object.fromEntries(extra);

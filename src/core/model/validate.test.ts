@@ -204,6 +204,7 @@ describe('limits', () => {
     expect(exceedsUtf8Bytes('€', 3)).toBe(false);
     expect(exceedsUtf8Bytes('😀', 4)).toBe(false);
     expect(exceedsUtf8Bytes('😀a', 4)).toBe(true);
+    expect(exceedsUtf8Bytes('\ud800a', 3)).toBe(true); // a lone surrogate is written as U+FFFD, 3 bytes
   });
 });
 
