@@ -74,6 +74,8 @@ describe('the editor', () => {
     expect(four.length).toBe(4);
     expect(four[1]?.position[0]).toBeGreaterThan(four[0]?.position[0] ?? 0);
     expect(four[1]?.position[0]).toBeLessThan(four[2]?.position[0] ?? 0);
+    await typeValue(p, 'Keyframe number', '9');
+    await expect(p.locator('.field', { has: field(p, 'Keyframe number') }).locator('.field-error').textContent()).resolves.toMatch(/from 1 to 4/);
     await typeValue(p, 'Keyframe number', '4');
     await expect(field(p, 'Position X').inputValue()).resolves.toBe(String(four[3]?.position[0]));
     for (let i = 0; i < 5; i++) await button(p, 'Delete keyframe').click();

@@ -2,7 +2,9 @@
 // typing; the keyframe display, wireframe and the menus.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { changedPixels, expectNoErrors, field, openEditor, viewPixels } from './helpers.ts';
+import { PerspectiveCamera, Vector3 } from 'three';
+import { HOME_POSITION } from '../src/viewport/camera-keys.ts';
+import { button, changedPixels, expectNoErrors, field, openEditor, scene, typeValue, viewPixels } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -68,6 +70,38 @@ describe('the 3D view', () => {
     await p.getByRole('application', { name: '3D view' }).focus();
     await p.keyboard.press('Shift+Z');
     expect(changedPixels(shaded, await viewPixels(p))).toBe(0);
+  });
+
+  it('dragging the handle moves the current key, and the drag is one undo step', async () => {
+    const p = b.page;
+    await p.getByRole('option', { name: 'Cube 1' }).click();
+    await typeValue(p, 'Keyframe number', '1');
+    const view = p.getByRole('application', { name: '3D view' });
+    await view.focus();
+    await p.keyboard.press('Home');
+    const box = await view.boundingBox();
+    if (!box) throw new Error('no view');
+    // Where key 1 of Cube 1 (−24, 1, 10) is on screen from the starting camera.
+    const camera = new PerspectiveCamera(45, box.width / box.height, 0.1, 2000);
+    camera.position.set(HOME_POSITION[0], HOME_POSITION[1], HOME_POSITION[2]);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    const at = new Vector3(-24, 1, 10).project(camera);
+    const x = box.x + ((at.x + 1) / 2) * box.width;
+    const y = box.y + ((1 - at.y) / 2) * box.height;
+    await p.mouse.move(x, y);
+    await p.mouse.move(x + 1, y);
+    await p.mouse.down();
+    for (let i = 1; i <= 8; i++) await p.mouse.move(x + 1 + i * 10, y + i * 4);
+    await p.mouse.up();
+    const key = async () => (await scene(p)).objects[0]?.keyframes[0]?.position;
+    const moved = await key();
+    expect(moved).not.toEqual([-24, 1, 10]);
+    await button(p, 'Undo').click();
+    expect(await key()).toEqual([-24, 1, 10]);
+    await button(p, 'Redo').click();
+    expect(await key()).toEqual(moved);
+    await button(p, 'Undo').click();
   });
 
   it('menus show their shortcuts, and Help opens the manual', async () => {

@@ -95,7 +95,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
     objectName.classList.toggle('none', !o);
     keyNumber.setEnabled(!!o);
     keyNumber.set(o ? api.currentKey + 1 : undefined);
-    keyNumber.input.setAttribute('aria-valuemax', String(o?.keyframes.length ?? 1));
+    keyNumber.setRange({ min: 1, max: o?.keyframes.length ?? 1 });
     keyCount.textContent = o ? `of ${o.keyframes.length}` : '';
     const values: Record<FieldName, number | undefined> = {
       positionX: k?.position[0], positionY: k?.position[1], positionZ: k?.position[2],

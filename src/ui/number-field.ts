@@ -8,6 +8,8 @@ export interface NumberField {
   readonly input: HTMLInputElement;
   set(value: number | undefined): void;
   setEnabled(on: boolean): void;
+  /** Changes the accepted range (the key number's maximum follows the number of keys). */
+  setRange(range: FieldRange): void;
 }
 
 export interface NumberFieldOptions {
@@ -32,6 +34,7 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     h('span', { class: 'field-input' }, input, o.unit ? h('span', { class: 'unit', 'aria-hidden': 'true' }, o.unit) : null),
     error);
   let stored: number | undefined;
+  let range = o.range;
 
   const showError = (message: string) => {
     error.textContent = message;
@@ -48,7 +51,7 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     if (stored === undefined || input.disabled) return true;
     const text = input.value;
     if (text === formatNumber(stored)) { clearError(); return true; }
-    const parsed = parseFieldValue(text, o.range);
+    const parsed = parseFieldValue(text, range);
     if (!parsed.ok) { showError(parsed.message); return false; }
     if (o.integer && !Number.isInteger(parsed.value)) { showError('Must be a whole number'); return false; }
     clearError();
@@ -68,7 +71,7 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     } else if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && stored !== undefined) {
       e.preventDefault();
       const d = (e.key === 'ArrowUp' ? 1 : -1) * o.step * (e.shiftKey ? 10 : 1);
-      const next = Math.min(o.range.max, Math.max(o.range.min, Math.round((stored + d) * 1e6) / 1e6));
+      const next = Math.min(range.max, Math.max(range.min, Math.round((stored + d) * 1e6) / 1e6));
       clearError();
       if (next !== stored) o.commit(next);
     }
@@ -86,6 +89,11 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
       if (document.activeElement !== input || !element.classList.contains('invalid')) input.value = text;
       if (value === undefined) input.removeAttribute('aria-valuenow');
       else input.setAttribute('aria-valuenow', String(value));
+    },
+    setRange(r) {
+      range = r;
+      input.setAttribute('aria-valuemin', String(r.min));
+      input.setAttribute('aria-valuemax', String(r.max));
     },
     setEnabled(on) {
       input.disabled = !on;
