@@ -26,6 +26,7 @@ describe('locateJsonError', () => {
     expect(at('[1.]')).toBe('1:2 bad number "1."');
     expect(at('["a\nb"]')).toBe('1:4 control character in a string (write it as an escape such as \\n)');
     expect(at('["\\x"]')).toBe('1:3 bad escape "\\x"');
+    expect(at('["\\\n"]')).toBe('1:3 bad escape a backslash before a control character');
     expect(at('["\\u12"]')).toBe('1:3 bad \\u escape: needs 4 hex digits');
     expect(at('\n\n  "abc')).toBe('3:3 this string is never closed');
     expect(at('{"a": [1, 2')).toBe('1:12 unexpected end of text; "]" is missing');

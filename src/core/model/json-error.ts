@@ -92,7 +92,10 @@ function scanString(text: string, start: number): number | JsonSyntaxError {
         i += 6;
         continue;
       }
-      if (e === undefined || !'"\\/bfnrt'.includes(e)) return located(text, i, `bad escape "\\${e ?? ''}"`);
+      if (e === undefined || !'"\\/bfnrt'.includes(e)) {
+        const what = e === undefined || e < ' ' ? 'a backslash before a control character' : `"\\${e}"`;
+        return located(text, i, `bad escape ${what}`);
+      }
       i += 2;
       continue;
     }

@@ -2,7 +2,7 @@
 // values and as text) never throw and are either refused with located errors or load with every
 // number finite and in range; the JSON Schema never refuses what the validator accepts.
 import fc from 'fast-check';
-import { afterAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { locateJsonError } from './json-error.ts';
 import { sceneJsonSchema } from './json-schema.ts';
 import type { Keyframe, ObjectId, SceneDocument, SceneObject } from './types.ts';
@@ -99,6 +99,7 @@ function assertOutcome(r: SceneResult): void {
   for (const e of r.errors) {
     expect(e.path).toMatch(PATH);
     expect(e.message.length).toBeGreaterThan(0);
+    expect(e.message).not.toMatch(/[\n\r]/); // one error, one line
     expect(String(e)).toBe(`${e.path}: ${e.message}`);
   }
 }
@@ -153,12 +154,14 @@ describe('round trip', () => {
 });
 
 describe('mutations never throw and never half-load', () => {
-  afterAll(() => {
-    // Both outcomes must really occur, or the mutations test nothing.
+  /** Both outcomes must really occur, or the mutations test nothing. */
+  const expectBothOutcomes = () => {
     const total = seen.ok + seen.refused;
-    expect(seen.ok).toBeGreaterThan(total / 50);
+    expect(seen.ok).toBeGreaterThan(total / 100);
     expect(seen.refused).toBeGreaterThan(total / 2);
-  });
+    seen.ok = 0;
+    seen.refused = 0;
+  };
 
   it(`mutated scene values (${RUNS.valueMutations} cases)`, () => {
     fc.assert(fc.property(sceneArb, fc.array(mutationArb, { minLength: 1, maxLength: 4 }), (doc, ms) => {
@@ -167,6 +170,7 @@ describe('mutations never throw and never half-load', () => {
       assertOutcome(r);
       expect(schemaAccepts(json) || !r.ok).toBe(true);
     }), { numRuns: RUNS.valueMutations });
+    expectBothOutcomes();
   });
 
   const textEdit = fc.record({
@@ -190,6 +194,7 @@ describe('mutations never throw and never half-load', () => {
         if (!r.ok) expect(String(r.errors[0])).toMatch(/^\(root\): not valid JSON: .+ at line \d+, column \d+$|the text is empty$/);
       }
     }), { numRuns: RUNS.textMutations });
+    expectBothOutcomes();
   });
 
   it(`numbers replaced by 1e400 in the text are refused (${RUNS.hugeNumbers} cases)`, () => {
