@@ -17,6 +17,18 @@ afterAll(async () => {
   await b?.close();
 });
 
+/** Where a world point is on screen from the starting camera. */
+async function screenPoint(p: Browser['page'], point: readonly [number, number, number]): Promise<[number, number]> {
+  const box = await p.getByRole('application', { name: '3D view' }).boundingBox();
+  if (!box) throw new Error('no view');
+  const camera = new PerspectiveCamera(45, box.width / box.height, 0.1, 2000);
+  camera.position.set(HOME_POSITION[0], HOME_POSITION[1], HOME_POSITION[2]);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  const at = new Vector3(point[0], point[1], point[2]).project(camera);
+  return [box.x + ((at.x + 1) / 2) * box.width, box.y + ((1 - at.y) / 2) * box.height];
+}
+
 describe('the 3D view', () => {
   it('camera keys change the view when it has focus', async () => {
     const p = b.page;
@@ -79,16 +91,7 @@ describe('the 3D view', () => {
     const view = p.getByRole('application', { name: '3D view' });
     await view.focus();
     await p.keyboard.press('Home');
-    const box = await view.boundingBox();
-    if (!box) throw new Error('no view');
-    // Where key 1 of Cube 1 (−24, 1, 10) is on screen from the starting camera.
-    const camera = new PerspectiveCamera(45, box.width / box.height, 0.1, 2000);
-    camera.position.set(HOME_POSITION[0], HOME_POSITION[1], HOME_POSITION[2]);
-    camera.lookAt(0, 0, 0);
-    camera.updateMatrixWorld();
-    const at = new Vector3(-24, 1, 10).project(camera);
-    const x = box.x + ((at.x + 1) / 2) * box.width;
-    const y = box.y + ((1 - at.y) / 2) * box.height;
+    const [x, y] = await screenPoint(p, [-24, 1, 10]); // key 1 of Cube 1
     await p.mouse.move(x, y);
     await p.mouse.move(x + 1, y);
     await p.mouse.down();
@@ -104,6 +107,16 @@ describe('the 3D view', () => {
     await button(p, 'Undo').click();
   });
 
+  it('clicking an object in the view selects it', async () => {
+    const p = b.page;
+    await b.page.getByRole('button', { name: 'Stop', exact: true }).click();
+    await p.getByRole('application', { name: '3D view' }).focus();
+    await p.keyboard.press('Home');
+    const [x, y] = await screenPoint(p, [-26, 2, -18]); // Sphere 1 at its first key
+    await p.mouse.click(x, y);
+    await expect(p.getByRole('option', { name: 'Sphere 1' }).getAttribute('aria-selected')).resolves.toBe('true');
+  });
+
   it('menus show their shortcuts, and Help opens the manual', async () => {
     const p = b.page;
     await p.getByRole('menuitem', { name: 'Edit' }).click();
@@ -116,5 +129,34 @@ describe('the 3D view', () => {
     await dialog.getByRole('button', { name: 'Close' }).click();
     expect(await p.getByRole('dialog').count()).toBe(0);
     expectNoErrors(errors);
+  });
+});
+
+describe('a big scene', () => {
+  it('keeps the object list a virtual listbox with 10,000 objects', async () => {
+    const p = b.page;
+    await p.goto(`${inject('baseUrl')}?bench`);
+    await p.waitForFunction(() => window.inbetweenBench !== undefined);
+    const ms = await p.evaluate(() => {
+      const t0 = performance.now();
+      window.inbetweenBench?.load(10000);
+      return performance.now() - t0;
+    });
+    expect(ms).toBeLessThan(30_000);
+    expect(await p.evaluate(() => (window.inbetween.getScene().objects as unknown[]).length)).toBe(10000);
+    const list = p.getByRole('listbox', { name: 'Objects' });
+    const rendered = await list.getByRole('option').count();
+    expect(rendered).toBeGreaterThan(5);
+    expect(rendered).toBeLessThan(80);
+    await expect(list.getByRole('option').first().getAttribute('aria-setsize')).resolves.toBe('10000');
+    await list.focus();
+    const t0 = Date.now();
+    await p.keyboard.press('End');
+    const last = p.getByRole('option', { name: 'Object 9999', exact: true });
+    await expect(last.getAttribute('aria-selected')).resolves.toBe('true');
+    await p.keyboard.press('ArrowUp');
+    await expect(p.getByRole('option', { name: 'Object 9998', exact: true }).getAttribute('aria-selected')).resolves.toBe('true');
+    expect(Date.now() - t0).toBeLessThan(3000);
+    expect(await list.getByRole('option').count()).toBeLessThan(80);
   });
 });

@@ -55,6 +55,7 @@ export class Editor implements EditorApi {
       change: (position, rotation) => this.dragKey(position, rotation),
       end: () => { this.gesture?.commit(); this.gesture = undefined; },
     });
+    viewport.onPick = (i) => this.selectObject(i);
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.gesture) { this.gesture.cancel(); this.gesture = undefined; }
     });

@@ -26,6 +26,8 @@ export class InstanceLayer {
   /** Per object index: which mesh (0 cube, 1 sphere, 2 cone) and which instance slot. */
   private typeOf = new Uint8Array(0);
   private slotOf = new Uint32Array(0);
+  /** Per type and slot: the object index (for picking). */
+  private objectAt: Uint32Array[] = [new Uint32Array(0), new Uint32Array(0), new Uint32Array(0)];
   private count = 0;
   private low = false;
   /** Reused each frame: only the instances in use are uploaded, without allocating a range. */
@@ -54,6 +56,8 @@ export class InstanceLayer {
       this.slotOf[i] = perType[t] as number;
       perType[t] = (perType[t] as number) + 1;
     }
+    for (let t = 0; t < 3; t++) if ((this.objectAt[t] as Uint32Array).length < (perType[t] as number)) this.objectAt[t] = new Uint32Array((perType[t] as number) * 2);
+    for (let i = 0; i < n; i++) (this.objectAt[this.typeOf[i] as number] as Uint32Array)[this.slotOf[i] as number] = i;
     const low = n > LOW_DETAIL_FROM;
     const detailChanged = low !== this.low;
     this.low = low;
@@ -97,6 +101,12 @@ export class InstanceLayer {
       mesh.instanceMatrix.updateRanges.push(range);
       mesh.instanceMatrix.needsUpdate = true;
     }
+  }
+
+  /** The object an instance stands for. */
+  objectIndex(mesh: InstancedMesh, instance: number): number {
+    const t = this.meshes.indexOf(mesh);
+    return t < 0 ? -1 : ((this.objectAt[t] as Uint32Array)[instance] ?? -1);
   }
 
   typeIndexOf(objectIndex: number): number {

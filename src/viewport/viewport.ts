@@ -1,7 +1,7 @@
 // The 3D animation window: the only module besides its helpers that talks to three.js.
 import {
   AmbientLight, BackSide, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
-  PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh,
+  PerspectiveCamera, Raycaster, Scene, Vector2, WebGLRenderer, type BufferGeometry, type InstancedMesh,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
@@ -45,6 +45,11 @@ export class Viewport {
   private dirty = true;
   private gizmoEnabled = true;
   private gizmoEvents: GizmoEvents | undefined;
+  private readonly raycaster = new Raycaster();
+  private readonly pointer = new Vector2();
+  private downAt: { x: number; y: number } | undefined;
+  /** Called with the object index when the user clicks an object in the view. */
+  onPick: ((index: number) => void) | undefined;
 
   constructor(readonly element: HTMLElement) {
     this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -99,6 +104,15 @@ export class Viewport {
     });
 
     element.tabIndex = 0;
+    const canvas = this.renderer.domElement;
+    canvas.addEventListener('pointerdown', (e) => {
+      this.downAt = e.button === 0 && !this.gizmo.axis ? { x: e.clientX, y: e.clientY } : undefined;
+    });
+    canvas.addEventListener('pointerup', (e) => {
+      const d = this.downAt;
+      this.downAt = undefined;
+      if (d && Math.hypot(e.clientX - d.x, e.clientY - d.y) < 4) this.pick(e.clientX, e.clientY);
+    });
     new ResizeObserver(() => this.resize()).observe(element);
     this.resize();
   }
@@ -180,6 +194,28 @@ export class Viewport {
     this.controls.update();
     this.requestRender();
     return true;
+  }
+
+  /** Selects the object under the pointer (a click, not a drag). */
+  private pick(clientX: number, clientY: number): void {
+    const r = this.renderer.domElement.getBoundingClientRect();
+    this.pointer.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    this.raycaster.setFromCamera(this.pointer, this.camera);
+    let best = -1;
+    let bestDistance = Infinity;
+    for (const mesh of this.instances.meshes) {
+      if (mesh.count === 0) continue;
+      // The instances move while playing, so their bounds are recomputed for each pick.
+      mesh.boundingSphere = null;
+      mesh.boundingBox = null;
+      for (const hit of this.raycaster.intersectObject(mesh, false)) {
+        if (hit.instanceId !== undefined && hit.distance < bestDistance) {
+          bestDistance = hit.distance;
+          best = this.instances.objectIndex(mesh, hit.instanceId);
+        }
+      }
+    }
+    if (best >= 0) this.onPick?.(best);
   }
 
   resize(): void {
