@@ -126,8 +126,8 @@ function editMs(count: number): { dirty: number; fullFrame: number } {
   const motion = new SceneMotion(objects);
   const out = new Float32Array(count * POSE_STRIDE);
   motion.evaluate(1, out);
-  const edits = 40;
-  const run = (fullFrame: boolean) => bestOf(3, () => {
+  const edits = 100;
+  const run = (fullFrame: boolean) => bestOf(5, () => {
     const start = process.hrtime.bigint();
     for (let e = 0; e < edits; e++) {
       const target = objects[0]!;

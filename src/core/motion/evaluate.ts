@@ -1,5 +1,8 @@
-// time → pose for one object: the per-frame hot path. No allocation, no closures; the branches are
-// on data prepared once (point segment, constant rotation, rotation mode), not on record kinds.
+// time → pose: the per-frame hot path. As in three.js' Interpolant, the work for the current
+// interval is done once when the playhead enters it: the phase (a hold, or travel on one segment)
+// and the arc-length piece are copied into a small "hot record", and each frame reads only that
+// record. A scene keeps all hot records in one array, so a frame streams through memory instead of
+// chasing each object's tables. No allocation, no closures; branches only on prepared data.
 
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
@@ -10,109 +13,169 @@ import {
 
 export type PoseArray = Float32Array | Float64Array;
 
-/** Writes x, y, z, qx, qy, qz, qw of object `m` at playhead tSec into out[o..o+6]. */
-export function evaluatePose(m: PreparedMotion, tSec: number, out: PoseArray, o: number): void {
-  const seg = m.seg;
-  // Before the first travel (t ≤ 0, the first hold, a one-key object, or NaN): at key 0.
-  if (m.keyCount < 2 || !(tSec > seg[SEG_START]!)) {
-    writeKeyPose(m, 0, out, o);
+// Hot record layout.
+const H_T0 = 0; // the record is valid for t0 ≤ t < t1
+const H_T1 = 1;
+const H_PHASE = 2; // PHASE_HOLD or PHASE_TRAVEL
+const H_SEGMENT = 3;
+const H_START = 4; // travel start (s)
+const H_V0 = 5;
+const H_HALF_ACCEL = 6;
+const H_INV_DURATION = 7;
+const H_LENGTH = 8;
+const H_S0 = 9; // the piece is valid for s0 ≤ s < s1
+const H_S1 = 10;
+const H_PIECE = 11; // sStart, 1/width, c0 … c7 (PIECE_STRIDE numbers)
+const H_CUBIC = H_PIECE + PIECE_STRIDE; // 12 coefficients
+const H_ROT_KIND = H_CUBIC + 12; // ROT_CONST, ROT_EULER or ROT_SLERP
+const H_ROT = H_ROT_KIND + 1; // hold: the pose (7); const: q (4); euler: half angles (6); slerp: q0, q1, θ, 1/sin θ
+export const HOT_STRIDE = H_ROT + 10;
+
+const PHASE_HOLD = 0;
+const PHASE_TRAVEL = 1;
+const ROT_CONST = 0;
+const ROT_EULER = 1;
+const ROT_SLERP = 2;
+
+/** Marks a hot record as empty, so the next evaluation loads it. */
+export function clearHotRecord(hot: Float64Array, h: number): void {
+  hot[h + H_T0] = Infinity;
+  hot[h + H_T1] = -Infinity;
+}
+
+/**
+ * Writes x, y, z, qx, qy, qz, qw of object `m` at playhead tSec into out[o..o+6], using (and
+ * refreshing) the hot record at hot[h..h+HOT_STRIDE).
+ */
+export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, out: PoseArray, o: number): void {
+  if (!(tSec >= hot[h + H_T0]! && tSec < hot[h + H_T1]!)) loadPhase(m, tSec, hot, h);
+  const r = h + H_ROT;
+  if (hot[h + H_PHASE] === PHASE_HOLD) {
+    out[o] = hot[r]!;
+    out[o + 1] = hot[r + 1]!;
+    out[o + 2] = hot[r + 2]!;
+    out[o + 3] = hot[r + 3]!;
+    out[o + 4] = hot[r + 4]!;
+    out[o + 5] = hot[r + 5]!;
+    out[o + 6] = hot[r + 6]!;
     return;
   }
-  const i = findSegment(m, tSec);
-  const so = i * SEG_STRIDE;
-  const tau = tSec - seg[so + SEG_START]!;
-  if (!(tau < seg[so + SEG_DURATION]!)) {
-    writeKeyPose(m, i + 1, out, o); // arrived: holding at key i + 1 (or a point segment)
-    return;
-  }
-  let s = tau * (seg[so + SEG_V0]! + seg[so + SEG_HALF_ACCEL]! * tau);
-  const length = seg[so + SEG_LENGTH]!;
+  const tau = tSec - hot[h + H_START]!;
+  let s = tau * (hot[h + H_V0]! + hot[h + H_HALF_ACCEL]! * tau);
+  const length = hot[h + H_LENGTH]!;
   if (s > length) s = length;
   else if (s < 0) s = 0;
-  const u = parameterAt(m, i, s);
-  const c = so + SEG_CUBIC;
-  out[o] = ((seg[c]! * u + seg[c + 1]!) * u + seg[c + 2]!) * u + seg[c + 3]!;
-  out[o + 1] = ((seg[c + 4]! * u + seg[c + 5]!) * u + seg[c + 6]!) * u + seg[c + 7]!;
-  out[o + 2] = ((seg[c + 8]! * u + seg[c + 9]!) * u + seg[c + 10]!) * u + seg[c + 11]!;
-  writeRotation(m, i, tau * seg[so + SEG_INV_DURATION]!, out, o + 3);
-}
-
-function writeKeyPose(m: PreparedMotion, key: number, out: PoseArray, o: number): void {
-  const p = m.keyPose, k = key * KEY_STRIDE;
-  out[o] = p[k]!;
-  out[o + 1] = p[k + 1]!;
-  out[o + 2] = p[k + 2]!;
-  out[o + 3] = p[k + 3]!;
-  out[o + 4] = p[k + 4]!;
-  out[o + 5] = p[k + 5]!;
-  out[o + 6] = p[k + 6]!;
-}
-
-/** Largest segment whose travel starts at or before t (t is past the first start). Cached, then binary search. */
-function findSegment(m: PreparedMotion, t: number): number {
-  const seg = m.seg;
-  const last = m.keyCount - 2;
-  let i = m.cachedSegment;
-  if (t >= seg[i * SEG_STRIDE + SEG_START]! && (i === last || t < seg[(i + 1) * SEG_STRIDE + SEG_START]!)) return i;
-  let lo = 0, hi = last;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (seg[mid * SEG_STRIDE + SEG_START]! <= t) lo = mid;
-    else hi = mid - 1;
-  }
-  i = lo;
-  m.cachedSegment = i;
-  return i;
-}
-
-/** u(s) on segment i: find the piece (cached, then binary search), evaluate its polynomial. */
-function parameterAt(m: PreparedMotion, i: number, s: number): number {
-  const pieces = m.pieces;
-  const first = m.pieceStart[i]!, end = m.pieceStart[i + 1]!;
-  let j = m.cachedPiece;
-  if (!(j >= first && j < end && pieces[j * PIECE_STRIDE]! <= s && (j + 1 === end || s < pieces[(j + 1) * PIECE_STRIDE]!))) {
-    let lo = first, hi = end - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (pieces[mid * PIECE_STRIDE]! <= s) lo = mid;
-      else hi = mid - 1;
-    }
-    j = lo;
-    m.cachedPiece = j;
-  }
-  const p = j * PIECE_STRIDE;
-  let sigma = (s - pieces[p]!) * pieces[p + 1]!;
+  if (!(s >= hot[h + H_S0]! && s < hot[h + H_S1]!)) loadPiece(m, s, hot, h);
+  const p = h + H_PIECE;
+  let sigma = (s - hot[p]!) * hot[p + 1]!;
   if (sigma > 1) sigma = 1;
   else if (sigma < 0) sigma = 0;
-  // Horner on the piece's degree-7 polynomial (PIECE_STRIDE = 10: sStart, 1/width, c0 … c7).
-  const u = pieces[p + 2]! + sigma * (pieces[p + 3]! + sigma * (pieces[p + 4]! + sigma * (pieces[p + 5]! +
-    sigma * (pieces[p + 6]! + sigma * (pieces[p + 7]! + sigma * (pieces[p + 8]! + sigma * pieces[p + 9]!))))));
-  return u < 0 ? 0 : u > 1 ? 1 : u;
-}
-
-/** Orientation at fraction f of segment i into out[o..o+3]. */
-function writeRotation(m: PreparedMotion, i: number, f: number, out: PoseArray, o: number): void {
-  const seg = m.seg, so = i * SEG_STRIDE, r = so + SEG_ROT;
-  if (seg[so + SEG_ROT_CONST] === 1) {
-    const k = i * KEY_STRIDE + 3;
-    out[o] = m.keyPose[k]!;
-    out[o + 1] = m.keyPose[k + 1]!;
-    out[o + 2] = m.keyPose[k + 2]!;
-    out[o + 3] = m.keyPose[k + 3]!;
+  // Horner on the piece's degree-7 polynomial u(σ).
+  let u = hot[p + 2]! + sigma * (hot[p + 3]! + sigma * (hot[p + 4]! + sigma * (hot[p + 5]! +
+    sigma * (hot[p + 6]! + sigma * (hot[p + 7]! + sigma * (hot[p + 8]! + sigma * hot[p + 9]!))))));
+  if (u < 0) u = 0;
+  else if (u > 1) u = 1;
+  const c = h + H_CUBIC;
+  out[o] = ((hot[c]! * u + hot[c + 1]!) * u + hot[c + 2]!) * u + hot[c + 3]!;
+  out[o + 1] = ((hot[c + 4]! * u + hot[c + 5]!) * u + hot[c + 6]!) * u + hot[c + 7]!;
+  out[o + 2] = ((hot[c + 8]! * u + hot[c + 9]!) * u + hot[c + 10]!) * u + hot[c + 11]!;
+  const kind = hot[h + H_ROT_KIND];
+  if (kind === ROT_CONST) {
+    out[o + 3] = hot[r]!;
+    out[o + 4] = hot[r + 1]!;
+    out[o + 5] = hot[r + 2]!;
+    out[o + 6] = hot[r + 3]!;
     return;
   }
-  if (m.rotation === 'euler') {
-    quatFromHalfAnglesXYZ(out, o, seg[r]! + f * seg[r + 3]!, seg[r + 1]! + f * seg[r + 4]!, seg[r + 2]! + f * seg[r + 5]!);
+  const f = tau * hot[h + H_INV_DURATION]!;
+  if (kind === ROT_EULER) {
+    quatFromHalfAnglesXYZ(out, o + 3, hot[r]! + f * hot[r + 3]!, hot[r + 1]! + f * hot[r + 4]!, hot[r + 2]! + f * hot[r + 5]!);
     return;
   }
-  const theta = seg[r + 8]!, invSin = seg[r + 9]!;
+  const theta = hot[r + 8]!, invSin = hot[r + 9]!;
   let w0 = 1 - f, w1 = f;
   if (invSin > 0) {
     w0 = Math.sin(w0 * theta) * invSin;
     w1 = Math.sin(w1 * theta) * invSin;
   }
-  out[o] = w0 * seg[r]! + w1 * seg[r + 4]!;
-  out[o + 1] = w0 * seg[r + 1]! + w1 * seg[r + 5]!;
-  out[o + 2] = w0 * seg[r + 2]! + w1 * seg[r + 6]!;
-  out[o + 3] = w0 * seg[r + 3]! + w1 * seg[r + 7]!;
+  out[o + 3] = w0 * hot[r]! + w1 * hot[r + 4]!;
+  out[o + 4] = w0 * hot[r + 1]! + w1 * hot[r + 5]!;
+  out[o + 5] = w0 * hot[r + 2]! + w1 * hot[r + 6]!;
+  out[o + 6] = w0 * hot[r + 3]! + w1 * hot[r + 7]!;
+}
+
+/** Finds the phase that holds tSec (binary search over segment starts) and copies it into the hot record. */
+function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number): void {
+  const seg = m.seg;
+  const segCount = m.keyCount - 1;
+  if (segCount === 0 || !(tSec >= seg[SEG_START]!)) {
+    // One key, before the first travel, or NaN (which matches no window and so always lands here).
+    loadHold(m, 0, -Infinity, segCount === 0 ? Infinity : seg[SEG_START]!, hot, h);
+    return;
+  }
+  let lo = 0, hi = segCount - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (seg[mid * SEG_STRIDE + SEG_START]! <= tSec) lo = mid;
+    else hi = mid - 1;
+  }
+  const so = lo * SEG_STRIDE;
+  const end = seg[so + SEG_START]! + seg[so + SEG_DURATION]!;
+  if (!(tSec < end)) {
+    loadHold(m, lo + 1, end, lo + 1 < segCount ? seg[so + SEG_STRIDE + SEG_START]! : Infinity, hot, h);
+    return;
+  }
+  hot[h + H_T0] = seg[so + SEG_START]!;
+  hot[h + H_T1] = end;
+  hot[h + H_PHASE] = PHASE_TRAVEL;
+  hot[h + H_SEGMENT] = lo;
+  hot[h + H_START] = seg[so + SEG_START]!;
+  hot[h + H_V0] = seg[so + SEG_V0]!;
+  hot[h + H_HALF_ACCEL] = seg[so + SEG_HALF_ACCEL]!;
+  hot[h + H_INV_DURATION] = seg[so + SEG_INV_DURATION]!;
+  hot[h + H_LENGTH] = seg[so + SEG_LENGTH]!;
+  hot[h + H_S0] = Infinity; // no piece yet
+  hot[h + H_S1] = -Infinity;
+  for (let k = 0; k < 12; k++) hot[h + H_CUBIC + k] = seg[so + SEG_CUBIC + k]!;
+  const r = h + H_ROT;
+  if (seg[so + SEG_ROT_CONST] === 1) {
+    hot[h + H_ROT_KIND] = ROT_CONST;
+    for (let k = 0; k < 4; k++) hot[r + k] = m.keyPose[lo * KEY_STRIDE + 3 + k]!;
+  } else {
+    hot[h + H_ROT_KIND] = m.rotation === 'euler' ? ROT_EULER : ROT_SLERP;
+    for (let k = 0; k < 10; k++) hot[r + k] = seg[so + SEG_ROT + k]!;
+  }
+}
+
+function loadHold(m: PreparedMotion, key: number, t0: number, t1: number, hot: Float64Array, h: number): void {
+  hot[h + H_T0] = t0;
+  hot[h + H_T1] = t1;
+  hot[h + H_PHASE] = PHASE_HOLD;
+  for (let k = 0; k < KEY_STRIDE; k++) hot[h + H_ROT + k] = m.keyPose[key * KEY_STRIDE + k]!;
+}
+
+/** Finds the piece of the current segment that holds s (binary search) and copies it in. */
+function loadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): void {
+  const pieces = m.pieces;
+  const i = hot[h + H_SEGMENT]!;
+  const first = m.pieceStart[i]!, end = m.pieceStart[i + 1]!;
+  let lo = first, hi = end - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (pieces[mid * PIECE_STRIDE]! <= s) lo = mid;
+    else hi = mid - 1;
+  }
+  const p = lo * PIECE_STRIDE;
+  hot[h + H_S0] = lo === first ? -Infinity : pieces[p]!;
+  hot[h + H_S1] = lo + 1 < end ? pieces[p + PIECE_STRIDE]! : Infinity;
+  for (let k = 0; k < PIECE_STRIDE; k++) hot[h + H_PIECE + k] = pieces[p + k]!;
+}
+
+/** One object on its own (bake, tests, single refresh): its private hot record. */
+export function evaluatePose(m: PreparedMotion, tSec: number, out: PoseArray, o: number): void {
+  if (m.hot === undefined) {
+    m.hot = new Float64Array(HOT_STRIDE);
+    clearHotRecord(m.hot, 0);
+  }
+  evaluateWithHot(m, tSec, m.hot, 0, out, o);
 }

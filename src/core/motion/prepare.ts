@@ -73,8 +73,7 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     arrivalSec,
     pathLength,
     durationSec,
-    cachedSegment: 0,
-    cachedPiece: 0,
+    hot: undefined,
   };
 }
 
@@ -148,3 +147,4 @@ function prepareRotation(object: SceneObject, keyPose: Float64Array, i: number, 
   seg[r + 9] = theta > 1e-6 ? 1 / Math.sin(theta) : 0;
   seg[so + SEG_ROT_CONST] = theta === 0 ? 1 : 0;
 }
+

@@ -35,7 +35,6 @@ export interface PreparedMotion {
   readonly arrivalSec: Float64Array;
   readonly pathLength: number;
   readonly durationSec: number;
-  /** Lookup caches: playback asks for nearby times, so the last answer is usually right again. */
-  cachedSegment: number;
-  cachedPiece: number;
+  /** This object's own hot record (motion/evaluate.ts) for single-object evaluation; made on first use. */
+  hot: Float64Array | undefined;
 }

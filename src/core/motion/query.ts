@@ -2,7 +2,11 @@
 // shape for drawing, the tangents for the handles.
 
 import { cubicPoint } from '../path/hermite.ts';
-import { KEY_STRIDE, SEG_CUBIC, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+import { PIECE_STRIDE } from '../timing/inverse-table.ts';
+import { distanceAt } from '../timing/speed-profile.ts';
+import {
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_START, SEG_STRIDE, SEG_V0, type PreparedMotion,
+} from './prepared-motion.ts';
 
 /** The moment the object reaches key `key` (before its hold). */
 export function keyArrivalSec(m: PreparedMotion, key: number): number {
@@ -42,4 +46,32 @@ export function keyTangent(m: PreparedMotion, key: number, out: Float64Array): v
   out[0] = m.tangents[3 * key]!;
   out[1] = m.tangents[3 * key + 1]!;
   out[2] = m.tangents[3 * key + 2]!;
+}
+
+/** Distance travelled along the path by time tSec (what the speed graph plots). */
+export function distanceAtSec(m: PreparedMotion, tSec: number): number {
+  let before = 0;
+  for (let i = 0; i < m.keyCount - 1; i++) {
+    const so = i * SEG_STRIDE;
+    const tau = tSec - m.seg[so + SEG_START]!;
+    if (!(tau > 0)) return before;
+    const length = m.seg[so + SEG_LENGTH]!;
+    if (tau < m.seg[so + SEG_DURATION]!) {
+      return before + Math.min(length, distanceAt(tau, m.seg[so + SEG_V0]!, m.seg[so + SEG_HALF_ACCEL]!));
+    }
+    before += length;
+  }
+  return before;
+}
+
+/** The curve parameter u on segment `segment` at distance s from its start (the prepared inverse). */
+export function parameterAtDistance(m: PreparedMotion, segment: number, s: number): number {
+  const first = m.pieceStart[segment]!, end = m.pieceStart[segment + 1]!;
+  let j = first;
+  while (j + 1 < end && m.pieces[(j + 1) * PIECE_STRIDE]! <= s) j++;
+  const p = j * PIECE_STRIDE;
+  const sigma = Math.min(1, Math.max(0, (s - m.pieces[p]!) * m.pieces[p + 1]!));
+  let u = 0;
+  for (let k = PIECE_STRIDE - 1; k >= 2; k--) u = u * sigma + m.pieces[p + k]!;
+  return Math.min(1, Math.max(0, u));
 }

@@ -3,7 +3,7 @@
 // tells), which keeps the cost of an edit independent of the number of objects.
 
 import type { SceneObject } from '../model/types.ts';
-import { evaluatePose } from './evaluate.ts';
+import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { prepareMotion } from './prepare.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
 
@@ -12,6 +12,11 @@ export const POSE_STRIDE = 7;
 
 export class SceneMotion {
   private motions: PreparedMotion[] = [];
+  /** The records the motions were prepared from, kept apart so sync compares pointers only. */
+  private sources: SceneObject[] = [];
+  /** Every object's hot record, side by side, so a frame reads memory in order. */
+  private hot = new Float64Array(0);
+  private durations = new Float64Array(0);
   private longestSec = 0;
 
   constructor(objects: readonly SceneObject[] = []) {
@@ -35,45 +40,69 @@ export class SceneMotion {
 
   /** Brings the prepared motion in line with `objects`; unchanged records keep their preparation. */
   sync(objects: readonly SceneObject[]): void {
-    const old = this.motions;
-    let byId: Map<string, PreparedMotion> | undefined;
-    const next = new Array<PreparedMotion>(objects.length);
+    if (objects.length !== this.motions.length) {
+      this.rebuild(objects);
+      return;
+    }
+    let changed = false;
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i]!;
-      let previous = old[i];
-      if (previous !== undefined && previous.source === object) {
-        next[i] = previous;
-        continue;
-      }
-      if (previous === undefined || previous.source.id !== object.id) {
-        // Objects were inserted, removed or reordered: find the old preparation by id (built once).
-        byId ??= new Map(old.map((m) => [m.source.id, m]));
-        previous = byId.get(object.id);
-        if (previous !== undefined && previous.source === object) {
-          next[i] = previous;
-          continue;
-        }
-      }
-      next[i] = prepareMotion(object, previous);
+      if (object === this.sources[i]) continue;
+      const previous = this.motions[i]!;
+      this.place(i, object, previous.source.id === object.id ? previous : undefined);
+      changed = true;
     }
-    this.motions = next;
+    if (changed) this.updateDuration();
+  }
+
+  /** Objects were inserted, removed or reordered: match old preparations by id. */
+  private rebuild(objects: readonly SceneObject[]): void {
+    const byId = new Map(this.motions.map((m) => [m.source.id, m]));
+    this.motions = new Array<PreparedMotion>(objects.length);
+    this.sources = new Array<SceneObject>(objects.length);
+    this.hot = new Float64Array(objects.length * HOT_STRIDE);
+    this.durations = new Float64Array(objects.length);
+    for (let i = 0; i < objects.length; i++) {
+      const object = objects[i]!;
+      const previous = byId.get(object.id);
+      if (previous !== undefined && previous.source === object) {
+        this.motions[i] = previous;
+        this.sources[i] = object;
+        this.durations[i] = previous.durationSec;
+        clearHotRecord(this.hot, i * HOT_STRIDE);
+      } else {
+        this.place(i, object, previous);
+      }
+    }
     this.updateDuration();
+  }
+
+  private place(i: number, object: SceneObject, previous: PreparedMotion | undefined): void {
+    const m = prepareMotion(object, previous);
+    this.motions[i] = m;
+    this.sources[i] = object;
+    this.durations[i] = m.durationSec;
+    clearHotRecord(this.hot, i * HOT_STRIDE);
   }
 
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
   evaluate(tSec: number, out: Float32Array | Float64Array): void {
-    const motions = this.motions;
-    for (let i = 0, o = 0; i < motions.length; i++, o += POSE_STRIDE) evaluatePose(motions[i]!, tSec, out, o);
+    const motions = this.motions, hot = this.hot;
+    for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
+      evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
+    }
   }
 
   /** Writes object i's pose only: the cheap refresh after an edit while the playhead stands still. */
   evaluateObject(index: number, tSec: number, out: Float32Array | Float64Array): void {
-    evaluatePose(this.motion(index), tSec, out, index * POSE_STRIDE);
+    evaluateWithHot(this.motion(index), tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE);
   }
 
   private updateDuration(): void {
+    // A flat scan of a Float64Array: a few microseconds even at 100,000 objects.
     let longest = 0;
-    for (const m of this.motions) if (m.durationSec > longest) longest = m.durationSec;
+    const d = this.durations;
+    for (let i = 0; i < d.length; i++) if (d[i]! > longest) longest = d[i]!;
     this.longestSec = longest;
   }
 }

@@ -15,7 +15,7 @@ const GL_W = [
   0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763,
 ];
 
-const MAX_DEPTH = 40;
+const MAX_DEPTH = 30;
 
 /** Fixed 8-point rule on [ua, ub]: exact to rounding for smooth |Q′| on a short interval. */
 export function gaussPanel(c: Float64Array, o: number, ua: number, ub: number): number {
@@ -41,7 +41,9 @@ export function arcLength(c: Float64Array, o: number, ua: number, ub: number, to
 
 /** A tolerance that is tiny against the segment's own size (and never zero). */
 export function quadratureTolerance(roughLength: number): number {
-  return 1e-13 * roughLength + 1e-300;
+  // The absolute floor (far below anything visible) keeps underflowing, microscopic segments from
+  // recursing forever.
+  return 1e-13 * roughLength + 1e-18;
 }
 
 /** Whole-segment length, accurate to about 1e-13 of itself. */

@@ -16,6 +16,8 @@ const NODE_SIGMA = Array.from({ length: NODES }, (_, k) => (1 - Math.cos((k * Ma
 /** Largest fit error allowed, as a fraction of the segment length (SPEC asks 1e-6 of the whole path). */
 export const FIT_TOLERANCE = 5e-7;
 const MAX_SPLIT_DEPTH = 24;
+/** World units; below this a segment gets a single linear piece (its squares would underflow). */
+const TINY_LENGTH = 1e-9;
 const INITIAL_PIECES = 1;
 
 /** Growable output for the pieces of one object's segments. */
@@ -43,9 +45,10 @@ export class PieceList {
 export function buildInverseTable(c: Float64Array, o: number, length: number, list: PieceList): number {
   const before = list.count;
   const coef = new Float64Array(NODES);
-  if (!(length > 0)) {
-    coef.fill(0);
-    list.push(0, 0, coef);
+  if (!(length > TINY_LENGTH)) {
+    // A point, or a segment far below anything visible: u = σ is exact enough and cannot hang.
+    linearFit(0, 1, coef);
+    list.push(0, length > 0 ? 1 / length : 0, coef);
     return 1;
   }
   const tolS = FIT_TOLERANCE * length;
@@ -70,7 +73,9 @@ function buildPiece(
     list.push(sA, 0, coef);
     return;
   }
-  if (depth < MAX_SPLIT_DEPTH && !fitPiece(c, o, ua, ub, width, tolS, coef)) {
+  // A piece shorter than the tolerance needs no fit: even a straight line is within it.
+  const needsSplit = width > tolS ? !fitPiece(c, o, ua, ub, width, tolS, coef) : (linearFit(ua, ub, coef), false);
+  if (depth < MAX_SPLIT_DEPTH && needsSplit) {
     const um = (ua + ub) / 2;
     const wLeft = Math.min(width, arcLength(c, o, ua, um, qTol));
     buildPiece(c, o, ua, um, sA, wLeft, tolS, qTol, depth + 1, coef, list);
@@ -109,6 +114,12 @@ function fitPiece(c: Float64Array, o: number, ua: number, ub: number, width: num
     if (Math.abs(sFit - sigma * width) > tolS) return false;
   }
   return true;
+}
+
+function linearFit(ua: number, ub: number, coef: Float64Array): void {
+  coef.fill(0);
+  coef[0] = ua;
+  coef[1] = ub - ua;
 }
 
 /** Power-basis coefficients of the polynomial through (x_k, y_k): Newton divided differences, then Horner. */
