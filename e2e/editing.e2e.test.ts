@@ -85,7 +85,9 @@ describe('the editor', () => {
 
   it('takes good values on Enter or blur and refuses bad ones with a message', async () => {
     const p = b.page;
+    const before = await viewPixels(p);
     await typeValue(p, 'Position X', '7.5');
+    expect(changedPixels(before, await viewPixels(p))).toBeGreaterThan(0); // the key and path moved
     await typeValue(p, 'Position Y', '-2');
     await field(p, 'Position Z').fill('3');
     await field(p, 'Rotation Y').focus(); // blur commits Position Z

@@ -248,6 +248,8 @@ export class Editor implements EditorApi {
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
     const objects = doc.objects;
     const structural = !previous || isStructural(previous.objects, objects);
+    const changed: number[] = [];
+    if (previous && !structural) for (let i = 0; i < objects.length; i++) if (objects[i] !== previous.objects[i]) changed.push(i);
     this.motion.sync(objects);
     if (this.poses.length < objects.length * POSE_STRIDE) this.poses = new Float32Array(Math.max(64, objects.length * 2) * POSE_STRIDE);
     // Keep the selection on the same object; if it went away, on its neighbour in the list.
@@ -257,7 +259,7 @@ export class Editor implements EditorApi {
     this.selIndex = o ? index : -1;
     this.selectedId = o?.id;
     this.key = o ? Math.min(this.key, o.keyframes.length - 1) : 0;
-    this.viewport.setScene(objects, this.motion, structural);
+    this.viewport.setScene(objects, this.motion, structural, changed);
     this.viewport.setSelection(objects, this.selIndex, this.key);
     if (this.player.timeSec > this.motion.durationSec) this.player.seek(this.motion.durationSec);
     this.refreshPoses();

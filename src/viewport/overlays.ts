@@ -40,6 +40,9 @@ export class OverlayLayer {
   readonly tangents: LineSegments;
   private pathStart = new Uint32Array(0); // first index-buffer entry of object i's path
   private pathCount = new Uint32Array(0);
+  private pointStart = new Uint32Array(0); // first point of object i's path in the position buffer
+  private pointCount = new Uint32Array(0);
+  private samples = 0;
   private readonly tangent = new Float64Array(3);
 
   constructor() {
@@ -98,18 +101,24 @@ export class OverlayLayer {
     if (this.pathStart.length < n) {
       this.pathStart = new Uint32Array(n * 2);
       this.pathCount = new Uint32Array(n * 2);
+      this.pointStart = new Uint32Array(n * 2);
+      this.pointCount = new Uint32Array(n * 2);
     }
+    this.samples = s;
     const idx = index.array as Uint32Array;
     let p = 0;
     let e = 0;
     for (let i = 0; i < n; i++) {
       const m = motion.motion(i);
       this.pathStart[i] = e;
+      this.pointStart[i] = p;
       if (segmentCount(m) === 0) {
         this.pathCount[i] = 0;
+        this.pointCount[i] = 0;
         continue;
       }
       const written = samplePath(m, s, pos, p * 3);
+      this.pointCount[i] = written;
       for (let k = 0; k < written - 1; k++) {
         idx[e++] = p + k;
         idx[e++] = p + k + 1;
@@ -117,12 +126,37 @@ export class OverlayLayer {
       this.pathCount[i] = e - (this.pathStart[i] as number);
       p += written;
     }
-    (geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
+    const positions = geometry.getAttribute('position') as BufferAttribute;
+    positions.clearUpdateRanges(); // the whole buffer goes up, not only the last edit's ranges
+    positions.needsUpdate = true;
     index.needsUpdate = true;
     geometry.setDrawRange(0, e);
     const sel = this.selectedPath.geometry;
     sel.setAttribute('position', geometry.getAttribute('position'));
     sel.setIndex(index);
+  }
+
+  /**
+   * Re-samples only the paths of the objects that changed, in place, when their number of keys
+   * did not change (an edit of a key's values); returns false when a full rebuild is needed.
+   */
+  updatePaths(motion: SceneMotion, changed: readonly number[]): boolean {
+    if (changed.length > 64 || motion.count > this.pointStart.length) return false;
+    for (const i of changed) {
+      const segs = segmentCount(motion.motion(i));
+      if ((segs > 0 ? segs * this.samples + 1 : 0) !== this.pointCount[i]) return false;
+    }
+    const attr = this.paths.geometry.getAttribute('position') as BufferAttribute;
+    const pos = attr.array as Float32Array;
+    for (const i of changed) {
+      const count = this.pointCount[i] as number;
+      if (count === 0) continue;
+      const start = this.pointStart[i] as number;
+      samplePath(motion.motion(i), this.samples, pos, start * 3);
+      attr.addUpdateRange(start * 3, count * 3);
+    }
+    attr.needsUpdate = true;
+    return true;
   }
 
   /** The selected object's path in the highlight colour (a range of the shared buffers). */

@@ -132,11 +132,14 @@ export class Viewport {
     this.placeGizmo();
   }
 
-  /** After the document changed: re-lays out instances and re-samples the overlays. */
-  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean): void {
+  /**
+   * After the document changed: re-lays out instances and re-samples the overlays. `changed`
+   * lists the objects whose records changed when nothing was added, removed or retyped.
+   */
+  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = []): void {
     this.motion = motion;
     if (structural) this.instances.layout(objects);
-    this.overlays.rebuildPaths(motion);
+    if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
     this.refreshSelection(objects);
   }
 
