@@ -28,6 +28,9 @@ export interface EditorHooks {
 }
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
+// The frame loop's change notices, made once (no allocation per frame).
+const TIME_ONLY: Changes = Object.freeze({ time: true });
+const TIME_AND_PLAYER: Changes = Object.freeze({ time: true, player: true });
 
 export class Editor implements EditorApi {
   readonly store: DocumentStore;
@@ -234,8 +237,9 @@ export class Editor implements EditorApi {
       this.player.tick(dt);
       this.motion.evaluate(this.player.timeSec, this.poses);
       this.viewport.setPoses(this.poses);
-      if (this.player.state !== wasPlaying) this.viewport.setGizmoEnabled(true);
-      this.emit({ time: true, player: this.player.state !== wasPlaying });
+      const ended = this.player.state !== wasPlaying;
+      if (ended) this.viewport.setGizmoEnabled(true);
+      this.emit(ended ? TIME_AND_PLAYER : TIME_ONLY);
     }
     this.viewport.frame();
   }

@@ -19,22 +19,31 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
 
   let tickDoc: unknown;
   let tickSel = '';
+  let shownTime = NaN;
+  let shownDuration = NaN;
   const refresh = (c: { doc?: boolean; selection?: boolean }) => {
     const d = api.durationSec;
-    time.textContent = formatSeconds(api.timeSec);
-    duration.textContent = formatSeconds(d);
-    if (document.activeElement !== scrubber || api.playState.startsWith('playing')) {
-      scrubber.value = String(d > 0 ? Math.round((Math.min(api.timeSec, d) / d) * STEPS) : 0);
+    const t = api.timeSec;
+    const playing = api.playState === 'playing' || api.playState === 'playing-backward';
+    // Text changes only when what it shows changes (centiseconds), so playback makes few strings.
+    if (Math.round(t * 100) !== Math.round(shownTime * 100)) time.textContent = formatSeconds(t);
+    if (d !== shownDuration) duration.textContent = formatSeconds(d);
+    shownTime = t;
+    shownDuration = d;
+    if (document.activeElement !== scrubber || playing) {
+      scrubber.valueAsNumber = d > 0 ? Math.round((Math.min(t, d) / d) * STEPS) : 0;
     }
-    scrubber.setAttribute('aria-valuetext', `${formatSeconds(api.timeSec)} of ${formatSeconds(d)}`);
-    state.textContent = api.playState;
+    // For screen readers: not sixty times a second while playing.
+    if (!playing) scrubber.setAttribute('aria-valuetext', `${formatSeconds(t)} of ${formatSeconds(d)}`);
+    if (state.textContent !== api.playState) state.textContent = api.playState;
+    if (!c.doc && !c.selection) return;
     const sel = `${api.selectedIndex}:${api.currentKey}`;
-    if ((c.doc || c.selection) && (tickDoc !== api.doc || tickSel !== sel)) {
+    if (tickDoc !== api.doc || tickSel !== sel) {
       tickDoc = api.doc;
       tickSel = sel;
-      ticks.replaceChildren(...api.keyTimes().map((t, i) => {
+      ticks.replaceChildren(...api.keyTimes().map((kt, i) => {
         const tick = h('span', { class: `tick${i === api.currentKey ? ' current' : ''}` });
-        tick.style.left = `${d > 0 ? (t / d) * 100 : 0}%`;
+        tick.style.left = `${d > 0 ? (kt / d) * 100 : 0}%`;
         return tick;
       }));
     }
