@@ -72,16 +72,16 @@ describe('motion properties', () => {
   it('passes each key with the speed set on it', () => {
     fc.assert(fc.property(objectArb(2, 6), (object) => {
       const m = prepareMotion(object);
-      const h = 1e-5;
       for (let i = 0; i < m.keyCount - 1; i++) {
         const so = i * SEG_STRIDE;
         const start = m.seg[so]!, duration = m.seg[so + 1]!;
         if (duration < 1e-2) continue;
+        const h = duration * 1e-6;
         // One-sided differences inside the segment, at its start and end.
         const v0 = (distanceAtSec(m, start + 2 * h) - distanceAtSec(m, start + h)) / h;
         const v1 = (distanceAtSec(m, start + duration - h) - distanceAtSec(m, start + duration - 2 * h)) / h;
-        expect(v0).toBeCloseTo(object.keyframes[i]!.speed, 2);
-        expect(v1).toBeCloseTo(object.keyframes[i + 1]!.speed, 2);
+        expect(Math.abs(v0 - object.keyframes[i]!.speed)).toBeLessThan(1e-3);
+        expect(Math.abs(v1 - object.keyframes[i + 1]!.speed)).toBeLessThan(1e-3);
       }
     }), { numRuns: 200 });
   });

@@ -1,0 +1,74 @@
+import { describe, expect, it } from 'vitest';
+import { key, makeObject } from '../../../test-support/arbitraries.ts';
+import type { SceneObject } from '../model/types.ts';
+import { POSE_STRIDE, SceneMotion, prepareMotion } from './index.ts';
+import { SEG_STRIDE } from './prepared-motion.ts';
+
+const objects = (): SceneObject[] => [
+  makeObject([key([0, 0, 0]), key([10, 0, 0]), key([10, 0, 10]), key([0, 5, 10])], 'catmull-rom', 'euler', 'a'),
+  makeObject([key([0, 0, 0], { speed: 4 }), key([0, 20, 0], { speed: 4 })], 'linear', 'quaternion', 'b'),
+];
+
+describe('SceneMotion', () => {
+  it('lasts as long as its longest object and evaluates every object', () => {
+    const scene = new SceneMotion(objects());
+    expect(scene.count).toBe(2);
+    expect(scene.durationSec).toBeCloseTo(Math.max(scene.motion(0).durationSec, 5), 12);
+    const out = new Float32Array(2 * POSE_STRIDE);
+    scene.evaluate(1e9, out);
+    expect(Array.from(out.slice(0, 3))).toEqual([0, 5, 10]);
+    expect(Array.from(out.slice(POSE_STRIDE, POSE_STRIDE + 3))).toEqual([0, 20, 0]);
+  });
+
+  it('re-prepares only what changed, and gives what a fresh preparation gives', () => {
+    const list = objects();
+    const scene = new SceneMotion(list);
+    const untouched = scene.motion(1);
+    const edited = { ...list[0]!, keyframes: list[0]!.keyframes.map((k, i) => (i === 3 ? { ...k, position: [1, 6, 11] as const } : k)) };
+    const next = [edited, list[1]!];
+    scene.sync(next);
+    expect(scene.motion(1)).toBe(untouched);
+    const fresh = prepareMotion(edited);
+    expect(Array.from(scene.motion(0).pieces)).toEqual(Array.from(fresh.pieces));
+    expect(Array.from(scene.motion(0).seg)).toEqual(Array.from(fresh.seg));
+    // The segment far from the moved key kept its arc-length table (catmull-rom is local).
+    expect(scene.motion(0).seg[0 * SEG_STRIDE + 5]).toBe(prepareMotion(list[0]!).seg[5]);
+  });
+
+  it('follows inserts, deletes and reorders by id, and playback picks up edits at once', () => {
+    const list = objects();
+    const scene = new SceneMotion(list);
+    const out = new Float32Array(3 * POSE_STRIDE);
+    scene.evaluate(1, out);
+    const c = makeObject([key([7, 7, 7])], 'linear', 'euler', 'c');
+    scene.sync([list[1]!, c, list[0]!]);
+    expect(scene.count).toBe(3);
+    scene.evaluate(1, out);
+    expect(out[1]).toBeCloseTo(4, 5); // b moved 4 units up in 1 s
+    expect(Array.from(out.slice(POSE_STRIDE, POSE_STRIDE + 3))).toEqual([7, 7, 7]);
+    scene.sync([c]);
+    scene.evaluate(1, out);
+    expect(Array.from(out.slice(0, 3))).toEqual([7, 7, 7]);
+  });
+
+  it('evaluateObject writes the same pose as evaluate, for that object only', () => {
+    const scene = new SceneMotion(objects());
+    const a = new Float32Array(2 * POSE_STRIDE), b = new Float32Array(2 * POSE_STRIDE).fill(-1);
+    for (const t of [0, 0.7, 2.2, 3.9, 50]) {
+      scene.evaluate(t, a);
+      scene.evaluateObject(0, t, b);
+      expect(Array.from(b.slice(0, POSE_STRIDE))).toEqual(Array.from(a.slice(0, POSE_STRIDE)));
+    }
+    expect(b[POSE_STRIDE]).toBe(-1);
+  });
+
+  it('plays backward as well as forward (hot records reload in both directions)', () => {
+    const scene = new SceneMotion(objects());
+    const fwd: number[] = [], back: number[] = [];
+    const out = new Float64Array(2 * POSE_STRIDE);
+    const steps = 200, d = scene.durationSec;
+    for (let k = 0; k <= steps; k++) (scene.evaluate((d * k) / steps, out), fwd.push(out[0]!, out[2]!, out[3]!));
+    for (let k = steps; k >= 0; k--) (scene.evaluate((d * k) / steps, out), back.unshift(out[0]!, out[2]!, out[3]!));
+    expect(back).toEqual(fwd);
+  });
+});
