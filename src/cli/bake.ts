@@ -1,0 +1,123 @@
+// `inbetween bake FILE [--fps N] [--format csv|json]` (SPEC §3): samples every object at
+// t = f / fps for f = 0 … ceil(duration · fps), in file order, poses from the engine in double
+// precision.
+import { POSE_STRIDE, SceneMotion } from '../core/motion/index.ts';
+import { parseScene } from '../core/model/validate.ts';
+import type { SceneDocument } from '../core/model/types.ts';
+import type { ValidateIo } from './validate.ts';
+
+export interface BakeIo extends ValidateIo {
+  /** Raw output, written in chunks (a bake can be large). */
+  write(chunk: string): void;
+}
+
+export const BAKE_USAGE = 'usage: inbetween bake FILE [--fps N] [--format csv|json]';
+const CSV_HEADER = 'frame,time,object,x,y,z,qx,qy,qz,qw';
+const CHUNK_CHARS = 1 << 20;
+
+interface BakeOptions { file: string; fps: number | undefined; format: 'csv' | 'json' }
+
+function parseArgs(args: readonly string[]): BakeOptions | string {
+  let file: string | undefined;
+  let fps: number | undefined;
+  let format: 'csv' | 'json' = 'csv';
+  for (let i = 0; i < args.length; i++) {
+    const arg = args[i]!;
+    const [name, inline] = arg.startsWith('--') && arg.includes('=') ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)] : [arg, undefined];
+    const value = (): string | undefined => inline ?? args[++i];
+    if (name === '--fps') {
+      const text = value();
+      const n = Number(text);
+      if (text === undefined || text.trim() === '' || !Number.isFinite(n) || n < 1 || n > 240) {
+        return `--fps: must be a number from 1 to 240 (got ${text === undefined ? 'nothing' : JSON.stringify(text)})`;
+      }
+      fps = n;
+    } else if (name === '--format') {
+      const text = value();
+      if (text !== 'csv' && text !== 'json') return `--format: must be csv or json (got ${text === undefined ? 'nothing' : JSON.stringify(text)})`;
+      format = text;
+    } else if (name.startsWith('-')) {
+      return `unknown option ${name}`;
+    } else if (file === undefined) {
+      file = arg;
+    } else {
+      return `one file at a time (got ${JSON.stringify(file)} and ${JSON.stringify(arg)})`;
+    }
+  }
+  return file === undefined ? 'no file given' : { file, fps, format };
+}
+
+/** Shortest text that reads back as the same double; −0 as 0. */
+const num = (v: number): string => (v === 0 ? '0' : String(v));
+
+export function runBake(args: readonly string[], io: BakeIo): number {
+  if (args.includes('--help') || args.includes('-h')) {
+    io.stdout(BAKE_USAGE);
+    return 0;
+  }
+  const options = parseArgs(args);
+  if (typeof options === 'string') {
+    io.stderr(`inbetween bake: ${options}`);
+    io.stderr(BAKE_USAGE);
+    return 1;
+  }
+  let text: string;
+  try {
+    text = io.readFile(options.file);
+  } catch (e) {
+    io.stderr(`${options.file}: cannot read the file: ${(e as { code?: string }).code === 'ENOENT' ? 'no such file' : String((e as Error).message ?? e)}`);
+    return 1;
+  }
+  const result = parseScene(text);
+  if (!result.ok) {
+    for (const error of result.errors) io.stderr(String(error));
+    io.stderr(`${options.file}: invalid (${result.errors.length} error${result.errors.length === 1 ? '' : 's'}), nothing baked`);
+    return 1;
+  }
+  bake(result.scene, options.fps ?? result.scene.fps, options.format, io);
+  return 0;
+}
+
+export function bakeFrameCount(durationSec: number, fps: number): number {
+  return Math.ceil(durationSec * fps - 1e-9) + 1;
+}
+
+function bake(scene: SceneDocument, fps: number, format: 'csv' | 'json', io: BakeIo): void {
+  const motion = new SceneMotion(scene.objects);
+  const ids = scene.objects.map((o) => o.id);
+  const pose = new Float64Array(ids.length * POSE_STRIDE);
+  const frames = bakeFrameCount(motion.durationSec, fps);
+  let buffer = format === 'csv'
+    ? `${CSV_HEADER}\n`
+    : `{"fps":${num(fps)},"duration":${num(motion.durationSec)},"frameCount":${frames},"objects":${JSON.stringify(ids)},"frames":[`;
+  for (let f = 0; f < frames; f++) {
+    const t = f / fps;
+    motion.evaluate(t, pose);
+    if (format === 'csv') {
+      for (let i = 0; i < ids.length; i++) {
+        const o = i * POSE_STRIDE;
+        buffer += `${f},${num(t)},${csvField(ids[i]!)}`;
+        for (let k = 0; k < POSE_STRIDE; k++) buffer += `,${num(pose[o + k]!)}`;
+        buffer += '\n';
+      }
+    } else {
+      const poses = ids.map((id, i) => {
+        const o = i * POSE_STRIDE;
+        const p = Array.from(pose.subarray(o, o + POSE_STRIDE), num);
+        return `{"object":${JSON.stringify(id)},"position":[${p.slice(0, 3).join(',')}],"quaternion":[${p.slice(3).join(',')}]}`;
+      });
+      buffer += `${f === 0 ? '' : ','}{"frame":${f},"time":${num(t)},"poses":[${poses.join(',')}]}`;
+    }
+    if (buffer.length > CHUNK_CHARS) {
+      io.write(buffer);
+      buffer = '';
+    }
+  }
+  if (format === 'json') buffer += ']}\n';
+  io.write(buffer);
+}
+
+/** RFC 4180 quoting for ids that contain a comma, quote or line break. */
+function csvField(text: string): string {
+  return /[",\r\n]/.test(text) ? `"${text.replaceAll('"', '""')}"` : text;
+}
