@@ -6,7 +6,10 @@ import { distanceAtSec, evaluatePose, keyArrivalSec, parameterAtDistance, prepar
 import { SEG_CUBIC, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
 const pose = new Float64Array(7);
-const at = (m: PreparedMotion, t: number) => (evaluatePose(m, t, pose, 0), Array.from(pose));
+function at(m: PreparedMotion, t: number): number[] {
+  evaluatePose(m, t, pose, 0);
+  return Array.from(pose);
+}
 
 /** Q′(u) or Q″(u) of segment i from the prepared cubic. */
 function derivative(m: PreparedMotion, i: number, u: number, order: 1 | 2): number[] {

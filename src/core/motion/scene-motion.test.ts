@@ -67,8 +67,14 @@ describe('SceneMotion', () => {
     const fwd: number[] = [], back: number[] = [];
     const out = new Float64Array(2 * POSE_STRIDE);
     const steps = 200, d = scene.durationSec;
-    for (let k = 0; k <= steps; k++) (scene.evaluate((d * k) / steps, out), fwd.push(out[0]!, out[2]!, out[3]!));
-    for (let k = steps; k >= 0; k--) (scene.evaluate((d * k) / steps, out), back.unshift(out[0]!, out[2]!, out[3]!));
+    for (let k = 0; k <= steps; k++) {
+      scene.evaluate((d * k) / steps, out);
+      fwd.push(out[0]!, out[2]!, out[3]!);
+    }
+    for (let k = steps; k >= 0; k--) {
+      scene.evaluate((d * k) / steps, out);
+      back.unshift(out[0]!, out[2]!, out[3]!);
+    }
     expect(back).toEqual(fwd);
   });
 });
