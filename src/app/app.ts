@@ -63,7 +63,9 @@ export function startApp(): Editor {
   };
 
   document.addEventListener('keydown', (e) => {
-    if (e.defaultPrevented || isTyping(e.target) || document.querySelector('dialog[open]')) return;
+    if (e.defaultPrevented || document.querySelector('dialog[open]')) return;
+    // F1 (the manual) works everywhere; every other shortcut waits until the user is not typing.
+    if (isTyping(e.target) && e.key !== 'F1') return;
     // Space and Enter on a focused button press that button; sliders, radios and checkboxes keep
     // their own keys.
     if ((e.key === ' ' || e.key === 'Enter') && e.target instanceof HTMLButtonElement) return;

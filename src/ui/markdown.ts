@@ -16,8 +16,14 @@ export function renderMarkdown(source: string): DocumentFragment {
     } else if (/^\s*[-*]\s+/.test(line)) {
       const ul = h('ul');
       while (i < lines.length && /^\s*[-*]\s+/.test(lines[i] as string)) {
-        ul.append(inline(h('li'), (lines[i] as string).replace(/^\s*[-*]\s+/, '')));
+        let text = (lines[i] as string).replace(/^\s*[-*]\s+/, '');
         i++;
+        // Indented lines continue the item.
+        while (i < lines.length && /^\s+\S/.test(lines[i] as string) && !/^\s*[-*]\s+/.test(lines[i] as string)) {
+          text += ` ${(lines[i] as string).trim()}`;
+          i++;
+        }
+        ul.append(inline(h('li'), text));
       }
       out.append(ul);
     } else if (line.startsWith('|')) {

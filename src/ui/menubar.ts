@@ -43,7 +43,7 @@ export function createMenubar(root: HTMLElement, api: EditorApi): void {
         menu.append(menuItem(command(entry)));
       } else {
         const sub = h('button', { class: 'menu-item submenu', role: 'menuitem', 'aria-haspopup': 'menu', type: 'button', tabindex: -1 },
-          h('span', { class: 'menu-label' }, entry.label), h('span', { class: 'menu-key' }, '▸'));
+          h('span', { class: 'menu-check' }), h('span', { class: 'menu-label' }, entry.label), h('span', { class: 'menu-key' }, '▸'));
         const wrap = h('div', { class: 'submenu-wrap' }, sub);
         const child = buildMenu(entry.items, entry.label);
         child.classList.add('sub');

@@ -39,6 +39,7 @@ export class Viewport {
   private readonly gizmoTarget = new Object3D();
   private motion: SceneMotion | undefined;
   private objects: readonly SceneObject[] = [];
+  private poses: Float32Array = new Float32Array(0);
   private selected = -1;
   private currentKey = 0;
   private show: ShowKeyframes = 'active';
@@ -162,14 +163,21 @@ export class Viewport {
 
   /** Every frame while playing (or after an edit): poses into instances; no allocation. */
   setPoses(poses: Float32Array): void {
+    this.poses = poses;
     this.instances.writePoses(poses);
+    this.placeSelection();
+    this.dirty = true;
+  }
+
+  /** The outline follows the selected object's pose. */
+  private placeSelection(): void {
+    const poses = this.poses;
     const i = this.selected;
-    if (this.selection.visible && i >= 0) {
+    if (this.selection.visible && i >= 0 && (i + 1) * POSE_STRIDE <= poses.length) {
       const o = i * POSE_STRIDE;
       this.selection.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
       this.selection.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
     }
-    this.dirty = true;
   }
 
   requestRender(): void {
@@ -237,6 +245,7 @@ export class Viewport {
     const ok = i >= 0 && i < objects.length;
     this.selection.visible = ok;
     if (ok) this.selection.geometry = this.selectionGeometries[this.instances.typeIndexOf(i)] as BufferGeometry;
+    this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
     if (this.motion) this.overlays.rebuildKeys(this.motion, this.show, ok ? i : -1, this.currentKey);
     this.placeGizmo();
