@@ -7,11 +7,13 @@
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import {
-  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_INV_DURATION, SEG_LENGTH, SEG_ROT, SEG_ROT_CONST,
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_INV_DURATION, SEG_LENGTH, SEG_ROT_CONST,
   SEG_START, SEG_STRIDE, SEG_V0, type PreparedMotion,
 } from './prepared-motion.ts';
 
 export type PoseArray = Float32Array | Float64Array;
+
+const HALF_DEG_TO_RAD = Math.PI / 360;
 
 // Hot record layout.
 const H_T0 = 0; // the record is valid for t0 ≤ t < t1
@@ -138,12 +140,32 @@ function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number
   hot[h + H_S1] = -Infinity;
   for (let k = 0; k < 12; k++) hot[h + H_CUBIC + k] = seg[so + SEG_CUBIC + k]!;
   const r = h + H_ROT;
+  const q0 = lo * KEY_STRIDE + 3, q1 = q0 + KEY_STRIDE;
   if (seg[so + SEG_ROT_CONST] === 1) {
     hot[h + H_ROT_KIND] = ROT_CONST;
-    for (let k = 0; k < 4; k++) hot[r + k] = m.keyPose[lo * KEY_STRIDE + 3 + k]!;
+    for (let k = 0; k < 4; k++) hot[r + k] = m.keyPose[q0 + k]!;
+  } else if (m.rotation === 'euler') {
+    // Half angles in radians, linear in the fraction f of the segment.
+    hot[h + H_ROT_KIND] = ROT_EULER;
+    const r0 = m.source.keyframes[lo]!.rotation, r1 = m.source.keyframes[lo + 1]!.rotation;
+    for (let a = 0; a < 3; a++) {
+      hot[r + a] = r0[a]! * HALF_DEG_TO_RAD;
+      hot[r + 3 + a] = (r1[a]! - r0[a]!) * HALF_DEG_TO_RAD;
+    }
   } else {
-    hot[h + H_ROT_KIND] = m.rotation === 'euler' ? ROT_EULER : ROT_SLERP;
-    for (let k = 0; k < 10; k++) hot[r + k] = seg[so + SEG_ROT + k]!;
+    // Slerp along the shorter arc: q1 on q0's side of the sphere.
+    hot[h + H_ROT_KIND] = ROT_SLERP;
+    const p = m.keyPose;
+    const dot = p[q0]! * p[q1]! + p[q0 + 1]! * p[q1 + 1]! + p[q0 + 2]! * p[q1 + 2]! + p[q0 + 3]! * p[q1 + 3]!;
+    const sign = dot < 0 ? -1 : 1;
+    for (let k = 0; k < 4; k++) {
+      hot[r + k] = p[q0 + k]!;
+      hot[r + 4 + k] = sign * p[q1 + k]!;
+    }
+    const theta = Math.acos(Math.min(1, Math.abs(dot)));
+    hot[r + 8] = theta;
+    // Below ~1e-6 rad sin θ loses its digits; the plain lerp is exact to double precision there.
+    hot[r + 9] = theta > 1e-6 ? 1 / Math.sin(theta) : 0;
   }
 }
 

@@ -7,14 +7,12 @@ import { quatDot, quatFromEulerXYZDeg } from '../math/quat.ts';
 import { computeTangents } from '../path/tangents.ts';
 import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/hermite.ts';
 import { segmentLength } from '../timing/arc-length.ts';
-import { PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
+import { FIT_TOLERANCE, PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
 import { halfAcceleration, segmentDurationSec } from '../timing/speed-profile.ts';
 import {
-  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_INV_DURATION, SEG_LENGTH, SEG_ROT, SEG_ROT_CONST,
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_INV_DURATION, SEG_LENGTH, SEG_ROT_CONST,
   SEG_START, SEG_STRIDE, SEG_V0, type PreparedMotion,
 } from './prepared-motion.ts';
-
-const HALF_DEG_TO_RAD = Math.PI / 360;
 
 /**
  * Prepares one object for playback. `previous`, when given, is the same object's last preparation:
@@ -41,25 +39,34 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
 
   const straight = n < 3 || object.interpolation.path === 'linear';
   const seg = new Float64Array(SEG_STRIDE * segCount);
-  const pieceStart = new Int32Array(segCount + 1);
-  const list = new PieceList();
+  const reuseFrom = new Int32Array(segCount).fill(-1);
   let pathLength = 0;
   for (let i = 0; i < segCount; i++) {
     const so = i * SEG_STRIDE;
     if (straight) linearCoefficients(positions, 3 * i, seg, so + SEG_CUBIC);
     else hermiteCoefficients(positions, 3 * i, tangents, 3 * i, seg, so + SEG_CUBIC);
-    pieceStart[i] = list.count;
-    if (previous === undefined || !reusePieces(previous, i, seg, so, list)) {
-      seg[so + SEG_LENGTH] = segmentLength(seg, so + SEG_CUBIC);
-      buildInverseTable(seg, so + SEG_CUBIC, seg[so + SEG_LENGTH]!, list);
-    }
+    const j = previous === undefined ? -1 : findSameCubic(previous, i, seg, so);
+    reuseFrom[i] = j;
+    seg[so + SEG_LENGTH] = j >= 0 ? previous!.seg[j * SEG_STRIDE + SEG_LENGTH]! : segmentLength(seg, so + SEG_CUBIC);
     pathLength += seg[so + SEG_LENGTH]!;
+  }
+  // The contract is 1e-6 of the object's path length; fit to half of it. An old table is kept
+  // while it still meets the contract for the new length.
+  const fitTolerance = FIT_TOLERANCE * pathLength;
+  const reusable = previous !== undefined && previous.fitTolerance <= 2 * fitTolerance;
+  const pieceStart = new Int32Array(segCount + 1);
+  const list = new PieceList();
+  for (let i = 0; i < segCount; i++) {
+    const so = i * SEG_STRIDE;
+    pieceStart[i] = list.count;
+    if (reusable && reuseFrom[i]! >= 0) copyPieces(previous, reuseFrom[i]!, list);
+    else buildInverseTable(seg, so + SEG_CUBIC, seg[so + SEG_LENGTH]!, fitTolerance, list);
   }
   pieceStart[segCount] = list.count;
 
   const arrivalSec = new Float64Array(n);
   const durationSec = layOutTiming(object, seg, arrivalSec);
-  for (let i = 0; i < segCount; i++) prepareRotation(object, keyPose, i, seg, i * SEG_STRIDE);
+  for (let i = 0; i < segCount; i++) markConstantRotation(object, keyPose, i, seg, i * SEG_STRIDE);
 
   return {
     source: object,
@@ -72,33 +79,31 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     pieceStart,
     arrivalSec,
     pathLength,
+    fitTolerance,
     durationSec,
     hot: undefined,
   };
 }
 
-/**
- * Copies segment i's pieces from `previous` when one of its segments near i (same index, or one
- * off after a key was inserted or deleted) has bit-for-bit the same cubic.
- */
-function reusePieces(previous: PreparedMotion, i: number, seg: Float64Array, so: number, list: PieceList): boolean {
+/** Index of a segment of `previous` near i (same index, or one off after an insert or delete) with the same cubic, or −1. */
+function findSameCubic(previous: PreparedMotion, i: number, seg: Float64Array, so: number): number {
   for (let j = i - 1; j <= i + 1; j++) {
-    if (j >= 0 && j < previous.keyCount - 1 && sameCubic(previous.seg, j * SEG_STRIDE, seg, so)) {
-      const first = previous.pieceStart[j]!, end = previous.pieceStart[j + 1]!;
-      for (let p = first; p < end; p++) {
-        const o = p * PIECE_STRIDE;
-        list.push(previous.pieces[o]!, previous.pieces[o + 1]!, previous.pieces.subarray(o + 2, o + PIECE_STRIDE));
-      }
-      seg[so + SEG_LENGTH] = previous.seg[j * SEG_STRIDE + SEG_LENGTH]!;
-      return true;
-    }
+    if (j >= 0 && j < previous.keyCount - 1 && sameCubic(previous.seg, j * SEG_STRIDE, seg, so)) return j;
   }
-  return false;
+  return -1;
 }
 
 function sameCubic(a: Float64Array, ao: number, b: Float64Array, bo: number): boolean {
   for (let k = 0; k < CUBIC_STRIDE; k++) if (a[ao + SEG_CUBIC + k] !== b[bo + SEG_CUBIC + k]) return false;
   return true;
+}
+
+function copyPieces(previous: PreparedMotion, j: number, list: PieceList): void {
+  const first = previous.pieceStart[j]!, end = previous.pieceStart[j + 1]!;
+  for (let p = first; p < end; p++) {
+    const o = p * PIECE_STRIDE;
+    list.push(previous.pieces[o]!, previous.pieces[o + 1]!, previous.pieces.subarray(o + 2, o + PIECE_STRIDE));
+  }
 }
 
 /** Hold h_0, segment 0, hold h_1, …, hold h_{n−1}: start times, durations, speeds. Returns the duration. */
@@ -122,29 +127,11 @@ function layOutTiming(object: SceneObject, seg: Float64Array, arrivalSec: Float6
   return t;
 }
 
-/** Euler: half angles linear in f. Quaternion: slerp data along the shorter arc. */
-function prepareRotation(object: SceneObject, keyPose: Float64Array, i: number, seg: Float64Array, so: number): void {
+/** Flags segments along which the orientation does not change, so playback copies it. */
+function markConstantRotation(object: SceneObject, keyPose: Float64Array, i: number, seg: Float64Array, so: number): void {
   const r0 = object.keyframes[i]!.rotation, r1 = object.keyframes[i + 1]!.rotation;
-  const r = so + SEG_ROT;
-  const q0 = KEY_STRIDE * i + 3, q1 = KEY_STRIDE * (i + 1) + 3;
-  if (object.interpolation.rotation === 'euler') {
-    for (let a = 0; a < 3; a++) {
-      seg[r + a] = r0[a]! * HALF_DEG_TO_RAD;
-      seg[r + 3 + a] = (r1[a]! - r0[a]!) * HALF_DEG_TO_RAD;
-    }
-    seg[so + SEG_ROT_CONST] = r0[0] === r1[0] && r0[1] === r1[1] && r0[2] === r1[2] ? 1 : 0;
-    return;
-  }
-  const dot = quatDot(keyPose, q0, keyPose, q1);
-  const sign = dot < 0 ? -1 : 1;
-  for (let a = 0; a < 4; a++) {
-    seg[r + a] = keyPose[q0 + a]!;
-    seg[r + 4 + a] = sign * keyPose[q1 + a]!;
-  }
-  const theta = Math.acos(Math.min(1, Math.abs(dot)));
-  seg[r + 8] = theta;
-  // Below ~1e-6 rad sin θ loses its digits; a normalised lerp is exact to double precision there.
-  seg[r + 9] = theta > 1e-6 ? 1 / Math.sin(theta) : 0;
-  seg[so + SEG_ROT_CONST] = theta === 0 ? 1 : 0;
+  const same = object.interpolation.rotation === 'euler'
+    ? r0[0] === r1[0] && r0[1] === r1[1] && r0[2] === r1[2]
+    : Math.abs(quatDot(keyPose, KEY_STRIDE * i + 3, keyPose, KEY_STRIDE * (i + 1) + 3)) === 1;
+  seg[so + SEG_ROT_CONST] = same ? 1 : 0;
 }
-

@@ -15,9 +15,9 @@ export const SEG_HALF_ACCEL = 4; // (v_{i+1} − v_i) / (2 T_i)
 export const SEG_LENGTH = 5; // L_i
 export const SEG_ROT_CONST = 6; // 1 when the orientation does not change along the segment
 export const SEG_CUBIC = 7; // 12 power-basis coefficients (path/hermite.ts)
-export const SEG_ROT = 19; // rotation: euler: half-angle start (3), half-angle delta (3) in radians;
-//                             quaternion: q0 (4), q1 on q0's side (4), angle θ, 1 / sin θ
-export const SEG_STRIDE = 29;
+export const SEG_STRIDE = 19;
+// Rotation data (half angles, slerp angle) is derived when the playhead enters the segment
+// (evaluate.ts), not stored: it costs a few trig calls once per segment and saves 80 bytes each.
 
 export interface PreparedMotion {
   readonly source: SceneObject;
@@ -34,6 +34,8 @@ export interface PreparedMotion {
   /** Moment the object arrives at each key (before its hold). */
   readonly arrivalSec: Float64Array;
   readonly pathLength: number;
+  /** Absolute arc-length error the pieces were fitted to (a fraction of pathLength). */
+  readonly fitTolerance: number;
   readonly durationSec: number;
   /** This object's own hot record (motion/evaluate.ts) for single-object evaluation; made on first use. */
   hot: Float64Array | undefined;

@@ -13,7 +13,7 @@ export const PIECE_STRIDE = 10;
 const DEGREE = 7;
 const NODES = DEGREE + 1;
 const NODE_SIGMA = Array.from({ length: NODES }, (_, k) => (1 - Math.cos((k * Math.PI) / DEGREE)) / 2);
-/** Largest fit error allowed, as a fraction of the segment length (SPEC asks 1e-6 of the whole path). */
+/** Fit error allowed, as a fraction of the object's path length (SPEC asks 1e-6 of it). */
 export const FIT_TOLERANCE = 5e-7;
 const MAX_SPLIT_DEPTH = 24;
 /** World units; below this a segment gets a single linear piece (its squares would underflow). */
@@ -39,10 +39,10 @@ export class PieceList {
 }
 
 /**
- * Appends the pieces of the segment with cubic coefficients c[o..] and length `length` to `list`.
- * Returns the number of pieces appended (at least 1).
+ * Appends the pieces of the segment with cubic coefficients c[o..] and length `length` to `list`,
+ * fitted to an absolute arc-length error `tolerance`. Returns the number of pieces (at least 1).
  */
-export function buildInverseTable(c: Float64Array, o: number, length: number, list: PieceList): number {
+export function buildInverseTable(c: Float64Array, o: number, length: number, tolerance: number, list: PieceList): number {
   const before = list.count;
   const coef = new Float64Array(NODES);
   if (!(length > TINY_LENGTH)) {
@@ -51,7 +51,8 @@ export function buildInverseTable(c: Float64Array, o: number, length: number, li
     list.push(0, length > 0 ? 1 / length : 0, coef);
     return 1;
   }
-  const tolS = FIT_TOLERANCE * length;
+  // Never looser than the segment's own length allows: a fit is always meaningful locally.
+  const tolS = Math.min(tolerance, FIT_TOLERANCE * 64 * length);
   const qTol = quadratureTolerance(length);
   let sA = 0;
   for (let p = 0; p < INITIAL_PIECES; p++) {
