@@ -91,6 +91,10 @@ describe('the player', () => {
     await button(p, 'Next keyframe').click();
     const t2 = await time(p);
     expect(t2).toBeGreaterThan(0);
+    // Entering the same key again brings the playhead back to it.
+    await p.getByRole('slider', { name: 'Playhead' }).fill('9000');
+    await typeValue(p, 'Keyframe number', '2');
+    expect(await time(p)).toBe(t2);
     await button(p, 'Next keyframe').click();
     expect(await time(p)).toBeGreaterThan(t2);
     // The cube passes key 2 with hold 0 at t2; with a hold the next arrival moves later.

@@ -24,7 +24,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
   const objectName = h('p', { class: 'keyframe-object' });
 
   const keyNumber = createNumberField({
-    label: 'Keyframe number', range: { min: 1, max: 100000 }, step: 1, integer: true,
+    label: 'Keyframe number', range: { min: 1, max: 100000 }, step: 1, integer: true, commitSame: true,
     commit: (v) => api.selectKey(v - 1),
   });
   const keyCount = h('span', { class: 'key-count' });

@@ -18,6 +18,8 @@ export interface NumberFieldOptions {
   readonly step: number;
   readonly integer?: boolean;
   readonly unit?: string;
+  /** Commit on Enter even when the value did not change (the key number: jump to the key again). */
+  readonly commitSame?: boolean;
   commit(value: number): void;
 }
 
@@ -47,22 +49,26 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     element.classList.remove('invalid');
   };
 
-  const commit = (): boolean => {
+  const commit = (enter = false): boolean => {
     if (stored === undefined || input.disabled) return true;
     const text = input.value;
-    if (text === formatNumber(stored)) { clearError(); return true; }
+    if (text === formatNumber(stored)) {
+      clearError();
+      if (enter && o.commitSame) o.commit(stored);
+      return true;
+    }
     const parsed = parseFieldValue(text, range);
     if (!parsed.ok) { showError(parsed.message); return false; }
     if (o.integer && !Number.isInteger(parsed.value)) { showError('Must be a whole number'); return false; }
     clearError();
-    if (parsed.value !== stored) o.commit(parsed.value);
+    if (parsed.value !== stored || (enter && o.commitSame)) o.commit(parsed.value);
     return true;
   };
 
   input.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') {
       e.preventDefault();
-      if (commit()) input.select();
+      if (commit(true)) input.select();
     } else if (e.key === 'Escape') {
       e.preventDefault();
       clearError();

@@ -119,8 +119,8 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
       return b;
     };
     const menu = h('div', { class: 'menu context-menu', role: 'menu', 'aria-label': 'Object' },
-      item('Rename', () => startRename(index)),
-      item('Delete', () => api.deleteObject(index)));
+      item('Rename object', () => startRename(index)),
+      item('Delete object', () => api.deleteObject(index)));
     menu.style.left = `${x}px`;
     menu.style.top = `${y}px`;
     menu.addEventListener('keydown', (e) => {

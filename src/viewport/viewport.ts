@@ -96,7 +96,10 @@ export class Viewport {
     this.gizmo.addEventListener('dragging-changed', (e) => {
       this.controls.enabled = !e.value;
       if (e.value) this.gizmoEvents?.start();
-      else this.gizmoEvents?.end();
+      else {
+        this.gizmoEvents?.end();
+        this.placeGizmo(); // back on the key, also after Escape cancelled the drag
+      }
     });
     this.gizmo.addEventListener('objectChange', () => {
       const p = this.gizmoTarget.position;
