@@ -4,20 +4,16 @@
 // `--json` prints one JSON object as the last line.
 import { launch } from '../e2e/browser.ts';
 import { buildAndServe } from '../e2e/server.ts';
+import type { BenchResult } from '../src/app/bench-hooks.ts';
 
-// Frames per size: SwiftShader rasterises on the CPU, so a frame of 10,000 objects takes seconds
-// of wall time; the JS time per frame is what is measured.
+// Frames per size: SwiftShader rasterises on the CPU, so a drawn frame of 10,000 objects takes
+// seconds of wall time; the JS time per frame is what is measured.
 const RUNS: readonly (readonly [number, number])[] = [[1000, 40], [10000, 16]];
+const IDLE_FRAMES = 120;
 
-interface Row {
-  objects: number;
-  frames: number;
-  jsMsPerFrame: number;
-  jsMsPerFrameP95: number;
-  updateMs: number;
-  renderMs: number;
-  drawCalls: number;
-  triangles: number;
+interface Row extends BenchResult {
+  /** The same frame without drawing: no rasteriser competing for the two cores. */
+  idle: BenchResult;
 }
 
 const served = await buildAndServe({ skipBuild: process.argv.includes('--no-build') });
@@ -28,31 +24,37 @@ try {
   await b.page.waitForFunction(() => window.inbetweenBench !== undefined);
   for (const [n, frames] of RUNS) {
     await b.page.evaluate((count) => window.inbetweenBench?.load(count), n);
-    await b.page.evaluate((count) => window.inbetweenBench?.measure(count), 8); // warm-up
-    const row = await b.page.evaluate((count) => window.inbetweenBench?.measure(count), frames);
-    if (!row) throw new Error('bench hooks missing');
-    rows.push(row);
+    await b.page.evaluate((count) => window.inbetweenBench?.measure(count), 3); // warm-up
+    const drawn = await b.page.evaluate((count) => window.inbetweenBench?.measure(count), frames);
+    const idle = await b.page.evaluate((count) => window.inbetweenBench?.measure(count, false), IDLE_FRAMES);
+    if (!drawn || !idle) throw new Error('bench hooks missing');
+    rows.push({ ...drawn, idle });
   }
 } finally {
   await b.close();
   await served.close();
 }
 
-console.log('objects  JS ms/frame (mean)  p95     poses+matrices  render call  draw calls  triangles');
+const f = (v: number, w: number) => v.toFixed(2).padStart(w);
+console.log('headless Chromium, WebGL2 on SwiftShader; all paths, keyframes and tangents shown; ms of JS per frame');
+console.log('objects | drawn frames: total   p95  evaluate  render  other | not drawn: total  evaluate  other | draw calls  triangles');
 for (const r of rows) {
-  console.log(`${String(r.objects).padStart(7)}  ${r.jsMsPerFrame.toFixed(2).padStart(18)}  ${r.jsMsPerFrameP95.toFixed(2).padStart(6)}  ${r.updateMs.toFixed(2).padStart(14)}  ${r.renderMs.toFixed(2).padStart(11)}  ${String(r.drawCalls).padStart(10)}  ${String(r.triangles).padStart(9)}`);
+  console.log(`${String(r.objects).padStart(7)} | ${f(r.jsMsPerFrame, 19)} ${f(r.jsMsPerFrameP95, 5)} ${f(r.evaluateMs, 9)} ${f(r.renderMs, 7)} ${f(r.otherMs, 6)} | ${f(r.idle.jsMsPerFrame, 16)} ${f(r.idle.evaluateMs, 9)} ${f(r.idle.otherMs, 6)} | ${String(r.drawCalls).padStart(10)} ${String(r.triangles).padStart(10)}`);
 }
 const last = rows[rows.length - 1];
 if (last) {
-  console.log(`targets at ${last.objects}: JS ≤ 4 ms per frame (${last.jsMsPerFrame <= 4 ? 'met' : 'missed'}), ≤ 20 draw calls (${last.drawCalls <= 20 ? 'met' : 'missed'})`);
+  console.log(`targets at ${last.objects}: JS ≤ 4 ms per frame: ${last.jsMsPerFrame <= 4 ? 'met' : 'missed'} (drawn), ${last.idle.jsMsPerFrame <= 4 ? 'met' : 'missed'} (not drawn); ≤ 20 draw calls: ${last.drawCalls <= 20 ? 'met' : 'missed'}`);
 }
 if (process.argv.includes('--json')) {
   const out: Record<string, number> = {};
   for (const r of rows) {
     out[`viewport_js_ms_per_frame_${r.objects}`] = r.jsMsPerFrame;
     out[`viewport_js_ms_per_frame_p95_${r.objects}`] = r.jsMsPerFrameP95;
-    out[`viewport_update_ms_${r.objects}`] = r.updateMs;
+    out[`viewport_evaluate_ms_${r.objects}`] = r.evaluateMs;
     out[`viewport_render_ms_${r.objects}`] = r.renderMs;
+    out[`viewport_other_ms_${r.objects}`] = r.otherMs;
+    out[`viewport_idle_js_ms_per_frame_${r.objects}`] = r.idle.jsMsPerFrame;
+    out[`viewport_idle_evaluate_ms_${r.objects}`] = r.idle.evaluateMs;
     out[`viewport_draw_calls_${r.objects}`] = r.drawCalls;
   }
   console.log(JSON.stringify(out));

@@ -8,19 +8,22 @@ const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
 export interface BenchResult {
   objects: number;
   frames: number;
+  /** Whole frame: player, poses, instance matrices, UI notices and the render call. */
   jsMsPerFrame: number;
   jsMsPerFrameP95: number;
-  /** Of which: evaluating the poses and writing the instance matrices. */
-  updateMs: number;
-  /** Of which: three.js' render call (scene traversal, uniform and buffer uploads, GL calls). */
+  /** Of which: the engine's SceneMotion.evaluate for every object. */
+  evaluateMs: number;
+  /** Of which: three.js' render call (scene traversal, buffer uploads, GL calls). */
   renderMs: number;
+  /** The rest: instance matrices from the poses, player, UI notices. */
+  otherMs: number;
   drawCalls: number;
   triangles: number;
 }
 
 declare global {
   interface Window {
-    inbetweenBench?: { load(n: number): void; measure(frames: number): Promise<BenchResult> };
+    inbetweenBench?: { load(n: number): void; measure(frames: number, render?: boolean): Promise<BenchResult> };
   }
 }
 
@@ -46,37 +49,53 @@ export function installBenchHooks(editor: Editor): void {
       editor.load(benchScene(n));
       editor.setShowKeyframes('all');
     },
-    measure: (frames) => new Promise((resolve) => {
+    // With render = false nothing is drawn, so the software rasteriser (SwiftShader, on the same
+    // two cores) does not compete with the page's JS: the figures are the editor's own cost.
+    measure: (frames, render = true) => new Promise((resolve) => {
+      const WARM = 5;
       const times: number[] = [];
       const viewport = editor.viewport;
-      const render = viewport.frame.bind(viewport);
+      const motion = editor.motion;
+      const realFrame = viewport.frame.bind(viewport);
+      const realEvaluate = motion.evaluate.bind(motion);
       let renderMs = 0;
+      let evaluateMs = 0;
       viewport.frame = () => {
+        if (!render) return false;
         const r0 = performance.now();
-        const drawn = render();
+        const drawn = realFrame();
         renderMs += performance.now() - r0;
         return drawn;
       };
+      motion.evaluate = (t, out) => {
+        const e0 = performance.now();
+        realEvaluate(t, out);
+        evaluateMs += performance.now() - e0;
+      };
       editor.play();
       const step = () => {
+        if (times.length === WARM) renderMs = evaluateMs = 0;
         const t0 = performance.now();
         editor.frame(t0);
         times.push(performance.now() - t0);
-        if (times.length === 5) renderMs = 0;
-        if (times.length < frames) requestAnimationFrame(step);
-        else {
-          editor.pause();
-          viewport.frame = render;
-          const info = editor.viewport.renderer.info.render;
-          const sorted = times.slice(5).sort((a, b) => a - b);
-          const mean = sorted.reduce((a, b) => a + b, 0) / sorted.length;
-          resolve({
-            objects: editor.doc.objects.length, frames: sorted.length, jsMsPerFrame: mean,
-            jsMsPerFrameP95: sorted[Math.floor(sorted.length * 0.95)] ?? mean,
-            updateMs: mean - renderMs / sorted.length, renderMs: renderMs / sorted.length,
-            drawCalls: info.calls, triangles: info.triangles,
-          });
+        if (times.length < frames + WARM) {
+          requestAnimationFrame(step);
+          return;
         }
+        editor.pause();
+        viewport.frame = realFrame;
+        motion.evaluate = realEvaluate;
+        const info = viewport.renderer.info.render;
+        const measured = times.slice(WARM);
+        const n = measured.length;
+        const mean = measured.reduce((x, y) => x + y, 0) / n;
+        const sorted = measured.sort((x, y) => x - y);
+        resolve({
+          objects: editor.doc.objects.length, frames: n, jsMsPerFrame: mean,
+          jsMsPerFrameP95: sorted[Math.floor(n * 0.95)] ?? mean,
+          evaluateMs: evaluateMs / n, renderMs: renderMs / n, otherMs: mean - (evaluateMs + renderMs) / n,
+          drawCalls: info.calls, triangles: info.triangles,
+        });
       };
       requestAnimationFrame(step);
     }),
