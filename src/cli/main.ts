@@ -2,6 +2,7 @@
 // exit 1, never with a stack trace.
 import { writeSync } from 'node:fs';
 import { BAKE_USAGE, runBake, type BakeIo } from './bake.ts';
+import { EXPORT_GLTF_USAGE, runExportGltf } from './export-gltf.ts';
 import { VALIDATE_USAGE, nodeIo, runValidate } from './validate.ts';
 
 const USAGE = [
@@ -10,6 +11,7 @@ const USAGE = [
   'commands:',
   `  ${VALIDATE_USAGE.replace('usage: inbetween ', '')}    check scene files, list every error`,
   `  ${BAKE_USAGE.replace('usage: inbetween ', '')}    sample every object per frame`,
+  `  ${EXPORT_GLTF_USAGE.replace('usage: inbetween ', '')}    the scene and its animation as glTF 2.0`,
 ].join('\n');
 
 /** Writes synchronously so large bakes keep their order and a closed pipe ends quietly. */
@@ -31,6 +33,7 @@ export function main(argv: readonly string[], io: BakeIo = cliIo): number {
     switch (command) {
       case 'validate': return runValidate(rest, io);
       case 'bake': return runBake(rest, io);
+      case 'export-gltf': return runExportGltf(rest, io);
       case undefined:
       case '--help':
       case '-h':

@@ -1,0 +1,80 @@
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { validateBytes } from 'gltf-validator';
+import { afterAll, describe, expect, it } from 'vitest';
+import { runExportGltf } from './export-gltf.ts';
+import { nodeIo } from './validate.ts';
+
+const root = join(import.meta.dirname, '..', '..');
+const fixture = (name: string) => join(root, 'src', 'cli', 'fixtures', name);
+const cli = (...args: string[]) => spawnSync(process.execPath, [join(root, 'bin', 'inbetween.mjs'), ...args], { encoding: 'utf8' });
+const dir = mkdtempSync(join(tmpdir(), 'inbetween-gltf-'));
+afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
+function run(...args: string[]) {
+  const out: string[] = [];
+  const err: string[] = [];
+  const written: { path: string; bytes: Uint8Array }[] = [];
+  const code = runExportGltf(args, { ...nodeIo, stdout: (l) => out.push(l), stderr: (l) => err.push(l) }, (path, bytes) => written.push({ path, bytes }));
+  return { code, out, err, written };
+}
+
+describe('inbetween export-gltf', () => {
+  it('writes a valid .glb from the command line', async () => {
+    const target = join(dir, 'demo.glb');
+    const res = cli('export-gltf', fixture('demo.inbetween.json'), '-o', target);
+    expect(res.stderr).toBe('');
+    expect(res.status).toBe(0);
+    expect(res.stdout).toMatch(/demo\.glb: 3 objects, \d+ samples at 25 fps, \d+ bytes/);
+    const bytes = readFileSync(target);
+    expect(bytes.subarray(0, 4).toString('latin1')).toBe('glTF');
+    expect((await validateBytes(new Uint8Array(bytes))).issues.numErrors).toBe(0);
+  });
+
+  it('writes .gltf JSON with the buffer embedded when the name ends in .gltf, sampled at --fps', async () => {
+    const r = run(fixture('demo.inbetween.json'), '-o', join(dir, 'demo.gltf'), '--fps', '50');
+    expect(r.err).toEqual([]);
+    expect(r.code).toBe(0);
+    const json = JSON.parse(new TextDecoder().decode(r.written[0]!.bytes));
+    expect(json.buffers[0].uri).toMatch(/^data:application\/octet-stream;base64,/);
+    expect(r.out[0]).toContain('at 50 fps');
+    expect((await validateBytes(r.written[0]!.bytes)).issues.numErrors).toBe(0);
+  });
+
+  it('refuses an invalid scene with its errors and exit 1, writing nothing', () => {
+    const res = cli('export-gltf', fixture('negative-speed.inbetween.json'), '-o', join(dir, 'bad.glb'));
+    expect(res.status).toBe(1);
+    expect(res.stderr).toMatch(/speed: must be a number from 0 to 1000/);
+    expect(res.stderr).toMatch(/nothing exported/);
+    expect(res.stderr).not.toMatch(/\n\s+at /);
+    const bad = run(fixture('bad-json.inbetween.json'), '-o', 'x.glb');
+    expect(bad.code).toBe(1);
+    expect(bad.written).toEqual([]);
+  });
+
+  it('refuses a missing -o, a wrong extension, a missing file and unknown options with exit 1', () => {
+    const cases: [string[], RegExp][] = [
+      [[fixture('demo.inbetween.json')], /no output given/],
+      [[fixture('demo.inbetween.json'), '-o'], /-o: needs a file name/],
+      [[fixture('demo.inbetween.json'), '-o', 'out.obj'], /must end in \.glb or \.gltf/],
+      [[join(dir, 'missing.json'), '-o', 'out.glb'], /no such file/],
+      [[fixture('demo.inbetween.json'), '-o', 'out.glb', '--fps', '0'], /--fps: must be a number/],
+      [[fixture('demo.inbetween.json'), '-o', 'out.glb', '--loop'], /unknown option --loop/],
+      [[], /no scene file given/],
+    ];
+    for (const [args, message] of cases) {
+      const r = run(...args);
+      expect(r.code, args.join(' ')).toBe(1);
+      expect(r.err.join('\n')).toMatch(message);
+      expect(r.written).toEqual([]);
+    }
+  });
+
+  it('reports a file it cannot write with exit 1', () => {
+    const res = cli('export-gltf', fixture('demo.inbetween.json'), '-o', join(dir, 'no', 'such', 'dir', 'x.glb'));
+    expect(res.status).toBe(1);
+    expect(res.stderr).toMatch(/cannot write the file/);
+  });
+});
