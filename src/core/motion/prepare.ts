@@ -56,11 +56,16 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   const reusable = previous !== undefined && previous.fitTolerance <= 2 * fitTolerance;
   const pieceStart = new Int32Array(segCount + 1);
   const list = new PieceList();
+  let rebuiltSegments = 0;
   for (let i = 0; i < segCount; i++) {
     const so = i * SEG_STRIDE;
     pieceStart[i] = list.count;
-    if (reusable && reuseFrom[i]! >= 0) copyPieces(previous, reuseFrom[i]!, list);
-    else buildInverseTable(seg, so + SEG_CUBIC, seg[so + SEG_LENGTH]!, fitTolerance, list);
+    if (reusable && reuseFrom[i]! >= 0) {
+      copyPieces(previous, reuseFrom[i]!, list);
+    } else {
+      buildInverseTable(seg, so + SEG_CUBIC, seg[so + SEG_LENGTH]!, fitTolerance, list);
+      rebuiltSegments++;
+    }
   }
   pieceStart[segCount] = list.count;
 
@@ -81,6 +86,7 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     pathLength,
     fitTolerance,
     durationSec,
+    rebuiltSegments,
     hot: undefined,
   };
 }

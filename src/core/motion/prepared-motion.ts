@@ -37,6 +37,8 @@ export interface PreparedMotion {
   /** Absolute arc-length error the pieces were fitted to (a fraction of pathLength). */
   readonly fitTolerance: number;
   readonly durationSec: number;
+  /** How many segments' arc-length tables this preparation built (the rest were kept from the previous one). */
+  readonly rebuiltSegments: number;
   /** This object's own hot record (motion/evaluate.ts) for single-object evaluation; made on first use. */
   hot: Float64Array | undefined;
 }

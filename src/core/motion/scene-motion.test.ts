@@ -31,8 +31,22 @@ describe('SceneMotion', () => {
     const fresh = prepareMotion(edited);
     expect(Array.from(scene.motion(0).pieces)).toEqual(Array.from(fresh.pieces));
     expect(Array.from(scene.motion(0).seg)).toEqual(Array.from(fresh.seg));
-    // The segment far from the moved key kept its arc-length table (catmull-rom is local).
+    // Only the segments whose shape the moved key touches got new arc-length tables.
+    expect(scene.motion(0).rebuiltSegments).toBeLessThan(3);
     expect(scene.motion(0).seg[0 * SEG_STRIDE + 5]).toBe(prepareMotion(list[0]!).seg[5]);
+  });
+
+  it('moving one key of a long catmull-rom path rebuilds only the four segments around it', () => {
+    const keys = Array.from({ length: 20 }, (_, i) => key([i * 3, Math.sin(i) * 4, Math.cos(i * 0.5) * 6]));
+    const object = makeObject(keys, 'catmull-rom', 'euler', 'long');
+    const scene = new SceneMotion([object]);
+    expect(scene.motion(0).rebuiltSegments).toBe(19);
+    const moved = { ...object, keyframes: keys.map((k, i) => (i === 10 ? { ...k, position: [30, 1, 0.5] as const } : k)) };
+    scene.sync([moved]);
+    expect(scene.motion(0).rebuiltSegments).toBe(4); // segments 8–11 use key 10 or its tangent
+    const speedOnly = { ...moved, keyframes: moved.keyframes.map((k, i) => (i === 5 ? { ...k, speed: 7 } : k)) };
+    scene.sync([speedOnly]);
+    expect(scene.motion(0).rebuiltSegments).toBe(0); // timing changed, shape did not
   });
 
   it('follows inserts, deletes and reorders by id, and playback picks up edits at once', () => {
