@@ -9,7 +9,7 @@ function reference(hx: number, hy: number, hz: number): number[] {
 }
 
 describe('quaternion from Euler XYZ', () => {
-  it('matches the Math.sin/Math.cos formula to 1e-14, for angles people type and absurd ones', () => {
+  it('matches the textbook formula and stays unit, for angles people type and absurd ones', () => {
     const out = new Float64Array(4);
     const angle = fc.oneof(fc.double({ min: -100, max: 100, noNaN: true }), fc.double({ min: -1e12, max: 1e12, noNaN: true }));
     fc.assert(fc.property(angle, angle, angle, (x, y, z) => {
