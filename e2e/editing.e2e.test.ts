@@ -1,5 +1,6 @@
 // A user builds a scene: adds objects, keys and values (good and bad), undoes and redoes,
 // renames and deletes objects.
+import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
 import {
@@ -188,6 +189,46 @@ describe('the editor', () => {
     expect(await options(p).count()).toBe(0);
     await button(p, 'Add cube').click();
     expect((await scene(p)).objects.map((o) => o.id)).toEqual(['cube-1']);
+    expectNoErrors(errors);
+  });
+
+  it('Export downloads the scene file, and Open reads it back', async () => {
+    const p = b.page;
+    await button(p, 'Add sphere').click();
+    await typeValue(p, 'Position X', '4');
+    const saved = await scene(p);
+    const [download] = await Promise.all([
+      p.waitForEvent('download'),
+      p.keyboard.press('Control+e'),
+    ]);
+    const path = await download.path();
+    const text = readFileSync(path, 'utf8');
+    expect(download.suggestedFilename()).toMatch(/\.inbetween\.json$/);
+    expect(JSON.parse(text)).toEqual(saved);
+
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^New/ }).click();
+    expect((await scene(p)).objects).toEqual([]);
+    const [chooser] = await Promise.all([
+      p.waitForEvent('filechooser'),
+      p.keyboard.press('Control+o'),
+    ]);
+    await chooser.setFiles({ name: 'mine.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+    await p.waitForFunction(() => (window.inbetween.getScene().objects as unknown[]).length === 2);
+    expect(await scene(p)).toEqual(saved);
+    await expect(options(p).count()).resolves.toBe(2);
+  });
+
+  it('Open refuses a bad file, lists its errors and keeps the scene', async () => {
+    const p = b.page;
+    const before = await scene(p);
+    const bad = JSON.stringify({ format: 'inbetween.scene', version: 1, objects: [{ id: 'a', type: 'cube', keyframes: [{ position: [0, 0, 0], speed: -2 }] }] });
+    const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.keyboard.press('Control+o')]);
+    await chooser.setFiles({ name: 'bad.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
+    const dialog = p.getByRole('dialog', { name: /Could not open bad\.inbetween\.json/ });
+    await expect(dialog.textContent()).resolves.toContain('objects[0].keyframes[0].speed: must be a number from 0 to 1000 (got -2)');
+    await dialog.getByRole('button', { name: 'Close' }).click();
+    expect(await scene(p)).toEqual(before);
     expectNoErrors(errors);
   });
 });

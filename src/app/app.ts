@@ -1,6 +1,7 @@
 // Wiring: the viewport, the editor, the panels, the global shortcuts and window.inbetween.
 import { createScene } from '../core/model/factory.ts';
 import { serializeScene, toSceneJson } from '../core/model/write.ts';
+import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
 import { download, SceneFiles } from '../io/files.ts';
 import { commandForKey } from '../ui/commands.ts';
 import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs.ts';
@@ -26,6 +27,9 @@ declare global {
     inbetween: InbetweenAutomation;
   }
 }
+
+/** Commands whose shortcuts work even while the user types in a field. */
+const ANYWHERE = new Set(['new', 'open', 'save', 'save-as', 'export-json', 'manual']);
 
 const el = (id: string): HTMLElement => {
   const e = document.getElementById(id);
@@ -58,21 +62,27 @@ export function startApp(): Editor {
     },
     save: (saveAs) => { void files.save(editor.doc, saveAs).then((name) => { if (name) say(`Saved ${name}`); }); },
     exportJson: () => download(serializeScene(editor.doc), files.fileName),
+    exportFile: (kind) => {
+      const base = exportBaseName(files.fileName);
+      if (kind === 'glb' || kind === 'gltf') say(`Exported ${downloadGltf(editor.doc, base, kind)}`);
+      else if (kind === 'png') void viewImage(viewport).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
+    },
     showManual, showShortcuts, showAbout,
     startRename: () => list.startRename(),
   };
 
   document.addEventListener('keydown', (e) => {
     if (e.defaultPrevented || document.querySelector('dialog[open]')) return;
-    // F1 (the manual) works everywhere; every other shortcut waits until the user is not typing.
-    if (isTyping(e.target) && e.key !== 'F1') return;
-    // Space and Enter on a focused button press that button; sliders, radios and checkboxes keep
-    // their own keys.
-    if ((e.key === ' ' || e.key === 'Enter') && e.target instanceof HTMLButtonElement) return;
-    if (e.target instanceof HTMLInputElement && !e.ctrlKey && !e.metaKey && !/^F\d+$/.test(e.key)) return;
     const inView = e.target === viewport.element || viewport.element.contains(e.target as Node);
     const c = commandForKey(e, inView);
     if (!c || (c.enabled && !c.enabled(editor))) return;
+    // While typing only the file commands and the manual act; the field keeps every other key
+    // (Ctrl+Z there undoes the typing).
+    if (isTyping(e.target) && !ANYWHERE.has(c.id)) return;
+    // Space and Enter on a focused button press that button; sliders, radios and checkboxes keep
+    // their own keys.
+    if ((e.key === ' ' || e.key === 'Enter') && e.target instanceof HTMLButtonElement) return;
+    if (e.target instanceof HTMLInputElement && !e.ctrlKey && !e.metaKey && !ANYWHERE.has(c.id)) return;
     e.preventDefault();
     c.run(editor);
   });

@@ -10,6 +10,7 @@ import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, S
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import type { Changes, EditorApi, PlayState } from '../ui/editor-api.ts';
+import type { ExportKind } from '../io/export-files.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode, Viewport } from '../viewport/viewport.ts';
 import { placeNewKey } from './key-placement.ts';
@@ -21,6 +22,7 @@ export interface EditorHooks {
   open(): void;
   save(saveAs: boolean): void;
   exportJson(): void;
+  exportFile(kind: ExportKind): void;
   showManual(): void;
   showShortcuts(): void;
   showAbout(): void;
@@ -215,6 +217,7 @@ export class Editor implements EditorApi {
   save(): void { this.hooks?.save(false); }
   saveAs(): void { this.hooks?.save(true); }
   exportJson(): void { this.hooks?.exportJson(); }
+  exportFile(kind: ExportKind): void { this.hooks?.exportFile(kind); }
   showManual(): void { this.hooks?.showManual(); }
   showShortcuts(): void { this.hooks?.showShortcuts(); }
   showAbout(): void { this.hooks?.showAbout(); }
