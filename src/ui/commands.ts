@@ -33,6 +33,9 @@ export const COMMANDS: readonly Command[] = [
   { id: 'open', label: 'Open…', shortcut: 'Ctrl+O', keys: ctrlKey('o'), run: (a) => a.open() },
   { id: 'save', label: 'Save', shortcut: 'Ctrl+S', keys: ctrlKey('s'), run: (a) => a.save() },
   { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (a) => a.saveAs() },
+  { id: 'export-glb', label: 'glTF (.glb)…', run: (a) => a.exportFile('glb') },
+  { id: 'export-gltf', label: 'glTF as JSON (.gltf)…', run: (a) => a.exportFile('gltf') },
+  { id: 'export-png', label: 'Image (PNG)…', run: (a) => a.exportFile('png') },
   { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (a) => a.exportJson() },
 
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },

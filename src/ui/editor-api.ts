@@ -1,6 +1,7 @@
 // What the panels need from the editor. The app implements it; ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
 import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
+import type { ExportKind } from '../io/export-files.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode } from '../viewport/viewport.ts';
 
@@ -68,6 +69,8 @@ export interface EditorApi {
   save(): void;
   saveAs(): void;
   exportJson(): void;
+  /** glTF (.glb or .gltf), the view as PNG, or a video (io/export-files.ts). */
+  exportFile(kind: ExportKind): void;
 
   showManual(): void;
   showShortcuts(): void;

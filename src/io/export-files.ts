@@ -1,0 +1,42 @@
+// Browser side of the exports: the bytes become a download through a Blob URL. The glTF writer
+// itself (io/gltf) knows nothing of the DOM, so the command line shares it.
+import type { SceneDocument } from '../core/model/types.ts';
+import type { Viewport } from '../viewport/viewport.ts';
+import { exportGltf, GLTF_MIME, type GltfFormat } from './gltf/index.ts';
+
+export type ExportKind = 'glb' | 'gltf' | 'png' | 'video';
+
+/** `scene.inbetween.json` → `scene`, the base name the exports are offered under. */
+export function exportBaseName(sceneFileName: string): string {
+  const base = sceneFileName.replace(/\.inbetween\.json$|\.json$/i, '');
+  return base === '' ? 'scene' : base;
+}
+
+export function downloadBlob(blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.click();
+  // Revoked later, not at once: some browsers start reading the download after click() returns.
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}
+
+export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfFormat): string {
+  const bytes = exportGltf(doc, { format });
+  const name = `${baseName}.${format}`;
+  downloadBlob(new Blob([bytes as BlobPart], { type: GLTF_MIME[format] }), name);
+  return name;
+}
+
+/**
+ * The current view as PNG. It renders and reads the canvas in the same task, so the picture is
+ * the one on screen even where the drawing buffer is not preserved.
+ */
+export function viewImage(viewport: Viewport): Promise<Blob> {
+  viewport.requestRender();
+  viewport.frame();
+  return new Promise((resolve, reject) => {
+    viewport.renderer.domElement.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the canvas gave no image'))), 'image/png');
+  });
+}
