@@ -47,7 +47,8 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
       label?.replaceWith(renaming.input);
     }
     const sel = api.selectedIndex;
-    if (sel >= 0 && sel < n) list.setAttribute('aria-activedescendant', `object-option-${sel}`);
+    // Only a row that exists can be the active descendant (the others are not rendered).
+    if (sel >= from && sel < to) list.setAttribute('aria-activedescendant', `object-option-${sel}`);
     else list.removeAttribute('aria-activedescendant');
   };
 
