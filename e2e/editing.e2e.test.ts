@@ -115,6 +115,16 @@ describe('the editor', () => {
     await p.getByRole('slider', { name: 'Velocity (1–10)' }).fill('6');
     expect((await scene(p)).objects[3]?.keyframes[0]?.speed).toBe(6);
     await expect(field(p, 'Speed').inputValue()).resolves.toBe('6');
+    // A drag along the slider shows every value at once and is one undo step.
+    const box = await p.getByRole('slider', { name: 'Velocity (1–10)' }).boundingBox();
+    if (!box) throw new Error('no slider');
+    await p.mouse.move(box.x + 3, box.y + box.height / 2);
+    await p.mouse.down();
+    for (let i = 1; i <= 6; i++) await p.mouse.move(box.x + 3 + (i * (box.width - 6)) / 6, box.y + box.height / 2);
+    await p.mouse.up();
+    expect((await scene(p)).objects[3]?.keyframes[0]?.speed).toBe(10);
+    await button(p, 'Undo').click();
+    expect((await scene(p)).objects[3]?.keyframes[0]?.speed).toBe(6);
 
     await p.getByLabel('Path', { exact: true }).selectOption('natural');
     await p.getByLabel('Rotation interpolation').selectOption('quaternion');

@@ -47,6 +47,7 @@ export class Editor implements EditorApi {
   private wire = false;
   private readonly listeners: ((c: Changes) => void)[] = [];
   private gesture: Gesture | undefined;
+  private fieldGesture: Gesture | undefined;
   private lastFrameMs = -1;
   hooks: EditorHooks | undefined;
 
@@ -164,6 +165,21 @@ export class Editor implements EditorApi {
     const k = o?.keyframes[this.key];
     if (!o || !k) return;
     setKeyframe(this.store, o.id, this.key, keyPatch(k, field, value));
+  }
+
+  previewKeyField(field: FieldName, value: number): void {
+    const o = this.selected;
+    const k = o?.keyframes[this.key];
+    if (!o || !k) return;
+    this.fieldGesture ??= this.store.beginGesture('Edit keyframe');
+    const key = this.key;
+    const patch = keyPatch(k, field, value);
+    this.fieldGesture.update((d) => patchKeyframe(d, o.id, key, patch));
+  }
+
+  commitKeyField(): void {
+    this.fieldGesture?.commit();
+    this.fieldGesture = undefined;
   }
 
   setInterpolation(patch: Partial<Interpolation>): void {

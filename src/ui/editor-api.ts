@@ -43,6 +43,9 @@ export interface EditorApi {
   addKeyframe(): void;
   deleteKeyframe(): void;
   setKeyField(field: FieldName, value: number): void;
+  /** A slider drag: shows each value at once and becomes one undo step on commitKeyField(). */
+  previewKeyField(field: FieldName, value: number): void;
+  commitKeyField(): void;
   setInterpolation(patch: Partial<Interpolation>): void;
 
   play(): void;

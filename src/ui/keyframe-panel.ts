@@ -48,8 +48,9 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
   speed.classList.add('speed-field');
   speed.querySelector('.field-input')?.prepend(slider);
   let sliderGesture = false;
-  slider.addEventListener('input', () => { sliderGesture = true; api.setKeyField('speed', Number(slider.value)); });
-  slider.addEventListener('change', () => { sliderGesture = false; });
+  // One drag of the slider is one undo step.
+  slider.addEventListener('input', () => { sliderGesture = true; api.previewKeyField('speed', Number(slider.value)); });
+  slider.addEventListener('change', () => { sliderGesture = false; api.commitKeyField(); });
   const motionGroup = h('fieldset', { class: 'group' }, h('legend', {}, 'Motion'),
     speed, make('tangent', 'Tangent length', 0.1), make('hold', 'Hold', 0.5, 's'));
 
