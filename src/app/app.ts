@@ -3,6 +3,7 @@ import { createScene } from '../core/model/factory.ts';
 import { serializeScene, toSceneJson } from '../core/model/write.ts';
 import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
 import { download, SceneFiles } from '../io/files.ts';
+import { exportVideo } from '../io/video/export-video.ts';
 import { commandForKey } from '../ui/commands.ts';
 import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs.ts';
 import { isTyping } from '../ui/dom.ts';
@@ -11,6 +12,7 @@ import { createMenubar } from '../ui/menubar.ts';
 import { createObjectList } from '../ui/object-list.ts';
 import { createTimeline } from '../ui/timeline.ts';
 import { createToolbar } from '../ui/toolbar.ts';
+import { showVideoDialog } from '../ui/video-dialog.ts';
 import { Viewport } from '../viewport/viewport.ts';
 import { installBenchHooks } from './bench-hooks.ts';
 import { demoScene } from './demo.ts';
@@ -65,7 +67,18 @@ export function startApp(): Editor {
     exportFile: (kind) => {
       const base = exportBaseName(files.fileName);
       if (kind === 'glb' || kind === 'gltf') say(`Exported ${downloadGltf(editor.doc, base, kind)}`);
-      else if (kind === 'png') void viewImage(viewport).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
+      else if (kind === 'video') {
+        editor.pause();
+        showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {
+          try {
+            const blob = await exportVideo(editor.doc, viewport, { ...request, onProgress, signal });
+            downloadBlob(blob, `${base}.${request.format}`);
+            say(`Exported ${base}.${request.format}`);
+          } finally {
+            editor.seek(editor.timeSec); // the view shows the playhead's poses again
+          }
+        });
+      } else if (kind === 'png') void viewImage(viewport).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
     startRename: () => list.startRename(),

@@ -35,6 +35,7 @@ export const COMMANDS: readonly Command[] = [
   { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (a) => a.saveAs() },
   { id: 'export-glb', label: 'glTF (.glb)…', run: (a) => a.exportFile('glb') },
   { id: 'export-gltf', label: 'glTF as JSON (.gltf)…', run: (a) => a.exportFile('gltf') },
+  { id: 'export-video', label: 'Video…', run: (a) => a.exportFile('video') },
   { id: 'export-png', label: 'Image (PNG)…', run: (a) => a.exportFile('png') },
   { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (a) => a.exportJson() },
 

@@ -6,7 +6,7 @@ import type { EditorApi } from './editor-api.ts';
 type Entry = string | '-' | { readonly label: string; readonly items: readonly Entry[] };
 
 const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
-  { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', { label: 'Export', items: ['export-json', '-', 'export-glb', 'export-gltf', 'export-png'] }] },
+  { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
   { label: 'Edit', items: ['undo', 'redo', '-', 'rename', 'delete-object'] },
   { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'translate', 'rotate'] },
   {

@@ -1,0 +1,76 @@
+// File ▸ Export ▸ Video…: format, size and fps, then a progress bar with frames done, time left
+// and Cancel. The export itself is io/video; this only asks and reports.
+import type { VideoFormat } from '../io/video/export-video.ts';
+import { h } from './dom.ts';
+
+export interface VideoRequest {
+  readonly format: VideoFormat;
+  readonly width: number;
+  readonly height: number;
+  readonly fps: number;
+}
+
+export type RunVideo = (request: VideoRequest, onProgress: (done: number, total: number) => void, signal: AbortSignal) => Promise<void>;
+
+const SIZES: Record<string, [number, number]> = { '720p': [1280, 720], '1080p': [1920, 1080] };
+
+export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
+  const label = (text: string, control: HTMLElement) => h('label', { class: 'video-row' }, h('span', {}, text), control);
+  const format = h('select', { 'aria-label': 'Format' },
+    h('option', { value: 'mp4' }, 'MP4 (H.264)'), h('option', { value: 'webm' }, 'WebM (VP9)'), h('option', { value: 'avi' }, 'AVI (Motion JPEG)'));
+  const size = h('select', { 'aria-label': 'Size' },
+    h('option', { value: '720p' }, '1280 × 720 (720p)'), h('option', { value: '1080p' }, '1920 × 1080 (1080p)'), h('option', { value: 'custom' }, 'Custom'));
+  const width = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 1280, 'aria-label': 'Width', disabled: true });
+  const height = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 720, 'aria-label': 'Height', disabled: true });
+  const rate = h('input', { type: 'number', min: 1, max: 240, step: 'any', value: fps, 'aria-label': 'Frames per second' });
+  const progress = h('progress', { max: 1, value: 0, 'aria-label': 'Export progress' });
+  const status = h('p', { role: 'status', class: 'video-status' }, '');
+  const start = h('button', { type: 'button' }, 'Export');
+  const cancel = h('button', { type: 'button' }, 'Cancel');
+  const dialog = h('dialog', { class: 'dialog video-dialog', 'aria-label': 'Export video' },
+    h('header', { class: 'dialog-head' }, h('h2', {}, 'Export video')),
+    h('div', { class: 'dialog-body' },
+      label('Format', format), label('Size', size), label('Width', width), label('Height', height), label('Frames per second', rate),
+      progress, status, h('div', { class: 'video-buttons' }, start, cancel)));
+
+  size.addEventListener('change', () => {
+    const preset = SIZES[size.value];
+    width.disabled = height.disabled = preset !== undefined;
+    if (preset) [width.value, height.value] = [String(preset[0]), String(preset[1])];
+  });
+
+  let controller: AbortController | undefined;
+  cancel.addEventListener('click', () => {
+    if (controller) controller.abort();
+    else dialog.close();
+  });
+  start.addEventListener('click', () => {
+    const request: VideoRequest = { format: format.value as VideoFormat, width: Number(width.value), height: Number(height.value), fps: Number(rate.value) };
+    if (![request.width, request.height].every((v) => Number.isInteger(v) && v >= 16 && v <= 4096) || !(request.fps >= 1 && request.fps <= 240)) {
+      status.textContent = 'Width and height must be whole numbers from 16 to 4096, fps from 1 to 240.';
+      return;
+    }
+    controller = new AbortController();
+    start.disabled = true;
+    const began = performance.now();
+    status.textContent = 'Starting…';
+    run(request, (done, total) => {
+      progress.max = total;
+      progress.value = done;
+      const perFrame = (performance.now() - began) / done;
+      status.textContent = `${done} / ${total} frames, ${Math.ceil((perFrame * (total - done)) / 1000)} s left`;
+    }, controller.signal).then(() => {
+      status.textContent = `Done: ${progress.value} frames in ${((performance.now() - began) / 1000).toFixed(1)} s.`;
+    }, (e: unknown) => {
+      status.textContent = (e as { name?: string }).name === 'AbortError' ? 'Cancelled.' : `Export failed: ${e instanceof Error ? e.message : String(e)}`;
+    }).finally(() => {
+      controller = undefined;
+      start.disabled = false;
+    });
+  });
+  dialog.addEventListener('close', () => { controller?.abort(); dialog.remove(); });
+  dialog.addEventListener('keydown', (e) => e.stopPropagation());
+  document.body.append(dialog);
+  dialog.showModal();
+  return dialog;
+}
