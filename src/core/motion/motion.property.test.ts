@@ -57,7 +57,8 @@ describe('motion properties', () => {
       let last = -Infinity;
       for (const t of times) {
         const d = distanceAtSec(m, t);
-        expect(d).toBeGreaterThanOrEqual(last);
+        // Rounding of s(τ) = v0 τ + a τ²/2 may wobble by an ulp; anything larger is a real step back.
+        expect(d).toBeGreaterThanOrEqual(last - 1e-12 * (1 + m.pathLength));
         last = d;
       }
       for (let i = 0; i < m.keyCount - 1; i++) {
