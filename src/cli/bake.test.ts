@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseScene } from '../core/model/validate.ts';
 import { SceneMotion } from '../core/motion/index.ts';
-import { bakeFrameCount } from './bake.ts';
+import { frameCount } from '../core/motion/index.ts';
 
 const root = join(import.meta.dirname, '..', '..');
 const fixture = (name: string) => join(root, 'src', 'cli', 'fixtures', name);
@@ -24,7 +24,7 @@ describe('inbetween bake', () => {
     const lines = out.trimEnd().split('\n');
     expect(lines[0]).toBe('frame,time,object,x,y,z,qx,qy,qz,qw');
     const frames = Math.ceil(duration * 10) + 1;
-    expect(bakeFrameCount(duration, 10)).toBe(frames);
+    expect(frameCount(duration, 10)).toBe(frames);
     expect(lines.length - 1).toBe(frames * scene.objects.length);
     const rows = lines.slice(1).map((l) => l.split(','));
     expect(rows.slice(0, scene.objects.length).map((r) => r[2])).toEqual(scene.objects.map((o) => o.id));

@@ -1,9 +1,9 @@
 // `inbetween bake FILE [--fps N] [--format csv|json]` (SPEC §3): samples every object at
 // t = f / fps for f = 0 … ceil(duration · fps), in file order, poses from the engine in double
 // precision.
-import { POSE_STRIDE, SceneMotion } from '../core/motion/index.ts';
-import { parseScene } from '../core/model/validate.ts';
+import { POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
 import type { SceneDocument } from '../core/model/types.ts';
+import { readSceneFile } from './read-scene.ts';
 import type { ValidateIo } from './validate.ts';
 
 export interface BakeIo extends ValidateIo {
@@ -61,32 +61,17 @@ export function runBake(args: readonly string[], io: BakeIo): number {
     io.stderr(BAKE_USAGE);
     return 1;
   }
-  let text: string;
-  try {
-    text = io.readFile(options.file);
-  } catch (e) {
-    io.stderr(`${options.file}: cannot read the file: ${(e as { code?: string }).code === 'ENOENT' ? 'no such file' : String((e as Error).message ?? e)}`);
-    return 1;
-  }
-  const result = parseScene(text);
-  if (!result.ok) {
-    for (const error of result.errors) io.stderr(String(error));
-    io.stderr(`${options.file}: invalid (${result.errors.length} error${result.errors.length === 1 ? '' : 's'}), nothing baked`);
-    return 1;
-  }
-  bake(result.scene, options.fps ?? result.scene.fps, options.format, io);
+  const scene = readSceneFile(options.file, io, 'nothing baked');
+  if (scene === undefined) return 1;
+  bake(scene, options.fps ?? scene.fps, options.format, io);
   return 0;
-}
-
-export function bakeFrameCount(durationSec: number, fps: number): number {
-  return Math.ceil(durationSec * fps - 1e-9) + 1;
 }
 
 function bake(scene: SceneDocument, fps: number, format: 'csv' | 'json', io: BakeIo): void {
   const motion = new SceneMotion(scene.objects);
   const ids = scene.objects.map((o) => o.id);
   const pose = new Float64Array(ids.length * POSE_STRIDE);
-  const frames = bakeFrameCount(motion.durationSec, fps);
+  const frames = frameCount(motion.durationSec, fps);
   let buffer = format === 'csv'
     ? `${CSV_HEADER}\n`
     : `{"fps":${num(fps)},"duration":${num(motion.durationSec)},"frameCount":${frames},"objects":${JSON.stringify(ids)},"frames":[`;

@@ -3,9 +3,9 @@
 // extension picks the container: .glb binary, .gltf JSON with the buffer embedded.
 import { writeFileSync } from 'node:fs';
 import { extname } from 'node:path';
-import { parseScene } from '../core/model/validate.ts';
 import { SceneMotion } from '../core/motion/index.ts';
 import { exportGltf, sampleCount, type GltfFormat } from '../io/gltf/index.ts';
+import { readSceneFile } from './read-scene.ts';
 import type { ValidateIo } from './validate.ts';
 
 export const EXPORT_GLTF_USAGE = 'usage: inbetween export-gltf FILE -o OUT.glb|OUT.gltf [--fps N]';
@@ -61,29 +61,18 @@ export function runExportGltf(args: readonly string[], io: ValidateIo, write: Wr
     io.stderr(EXPORT_GLTF_USAGE);
     return 1;
   }
-  let text: string;
-  try {
-    text = io.readFile(options.file);
-  } catch (e) {
-    io.stderr(`${options.file}: cannot read the file: ${(e as { code?: string }).code === 'ENOENT' ? 'no such file' : String((e as Error).message ?? e)}`);
-    return 1;
-  }
-  const result = parseScene(text);
-  if (!result.ok) {
-    for (const error of result.errors) io.stderr(String(error));
-    io.stderr(`${options.file}: invalid (${result.errors.length} error${result.errors.length === 1 ? '' : 's'}), nothing exported`);
-    return 1;
-  }
-  const fps = options.fps ?? result.scene.fps;
-  const bytes = exportGltf(result.scene, { format: options.format, fps });
+  const scene = readSceneFile(options.file, io, 'nothing exported');
+  if (scene === undefined) return 1;
+  const fps = options.fps ?? scene.fps;
+  const bytes = exportGltf(scene, { format: options.format, fps });
   try {
     write(options.out, bytes);
   } catch (e) {
     io.stderr(`${options.out}: cannot write the file: ${String((e as Error).message ?? e)}`);
     return 1;
   }
-  const n = result.scene.objects.length;
-  const frames = n === 0 ? 0 : sampleCount(new SceneMotion(result.scene.objects).durationSec, fps);
+  const n = scene.objects.length;
+  const frames = n === 0 ? 0 : sampleCount(new SceneMotion(scene.objects).durationSec, fps);
   io.stdout(`${options.out}: ${n} object${n === 1 ? '' : 's'}, ${frames} samples at ${fps} fps, ${bytes.byteLength} bytes`);
   return 0;
 }

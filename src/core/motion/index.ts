@@ -5,3 +5,4 @@ export {
   distanceAtSec, keyArrivalSec, keyTangent, objectDurationSec, parameterAtDistance, samplePath, segmentCount,
 } from './query.ts';
 export type { PreparedMotion } from './prepared-motion.ts';
+export { frameCount } from './frames.ts';

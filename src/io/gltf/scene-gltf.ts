@@ -4,7 +4,7 @@
 // engine does (arc-length timing, holds, Euler turns past 180°), so any glTF player reproduces the
 // motion without knowing our interpolation.
 import type { PrimitiveType, SceneDocument } from '../../core/model/types.ts';
-import { POSE_STRIDE, SceneMotion } from '../../core/motion/index.ts';
+import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
 import { TYPE_COLOR } from '../../viewport/colors.ts';
 import { primitiveGeometry } from '../../viewport/instances.ts';
 import { ARRAY_BUFFER, BufferBuilder, ELEMENT_ARRAY_BUFFER, type GltfJson } from './document.ts';
@@ -22,9 +22,9 @@ export interface GltfParts {
   readonly frameCount: number;
 }
 
-/** Frames at t = i / fps for i = 0 … ceil(D · fps), as `inbetween bake` samples. */
+/** Frames at t = i / fps for i = 0 … ceil(D · fps), as `inbetween bake` samples (core/motion/frames.ts). */
 export function sampleCount(durationSec: number, fps: number): number {
-  return Math.ceil(durationSec * fps - 1e-9) + 1;
+  return frameCount(durationSec, fps);
 }
 
 /** three.js reads hex colours as sRGB; glTF's baseColorFactor is linear. */
