@@ -1,0 +1,60 @@
+// `npm run bench:export`: frames per second of File ▸ Export ▸ Video… at 1280×720 for the demo
+// scene in each format (MP4/H.264, WebM/VP9, AVI/MJPEG), in headless Chromium (WebGL2 on
+// SwiftShader), driven through the dialog as a user would. The time is the dialog's own, from
+// Export to the finished file (before the download); the last line is one JSON object.
+// `--no-build` reuses the last build.
+import { launch } from '../e2e/browser.ts';
+import { openEditor } from '../e2e/helpers.ts';
+import { buildAndServe } from '../e2e/server.ts';
+
+const FORMATS = [['mp4', 'MP4 (H.264)'], ['webm', 'WebM (VP9)'], ['avi', 'AVI (MJPEG)']] as const;
+const WIDTH = 1280;
+const HEIGHT = 720;
+
+interface Row { format: string; label: string; frames: number; seconds: number; fps: number; bytes: number }
+
+const served = await buildAndServe({ skipBuild: process.argv.includes('--no-build') });
+const b = await launch({ width: 1280, height: 800 });
+const rows: Row[] = [];
+try {
+  const p = b.page;
+  const errors = await openEditor(p, served.url); // the editor starts with the demo scene
+  for (const [format, label] of FORMATS) {
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^Export/ }).click();
+    await p.getByRole('menuitem', { name: /^Video/ }).click();
+    const dialog = p.getByRole('dialog', { name: 'Export video' });
+    await dialog.getByLabel('Format').selectOption(format);
+    await dialog.getByLabel('Size').selectOption('720p');
+    const [download] = await Promise.all([
+      p.waitForEvent('download', { timeout: 120_000 }),
+      dialog.getByRole('button', { name: 'Export' }).click(),
+    ]);
+    const status = dialog.getByRole('status');
+    await p.waitForFunction(() => /^Done: /.test(document.querySelector('.video-status')?.textContent ?? ''), undefined, { timeout: 10_000 });
+    const text = (await status.textContent()) ?? '';
+    const m = /^Done: (\d+) frames in ([\d.]+) s/.exec(text);
+    if (!m) throw new Error(`unexpected status: ${text}`);
+    const path = await download.path();
+    const { statSync } = await import('node:fs');
+    const frames = Number(m[1]);
+    const seconds = Number(m[2]);
+    rows.push({ format, label, frames, seconds, fps: frames / seconds, bytes: path ? statSync(path).size : 0 });
+    await dialog.getByRole('button', { name: 'Cancel' }).click(); // closes the idle dialog
+  }
+  const bad = errors.filter((e) => !/favicon/.test(e));
+  if (bad.length) throw new Error(`page errors: ${bad.join('\n')}`);
+} finally {
+  await b.close();
+  await served.close();
+}
+
+console.log(`headless Chromium, WebGL2 on SwiftShader; demo scene at ${WIDTH}×${HEIGHT}, through File ▸ Export ▸ Video…`);
+console.log('format       | frames | seconds | frames/s |     MB');
+for (const r of rows) {
+  console.log(`${r.label.padEnd(12)} | ${String(r.frames).padStart(6)} | ${r.seconds.toFixed(1).padStart(7)} | ${r.fps.toFixed(1).padStart(8)} | ${(r.bytes / 1e6).toFixed(2).padStart(6)}`);
+}
+const mp4 = rows.find((r) => r.format === 'mp4');
+if (mp4) console.log(`target MP4 ≥ 25 frames/s: ${mp4.fps >= 25 ? 'met' : 'missed'}`);
+const fps = (f: string) => Math.round((rows.find((r) => r.format === f)?.fps ?? 0) * 100) / 100;
+console.log(JSON.stringify({ mp4_fps: fps('mp4'), webm_fps: fps('webm'), avi_fps: fps('avi'), frames: rows[0]?.frames ?? 0, width: WIDTH, height: HEIGHT }));
