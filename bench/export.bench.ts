@@ -2,12 +2,14 @@
 // scene in each format (MP4/H.264, WebM/VP9, AVI/MJPEG), in headless Chromium (WebGL2 on
 // SwiftShader), driven through the dialog as a user would. The time is the dialog's own, from
 // Export to the finished file (before the download); the last line is one JSON object.
-// `--no-build` reuses the last build.
+// `--no-build` reuses the last build; `--only mp4,webm` runs only those formats.
 import { launch } from '../e2e/browser.ts';
 import { openEditor } from '../e2e/helpers.ts';
 import { buildAndServe } from '../e2e/server.ts';
 
-const FORMATS = [['mp4', 'MP4 (H.264)'], ['webm', 'WebM (VP9)'], ['avi', 'AVI (MJPEG)']] as const;
+const ALL = [['mp4', 'MP4 (H.264)'], ['webm', 'WebM (VP9)'], ['avi', 'AVI (MJPEG)']] as const;
+const only = process.argv.indexOf('--only');
+const FORMATS = only < 0 ? ALL : ALL.filter(([f]) => (process.argv[only + 1] ?? '').split(',').includes(f));
 const WIDTH = 1280;
 const HEIGHT = 720;
 

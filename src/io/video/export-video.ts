@@ -79,7 +79,9 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
   const canvas = document.createElement('canvas');
   canvas.width = width;
   canvas.height = height;
-  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  // The encoders take the frame in the task that drew it (VideoFrame from the canvas); only the
+  // AVI path reads the canvas later (toBlob), so only it keeps the drawing buffer.
+  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: format === 'avi' });
   renderer.setPixelRatio(1);
   renderer.setSize(width, height, false);
   renderer.setClearColor(BACKGROUND_COLOR);
