@@ -2,7 +2,7 @@
 // Machines are noisy: read the ratios. Timings take the best of several rounds.
 
 import * as THREE from 'three';
-import { SceneMotion, POSE_STRIDE } from '../src/core/motion/index.ts';
+import { SceneMotion, POSE_STRIDE, keyArrivalSec } from '../src/core/motion/index.ts';
 import type { Keyframe, SceneObject } from '../src/core/model/types.ts';
 import { refPose, refTimeline, type RefObject } from '../test-support/reference-motion.ts';
 import { randomObject, randomObjects, rng } from './scenes.ts';
@@ -40,7 +40,7 @@ function threeMixerNsPerObject(objects: SceneObject[], motion: SceneMotion): num
     node.name = object.id;
     root.add(node);
     const m = motion.motion(i);
-    const times = Array.from(m.arrivalSec);
+    const times = object.keyframes.map((_, k) => keyArrivalSec(m, k));
     const positions = object.keyframes.flatMap((k) => [...k.position]);
     const quats = object.keyframes.flatMap((k) => {
       const q = new THREE.Quaternion().setFromEuler(new THREE.Euler(...k.rotation.map(THREE.MathUtils.degToRad) as [number, number, number], 'XYZ'));

@@ -7,8 +7,8 @@
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import {
-  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_INV_DURATION, SEG_LENGTH, SEG_ROT_CONST,
-  SEG_START, SEG_STRIDE, SEG_V0, type PreparedMotion,
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE,
+  type PreparedMotion,
 } from './prepared-motion.ts';
 
 export type PoseArray = Float32Array | Float64Array;
@@ -132,9 +132,9 @@ function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number
   hot[h + H_PHASE] = PHASE_TRAVEL;
   hot[h + H_SEGMENT] = lo;
   hot[h + H_START] = seg[so + SEG_START]!;
-  hot[h + H_V0] = seg[so + SEG_V0]!;
+  hot[h + H_V0] = m.source.keyframes[lo]!.speed;
   hot[h + H_HALF_ACCEL] = seg[so + SEG_HALF_ACCEL]!;
-  hot[h + H_INV_DURATION] = seg[so + SEG_INV_DURATION]!;
+  hot[h + H_INV_DURATION] = 1 / seg[so + SEG_DURATION]!; // > 0: a point segment is never entered
   hot[h + H_LENGTH] = seg[so + SEG_LENGTH]!;
   hot[h + H_S0] = Infinity; // no piece yet
   hot[h + H_S1] = -Infinity;

@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { makeObject, key, objectArb } from '../../../test-support/arbitraries.ts';
 import { distanceAtSec, evaluatePose, keyArrivalSec, parameterAtDistance, prepareMotion } from './index.ts';
-import { SEG_CUBIC, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+import { SEG_CUBIC, SEG_DURATION, SEG_LENGTH, SEG_START, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
 const pose = new Float64Array(7);
 function at(m: PreparedMotion, t: number): number[] {
@@ -62,7 +62,7 @@ describe('motion properties', () => {
         last = d;
       }
       for (let i = 0; i < m.keyCount - 1; i++) {
-        const length = m.seg[i * SEG_STRIDE + 5]!;
+        const length = m.seg[i * SEG_STRIDE + SEG_LENGTH]!;
         let prevU = -1;
         for (let k = 0; k <= 64; k++) {
           const u = parameterAtDistance(m, i, (length * k) / 64);
@@ -78,7 +78,7 @@ describe('motion properties', () => {
       const m = prepareMotion(object);
       for (let i = 0; i < m.keyCount - 1; i++) {
         const so = i * SEG_STRIDE;
-        const start = m.seg[so]!, duration = m.seg[so + 1]!;
+        const start = m.seg[so + SEG_START]!, duration = m.seg[so + SEG_DURATION]!;
         if (duration < 1e-2) continue;
         const h = duration * 1e-6;
         // One-sided differences inside the segment, at its start and end.
@@ -110,8 +110,8 @@ describe('degenerate input stays finite', () => {
 
   it('coincident keys make a point segment of length 0 and no loop', () => {
     const m = prepareMotion(makeObject([key([0, 0, 0]), key([5, 0, 0]), key([5, 0, 0]), key([5, 5, 0])]));
-    expect(m.seg[1 * SEG_STRIDE + 5]).toBe(0);
-    expect(m.seg[1 * SEG_STRIDE + 1]).toBe(0);
+    expect(m.seg[1 * SEG_STRIDE + SEG_LENGTH]).toBe(0);
+    expect(m.seg[1 * SEG_STRIDE + SEG_DURATION]).toBe(0);
     finiteEverywhere(m);
     // All keys at one spot: nothing moves, nothing divides by zero.
     const still = prepareMotion(makeObject([key([1, 2, 3]), key([1, 2, 3]), key([1, 2, 3])], 'natural'));

@@ -10,8 +10,8 @@ import { segmentLength } from '../timing/arc-length.ts';
 import { FIT_TOLERANCE, PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
 import { halfAcceleration, segmentDurationSec } from '../timing/speed-profile.ts';
 import {
-  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_INV_DURATION, SEG_LENGTH, SEG_ROT_CONST,
-  SEG_START, SEG_STRIDE, SEG_V0, type PreparedMotion,
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE,
+  type PreparedMotion,
 } from './prepared-motion.ts';
 
 /**
@@ -69,8 +69,7 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   }
   pieceStart[segCount] = list.count;
 
-  const arrivalSec = new Float64Array(n);
-  const durationSec = layOutTiming(object, seg, arrivalSec);
+  const durationSec = layOutTiming(object, seg);
   for (let i = 0; i < segCount; i++) markConstantRotation(object, keyPose, i, seg, i * SEG_STRIDE);
 
   return {
@@ -82,7 +81,6 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     seg,
     pieces: list.data.slice(0, list.count * PIECE_STRIDE),
     pieceStart,
-    arrivalSec,
     pathLength,
     fitTolerance,
     durationSec,
@@ -113,11 +111,10 @@ function copyPieces(previous: PreparedMotion, j: number, list: PieceList): void 
 }
 
 /** Hold h_0, segment 0, hold h_1, …, hold h_{n−1}: start times, durations, speeds. Returns the duration. */
-function layOutTiming(object: SceneObject, seg: Float64Array, arrivalSec: Float64Array): number {
+function layOutTiming(object: SceneObject, seg: Float64Array): number {
   const keys = object.keyframes;
   let t = 0;
   for (let i = 0; i < keys.length; i++) {
-    arrivalSec[i] = t;
     t += keys[i]!.hold;
     if (i === keys.length - 1) break;
     const so = i * SEG_STRIDE;
@@ -125,8 +122,6 @@ function layOutTiming(object: SceneObject, seg: Float64Array, arrivalSec: Float6
     const duration = segmentDurationSec(seg[so + SEG_LENGTH]!, v0, v1);
     seg[so + SEG_START] = t;
     seg[so + SEG_DURATION] = duration;
-    seg[so + SEG_INV_DURATION] = duration > 0 ? 1 / duration : 0;
-    seg[so + SEG_V0] = v0;
     seg[so + SEG_HALF_ACCEL] = halfAcceleration(duration, v0, v1);
     t += duration;
   }

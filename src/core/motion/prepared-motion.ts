@@ -9,13 +9,12 @@ export const KEY_STRIDE = 7;
 // One segment record (segment i runs from key i to key i + 1).
 export const SEG_START = 0; // playhead second at which travel on the segment begins
 export const SEG_DURATION = 1; // T_i
-export const SEG_INV_DURATION = 2; // 1 / T_i (0 for a point segment)
-export const SEG_V0 = 3; // speed at key i
-export const SEG_HALF_ACCEL = 4; // (v_{i+1} − v_i) / (2 T_i)
-export const SEG_LENGTH = 5; // L_i
-export const SEG_ROT_CONST = 6; // 1 when the orientation does not change along the segment
-export const SEG_CUBIC = 7; // 12 power-basis coefficients (path/hermite.ts)
-export const SEG_STRIDE = 19;
+export const SEG_HALF_ACCEL = 2; // (v_{i+1} − v_i) / (2 T_i)
+export const SEG_LENGTH = 3; // L_i
+export const SEG_ROT_CONST = 4; // 1 when the orientation does not change along the segment
+export const SEG_CUBIC = 5; // 12 power-basis coefficients (path/hermite.ts)
+export const SEG_STRIDE = 17;
+// The speed v_i and 1 / T_i are read from the record / derived when the playhead enters the segment.
 // Rotation data (half angles, slerp angle) is derived when the playhead enters the segment
 // (evaluate.ts), not stored: it costs a few trig calls once per segment and saves 80 bytes each.
 
@@ -31,8 +30,6 @@ export interface PreparedMotion {
   readonly pieces: Float64Array;
   /** Segment i's pieces are [pieceStart[i], pieceStart[i + 1]). */
   readonly pieceStart: Int32Array;
-  /** Moment the object arrives at each key (before its hold). */
-  readonly arrivalSec: Float64Array;
   readonly pathLength: number;
   /** Absolute arc-length error the pieces were fitted to (a fraction of pathLength). */
   readonly fitTolerance: number;

@@ -5,13 +5,15 @@ import { cubicPoint } from '../path/hermite.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import { distanceAt } from '../timing/speed-profile.ts';
 import {
-  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_START, SEG_STRIDE, SEG_V0, type PreparedMotion,
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_START, SEG_STRIDE, type PreparedMotion,
 } from './prepared-motion.ts';
 
 /** The moment the object reaches key `key` (before its hold). */
 export function keyArrivalSec(m: PreparedMotion, key: number): number {
   if (key < 0 || key >= m.keyCount) throw new RangeError(`no key ${key} (object has ${m.keyCount})`);
-  return m.arrivalSec[key]!;
+  if (key === 0) return 0;
+  const so = (key - 1) * SEG_STRIDE;
+  return m.seg[so + SEG_START]! + m.seg[so + SEG_DURATION]!;
 }
 
 export function objectDurationSec(m: PreparedMotion): number {
@@ -57,7 +59,7 @@ export function distanceAtSec(m: PreparedMotion, tSec: number): number {
     if (!(tau > 0)) return before;
     const length = m.seg[so + SEG_LENGTH]!;
     if (tau < m.seg[so + SEG_DURATION]!) {
-      return before + Math.min(length, distanceAt(tau, m.seg[so + SEG_V0]!, m.seg[so + SEG_HALF_ACCEL]!));
+      return before + Math.min(length, distanceAt(tau, m.source.keyframes[i]!.speed, m.seg[so + SEG_HALF_ACCEL]!));
     }
     before += length;
   }

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
 import { POSE_STRIDE, SceneMotion, prepareMotion } from './index.ts';
-import { SEG_STRIDE } from './prepared-motion.ts';
+import { SEG_LENGTH, SEG_STRIDE } from './prepared-motion.ts';
 
 const objects = (): SceneObject[] => [
   makeObject([key([0, 0, 0]), key([10, 0, 0]), key([10, 0, 10]), key([0, 5, 10])], 'catmull-rom', 'euler', 'a'),
@@ -33,7 +33,7 @@ describe('SceneMotion', () => {
     expect(Array.from(scene.motion(0).seg)).toEqual(Array.from(fresh.seg));
     // Only the segments whose shape the moved key touches got new arc-length tables.
     expect(scene.motion(0).rebuiltSegments).toBeLessThan(3);
-    expect(scene.motion(0).seg[0 * SEG_STRIDE + 5]).toBe(prepareMotion(list[0]!).seg[5]);
+    expect(scene.motion(0).seg[0 * SEG_STRIDE + SEG_LENGTH]).toBe(prepareMotion(list[0]!).seg[SEG_LENGTH]);
   });
 
   it('moving one key of a long catmull-rom path rebuilds only the four segments around it', () => {
