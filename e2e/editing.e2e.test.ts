@@ -195,6 +195,7 @@ describe('the editor', () => {
     const p = b.page;
     await p.getByRole('menuitem', { name: 'File' }).click();
     await p.getByRole('menuitem', { name: /^New/ }).click();
+    await p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' }).click();
     expect((await scene(p)).objects).toEqual([]);
     expect(await options(p).count()).toBe(0);
     await button(p, 'Add cube').click();
@@ -218,6 +219,7 @@ describe('the editor', () => {
 
     await p.getByRole('menuitem', { name: 'File' }).click();
     await p.getByRole('menuitem', { name: /^New/ }).click();
+    await p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' }).click();
     expect((await scene(p)).objects).toEqual([]);
     const [chooser] = await Promise.all([
       p.waitForEvent('filechooser'),

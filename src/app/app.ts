@@ -1,11 +1,10 @@
 // Wiring: the viewport, the editor, the panels, the global shortcuts and window.inbetween.
-import { createScene } from '../core/model/factory.ts';
 import { serializeScene, toSceneJson } from '../core/model/write.ts';
 import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
-import { download, SceneFiles } from '../io/files.ts';
+import { download } from '../io/files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
 import { commandForKey } from '../ui/commands.ts';
-import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs.ts';
+import { showAbout, showManual, showShortcuts } from '../ui/dialogs.ts';
 import { isTyping } from '../ui/dom.ts';
 import { createKeyframePanel } from '../ui/keyframe-panel.ts';
 import { createMenubar } from '../ui/menubar.ts';
@@ -17,6 +16,7 @@ import { Viewport } from '../viewport/viewport.ts';
 import { installBenchHooks } from './bench-hooks.ts';
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
+import { createFileSession } from './file-session.ts';
 
 export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
@@ -42,7 +42,6 @@ const el = (id: string): HTMLElement => {
 export function startApp(): Editor {
   const viewport = new Viewport(el('viewport'));
   const editor = new Editor(demoScene(), viewport);
-  const files = new SceneFiles();
 
   createMenubar(el('menubar'), editor);
   createToolbar(el('toolbar'), editor);
@@ -52,17 +51,13 @@ export function startApp(): Editor {
 
   const status = el('status');
   const say = (text: string) => { status.textContent = text; };
+  const session = createFileSession(editor, say);
+  const files = session.files;
 
   editor.hooks = {
-    newScene: () => { editor.load(createScene()); say('New scene'); },
-    open: () => {
-      void files.open().then((r) => {
-        if (!r) return;
-        if (r.ok) { editor.load(r.doc); say(`Opened ${r.name}`); }
-        else showMessage(`Could not open ${r.name}`, r.errors.join('\n'));
-      });
-    },
-    save: (saveAs) => { void files.save(editor.doc, saveAs).then((name) => { if (name) say(`Saved ${name}`); }); },
+    newScene: () => session.newScene(),
+    open: () => session.open(),
+    save: (saveAs) => session.save(saveAs),
     exportJson: () => download(serializeScene(editor.doc), files.fileName),
     exportFile: (kind) => {
       const base = exportBaseName(files.fileName);
@@ -100,13 +95,17 @@ export function startApp(): Editor {
     c.run(editor);
   });
 
-  window.inbetween = Object.freeze({
+  const automation: InbetweenAutomation = Object.freeze({
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,
   });
+  const bench = new URLSearchParams(location.search).has('bench');
+  // The automation surface appears once the autosaved session is back, so a test never reads
+  // the start-up scene that the restore is about to replace.
+  void session.start({ autosave: !bench }).finally(() => { window.inbetween = automation; });
   // The benchmark drives the frames itself.
-  if (new URLSearchParams(location.search).has('bench')) {
+  if (bench) {
     installBenchHooks(editor);
     return editor;
   }

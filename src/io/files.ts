@@ -1,5 +1,5 @@
-// Minimal save and open: the scene file text through the browser's file picker or a download.
-// (Autosave and recovery come with the issue on not losing work.)
+// Save and open: the scene file text through the browser's file picker or a download.
+// (Autosave lives in autosave.ts; the session around them in app/file-session.ts.)
 import { parseScene } from '../core/model/validate.ts';
 import { serializeScene } from '../core/model/write.ts';
 import type { SceneDocument } from '../core/model/types.ts';
@@ -23,6 +23,11 @@ export type OpenResult =
 export class SceneFiles {
   private handle: FileHandle | undefined;
   fileName = 'scene.inbetween.json';
+
+  /** After New or a dropped file: the next Save asks where to write again. */
+  forget(): void {
+    this.handle = undefined;
+  }
 
   /** Save: to the file chosen before when the browser allows it, else a download. */
   async save(doc: SceneDocument, saveAs = false): Promise<string> {

@@ -41,3 +41,22 @@ export function showMessage(title: string, text: string): void {
   p.textContent = text;
   showDialog(title, p);
 }
+
+/**
+ * Our own confirm (not window.confirm: it blocks the page and tests cannot click it). The choice
+ * runs inside the button's click, so what it starts (a file picker) has the user's activation.
+ */
+export function showConfirm(title: string, text: string, confirmLabel: string, onConfirm: () => void): void {
+  const ok = h('button', { type: 'button', class: 'dialog-button primary' }, confirmLabel);
+  const cancel = h('button', { type: 'button', class: 'dialog-button' }, 'Cancel');
+  const dialog = h('dialog', { class: 'dialog confirm', 'aria-label': title, role: 'alertdialog' },
+    h('header', { class: 'dialog-head' }, h('h2', {}, title)),
+    h('div', { class: 'dialog-body' }, h('p', {}, text), h('div', { class: 'dialog-buttons' }, cancel, ok)));
+  ok.addEventListener('click', () => { dialog.close(); onConfirm(); });
+  cancel.addEventListener('click', () => dialog.close());
+  dialog.addEventListener('close', () => dialog.remove());
+  dialog.addEventListener('keydown', (e) => e.stopPropagation());
+  document.body.append(dialog);
+  dialog.showModal();
+  cancel.focus();
+}

@@ -1,0 +1,239 @@
+// Never losing work: Save (a download here: the test browser's file pickers are switched off),
+// Open by the picker and by dropping a file, the bad-file dialog, asking before unsaved work is
+// dropped, autosave after a reload and after the page was closed, names as text, and the
+// Content-Security-Policy. Last, the main-thread cost of autosaving one edit at 10,000 objects.
+import { readFileSync } from 'node:fs';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launch, type Browser } from './browser.ts';
+import { expectNoErrors, field, openEditor, options, scene, typeValue, type SceneJson } from './helpers.ts';
+
+let b: Browser;
+let errors: string[];
+let alerts = 0;
+
+const obj = (id: string, name: string, x: number) => ({
+  id, name, type: 'cube', interpolation: { path: 'linear', rotation: 'euler' },
+  keyframes: [{ position: [x, 0, 0], speed: 2 }, { position: [x + 4, 0, 0], speed: 2 }],
+});
+const file = (objects: unknown[]) => JSON.stringify({ format: 'inbetween.scene', version: 1, fps: 30, objects });
+
+beforeAll(async () => {
+  b = await launch({ width: 1100, height: 700 });
+  await b.context.addInitScript(() => {
+    // No native save picker in a headless test: Save falls back to a download.
+    delete (window as { showSaveFilePicker?: unknown }).showSaveFilePicker;
+    const w = window as unknown as { cspViolations: string[] };
+    w.cspViolations = [];
+    document.addEventListener('securitypolicyviolation', (e) => w.cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  b.page.on('dialog', (d) => {
+    if (d.type() === 'beforeunload') return void d.accept(); // leaving with unsaved work: the autosave has it
+    alerts++;
+    void d.dismiss();
+  });
+  errors = await openEditor(b.page, inject('baseUrl'));
+});
+afterAll(async () => {
+  await b?.close();
+});
+
+const title = (p: Page) => p.evaluate(() => document.title);
+const committed = (p: Page) => p.evaluate(() => window.inbetweenAutosave?.stats.committed ?? -1);
+const violations = (p: Page) => p.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
+
+/** Opens a file through Ctrl+O and the picker, discarding unsaved changes when asked. */
+async function openFile(p: Page, name: string, text: string): Promise<void> {
+  const dirty = (await title(p)).startsWith('•');
+  const chooser = p.waitForEvent('filechooser');
+  await p.keyboard.press('Control+o');
+  if (dirty) await p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' }).click();
+  await (await chooser).setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
+}
+
+async function dropFile(p: Page, name: string, text: string): Promise<void> {
+  await p.evaluate(([n, t]) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([t as string], n as string, { type: 'application/json' }));
+    document.body.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, [name, text]);
+}
+
+/** Waits until the autosave has committed a save after `before`; returns how long it took. */
+async function autosaved(p: Page, before: number): Promise<number> {
+  const t0 = Date.now();
+  await p.waitForFunction((n) => (window.inbetweenAutosave?.stats.committed ?? 0) > n, before);
+  return Date.now() - t0;
+}
+
+describe('files', () => {
+  it('runs under a Content-Security-Policy that forbids inline script, with no violation', async () => {
+    const p = b.page;
+    const csp = await p.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
+    expect(csp).toMatch(/script-src 'self'(;|$)/);
+    expect(csp).toContain("connect-src 'self'");
+    expect(await violations(p)).toEqual([]);
+    // An injected inline script does not run (the console error it causes is ours, not the app's).
+    const logged = errors.length;
+    const ran = await p.evaluate(async () => {
+      const s = document.createElement('script');
+      s.textContent = 'window.inlineRan = true';
+      document.body.append(s);
+      await new Promise((r) => setTimeout(r, 50));
+      return (window as unknown as { inlineRan?: boolean }).inlineRan === true;
+    });
+    expect(ran).toBe(false);
+    await p.waitForTimeout(50);
+    expect(errors.splice(logged).every((e) => /inline script violates/.test(e))).toBe(true);
+    expect((await violations(p)).some((v) => v.startsWith('script-src'))).toBe(true);
+  });
+
+  it('Save downloads NAME.inbetween.json that reads back as the same scene; the title shows unsaved work', async () => {
+    const p = b.page;
+    expect(await title(p)).toBe('scene.inbetween.json – Inbetween');
+    await p.getByRole('button', { name: 'Add cube' }).click();
+    await typeValue(p, 'Position X', '3.25');
+    expect(await title(p)).toBe('• scene.inbetween.json – Inbetween');
+    const saved = await scene(p);
+    const [download] = await Promise.all([p.waitForEvent('download'), p.keyboard.press('Control+s')]);
+    expect(download.suggestedFilename()).toBe('scene.inbetween.json');
+    const text = readFileSync(await download.path(), 'utf8');
+    expect(JSON.parse(text)).toEqual(saved);
+    await p.waitForFunction(() => !document.title.startsWith('•'));
+    // …and it opens again as exactly that scene.
+    await openFile(p, 'again.inbetween.json', text);
+    await p.waitForFunction(() => document.title.startsWith('again.inbetween.json'));
+    expect(await scene(p)).toEqual(saved);
+  });
+
+  it('Open reads a good file; a bad one shows every error with its place and keeps the scene', async () => {
+    const p = b.page;
+    await openFile(p, 'good.inbetween.json', file([obj('a', 'Alpha', 0), obj('b', 'Beta', 5)]));
+    await p.waitForFunction(() => document.title === 'good.inbetween.json – Inbetween');
+    expect((await scene(p)).objects.map((o) => o.name)).toEqual(['Alpha', 'Beta']);
+    const before = await scene(p);
+
+    const bad = file([{ id: 'a', type: 'pyramid', keyframes: [{ position: [0, 0, 0], speed: -2 }] }]);
+    await openFile(p, 'bad.inbetween.json', bad);
+    const dialog = p.getByRole('dialog', { name: 'Could not open bad.inbetween.json' });
+    const text = await dialog.textContent();
+    expect(text).toContain('objects[0].type: must be one of "cube", "sphere", "cone" (got "pyramid")');
+    expect(text).toContain('objects[0].keyframes[0].speed: must be a number from 0 to 1000 (got -2)');
+    await dialog.getByRole('button', { name: 'Close' }).click();
+    expect(await scene(p)).toEqual(before);
+
+    await openFile(p, 'future.inbetween.json', JSON.stringify({ format: 'inbetween.scene', version: 99, objects: [] }));
+    const future = p.getByRole('dialog', { name: 'Could not open future.inbetween.json' });
+    await expect(future.textContent()).resolves.toMatch(/version 99 is newer than this editor reads \(1\)/);
+    await future.getByRole('button', { name: 'Close' }).click();
+    expect(await scene(p)).toEqual(before);
+    expect(await title(p)).toBe('good.inbetween.json – Inbetween');
+  });
+
+  it('dropping a file onto the window opens it; a bad dropped file is refused the same way', async () => {
+    const p = b.page;
+    await dropFile(p, 'dropped.inbetween.json', file([obj('d', 'Dropped', 1)]));
+    await p.waitForFunction(() => document.title.startsWith('dropped.inbetween.json'));
+    expect((await scene(p)).objects.map((o) => o.id)).toEqual(['d']);
+    const before = await scene(p);
+    await dropFile(p, 'broken.json', '{"format": "inbetween.scene", "version": 1, "objects": [');
+    const dialog = p.getByRole('dialog', { name: 'Could not open broken.json' });
+    await expect(dialog.textContent()).resolves.toMatch(/line 1/);
+    await dialog.getByRole('button', { name: 'Close' }).click();
+    expect(await scene(p)).toEqual(before);
+  });
+
+  it('New and Open ask first when there are unsaved changes', async () => {
+    const p = b.page;
+    await p.getByRole('button', { name: 'Add sphere' }).click();
+    const before = await scene(p);
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^New/ }).click();
+    const ask = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' });
+    await ask.getByRole('button', { name: 'Cancel' }).click();
+    expect(await scene(p)).toEqual(before);
+    // A dropped file asks too.
+    await dropFile(p, 'other.inbetween.json', file([obj('o', 'Other', 0)]));
+    await ask.getByRole('button', { name: 'Cancel' }).click();
+    expect(await scene(p)).toEqual(before);
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^New/ }).click();
+    await ask.getByRole('button', { name: 'Discard changes' }).click();
+    expect((await scene(p)).objects).toEqual([]);
+    expect(await title(p)).toBe('scene.inbetween.json – Inbetween');
+  });
+
+  it('a name made of markup stays text and runs nothing', async () => {
+    const p = b.page;
+    const evil = '<img src=x onerror=alert(1)>';
+    await openFile(p, 'evil.inbetween.json', file([obj('e', evil, 0)]));
+    await expect(p.getByRole('option', { name: evil, exact: true }).count()).resolves.toBe(1);
+    await p.waitForTimeout(200);
+    expect(await p.evaluate(() => document.querySelectorAll('img').length)).toBe(0);
+    expect(alerts).toBe(0);
+  });
+
+  it('autosave keeps every change within a second and brings it back on reload, unsaved marker included', async () => {
+    const p = b.page;
+    const n = await committed(p);
+    await typeValue(p, 'Position X', '7.5');
+    const ms = await autosaved(p, n);
+    expect(ms).toBeLessThan(1000);
+    const edited = await scene(p);
+    await p.reload();
+    await p.waitForFunction(() => window.inbetween !== undefined);
+    expect(await scene(p)).toEqual(edited);
+    expect(await title(p)).toBe('• evil.inbetween.json – Inbetween');
+    await expect(field(p, 'Position X').inputValue()).resolves.toBe('7.5');
+  });
+
+  it('a page closed without saving loses nothing: a new page shows the last state', async () => {
+    const second = await b.context.newPage();
+    await openEditor(second, inject('baseUrl'));
+    expect(await scene(second)).toEqual(await scene(b.page));
+    const n = await committed(second);
+    await second.getByRole('button', { name: 'Add cone' }).click();
+    await autosaved(second, n);
+    const last = await scene(second);
+    await second.close();
+    const third = await b.context.newPage();
+    await openEditor(third, inject('baseUrl'));
+    expect(await scene(third)).toEqual(last);
+    expect((await scene(third)).objects.map((o) => o.type)).toEqual(['cube', 'cone']);
+    await third.close();
+  });
+
+  it('autosaving one edit at 10,000 objects costs the main thread at most 16 ms', async () => {
+    const p = b.page;
+    await p.reload(); // the state the other pages left
+    await p.waitForFunction(() => window.inbetween !== undefined);
+    const objects = Array.from({ length: 10_000 }, (_, i) => obj(`o${i}`, `Object ${i}`, i % 100));
+    const n0 = await committed(p);
+    await openFile(p, 'big.inbetween.json', file(objects));
+    await p.waitForFunction(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length === 10_000, undefined, { timeout: 60_000 });
+    await autosaved(p, n0);
+    await options(p).first().click();
+    const costs: number[] = [];
+    for (let i = 0; i < 8; i++) {
+      const n = await committed(p);
+      await typeValue(p, 'Position X', String(10 + i));
+      await autosaved(p, n);
+      const s = await p.evaluate(() => window.inbetweenAutosave!.stats);
+      expect(s.lastWritten).toBe(1);
+      expect(s.lastDeleted).toBe(0);
+      costs.push(s.lastCostMs);
+    }
+    costs.sort((x, y) => x - y);
+    console.log(`autosave main-thread cost per edit at 10,000 objects: median ${costs[4]?.toFixed(2)} ms, max ${costs[7]?.toFixed(2)} ms`);
+    expect(costs[7]).toBeLessThanOrEqual(16);
+    // and it comes back after a reload
+    await p.reload();
+    await p.waitForFunction(() => window.inbetween !== undefined, undefined, { timeout: 60_000 });
+    const back = await scene(p);
+    expect(back.objects.length).toBe(10_000);
+    expect(back.objects[0]?.keyframes[0]?.position[0]).toBe(17);
+    expectNoErrors(errors);
+    expect(alerts).toBe(0);
+  });
+});
