@@ -5,7 +5,11 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { PerspectiveCamera, Vector3 } from 'three';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { validateSceneJson } from '../src/core/model/index.ts';
+import { POSE_STRIDE, SceneMotion } from '../src/core/motion/index.ts';
+import { HOME_POSITION, HOME_TARGET } from '../src/viewport/camera-keys.ts';
 import { launch, type Browser } from './browser.ts';
 import { openEditor } from './helpers.ts';
 
@@ -33,7 +37,7 @@ beforeAll(async () => {
   const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
   await chooser.setFiles(file);
   await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
-  // Straight from the front, so the cube's x is the picture's x.
+  // The home view: the camera the export copies (fov 45°, near 0.1, far 2000 as the viewport's).
   await p.getByRole('application', { name: '3D view' }).focus();
   await p.keyboard.press('Home');
 });
@@ -55,17 +59,37 @@ async function openDialog(format: string) {
   return dialog;
 }
 
-/** x of the red pixels' centre in frame `n`, as a fraction of the width. */
-function redCentreX(file: string, n: number): number {
+/** Which pixels of frame `n` are red (the cube, and the x axis that stays put). */
+function redPixels(file: string, n: number): boolean[] {
   const raw = execFileSync('ffmpeg', ['-v', 'error', '-i', file, '-vf', `select=eq(n\\,${n})`, '-frames:v', '1', '-f', 'rawvideo', '-pix_fmt', 'rgb24', '-']);
-  let sum = 0;
-  let count = 0;
+  const red: boolean[] = [];
   for (let i = 0; i < W * H; i++) {
     const [r, g, bl] = [raw[i * 3]!, raw[i * 3 + 1]!, raw[i * 3 + 2]!];
-    if (r > 120 && r > 2 * g && r > 2 * bl) { sum += i % W; count++; }
+    red.push(r > 90 && r - Math.max(g, bl) > 40); // H.264 at this size pales the small cube
   }
+  return red;
+}
+
+/** Centre (fractions of width and height) of the pixels red in `a` and not in `b`: the cube of `a`. */
+function centre(a: boolean[], b: boolean[]): [number, number] {
+  let [sx, sy, count] = [0, 0, 0];
+  for (let i = 0; i < W * H; i++) if (a[i] && !b[i]) { sx += i % W; sy += Math.floor(i / W); count++; }
   expect(count).toBeGreaterThan(2);
-  return sum / count / W;
+  return [sx / count / W, sy / count / H];
+}
+
+/** Where the engine puts the cube at time t, through the export camera, as fractions of the frame. */
+function engineCentre(t: number): [number, number] {
+  const r = validateSceneJson(SCENE);
+  if (!r.ok) throw new Error('bad scene');
+  const poses = new Float32Array(POSE_STRIDE);
+  new SceneMotion(r.scene.objects).evaluate(t, poses);
+  const camera = new PerspectiveCamera(45, W / H, 0.1, 2000);
+  camera.position.set(...HOME_POSITION);
+  camera.lookAt(new Vector3(...HOME_TARGET));
+  camera.updateMatrixWorld();
+  const p = new Vector3(poses[0], poses[1], poses[2]).project(camera);
+  return [(p.x + 1) / 2, (1 - p.y) / 2];
 }
 
 describe('File ▸ Export ▸ Video…', () => {
@@ -82,8 +106,17 @@ describe('File ▸ Export ▸ Video…', () => {
       expect([s.width, s.height]).toEqual([W, H]);
       expect(Number(s.nb_read_frames)).toBe(11); // D = 1 s at 10 fps
       expect(Number(info.format.duration)).toBeCloseTo(1.1, 1);
-      // The red x axis stays put; the red cube moves from x = −9 to x = 9.
-      expect(redCentreX(file, 10) - redCentreX(file, 0)).toBeGreaterThan(0.1);
+      // The red x axis stays put; the red cube moves from x = −9 to x = 9. The cube's pixels in
+      // frame n are those red in n and not in the other end's frame; their centre is where the
+      // engine's position at t = n / fps projects through the camera, within 8% of the width.
+      const [first, third, last] = [redPixels(file, 0), redPixels(file, 3), redPixels(file, 10)];
+      expect(centre(last, first)[0] - centre(first, last)[0]).toBeGreaterThan(0.1);
+      for (const [frame, other, n] of [[third, first, 3], [last, first, 10], [first, last, 0]] as const) {
+        const [x, y] = centre(frame, other);
+        const [ex, ey] = engineCentre(n / FPS);
+        expect(Math.abs(x - ex), `frame ${n} x: ${x.toFixed(3)} vs ${ex.toFixed(3)}`).toBeLessThan(0.08);
+        expect(Math.abs(y - ey) * H / W, `frame ${n} y: ${y.toFixed(3)} vs ${ey.toFixed(3)}`).toBeLessThan(0.08);
+      }
     });
   }
 
