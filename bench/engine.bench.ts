@@ -18,21 +18,22 @@ function bestOf(rounds: number, run: () => number): number {
   return best;
 }
 
-function engineNsPerObject(objects: SceneObject[]): number {
+/** A frame-loop runner: each call measures `frames` frames and returns ns per object. */
+type Runner = (frames: number) => number;
+
+function engineRunner(objects: SceneObject[]): Runner {
   const motion = new SceneMotion(objects);
   const out = new Float32Array(objects.length * POSE_STRIDE);
   let t = 0;
-  const frames = 200;
-  for (let f = 0; f < 100; f++) motion.evaluate((t += 1 / 60), out); // warm up
-  return bestOf(5, () => {
+  return (frames) => {
     const start = process.hrtime.bigint();
     for (let f = 0; f < frames; f++) motion.evaluate((t += 1 / 60), out);
     return Number(process.hrtime.bigint() - start) / frames / objects.length;
-  });
+  };
 }
 
 /** The same keys as AnimationMixer tracks: position (InterpolateSmooth) and quaternion, at the engine's key times. */
-function threeMixerNsPerObject(objects: SceneObject[], motion: SceneMotion): number {
+function threeMixerRunner(objects: SceneObject[], motion: SceneMotion): Runner {
   const root = new THREE.Object3D();
   const mixer = new THREE.AnimationMixer(root);
   objects.forEach((object, i) => {
@@ -52,13 +53,26 @@ function threeMixerNsPerObject(objects: SceneObject[], motion: SceneMotion): num
     ]);
     mixer.clipAction(clip).play();
   });
-  const frames = 100;
-  for (let f = 0; f < 50; f++) mixer.update(1 / 60);
-  return bestOf(5, () => {
+  return (frames) => {
     const start = process.hrtime.bigint();
     for (let f = 0; f < frames; f++) mixer.update(1 / 60);
     return Number(process.hrtime.bigint() - start) / frames / objects.length;
-  });
+  };
+}
+
+/**
+ * Engine and mixer in alternating rounds, best of each: both see the same machine load, so their
+ * ratio holds even when the absolute figures are noisy.
+ */
+function frameLoopNs(engine: Runner, mixer: Runner): { engine: number; mixer: number } {
+  engine(100);
+  mixer(50);
+  let bestEngine = Infinity, bestMixer = Infinity;
+  for (let round = 0; round < 8; round++) {
+    bestEngine = Math.min(bestEngine, engine(60));
+    bestMixer = Math.min(bestMixer, mixer(20));
+  }
+  return { engine: bestEngine, mixer: bestMixer };
 }
 
 function threeGetPointAtNsPerCall(object: SceneObject): number {
@@ -120,14 +134,17 @@ function threeArcLengthError(keys: number, samples: number): number {
   return worst;
 }
 
-/** Move one key of one object, then bring the playback data and that object's pose up to date. */
-function editMs(count: number): { dirty: number; fullFrame: number } {
+/**
+ * Move one key of one object, then bring the playback data and that object's pose up to date
+ * (`dirty`), or evaluate the whole frame (`fullFrame`). Returns a runner giving ms per edit.
+ */
+function editRunner(count: number, fullFrame: boolean): () => number {
   const objects = randomObjects(count, KEYS, 11);
   const motion = new SceneMotion(objects);
   const out = new Float32Array(count * POSE_STRIDE);
   motion.evaluate(1, out);
-  const edits = 100;
-  const run = (fullFrame: boolean) => bestOf(5, () => {
+  const edits = 50;
+  return () => {
     const start = process.hrtime.bigint();
     for (let e = 0; e < edits; e++) {
       const target = objects[0]!;
@@ -138,8 +155,14 @@ function editMs(count: number): { dirty: number; fullFrame: number } {
       else motion.evaluateObject(0, 1, out);
     }
     return Number(process.hrtime.bigint() - start) / 1e6 / edits;
-  });
-  return { dirty: run(false), fullFrame: run(true) };
+  };
+}
+
+/** Several runners in alternating rounds, best of each (same load for all). */
+function interleavedBest(runners: Array<() => number>, rounds: number): number[] {
+  const best = runners.map(() => Infinity);
+  for (let r = 0; r < rounds; r++) runners.forEach((run, k) => { best[k] = Math.min(best[k]!, run()); });
+  return best;
 }
 
 function heapMb(objects: SceneObject[]): number {
@@ -159,8 +182,9 @@ const motion = new SceneMotion(objects);
 const prepareMs = performance.now() - t0;
 log(`prepared ${OBJECTS} objects × ${KEYS} keys in ${prepareMs.toFixed(0)} ms`);
 const results: Record<string, number> = {};
-results.engine_ns_per_object = engineNsPerObject(objects);
-results.three_mixer_ns_per_object = threeMixerNsPerObject(objects, motion);
+const loop = frameLoopNs(engineRunner(objects), threeMixerRunner(objects, motion));
+results.engine_ns_per_object = loop.engine;
+results.three_mixer_ns_per_object = loop.mixer;
 results.mixer_over_engine = results.three_mixer_ns_per_object / results.engine_ns_per_object;
 results.three_getpointat_ns_per_call = threeGetPointAtNsPerCall(objects[0]!);
 const e16 = engineArcLengthError(16, 400), e256 = engineArcLengthError(256, 300);
@@ -171,11 +195,12 @@ const t16 = threeArcLengthError(16, 2000), t256 = threeArcLengthError(256, 2000)
 results.three_arclength_error_max = Math.max(t16, t256);
 results.three_arclength_error_16_keys = t16;
 results.three_arclength_error_256_keys = t256;
-const edit10 = editMs(10), edit10k = editMs(OBJECTS);
-results.edit_ms_10_objects = edit10.dirty;
-results.edit_ms_10000_objects = edit10k.dirty;
-results.edit_full_frame_ms_10_objects = edit10.fullFrame;
-results.edit_full_frame_ms_10000_objects = edit10k.fullFrame;
+const [edit10, edit10k, full10, full10k] = interleavedBest(
+  [editRunner(10, false), editRunner(OBJECTS, false), editRunner(10, true), editRunner(OBJECTS, true)], 8);
+results.edit_ms_10_objects = edit10!;
+results.edit_ms_10000_objects = edit10k!;
+results.edit_full_frame_ms_10_objects = full10!;
+results.edit_full_frame_ms_10000_objects = full10k!;
 results.heap_mb_10000_objects = heapMb(objects);
 results.prepare_ms_10000_objects = prepareMs;
 for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);
