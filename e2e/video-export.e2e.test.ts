@@ -1,6 +1,6 @@
 // File ▸ Export ▸ Video… in each format for a 1 s scene at a small size: ffprobe checks codec,
-// size, frame count and duration, the red in the first and last frames moves right as the engine
-// moves the cube, and Cancel stops an export.
+// size, frame count and duration; in decoded frames the cube's pixels sit where the engine's
+// position projects through the export camera; and Cancel stops an export.
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
