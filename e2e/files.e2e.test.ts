@@ -2,7 +2,7 @@
 // Open by the picker and by dropping a file, the bad-file dialog, asking before unsaved work is
 // dropped, autosave after a reload and after the page was closed, names as text, and the
 // Content-Security-Policy. Last, the main-thread cost of autosaving one edit at 10,000 objects.
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
@@ -11,6 +11,8 @@ import { expectNoErrors, field, openEditor, options, scene, typeValue, type Scen
 let b: Browser;
 let errors: string[];
 let alerts = 0;
+/** Console errors the CSP test causes on purpose. */
+const PROBES = /inline script violates|127\.0\.0\.2/;
 
 const obj = (id: string, name: string, x: number) => ({
   id, name, type: 'cube', interpolation: { path: 'linear', rotation: 'euler' },
@@ -74,8 +76,7 @@ describe('files', () => {
     expect(csp).toMatch(/script-src 'self'(;|$)/);
     expect(csp).toContain("connect-src 'self'");
     expect(await violations(p)).toEqual([]);
-    // An injected inline script does not run (the console error it causes is ours, not the app's).
-    const logged = errors.length;
+    // An injected inline script does not run (the console errors these probes cause are ours, not the app's: see PROBES).
     const ran = await p.evaluate(async () => {
       const s = document.createElement('script');
       s.textContent = 'window.inlineRan = true';
@@ -85,8 +86,25 @@ describe('files', () => {
     });
     expect(ran).toBe(false);
     await p.waitForTimeout(50);
-    expect(errors.splice(logged).every((e) => /inline script violates/.test(e))).toBe(true);
+    // No eval, and nothing fetched from elsewhere (so a scene file cannot make the editor call out).
+    expect(csp).not.toContain('unsafe-eval');
+    const fetched = await p.evaluate(async () => {
+      let fetched = false;
+      try { await fetch('http://127.0.0.2:9/x'); fetched = true; } catch { /* refused */ }
+      await new Promise((r) => setTimeout(r, 50));
+      return fetched;
+    });
+    expect(fetched).toBe(false);
+    const v = await violations(p);
+    expect(v.some((x) => x.startsWith('connect-src') && x.includes('127.0.0.2'))).toBe(true);
     expect((await violations(p)).some((v) => v.startsWith('script-src'))).toBe(true);
+  });
+
+  it('the built app contains no eval and no new Function', () => {
+    const dir = new URL('../dist/assets/', import.meta.url);
+    const scripts = readdirSync(dir).filter((f) => f.endsWith('.js'));
+    expect(scripts.length).toBeGreaterThan(0);
+    for (const f of scripts) expect(readFileSync(new URL(f, dir), 'utf8')).not.toMatch(/\beval\(|new Function\(/);
   });
 
   it('Save downloads NAME.inbetween.json that reads back as the same scene; the title shows unsaved work', async () => {
@@ -204,6 +222,25 @@ describe('files', () => {
     await third.close();
   });
 
+  it('a damaged autosave is not loaded: the editor starts afresh and says so', async () => {
+    const p = b.page;
+    await p.evaluate(() => new Promise<void>((resolve, reject) => {
+      const req = indexedDB.open('inbetween-autosave', 1);
+      req.onsuccess = () => {
+        const tx = req.result.transaction(['meta'], 'readwrite');
+        tx.objectStore('meta').put({ format: 'inbetween.scene', version: 1, fps: 30, order: ['no-such-object'], fileName: 'x.inbetween.json', dirty: true }, 'header');
+        tx.oncomplete = () => { req.result.close(); resolve(); };
+        tx.onerror = () => reject(tx.error);
+      };
+      req.onerror = () => reject(req.error);
+    }));
+    await p.reload();
+    await p.waitForFunction(() => window.inbetween !== undefined);
+    await expect(p.locator('#status').textContent()).resolves.toMatch(/autosaved scene could not be read/);
+    expect((await scene(p)).objects.map((o) => o.type)).toEqual(['cube', 'sphere', 'cone']);
+    expect(await title(p)).toBe('scene.inbetween.json – Inbetween');
+  });
+
   it('autosaving one edit at 10,000 objects costs the main thread at most 16 ms', async () => {
     const p = b.page;
     await p.reload(); // the state the other pages left
@@ -233,7 +270,7 @@ describe('files', () => {
     const back = await scene(p);
     expect(back.objects.length).toBe(10_000);
     expect(back.objects[0]?.keyframes[0]?.position[0]).toBe(17);
-    expectNoErrors(errors);
+    expectNoErrors(errors.filter((e) => !PROBES.test(e)));
     expect(alerts).toBe(0);
   });
 });

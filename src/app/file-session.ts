@@ -101,7 +101,8 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
       window.inbetweenAutosave = autosave;
       try {
         const r = await autosave.restore();
-        if (r) {
+        if (r === 'unreadable') say('The autosaved scene could not be read; it is replaced by this one');
+        else if (r !== 'none') {
           files.fileName = r.fileName;
           autosave.adopt(r.doc);
           editor.load(r.doc);
@@ -109,7 +110,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
           title();
         }
       } catch {
-        // unreadable storage: start from what the editor has and overwrite it
+        say('The autosaved scene could not be read; it is replaced by this one');
       }
       persist();
     },

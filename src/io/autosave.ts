@@ -84,8 +84,8 @@ export class Autosave {
     }
   }
 
-  /** The last autosaved session, checked like a file; undefined when none or unreadable. */
-  async restore(): Promise<Restored | undefined> {
+  /** The last autosaved session, checked like a file. */
+  async restore(): Promise<Restored | 'none' | 'unreadable'> {
     const tx = this.db.transaction([META, OBJECTS], 'readonly');
     const req = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject) => { r.onsuccess = () => resolve(r.result); r.onerror = () => reject(r.error); });
     const [header, keys, values] = await Promise.all([
@@ -93,19 +93,20 @@ export class Autosave {
       req(tx.objectStore(OBJECTS).getAllKeys()),
       req(tx.objectStore(OBJECTS).getAll() as IDBRequest<SceneObject[]>),
     ]);
-    if (!header || !Array.isArray(header.order)) return undefined;
+    if (!header) return 'none';
+    if (!Array.isArray(header.order)) return 'unreadable';
     const byId = new Map<string, SceneObject>();
     keys.forEach((k, i) => byId.set(String(k), values[i] as SceneObject));
     const objects: SceneObject[] = [];
     for (const id of header.order) {
       const o = byId.get(id);
-      if (!o) return undefined; // an incomplete save: keep what the editor has
+      if (!o) return 'unreadable'; // an incomplete save: keep what the editor has
       objects.push(o);
     }
     const raw: SceneDocument = { format: header.format, version: header.version, fps: header.fps, objects, ...(header.extra ? { extra: header.extra } : {}) };
     // Checked like any file: storage is outside the program's control.
     const r = parseScene(serializeScene(raw));
-    if (!r.ok) return undefined;
+    if (!r.ok) return 'unreadable';
     // Keep the stored records as the baseline, so the first save after a restore writes nothing.
     this.saved = new Map(objects.map((o) => [o.id, o]));
     this.savedHeader = header;
