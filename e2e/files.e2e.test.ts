@@ -125,6 +125,40 @@ describe('files', () => {
     expect(await scene(p)).toEqual(saved);
   });
 
+  it('where the browser can pick files, Save writes to the chosen file, again without asking; Save As asks', async () => {
+    const p = await b.context.newPage();
+    await p.addInitScript(() => {
+      const w = window as unknown as { picks: string[]; written: Record<string, string>; showSaveFilePicker: unknown };
+      w.picks = [];
+      w.written = {};
+      let n = 0;
+      w.showSaveFilePicker = async (o: { suggestedName: string }) => {
+        const name = `picked-${++n}.inbetween.json`;
+        w.picks.push(o.suggestedName);
+        return { name, createWritable: async () => { let text = ''; return { write: async (t: string) => { text += t; }, close: async () => { w.written[name] = text; } }; } };
+      };
+    });
+    await openEditor(p, inject('baseUrl'));
+    const restoredName = (await title(p)).replace(/^• /, '').replace(' – Inbetween', ''); // the autosave's
+    await p.getByRole('button', { name: 'Add cone' }).click();
+    await p.keyboard.press('Control+s');
+    await p.waitForFunction(() => document.title === 'picked-1.inbetween.json – Inbetween');
+    await p.getByRole('button', { name: 'Add cube' }).click();
+    expect(await title(p)).toBe('• picked-1.inbetween.json – Inbetween');
+    await p.keyboard.press('Control+s');
+    await p.waitForFunction(() => !document.title.startsWith('•'));
+    await p.keyboard.press('Control+Shift+s');
+    await p.waitForFunction(() => document.title.startsWith('picked-2'));
+    const { picks, written } = await p.evaluate(() => {
+      const w = window as unknown as { picks: string[]; written: Record<string, string> };
+      return { picks: w.picks, written: w.written };
+    });
+    expect(picks).toEqual([restoredName, 'picked-1.inbetween.json']);
+    expect(JSON.parse(written['picked-1.inbetween.json'] ?? '')).toEqual(await scene(p));
+    expect(JSON.parse(written['picked-2.inbetween.json'] ?? '')).toEqual(await scene(p));
+    await p.close();
+  });
+
   it('Open reads a good file; a bad one shows every error with its place and keeps the scene', async () => {
     const p = b.page;
     await openFile(p, 'good.inbetween.json', file([obj('a', 'Alpha', 0), obj('b', 'Beta', 5)]));
@@ -186,6 +220,7 @@ describe('files', () => {
     const p = b.page;
     const evil = '<img src=x onerror=alert(1)>';
     await openFile(p, 'evil.inbetween.json', file([obj('e', evil, 0)]));
+    await p.waitForFunction(() => document.title.startsWith('evil.inbetween.json'));
     await expect(p.getByRole('option', { name: evil, exact: true }).count()).resolves.toBe(1);
     await p.waitForTimeout(200);
     expect(await p.evaluate(() => document.querySelectorAll('img').length)).toBe(0);
@@ -219,6 +254,29 @@ describe('files', () => {
     await openEditor(third, inject('baseUrl'));
     expect(await scene(third)).toEqual(last);
     expect((await scene(third)).objects.map((o) => o.type)).toEqual(['cube', 'cone']);
+    await third.close();
+  });
+
+  it('with two tabs, the one changed last comes back whole', async () => {
+    const p = b.page;
+    await p.reload();
+    await p.waitForFunction(() => window.inbetween !== undefined);
+    const other = await b.context.newPage();
+    await openEditor(other, inject('baseUrl'));
+    const n = await committed(other);
+    await other.getByRole('menuitem', { name: 'File' }).click();
+    await other.getByRole('menuitem', { name: /^New/ }).click();
+    await other.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' }).click();
+    await autosaved(other, n); // the store now holds an empty scene
+    await other.close();
+    const m = await committed(p);
+    await p.getByRole('button', { name: 'Add sphere' }).click();
+    await autosaved(p, m);
+    const last = await scene(p);
+    expect(last.objects.length).toBeGreaterThan(1);
+    const third = await b.context.newPage();
+    await openEditor(third, inject('baseUrl'));
+    expect(await scene(third)).toEqual(last);
     await third.close();
   });
 

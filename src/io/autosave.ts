@@ -65,10 +65,17 @@ export class Autosave {
   readonly stats: AutosaveStats = { saves: 0, lastCostMs: 0, lastWritten: 0, lastDeleted: 0, committed: 0 };
   private saved = new Map<string, SceneObject>();
   private savedHeader: Header | undefined;
+  /** The store may hold records this tab does not know of: clear it on the next save. */
+  private unknownStore = true;
   private pending: { doc: SceneDocument; info: SessionInfo } | undefined;
   private timer: ReturnType<typeof setTimeout> | undefined;
+  /** Tells the other editor tabs that the stored records changed under them. */
+  private readonly channel = typeof BroadcastChannel === 'undefined' ? undefined : new BroadcastChannel(DB_NAME);
 
   private constructor(private readonly db: IDBDatabase, readonly delayMs: number) {
+    // Another tab wrote: what this tab believes is stored no longer is, so its next save writes
+    // everything (never a diff against records that another tab replaced or deleted).
+    if (this.channel) this.channel.onmessage = () => this.forgetBaseline();
     // Leaving the page (or hiding it: a phone may kill it there) writes at once.
     const flush = () => this.flush();
     window.addEventListener('pagehide', flush);
@@ -110,7 +117,14 @@ export class Autosave {
     // Keep the stored records as the baseline, so the first save after a restore writes nothing.
     this.saved = new Map(objects.map((o) => [o.id, o]));
     this.savedHeader = header;
+    this.unknownStore = byId.size !== objects.length; // leftovers get cleared by the next save
     return { doc: r.scene, fileName: String(header.fileName), dirty: header.dirty === true };
+  }
+
+  private forgetBaseline(): void {
+    this.saved = new Map();
+    this.savedHeader = undefined;
+    this.unknownStore = true;
   }
 
   /**
@@ -141,7 +155,10 @@ export class Autosave {
     const t0 = performance.now();
     const tx = this.db.transaction([META, OBJECTS], 'readwrite');
     const store = tx.objectStore(OBJECTS);
-    const prev = this.saved;
+    // Where the store may hold what this tab does not know of, it is cleared and written whole.
+    const whole = this.unknownStore;
+    if (whole) { store.clear(); this.unknownStore = false; }
+    const prev = whole ? new Map<string, SceneObject>() : this.saved;
     const next = new Map<string, SceneObject>();
     let written = 0, deleted = 0;
     for (const o of doc.objects) {
@@ -149,7 +166,7 @@ export class Autosave {
       if (prev.get(o.id) !== o) { store.put(o, o.id); written++; }
     }
     for (const id of prev.keys()) if (!next.has(id as ObjectId)) { store.delete(id); deleted++; }
-    const h = this.savedHeader;
+    const h = whole ? undefined : this.savedHeader;
     const { objects: _o, format, version, fps, extra } = doc;
     if (!h || h.fps !== fps || h.version !== version || h.format !== format || h.extra !== extra
       || h.fileName !== info.fileName || h.dirty !== info.dirty || !sameOrder(h.order, doc.objects)) {
@@ -158,8 +175,8 @@ export class Autosave {
       this.savedHeader = header;
     }
     this.saved = next;
-    tx.oncomplete = () => { this.stats.committed++; };
-    tx.onerror = () => { this.saved = new Map(); this.savedHeader = undefined; }; // the next save writes everything
+    tx.oncomplete = () => { this.stats.committed++; this.channel?.postMessage('saved'); };
+    tx.onerror = () => this.forgetBaseline(); // the next save writes everything
     this.stats.saves++;
     this.stats.lastWritten = written;
     this.stats.lastDeleted = deleted;
