@@ -92,7 +92,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
         title();
         persist();
         say(`Saved ${name}`);
-      });
+      }, (e: unknown) => showMessage(`Could not save ${files.fileName}`, `${String(e)}\nThe autosave still has your work; try Save As… to write elsewhere.`));
     },
     start: async ({ autosave: on }) => {
       if (!on) return;
