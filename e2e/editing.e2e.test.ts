@@ -131,6 +131,31 @@ describe('the editor', () => {
     expect((await scene(p)).objects[3]?.interpolation).toEqual({ path: 'natural', rotation: 'quaternion' });
   });
 
+  it('refuses a speed that would leave two keys apart at speed 0, with a message, and stores nothing', async () => {
+    const p = b.page;
+    const objects = p.getByRole('listbox', { name: 'Objects' });
+    const selected = await objects.getByRole('option', { selected: true }).getAttribute('aria-label');
+    const keyBefore = await field(p, 'Keyframe number').inputValue();
+    await objects.getByRole('option', { name: 'Cube 1', exact: true }).click();
+    await typeValue(p, 'Keyframe number', '1');
+    await typeValue(p, 'Speed', '0');
+    expect((await scene(p)).objects[0]?.keyframes[0]?.speed).toBe(0);
+    await typeValue(p, 'Keyframe number', '2');
+    const before = (await scene(p)).objects[0]?.keyframes[1]?.speed;
+    await typeValue(p, 'Speed', '0');
+    const message = p.locator('.field', { has: field(p, 'Speed') }).locator('.field-error');
+    await expect(message.textContent()).resolves.toMatch(/never arrive/);
+    await expect(field(p, 'Speed').getAttribute('aria-invalid')).resolves.toBe('true');
+    expect((await scene(p)).objects[0]?.keyframes[1]?.speed).toBe(before);
+    await p.keyboard.press('Escape');
+    await button(p, 'Undo').click(); // key 1 gets its speed back
+    expect((await scene(p)).objects[0]?.keyframes[0]?.speed).toBeGreaterThan(0);
+    expect(errors).toEqual([]);
+    // Leave the selection as the next test expects it.
+    await objects.getByRole('option', { name: selected ?? '', exact: true }).click();
+    await typeValue(p, 'Keyframe number', keyBefore);
+  });
+
   it('undoes and redoes one field edit per step, with buttons and keys', async () => {
     const p = b.page;
     await typeValue(p, 'Position X', '1');

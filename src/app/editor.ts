@@ -6,6 +6,7 @@ import {
 import type { FieldName } from '../core/edit/fields.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { nextObjectId } from '../core/model/factory.ts';
+import { standstillProblem } from '../core/model/standstill.ts';
 import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
@@ -52,7 +53,7 @@ export class Editor implements EditorApi {
   hooks: EditorHooks | undefined;
 
   constructor(doc: SceneDocument, readonly viewport: Viewport) {
-    this.store = new DocumentStore(doc);
+    this.store = new DocumentStore(doc, undefined, (next, previous) => standstillProblem(next.objects, previous.objects));
     this.store.subscribe((d, prev) => this.onDocument(d, prev));
     this.onDocument(doc, undefined);
     if (doc.objects.length > 0) this.selectObject(0);
@@ -160,11 +161,12 @@ export class Editor implements EditorApi {
     if (deleteKeyframe(this.store, o.id, k)) this.selectKey(Math.min(k, o.keyframes.length - 2));
   }
 
-  setKeyField(field: FieldName, value: number): void {
+  /** Returns a message when the value was refused (it would make a segment that never ends). */
+  setKeyField(field: FieldName, value: number): string | undefined {
     const o = this.selected;
     const k = o?.keyframes[this.key];
-    if (!o || !k) return;
-    setKeyframe(this.store, o.id, this.key, keyPatch(k, field, value));
+    if (!o || !k) return undefined;
+    return setKeyframe(this.store, o.id, this.key, keyPatch(k, field, value)) ? undefined : this.store.refusal;
   }
 
   previewKeyField(field: FieldName, value: number): void {

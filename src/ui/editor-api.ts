@@ -42,7 +42,8 @@ export interface EditorApi {
   selectKey(key: number): void;
   addKeyframe(): void;
   deleteKeyframe(): void;
-  setKeyField(field: FieldName, value: number): void;
+  /** A message when the value is refused (it is then not stored). */
+  setKeyField(field: FieldName, value: number): string | undefined;
   /** A slider drag: shows each value at once and becomes one undo step on commitKeyField(). */
   previewKeyField(field: FieldName, value: number): void;
   commitKeyField(): void;

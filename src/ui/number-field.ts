@@ -20,7 +20,8 @@ export interface NumberFieldOptions {
   readonly unit?: string;
   /** Commit on Enter even when the value did not change (the key number: jump to the key again). */
   readonly commitSame?: boolean;
-  commit(value: number): void;
+  /** Stores the value; a returned message refuses it and shows beside the field. */
+  commit(value: number): string | undefined | void;
 }
 
 export function createNumberField(o: NumberFieldOptions): NumberField {
@@ -61,7 +62,10 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     if (!parsed.ok) { showError(parsed.message); return false; }
     if (o.integer && !Number.isInteger(parsed.value)) { showError('Must be a whole number'); return false; }
     clearError();
-    if (parsed.value !== stored || (enter && o.commitSame)) o.commit(parsed.value);
+    if (parsed.value !== stored || (enter && o.commitSame)) {
+      const refusal = o.commit(parsed.value);
+      if (typeof refusal === 'string') { showError(refusal); return false; }
+    }
     return true;
   };
 

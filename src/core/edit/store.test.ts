@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { DocumentStore } from './store.ts';
+import { DocumentStore, type Draft } from './store.ts';
+import { createObject, createScene } from '../model/factory.ts';
+import { standstillProblem } from '../model/standstill.ts';
 import { addObject, deleteObject, renameObject, setKeyframe, patchKeyframe } from './commands.ts';
 import { doc, key, obj } from './test-helpers.ts';
 import type { ObjectId } from '../model/types.ts';
@@ -138,5 +140,27 @@ describe('DocumentStore', () => {
       }),
       { numRuns: 200 },
     );
+  });
+});
+
+describe('the store invariant', () => {
+  it('refuses an edit that would make a segment never end, and a gesture keeps its last good state', () => {
+    const cube = createObject('cube', 'c' as never, 'C', [
+      { position: [0, 0, 0], rotation: [0, 0, 0], speed: 0, tangent: 1, hold: 0 },
+      { position: [5, 0, 0], rotation: [0, 0, 0], speed: 1, tangent: 1, hold: 0 },
+    ]);
+    const store = new DocumentStore(createScene([cube]), undefined, (n, p) => standstillProblem(n.objects, p.objects));
+    const setSpeed = (d: Draft, v: number) => d.update(cube.id, (o) => ({ ...o, keyframes: [o.keyframes[0]!, { ...o.keyframes[1]!, speed: v }] }));
+    expect(store.transact('speed 0', (d) => setSpeed(d, 0))).toBe(false);
+    expect(store.refusal).toMatch(/never arrive/);
+    expect(store.doc.objects[0]!.keyframes[1]!.speed).toBe(1);
+    expect(store.canUndo).toBe(false);
+    const g = store.beginGesture('drag');
+    g.update((d) => setSpeed(d, 3));
+    g.update((d) => setSpeed(d, 0));
+    expect(store.doc.objects[0]!.keyframes[1]!.speed).toBe(3);
+    g.commit();
+    expect(store.transact('speed 2', (d) => setSpeed(d, 2))).toBe(true);
+    expect(store.refusal).toBeUndefined();
   });
 });

@@ -87,7 +87,18 @@ export class DocumentStore {
   private readonly listeners = new Set<StoreListener>();
   private gesture: { label: string; base: SceneDocument; changes: Change[] } | undefined;
 
-  constructor(doc: SceneDocument, readonly historyLimit = DEFAULT_HISTORY_LIMIT) {
+  /** Why the last transaction was refused by the invariant (undefined after one that was taken). */
+  refusal: string | undefined;
+
+  /**
+   * `invariant` vets every edit: a message refuses it (a transaction records nothing, a gesture
+   * keeps its last good state), so the document never holds what the motion engine cannot play.
+   */
+  constructor(
+    doc: SceneDocument,
+    readonly historyLimit = DEFAULT_HISTORY_LIMIT,
+    private readonly invariant: (next: SceneDocument, previous: SceneDocument) => string | undefined = () => undefined,
+  ) {
     this.current = doc;
   }
 
@@ -121,7 +132,8 @@ export class DocumentStore {
     this.commitGesture();
     const draft = new Draft(this.current);
     fn(draft);
-    if (draft.changes.length === 0) return false;
+    this.refusal = draft.changes.length === 0 ? undefined : this.invariant(draft.doc, this.current);
+    if (draft.changes.length === 0 || this.refusal !== undefined) return false;
     this.push({ label, changes: draft.changes });
     this.setDoc(draft.doc);
     return true;
@@ -138,6 +150,8 @@ export class DocumentStore {
         if (!live()) return;
         const draft = new Draft(state.base);
         fn(draft);
+        this.refusal = this.invariant(draft.doc, state.base);
+        if (this.refusal !== undefined) return;
         state.changes = draft.changes;
         this.setDoc(draft.doc);
       },

@@ -2,7 +2,7 @@
 // every problem with its path, and builds the record with defaults filled in and unknown fields
 // moved into `extra`.
 import { describeValue, displayPath, joinPath, plural, SceneError } from './errors.ts';
-import type { Field, ListField, RecordField } from './schema-dsl.ts';
+import type { Field, ListField, RecordField, Vec3Field } from './schema-dsl.ts';
 
 /** Errors beyond this many are counted, not kept: a broken 64 MB file must not make 10⁷ errors. */
 export const MAX_ERRORS = 1000;
@@ -93,7 +93,7 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
     case 'enum':
       return typeof value === 'string' && field.values.includes(value) ? value : bad();
     case 'vec3':
-      return checkVec3(value, path, r, bad);
+      return checkVec3(field, value, path, r, bad);
     case 'record':
       return checkRecord(field, value, path, r);
     case 'list':
@@ -101,7 +101,7 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
   }
 }
 
-function checkVec3(value: unknown, path: string, r: Report, bad: () => typeof INVALID): Checked {
+function checkVec3(field: Vec3Field, value: unknown, path: string, r: Report, bad: () => typeof INVALID): Checked {
   if (!Array.isArray(value)) return bad();
   if (value.length !== 3) {
     r.add(path, `must be an array of 3 finite numbers (got ${plural(value.length, 'item')})`);
@@ -109,8 +109,10 @@ function checkVec3(value: unknown, path: string, r: Report, bad: () => typeof IN
   }
   let ok = true;
   const out = value.map((c: unknown, i) => {
-    if (typeof c === 'number' && Number.isFinite(c)) return c + 0;
-    r.add(joinPath(path, i), `must be a finite number (got ${describeValue(c)})`);
+    if (typeof c === 'number' && Math.abs(c) <= field.limit) return c + 0;
+    r.add(joinPath(path, i), Number.isFinite(c) && typeof c === 'number'
+      ? `must be a number from ${-field.limit} to ${field.limit} (got ${describeValue(c)})`
+      : `must be a finite number (got ${describeValue(c)})`);
     ok = false;
     return 0;
   });

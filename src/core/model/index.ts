@@ -8,3 +8,4 @@ export { sceneJsonSchema, sceneJsonSchemaText } from './json-schema.ts';
 export { createObject, createScene, defaultKeyframe, nextObjectId, asObjectId } from './factory.ts';
 export { DEFAULTS, LIMITS, SCENE_FORMAT, sceneSchema } from './schema.ts';
 export { MAX_ERRORS } from './check-fields.ts';
+export { neverEndingSegment, standstillProblem } from './standstill.ts';

@@ -58,7 +58,10 @@ function fieldSchema(field: Field, defs: Record<string, JsonObject>): JsonObject
       return { ...d, type: 'string', minLength: field.minLength, maxLength: field.maxLength };
     case 'enum': return { ...d, enum: field.values, default: field.default };
     case 'vec3':
-      return { ...d, type: 'array', items: { type: 'number' }, minItems: 3, maxItems: 3, default: field.default };
+      return {
+        ...d, type: 'array', items: { type: 'number', minimum: -field.limit, maximum: field.limit },
+        minItems: 3, maxItems: 3, default: field.default,
+      };
     case 'record': return { ...ref(field, defs), ...d, default: field.required ? undefined : {} };
     case 'list':
       return { ...d, type: 'array', items: ref(field.item, defs), minItems: field.minItems, maxItems: field.maxItems };

@@ -43,10 +43,11 @@ export interface EnumField extends FieldBase {
   readonly default?: string;
 }
 
-/** Three finite numbers. */
+/** Three finite numbers, each within ±limit. */
 export interface Vec3Field extends FieldBase {
   readonly kind: 'vec3';
   readonly default?: Vec3Default;
+  readonly limit: number;
 }
 
 export type FieldMap = Readonly<Record<string, Field>>;
@@ -113,7 +114,7 @@ export const oneOf = (
   description: string,
 ): EnumField => ({ kind: 'enum', values, ...o, required: o.default === undefined, description });
 
-export const vec3 = (o: { default?: Vec3Default }, description: string): Vec3Field => ({
+export const vec3 = (o: { default?: Vec3Default; limit: number }, description: string): Vec3Field => ({
   kind: 'vec3', ...o, required: o.default === undefined, description,
 });
 

@@ -19,16 +19,21 @@ export const LIMITS = {
   maxObjects: 100_000,
   maxKeyframesPerObject: 100_000,
   maxNameLength: 200,
+  /** Coordinates and angles beyond this overflow the path's arithmetic (squares near 1e308). */
+  maxCoordinate: 1e9,
+  /** Two keys that lie apart need v_i + v_{i+1} ≥ this, so that T = 2 L / (v_i + v_{i+1}) stays finite. */
+  minSpeedSum: 1e-6,
   /** Text longer than this is refused before it is parsed. */
   maxFileBytes: 64 * 1024 * 1024,
 } as const;
 
 export const keyframeSchema = record('Keyframe', {
-  position: vec3({}, 'Position in world units.'),
-  rotation: vec3({ default: DEFAULTS.rotation },
-    'Euler XYZ in degrees: R = Rx · Ry · Rz (three.js order "XYZ").'),
+  position: vec3({ limit: LIMITS.maxCoordinate },
+    'Position in world units, each coordinate within ±1e9 (beyond that a path cannot be computed in double precision).'),
+  rotation: vec3({ default: DEFAULTS.rotation, limit: LIMITS.maxCoordinate },
+    'Euler XYZ in degrees: R = Rx · Ry · Rz (three.js order "XYZ"), each within ±1e9.'),
   speed: number({ min: 0, max: 1000, default: DEFAULTS.speed },
-    'World units per second with which the object passes this key. Two consecutive keys that both have speed 0 must lie at the same position.'),
+    `World units per second with which the object passes this key. Two consecutive keys that lie apart need speeds that add up to at least ${LIMITS.minSpeedSum}, or the object would never arrive.`),
   tangent: number({ min: 0, max: 10, default: DEFAULTS.tangent },
     'Scales this key\'s tangent (the thesis\' "tangent length").'),
   hold: number({ min: 0, max: 3600, default: DEFAULTS.hold },

@@ -3,6 +3,7 @@
 // number finite and in range; the JSON Schema never refuses what the validator accepts.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { POSE_STRIDE, SceneMotion } from '../motion/index.ts';
 import { locateJsonError } from './json-error.ts';
 import { sceneJsonSchema } from './json-schema.ts';
 import type { Keyframe, ObjectId, SceneDocument, SceneObject } from './types.ts';
@@ -16,7 +17,7 @@ for (const k of Object.keys(RUNS) as (keyof typeof RUNS)[]) RUNS[k] = Math.max(1
 
 type Json = Record<string, unknown>;
 const zeroed = (x: number): number => x + 0; // documents in normal form hold no -0
-const finite = fc.double({ noNaN: true, noDefaultInfinity: true, min: -1e12, max: 1e12 }).map(zeroed);
+const finite = fc.oneof(fc.constantFrom(-1e9, 1e9), fc.double({ noNaN: true, noDefaultInfinity: true, min: -1e9, max: 1e9 })).map(zeroed);
 const inRange = (min: number, max: number) =>
   fc.oneof(fc.constantFrom(min, max), fc.double({ min, max, noNaN: true }).map(zeroed));
 const vec = fc.tuple(finite, finite, finite);
@@ -33,10 +34,10 @@ const keyframeArb: fc.Arbitrary<Keyframe> = fc.record({
   tangent: inRange(0, 10), hold: inRange(0, 3600), extra: extraOf(['position', 'rotation', 'speed', 'tangent', 'hold']),
 }).map(({ extra, ...k }) => withExtra(k, extra));
 
-/** Speed 0 on both ends of a segment that has length is invalid: lift one end to speed 1. */
+/** Speeds adding up to less than 1e-6 on a segment that has length are invalid: lift one end to speed 1. */
 const fixStandstill = (keys: Keyframe[]): Keyframe[] => keys.map((k, i) => {
   const prev = keys[i - 1];
-  return prev !== undefined && prev.speed === 0 && k.speed === 0 && prev.position.some((c, j) => c !== k.position[j])
+  return prev !== undefined && prev.speed + k.speed < 1e-6 && prev.position.some((c, j) => c !== k.position[j])
     ? { ...k, speed: 1 } : k;
 });
 
@@ -61,7 +62,7 @@ export const sceneArb: fc.Arbitrary<SceneDocument> = fc.record({
 
 /** What every loaded scene must satisfy, written independently of the validator. */
 function assertSound(s: SceneDocument): void {
-  const isFinite3 = (v: readonly number[]) => v.length === 3 && v.every(Number.isFinite);
+  const isFinite3 = (v: readonly number[]) => v.length === 3 && v.every((c) => Number.isFinite(c) && Math.abs(c) <= 1e9);
   const within = (x: number, lo: number, hi: number) => typeof x === 'number' && x >= lo && x <= hi;
   expect(s.format).toBe('inbetween.scene');
   expect(s.version).toBe(1);
@@ -77,8 +78,17 @@ function assertSound(s: SceneDocument): void {
       expect(isFinite3(k.position) && isFinite3(k.rotation)).toBe(true);
       expect(within(k.speed, 0, 1000) && within(k.tangent, 0, 10) && within(k.hold, 0, 3600)).toBe(true);
       const prev = o.keyframes[i - 1];
-      if (prev !== undefined && prev.speed === 0 && k.speed === 0) expect(prev.position).toEqual(k.position);
+      if (prev !== undefined && prev.speed + k.speed < 1e-6) expect(prev.position).toEqual(k.position);
     });
+  }
+  // Whatever loaded plays without a NaN in any pose, at any time.
+  const motion = new SceneMotion(s.objects);
+  const pose = new Float64Array(s.objects.length * POSE_STRIDE);
+  const d = motion.durationSec;
+  expect(Number.isFinite(d)).toBe(true);
+  for (const t of [-1, 0, d / 7, d / 3, d / 2, (2 * d) / 3, d - 1e-9, d, d + 1]) {
+    motion.evaluate(t, pose);
+    expect(pose.every(Number.isFinite), `pose at t=${t}`).toBe(true);
   }
   // Whatever loaded writes back and reads again as the same document.
   const again = parseScene(serializeScene(s));

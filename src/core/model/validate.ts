@@ -5,7 +5,7 @@ import { checkField, checkRecord, INVALID, isPlainObject, Report, type JsonObjec
 import { describeValue, ROOT, SceneError } from './errors.ts';
 import { locateJsonError } from './json-error.ts';
 import { migrate, MIGRATIONS, type Migration } from './migrations.ts';
-import { LIMITS, sceneSchema } from './schema.ts';
+import { DEFAULTS, LIMITS, sceneSchema } from './schema.ts';
 import { CURRENT_VERSION, type SceneDocument } from './types.ts';
 
 export type SceneResult =
@@ -74,7 +74,7 @@ export function validateSceneJson(value: unknown, options: ReadOptions = {}): Sc
 }
 
 /**
- * Two consecutive keys that both have speed 0 but lie apart make a segment that takes forever
+ * Two consecutive keys that lie apart with speeds adding up to (almost) 0 make a segment that takes forever
  * (T_i = 2 L_i / (v_i + v_{i+1}), SPEC §2). Checked on the raw JSON so it is reported alongside
  * any other error; only keys whose speed and position are themselves valid take part.
  */
@@ -87,15 +87,20 @@ function checkStandstill(json: JsonObject, r: Report): void {
     for (let i = 1; i < keys.length; i++) {
       const a: unknown = keys[i - 1];
       const b: unknown = keys[i];
-      if (!isPlainObject(a) || !isPlainObject(b) || a['speed'] !== 0 || b['speed'] !== 0) continue;
+      if (!isPlainObject(a) || !isPlainObject(b)) continue;
+      const va = a['speed'] ?? DEFAULTS.speed, vb = b['speed'] ?? DEFAULTS.speed;
+      if (!isSpeed(va) || !isSpeed(vb) || va + vb >= LIMITS.minSpeedSum) continue;
       const pa = a['position'];
       const pb = b['position'];
       if (!isVec3(pa) || !isVec3(pb) || (pa[0] === pb[0] && pa[1] === pb[1] && pa[2] === pb[2])) continue;
-      r.add(`objects[${oi}].keyframes[${i}].speed`,
-        `keys ${i - 1} and ${i} both have speed 0 but lie apart, so the object would never arrive`);
+      r.add(`objects[${oi}].keyframes[${i}].speed`, va === 0 && vb === 0
+        ? `keys ${i - 1} and ${i} both have speed 0 but lie apart, so the object would never arrive`
+        : `keys ${i - 1} and ${i} lie apart but their speeds (${va} and ${vb}) add up to less than ${LIMITS.minSpeedSum}, so the object would never arrive`);
     }
   });
 }
+
+const isSpeed = (v: unknown): v is number => typeof v === 'number' && v >= 0 && v <= 1000;
 
 const isVec3 = (v: unknown): v is [number, number, number] =>
   Array.isArray(v) && v.length === 3 && v.every((c) => typeof c === 'number' && Number.isFinite(c));
