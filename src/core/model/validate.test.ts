@@ -134,6 +134,10 @@ describe('one message per kind of error', () => {
       ['objects[2].id: "cube-1" is already the id of objects[0]']],
     ['both speeds 0 and apart', scene([obj('a'), obj('b', [key([0, 0, 0]), key([1, 0, 0]), key([2, 0, 0], { speed: 0 }), key([3, 0, 0], { speed: 0 })])]),
       ['objects[1].keyframes[3].speed: keys 2 and 3 both have speed 0 but lie apart, so the object would never arrive']],
+    ['speeds too small to ever arrive', scene([obj('a', [key([0, 0, 0], { speed: 5e-324 }), key([1e-15, 0, 0], { speed: 0 })])]),
+      ['objects[0].keyframes[1].speed: keys 0 and 1 lie apart but their speeds (5e-324 and 0) add up to less than 0.000001, so the object would never arrive']],
+    ['coordinate beyond ±1e9', scene([obj('a', [key([1e12, 0, 0])])]),
+      ['objects[0].keyframes[0].position[0]: must be a number from -1000000000 to 1000000000 (got 1000000000000)']],
   ];
   it.each(cases)('%s', (_name, value, expected) => {
     expect(errors(value)).toEqual(expected);
