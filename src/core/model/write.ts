@@ -7,7 +7,7 @@ import type { SceneDocument } from './types.ts';
 
 type JsonObject = Record<string, unknown>;
 
-/** The document as the plain §1 object (what `window.inbetween.getScene()` returns). */
+/** The document as the plain §1 object (what the automation surface's `getScene()` returns). */
 export function toSceneJson(doc: SceneDocument): JsonObject {
   return writeRecord(sceneSchema, doc as unknown as JsonObject);
 }
