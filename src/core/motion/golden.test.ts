@@ -20,8 +20,10 @@ function compare(object: SceneObject, samples: number): void {
   const m = prepareMotion(object);
   const ref = toRef(object);
   const tl = refTimeline(ref);
-  expect(m.pathLength).toBeCloseTo(tl.pathLength, 9);
-  expect(m.durationSec).toBeCloseTo(tl.duration, 8);
+  // Relative: the reference's adaptive Simpson is good to about 1e-10 of a length, and slow keys
+  // (speed 0.05) stretch a length error twentyfold into the duration.
+  expect(Math.abs(m.pathLength - tl.pathLength)).toBeLessThanOrEqual(1e-9 * tl.pathLength + 1e-9);
+  expect(Math.abs(m.durationSec - tl.duration)).toBeLessThanOrEqual(1e-8 * tl.duration + 1e-9);
   const out = new Float64Array(7);
   for (let k = 0; k <= samples; k++) {
     const t = (tl.duration * k) / samples;
