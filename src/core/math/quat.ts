@@ -21,14 +21,16 @@ export function quatFromEulerXYZDeg(out: NumArray, o: number, xDeg: number, yDeg
  */
 export function quatFromHalfAnglesXYZ(out: NumArray, o: number, hx: number, hy: number, hz: number): void {
   const t1 = Math.tan(hx * 0.5), t2 = Math.tan(hy * 0.5), t3 = Math.tan(hz * 0.5);
-  const q1 = 1 / (1 + t1 * t1), q2 = 1 / (1 + t2 * t2), q3 = 1 / (1 + t3 * t3);
-  const s1 = 2 * t1 * q1, c1 = (1 - t1 * t1) * q1;
-  const s2 = 2 * t2 * q2, c2 = (1 - t2 * t2) * q2;
-  const s3 = 2 * t3 * q3, c3 = (1 - t3 * t3) * q3;
-  out[o] = s1 * c2 * c3 + c1 * s2 * s3;
-  out[o + 1] = c1 * s2 * c3 - s1 * c2 * s3;
-  out[o + 2] = c1 * c2 * s3 + s1 * s2 * c3;
-  out[o + 3] = c1 * c2 * c3 - s1 * s2 * s3;
+  // Every component is a product of one sine or cosine per axis, so the three 1 / (1 + t²)
+  // factors multiply into one: a single division.
+  const k = 1 / ((1 + t1 * t1) * (1 + t2 * t2) * (1 + t3 * t3));
+  const s1 = 2 * t1, c1 = 1 - t1 * t1;
+  const s2 = 2 * t2, c2 = 1 - t2 * t2;
+  const s3 = 2 * t3, c3 = 1 - t3 * t3;
+  out[o] = (s1 * c2 * c3 + c1 * s2 * s3) * k;
+  out[o + 1] = (c1 * s2 * c3 - s1 * c2 * s3) * k;
+  out[o + 2] = (c1 * c2 * s3 + s1 * s2 * c3) * k;
+  out[o + 3] = (c1 * c2 * c3 - s1 * s2 * s3) * k;
 }
 
 export function quatDot(a: NumArray, ao: number, b: NumArray, bo: number): number {
