@@ -15,8 +15,8 @@ export function quatFromEulerXYZDeg(out: NumArray, o: number, xDeg: number, yDeg
 /**
  * As quatFromEulerXYZDeg, from half angles in radians (what the per-frame euler path keeps).
  * Sine and cosine of each angle come from one Math.tan of its half (t = tan(h/2):
- * sin h = 2t / (1 + t²), cos h = (1 − t²) / (1 + t²)), three library calls instead of six;
- * measured about 20 % faster here. At h/2 = π/2 Math.tan returns 1.6e16, which still gives
+ * sin h = 2t / (1 + t²), cos h = (1 − t²) / (1 + t²)), three library calls instead of six
+ * (engine bench: 63–66 instead of 85–92 ns per object). At h/2 = π/2 Math.tan returns 1.6e16, giving
  * sin h ≈ 1e-16 and cos h = −1.
  */
 export function quatFromHalfAnglesXYZ(out: NumArray, o: number, hx: number, hy: number, hz: number): void {
