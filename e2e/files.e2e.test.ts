@@ -44,12 +44,21 @@ const title = (p: Page) => p.evaluate(() => document.title);
 const committed = (p: Page) => p.evaluate(() => window.inbetweenAutosave?.stats.committed ?? -1);
 const violations = (p: Page) => p.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
 
-/** Opens a file through Ctrl+O and the picker, discarding unsaved changes when asked. */
+/**
+ * Opens a file through Ctrl+O and the picker, discarding unsaved changes when asked. Whether the
+ * editor asks is not read beforehand (the unsaved state can change while the key is on its way):
+ * whichever comes first, the question or the picker, is answered.
+ */
 async function openFile(p: Page, name: string, text: string): Promise<void> {
-  const dirty = (await title(p)).startsWith('•');
+  await p.bringToFront();
   const chooser = p.waitForEvent('filechooser');
   await p.keyboard.press('Control+o');
-  if (dirty) await p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' }).click();
+  const discard = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
+  const first = await Promise.race([
+    chooser.then(() => 'picker' as const),
+    discard.waitFor({ state: 'visible' }).then(() => 'question' as const),
+  ]);
+  if (first === 'question') await discard.click();
   await (await chooser).setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
 }
 
