@@ -331,9 +331,9 @@ describe('files', () => {
     }
     costs.sort((x, y) => x - y);
     console.log(`autosave main-thread cost per edit at 10,000 objects: median ${costs[4]?.toFixed(2)} ms, max ${costs[7]?.toFixed(2)} ms`);
-    // The median, not the worst: one edit of eight may meet a GC pause or a busy core. Writing the
-    // whole scene instead of the one changed record costs well over 100 ms here, so this still fails
-    // on the regression that matters.
+    // The median, not the worst: one edit of eight may meet a GC pause or a busy core. Writing
+    // every record instead of the changed one (10,000 structured clones per edit) is the regression
+    // this bound is meant to catch.
     expect(costs[4]).toBeLessThanOrEqual(16);
     // and it comes back after a reload
     await p.reload();
