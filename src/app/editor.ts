@@ -18,17 +18,10 @@ import { placeNewKey } from './key-placement.ts';
 import { Player } from './player.ts';
 import { newObject } from './records.ts';
 
-export interface EditorHooks {
-  newScene(): void;
-  open(): void;
-  save(saveAs: boolean): void;
-  exportJson(): void;
-  exportFile(kind: ExportKind): void;
-  showManual(): void;
-  showShortcuts(): void;
-  showAbout(): void;
-  startRename(): void;
-}
+/** What the app shell does for the editor: the file and help commands of EditorApi (save takes a flag). */
+export type EditorHooks = Pick<EditorApi,
+  'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename'>
+  & { save(saveAs: boolean): void };
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
 // The frame loop's change notices, made once (no allocation per frame).
