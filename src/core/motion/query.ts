@@ -66,6 +66,56 @@ export function distanceAtSec(m: PreparedMotion, tSec: number): number {
   return before;
 }
 
+/**
+ * Speed along the path at time tSec (units/s): on segment i it changes linearly from v_i to
+ * v_{i+1} (SPEC §2); 0 while holding, before the start and after the end. At an arrival with a
+ * hold it is already 0 (the left limit there is the key's speed).
+ */
+export function speedAtSec(m: PreparedMotion, tSec: number): number {
+  for (let i = 0; i < m.keyCount - 1; i++) {
+    const so = i * SEG_STRIDE;
+    const tau = tSec - m.seg[so + SEG_START]!;
+    if (tau < 0) return 0;
+    if (tau < m.seg[so + SEG_DURATION]!) return m.source.keyframes[i]!.speed + 2 * m.seg[so + SEG_HALF_ACCEL]! * tau;
+  }
+  return 0;
+}
+
+/** Numbers per sample of sampleTiming: time (s), speed (units/s), distance (units). */
+export const TIMING_STRIDE = 3;
+
+/**
+ * The speed and distance curves over the object's whole duration, for the speed graph: per travelled
+ * segment perSegment + 1 samples (speed is linear there, distance quadratic), and the corners where
+ * a hold starts and ends, so a jump of speed to 0 is two samples at one time. At least one sample.
+ */
+export function sampleTiming(m: PreparedMotion, perSegment: number): Float64Array {
+  const n = Math.max(1, Math.floor(perSegment));
+  const keys = m.source.keyframes;
+  const out: number[] = [0, 0, 0];
+  const h0 = keys[0]!.hold;
+  if (h0 > 0) out.push(h0, 0, 0);
+  let before = 0;
+  for (let i = 0; i < m.keyCount - 1; i++) {
+    const so = i * SEG_STRIDE;
+    const start = m.seg[so + SEG_START]!, duration = m.seg[so + SEG_DURATION]!;
+    const length = m.seg[so + SEG_LENGTH]!, halfAccel = m.seg[so + SEG_HALF_ACCEL]!;
+    const v0 = keys[i]!.speed, v1 = keys[i + 1]!.speed;
+    if (duration > 0) {
+      for (let j = 0; j < n; j++) {
+        const tau = (j / n) * duration;
+        out.push(start + tau, v0 + 2 * halfAccel * tau, before + Math.min(length, distanceAt(tau, v0, halfAccel)));
+      }
+      out.push(start + duration, v1, before + length);
+    }
+    before += length;
+    const arrival = start + duration, hold = keys[i + 1]!.hold;
+    if (hold > 0 || i === m.keyCount - 2) out.push(arrival, 0, before);
+    if (hold > 0) out.push(arrival + hold, 0, before);
+  }
+  return Float64Array.from(out);
+}
+
 /** The curve parameter u on segment `segment` at distance s from its start (the prepared inverse). */
 export function parameterAtDistance(m: PreparedMotion, segment: number, s: number): number {
   const first = m.pieceStart[segment]!, end = m.pieceStart[segment + 1]!;
