@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { quatFromEulerXYZDeg, quatFromHalfAnglesXYZ, quatLength } from './quat.ts';
+import { eulerXYZDegFromQuat, quatDot, quatFromEulerXYZDeg, quatFromHalfAnglesXYZ, quatLength } from './quat.ts';
 
 /** The textbook formula with Math.sin/Math.cos, as three.js writes it. */
 function reference(hx: number, hy: number, hz: number): number[] {
@@ -24,5 +24,21 @@ describe('quaternion from Euler XYZ', () => {
     quatFromEulerXYZDeg(out, 0, 90, 0, 0);
     expect(out[0]).toBeCloseTo(Math.SQRT1_2, 15);
     expect(out[3]).toBeCloseTo(Math.SQRT1_2, 15);
+  });
+});
+
+describe('Euler XYZ from a quaternion', () => {
+  it('gives angles that make the same rotation again', () => {
+    const q = new Float64Array(4), back = new Float64Array(4);
+    const angle = fc.double({ min: -720, max: 720, noNaN: true });
+    fc.assert(fc.property(angle, angle, angle, (x, y, z) => {
+      quatFromEulerXYZDeg(q, 0, x, y, z);
+      const [ax, ay, az] = eulerXYZDegFromQuat(q, 0);
+      expect(ay).toBeGreaterThanOrEqual(-90);
+      expect(ay).toBeLessThanOrEqual(90);
+      quatFromEulerXYZDeg(back, 0, ax, ay, az);
+      // q and −q are one rotation.
+      expect(Math.abs(quatDot(q, 0, back, 0))).toBeCloseTo(1, 6);
+    }), { numRuns: 2000 });
   });
 });

@@ -40,3 +40,19 @@ export function quatDot(a: NumArray, ao: number, b: NumArray, bo: number): numbe
 export function quatLength(a: NumArray, o: number): number {
   return Math.sqrt(quatDot(a, o, a, o));
 }
+
+const RAD_TO_DEG = 180 / Math.PI;
+
+/**
+ * The unit quaternion q[o..o+3] as Euler XYZ angles in degrees (the inverse of
+ * quatFromEulerXYZDeg; three.js Euler.setFromRotationMatrix with order 'XYZ').
+ */
+export function eulerXYZDegFromQuat(q: NumArray, o: number): [number, number, number] {
+  const x = q[o]!, y = q[o + 1]!, z = q[o + 2]!, w = q[o + 3]!;
+  const m11 = 1 - 2 * (y * y + z * z), m12 = 2 * (x * y - w * z), m13 = 2 * (x * z + w * y);
+  const m22 = 1 - 2 * (x * x + z * z), m23 = 2 * (y * z - w * x);
+  const m32 = 2 * (y * z + w * x), m33 = 1 - 2 * (x * x + y * y);
+  const ry = Math.asin(Math.max(-1, Math.min(1, m13)));
+  if (Math.abs(m13) < 0.9999999) return [Math.atan2(-m23, m33) * RAD_TO_DEG, ry * RAD_TO_DEG, Math.atan2(-m12, m11) * RAD_TO_DEG];
+  return [Math.atan2(m32, m22) * RAD_TO_DEG, ry * RAD_TO_DEG, 0];
+}
