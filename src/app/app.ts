@@ -22,6 +22,8 @@ export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
   getTime(): number;
   getState(): string;
+  /** The view's camera (world position, orbit target, vertical field of view in degrees), for tests. */
+  getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number };
 }
 
 declare global {
@@ -99,6 +101,10 @@ export function startApp(): Editor {
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,
+    getCamera: () => {
+      const c = viewport.camera;
+      return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far };
+    },
   });
   const bench = new URLSearchParams(location.search).has('bench');
   // The automation surface appears once the autosaved session is back, so a test never reads

@@ -4,6 +4,7 @@ import {
   addObject, deleteKeyframe, deleteObject, insertKeyframe, patchKeyframe, renameObject, setInterpolation, setKeyframe,
 } from '../core/edit/commands.ts';
 import type { FieldName } from '../core/edit/fields.ts';
+import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { nextObjectId } from '../core/model/factory.ts';
 import { standstillProblem } from '../core/model/standstill.ts';
@@ -50,14 +51,23 @@ export class Editor implements EditorApi {
     this.store.subscribe((d, prev) => this.onDocument(d, prev));
     this.onDocument(doc, undefined);
     if (doc.objects.length > 0) this.selectObject(0);
-    viewport.onGizmo({
-      start: () => { this.gesture = this.store.beginGesture(this.mode === 'translate' ? 'Move keyframe' : 'Rotate keyframe'); },
-      change: (position, rotation) => this.dragKey(position, rotation),
-      end: () => { this.gesture?.commit(); this.gesture = undefined; },
+    viewport.onEvents({
+      pickObject: (i) => this.selectObject(i),
+      pickKey: (object, key) => this.pickKey(object, key),
+      dragStart: (kind) => {
+        this.gesture?.commit();
+        this.gesture = this.store.beginGesture(kind === 'move' ? 'Move keyframe' : kind === 'rotate' ? 'Rotate keyframe' : 'Tangent length');
+      },
+      dragMove: (patch) => this.dragKey(patch),
+      dragEnd: () => { this.gesture?.commit(); this.gesture = undefined; },
+      insertOnPath: (segment, u) => this.insertOnPath(segment, u),
     });
-    viewport.onPick = (i) => this.selectObject(i);
     window.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape' && this.gesture) { this.gesture.cancel(); this.gesture = undefined; }
+      if (e.key !== 'Escape' || !(this.gesture || viewport.dragging)) return;
+      e.preventDefault();
+      this.gesture?.cancel();
+      this.gesture = undefined;
+      viewport.cancelDrag();
     });
   }
 
@@ -182,15 +192,33 @@ export class Editor implements EditorApi {
     if (o) setInterpolation(this.store, o.id, patch);
   }
 
-  private dragKey(position: Vec3Tuple, rotation: Vec3Tuple): void {
+  /** One move of a drag in the view: replaces the gesture's previous move (one undo step in all). */
+  private dragKey(move: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }): void {
     const o = this.selected;
     const g = this.gesture;
     if (!o || !g) return;
     const key = this.key;
-    const patch: Partial<Keyframe> = this.mode === 'translate'
-      ? { position: [round3(position[0]), round3(position[1]), round3(position[2])] }
-      : { rotation: [round3(rotation[0]), round3(rotation[1]), round3(rotation[2])] };
+    const p = move.position, r = move.rotation;
+    const patch: Partial<Keyframe> = {
+      ...(p && { position: [round3(p[0]), round3(p[1]), round3(p[2])] }),
+      ...(r && { rotation: [round3(r[0]), round3(r[1]), round3(r[2])] }),
+      ...(move.tangent !== undefined && { tangent: move.tangent }),
+    };
     g.update((d) => patchKeyframe(d, o.id, key, patch));
+  }
+
+  /** A click on a keyframe marker in the view: its object and that key become current. */
+  private pickKey(object: number, key: number): void {
+    if (object !== this.selIndex) this.selectObject(object);
+    this.selectKey(key);
+  }
+
+  /** Double-click on the selected path: a new key there, shaped to change the path least. */
+  private insertOnPath(segment: number, u: number): void {
+    const o = this.selected;
+    if (!o || segment < 0 || segment >= o.keyframes.length - 1) return;
+    const { keyframes, key } = insertOnPath(o, this.motion.motion(this.selIndex), segment, u);
+    if (this.store.transact('Insert keyframe', (d) => d.update(o.id, (x) => ({ ...x, keyframes })))) this.selectKey(key);
   }
 
   // --- player ---

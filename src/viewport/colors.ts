@@ -14,3 +14,4 @@ export const CURRENT_KEY_COLOR = 0xffc21a;
 export const TANGENT_COLOR = 0xff8a3d;
 export const SELECTION_COLOR = 0xffd54a;
 export const BACKGROUND_COLOR = 0x1d2128;
+export const HOVER_COLOR = 0x7fd4ff;

@@ -4,13 +4,17 @@ import {
   Sprite, SpriteMaterial,
 } from 'three';
 
+/** The grid's cell size in world units: Shift snaps dragged keys to multiples of it. */
+export const GRID_STEP = 2;
+const GRID_SIZE = 100;
+
 // Axes as long as a few grid cells, so the labels stay in view; the grid shows the extent.
 const AXIS_LENGTH = 14;
 
 export function createGridAndAxes(): Group {
   const group = new Group();
   group.name = 'grid-axes';
-  const grid = new GridHelper(100, 50, 0x596273, 0x363c48);
+  const grid = new GridHelper(GRID_SIZE, GRID_SIZE / GRID_STEP, 0x596273, 0x363c48);
   group.add(grid);
 
   const geometry = new BufferGeometry();

@@ -44,6 +44,12 @@ export class OverlayLayer {
   private pointCount = new Uint32Array(0);
   private samples = 0;
   private readonly tangent = new Float64Array(3);
+  /** Per marker: the object and key it stands for (for picking). */
+  private markerObject = new Uint32Array(0);
+  private markerKey = new Uint32Array(0);
+  private markerTotal = 0;
+  /** Counts marker rebuilds, so the picker knows when to rebuild its index. */
+  markerVersion = 0;
 
   constructor() {
     const pathGeometry = new BufferGeometry();
@@ -175,6 +181,10 @@ export class OverlayLayer {
     for (let i = from; i < to; i++) keys += motion.motion(i).keyCount;
     const markerPos = ensure(this.markers.geometry, 'position', keys, 3);
     const tangentPos = ensure(this.tangents.geometry, 'position', keys * 2, 3);
+    if (this.markerObject.length < keys) {
+      this.markerObject = new Uint32Array(keys * 2);
+      this.markerKey = new Uint32Array(keys * 2);
+    }
     let k = 0;
     let t = 0;
     for (let i = from; i < to; i++) {
@@ -183,12 +193,16 @@ export class OverlayLayer {
       for (let j = 0; j < m.keyCount; j++) {
         const x = m.keyPose[j * KEY_STRIDE] as number, y = m.keyPose[j * KEY_STRIDE + 1] as number, z = m.keyPose[j * KEY_STRIDE + 2] as number;
         markerPos[k * 3] = x; markerPos[k * 3 + 1] = y; markerPos[k * 3 + 2] = z;
+        this.markerObject[k] = i;
+        this.markerKey[k] = j;
         k++;
         if (hasTangents) t = this.writeTangent(m, j, x, y, z, tangentPos, t);
       }
     }
     this.finish(this.markers.geometry, k);
     this.finish(this.tangents.geometry, t);
+    this.markerTotal = k;
+    this.markerVersion++;
     this.markers.visible = k > 0;
     this.tangents.visible = t > 0;
 
@@ -202,6 +216,19 @@ export class OverlayLayer {
     } else {
       this.currentKey.visible = false;
     }
+  }
+
+  /** How many keyframe markers are drawn, their positions (xyz each) and whose they are. */
+  get markerCount(): number {
+    return this.markerTotal;
+  }
+
+  get markerPositions(): Float32Array {
+    return (this.markers.geometry.getAttribute('position') as BufferAttribute).array as Float32Array;
+  }
+
+  markerOwner(marker: number): { object: number; key: number } {
+    return { object: this.markerObject[marker] as number, key: this.markerKey[marker] as number };
   }
 
   /** Draws the tangent m as a handle from P − m/3 to P + m/3: the Bézier control points of the Hermite segment. */

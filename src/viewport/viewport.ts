@@ -1,28 +1,24 @@
 // The 3D animation window: the only module besides its helpers that talks to three.js.
 import {
   AmbientLight, BackSide, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
-  PerspectiveCamera, Raycaster, Scene, Vector2, WebGLRenderer, type BufferGeometry, type InstancedMesh,
+  PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { SceneObject } from '../core/model/types.ts';
+import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
 import { applyCameraKey, HOME_POSITION, HOME_TARGET } from './camera-keys.ts';
 import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
+import { KeyHandles } from './key-handles.ts';
 import { OverlayLayer, type ShowKeyframes } from './overlays.ts';
+import { Picker } from './picker.ts';
+import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
 
 export type ToolMode = 'translate' | 'rotate';
-
-export interface GizmoEvents {
-  /** A drag on the gizmo starts. */
-  start(): void;
-  /** The gizmo moved: the current key's new position and rotation (degrees). */
-  change(position: Vec3Tuple, rotationDeg: Vec3Tuple): void;
-  /** The drag ended. */
-  end(): void;
-}
+export type { ViewEvents } from './view-gestures.ts';
 
 const RAD = 180 / Math.PI;
 
@@ -45,12 +41,12 @@ export class Viewport {
   private show: ShowKeyframes = 'active';
   private dirty = true;
   private gizmoEnabled = true;
-  private gizmoEvents: GizmoEvents | undefined;
-  private readonly raycaster = new Raycaster();
-  private readonly pointer = new Vector2();
-  private downAt: { x: number; y: number } | undefined;
-  /** Called with the object index when the user clicks an object in the view. */
-  onPick: ((index: number) => void) | undefined;
+  private events: ViewEvents | undefined;
+  private readonly picker: Picker;
+  private readonly handles = new KeyHandles();
+  private readonly gestures: ViewGestures;
+  private hover: Hover = { kind: 'none' };
+  private posesVersion = 0;
 
   constructor(readonly element: HTMLElement) {
     this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -81,6 +77,8 @@ export class Viewport {
     this.selection.visible = false;
     this.selection.name = 'selection';
     this.scene.add(this.selection);
+    for (const o of this.handles.all) this.scene.add(o);
+    this.picker = new Picker(this.instances, this.overlays);
 
     this.camera.position.set(HOME_POSITION[0], HOME_POSITION[1], HOME_POSITION[2]);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
@@ -95,38 +93,60 @@ export class Viewport {
     this.gizmo.addEventListener('change', () => this.requestRender());
     this.gizmo.addEventListener('dragging-changed', (e) => {
       this.controls.enabled = !e.value;
-      if (e.value) this.gizmoEvents?.start();
+      if (e.value) this.events?.dragStart(this.gizmo.mode === 'rotate' ? 'rotate' : 'move');
       else {
-        this.gizmoEvents?.end();
+        this.events?.dragEnd();
         this.placeGizmo(); // back on the key, also after Escape cancelled the drag
       }
     });
     this.gizmo.addEventListener('objectChange', () => {
+      if (!this.gizmo.dragging) return; // the reset after a cancel is not a move
       const p = this.gizmoTarget.position;
       const r = this.gizmoTarget.rotation;
-      this.gizmoEvents?.change([p.x, p.y, p.z], [r.x * RAD, r.y * RAD, r.z * RAD]);
+      this.events?.dragMove(this.gizmo.mode === 'rotate' ? { rotation: [r.x * RAD, r.y * RAD, r.z * RAD] } : { position: [p.x, p.y, p.z] });
     });
 
     element.tabIndex = 0;
-    const canvas = this.renderer.domElement;
-    canvas.addEventListener('pointerdown', (e) => {
-      this.downAt = e.button === 0 && !this.gizmo.axis ? { x: e.clientX, y: e.clientY } : undefined;
-    });
-    canvas.addEventListener('pointerup', (e) => {
-      const d = this.downAt;
-      this.downAt = undefined;
-      if (d && Math.hypot(e.clientX - d.x, e.clientY - d.y) < 4) this.pick(e.clientX, e.clientY);
+    this.gestures = new ViewGestures({
+      camera: this.camera,
+      canvas: this.renderer.domElement,
+      gizmo: this.gizmo,
+      picker: this.picker,
+      editable: () => this.editable(),
+      objectUnder: (raycaster) => this.objectUnder(raycaster),
+      setHover: (hover) => this.setHover(hover),
+    }, element, {
+      pickObject: (i) => this.events?.pickObject(i),
+      pickKey: (o, k) => this.events?.pickKey(o, k),
+      dragStart: (kind) => { this.controls.enabled = false; this.events?.dragStart(kind); },
+      dragMove: (patch) => this.events?.dragMove(patch),
+      dragEnd: () => { this.controls.enabled = true; this.events?.dragEnd(); },
+      insertOnPath: (segment, u) => this.events?.insertOnPath(segment, u),
     });
     new ResizeObserver(() => this.resize()).observe(element);
     this.resize();
   }
 
-  onGizmo(events: GizmoEvents): void {
-    this.gizmoEvents = events;
+  /** Where the view reports picks, drags and path insertions. */
+  onEvents(events: ViewEvents): void {
+    this.events = events;
+  }
+
+  /** Escape: stops whatever drag is going on (the editor restores the document). */
+  cancelDrag(): void {
+    this.gestures.cancel();
+    this.controls.enabled = true;
+    this.placeGizmo();
+  }
+
+  get dragging(): boolean {
+    return this.gestures.dragging;
   }
 
   setToolMode(mode: ToolMode): void {
     this.gizmo.setMode(mode);
+    // Rotation rings follow the key's own axes (as the local axes show); arrows stay on the world's.
+    this.gizmo.setSpace(mode === 'rotate' ? 'local' : 'world');
     this.requestRender();
   }
 
@@ -156,6 +176,7 @@ export class Viewport {
   setShowKeyframes(show: ShowKeyframes): void {
     this.show = show;
     if (this.motion) this.overlays.rebuildKeys(this.motion, show, this.selected, this.currentKey);
+    this.placeGizmo();
     this.requestRender();
   }
 
@@ -167,6 +188,7 @@ export class Viewport {
   /** Every frame while playing (or after an edit): poses into instances; no allocation. */
   setPoses(poses: Float32Array): void {
     this.poses = poses;
+    this.posesVersion++;
     this.instances.writePoses(poses);
     this.placeSelection();
     this.dirty = true;
@@ -181,6 +203,15 @@ export class Viewport {
       this.selection.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
       this.selection.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
     }
+    const h = this.hover;
+    const outline = this.handles.hoverOutline;
+    outline.visible = h.kind === 'object' && h.index !== i && (h.index + 1) * POSE_STRIDE <= poses.length;
+    if (h.kind === 'object' && outline.visible) {
+      const o = h.index * POSE_STRIDE;
+      outline.geometry = this.selectionGeometries[this.instances.typeIndexOf(h.index)] as BufferGeometry;
+      outline.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
+      outline.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
+    }
   }
 
   requestRender(): void {
@@ -189,6 +220,7 @@ export class Viewport {
 
   /** Renders if anything changed since the last frame; returns whether it rendered. */
   frame(): boolean {
+    this.gestures.frame();
     if (!this.dirty) return false;
     this.dirty = false;
     this.renderer.render(this.scene, this.camera);
@@ -210,26 +242,37 @@ export class Viewport {
     return true;
   }
 
-  /** Selects the object under the pointer (a click, not a drag). */
-  private pick(clientX: number, clientY: number): void {
-    const r = this.renderer.domElement.getBoundingClientRect();
-    this.pointer.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
-    this.raycaster.setFromCamera(this.pointer, this.camera);
-    let best = -1;
-    let bestDistance = Infinity;
-    for (const mesh of this.instances.meshes) {
-      if (mesh.count === 0) continue;
-      // The instances move while playing, so their bounds are recomputed for each pick.
-      mesh.boundingSphere = null;
-      mesh.boundingBox = null;
-      for (const hit of this.raycaster.intersectObject(mesh, false)) {
-        if (hit.instanceId !== undefined && hit.distance < bestDistance) {
-          bestDistance = hit.distance;
-          best = this.instances.objectIndex(mesh, hit.instanceId);
-        }
-      }
-    }
-    if (best >= 0) this.onPick?.(best);
+  /** The nearest object the ray hits (−1: none), through the picker's spatial index. */
+  private objectUnder(raycaster: Raycaster): number {
+    return this.picker.objectAt(raycaster, this.poses, Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE)), this.posesVersion);
+  }
+
+  private editable(): { motion: PreparedMotion; index: number; key: number; tangent: number } | undefined {
+    const i = this.selected;
+    const key = this.objects[i]?.keyframes[this.currentKey];
+    if (!key || !this.gizmoEnabled || !this.motion || i >= this.motion.count) return undefined;
+    return { motion: this.motion.motion(i), index: i, key: this.currentKey, tangent: key.tangent };
+  }
+
+  private setHover(hover: Hover): void {
+    const h = this.hover;
+    const same = h.kind === hover.kind &&
+      (h.kind !== 'object' || h.index === (hover as { index: number }).index) &&
+      (h.kind !== 'marker' || (h.object === (hover as { object: number }).object && h.key === (hover as { key: number }).key));
+    if (same) return;
+    this.hover = hover;
+    const canvas = this.renderer.domElement;
+    canvas.style.cursor = hover.kind === 'object' ? 'pointer' : hover.kind === 'marker' ? 'move' : hover.kind === 'tangent' ? 'ew-resize' : '';
+    const m = hover.kind === 'marker' && this.motion && hover.object < this.motion.count ? this.motion.motion(hover.object) : undefined;
+    const k = hover.kind === 'marker' ? hover.key * KEY_STRIDE : 0;
+    this.handles.showHoverPoint(m ? { x: m.keyPose[k] as number, y: m.keyPose[k + 1] as number, z: m.keyPose[k + 2] as number } : undefined);
+    this.placeSelection();
+    this.requestRender();
+  }
+
+  /** What the pointer is over, for tests and the status line. */
+  get hovered(): Hover {
+    return this.hover;
   }
 
   resize(): void {
@@ -251,12 +294,18 @@ export class Viewport {
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
     if (this.motion) this.overlays.rebuildKeys(this.motion, this.show, ok ? i : -1, this.currentKey);
+    if (this.hover.kind !== 'none') this.setHover({ kind: 'none' }); // what was under the pointer may have moved
     this.placeGizmo();
     this.requestRender();
   }
 
   private placeGizmo(): void {
     const key = this.objects[this.selected]?.keyframes[this.currentKey];
+    const edit = this.editable();
+    this.handles.showTangentEnds(edit && this.show !== 'none' ? this.picker.tangentEnds(edit.motion, edit.key) : undefined);
+    this.handles.showLocalAxes(key && this.gizmoEnabled && this.show !== 'none'
+      ? { x: key.position[0], y: key.position[1], z: key.position[2], rx: key.rotation[0] / RAD, ry: key.rotation[1] / RAD, rz: key.rotation[2] / RAD }
+      : undefined);
     if (key && this.gizmoEnabled) {
       if (!this.gizmo.dragging) {
         this.gizmoTarget.position.set(key.position[0], key.position[1], key.position[2]);

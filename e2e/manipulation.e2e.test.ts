@@ -1,0 +1,243 @@
+// Direct manipulation in the 3D view with the mouse: drag a keyframe marker, the gizmo's axis,
+// a tangent handle; pick keys and objects; Shift snaps; Escape cancels; double-click inserts a key
+// on the path; the rotate gizmo turns the key and the rotation fields follow.
+import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
+import { PerspectiveCamera, Plane, Raycaster, Vector2, Vector3 } from 'three';
+import { prepareMotion } from '../src/core/motion/prepare.ts';
+import { SEG_CUBIC, SEG_STRIDE } from '../src/core/motion/prepared-motion.ts';
+import type { SceneObject } from '../src/core/model/types.ts';
+import { launch, type Browser } from './browser.ts';
+import { button, expectNoErrors, field, frames, openEditor, scene, type SceneJson } from './helpers.ts';
+
+let b: Browser;
+let errors: string[];
+
+beforeAll(async () => {
+  b = await launch();
+  errors = await openEditor(b.page, inject('baseUrl'));
+});
+afterAll(async () => {
+  await b?.close();
+});
+
+/** The page's camera and the view's box, as three.js objects in this process. */
+async function viewCamera(): Promise<{ camera: PerspectiveCamera; box: { x: number; y: number; width: number; height: number } }> {
+  const p = b.page;
+  const box = await p.getByRole('application', { name: '3D view' }).boundingBox();
+  if (!box) throw new Error('no view');
+  const c = await p.evaluate(() => window.inbetween.getCamera());
+  const camera = new PerspectiveCamera(c.fov, box.width / box.height, c.near, c.far);
+  camera.position.fromArray(c.position);
+  camera.lookAt(new Vector3().fromArray(c.target));
+  camera.updateMatrixWorld();
+  return { camera, box };
+}
+
+async function toScreen(point: readonly number[]): Promise<[number, number]> {
+  const { camera, box } = await viewCamera();
+  const at = new Vector3(point[0], point[1], point[2]).project(camera);
+  return [box.x + ((at.x + 1) / 2) * box.width, box.y + ((1 - at.y) / 2) * box.height];
+}
+
+async function rayAt(x: number, y: number): Promise<Raycaster> {
+  const { camera, box } = await viewCamera();
+  const r = new Raycaster();
+  r.setFromCamera(new Vector2(((x - box.x) / box.width) * 2 - 1, -((y - box.y) / box.height) * 2 + 1), camera);
+  return r;
+}
+
+/** Presses at (x, y), moves in steps to (x + dx, y + dy); `release` false keeps the button down. */
+async function drag(x: number, y: number, dx: number, dy: number, options: { shift?: boolean; release?: boolean } = {}): Promise<void> {
+  const p = b.page;
+  await p.mouse.move(x, y);
+  await frames(p);
+  if (options.shift) await p.keyboard.down('Shift');
+  await p.mouse.down();
+  for (let i = 1; i <= 10; i++) await p.mouse.move(x + (dx * i) / 10, y + (dy * i) / 10);
+  if (options.release !== false) await p.mouse.up();
+  if (options.shift) await p.keyboard.up('Shift');
+}
+
+const cube = async (): Promise<SceneJson['objects'][number]> => {
+  const o = (await scene(b.page)).objects.find((x) => x.id === 'cube-1');
+  if (!o) throw new Error('no cube');
+  return o;
+};
+
+async function selectCubeKey(oneBased: number): Promise<void> {
+  const p = b.page;
+  await p.getByRole('option', { name: 'Cube 1' }).click();
+  const f = field(p, 'Keyframe number');
+  await f.fill(String(oneBased));
+  await f.press('Enter');
+  await p.getByRole('application', { name: '3D view' }).focus();
+  await p.keyboard.press('Home');
+  await frames(p);
+}
+
+beforeEach(async () => {
+  await button(b.page, 'Stop').click();
+});
+
+describe('direct manipulation in the 3D view', () => {
+  it('dragging a keyframe marker moves that key as far as the pointer went, in the plane facing the camera; one undo step', async () => {
+    const p = b.page;
+    await selectCubeKey(1);
+    const before = (await cube()).keyframes[2]!.position; // not the current key: no gizmo on it
+    const [x, y] = await toScreen(before);
+    await drag(x, y, 60, -40);
+    // Where the pointer ended, on the plane through the key that faces the camera.
+    const { camera } = await viewCamera();
+    const plane = new Plane().setFromNormalAndCoplanarPoint(camera.getWorldDirection(new Vector3()), new Vector3(...before));
+    const expected = (await rayAt(x + 60, y - 40)).ray.intersectPlane(plane, new Vector3());
+    const after = (await cube()).keyframes[2]!.position;
+    expect(expected).not.toBeNull();
+    // To the file's three decimals and the pixel's rounding (about 0.05 units at this distance).
+    expect(Math.hypot(after[0]! - expected!.x, after[1]! - expected!.y, after[2]! - expected!.z)).toBeLessThan(0.08);
+    expect(Math.hypot(after[0]! - before[0]!, after[1]! - before[1]!, after[2]! - before[2]!)).toBeGreaterThan(3);
+    // The marker became the current key.
+    await expect(field(p, 'Keyframe number').inputValue()).resolves.toBe('3');
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes[2]!.position).toEqual(before);
+  });
+
+  it('with Shift held the dragged key snaps to the grid', async () => {
+    const p = b.page;
+    await selectCubeKey(1);
+    const [x, y] = await toScreen((await cube()).keyframes[3]!.position);
+    await drag(x, y, -45, 35, { shift: true });
+    const after = (await cube()).keyframes[3]!.position;
+    for (const v of after) expect(Math.abs(v / 2 - Math.round(v / 2))).toBeLessThan(1e-9);
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes[3]!.position).toEqual([18, 6, 0]);
+  });
+
+  it('Escape during a drag puts the key back and leaves nothing to undo', async () => {
+    const p = b.page;
+    await selectCubeKey(1);
+    const undoBefore = await button(p, 'Undo').isDisabled();
+    const before = (await cube()).keyframes[2]!.position;
+    const [x, y] = await toScreen(before);
+    await drag(x, y, 80, 30, { release: false });
+    expect((await cube()).keyframes[2]!.position).not.toEqual(before); // the key follows live
+    await p.keyboard.press('Escape');
+    expect((await cube()).keyframes[2]!.position).toEqual(before);
+    await p.mouse.move(x + 120, y + 50);
+    await p.mouse.up();
+    expect((await cube()).keyframes[2]!.position).toEqual(before);
+    await expect(button(p, 'Undo').isDisabled()).resolves.toBe(undoBefore);
+  });
+
+  it('the gizmo\'s x arrow moves the key along x only', async () => {
+    const p = b.page;
+    await selectCubeKey(2);
+    const before = (await cube()).keyframes[1]!.position;
+    const { camera } = await viewCamera();
+    // TransformControls scales its handles with the distance to the camera (its own formula);
+    // the x arrow's pick zone runs from 0 to 0.6 of that scale along +x.
+    const key = new Vector3(...before);
+    const scale = (key.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
+    const [x, y] = await toScreen([before[0]! + 0.45 * scale, before[1]!, before[2]!]);
+    const [x2, y2] = await toScreen([before[0]! + 0.45 * scale + 4, before[1]!, before[2]!]);
+    await drag(x, y, x2 - x, y2 - y);
+    const after = (await cube()).keyframes[1]!.position;
+    expect(after[0]! - before[0]!).toBeGreaterThan(2);
+    expect(after[1]).toBe(before[1]);
+    expect(after[2]).toBe(before[2]);
+    await button(p, 'Undo').click();
+  });
+
+  it('dragging the end of a tangent handle changes the key\'s tangent length', async () => {
+    const p = b.page;
+    await selectCubeKey(2);
+    const o = await cube();
+    const m = prepareMotion(o as unknown as SceneObject);
+    const key = new Vector3(...o.keyframes[1]!.position);
+    const t = new Vector3(m.tangents[3], m.tangents[4], m.tangents[5]).divideScalar(3); // drawn from P − m/3 to P + m/3
+    const end = key.clone().add(t);
+    const [x, y] = await toScreen(end.toArray());
+    const [fx, fy] = await toScreen(key.clone().addScaledVector(t, 1.6).toArray());
+    await drag(x, y, fx - x, fy - y);
+    const tangent = (await cube()).keyframes[1]!.tangent;
+    expect(tangent).toBeGreaterThan(1.45);
+    expect(tangent).toBeLessThan(1.75);
+    await expect(field(p, 'Tangent length').inputValue()).resolves.toBe(String(tangent));
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes[1]!.tangent).toBe(1);
+  });
+
+  it('clicking a marker of another object selects that object and key', async () => {
+    const p = b.page;
+    const group = p.getByRole('radiogroup', { name: 'Show keyframes' });
+    await group.getByRole('radio', { name: 'All objects' }).check();
+    await selectCubeKey(1);
+    const sphere = (await scene(p)).objects.find((x) => x.id === 'sphere-1')!;
+    const [x, y] = await toScreen(sphere.keyframes[3]!.position);
+    await p.mouse.move(x, y);
+    await frames(p);
+    await p.mouse.click(x, y);
+    await expect(p.getByRole('option', { name: 'Sphere 1' }).getAttribute('aria-selected')).resolves.toBe('true');
+    await expect(field(p, 'Keyframe number').inputValue()).resolves.toBe('4');
+    await group.getByRole('radio', { name: 'Active object' }).check();
+  });
+
+  it('hovering an object highlights it and shows a pointer', async () => {
+    const p = b.page;
+    await selectCubeKey(1);
+    const cone = (await scene(p)).objects.find((x) => x.id === 'cone-1')!;
+    const [x, y] = await toScreen(cone.keyframes[0]!.position);
+    const cursor = () => p.evaluate(() => document.querySelector<HTMLCanvasElement>('#viewport canvas')!.style.cursor);
+    await p.mouse.move(x - 200, y - 200);
+    await frames(p, 3);
+    const away = await cursor();
+    await p.mouse.move(x, y);
+    await frames(p, 3);
+    expect(away).not.toBe('pointer');
+    await expect(cursor()).resolves.toBe('pointer');
+  });
+
+  it('double-clicking the path inserts a key there, on the path; undo removes it', async () => {
+    const p = b.page;
+    await selectCubeKey(1);
+    const o = await cube();
+    const m = prepareMotion(o as unknown as SceneObject);
+    // The middle of segment 2 (key 2 → key 3), from the engine's own cubic.
+    const c = m.seg, co = SEG_STRIDE + SEG_CUBIC;
+    const at = [0, 1, 2].map((a) => ((c[co + 4 * a]! * 0.5 + c[co + 4 * a + 1]!) * 0.5 + c[co + 4 * a + 2]!) * 0.5 + c[co + 4 * a + 3]!);
+    const [x, y] = await toScreen(at);
+    await p.mouse.dblclick(x, y);
+    const after = await cube();
+    expect(after.keyframes).toHaveLength(6);
+    const added = after.keyframes[2]!.position;
+    // Within a few pixels' worth of the point clicked.
+    expect(Math.hypot(added[0]! - at[0]!, added[1]! - at[1]!, added[2]! - at[2]!)).toBeLessThan(0.6);
+    await expect(field(p, 'Keyframe number').inputValue()).resolves.toBe('3');
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes).toHaveLength(5);
+  });
+
+  it('the rotate gizmo turns the key about its own axis and the rotation fields follow', async () => {
+    const p = b.page;
+    await selectCubeKey(1);
+    await button(p, 'Rotate').click();
+    const before = (await cube()).keyframes[0]!;
+    const { camera } = await viewCamera();
+    const key = new Vector3(...before.position);
+    const scale = (key.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
+    // The x ring (radius 0.5 of the gizmo's scale, in the key's y–z plane): press on it half-way
+    // between the y and z axes (where no other ring passes) and pull along the ring.
+    const r = 0.5 * scale * Math.SQRT1_2;
+    const [x, y] = await toScreen([key.x, key.y + r, key.z + r]);
+    const [x2, y2] = await toScreen([key.x, key.y + r - 3, key.z + r + 3]);
+    await drag(x, y, x2 - x, y2 - y);
+    const after = (await cube()).keyframes[0]!;
+    expect(Math.abs(after.rotation[0]!)).toBeGreaterThan(5);
+    expect(Math.abs(after.rotation[1]!)).toBeLessThan(1e-6);
+    expect(Math.abs(after.rotation[2]!)).toBeLessThan(1e-6);
+    await expect(field(p, 'Rotation X').inputValue()).resolves.toBe(String(after.rotation[0]));
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes[0]!.rotation).toEqual(before.rotation);
+    await button(p, 'Translate').click();
+    expectNoErrors(errors);
+  });
+});
