@@ -1,6 +1,7 @@
 // What the panels need from the editor. The app implements it; ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
 import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
+import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode } from '../viewport/viewport.ts';
@@ -14,6 +15,13 @@ export interface Changes {
   player?: boolean;
   view?: boolean;
   history?: boolean;
+}
+
+/** Read access to the prepared motion of every object (core/motion/scene-motion.ts), in document order. */
+export interface MotionQuery {
+  readonly count: number;
+  readonly durationSec: number;
+  motion(index: number): PreparedMotion;
 }
 
 export interface EditorApi {
@@ -31,6 +39,8 @@ export interface EditorApi {
   readonly canRedo: boolean;
   /** Arrival times of the selected object's keys, for the timeline ticks. */
   keyTimes(): readonly number[];
+  /** What the dope sheet and the speed graph draw from; the panels only read it. */
+  readonly motion: MotionQuery;
 
   onChange(listener: (changes: Changes) => void): void;
 

@@ -1,9 +1,16 @@
-// The timeline strip under the 3D view: scrubber, current time, duration, and ticks where the
-// selected object reaches its keys.
+// The timeline under the 3D view: a strip with the current time, the scrubber (ticks where the
+// selected object reaches its keys), the player state, Fit and the speed-graph switch; under it the
+// dope sheet and the speed graph on one shared time axis, in an area whose height the user drags.
+import { createDopeSheet, GUTTER_W } from './dope-sheet.ts';
 import { formatSeconds, h } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
+import { createSpeedGraph } from './speed-graph.ts';
+import { TimeView } from './time-view.ts';
 
 const STEPS = 10000;
+const MIN_PANELS_PX = 72;
+/** What the 3D view keeps at least when the timeline is dragged up. */
+const MIN_VIEW_PX = 160;
 
 export function createTimeline(root: HTMLElement, api: EditorApi): void {
   const time = h('output', { class: 'time', 'aria-label': 'Current time' });
@@ -12,7 +19,32 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
   const ticks = h('div', { class: 'ticks', 'aria-hidden': 'true' });
   const track = h('div', { class: 'track' }, ticks, scrubber);
   const state = h('span', { class: 'play-state', 'aria-live': 'polite' });
-  root.append(h('span', { class: 'time-box' }, time, h('span', { class: 'sep' }, ' / '), duration), track, state);
+  const fit = h('button', { type: 'button', class: 'timeline-button', title: 'Show the whole scene (Home in the dope sheet)' }, 'Fit');
+  fit.setAttribute('aria-label', 'Fit timeline');
+  const graphToggle = h('button', { type: 'button', class: 'timeline-button', 'aria-pressed': 'true' }, 'Speed graph');
+  graphToggle.setAttribute('aria-label', 'Show speed graph');
+  const bar = h('div', { class: 'timeline-bar' },
+    h('span', { class: 'time-box' }, time, h('span', { class: 'sep' }, ' / '), duration), track, state, fit, graphToggle);
+
+  const resizer = h('div', {
+    class: 'timeline-resize', role: 'separator', tabindex: 0, 'aria-orientation': 'horizontal',
+    'aria-label': 'Timeline height', title: 'Drag to resize the timeline',
+  });
+  const dope = h('div', { class: 'dope-sheet' });
+  const graph = h('div', { class: 'speed-graph' });
+  const panels = h('div', { class: 'timeline-panels' }, dope, graph);
+  root.append(resizer, bar, panels);
+
+  const view = new TimeView(GUTTER_W);
+  createDopeSheet(dope, api, view);
+  createSpeedGraph(graph, api, view);
+  fit.addEventListener('click', () => view.fit());
+  graphToggle.addEventListener('click', () => {
+    const show = graph.hidden;
+    graph.hidden = !show;
+    graphToggle.setAttribute('aria-pressed', String(show));
+  });
+  makeResizable(resizer, panels);
 
   const toSec = () => (Number(scrubber.value) / STEPS) * api.durationSec;
   scrubber.addEventListener('input', () => api.seek(toSec()));
@@ -50,4 +82,41 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
   };
   api.onChange((c) => { if (c.time || c.doc || c.player || c.selection) refresh(c); });
   refresh({ doc: true, selection: true });
+}
+
+/** Dragging the separator (or its arrow keys) sets the height of the dope sheet and graph area. */
+function makeResizable(handle: HTMLElement, panels: HTMLElement): void {
+  const limits = () => {
+    const area = panels.parentElement?.parentElement;
+    const max = area ? Math.max(MIN_PANELS_PX, area.clientHeight - MIN_VIEW_PX - (panels.parentElement!.clientHeight - panels.clientHeight)) : 600;
+    return { min: MIN_PANELS_PX, max };
+  };
+  const set = (px: number) => {
+    const { min, max } = limits();
+    const v = Math.round(Math.min(max, Math.max(min, px)));
+    panels.style.height = `${v}px`;
+    handle.setAttribute('aria-valuenow', String(v));
+    handle.setAttribute('aria-valuemin', String(min));
+    handle.setAttribute('aria-valuemax', String(max));
+  };
+  let startY = 0, startH = 0, dragging = false;
+  handle.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0) return;
+    dragging = true;
+    startY = e.clientY;
+    startH = panels.clientHeight;
+    handle.setPointerCapture(e.pointerId);
+    e.preventDefault();
+  });
+  handle.addEventListener('pointermove', (e) => { if (dragging) set(startH - (e.clientY - startY)); });
+  const end = () => { dragging = false; };
+  handle.addEventListener('pointerup', end);
+  handle.addEventListener('pointercancel', end);
+  handle.addEventListener('keydown', (e) => {
+    const step = e.key === 'ArrowUp' ? 24 : e.key === 'ArrowDown' ? -24 : 0;
+    if (step === 0 || e.ctrlKey || e.metaKey || e.altKey) return;
+    e.preventDefault();
+    set(panels.clientHeight + step);
+  });
+  requestAnimationFrame(() => set(panels.clientHeight));
 }

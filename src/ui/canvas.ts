@@ -1,0 +1,84 @@
+// What the timeline's canvases share: sizing to the element at the device's pixel ratio, the
+// colours (from the CSS variables, so the page and the canvases match), redraws once per frame.
+
+export interface Palette {
+  readonly bg: string;
+  readonly panel: string;
+  readonly panel2: string;
+  readonly line: string;
+  readonly text: string;
+  readonly muted: string;
+  readonly accent: string;
+  readonly accent2: string;
+  readonly cube: string;
+  readonly sphere: string;
+  readonly cone: string;
+}
+
+export function readPalette(): Palette {
+  const css = getComputedStyle(document.documentElement);
+  const v = (name: string, fallback: string) => css.getPropertyValue(name).trim() || fallback;
+  return {
+    bg: v('--bg', '#15181d'), panel: v('--panel', '#1f232a'), panel2: v('--panel-2', '#262b33'),
+    line: v('--line', '#353b46'), text: v('--text', '#e6e9ef'), muted: v('--muted', '#9aa3b2'),
+    accent: v('--accent', '#ffc21a'), accent2: v('--accent-2', '#4c8dff'),
+    cube: v('--cube', '#d9453b'), sphere: v('--sphere', '#3b6fd9'), cone: v('--cone', '#3fae4a'),
+  };
+}
+
+/**
+ * Sizes the canvas' backing store to widthPx × heightPx CSS pixels at the device pixel ratio, which
+ * it returns (the scale for begin()). Resizing clears the canvas.
+ */
+export function sizeCanvas(canvas: HTMLCanvasElement, widthPx: number, heightPx: number): number {
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(1, Math.round(widthPx * dpr)), h = Math.max(1, Math.round(heightPx * dpr));
+  if (canvas.width !== w) canvas.width = w;
+  if (canvas.height !== h) canvas.height = h;
+  canvas.style.width = `${widthPx}px`;
+  canvas.style.height = `${heightPx}px`;
+  return dpr;
+}
+
+export function context2d(canvas: HTMLCanvasElement): CanvasRenderingContext2D {
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('no 2D canvas context');
+  return ctx;
+}
+
+/** Starts a drawing in CSS pixels. */
+export function begin(ctx: CanvasRenderingContext2D, dpr: number): void {
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+}
+
+/** Collects redraw requests and runs the drawing once, in the next animation frame. */
+export function frameScheduler(draw: () => void): () => void {
+  let pending = false;
+  return () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      draw();
+    });
+  };
+}
+
+/** The longest head of text, with an ellipsis, that fits maxWidth. */
+export function fitText(ctx: CanvasRenderingContext2D, text: string, maxWidth: number): string {
+  if (ctx.measureText(text).width <= maxWidth) return text;
+  let lo = 0, hi = text.length;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (ctx.measureText(`${text.slice(0, mid)}…`).width <= maxWidth) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo > 0 ? `${text.slice(0, lo)}…` : '';
+}
+
+/** Wheel distance in pixels, whatever unit the device reports. */
+export function wheelPixels(e: WheelEvent, delta: number): number {
+  if (e.deltaMode === 1) return delta * 16;
+  if (e.deltaMode === 2) return delta * 400;
+  return delta;
+}
