@@ -7,7 +7,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { GUTTER_W, ROW_H, RULER_H } from '../src/ui/dope-sheet.ts';
 import { DISTANCE_COLOR, SPEED_COLOR } from '../src/ui/speed-graph.ts';
 import { launch, type Browser } from './browser.ts';
-import { expectNoErrors, field, frames, openEditor, options, time, typeValue } from './helpers.ts';
+import { button, expectNoErrors, field, frames, openEditor, options, scene, time, typeValue } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -302,6 +302,50 @@ describe('the dope sheet', () => {
     await expect(p.getByRole('option', { name: 'Beta' }).getAttribute('aria-selected')).resolves.toBe('true');
     await p.keyboard.press('ArrowUp');
     await expect(p.getByRole('option', { name: 'Alpha' }).getAttribute('aria-selected')).resolves.toBe('true');
+  });
+
+  it('dragging a hold bar\'s end changes the hold as one undo step; Escape cancels; a diamond pulls out a hold', async () => {
+    const p = b.page;
+    const [alpha] = (await diamonds(p, 1)) as [Diamond[]];
+    const x = mapping(alpha[0]!.x, 0, alpha[3]!.x, 21);
+    const box = await boxOf(dopeSheet(p));
+    const hold = async (o: number, k: number) => (await scene(p)).objects[o]!.keyframes[k]!.hold;
+    const undo = button(p, 'Undo');
+    // Alpha's second key holds from 5 s to 6 s: its bar's end goes to 8 s.
+    await p.mouse.move(box.x + x(6), box.y + rowY(0));
+    await p.mouse.down();
+    await p.mouse.move(box.x + x(7), box.y + rowY(0), { steps: 3 });
+    await p.mouse.move(box.x + x(8), box.y + rowY(0), { steps: 2 });
+    // While dragging the view stands still: the next diamond follows, from 11 s to 13 s.
+    const during = ((await diamonds(p, 1)) as [Diamond[]])[0];
+    expect(Math.abs(during[2]!.x - x(13))).toBeLessThan(1.5);
+    await p.mouse.up();
+    expect(await hold(0, 1)).toBe(3); // whole frames: the pointer's 3 ± 0.02 s is 75 frames
+    await expect(field(p, 'Hold').inputValue()).resolves.toBe('3');
+    await expect(p.locator('#timeline .duration').textContent()).resolves.toBe('23.00 s');
+    await undo.click();
+    expect(await hold(0, 1)).toBe(1);
+    await expect(p.locator('#timeline .duration').textContent()).resolves.toBe('21.00 s');
+    // Escape during the drag puts the hold back and leaves nothing to undo.
+    const canUndo = await undo.isEnabled();
+    await p.mouse.move(box.x + x(6), box.y + rowY(0));
+    await p.mouse.down();
+    await p.mouse.move(box.x + x(9), box.y + rowY(0), { steps: 3 });
+    expect(await hold(0, 1)).toBeGreaterThan(3.5);
+    await p.keyboard.press('Escape');
+    await p.mouse.up();
+    expect(await hold(0, 1)).toBe(1);
+    expect(await undo.isEnabled()).toBe(canUndo);
+    // Beta's second key (4 s) has no hold: dragging its diamond to the right gives it one.
+    await p.mouse.move(box.x + x(4), box.y + rowY(1));
+    await p.mouse.down();
+    await p.mouse.move(box.x + x(5), box.y + rowY(1), { steps: 4 });
+    await p.mouse.up();
+    expect(await hold(1, 1)).toBe(1);
+    const beta = ((await diamonds(p, 2)) as [Diamond[], Diamond[]])[1];
+    expect(Math.abs(beta[2]!.x - x(9))).toBeLessThan(1.5);
+    await undo.click();
+    expect(await hold(1, 1)).toBe(0);
   });
 
   it('while playing, only the playhead layer is redrawn', async () => {

@@ -19,7 +19,11 @@ const HIT_PX = DIAMOND_R + 3;
 const FONT = '12px system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif';
 const ZOOM_PER_PX = 0.0025;
 
-interface Hit { readonly row: number; readonly key: number }
+/** A diamond, or (end) the right end of its hold bar. */
+interface Hit { readonly row: number; readonly key: number; readonly end: boolean }
+/** How far the pointer must move before a press on a diamond becomes a hold drag. */
+const DRAG_PX = 4;
+const MAX_HOLD_SEC = 3600;
 
 export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeView): void {
   const colors = readPalette();
@@ -31,7 +35,8 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   });
   const hint = h('p', { id: hintId, class: 'visually-hidden' },
     'One row per object, a diamond where each key is reached, bars for holds. Click a diamond to choose its key; '
-    + 'click or drag elsewhere to move the playhead. Wheel scrolls the rows; Ctrl+wheel, or the wheel over the ruler, '
+    + 'drag a diamond or the end of its hold bar sideways to change how long the key holds (whole frames; with Shift, '
+    + 'finer; Escape cancels). Click or drag elsewhere to move the playhead. Wheel scrolls the rows; Ctrl+wheel, or the wheel over the ruler, '
     + 'zooms the time; Shift+wheel or middle-drag pans. Keys: left and right arrows step a frame, up and down choose '
     + 'the object, plus and minus zoom, Home fits the whole scene.');
   const stack = h('div', { class: 'dope-stack' }, base, top);
@@ -260,17 +265,25 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     return r >= 0 && r < rowCount() ? r : -1;
   };
 
-  /** The diamond nearest (x, y) within HIT_PX, if any. */
+  /** The diamond or hold end nearest (x, y) within HIT_PX, if any. */
   const hitAt = (x: number, y: number): Hit | undefined => {
     const row = rowAt(y);
     if (row < 0 || x < GUTTER_W || row >= api.motion.count) return undefined;
     const m = api.motion.motion(row);
+    const keys = m.source.keyframes;
     let best: Hit | undefined, bestD = HIT_PX + 0.5;
     for (let k = firstKeyEndingAfter(m, view.xToTime(x - HIT_PX)); k < m.keyCount; k++) {
-      const kx = view.timeToX(keyArrivalSec(m, k));
+      const a = keyArrivalSec(m, k);
+      const kx = view.timeToX(a);
       if (kx > x + HIT_PX) break;
       const d = Math.abs(kx - x);
-      if (d <= bestD) { best = { row, key: k }; bestD = d; }
+      if (d <= bestD) { best = { row, key: k, end: false }; bestD = d; }
+      const hold = keys[k]!.hold;
+      if (hold > 0) {
+        const de = Math.abs(view.timeToX(a + hold) - x);
+        // The diamond wins a tie: a short hold's end sits on it.
+        if (de < bestD && de <= DRAG_PX) { best = { row, key: k, end: true }; bestD = de; }
+      }
     }
     return best;
   };
@@ -281,8 +294,26 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   };
   const seekAt = (x: number) => api.seek(Math.min(api.durationSec, Math.max(0, view.xToTime(x))));
 
-  let drag: 'scrub' | 'pan' | undefined;
+  let drag: 'scrub' | 'pan' | 'hold' | undefined;
   let lastX = 0;
+  // A hold drag: the key's hold when it began, and whether the pointer has moved far enough yet.
+  let startX = 0, startHold = 0, holdMoved = false;
+  const holdAt = (x: number, fine: boolean): number => {
+    const raw = startHold + (x - startX) / view.pxPerSec;
+    // Whole frames (or ms): dividing gives 0.12, not 0.12000000000000001.
+    const perSec = fine ? 1000 : api.doc.fps;
+    return Math.min(MAX_HOLD_SEC, Math.max(0, Math.round(raw * perSec) / perSec));
+  };
+  const endHoldDrag = (cancel: boolean) => {
+    if (drag !== 'hold') return;
+    drag = undefined;
+    if (holdMoved) {
+      if (cancel) api.previewKeyField('hold', startHold);
+      api.commitKeyField(); // one undo step for the whole drag (none when cancelled)
+    }
+    holdMoved = false;
+    view.setDuration(api.durationSec); // the view was held still during the drag
+  };
   top.addEventListener('pointerdown', (e) => {
     const { x, y } = local(e);
     if (e.button === 1) {
@@ -297,6 +328,11 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     if (hit) {
       if (hit.row !== api.selectedIndex) api.selectObject(hit.row);
       api.selectKey(hit.key);
+      drag = 'hold';
+      startX = x;
+      startHold = api.doc.objects[hit.row]?.keyframes[hit.key]?.hold ?? 0;
+      holdMoved = false;
+      top.setPointerCapture(e.pointerId);
       return;
     }
     if (x < GUTTER_W) {
@@ -312,13 +348,22 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     const { x, y } = local(e);
     if (drag === 'scrub') { seekAt(x); return; }
     if (drag === 'pan') { view.panBy(x - lastX); lastX = x; return; }
+    if (drag === 'hold') {
+      if (!holdMoved && Math.abs(x - startX) < DRAG_PX) return;
+      holdMoved = true;
+      api.previewKeyField('hold', holdAt(x, e.shiftKey));
+      return;
+    }
     const hit = hitAt(x, y);
-    top.style.cursor = hit || (x < GUTTER_W && rowAt(y) >= 0) ? 'pointer' : 'default';
+    top.style.cursor = hit?.end ? 'ew-resize' : hit || (x < GUTTER_W && rowAt(y) >= 0) ? 'pointer' : 'default';
     top.title = hit ? keyTitle(hit) : '';
   });
-  const endDrag = () => { drag = undefined; };
+  const endDrag = () => {
+    if (drag === 'hold') endHoldDrag(false);
+    drag = undefined;
+  };
   top.addEventListener('pointerup', endDrag);
-  top.addEventListener('pointercancel', endDrag);
+  top.addEventListener('pointercancel', () => { endHoldDrag(true); drag = undefined; });
   // No autoscroll on middle-click: the middle button pans.
   top.addEventListener('mousedown', (e) => { if (e.button === 1) e.preventDefault(); });
 
@@ -344,6 +389,11 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   }, { passive: false });
 
   top.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && drag === 'hold') {
+      e.preventDefault();
+      endHoldDrag(true);
+      return;
+    }
     if (e.ctrlKey || e.metaKey || e.altKey || (e.shiftKey && e.key !== '+')) return;
     const frame = 1 / api.doc.fps;
     const px = view.timeToX(api.timeSec);
@@ -391,7 +441,8 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   view.onChange(() => dirty(true));
   api.onChange((c) => {
     if (c.doc) {
-      view.setDuration(api.durationSec);
+      // During a hold drag the view stands still, so the bar's end stays under the pointer.
+      if (drag !== 'hold') view.setDuration(api.durationSec);
       spacer.style.height = `${Math.max(0, RULER_H + rowCount() * ROW_H - height)}px`;
     }
     if (c.selection && api.selectedIndex !== shownSel) {
