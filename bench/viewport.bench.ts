@@ -4,7 +4,7 @@
 // `--json` prints one JSON object as the last line.
 import { launch } from '../e2e/browser.ts';
 import { buildAndServe } from '../e2e/server.ts';
-import type { BenchResult } from '../src/app/bench-hooks.ts';
+import type { BenchResult, PickResult } from '../src/app/bench-hooks.ts';
 
 // Frames per size: SwiftShader rasterises on the CPU, so a drawn frame of 10,000 objects takes
 // seconds of wall time; the JS time per frame is what is measured.
@@ -19,6 +19,7 @@ interface Row extends BenchResult {
 const served = await buildAndServe({ skipBuild: process.argv.includes('--no-build') });
 const b = await launch({ width: 1280, height: 800 });
 const rows: Row[] = [];
+const picks: PickResult[] = [];
 try {
   await b.page.goto(`${served.url}?bench`);
   await b.page.waitForFunction(() => window.inbetweenBench !== undefined);
@@ -27,8 +28,10 @@ try {
     await b.page.evaluate((count) => window.inbetweenBench?.measure(count), 3); // warm-up
     const drawn = await b.page.evaluate((count) => window.inbetweenBench?.measure(count), frames);
     const idle = await b.page.evaluate((count) => window.inbetweenBench?.measure(count, false), IDLE_FRAMES);
-    if (!drawn || !idle) throw new Error('bench hooks missing');
+    const pick = await b.page.evaluate(() => window.inbetweenBench?.pick(200));
+    if (!drawn || !idle || !pick) throw new Error('bench hooks missing');
     rows.push({ ...drawn, idle });
+    picks.push(pick);
   }
 } finally {
   await b.close();
@@ -40,6 +43,11 @@ console.log('headless Chromium, WebGL2 on SwiftShader; all paths, keyframes and 
 console.log('objects | drawn frames: total   p95  evaluate  render  other | not drawn: total  evaluate  other | draw calls  triangles');
 for (const r of rows) {
   console.log(`${String(r.objects).padStart(7)} | ${f(r.jsMsPerFrame, 19)} ${f(r.jsMsPerFrameP95, 5)} ${f(r.evaluateMs, 9)} ${f(r.renderMs, 7)} ${f(r.otherMs, 6)} | ${f(r.idle.jsMsPerFrame, 16)} ${f(r.idle.evaluateMs, 9)} ${f(r.idle.otherMs, 6)} | ${String(r.drawCalls).padStart(10)} ${String(r.triangles).padStart(10)}`);
+}
+console.log('picking (hover or click), ms per pointer position, all keyframe markers shown');
+console.log('objects | ours: still  moving | three.js raycast | agree');
+for (const r of picks) {
+  console.log(`${String(r.objects).padStart(7)} | ${f(r.pickMs, 11)} ${f(r.pickMovingMs, 7)} | ${f(r.threeRaycastMs, 16)} | ${r.agree}/${r.probes}`);
 }
 const last = rows[rows.length - 1];
 if (last) {
@@ -56,6 +64,11 @@ if (process.argv.includes('--json')) {
     out[`viewport_idle_js_ms_per_frame_${r.objects}`] = r.idle.jsMsPerFrame;
     out[`viewport_idle_evaluate_ms_${r.objects}`] = r.idle.evaluateMs;
     out[`viewport_draw_calls_${r.objects}`] = r.drawCalls;
+  }
+  for (const r of picks) {
+    out[`pick_ms_${r.objects}`] = r.pickMs;
+    out[`pick_moving_ms_${r.objects}`] = r.pickMovingMs;
+    out[`three_raycast_ms_${r.objects}`] = r.threeRaycastMs;
   }
   console.log(JSON.stringify(out));
 }

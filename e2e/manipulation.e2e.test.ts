@@ -147,6 +147,24 @@ describe('direct manipulation in the 3D view', () => {
     await button(p, 'Undo').click();
   });
 
+  it('Escape during a gizmo drag puts the key back too', async () => {
+    const p = b.page;
+    await selectCubeKey(2);
+    const before = (await cube()).keyframes[1]!.position;
+    const { camera } = await viewCamera();
+    const key = new Vector3(...before);
+    const scale = (key.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
+    const [x, y] = await toScreen([before[0]! + 0.45 * scale, before[1]!, before[2]!]);
+    const [x2, y2] = await toScreen([before[0]! + 0.45 * scale + 4, before[1]!, before[2]!]);
+    await drag(x, y, x2 - x, y2 - y, { release: false });
+    expect((await cube()).keyframes[1]!.position[0]).toBeGreaterThan(before[0]! + 2);
+    await p.keyboard.press('Escape');
+    expect((await cube()).keyframes[1]!.position).toEqual(before);
+    await p.mouse.move(x2 + 40, y2);
+    await p.mouse.up();
+    expect((await cube()).keyframes[1]!.position).toEqual(before);
+  });
+
   it('dragging the end of a tangent handle changes the key\'s tangent length', async () => {
     const p = b.page;
     await selectCubeKey(2);

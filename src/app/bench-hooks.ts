@@ -1,4 +1,5 @@
 // Only with ?bench in the address: what `npm run bench:viewport` needs to measure the frame.
+import { Raycaster, Vector2 } from 'three';
 import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
 import type { Keyframe, PrimitiveType, SceneObject } from '../core/model/types.ts';
 import type { Editor } from './editor.ts';
@@ -21,9 +22,27 @@ export interface BenchResult {
   triangles: number;
 }
 
+/** Milliseconds per pointer position over the view: what a hover or a click costs. */
+export interface PickResult {
+  objects: number;
+  probes: number;
+  /** Ours: BVH over the objects and the markers, then the exact test of a few candidates. */
+  pickMs: number;
+  /** The same, with every object moved before each probe (as while playing: a refit each time). */
+  pickMovingMs: number;
+  /** three.js Raycaster.intersectObject on each InstancedMesh: every instance, every probe. */
+  threeRaycastMs: number;
+  /** Probes where both found the same object (they should agree). */
+  agree: number;
+}
+
 declare global {
   interface Window {
-    inbetweenBench?: { load(n: number): void; measure(frames: number, render?: boolean): Promise<BenchResult> };
+    inbetweenBench?: {
+      load(n: number): void;
+      measure(frames: number, render?: boolean): Promise<BenchResult>;
+      pick(probes: number): PickResult;
+    };
   }
 }
 
@@ -99,5 +118,60 @@ export function installBenchHooks(editor: Editor): void {
       };
       requestAnimationFrame(step);
     }),
+    pick: (probes) => {
+      const viewport = editor.viewport;
+      const canvas = viewport.renderer.domElement;
+      const w = canvas.clientWidth, h = canvas.clientHeight;
+      let seed = 777;
+      const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+      const points = Array.from({ length: probes }, () => [rnd() * w, rnd() * h] as const);
+      editor.seek(editor.durationSec / 3);
+      viewport.probe(0, 0); // builds the trees
+      const ours: number[] = [];
+      let t0 = performance.now();
+      for (const [x, y] of points) {
+        const hit = viewport.probe(x, y);
+        ours.push(hit.kind === 'object' ? hit.index : -1);
+      }
+      const pickMs = (performance.now() - t0) / probes;
+      // Moving: a new playhead before each probe, so every probe refits the object tree.
+      let moving = 0;
+      for (let i = 0; i < probes; i++) {
+        editor.seek((editor.durationSec * i) / probes);
+        const [x, y] = points[i] as readonly [number, number];
+        const p0 = performance.now();
+        viewport.probe(x, y);
+        moving += performance.now() - p0;
+      }
+      editor.seek(editor.durationSec / 3);
+      viewport.probe(0, 0);
+      const raycaster = new Raycaster();
+      const ndc = new Vector2();
+      const theirs: number[] = [];
+      t0 = performance.now();
+      for (const [x, y] of points) {
+        ndc.set((x / w) * 2 - 1, -(y / h) * 2 + 1);
+        raycaster.setFromCamera(ndc, viewport.camera);
+        let best = -1, bestDistance = Infinity;
+        for (const mesh of viewport.instanceMeshes) {
+          if (mesh.count === 0) continue;
+          mesh.boundingSphere = null; // the instances move, so their bounds are stale
+          for (const hit of raycaster.intersectObject(mesh, false)) {
+            if (hit.instanceId !== undefined && hit.distance < bestDistance) {
+              bestDistance = hit.distance;
+              best = viewport.objectIndexOf(mesh, hit.instanceId);
+            }
+          }
+        }
+        theirs.push(best);
+      }
+      const threeRaycastMs = (performance.now() - t0) / probes;
+      // Ours answers a marker before an object behind it; those probes count as agreeing.
+      let agree = 0;
+      points.forEach(([x, y], i) => {
+        if (ours[i] === theirs[i] || viewport.probe(x, y).kind === 'marker') agree++;
+      });
+      return { objects: editor.doc.objects.length, probes, pickMs, pickMovingMs: moving / probes, threeRaycastMs, agree };
+    },
   };
 }

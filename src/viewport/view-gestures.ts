@@ -36,7 +36,7 @@ export interface GestureHost {
   readonly gizmo: TransformControls;
   readonly picker: Picker;
   /** The selected object's motion and current key while editing is possible (not playing). */
-  editable(): { motion: PreparedMotion; index: number; key: number; tangent: number } | undefined;
+  editable(): { motion: PreparedMotion; index: number; key: number; tangent: number; handles: boolean } | undefined;
   objectUnder(raycaster: Raycaster): number;
   setHover(hover: Hover): void;
 }
@@ -101,7 +101,7 @@ export class ViewGestures {
     if (e.button !== 0 || this.host.gizmo.dragging) return;
     const { x, y } = this.local(e);
     const edit = this.host.editable();
-    if (edit) {
+    if (edit?.handles) {
       const grab = this.tangentEndAt(edit.motion, edit.key, x, y);
       if (grab) {
         e.stopPropagation();
@@ -200,9 +200,9 @@ export class ViewGestures {
     if (at) this.events.insertOnPath(at.segment, at.u);
   }
 
-  private hoverTarget(x: number, y: number): Hover {
+  hoverTarget(x: number, y: number): Hover {
     const edit = this.host.editable();
-    if (edit && this.tangentEndAt(edit.motion, edit.key, x, y)) return { kind: 'tangent' };
+    if (edit?.handles && this.tangentEndAt(edit.motion, edit.key, x, y)) return { kind: 'tangent' };
     if (this.host.gizmo.axis !== null) return { kind: 'none' };
     this.aim(x, y);
     const marker = this.host.picker.markerAt(this.raycaster, this.tanPerPixel());

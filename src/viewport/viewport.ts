@@ -235,6 +235,11 @@ export class Viewport {
     return this.instances.meshes;
   }
 
+  /** The object an instance of one of instanceMeshes stands for. */
+  objectIndexOf(mesh: InstancedMesh, instance: number): number {
+    return this.instances.objectIndex(mesh, instance);
+  }
+
   cameraKey(key: string): boolean {
     if (!applyCameraKey({ camera: this.camera, target: this.controls.target }, key)) return false;
     this.controls.update();
@@ -247,11 +252,13 @@ export class Viewport {
     return this.picker.objectAt(raycaster, this.poses, Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE)), this.posesVersion);
   }
 
-  private editable(): { motion: PreparedMotion; index: number; key: number; tangent: number } | undefined {
+  /** The current key while it can be edited in the view (an object selected, not playing). */
+  private editable(): { motion: PreparedMotion; index: number; key: number; tangent: number; handles: boolean } | undefined {
     const i = this.selected;
     const key = this.objects[i]?.keyframes[this.currentKey];
     if (!key || !this.gizmoEnabled || !this.motion || i >= this.motion.count) return undefined;
-    return { motion: this.motion.motion(i), index: i, key: this.currentKey, tangent: key.tangent };
+    // With Show keyframes on None the handles are not drawn, so they cannot be grabbed either.
+    return { motion: this.motion.motion(i), index: i, key: this.currentKey, tangent: key.tangent, handles: this.show !== 'none' };
   }
 
   private setHover(hover: Hover): void {
@@ -273,6 +280,11 @@ export class Viewport {
   /** What the pointer is over, for tests and the status line. */
   get hovered(): Hover {
     return this.hover;
+  }
+
+  /** What a pointer at canvas pixel (x, y) would hover (the bench measures this). */
+  probe(x: number, y: number): Hover {
+    return this.gestures.hoverTarget(x, y);
   }
 
   resize(): void {
@@ -302,7 +314,7 @@ export class Viewport {
   private placeGizmo(): void {
     const key = this.objects[this.selected]?.keyframes[this.currentKey];
     const edit = this.editable();
-    this.handles.showTangentEnds(edit && this.show !== 'none' ? this.picker.tangentEnds(edit.motion, edit.key) : undefined);
+    this.handles.showTangentEnds(edit?.handles ? this.picker.tangentEnds(edit.motion, edit.key) : undefined);
     this.handles.showLocalAxes(key && this.gizmoEnabled && this.show !== 'none'
       ? { x: key.position[0], y: key.position[1], z: key.position[2], rx: key.rotation[0] / RAD, ry: key.rotation[1] / RAD, rz: key.rotation[2] / RAD }
       : undefined);
