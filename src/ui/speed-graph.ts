@@ -142,13 +142,17 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       c.lineTo(width, y);
     }
     c.stroke();
-    // Distance scale at the right edge, in the distance colour.
-    c.fillStyle = DISTANCE_COLOR;
-    c.textAlign = 'right';
+    // Distance scale at the right edge, in the distance colour, on a backing so curves under it
+    // do not hide it.
     for (let j = 1; j <= 4; j++) {
-      c.fillText(formatNumber((cv.maxDistance * j) / 4), width - 4, ySpeed((cv.maxSpeed * j) / 4, cv) + 7);
+      const label = formatNumber((cv.maxDistance * j) / 4);
+      const w = c.measureText(label).width + 6;
+      const y = ySpeed((cv.maxSpeed * j) / 4, cv) + 7;
+      c.fillStyle = '#15181dc0';
+      c.fillRect(width - 4 - w, y - 6, w + 4, 12);
+      c.fillStyle = DISTANCE_COLOR;
+      c.fillText(label, width - 1 - w, y);
     }
-    c.textAlign = 'left';
   }
 
   function drawKeyMarkers(c: CanvasRenderingContext2D, cv: Curves): void {
