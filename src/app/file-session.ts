@@ -27,10 +27,11 @@ export interface FileSession {
 
 export function createFileSession(editor: Editor, say: (text: string) => void): FileSession {
   const files = new SceneFiles();
-  // The document as last opened or saved: anything else is unsaved work.
-  let clean: SceneDocument | undefined = editor.doc;
+  // The history position of the document as last opened or saved (DocumentStore.position): undo
+  // and redo back to it are clean again; anything else is unsaved work. -1: nothing is clean.
+  let clean = editor.store.position;
   let autosave: Autosave | undefined;
-  const isDirty = () => editor.doc !== clean;
+  const isDirty = () => editor.store.position !== clean;
 
   const title = () => {
     document.title = `${isDirty() ? '• ' : ''}${files.fileName} – Inbetween`;
@@ -39,9 +40,9 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   editor.store.subscribe(() => { title(); persist(); });
 
   const replace = (doc: SceneDocument, name: string) => {
-    clean = doc;
     files.fileName = name;
     editor.load(doc);
+    clean = editor.store.position;
     title();
     persist();
   };
@@ -86,9 +87,10 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     open: () => unlessDirty('Open another file', () => { void files.open().then(opened); }),
     save: (saveAs) => {
       const doc = editor.doc;
+      const position = editor.store.position;
       void files.save(doc, saveAs).then((name) => {
         if (!name) return;
-        clean = doc;
+        clean = position;
         title();
         persist();
         say(`Saved ${name}`);
@@ -106,7 +108,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
           files.fileName = r.fileName;
           autosave.adopt(r.doc);
           editor.load(r.doc);
-          clean = r.dirty ? undefined : r.doc;
+          clean = r.dirty ? -1 : editor.store.position;
           title();
         }
       } catch {

@@ -80,12 +80,21 @@ export interface Gesture {
   cancel(): void;
 }
 
+/** A transaction in the history, numbered so that the state after it can be named (`position`). */
+interface Step extends Transaction {
+  readonly serial: number;
+}
+
 export class DocumentStore {
   private current: SceneDocument;
-  private readonly undoStack: Transaction[] = [];
-  private readonly redoStack: Transaction[] = [];
+  private readonly undoStack: Step[] = [];
+  private readonly redoStack: Step[] = [];
   private readonly listeners = new Set<StoreListener>();
-  private gesture: { label: string; base: SceneDocument; changes: Change[] } | undefined;
+  private gesture: { label: string; base: SceneDocument; changes: Change[]; serial: number } | undefined;
+  /** Serials are never reused, so a state that left the history can never be named again. */
+  private nextSerial = 1;
+  /** The position of the state below the oldest step (the document as reset, or after a forgotten step). */
+  private basePosition = 0;
 
   /** Why the last transaction was refused by the invariant (undefined after one that was taken). */
   refusal: string | undefined;
@@ -104,6 +113,17 @@ export class DocumentStore {
 
   get doc(): SceneDocument {
     return this.current;
+  }
+
+  /**
+   * Names the current state of the history: undo and redo back to a state give its position
+   * again; any other state (a new edit, a gesture in progress, a reset) has a position never seen
+   * before. The file session compares it with the position at the last save.
+   */
+  get position(): number {
+    const g = this.gesture;
+    if (g && g.changes.length > 0) return g.serial;
+    return this.undoStack[this.undoStack.length - 1]?.serial ?? this.basePosition;
   }
 
   get canUndo(): boolean {
@@ -134,7 +154,7 @@ export class DocumentStore {
     fn(draft);
     this.refusal = draft.changes.length === 0 ? undefined : this.invariant(draft.doc, this.current);
     if (draft.changes.length === 0 || this.refusal !== undefined) return false;
-    this.push({ label, changes: draft.changes });
+    this.push({ label, changes: draft.changes, serial: this.nextSerial++ });
     this.setDoc(draft.doc);
     return true;
   }
@@ -142,7 +162,7 @@ export class DocumentStore {
   /** Starts a gesture: changes show at once, and become one undo step on commit. */
   beginGesture(label: string): Gesture {
     this.commitGesture();
-    const state = { label, base: this.current, changes: [] as Change[] };
+    const state = { label, base: this.current, changes: [] as Change[], serial: this.nextSerial++ };
     this.gesture = state;
     const live = () => this.gesture === state;
     return {
@@ -189,6 +209,7 @@ export class DocumentStore {
     this.gesture = undefined;
     this.undoStack.length = 0;
     this.redoStack.length = 0;
+    this.basePosition = this.nextSerial++;
     this.setDoc(doc);
   }
 
@@ -196,12 +217,13 @@ export class DocumentStore {
     const g = this.gesture;
     if (!g) return;
     this.gesture = undefined;
-    if (g.changes.length > 0) this.push({ label: g.label, changes: g.changes });
+    if (g.changes.length > 0) this.push({ label: g.label, changes: g.changes, serial: g.serial });
   }
 
-  private push(tx: Transaction): void {
-    this.undoStack.push(tx);
-    if (this.undoStack.length > this.historyLimit) this.undoStack.shift();
+  private push(step: Step): void {
+    this.undoStack.push(step);
+    // The state after the forgotten step is now the bottom of the history.
+    if (this.undoStack.length > this.historyLimit) this.basePosition = (this.undoStack.shift() as Step).serial;
     this.redoStack.length = 0;
   }
 
