@@ -58,6 +58,26 @@ async function drag(x: number, y: number, dx: number, dy: number, options: { shi
   if (options.shift) await p.keyboard.up('Shift');
 }
 
+/**
+ * The size TransformControls gives its handles at `at` (its own formula: proportional to the
+ * distance from the camera; our gizmo size is 0.8).
+ */
+async function gizmoScale(at: Vector3): Promise<number> {
+  const { camera } = await viewCamera();
+  return (at.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
+}
+
+/**
+ * A press on the gizmo's +x arrow at the key (its pick zone runs from 0 to 0.6 of the handle size
+ * along +x) and the screen point `units` further along x: [x, y, x2, y2].
+ */
+async function xArrowDrag(key: readonly number[], units: number): Promise<[number, number, number, number]> {
+  const along = 0.45 * await gizmoScale(new Vector3(key[0], key[1], key[2]));
+  const [x, y] = await toScreen([key[0]! + along, key[1]!, key[2]!]);
+  const [x2, y2] = await toScreen([key[0]! + along + units, key[1]!, key[2]!]);
+  return [x, y, x2, y2];
+}
+
 const cube = async (): Promise<SceneJson['objects'][number]> => {
   const o = (await scene(b.page)).objects.find((x) => x.id === 'cube-1');
   if (!o) throw new Error('no cube');
@@ -132,13 +152,7 @@ describe('direct manipulation in the 3D view', () => {
     const p = b.page;
     await selectCubeKey(2);
     const before = (await cube()).keyframes[1]!.position;
-    const { camera } = await viewCamera();
-    // TransformControls scales its handles with the distance to the camera (its own formula);
-    // the x arrow's pick zone runs from 0 to 0.6 of that scale along +x.
-    const key = new Vector3(...before);
-    const scale = (key.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
-    const [x, y] = await toScreen([before[0]! + 0.45 * scale, before[1]!, before[2]!]);
-    const [x2, y2] = await toScreen([before[0]! + 0.45 * scale + 4, before[1]!, before[2]!]);
+    const [x, y, x2, y2] = await xArrowDrag(before, 4);
     await drag(x, y, x2 - x, y2 - y);
     const after = (await cube()).keyframes[1]!.position;
     expect(after[0]! - before[0]!).toBeGreaterThan(2);
@@ -151,11 +165,7 @@ describe('direct manipulation in the 3D view', () => {
     const p = b.page;
     await selectCubeKey(2);
     const before = (await cube()).keyframes[1]!.position;
-    const { camera } = await viewCamera();
-    const key = new Vector3(...before);
-    const scale = (key.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
-    const [x, y] = await toScreen([before[0]! + 0.45 * scale, before[1]!, before[2]!]);
-    const [x2, y2] = await toScreen([before[0]! + 0.45 * scale + 4, before[1]!, before[2]!]);
+    const [x, y, x2, y2] = await xArrowDrag(before, 4);
     await drag(x, y, x2 - x, y2 - y, { release: false });
     expect((await cube()).keyframes[1]!.position[0]).toBeGreaterThan(before[0]! + 2);
     await p.keyboard.press('Escape');
@@ -239,9 +249,8 @@ describe('direct manipulation in the 3D view', () => {
     await selectCubeKey(1);
     await button(p, 'Rotate').click();
     const before = (await cube()).keyframes[0]!;
-    const { camera } = await viewCamera();
     const key = new Vector3(...before.position);
-    const scale = (key.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
+    const scale = await gizmoScale(key);
     // The x ring (radius 0.5 of the gizmo's scale, in the key's y–z plane): press on it half-way
     // between the y and z axes (where no other ring passes) and pull along the ring.
     const r = 0.5 * scale * Math.SQRT1_2;
