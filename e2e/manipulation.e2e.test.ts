@@ -161,6 +161,30 @@ describe('direct manipulation in the 3D view', () => {
     await button(p, 'Undo').click();
   });
 
+  it('the gizmo\'s x–z square moves the key in that plane only, and with Shift onto the grid', async () => {
+    const p = b.page;
+    await selectCubeKey(2);
+    const before = (await cube()).keyframes[1]!.position;
+    const key = new Vector3(...before);
+    const corner = 0.15 * await gizmoScale(key); // the square's centre sits at (0.15, 0, 0.15) of the handle size
+    const [x, y] = await toScreen([key.x + corner, key.y, key.z + corner]);
+    const [x2, y2] = await toScreen([key.x + corner + 3.3, key.y, key.z + corner + 2.2]);
+    await drag(x, y, x2 - x, y2 - y);
+    const free = (await cube()).keyframes[1]!.position;
+    expect(free[1]).toBe(before[1]);
+    expect(Math.abs(free[0]! - before[0]! - 3.3)).toBeLessThan(0.3);
+    expect(Math.abs(free[2]! - before[2]! - 2.2)).toBeLessThan(0.3);
+    await button(p, 'Undo').click();
+    await frames(p);
+    await drag(x, y, x2 - x, y2 - y, { shift: true });
+    const snapped = (await cube()).keyframes[1]!.position;
+    expect(snapped[1]).toBe(before[1]);
+    for (const v of [snapped[0]!, snapped[2]!]) expect(Math.abs(v / 2 - Math.round(v / 2))).toBeLessThan(1e-9);
+    expect(snapped).not.toEqual(before);
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes[1]!.position).toEqual(before);
+  });
+
   it('Escape during a gizmo drag puts the key back too', async () => {
     const p = b.page;
     await selectCubeKey(2);
