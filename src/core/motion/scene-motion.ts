@@ -15,7 +15,7 @@ export class SceneMotion {
   /** The records the motions were prepared from, kept apart so sync compares pointers only. */
   private sources: SceneObject[] = [];
   /** Every object's hot record, side by side, so a frame reads memory in order. */
-  private hot = new Float64Array(0);
+  private hot: Float64Array = new Float64Array(0);
   private durations = new Float64Array(0);
   private longestSec = 0;
 
@@ -73,6 +73,28 @@ export class SceneMotion {
       } else {
         this.place(i, object, previous);
       }
+    }
+    this.updateDuration();
+  }
+
+  /**
+   * Takes motions prepared elsewhere (a worker, in slices) for exactly `objects`: motions[i] must
+   * have been prepared from objects[i]. `hot`, when given, holds the objects' hot records side by
+   * side (HOT_STRIDE each), e.g. evaluated at the time the scene will be shown first.
+   */
+  adopt(objects: readonly SceneObject[], motions: readonly PreparedMotion[], hot?: Float64Array): void {
+    const n = objects.length;
+    if (motions.length !== n) throw new RangeError(`${motions.length} motions for ${n} objects`);
+    if (hot !== undefined && hot.length !== n * HOT_STRIDE) throw new RangeError(`hot records for ${hot.length / HOT_STRIDE} objects, not ${n}`);
+    for (let i = 0; i < n; i++) if (motions[i]!.source !== objects[i]) throw new RangeError(`motion ${i} was not prepared from object ${i}`);
+    this.motions = motions.slice();
+    this.sources = objects.slice();
+    this.durations = new Float64Array(n);
+    for (let i = 0; i < n; i++) this.durations[i] = motions[i]!.durationSec;
+    if (hot !== undefined) this.hot = hot;
+    else {
+      this.hot = new Float64Array(n * HOT_STRIDE);
+      for (let i = 0; i < n; i++) clearHotRecord(this.hot, i * HOT_STRIDE);
     }
     this.updateDuration();
   }

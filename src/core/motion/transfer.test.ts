@@ -1,0 +1,81 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { objectArb } from '../../../test-support/arbitraries.ts';
+import type { ObjectId, SceneObject } from '../model/types.ts';
+import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
+import { prepareMotion } from './prepare.ts';
+import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
+import { packMotions, unpackMotions } from './transfer.ts';
+
+const poses = (scene: SceneMotion, t: number) => {
+  const out = new Float64Array(scene.count * POSE_STRIDE);
+  scene.evaluate(t, out);
+  return Array.from(out);
+};
+
+describe('packMotions / unpackMotions', () => {
+  it('gives back every array and number bit for bit, and structured clone keeps it so', () => {
+    fc.assert(fc.property(fc.array(objectArb(1, 8), { minLength: 0, maxLength: 6 }), (objects) => {
+      const motions = objects.map((o) => prepareMotion(o));
+      const packed = structuredClone(packMotions(motions));
+      const back = unpackMotions(packed, objects);
+      back.forEach((m, i) => {
+        const o = motions[i]!;
+        expect(m.source).toBe(objects[i]);
+        for (const k of ['keyCount', 'rotation', 'pathLength', 'fitTolerance', 'durationSec', 'rebuiltSegments'] as const) expect(m[k]).toBe(o[k]);
+        for (const k of ['keyPose', 'tangents', 'seg', 'pieces', 'pieceStart'] as const) expect(Array.from(m[k])).toEqual(Array.from(o[k]));
+      });
+    }));
+  });
+
+  it('refuses motions that do not fit their objects', () => {
+    const a = objectArb(2, 2);
+    const [o1, o2] = fc.sample(a, 2) as [SceneObject, SceneObject];
+    const packed = packMotions([prepareMotion(o1)]);
+    expect(() => unpackMotions(packed, [o1, o2])).toThrow(RangeError);
+    expect(() => unpackMotions(packed, [{ ...o1, keyframes: [...o1.keyframes, ...o1.keyframes] }])).toThrow(/keys/);
+  });
+});
+
+describe('SceneMotion.adopt', () => {
+  it('plays motions prepared elsewhere exactly as sync would, with or without hot records', () => {
+    fc.assert(fc.property(fc.array(objectArb(1, 6), { minLength: 1, maxLength: 5 }), fc.double({ min: 0, max: 30, noNaN: true }), (objects, t) => {
+      const reference = new SceneMotion(objects);
+      const motions = unpackMotions(structuredClone(packMotions(objects.map((o) => prepareMotion(o)))), objects);
+      const plain = new SceneMotion();
+      plain.adopt(objects, motions);
+      // Hot records evaluated at time 0 beforehand (what the loading worker sends along).
+      const hot = new Float64Array(objects.length * HOT_STRIDE);
+      const scratch = new Float64Array(POSE_STRIDE);
+      motions.forEach((m, i) => { clearHotRecord(hot, i * HOT_STRIDE); evaluateWithHot(m, 0, hot, i * HOT_STRIDE, scratch, 0); });
+      const warm = new SceneMotion();
+      warm.adopt(objects, motions, hot);
+      expect(plain.durationSec).toBe(reference.durationSec);
+      expect(warm.durationSec).toBe(reference.durationSec);
+      for (const time of [0, t, 0]) {
+        expect(poses(plain, time)).toEqual(poses(reference, time));
+        expect(poses(warm, time)).toEqual(poses(reference, time));
+      }
+    }));
+  });
+
+  it('a later sync keeps the adopted motions of unchanged objects', () => {
+    const objects = fc.sample(objectArb(2, 4), 3).map((o, i) => ({ ...o, id: `o${i}` as ObjectId }));
+    const scene = new SceneMotion();
+    scene.adopt(objects, objects.map((o) => prepareMotion(o)));
+    const kept = scene.motion(1);
+    scene.sync([objects[0]!, objects[1]!, { ...objects[2]!, name: 'renamed' }]);
+    expect(scene.motion(1)).toBe(kept);
+    scene.sync(objects.slice(1));
+    expect(scene.motion(0)).toBe(kept);
+  });
+
+  it('refuses motions that were not prepared from the given objects', () => {
+    const objects = fc.sample(objectArb(1, 3), 2);
+    const motions = objects.map((o) => prepareMotion(o));
+    const scene = new SceneMotion();
+    expect(() => scene.adopt(objects, [motions[1]!, motions[0]!])).toThrow(RangeError);
+    expect(() => scene.adopt(objects, motions.slice(0, 1))).toThrow(RangeError);
+    expect(() => scene.adopt(objects, motions, new Float64Array(HOT_STRIDE))).toThrow(RangeError);
+  });
+});

@@ -1,0 +1,92 @@
+// Prepared motions packed into two flat arrays, so a worker can prepare a scene and hand the result
+// over by transferring two buffers instead of cloning five small arrays per object. Unpacking makes
+// views into those buffers: no copy, the same numbers bit for bit.
+
+import type { RotationInterpolation, SceneObject } from '../model/types.ts';
+import { PIECE_STRIDE } from '../timing/inverse-table.ts';
+import { KEY_STRIDE, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+
+export interface PackedMotions {
+  readonly count: number;
+  /** Per object: keyCount, pieceCount, rotation (0 euler, 1 quaternion), rebuiltSegments, pieceStart. */
+  readonly ints: Int32Array;
+  /** Per object: pathLength, fitTolerance, durationSec, keyPose, tangents, seg, pieces. */
+  readonly floats: Float64Array;
+}
+
+const INT_HEAD = 4;
+const FLOAT_HEAD = 3;
+
+const segCount = (keyCount: number) => Math.max(0, keyCount - 1);
+
+function sizes(m: PreparedMotion): { ints: number; floats: number } {
+  const segs = segCount(m.keyCount);
+  return {
+    ints: INT_HEAD + segs + 1,
+    floats: FLOAT_HEAD + KEY_STRIDE * m.keyCount + 3 * m.keyCount + SEG_STRIDE * segs + m.pieces.length,
+  };
+}
+
+export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
+  let intLength = 0, floatLength = 0;
+  for (const m of motions) {
+    const s = sizes(m);
+    intLength += s.ints;
+    floatLength += s.floats;
+  }
+  const ints = new Int32Array(intLength);
+  const floats = new Float64Array(floatLength);
+  let i = 0, f = 0;
+  for (const m of motions) {
+    ints[i++] = m.keyCount;
+    ints[i++] = m.pieces.length / PIECE_STRIDE;
+    ints[i++] = m.rotation === 'quaternion' ? 1 : 0;
+    ints[i++] = m.rebuiltSegments;
+    ints.set(m.pieceStart, i);
+    i += m.pieceStart.length;
+    floats[f++] = m.pathLength;
+    floats[f++] = m.fitTolerance;
+    floats[f++] = m.durationSec;
+    for (const a of [m.keyPose, m.tangents, m.seg, m.pieces]) {
+      floats.set(a, f);
+      f += a.length;
+    }
+  }
+  return { count: motions.length, ints, floats };
+}
+
+/** The motions of `packed`, whose objects are `sources` in the same order (views, not copies). */
+export function unpackMotions(packed: PackedMotions, sources: readonly SceneObject[]): PreparedMotion[] {
+  if (sources.length !== packed.count) throw new RangeError(`${packed.count} motions for ${sources.length} objects`);
+  const { ints, floats } = packed;
+  const out = new Array<PreparedMotion>(packed.count);
+  let i = 0, f = 0;
+  const view = (length: number) => {
+    const a = floats.subarray(f, f + length);
+    f += length;
+    return a;
+  };
+  for (let k = 0; k < packed.count; k++) {
+    const source = sources[k]!;
+    const keyCount = ints[i]!, pieceCount = ints[i + 1]!;
+    const rotation: RotationInterpolation = ints[i + 2] === 1 ? 'quaternion' : 'euler';
+    const rebuiltSegments = ints[i + 3]!;
+    const segs = segCount(keyCount);
+    if (keyCount !== source.keyframes.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${source.keyframes.length}`);
+    const pieceStart = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs + 1);
+    i += INT_HEAD + segs + 1;
+    const pathLength = floats[f]!, fitTolerance = floats[f + 1]!, durationSec = floats[f + 2]!;
+    f += FLOAT_HEAD;
+    out[k] = {
+      source, keyCount, rotation,
+      keyPose: view(KEY_STRIDE * keyCount),
+      tangents: view(3 * keyCount),
+      seg: view(SEG_STRIDE * segs),
+      pieces: view(PIECE_STRIDE * pieceCount),
+      pieceStart, pathLength, fitTolerance, durationSec, rebuiltSegments,
+      hot: undefined,
+    };
+  }
+  if (i !== ints.length || f !== floats.length) throw new RangeError('packed motions have data left over');
+  return out;
+}
