@@ -1,39 +1,31 @@
 // Autosave: the document kept in IndexedDB, one record per object (keyed by its id) and a small
-// header (fps, version, extras, object order, file name, unsaved flag). A save writes only the
-// objects whose record changed since the last save: the store's documents are immutable, so a
-// changed object is a different reference. That keeps one edit in a 10,000-object scene far below
-// a frame on the main thread (no re-serialising the whole scene, as three.js' editor did).
-import { parseScene } from '../core/model/validate.ts';
-import { serializeScene } from '../core/model/write.ts';
+// header (fps, version, extras, object order, file name, unsaved flag); the layout and the reading
+// side are in autosave-db.ts. A save writes only the objects whose record changed since the last
+// save: the store's documents are immutable, so a changed object is a different reference. That
+// keeps one edit in a 10,000-object scene far below a frame on the main thread (no re-serialising
+// the whole scene, as three.js' editor did). A save of many records (the first after opening a big
+// file) is cut into slices of a few milliseconds inside one transaction, so it never freezes the
+// page and still lands whole or not at all.
 import type { ObjectId, SceneDocument, SceneObject } from '../core/model/types.ts';
+import {
+  checkRestored, DB_NAME, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb, readAutosave,
+  type Header, type Restored, type SessionInfo,
+} from './autosave-db.ts';
 
-const DB_NAME = 'inbetween-autosave';
-const OBJECTS = 'objects';
-const META = 'meta';
-const HEADER_KEY = 'header';
+export type { Restored, SessionInfo } from './autosave-db.ts';
 
-export interface SessionInfo {
-  readonly fileName: string;
-  readonly dirty: boolean;
-}
-
-interface Header extends SessionInfo {
-  readonly format: SceneDocument['format'];
-  readonly version: number;
-  readonly fps: number;
-  readonly extra?: SceneDocument['extra'];
-  readonly order: readonly string[];
-}
-
-export interface Restored extends SessionInfo {
-  readonly doc: SceneDocument;
-}
+/** Main-thread milliseconds one slice of a big save may take before it lets the page run. */
+export const SLICE_MS = 8;
 
 export interface AutosaveStats {
-  /** Saves written. */
+  /** Saves started. */
   saves: number;
-  /** Main-thread milliseconds of the last save (diff, structured clone into IndexedDB requests). */
+  /** Main-thread milliseconds of the last save (diff, structured clone into IndexedDB requests), all its slices together. */
   lastCostMs: number;
+  /** The longest single slice of any save so far (what the page waited for at most). */
+  longestSliceMs: number;
+  /** Slices the last save took. */
+  lastSlices: number;
   /** Objects the last save wrote and deleted. */
   lastWritten: number;
   lastDeleted: number;
@@ -41,18 +33,30 @@ export interface AutosaveStats {
   committed: number;
 }
 
-function openDb(): Promise<IDBDatabase> {
-  return new Promise((resolve, reject) => {
-    const req = indexedDB.open(DB_NAME, 1);
-    req.onupgradeneeded = () => {
-      const db = req.result;
-      if (!db.objectStoreNames.contains(OBJECTS)) db.createObjectStore(OBJECTS);
-      if (!db.objectStoreNames.contains(META)) db.createObjectStore(META);
-    };
-    req.onsuccess = () => resolve(req.result);
-    req.onerror = () => reject(req.error ?? new Error('IndexedDB did not open'));
-    req.onblocked = () => reject(new Error('IndexedDB is blocked by another tab'));
-  });
+export interface AutosaveOptions {
+  /** Debounce after the last change (ms). */
+  readonly delayMs?: number;
+  /** The IndexedDB to use (tests pass an in-memory one); the page's own by default. */
+  readonly indexedDB?: IDBFactory;
+  /** Write at once when the page is hidden or left (default true where there is a page). */
+  readonly watchPage?: boolean;
+}
+
+type Op = { readonly put: SceneObject } | { readonly del: string };
+
+interface Baseline {
+  readonly saved: Map<string, SceneObject>;
+  readonly header: Header | undefined;
+  readonly unknownStore: boolean;
+}
+
+interface Running {
+  readonly tx: IDBTransaction;
+  readonly doc: SceneDocument;
+  readonly info: SessionInfo;
+  /** What the store held before this save: true again if the save is dropped. */
+  readonly before: Baseline;
+  done: boolean;
 }
 
 const sameOrder = (a: readonly string[], b: readonly SceneObject[]): boolean => {
@@ -61,78 +65,81 @@ const sameOrder = (a: readonly string[], b: readonly SceneObject[]): boolean => 
   return true;
 };
 
+const sameHeader = (h: Header, doc: SceneDocument, info: SessionInfo): boolean =>
+  h.fps === doc.fps && h.version === doc.version && h.format === doc.format && h.extra === doc.extra
+  && h.fileName === info.fileName && h.dirty === info.dirty && sameOrder(h.order, doc.objects);
+
 export class Autosave {
-  readonly stats: AutosaveStats = { saves: 0, lastCostMs: 0, lastWritten: 0, lastDeleted: 0, committed: 0 };
+  readonly stats: AutosaveStats = { saves: 0, lastCostMs: 0, longestSliceMs: 0, lastSlices: 0, lastWritten: 0, lastDeleted: 0, committed: 0 };
   private saved = new Map<string, SceneObject>();
   private savedHeader: Header | undefined;
   /** The store may hold records this tab does not know of: clear it on the next save. */
   private unknownStore = true;
   private pending: { doc: SceneDocument; info: SessionInfo } | undefined;
   private timer: ReturnType<typeof setTimeout> | undefined;
+  /** The save whose transaction is still open (sliced saves take a while). */
+  private running: Running | undefined;
   /** Tells the other editor tabs that the stored records changed under them. */
   private readonly channel = typeof BroadcastChannel === 'undefined' ? undefined : new BroadcastChannel(DB_NAME);
+  private readonly unwatch: () => void;
 
-  private constructor(private readonly db: IDBDatabase, readonly delayMs: number) {
+  private constructor(private readonly db: IDBDatabase, readonly delayMs: number, watchPage: boolean) {
     // Another tab wrote: what this tab believes is stored no longer is, so its next save writes
     // everything (never a diff against records that another tab replaced or deleted).
     if (this.channel) this.channel.onmessage = () => this.forgetBaseline();
     // Leaving the page (or hiding it: a phone may kill it there) writes at once.
-    const flush = () => this.flush();
-    window.addEventListener('pagehide', flush);
-    document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
+    const urgent = () => this.flush(true);
+    const hidden = () => { if (document.visibilityState === 'hidden') urgent(); };
+    if (watchPage) {
+      window.addEventListener('pagehide', urgent);
+      document.addEventListener('visibilitychange', hidden);
+    }
+    this.unwatch = () => {
+      if (!watchPage) return;
+      window.removeEventListener('pagehide', urgent);
+      document.removeEventListener('visibilitychange', hidden);
+    };
   }
 
-  static async open(delayMs = 300): Promise<Autosave | undefined> {
-    if (typeof indexedDB === 'undefined') return undefined;
+  static async open(options: AutosaveOptions = {}): Promise<Autosave | undefined> {
+    const factory = options.indexedDB ?? (typeof indexedDB === 'undefined' ? undefined : indexedDB);
+    if (!factory) return undefined;
     try {
-      return new Autosave(await openDb(), delayMs);
+      const watch = options.watchPage ?? typeof window !== 'undefined';
+      return new Autosave(await openAutosaveDb(factory), options.delayMs ?? 300, watch);
     } catch {
       return undefined; // private mode or storage disabled: the editor works, without autosave
     }
   }
 
-  /** The last autosaved session, checked like a file. */
-  async restore(): Promise<Restored | 'none' | 'unreadable'> {
-    const tx = this.db.transaction([META, OBJECTS], 'readonly');
-    const req = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject) => { r.onsuccess = () => resolve(r.result); r.onerror = () => reject(r.error); });
-    const [header, keys, values] = await Promise.all([
-      req(tx.objectStore(META).get(HEADER_KEY) as IDBRequest<Header | undefined>),
-      req(tx.objectStore(OBJECTS).getAllKeys()),
-      req(tx.objectStore(OBJECTS).getAll() as IDBRequest<SceneObject[]>),
-    ]);
-    if (!header) return 'none';
-    if (!Array.isArray(header.order)) return 'unreadable';
-    const byId = new Map<string, SceneObject>();
-    keys.forEach((k, i) => byId.set(String(k), values[i] as SceneObject));
-    const objects: SceneObject[] = [];
-    for (const id of header.order) {
-      const o = byId.get(id);
-      if (!o) return 'unreadable'; // an incomplete save: keep what the editor has
-      objects.push(o);
-    }
-    const raw: SceneDocument = { format: header.format, version: header.version, fps: header.fps, objects, ...(header.extra ? { extra: header.extra } : {}) };
-    // Checked like any file: storage is outside the program's control.
-    const r = parseScene(serializeScene(raw));
-    if (!r.ok) return 'unreadable';
-    // Keep the stored records as the baseline, so the first save after a restore writes nothing.
-    this.saved = new Map(objects.map((o) => [o.id, o]));
-    this.savedHeader = header;
-    this.unknownStore = byId.size !== objects.length; // leftovers get cleared by the next save
-    return { doc: r.scene, fileName: String(header.fileName), dirty: header.dirty === true };
+  /** How many objects the stored session has (0 when there is none): whether a restore is big. */
+  async storedObjects(): Promise<number> {
+    const req = this.db.transaction([META], 'readonly').objectStore(META).get(HEADER_KEY) as IDBRequest<Partial<Header> | undefined>;
+    const header = await new Promise<Partial<Header> | undefined>((resolve, reject) => {
+      req.onsuccess = () => resolve(req.result);
+      req.onerror = () => reject(req.error ?? new Error('IndexedDB request failed'));
+    });
+    return header && typeof header === 'object' && Array.isArray(header.order) ? header.order.length : 0;
   }
 
-  private forgetBaseline(): void {
-    this.saved = new Map();
-    this.savedHeader = undefined;
-    this.unknownStore = true;
+  /** The last autosaved session, checked like a file; the next save writes only what changes after it. */
+  async restore(): Promise<Restored | 'none' | 'unreadable'> {
+    const stored = await readAutosave(this.db);
+    if (typeof stored === 'string') return stored;
+    const r = checkRestored(stored);
+    if (r !== 'unreadable') this.adopt(r.doc, r, r.leftovers);
+    return r;
   }
 
   /**
-   * The records the editor works on after restore() are parsed copies; this re-baselines on
-   * them without writing (their content equals what is stored).
+   * Takes `doc` as what the store holds (a restore, here or in the loading worker), without writing:
+   * its records are parsed copies whose content equals the stored ones. `leftovers`: the store also
+   * holds records the header does not name, so the next save clears it.
    */
-  adopt(doc: SceneDocument): void {
+  adopt(doc: SceneDocument, info: SessionInfo, leftovers = false): void {
     this.saved = new Map(doc.objects.map((o) => [o.id, o]));
+    this.savedHeader = headerOf(doc, info);
+    this.unknownStore = leftovers;
   }
 
   /** Schedules a save of this state (debounced: the last change in a burst is written). */
@@ -142,44 +149,119 @@ export class Autosave {
     this.timer = setTimeout(() => this.flush(), this.delayMs);
   }
 
-  /** Writes what is pending now. */
-  flush(): void {
+  /**
+   * Writes what is pending now. While a sliced save is still running, the pending state follows
+   * when it completes; `urgent` (the page is going away) instead drops the running save and writes
+   * the latest state whole, in one go.
+   */
+  flush(urgent = false): void {
     if (this.timer !== undefined) clearTimeout(this.timer);
     this.timer = undefined;
+    const run = this.running;
+    if (run && !run.done) {
+      if (!urgent) return;
+      const latest = this.pending ?? { doc: run.doc, info: run.info };
+      this.pending = undefined;
+      this.dropRunning();
+      this.write(latest.doc, latest.info, true);
+      return;
+    }
     const p = this.pending;
     this.pending = undefined;
-    if (p) this.write(p.doc, p.info);
+    if (p) this.write(p.doc, p.info, urgent);
   }
 
-  private write(doc: SceneDocument, info: SessionInfo): void {
+  /** Closes the database and stops listening (tests; the page keeps its autosave for its lifetime). */
+  close(): void {
+    if (this.timer !== undefined) clearTimeout(this.timer);
+    this.timer = undefined;
+    this.unwatch();
+    this.channel?.close();
+    this.db.close();
+  }
+
+  private forgetBaseline(): void {
+    this.saved = new Map();
+    this.savedHeader = undefined;
+    this.unknownStore = true;
+  }
+
+  /** Aborts the running save: the store keeps what it held before it, and so does the baseline. */
+  private dropRunning(): void {
+    const run = this.running;
+    if (!run || run.done) return;
+    run.done = true;
+    try {
+      run.tx.abort();
+      this.saved = run.before.saved;
+      this.savedHeader = run.before.header;
+      this.unknownStore = run.before.unknownStore;
+    } catch {
+      this.forgetBaseline(); // it had finished meanwhile: the state is not known for sure
+    }
+  }
+
+  private write(doc: SceneDocument, info: SessionInfo, inOneGo: boolean): void {
     const t0 = performance.now();
+    const before: Baseline = { saved: this.saved, header: this.savedHeader, unknownStore: this.unknownStore };
     const tx = this.db.transaction([META, OBJECTS], 'readwrite');
     const store = tx.objectStore(OBJECTS);
     // Where the store may hold what this tab does not know of, it is cleared and written whole.
-    const whole = this.unknownStore;
-    if (whole) { store.clear(); this.unknownStore = false; }
-    const prev = whole ? new Map<string, SceneObject>() : this.saved;
+    const clear = this.unknownStore;
+    if (clear) { store.clear(); this.unknownStore = false; }
+    const prev = clear ? new Map<string, SceneObject>() : this.saved;
     const next = new Map<string, SceneObject>();
-    let written = 0, deleted = 0;
+    const ops: Op[] = [];
     for (const o of doc.objects) {
       next.set(o.id, o);
-      if (prev.get(o.id) !== o) { store.put(o, o.id); written++; }
+      if (prev.get(o.id) !== o) ops.push({ put: o });
     }
-    for (const id of prev.keys()) if (!next.has(id as ObjectId)) { store.delete(id); deleted++; }
-    const h = whole ? undefined : this.savedHeader;
-    const { objects: _o, format, version, fps, extra } = doc;
-    if (!h || h.fps !== fps || h.version !== version || h.format !== format || h.extra !== extra
-      || h.fileName !== info.fileName || h.dirty !== info.dirty || !sameOrder(h.order, doc.objects)) {
-      const header: Header = { format, version, fps, ...(extra ? { extra } : {}), order: doc.objects.map((o) => o.id), fileName: info.fileName, dirty: info.dirty };
-      tx.objectStore(META).put(header, HEADER_KEY);
-      this.savedHeader = header;
-    }
+    let deleted = 0;
+    for (const id of prev.keys()) if (!next.has(id as ObjectId)) { ops.push({ del: id }); deleted++; }
+    const h = clear ? undefined : this.savedHeader;
+    const header = h && sameHeader(h, doc, info) ? undefined : headerOf(doc, info);
+    if (header) this.savedHeader = header;
     this.saved = next;
-    tx.oncomplete = () => { this.stats.committed++; this.channel?.postMessage('saved'); };
-    tx.onerror = () => this.forgetBaseline(); // the next save writes everything
+
+    const run: Running = { tx, doc, info, before, done: false };
+    this.running = run;
     this.stats.saves++;
-    this.stats.lastWritten = written;
+    this.stats.lastWritten = ops.length - deleted;
     this.stats.lastDeleted = deleted;
-    this.stats.lastCostMs = performance.now() - t0;
+    this.stats.lastSlices = 0;
+    let cost = 0;
+    let i = 0;
+    // Each slice issues requests for a few milliseconds; the next slice starts from the success of
+    // the slice's last request, which keeps the transaction open and lets the page run in between.
+    const slice = (start: number) => {
+      let last: IDBRequest | undefined;
+      while (i < ops.length) {
+        const op = ops[i++] as Op;
+        last = 'put' in op ? store.put(op.put, op.put.id) : store.delete(op.del);
+        if (!inOneGo && (i & 31) === 0 && performance.now() - start > SLICE_MS) break;
+      }
+      if (i < ops.length && last) {
+        last.onsuccess = () => { if (!run.done) slice(performance.now()); };
+      } else if (header) {
+        tx.objectStore(META).put(header, HEADER_KEY);
+      }
+      const ms = performance.now() - start;
+      cost += ms;
+      this.stats.lastSlices++;
+      this.stats.lastCostMs = cost;
+      if (ms > this.stats.longestSliceMs) this.stats.longestSliceMs = ms;
+    };
+    slice(t0);
+    tx.oncomplete = () => {
+      run.done = true;
+      this.stats.committed++;
+      this.channel?.postMessage('saved');
+      if (this.pending && this.timer === undefined) this.flush();
+    };
+    tx.onabort = () => {
+      if (!run.done) this.forgetBaseline(); // failed, not dropped by us: the next save writes everything
+      run.done = true;
+      if (this.pending && this.timer === undefined) this.flush();
+    };
   }
 }

@@ -1,0 +1,233 @@
+// The autosave against fake-indexeddb: a complete IndexedDB in memory (Node has none).
+import { IDBFactory } from 'fake-indexeddb';
+import { afterEach, describe, expect, it } from 'vitest';
+import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
+import type { SceneDocument, SceneObject } from '../core/model/types.ts';
+import { Autosave } from './autosave.ts';
+import { checkRestored, HEADER_KEY, META, OBJECTS, openAutosaveDb, readAutosave } from './autosave-db.ts';
+
+const info = { fileName: 'scene.inbetween.json', dirty: true };
+const open: Autosave[] = [];
+
+async function autosave(factory: IDBFactory): Promise<Autosave> {
+  const a = await Autosave.open({ indexedDB: factory, delayMs: 5, watchPage: false });
+  if (!a) throw new Error('no autosave');
+  open.push(a);
+  return a;
+}
+
+afterEach(() => {
+  for (const a of open.splice(0)) a.close();
+});
+
+const object = (id: string, x = 0): SceneObject => createObject('cube', id, id, [defaultKeyframe([x, 0, 0])]);
+const scene = (objects: SceneObject[], extra?: SceneDocument['extra']): SceneDocument => ({ ...createScene(objects), fps: 30, ...(extra ? { extra } : {}) });
+
+/** Waits until `a` has committed `n` saves in all. */
+async function committed(a: Autosave, n: number): Promise<void> {
+  const t0 = Date.now();
+  while (a.stats.committed < n) {
+    if (Date.now() - t0 > 10_000) throw new Error(`only ${a.stats.committed} of ${n} saves committed`);
+    await new Promise((r) => setTimeout(r, 1));
+  }
+}
+
+async function save(a: Autosave, doc: SceneDocument, i = info): Promise<void> {
+  const n = a.stats.committed;
+  a.schedule(doc, i);
+  a.flush();
+  await committed(a, n + 1);
+}
+
+/** The raw records in the store, by key. */
+async function raw(factory: IDBFactory): Promise<{ objects: Map<string, unknown>; header: Record<string, unknown> | undefined }> {
+  const db = await openAutosaveDb(factory);
+  const tx = db.transaction([OBJECTS, META], 'readonly');
+  const get = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject) => { r.onsuccess = () => resolve(r.result); r.onerror = () => reject(r.error); });
+  const [keys, values, header] = await Promise.all([
+    get(tx.objectStore(OBJECTS).getAllKeys()), get(tx.objectStore(OBJECTS).getAll()), get(tx.objectStore(META).get(HEADER_KEY)),
+  ]);
+  db.close();
+  return { objects: new Map(keys.map((k, i) => [String(k), values[i]])), header: header as Record<string, unknown> | undefined };
+}
+
+async function put(factory: IDBFactory, store: string, key: string, value: unknown): Promise<void> {
+  const db = await openAutosaveDb(factory);
+  const tx = db.transaction([store], 'readwrite');
+  tx.objectStore(store).put(value, key);
+  await new Promise<void>((resolve, reject) => { tx.oncomplete = () => resolve(); tx.onerror = () => reject(tx.error); });
+  db.close();
+}
+
+describe('Autosave', () => {
+  it('writes everything once, then only the objects that changed', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc = scene([object('a'), object('b'), object('c')]);
+    await save(a, doc);
+    expect(a.stats.lastWritten).toBe(3);
+    const moved = object('b', 5);
+    await save(a, { ...doc, objects: [doc.objects[0]!, moved, doc.objects[2]!] });
+    expect(a.stats.lastWritten).toBe(1);
+    expect(a.stats.lastDeleted).toBe(0);
+    expect((await raw(f)).objects.get('b')).toEqual(moved);
+  });
+
+  it('deletes the records of removed objects', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc = scene([object('a'), object('b'), object('c')]);
+    await save(a, doc);
+    await save(a, { ...doc, objects: [doc.objects[0]!, doc.objects[2]!] });
+    expect(a.stats.lastWritten).toBe(0);
+    expect(a.stats.lastDeleted).toBe(1);
+    const r = await raw(f);
+    expect([...r.objects.keys()].sort()).toEqual(['a', 'c']);
+    expect(r.header?.['order']).toEqual(['a', 'c']);
+  });
+
+  it('rewrites the header when order or metadata change, and only then', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const [x, y] = [object('x'), object('y')];
+    const doc = scene([x, y]);
+    await save(a, doc);
+    // Mark the stored header: a save that does not rewrite it leaves the mark.
+    await put(f, META, HEADER_KEY, { ...(await raw(f)).header, mark: 1 });
+    await save(a, { ...doc, objects: [object('x', 1), y] });
+    expect((await raw(f)).header?.['mark']).toBe(1);
+    for (const [what, next, nextInfo] of [
+      ['order', { ...doc, objects: [y, x] }, info],
+      ['fps', { ...doc, objects: [y, x], fps: 60 }, info],
+      ['extra', { ...doc, objects: [y, x], fps: 60, extra: { note: 'n' } }, info],
+      ['file name', { ...doc, objects: [y, x], fps: 60 }, { fileName: 'other.inbetween.json', dirty: true }],
+      ['unsaved flag', { ...doc, objects: [y, x], fps: 60 }, { fileName: 'other.inbetween.json', dirty: false }],
+    ] as const) {
+      await put(f, META, HEADER_KEY, { ...(await raw(f)).header, mark: 1 });
+      await save(a, next, nextInfo);
+      const h = (await raw(f)).header;
+      expect(h?.['mark'], what).toBeUndefined();
+      expect(h?.['order'], what).toEqual(next.objects.map((o) => o.id));
+      expect(h?.['fps'], what).toBe(next.fps);
+      expect(h?.['fileName'], what).toBe(nextInfo.fileName);
+      expect(h?.['dirty'], what).toBe(nextInfo.dirty);
+    }
+  });
+
+  it('a restore gives back exactly the saved document and session, and the next save writes nothing', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc = scene([
+      { ...object('a'), extra: { colour: '#f80', tags: ['x', { deep: [1, 2] }] } },
+      { ...object('b', 3), keyframes: [{ ...object('b').keyframes[0]!, extra: { label: 'start' } }, { position: [1, 2, 3], rotation: [10, 20, 30], speed: 0.5, tangent: 2, hold: 1.5 }] },
+    ], { author: 'me' });
+    await save(a, doc, { fileName: 'mine.inbetween.json', dirty: false });
+    const b = await autosave(f);
+    const r = await b.restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc).toEqual(doc);
+    expect(r.fileName).toBe('mine.inbetween.json');
+    expect(r.dirty).toBe(false);
+    await save(b, r.doc, { fileName: 'mine.inbetween.json', dirty: false });
+    expect(b.stats.lastWritten).toBe(0);
+    expect(b.stats.lastDeleted).toBe(0);
+  });
+
+  it('says none when nothing was saved', async () => {
+    const a = await autosave(new IDBFactory());
+    await expect(a.restore()).resolves.toBe('none');
+  });
+
+  it('refuses damaged records: missing, wrongly shaped, out of range, cyclic, a broken header', async () => {
+    const damage: [string, (f: IDBFactory) => Promise<void>][] = [
+      ['a missing object', (f) => put(f, META, HEADER_KEY, { format: 'inbetween.scene', version: 1, fps: 30, order: ['a', 'gone'], fileName: 'x', dirty: true })],
+      ['keyframes that are not a list', (f) => put(f, OBJECTS, 'a', { ...object('a'), keyframes: 5 })],
+      ['a speed out of range', (f) => put(f, OBJECTS, 'a', { ...object('a'), keyframes: [{ ...object('a').keyframes[0]!, speed: -1 }] })],
+      ['a NaN position', (f) => put(f, OBJECTS, 'a', { ...object('a'), keyframes: [{ ...object('a').keyframes[0]!, position: [Number.NaN, 0, 0] }] })],
+      ['a cyclic extra', (f) => { const c: Record<string, unknown> = {}; c['self'] = c; return put(f, OBJECTS, 'a', { ...object('a'), extra: { c } }); }],
+      ['a header without order', (f) => put(f, META, HEADER_KEY, { format: 'inbetween.scene', version: 1, fps: 30 })],
+      ['a header that is text', (f) => put(f, META, HEADER_KEY, 'header')],
+      ['a newer version', (f) => put(f, META, HEADER_KEY, { format: 'inbetween.scene', version: 99, fps: 30, order: ['a'], fileName: 'x', dirty: true })],
+    ];
+    for (const [what, spoil] of damage) {
+      const f = new IDBFactory();
+      const a = await autosave(f);
+      await save(a, scene([object('a')]));
+      await spoil(f);
+      const b = await autosave(f);
+      expect(await b.restore(), what).toBe('unreadable');
+    }
+  });
+
+  it('records the header does not name are kept out of the restore and cleared by the next save', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    await save(a, scene([object('a')]));
+    await put(f, OBJECTS, 'stray', object('stray'));
+    const b = await autosave(f);
+    const r = await b.restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc.objects.map((o) => o.id)).toEqual(['a']);
+    expect(r.leftovers).toBe(true);
+    await save(b, r.doc);
+    expect([...(await raw(f)).objects.keys()]).toEqual(['a']);
+  });
+
+  it('a big save is cut into slices in one transaction and lands whole', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc = scene(Array.from({ length: 4000 }, (_, i) => object(`o${i}`, i)));
+    await save(a, doc);
+    expect(a.stats.lastWritten).toBe(4000);
+    expect(a.stats.lastSlices).toBeGreaterThan(1);
+    const stored = await readAutosave(await openAutosaveDb(f));
+    if (typeof stored === 'string') throw new Error(stored);
+    const r = checkRestored(stored);
+    if (r === 'unreadable') throw new Error(r);
+    expect(r.doc).toEqual(doc);
+  });
+
+  it('a change while a sliced save runs is written after it; leaving the page writes the latest at once', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc = scene(Array.from({ length: 3000 }, (_, i) => object(`o${i}`, i)));
+    a.schedule(doc, info);
+    a.flush();
+    const edited = { ...doc, objects: [object('o0', -1), ...doc.objects.slice(1)] };
+    a.schedule(edited, info);
+    a.flush(); // still running: waits
+    expect(a.stats.saves).toBe(1);
+    await committed(a, 2);
+    expect(a.stats.lastWritten).toBe(1);
+    expect((await raw(f)).objects.get('o0')).toEqual(edited.objects[0]);
+
+    // Leaving the page during a sliced save: it is dropped and the latest state written in one go.
+    const b = await autosave(new IDBFactory());
+    const big = scene(Array.from({ length: 3000 }, (_, i) => object(`p${i}`, i)));
+    b.schedule(big, info);
+    b.flush();
+    const later = { ...big, objects: big.objects.slice(1) };
+    b.schedule(later, info);
+    b.flush(true);
+    await committed(b, 1);
+    await new Promise((r) => setTimeout(r, 20));
+    const r = await b.restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc).toEqual(later);
+  });
+
+  it('after another tab saved, the next save writes whole (never a diff against replaced records)', async () => {
+    const f = new IDBFactory();
+    const one = await autosave(f);
+    const two = await autosave(f);
+    const doc = scene([object('a'), object('b')]);
+    await save(one, doc);
+    await save(two, scene([object('z')]));
+    await new Promise((r) => setTimeout(r, 20)); // the broadcast arrives
+    await save(one, { ...doc, objects: [object('a', 2), doc.objects[1]!] });
+    expect(one.stats.lastWritten).toBe(2);
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc.objects.map((o) => o.id)).toEqual(['a', 'b']);
+  });
+});
