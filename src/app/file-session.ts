@@ -1,11 +1,15 @@
 // The file side of a session: New, Open (menu, Ctrl+O, dropping a file), Save and Save As, the
 // window title with the file name and an unsaved marker, asking before unsaved work is dropped,
-// and the autosave that brings the last state back on reload.
+// and the autosave that brings the last state back on reload. Big files and big autosaves load in
+// a worker behind a progress dialog (io/scene-loader.ts); the open scene stays as it is until the
+// new one is complete, and Cancel keeps it.
 import { createScene } from '../core/model/factory.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import { Autosave, type AutosaveStats } from '../io/autosave.ts';
-import { readScene, SceneFiles, type OpenResult } from '../io/files.ts';
+import { SceneFiles } from '../io/files.ts';
+import { loadScene, type LoadedScene } from '../io/scene-loader.ts';
 import { showConfirm, showMessage } from '../ui/dialogs.ts';
+import { showProgress } from '../ui/progress-dialog.ts';
 import type { Editor } from './editor.ts';
 
 declare global {
@@ -14,6 +18,13 @@ declare global {
     inbetweenAutosave?: { readonly stats: AutosaveStats; flush(): void };
   }
 }
+
+/** Files up to this size are read on the page (a few milliseconds; no worker to start). */
+const IN_PAGE_BYTES = 256 * 1024;
+/** Autosaves of up to this many objects are restored on the page. */
+const IN_PAGE_OBJECTS = 1000;
+
+const UNREADABLE_AUTOSAVE = 'The autosaved scene could not be read; it is replaced by this one';
 
 export interface FileSession {
   readonly files: SceneFiles;
@@ -31,6 +42,8 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   // and redo back to it are clean again; anything else is unsaved work. -1: nothing is clean.
   let clean = editor.store.position;
   let autosave: Autosave | undefined;
+  /** The load in progress (one at a time). */
+  let loading: AbortController | undefined;
   const isDirty = () => editor.store.position !== clean;
 
   const title = () => {
@@ -47,16 +60,47 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     persist();
   };
 
+  /** The loaded scene replaces the open one at once, with the motion the loader prepared. */
+  const swapIn = (loaded: LoadedScene, name: string) => {
+    files.fileName = name;
+    editor.motion.adopt(loaded.doc.objects, loaded.motions, loaded.hot);
+    editor.viewport.offerPaths(loaded.paths);
+    editor.load(loaded.doc);
+  };
+
   /** Runs `go` at once, or after the user agreed to drop the unsaved changes. */
   const unlessDirty = (action: string, go: () => void) => {
     if (!isDirty()) return go();
     showConfirm('Discard unsaved changes?', `${files.fileName} has changes that are not saved. ${action} anyway and lose them?`, 'Discard changes', go);
   };
 
-  const opened = (r: OpenResult) => {
-    if (!r) return;
-    if (r.ok) { replace(r.doc, r.name); say(`Opened ${r.name}`); }
-    else showMessage(`Could not open ${r.name}`, r.errors.join('\n'));
+  /**
+   * Loads a file behind the progress dialog. `askFirst`: a dropped file asks about unsaved work
+   * once it is known to be a scene (a bad one is refused without asking).
+   */
+  const openFile = (file: File, askFirst: boolean) => {
+    if (loading) return;
+    const control = new AbortController();
+    loading = control;
+    const progress = showProgress(`Opening ${file.name}`, () => control.abort());
+    void loadScene({ kind: 'file', file }, { signal: control.signal, onProgress: progress.set, inPage: file.size <= IN_PAGE_BYTES }).then((r) => {
+      progress.close();
+      loading = undefined;
+      if (r.kind === 'loaded') {
+        const go = () => {
+          swapIn(r, file.name);
+          files.forget();
+          clean = editor.store.position;
+          title();
+          persist();
+          say(`Opened ${file.name}`);
+        };
+        if (askFirst) unlessDirty('Open', go);
+        else go();
+      } else if (r.kind === 'refused') showMessage(`Could not open ${file.name}`, r.errors.join('\n'));
+      else if (r.kind === 'failed') showMessage(`Could not open ${file.name}`, r.message);
+      else if (r.kind === 'cancelled') say(`Opening ${file.name} cancelled; the scene is as it was`);
+    });
   };
 
   // Dropping a file onto the window opens it (after asking, when there is unsaved work).
@@ -67,29 +111,49 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     const file = e.dataTransfer?.files[0];
     if (!file) return;
     e.preventDefault();
-    void file.text().then((text) => {
-      const r = readScene(text, file.name);
-      if (r?.ok) unlessDirty('Open', () => { files.forget(); opened(r); });
-      else opened(r);
-    });
+    openFile(file, true);
   });
 
   window.addEventListener('beforeunload', (e) => {
-    autosave?.flush();
+    autosave?.flush(true);
     if (isDirty()) { e.preventDefault(); e.returnValue = ''; }
   });
+
+  /** The autosaved session back: on the page when small, else in the loading worker behind progress. */
+  const restore = async (store: Autosave) => {
+    if ((await store.storedObjects()) <= IN_PAGE_OBJECTS) {
+      const r = await store.restore();
+      if (r === 'unreadable') return say(UNREADABLE_AUTOSAVE);
+      if (r === 'none') return;
+      files.fileName = r.fileName;
+      editor.load(r.doc);
+      clean = r.dirty ? -1 : editor.store.position;
+      title();
+      return;
+    }
+    // No Cancel: starting without the autosave would overwrite it with the start-up scene.
+    const progress = showProgress('Restoring the autosaved scene');
+    const r = await loadScene({ kind: 'autosave' }, { onProgress: progress.set });
+    progress.close();
+    if (r.kind === 'unreadable' || r.kind === 'failed') return say(UNREADABLE_AUTOSAVE);
+    if (r.kind !== 'loaded' || !r.session) return;
+    swapIn(r, r.session.fileName);
+    store.adopt(r.doc, r.session, r.session.leftovers);
+    clean = r.session.dirty ? -1 : editor.store.position;
+    title();
+  };
 
   title();
   return {
     files,
     get dirty() { return isDirty(); },
     newScene: () => unlessDirty('Start a new scene', () => { replace(createScene(), 'scene.inbetween.json'); files.forget(); say('New scene'); }),
-    open: () => unlessDirty('Open another file', () => { void files.open().then(opened); }),
+    open: () => unlessDirty('Open another file', () => { void files.pick().then((file) => { if (file) openFile(file, false); }); }),
     save: (saveAs) => {
       const doc = editor.doc;
       const position = editor.store.position;
       void files.save(doc, saveAs).then((name) => {
-        if (!name) return;
+        if (!name) return; // the picker was cancelled: nothing written, the work stays unsaved
         clean = position;
         title();
         persist();
@@ -98,22 +162,16 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     },
     start: async ({ autosave: on }) => {
       if (!on) return;
-      autosave = await Autosave.open();
-      if (!autosave) return;
-      window.inbetweenAutosave = autosave;
+      const store = await Autosave.open();
+      if (!store) return;
+      window.inbetweenAutosave = store;
       try {
-        const r = await autosave.restore();
-        if (r === 'unreadable') say('The autosaved scene could not be read; it is replaced by this one');
-        else if (r !== 'none') {
-          files.fileName = r.fileName;
-          autosave.adopt(r.doc);
-          editor.load(r.doc);
-          clean = r.dirty ? -1 : editor.store.position;
-          title();
-        }
+        await restore(store);
       } catch {
-        say('The autosaved scene could not be read; it is replaced by this one');
+        say(UNREADABLE_AUTOSAVE);
       }
+      // Saving starts only now: nothing written meanwhile can clobber what was being restored.
+      autosave = store;
       persist();
     },
   };

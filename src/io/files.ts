@@ -1,6 +1,6 @@
-// Save and open: the scene file text through the browser's file picker or a download.
-// (Autosave lives in autosave.ts; the session around them in app/file-session.ts.)
-import { parseScene } from '../core/model/validate.ts';
+// Save and open: the scene file text through the browser's file picker or a download; Open only
+// picks the file (scene-loader.ts reads it). Autosave lives in autosave.ts; the session around
+// them in app/file-session.ts.
 import { serializeScene } from '../core/model/write.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 
@@ -15,31 +15,33 @@ interface PickerWindow {
 
 const PICKER_TYPES = [{ description: 'Inbetween scene', accept: { 'application/json': ['.json'] } }];
 
-export type OpenResult =
-  | { readonly ok: true; readonly doc: SceneDocument; readonly name: string }
-  | { readonly ok: false; readonly errors: readonly string[]; readonly name: string }
-  | undefined;
+/** The user closed the picker (a DOMException named AbortError): not an error to report. */
+const isAbort = (e: unknown): boolean => (e as { name?: unknown } | null)?.name === 'AbortError';
 
 export class SceneFiles {
   private handle: FileHandle | undefined;
   fileName = 'scene.inbetween.json';
 
-  /** After New or a dropped file: the next Save asks where to write again. */
+  /** After New or opening a file: the next Save asks where to write again. */
   forget(): void {
     this.handle = undefined;
   }
 
-  /** Save: to the file chosen before when the browser allows it, else a download. */
+  /**
+   * Save: to the file chosen before when the browser allows it, else a download. Returns the
+   * name written, or '' when the user cancelled the picker; other failures reject.
+   */
   async save(doc: SceneDocument, saveAs = false): Promise<string> {
-    const text = serializeScene(doc);
     const w = window as unknown as PickerWindow;
     if (w.showSaveFilePicker && (saveAs || !this.handle)) {
       try {
         this.handle = await w.showSaveFilePicker({ suggestedName: this.fileName, types: PICKER_TYPES });
-      } catch {
-        return ''; // the user cancelled
+      } catch (e) {
+        if (isAbort(e)) return '';
+        throw e;
       }
     }
+    const text = serializeScene(doc);
     if (this.handle) {
       const out = await this.handle.createWritable();
       await out.write(text);
@@ -51,28 +53,20 @@ export class SceneFiles {
     return this.fileName;
   }
 
-  /** Open: asks for a file and reads it completely, or reports every error (nothing half-loaded). */
-  open(): Promise<OpenResult> {
+  /**
+   * Open: asks for a file (undefined when the user cancels). An <input type=file>, not
+   * showOpenFilePicker: it works in every browser and in the browser tests' file chooser.
+   */
+  pick(): Promise<File | undefined> {
     return new Promise((resolve) => {
       const input = document.createElement('input');
       input.type = 'file';
       input.accept = '.json,application/json';
-      input.addEventListener('change', async () => {
-        const file = input.files?.[0];
-        if (!file) return resolve(undefined);
-        resolve(readScene(await file.text(), file.name));
-        this.handle = undefined;
-        this.fileName = file.name;
-      });
+      input.addEventListener('change', () => resolve(input.files?.[0]));
       input.addEventListener('cancel', () => resolve(undefined));
       input.click();
     });
   }
-}
-
-export function readScene(text: string, name: string): OpenResult {
-  const r = parseScene(text);
-  return r.ok ? { ok: true, doc: r.scene, name } : { ok: false, errors: r.errors.map((e) => e.toString()), name };
 }
 
 export function download(text: string, name: string, type = 'application/json'): void {

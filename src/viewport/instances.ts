@@ -1,6 +1,6 @@
 // One InstancedMesh per primitive type, so draw calls stay at three however many objects there are.
 import {
-  BoxGeometry, ConeGeometry, DynamicDrawUsage, InstancedMesh, MeshLambertMaterial, SphereGeometry,
+  BoxGeometry, ConeGeometry, DynamicDrawUsage, InstancedBufferAttribute, InstancedMesh, MeshLambertMaterial, SphereGeometry,
   type BufferGeometry,
 } from 'three';
 import type { PrimitiveType, SceneObject } from '../core/model/types.ts';
@@ -119,7 +119,10 @@ export class InstanceLayer {
 
   private makeMesh(t: number, capacity: number): InstancedMesh {
     const type = TYPES[t] as PrimitiveType;
-    const mesh = new InstancedMesh(primitiveGeometry(type, this.low), this.materials[t], capacity);
+    // Made empty and given its matrix buffer after: three's constructor would write an identity
+    // matrix into every slot (tens of milliseconds at 100,000 objects); writePoses fills the slots in use.
+    const mesh = new InstancedMesh(primitiveGeometry(type, this.low), this.materials[t], 0);
+    mesh.instanceMatrix = new InstancedBufferAttribute(new Float32Array(capacity * 16), 16);
     mesh.instanceMatrix.setUsage(DynamicDrawUsage);
     // The poses move every frame; a stale bounding sphere would cull visible objects.
     mesh.frustumCulled = false;

@@ -9,12 +9,21 @@ import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
 import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
 import { CURRENT_KEY_COLOR, MARKER_COLOR, PATH_COLOR, SELECTED_PATH_COLOR, TANGENT_COLOR } from './colors.ts';
+import { samplesPerSegment } from './path-samples.ts';
+
+export { samplesPerSegment } from './path-samples.ts';
 
 export type ShowKeyframes = 'active' | 'all' | 'none';
 
-/** Fewer samples per segment for huge scenes keeps the buffer (and the rebuild after an edit) small. */
-export function samplesPerSegment(objectCount: number): number {
-  return objectCount > 2000 ? 6 : objectCount > 200 ? 12 : 24;
+/**
+ * Paths sampled elsewhere (the loading worker, with path-samples.ts) for exactly these motions:
+ * `positions` and `index` become the path buffers as they are.
+ */
+export interface SampledPaths {
+  readonly motions: readonly PreparedMotion[];
+  readonly samples: number;
+  readonly positions: Float32Array;
+  readonly index: Uint32Array;
 }
 
 function growable(itemSize: number): BufferAttribute {
@@ -50,6 +59,7 @@ export class OverlayLayer {
   private markerTotal = 0;
   /** Counts marker rebuilds, so the picker knows when to rebuild its index. */
   markerVersion = 0;
+  private offered: SampledPaths | undefined;
 
   constructor() {
     const pathGeometry = new BufferGeometry();
@@ -84,8 +94,16 @@ export class OverlayLayer {
     for (const o of [this.paths, this.selectedPath, this.markers, this.currentKey, this.tangents]) o.frustumCulled = false;
   }
 
+  /** The next rebuildPaths takes these buffers instead of sampling, if they are for its motions. */
+  offerPaths(paths: SampledPaths): void {
+    this.offered = paths;
+  }
+
   /** Re-samples every path from the prepared motion into the shared line buffer. */
   rebuildPaths(motion: SceneMotion): void {
+    const offered = this.offered;
+    this.offered = undefined;
+    if (offered && this.takePaths(motion, offered)) return;
     const n = motion.count;
     const s = samplesPerSegment(n);
     let points = 0;
@@ -142,11 +160,50 @@ export class OverlayLayer {
     sel.setIndex(index);
   }
 
+  /** Uses paths sampled elsewhere when they were sampled from exactly `motion`'s objects; else false. */
+  private takePaths(motion: SceneMotion, offered: SampledPaths): boolean {
+    const n = motion.count;
+    const s = offered.samples;
+    if (offered.motions.length !== n || s !== samplesPerSegment(n)) return false;
+    for (let i = 0; i < n; i++) if (offered.motions[i] !== motion.motion(i)) return false;
+    if (this.pathStart.length < n) {
+      this.pathStart = new Uint32Array(n * 2);
+      this.pathCount = new Uint32Array(n * 2);
+      this.pointStart = new Uint32Array(n * 2);
+      this.pointCount = new Uint32Array(n * 2);
+    }
+    let p = 0, e = 0;
+    for (let i = 0; i < n; i++) {
+      const segs = segmentCount(motion.motion(i));
+      const points = segs > 0 ? segs * s + 1 : 0;
+      this.pathStart[i] = e;
+      this.pointStart[i] = p;
+      this.pointCount[i] = points;
+      this.pathCount[i] = segs * s * 2;
+      p += points;
+      e += segs * s * 2;
+    }
+    if (p * 3 !== offered.positions.length || e !== offered.index.length) return false;
+    this.samples = s;
+    const geometry = this.paths.geometry;
+    const positions = new BufferAttribute(offered.positions, 3);
+    positions.setUsage(DynamicDrawUsage);
+    geometry.setAttribute('position', positions);
+    const index = new BufferAttribute(offered.index, 1);
+    geometry.setIndex(index);
+    geometry.setDrawRange(0, e);
+    const sel = this.selectedPath.geometry;
+    sel.setAttribute('position', positions);
+    sel.setIndex(index);
+    return true;
+  }
+
   /**
    * Re-samples only the paths of the objects that changed, in place, when their number of keys
    * did not change (an edit of a key's values); returns false when a full rebuild is needed.
    */
   updatePaths(motion: SceneMotion, changed: readonly number[]): boolean {
+    this.offered = undefined; // an offer is for a whole new scene, never for an edit
     if (changed.length > 64 || motion.count > this.pointStart.length) return false;
     for (const i of changed) {
       const segs = segmentCount(motion.motion(i));

@@ -13,7 +13,7 @@ import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
 import { KeyHandles } from './key-handles.ts';
-import { OverlayLayer, type ShowKeyframes } from './overlays.ts';
+import { OverlayLayer, type SampledPaths, type ShowKeyframes } from './overlays.ts';
 import { Picker } from './picker.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
 
@@ -165,6 +165,11 @@ export class Viewport {
     if (structural) this.instances.layout(objects);
     if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
     this.refreshSelection(objects);
+  }
+
+  /** Paths sampled off the page for the scene about to be set (an opened file); see OverlayLayer.offerPaths. */
+  offerPaths(paths: SampledPaths): void {
+    this.overlays.offerPaths(paths);
   }
 
   setSelection(objects: readonly SceneObject[], index: number, key: number): void {

@@ -1,0 +1,137 @@
+// The loading pipeline and its assembler, run on the page's side (Node has no Worker): what
+// arrives is exactly what the editor would have built itself.
+import { IDBFactory } from 'fake-indexeddb';
+import { afterEach, describe, expect, it } from 'vitest';
+import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
+import { LIMITS } from '../core/model/schema.ts';
+import { parseScene } from '../core/model/validate.ts';
+import { serializeScene } from '../core/model/write.ts';
+import type { SceneDocument, SceneObject } from '../core/model/types.ts';
+import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
+import { pathPoints, samplePaths, samplesPerSegment } from '../viewport/path-samples.ts';
+import { Autosave } from './autosave.ts';
+import { CHUNK_KEYS, CHUNK_OBJECTS, runLoad, type LoadMessage } from './load-pipeline.ts';
+import { loadScene, type LoadedScene } from './scene-loader.ts';
+
+const object = (id: string, keys: number, x = 0): SceneObject => createObject(id.length % 2 ? 'cube' : 'cone', id, id,
+  Array.from({ length: keys }, (_, k) => ({ ...defaultKeyframe([x + k * 2, Math.sin(k) * 3, k % 3]), speed: 1 + (k % 4), rotation: [k * 10, 0, 0 - k * 5] })));
+const sceneOf = (objects: SceneObject[]): SceneDocument => ({ ...createScene(objects), fps: 30, extra: { note: 'kept' } });
+const textOf = (doc: SceneDocument) => serializeScene(doc);
+
+async function loaded(text: string, onProgress?: (f: number) => void): Promise<LoadedScene> {
+  const r = await loadScene({ kind: 'text', text }, { inPage: true, onProgress });
+  if (r.kind !== 'loaded') throw new Error(JSON.stringify(r));
+  return r;
+}
+
+describe('loadScene', () => {
+  it('gives the document parseScene gives, with the motion, hot records and paths the editor would build', async () => {
+    // Enough keys for several chunks: one object with more keys than a chunk holds, many small ones.
+    const objects = [object('big', CHUNK_KEYS + 5), ...Array.from({ length: CHUNK_OBJECTS + 300 }, (_, i) => object(`o${i}`, 1 + (i % 6), i))];
+    const text = textOf(sceneOf(objects));
+    const fractions: number[] = [];
+    const r = await loaded(text, (f) => fractions.push(f));
+    const parsed = parseScene(text);
+    if (!parsed.ok) throw new Error('bad test scene');
+    expect(r.doc).toEqual(parsed.scene);
+    expect(fractions.length).toBeGreaterThan(3);
+    expect(fractions).toEqual([...fractions].sort((a, b) => a - b));
+    expect(fractions.at(-1)).toBe(1);
+
+    const reference = new SceneMotion(r.doc.objects);
+    const adopted = new SceneMotion();
+    adopted.adopt(r.doc.objects, r.motions, r.hot);
+    for (const t of [0, 1.5, 40]) {
+      const a = new Float64Array(objects.length * POSE_STRIDE), b = new Float64Array(objects.length * POSE_STRIDE);
+      reference.evaluate(t, a);
+      adopted.evaluate(t, b);
+      expect(Array.from(b)).toEqual(Array.from(a));
+    }
+
+    const s = samplesPerSegment(objects.length);
+    expect(r.paths.samples).toBe(s);
+    expect(r.paths.motions).toBe(r.motions);
+    let points = 0;
+    for (const o of r.doc.objects) points += pathPoints(o.keyframes.length, s);
+    const positions = new Float32Array(points * 3);
+    const index = new Uint32Array(r.paths.index.length);
+    const n = samplePaths(Array.from({ length: reference.count }, (_, i) => reference.motion(i)), s, 0, positions, 0, index, 0);
+    expect(n.points).toBe(points);
+    expect(n.indices).toBe(index.length);
+    expect(r.paths.positions).toEqual(positions);
+    expect(r.paths.index).toEqual(index);
+  });
+
+  it('an empty scene and a scene of one-key objects load too', async () => {
+    expect((await loaded(textOf(createScene()))).doc.objects).toEqual([]);
+    const r = await loaded(textOf(sceneOf([object('a', 1), object('b', 1)])));
+    expect(r.paths.positions.length).toBe(0);
+    expect(r.paths.index.length).toBe(0);
+  });
+
+  it('refuses a bad file with every error, and a file over 64 MB before reading it', async () => {
+    const bad = await loadScene({ kind: 'text', text: '{"format":"inbetween.scene","version":1,"objects":[{"id":"a","type":"pyramid","keyframes":[]}]}' }, { inPage: true });
+    expect(bad).toEqual({ kind: 'refused', errors: [
+      'objects[0].type: must be one of "cube", "sphere", "cone" (got "pyramid")',
+      'objects[0].keyframes: must have at least 1 keyframe (got 0)',
+    ] });
+    let read = false;
+    const huge = { size: 70 * 2 ** 20, text: () => { read = true; return Promise.resolve(''); } } as unknown as Blob;
+    const r = await loadScene({ kind: 'file', file: huge }, { inPage: true });
+    expect(r).toEqual({ kind: 'refused', errors: ['(root): the file is too large: 70 MB, more than the 64 MB a scene file may have'] });
+    expect(read).toBe(false);
+  });
+
+  it('refuses more than 100,000 objects and more than 100,000 keys in one object, saying so', async () => {
+    const tooMany = `{"format":"inbetween.scene","version":1,"objects":[${Array.from({ length: LIMITS.maxObjects + 1 }, () => '0').join(',')}]}`;
+    await expect(loadScene({ kind: 'text', text: tooMany }, { inPage: true })).resolves.toEqual({ kind: 'refused', errors: ['objects: must have at most 100000 objects (got 100001)'] });
+    const key = '{"position":[0,0,0]}';
+    const tooLong = `{"format":"inbetween.scene","version":1,"objects":[{"id":"a","type":"cube","keyframes":[${Array.from({ length: LIMITS.maxKeyframesPerObject + 1 }, () => key).join(',')}]}]}`;
+    await expect(loadScene({ kind: 'text', text: tooLong }, { inPage: true })).resolves.toEqual({ kind: 'refused', errors: ['objects[0].keyframes: must have at most 100000 keyframes (got 100001)'] });
+  });
+
+  it('Cancel stops the load: nothing arrives after it', async () => {
+    const text = textOf(sceneOf(Array.from({ length: 3 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 3, i))));
+    const control = new AbortController();
+    let progress = 0;
+    const r = await loadScene({ kind: 'text', text }, {
+      inPage: true, signal: control.signal,
+      onProgress: (f) => { progress = f; if (f > 0.3) control.abort(); },
+    });
+    expect(r).toEqual({ kind: 'cancelled' });
+    const at = progress;
+    await new Promise((resolve) => setTimeout(resolve, 50));
+    expect(progress).toBe(at);
+    expect(progress).toBeLessThan(1);
+  });
+});
+
+describe('runLoad from the autosave', () => {
+  const global = globalThis as { indexedDB?: IDBFactory };
+  afterEach(() => { delete global.indexedDB; });
+
+  it('restores what the autosave wrote, with the session; none and unreadable when so', async () => {
+    const factory = new IDBFactory();
+    global.indexedDB = factory;
+    const messages: LoadMessage[] = [];
+    await runLoad({ kind: 'autosave' }, (m) => messages.push(m));
+    expect(messages).toEqual([{ type: 'none' }]);
+
+    const a = await Autosave.open({ indexedDB: factory, delayMs: 1, watchPage: false });
+    if (!a) throw new Error('no autosave');
+    const doc = sceneOf([object('a', 3), object('b', 2)]);
+    a.schedule(doc, { fileName: 'x.inbetween.json', dirty: true });
+    a.flush();
+    while (a.stats.committed < 1) await new Promise((resolve) => setTimeout(resolve, 1));
+    const r = await loadScene({ kind: 'autosave' }, { inPage: true });
+    if (r.kind !== 'loaded') throw new Error(r.kind);
+    expect(r.doc).toEqual(doc);
+    expect(r.session).toEqual({ fileName: 'x.inbetween.json', dirty: true, leftovers: false });
+
+    a.schedule({ ...doc, objects: [{ ...doc.objects[0]!, keyframes: [] }] }, { fileName: 'x', dirty: true });
+    a.flush();
+    while (a.stats.committed < 2) await new Promise((resolve) => setTimeout(resolve, 1));
+    await expect(loadScene({ kind: 'autosave' }, { inPage: true })).resolves.toEqual({ kind: 'unreadable' });
+    a.close();
+  });
+});

@@ -1,0 +1,60 @@
+// "Opening big.inbetween.json… 40 %" with Cancel: shown while a scene loads, so the page stays
+// usable to look at and nothing can be edited into the scene that is about to be replaced. It
+// appears only when the work takes longer than a moment (small files open without a flash).
+import { h } from './dom.ts';
+
+export interface ProgressDialog {
+  /** 0 … 1. */
+  set(fraction: number): void;
+  close(): void;
+  /** The dialog element once it is shown (tests, focus). */
+  readonly element: HTMLDialogElement;
+}
+
+export const SHOW_AFTER_MS = 150;
+
+/** `title`: "Opening big.inbetween.json". Without `onCancel` there is no Cancel (and Escape does nothing). */
+export function showProgress(title: string, onCancel?: () => void): ProgressDialog {
+  const progress = h('progress', { max: 1, value: 0, 'aria-label': title });
+  progress.style.width = '100%';
+  const text = h('p', { class: 'progress-text' }, `${title}…`);
+  const cancel = onCancel ? h('button', { type: 'button', class: 'dialog-button' }, 'Cancel') : undefined;
+  const dialog = h('dialog', { class: 'dialog progress-dialog', 'aria-label': title },
+    h('header', { class: 'dialog-head' }, h('h2', {}, title)),
+    h('div', { class: 'dialog-body' }, text, progress, cancel ? h('div', { class: 'dialog-buttons' }, cancel) : undefined));
+  let open = true;
+  const close = () => {
+    if (!open) return;
+    open = false;
+    clearTimeout(timer);
+    if (dialog.open) dialog.close();
+    dialog.remove();
+  };
+  cancel?.addEventListener('click', () => { close(); onCancel?.(); });
+  // Escape on a modal dialog: Cancel where there is one, otherwise nothing.
+  dialog.addEventListener('cancel', (e) => {
+    e.preventDefault();
+    if (cancel) cancel.click();
+  });
+  dialog.addEventListener('keydown', (e) => e.stopPropagation());
+  const timer = setTimeout(() => {
+    if (!open) return;
+    document.body.append(dialog);
+    dialog.showModal();
+    cancel?.focus();
+  }, SHOW_AFTER_MS);
+  let shownPercent = -1;
+  return {
+    element: dialog,
+    set: (fraction) => {
+      const f = Math.max(0, Math.min(1, fraction));
+      progress.value = f;
+      const percent = Math.floor(f * 100);
+      if (percent !== shownPercent) {
+        shownPercent = percent;
+        text.textContent = `${title}… ${percent} %`;
+      }
+    },
+    close,
+  };
+}
