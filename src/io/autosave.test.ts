@@ -3,7 +3,8 @@ import { IDBFactory } from 'fake-indexeddb';
 import { afterEach, describe, expect, it } from 'vitest';
 import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
-import { Autosave } from './autosave.ts';
+import fc from 'fast-check';
+import { Autosave, diffObjects } from './autosave.ts';
 import { checkRestored, HEADER_KEY, META, OBJECTS, openAutosaveDb, readAutosave } from './autosave-db.ts';
 
 const info = { fileName: 'scene.inbetween.json', dirty: true };
@@ -133,9 +134,13 @@ describe('Autosave', () => {
     expect(b.stats.lastDeleted).toBe(0);
   });
 
-  it('says none when nothing was saved', async () => {
-    const a = await autosave(new IDBFactory());
+  it('says none when nothing was saved, and how many objects are stored', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
     await expect(a.restore()).resolves.toBe('none');
+    expect(await a.storedObjects()).toBe(0);
+    await save(a, scene([object('a'), object('b')]));
+    expect(await a.storedObjects()).toBe(2);
   });
 
   it('refuses damaged records: missing, wrongly shaped, out of range, cyclic, a broken header', async () => {
@@ -229,5 +234,26 @@ describe('Autosave', () => {
     const r = await (await autosave(f)).restore();
     if (typeof r === 'string') throw new Error(r);
     expect(r.doc.objects.map((o) => o.id)).toEqual(['a', 'b']);
+  });
+});
+
+describe('diffObjects', () => {
+  it('writes exactly what makes the stored objects the new ones (fuzz over edits, inserts, deletes, moves)', () => {
+    const pool = Array.from({ length: 8 }, (_, i) => object(`o${i}`));
+    const list = fc.uniqueArray(fc.integer({ min: 0, max: 7 }), { maxLength: 8 });
+    const edits = fc.array(fc.boolean(), { minLength: 8, maxLength: 8 });
+    fc.assert(fc.property(list, list, edits, (a, b, edited) => {
+      const prev = a.map((i) => pool[i]!);
+      const next = b.map((i) => (edited[i] ? object(`o${i}`, 1) : pool[i]!));
+      const { ops, deleted, sameOrder } = diffObjects(prev, next);
+      const store = new Map(prev.map((o) => [o.id as string, o]));
+      for (const op of ops) if ('put' in op) store.set(op.put.id, op.put); else store.delete(op.del);
+      expect([...store.keys()].sort()).toEqual(next.map((o) => o.id as string).sort());
+      for (const o of next) expect(store.get(o.id)).toBe(o);
+      expect(ops.filter((op) => 'del' in op)).toHaveLength(deleted);
+      // Nothing unchanged is written again.
+      for (const op of ops) if ('put' in op) expect(prev).not.toContain(op.put);
+      expect(sameOrder).toBe(a.length === b.length && a.every((i, k) => i === b[k]));
+    }));
   });
 });

@@ -6,7 +6,7 @@
 // the whole scene, as three.js' editor did). A save of many records (the first after opening a big
 // file) is cut into slices of a few milliseconds inside one transaction, so it never freezes the
 // page and still lands whole or not at all.
-import type { ObjectId, SceneDocument, SceneObject } from '../core/model/types.ts';
+import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import {
   checkRestored, DB_NAME, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb, readAutosave,
   type Header, type Restored, type SessionInfo,
@@ -42,10 +42,10 @@ export interface AutosaveOptions {
   readonly watchPage?: boolean;
 }
 
-type Op = { readonly put: SceneObject } | { readonly del: string };
+export type Op = { readonly put: SceneObject } | { readonly del: string };
 
 interface Baseline {
-  readonly saved: Map<string, SceneObject>;
+  readonly saved: readonly SceneObject[];
   readonly header: Header | undefined;
   readonly unknownStore: boolean;
 }
@@ -59,19 +59,45 @@ interface Running {
   done: boolean;
 }
 
-const sameOrder = (a: readonly string[], b: readonly SceneObject[]): boolean => {
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== (b[i] as SceneObject).id) return false;
-  return true;
-};
-
-const sameHeader = (h: Header, doc: SceneDocument, info: SessionInfo): boolean =>
+/** Everything of the header but the order. */
+const sameMeta = (h: Header, doc: SceneDocument, info: SessionInfo): boolean =>
   h.fps === doc.fps && h.version === doc.version && h.format === doc.format && h.extra === doc.extra
-  && h.fileName === info.fileName && h.dirty === info.dirty && sameOrder(h.order, doc.objects);
+  && h.fileName === info.fileName && h.dirty === info.dirty;
+
+/**
+ * The writes that turn the stored objects `prev` into `next`. An edit keeps the objects where they
+ * are, so the lists are first compared place by place (a pointer comparison per object: well under
+ * a millisecond at 100,000); only when objects were added, removed or moved are they matched by id.
+ */
+export function diffObjects(prev: readonly SceneObject[], next: readonly SceneObject[]): { ops: Op[]; deleted: number; sameOrder: boolean } {
+  const ops: Op[] = [];
+  if (prev.length === next.length) {
+    let i = 0;
+    for (; i < next.length; i++) {
+      const a = prev[i] as SceneObject, b = next[i] as SceneObject;
+      if (a === b) continue;
+      if (a.id !== b.id) break;
+      ops.push({ put: b });
+    }
+    if (i === next.length) return { ops, deleted: 0, sameOrder: true };
+    ops.length = 0;
+  }
+  const before = new Map<string, SceneObject>();
+  for (const o of prev) before.set(o.id, o);
+  const ids = new Set<string>();
+  for (const o of next) {
+    ids.add(o.id);
+    if (before.get(o.id) !== o) ops.push({ put: o });
+  }
+  let deleted = 0;
+  for (const o of prev) if (!ids.has(o.id)) { ops.push({ del: o.id }); deleted++; }
+  return { ops, deleted, sameOrder: false };
+}
 
 export class Autosave {
   readonly stats: AutosaveStats = { saves: 0, lastCostMs: 0, longestSliceMs: 0, lastSlices: 0, lastWritten: 0, lastDeleted: 0, committed: 0 };
-  private saved = new Map<string, SceneObject>();
+  /** The objects as last written (or adopted): what the store holds, in the header's order. */
+  private saved: readonly SceneObject[] = [];
   private savedHeader: Header | undefined;
   /** The store may hold records this tab does not know of: clear it on the next save. */
   private unknownStore = true;
@@ -137,7 +163,7 @@ export class Autosave {
    * holds records the header does not name, so the next save clears it.
    */
   adopt(doc: SceneDocument, info: SessionInfo, leftovers = false): void {
-    this.saved = new Map(doc.objects.map((o) => [o.id, o]));
+    this.saved = doc.objects;
     this.savedHeader = headerOf(doc, info);
     this.unknownStore = leftovers;
   }
@@ -181,7 +207,7 @@ export class Autosave {
   }
 
   private forgetBaseline(): void {
-    this.saved = new Map();
+    this.saved = [];
     this.savedHeader = undefined;
     this.unknownStore = true;
   }
@@ -209,19 +235,11 @@ export class Autosave {
     // Where the store may hold what this tab does not know of, it is cleared and written whole.
     const clear = this.unknownStore;
     if (clear) { store.clear(); this.unknownStore = false; }
-    const prev = clear ? new Map<string, SceneObject>() : this.saved;
-    const next = new Map<string, SceneObject>();
-    const ops: Op[] = [];
-    for (const o of doc.objects) {
-      next.set(o.id, o);
-      if (prev.get(o.id) !== o) ops.push({ put: o });
-    }
-    let deleted = 0;
-    for (const id of prev.keys()) if (!next.has(id as ObjectId)) { ops.push({ del: id }); deleted++; }
+    const { ops, deleted, sameOrder } = diffObjects(clear ? [] : this.saved, doc.objects);
     const h = clear ? undefined : this.savedHeader;
-    const header = h && sameHeader(h, doc, info) ? undefined : headerOf(doc, info);
+    const header = h && sameOrder && sameMeta(h, doc, info) ? undefined : headerOf(doc, info);
     if (header) this.savedHeader = header;
-    this.saved = next;
+    this.saved = doc.objects;
 
     const run: Running = { tx, doc, info, before, done: false };
     this.running = run;
