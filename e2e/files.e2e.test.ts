@@ -1,12 +1,16 @@
 // Never losing work: Save (a download here: the test browser's file pickers are switched off),
 // Open by the picker and by dropping a file, the bad-file dialog, asking before unsaved work is
 // dropped, autosave after a reload and after the page was closed, names as text, and the
-// Content-Security-Policy. Last, the main-thread cost of autosaving one edit at 10,000 objects.
-import { readdirSync, readFileSync } from 'node:fs';
+// Content-Security-Policy. Then the limits: 100,000 objects open without a long task on the page
+// (with progress and Cancel), a 70 MB file is refused at once; the main-thread cost of
+// autosaving one edit at 10,000 objects and of restoring them.
+import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { expectNoErrors, field, openEditor, options, scene, typeValue, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, field, openEditor, options, scene, typeValue, type SceneJson } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -135,7 +139,77 @@ describe('files', () => {
     expect(await scene(p)).toEqual(saved);
   });
 
+  it('the unsaved marker follows undo and redo: back at the saved state it goes, past it it stays', async () => {
+    const p = b.page;
+    const dirty = async () => (await title(p)).startsWith('• ');
+    // The toolbar dims Undo and Redo when there is nothing to undo or redo (they stay focusable).
+    const can = (name: 'Undo' | 'Redo') => button(p, name).evaluate((e) => !e.classList.contains('dim'));
+    await p.getByRole('button', { name: 'Add sphere' }).click();
+    expect(await dirty()).toBe(true);
+    await Promise.all([p.waitForEvent('download'), p.keyboard.press('Control+s')]);
+    await p.waitForFunction(() => !document.title.startsWith('•'));
+    // edit, save, edit, undo: clean again
+    await typeValue(p, 'Position X', '2.5');
+    expect(await dirty()).toBe(true);
+    await button(p, 'Undo').click();
+    expect(await dirty()).toBe(false);
+    // edit, save, undo: the saved sphere is gone, so it is unsaved; redo brings it back, clean
+    await button(p, 'Undo').click();
+    expect(await dirty()).toBe(true);
+    await button(p, 'Redo').click();
+    expect(await dirty()).toBe(false);
+    // undo past the save and edit anew: the saved state can no longer be reached
+    await button(p, 'Undo').click();
+    await p.getByRole('button', { name: 'Add cone' }).click();
+    expect(await dirty()).toBe(true);
+    await button(p, 'Undo').click();
+    expect(await dirty()).toBe(true);
+    expect(await can('Undo')).toBe(false); // back at the opened file: nothing more to undo
+    await button(p, 'Redo').click();
+    expect(await dirty()).toBe(true);
+    expect(await can('Redo')).toBe(false); // the saved sphere's redo step went with the new edit
+  });
+
+  it('a cancelled save picker (AbortError) writes nothing and shows no error; a refused one says so', async () => {
+    // A fake File System Access picker: it answers as the next test step says.
+    const p = await b.context.newPage();
+    await p.addInitScript(() => {
+      const w = window as unknown as { answer: string; written: string[]; showSaveFilePicker: unknown };
+      w.answer = 'abort';
+      w.written = [];
+      w.showSaveFilePicker = async () => {
+        if (w.answer === 'abort') throw new DOMException('The user aborted a request.', 'AbortError');
+        if (w.answer === 'refuse') throw new DOMException('Not allowed here.', 'NotAllowedError');
+        return { name: 'kept.inbetween.json', createWritable: async () => ({ write: async (t: string) => { w.written.push(t); }, close: async () => {} }) };
+      };
+    });
+    await openEditor(p, inject('baseUrl'));
+    await p.getByRole('button', { name: 'Add cube' }).click();
+    const before = await title(p);
+    expect(before.startsWith('• ')).toBe(true);
+    await p.keyboard.press('Control+s');
+    await p.waitForTimeout(300);
+    expect(await title(p)).toBe(before);
+    expect(await p.locator('dialog[open]').count()).toBe(0);
+    expect(await p.evaluate(() => (window as unknown as { written: string[] }).written)).toEqual([]);
+    await p.evaluate(() => { (window as unknown as { answer: string }).answer = 'refuse'; });
+    await p.keyboard.press('Control+s');
+    const failed = p.getByRole('dialog', { name: /^Could not save/ });
+    await expect(failed.textContent()).resolves.toMatch(/NotAllowedError[\s\S]*autosave still has your work/);
+    await failed.getByRole('button', { name: 'Close' }).click();
+    expect(await title(p)).toBe(before);
+    await p.evaluate(() => { (window as unknown as { answer: string }).answer = 'pick'; });
+    await p.keyboard.press('Control+s');
+    await p.waitForFunction(() => document.title === 'kept.inbetween.json – Inbetween');
+    const written = await p.evaluate(() => (window as unknown as { written: string[] }).written);
+    expect(written).toHaveLength(1);
+    expect(JSON.parse(written[0] ?? '')).toEqual(await scene(p));
+    await p.close();
+  });
+
   it('where the browser can pick files, Save writes to the chosen file, again without asking; Save As asks', async () => {
+    // A fake File System Access picker and handle (headless Chromium cannot show the real one):
+    // createWritable() collects the bytes the editor writes.
     const p = await b.context.newPage();
     await p.addInitScript(() => {
       const w = window as unknown as { picks: string[]; written: Record<string, string>; showSaveFilePicker: unknown };
@@ -309,6 +383,100 @@ describe('files', () => {
     expect(await title(p)).toBe('scene.inbetween.json – Inbetween');
   });
 
+  describe('a 100,000-object file', () => {
+    // Drawn by SwiftShader, one frame of 100,000 objects occupies this machine's two cores for
+    // 7–55 s and blocks the page (software compositing reads the frame back), whatever the loading
+    // does. So these pages run with ?bench, where the editor draws no frames (and keeps no
+    // autosave): what is measured is the opening alone. 2 keys per object: a 30 MB file.
+    let big: Page;
+    const dir = mkdtempSync(join(tmpdir(), 'inbetween-e2e-files-'));
+    const path = join(dir, 'big.inbetween.json');
+    const tasks = (p: Page, from: string, to?: string) => p.evaluate(([a, z]) => {
+      const mark = (name: string) => performance.getEntriesByName(name).at(-1)?.startTime;
+      const start = mark(a as string) ?? 0, end = z ? mark(z) ?? Infinity : Infinity;
+      return (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
+        .filter((t) => t.start >= start && t.start <= end).map((t) => Math.round(t.ms));
+    }, [from, to] as const);
+    const pickBig = async () => {
+      await big.bringToFront();
+      const chooser = big.waitForEvent('filechooser');
+      await big.getByRole('menuitem', { name: 'File' }).click();
+      await big.getByRole('menuitem', { name: /^Open/ }).click();
+      await (await chooser).setFiles(path);
+    };
+
+    beforeAll(async () => {
+      writeFileSync(path, file(Array.from({ length: 100_000 }, (_, i) => obj(`o${i}`, `Object ${i}`, i % 100))));
+      big = await b.context.newPage();
+      await big.addInitScript(() => {
+        const w = window as unknown as { longTasks: { start: number; ms: number }[] };
+        w.longTasks = [];
+        new PerformanceObserver((list) => {
+          for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
+        }).observe({ type: 'longtask' });
+      });
+      await openEditor(big, `${inject('baseUrl')}?bench`);
+    });
+    afterAll(async () => {
+      await big?.close();
+      rmSync(dir, { recursive: true, force: true });
+    });
+
+    it('Cancel during the load keeps the open scene as it was', async () => {
+      const before = await scene(big);
+      const name = await title(big);
+      await pickBig();
+      const progress = big.getByRole('dialog', { name: 'Opening big.inbetween.json' });
+      await progress.getByRole('button', { name: 'Cancel' }).click();
+      await expect(progress.count()).resolves.toBe(0);
+      await expect(big.locator('#status').textContent()).resolves.toMatch(/cancelled; the scene is as it was/);
+      await big.waitForTimeout(1000); // nothing arrives later
+      expect(await title(big)).toBe(name);
+      expect(await scene(big)).toEqual(before);
+    });
+
+    it('opens with a progress indication and no main-thread task over 400 ms; the scene arrives whole', async () => {
+      const t0 = Date.now();
+      await pickBig();
+      const progress = big.getByRole('dialog', { name: 'Opening big.inbetween.json' });
+      await expect(progress.locator('.progress-text').textContent()).resolves.toMatch(/^Opening big\.inbetween\.json… \d+ %$/);
+      await big.waitForFunction(() => document.title === 'big.inbetween.json – Inbetween', undefined, { timeout: 60_000 });
+      const wall = Date.now() - t0;
+      const long = await tasks(big, 'inbetween:open-start', 'inbetween:opened');
+      console.log(`open 100,000 objects (2 keys, 30 MB): ${wall} ms; main-thread tasks over 50 ms: ${JSON.stringify(long)}`);
+      // The loading runs in a worker and hands over chunks of a few milliseconds; the longest task
+      // is the swap at the end, where editor, view and panels take the new scene at once (measured
+      // 130–160 ms here, a garbage collection of up to ~70 ms included). 400 ms leaves room for a
+      // busy machine; work that moved back onto the page would exceed it many times over (checking
+      // the file takes ~0.8 s here, preparing the motion ~3 s).
+      expect(Math.max(0, ...long)).toBeLessThan(400);
+      expect(await big.evaluate(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length)).toBe(100_000);
+      expect(await big.evaluate(() => window.inbetween.getState())).toBe('stopped');
+    });
+
+    it('a 70 MB file is refused at once, with the limit in the message', async () => {
+      const huge = join(dir, 'huge.inbetween.json');
+      const head = '{"format":"inbetween.scene","version":1,"objects":[],"pad":"', tail = '"}';
+      writeFileSync(huge, `${head}${'x'.repeat(70 * 2 ** 20 - head.length - tail.length)}${tail}`);
+      try {
+        const before = await title(big);
+        await big.bringToFront();
+        const chooser = big.waitForEvent('filechooser');
+        await big.getByRole('menuitem', { name: 'File' }).click();
+        await big.getByRole('menuitem', { name: /^Open/ }).click();
+        const t0 = Date.now();
+        await (await chooser).setFiles(huge);
+        const dialog = big.getByRole('dialog', { name: 'Could not open huge.inbetween.json' });
+        await expect(dialog.textContent()).resolves.toContain('(root): the file is too large: 70 MB, more than the 64 MB a scene file may have');
+        console.log(`70 MB file refused after ${Date.now() - t0} ms`);
+        await dialog.getByRole('button', { name: 'Close' }).click();
+        expect(await title(big)).toBe(before);
+      } finally {
+        rmSync(huge, { force: true });
+      }
+    });
+  });
+
   it('autosaving one edit at 10,000 objects costs the main thread at most 16 ms', async () => {
     const p = b.page;
     await p.reload(); // the state the other pages left
@@ -335,9 +503,25 @@ describe('files', () => {
     // every record instead of the changed one (10,000 structured clones per edit) is the regression
     // this bound is meant to catch.
     expect(costs[4]).toBeLessThanOrEqual(16);
-    // and it comes back after a reload
+    // and it comes back after a reload, restored in the loading worker: no long task on the page
+    await p.addInitScript(() => {
+      const w = window as unknown as { longTasks: { start: number; ms: number }[] };
+      w.longTasks = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
+      }).observe({ type: 'longtask' });
+    });
     await p.reload();
     await p.waitForFunction(() => window.inbetween !== undefined, undefined, { timeout: 60_000 });
+    const restoring = await p.evaluate(() => {
+      const at = (name: string) => performance.getEntriesByName(name).at(-1)?.startTime ?? NaN;
+      const start = at('inbetween:restore-start'), end = at('inbetween:restored');
+      const long = (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
+        .filter((t) => t.start >= start && t.start <= end).map((t) => Math.round(t.ms));
+      return { ms: end - start, long };
+    });
+    console.log(`restore of 10,000 objects: ${restoring.ms.toFixed(0)} ms; main-thread tasks over 50 ms meanwhile: ${JSON.stringify(restoring.long)}`);
+    expect(Math.max(0, ...restoring.long)).toBeLessThan(250);
     const back = await scene(p);
     expect(back.objects.length).toBe(10_000);
     expect(back.objects[0]?.keyframes[0]?.position[0]).toBe(17);

@@ -80,6 +80,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
    */
   const openFile = (file: File, askFirst: boolean) => {
     if (loading) return;
+    performance.mark('inbetween:open-start');
     const control = new AbortController();
     loading = control;
     const progress = showProgress(`Opening ${file.name}`, () => control.abort());
@@ -94,6 +95,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
           title();
           persist();
           say(`Opened ${file.name}`);
+          performance.mark('inbetween:opened');
         };
         if (askFirst) unlessDirty('Open', go);
         else go();
@@ -119,8 +121,19 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     if (isDirty()) { e.preventDefault(); e.returnValue = ''; }
   });
 
-  /** The autosaved session back: on the page when small, else in the loading worker behind progress. */
+  /**
+   * The autosaved session back: on the page when small, else in the loading worker behind progress.
+   * Performance marks bracket it (and each open), for the browser tests and the profiler.
+   */
   const restore = async (store: Autosave) => {
+    performance.mark('inbetween:restore-start');
+    try {
+      await restoreFrom(store);
+    } finally {
+      performance.mark('inbetween:restored');
+    }
+  };
+  const restoreFrom = async (store: Autosave) => {
     if ((await store.storedObjects()) <= IN_PAGE_OBJECTS) {
       const r = await store.restore();
       if (r === 'unreadable') return say(UNREADABLE_AUTOSAVE);
