@@ -165,12 +165,15 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     save: (saveAs) => {
       const doc = editor.doc;
       const position = editor.store.position;
-      void files.save(doc, saveAs).then((name) => {
-        if (!name) return; // the picker was cancelled: nothing written, the work stays unsaved
+      void files.save(doc, saveAs).then((saved) => {
+        if (!saved) return; // the picker was cancelled: nothing written, the work stays unsaved
         clean = position;
         title();
         persist();
-        say(`Saved ${name}`);
+        say(`Saved ${saved.name}`);
+        if (saved.oversized) {
+          showMessage(`${saved.name} is larger than 64 MB`, `It was written, but a scene file may have at most 64 MB, so Inbetween cannot open it again as it is. The autosave keeps the scene; remove objects or keys to make the file smaller.`);
+        }
       }, (e: unknown) => showMessage(`Could not save ${files.fileName}`, `${String(e)}\nThe autosave still has your work; try Save As… to write elsewhere.`));
     },
     start: async ({ autosave: on }) => {
