@@ -180,7 +180,7 @@ describe('files', () => {
       w.showSaveFilePicker = async () => {
         if (w.answer === 'abort') throw new DOMException('The user aborted a request.', 'AbortError');
         if (w.answer === 'refuse') throw new DOMException('Not allowed here.', 'NotAllowedError');
-        return { name: 'kept.inbetween.json', createWritable: async () => ({ write: async (t: string) => { w.written.push(t); }, close: async () => {} }) };
+        return { name: 'kept.inbetween.json', createWritable: async () => ({ write: async (t: Blob | string) => { w.written.push(typeof t === 'string' ? t : await t.text()); }, close: async () => {} }) };
       };
     });
     await openEditor(p, inject('baseUrl'));
@@ -219,7 +219,7 @@ describe('files', () => {
       w.showSaveFilePicker = async (o: { suggestedName: string }) => {
         const name = `picked-${++n}.inbetween.json`;
         w.picks.push(o.suggestedName);
-        return { name, createWritable: async () => { let text = ''; return { write: async (t: string) => { text += t; }, close: async () => { w.written[name] = text; } }; } };
+        return { name, createWritable: async () => { let text = ''; return { write: async (t: Blob | string) => { text += typeof t === 'string' ? t : await t.text(); }, close: async () => { w.written[name] = text; } }; } };
       };
     });
     await openEditor(p, inject('baseUrl'));
@@ -452,6 +452,21 @@ describe('files', () => {
       expect(Math.max(0, ...long)).toBeLessThan(400);
       expect(await big.evaluate(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length)).toBe(100_000);
       expect(await big.evaluate(() => window.inbetween.getState())).toBe('stopped');
+    });
+
+    it('Save writes the 100,000 objects in a worker: no long task on the page, and the file reads back', async () => {
+      await big.bringToFront();
+      const from = await big.evaluate(() => performance.now());
+      const t0 = Date.now();
+      const [download] = await Promise.all([big.waitForEvent('download', { timeout: 60_000 }), big.keyboard.press('Control+s')]);
+      const wall = Date.now() - t0;
+      const long = await big.evaluate((t) => (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
+        .filter((x) => x.start >= t).map((x) => Math.round(x.ms)), from);
+      console.log(`save 100,000 objects: ${wall} ms; main-thread tasks over 50 ms: ${JSON.stringify(long)}`);
+      expect(Math.max(0, ...long)).toBeLessThan(400);
+      const saved = JSON.parse(readFileSync(await download.path(), 'utf8')) as SceneJson;
+      expect(saved.objects).toHaveLength(100_000);
+      expect(saved.objects[99_999]).toMatchObject({ id: 'o99999', name: 'Object 99999', keyframes: [{ position: [99, 0, 0] }, { position: [103, 0, 0] }] });
     });
 
     it('a 70 MB file is refused at once, with the limit in the message', async () => {

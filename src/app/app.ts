@@ -1,7 +1,7 @@
 // Wiring: the viewport, the editor, the panels, the global shortcuts and window.inbetween.
-import { serializeScene, toSceneJson } from '../core/model/write.ts';
+import { toSceneJson } from '../core/model/write.ts';
 import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
-import { download } from '../io/files.ts';
+import { download, sceneFileBlob } from '../io/files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
 import { commandForKey } from '../ui/commands.ts';
 import { showAbout, showManual, showShortcuts } from '../ui/dialogs.ts';
@@ -60,7 +60,7 @@ export function startApp(): Editor {
     newScene: () => session.newScene(),
     open: () => session.open(),
     save: (saveAs) => session.save(saveAs),
-    exportJson: () => download(serializeScene(editor.doc), files.fileName),
+    exportJson: () => { void sceneFileBlob(editor.doc).then(({ blob }) => download(blob, files.fileName)); },
     exportFile: (kind) => {
       const base = exportBaseName(files.fileName);
       if (kind === 'glb' || kind === 'gltf') say(`Exported ${downloadGltf(editor.doc, base, kind)}`);

@@ -4,7 +4,7 @@ import { createObject, createScene } from '../core/model/factory.ts';
 import { LIMITS } from '../core/model/schema.ts';
 import { exceedsUtf8Bytes, parseScene } from '../core/model/validate.ts';
 import { serializeScene } from '../core/model/write.ts';
-import { sceneFileText } from './files.ts';
+import { sceneFileText } from './file-text.ts';
 
 describe('sceneFileText', () => {
   it('writes the readable form while it fits', () => {

@@ -1,14 +1,12 @@
 // Save and open: the scene file text through the browser's file picker or a download; Open only
 // picks the file (scene-loader.ts reads it). Autosave lives in autosave.ts; the session around
 // them in app/file-session.ts.
-import { LIMITS } from '../core/model/schema.ts';
-import { exceedsUtf8Bytes } from '../core/model/validate.ts';
-import { serializeScene, toSceneJson } from '../core/model/write.ts';
 import type { SceneDocument } from '../core/model/types.ts';
+import { sceneFileText, type SaveReply, type SaveRequest } from './file-text.ts';
 
 interface FileHandle {
   readonly name: string;
-  createWritable(): Promise<{ write(data: string): Promise<void>; close(): Promise<void> }>;
+  createWritable(): Promise<{ write(data: Blob): Promise<void>; close(): Promise<void> }>;
 }
 
 interface PickerWindow {
@@ -17,16 +15,56 @@ interface PickerWindow {
 
 const PICKER_TYPES = [{ description: 'Inbetween scene', accept: { 'application/json': ['.json'] } }];
 
+/** Scenes up to this many keys are written on the page (milliseconds); bigger ones in the save worker. */
+const IN_PAGE_KEYS = 20_000;
+/** Objects per piece sent to the save worker: each structured clone on the page stays short. */
+const SEND_OBJECTS = 2_000;
+
 /**
- * The file text: the readable form (write.ts), or compact JSON where that would pass the 64 MB a
- * scene file may have (100,000 objects of 2–8 keys take ~105 MB readable, ~58 MB compact), so
- * that what Save writes opens again. `oversized`: even compact it is over the limit.
+ * The file as a Blob. A big scene is written by the save worker: the page only sends the records
+ * in pieces (yielding between them), so Save never freezes it (the text of 100,000 objects takes
+ * seconds to write).
  */
-export function sceneFileText(doc: SceneDocument): { text: string; oversized: boolean } {
-  const readable = serializeScene(doc);
-  if (!exceedsUtf8Bytes(readable, LIMITS.maxFileBytes)) return { text: readable, oversized: false };
-  const text = `${JSON.stringify(toSceneJson(doc))}\n`;
-  return { text, oversized: exceedsUtf8Bytes(text, LIMITS.maxFileBytes) };
+export function sceneFileBlob(doc: SceneDocument): Promise<{ blob: Blob; oversized: boolean }> {
+  const inPage = () => {
+    const { text, oversized } = sceneFileText(doc);
+    return { blob: new Blob([text], { type: 'application/json' }), oversized };
+  };
+  let keys = 0;
+  for (const o of doc.objects) keys += o.keyframes.length;
+  if (keys <= IN_PAGE_KEYS || typeof Worker === 'undefined') return Promise.resolve(inPage());
+  return new Promise((resolve, reject) => {
+    let worker: Worker;
+    try {
+      worker = new Worker(new URL('./save-worker.ts', import.meta.url), { type: 'module', name: 'scene writer' });
+    } catch {
+      return resolve(inPage());
+    }
+    let answered = false;
+    worker.onmessage = (e: MessageEvent<SaveReply>) => {
+      answered = true;
+      worker.terminate();
+      if (e.data.type === 'done') resolve({ blob: e.data.blob, oversized: e.data.oversized });
+      else reject(new Error(e.data.message));
+    };
+    worker.onerror = (e) => {
+      e.preventDefault();
+      worker.terminate();
+      if (answered) return;
+      answered = true;
+      resolve(inPage()); // the worker did not start: write on the page
+    };
+    const send = (m: SaveRequest) => worker.postMessage(m);
+    const { objects, ...meta } = doc;
+    send({ type: 'begin', meta });
+    const piece = (from: number) => {
+      if (answered) return;
+      send({ type: 'objects', objects: objects.slice(from, from + SEND_OBJECTS) });
+      if (from + SEND_OBJECTS < objects.length) setTimeout(() => piece(from + SEND_OBJECTS), 0);
+      else send({ type: 'end' });
+    };
+    piece(0);
+  });
 }
 
 export interface Saved {
@@ -61,13 +99,13 @@ export class SceneFiles {
         throw e;
       }
     }
-    const { text, oversized } = sceneFileText(doc);
+    const { blob, oversized } = await sceneFileBlob(doc);
     if (this.handle) {
       const out = await this.handle.createWritable();
-      await out.write(text);
+      await out.write(blob);
       await out.close();
       this.fileName = this.handle.name;
-    } else download(text, this.fileName);
+    } else download(blob, this.fileName);
     return { name: this.fileName, oversized };
   }
 
@@ -87,8 +125,8 @@ export class SceneFiles {
   }
 }
 
-export function download(text: string, name: string, type = 'application/json'): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+export function download(data: string | Blob, name: string, type = 'application/json'): void {
+  const url = URL.createObjectURL(typeof data === 'string' ? new Blob([data], { type }) : data);
   const a = document.createElement('a');
   a.href = url;
   a.download = name;
