@@ -9,14 +9,25 @@ import { TYPE_COLOR } from './colors.ts';
 
 export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
 
-/** Above this many objects the spheres and cones get fewer facets (they are small on screen then). */
+/**
+ * Above these many objects the spheres and cones get fewer facets (they are small on screen then):
+ * detail 0 up to 1,000 objects, 1 up to 20,000, 2 beyond (a 100,000-object scene draws 2.4 million
+ * triangles instead of 7.6 million; on a software renderer that is the frame time).
+ */
 export const LOW_DETAIL_FROM = 1000;
+export const LOWEST_DETAIL_FROM = 20000;
 
-export function primitiveGeometry(type: PrimitiveType, low = false): BufferGeometry {
+export type Detail = 0 | 1 | 2;
+
+export function detailFor(objectCount: number): Detail {
+  return objectCount > LOWEST_DETAIL_FROM ? 2 : objectCount > LOW_DETAIL_FROM ? 1 : 0;
+}
+
+export function primitiveGeometry(type: PrimitiveType, detail: Detail = 0): BufferGeometry {
   switch (type) {
     case 'cube': return new BoxGeometry(1.6, 1.6, 1.6);
-    case 'sphere': return low ? new SphereGeometry(0.95, 12, 8) : new SphereGeometry(0.95, 24, 16);
-    case 'cone': return new ConeGeometry(0.95, 1.9, low ? 12 : 24);
+    case 'sphere': return detail === 2 ? new SphereGeometry(0.95, 8, 5) : detail === 1 ? new SphereGeometry(0.95, 12, 8) : new SphereGeometry(0.95, 24, 16);
+    case 'cone': return new ConeGeometry(0.95, 1.9, detail === 2 ? 8 : detail === 1 ? 12 : 24);
   }
 }
 
@@ -29,7 +40,7 @@ export class InstanceLayer {
   /** Per type and slot: the object index (for picking). */
   private objectAt: Uint32Array[] = [new Uint32Array(0), new Uint32Array(0), new Uint32Array(0)];
   private count = 0;
-  private low = false;
+  private detail: Detail = 0;
   /** Reused each frame: only the instances in use are uploaded, without allocating a range. */
   private readonly ranges = [{ start: 0, count: 0 }, { start: 0, count: 0 }, { start: 0, count: 0 }];
 
@@ -58,9 +69,9 @@ export class InstanceLayer {
     }
     for (let t = 0; t < 3; t++) if ((this.objectAt[t] as Uint32Array).length < (perType[t] as number)) this.objectAt[t] = new Uint32Array((perType[t] as number) * 2);
     for (let i = 0; i < n; i++) (this.objectAt[this.typeOf[i] as number] as Uint32Array)[this.slotOf[i] as number] = i;
-    const low = n > LOW_DETAIL_FROM;
-    const detailChanged = low !== this.low;
-    this.low = low;
+    const detail = detailFor(n);
+    const detailChanged = detail !== this.detail;
+    this.detail = detail;
     for (let t = 0; t < TYPES.length; t++) {
       const need = perType[t] as number;
       let mesh = this.meshes[t] as InstancedMesh;
@@ -73,7 +84,7 @@ export class InstanceLayer {
       }
       if (detailChanged) {
         mesh.geometry.dispose();
-        mesh.geometry = primitiveGeometry(TYPES[t] as PrimitiveType, low);
+        mesh.geometry = primitiveGeometry(TYPES[t] as PrimitiveType, detail);
       }
       mesh.count = need;
     }
@@ -121,7 +132,7 @@ export class InstanceLayer {
     const type = TYPES[t] as PrimitiveType;
     // Made empty and given its matrix buffer after: three's constructor would write an identity
     // matrix into every slot (tens of milliseconds at 100,000 objects); writePoses fills the slots in use.
-    const mesh = new InstancedMesh(primitiveGeometry(type, this.low), this.materials[t], 0);
+    const mesh = new InstancedMesh(primitiveGeometry(type, this.detail), this.materials[t], 0);
     mesh.instanceMatrix = new InstancedBufferAttribute(new Float32Array(capacity * 16), 16);
     mesh.instanceMatrix.setUsage(DynamicDrawUsage);
     // The poses move every frame; a stale bounding sphere would cull visible objects.

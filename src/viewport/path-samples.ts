@@ -7,7 +7,7 @@ import { samplePath, segmentCount } from '../core/motion/query.ts';
 
 /** Fewer samples per segment for huge scenes keeps the buffer (and the rebuild after an edit) small. */
 export function samplesPerSegment(objectCount: number): number {
-  return objectCount > 2000 ? 6 : objectCount > 200 ? 12 : 24;
+  return objectCount > 20000 ? 4 : objectCount > 2000 ? 6 : objectCount > 200 ? 12 : 24;
 }
 
 /** Points a path of `keyCount` keys takes in the buffer (none for a single key). */
