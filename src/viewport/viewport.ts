@@ -267,11 +267,7 @@ export class Viewport {
   }
 
   private setHover(hover: Hover): void {
-    const h = this.hover;
-    const same = h.kind === hover.kind &&
-      (h.kind !== 'object' || h.index === (hover as { index: number }).index) &&
-      (h.kind !== 'marker' || (h.object === (hover as { object: number }).object && h.key === (hover as { key: number }).key));
-    if (same) return;
+    if (hoverKey(hover) === hoverKey(this.hover)) return;
     this.hover = hover;
     const canvas = this.renderer.domElement;
     canvas.style.cursor = hover.kind === 'object' ? 'pointer' : hover.kind === 'marker' ? 'move' : hover.kind === 'tangent' ? 'ew-resize' : '';
@@ -280,11 +276,6 @@ export class Viewport {
     this.handles.showHoverPoint(m ? { x: m.keyPose[k] as number, y: m.keyPose[k + 1] as number, z: m.keyPose[k + 2] as number } : undefined);
     this.placeSelection();
     this.requestRender();
-  }
-
-  /** What the pointer is over, for tests and the status line. */
-  get hovered(): Hover {
-    return this.hover;
   }
 
   /** What a pointer at canvas pixel (x, y) would hover (the bench measures this). */
@@ -334,4 +325,9 @@ export class Viewport {
     }
     this.requestRender();
   }
+}
+
+/** Equal for the same thing under the pointer. */
+function hoverKey(h: Hover): string {
+  return h.kind === 'object' ? `o${h.index}` : h.kind === 'marker' ? `m${h.object}:${h.key}` : h.kind;
 }
