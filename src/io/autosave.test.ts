@@ -221,6 +221,21 @@ describe('Autosave', () => {
     expect(r.doc).toEqual(later);
   });
 
+  it('leaving the page writes once: pagehide, visibilitychange and beforeunload after it do not write it again', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc = scene(Array.from({ length: 3000 }, (_, i) => object(`o${i}`, i)));
+    a.schedule(doc, info);
+    a.flush(true);
+    a.flush(true);
+    a.flush(true);
+    expect(a.stats.saves).toBe(1);
+    await committed(a, 1);
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc).toEqual(doc);
+  });
+
   it('after another tab saved, the next save writes whole (never a diff against replaced records)', async () => {
     const f = new IDBFactory();
     const one = await autosave(f);

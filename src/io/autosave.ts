@@ -56,6 +56,8 @@ interface Running {
   readonly info: SessionInfo;
   /** What the store held before this save: true again if the save is dropped. */
   readonly before: Baseline;
+  /** All its requests are issued (its last slice ran, or it was written in one go): nothing is left to cut short. */
+  issued: boolean;
   done: boolean;
 }
 
@@ -186,6 +188,9 @@ export class Autosave {
     const run = this.running;
     if (run && !run.done) {
       if (!urgent) return;
+      // The running save is already on its way whole (pagehide, visibilitychange and beforeunload
+      // all fire when the page goes: each would otherwise write the scene again).
+      if (run.issued && !this.pending) return;
       const latest = this.pending ?? { doc: run.doc, info: run.info };
       this.pending = undefined;
       this.dropRunning();
@@ -241,7 +246,7 @@ export class Autosave {
     if (header) this.savedHeader = header;
     this.saved = doc.objects;
 
-    const run: Running = { tx, doc, info, before, done: false };
+    const run: Running = { tx, doc, info, before, issued: false, done: false };
     this.running = run;
     this.stats.saves++;
     this.stats.lastWritten = ops.length - deleted;
@@ -260,8 +265,9 @@ export class Autosave {
       }
       if (i < ops.length && last) {
         last.onsuccess = () => { if (!run.done) slice(performance.now()); };
-      } else if (header) {
-        tx.objectStore(META).put(header, HEADER_KEY);
+      } else {
+        if (header) tx.objectStore(META).put(header, HEADER_KEY);
+        run.issued = true;
       }
       const ms = performance.now() - start;
       cost += ms;
