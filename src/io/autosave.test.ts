@@ -250,6 +250,33 @@ describe('Autosave', () => {
     if (typeof r === 'string') throw new Error(r);
     expect(r.doc.objects.map((o) => o.id)).toEqual(['a', 'b']);
   });
+  it('another tab\'s save heard during a sliced save still makes a dropped save write whole', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const d0 = scene([object('a'), object('b')]);
+    await save(a, d0);
+    a.schedule(scene(Array.from({ length: 6000 }, (_, i) => object(`o${i}`, i))), info);
+    a.flush(); // sliced: still running below
+    // Meanwhile another tab deletes 'a' (its transaction waits for a's) and says so.
+    const db = await openAutosaveDb(f);
+    const tx = db.transaction([OBJECTS], 'readwrite');
+    tx.objectStore(OBJECTS).delete('a');
+    const other = new Promise<void>((resolve) => { tx.oncomplete = () => resolve(); });
+    const channel = new BroadcastChannel('inbetween-autosave');
+    channel.postMessage('saved');
+    await new Promise((r) => setTimeout(r, 20));
+    expect(a.stats.committed).toBe(1); // the sliced save is still running
+    const d2 = { ...d0, objects: [d0.objects[0]!, object('b', 3)] };
+    a.schedule(d2, info);
+    a.flush(true); // leaving the page: the sliced save is dropped
+    await other;
+    await committed(a, 2);
+    channel.close();
+    db.close();
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc).toEqual(d2);
+  });
 });
 
 describe('diffObjects', () => {

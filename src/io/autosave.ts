@@ -54,8 +54,8 @@ interface Running {
   readonly tx: IDBTransaction;
   readonly doc: SceneDocument;
   readonly info: SessionInfo;
-  /** What the store held before this save: true again if the save is dropped. */
-  readonly before: Baseline;
+  /** What the store held before this save: true again if the save is dropped (unknown once another tab wrote). */
+  before: Baseline;
   /** All its requests are issued (its last slice ran, or it was written in one go): nothing is left to cut short. */
   issued: boolean;
   done: boolean;
@@ -215,6 +215,8 @@ export class Autosave {
     this.saved = [];
     this.savedHeader = undefined;
     this.unknownStore = true;
+    // A running save that gets dropped must not bring back what this tab believed before it.
+    if (this.running && !this.running.done) this.running.before = { saved: [], header: undefined, unknownStore: true };
   }
 
   /** Aborts the running save: the store keeps what it held before it, and so does the baseline. */
