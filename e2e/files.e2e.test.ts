@@ -341,6 +341,29 @@ describe('files', () => {
     await third.close();
   });
 
+  it('a restore that fails (storage refuses to read) never overwrites the autosave', async () => {
+    const before = await b.context.newPage();
+    await openEditor(before, inject('baseUrl'));
+    const kept = await scene(before); // what the autosave holds now
+    await before.close();
+    const broken = await b.context.newPage();
+    await broken.addInitScript(() => {
+      IDBObjectStore.prototype.getAll = () => { throw new Error('reading blocked for the test'); };
+    });
+    await openEditor(broken, inject('baseUrl'));
+    const dialog = broken.getByRole('dialog', { name: 'Autosave not restored' });
+    await expect(dialog.textContent()).resolves.toMatch(/reading blocked for the test.*kept as it was/s);
+    await dialog.getByRole('button').first().click();
+    // Work on the start-up scene in that page is not written over the autosave.
+    await broken.getByRole('button', { name: 'Add sphere' }).click();
+    await broken.waitForTimeout(1200);
+    await broken.close();
+    const after = await b.context.newPage();
+    await openEditor(after, inject('baseUrl'));
+    expect(await scene(after)).toEqual(kept);
+    await after.close();
+  });
+
   it('with two tabs, the one changed last comes back whole', async () => {
     const p = b.page;
     await p.reload();

@@ -25,6 +25,8 @@ const IN_PAGE_BYTES = 256 * 1024;
 const IN_PAGE_OBJECTS = 1000;
 
 const UNREADABLE_AUTOSAVE = 'The autosaved scene could not be read; it is replaced by this one';
+const KEPT_AUTOSAVE = (why: string) =>
+  `The autosaved scene could not be restored (${why}). It is kept as it was, and autosave is off until the page is reloaded, so nothing overwrites it. Work done now is kept only if you save it (Save As…).`;
 
 export interface FileSession {
   readonly files: SceneFiles;
@@ -44,6 +46,8 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   let autosave: Autosave | undefined;
   /** The load in progress (one at a time). */
   let loading: AbortController | undefined;
+  // While the autosaved scene comes back, New and Open wait: the restore would replace their scene.
+  let restoring = false;
   const isDirty = () => editor.store.position !== clean;
 
   const title = () => {
@@ -79,7 +83,8 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
    * once it is known to be a scene (a bad one is refused without asking).
    */
   const openFile = (file: File, askFirst: boolean) => {
-    if (loading) return;
+    if (restoring) return say(`Not opened: the autosaved scene is still being restored`);
+    if (loading) return say(`Not opened: ${file.name} waits until the file being opened now is in`);
     performance.mark('inbetween:open-start');
     const control = new AbortController();
     loading = control;
@@ -125,42 +130,54 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
    * The autosaved session back: on the page when small, else in the loading worker behind progress.
    * Performance marks bracket it (and each open), for the browser tests and the profiler.
    */
-  const restore = async (store: Autosave) => {
+  const restore = async (store: Autosave): Promise<'keep-off' | 'go-on'> => {
     performance.mark('inbetween:restore-start');
+    restoring = true;
     try {
-      await restoreFrom(store);
+      return await restoreFrom(store);
+    } catch (e) {
+      showMessage('Autosave not restored', KEPT_AUTOSAVE(e instanceof Error ? e.message : String(e)));
+      return 'keep-off';
     } finally {
+      restoring = false;
       performance.mark('inbetween:restored');
     }
   };
-  const restoreFrom = async (store: Autosave) => {
+  /**
+   * 'keep-off' when the autosave may still hold good work that could not be brought back (the
+   * worker failed, storage was blocked): then nothing may write over it this session. Damaged data
+   * ('unreadable') is replaced by the session's own.
+   */
+  const restoreFrom = async (store: Autosave): Promise<'keep-off' | 'go-on'> => {
     if ((await store.storedObjects()) <= IN_PAGE_OBJECTS) {
       const r = await store.restore();
-      if (r === 'unreadable') return say(UNREADABLE_AUTOSAVE);
-      if (r === 'none') return;
+      if (r === 'unreadable') { say(UNREADABLE_AUTOSAVE); return 'go-on'; }
+      if (r === 'none') return 'go-on';
       files.fileName = r.fileName;
       editor.load(r.doc);
       clean = r.dirty ? -1 : editor.store.position;
       title();
-      return;
+      return 'go-on';
     }
     // No Cancel: starting without the autosave would overwrite it with the start-up scene.
     const progress = showProgress('Restoring the autosaved scene');
     const r = await loadScene({ kind: 'autosave' }, { onProgress: progress.set });
     progress.close();
-    if (r.kind === 'unreadable' || r.kind === 'failed') return say(UNREADABLE_AUTOSAVE);
-    if (r.kind !== 'loaded' || !r.session) return;
+    if (r.kind === 'unreadable') { say(UNREADABLE_AUTOSAVE); return 'go-on'; }
+    if (r.kind === 'failed') { showMessage('Autosave not restored', KEPT_AUTOSAVE(r.message)); return 'keep-off'; }
+    if (r.kind !== 'loaded' || !r.session) return 'go-on';
     swapIn(r, r.session.fileName);
     store.adopt(r.doc, r.session, r.session.leftovers);
     clean = r.session.dirty ? -1 : editor.store.position;
     title();
+    return 'go-on';
   };
 
   title();
   return {
     files,
     get dirty() { return isDirty(); },
-    newScene: () => unlessDirty('Start a new scene', () => { replace(createScene(), 'scene.inbetween.json'); files.forget(); say('New scene'); }),
+    newScene: () => restoring ? say('Not yet: the autosaved scene is still being restored') : unlessDirty('Start a new scene', () => { replace(createScene(), 'scene.inbetween.json'); files.forget(); say('New scene'); }),
     open: () => unlessDirty('Open another file', () => { void files.pick().then((file) => { if (file) openFile(file, false); }); }),
     save: (saveAs) => {
       const doc = editor.doc;
@@ -181,11 +198,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
       const store = await Autosave.open();
       if (!store) return;
       window.inbetweenAutosave = store;
-      try {
-        await restore(store);
-      } catch {
-        say(UNREADABLE_AUTOSAVE);
-      }
+      if (await restore(store) === 'keep-off') return;
       // Saving starts only now: nothing written meanwhile can clobber what was being restored.
       autosave = store;
       persist();
