@@ -25,5 +25,6 @@ export type SaveRequest =
 
 /** Save worker → page: the file as a Blob, so the page never holds the text. */
 export type SaveReply =
+  | { readonly type: 'started' }
   | { readonly type: 'done'; readonly blob: Blob; readonly oversized: boolean }
   | { readonly type: 'failed'; readonly message: string };

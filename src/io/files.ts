@@ -40,8 +40,10 @@ export function sceneFileBlob(doc: SceneDocument): Promise<{ blob: Blob; oversiz
     } catch {
       return resolve(inPage());
     }
+    let started = false;
     let answered = false;
     worker.onmessage = (e: MessageEvent<SaveReply>) => {
+      if (e.data.type === 'started') { started = true; return; }
       answered = true;
       worker.terminate();
       if (e.data.type === 'done') resolve({ blob: e.data.blob, oversized: e.data.oversized });
@@ -52,7 +54,10 @@ export function sceneFileBlob(doc: SceneDocument): Promise<{ blob: Blob; oversiz
       worker.terminate();
       if (answered) return;
       answered = true;
-      resolve(inPage()); // the worker did not start: write on the page
+      // Only a worker that never started is replaced by writing on the page; one that broke
+      // while writing (out of memory) would break the page the same way.
+      if (started) reject(new Error(e.message || 'the save worker stopped'));
+      else resolve(inPage());
     };
     const send = (m: SaveRequest) => worker.postMessage(m);
     const { objects, ...meta } = doc;

@@ -8,5 +8,8 @@ const scope = self as unknown as {
 };
 
 scope.onmessage = (e) => {
+  // First word back: the worker runs. An error after this is a failed load, not a worker that
+  // could not start (only that one does the page redo itself: a big file could sink the page).
+  scope.postMessage({ type: 'progress', fraction: 0 }, []);
   void runLoad(e.data, (message, transfer) => scope.postMessage(message, transfer ?? []));
 };

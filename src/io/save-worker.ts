@@ -16,6 +16,9 @@ scope.onmessage = (e) => {
   if (m.type === 'begin') {
     meta = m.meta;
     objects = [];
+    // The page now knows the worker runs: an error from here on fails the save instead of
+    // writing the whole scene again on the page.
+    scope.postMessage({ type: 'started' });
   } else if (m.type === 'objects') {
     for (const o of m.objects) objects.push(o);
   } else {
