@@ -49,7 +49,8 @@ export function openAutosaveDb(factory: IDBFactory): Promise<IDBDatabase> {
   });
 }
 
-const request = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject) => {
+/** One IndexedDB request as a promise. */
+export const request = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject) => {
   r.onsuccess = () => resolve(r.result);
   r.onerror = () => reject(r.error ?? new Error('IndexedDB request failed'));
 });

@@ -8,7 +8,7 @@
 // page and still lands whole or not at all.
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import {
-  checkRestored, DB_NAME, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb, readAutosave,
+  checkRestored, DB_NAME, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb, readAutosave, request,
   type Header, type Restored, type SessionInfo,
 } from './autosave-db.ts';
 
@@ -142,11 +142,7 @@ export class Autosave {
 
   /** How many objects the stored session has (0 when there is none): whether a restore is big. */
   async storedObjects(): Promise<number> {
-    const req = this.db.transaction([META], 'readonly').objectStore(META).get(HEADER_KEY) as IDBRequest<Partial<Header> | undefined>;
-    const header = await new Promise<Partial<Header> | undefined>((resolve, reject) => {
-      req.onsuccess = () => resolve(req.result);
-      req.onerror = () => reject(req.error ?? new Error('IndexedDB request failed'));
-    });
+    const header = await request(this.db.transaction([META], 'readonly').objectStore(META).get(HEADER_KEY) as IDBRequest<Partial<Header> | undefined>);
     return header && typeof header === 'object' && Array.isArray(header.order) ? header.order.length : 0;
   }
 
