@@ -9,9 +9,7 @@ import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
 import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
 import { CURRENT_KEY_COLOR, MARKER_COLOR, PATH_COLOR, SELECTED_PATH_COLOR, TANGENT_COLOR } from './colors.ts';
-import { samplesPerSegment } from './path-samples.ts';
-
-export { samplesPerSegment } from './path-samples.ts';
+import { pathPoints, samplePaths, samplesPerSegment } from './path-samples.ts';
 
 export type ShowKeyframes = 'active' | 'all' | 'none';
 
@@ -106,66 +104,32 @@ export class OverlayLayer {
     if (offered && this.takePaths(motion, offered)) return;
     const n = motion.count;
     const s = samplesPerSegment(n);
-    let points = 0;
-    let segments = 0;
-    for (let i = 0; i < n; i++) {
-      const segs = segmentCount(motion.motion(i));
-      if (segs > 0) {
-        points += segs * s + 1;
-        segments += segs * s;
-      }
-    }
+    const { points, indices } = this.layout(motion, s);
     const geometry = this.paths.geometry;
     const pos = ensure(geometry, 'position', points, 3);
     let index = geometry.getIndex() as BufferAttribute;
-    if (index.count < segments * 2) {
-      index = new BufferAttribute(new Uint32Array(Math.max(segments * 4, 128)), 1);
+    if (index.count < indices) {
+      index = new BufferAttribute(new Uint32Array(Math.max(indices * 2, 128)), 1);
       geometry.setIndex(index);
     }
-    if (this.pathStart.length < n) {
-      this.pathStart = new Uint32Array(n * 2);
-      this.pathCount = new Uint32Array(n * 2);
-      this.pointStart = new Uint32Array(n * 2);
-      this.pointCount = new Uint32Array(n * 2);
-    }
-    this.samples = s;
-    const idx = index.array as Uint32Array;
-    let p = 0;
-    let e = 0;
-    for (let i = 0; i < n; i++) {
-      const m = motion.motion(i);
-      this.pathStart[i] = e;
-      this.pointStart[i] = p;
-      if (segmentCount(m) === 0) {
-        this.pathCount[i] = 0;
-        this.pointCount[i] = 0;
-        continue;
-      }
-      const written = samplePath(m, s, pos, p * 3);
-      this.pointCount[i] = written;
-      for (let k = 0; k < written - 1; k++) {
-        idx[e++] = p + k;
-        idx[e++] = p + k + 1;
-      }
-      this.pathCount[i] = e - (this.pathStart[i] as number);
-      p += written;
-    }
+    // The same sampling the loading worker does (path-samples.ts), so the two always agree.
+    samplePaths(Array.from({ length: n }, (_, i) => motion.motion(i)), s, 0, pos, 0, index.array as Uint32Array, 0);
     const positions = geometry.getAttribute('position') as BufferAttribute;
     positions.clearUpdateRanges(); // the whole buffer goes up, not only the last edit's ranges
     positions.needsUpdate = true;
     index.needsUpdate = true;
-    geometry.setDrawRange(0, e);
+    geometry.setDrawRange(0, indices);
     const sel = this.selectedPath.geometry;
     sel.setAttribute('position', geometry.getAttribute('position'));
     sel.setIndex(index);
   }
 
-  /** Uses paths sampled elsewhere when they were sampled from exactly `motion`'s objects; else false. */
-  private takePaths(motion: SceneMotion, offered: SampledPaths): boolean {
+  /**
+   * Where each object's path goes in the shared buffers at `s` samples per segment (its first
+   * point and index entry, and how many); returns the totals.
+   */
+  private layout(motion: SceneMotion, s: number): { points: number; indices: number } {
     const n = motion.count;
-    const s = offered.samples;
-    if (offered.motions.length !== n || s !== samplesPerSegment(n)) return false;
-    for (let i = 0; i < n; i++) if (offered.motions[i] !== motion.motion(i)) return false;
     if (this.pathStart.length < n) {
       this.pathStart = new Uint32Array(n * 2);
       this.pathCount = new Uint32Array(n * 2);
@@ -175,7 +139,7 @@ export class OverlayLayer {
     let p = 0, e = 0;
     for (let i = 0; i < n; i++) {
       const segs = segmentCount(motion.motion(i));
-      const points = segs > 0 ? segs * s + 1 : 0;
+      const points = pathPoints(segs + 1, s);
       this.pathStart[i] = e;
       this.pointStart[i] = p;
       this.pointCount[i] = points;
@@ -183,15 +147,25 @@ export class OverlayLayer {
       p += points;
       e += segs * s * 2;
     }
-    if (p * 3 !== offered.positions.length || e !== offered.index.length) return false;
     this.samples = s;
+    return { points: p, indices: e };
+  }
+
+  /** Uses paths sampled elsewhere when they were sampled from exactly `motion`'s objects; else false. */
+  private takePaths(motion: SceneMotion, offered: SampledPaths): boolean {
+    const n = motion.count;
+    const s = offered.samples;
+    if (offered.motions.length !== n || s !== samplesPerSegment(n)) return false;
+    for (let i = 0; i < n; i++) if (offered.motions[i] !== motion.motion(i)) return false;
+    const { points, indices } = this.layout(motion, s);
+    if (points * 3 !== offered.positions.length || indices !== offered.index.length) return false;
     const geometry = this.paths.geometry;
     const positions = new BufferAttribute(offered.positions, 3);
     positions.setUsage(DynamicDrawUsage);
     geometry.setAttribute('position', positions);
     const index = new BufferAttribute(offered.index, 1);
     geometry.setIndex(index);
-    geometry.setDrawRange(0, e);
+    geometry.setDrawRange(0, indices);
     const sel = this.selectedPath.geometry;
     sel.setAttribute('position', positions);
     sel.setIndex(index);
