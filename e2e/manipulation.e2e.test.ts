@@ -148,6 +148,27 @@ describe('direct manipulation in the 3D view', () => {
     await expect(button(p, 'Undo').isDisabled()).resolves.toBe(undoBefore);
   });
 
+  it('a marker drag ends even when another button is let go last, and the camera orbits again', async () => {
+    const p = b.page;
+    await selectCubeKey(1);
+    const before = (await cube()).keyframes[2]!.position;
+    const [x, y] = await toScreen(before);
+    await drag(x, y, 50, 30, { release: false });
+    await p.mouse.down({ button: 'right' });
+    await p.mouse.up({ button: 'left' });
+    await p.mouse.up({ button: 'right' });
+    const moved = (await cube()).keyframes[2]!.position;
+    expect(moved).not.toEqual(before);
+    // An orbit on empty ground (top left of the view) turns the camera: the drag let go of it.
+    const box = (await p.getByRole('application', { name: '3D view' }).boundingBox())!;
+    const camera = async () => (await p.evaluate(() => window.inbetween.getCamera())).position;
+    const from = await camera();
+    await drag(box.x + 40, box.y + 40, 120, 0);
+    expect(await camera()).not.toEqual(from);
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes[2]!.position).toEqual(before);
+  });
+
   it('the gizmo\'s x arrow moves the key along x only', async () => {
     const p = b.page;
     await selectCubeKey(2);

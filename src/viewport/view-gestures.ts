@@ -70,7 +70,8 @@ export class ViewGestures {
     element.addEventListener('pointerdown', (e) => this.down(e), { capture: true });
     element.addEventListener('pointermove', (e) => this.move(e), { capture: true });
     element.addEventListener('pointerup', (e) => this.up(e), { capture: true });
-    element.addEventListener('pointercancel', () => this.cancel(), { capture: true });
+    // A cancelled pointer (the browser took it over) ends a drag as letting go would.
+    element.addEventListener('pointercancel', (e) => this.up(e), { capture: true });
     element.addEventListener('pointerleave', () => { this.hoverAt = undefined; this.host.setHover({ kind: 'none' }); });
     element.addEventListener('dblclick', (e) => this.doubleClick(e));
   }
@@ -174,14 +175,15 @@ export class ViewGestures {
   private up(e: PointerEvent): void {
     const s = this.state;
     this.state = { kind: 'idle' };
-    if (e.button !== 0) return;
+    // pointerup comes once, for the last button let go (which need not be the left one), so a
+    // drag ends here whatever the button.
     if ('pointer' in s && this.host.canvas.hasPointerCapture(s.pointer)) this.host.canvas.releasePointerCapture(s.pointer);
     if (s.kind === 'marker-drag' || s.kind === 'tangent-drag') {
       e.stopPropagation();
       this.events.dragEnd();
     } else if (s.kind === 'marker-pressed') {
       e.stopPropagation();
-    } else if (s.kind === 'click') {
+    } else if (s.kind === 'click' && e.button === 0) {
       const { x, y } = this.local(e);
       if (Math.hypot(x - s.x, y - s.y) < 4) {
         this.aim(x, y);
