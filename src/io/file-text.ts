@@ -9,13 +9,33 @@ import type { SceneDocument, SceneObject } from '../core/model/types.ts';
  * The file text: the readable form (write.ts), or compact JSON where that would pass the 64 MB a
  * scene file may have (100,000 objects of 2–8 keys take ~105 MB readable, ~58 MB compact), so
  * that what Save writes opens again. `oversized`: even compact it is over the limit.
+ *
+ * The readable form takes about twice the bytes of the compact one. Small scenes are written
+ * readable at once; from COMPACT_FIRST_KEYS keys on the compact text comes first, and the readable
+ * one is made only when the compact one leaves room for it, so a huge scene is not written twice.
  */
 export function sceneFileText(doc: SceneDocument): { text: string; oversized: boolean } {
+  const limit = LIMITS.maxFileBytes;
+  let keys = 0;
+  for (const o of doc.objects) keys += o.keyframes.length;
+  const compact = () => {
+    const text = `${JSON.stringify(toSceneJson(doc))}\n`;
+    return { text, oversized: exceedsUtf8Bytes(text, limit) };
+  };
+  if (keys < COMPACT_FIRST_KEYS) {
+    const readable = serializeScene(doc);
+    return exceedsUtf8Bytes(readable, limit) ? compact() : { text: readable, oversized: false };
+  }
+  const first = compact();
+  if (exceedsUtf8Bytes(first.text, limit * READABLE_ROOM)) return first;
   const readable = serializeScene(doc);
-  if (!exceedsUtf8Bytes(readable, LIMITS.maxFileBytes)) return { text: readable, oversized: false };
-  const text = `${JSON.stringify(toSceneJson(doc))}\n`;
-  return { text, oversized: exceedsUtf8Bytes(text, LIMITS.maxFileBytes) };
+  return exceedsUtf8Bytes(readable, limit) ? first : { text: readable, oversized: false };
 }
+
+/** From here on a readable file could pass 64 MB (it takes some 200 bytes a key). */
+const COMPACT_FIRST_KEYS = 250_000;
+/** A compact text over this share of the limit leaves no room for the readable one. */
+const READABLE_ROOM = 0.55;
 
 /** Page → save worker: the document in pieces (each a short structured clone on the page). */
 export type SaveRequest =
