@@ -82,3 +82,36 @@ export function wheelPixels(e: WheelEvent, delta: number): number {
   if (e.deltaMode === 2) return delta * 400;
   return delta;
 }
+
+/** The pointer in CSS pixels from the element's top left corner. */
+export function localPoint(el: Element, e: MouseEvent): { x: number; y: number } {
+  const r = el.getBoundingClientRect();
+  return { x: e.clientX - r.left, y: e.clientY - r.top };
+}
+
+/**
+ * A middle-button drag on `el` pans the time axis by the pixels moved (the dope sheet and the
+ * speed graph share it); `canStart` says where on the element a pan may begin.
+ */
+export function middleDragPans(el: HTMLElement, panBy: (dxPx: number) => void, canStart: (x: number) => boolean = () => true): void {
+  let lastX: number | undefined;
+  el.addEventListener('pointerdown', (e) => {
+    if (e.button !== 1) return;
+    const { x } = localPoint(el, e);
+    if (!canStart(x)) return;
+    e.preventDefault();
+    lastX = x;
+    el.setPointerCapture(e.pointerId);
+  });
+  el.addEventListener('pointermove', (e) => {
+    if (lastX === undefined) return;
+    const { x } = localPoint(el, e);
+    panBy(x - lastX);
+    lastX = x;
+  });
+  const end = () => { lastX = undefined; };
+  el.addEventListener('pointerup', end);
+  el.addEventListener('pointercancel', end);
+  // No autoscroll on middle-click: the middle button pans.
+  el.addEventListener('mousedown', (e) => { if (e.button === 1) e.preventDefault(); });
+}

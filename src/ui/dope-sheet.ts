@@ -4,7 +4,7 @@
 // changes. The playhead lives on a second canvas layered on top, so playback redraws one line.
 import { keyArrivalSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
-import { begin, context2d, fitText, frameScheduler, readPalette, sizeCanvas, wheelPixels } from './canvas.ts';
+import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, wheelPixels } from './canvas.ts';
 import { formatSeconds, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
 import { TimeView, formatTick, rulerStep } from './time-view.ts';
@@ -288,14 +288,11 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     return best;
   };
 
-  const local = (e: MouseEvent) => {
-    const r = top.getBoundingClientRect();
-    return { x: e.clientX - r.left, y: e.clientY - r.top };
-  };
+  const local = (e: MouseEvent) => localPoint(top, e);
   const seekAt = (x: number) => api.seek(Math.min(api.durationSec, Math.max(0, view.xToTime(x))));
 
-  let drag: 'scrub' | 'pan' | 'hold' | undefined;
-  let lastX = 0;
+  let drag: 'scrub' | 'hold' | undefined;
+  middleDragPans(top, (dx) => view.panBy(dx));
   // A hold drag: the key's hold when it began, and whether the pointer has moved far enough yet.
   let startX = 0, startHold = 0, holdMoved = false;
   const holdAt = (x: number, fine: boolean): number => {
@@ -316,13 +313,6 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   };
   top.addEventListener('pointerdown', (e) => {
     const { x, y } = local(e);
-    if (e.button === 1) {
-      e.preventDefault();
-      drag = 'pan';
-      lastX = x;
-      top.setPointerCapture(e.pointerId);
-      return;
-    }
     if (e.button !== 0) return;
     const hit = hitAt(x, y);
     if (hit) {
@@ -347,7 +337,6 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   top.addEventListener('pointermove', (e) => {
     const { x, y } = local(e);
     if (drag === 'scrub') { seekAt(x); return; }
-    if (drag === 'pan') { view.panBy(x - lastX); lastX = x; return; }
     if (drag === 'hold') {
       if (!holdMoved && Math.abs(x - startX) < DRAG_PX) return;
       holdMoved = true;
@@ -364,8 +353,6 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   };
   top.addEventListener('pointerup', endDrag);
   top.addEventListener('pointercancel', () => { endHoldDrag(true); drag = undefined; });
-  // No autoscroll on middle-click: the middle button pans.
-  top.addEventListener('mousedown', (e) => { if (e.button === 1) e.preventDefault(); });
 
   const keyTitle = (hit: Hit): string => {
     const o = api.doc.objects[hit.row];

@@ -5,7 +5,7 @@
 // curve and the values there are on a second canvas on top.
 import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, sampleTiming, speedAtSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
-import { begin, context2d, fitText, frameScheduler, readPalette, sizeCanvas, wheelPixels } from './canvas.ts';
+import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, wheelPixels } from './canvas.ts';
 import { GUTTER_W } from './dope-sheet.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
@@ -265,10 +265,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
   }
 
   // --- input: drag scrubs, a key number chooses that key, wheel zooms, Shift+wheel or middle-drag pans ---
-  const local = (e: MouseEvent) => {
-    const r = top.getBoundingClientRect();
-    return { x: e.clientX - r.left, y: e.clientY - r.top };
-  };
+  const local = (e: MouseEvent) => localPoint(top, e);
   const seekAt = (x: number) => api.seek(Math.min(api.durationSec, Math.max(0, view.xToTime(x))));
   const keyLabelAt = (x: number, y: number): number => {
     if (!curves || y > TOP_PAD) return -1;
@@ -279,19 +276,11 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     }
     return best;
   };
-  let drag: 'scrub' | 'pan' | undefined;
-  let lastX = 0;
+  let drag: 'scrub' | undefined;
+  middleDragPans(top, (dx) => view.panBy(dx), (x) => x >= GUTTER_W);
   top.addEventListener('pointerdown', (e) => {
     const { x, y } = local(e);
-    if (x < GUTTER_W) return;
-    if (e.button === 1) {
-      e.preventDefault();
-      drag = 'pan';
-      lastX = x;
-      top.setPointerCapture(e.pointerId);
-      return;
-    }
-    if (e.button !== 0) return;
+    if (x < GUTTER_W || e.button !== 0) return;
     const k = keyLabelAt(x, y);
     if (k >= 0) { api.selectKey(k); return; }
     drag = 'scrub';
@@ -301,13 +290,11 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
   top.addEventListener('pointermove', (e) => {
     const { x, y } = local(e);
     if (drag === 'scrub') seekAt(x);
-    else if (drag === 'pan') { view.panBy(x - lastX); lastX = x; }
     else top.style.cursor = keyLabelAt(x, y) >= 0 ? 'pointer' : 'default';
   });
   const endDrag = () => { drag = undefined; };
   top.addEventListener('pointerup', endDrag);
   top.addEventListener('pointercancel', endDrag);
-  top.addEventListener('mousedown', (e) => { if (e.button === 1) e.preventDefault(); });
   top.addEventListener('wheel', (e) => {
     const { x } = local(e);
     e.preventDefault();
