@@ -1,5 +1,6 @@
 // What the timeline's canvases share: sizing to the element at the device's pixel ratio, the
 // colours (from the CSS variables, so the page and the canvases match), redraws once per frame.
+import type { TimeView } from './time-view.ts';
 
 export interface Palette {
   readonly bg: string;
@@ -114,4 +115,16 @@ export function middleDragPans(el: HTMLElement, panBy: (dxPx: number) => void, c
   el.addEventListener('pointercancel', end);
   // No autoscroll on middle-click: the middle button pans.
   el.addEventListener('mousedown', (e) => { if (e.button === 1) e.preventDefault(); });
+}
+
+/**
+ * Adds a vertical line at every whole `stepSec` in view to the current path, from y `top` to
+ * `bottom` (on pixel centres, so they stay sharp): the seconds grid both time panels draw.
+ */
+export function timeGridLines(c: CanvasRenderingContext2D, view: TimeView, stepSec: number, top: number, bottom: number): void {
+  for (let i = Math.ceil(view.startSec / stepSec); i * stepSec <= view.endSec; i++) {
+    const x = Math.round(view.timeToX(i * stepSec)) + 0.5;
+    c.moveTo(x, top);
+    c.lineTo(x, bottom);
+  }
 }

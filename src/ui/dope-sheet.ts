@@ -4,7 +4,7 @@
 // changes. The playhead lives on a second canvas layered on top, so playback redraws one line.
 import { keyArrivalSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
-import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, wheelPixels } from './canvas.ts';
+import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, timeGridLines, wheelPixels } from './canvas.ts';
 import { formatSeconds, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
 import { TimeView, formatTick, rulerStep } from './time-view.ts';
@@ -101,11 +101,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     c.strokeStyle = '#ffffff12';
     c.lineWidth = 1;
     c.beginPath();
-    for (let i = Math.ceil(view.startSec / step.major); i * step.major <= view.endSec; i++) {
-      const x = Math.round(view.timeToX(i * step.major)) + 0.5;
-      c.moveTo(x, RULER_H);
-      c.lineTo(x, height);
-    }
+    timeGridLines(c, view, step.major, RULER_H, height);
     c.stroke();
     for (let r = first; r <= last; r++) drawRow(c, r, rowTop(r) + ROW_H / 2);
     c.restore();

@@ -5,7 +5,7 @@
 // curve and the values there are on a second canvas on top.
 import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, sampleTiming, speedAtSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
-import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, wheelPixels } from './canvas.ts';
+import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, timeGridLines, wheelPixels } from './canvas.ts';
 import { GUTTER_W } from './dope-sheet.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
@@ -131,11 +131,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.strokeStyle = '#ffffff10';
     c.lineWidth = 1;
     c.beginPath();
-    for (let i = Math.ceil(view.startSec / step.major); i * step.major <= view.endSec; i++) {
-      const x = Math.round(view.timeToX(i * step.major)) + 0.5;
-      c.moveTo(x, plotTop);
-      c.lineTo(x, plotBottom());
-    }
+    timeGridLines(c, view, step.major, plotTop, plotBottom());
     for (let j = 0; j <= 4; j++) {
       const y = Math.round(ySpeed((cv.maxSpeed * j) / 4, cv)) + 0.5;
       c.moveTo(GUTTER_W, y);
