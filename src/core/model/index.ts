@@ -9,3 +9,4 @@ export { createObject, createScene, defaultKeyframe, nextObjectId, asObjectId } 
 export { DEFAULTS, LIMITS, SCENE_FORMAT, sceneSchema } from './schema.ts';
 export { MAX_ERRORS } from './check-fields.ts';
 export { neverEndingSegment, standstillProblem } from './standstill.ts';
+export { decodeSceneBytes, type DecodeResult } from './decode.ts';

@@ -25,6 +25,18 @@ export const LIMITS = {
   minSpeedSum: 1e-6,
   /** Text longer than this is refused before it is parsed. */
   maxFileBytes: 64 * 1024 * 1024,
+  /** An id is a key, shown and compared everywhere: a 10-million-character id froze the editor for 37 s. */
+  maxIdLength: 200,
+  /**
+   * The longest scene (seconds, holds included) that is opened, baked or exported: 24 h. Speeds of
+   * 1e-6 make scenes of about 1e9 s, which no timeline, frame loop or float32 glTF time can hold.
+   */
+  maxDurationSec: 86_400,
+  /**
+   * Frames one bake, glTF or video export produces by default (1,000,000 is 11 h at 25 fps).
+   * `bake --max-frames N` goes past it on purpose; a glTF export never does (float32 times).
+   */
+  maxFrames: 1_000_000,
 } as const;
 
 export const keyframeSchema = record('Keyframe', {
