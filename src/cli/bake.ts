@@ -1,56 +1,63 @@
-// `inbetween bake FILE [--fps N] [--format csv|json]` (SPEC §3): samples every object at
-// t = f / fps for f = 0 … ceil(duration · fps), in file order, poses from the engine in double
-// precision.
+// `inbetween bake FILE [--fps N] [--format csv|json] [-o OUT] [--max-frames N]` (SPEC §3): samples
+// every object at t = f / fps for f = 0 … ceil(duration · fps), in file order, poses from the
+// engine in double precision. To stdout with backpressure (output.ts), or atomically to OUT.
+import * as nodeFs from 'node:fs';
+import { LIMITS } from '../core/model/schema.ts';
 import { POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
 import type { SceneDocument } from '../core/model/types.ts';
+import { AtomicFile, type AtomicFs } from './atomic-write.ts';
+import { parseCount, parseFps, parseOptions } from './options.ts';
 import { readSceneFile } from './read-scene.ts';
+import { isSameFile, sameFileMessage } from './same-file.ts';
 import type { ValidateIo } from './validate.ts';
 
 export interface BakeIo extends ValidateIo {
-  /** Raw output, written in chunks (a bake can be large). */
-  write(chunk: string): void;
+  /** Raw output, in chunks (a bake can be gigabytes); resolves when the caller may send the next. */
+  write(chunk: string): Promise<void>;
 }
 
-export const BAKE_USAGE = 'usage: inbetween bake FILE [--fps N] [--format csv|json]';
+export const BAKE_USAGE = 'usage: inbetween bake FILE [--fps N] [--format csv|json] [-o OUT] [--max-frames N]';
 const CSV_HEADER = 'frame,time,object,x,y,z,qx,qy,qz,qw';
 const CHUNK_CHARS = 1 << 20;
 
-interface BakeOptions { file: string; fps: number | undefined; format: 'csv' | 'json' }
+type Format = 'csv' | 'json';
+interface BakeOptions { file: string; fps: number | undefined; format: Format; out: string | undefined; maxFrames: number }
+
+const OPTION_NAMES = { '--fps': 'fps', '--format': 'format', '-o': 'out', '--output': 'out', '--max-frames': 'maxFrames' } as const;
 
 function parseArgs(args: readonly string[]): BakeOptions | string {
-  let file: string | undefined;
+  const parsed = parseOptions(args, OPTION_NAMES);
+  if (typeof parsed === 'string') return parsed;
+  const { values, positionals } = parsed;
   let fps: number | undefined;
-  let format: 'csv' | 'json' = 'csv';
-  for (let i = 0; i < args.length; i++) {
-    const arg = args[i]!;
-    const [name, inline] = arg.startsWith('--') && arg.includes('=') ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)] : [arg, undefined];
-    const value = (): string | undefined => inline ?? args[++i];
-    if (name === '--fps') {
-      const text = value();
-      const n = Number(text);
-      if (text === undefined || text.trim() === '' || !Number.isFinite(n) || n < 1 || n > 240) {
-        return `--fps: must be a number from 1 to 240 (got ${text === undefined ? 'nothing' : JSON.stringify(text)})`;
-      }
-      fps = n;
-    } else if (name === '--format') {
-      const text = value();
-      if (text !== 'csv' && text !== 'json') return `--format: must be csv or json (got ${text === undefined ? 'nothing' : JSON.stringify(text)})`;
-      format = text;
-    } else if (name.startsWith('-')) {
-      return `unknown option ${name}`;
-    } else if (file === undefined) {
-      file = arg;
-    } else {
-      return `one file at a time (got ${JSON.stringify(file)} and ${JSON.stringify(arg)})`;
-    }
+  if ('fps' in values) {
+    const n = parseFps(values.fps);
+    if (typeof n === 'string') return n;
+    fps = n;
   }
-  return file === undefined ? 'no file given' : { file, fps, format };
+  let format: Format = 'csv';
+  if ('format' in values) {
+    const text = values.format;
+    if (text !== 'csv' && text !== 'json') return `--format: must be csv or json (got ${text === undefined ? 'nothing' : JSON.stringify(text)})`;
+    format = text;
+  }
+  let maxFrames: number = LIMITS.maxFrames;
+  if ('maxFrames' in values) {
+    const n = parseCount('--max-frames', values.maxFrames);
+    if (typeof n === 'string') return n;
+    maxFrames = n;
+  }
+  const out = values.out;
+  if ('out' in values && (out === undefined || out === '')) return '-o: needs a file name';
+  if (positionals.length > 1) return `one file at a time (got ${JSON.stringify(positionals[0])} and ${JSON.stringify(positionals[1])})`;
+  const file = positionals[0];
+  return file === undefined ? 'no file given' : { file, fps, format, out, maxFrames };
 }
 
 /** Shortest text that reads back as the same double; −0 as 0. */
 const num = (v: number): string => (v === 0 ? '0' : String(v));
 
-export function runBake(args: readonly string[], io: BakeIo): number {
+export async function runBake(args: readonly string[], io: BakeIo, fs: AtomicFs = nodeFs): Promise<number> {
   if (args.includes('--help') || args.includes('-h')) {
     io.stdout(BAKE_USAGE);
     return 0;
@@ -61,14 +68,43 @@ export function runBake(args: readonly string[], io: BakeIo): number {
     io.stderr(BAKE_USAGE);
     return 1;
   }
-  const scene = readSceneFile(options.file, io, 'nothing baked');
+  const { file, out, format, maxFrames } = options;
+  if (out !== undefined && isSameFile(file, out)) {
+    io.stderr(sameFileMessage('bake', file, out, 'nothing baked'));
+    return 1;
+  }
+  const scene = readSceneFile(file, io, 'nothing baked');
   if (scene === undefined) return 1;
-  bake(scene, options.fps ?? scene.fps, options.format, io);
+  const fps = options.fps ?? scene.fps;
+  const motion = new SceneMotion(scene.objects);
+  const frames = frameCount(motion.durationSec, fps);
+  if (frames > maxFrames) {
+    io.stderr(`inbetween bake: ${file} would write ${frames} frames (${num(motion.durationSec)} s at ${num(fps)} fps), `
+      + `more than the cap of ${maxFrames} frames; nothing baked`);
+    io.stderr(`give --max-frames ${frames} to bake them all, or a lower --fps`);
+    return 1;
+  }
+  if (out === undefined) {
+    await bake(scene, motion, fps, format, (chunk) => io.write(chunk));
+    return 0;
+  }
+  let target: AtomicFile | undefined;
+  try {
+    const file = new AtomicFile(out, fs);
+    target = file;
+    await bake(scene, motion, fps, format, (chunk) => file.write(chunk));
+    file.commit();
+  } catch (e) {
+    target?.abort();
+    io.stderr(`${out}: cannot write the file: ${e instanceof Error ? e.message : String(e)}; nothing baked`);
+    return 1;
+  }
+  const n = scene.objects.length;
+  io.stdout(`${out}: ${frames} frames of ${n} object${n === 1 ? '' : 's'} at ${num(fps)} fps (${format}), ${target.bytesWritten} bytes`);
   return 0;
 }
 
-function bake(scene: SceneDocument, fps: number, format: 'csv' | 'json', io: BakeIo): void {
-  const motion = new SceneMotion(scene.objects);
+async function bake(scene: SceneDocument, motion: SceneMotion, fps: number, format: Format, write: (chunk: string) => Promise<void> | void): Promise<void> {
   const ids = scene.objects.map((o) => o.id);
   const pose = new Float64Array(ids.length * POSE_STRIDE);
   const frames = frameCount(motion.durationSec, fps);
@@ -94,12 +130,12 @@ function bake(scene: SceneDocument, fps: number, format: 'csv' | 'json', io: Bak
       buffer += `${f === 0 ? '' : ','}{"frame":${f},"time":${num(t)},"poses":[${poses.join(',')}]}`;
     }
     if (buffer.length > CHUNK_CHARS) {
-      io.write(buffer);
+      await write(buffer);
       buffer = '';
     }
   }
   if (format === 'json') buffer += ']}\n';
-  io.write(buffer);
+  await write(buffer);
 }
 
 /** RFC 4180 quoting for ids that contain a comma, quote or line break. */

@@ -1,11 +1,13 @@
 // `inbetween export-gltf FILE -o OUT.glb|OUT.gltf [--fps N]`: the scene as glTF 2.0 with its
 // animation sampled from the engine (src/io/gltf), written in Node without a browser. The output's
 // extension picks the container: .glb binary, .gltf JSON with the buffer embedded.
-import { writeFileSync } from 'node:fs';
 import { extname } from 'node:path';
 import { SceneMotion } from '../core/motion/index.ts';
 import { exportGltf, sampleCount, type GltfFormat } from '../io/gltf/index.ts';
+import { writeFileAtomic } from './atomic-write.ts';
+import { parseFps, parseOptions } from './options.ts';
 import { readSceneFile } from './read-scene.ts';
+import { isSameFile, sameFileMessage } from './same-file.ts';
 import type { ValidateIo } from './validate.ts';
 
 export const EXPORT_GLTF_USAGE = 'usage: inbetween export-gltf FILE -o OUT.glb|OUT.gltf [--fps N]';
@@ -14,33 +16,22 @@ export type WriteBytes = (path: string, bytes: Uint8Array) => void;
 
 interface ExportOptions { file: string; out: string; format: GltfFormat; fps: number | undefined }
 
+const OPTION_NAMES = { '-o': 'out', '--output': 'out', '--fps': 'fps' } as const;
+
 function parseArgs(args: readonly string[]): ExportOptions | string {
-  let file: string | undefined;
-  let out: string | undefined;
+  const parsed = parseOptions(args, OPTION_NAMES);
+  if (typeof parsed === 'string') return parsed;
+  const { values, positionals } = parsed;
+  const out = values.out;
+  if ('out' in values && (out === undefined || out === '')) return `${args.includes('--output') ? '--output' : '-o'}: needs a file name`;
   let fps: number | undefined;
-  for (let i = 0; i < args.length; i++) {
-    const arg = args[i]!;
-    const eq = arg.startsWith('--') ? arg.indexOf('=') : -1;
-    const name = eq > 0 ? arg.slice(0, eq) : arg;
-    const value = (): string | undefined => (eq > 0 ? arg.slice(eq + 1) : args[++i]);
-    if (name === '-o' || name === '--output') {
-      out = value();
-      if (out === undefined || out === '') return `${name}: needs a file name`;
-    } else if (name === '--fps') {
-      const text = value();
-      const n = Number(text);
-      if (text === undefined || text.trim() === '' || !Number.isFinite(n) || n < 1 || n > 1000) {
-        return `--fps: must be a number from 1 to 1000 (got ${text === undefined ? 'nothing' : JSON.stringify(text)})`;
-      }
-      fps = n;
-    } else if (name.startsWith('-') && name !== '-') {
-      return `unknown option ${name}`;
-    } else if (file === undefined) {
-      file = arg;
-    } else {
-      return `one file at a time (got ${JSON.stringify(file)} and ${JSON.stringify(arg)})`;
-    }
+  if ('fps' in values) {
+    const n = parseFps(values.fps);
+    if (typeof n === 'string') return n;
+    fps = n;
   }
+  if (positionals.length > 1) return `one file at a time (got ${JSON.stringify(positionals[0])} and ${JSON.stringify(positionals[1])})`;
+  const file = positionals[0];
   if (file === undefined) return 'no scene file given';
   if (out === undefined) return 'no output given (-o OUT.glb or -o OUT.gltf)';
   const ext = extname(out).toLowerCase();
@@ -48,7 +39,8 @@ function parseArgs(args: readonly string[]): ExportOptions | string {
   return { file, out, format: ext === '.glb' ? 'glb' : 'gltf', fps };
 }
 
-const nodeWrite: WriteBytes = (path, bytes) => writeFileSync(path, bytes);
+/** Atomic: a failed export leaves the old file as it was (atomic-write.ts). */
+const nodeWrite: WriteBytes = (path, bytes) => writeFileAtomic(path, bytes);
 
 export function runExportGltf(args: readonly string[], io: ValidateIo, write: WriteBytes = nodeWrite): number {
   if (args.includes('--help') || args.includes('-h')) {
@@ -59,6 +51,10 @@ export function runExportGltf(args: readonly string[], io: ValidateIo, write: Wr
   if (typeof options === 'string') {
     io.stderr(`inbetween export-gltf: ${options}`);
     io.stderr(EXPORT_GLTF_USAGE);
+    return 1;
+  }
+  if (isSameFile(options.file, options.out)) {
+    io.stderr(sameFileMessage('export-gltf', options.file, options.out, 'nothing exported'));
     return 1;
   }
   const scene = readSceneFile(options.file, io, 'nothing exported');

@@ -1,8 +1,9 @@
 // The `inbetween` command: dispatches to the subcommands. User mistakes end with a message and
-// exit 1, never with a stack trace.
-import { writeSync } from 'node:fs';
+// exit 1, never with a stack trace. Output goes through output.ts with backpressure; the exit
+// code is returned only once every byte is out (bin/inbetween.mjs sets it, never process.exit).
 import { BAKE_USAGE, runBake, type BakeIo } from './bake.ts';
 import { EXPORT_GLTF_USAGE, runExportGltf } from './export-gltf.ts';
+import { OutputFailed, StreamOutput } from './output.ts';
 import { VALIDATE_USAGE, nodeIo, runValidate } from './validate.ts';
 
 const USAGE = [
@@ -14,25 +15,43 @@ const USAGE = [
   `  ${EXPORT_GLTF_USAGE.replace('usage: inbetween ', '')}    the scene and its animation as glTF 2.0`,
 ].join('\n');
 
-/** Writes synchronously so large bakes keep their order and a closed pipe ends quietly. */
-function writeOut(chunk: string): void {
-  try {
-    writeSync(1, chunk);
-  } catch (e) {
-    if ((e as { code?: string }).code === 'EPIPE') process.exit(0);
-    if ((e as { code?: string }).code === 'EAGAIN') return writeOut(chunk);
-    throw e;
-  }
+export interface CliIo extends BakeIo {
+  /** Waits until everything written is out; the stdout failure, if any. */
+  finish(): Promise<OutputFailed | undefined>;
 }
 
-export const cliIo: BakeIo = { ...nodeIo, write: writeOut, stdout: (line) => writeOut(`${line}\n`) };
+export function createCliIo(stdout: NodeJS.WritableStream = process.stdout, stderr: NodeJS.WritableStream = process.stderr): CliIo {
+  const out = new StreamOutput(stdout);
+  const err = new StreamOutput(stderr);
+  return {
+    readFile: nodeIo.readFile,
+    stdout: (line) => out.line(line),
+    stderr: (line) => err.line(line),
+    write: (chunk) => out.write(chunk),
+    finish: async () => {
+      await err.finish();
+      return out.finish();
+    },
+  };
+}
 
-export function main(argv: readonly string[], io: BakeIo = cliIo): number {
+export async function main(argv: readonly string[], io: CliIo = createCliIo()): Promise<number> {
+  let code = await dispatch(argv, io);
+  const failure = await io.finish();
+  if (failure !== undefined && !failure.readerQuit) {
+    io.stderr(`inbetween: cannot write the output: ${failure.message}`);
+    await io.finish();
+    code = 1;
+  }
+  return code;
+}
+
+async function dispatch(argv: readonly string[], io: BakeIo): Promise<number> {
   const [command, ...rest] = argv;
   try {
     switch (command) {
       case 'validate': return runValidate(rest, io);
-      case 'bake': return runBake(rest, io);
+      case 'bake': return await runBake(rest, io);
       case 'export-gltf': return runExportGltf(rest, io);
       case undefined:
       case '--help':
@@ -46,6 +65,9 @@ export function main(argv: readonly string[], io: BakeIo = cliIo): number {
         return 1;
     }
   } catch (e) {
+    // The reader quit (`| head`): what it took was all it wanted, so a quiet exit 0. Any other
+    // output failure is reported by main once the output has settled.
+    if (e instanceof OutputFailed) return e.readerQuit ? 0 : 1;
     io.stderr(`inbetween: internal error: ${e instanceof Error ? e.message : String(e)}`);
     return 1;
   }

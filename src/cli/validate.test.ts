@@ -12,7 +12,7 @@ function run(args: string[]) {
   const out: string[] = [];
   const err: string[] = [];
   const io: ValidateIo = {
-    readFile: (path) => readFileSync(fixture(path), 'utf8'),
+    readFile: (path) => readFileSync(fixture(path)),
     stdout: (line) => out.push(line),
     stderr: (line) => err.push(line),
   };

@@ -21,9 +21,20 @@ export class Report {
   /** The kept errors, with a last line that counts the ones left out. */
   list(): SceneError[] {
     const left = this.total - this.errors.length;
-    return left > 0 ? [...this.errors, new SceneError('(root)', `${plural(left, 'more error')} not shown`)] : this.errors;
+    return left > 0 ? [...this.errors, new ErrorsNotShown(left)] : this.errors;
   }
 }
+
+/** The last line of a cut-short list; it carries the number left out, so a summary can give the true total. */
+export class ErrorsNotShown extends SceneError {
+  constructor(readonly count: number) {
+    super('(root)', `${plural(count, 'more error')} not shown`);
+  }
+}
+
+/** How many errors a list from the validator stands for, the ones left out included. */
+export const errorTotal = (errors: readonly SceneError[]): number =>
+  errors.reduce((n, e) => n + (e instanceof ErrorsNotShown ? e.count : 1), 0);
 
 export const INVALID: unique symbol = Symbol('invalid');
 type Checked = unknown;
