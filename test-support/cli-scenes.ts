@@ -30,8 +30,11 @@ export function writeScene(dir: string, name: string, text: string): string {
 /** Single quotes for a POSIX shell. */
 export const sh = (arg: string): string => `'${arg.replaceAll("'", "'\\''")}'`;
 
-/** `node bin/inbetween.mjs ARGS` followed by `tail` (a redirect or a pipe), through bash. */
-export function shell(args: readonly string[], tail: string) {
+/**
+ * `node bin/inbetween.mjs ARGS` followed by `tail` (a redirect or a pipe), through bash in `cwd`;
+ * `before` runs first in the same shell (e.g. `ulimit -f 32`).
+ */
+export function shell(args: readonly string[], tail: string, cwd = ROOT, before = '') {
   const command = `${sh(process.execPath)} ${sh(BIN)} ${args.map(sh).join(' ')} ${tail}`;
-  return spawnSync('bash', ['-c', `set -o pipefail; ${command}`], { encoding: 'utf8', timeout: 300_000 });
+  return spawnSync('bash', ['-c', `set -o pipefail; ${before} ${command}`], { cwd, encoding: 'utf8', timeout: 300_000 });
 }
