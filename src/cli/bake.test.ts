@@ -1,7 +1,9 @@
 import { execFileSync, spawnSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { linkSync, mkdtempSync, readFileSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
+import { sceneJson, shell } from '../../test-support/cli-scenes.ts';
 import { parseScene } from '../core/model/validate.ts';
 import { SceneMotion } from '../core/motion/index.ts';
 import { frameCount } from '../core/motion/index.ts';
@@ -68,5 +70,66 @@ describe('inbetween bake', () => {
       expect(res.stdout).toBe('');
     }
     expect(cli('bake', fixture('negative-speed.inbetween.json')).stderr).toMatch(/keyframes\[\d+\]\.speed: must be a number from 0 to 1000/);
+  });
+});
+
+describe('inbetween bake -o and --max-frames', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'inbetween-bake-'));
+  afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
+  it('-o FILE writes the same bytes as stdout, replacing the file, with a summary line', () => {
+    const target = join(dir, 'poses.csv');
+    writeFileSync(target, 'old');
+    const res = cli('bake', fixture('demo.inbetween.json'), '--fps', '10', '-o', target);
+    expect(res.stderr).toBe('');
+    expect(res.status).toBe(0);
+    const stdout = cli('bake', fixture('demo.inbetween.json'), '--fps', '10').stdout;
+    expect(readFileSync(target, 'utf8')).toBe(stdout);
+    expect(res.stdout).toBe(`${target}: 189 frames of 3 objects at 10 fps (csv), ${Buffer.byteLength(stdout)} bytes\n`);
+    expect(readdirSync(dir).filter((n) => n.includes('poses'))).toEqual(['poses.csv']);
+  });
+
+  it('refuses an -o that is the input file, by name, symbolic link or hard link, leaving it as it was', () => {
+    const input = join(dir, 'scene.inbetween.json');
+    const text = readFileSync(fixture('demo.inbetween.json'), 'utf8');
+    writeFileSync(input, text);
+    symlinkSync(input, join(dir, 'sym.csv'));
+    linkSync(input, join(dir, 'hard.csv'));
+    for (const out of [input, join(dir, 'sym.csv'), join(dir, 'hard.csv'), join(dir, '.', 'scene.inbetween.json')]) {
+      const res = cli('bake', input, '-o', out);
+      expect(res.status, out).toBe(1);
+      expect(res.stderr.trim()).toBe(`inbetween bake: the output ${JSON.stringify(out)} is the input file ${JSON.stringify(input)} (the same file on disk); nothing baked, choose another output name`);
+      expect(readFileSync(input, 'utf8')).toBe(text);
+    }
+  });
+
+  // 20 keys with a 3600 s hold each: 20 h, 1.8 million frames at the file's 25 fps.
+  const longHolds = join(dir, 'long-holds.inbetween.json');
+  writeFileSync(longHolds, sceneJson(1, 20, 3600));
+  const duration = (() => {
+    const r = parseScene(readFileSync(longHolds, 'utf8'));
+    if (!r.ok) throw new Error('long-holds must be valid');
+    return new SceneMotion(r.scene.objects).durationSec;
+  })();
+  const frames = frameCount(duration, 25);
+
+  it('refuses more than 1,000,000 frames with the numbers and how to go past them', () => {
+    expect(frames).toBeGreaterThan(1_000_000);
+    const res = cli('bake', longHolds);
+    expect(res.status).toBe(1);
+    expect(res.stdout).toBe('');
+    expect(res.stderr.trim().split('\n')).toEqual([
+      `inbetween bake: ${longHolds} would write ${frames} frames (${duration} s at 25 fps), more than the cap of 1000000 frames; nothing baked`,
+      `give --max-frames ${frames} to bake them all, or a lower --fps`,
+    ]);
+    expect(cli('bake', fixture('demo.inbetween.json'), '--max-frames', '100').stderr).toMatch(/would write 469 frames .*more than the cap of 100 frames/);
+    expect(cli('bake', fixture('demo.inbetween.json'), '--max-frames', '0x10').stderr).toMatch(/^inbetween bake: --max-frames: must be a whole number of at least 1/);
+  });
+
+  it('bakes past the cap with --max-frames N', () => {
+    const res = shell(['bake', longHolds, '--max-frames', String(frames)], '| head -c 1000');
+    expect(res.status).toBe(0);
+    expect(res.stdout.startsWith('frame,time,object,x,y,z,qx,qy,qz,qw\n0,0,cube-0,')).toBe(true);
+    expect(cli('bake', fixture('demo.inbetween.json'), '--max-frames', '469').status).toBe(0);
   });
 });

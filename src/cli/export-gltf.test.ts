@@ -1,5 +1,5 @@
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { linkSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { validateBytes } from 'gltf-validator';
@@ -76,5 +76,22 @@ describe('inbetween export-gltf', () => {
     const res = cli('export-gltf', fixture('demo.inbetween.json'), '-o', join(dir, 'no', 'such', 'dir', 'x.glb'));
     expect(res.status).toBe(1);
     expect(res.stderr).toMatch(/cannot write the file/);
+  });
+
+  it('refuses to write over its own input: the same name, a symbolic link or a hard link', () => {
+    const input = join(dir, 'scene.gltf');
+    const text = readFileSync(fixture('demo.inbetween.json'), 'utf8');
+    writeFileSync(input, text);
+    symlinkSync(input, join(dir, 'sym.gltf'));
+    linkSync(input, join(dir, 'hard.glb'));
+    for (const out of [input, join(dir, 'sym.gltf'), join(dir, 'hard.glb'), join(dir, '..', dir.split('/').at(-1)!, 'scene.gltf')]) {
+      const res = cli('export-gltf', input, '-o', out);
+      expect(res.status, out).toBe(1);
+      expect(res.stderr.trim()).toBe(`inbetween export-gltf: the output ${JSON.stringify(out)} is the input file ${JSON.stringify(input)} (the same file on disk); nothing exported, choose another output name`);
+      expect(readFileSync(input, 'utf8')).toBe(text);
+    }
+    // A symbolic link given as the input, the real file as the output.
+    expect(cli('export-gltf', join(dir, 'sym.gltf'), '-o', input).status).toBe(1);
+    expect(readFileSync(input, 'utf8')).toBe(text);
   });
 });

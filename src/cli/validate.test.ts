@@ -68,6 +68,18 @@ describe('runValidate', () => {
     for (const line of r.err.slice(0, -1)) expect(line).toMatch(SPEC_LINE);
   });
 
+  it('sums up with the true number of errors when more than 1000 are found', () => {
+    const text = JSON.stringify({
+      format: 'inbetween.scene', version: 1, fps: 25,
+      objects: Array.from({ length: 5000 }, () => ({ id: '', type: 'cube', keyframes: [{ position: [0, 0, 0] }] })),
+    });
+    const err: string[] = [];
+    const io: ValidateIo = { readFile: () => new TextEncoder().encode(text), stdout: () => {}, stderr: (l) => err.push(l) };
+    expect(runValidate(['broken.json'], io)).toBe(1);
+    expect(err).toHaveLength(1002);
+    expect(err.slice(-2)).toEqual(['(root): 4000 more errors not shown', 'broken.json: invalid (5000 errors)']);
+  });
+
   it('says clearly when a file cannot be read, without a stack trace', () => {
     const r = run(['no-such.inbetween.json']);
     expect(r).toEqual({ code: 1, out: [], err: ['no-such.inbetween.json: cannot read the file: no such file'] });
