@@ -27,17 +27,25 @@ const folderOf = (path: string): string[] => fs.readdirSync(join(path, '..'));
 
 const enospc = (): Error => Object.assign(new Error('ENOSPC: no space left on device, write'), { code: 'ENOSPC' });
 
+type WriteBuffer = (fd: number, buffer: Uint8Array, offset?: number | null, length?: number | null) => number;
+/** A writeSync that writes at most `most(asked)` bytes of each call, as a real one may. */
+const partialWrites = (most: (asked: number) => number): AtomicFs['writeSync'] =>
+  ((fd, buffer, offset, length) => {
+    const at = offset ?? 0;
+    return fs.writeSync(fd, buffer, at, most(length ?? buffer.byteLength - at));
+  }) as WriteBuffer as AtomicFs['writeSync'];
+
 /** A disk that fills up after `room` bytes: the write that crosses it writes what fits, the next throws. */
 function fullDiskAfter(room: number): AtomicFs {
   let left = room;
   return {
     ...fs,
-    writeSync: ((fd: number, buffer: Uint8Array, offset = 0, length = buffer.byteLength - offset) => {
+    writeSync: partialWrites((asked) => {
       if (left === 0) throw enospc();
-      const k = Math.min(length, left);
+      const k = Math.min(asked, left);
       left -= k;
-      return fs.writeSync(fd, buffer, offset, k);
-    }) as AtomicFs['writeSync'],
+      return k;
+    }),
   };
 }
 
@@ -54,7 +62,7 @@ describe('writeFileAtomic', () => {
   it('writes every byte when the file system takes a few at a time', () => {
     const path = oldFile();
     const bytes = Buffer.from('x'.repeat(10_000));
-    const trickle: AtomicFs = { ...fs, writeSync: ((fd: number, b: Uint8Array, o = 0, l = b.byteLength - o) => fs.writeSync(fd, b, o, Math.min(l, 7))) as AtomicFs['writeSync'] };
+    const trickle: AtomicFs = { ...fs, writeSync: partialWrites((asked) => Math.min(asked, 7)) };
     writeFileAtomic(path, bytes, trickle);
     expect(fs.readFileSync(path).equals(bytes)).toBe(true);
   });

@@ -13,15 +13,9 @@ import { FileTooLarge, readBoundedFile } from './read-scene.ts';
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-read-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-const COMMANDS = [
-  ['validate'],
-  ['bake'],
-  ['export-gltf', '-o', join(dir, 'out.glb')],
-] as const;
-const run = (command: readonly string[], file: string) => {
-  const [name, ...rest] = command;
-  return [name, file, ...rest];
-};
+const COMMANDS = ['validate', 'bake', 'export-gltf'];
+/** The command's arguments for reading `file`. */
+const run = (command: string, file: string): string[] => (command === 'export-gltf' ? [command, file, '-o', join(dir, 'out.glb')] : [command, file]);
 
 const TIME = '/usr/bin/time';
 /** The command, and its peak memory in MB as GNU time measures it (undefined without GNU time). */
@@ -39,7 +33,7 @@ const streamRefusal = (file: string): string =>
   `${file}: cannot read the file: larger than 64 MB, the limit for a scene file (a device or pipe: stopped reading after ${LIMITS.maxFileBytes + 1} bytes)`;
 
 describe('the size guard, the same for validate, bake and export-gltf', () => {
-  it.each(COMMANDS)('/dev/zero (%s): exit 1 with the 64 MB message, memory bounded', (...command) => {
+  it.each(COMMANDS)('/dev/zero (%s): exit 1 with the 64 MB message, memory bounded', (command) => {
     const r = measured(run(command, '/dev/zero'));
     expect(r.stderr.trim()).toBe(streamRefusal('/dev/zero'));
     expect(r.status).toBe(1);
@@ -48,7 +42,7 @@ describe('the size guard, the same for validate, bake and export-gltf', () => {
     if (r.peakMb !== undefined) expect(r.peakMb).toBeLessThan(400);
   });
 
-  it.each(COMMANDS)('a sparse 1 GB file (%s) is refused from its size, without reading it', (...command) => {
+  it.each(COMMANDS)('a sparse 1 GB file (%s) is refused from its size, without reading it', (command) => {
     const file = join(dir, 'sparse.inbetween.json');
     writeFileSync(file, '');
     truncateSync(file, 2 ** 30);
@@ -58,8 +52,8 @@ describe('the size guard, the same for validate, bake and export-gltf', () => {
     if (r.peakMb !== undefined) expect(r.peakMb).toBeLessThan(200);
   });
 
-  it.each(COMMANDS)('a FIFO (%s): a scene through it is read, an endless stream is refused', async (...command) => {
-    const fifo = join(dir, `scene-${command[0]}.fifo`);
+  it.each(COMMANDS)('a FIFO (%s): a scene through it is read, an endless stream is refused', async (command) => {
+    const fifo = join(dir, `scene-${command}.fifo`);
     expect(spawnSync('mkfifo', [fifo]).status).toBe(0);
     const feed = (source: string) => spawn('sh', ['-c', `cat ${source} > '${fifo}'`], { stdio: 'ignore' });
     const good = join(dir, 'good.inbetween.json');
@@ -76,11 +70,11 @@ describe('the size guard, the same for validate, bake and export-gltf', () => {
     await new Promise((resolve) => endless.on('close', resolve)); // cat ends on the closed pipe
   });
 
-  it.each(COMMANDS)('UTF-16 LE with a byte order mark (%s): refused, naming the encoding', (...command) => {
+  it.each(COMMANDS)('UTF-16 LE with a byte order mark (%s): refused, naming the encoding', (command) => {
     const file = join(dir, 'utf16.inbetween.json');
     writeFileSync(file, Buffer.concat([Buffer.from([0xff, 0xfe]), Buffer.from(sceneJson(1), 'utf16le')]));
     const r = spawnSync(process.execPath, [BIN, ...run(command, file)], { cwd: ROOT, encoding: 'utf8', timeout: 60_000 });
-    const refusal = command[0] === 'validate' ? '' : command[0] === 'bake' ? ', nothing baked' : ', nothing exported';
+    const refusal = command === 'validate' ? '' : command === 'bake' ? ', nothing baked' : ', nothing exported';
     expect(r.stderr.trim().split('\n')).toEqual([
       '(root): the file is UTF-16 (little-endian) text; scene files are UTF-8: save it as UTF-8 and open it again',
       `${file}: invalid (1 error)${refusal}`,
