@@ -1,5 +1,6 @@
 // Atomic output (issue 11, item 6): a failure at any step leaves the old file byte-identical and
 // no temporary file behind; a normal write replaces the file.
+import { spawn, spawnSync } from 'node:child_process';
 import * as fs from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -85,6 +86,20 @@ describe('writeFileAtomic', () => {
     writeFileAtomic(link, Buffer.from('new'));
     expect(fs.lstatSync(link).isSymbolicLink()).toBe(true);
     expect(fs.readFileSync(path, 'utf8')).toBe('new');
+  });
+
+  it('writes a FIFO directly, without replacing it by a file', async () => {
+    const folder = join(dir, `case-${n++}`);
+    fs.mkdirSync(folder);
+    const fifo = join(folder, 'out.fifo');
+    expect(spawnSync('mkfifo', [fifo]).status).toBe(0);
+    const reader = spawn('sh', ['-c', `cat '${fifo}' > '${fifo}.got'`], { stdio: 'ignore' });
+    const closed = new Promise((resolve) => reader.on('close', resolve));
+    writeFileAtomic(fifo, Buffer.from('through the pipe'));
+    await closed;
+    expect(fs.statSync(fifo).isFIFO()).toBe(true);
+    expect(fs.readFileSync(`${fifo}.got`, 'utf8')).toBe('through the pipe');
+    expect(folderOf(fifo).sort()).toEqual(['out.fifo', 'out.fifo.got']);
   });
 
   it('AtomicFile.abort removes the temporary file', () => {

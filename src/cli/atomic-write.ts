@@ -2,34 +2,49 @@
 // directory, so the same file system), are fsynced, and the temporary file is renamed over the
 // target. A reader, a crash or a full disk sees either the old file or the complete new one, never
 // a truncated one; on any failure the temporary file is removed and the old target is untouched.
+// A target that is not a regular file (/dev/null, /dev/stdout, a FIFO) is written directly: a
+// rename would replace the device or pipe itself with a file.
 import * as nodeFs from 'node:fs';
 import { randomBytes } from 'node:crypto';
 import { basename, dirname, join } from 'node:path';
 
 /** The file-system calls used, so that tests can inject a failing one (a full disk mid-write). */
 export type AtomicFs = Pick<typeof nodeFs,
-  'openSync' | 'writeSync' | 'fsyncSync' | 'closeSync' | 'renameSync' | 'unlinkSync' | 'fstatSync' | 'statSync' | 'fchmodSync' | 'realpathSync'>;
+  'openSync' | 'writeSync' | 'fsyncSync' | 'closeSync' | 'renameSync' | 'unlinkSync' | 'statSync' | 'fchmodSync' | 'realpathSync'>;
 
 /** An output file being written: `write` any number of times, then `commit`, or `abort`. */
 export class AtomicFile {
+  /** Where the bytes go until `commit`; the target itself when it is a device or pipe. */
   readonly temp: string;
   readonly target: string;
+  readonly #direct: boolean;
   #fd: number | undefined;
   #bytes = 0;
 
   /** Opens the temporary file. A target that is a symbolic link is replaced where it points. */
   constructor(target: string, private readonly fs: AtomicFs = nodeFs) {
-    this.target = resolveLink(target, fs);
+    const existing = statOrUndefined(target, fs);
+    this.#direct = existing !== undefined && !existing.isFile() && !existing.isDirectory();
+    if (this.#direct) {
+      this.target = this.temp = target;
+      this.#fd = fs.openSync(target, 'w');
+      return;
+    }
+    this.target = existing === undefined ? target : fs.realpathSync.native(target);
     this.temp = join(dirname(this.target), `.${basename(this.target)}.${process.pid}-${randomBytes(4).toString('hex')}.tmp`);
     this.#fd = fs.openSync(this.temp, 'wx', 0o666);
     try {
       // Replacing a file keeps its permissions, as writing into it would have.
-      const mode = existingMode(this.target, fs);
-      if (mode !== undefined) fs.fchmodSync(this.#fd, mode);
+      if (existing?.isFile()) fs.fchmodSync(this.#fd, existing.mode & 0o7777);
     } catch (e) {
       this.abort();
       throw e;
     }
+  }
+
+  /** False for a device or pipe, which is written directly. */
+  get replacesFile(): boolean {
+    return !this.#direct;
   }
 
   get bytesWritten(): number {
@@ -49,9 +64,10 @@ export class AtomicFile {
     try {
       const fd = this.#fd;
       if (fd === undefined) throw new Error('the output file is already closed');
-      this.fs.fsyncSync(fd);
+      if (!this.#direct) this.fs.fsyncSync(fd); // a pipe or device cannot be fsynced
       this.#fd = undefined;
       this.fs.closeSync(fd);
+      if (this.#direct) return;
       this.fs.renameSync(this.temp, this.target);
     } catch (e) {
       this.abort();
@@ -66,6 +82,7 @@ export class AtomicFile {
       try { this.fs.closeSync(this.#fd); } catch { /* already failing: the removal below is what matters */ }
       this.#fd = undefined;
     }
+    if (this.#direct) return;
     try { this.fs.unlinkSync(this.temp); } catch { /* gone already (renamed, or never created) */ }
   }
 }
@@ -82,17 +99,9 @@ export function writeFileAtomic(target: string, bytes: Uint8Array, fs: AtomicFs 
   file.commit();
 }
 
-function resolveLink(target: string, fs: AtomicFs): string {
+function statOrUndefined(path: string, fs: AtomicFs): nodeFs.Stats | undefined {
   try {
-    return fs.realpathSync(target);
-  } catch {
-    return target; // no such file yet: it is created
-  }
-}
-
-function existingMode(target: string, fs: AtomicFs): number | undefined {
-  try {
-    return fs.statSync(target).mode & 0o7777;
+    return fs.statSync(path);
   } catch {
     return undefined;
   }

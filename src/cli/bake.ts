@@ -99,6 +99,8 @@ export async function runBake(args: readonly string[], io: BakeIo, fs: AtomicFs 
     io.stderr(`${out}: cannot write the file: ${e instanceof Error ? e.message : String(e)}; nothing baked`);
     return 1;
   }
+  // The summary would land in the data with `-o /dev/stdout`: only for a real file.
+  if (!target.replacesFile) return 0;
   const n = scene.objects.length;
   io.stdout(`${out}: ${frames} frames of ${n} object${n === 1 ? '' : 's'} at ${num(fps)} fps (${format}), ${target.bytesWritten} bytes`);
   return 0;
