@@ -90,10 +90,10 @@ export async function runBake(args: readonly string[], io: BakeIo, fs: AtomicFs 
   }
   let target: AtomicFile | undefined;
   try {
-    const file = new AtomicFile(out, fs);
-    target = file;
-    await bake(scene, motion, fps, format, (chunk) => file.write(chunk));
-    file.commit();
+    const sink = new AtomicFile(out, fs);
+    target = sink;
+    await bake(scene, motion, fps, format, (chunk) => sink.write(chunk));
+    sink.commit();
   } catch (e) {
     target?.abort();
     io.stderr(`${out}: cannot write the file: ${e instanceof Error ? e.message : String(e)}; nothing baked`);
