@@ -3,7 +3,7 @@ import { toSceneJson } from '../core/model/write.ts';
 import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
 import { download, sceneFileBlob } from '../io/files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
-import { commandForKey } from '../ui/commands.ts';
+import { command, commandForKey } from '../ui/commands.ts';
 import { showAbout, showManual, showShortcuts } from '../ui/dialogs.ts';
 import { isTyping } from '../ui/dom.ts';
 import { createKeyframePanel } from '../ui/keyframe-panel.ts';
@@ -33,7 +33,7 @@ declare global {
 }
 
 /** Commands whose shortcuts work even while the user types in a field. */
-const ANYWHERE = new Set(['new', 'open', 'save', 'save-as', 'export-json', 'manual']);
+const ANYWHERE = new Set(['new', 'open', 'save', 'save-as', 'export-json', 'export-video', 'manual']);
 
 const el = (id: string): HTMLElement => {
   const e = document.getElementById(id);
@@ -79,7 +79,17 @@ export function startApp(): Editor {
     },
     showManual, showShortcuts, showAbout,
     startRename: () => list.startRename(),
+    say,
   };
+
+  // Ctrl+Shift+V is also the browser's "paste as plain text": taken here in the capture phase,
+  // before any field sees it, so it moves focus to the 3D view from a field and pastes nothing.
+  const focusView = command('focus-view');
+  window.addEventListener('keydown', (e) => {
+    if (!focusView.keys?.(e) || document.querySelector('dialog[open]')) return;
+    e.preventDefault();
+    focusView.run(editor);
+  }, { capture: true });
 
   document.addEventListener('keydown', (e) => {
     if (e.defaultPrevented || document.querySelector('dialog[open]')) return;

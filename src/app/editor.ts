@@ -13,6 +13,7 @@ import { keyArrivalSec } from '../core/motion/query.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import type { Changes, EditorApi, PlayState } from '../ui/editor-api.ts';
 import type { ExportKind } from '../io/export-files.ts';
+import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode, Viewport } from '../viewport/viewport.ts';
 import { placeNewKey } from './key-placement.ts';
@@ -22,7 +23,7 @@ import { newObject } from './records.ts';
 /** What the app shell does for the editor: the file and help commands of EditorApi (save takes a flag). */
 export type EditorHooks = Pick<EditorApi,
   'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename'>
-  & { save(saveAs: boolean): void };
+  & { save(saveAs: boolean): void; /** A line for the status bar (what a delete removed). */ say?(text: string): void };
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
 // The frame loop's change notices, made once (no allocation per frame).
@@ -49,6 +50,8 @@ export class Editor implements EditorApi {
   constructor(doc: SceneDocument, readonly viewport: Viewport) {
     this.store = new DocumentStore(doc, undefined, (next, previous) => standstillProblem(next.objects, previous.objects));
     this.store.subscribe((d, prev) => this.onDocument(d, prev));
+    // The end of a drag changes what can be undone without changing the document.
+    this.store.subscribeHistory(() => this.emit({ history: true }));
     this.onDocument(doc, undefined);
     if (doc.objects.length > 0) this.selectObject(0);
     viewport.onEvents({
@@ -116,7 +119,8 @@ export class Editor implements EditorApi {
 
   deleteObject(index: number): void {
     const o = this.doc.objects[index];
-    if (o) deleteObject(this.store, o.id);
+    // Said, because a key press deleted it: the user sees what went (and that Undo brings it back).
+    if (o && deleteObject(this.store, o.id)) this.hooks?.say?.(`Deleted ${o.name}`);
   }
 
   renameObject(index: number, name: string): void {
@@ -161,7 +165,9 @@ export class Editor implements EditorApi {
     const o = this.selected;
     if (!o || o.keyframes.length <= 1) return;
     const k = this.key;
-    if (deleteKeyframe(this.store, o.id, k)) this.selectKey(Math.min(k, o.keyframes.length - 2));
+    if (!deleteKeyframe(this.store, o.id, k)) return;
+    this.selectKey(Math.min(k, o.keyframes.length - 2));
+    this.hooks?.say?.(`Deleted keyframe ${k + 1} of ${o.name}`);
   }
 
   /** Returns a message when the value was refused (it would make a segment that never ends). */
@@ -248,6 +254,7 @@ export class Editor implements EditorApi {
   setToolMode(mode: ToolMode): void { this.mode = mode; this.viewport.setToolMode(mode); this.emit({ view: true }); }
   setWireframe(on: boolean): void { this.wire = on; this.viewport.setWireframe(on); this.emit({ view: true }); }
   cameraKey(key: string): void { this.viewport.cameraKey(key); }
+  numpadView(view: NumpadView): void { this.viewport.numpadView(view); }
   focusView(): void { this.viewport.element.focus(); }
 
   // --- files and help (the app provides them) ---
@@ -302,14 +309,19 @@ export class Editor implements EditorApi {
     let index = this.selectedId === undefined ? -1 : objects.findIndex((o) => o.id === this.selectedId);
     if (index < 0 && this.selectedId !== undefined && objects.length > 0) index = Math.min(this.selIndex, objects.length - 1);
     const o = objects[index];
+    const before = previous?.objects.find((x) => x.id === o?.id)?.keyframes[this.key];
     this.selIndex = o ? index : -1;
     this.selectedId = o?.id;
     this.key = o ? Math.min(this.key, o.keyframes.length - 1) : 0;
     this.viewport.setScene(objects, this.motion, structural, changed);
     this.viewport.setSelection(objects, this.selIndex, this.key);
     if (this.player.timeSec > this.motion.durationSec) this.player.seek(this.motion.durationSec);
+    // An edit of the current key (typed, dragged, undone) while not playing takes the playhead to
+    // the key's new arrival, as choosing the key does: the object stays on the key being edited.
+    const keyEdited = !!o && !!previous && before !== undefined && o.keyframes[this.key] !== before;
+    if (keyEdited && !this.player.playing) this.player.seek(keyArrivalSec(this.motion.motion(this.selIndex), this.key));
     this.refreshPoses();
-    if (previous) this.emit({ doc: true, history: true, selection: true, time: true });
+    if (previous) this.emit({ doc: true, history: true, selection: true, time: true, player: keyEdited });
   }
 }
 

@@ -1,6 +1,7 @@
 // Every command with its menu label and shortcut, in one table: the menu bar shows the shortcuts
 // beside the entries, the shortcut dialog lists them and the key handler runs them from here.
 import type { EditorApi } from './editor-api.ts';
+import { NUMPAD_COMMANDS } from './numpad-commands.ts';
 
 export interface Command {
   readonly id: string;
@@ -11,6 +12,8 @@ export interface Command {
   readonly keys?: (e: KeyboardEvent) => boolean;
   /** Only when the 3D view has focus (the thesis' camera keys). */
   readonly viewOnly?: boolean;
+  /** Where the key works, for the shortcut sheet, when that is not the usual place. */
+  readonly where?: string;
   run(api: EditorApi): void;
   checked?(api: EditorApi): boolean;
   enabled?(api: EditorApi): boolean;
@@ -18,8 +21,11 @@ export interface Command {
 
 const ctrl = (e: KeyboardEvent) => e.ctrlKey || e.metaKey;
 const plain = (e: KeyboardEvent) => !e.ctrlKey && !e.metaKey && !e.altKey;
+// The numpad has its own commands (numpad-commands.ts): with NumLock off its keys arrive as
+// Delete, Home, PageDown…, and must not delete or jump as those do.
+const numpad = (e: KeyboardEvent) => e.code.startsWith('Numpad');
 const key = (k: string, shift = false) => (e: KeyboardEvent) =>
-  plain(e) && e.shiftKey === shift && e.key.toLowerCase() === k.toLowerCase();
+  plain(e) && !numpad(e) && e.shiftKey === shift && e.key.toLowerCase() === k.toLowerCase();
 const ctrlKey = (k: string, shift = false) => (e: KeyboardEvent) =>
   ctrl(e) && !e.altKey && e.shiftKey === shift && e.key.toLowerCase() === k;
 const hasObject = (api: EditorApi) => api.selectedIndex >= 0;
@@ -35,14 +41,14 @@ export const COMMANDS: readonly Command[] = [
   { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (a) => a.saveAs() },
   { id: 'export-glb', label: 'glTF (.glb)…', run: (a) => a.exportFile('glb') },
   { id: 'export-gltf', label: 'glTF as JSON (.gltf)…', run: (a) => a.exportFile('gltf') },
-  { id: 'export-video', label: 'Video…', run: (a) => a.exportFile('video') },
+  { id: 'export-video', label: 'Video…', shortcut: 'Ctrl+Shift+E', keys: ctrlKey('e', true), run: (a) => a.exportFile('video') },
   { id: 'export-png', label: 'Image (PNG)…', run: (a) => a.exportFile('png') },
   { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (a) => a.exportJson() },
 
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
   { id: 'redo', label: 'Redo', shortcut: 'Ctrl+Shift+Z', keys: (e) => ctrlKey('z', true)(e) || ctrlKey('y')(e), run: (a) => a.redo(), enabled: (a) => a.canRedo },
   { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (a) => a.startRename(), enabled: hasObject },
-  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: key('Delete'), run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
+  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
 
   { id: 'add-cube', label: 'Cube', shortcut: 'Shift+C', keys: key('c', true), run: (a) => a.addObject('cube') },
   { id: 'add-sphere', label: 'Sphere', shortcut: 'Shift+S', keys: key('s', true), run: (a) => a.addObject('sphere') },
@@ -82,7 +88,12 @@ export const COMMANDS: readonly Command[] = [
   camera('zoom-out', 'Zoom out', 'ArrowDown', '↓'),
   camera('reset-view', 'Reset view', 'Home'),
   { id: 'wireframe', label: 'Wireframe', shortcut: 'Shift+Z', keys: key('z', true), run: (a) => a.setWireframe(!a.wireframe), checked: (a) => a.wireframe },
-  { id: 'focus-view', label: 'Focus 3D view', shortcut: 'Ctrl+Shift+V', keys: ctrlKey('v', true), run: (a) => a.focusView() },
+  // Taken before the browser's paste-as-plain-text (app.ts, capture phase): it works from a field.
+  {
+    id: 'focus-view', label: 'Focus 3D view', shortcut: 'Ctrl+Shift+V', keys: ctrlKey('v', true), run: (a) => a.focusView(),
+    where: 'anywhere, text fields too (taken before the browser\'s paste as plain text, which it replaces)',
+  },
+  ...NUMPAD_COMMANDS,
 
   { id: 'manual', label: 'User manual', shortcut: 'F1', keys: key('F1'), run: (a) => a.showManual() },
   { id: 'shortcuts', label: 'Keyboard shortcuts', shortcut: '?', keys: (e) => plain(e) && e.key === '?', run: (a) => a.showShortcuts() },

@@ -2,6 +2,7 @@
 import manual from '../../docs/manual.md?raw';
 import { COMMANDS } from './commands.ts';
 import { h } from './dom.ts';
+import { keepFocusClear } from './keep-clear.ts';
 import { renderMarkdown } from './markdown.ts';
 
 function showDialog(title: string, body: Node, cls = ''): void {
@@ -12,6 +13,7 @@ function showDialog(title: string, body: Node, cls = ''): void {
   close.addEventListener('click', () => dialog.close());
   dialog.addEventListener('close', () => dialog.remove());
   dialog.addEventListener('keydown', (e) => e.stopPropagation());
+  keepFocusClear(dialog, dialog.querySelector('.dialog-head') as HTMLElement, 'top');
   document.body.append(dialog);
   dialog.showModal();
 }
@@ -20,13 +22,29 @@ export function showManual(): void {
   showDialog('User manual', renderMarkdown(manual), 'manual');
 }
 
+/** The menu bar's keys (menu-keyboard.ts), for the shortcut sheet. */
+const MENU_KEYS: readonly (readonly [string, string])[] = [
+  ['Go to the menu bar', 'Tab (to File)'],
+  ['Open a menu', 'Enter, Space or ↓ (↑: at its last item)'],
+  ['Next or previous item', '↓ ↑'],
+  ['First or last item', 'Home End'],
+  ['Next item starting with a letter', 'the letter'],
+  ['Open a submenu (Export ▸, Show keyframes ▸, Camera ▸)', '→, Enter or Space'],
+  ['Close a submenu', '← or Escape'],
+  ['Next or previous menu', '→ ←'],
+  ['Choose an item (focus goes back where it was)', 'Enter or Space'],
+  ['Close the menu', 'Escape or Tab'],
+];
+
 export function showShortcuts(): void {
   const table = h('table', { class: 'shortcuts' }, h('tr', {}, h('th', {}, 'Command'), h('th', {}, 'Key'), h('th', {}, 'Where')));
   for (const c of COMMANDS) {
     if (!c.shortcut) continue;
-    table.append(h('tr', {}, h('td', {}, c.label), h('td', {}, h('kbd', {}, c.shortcut)), h('td', {}, c.viewOnly ? '3D view has focus' : 'anywhere but text fields')));
+    table.append(h('tr', {}, h('td', {}, c.label), h('td', {}, h('kbd', {}, c.shortcut)), h('td', {}, c.where ?? (c.viewOnly ? '3D view has focus' : 'anywhere but text fields'))));
   }
-  showDialog('Keyboard shortcuts', table);
+  const menus = h('table', { class: 'shortcuts', 'aria-label': 'Keys in menus' }, h('tr', {}, h('th', {}, 'In a menu'), h('th', {}, 'Key')));
+  for (const [what, keys] of MENU_KEYS) menus.append(h('tr', {}, h('td', {}, what), h('td', {}, h('kbd', {}, keys))));
+  showDialog('Keyboard shortcuts', h('div', {}, table, h('h3', {}, 'Menus'), menus));
 }
 
 export function showAbout(): void {

@@ -3,6 +3,7 @@ import type { FieldName } from '../core/edit/fields.ts';
 import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
+import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode } from '../viewport/viewport.ts';
 
@@ -76,6 +77,8 @@ export interface EditorApi {
   setToolMode(mode: ToolMode): void;
   setWireframe(on: boolean): void;
   cameraKey(key: string): void;
+  /** Numpad 1/3/7 (with Ctrl the opposite side): front, right, top views. */
+  numpadView(view: NumpadView): void;
   focusView(): void;
 
   newScene(): void;

@@ -7,6 +7,7 @@ import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
 import { h, uniqueId } from './dom.ts';
 import { icon } from './icons.ts';
+import { keepFocusClear } from './keep-clear.ts';
 import type { EditorApi } from './editor-api.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
 
@@ -88,14 +89,20 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
 
   const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, interp);
   root.append(title, objectName, body, show, buttons);
+  keepFocusClear(root, buttons, 'bottom');
 
+  let source = '';
   const refresh = () => {
     const o = api.doc.objects[api.selectedIndex];
     const k = o?.keyframes[api.currentKey];
+    // Another object or key: the fields' old messages no longer apply.
+    const now = o ? `${o.id}\u0000${api.currentKey}` : '';
+    const fresh = now !== source;
+    source = now;
     objectName.textContent = o ? o.name : 'No object selected';
     objectName.classList.toggle('none', !o);
     keyNumber.setEnabled(!!o);
-    keyNumber.set(o ? api.currentKey + 1 : undefined);
+    keyNumber.set(o ? api.currentKey + 1 : undefined, fresh);
     keyNumber.setRange({ min: 1, max: o?.keyframes.length ?? 1 });
     keyCount.textContent = o ? `of ${o.keyframes.length}` : '';
     const values: Record<FieldName, number | undefined> = {
@@ -105,7 +112,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
     };
     for (const [name, f] of fields) {
       f.setEnabled(!!k);
-      f.set(values[name]);
+      f.set(values[name], fresh);
     }
     slider.disabled = !k;
     if (k && !sliderGesture) slider.value = String(Math.min(10, Math.max(1, k.speed)));

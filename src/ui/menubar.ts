@@ -2,6 +2,7 @@
 import { command, type Command } from './commands.ts';
 import { h } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
+import { handleMenuKey, menuItems, openSubmenu, setSubmenuOpen, type MenuHost } from './menu-keyboard.ts';
 
 type Entry = string | '-' | { readonly label: string; readonly items: readonly Entry[] };
 
@@ -26,6 +27,17 @@ export function createMenubar(root: HTMLElement, api: EditorApi): void {
   root.setAttribute('aria-label', 'Menu bar');
   const tops: HTMLButtonElement[] = [];
   let open: { button: HTMLButtonElement; menu: HTMLElement } | undefined;
+  // Where focus was before the menu bar took it: a command chosen in a menu gives it back there
+  // (a dialog it opens returns it there too), instead of dropping it on the page's body.
+  let returnFocus: HTMLElement | undefined;
+  document.addEventListener('focusin', (e) => {
+    const t = e.target;
+    if (t instanceof HTMLElement && !root.contains(t) && !t.closest('.menu')) returnFocus = t;
+  });
+  const giveFocusBack = (fallback: HTMLElement | undefined) => {
+    const to = returnFocus?.isConnected && !returnFocus.matches(':disabled') ? returnFocus : fallback;
+    to?.focus();
+  };
 
   const close = () => {
     if (!open) return;
@@ -42,17 +54,26 @@ export function createMenubar(root: HTMLElement, api: EditorApi): void {
       } else if (typeof entry === 'string') {
         menu.append(menuItem(command(entry)));
       } else {
-        const sub = h('button', { class: 'menu-item submenu', role: 'menuitem', 'aria-haspopup': 'menu', type: 'button', tabindex: -1 },
+        const sub = h('button', { class: 'menu-item submenu', role: 'menuitem', 'aria-haspopup': 'menu', 'aria-expanded': 'false', type: 'button', tabindex: -1 },
           h('span', { class: 'menu-check' }), h('span', { class: 'menu-label' }, entry.label), h('span', { class: 'menu-key' }, '▸'));
         const wrap = h('div', { class: 'submenu-wrap' }, sub);
         const child = buildMenu(entry.items, entry.label);
         child.classList.add('sub');
         wrap.append(child);
-        sub.addEventListener('click', (e) => { e.stopPropagation(); wrap.classList.toggle('open'); });
+        sub.addEventListener('click', (e) => {
+          e.stopPropagation();
+          // Enter or Space (detail 0) open it and go in, as → does; a click toggles it.
+          if (e.detail === 0) openSubmenu(sub);
+          else setSubmenuOpen(sub, !wrap.classList.contains('open'));
+        });
         menu.append(wrap);
       }
     }
-    menu.addEventListener('keydown', (e) => menuKeys(e, menu));
+    menu.addEventListener('keydown', (e) => {
+      if (!handleMenuKey(e, menu, host)) return;
+      e.preventDefault();
+      e.stopPropagation();
+    });
     return menu;
   };
 
@@ -70,13 +91,15 @@ export function createMenubar(root: HTMLElement, api: EditorApi): void {
     item.addEventListener('click', (e) => {
       e.stopPropagation();
       if (!enabled) return;
+      const bar = open?.button;
       close();
+      giveFocusBack(bar);
       c.run(api);
     });
     return item;
   };
 
-  const show = (button: HTMLButtonElement, items: readonly Entry[], focusFirst: boolean) => {
+  const show = (button: HTMLButtonElement, items: readonly Entry[], focusFirst: boolean, focusLast = false) => {
     close();
     const menu = buildMenu(items, button.textContent ?? '');
     const r = button.getBoundingClientRect();
@@ -86,6 +109,28 @@ export function createMenubar(root: HTMLElement, api: EditorApi): void {
     button.setAttribute('aria-expanded', 'true');
     open = { button, menu };
     if (focusFirst) menu.querySelector<HTMLElement>('[role^=menuitem]')?.focus();
+    else if (focusLast) menuItems(menu).at(-1)?.focus();
+  };
+
+  const host: MenuHost = {
+    neighbour: (step) => {
+      const at = open ? tops.indexOf(open.button) : -1;
+      const next = tops[(at + step + tops.length) % tops.length];
+      if (!next) return;
+      moveTo(next);
+      show(next, MENUS[tops.indexOf(next)]?.items ?? [], true);
+    },
+    closeAll: () => {
+      const button = open?.button;
+      close();
+      button?.focus();
+    },
+  };
+
+  // One button of the bar is in the Tab order: the one last focused (roving tabindex).
+  const moveTo = (button: HTMLButtonElement) => {
+    for (const t of tops) t.tabIndex = t === button ? 0 : -1;
+    button.focus();
   };
 
   MENUS.forEach((m, i) => {
@@ -99,34 +144,24 @@ export function createMenubar(root: HTMLElement, api: EditorApi): void {
     button.addEventListener('keydown', (e) => {
       if (e.key === 'ArrowRight' || e.key === 'ArrowLeft') {
         const next = tops[(i + (e.key === 'ArrowRight' ? 1 : tops.length - 1)) % tops.length] as HTMLButtonElement;
-        next.focus();
+        moveTo(next);
         if (open) show(next, MENUS[tops.indexOf(next)]?.items ?? [], true);
         e.preventDefault();
-      } else if (e.key === 'ArrowDown') {
-        show(button, m.items, true);
+      } else if (e.key === 'Home' || e.key === 'End') {
+        moveTo(tops[e.key === 'Home' ? 0 : tops.length - 1] as HTMLButtonElement);
+        e.preventDefault();
+        e.stopPropagation(); // not the view's Home
+      } else if (e.key === 'ArrowDown' || e.key === 'ArrowUp') {
+        show(button, m.items, e.key === 'ArrowDown', e.key === 'ArrowUp');
+        e.preventDefault();
+      } else if (e.key === 'Escape' && open) {
+        close();
         e.preventDefault();
       }
     });
     tops.push(button);
     root.append(button);
   });
-
-  const menuKeys = (e: KeyboardEvent, menu: HTMLElement) => {
-    const items = [...menu.querySelectorAll<HTMLElement>(':scope > [role^=menuitem], :scope > .submenu-wrap > [role^=menuitem]')];
-    const at = items.indexOf(document.activeElement as HTMLElement);
-    if (e.key === 'ArrowDown' || e.key === 'ArrowUp') {
-      const d = e.key === 'ArrowDown' ? 1 : items.length - 1;
-      items[(at + d) % items.length]?.focus();
-      e.preventDefault();
-      e.stopPropagation();
-    } else if (e.key === 'Escape') {
-      const button = open?.button;
-      close();
-      button?.focus();
-      e.preventDefault();
-      e.stopPropagation();
-    }
-  };
 
   // Menus are rebuilt each time they open, so their checks and enabled states are always current.
   document.addEventListener('click', close);

@@ -6,7 +6,11 @@ import { formatNumber, h, uniqueId } from './dom.ts';
 export interface NumberField {
   readonly element: HTMLElement;
   readonly input: HTMLInputElement;
-  set(value: number | undefined): void;
+  /**
+   * Shows the model's value. A different value, or `fresh` (another object or key now feeds the
+   * field), replaces refused text and clears its message: the message was about a value gone.
+   */
+  set(value: number | undefined, fresh?: boolean): void;
   setEnabled(on: boolean): void;
   /** Changes the accepted range (the key number's maximum follows the number of keys). */
   setRange(range: FieldRange): void;
@@ -93,9 +97,11 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
 
   return {
     element, input,
-    set(value) {
+    set(value, fresh = false) {
+      const replaced = fresh || value !== stored;
       stored = value;
       const text = value === undefined ? '' : formatNumber(value);
+      if (replaced) clearError();
       if (document.activeElement !== input || !element.classList.contains('invalid')) input.value = text;
       if (value === undefined) input.removeAttribute('aria-valuenow');
       else input.setAttribute('aria-valuenow', String(value));

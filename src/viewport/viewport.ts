@@ -13,6 +13,7 @@ import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
 import { KeyHandles } from './key-handles.ts';
+import { applyNumpadView, type NumpadView } from './numpad-views.ts';
 import { OverlayLayer, type SampledPaths, type ShowKeyframes } from './overlays.ts';
 import { Picker } from './picker.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
@@ -250,6 +251,12 @@ export class Viewport {
     this.controls.update();
     this.requestRender();
     return true;
+  }
+
+  numpadView(view: NumpadView): void {
+    applyNumpadView({ camera: this.camera, target: this.controls.target }, view);
+    this.controls.update();
+    this.requestRender();
   }
 
   /** The nearest object the ray hits (−1: none), through the picker's spatial index. */

@@ -90,6 +90,7 @@ export class DocumentStore {
   private readonly undoStack: Step[] = [];
   private readonly redoStack: Step[] = [];
   private readonly listeners = new Set<StoreListener>();
+  private readonly historyListeners = new Set<() => void>();
   private gesture: { label: string; base: SceneDocument; changes: Change[]; serial: number } | undefined;
   /** Serials are never reused, so a state that left the history can never be named again. */
   private nextSerial = 1;
@@ -147,6 +148,15 @@ export class DocumentStore {
     return () => this.listeners.delete(listener);
   }
 
+  /**
+   * Called whenever canUndo or canRedo may have changed without the document changing: a
+   * gesture starting, being committed (the end of a drag) or cancelled.
+   */
+  subscribeHistory(listener: () => void): () => void {
+    this.historyListeners.add(listener);
+    return () => this.historyListeners.delete(listener);
+  }
+
   /** Runs one transaction; returns false (and records nothing) when it changed nothing. */
   transact(label: string, fn: (draft: Draft) => void): boolean {
     this.commitGesture();
@@ -164,6 +174,7 @@ export class DocumentStore {
     this.commitGesture();
     const state = { label, base: this.current, changes: [] as Change[], serial: this.nextSerial++ };
     this.gesture = state;
+    this.historyChanged();
     const live = () => this.gesture === state;
     return {
       update: (fn) => {
@@ -182,6 +193,7 @@ export class DocumentStore {
         if (!live()) return;
         this.gesture = undefined;
         this.setDoc(state.base);
+        this.historyChanged();
       },
     };
   }
@@ -218,6 +230,11 @@ export class DocumentStore {
     if (!g) return;
     this.gesture = undefined;
     if (g.changes.length > 0) this.push({ label: g.label, changes: g.changes, serial: g.serial });
+    this.historyChanged();
+  }
+
+  private historyChanged(): void {
+    for (const listener of this.historyListeners) listener();
   }
 
   private push(step: Step): void {
