@@ -161,10 +161,10 @@ describe('menus by keyboard (issue 10, item 5)', () => {
 });
 
 describe('focus is never lost or hidden (issue 10, item 6)', () => {
-  /** The colour of the view's pixels one pixel inside its left edge, half-way down. */
-  async function edgeColour(p: Page): Promise<number[]> {
+  /** The colour of the pixel just inside the left edge of `name` (an application), half-way down. */
+  async function edgeColour(p: Page, name = '3D view'): Promise<number[]> {
     await frames(p);
-    const box = (await view(p).boundingBox())!;
+    const box = (await p.getByRole('application', { name }).boundingBox())!;
     const png = await p.screenshot({ clip: { x: box.x, y: box.y + box.height / 2, width: 2, height: 1 } });
     return p.evaluate(async (b64) => {
       const img = new Image(); // (the page's CSP lets images, not fetch, read data: URLs)
