@@ -151,6 +151,25 @@ describe('menus by keyboard (issue 10, item 5)', () => {
     await p.keyboard.press('Escape');
   });
 
+  it('the object list\'s context menu follows the same keys and gives focus back to the list', async () => {
+    const p = b.page;
+    await p.getByRole('option', { name: 'Cone 1' }).click();
+    const count = (await scene(p)).objects.length;
+    await p.getByRole('listbox', { name: 'Objects' }).focus();
+    await p.keyboard.press('ContextMenu');
+    await expect(focusedText(p)).resolves.toBe('Rename object');
+    await p.keyboard.press('End');
+    await expect(focusedText(p)).resolves.toBe('Delete object');
+    await p.keyboard.press('r');
+    await expect(focusedText(p)).resolves.toBe('Rename object');
+    await p.keyboard.press('d');
+    await p.keyboard.press('Enter');
+    expect((await scene(p)).objects.length).toBe(count - 1);
+    await expect(p.evaluate(() => document.activeElement?.getAttribute('role'))).resolves.toBe('listbox');
+    await button(p, 'Undo').click();
+    expect((await scene(p)).objects.length).toBe(count);
+  });
+
   it('Ctrl+Shift+E opens the video export', async () => {
     const p = b.page;
     await view(p).focus();

@@ -2,7 +2,6 @@
 import manual from '../../docs/manual.md?raw';
 import { COMMANDS } from './commands.ts';
 import { h } from './dom.ts';
-import { keepFocusClear } from './keep-clear.ts';
 import { renderMarkdown } from './markdown.ts';
 
 function showDialog(title: string, body: Node, cls = ''): void {
@@ -13,7 +12,6 @@ function showDialog(title: string, body: Node, cls = ''): void {
   close.addEventListener('click', () => dialog.close());
   dialog.addEventListener('close', () => dialog.remove());
   dialog.addEventListener('keydown', (e) => e.stopPropagation());
-  keepFocusClear(dialog, dialog.querySelector('.dialog-head') as HTMLElement, 'top');
   document.body.append(dialog);
   dialog.showModal();
 }

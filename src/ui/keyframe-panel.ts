@@ -7,7 +7,7 @@ import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
 import { h, uniqueId } from './dom.ts';
 import { icon } from './icons.ts';
-import { keepFocusClear } from './keep-clear.ts';
+import { keepFocusAboveBar } from './keep-clear.ts';
 import type { EditorApi } from './editor-api.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
 
@@ -89,7 +89,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
 
   const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, interp);
   root.append(title, objectName, body, show, buttons);
-  keepFocusClear(root, buttons, 'bottom');
+  keepFocusAboveBar(root, buttons);
 
   let source = '';
   const refresh = () => {

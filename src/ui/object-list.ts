@@ -4,6 +4,7 @@
 import type { SceneObject } from '../core/model/types.ts';
 import { h } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
+import { handleMenuKey, type MenuHost } from './menu-keyboard.ts';
 
 const ROW_HEIGHT = 26;
 const OVERSCAN = 6;
@@ -116,7 +117,8 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
     closeContextMenu();
     const item = (label: string, run: () => void) => {
       const b = h('button', { type: 'button', role: 'menuitem', class: 'menu-item', tabindex: -1 }, h('span', { class: 'menu-label' }, label));
-      b.addEventListener('click', (e) => { e.stopPropagation(); closeContextMenu(); run(); });
+      // Focus goes back to the list, not to the page's body with the menu gone (Rename then takes it).
+      b.addEventListener('click', (e) => { e.stopPropagation(); closeContextMenu(); list.focus(); run(); });
       return b;
     };
     const menu = h('div', { class: 'menu context-menu', role: 'menu', 'aria-label': 'Object' },
@@ -124,14 +126,12 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
       item('Delete object', () => api.deleteObject(index)));
     menu.style.left = `${x}px`;
     menu.style.top = `${y}px`;
+    // The menu bar's keys (menu-keyboard.ts): ↑ ↓ Home End, a letter; Escape and Tab close it.
+    const host: MenuHost = { neighbour: () => undefined, closeAll: () => { closeContextMenu(); list.focus(); } };
     menu.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape') { closeContextMenu(); list.focus(); }
-      if (e.key === 'ArrowDown' || e.key === 'ArrowUp') {
-        const items = [...menu.querySelectorAll<HTMLElement>('[role=menuitem]')];
-        const at = items.indexOf(document.activeElement as HTMLElement);
-        items[(at + (e.key === 'ArrowDown' ? 1 : items.length - 1)) % items.length]?.focus();
-        e.preventDefault();
-      }
+      if (!handleMenuKey(e, menu, host)) return;
+      e.preventDefault();
+      e.stopPropagation();
     });
     document.body.append(menu);
     contextMenu = menu;
