@@ -4,8 +4,10 @@
 // Blender and never deletes; the status bar says what a delete removed.
 import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
+import { OrthographicCamera, PerspectiveCamera, Plane, Raycaster, Vector2, Vector3 } from 'three';
+import { syncOrthographic } from '../src/viewport/projection.ts';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, frames, openEditor, scene } from './helpers.ts';
+import { button, changedPixels, expectNoErrors, field, frames, openEditor, scene, viewPixels } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -307,6 +309,52 @@ describe('the numpad, Delete and the status bar (issue 10, item 7)', () => {
     await expect(dir()).resolves.toEqual([1, 0, 0]);
     await expect(field(p, 'Keyframe number').inputValue()).resolves.toBe(key); // not the next key
     await p.keyboard.press('Home');
+  });
+
+  it('numpad 5 switches between perspective and orthographic, and picking and dragging follow', async () => {
+    const p = b.page;
+    await p.getByRole('option', { name: 'Cube 1' }).click();
+    await view(p).focus();
+    await p.keyboard.press('Home');
+    const perspective = await viewPixels(p);
+    await p.keyboard.press('Numpad5'); // NumLock off: "Clear"
+    await expect(camera(p).then((c) => c.projection)).resolves.toBe('orthographic');
+    expect(changedPixels(perspective, await viewPixels(p))).toBeGreaterThan(50);
+    // Where the orthographic view draws a key marker: press there and drag it.
+    const box = (await view(p).boundingBox())!;
+    const c = await camera(p);
+    const persp = new PerspectiveCamera(c.fov, box.width / box.height, c.near, c.far);
+    persp.position.fromArray(c.position);
+    const target = new Vector3().fromArray(c.target);
+    persp.lookAt(target);
+    persp.updateMatrixWorld();
+    const ortho = new OrthographicCamera();
+    syncOrthographic(ortho, persp, target);
+    const screen = (v: Vector3): [number, number] => {
+      const s = v.clone().project(ortho);
+      return [box.x + ((s.x + 1) / 2) * box.width, box.y + ((1 - s.y) / 2) * box.height];
+    };
+    const o = (await scene(p)).objects.find((x) => x.id === 'cube-1')!;
+    const before = new Vector3(...o.keyframes[3]!.position);
+    const [x, y] = screen(before);
+    await p.mouse.move(x, y);
+    await frames(p);
+    await p.mouse.down();
+    for (let i = 1; i <= 10; i++) await p.mouse.move(x + 5 * i, y - 3 * i);
+    await p.mouse.up();
+    const after = new Vector3(...(await scene(p)).objects.find((x) => x.id === 'cube-1')!.keyframes[3]!.position);
+    const ray = new Raycaster();
+    ray.setFromCamera(new Vector2(((x + 50 - box.x) / box.width) * 2 - 1, -((y - 30 - box.y) / box.height) * 2 + 1), ortho);
+    const plane = new Plane().setFromNormalAndCoplanarPoint(ortho.getWorldDirection(new Vector3()), before);
+    const expected = ray.ray.intersectPlane(plane, new Vector3())!;
+    expect(after.distanceTo(before)).toBeGreaterThan(1);
+    expect(after.distanceTo(expected)).toBeLessThan(0.1);
+    await button(p, 'Undo').click();
+    await view(p).focus();
+    const orthographic = await viewPixels(p);
+    await p.keyboard.press('Numpad5');
+    await expect(camera(p).then((c) => c.projection)).resolves.toBe('perspective');
+    expect(changedPixels(orthographic, await viewPixels(p))).toBeGreaterThan(50);
   });
 
   it('numpad 0 is kept for looking through a camera: it does not turn the view as the 0 key does', async () => {

@@ -22,8 +22,8 @@ export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
   getTime(): number;
   getState(): string;
-  /** The view's camera (world position, orbit target, vertical field of view in degrees), for tests. */
-  getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number };
+  /** The view's camera (world position, orbit target, vertical field of view in degrees; orthographic or not), for tests. */
+  getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number; projection: 'perspective' | 'orthographic' };
 }
 
 declare global {
@@ -113,7 +113,7 @@ export function startApp(): Editor {
     getState: () => editor.playState,
     getCamera: () => {
       const c = viewport.camera;
-      return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far };
+      return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far, projection: viewport.projection };
     },
   });
   const bench = new URLSearchParams(location.search).has('bench');

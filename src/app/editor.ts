@@ -255,6 +255,7 @@ export class Editor implements EditorApi {
   setWireframe(on: boolean): void { this.wire = on; this.viewport.setWireframe(on); this.emit({ view: true }); }
   cameraKey(key: string): void { this.viewport.cameraKey(key); }
   numpadView(view: NumpadView): void { this.viewport.numpadView(view); }
+  toggleProjection(): void { this.viewport.toggleProjection(); }
   focusView(): void { this.viewport.element.focus(); }
 
   // --- files and help (the app provides them) ---

@@ -79,6 +79,8 @@ export interface EditorApi {
   cameraKey(key: string): void;
   /** Numpad 1/3/7 (with Ctrl the opposite side): front, right, top views. */
   numpadView(view: NumpadView): void;
+  /** Numpad 5: the view between perspective and orthographic. */
+  toggleProjection(): void;
   focusView(): void;
 
   newScene(): void;

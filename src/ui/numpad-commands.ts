@@ -1,6 +1,6 @@
 // The numpad, matched on event.code so that NumLock does not matter (with it off, numpad . arrives
-// as Delete and 7 as Home): 1/3/7 front/right/top, with Ctrl the opposite side; . frames the
-// selection. Numpad 0 is kept free for looking through a camera, and no numpad key deletes.
+// as Delete and 7 as Home): 1/3/7 front/right/top, with Ctrl the opposite side; 5 switches
+// perspective and orthographic; . frames the selection. Numpad 0 is kept free for looking through a camera, and no numpad key deletes.
 import type { Command } from './commands.ts';
 import type { EditorApi } from './editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -25,5 +25,6 @@ export const NUMPAD_COMMANDS: readonly Command[] = [
   view('numpad-left', 'Left view (numpad)', '3', true, 'left'),
   view('numpad-top', 'Top view (numpad)', '7', false, 'top'),
   view('numpad-bottom', 'Bottom view (numpad)', '7', true, 'bottom'),
+  { id: 'numpad-projection', label: 'Perspective / orthographic (numpad)', shortcut: 'Numpad 5', keys: onNumpad('Numpad5', false), run: (a) => a.toggleProjection() },
   { id: 'numpad-frame', label: 'Frame selected (numpad)', shortcut: 'Numpad .', keys: onNumpad('NumpadDecimal', false), run: frameSelected },
 ];

@@ -3,7 +3,7 @@
 // move over 10,000 objects tests a handful of candidates, not every instance; the exact test of
 // a candidate object uses its real geometry.
 import {
-  Matrix4, Mesh, Quaternion, Vector3, type BufferGeometry, type Intersection, type PerspectiveCamera, type Raycaster,
+  Matrix4, Mesh, Quaternion, Vector3, type BufferGeometry, type Camera, type Intersection, type Raycaster,
 } from 'three';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
@@ -125,7 +125,7 @@ export class Picker {
    * The point of the path nearest the pointer on screen, within PICK_PIXELS: which segment and
    * where on it (curve parameter u). `toScreen` maps a world point to CSS pixels.
    */
-  pathPointAt(m: PreparedMotion, camera: PerspectiveCamera, width: number, height: number, px: number, py: number): PathPoint | undefined {
+  pathPointAt(m: PreparedMotion, camera: Camera, width: number, height: number, px: number, py: number): PathPoint | undefined {
     const segs = segmentCount(m);
     if (segs === 0) return undefined;
     const points = segs * PATH_SAMPLES + 1;

@@ -8,7 +8,8 @@
 // Double-clicking the selected object's path inserts a key there. Shift snaps: positions to the
 // grid, rotations to 15°, tangent lengths to tenths. Our listeners run in the capture phase on the
 // view's element, so a press we take never reaches OrbitControls or the gizmo.
-import { Plane, Raycaster, Vector2, Vector3, type PerspectiveCamera } from 'three';
+import { Plane, Raycaster, Vector2, Vector3, type OrthographicCamera, type PerspectiveCamera } from 'three';
+import { ORTHO_BACK } from './projection.ts';
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { Vec3Tuple } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
@@ -31,7 +32,7 @@ export interface ViewEvents {
 
 /** What the gestures need from the view. */
 export interface GestureHost {
-  readonly camera: PerspectiveCamera;
+  readonly camera: PerspectiveCamera | OrthographicCamera;
   readonly canvas: HTMLCanvasElement;
   readonly gizmo: TransformControls;
   readonly picker: Picker;
@@ -242,10 +243,15 @@ export class ViewGestures {
     this.raycaster.setFromCamera(this.ndc, this.host.camera);
   }
 
-  /** tan of the angle one CSS pixel spans at the centre of the view. */
+  /**
+   * tan of the angle one CSS pixel spans at the centre of the view. An orthographic pixel is a
+   * fixed width; seen from the orthographic camera ORTHO_BACK behind the target it is that angle.
+   */
   private tanPerPixel(): number {
     const r = this.host.canvas.getBoundingClientRect();
-    return (2 * Math.tan((this.host.camera.fov * Math.PI) / 360)) / Math.max(1, r.height);
+    const c = this.host.camera;
+    if ('isOrthographicCamera' in c) return (c.top - c.bottom) / c.zoom / Math.max(1, r.height) / ORTHO_BACK;
+    return (2 * Math.tan((c.fov * Math.PI) / 360)) / Math.max(1, r.height);
   }
 }
 

@@ -1,7 +1,7 @@
 // The 3D animation window: the only module besides its helpers that talks to three.js.
 import {
   AmbientLight, BackSide, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
-  PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
+  OrthographicCamera, PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
@@ -14,6 +14,7 @@ import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
 import { KeyHandles } from './key-handles.ts';
 import { applyNumpadView, type NumpadView } from './numpad-views.ts';
+import { syncOrthographic } from './projection.ts';
 import { OverlayLayer, type SampledPaths, type ShowKeyframes } from './overlays.ts';
 import { Picker } from './picker.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
@@ -26,6 +27,9 @@ const RAD = 180 / Math.PI;
 export class Viewport {
   readonly renderer: WebGLRenderer;
   readonly camera = new PerspectiveCamera(45, 1, 0.1, 2000);
+  /** Used instead of `camera` to draw and pick while the view is orthographic (projection.ts). */
+  private readonly ortho = new OrthographicCamera();
+  private orthographic = false;
   readonly scene = new Scene();
   readonly controls: OrbitControls;
   private readonly instances: InstanceLayer;
@@ -108,8 +112,9 @@ export class Viewport {
     });
 
     element.tabIndex = 0;
+    const viewCamera = () => this.viewCamera;
     this.gestures = new ViewGestures({
-      camera: this.camera,
+      get camera() { return viewCamera(); },
       canvas: this.renderer.domElement,
       gizmo: this.gizmo,
       picker: this.picker,
@@ -229,8 +234,26 @@ export class Viewport {
     this.gestures.frame();
     if (!this.dirty) return false;
     this.dirty = false;
-    this.renderer.render(this.scene, this.camera);
+    this.renderer.render(this.scene, this.viewCamera);
     return true;
+  }
+
+  /** The camera the view draws with: the perspective one, or the orthographic one matched to it. */
+  get viewCamera(): PerspectiveCamera | OrthographicCamera {
+    if (!this.orthographic) return this.camera;
+    syncOrthographic(this.ortho, this.camera, this.controls.target);
+    return this.ortho;
+  }
+
+  get projection(): 'perspective' | 'orthographic' {
+    return this.orthographic ? 'orthographic' : 'perspective';
+  }
+
+  /** Numpad 5: perspective ↔ orthographic. The gizmo picks and sizes its handles with the same camera. */
+  toggleProjection(): void {
+    this.orthographic = !this.orthographic;
+    this.gizmo.camera = this.viewCamera;
+    this.requestRender();
   }
 
   get drawCalls(): number {
