@@ -350,6 +350,20 @@ describe('the numpad, Delete and the status bar (issue 10, item 7)', () => {
     expect(after.distanceTo(before)).toBeGreaterThan(1);
     expect(after.distanceTo(expected)).toBeLessThan(0.1);
     await button(p, 'Undo').click();
+    // The gizmo's x arrow (TransformControls sizes it by the orthographic height: 0.8 / 4 of it).
+    const key = new Vector3(...(await scene(p)).objects.find((x) => x.id === 'cube-1')!.keyframes[3]!.position);
+    const along = 0.45 * (ortho.top - ortho.bottom) * 0.8 / 4;
+    const [ax, ay] = screen(key.clone().add(new Vector3(along, 0, 0)));
+    const [bx, by] = screen(key.clone().add(new Vector3(along + 3, 0, 0)));
+    await p.mouse.move(ax, ay);
+    await frames(p);
+    await p.mouse.down();
+    for (let i = 1; i <= 10; i++) await p.mouse.move(ax + ((bx - ax) * i) / 10, ay + ((by - ay) * i) / 10);
+    await p.mouse.up();
+    const moved = (await scene(p)).objects.find((x) => x.id === 'cube-1')!.keyframes[3]!.position;
+    expect(Math.abs(moved[0]! - key.x - 3)).toBeLessThan(0.3);
+    expect([moved[1], moved[2]]).toEqual([key.y, key.z]);
+    await button(p, 'Undo').click();
     await view(p).focus();
     const orthographic = await viewPixels(p);
     await p.keyboard.press('Numpad5');

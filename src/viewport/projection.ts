@@ -3,16 +3,15 @@
 // and shows, at the orbit target, the same height the perspective camera sees there, so switching
 // keeps the picture's scale at the point looked at, and zooming (a dolly of the perspective
 // camera) zooms the orthographic view too.
-import { Vector3, type OrthographicCamera, type PerspectiveCamera } from 'three';
+import type { OrthographicCamera, PerspectiveCamera, Vector3 } from 'three';
 
 /**
- * How far behind the target the orthographic camera sits: far enough that nothing in front of or
- * beside the perspective camera is clipped. Picking treats an orthographic ray as a ray from this
- * far away (view-gestures.ts), where a pixel spans the same angle everywhere in the scene.
+ * How far behind the camera the orthographic view still shows things (its near plane is there,
+ * as nothing is "behind" an orthographic eye). The camera itself stays where the perspective one
+ * is, so the gizmo turns at the same rate. Picking starts its rays this far back (view-gestures.ts),
+ * where one pixel spans nearly the same angle at every depth of the scene.
  */
-export const ORTHO_BACK = 2000;
-
-const forward = new Vector3();
+export const ORTHO_BACK = 10000;
 
 export function syncOrthographic(ortho: OrthographicCamera, from: PerspectiveCamera, target: Vector3): void {
   const halfHeight = from.position.distanceTo(target) * Math.tan((from.fov * Math.PI) / 360);
@@ -20,10 +19,9 @@ export function syncOrthographic(ortho: OrthographicCamera, from: PerspectiveCam
   ortho.bottom = -halfHeight;
   ortho.right = halfHeight * from.aspect;
   ortho.left = -ortho.right;
-  ortho.near = 0.1;
-  ortho.far = ORTHO_BACK + from.far;
-  from.getWorldDirection(forward);
-  ortho.position.copy(target).addScaledVector(forward, -ORTHO_BACK);
+  ortho.near = -ORTHO_BACK;
+  ortho.far = from.far;
+  ortho.position.copy(from.position);
   ortho.quaternion.copy(from.quaternion);
   ortho.updateProjectionMatrix();
   ortho.updateMatrixWorld();

@@ -240,12 +240,16 @@ export class ViewGestures {
   private aim(x: number, y: number): void {
     const r = this.host.canvas.getBoundingClientRect();
     this.ndc.set((x / r.width) * 2 - 1, -(y / r.height) * 2 + 1);
-    this.raycaster.setFromCamera(this.ndc, this.host.camera);
+    const c = this.host.camera;
+    this.raycaster.setFromCamera(this.ndc, c);
+    // An orthographic ray starts in the camera's plane; what is drawn behind it can be picked too.
+    if ('isOrthographicCamera' in c) this.raycaster.ray.origin.addScaledVector(this.raycaster.ray.direction, -ORTHO_BACK);
   }
 
   /**
    * tan of the angle one CSS pixel spans at the centre of the view. An orthographic pixel is a
-   * fixed width; seen from the orthographic camera ORTHO_BACK behind the target it is that angle.
+   * fixed width; seen from where aim() starts the ray, ORTHO_BACK behind the camera, it is this
+   * angle (to within the scene's depth over ORTHO_BACK).
    */
   private tanPerPixel(): number {
     const r = this.host.canvas.getBoundingClientRect();
