@@ -263,3 +263,28 @@ describe('Undo and Redo follow the history (issue 10, item 4)', () => {
     expectNoErrors(errors);
   });
 });
+
+describe('loading is not an edit (issue 10, item 1)', () => {
+  it('opening a scene is not an edit: it starts stopped at 0, even with the same object id', async () => {
+    const p = b.page;
+    await selectCubeKey(3);
+    await typeValue(p, 'Position X', '15');
+    const chooser = p.waitForEvent('filechooser');
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^Open/ }).click();
+    const discard = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
+    const first = await Promise.race([chooser.then(() => 'picker' as const), discard.waitFor({ state: 'visible' }).then(() => 'question' as const)]);
+    if (first === 'question') await discard.click();
+    const file = {
+      format: 'inbetween.scene', version: 1, fps: 25,
+      objects: [{
+        id: 'cube-1', name: 'Cube 1', type: 'cube', interpolation: { path: 'linear', rotation: 'euler' },
+        keyframes: [0, 10, 20].map((x) => ({ position: [x, 0, 0], rotation: [0, 0, 0], speed: 5, tangent: 1, hold: 0 })),
+      }],
+    };
+    await (await chooser).setFiles({ name: 'same-id.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
+    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+    expect(await time(p)).toBe(0);
+    await expect(p.evaluate(() => window.inbetween.getState())).resolves.toBe('stopped');
+  });
+});

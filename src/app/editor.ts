@@ -274,6 +274,9 @@ export class Editor implements EditorApi {
   load(doc: SceneDocument): void {
     this.player.stop();
     this.store.reset(doc);
+    // A new document is not an edit of the current key: whatever onDocument did to the playhead
+    // (the same object id in both documents), a loaded scene starts stopped at 0.
+    this.player.stop();
     this.selectObject(doc.objects.length > 0 ? 0 : -1);
     this.playerChanged();
   }
@@ -310,7 +313,9 @@ export class Editor implements EditorApi {
     let index = this.selectedId === undefined ? -1 : objects.findIndex((o) => o.id === this.selectedId);
     if (index < 0 && this.selectedId !== undefined && objects.length > 0) index = Math.min(this.selIndex, objects.length - 1);
     const o = objects[index];
-    const before = previous?.objects.find((x) => x.id === o?.id)?.keyframes[this.key];
+    // The selected object as it was (at the same place unless objects were added or removed).
+    const was = previous && o ? (previous.objects[index]?.id === o.id ? previous.objects[index] : previous.objects.find((x) => x.id === o.id)) : undefined;
+    const before = was?.keyframes[this.key];
     this.selIndex = o ? index : -1;
     this.selectedId = o?.id;
     this.key = o ? Math.min(this.key, o.keyframes.length - 1) : 0;
