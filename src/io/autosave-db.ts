@@ -1,6 +1,8 @@
 // The autosave's IndexedDB layout and how it is read back, shared by the editor (autosave.ts) and
 // the loading worker (load-pipeline.ts), which restores a big autosave off the main thread.
-// One record per object in `objects` (key: its id) and a header in `meta`.
+// One record per object in `objects` (key: its id) and a header in `meta`, beside it in `meta` the
+// generation record (which save of the store this is, and which tab wrote it: two tabs never write
+// over each other unseen), and in `copies` whole scenes kept aside when two tabs disagreed.
 import { toSceneJson } from '../core/model/write.ts';
 import { validateSceneJson } from '../core/model/validate.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
@@ -8,7 +10,26 @@ import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 export const DB_NAME = 'inbetween-autosave';
 export const OBJECTS = 'objects';
 export const META = 'meta';
+export const COPIES = 'copies';
 export const HEADER_KEY = 'header';
+export const GENERATION_KEY = 'generation';
+/** Version 1 had `objects` and `meta` only; version 2 adds `copies` (nothing else moves). */
+export const DB_VERSION = 2;
+
+/** Which save of the store holds it now: every save adds one; `tab` is the tab that wrote it. */
+export interface Generation {
+  readonly generation: number;
+  readonly tab: string;
+}
+
+/** A whole scene kept aside (the other tab's work, when a tab chose to keep its own). */
+export interface StoredCopy {
+  readonly id: string;
+  /** When it was put aside (ms since 1970). */
+  readonly savedAt: number;
+  readonly header: Header;
+  readonly objects: readonly SceneObject[];
+}
 
 export interface SessionInfo {
   readonly fileName: string;
@@ -28,22 +49,30 @@ export interface StoredAutosave {
   readonly header: Header;
   readonly objects: readonly SceneObject[];
   readonly leftovers: boolean;
+  /** The generation the store was at when read (0: before the first save of version 2). */
+  readonly generation: number;
 }
 
 export interface Restored extends SessionInfo {
   readonly doc: SceneDocument;
   readonly leftovers: boolean;
+  readonly generation: number;
 }
 
 export function openAutosaveDb(factory: IDBFactory): Promise<IDBDatabase> {
   return new Promise((resolve, reject) => {
-    const req = factory.open(DB_NAME, 1);
+    const req = factory.open(DB_NAME, DB_VERSION);
+    // From version 1 (or nothing): the missing stores are added, the records stay where they are.
     req.onupgradeneeded = () => {
       const db = req.result;
-      if (!db.objectStoreNames.contains(OBJECTS)) db.createObjectStore(OBJECTS);
-      if (!db.objectStoreNames.contains(META)) db.createObjectStore(META);
+      for (const name of [OBJECTS, META, COPIES]) if (!db.objectStoreNames.contains(name)) db.createObjectStore(name);
     };
-    req.onsuccess = () => resolve(req.result);
+    req.onsuccess = () => {
+      const db = req.result;
+      // A later version opened in another tab: let it upgrade instead of blocking it.
+      db.onversionchange = () => db.close();
+      resolve(db);
+    };
     req.onerror = () => reject(req.error ?? new Error('IndexedDB did not open'));
     req.onblocked = () => reject(new Error('IndexedDB is blocked by another tab'));
   });
@@ -55,14 +84,31 @@ export const request = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject)
   r.onerror = () => reject(r.error ?? new Error('IndexedDB request failed'));
 });
 
-/** Reads the stored session in one transaction; 'unreadable' when the header names records that are missing. */
-export async function readAutosave(db: IDBDatabase): Promise<StoredAutosave | 'none' | 'unreadable'> {
-  const tx = db.transaction([META, OBJECTS], 'readonly');
-  const [header, keys, values] = await Promise.all([
+/** The generation in a stored record (0 where there is none, or it is damaged). */
+export function generationOf(record: unknown): number {
+  const g = record && typeof record === 'object' ? (record as Partial<Generation>).generation : undefined;
+  return typeof g === 'number' && Number.isSafeInteger(g) && g >= 0 ? g : 0;
+}
+
+/**
+ * Reads the stored session in one transaction; 'unreadable' when the header names records that
+ * are missing. The generation comes with it (for 'none' and 'unreadable' too).
+ */
+export async function readAutosave(db: IDBDatabase): Promise<{ stored: StoredAutosave | 'none' | 'unreadable'; generation: number; copies: number }> {
+  const tx = db.transaction([META, OBJECTS, COPIES], 'readonly');
+  const [header, gen, keys, values, copies] = await Promise.all([
     request(tx.objectStore(META).get(HEADER_KEY) as IDBRequest<Header | undefined>),
+    request(tx.objectStore(META).get(GENERATION_KEY) as IDBRequest<unknown>),
     request(tx.objectStore(OBJECTS).getAllKeys()),
     request(tx.objectStore(OBJECTS).getAll() as IDBRequest<SceneObject[]>),
+    request(tx.objectStore(COPIES).count()),
   ]);
+  const generation = generationOf(gen);
+  return { stored: storedFrom(header, keys, values, generation), generation, copies };
+}
+
+/** The session from the raw records of one transaction. */
+export function storedFrom(header: Header | undefined, keys: readonly IDBValidKey[], values: readonly SceneObject[], generation: number): StoredAutosave | 'none' | 'unreadable' {
   if (header === undefined) return 'none';
   if (typeof header !== 'object' || header === null || !Array.isArray(header.order)) return 'unreadable';
   const byId = new Map<string, SceneObject>();
@@ -73,7 +119,7 @@ export async function readAutosave(db: IDBDatabase): Promise<StoredAutosave | 'n
     if (o === undefined) return 'unreadable'; // an incomplete save: keep what the editor has
     objects.push(o);
   }
-  return { header, objects, leftovers: byId.size !== objects.length };
+  return { header, objects, leftovers: byId.size !== objects.length, generation };
 }
 
 /**
@@ -89,7 +135,7 @@ export function checkRestored(stored: StoredAutosave): Restored | 'unreadable' {
     };
     const r = validateSceneJson(toSceneJson(raw));
     if (!r.ok) return 'unreadable';
-    return { doc: r.scene, fileName: String(header.fileName), dirty: header.dirty === true, leftovers: stored.leftovers };
+    return { doc: r.scene, fileName: String(header.fileName), dirty: header.dirty === true, leftovers: stored.leftovers, generation: stored.generation };
   } catch {
     return 'unreadable'; // records of the wrong shape (a cycle, a number where a list belongs)
   }

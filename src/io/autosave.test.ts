@@ -4,7 +4,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import fc from 'fast-check';
-import { Autosave, diffObjects } from './autosave.ts';
+import { Autosave, diffObjects, type AutosaveStatus } from './autosave.ts';
 import { checkRestored, HEADER_KEY, META, OBJECTS, openAutosaveDb, readAutosave } from './autosave-db.ts';
 
 const info = { fileName: 'scene.inbetween.json', dirty: true };
@@ -185,7 +185,7 @@ describe('Autosave', () => {
     await save(a, doc);
     expect(a.stats.lastWritten).toBe(4000);
     expect(a.stats.lastSlices).toBeGreaterThan(1);
-    const stored = await readAutosave(await openAutosaveDb(f));
+    const { stored } = await readAutosave(await openAutosaveDb(f));
     if (typeof stored === 'string') throw new Error(stored);
     const r = checkRestored(stored);
     if (r === 'unreadable') throw new Error(r);
@@ -236,19 +236,213 @@ describe('Autosave', () => {
     expect(r.doc).toEqual(doc);
   });
 
-  it('after another tab saved, the next save writes whole (never a diff against replaced records)', async () => {
+  it('after another tab saved newer work, this tab writes nothing until the user keeps its work as a new copy', async () => {
     const f = new IDBFactory();
     const one = await autosave(f);
-    const two = await autosave(f);
     const doc = scene([object('a'), object('b')]);
     await save(one, doc);
+    const two = await autosave(f);
+    const theirs = await two.restore();
+    if (typeof theirs === 'string') throw new Error(theirs);
+    const statuses: string[] = [];
+    one.onStatus = (s) => statuses.push(s.kind);
     await save(two, scene([object('z')]));
     await new Promise((r) => setTimeout(r, 20)); // the broadcast arrives
-    await save(one, { ...doc, objects: [object('a', 2), doc.objects[1]!] });
+    expect(statuses).toEqual(['conflict']);
+    expect(one.inConflict).toBe(true);
+    const mine = { ...doc, objects: [object('a', 2), doc.objects[1]!] };
+    one.schedule(mine, info);
+    one.flush(true); // even leaving the page does not write over the other tab's work
+    await new Promise((r) => setTimeout(r, 30));
+    expect(one.stats.committed).toBe(1);
+    expect((await raw(f)).header?.['order']).toEqual(['z']);
+    // Keep mine: the other tab's work is put aside as a copy, this tab's written whole.
+    const n = one.stats.committed;
+    one.keepMine(mine, info);
+    await committed(one, n + 1);
     expect(one.stats.lastWritten).toBe(2);
     const r = await (await autosave(f)).restore();
     if (typeof r === 'string') throw new Error(r);
-    expect(r.doc.objects.map((o) => o.id)).toEqual(['a', 'b']);
+    expect(r.doc).toEqual(mine);
+    const copies = await one.copies();
+    const kept = copies.filter((c) => c.id.startsWith('copy-'));
+    expect(kept).toHaveLength(1);
+    const copy = Autosave.checkCopy(kept[0]!);
+    if (copy === 'unreadable') throw new Error(copy);
+    expect(copy.doc.objects.map((o) => o.id)).toEqual(['z']);
+  });
+
+  it('the generation is checked inside the write: two tabs writing at once, the second is stopped', async () => {
+    const f = new IDBFactory();
+    const one = await autosave(f);
+    const two = await autosave(f);
+    const mine = scene([object('a')]), theirs = scene([object('b'), object('c')]);
+    one.schedule(mine, info);
+    two.schedule(theirs, info);
+    one.flush();
+    two.flush(); // same tick: no broadcast can have arrived
+    await committed(one, 1);
+    await new Promise((r) => setTimeout(r, 30));
+    expect(two.stats.committed).toBe(0);
+    expect(two.inConflict).toBe(true);
+    expect((await raw(f)).header?.['order']).toEqual(['a']);
+    expect((await raw(f)).header?.['fileName']).toBe(info.fileName);
+    // Reload their work: this tab reads the store and saves on top of it from then on.
+    two.dropMine();
+    const r = await two.restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc).toEqual(mine);
+    await save(two, { ...mine, objects: [object('a', 9)] });
+    expect((await raw(f)).objects.get('a')).toEqual(object('a', 9));
+  });
+
+  it('leaving the page while another tab\'s newer work is stored keeps this tab\'s work in its own copy', async () => {
+    const f = new IDBFactory();
+    const one = await autosave(f);
+    const two = await autosave(f);
+    await save(two, scene([object('theirs')]));
+    const mine = scene([object('mine', 4)]);
+    one.schedule(mine, info);
+    one.flush();
+    await new Promise((r) => setTimeout(r, 30));
+    expect(one.inConflict).toBe(true);
+    one.flush(true);
+    await new Promise((r) => setTimeout(r, 30));
+    const copies = await two.copies();
+    expect(copies.map((c) => c.id)).toEqual([one.tab]);
+    const c = Autosave.checkCopy(copies[0]!);
+    if (c === 'unreadable') throw new Error(c);
+    expect(c.doc).toEqual(mine);
+    // Opening that copy later swaps it with the autosave: neither is lost.
+    const n = two.stats.committed;
+    two.keepMine(c.doc, c, copies[0]!.id);
+    await committed(two, n + 1);
+    const left = await two.copies();
+    expect(left).toHaveLength(1);
+    expect(Autosave.checkCopy(left[0]!)).toMatchObject({ doc: { objects: [{ id: 'theirs' }] } });
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc).toEqual(mine);
+  });
+
+  it('an autosave of the version-1 layout (no generation, no copies) is restored and saved on without loss', async () => {
+    const f = new IDBFactory();
+    const doc = scene([object('a', 1), object('b', 2)]);
+    await new Promise<void>((resolve, reject) => {
+      const req = f.open('inbetween-autosave', 1);
+      req.onupgradeneeded = () => { req.result.createObjectStore(OBJECTS); req.result.createObjectStore(META); };
+      req.onsuccess = () => {
+        const db = req.result;
+        const tx = db.transaction([OBJECTS, META], 'readwrite');
+        for (const o of doc.objects) tx.objectStore(OBJECTS).put(o, o.id);
+        tx.objectStore(META).put({ format: doc.format, version: doc.version, fps: doc.fps, order: ['a', 'b'], fileName: 'old.inbetween.json', dirty: true }, HEADER_KEY);
+        tx.oncomplete = () => { db.close(); resolve(); };
+        tx.onabort = () => reject(tx.error);
+      };
+      req.onerror = () => reject(req.error);
+    });
+    const a = await autosave(f);
+    const r = await a.restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc).toEqual(doc);
+    expect(r.fileName).toBe('old.inbetween.json');
+    await save(a, { ...r.doc, objects: [r.doc.objects[0]!, object('b', 7)] });
+    expect(a.stats.lastWritten).toBe(1);
+    expect(a.inConflict).toBe(false);
+    const again = await (await autosave(f)).restore();
+    if (typeof again === 'string') throw new Error(again);
+    expect(again.doc.objects[1]).toEqual(object('b', 7));
+  });
+
+  it('while edits keep coming faster than the delay, a save still starts within the longest wait', async () => {
+    const f = new IDBFactory();
+    const a = await Autosave.open({ indexedDB: f, delayMs: 60, maxWaitMs: 150, watchPage: false });
+    if (!a) throw new Error('no autosave');
+    open.push(a);
+    const t0 = Date.now();
+    let i = 0;
+    const saved: number[] = [];
+    while (Date.now() - t0 < 900) {
+      a.schedule(scene([object('a', i++)]), info);
+      await new Promise((r) => setTimeout(r, 20)); // one edit every 20 ms, never 60 ms of quiet
+      if (saved.length < a.stats.committed) saved.push(Date.now() - t0);
+    }
+    // Six or so saves in 900 ms; the old debounce saved nothing until the edits stopped.
+    expect(a.stats.committed).toBeGreaterThanOrEqual(3);
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc.objects[0]!.keyframes[0]!.position[0]).toBeGreaterThan(0);
+    // And a quiet moment still saves after the delay alone.
+    await committed(a, a.stats.committed + 1);
+  });
+
+  it('a failed write says why, keeps the state, retries, and says when saving works again', async () => {
+    const f = new IDBFactory();
+    const a = await Autosave.open({ indexedDB: f, delayMs: 5, watchPage: false });
+    if (!a) throw new Error('no autosave');
+    open.push(a);
+    const statuses: AutosaveStatus[] = [];
+    a.onStatus = (s) => statuses.push(s);
+    await save(a, scene([object('a')]));
+    const db = await openAutosaveDb(f);
+    const storeProto = Object.getPrototypeOf(db.transaction([OBJECTS], 'readonly').objectStore(OBJECTS)) as { put: IDBObjectStore['put'] };
+    db.close();
+    const realPut = storeProto.put;
+    storeProto.put = function () { throw new DOMException('The quota has been exceeded.', 'QuotaExceededError'); };
+    const latest = scene([object('a', 5), object('b')]);
+    try {
+      a.schedule(latest, info);
+      await new Promise((r) => setTimeout(r, 50));
+      expect(statuses).toEqual([{ kind: 'failing', reason: 'the browser\'s storage is full', retryInMs: 1000 }]);
+      expect(a.stats.failed).toBe(1);
+      a.schedule(scene([object('a', 6)]), info); // edits go on meanwhile: kept, not written yet
+      const stillSaved = await (await autosave(f)).restore();
+      expect(stillSaved).toMatchObject({ doc: { objects: [{ id: 'a' }] } });
+      await new Promise((r) => setTimeout(r, 1100)); // the first retry fails too, the next waits 2 s
+      expect(statuses.map((s) => s.kind)).toEqual(['failing', 'failing']);
+      expect(statuses[1]).toMatchObject({ retryInMs: 2000 });
+    } finally {
+      storeProto.put = realPut;
+    }
+    const n = a.stats.committed;
+    await committed(a, n + 1);
+    expect(statuses.at(-1)).toEqual({ kind: 'ok' });
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc.objects.map((o) => o.keyframes[0]!.position[0])).toEqual([6]);
+  });
+
+  it('a transaction the browser aborts counts as a failure too, and storage that does not open says why', async () => {
+    const f = new IDBFactory();
+    const a = await Autosave.open({ indexedDB: f, delayMs: 5, watchPage: false });
+    if (!a) throw new Error('no autosave');
+    open.push(a);
+    const statuses: AutosaveStatus[] = [];
+    a.onStatus = (s) => statuses.push(s);
+    const db = await openAutosaveDb(f);
+    const txProto = Object.getPrototypeOf(db.transaction([OBJECTS], 'readonly')) as { objectStore: IDBTransaction['objectStore'] };
+    db.close();
+    const realStore = txProto.objectStore;
+    let aborts = 1;
+    txProto.objectStore = function (this: IDBTransaction, name: string) {
+      const s = realStore.call(this, name);
+      if (this.mode === 'readwrite' && aborts-- > 0) queueMicrotask(() => this.abort());
+      return s;
+    };
+    try {
+      a.schedule(scene([object('a')]), info);
+      await new Promise((r) => setTimeout(r, 50));
+    } finally {
+      txProto.objectStore = realStore;
+    }
+    expect(statuses[0]).toMatchObject({ kind: 'failing', reason: 'the browser aborted the write' });
+    await committed(a, 1);
+    expect(statuses.at(-1)).toEqual({ kind: 'ok' });
+
+    const refusing = { open: () => { throw new DOMException('The operation is insecure.', 'SecurityError'); } } as unknown as IDBFactory;
+    await expect(Autosave.start({ indexedDB: refusing, watchPage: false })).resolves.toEqual({
+      unavailable: 'the browser does not allow this page to store data (private browsing, or site data switched off)',
+    });
   });
   it('another tab\'s save heard during a sliced save still makes a dropped save write whole', async () => {
     const f = new IDBFactory();

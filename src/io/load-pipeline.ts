@@ -28,7 +28,7 @@ export type LoadMessage =
   | { readonly type: 'none' }
   | { readonly type: 'unreadable' }
   /** `pathPoints` / `pathIndices`: the size of the whole path buffers, `samples` per segment. */
-  | { readonly type: 'begin'; readonly meta: DocumentMeta; readonly count: number; readonly samples: number; readonly pathPoints: number; readonly pathIndices: number; readonly session?: SessionInfo & { readonly leftovers: boolean } }
+  | { readonly type: 'begin'; readonly meta: DocumentMeta; readonly count: number; readonly samples: number; readonly pathPoints: number; readonly pathIndices: number; readonly session?: SessionInfo & { readonly leftovers: boolean; readonly generation: number } }
   | { readonly type: 'chunk'; readonly objects: readonly SceneObject[]; readonly motions: PackedMotions; readonly hot: Float64Array; readonly pathPositions: Float32Array; readonly pathIndex: Uint32Array }
   | { readonly type: 'end' }
   /** Something this code did not expect (a bug, or the browser ran out of memory). */
@@ -74,21 +74,21 @@ export async function runLoad(request: LoadRequest, post: Post, pause: () => Pro
 async function loadAutosave(post: Post, pause: () => Promise<void>): Promise<void> {
   const db = await openAutosaveDb(indexedDB);
   try {
-    const stored = await readAutosave(db);
+    const { stored } = await readAutosave(db);
     if (stored === 'none') return post({ type: 'none' });
     if (stored === 'unreadable') return post({ type: 'unreadable' });
     post({ type: 'progress', fraction: READ_DONE });
     const r = checkRestored(stored);
     if (r === 'unreadable') return post({ type: 'unreadable' });
     post({ type: 'progress', fraction: CHECK_DONE });
-    await stream(r.doc, { fileName: r.fileName, dirty: r.dirty, leftovers: r.leftovers }, post, pause);
+    await stream(r.doc, { fileName: r.fileName, dirty: r.dirty, leftovers: r.leftovers, generation: r.generation }, post, pause);
   } finally {
     db.close();
   }
 }
 
 /** Prepares and posts the objects chunk by chunk, then 'end'. */
-async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: boolean }) | undefined, post: Post, pause: () => Promise<void>): Promise<void> {
+async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: boolean; generation: number }) | undefined, post: Post, pause: () => Promise<void>): Promise<void> {
   const { objects, ...meta } = doc;
   const samples = samplesPerSegment(objects.length);
   let totalKeys = 0, totalPoints = 0;

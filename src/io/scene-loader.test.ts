@@ -126,7 +126,7 @@ describe('runLoad from the autosave', () => {
     const r = await loadScene({ kind: 'autosave' }, { inPage: true });
     if (r.kind !== 'loaded') throw new Error(r.kind);
     expect(r.doc).toEqual(doc);
-    expect(r.session).toEqual({ fileName: 'x.inbetween.json', dirty: true, leftovers: false });
+    expect(r.session).toEqual({ fileName: 'x.inbetween.json', dirty: true, leftovers: false, generation: 1 });
 
     a.schedule({ ...doc, objects: [{ ...doc.objects[0]!, keyframes: [] }] }, { fileName: 'x', dirty: true });
     a.flush();

@@ -21,7 +21,7 @@ export interface LoadedScene {
   /** The 3D view's path buffers for these motions (Viewport.offerPaths). */
   readonly paths: SampledPaths;
   /** From an autosave: the session it was saved with. */
-  readonly session?: SessionInfo & { readonly leftovers: boolean };
+  readonly session?: SessionInfo & { readonly leftovers: boolean; readonly generation: number };
 }
 
 export type LoadOutcome =
