@@ -5,10 +5,11 @@
 // new one is complete, and Cancel keeps it.
 import { createScene } from '../core/model/factory.ts';
 import type { SceneDocument } from '../core/model/types.ts';
-import { Autosave, type AutosaveStats } from '../io/autosave.ts';
+import { Autosave, type AutosaveStats, type AutosaveStatus, type StoredCopy } from '../io/autosave.ts';
 import { SceneFiles } from '../io/files.ts';
 import { loadScene, type LoadedScene } from '../io/scene-loader.ts';
 import { showConfirm, showMessage } from '../ui/dialogs.ts';
+import { hideNotice, showNotice } from '../ui/notice-banner.ts';
 import { showProgress } from '../ui/progress-dialog.ts';
 import type { Editor } from './editor.ts';
 
@@ -23,6 +24,9 @@ declare global {
 const IN_PAGE_BYTES = 256 * 1024;
 /** Autosaves of up to this many objects are restored on the page. */
 const IN_PAGE_OBJECTS = 1000;
+
+const NOT_SAVING = (reason: string) => `Changes are not being saved automatically: ${reason}. Save to a file to keep them.`;
+const CONFLICT_TEXT = 'Another tab saved newer work to the autosave. This tab\'s changes stay here but are not saved automatically until you choose: reload that work into this tab (this tab\'s unsaved changes are dropped), or keep this tab\'s work, and the other work is kept as a copy.';
 
 const UNREADABLE_AUTOSAVE = 'The autosaved scene could not be read; it is replaced by this one';
 const KEPT_AUTOSAVE = (why: string) =>
@@ -167,10 +171,105 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     if (r.kind === 'failed') { showMessage('Autosave not restored', KEPT_AUTOSAVE(r.message)); return 'keep-off'; }
     if (r.kind !== 'loaded' || !r.session) return 'go-on';
     swapIn(r, r.session.fileName);
-    store.adopt(r.doc, r.session, r.session.leftovers);
+    store.adopt(r.doc, r.session, r.session.leftovers, r.session.generation);
     clean = r.session.dirty ? -1 : editor.store.position;
     title();
     return 'go-on';
+  };
+
+  const save = (saveAs: boolean) => {
+    const doc = editor.doc;
+    const position = editor.store.position;
+    void files.save(doc, saveAs).then((saved) => {
+      if (!saved) return; // the picker was cancelled: nothing written, the work stays unsaved
+      clean = position;
+      title();
+      persist();
+      say(`Saved ${saved.name}`);
+      if (saved.oversized) {
+        showMessage(`${saved.name} is larger than 64 MB`, `It was written, but a scene file may have at most 64 MB, so Inbetween cannot open it again as it is. The autosave keeps the scene; remove objects or keys to make the file smaller.`);
+      }
+    }, (e: unknown) => showMessage(`Could not save ${files.fileName}`, `${String(e)}\n${autosave && !autosave.inConflict ? 'The autosave still has your work; try' : 'Your work is still in this tab; try'} Save As… to write elsewhere.`));
+  };
+
+  /** The warning while storage refuses: persistent, with Save in it, gone once a write lands. */
+  const onStatus = (s: AutosaveStatus) => {
+    if (s.kind === 'ok') {
+      hideNotice('autosave-off');
+      say('Autosave works again');
+    } else if (s.kind === 'failing') {
+      showNotice('autosave-off', 'Autosave failed.', NOT_SAVING(s.reason), [{ label: 'Save', run: () => save(false) }]);
+    } else {
+      showNotice('tab-conflict', 'Newer work in another tab.', CONFLICT_TEXT, [
+        { label: 'Reload their work', run: () => void reloadTheirs() },
+        { label: 'Keep mine as a new copy', run: keepMine },
+      ]);
+    }
+  };
+
+  /** "Reload their work": the autosave (the other tab's) replaces this tab's scene. */
+  const reloadTheirs = async () => {
+    const store = autosave;
+    if (!store || restoring) return;
+    hideNotice('tab-conflict');
+    store.dropMine();
+    autosave = undefined; // the restored scene is what the store holds: nothing to write
+    if (await restore(store) === 'keep-off') return;
+    autosave = store;
+    say('Reloaded the work of the other tab');
+    void offerCopies(store);
+  };
+
+  /** "Keep mine as a new copy": this tab's scene becomes the autosave, the other tab's is put aside. */
+  const keepMine = () => {
+    const store = autosave;
+    if (!store) return;
+    hideNotice('tab-conflict');
+    store.keepMine(editor.doc, { fileName: files.fileName, dirty: isDirty() });
+    say('This tab\'s work is the autosave now; the other tab\'s work is kept as a copy');
+  };
+
+  /** After a restore: work put aside when two tabs disagreed is offered, never dropped unasked. */
+  const offerCopies = async (store: Autosave) => {
+    let copies: StoredCopy[];
+    try {
+      copies = await store.copies();
+    } catch {
+      return; // storage refused the read: the copies stay where they are, for the next start
+    }
+    const copy = copies[0];
+    if (!copy) return hideNotice('autosave-copy');
+    const checked = Autosave.checkCopy(copy);
+    const what = checked === 'unreadable' ? 'it is damaged and cannot be opened'
+      : `${checked.fileName}, ${checked.doc.objects.length} object${checked.doc.objects.length === 1 ? '' : 's'}, kept ${new Date(copy.savedAt).toLocaleString()}`;
+    const more = copies.length > 1 ? ` (${copies.length} copies in all; this is the newest)` : '';
+    const actions = [
+      ...(checked === 'unreadable' ? [] : [{
+        label: 'Open the copy', run: () => {
+          // The scene open now is put aside in its place, in the same transaction.
+          hideNotice('autosave-copy');
+          const a = autosave;
+          autosave = undefined;
+          files.fileName = checked.fileName;
+          editor.load(checked.doc);
+          files.forget();
+          clean = -1;
+          title();
+          autosave = a;
+          a?.keepMine(checked.doc, checked, copy.id);
+          say('Opened the kept copy; the scene open before is kept as a copy');
+          setTimeout(() => void offerCopies(store), 500);
+        },
+      }]),
+      {
+        label: 'Delete the copy', run: () => showConfirm('Delete the kept copy?', `The copy (${what}) is deleted for good.`, 'Delete the copy', () => {
+          hideNotice('autosave-copy');
+          void store.deleteCopy(copy.id).then(() => offerCopies(store), (e: unknown) => showMessage('The copy was not deleted', String(e)));
+        }),
+      },
+      { label: 'Later', run: () => hideNotice('autosave-copy') },
+    ];
+    showNotice('autosave-copy', 'Another autosaved copy exists.', `Work from another tab was kept aside: ${what}${more}.`, actions);
   };
 
   title();
@@ -179,29 +278,19 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     get dirty() { return isDirty(); },
     newScene: () => restoring ? say('Not yet: the autosaved scene is still being restored') : unlessDirty('Start a new scene', () => { replace(createScene(), 'scene.inbetween.json'); files.forget(); say('New scene'); }),
     open: () => unlessDirty('Open another file', () => { void files.pick().then((file) => { if (file) openFile(file, false); }); }),
-    save: (saveAs) => {
-      const doc = editor.doc;
-      const position = editor.store.position;
-      void files.save(doc, saveAs).then((saved) => {
-        if (!saved) return; // the picker was cancelled: nothing written, the work stays unsaved
-        clean = position;
-        title();
-        persist();
-        say(`Saved ${saved.name}`);
-        if (saved.oversized) {
-          showMessage(`${saved.name} is larger than 64 MB`, `It was written, but a scene file may have at most 64 MB, so Inbetween cannot open it again as it is. The autosave keeps the scene; remove objects or keys to make the file smaller.`);
-        }
-      }, (e: unknown) => showMessage(`Could not save ${files.fileName}`, `${String(e)}\nThe autosave still has your work; try Save As… to write elsewhere.`));
-    },
+    save,
     start: async ({ autosave: on }) => {
       if (!on) return;
-      const store = await Autosave.open();
-      if (!store) return;
+      const store = await Autosave.start();
+      // Private mode, storage switched off: said once, and the editor works without autosave.
+      if (!(store instanceof Autosave)) return void showNotice('autosave-off', 'Autosave is off.', NOT_SAVING(store.unavailable), [{ label: 'Save', run: () => save(false) }]);
       window.inbetweenAutosave = store;
+      store.onStatus = onStatus;
       if (await restore(store) === 'keep-off') return;
       // Saving starts only now: nothing written meanwhile can clobber what was being restored.
       autosave = store;
       persist();
+      void offerCopies(store);
     },
   };
 }

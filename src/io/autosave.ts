@@ -99,6 +99,8 @@ interface Running {
   issued: boolean;
   /** Written in one go (leaving the page): once its generation is read, everything is issued at once. */
   readonly inOneGo: boolean;
+  /** The generation the store has once this save commits. */
+  generation: number;
   done: boolean;
 }
 
@@ -260,6 +262,7 @@ export class Autosave {
    * the stored session (restore(), or the worker and adopt()).
    */
   dropMine(): void {
+    this.conflict = false;
     this.pending = undefined;
     this.pendingSince = undefined;
     if (this.timer !== undefined) clearTimeout(this.timer);
@@ -437,13 +440,12 @@ export class Autosave {
       this.failed(e, { doc, info });
       return;
     }
-    const run: Running = { tx, doc, info, before, issued: false, inOneGo, done: false };
+    const run: Running = { tx, doc, info, before, issued: false, inOneGo, generation: this.known, done: false };
     this.running = run;
     this.stats.saves++;
     this.stats.lastSlices = 0;
     const meta = tx.objectStore(META);
     const expected = this.known;
-    let next = expected + 1;
 
     // The generation is read first, in this transaction: no other tab can write between the check
     // and this save. Another tab's newer work is never written over unseen.
@@ -462,7 +464,7 @@ export class Autosave {
         this.raiseConflict();
         return;
       }
-      next = gen + 1;
+      const next = gen + 1;
       // Not the generation this tab knows (its own earlier save whose end it did not see, a store
       // that was cleared): what the store holds is not known for sure, so it is written whole.
       if (gen !== expected) this.forgetBaseline();
@@ -471,7 +473,8 @@ export class Autosave {
     };
     tx.oncomplete = () => {
       run.done = true;
-      this.known = next;
+      const written = run.generation !== this.known;
+      this.known = run.generation;
       this.stats.committed++;
       if (this.failures > 0) {
         this.failures = 0;
@@ -479,8 +482,8 @@ export class Autosave {
         this.retryTimer = undefined;
         this.onStatus({ kind: 'ok' });
       }
-      const message: Generation = { generation: next, tab: this.tab };
-      if (!this.closed) this.channel?.postMessage(message);
+      const message: Generation = { generation: run.generation, tab: this.tab };
+      if (written && !this.closed) this.channel?.postMessage(message);
       if (this.pending && this.timer === undefined && !this.conflict) this.flush();
     };
     tx.onabort = () => {
@@ -524,6 +527,9 @@ export class Autosave {
     const header = h && sameOrder && sameMeta(h, doc, info) ? undefined : headerOf(doc, info);
     if (header) this.savedHeader = header;
     this.saved = doc.objects;
+    // Nothing differs: the generation stays (another tab is not told of "newer" work that is the same).
+    const empty = !clear && ops.length === 0 && !header;
+    run.generation = empty ? generation - 1 : generation;
     const stamp: Generation = { generation, tab: this.tab };
     this.stats.lastWritten = ops.length - deleted;
     this.stats.lastDeleted = deleted;
@@ -543,7 +549,7 @@ export class Autosave {
       } else {
         const meta = tx.objectStore(META);
         if (header) meta.put(header, HEADER_KEY);
-        meta.put(stamp, GENERATION_KEY);
+        if (!empty) meta.put(stamp, GENERATION_KEY);
         run.issued = true;
       }
       const ms = performance.now() - start;
