@@ -76,6 +76,12 @@ async function dropFile(p: Page, name: string, text: string): Promise<void> {
   }, [name, text]);
 }
 
+/** Answers the two-tab notice, where another page saved newer work, with "Keep mine as a new copy". */
+async function keepMine(p: Page): Promise<void> {
+  const keep = p.getByRole('alert', { name: 'Newer work in another tab.' }).getByRole('button', { name: 'Keep mine as a new copy' });
+  if (await keep.count()) await keep.click();
+}
+
 /** Waits until the autosave has committed a save after `before`; returns how long it took. */
 async function autosaved(p: Page, before: number): Promise<number> {
   const t0 = Date.now();
@@ -313,6 +319,8 @@ describe('files', () => {
 
   it('autosave keeps every change within a second and brings it back on reload, unsaved marker included', async () => {
     const p = b.page;
+    // The pages of the Save tests saved newer work meanwhile: this page was told (e2e/autosave) and keeps its own.
+    await keepMine(p);
     const n = await committed(p);
     await typeValue(p, 'Position X', '7.5');
     const ms = await autosaved(p, n);
@@ -364,7 +372,7 @@ describe('files', () => {
     await after.close();
   });
 
-  it('with two tabs, the one changed last comes back whole', async () => {
+  it('with two tabs, the older one is told, and keeping its work it comes back whole', async () => {
     const p = b.page;
     await p.reload();
     await p.waitForFunction(() => window.inbetween !== undefined);
@@ -378,6 +386,7 @@ describe('files', () => {
     await other.close();
     const m = await committed(p);
     await p.getByRole('button', { name: 'Add sphere' }).click();
+    await keepMine(p);
     await autosaved(p, m);
     const last = await scene(p);
     expect(last.objects.length).toBeGreaterThan(1);
@@ -390,7 +399,7 @@ describe('files', () => {
   it('a damaged autosave is not loaded: the editor starts afresh and says so', async () => {
     const p = b.page;
     await p.evaluate(() => new Promise<void>((resolve, reject) => {
-      const req = indexedDB.open('inbetween-autosave', 1);
+      const req = indexedDB.open('inbetween-autosave');
       req.onsuccess = () => {
         const tx = req.result.transaction(['meta'], 'readwrite');
         tx.objectStore('meta').put({ format: 'inbetween.scene', version: 1, fps: 30, order: ['no-such-object'], fileName: 'x.inbetween.json', dirty: true }, 'header');
