@@ -26,9 +26,9 @@ const EDIT_MS = 200;
 const BASE = 500;
 /**
  * What a kill may take, counted from the last edit that survived to the last edit made: a save
- * starts at most 600 ms (MAX_WAIT_MS) after the first change it holds, the edit before that change
+ * starts at most 400 ms (MAX_WAIT_MS) after the first change it holds, the edit before that change
  * survived (up to one edit interval, 200 ms, earlier), and the save then needs its write time to
- * commit (IndexedDB keeps what has committed). 600 + 200 leaves 200 ms for the write, under load.
+ * commit (IndexedDB keeps what has committed). 400 + 200 leaves 400 ms for the write and for edits that come slower than planned on a loaded machine.
  */
 const MAX_LOSS_S = 1.0;
 const RUNS = Number(process.env['AUTOSAVE_KILL_RUNS'] ?? 5);
@@ -153,6 +153,33 @@ describe('autosave that cannot write', () => {
     await p.waitForFunction(() => window.inbetween !== undefined);
     expect(await xs(p)).toContain(5.5);
     expectNoErrors(errors);
+  });
+
+  it('Save to a file that fails while writing says so and discards the half-written copy', async () => {
+    const c = await launch({ width: 1100, height: 700 });
+    try {
+      await c.context.addInitScript(() => {
+        const w = window as unknown as { aborted: string[]; showSaveFilePicker: unknown };
+        w.aborted = [];
+        w.showSaveFilePicker = async () => ({
+          name: 'full-disk.inbetween.json',
+          createWritable: async () => ({
+            write: async () => { throw new DOMException('The disk is full.', 'QuotaExceededError'); },
+            close: async () => { throw new Error('closed after a failed write'); },
+            abort: async (why: unknown) => { w.aborted.push(String((why as Error).name)); },
+          }),
+        });
+      });
+      await openEditor(c.page, inject('baseUrl'));
+      await c.page.getByRole('button', { name: 'Add cube' }).click();
+      await c.page.keyboard.press('Control+s');
+      const failed = c.page.getByRole('dialog', { name: /^Could not save/ });
+      await expect(failed.textContent()).resolves.toMatch(/QuotaExceededError: The disk is full/);
+      expect(await c.page.evaluate(() => (window as unknown as { aborted: string[] }).aborted)).toEqual(['QuotaExceededError']);
+      expect(await c.page.evaluate(() => document.title)).toMatch(/^• /); // still unsaved
+    } finally {
+      await c.close();
+    }
   });
 
   it('storage that does not open at all (private mode) is said once: autosave is off', async () => {

@@ -19,7 +19,7 @@ export type { Restored, SessionInfo, StoredCopy } from './autosave-db.ts';
  * come (lodash's debounce `maxWait`): with edits every 200 ms, what a kill can take is this, plus
  * one edit interval, plus the write itself — well under a second.
  */
-export const MAX_WAIT_MS = 600;
+export const MAX_WAIT_MS = 400;
 /** After a failed write the next try waits this long, doubled each time up to RETRY_MAX_MS. */
 export const RETRY_FIRST_MS = 1000;
 export const RETRY_MAX_MS = 30_000;

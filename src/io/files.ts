@@ -6,7 +6,7 @@ import { sceneFileText, type SaveReply, type SaveRequest } from './file-text.ts'
 
 interface FileHandle {
   readonly name: string;
-  createWritable(): Promise<{ write(data: Blob): Promise<void>; close(): Promise<void> }>;
+  createWritable(): Promise<{ write(data: Blob): Promise<void>; close(): Promise<void>; abort?(reason?: unknown): Promise<void> }>;
 }
 
 interface PickerWindow {
@@ -107,8 +107,15 @@ export class SceneFiles {
     const { blob, oversized } = await sceneFileBlob(doc);
     if (this.handle) {
       const out = await this.handle.createWritable();
-      await out.write(blob);
-      await out.close();
+      try {
+        await out.write(blob);
+        await out.close();
+      } catch (e) {
+        // The file keeps what it had (the browser writes to a swap file until close): discard that
+        // half-written copy and the lock on the file, then say what failed.
+        await out.abort?.(e).catch(() => {});
+        throw e;
+      }
       this.fileName = this.handle.name;
     } else download(blob, this.fileName);
     return { name: this.fileName, oversized };
