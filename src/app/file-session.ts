@@ -210,7 +210,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   /** "Reload their work": the autosave (the other tab's) replaces this tab's scene. */
   const reloadTheirs = async () => {
     const store = autosave;
-    if (!store || restoring) return;
+    if (!store || restoring) return say('Not yet: the autosaved scene is still being restored');
     hideNotice('tab-conflict');
     store.dropMine();
     autosave = undefined; // the restored scene is what the store holds: nothing to write
@@ -223,7 +223,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   /** "Keep mine as a new copy": this tab's scene becomes the autosave, the other tab's is put aside. */
   const keepMine = () => {
     const store = autosave;
-    if (!store) return;
+    if (!store || restoring) return say('Not yet: the autosaved scene is still being restored');
     hideNotice('tab-conflict');
     store.keepMine(editor.doc, { fileName: files.fileName, dirty: isDirty() });
     say('This tab\'s work is the autosave now; the other tab\'s work is kept as a copy');
@@ -286,7 +286,8 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
       if (!(store instanceof Autosave)) return void showNotice('autosave-off', 'Autosave is off.', NOT_SAVING(store.unavailable), [{ label: 'Save', run: () => save(false) }]);
       window.inbetweenAutosave = store;
       store.onStatus = onStatus;
-      if (await restore(store) === 'keep-off') return;
+      // Autosave stays off this session: nothing of it (failures, other tabs) needs a choice here.
+      if (await restore(store) === 'keep-off') return void (store.onStatus = () => {});
       // Saving starts only now: nothing written meanwhile can clobber what was being restored.
       autosave = store;
       persist();

@@ -325,6 +325,25 @@ describe('Autosave', () => {
     expect(r.doc).toEqual(mine);
   });
 
+  it('a store cleared under the tab (site data deleted) is no other tab\'s work: the next save writes whole', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc = scene([object('a'), object('b')]);
+    await save(a, doc);
+    const db = await openAutosaveDb(f);
+    const tx = db.transaction([OBJECTS, META], 'readwrite');
+    tx.objectStore(OBJECTS).clear();
+    tx.objectStore(META).clear();
+    await new Promise<void>((resolve) => { tx.oncomplete = () => resolve(); });
+    db.close();
+    await save(a, { ...doc, objects: [doc.objects[0]!, object('b', 1)] });
+    expect(a.inConflict).toBe(false);
+    expect(a.stats.lastWritten).toBe(2);
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc.objects.map((o) => o.id)).toEqual(['a', 'b']);
+  });
+
   it('an autosave of the version-1 layout (no generation, no copies) is restored and saved on without loss', async () => {
     const f = new IDBFactory();
     const doc = scene([object('a', 1), object('b', 2)]);

@@ -454,7 +454,8 @@ export class Autosave {
       if (run.done) return;
       const stored = genRequest.result as Partial<Generation> | undefined;
       const gen = generationOf(stored);
-      if (mode.kind === 'normal' && gen !== expected && stored?.tab !== this.tab) {
+      // (No record at all: the store was cleared, there is no other work to keep.)
+      if (mode.kind === 'normal' && stored && typeof stored === 'object' && gen !== expected && stored.tab !== this.tab) {
         run.done = true;
         tx.abort();
         this.pending ??= { doc, info };
