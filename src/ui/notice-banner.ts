@@ -1,4 +1,4 @@
-// Persistent notices at the top of the page (not modal: the user keeps working): autosave is not
+// Persistent notices under the toolbar (not modal: the user keeps working): autosave is not
 // saving, another tab saved newer work, a copy of other work is kept. Each is announced once
 // (role="alert"), stays until what it says is no longer true, and its buttons are in the Tab order.
 import { h } from './dom.ts';
@@ -10,11 +10,12 @@ export interface NoticeAction {
 
 export type NoticeId = 'autosave-off' | 'tab-conflict' | 'autosave-copy';
 
+/** Below the toolbar, in the page's flow: a notice pushes the panels down and covers nothing. */
 const host = (): HTMLElement => {
   let el = document.getElementById('notices');
   if (!el) {
     el = h('div', { id: 'notices', class: 'notices' });
-    document.body.append(el);
+    (document.querySelector('header.top') ?? document.body).append(el);
   }
   return el;
 };
