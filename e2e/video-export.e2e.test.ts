@@ -99,7 +99,7 @@ describe('File ▸ Export ▸ Video…', () => {
       const [download] = await Promise.all([b.page.waitForEvent('download'), dialog.getByRole('button', { name: 'Export' }).click()]);
       const file = join(process.env.KEEP_VIDEO ?? dir, `out.${format}`);
       await download.saveAs(file);
-      await dialog.getByRole('button', { name: 'Cancel' }).click();
+      await dialog.getByRole('button', { name: 'Close' }).click(); // done: Cancel became Close
       const info = JSON.parse(execFileSync('ffprobe', ['-v', 'error', '-show_streams', '-show_format', '-count_frames', '-of', 'json', file], { encoding: 'utf8' }));
       const s = info.streams[0];
       expect(s.codec_name).toBe(codec);
@@ -130,6 +130,6 @@ describe('File ▸ Export ▸ Video…', () => {
     await expect.poll(() => dialog.getByRole('status').textContent()).toBe('Cancelled.');
     await b.page.waitForTimeout(300);
     expect(downloads).toBe(0);
-    await dialog.getByRole('button', { name: 'Cancel' }).click();
+    await dialog.getByRole('button', { name: 'Close' }).click();
   });
 });

@@ -4,16 +4,18 @@ import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/exp
 import { download, sceneFileBlob } from '../io/files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
 import { commandForKey } from '../ui/commands.ts';
-import { showAbout, showManual, showShortcuts } from '../ui/dialogs.ts';
+import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs.ts';
 import { isTyping } from '../ui/dom.ts';
 import { createKeyframePanel } from '../ui/keyframe-panel.ts';
 import { createMenubar } from '../ui/menubar.ts';
 import { createObjectList } from '../ui/object-list.ts';
+import { createStatusLine } from '../ui/status-line.ts';
 import { createTimeline } from '../ui/timeline.ts';
 import { createToolbar } from '../ui/toolbar.ts';
 import { showVideoDialog } from '../ui/video-dialog.ts';
 import { Viewport } from '../viewport/viewport.ts';
 import { installBenchHooks } from './bench-hooks.ts';
+import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboard.ts';
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
 import { createFileSession } from './file-session.ts';
@@ -51,8 +53,13 @@ export function startApp(): Editor {
   createKeyframePanel(el('keyframe-panel'), editor);
   createTimeline(el('timeline'), editor);
 
-  const status = el('status');
-  const say = (text: string) => { status.textContent = text; };
+  const say = createStatusLine(el('status'));
+  editor.say = say;
+  const refusedPaste = (message: string) => {
+    say('Nothing pasted');
+    showMessage('Nothing pasted', message);
+  };
+  installClipboard(editor, refusedPaste);
   const session = createFileSession(editor, say);
   const files = session.files;
 
@@ -79,6 +86,8 @@ export function startApp(): Editor {
     },
     showManual, showShortcuts, showAbout,
     startRename: () => list.startRename(),
+    copy: () => copyToClipboard(editor, say),
+    paste: () => pasteFromClipboard(editor, refusedPaste),
   };
 
   document.addEventListener('keydown', (e) => {

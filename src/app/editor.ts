@@ -3,6 +3,7 @@
 import {
   addObject, deleteKeyframe, deleteObject, insertKeyframe, patchKeyframe, renameObject, setInterpolation, setKeyframe,
 } from '../core/edit/commands.ts';
+import { insertCopies, placeCopies } from '../core/edit/copies.ts';
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
@@ -16,12 +17,13 @@ import type { ExportKind } from '../io/export-files.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode, Viewport } from '../viewport/viewport.ts';
 import { placeNewKey } from './key-placement.ts';
+import { clipText, readClip } from './clipboard.ts';
 import { Player } from './player.ts';
 import { newObject } from './records.ts';
 
 /** What the app shell does for the editor: the file and help commands of EditorApi (save takes a flag). */
 export type EditorHooks = Pick<EditorApi,
-  'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename'>
+  'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename' | 'copy' | 'paste'>
   & { save(saveAs: boolean): void };
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
@@ -44,7 +46,13 @@ export class Editor implements EditorApi {
   private gesture: Gesture | undefined;
   private fieldGesture: Gesture | undefined;
   private lastFrameMs = -1;
+  private ticks = false;
+  private belowGround = false;
+  /** Set while undo or redo replays a step, so the status line says which. */
+  private replaying: string | undefined;
   hooks: EditorHooks | undefined;
+  /** Where the editor reports what it just did (the status bar). */
+  say: (text: string) => void = () => undefined;
 
   constructor(doc: SceneDocument, readonly viewport: Viewport) {
     this.store = new DocumentStore(doc, undefined, (next, previous) => standstillProblem(next.objects, previous.objects));
@@ -65,7 +73,9 @@ export class Editor implements EditorApi {
     window.addEventListener('keydown', (e) => {
       if (e.key !== 'Escape' || !(this.gesture || viewport.dragging)) return;
       e.preventDefault();
+      this.replaying = 'Drag cancelled';
       this.gesture?.cancel();
+      this.replaying = undefined;
       this.gesture = undefined;
       viewport.cancelDrag();
     });
@@ -82,6 +92,8 @@ export class Editor implements EditorApi {
   get showKeyframes(): ShowKeyframes { return this.show; }
   get toolMode(): ToolMode { return this.mode; }
   get wireframe(): boolean { return this.wire; }
+  get frameTicks(): boolean { return this.ticks; }
+  get cameraBelowGround(): boolean { return this.belowGround; }
   get canUndo(): boolean { return this.store.canUndo; }
   get canRedo(): boolean { return this.store.canRedo; }
 
@@ -136,6 +148,40 @@ export class Editor implements EditorApi {
     }
     this.viewport.setSelection(this.doc.objects, this.selIndex, this.key);
     this.emit({ selection: true });
+  }
+
+  /** Edit ▸ Duplicate: a copy of the selected object beside it, selected; one undo step. */
+  duplicate(): void {
+    const o = this.selected;
+    if (!o) return;
+    this.addCopies([o], `Duplicate ${o.name}`);
+  }
+
+  /** The selected object as scene text (what Copy puts on the clipboard); undefined without one. */
+  copyText(): string | undefined {
+    const o = this.selected;
+    if (!o) return undefined;
+    this.say(`Copied ${o.name}`);
+    return clipText(this.doc, [o]);
+  }
+
+  /**
+   * Adds the objects of pasted scene text (checked like a file) as one undo step. Returns the
+   * message when the text is refused; the scene is then unchanged.
+   */
+  pasteText(text: string): string | undefined {
+    const clip = readClip(text);
+    if (!clip.ok) return clip.message;
+    const n = clip.objects.length;
+    if (n === 0) return 'Nothing pasted: the scene on the clipboard has no objects.';
+    this.addCopies(clip.objects, n === 1 ? `Paste ${clip.objects[0]?.name ?? ''}` : `Paste ${n} objects`);
+    return undefined;
+  }
+
+  private addCopies(objects: readonly SceneObject[], label: string): void {
+    const copies = placeCopies(this.doc.objects, objects);
+    if (insertCopies(this.store, copies, label)) this.selectObject(this.doc.objects.length - 1);
+    else if (this.store.refusal) this.say(this.store.refusal);
   }
 
   // --- keyframes ---
@@ -240,8 +286,13 @@ export class Editor implements EditorApi {
   }
 
   // --- history ---
-  undo(): void { this.store.undo(); }
-  redo(): void { this.store.redo(); }
+  undo(): void { this.replay('Undo', this.store.undoLabel, () => this.store.undo()); }
+  redo(): void { this.replay('Redo', this.store.redoLabel, () => this.store.redo()); }
+
+  private replay(verb: string, label: string | undefined, run: () => void): void {
+    this.replaying = label === undefined ? undefined : `${verb} ${label}`;
+    try { run(); } finally { this.replaying = undefined; }
+  }
 
   // --- view ---
   setShowKeyframes(show: ShowKeyframes): void { this.show = show; this.viewport.setShowKeyframes(show); this.emit({ view: true }); }
@@ -249,6 +300,23 @@ export class Editor implements EditorApi {
   setWireframe(on: boolean): void { this.wire = on; this.viewport.setWireframe(on); this.emit({ view: true }); }
   cameraKey(key: string): void { this.viewport.cameraKey(key); }
   focusView(): void { this.viewport.element.focus(); }
+  frameSelected(): void {
+    const o = this.selected;
+    if (o && this.viewport.frameObjects([this.selIndex])) this.say(`Framed ${o.name}`);
+  }
+  frameAll(): void {
+    if (this.viewport.frameObjects('all')) this.say('Framed all objects');
+  }
+  setFrameTicks(on: boolean): void {
+    this.ticks = on;
+    this.viewport.setFrameTicks(on ? this.doc.fps : 0);
+    this.emit({ view: true });
+  }
+  setCameraBelowGround(on: boolean): void {
+    this.belowGround = on;
+    this.viewport.setCameraBelowGround(on);
+    this.emit({ view: true });
+  }
 
   // --- files and help (the app provides them) ---
   newScene(): void { this.hooks?.newScene(); }
@@ -261,6 +329,8 @@ export class Editor implements EditorApi {
   showShortcuts(): void { this.hooks?.showShortcuts(); }
   showAbout(): void { this.hooks?.showAbout(); }
   startRename(): void { this.hooks?.startRename(); }
+  copy(): void { this.hooks?.copy(); }
+  paste(): void { this.hooks?.paste(); }
 
   /** Replaces the document (New, Open): not an edit, so the history starts afresh. */
   load(doc: SceneDocument): void {
@@ -305,11 +375,16 @@ export class Editor implements EditorApi {
     this.selIndex = o ? index : -1;
     this.selectedId = o?.id;
     this.key = o ? Math.min(this.key, o.keyframes.length - 1) : 0;
+    if (this.ticks && doc.fps !== previous?.fps) this.viewport.setFrameTicks(doc.fps);
     this.viewport.setScene(objects, this.motion, structural, changed);
     this.viewport.setSelection(objects, this.selIndex, this.key);
     if (this.player.timeSec > this.motion.durationSec) this.player.seek(this.motion.durationSec);
     this.refreshPoses();
-    if (previous) this.emit({ doc: true, history: true, selection: true, time: true });
+    if (previous) {
+      this.emit({ doc: true, history: true, selection: true, time: true });
+      const label = this.replaying ?? this.store.latestLabel;
+      if (label !== undefined) this.say(label);
+    }
   }
 }
 

@@ -55,6 +55,21 @@ describe('Player', () => {
     expect(p.timeSec).toBe(0);
   });
 
+  it('seeking or jumping to the end while stopped does not pause (the Pause button stays dark)', () => {
+    const p = make();
+    p.seek(4);
+    expect([p.state, p.timeSec]).toEqual(['stopped', 4]);
+    p.forward();
+    expect([p.state, p.timeSec]).toEqual(['stopped', 10]);
+    p.seek(2);
+    p.play();
+    p.tick(1);
+    expect([p.state, p.timeSec]).toEqual(['playing', 3]);
+    p.pause();
+    p.seek(5);
+    expect(p.state).toBe('paused');
+  });
+
   it('seek clamps to the scene', () => {
     const p = make();
     p.seek(-3);

@@ -43,14 +43,15 @@ export class Player {
   forward(): void {
     this.timeSec = this.durationSec();
     if (this.state === 'playing') this.state = 'paused';
-    else if (this.state === 'stopped') this.state = 'paused';
   }
 
-  /** Moves the playhead (scrubbing, choosing a key); playback goes on from there. */
+  /**
+   * Moves the playhead (scrubbing, choosing a key); playback goes on from there. A stopped player
+   * stays stopped: only Pause (or reaching an end) pauses, so the Pause button is lit only then.
+   */
   seek(tSec: number): void {
     const d = this.durationSec();
     this.timeSec = Math.min(Math.max(0, tSec), Math.max(0, d));
-    if (this.state === 'stopped' && this.timeSec > 0) this.state = 'paused';
   }
 
   /** Advances the playhead by dtSec of real time; returns whether it moved. */

@@ -42,7 +42,12 @@ export const COMMANDS: readonly Command[] = [
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
   { id: 'redo', label: 'Redo', shortcut: 'Ctrl+Shift+Z', keys: (e) => ctrlKey('z', true)(e) || ctrlKey('y')(e), run: (a) => a.redo(), enabled: (a) => a.canRedo },
   { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (a) => a.startRename(), enabled: hasObject },
-  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: key('Delete'), run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
+  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => key('Delete')(e) && e.code !== 'NumpadDecimal', run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
+  { id: 'duplicate', label: 'Duplicate', shortcut: 'Ctrl+D', keys: ctrlKey('d'), run: (a) => a.duplicate(), enabled: hasObject },
+  // No keys: Ctrl+C and Ctrl+V arrive as the browser's copy and paste events (app/clipboard.ts),
+  // which carry the clipboard; a keydown handler taking them would stop those events.
+  { id: 'copy', label: 'Copy', shortcut: 'Ctrl+C', run: (a) => a.copy(), enabled: hasObject },
+  { id: 'paste', label: 'Paste', shortcut: 'Ctrl+V', run: (a) => a.paste() },
 
   { id: 'add-cube', label: 'Cube', shortcut: 'Shift+C', keys: key('c', true), run: (a) => a.addObject('cube') },
   { id: 'add-sphere', label: 'Sphere', shortcut: 'Shift+S', keys: key('s', true), run: (a) => a.addObject('sphere') },
@@ -81,6 +86,11 @@ export const COMMANDS: readonly Command[] = [
   camera('zoom-in', 'Zoom in', 'ArrowUp', '↑'),
   camera('zoom-out', 'Zoom out', 'ArrowDown', '↓'),
   camera('reset-view', 'Reset view', 'Home'),
+  // F and Shift+F as in three's editor and Maya (Home is the thesis' reset view); numpad . as in Blender.
+  { id: 'frame-selected', label: 'Frame selected', shortcut: 'F', keys: (e) => key('f')(e) || (plain(e) && e.code === 'NumpadDecimal'), run: (a) => a.frameSelected(), enabled: hasObject },
+  { id: 'frame-all', label: 'Frame all', shortcut: 'Shift+F', keys: key('f', true), run: (a) => a.frameAll() },
+  { id: 'frame-ticks', label: 'Show frame ticks', run: (a) => a.setFrameTicks(!a.frameTicks), checked: (a) => a.frameTicks },
+  { id: 'below-ground', label: 'Allow camera below ground', run: (a) => a.setCameraBelowGround(!a.cameraBelowGround), checked: (a) => a.cameraBelowGround },
   { id: 'wireframe', label: 'Wireframe', shortcut: 'Shift+Z', keys: key('z', true), run: (a) => a.setWireframe(!a.wireframe), checked: (a) => a.wireframe },
   { id: 'focus-view', label: 'Focus 3D view', shortcut: 'Ctrl+Shift+V', keys: ctrlKey('v', true), run: (a) => a.focusView() },
 

@@ -35,6 +35,8 @@ export interface EditorApi {
   readonly showKeyframes: ShowKeyframes;
   readonly toolMode: ToolMode;
   readonly wireframe: boolean;
+  readonly frameTicks: boolean;
+  readonly cameraBelowGround: boolean;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
   /** Arrival times of the selected object's keys, for the timeline ticks. */
@@ -48,6 +50,11 @@ export interface EditorApi {
   deleteObject(index: number): void;
   renameObject(index: number, name: string): void;
   selectObject(index: number): void;
+  /** A copy of the selected object, moved aside, with a new id and name (one undo step). */
+  duplicate(): void;
+  /** Edit ▸ Copy / Paste: the selected object as scene text through the clipboard. */
+  copy(): void;
+  paste(): void;
 
   selectKey(key: number): void;
   addKeyframe(): void;
@@ -77,6 +84,13 @@ export interface EditorApi {
   setWireframe(on: boolean): void;
   cameraKey(key: string): void;
   focusView(): void;
+  /** The camera flies to fit the selected object's path (or all paths), keeping its direction. */
+  frameSelected(): void;
+  frameAll(): void;
+  /** Dots on the selected path at each frame of the scene's fps. */
+  setFrameTicks(on: boolean): void;
+  /** Lets the camera orbit and pan below the ground (y = 0); off by default. */
+  setCameraBelowGround(on: boolean): void;
 
   newScene(): void;
   open(): void;

@@ -1,5 +1,6 @@
-// Just enough Markdown for the bundled manual: headings, paragraphs, lists, tables, `code` and
-// **bold**. Builds elements with textContent, so nothing in the text is ever parsed as markup.
+// Just enough Markdown for the bundled manual: headings, paragraphs, lists, tables, `code`,
+// **bold** and [links](#a-heading). Builds elements with textContent, so nothing in the text is
+// ever parsed as markup. Headings get GitHub's anchors, so `#the-timeline` works here as on GitHub.
 import { h } from './dom.ts';
 
 export function renderMarkdown(source: string): DocumentFragment {
@@ -11,7 +12,8 @@ export function renderMarkdown(source: string): DocumentFragment {
     const heading = /^(#{1,4})\s+(.*)$/.exec(line);
     if (heading) {
       const level = Math.min(4, (heading[1] as string).length + 1) as 2 | 3 | 4;
-      out.append(inline(h(`h${level}`), heading[2] as string));
+      const text = heading[2] as string;
+      out.append(inline(h(`h${level}`, { id: `${ANCHOR_PREFIX}${slug(text)}`, tabindex: -1 }), text));
       i++;
     } else if (/^\s*[-*]\s+/.test(line)) {
       const ul = h('ul');
@@ -53,12 +55,42 @@ export function renderMarkdown(source: string): DocumentFragment {
   return out;
 }
 
+/** Heading ids carry a prefix, so the manual's anchors never clash with the page's own ids. */
+export const ANCHOR_PREFIX = 'manual-';
+
+/** GitHub's heading anchor: lower case, punctuation dropped, spaces to hyphens. */
+export function slug(text: string): string {
+  return text.toLowerCase().replace(/[`*]/g, '').replace(/[^\p{L}\p{N}\s_-]/gu, '').trim().replace(/\s/g, '-');
+}
+
+const LINK = /^\[([^\]]+)\]\(([^)\s]+)\)$/;
+
 function inline(el: HTMLElement, text: string): HTMLElement {
-  const parts = text.split(/(`[^`]+`|\*\*[^*]+\*\*)/);
+  const parts = text.split(/(`[^`]+`|\*\*[^*]+\*\*|\[[^\]]+\]\([^)\s]+\))/);
   for (const part of parts) {
-    if (part.startsWith('`') && part.endsWith('`') && part.length > 1) el.append(h('code', {}, part.slice(1, -1)));
+    const link = LINK.exec(part);
+    if (link) el.append(anchor(link[1] as string, link[2] as string));
+    else if (part.startsWith('`') && part.endsWith('`') && part.length > 1) el.append(h('code', {}, part.slice(1, -1)));
     else if (part.startsWith('**') && part.endsWith('**') && part.length > 3) el.append(h('strong', {}, part.slice(2, -2)));
     else if (part) el.append(part);
   }
   return el;
+}
+
+/**
+ * `#heading` links scroll to that heading inside the manual (and focus it), leaving the page's
+ * address alone; other links open in a new tab.
+ */
+function anchor(label: string, href: string): HTMLAnchorElement {
+  if (!href.startsWith('#')) return h('a', { href, target: '_blank', rel: 'noopener noreferrer' }, label);
+  const a = h('a', { href }, label);
+  a.addEventListener('click', (e) => {
+    const root = a.getRootNode() as Document | DocumentFragment;
+    const target = (a.closest('dialog') ?? root).querySelector<HTMLElement>(`#${CSS.escape(ANCHOR_PREFIX + href.slice(1))}`);
+    if (!target) return;
+    e.preventDefault();
+    target.scrollIntoView({ block: 'start' });
+    target.focus({ preventScroll: true });
+  });
+  return a;
 }

@@ -52,6 +52,7 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
     }
     controller = new AbortController();
     start.disabled = true;
+    cancel.textContent = 'Cancel';
     const began = performance.now();
     status.textContent = 'Starting…';
     run(request, (done, total) => {
@@ -66,6 +67,8 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
     }).finally(() => {
       controller = undefined;
       start.disabled = false;
+      // Nothing is running any more, so the button no longer cancels anything: it closes.
+      cancel.textContent = 'Close';
     });
   });
   dialog.addEventListener('close', () => { controller?.abort(); dialog.remove(); });

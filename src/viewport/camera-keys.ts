@@ -2,7 +2,9 @@
 // the view direction, 5–0 tilt. Home resets. Works on the OrbitControls' camera and target.
 import { Spherical, Vector3, type PerspectiveCamera } from 'three';
 
-export const HOME_POSITION: readonly [number, number, number] = [30, 24, 40];
+// The thesis' direction (30, 24, 40), 1.35 times as far: at 1280×800 the demo's paths fill the
+// view without running off it (NDC extent x −0.60…0.33, y −0.88…0.48).
+export const HOME_POSITION: readonly [number, number, number] = [40.5, 32.4, 54];
 export const HOME_TARGET: readonly [number, number, number] = [0, 0, 0];
 
 const offset = new Vector3();

@@ -15,3 +15,5 @@ export const TANGENT_COLOR = 0xff8a3d;
 export const SELECTION_COLOR = 0xffd54a;
 export const BACKGROUND_COLOR = 0x1d2128;
 export const HOVER_COLOR = 0x7fd4ff;
+/** Frame ticks on the selected path: apart from the yellow path, the white markers and the blue hover. */
+export const FRAME_TICK_COLOR = 0xff6fd8;

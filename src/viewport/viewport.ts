@@ -10,6 +10,9 @@ import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
 import { applyCameraKey, HOME_POSITION, HOME_TARGET } from './camera-keys.ts';
 import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
+import { CameraFly, framing, pathPoints } from './frame-camera.ts';
+import { FrameTicks } from './frame-ticks.ts';
+import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
 import { KeyHandles } from './key-handles.ts';
@@ -47,6 +50,10 @@ export class Viewport {
   private readonly gestures: ViewGestures;
   private hover: Hover = { kind: 'none' };
   private posesVersion = 0;
+  private readonly fly: CameraFly;
+  private readonly ticks = new FrameTicks();
+  private ticksFps = 0;
+  private readonly ground: GroundLock;
 
   constructor(readonly element: HTMLElement) {
     this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -85,6 +92,11 @@ export class Viewport {
     this.controls.target.set(HOME_TARGET[0], HOME_TARGET[1], HOME_TARGET[2]);
     this.controls.update();
     this.controls.addEventListener('change', () => this.requestRender());
+    this.fly = new CameraFly(this.camera, this.controls.target);
+    // The user takes the camera: a flight in progress ends where it is.
+    this.controls.addEventListener('start', () => this.fly.stop());
+    this.ground = new GroundLock(this.camera, this.controls);
+    this.scene.add(this.ticks.points);
 
     this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
     this.gizmo.setSize(0.8);
@@ -226,6 +238,7 @@ export class Viewport {
   /** Renders if anything changed since the last frame; returns whether it rendered. */
   frame(): boolean {
     this.gestures.frame();
+    if (this.fly.step(performance.now())) this.controls.update();
     if (!this.dirty) return false;
     this.dirty = false;
     this.renderer.render(this.scene, this.camera);
@@ -246,10 +259,49 @@ export class Viewport {
   }
 
   cameraKey(key: string): boolean {
+    this.fly.stop();
     if (!applyCameraKey({ camera: this.camera, target: this.controls.target }, key)) return false;
     this.controls.update();
     this.requestRender();
     return true;
+  }
+
+  /**
+   * Flies the camera (about 0.3 s) so the paths of these objects, or of all objects, fill the
+   * view, keeping its direction. Returns false when there is nothing to frame.
+   */
+  frameObjects(indices: readonly number[] | 'all'): boolean {
+    const motion = this.motion;
+    if (!motion) return false;
+    const all = indices === 'all';
+    const n = all ? motion.count : indices.length;
+    const list = Array.from({ length: n }, (_, j) => motion.motion(all ? j : (indices[j] as number)));
+    const to = framing(this.camera, this.controls.target, pathPoints(list));
+    if (!to) return false;
+    this.fly.start(to, performance.now());
+    this.requestRender();
+    return true;
+  }
+
+  /** The camera is flying to a framing (for tests and the bench). */
+  get flying(): boolean {
+    return this.fly.flying;
+  }
+
+  /** Frame ticks on the selected path at `fps` frames per second; 0 hides them. */
+  setFrameTicks(fps: number): void {
+    this.ticksFps = fps;
+    this.refreshSelection(this.objects);
+  }
+
+  get frameTickCount(): number {
+    return this.ticks.count;
+  }
+
+  /** Whether the camera may go below the ground (y = 0); off by default. */
+  setCameraBelowGround(on: boolean): void {
+    this.ground.setAllowBelow(on);
+    this.requestRender();
   }
 
   /** The nearest object the ray hits (−1: none), through the picker's spatial index. */
@@ -288,6 +340,8 @@ export class Viewport {
     const h = Math.max(1, this.element.clientHeight);
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
+    // OrbitControls turns by 2π · rotateSpeed per canvas height; this keeps degrees per pixel fixed.
+    this.controls.rotateSpeed = (ORBIT_DEG_PER_PX * h) / 360;
     this.camera.updateProjectionMatrix();
     this.requestRender();
     this.frame();
@@ -301,6 +355,7 @@ export class Viewport {
     if (ok) this.selection.geometry = this.selectionGeometries[this.instances.typeIndexOf(i)] as BufferGeometry;
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
+    this.ticks.update(ok && this.ticksFps > 0 && this.motion && i < this.motion.count ? this.motion.motion(i) : undefined, this.ticksFps);
     if (this.motion) this.overlays.rebuildKeys(this.motion, this.show, ok ? i : -1, this.currentKey);
     if (this.hover.kind !== 'none') this.setHover({ kind: 'none' }); // what was under the pointer may have moved
     this.placeGizmo();

@@ -138,6 +138,12 @@ export class DocumentStore {
     return this.undoStack[this.undoStack.length - 1]?.label;
   }
 
+  /** The step just made: an open gesture's once it changed something, else the newest undo step's. */
+  get latestLabel(): string | undefined {
+    const g = this.gesture;
+    return g && g.changes.length > 0 ? g.label : this.undoLabel;
+  }
+
   get redoLabel(): string | undefined {
     return this.redoStack[this.redoStack.length - 1]?.label;
   }
