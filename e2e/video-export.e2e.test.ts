@@ -9,7 +9,6 @@ import { PerspectiveCamera, Vector3 } from 'three';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { validateSceneJson } from '../src/core/model/index.ts';
 import { POSE_STRIDE, SceneMotion } from '../src/core/motion/index.ts';
-import { HOME_POSITION, HOME_TARGET } from '../src/viewport/camera-keys.ts';
 import { launch, type Browser } from './browser.ts';
 import { openEditor } from './helpers.ts';
 
@@ -18,6 +17,7 @@ const H = 96;
 const FPS = 10;
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-video-'));
 let b: Browser;
+let view: { position: number[]; target: number[] };
 
 const SCENE = {
   format: 'inbetween.scene', version: 1, fps: FPS,
@@ -37,9 +37,13 @@ beforeAll(async () => {
   const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
   await chooser.setFiles(file);
   await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
-  // The home view: the camera the export copies (fov 45°, near 0.1, far 2000 as the viewport's).
+  // The home view zoomed in two steps (58 units away, about where the home view was before it
+  // showed the whole demo; closer, the red x axis under the cube pulls the measured centre): the
+  // camera the export copies (fov 45°, near 0.1, far 2000 as the viewport's).
   await p.getByRole('application', { name: '3D view' }).focus();
   await p.keyboard.press('Home');
+  for (let i = 0; i < 2; i++) await p.keyboard.press('ArrowUp');
+  view = await p.evaluate(() => window.inbetween.getCamera());
 });
 afterAll(async () => {
   await b?.close();
@@ -85,8 +89,8 @@ function engineCentre(t: number): [number, number] {
   const poses = new Float32Array(POSE_STRIDE);
   new SceneMotion(r.scene.objects).evaluate(t, poses);
   const camera = new PerspectiveCamera(45, W / H, 0.1, 2000);
-  camera.position.set(...HOME_POSITION);
-  camera.lookAt(new Vector3(...HOME_TARGET));
+  camera.position.set(view.position[0]!, view.position[1]!, view.position[2]!);
+  camera.lookAt(new Vector3(view.target[0], view.target[1], view.target[2]));
   camera.updateMatrixWorld();
   const p = new Vector3(poses[0], poses[1], poses[2]).project(camera);
   return [(p.x + 1) / 2, (1 - p.y) / 2];
