@@ -251,6 +251,22 @@ describe('duplicate, copy and paste (item 10)', () => {
     }
   });
 
+  it('a middle-button press (Linux pastes the primary selection) pastes no objects', async () => {
+    const p = b.page;
+    const before = await scene(p);
+    await p.evaluate((t) => navigator.clipboard.writeText(t), JSON.stringify(before));
+    const box = await viewBox(p);
+    await p.mouse.click(box.x + 40, box.y + 40, { button: 'middle' });
+    const sheet = (await p.getByRole('application', { name: 'Dope sheet' }).boundingBox())!;
+    await p.mouse.move(sheet.x + 300, sheet.y + 40);
+    await p.mouse.down({ button: 'middle' });
+    await p.mouse.move(sheet.x + 260, sheet.y + 40, { steps: 3 });
+    await p.mouse.up({ button: 'middle' });
+    await p.waitForTimeout(200);
+    expect(await p.getByRole('dialog').count()).toBe(0);
+    expect(await scene(p)).toEqual(before);
+  });
+
   it('Ctrl+V in a text field pastes text into the field, not objects', async () => {
     const p = b.page;
     await p.evaluate(() => navigator.clipboard.writeText('7'));

@@ -27,13 +27,20 @@ export function readClip(text: string): Clip {
 }
 
 /**
- * Ctrl+C / Ctrl+V outside text fields: the browser's own copy and paste
- * events, which carry the clipboard without asking for permission. Text selected on the page,
- * fields and open dialogs keep the browser's behaviour.
+ * Ctrl+C / Ctrl+V outside text fields: the browser's own copy and paste events, which carry the
+ * clipboard without asking for permission. Text selected on the page, fields and open dialogs
+ * keep the browser's behaviour. Only a paste that a paste key started counts: on Linux a
+ * middle-button press (which pans the dope sheet and zooms the view) pastes the primary selection.
  */
 export function installClipboard(editor: Editor, refused: (message: string) => void): void {
   const ours = () => !isTyping(document.activeElement) && !document.querySelector('dialog[open]')
     && (document.getSelection()?.isCollapsed ?? true);
+  let pasteKey = false;
+  document.addEventListener('keydown', (e) => {
+    const k = e.key.toLowerCase();
+    pasteKey = ((e.ctrlKey || e.metaKey) && !e.altKey && !e.shiftKey && k === 'v') || (e.shiftKey && !e.ctrlKey && k === 'insert');
+  }, true);
+  document.addEventListener('pointerdown', () => { pasteKey = false; }, true);
   document.addEventListener('copy', (e) => {
     if (!ours() || !e.clipboardData) return;
     const text = editor.copyText();
@@ -42,7 +49,9 @@ export function installClipboard(editor: Editor, refused: (message: string) => v
     e.preventDefault();
   });
   document.addEventListener('paste', (e) => {
-    if (!ours() || !e.clipboardData) return;
+    const fromKey = pasteKey;
+    pasteKey = false;
+    if (!fromKey || !ours() || !e.clipboardData) return;
     e.preventDefault();
     const message = editor.pasteText(e.clipboardData.getData('text/plain'));
     if (message !== undefined) refused(message);
