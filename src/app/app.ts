@@ -4,7 +4,7 @@ import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/exp
 import { download, sceneFileBlob } from '../io/files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
 import { commandForKey } from '../ui/commands.ts';
-import { showAbout, showManual, showShortcuts } from '../ui/dialogs.ts';
+import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs.ts';
 import { isTyping } from '../ui/dom.ts';
 import { createKeyframePanel } from '../ui/keyframe-panel.ts';
 import { createMenubar } from '../ui/menubar.ts';
@@ -63,8 +63,11 @@ export function startApp(): Editor {
     exportJson: () => { void sceneFileBlob(editor.doc).then(({ blob }) => download(blob, files.fileName)); },
     exportFile: (kind) => {
       const base = exportBaseName(files.fileName);
-      if (kind === 'glb' || kind === 'gltf') say(`Exported ${downloadGltf(editor.doc, base, kind)}`);
-      else if (kind === 'video') {
+      if (kind === 'glb' || kind === 'gltf') {
+        const r = downloadGltf(editor.doc, base, kind);
+        if (r.ok) say(`Exported ${r.name}`);
+        else showMessage('Export glTF', r.message);
+      } else if (kind === 'video') {
         editor.pause();
         showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {
           try {

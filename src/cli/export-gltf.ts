@@ -3,8 +3,7 @@
 // extension picks the container: .glb binary, .gltf JSON with the buffer embedded.
 import { writeFileSync } from 'node:fs';
 import { extname } from 'node:path';
-import { SceneMotion } from '../core/motion/index.ts';
-import { exportGltf, sampleCount, type GltfFormat } from '../io/gltf/index.ts';
+import { exportGltf, type GltfFormat } from '../io/gltf/index.ts';
 import { readSceneFile } from './read-scene.ts';
 import type { ValidateIo } from './validate.ts';
 
@@ -64,7 +63,9 @@ export function runExportGltf(args: readonly string[], io: ValidateIo, write: Wr
   const scene = readSceneFile(options.file, io, 'nothing exported');
   if (scene === undefined) return 1;
   const fps = options.fps ?? scene.fps;
-  const bytes = exportGltf(scene, { format: options.format, fps });
+  const result = exportGltf(scene, { format: options.format, fps });
+  if (!result.ok) { io.stderr(`${options.file}: ${result.message}; nothing exported`); return 1; }
+  const { bytes, frameCount: frames } = result;
   try {
     write(options.out, bytes);
   } catch (e) {
@@ -72,7 +73,6 @@ export function runExportGltf(args: readonly string[], io: ValidateIo, write: Wr
     return 1;
   }
   const n = scene.objects.length;
-  const frames = n === 0 ? 0 : sampleCount(new SceneMotion(scene.objects).durationSec, fps);
   io.stdout(`${options.out}: ${n} object${n === 1 ? '' : 's'}, ${frames} samples at ${fps} fps, ${bytes.byteLength} bytes`);
   return 0;
 }

@@ -22,11 +22,13 @@ export function downloadBlob(blob: Blob, name: string): void {
   setTimeout(() => URL.revokeObjectURL(url), 60_000);
 }
 
-export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfFormat): string {
-  const bytes = exportGltf(doc, { format });
+/** Offers the glTF as a download and gives its name, or gives why it was refused (nothing downloaded). */
+export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfFormat): { ok: true; name: string } | { ok: false; message: string } {
+  const result = exportGltf(doc, { format });
+  if (!result.ok) return { ok: false, message: `The glTF was not exported: ${result.message}.` };
   const name = `${baseName}.${format}`;
-  downloadBlob(new Blob([bytes as BlobPart], { type: GLTF_MIME[format] }), name);
-  return name;
+  downloadBlob(new Blob([result.bytes as BlobPart], { type: GLTF_MIME[format] }), name);
+  return { ok: true, name };
 }
 
 /**

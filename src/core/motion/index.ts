@@ -5,4 +5,4 @@ export {
   distanceAtSec, keyArrivalSec, keyTangent, objectDurationSec, parameterAtDistance, samplePath, segmentCount,
 } from './query.ts';
 export type { PreparedMotion } from './prepared-motion.ts';
-export { frameCount } from './frames.ts';
+export { FrameSampler, forEachFrame, frameCount, frameTimeSec, planFrames, type FramePlan } from './frames.ts';

@@ -37,49 +37,84 @@ export const ELEMENT_ARRAY_BUFFER = 34963;
 
 const WIDTH = { SCALAR: 1, VEC3: 3, VEC4: 4 } as const;
 
+/**
+ * The one binary buffer, laid out before anything is written: reserve() places every bufferView
+ * (4-byte aligned), so the exact size is known up front and can be refused before allocating;
+ * allocate() then makes the buffer once, and the samples are written straight into it (no copy
+ * per object, no second copy at the end).
+ */
 export class BufferBuilder {
-  private readonly chunks: Uint8Array[] = [];
   private length = 0;
+  private bytes: Uint8Array | undefined;
 
   constructor(private readonly json: GltfJson) {}
 
-  /** Adds the data as one bufferView and one accessor over it; returns the accessor index. */
-  accessor(data: Float32Array | Uint16Array | Uint32Array, type: GltfAccessor['type'], target?: number): number {
+  /** Bytes reserved so far (the buffer's size once allocated). */
+  get byteLength(): number {
+    return this.length;
+  }
+
+  /** Places a bufferView of byteLength bytes; returns its index. */
+  reserve(byteLength: number, target?: number): number {
+    const views = (this.json.bufferViews ??= []);
+    views.push({ buffer: 0, byteOffset: this.length, byteLength, ...(target === undefined ? {} : { target }) });
+    this.length += Math.ceil(byteLength / 4) * 4; // not `& ~3`: that wraps past 2^31
+    return views.length - 1;
+  }
+
+  /** Makes the buffer, zeroed (RangeError if the engine cannot). */
+  allocate(): Uint8Array {
+    if (this.bytes !== undefined) throw new Error('the glTF buffer is allocated once');
+    this.bytes = new Uint8Array(this.length);
+    return this.bytes;
+  }
+
+  /** A view's first byte in the buffer. */
+  offset(view: number): number {
+    return this.json.bufferViews![view]!.byteOffset;
+  }
+
+  /** Copies data into a reserved view (of exactly its size). */
+  write(view: number, data: Float32Array | Uint16Array | Uint32Array): void {
+    const v = this.json.bufferViews![view]!;
+    if (data.byteLength !== v.byteLength) throw new RangeError(`${data.byteLength} bytes for a view of ${v.byteLength}`);
+    this.allocated().set(new Uint8Array(data.buffer, data.byteOffset, data.byteLength), v.byteOffset);
+  }
+
+  /**
+   * An accessor over a whole view that already holds its data, with min/max taken from it;
+   * returns the accessor index.
+   */
+  accessor(view: number, componentType: typeof FLOAT | typeof UNSIGNED_SHORT | typeof UNSIGNED_INT, type: GltfAccessor['type']): number {
+    const v = this.json.bufferViews![view]!;
+    const bytes = this.allocated();
+    const data = componentType === FLOAT ? new Float32Array(bytes.buffer, bytes.byteOffset + v.byteOffset, v.byteLength / 4)
+      : componentType === UNSIGNED_SHORT ? new Uint16Array(bytes.buffer, bytes.byteOffset + v.byteOffset, v.byteLength / 2)
+        : new Uint32Array(bytes.buffer, bytes.byteOffset + v.byteOffset, v.byteLength / 4);
     const width = WIDTH[type];
-    const count = data.length / width;
     const min = new Array<number>(width).fill(Infinity);
     const max = new Array<number>(width).fill(-Infinity);
-    for (let i = 0; i < data.length; i++) {
-      const c = i % width;
-      const v = data[i]!;
-      if (v < min[c]!) min[c] = v;
-      if (v > max[c]!) max[c] = v;
+    for (let i = 0; i < data.length; i += width) {
+      for (let c = 0; c < width; c++) {
+        const x = data[i + c]!;
+        if (x < min[c]!) min[c] = x;
+        if (x > max[c]!) max[c] = x;
+      }
     }
-    const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
-    const views = (this.json.bufferViews ??= []);
-    views.push({ buffer: 0, byteOffset: this.length, byteLength: bytes.byteLength, ...(target === undefined ? {} : { target }) });
-    this.chunks.push(bytes);
-    this.length += bytes.byteLength;
-    const padding = (4 - (this.length % 4)) % 4;
-    if (padding > 0) {
-      this.chunks.push(new Uint8Array(padding));
-      this.length += padding;
-    }
-    const componentType = data instanceof Float32Array ? FLOAT : data instanceof Uint16Array ? UNSIGNED_SHORT : UNSIGNED_INT;
     const accessors = (this.json.accessors ??= []);
-    accessors.push({ bufferView: views.length - 1, componentType, count, type, min, max });
+    accessors.push({ bufferView: view, componentType, count: data.length / width, type, min, max });
     return accessors.length - 1;
   }
 
-  /** The whole buffer; registers it as buffers[0] when it holds anything. */
+  /** The buffer, complete once every view was written; registers it as buffers[0] when it holds anything. */
   finish(): Uint8Array {
-    const out = new Uint8Array(this.length);
-    let at = 0;
-    for (const c of this.chunks) {
-      out.set(c, at);
-      at += c.byteLength;
-    }
+    const bytes = this.bytes ?? this.allocate();
     if (this.length > 0) this.json.buffers = [{ byteLength: this.length }];
-    return out;
+    return bytes;
+  }
+
+  private allocated(): Uint8Array {
+    if (this.bytes === undefined) throw new Error('the glTF buffer is not allocated yet');
+    return this.bytes;
   }
 }

@@ -1,7 +1,8 @@
 // glTF export: `.glb` (binary, the default) or `.gltf` (JSON with the buffer embedded as base64).
-// Pure of DOM and Node, so the editor and the command line share it.
+// Pure of DOM and Node, so the editor and the command line share it. An export that cannot be
+// made (too many samples, too large a file) is a value with a message, never a throw.
 import type { SceneDocument } from '../../core/model/types.ts';
-import { embeddedGltf, packGlb } from './container.ts';
+import { embeddedGltfText, glbBytes } from './container.ts';
 import { buildGltf, type GltfBuildOptions } from './scene-gltf.ts';
 
 export type GltfFormat = 'glb' | 'gltf';
@@ -10,13 +11,25 @@ export interface GltfExportOptions extends GltfBuildOptions {
   readonly format?: GltfFormat;
 }
 
-export { buildGltf, sampleCount } from './scene-gltf.ts';
-export { embeddedGltf, packGlb } from './container.ts';
+/** The exported file, or the sentence that says why it was refused (with the numbers). */
+export type GltfExport =
+  | { readonly ok: true; readonly bytes: Uint8Array; readonly frameCount: number }
+  | { readonly ok: false; readonly message: string };
 
-/** The exported file's bytes. */
-export function exportGltf(scene: SceneDocument, options: GltfExportOptions = {}): Uint8Array {
-  const { json, bin } = buildGltf(scene, options);
-  return options.format === 'gltf' ? new TextEncoder().encode(embeddedGltf(json, bin)) : packGlb(json, bin);
+export { buildGltf, sampleCount, timeAccessorProblem, type GltfBuild } from './scene-gltf.ts';
+export { embeddedGltf, embeddedGltfText, glbBytes, packGlb } from './container.ts';
+export { GLB_MAX_BYTES, GLTF_MAX_CHARS } from './limits.ts';
+
+export function exportGltf(scene: SceneDocument, options: GltfExportOptions = {}): GltfExport {
+  const built = buildGltf(scene, options);
+  if (!built.ok) return built;
+  const { json, bin, frameCount } = built.parts;
+  if (options.format === 'gltf') {
+    const text = embeddedGltfText(json, bin);
+    return text.ok ? { ok: true, bytes: new TextEncoder().encode(text.text), frameCount } : text;
+  }
+  const glb = glbBytes(json, bin);
+  return glb.ok ? { ok: true, bytes: glb.bytes, frameCount } : glb;
 }
 
 export const GLTF_MIME: Readonly<Record<GltfFormat, string>> = {

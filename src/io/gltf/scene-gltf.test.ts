@@ -7,9 +7,9 @@ import { describe, expect, it } from 'vitest';
 import { createObject } from '../../core/model/factory.ts';
 import type { Keyframe, PathInterpolation, SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { parseScene } from '../../core/model/validate.ts';
-import { POSE_STRIDE, SceneMotion } from '../../core/motion/index.ts';
+import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
 import { demoScene } from '../../app/demo.ts';
-import { exportGltf, sampleCount } from './index.ts';
+import { exportGltf, type GltfExportOptions } from './index.ts';
 
 const fixture = (name: string) => join(import.meta.dirname, '..', '..', 'cli', 'fixtures', name);
 
@@ -63,6 +63,13 @@ async function load(bytes: Uint8Array) {
   return new GLTFLoader().parseAsync(buffer, '');
 }
 
+/** The file's bytes; the export must not be refused. */
+function exported(doc: SceneDocument, options: GltfExportOptions = {}): Uint8Array {
+  const r = exportGltf(doc, options);
+  if (!r.ok) throw new Error(`refused: ${r.message}`);
+  return r.bytes;
+}
+
 function track(clip: AnimationClip, name: string): KeyframeTrack {
   const t = clip.tracks.find((k) => k.name === name);
   if (!t) throw new Error(`no track ${name} in ${clip.tracks.map((k) => k.name).join(', ')}`);
@@ -73,7 +80,7 @@ describe('glTF export', () => {
   for (const [label, make] of Object.entries(scenes)) {
     for (const format of ['glb', 'gltf'] as const) {
       it(`${label} as .${format}: the Khronos validator reports no errors and no warnings`, async () => {
-        const bytes = exportGltf(make(), { format });
+        const bytes = exported(make(), { format });
         const report = await validateBytes(bytes);
         expect(report.issues.messages).toEqual([]);
         expect(report.issues.numErrors).toBe(0);
@@ -86,11 +93,11 @@ describe('glTF export', () => {
       it(`${label} as .${format}: GLTFLoader reads back one node per object and the engine's poses`, async () => {
         const doc = make();
         const motion = new SceneMotion(doc.objects);
-        const gltf = await load(exportGltf(doc, { format }));
+        const gltf = await load(exported(doc, { format }));
         expect(gltf.animations).toHaveLength(1);
         const clip = gltf.animations[0]!;
         expect(clip.tracks).toHaveLength(doc.objects.length * 2);
-        const frames = sampleCount(motion.durationSec, doc.fps);
+        const frames = frameCount(motion.durationSec, doc.fps);
         const pose = new Float64Array(doc.objects.length * POSE_STRIDE);
         const nodes = gltf.scene.children;
         expect(nodes.map((n) => n.userData.inbetweenId)).toEqual(doc.objects.map((o) => o.id));
@@ -127,9 +134,9 @@ describe('glTF export', () => {
   it('samples finer than the scene fps on request, and gives cubes, spheres and cones their editor colours', async () => {
     const doc = everyPath();
     const motion = new SceneMotion(doc.objects);
-    const gltf = await load(exportGltf(doc, { fps: 120 }));
+    const gltf = await load(exported(doc, { fps: 120 }));
     const clip = gltf.animations[0]!;
-    expect(clip.tracks[0]!.times.length).toBe(sampleCount(motion.durationSec, 120));
+    expect(clip.tracks[0]!.times.length).toBe(frameCount(motion.durationSec, 120));
     expect(clip.duration).toBeGreaterThanOrEqual(motion.durationSec - 1e-6);
     const colour = (i: number) => {
       const mesh = gltf.scene.children[i] as unknown as { material: { color: { getHexString(): string } } };
@@ -139,7 +146,7 @@ describe('glTF export', () => {
   });
 
   it('writes a GLB whose chunks are 4-byte aligned and whose length matches the header', () => {
-    const bytes = exportGltf(demoScene());
+    const bytes = exported(demoScene());
     const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
     expect(view.getUint32(0, true)).toBe(0x46546c67);
     expect(view.getUint32(8, true)).toBe(bytes.byteLength);

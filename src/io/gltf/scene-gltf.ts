@@ -3,11 +3,17 @@
 // engine at t = i / fps, i = 0 … ceil(D · fps), LINEAR. The sampled poses carry everything the
 // engine does (arc-length timing, holds, Euler turns past 180°), so any glTF player reproduces the
 // motion without knowing our interpolation.
+//
+// Cost: the scene is evaluated once per frame (core/motion/frames.ts) and each frame's poses are
+// scattered into the objects' sample arrays, which lie in the one output buffer: linear in objects
+// × frames, with the buffer's exact size known (and refused if too large) before it is allocated.
 import type { PrimitiveType, SceneDocument } from '../../core/model/types.ts';
-import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
+import { LIMITS } from '../../core/model/schema.ts';
+import { POSE_STRIDE, SceneMotion, forEachFrame, frameCount, planFrames } from '../../core/motion/index.ts';
 import { TYPE_COLOR } from '../../viewport/colors.ts';
 import { primitiveGeometry } from '../../viewport/instances.ts';
-import { ARRAY_BUFFER, BufferBuilder, ELEMENT_ARRAY_BUFFER, type GltfJson } from './document.ts';
+import { ARRAY_BUFFER, BufferBuilder, ELEMENT_ARRAY_BUFFER, FLOAT, UNSIGNED_INT, UNSIGNED_SHORT, type GltfJson } from './document.ts';
+import { GLB_MAX_BYTES } from './limits.ts';
 
 export interface GltfBuildOptions {
   /** Samples per second; the scene's fps when left out. */
@@ -22,10 +28,14 @@ export interface GltfParts {
   readonly frameCount: number;
 }
 
-/** Frames at t = i / fps for i = 0 … ceil(D · fps), as `inbetween bake` samples (core/motion/frames.ts). */
-export function sampleCount(durationSec: number, fps: number): number {
-  return frameCount(durationSec, fps);
-}
+/** A build either gives the parts or says, in a sentence with the numbers, why it was refused. */
+export type GltfBuild = { readonly ok: true; readonly parts: GltfParts } | { readonly ok: false; readonly message: string };
+
+/** Frames at t = i / fps for i = 0 … ceil(D · fps), as `inbetween bake` samples: core/motion frameCount under its old name. */
+export const sampleCount = frameCount;
+
+/** Bytes of JSON per object at most, besides its name and id (node, mesh, 2 samplers, 2 channels, 2 accessors, 2 views). */
+const JSON_BYTES_PER_OBJECT = 1200;
 
 /** three.js reads hex colours as sRGB; glTF's baseColorFactor is linear. */
 function srgbToLinear(c: number): number {
@@ -39,9 +49,11 @@ function colorFactor(hex: number): number[] {
   return [r, g, b].map((c) => Math.round(srgbToLinear(c / 255) * 1e6) / 1e6).concat(1);
 }
 
+interface PrimitiveData { position: Float32Array; normal: Float32Array; indices: Uint16Array | Uint32Array }
+interface PrimitiveViews { position: number; normal: number; indices: number }
 interface PrimitiveAccessors { position: number; normal: number; indices: number }
 
-function addGeometry(buffer: BufferBuilder, type: PrimitiveType): PrimitiveAccessors {
+function primitiveData(type: PrimitiveType): PrimitiveData {
   const geometry = primitiveGeometry(type);
   const position = new Float32Array(geometry.getAttribute('position').array);
   const normal = new Float32Array(geometry.getAttribute('normal').array);
@@ -50,15 +62,34 @@ function addGeometry(buffer: BufferBuilder, type: PrimitiveType): PrimitiveAcces
   const source = index ? index.array : Uint32Array.from({ length: vertexCount }, (_, i) => i);
   const indices = vertexCount <= 65535 ? Uint16Array.from(source) : Uint32Array.from(source);
   geometry.dispose();
-  return {
-    position: buffer.accessor(position, 'VEC3', ARRAY_BUFFER),
-    normal: buffer.accessor(normal, 'VEC3', ARRAY_BUFFER),
-    indices: buffer.accessor(indices, 'SCALAR', ELEMENT_ARRAY_BUFFER),
-  };
+  return { position, normal, indices };
 }
 
-export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}): GltfParts {
+/**
+ * Why the time accessor would make an invalid file, or undefined: glTF needs animation input
+ * times that strictly increase, and float32 stops telling f / fps from (f + 1) / fps past about
+ * 2^23 samples (8.4 million), whatever the fps. The frame cap keeps exports far below that; this
+ * checks the array actually written, so no rounding case slips through.
+ */
+export function timeAccessorProblem(times: Float32Array, fps: number): string | undefined {
+  if (times.length === 0) return 'the animation has no samples';
+  if (times[0] !== 0) return `sample 0 is at ${times[0]} s, not 0`;
+  for (let f = 1; f < times.length; f++) {
+    if (!(times[f]! > times[f - 1]!)) {
+      return `float32 sample times stop increasing at sample ${f.toLocaleString('en-US')} (${times[f]} s at ${fps} fps): `
+        + `glTF times must strictly increase; use a lower fps or a shorter scene`;
+    }
+  }
+  const last = Math.fround((times.length - 1) / fps);
+  if (times[times.length - 1] !== last) return `the last sample is at ${times[times.length - 1]} s, not ${last} s`;
+  return undefined;
+}
+
+const bytes = (n: number): string => `${n.toLocaleString('en-US')} bytes`;
+
+export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}): GltfBuild {
   const fps = options.fps ?? scene.fps;
+  if (!(Number.isFinite(fps) && fps > 0)) return { ok: false, message: `fps: must be a number above 0 (got ${fps})` };
   const json: GltfJson = {
     asset: { version: '2.0', generator: options.generator ?? 'Inbetween' },
     scene: 0,
@@ -67,42 +98,101 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   };
   const buffer = new BufferBuilder(json);
   const n = scene.objects.length;
-  if (n === 0) return { json, bin: buffer.finish(), frameCount: 0 };
+  if (n === 0) return { ok: true, parts: { json, bin: buffer.finish(), frameCount: 0 } };
 
   const motion = new SceneMotion(scene.objects);
-  const frames = sampleCount(motion.durationSec, fps);
-  const times = new Float32Array(frames);
-  const translations = Array.from({ length: n }, () => new Float32Array(frames * 3));
-  const rotations = Array.from({ length: n }, () => new Float32Array(frames * 4));
-  const pose = new Float64Array(n * POSE_STRIDE);
-  for (let f = 0; f < frames; f++) {
-    const t = f / fps;
-    times[f] = t;
-    motion.evaluate(t, pose);
-    for (let i = 0; i < n; i++) {
-      const o = i * POSE_STRIDE;
-      translations[i]!.set(pose.subarray(o, o + 3), f * 3);
-      const q = rotations[i]!;
-      let sign = 1;
-      // Keep neighbouring samples in one hemisphere, so no player takes the long way round.
-      if (f > 0) {
-        const p = (f - 1) * 4;
-        const dot = q[p]! * pose[o + 3]! + q[p + 1]! * pose[o + 4]! + q[p + 2]! * pose[o + 5]! + q[p + 3]! * pose[o + 6]!;
-        if (dot < 0) sign = -1;
-      }
-      for (let k = 0; k < 4; k++) q[f * 4 + k] = sign * pose[o + 3 + k]!;
-    }
-  }
+  const plan = planFrames(motion.durationSec, fps, LIMITS.maxFrames, 'samples');
+  if (!plan.ok) return { ok: false, message: plan.message };
+  const frames = plan.frames;
 
-  const geometries = new Map<PrimitiveType, PrimitiveAccessors>();
-  const materials = new Map<PrimitiveType, number>();
+  // Keys in the order the file has always had them (nodes, meshes, materials, then the buffer's).
   json.nodes = [];
   json.meshes = [];
   json.materials = [];
+  // Lay the buffer out: geometry of each type in order of first use, the shared times, then each
+  // object's translations and rotations.
+  const geometryData = new Map<PrimitiveType, PrimitiveData>();
+  const geometryViews = new Map<PrimitiveType, PrimitiveViews>();
+  for (const object of scene.objects) {
+    if (geometryData.has(object.type)) continue;
+    const data = primitiveData(object.type);
+    geometryData.set(object.type, data);
+    geometryViews.set(object.type, {
+      position: buffer.reserve(data.position.byteLength, ARRAY_BUFFER),
+      normal: buffer.reserve(data.normal.byteLength, ARRAY_BUFFER),
+      indices: buffer.reserve(data.indices.byteLength, ELEMENT_ARRAY_BUFFER),
+    });
+  }
+  const timesView = buffer.reserve(frames * 4);
+  const firstSampleView = timesView + 1;
+  for (let i = 0; i < n; i++) {
+    buffer.reserve(frames * 12);
+    buffer.reserve(frames * 16);
+  }
+  let names = 0;
+  for (const object of scene.objects) names += object.name.length + object.id.length;
+  const estimate = 12 + 8 + 8 + buffer.byteLength + n * JSON_BYTES_PER_OBJECT + names * 12;
+  if (estimate > GLB_MAX_BYTES) {
+    return {
+      ok: false,
+      message: `the glTF would need about ${bytes(estimate)} (${n.toLocaleString('en-US')} objects × ${frames.toLocaleString('en-US')} samples at ${fps} fps), `
+        + `more than the ${bytes(GLB_MAX_BYTES)} a .glb (32-bit lengths) can hold: use a lower fps or export fewer objects`,
+    };
+  }
+  let bin: Uint8Array;
+  try {
+    bin = buffer.allocate();
+  } catch (e) {
+    if (!(e instanceof RangeError)) throw e;
+    return { ok: false, message: `cannot allocate the glTF buffer of ${bytes(buffer.byteLength)} (${e.message}): use a lower fps or export fewer objects` };
+  }
+  for (const [type, data] of geometryData) {
+    const views = geometryViews.get(type)!;
+    buffer.write(views.position, data.position);
+    buffer.write(views.normal, data.normal);
+    buffer.write(views.indices, data.indices);
+  }
+
+  // Every sample view is a multiple of 4 bytes from a 4-aligned start, so one float view reaches them all.
+  const floats = new Float32Array(bin.buffer, bin.byteOffset, bin.byteLength / 4);
+  const timesAt = buffer.offset(timesView) / 4;
+  const samplesAt = buffer.offset(firstSampleView) / 4;
+  const perObject = frames * 7; // 3 translation + 4 rotation floats per sample
+  const start = new Float64Array(n * POSE_STRIDE);
+  const pose = new Float64Array(n * POSE_STRIDE);
+  forEachFrame(motion, fps, frames, pose, (f, t) => {
+    floats[timesAt + f] = t;
+    if (f === 0) start.set(pose);
+    for (let i = 0, o = 0, base = samplesAt; i < n; i++, o += POSE_STRIDE, base += perObject) {
+      const tr = base + f * 3;
+      floats[tr] = pose[o]!;
+      floats[tr + 1] = pose[o + 1]!;
+      floats[tr + 2] = pose[o + 2]!;
+      const q = base + frames * 3 + f * 4;
+      let sign = 1;
+      // Keep neighbouring samples in one hemisphere, so no player takes the long way round.
+      if (f > 0 && floats[q - 4]! * pose[o + 3]! + floats[q - 3]! * pose[o + 4]! + floats[q - 2]! * pose[o + 5]! + floats[q - 1]! * pose[o + 6]! < 0) sign = -1;
+      floats[q] = sign * pose[o + 3]!;
+      floats[q + 1] = sign * pose[o + 4]!;
+      floats[q + 2] = sign * pose[o + 5]!;
+      floats[q + 3] = sign * pose[o + 6]!;
+    }
+  });
+  const timeProblem = timeAccessorProblem(floats.subarray(timesAt, timesAt + frames), fps);
+  if (timeProblem !== undefined) return { ok: false, message: timeProblem };
+
+  const geometries = new Map<PrimitiveType, PrimitiveAccessors>();
+  const materials = new Map<PrimitiveType, number>();
   scene.objects.forEach((object, i) => {
     let geometry = geometries.get(object.type);
     if (geometry === undefined) {
-      geometry = addGeometry(buffer, object.type);
+      const views = geometryViews.get(object.type)!;
+      const wide = geometryData.get(object.type)!.indices instanceof Uint32Array;
+      geometry = {
+        position: buffer.accessor(views.position, FLOAT, 'VEC3'),
+        normal: buffer.accessor(views.normal, FLOAT, 'VEC3'),
+        indices: buffer.accessor(views.indices, wide ? UNSIGNED_INT : UNSIGNED_SHORT, 'SCALAR'),
+      };
       geometries.set(object.type, geometry);
     }
     let material = materials.get(object.type);
@@ -116,24 +206,23 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
       primitives: [{ attributes: { POSITION: geometry.position, NORMAL: geometry.normal }, indices: geometry.indices, material }],
     });
     const o = i * POSE_STRIDE;
-    motion.evaluate(0, pose);
     json.nodes!.push({
       name: object.name,
       mesh: i,
-      translation: Array.from(pose.subarray(o, o + 3)),
-      rotation: Array.from(pose.subarray(o + 3, o + 7)),
+      translation: [start[o]!, start[o + 1]!, start[o + 2]!],
+      rotation: [start[o + 3]!, start[o + 4]!, start[o + 5]!, start[o + 6]!],
       extras: { inbetweenId: object.id, inbetweenType: object.type },
     });
   });
 
-  const input = buffer.accessor(times, 'SCALAR');
+  const input = buffer.accessor(timesView, FLOAT, 'SCALAR');
   const animation: NonNullable<GltfJson['animations']>[number] = { name: options.animationName ?? 'Inbetween', samplers: [], channels: [] };
   for (let i = 0; i < n; i++) {
-    animation.samplers.push({ input, output: buffer.accessor(translations[i]!, 'VEC3'), interpolation: 'LINEAR' });
+    animation.samplers.push({ input, output: buffer.accessor(firstSampleView + 2 * i, FLOAT, 'VEC3'), interpolation: 'LINEAR' });
     animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'translation' } });
-    animation.samplers.push({ input, output: buffer.accessor(rotations[i]!, 'VEC4'), interpolation: 'LINEAR' });
+    animation.samplers.push({ input, output: buffer.accessor(firstSampleView + 2 * i + 1, FLOAT, 'VEC4'), interpolation: 'LINEAR' });
     animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'rotation' } });
   }
   json.animations = [animation];
-  return { json, bin: buffer.finish(), frameCount: frames };
+  return { ok: true, parts: { json, bin: buffer.finish(), frameCount: frames } };
 }

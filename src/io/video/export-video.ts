@@ -1,15 +1,15 @@
-// Video export: frames rendered offline at exactly t = i / fps, i = 0 … ceil(D · fps), with the
-// viewport's scene and current camera into a canvas of the export size (its own WebGL renderer,
-// so the on-screen view keeps its size). MP4/H.264 and WebM/VP9 are encoded by mediabunny
+// Video export: frames rendered offline at exactly t = i / fps, i = 0 … ceil(D · fps) (the shared
+// FrameSampler; more than LIMITS.maxFrames frames are refused), with the viewport's scene and
+// current camera into a canvas of the export size (its own WebGL renderer, so the on-screen view
+// keeps its size). MP4/H.264 and WebM/VP9 are encoded by mediabunny
 // (WebCodecs); AVI/MJPEG by our RIFF writer from the canvas' JPEG images. Editing helpers (paths,
 // key markers, gizmo, selection outline) are hidden in the frames; grid and axes stay.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
 import { PerspectiveCamera, WebGLRenderer, type Object3D } from 'three';
 import type { SceneDocument } from '../../core/model/types.ts';
-import { POSE_STRIDE, SceneMotion } from '../../core/motion/index.ts';
+import { FrameSampler, POSE_STRIDE, SceneMotion, planFrames } from '../../core/motion/index.ts';
 import { BACKGROUND_COLOR } from '../../viewport/colors.ts';
 import type { Viewport } from '../../viewport/viewport.ts';
-import { sampleCount } from '../gltf/scene-gltf.ts';
 import { AviMjpegWriter } from './avi.ts';
 
 export type VideoFormat = 'mp4' | 'webm' | 'avi';
@@ -26,8 +26,9 @@ export interface VideoExportOptions {
   readonly onProgress?: (done: number, total: number) => void;
 }
 
-export function videoFrameCount(durationSec: number, fps: number): number {
-  return sampleCount(durationSec, fps);
+/** A video that may not be made (more frames than LIMITS.maxFrames); the dialog shows its message. */
+export class VideoExportRefused extends Error {
+  override readonly name = 'VideoExportRefused';
 }
 
 /** Whether this browser can encode the format (AVI needs only JPEG from the canvas). */
@@ -73,8 +74,12 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
   const width = Math.max(2, Math.round(options.width / 2) * 2);
   const height = Math.max(2, Math.round(options.height / 2) * 2);
   const motion = new SceneMotion(doc.objects);
-  const total = videoFrameCount(motion.durationSec, fps);
+  // Refused before a renderer or encoder exists: nothing to clean up, nothing downloaded.
+  const plan = planFrames(motion.durationSec, fps);
+  if (!plan.ok) throw new VideoExportRefused(plan.message);
+  const total = plan.frames;
   const poses = new Float32Array(Math.max(1, doc.objects.length) * POSE_STRIDE);
+  const frames = new FrameSampler(motion, fps, total, poses);
 
   const canvas = document.createElement('canvas');
   canvas.width = width;
@@ -90,21 +95,22 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
   camera.aspect = width / height;
   camera.updateProjectionMatrix();
 
-  const renderFrame = (i: number) => {
-    motion.evaluate(i / fps, poses);
+  /** Evaluates and draws the next frame; false after the last. */
+  const renderNext = (): boolean => {
+    if (!frames.next()) return false;
     viewport.setPoses(poses);
     withoutHelpers(viewport, () => renderer.render(viewport.scene, camera));
+    return true;
   };
 
   try {
     if (format === 'avi') {
       const avi = new AviMjpegWriter(width, height, fps);
-      for (let i = 0; i < total; i++) {
-        if (signal?.aborted) throw abortError();
-        renderFrame(i);
+      while (!signal?.aborted && renderNext()) {
         avi.add(await canvasJpeg(canvas));
-        options.onProgress?.(i + 1, total);
+        options.onProgress?.(frames.frame + 1, total);
       }
+      if (signal?.aborted) throw abortError();
       return new Blob(avi.parts() as BlobPart[], { type: VIDEO_MIME.avi });
     }
     const target = new BufferTarget();
@@ -113,11 +119,9 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
     output.addVideoTrack(source, { frameRate: fps });
     await output.start();
     try {
-      for (let i = 0; i < total; i++) {
-        if (signal?.aborted) throw abortError();
-        renderFrame(i);
-        await source.add(i / fps, 1 / fps);
-        options.onProgress?.(i + 1, total);
+      while (!signal?.aborted && renderNext()) {
+        await source.add(frames.timeSec, 1 / fps);
+        options.onProgress?.(frames.frame + 1, total);
       }
       if (signal?.aborted) throw abortError();
       await output.finalize();
