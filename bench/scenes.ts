@@ -32,3 +32,16 @@ export function randomObjects(count: number, keyCount: number, seed = 1): SceneO
   const random = rng(seed);
   return Array.from({ length: count }, (_, i) => randomObject(i, keyCount, random));
 }
+
+/**
+ * `count` objects with two random keys on a straight path, each lasting exactly `durationSec`
+ * (both keys at speed = distance / duration): the frame count stays the same whatever the count,
+ * so export times compare across scene sizes.
+ */
+export function fixedDurationObjects(count: number, durationSec: number, seed = 1): SceneObject[] {
+  return randomObjects(count, 2, seed).map((o) => {
+    const [a, b] = o.keyframes as [SceneObject['keyframes'][number], SceneObject['keyframes'][number]];
+    const speed = Math.hypot(b.position[0] - a.position[0], b.position[1] - a.position[1], b.position[2] - a.position[2]) / durationSec;
+    return { ...o, interpolation: { ...o.interpolation, path: 'linear' }, keyframes: [{ ...a, speed }, { ...b, speed }] };
+  });
+}

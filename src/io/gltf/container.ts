@@ -1,7 +1,7 @@
 // glTF 2.0 containers: a binary .glb (header, JSON chunk padded with spaces, BIN chunk padded with
 // zeros, both to 4 bytes; glTF 2.0 §4.4) or a .gltf whose one buffer is an embedded base64 data URI.
 import type { GltfJson } from './document.ts';
-import { GLB_MAX_BYTES, GLTF_MAX_CHARS } from './limits.ts';
+import { DATA_URI, sizeProblem } from './limits.ts';
 
 const GLB_MAGIC = 0x46546c67; // 'glTF'
 const CHUNK_JSON = 0x4e4f534a; // 'JSON'
@@ -9,14 +9,6 @@ const CHUNK_BIN = 0x004e4942; // 'BIN\0'
 
 // Arithmetic, not `(n + 3) & ~3`: bit operators wrap at 2^31, and a .glb may reach 2^32 − 1 bytes.
 const pad4 = (n: number): number => Math.ceil(n / 4) * 4;
-
-/** Why the .glb cannot be made (too long for its uint32 length), or undefined. */
-export function glbProblem(jsonBytes: number, binBytes: number): string | undefined {
-  const total = glbLength(jsonBytes, binBytes);
-  return total > GLB_MAX_BYTES
-    ? `the .glb would be ${total.toLocaleString('en-US')} bytes, more than the ${GLB_MAX_BYTES.toLocaleString('en-US')} its 32-bit length can state: use a lower fps or export fewer objects`
-    : undefined;
-}
 
 function glbLength(jsonBytes: number, binBytes: number): number {
   const binLength = binBytes > 0 ? pad4(binBytes) : 0;
@@ -27,7 +19,7 @@ function glbLength(jsonBytes: number, binBytes: number): number {
 export function glbBytes(json: GltfJson, bin: Uint8Array): { ok: true; bytes: Uint8Array } | { ok: false; message: string } {
   const doc: GltfJson = json.buffers?.length ? { ...json, buffers: [{ byteLength: bin.byteLength }] } : json;
   const jsonBytes = new TextEncoder().encode(JSON.stringify(doc));
-  const problem = glbProblem(jsonBytes.byteLength, bin.byteLength);
+  const problem = sizeProblem('glb', jsonBytes.byteLength, bin.byteLength);
   if (problem !== undefined) return { ok: false, message: problem };
   const jsonLength = pad4(jsonBytes.byteLength);
   const binLength = bin.byteLength > 0 ? pad4(bin.byteLength) : 0;
@@ -63,11 +55,6 @@ export function packGlb(json: GltfJson, bin: Uint8Array): Uint8Array {
   return r.bytes;
 }
 
-/** The length of base64 text for n bytes. */
-export const base64Length = (n: number): number => 4 * Math.ceil(n / 3);
-
-const DATA_URI = 'data:application/octet-stream;base64,';
-
 /**
  * The .gltf text, or why it cannot be made: the JSON is written with an empty uri first, so the
  * full length is known before the (4/3 as large) base64 text is built.
@@ -75,14 +62,8 @@ const DATA_URI = 'data:application/octet-stream;base64,';
 export function embeddedGltfText(json: GltfJson, bin: Uint8Array): { ok: true; text: string } | { ok: false; message: string } {
   if (!json.buffers?.length) return { ok: true, text: `${JSON.stringify(json, null, 1)}\n` };
   const skeleton = `${JSON.stringify({ ...json, buffers: [{ byteLength: bin.byteLength, uri: '' }] }, null, 1)}\n`;
-  const chars = skeleton.length + DATA_URI.length + base64Length(bin.byteLength);
-  if (chars > GLTF_MAX_CHARS) {
-    return {
-      ok: false,
-      message: `the .gltf would be ${chars.toLocaleString('en-US')} characters of text (a ${bin.byteLength.toLocaleString('en-US')}-byte buffer as base64), `
-        + `more than the ${GLTF_MAX_CHARS.toLocaleString('en-US')} a JavaScript string can hold: export .glb instead, or use a lower fps`,
-    };
-  }
+  const problem = sizeProblem('gltf', skeleton.length + DATA_URI.length, bin.byteLength);
+  if (problem !== undefined) return { ok: false, message: problem };
   // buffers is the document's last key, so the last empty uri is the buffer's (names are escaped).
   const at = skeleton.lastIndexOf('"uri": ""') + '"uri": "'.length;
   return { ok: true, text: skeleton.slice(0, at) + DATA_URI + base64(bin) + skeleton.slice(at) };

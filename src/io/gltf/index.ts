@@ -3,13 +3,11 @@
 // made (too many samples, too large a file) is a value with a message, never a throw.
 import type { SceneDocument } from '../../core/model/types.ts';
 import { embeddedGltfText, glbBytes } from './container.ts';
+import type { GltfFormat } from './limits.ts';
 import { buildGltf, type GltfBuildOptions } from './scene-gltf.ts';
 
-export type GltfFormat = 'glb' | 'gltf';
-
-export interface GltfExportOptions extends GltfBuildOptions {
-  readonly format?: GltfFormat;
-}
+export type GltfExportOptions = GltfBuildOptions;
+export type { GltfFormat } from './limits.ts';
 
 /** The exported file, or the sentence that says why it was refused (with the numbers). */
 export type GltfExport =
@@ -18,7 +16,7 @@ export type GltfExport =
 
 export { buildGltf, sampleCount, timeAccessorProblem, type GltfBuild } from './scene-gltf.ts';
 export { embeddedGltf, embeddedGltfText, glbBytes, packGlb } from './container.ts';
-export { GLB_MAX_BYTES, GLTF_MAX_CHARS } from './limits.ts';
+export { GLB_MAX_BYTES, GLTF_MAX_CHARS, sizeProblem } from './limits.ts';
 
 export function exportGltf(scene: SceneDocument, options: GltfExportOptions = {}): GltfExport {
   const built = buildGltf(scene, options);

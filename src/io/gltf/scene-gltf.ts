@@ -13,9 +13,11 @@ import { POSE_STRIDE, SceneMotion, forEachFrame, frameCount, planFrames } from '
 import { TYPE_COLOR } from '../../viewport/colors.ts';
 import { primitiveGeometry } from '../../viewport/instances.ts';
 import { ARRAY_BUFFER, BufferBuilder, ELEMENT_ARRAY_BUFFER, FLOAT, UNSIGNED_INT, UNSIGNED_SHORT, type GltfJson } from './document.ts';
-import { GLB_MAX_BYTES } from './limits.ts';
+import { sizeProblem, type GltfFormat } from './limits.ts';
 
 export interface GltfBuildOptions {
+  /** The container the parts are meant for (its size limit is checked before the buffer is made); .glb when left out. */
+  readonly format?: GltfFormat;
   /** Samples per second; the scene's fps when left out. */
   readonly fps?: number;
   readonly generator?: string;
@@ -34,8 +36,12 @@ export type GltfBuild = { readonly ok: true; readonly parts: GltfParts } | { rea
 /** Frames at t = i / fps for i = 0 … ceil(D · fps), as `inbetween bake` samples: core/motion frameCount under its old name. */
 export const sampleCount = frameCount;
 
-/** Bytes of JSON per object at most, besides its name and id (node, mesh, 2 samplers, 2 channels, 2 accessors, 2 views). */
-const JSON_BYTES_PER_OBJECT = 1200;
+/**
+ * Bytes of JSON per object at least, besides its name and id (node, mesh, 2 samplers, 2 channels,
+ * 2 accessors, 2 views: about 1,100 in practice). A lower bound, so the check before allocating
+ * never refuses a file that fits; the container checks the exact JSON again.
+ */
+const MIN_JSON_BYTES_PER_OBJECT = 800;
 
 /** three.js reads hex colours as sRGB; glTF's baseColorFactor is linear. */
 function srgbToLinear(c: number): number {
@@ -85,8 +91,6 @@ export function timeAccessorProblem(times: Float32Array, fps: number): string | 
   return undefined;
 }
 
-const bytes = (n: number): string => `${n.toLocaleString('en-US')} bytes`;
-
 export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}): GltfBuild {
   const fps = options.fps ?? scene.fps;
   if (!(Number.isFinite(fps) && fps > 0)) return { ok: false, message: `fps: must be a number above 0 (got ${fps})` };
@@ -130,21 +134,17 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
     buffer.reserve(frames * 16);
   }
   let names = 0;
-  for (const object of scene.objects) names += object.name.length + object.id.length;
-  const estimate = 12 + 8 + 8 + buffer.byteLength + n * JSON_BYTES_PER_OBJECT + names * 12;
-  if (estimate > GLB_MAX_BYTES) {
-    return {
-      ok: false,
-      message: `the glTF would need about ${bytes(estimate)} (${n.toLocaleString('en-US')} objects × ${frames.toLocaleString('en-US')} samples at ${fps} fps), `
-        + `more than the ${bytes(GLB_MAX_BYTES)} a .glb (32-bit lengths) can hold: use a lower fps or export fewer objects`,
-    };
+  for (const object of scene.objects) names += 2 * object.name.length + object.id.length; // node and mesh name, id
+  const tooLarge = sizeProblem(options.format ?? 'glb', n * MIN_JSON_BYTES_PER_OBJECT + names, buffer.byteLength);
+  if (tooLarge !== undefined) {
+    return { ok: false, message: `${n.toLocaleString('en-US')} objects × ${frames.toLocaleString('en-US')} samples at ${fps} fps: ${tooLarge}` };
   }
   let bin: Uint8Array;
   try {
     bin = buffer.allocate();
   } catch (e) {
     if (!(e instanceof RangeError)) throw e;
-    return { ok: false, message: `cannot allocate the glTF buffer of ${bytes(buffer.byteLength)} (${e.message}): use a lower fps or export fewer objects` };
+    return { ok: false, message: `cannot allocate the glTF buffer of ${buffer.byteLength.toLocaleString('en-US')} bytes (${e.message}): use a lower fps or export fewer objects` };
   }
   for (const [type, data] of geometryData) {
     const views = geometryViews.get(type)!;
