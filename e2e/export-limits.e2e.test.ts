@@ -13,7 +13,7 @@ const SCENE = {
   format: 'inbetween.scene', version: 1, fps: 25,
   objects: [{
     id: 'cube-1', name: 'Cube 1', type: 'cube', interpolation: { path: 'linear', rotation: 'euler' },
-    keyframes: Array.from({ length: 24 }, (_, i) => ({ position: [i, 0, 0], speed: 1, hold: 3600 })),
+    keyframes: Array.from({ length: 24 }, () => ({ position: [0, 0, 0], speed: 1, hold: 3600 })),
   }],
 };
 

@@ -36,6 +36,10 @@ export type GltfBuild = { readonly ok: true; readonly parts: GltfParts } | { rea
 /** Frames at t = i / fps for i = 0 … ceil(D · fps), as `inbetween bake` samples: core/motion frameCount under its old name. */
 export const sampleCount = frameCount;
 
+/** The frames gathered before they are written out per object (see buildGltf), within BLOCK_BYTES. */
+const MAX_BLOCK_FRAMES = 32;
+const BLOCK_BYTES = 48 * 2 ** 20;
+
 /**
  * Bytes of JSON per object at least, besides its name and id (node, mesh, 2 samplers, 2 channels,
  * 2 accessors, 2 views: about 1,100 in practice). A lower bound, so the check before allocating
@@ -158,25 +162,38 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const timesAt = buffer.offset(timesView) / 4;
   const samplesAt = buffer.offset(firstSampleView) / 4;
   const perObject = frames * 7; // 3 translation + 4 rotation floats per sample
-  const start = new Float64Array(n * POSE_STRIDE);
-  const pose = new Float64Array(n * POSE_STRIDE);
+  // Frames are gathered in blocks and written object by object: one frame's poses scattered
+  // straight into 100,000 sample arrays touch 100,000 pages each (7 KB apart), and the cache and
+  // TLB misses cost more than evaluating. A block of B frames writes B samples per object in a row.
+  const stride = n * POSE_STRIDE;
+  const blockFrames = Math.max(1, Math.min(MAX_BLOCK_FRAMES, Math.floor(BLOCK_BYTES / (stride * 8)), frames));
+  const block = new Float64Array(blockFrames * stride);
+  const start = new Float64Array(stride);
+  const pose = new Float64Array(stride);
+  const flush = (first: number, count: number): void => {
+    if (first === 0) start.set(block.subarray(0, stride));
+    for (let i = 0, o = 0, base = samplesAt; i < n; i++, o += POSE_STRIDE, base += perObject) {
+      for (let b = 0, p = o, f = first; b < count; b++, p += stride, f++) {
+        const tr = base + f * 3;
+        floats[tr] = block[p]!;
+        floats[tr + 1] = block[p + 1]!;
+        floats[tr + 2] = block[p + 2]!;
+        const q = base + frames * 3 + f * 4;
+        let sign = 1;
+        // Keep neighbouring samples in one hemisphere, so no player takes the long way round.
+        if (f > 0 && floats[q - 4]! * block[p + 3]! + floats[q - 3]! * block[p + 4]! + floats[q - 2]! * block[p + 5]! + floats[q - 1]! * block[p + 6]! < 0) sign = -1;
+        floats[q] = sign * block[p + 3]!;
+        floats[q + 1] = sign * block[p + 4]!;
+        floats[q + 2] = sign * block[p + 5]!;
+        floats[q + 3] = sign * block[p + 6]!;
+      }
+    }
+  };
   forEachFrame(motion, fps, frames, pose, (f, t) => {
     floats[timesAt + f] = t;
-    if (f === 0) start.set(pose);
-    for (let i = 0, o = 0, base = samplesAt; i < n; i++, o += POSE_STRIDE, base += perObject) {
-      const tr = base + f * 3;
-      floats[tr] = pose[o]!;
-      floats[tr + 1] = pose[o + 1]!;
-      floats[tr + 2] = pose[o + 2]!;
-      const q = base + frames * 3 + f * 4;
-      let sign = 1;
-      // Keep neighbouring samples in one hemisphere, so no player takes the long way round.
-      if (f > 0 && floats[q - 4]! * pose[o + 3]! + floats[q - 3]! * pose[o + 4]! + floats[q - 2]! * pose[o + 5]! + floats[q - 1]! * pose[o + 6]! < 0) sign = -1;
-      floats[q] = sign * pose[o + 3]!;
-      floats[q + 1] = sign * pose[o + 4]!;
-      floats[q + 2] = sign * pose[o + 5]!;
-      floats[q + 3] = sign * pose[o + 6]!;
-    }
+    const slot = f % blockFrames;
+    block.set(pose, slot * stride);
+    if (slot === blockFrames - 1 || f === frames - 1) flush(f - slot, slot + 1);
   });
   const timeProblem = timeAccessorProblem(floats.subarray(timesAt, timesAt + frames), fps);
   if (timeProblem !== undefined) return { ok: false, message: timeProblem };
