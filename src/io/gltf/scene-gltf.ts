@@ -4,9 +4,10 @@
 // engine does (arc-length timing, holds, Euler turns past 180°), so any glTF player reproduces the
 // motion without knowing our interpolation.
 //
-// Cost: the scene is evaluated once per frame (core/motion/frames.ts) and each frame's poses are
-// scattered into the objects' sample arrays, which lie in the one output buffer: linear in objects
-// × frames, with the buffer's exact size known (and refused if too large) before it is allocated.
+// Cost: the scene is evaluated once per frame (core/motion/frames.ts) and the poses are written,
+// a block of frames at a time, into the objects' sample arrays, which lie in the one output
+// buffer: linear in objects × frames, with the buffer's exact size known (and refused if too
+// large) before it is allocated.
 import type { PrimitiveType, SceneDocument } from '../../core/model/types.ts';
 import { LIMITS } from '../../core/model/schema.ts';
 import { POSE_STRIDE, SceneMotion, forEachFrame, frameCount, planFrames } from '../../core/motion/index.ts';
@@ -77,9 +78,9 @@ function primitiveData(type: PrimitiveType): PrimitiveData {
 
 /**
  * Why the time accessor would make an invalid file, or undefined: glTF needs animation input
- * times that strictly increase, and float32 stops telling f / fps from (f + 1) / fps past about
- * 2^23 samples (8.4 million), whatever the fps. The frame cap keeps exports far below that; this
- * checks the array actually written, so no rounding case slips through.
+ * times that strictly increase, and float32 stops telling f / fps from (f + 1) / fps somewhere
+ * between 2^23 and 2^24 samples (8.4 and 16.8 million), depending on the fps. The frame cap keeps
+ * exports far below that; this checks the array actually written, so no rounding case slips through.
  */
 export function timeAccessorProblem(times: Float32Array, fps: number): string | undefined {
   if (times.length === 0) return 'the animation has no samples';
