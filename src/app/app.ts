@@ -70,8 +70,11 @@ export function startApp(): Editor {
     exportJson: () => { void sceneFileBlob(editor.doc).then(({ blob }) => download(blob, files.fileName)); },
     exportFile: (kind) => {
       const base = exportBaseName(files.fileName);
-      if (kind === 'glb' || kind === 'gltf') say(`Exported ${downloadGltf(editor.doc, base, kind)}`);
-      else if (kind === 'video') {
+      if (kind === 'glb' || kind === 'gltf') {
+        const r = downloadGltf(editor.doc, base, kind);
+        if (r.ok) say(`Exported ${r.name}`);
+        else showMessage('Export glTF', r.message);
+      } else if (kind === 'video') {
         editor.pause();
         showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {
           try {
