@@ -66,7 +66,8 @@ describe('exports past the frame cap', () => {
     await dialog.getByRole('button', { name: 'Export' }).click();
     await expect.poll(() => dialog.getByRole('status').textContent(), { timeout: 20_000 }).toBe(
       'Export failed: the export would have 2,160,001 frames (86,400 s at 25 fps); the limit is 1,000,000 frames per export: use at most 11.5 fps, or shorten the scene');
-    await dialog.getByRole('button', { name: 'Cancel' }).click();
+    // A failed export leaves the dialog with Close (issue 10: the button says Close once it is over).
+    await dialog.getByRole('button', { name: 'Close' }).click();
     await dialog.waitFor({ state: 'detached' });
     expect(downloads).toEqual([]);
     expectNoErrors(errors);

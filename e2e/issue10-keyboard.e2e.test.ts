@@ -140,7 +140,8 @@ describe('menus by keyboard (issue 10, item 5)', () => {
     expect(Math.hypot(c.position[0]! - c.target[0]!, c.position[2]! - c.target[2]!)).toBeLessThan(0.1);
     expect(c.position[1]!).toBeGreaterThan(c.target[1]! + 5);
     await openMenu(p, 'View');
-    await p.keyboard.press('s'); // back to Show keyframes ▸ and set Active again
+    await p.keyboard.press('Home'); // back to Show keyframes ▸ and set Active again
+    await expect(focusedText(p)).resolves.toBe('Show keyframes');
     await p.keyboard.press('ArrowRight');
     await p.keyboard.press('Enter');
     await expect(p.getByRole('radio', { name: 'Active object' }).isChecked()).resolves.toBe(true);

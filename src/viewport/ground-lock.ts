@@ -15,10 +15,13 @@ const MIN_EYE_HEIGHT = 0.05;
 
 export class GroundLock {
   private allowBelow = false;
+  /** A view from below that the user chose (numpad Ctrl+7): kept until their next orbit or pan. */
+  private chosenBelow = false;
 
   constructor(private readonly camera: PerspectiveCamera, private readonly controls: OrbitControls) {
     controls.maxPolarAngle = Math.PI / 2;
     controls.addEventListener('change', () => this.keepAbove());
+    controls.addEventListener('start', () => this.endChosenView());
   }
 
   get below(): boolean {
@@ -26,14 +29,31 @@ export class GroundLock {
   }
 
   setAllowBelow(on: boolean): void {
+    this.chosenBelow = false;
     this.allowBelow = on;
     this.controls.maxPolarAngle = on ? Math.PI : Math.PI / 2;
     this.controls.update();
     this.keepAbove();
   }
 
+  /**
+   * Asking for the bottom view is asking to look from below: the lock lets this one view through,
+   * and the next drag in the view locks again (orbiting then comes back up to the ground's level).
+   */
+  allowChosenView(): void {
+    this.chosenBelow = true;
+    this.controls.maxPolarAngle = Math.PI;
+  }
+
+  /** Ends a chosen view from below (another view, or the user moves the camera). */
+  endChosenView(): void {
+    if (!this.chosenBelow) return;
+    this.chosenBelow = false;
+    this.controls.maxPolarAngle = this.allowBelow ? Math.PI : Math.PI / 2;
+  }
+
   private keepAbove(): void {
-    if (this.allowBelow) return;
+    if (this.allowBelow || this.chosenBelow) return;
     const lift = MIN_EYE_HEIGHT - this.camera.position.y;
     if (!(lift > 0)) return;
     this.camera.position.y += lift;

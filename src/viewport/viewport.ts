@@ -291,6 +291,8 @@ export class Viewport {
   }
 
   numpadView(view: NumpadView): void {
+    if (view === 'bottom') this.ground.allowChosenView();
+    else this.ground.endChosenView();
     applyNumpadView({ camera: this.camera, target: this.controls.target }, view);
     this.controls.update();
     this.requestRender();
