@@ -1,7 +1,8 @@
 // `inbetween bake FILE [--fps N] [--format csv|json]` (SPEC §3): samples every object at
 // t = f / fps for f = 0 … ceil(duration · fps), in file order, poses from the engine in double
 // precision.
-import { POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
+import { LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
+import { linearToHex } from '../core/model/colors.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import { readSceneFile } from './read-scene.ts';
 import type { ValidateIo } from './validate.ts';
@@ -71,6 +72,8 @@ function bake(scene: SceneDocument, fps: number, format: 'csv' | 'json', io: Bak
   const motion = new SceneMotion(scene.objects);
   const ids = scene.objects.map((o) => o.id);
   const pose = new Float64Array(ids.length * POSE_STRIDE);
+  // Version 2: `scale` and `color` per pose of the objects whose keys set them (SPEC §7); the CSV stays as it is.
+  const looks = format === 'json' && motion.hasLooks ? new Float64Array(ids.length * LOOK_STRIDE) : undefined;
   const frames = frameCount(motion.durationSec, fps);
   let buffer = format === 'csv'
     ? `${CSV_HEADER}\n`
@@ -86,10 +89,11 @@ function bake(scene: SceneDocument, fps: number, format: 'csv' | 'json', io: Bak
         buffer += '\n';
       }
     } else {
+      if (looks) motion.evaluateLooks(t, looks);
       const poses = ids.map((id, i) => {
         const o = i * POSE_STRIDE;
         const p = Array.from(pose.subarray(o, o + POSE_STRIDE), num);
-        return `{"object":${JSON.stringify(id)},"position":[${p.slice(0, 3).join(',')}],"quaternion":[${p.slice(3).join(',')}]}`;
+        return `{"object":${JSON.stringify(id)},"position":[${p.slice(0, 3).join(',')}],"quaternion":[${p.slice(3).join(',')}]${looks ? lookFields(motion.lookKinds(i), looks, i * LOOK_STRIDE) : ''}}`;
       });
       buffer += `${f === 0 ? '' : ','}{"frame":${f},"time":${num(t)},"poses":[${poses.join(',')}]}`;
     }
@@ -100,6 +104,13 @@ function bake(scene: SceneDocument, fps: number, format: 'csv' | 'json', io: Bak
   }
   if (format === 'json') buffer += ']}\n';
   io.write(buffer);
+}
+
+function lookFields(kinds: number, looks: Float64Array, o: number): string {
+  let out = '';
+  if (kinds & LOOK_SCALE) out += `,"scale":${num(looks[o]!)}`;
+  if (kinds & LOOK_COLOR) out += `,"color":"${linearToHex(looks[o + 1]!, looks[o + 2]!, looks[o + 3]!)}"`;
+  return out;
 }
 
 /** RFC 4180 quoting for ids that contain a comma, quote or line break. */

@@ -35,7 +35,7 @@ describe('runValidate', () => {
   const bad: [string, string[]][] = [
     ['bad-json.inbetween.json', ['(root): not valid JSON: expected "," or "}" but found a string (a missing comma?) at line 4, column 3']],
     ['wrong-format.inbetween.json', ['format: must be "inbetween.scene" (got "blender.scene")']],
-    ['newer-version.inbetween.json', ['version: version 2 is newer than this editor reads (1); update Inbetween']],
+    ['newer-version.inbetween.json', ['version: version 3 is newer than this editor reads (2); update Inbetween']],
     ['negative-speed.inbetween.json', ['objects[0].keyframes[2].speed: must be a number from 0 to 1000 (got -2)']],
     ['duplicate-id.inbetween.json', ['objects[2].id: "cube-1" is already the id of objects[0]']],
     ['empty-keyframes.inbetween.json', ['objects[0].keyframes: must have at least 1 keyframe (got 0)']],

@@ -20,6 +20,9 @@ export interface Header extends SessionInfo {
   readonly version: number;
   readonly fps: number;
   readonly extra?: SceneDocument['extra'];
+  /** Version 2's scene settings, kept only when set. */
+  readonly background?: string;
+  readonly exportHelpers?: boolean;
   readonly order: readonly string[];
 }
 
@@ -86,6 +89,8 @@ export function checkRestored(stored: StoredAutosave): Restored | 'unreadable' {
     const raw: SceneDocument = {
       format: header.format, version: header.version, fps: header.fps, objects,
       ...(header.extra ? { extra: header.extra } : {}),
+      ...(header.background !== undefined ? { background: header.background } : {}),
+      ...(header.exportHelpers !== undefined ? { exportHelpers: header.exportHelpers } : {}),
     };
     const r = validateSceneJson(toSceneJson(raw));
     if (!r.ok) return 'unreadable';
@@ -97,6 +102,9 @@ export function checkRestored(stored: StoredAutosave): Restored | 'unreadable' {
 
 /** The header that describes `doc` with this session's file name and unsaved flag. */
 export function headerOf(doc: SceneDocument, info: SessionInfo): Header {
-  const { format, version, fps, extra } = doc;
-  return { format, version, fps, ...(extra ? { extra } : {}), order: doc.objects.map((o) => o.id), fileName: info.fileName, dirty: info.dirty };
+  const { format, version, fps, extra, background, exportHelpers } = doc;
+  return {
+    format, version, fps, ...(extra ? { extra } : {}),
+    ...(background !== undefined ? { background } : {}), ...(exportHelpers !== undefined ? { exportHelpers } : {}),
+    order: doc.objects.map((o) => o.id), fileName: info.fileName, dirty: info.dirty };
 }

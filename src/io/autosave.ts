@@ -64,6 +64,7 @@ interface Running {
 /** Everything of the header but the order. */
 const sameMeta = (h: Header, doc: SceneDocument, info: SessionInfo): boolean =>
   h.fps === doc.fps && h.version === doc.version && h.format === doc.format && h.extra === doc.extra
+  && h.background === doc.background && h.exportHelpers === doc.exportHelpers
   && h.fileName === info.fileName && h.dirty === info.dirty;
 
 /**

@@ -1,10 +1,13 @@
-// The thesis' colours: cubes red, cones green, spheres blue.
+// The thesis' colours: cubes red, cones green, spheres blue (one source: core/model/colors.ts,
+// since a key without a colour of its own shows its type's).
+import { hexToNumber, TYPE_COLOR_HEX } from '../core/model/colors.ts';
+import { DEFAULTS } from '../core/model/schema.ts';
 import type { PrimitiveType } from '../core/model/types.ts';
 
 export const TYPE_COLOR: Readonly<Record<PrimitiveType, number>> = {
-  cube: 0xd9453b,
-  cone: 0x3fae4a,
-  sphere: 0x3b6fd9,
+  cube: hexToNumber(TYPE_COLOR_HEX.cube),
+  cone: hexToNumber(TYPE_COLOR_HEX.cone),
+  sphere: hexToNumber(TYPE_COLOR_HEX.sphere),
 };
 
 export const PATH_COLOR = 0x8a93a6;
@@ -13,5 +16,5 @@ export const MARKER_COLOR = 0xe8ecf4;
 export const CURRENT_KEY_COLOR = 0xffc21a;
 export const TANGENT_COLOR = 0xff8a3d;
 export const SELECTION_COLOR = 0xffd54a;
-export const BACKGROUND_COLOR = 0x1d2128;
+export const BACKGROUND_COLOR = hexToNumber(DEFAULTS.background);
 export const HOVER_COLOR = 0x7fd4ff;

@@ -26,6 +26,8 @@ export class Report {
 }
 
 export const INVALID: unique symbol = Symbol('invalid');
+/** An optional field without a default that is missing: it stays missing in the record. */
+export const ABSENT: unique symbol = Symbol('absent');
 type Checked = unknown;
 
 export type JsonObject = Record<string, unknown>;
@@ -42,7 +44,12 @@ export function expected(field: Field): string {
     case 'literal': return JSON.stringify(field.value);
     case 'integer': return field.min === field.max ? `the integer ${field.min}` : `an integer from ${field.min} to ${field.max}`;
     case 'number':
-      return field.min === -Number.MAX_VALUE ? 'a finite number' : `a number from ${field.min} to ${field.max}`;
+      if (field.min === -Number.MAX_VALUE) return 'a finite number';
+      return field.exclusiveMin === true
+        ? `a number greater than ${field.min} and at most ${field.max}`
+        : `a number from ${field.min} to ${field.max}`;
+    case 'color': return 'an sRGB colour "#rrggbb"';
+    case 'boolean': return 'true or false';
     case 'string':
       if (field.maxLength !== undefined) return `a string of at most ${field.maxLength} characters`;
       return field.minLength > 0 ? 'a non-empty string' : 'a string';
@@ -52,6 +59,8 @@ export function expected(field: Field): string {
     case 'list': return 'an array';
   }
 }
+
+export const COLOR_PATTERN = /^#[0-9a-fA-F]{6}$/;
 
 const has = (o: JsonObject, key: string): boolean => Object.hasOwn(o, key);
 
@@ -66,6 +75,7 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
     if ('default' in field && field.default !== undefined) {
       return Array.isArray(field.default) ? [...field.default] : field.default;
     }
+    if (!field.required) return ABSENT;
     r.add(path, `is missing (must be ${expected(field)})`);
     return INVALID;
   }
@@ -81,8 +91,13 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
         ? value + 0 : bad();
     case 'number':
       // `+ 0` turns -0 into 0, so what is read always writes back the same.
-      return typeof value === 'number' && Number.isFinite(value) && value >= field.min && value <= field.max
+      return typeof value === 'number' && Number.isFinite(value) && value <= field.max
+        && (field.exclusiveMin === true ? value > field.min : value >= field.min)
         ? value + 0 : bad();
+    case 'color':
+      return typeof value === 'string' && COLOR_PATTERN.test(value) ? value : bad();
+    case 'boolean':
+      return typeof value === 'boolean' ? value : bad();
     case 'string':
       if (typeof value !== 'string' || value.length < field.minLength) return bad();
       if (field.maxLength !== undefined && value.length > field.maxLength) {
@@ -129,7 +144,7 @@ export function checkRecord(field: RecordField, value: unknown, path: string, r:
   for (const [name, f] of Object.entries(field.fields)) {
     const v = checkField(f, has(value, name) ? value[name] : undefined, joinPath(path, name), r, value);
     if (v === INVALID) ok = false;
-    else out[name] = v;
+    else if (v !== ABSENT) out[name] = v;
   }
   const extra: [string, unknown][] = [];
   for (const key of Object.keys(value)) {

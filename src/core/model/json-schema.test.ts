@@ -16,7 +16,7 @@ describe('sceneJsonSchema', () => {
     expect(s['$schema']).toBe('https://json-schema.org/draft/2020-12/schema');
     expect(s['required']).toEqual(['format', 'version', 'objects']);
     expect(s['properties'].format.const).toBe('inbetween.scene');
-    expect(s['properties'].version).toMatchObject({ type: 'integer', minimum: 1, maximum: 1 });
+    expect(s['properties'].version).toMatchObject({ type: 'integer', minimum: 1, maximum: 2 });
     expect(s['properties'].fps).toMatchObject({ type: 'number', minimum: 1, maximum: 240, default: 25 });
     expect(s['properties'].objects).toMatchObject({ type: 'array', items: { $ref: '#/$defs/SceneObject' }, maxItems: LIMITS.maxObjects });
     const o = s['$defs'].SceneObject;

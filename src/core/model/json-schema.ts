@@ -1,5 +1,6 @@
 // The JSON Schema (draft 2020-12) of the scene file, generated from schema.ts. `npm run schema`
 // writes it to docs/scene.schema.json; a test fails when that file is out of date.
+import { COLOR_PATTERN } from './check-fields.ts';
 import type { Field, RecordField } from './schema-dsl.ts';
 import { sceneSchema } from './schema.ts';
 
@@ -51,9 +52,12 @@ function fieldSchema(field: Field, defs: Record<string, JsonObject>): JsonObject
     case 'literal': return { ...d, const: field.value };
     case 'integer': return { ...d, type: 'integer', minimum: field.min, maximum: field.max };
     case 'number':
-      return field.min === -Number.MAX_VALUE
-        ? { ...d, type: 'number' }
+      if (field.min === -Number.MAX_VALUE) return { ...d, type: 'number' };
+      return field.exclusiveMin === true
+        ? { ...d, type: 'number', exclusiveMinimum: field.min, maximum: field.max, default: field.default }
         : { ...d, type: 'number', minimum: field.min, maximum: field.max, default: field.default };
+    case 'color': return { ...d, type: 'string', pattern: COLOR_PATTERN.source, default: field.default };
+    case 'boolean': return { ...d, type: 'boolean', default: field.default };
     case 'string':
       return { ...d, type: 'string', minLength: field.minLength, maxLength: field.maxLength };
     case 'enum': return { ...d, enum: field.values, default: field.default };

@@ -1,11 +1,14 @@
+import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { checkMigrations, migrate, MIGRATIONS, type Migration } from './migrations.ts';
 import { CURRENT_VERSION } from './types.ts';
 import { parseScene, validateSceneJson } from './validate.ts';
 
 type Json = Record<string, unknown>;
+const FIXTURES = new URL('../../cli/fixtures/', import.meta.url);
 
 // A pretend history: version 0 called keyframes "keys" and speed "velocity"; version -1 had no fps.
+// It ends in the real step from version 1 to 2.
 const TEST_STEPS: readonly Migration[] = [
   {
     from: -1,
@@ -23,6 +26,7 @@ const TEST_STEPS: readonly Migration[] = [
       })),
     }),
   },
+  ...MIGRATIONS,
 ];
 
 const v0 = {
@@ -32,46 +36,47 @@ const v0 = {
 };
 
 describe('migrate', () => {
-  it('the real list is well formed (empty today: version 1 is the first)', () => {
+  it('the real list is well formed and leads from version 1 to 2', () => {
     expect(checkMigrations(MIGRATIONS)).toEqual([]);
-    expect(CURRENT_VERSION).toBe(1);
+    expect(CURRENT_VERSION).toBe(2);
+    expect(MIGRATIONS.map((s) => s.from)).toEqual([1]);
   });
 
   it('runs the steps from the file version up to the current one', () => {
     const r = migrate(v0, TEST_STEPS);
     expect(r).toEqual({
       ok: true, from: 0,
-      json: { format: 'inbetween.scene', version: 1, objects: [{ id: 'a', type: 'cube', keyframes: [{ position: [1, 2, 3], speed: 4 }] }] },
+      json: { format: 'inbetween.scene', version: 2, objects: [{ id: 'a', type: 'cube', keyframes: [{ position: [1, 2, 3], speed: 4 }] }] },
     });
     const older = migrate({ ...v0, version: -1 }, TEST_STEPS);
     expect(older.ok && older.json['fps']).toBe(25);
-    expect(older.ok && older.json['version']).toBe(1);
+    expect(older.ok && older.json['version']).toBe(2);
   });
 
   it('leaves the input unchanged and current files alone', () => {
     const before = JSON.stringify(v0);
     migrate(v0, TEST_STEPS);
     expect(JSON.stringify(v0)).toBe(before);
-    const current = { version: 1 };
-    expect(migrate(current, TEST_STEPS)).toEqual({ ok: true, json: current, from: 1 });
+    const current = { version: 2 };
+    expect(migrate(current, TEST_STEPS)).toEqual({ ok: true, json: current, from: 2 });
   });
 
   it('refuses a newer version, naming both versions', () => {
-    const r = migrate({ version: 2 });
-    expect(!r.ok && String(r.error)).toBe('version: version 2 is newer than this editor reads (1); update Inbetween');
+    const r = migrate({ version: 3 });
+    expect(!r.ok && String(r.error)).toBe('version: version 3 is newer than this editor reads (2); update Inbetween');
   });
 
   it('refuses an older version without a path', () => {
     const r = migrate({ version: 0 });
     expect(!r.ok && String(r.error)).toBe(
-      'version: version 0 is older than this editor reads (1) and cannot be migrated: there is no migration from version 0');
+      'version: version 0 is older than this editor reads (2) and cannot be migrated: there is no migration from version 0');
     const gap = migrate({ version: -2 }, TEST_STEPS);
     expect(!gap.ok && gap.error.message).toMatch(/no migration from version -2$/);
   });
 
   it('refuses a missing or non-integer version', () => {
     const cases: [unknown, string][] = [
-      [undefined, 'version: is missing (must be an integer; this editor reads version 1)'],
+      [undefined, 'version: is missing (must be an integer; this editor reads version 2)'],
       [1.5, 'version: must be an integer (got 1.5)'],
       ['1', 'version: must be an integer (got "1")'],
       [null, 'version: must be an integer (got null)'],
@@ -84,10 +89,10 @@ describe('migrate', () => {
   });
 
   it('reports a step that throws or gives no object, without throwing', () => {
-    const throwing: Migration[] = [{ from: 0, description: 'boom', up: () => { throw new Error('no objects'); } }];
+    const throwing: Migration[] = [{ from: 0, description: 'boom', up: () => { throw new Error('no objects'); } }, ...MIGRATIONS];
     const r = migrate({ version: 0 }, throwing);
     expect(!r.ok && String(r.error)).toBe('version: could not migrate from version 0 to 1 (boom): no objects');
-    const empty: Migration[] = [{ from: 0, description: 'nothing', up: () => null as unknown as Json }];
+    const empty: Migration[] = [{ from: 0, description: 'nothing', up: () => null as unknown as Json }, ...MIGRATIONS];
     expect(migrate({ version: 0 }, empty).ok).toBe(false);
   });
 
@@ -96,8 +101,8 @@ describe('migrate', () => {
     expect(checkMigrations(TEST_STEPS)).toEqual([]);
     expect(checkMigrations([step(0), step(0)])).toContain('step 1: a second step from version 0');
     expect(checkMigrations([step(-3), step(0)])).toContain('step 1: from 0 does not follow -3');
-    expect(checkMigrations([step(1)])).toContain('step 0: from 1 is not below the current version 1');
-    expect(checkMigrations([step(-1)])).toContain('the last step must lead to version 1');
+    expect(checkMigrations([step(0), step(1), step(2)])).toContain('step 2: from 2 is not below the current version 2');
+    expect(checkMigrations([step(-1)])).toContain('the last step must lead to version 2');
   });
 });
 
@@ -106,9 +111,9 @@ describe('reading old files', () => {
     const r = validateSceneJson(v0, { migrations: TEST_STEPS });
     expect(r.ok).toBe(true);
     if (!r.ok) return;
-    expect(r.scene.version).toBe(1);
+    expect(r.scene.version).toBe(2);
     expect(r.scene.objects[0]?.keyframes[0]?.speed).toBe(4);
-    expect(r.warnings.map(String)).toEqual(['version: migrated from version 0 to 1; saving writes version 1']);
+    expect(r.warnings.map(String)).toEqual(['version: migrated from version 0 to 2; saving writes version 2']);
   });
 
   it('reports errors in the migrated document with current paths', () => {
@@ -121,7 +126,7 @@ describe('reading old files', () => {
     const r = validateSceneJson({ format: 'x', version: 7, fps: -1, objects: 'none' });
     expect(!r.ok && r.errors.map(String)).toEqual([
       'format: must be "inbetween.scene" (got "x")',
-      'version: version 7 is newer than this editor reads (1); update Inbetween',
+      'version: version 7 is newer than this editor reads (2); update Inbetween',
     ]);
   });
 
@@ -131,5 +136,40 @@ describe('reading old files', () => {
       'version: must be an integer (got "1")',
       'fps: must be a number from 1 to 240 (got -1)',
     ]);
+  });
+});
+
+describe('version 1 → 2 (SPEC §7)', () => {
+  const v1 = {
+    format: 'inbetween.scene', version: 1, fps: 30, note: 'kept',
+    objects: [{ id: 'a', type: 'cube', keyframes: [{ position: [1, 2, 3], speed: 2 }, { position: [4, 5, 6], hold: 1, label: 'x' }] }],
+  };
+
+  it('reads a version-1 file unchanged, as version 2, without a warning', () => {
+    const r = validateSceneJson(v1);
+    expect(r.ok).toBe(true);
+    if (!r.ok) return;
+    expect(r.warnings).toEqual([]);
+    expect(r.scene.version).toBe(2);
+    const again = validateSceneJson({ ...v1, version: 2 });
+    expect(again.ok && again.scene).toEqual(r.scene);
+    // Nothing version 2 adds appears in a migrated file.
+    const k = r.scene.objects[0]!.keyframes;
+    expect(k.map((x) => [x.scale, x.color])).toEqual([[undefined, undefined], [undefined, undefined]]);
+    expect(r.scene.background).toBeUndefined();
+    expect(r.scene.exportHelpers).toBeUndefined();
+  });
+
+  it('every fixture and the demo read the same as version 1 and as version 2', () => {
+    for (const name of readdirSync(FIXTURES)) {
+      const text = readFileSync(new URL(name, FIXTURES), 'utf8');
+      let json: Json;
+      try { json = JSON.parse(text) as Json; } catch { continue; }
+      if (json['version'] !== 1) continue;
+      const a = validateSceneJson(json), b = validateSceneJson({ ...json, version: 2 });
+      expect(a.ok, name).toBe(b.ok);
+      if (a.ok && b.ok) expect(a.scene, name).toEqual(b.scene);
+      else if (!a.ok && !b.ok) expect(a.errors.map(String), name).toEqual(b.errors.map(String));
+    }
   });
 });

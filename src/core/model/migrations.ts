@@ -10,11 +10,26 @@ export interface Migration {
   /** The version this step reads; it produces `from + 1`. */
   readonly from: number;
   readonly description: string;
+  /**
+   * The step only adds optional fields, so the older file means exactly what it meant before and
+   * reading it is not worth a warning (`inbetween validate` would otherwise warn on every such file).
+   */
+  readonly quiet?: boolean;
   up(json: JsonObject): JsonObject;
 }
 
-/** Version 1 is the first version, so nothing to migrate yet. Append steps; never reorder. */
-export const MIGRATIONS: readonly Migration[] = [];
+/** Append steps; never reorder. */
+export const MIGRATIONS: readonly Migration[] = [
+  {
+    from: 1,
+    // Version 2 (SPEC §7) only adds fields, each optional or with a default that is version 1's
+    // behaviour: per key `scale` (1) and `color` (the type's), the scene's `background` and
+    // `exportHelpers`. A version-1 file therefore reads unchanged.
+    description: 'version 2 adds optional fields; nothing changes',
+    quiet: true,
+    up: (json) => ({ ...json }),
+  },
+];
 
 export type MigrateResult =
   | { readonly ok: true; readonly json: JsonObject; readonly from: number }

@@ -26,6 +26,8 @@ export interface NumberField extends FieldBase {
   readonly kind: 'number';
   readonly min: number;
   readonly max: number;
+  /** The range is (min, max] instead of [min, max] (a scale of 0 would make the object vanish). */
+  readonly exclusiveMin?: boolean;
   readonly default?: number;
 }
 
@@ -48,6 +50,17 @@ export interface Vec3Field extends FieldBase {
   readonly kind: 'vec3';
   readonly default?: Vec3Default;
   readonly limit: number;
+}
+
+/** An sRGB colour as `#rrggbb` (either case). */
+export interface ColorField extends FieldBase {
+  readonly kind: 'color';
+  readonly default?: string;
+}
+
+export interface BooleanField extends FieldBase {
+  readonly kind: 'boolean';
+  readonly default?: boolean;
 }
 
 export type FieldMap = Readonly<Record<string, Field>>;
@@ -78,6 +91,8 @@ export type Field =
   | StringField
   | EnumField
   | Vec3Field
+  | ColorField
+  | BooleanField
   | RecordField
   | ListField;
 
@@ -89,15 +104,36 @@ export const integer = (o: { min: number; max: number }, description: string): I
   kind: 'integer', required: true, ...o, description,
 });
 
+/**
+ * A number field. `optional` fields have no default: when missing they stay missing (read and
+ * written as absent), and whoever uses them supplies the meaning of "not set".
+ */
 export const number = (
-  o: { min?: number; max?: number; default?: number },
+  o: { min?: number; max?: number; exclusiveMin?: boolean; default?: number; optional?: boolean },
   description: string,
 ): NumberField => ({
   kind: 'number',
   min: o.min ?? -Number.MAX_VALUE,
   max: o.max ?? Number.MAX_VALUE,
+  ...(o.exclusiveMin === true ? { exclusiveMin: true } : {}),
   ...(o.default === undefined ? {} : { default: o.default }),
-  required: o.default === undefined,
+  required: o.default === undefined && o.optional !== true,
+  description,
+});
+
+/** `#rrggbb`; `optional` as for number. */
+export const color = (o: { default?: string; optional?: boolean }, description: string): ColorField => ({
+  kind: 'color',
+  ...(o.default === undefined ? {} : { default: o.default }),
+  required: o.default === undefined && o.optional !== true,
+  description,
+});
+
+/** true or false; `optional` as for number. */
+export const flag = (o: { default?: boolean; optional?: boolean }, description: string): BooleanField => ({
+  kind: 'boolean',
+  ...(o.default === undefined ? {} : { default: o.default }),
+  required: o.default === undefined && o.optional !== true,
   description,
 });
 

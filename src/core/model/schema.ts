@@ -1,6 +1,6 @@
-// The scene file, version 1 (SPEC §1), described once. validate.ts, write.ts and json-schema.ts
+// The scene file, version 2 (SPEC §1 and §7), described once. validate.ts, write.ts and json-schema.ts
 // are generated from this; factory.ts takes its defaults from here.
-import { integer, list, literal, number, oneOf, record, text, vec3 } from './schema-dsl.ts';
+import { color, flag, integer, list, literal, number, oneOf, record, text, vec3 } from './schema-dsl.ts';
 import { CURRENT_VERSION } from './types.ts';
 
 export const SCENE_FORMAT = 'inbetween.scene';
@@ -13,6 +13,10 @@ export const DEFAULTS = {
   speed: 1,
   tangent: 1,
   hold: 0,
+  /** The view's and the exports' background (version 2). */
+  background: '#1d2128',
+  /** Grid, axes and axis letters in exported pictures (version 2): off, a render shows the scene only. */
+  exportHelpers: false,
 } as const;
 
 export const LIMITS = {
@@ -37,6 +41,8 @@ export const LIMITS = {
    * `bake --max-frames N` goes past it on purpose; a glTF export never does (float32 times).
    */
   maxFrames: 1_000_000,
+  /** A key's uniform scale lies in (0, maxScale]. */
+  maxScale: 1000,
 } as const;
 
 export const keyframeSchema = record('Keyframe', {
@@ -50,6 +56,10 @@ export const keyframeSchema = record('Keyframe', {
     'Scales this key\'s tangent (the thesis\' "tangent length").'),
   hold: number({ min: 0, max: 3600, default: DEFAULTS.hold },
     'Seconds the object waits at this key after arriving.'),
+  scale: number({ min: 0, max: LIMITS.maxScale, exclusiveMin: true, optional: true },
+    'Version 2. Uniform scale of the object at this key, greater than 0 and at most 1000; not set means 1. Interpolated linearly in the segment\'s time fraction, as Euler rotation.'),
+  color: color({ optional: true },
+    'Version 2. The object\'s sRGB colour at this key; not set means the colour of its type (cube #d9453b, sphere #3b6fd9, cone #3fae4a). Interpolated in linear RGB in the segment\'s time fraction.'),
 }, {}, 'One key of an object\'s path. Unknown fields are kept.');
 
 export const interpolationSchema = record('Interpolation', {
@@ -78,4 +88,8 @@ export const sceneSchema = record('Scene', {
   objects: list(objectSchema,
     { itemNoun: 'object', minItems: 0, maxItems: LIMITS.maxObjects, uniqueBy: 'id' },
     'The animated objects, in order. Their ids are unique.'),
+  background: color({ optional: true },
+    `Version 2. Background colour (sRGB) of the view and of exported pictures; not set means ${DEFAULTS.background}.`),
+  exportHelpers: flag({ optional: true },
+    'Version 2. Whether the grid, the axes and the axis letters appear in exported videos and pictures; not set means false.'),
 }, {}, 'An Inbetween scene file (*.inbetween.json). Unknown fields are kept.');

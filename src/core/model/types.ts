@@ -19,6 +19,10 @@ export interface Keyframe {
   readonly tangent: number;
   /** Seconds the object waits at this key after arriving. */
   readonly hold: number;
+  /** Version 2: uniform scale at this key, in (0, 1000]; undefined means 1. */
+  readonly scale?: number;
+  /** Version 2: sRGB `#rrggbb` at this key; undefined means the type's colour (model/colors.ts). */
+  readonly color?: string;
   /** Fields this version does not know are kept, so a round trip never drops them. */
   readonly extra?: Readonly<Record<string, unknown>>;
 }
@@ -43,7 +47,11 @@ export interface SceneDocument {
   readonly version: number;
   readonly fps: number;
   readonly objects: readonly SceneObject[];
+  /** Version 2: sRGB `#rrggbb` background of the view and the exports; undefined means DEFAULTS.background. */
+  readonly background?: string;
+  /** Version 2: grid, axes and axis letters in exports; undefined means false. */
+  readonly exportHelpers?: boolean;
   readonly extra?: Readonly<Record<string, unknown>>;
 }
 
-export const CURRENT_VERSION = 1;
+export const CURRENT_VERSION = 2;

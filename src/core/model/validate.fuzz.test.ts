@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { POSE_STRIDE, SceneMotion } from '../motion/index.ts';
 import { locateJsonError } from './json-error.ts';
 import { sceneJsonSchema } from './json-schema.ts';
-import type { Keyframe, ObjectId, SceneDocument, SceneObject } from './types.ts';
+import { CURRENT_VERSION, type Keyframe, type ObjectId, type SceneDocument, type SceneObject } from './types.ts';
 import { parseScene, validateSceneJson, type SceneResult } from './validate.ts';
 import { serializeScene, toSceneJson } from './write.ts';
 
@@ -31,8 +31,14 @@ const withExtra = <T extends object>(base: T, extra: Json | undefined): T => (ex
 
 const keyframeArb: fc.Arbitrary<Keyframe> = fc.record({
   position: vec, rotation: vec, speed: fc.oneof(fc.constant(0), inRange(0, 1000)),
-  tangent: inRange(0, 10), hold: inRange(0, 3600), extra: extraOf(['position', 'rotation', 'speed', 'tangent', 'hold']),
-}).map(({ extra, ...k }) => withExtra(k, extra));
+  tangent: inRange(0, 10), hold: inRange(0, 3600),
+  // Version 2's optional per-key fields, present or not.
+  scale: fc.option(fc.oneof(fc.constant(1000), fc.double({ min: 1e-9, max: 1000, noNaN: true })), { nil: undefined }),
+  color: fc.option(fc.stringMatching(/^#[0-9a-fA-F]{6}$/), { nil: undefined }),
+  extra: extraOf(['position', 'rotation', 'speed', 'tangent', 'hold', 'scale', 'color']),
+}).map(({ extra, scale, color, ...k }) => withExtra({
+  ...k, ...(scale === undefined ? {} : { scale: scale + 0 }), ...(color === undefined ? {} : { color }),
+}, extra));
 
 /** Speeds adding up to less than 1e-6 on a segment that has length are invalid: lift one end to speed 1. */
 const fixStandstill = (keys: Keyframe[]): Keyframe[] => keys.map((k, i) => {
@@ -57,15 +63,20 @@ const objectArb: fc.Arbitrary<SceneObject> = fc.record({
 export const sceneArb: fc.Arbitrary<SceneDocument> = fc.record({
   fps: inRange(1, 240),
   objects: fc.uniqueArray(objectArb, { selector: (o) => o.id, maxLength: 6 }),
-  extra: extraOf(['format', 'version', 'fps', 'objects']),
-}).map(({ extra, ...s }) => withExtra({ format: 'inbetween.scene' as const, version: 1, ...s }, extra));
+  background: fc.option(fc.stringMatching(/^#[0-9a-fA-F]{6}$/), { nil: undefined }),
+  exportHelpers: fc.option(fc.boolean(), { nil: undefined }),
+  extra: extraOf(['format', 'version', 'fps', 'objects', 'background', 'exportHelpers']),
+}).map(({ extra, background, exportHelpers, ...s }) => withExtra({
+  format: 'inbetween.scene' as const, version: CURRENT_VERSION, ...s,
+  ...(background === undefined ? {} : { background }), ...(exportHelpers === undefined ? {} : { exportHelpers }),
+}, extra));
 
 /** What every loaded scene must satisfy, written independently of the validator. */
 function assertSound(s: SceneDocument): void {
   const isFinite3 = (v: readonly number[]) => v.length === 3 && v.every((c) => Number.isFinite(c) && Math.abs(c) <= 1e9);
   const within = (x: number, lo: number, hi: number) => typeof x === 'number' && x >= lo && x <= hi;
   expect(s.format).toBe('inbetween.scene');
-  expect(s.version).toBe(1);
+  expect(s.version).toBe(CURRENT_VERSION);
   expect(within(s.fps, 1, 240)).toBe(true);
   expect(new Set(s.objects.map((o) => o.id)).size).toBe(s.objects.length);
   for (const o of s.objects) {
@@ -259,15 +270,18 @@ function schemaAccepts(value: unknown, s: Json = schema): boolean {
   if (type === 'number' && !isNum) return false;
   if (type === 'integer' && !(isNum && Number.isInteger(value))) return false;
   if (type === 'string' && typeof value !== 'string') return false;
+  if (type === 'boolean' && typeof value !== 'boolean') return false;
   if (type === 'array' && !Array.isArray(value)) return false;
   if (type === 'object' && (typeof value !== 'object' || value === null || Array.isArray(value))) return false;
   if (isNum) {
     if (typeof s['minimum'] === 'number' && (value as number) < s['minimum']) return false;
     if (typeof s['maximum'] === 'number' && (value as number) > s['maximum']) return false;
+    if (typeof s['exclusiveMinimum'] === 'number' && (value as number) <= s['exclusiveMinimum']) return false;
   }
   if (typeof value === 'string') {
     if (typeof s['minLength'] === 'number' && [...value].length < s['minLength']) return false;
     if (typeof s['maxLength'] === 'number' && [...value].length > s['maxLength']) return false;
+    if (typeof s['pattern'] === 'string' && !new RegExp(s['pattern'], 'u').test(value)) return false;
   }
   if (Array.isArray(value)) {
     if (typeof s['minItems'] === 'number' && value.length < s['minItems']) return false;

@@ -27,7 +27,7 @@ describe('defaults', () => {
   it('fills every optional field', () => {
     const s = ok(scene([obj('cube-1')]));
     expect(s).toEqual({
-      format: 'inbetween.scene', version: 1, fps: 25,
+      format: 'inbetween.scene', version: 2, fps: 25,
       objects: [{
         id: 'cube-1', name: 'cube-1', type: 'cube',
         interpolation: { path: 'catmull-rom', rotation: 'euler' },

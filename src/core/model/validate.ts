@@ -48,10 +48,11 @@ export function validateSceneJson(value: unknown, options: ReadOptions = {}): Sc
   }
   const warnings: SceneError[] = [];
   let json: JsonObject;
-  const m = migrate(value, options.migrations ?? MIGRATIONS);
+  const steps = options.migrations ?? MIGRATIONS;
+  const m = migrate(value, steps);
   if (m.ok) {
     json = m.json;
-    if (m.from !== CURRENT_VERSION) {
+    if (m.from !== CURRENT_VERSION && !steps.every((s) => s.from < m.from || s.quiet === true)) {
       warnings.push(new SceneError('version', `migrated from version ${m.from} to ${CURRENT_VERSION}; saving writes version ${CURRENT_VERSION}`));
     }
   } else {

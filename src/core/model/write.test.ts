@@ -22,7 +22,7 @@ describe('serializeScene', () => {
   it('writes 2-space JSON in a stable key order with every field and extras at their level', () => {
     expect(serializeScene(doc)).toBe(`{
   "format": "inbetween.scene",
-  "version": 1,
+  "version": 2,
   "fps": 30,
   "objects": [
     {

@@ -20,7 +20,11 @@ export function serializeScene(doc: SceneDocument): string {
 function writeRecord(field: RecordField, value: JsonObject | undefined): JsonObject {
   const v = value ?? {};
   const out: JsonObject = {};
-  for (const [name, f] of Object.entries(field.fields)) out[name] = writeField(f, v[name], v);
+  for (const [name, f] of Object.entries(field.fields)) {
+    const written = writeField(f, v[name], v);
+    // Optional fields without a default that are not set stay out of the file.
+    if (written !== undefined) out[name] = written;
+  }
   const extra = v['extra'];
   if (typeof extra === 'object' && extra !== null) {
     for (const key of Object.keys(extra)) {

@@ -6,3 +6,4 @@ export {
 } from './query.ts';
 export type { PreparedMotion } from './prepared-motion.ts';
 export { frameCount } from './frames.ts';
+export { LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE } from './look.ts';

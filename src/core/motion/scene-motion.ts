@@ -4,6 +4,7 @@
 
 import type { SceneObject } from '../model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
+import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
 import { prepareMotion } from './prepare.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
 
@@ -18,6 +19,9 @@ export class SceneMotion {
   private hot: Float64Array = new Float64Array(0);
   private durations = new Float64Array(0);
   private longestSec = 0;
+  /** Per object its scale/colour table (look.ts), undefined for the many that have none. */
+  private looks: (PreparedLook | undefined)[] = [];
+  private lookCount = 0;
 
   constructor(objects: readonly SceneObject[] = []) {
     this.sync(objects);
@@ -52,7 +56,10 @@ export class SceneMotion {
       this.place(i, object, previous.source.id === object.id ? previous : undefined);
       changed = true;
     }
-    if (changed) this.updateDuration();
+    if (changed) {
+      this.updateDuration();
+      this.countLooks();
+    }
   }
 
   /** Objects were inserted, removed or reordered: match old preparations by id. */
@@ -62,6 +69,7 @@ export class SceneMotion {
     this.sources = new Array<SceneObject>(objects.length);
     this.hot = new Float64Array(objects.length * HOT_STRIDE);
     this.durations = new Float64Array(objects.length);
+    this.looks = new Array<PreparedLook | undefined>(objects.length);
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i]!;
       const previous = byId.get(object.id);
@@ -69,12 +77,14 @@ export class SceneMotion {
         this.motions[i] = previous;
         this.sources[i] = object;
         this.durations[i] = previous.durationSec;
+        this.looks[i] = prepareLook(object);
         clearHotRecord(this.hot, i * HOT_STRIDE);
       } else {
         this.place(i, object, previous);
       }
     }
     this.updateDuration();
+    this.countLooks();
   }
 
   /**
@@ -91,6 +101,8 @@ export class SceneMotion {
     this.sources = objects.slice();
     this.durations = new Float64Array(n);
     for (let i = 0; i < n; i++) this.durations[i] = motions[i]!.durationSec;
+    this.looks = objects.map(prepareLook);
+    this.countLooks();
     if (hot !== undefined) this.hot = hot;
     else {
       this.hot = new Float64Array(n * HOT_STRIDE);
@@ -104,7 +116,38 @@ export class SceneMotion {
     this.motions[i] = m;
     this.sources[i] = object;
     this.durations[i] = m.durationSec;
+    this.looks[i] = prepareLook(object);
     clearHotRecord(this.hot, i * HOT_STRIDE);
+  }
+
+  private countLooks(): void {
+    let n = 0;
+    for (const look of this.looks) if (look !== undefined) n++;
+    this.lookCount = n;
+  }
+
+  /** Whether any key of any object sets a scale or a colour (else nothing needs evaluateLooks). */
+  get hasLooks(): boolean {
+    return this.lookCount > 0;
+  }
+
+  /** LOOK_SCALE | LOOK_COLOR (look.ts): what object i's keys set; 0 for neither. */
+  lookKinds(index: number): number {
+    return this.looks[index]?.kinds ?? 0;
+  }
+
+  /**
+   * Writes every object's scale and colour at tSec into out (LOOK_STRIDE per object: scale, then
+   * linear r, g, b). A pass of its own, apart from evaluate, so scenes without them pay nothing.
+   */
+  evaluateLooks(tSec: number, out: Float32Array | Float64Array): void {
+    const motions = this.motions, looks = this.looks;
+    for (let i = 0, o = 0; i < motions.length; i++, o += LOOK_STRIDE) {
+      const look = looks[i];
+      const m = motions[i]!;
+      if (look === undefined) writeDefaultLook(m.source.type, out, o);
+      else evaluateLook(look, m.seg, m.keyCount, tSec, out, o);
+    }
   }
 
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
