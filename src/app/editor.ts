@@ -6,10 +6,12 @@ import {
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
+import { COLOR_PATTERN } from '../core/model/check-fields.ts';
 import { nextObjectId } from '../core/model/factory.ts';
 import { standstillProblem } from '../core/model/standstill.ts';
 import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
+import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import type { Changes, EditorApi, PlayState } from '../ui/editor-api.ts';
 import type { ExportKind } from '../io/export-files.ts';
@@ -34,6 +36,8 @@ export class Editor implements EditorApi {
   readonly motion = new SceneMotion();
   readonly player = new Player(() => this.motion.durationSec);
   private poses = new Float32Array(0);
+  /** Scale and colour per object (core/motion/look.ts), evaluated only while some key sets them. */
+  private looks = new Float32Array(0);
   private selectedId: ObjectId | undefined;
   private selIndex = -1;
   private key = 0;
@@ -172,6 +176,14 @@ export class Editor implements EditorApi {
     return setKeyframe(this.store, o.id, this.key, keyPatch(k, field, value)) ? undefined : this.store.refusal;
   }
 
+  /** The current key's colour (`#rrggbb`); a message when it was refused. */
+  setKeyColor(color: string): string | undefined {
+    const o = this.selected;
+    if (!o || !o.keyframes[this.key]) return undefined;
+    if (!COLOR_PATTERN.test(color)) return 'Must be a colour #rrggbb';
+    return setKeyframe(this.store, o.id, this.key, { color: color.toLowerCase() }) ? undefined : this.store.refusal;
+  }
+
   previewKeyField(field: FieldName, value: number): void {
     const o = this.selected;
     const k = o?.keyframes[this.key];
@@ -278,7 +290,7 @@ export class Editor implements EditorApi {
       const wasPlaying = this.player.state;
       this.player.tick(dt);
       this.motion.evaluate(this.player.timeSec, this.poses);
-      this.viewport.setPoses(this.poses);
+      this.viewport.setPoses(this.poses, this.evaluateLooks());
       const ended = this.player.state !== wasPlaying;
       if (ended) this.viewport.setGizmoEnabled(true);
       this.emit(ended ? TIME_AND_PLAYER : TIME_ONLY);
@@ -288,7 +300,15 @@ export class Editor implements EditorApi {
 
   private refreshPoses(): void {
     this.motion.evaluate(this.player.timeSec, this.poses);
-    this.viewport.setPoses(this.poses);
+    this.viewport.setPoses(this.poses, this.evaluateLooks());
+  }
+
+  private evaluateLooks(): Float32Array | undefined {
+    if (!this.motion.hasLooks) return undefined;
+    const need = this.motion.count * LOOK_STRIDE;
+    if (this.looks.length < need) this.looks = new Float32Array(need * 2);
+    this.motion.evaluateLooks(this.player.timeSec, this.looks);
+    return this.looks;
   }
 
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
@@ -335,5 +355,6 @@ function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
     case 'speed': return { speed: v };
     case 'tangent': return { tangent: v };
     case 'hold': return { hold: v };
+    case 'scale': return { scale: v };
   }
 }

@@ -5,6 +5,7 @@
 import type { Keyframe, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { keyTangent } from '../core/motion/query.ts';
+import { lookBetween } from '../core/edit/key-look.ts';
 import { newKeyframe } from './records.ts';
 
 const round = (v: number) => Math.round(v * 1000) / 1000;
@@ -21,7 +22,7 @@ export function placeNewKey(object: SceneObject, motion: PreparedMotion, after: 
     // Q(1/2) = (P_i + P_{i+1}) / 2 + (m_i − m_{i+1}) / 8   (thesis eq. 3.6 at u = 1/2)
     const p = [0, 1, 2].map((c) => round((a.position[c]! + b.position[c]!) / 2 + (mi[c]! - mj[c]!) / 8)) as unknown as Vec3Tuple;
     const rotation = [0, 1, 2].map((c) => round((a.rotation[c]! + b.rotation[c]!) / 2)) as unknown as Vec3Tuple;
-    return { ...newKeyframe(p, a), rotation, speed: round((a.speed + b.speed) / 2), tangent: 1 };
+    return { ...newKeyframe(p, a), rotation, speed: round((a.speed + b.speed) / 2), tangent: 1, ...lookBetween(a, b, 0.5, object.type) };
   }
   const prev = keys[after - 1];
   keyTangent(motion, after, mi);

@@ -2,10 +2,14 @@
 import { createObject, defaultKeyframe } from '../core/model/factory.ts';
 import type { Keyframe, ObjectId, PrimitiveType, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 
-/** A key at `position` that takes rotation, speed and tangent from `from` (hold starts at 0). */
+/** A key at `position` that takes rotation, speed, tangent, scale and colour from `from` (hold starts at 0). */
 export function newKeyframe(position: Vec3Tuple, from?: Keyframe): Keyframe {
   const k = defaultKeyframe(position);
-  return from ? { ...k, rotation: from.rotation, speed: from.speed, tangent: from.tangent } : k;
+  if (!from) return k;
+  return {
+    ...k, rotation: from.rotation, speed: from.speed, tangent: from.tangent,
+    ...(from.scale !== undefined && { scale: from.scale }), ...(from.color !== undefined && { color: from.color }),
+  };
 }
 
 export function newObject(type: PrimitiveType, id: ObjectId, name: string, position: Vec3Tuple = [0, 0, 0]): SceneObject {

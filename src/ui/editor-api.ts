@@ -57,6 +57,8 @@ export interface EditorApi {
   /** A slider drag: shows each value at once and becomes one undo step on commitKeyField(). */
   previewKeyField(field: FieldName, value: number): void;
   commitKeyField(): void;
+  /** The current key's colour as `#rrggbb` (version 2); a message when refused. */
+  setKeyColor(color: string): string | undefined;
   setInterpolation(patch: Partial<Interpolation>): void;
 
   play(): void;

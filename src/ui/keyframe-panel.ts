@@ -2,12 +2,14 @@
 // tangent length and hold; path and rotation interpolation; which keyframes the view shows;
 // and the keyframe buttons below.
 import { FIELD_RANGES, type FieldName } from '../core/edit/fields.ts';
+import { TYPE_COLOR_HEX } from '../core/model/colors.ts';
 import type { PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
 import { h, uniqueId } from './dom.ts';
 import { icon } from './icons.ts';
 import type { EditorApi } from './editor-api.ts';
+import { createColorField } from './color-field.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
 
 const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: string }[] = [
@@ -54,6 +56,10 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
   const motionGroup = h('fieldset', { class: 'group' }, h('legend', {}, 'Motion'),
     speed, make('tangent', 'Tangent length', 0.1), make('hold', 'Hold', 0.5, 's'));
 
+  // Version 2: scale and colour at this key (keys without them show 1 and the type's colour).
+  const color = createColorField({ label: 'Color', commit: (v) => api.setKeyColor(v) });
+  const look = h('fieldset', { class: 'group' }, h('legend', {}, 'Look'), make('scale', 'Scale', 0.1), color.element);
+
   const select = (label: string, options: readonly string[], onChange: (v: string) => void) => {
     const id = uniqueId('select');
     const s = h('select', { id });
@@ -86,7 +92,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
     buttons.append(b);
   }
 
-  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, interp);
+  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, interp);
   root.append(title, objectName, body, show, buttons);
 
   const refresh = () => {
@@ -101,8 +107,10 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
     const values: Record<FieldName, number | undefined> = {
       positionX: k?.position[0], positionY: k?.position[1], positionZ: k?.position[2],
       rotationX: k?.rotation[0], rotationY: k?.rotation[1], rotationZ: k?.rotation[2],
-      speed: k?.speed, tangent: k?.tangent, hold: k?.hold,
+      speed: k?.speed, tangent: k?.tangent, hold: k?.hold, scale: k ? (k.scale ?? 1) : undefined,
     };
+    color.setEnabled(!!k);
+    color.set(o && k ? (k.color ?? TYPE_COLOR_HEX[o.type]) : undefined);
     for (const [name, f] of fields) {
       f.setEnabled(!!k);
       f.set(values[name]);

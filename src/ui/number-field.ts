@@ -83,7 +83,8 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
       const d = (e.key === 'ArrowUp' ? 1 : -1) * o.step * (e.shiftKey ? 10 : 1);
       const next = Math.min(range.max, Math.max(range.min, Math.round((stored + d) * 1e6) / 1e6));
       clearError();
-      if (next !== stored) o.commit(next);
+      // A range open at its minimum (scale) stops short of it instead of storing it.
+      if (next !== stored && (range.exclusiveMin !== true || next > range.min)) o.commit(next);
     }
   });
   input.addEventListener('blur', () => {

@@ -4,6 +4,7 @@ import {
   type BufferGeometry,
 } from 'three';
 import type { PrimitiveType, SceneObject } from '../core/model/types.ts';
+import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import { TYPE_COLOR } from './colors.ts';
 
@@ -41,6 +42,8 @@ export class InstanceLayer {
   private objectAt: Uint32Array[] = [new Uint32Array(0), new Uint32Array(0), new Uint32Array(0)];
   private count = 0;
   private detail: Detail = 0;
+  /** Whether the instances carry colours of their own (some key sets a scale or colour). */
+  private looking = false;
   /** Reused each frame: only the instances in use are uploaded, without allocating a range. */
   private readonly ranges = [{ start: 0, count: 0 }, { start: 0, count: 0 }, { start: 0, count: 0 }];
 
@@ -91,8 +94,12 @@ export class InstanceLayer {
     this.count = n;
   }
 
-  /** Copies the poses (POSE_STRIDE per object) into the instance matrices; no allocation. */
-  writePoses(poses: Float32Array): void {
+  /**
+   * Copies the poses (POSE_STRIDE per object) into the instance matrices; no allocation. `looks`
+   * (LOOK_STRIDE per object: scale, linear r, g, b), when the scene has any, scales the matrices
+   * and colours the instances.
+   */
+  writePoses(poses: Float32Array, looks?: Float32Array): void {
     const typeOf = this.typeOf;
     const slotOf = this.slotOf;
     const a0 = (this.meshes[0] as InstancedMesh).instanceMatrix.array as Float32Array;
@@ -102,6 +109,8 @@ export class InstanceLayer {
       const t = typeOf[i];
       writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, (slotOf[i] as number) * 16, poses, i * POSE_STRIDE);
     }
+    if (looks !== undefined && looks.length >= this.count * LOOK_STRIDE) this.writeLooks(looks);
+    else this.clearLooks();
     for (let t = 0; t < 3; t++) {
       const mesh = this.meshes[t] as InstancedMesh;
       const range = this.ranges[t] as { start: number; count: number };
@@ -111,6 +120,44 @@ export class InstanceLayer {
       mesh.instanceMatrix.clearUpdateRanges();
       mesh.instanceMatrix.updateRanges.push(range);
       mesh.instanceMatrix.needsUpdate = true;
+    }
+  }
+
+  /** Scales each instance's matrix and sets its colour (materials white, so the colour is the key's). */
+  private writeLooks(looks: Float32Array): void {
+    for (let t = 0; t < 3; t++) {
+      const mesh = this.meshes[t] as InstancedMesh;
+      const capacity = mesh.instanceMatrix.count;
+      if (mesh.instanceColor === null || mesh.instanceColor.count < capacity) {
+        mesh.instanceColor = new InstancedBufferAttribute(new Float32Array(capacity * 3), 3);
+        mesh.instanceColor.setUsage(DynamicDrawUsage);
+      }
+      (this.materials[t] as MeshLambertMaterial).color.setRGB(1, 1, 1);
+    }
+    const typeOf = this.typeOf, slotOf = this.slotOf;
+    for (let i = 0; i < this.count; i++) {
+      const mesh = this.meshes[typeOf[i] as number] as InstancedMesh;
+      const slot = slotOf[i] as number, l = i * LOOK_STRIDE;
+      const m = mesh.instanceMatrix.array as Float32Array, c = (mesh.instanceColor as InstancedBufferAttribute).array as Float32Array;
+      const s = looks[l] as number, mo = slot * 16;
+      for (let k = 0; k < 11; k++) if (k % 4 !== 3) m[mo + k] = (m[mo + k] as number) * s;
+      c[slot * 3] = looks[l + 1] as number;
+      c[slot * 3 + 1] = looks[l + 2] as number;
+      c[slot * 3 + 2] = looks[l + 3] as number;
+    }
+    for (const mesh of this.meshes) if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
+    this.looking = true;
+  }
+
+  /** Back to the type colours once no key sets a scale or colour (the matrices are already unscaled). */
+  private clearLooks(): void {
+    if (!this.looking) return;
+    this.looking = false;
+    for (let t = 0; t < 3; t++) {
+      const mesh = this.meshes[t] as InstancedMesh;
+      mesh.instanceColor?.dispose();
+      mesh.instanceColor = null;
+      (this.materials[t] as MeshLambertMaterial).color.setHex(TYPE_COLOR[TYPES[t] as PrimitiveType]);
     }
   }
 

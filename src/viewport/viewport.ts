@@ -7,6 +7,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { SceneObject } from '../core/model/types.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
+import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
 import { applyCameraKey, HOME_POSITION, HOME_TARGET } from './camera-keys.ts';
 import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
@@ -36,6 +37,8 @@ export class Viewport {
   private motion: SceneMotion | undefined;
   private objects: readonly SceneObject[] = [];
   private poses: Float32Array = new Float32Array(0);
+  /** Scale and colour per object (LOOK_STRIDE each) while any key sets them, else undefined. */
+  private looks: Float32Array | undefined;
   private selected = -1;
   private currentKey = 0;
   private show: ShowKeyframes = 'active';
@@ -190,11 +193,12 @@ export class Viewport {
     this.requestRender();
   }
 
-  /** Every frame while playing (or after an edit): poses into instances; no allocation. */
-  setPoses(poses: Float32Array): void {
+  /** Every frame while playing (or after an edit): poses (and scale and colour) into instances; no allocation. */
+  setPoses(poses: Float32Array, looks?: Float32Array): void {
     this.poses = poses;
+    this.looks = looks;
     this.posesVersion++;
-    this.instances.writePoses(poses);
+    this.instances.writePoses(poses, looks);
     this.placeSelection();
     this.dirty = true;
   }
@@ -207,6 +211,7 @@ export class Viewport {
       const o = i * POSE_STRIDE;
       this.selection.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
       this.selection.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
+      this.selection.scale.setScalar(1.18 * this.scaleOf(i));
     }
     const h = this.hover;
     const outline = this.handles.hoverOutline;
@@ -217,6 +222,11 @@ export class Viewport {
       outline.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
       outline.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
     }
+  }
+
+  private scaleOf(i: number): number {
+    const s = this.looks?.[i * LOOK_STRIDE];
+    return s === undefined ? 1 : s;
   }
 
   requestRender(): void {

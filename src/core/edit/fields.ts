@@ -1,11 +1,13 @@
 // What the keyframe window's number fields accept (SPEC §1 ranges). A refused value is never stored.
 export type FieldName =
   | 'positionX' | 'positionY' | 'positionZ' | 'rotationX' | 'rotationY' | 'rotationZ'
-  | 'speed' | 'tangent' | 'hold';
+  | 'speed' | 'tangent' | 'hold' | 'scale';
 
 export interface FieldRange {
   readonly min: number;
   readonly max: number;
+  /** min itself is refused: (min, max] (a key's scale must stay above 0). */
+  readonly exclusiveMin?: boolean;
 }
 
 /** Positions and angles only need to be finite; the others have the file format's ranges. */
@@ -19,6 +21,7 @@ export const FIELD_RANGES: Readonly<Record<FieldName, FieldRange>> = {
   speed: { min: 0, max: 1000 },
   tangent: { min: 0, max: 10 },
   hold: { min: 0, max: 3600 },
+  scale: { min: 0, max: 1000, exclusiveMin: true },
 };
 
 export type ParsedNumber = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
@@ -31,6 +34,9 @@ export function parseFieldValue(text: string, range: FieldRange): ParsedNumber {
     return { ok: false, message: `Not a number: ${text.trim().slice(0, 40)}` };
   }
   const value = Number(trimmed);
+  if (range.exclusiveMin === true && !(value > range.min && value <= range.max)) {
+    return { ok: false, message: `Must be a number greater than ${range.min} and at most ${range.max}` };
+  }
   if (!Number.isFinite(value) || value < range.min || value > range.max) {
     return { ok: false, message: `Must be a number from ${range.min} to ${range.max}` };
   }

@@ -15,6 +15,7 @@ import { SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_START, SEG_STRIDE, type Pr
 import { computeTangents } from '../path/tangents.ts';
 import { arcLength, quadratureTolerance, gaussPanel } from '../timing/arc-length.ts';
 import { FIELD_RANGES } from './fields.ts';
+import { lookBetween } from './key-look.ts';
 
 const SAMPLES = 24;
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
@@ -64,6 +65,7 @@ export function insertOnPath(object: SceneObject, motion: PreparedMotion, segmen
     speed: clampField('speed', round3(speed)),
     tangent: 1,
     hold: 0,
+    ...lookBetween(a, b, f, object.type),
   };
   const next = keys.slice();
   next.splice(segment + 1, 0, inserted);
