@@ -11,6 +11,7 @@ import { createMenubar } from '../ui/menubar.ts';
 import { createObjectList } from '../ui/object-list.ts';
 import { createTimeline } from '../ui/timeline.ts';
 import { createToolbar } from '../ui/toolbar.ts';
+import { showSceneSettings } from '../ui/scene-settings-dialog.ts';
 import { showVideoDialog } from '../ui/video-dialog.ts';
 import { Viewport } from '../viewport/viewport.ts';
 import { installBenchHooks } from './bench-hooks.ts';
@@ -75,9 +76,10 @@ export function startApp(): Editor {
             editor.seek(editor.timeSec); // the view shows the playhead's poses again
           }
         });
-      } else if (kind === 'png') void viewImage(viewport).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
+      } else if (kind === 'png') void viewImage(viewport, editor.doc.exportHelpers ?? false).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
+    showSceneSettings: () => { showSceneSettings(editor); },
     startRename: () => list.startRename(),
   };
 

@@ -3,6 +3,9 @@
 import {
   addObject, deleteKeyframe, deleteObject, insertKeyframe, patchKeyframe, renameObject, setInterpolation, setKeyframe,
 } from '../core/edit/commands.ts';
+import { setSceneMeta } from '../core/edit/commands.ts';
+import { DEFAULTS } from '../core/model/schema.ts';
+import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
@@ -13,7 +16,7 @@ import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, S
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
-import type { Changes, EditorApi, PlayState } from '../ui/editor-api.ts';
+import type { Changes, EditorApi, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode, Viewport } from '../viewport/viewport.ts';
@@ -23,7 +26,8 @@ import { newObject } from './records.ts';
 
 /** What the app shell does for the editor: the file and help commands of EditorApi (save takes a flag). */
 export type EditorHooks = Pick<EditorApi,
-  'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename'>
+  'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename'
+  | 'showSceneSettings'>
   & { save(saveAs: boolean): void };
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
@@ -44,6 +48,7 @@ export class Editor implements EditorApi {
   private show: ShowKeyframes = 'active';
   private mode: ToolMode = 'translate';
   private wire = false;
+  private display: TimeDisplay = loadTimeDisplay();
   private readonly listeners: ((c: Changes) => void)[] = [];
   private gesture: Gesture | undefined;
   private fieldGesture: Gesture | undefined;
@@ -88,6 +93,7 @@ export class Editor implements EditorApi {
   get wireframe(): boolean { return this.wire; }
   get canUndo(): boolean { return this.store.canUndo; }
   get canRedo(): boolean { return this.store.canRedo; }
+  get timeDisplay(): TimeDisplay { return this.display; }
 
   keyTimes(): readonly number[] {
     if (this.selIndex < 0) return [];
@@ -199,6 +205,16 @@ export class Editor implements EditorApi {
     this.fieldGesture = undefined;
   }
 
+  setSceneSettings(settings: SceneSettings): void {
+    setSceneMeta(this.store, settings);
+  }
+
+  setTimeDisplay(display: TimeDisplay): void {
+    this.display = display;
+    saveTimeDisplay(display);
+    this.emit({ view: true, time: true });
+  }
+
   setInterpolation(patch: Partial<Interpolation>): void {
     const o = this.selected;
     if (o) setInterpolation(this.store, o.id, patch);
@@ -273,6 +289,7 @@ export class Editor implements EditorApi {
   showShortcuts(): void { this.hooks?.showShortcuts(); }
   showAbout(): void { this.hooks?.showAbout(); }
   startRename(): void { this.hooks?.startRename(); }
+  showSceneSettings(): void { this.hooks?.showSceneSettings(); }
 
   /** Replaces the document (New, Open): not an edit, so the history starts afresh. */
   load(doc: SceneDocument): void {
@@ -326,6 +343,7 @@ export class Editor implements EditorApi {
     this.selectedId = o?.id;
     this.key = o ? Math.min(this.key, o.keyframes.length - 1) : 0;
     this.viewport.setScene(objects, this.motion, structural, changed);
+    this.viewport.setBackground(doc.background ?? DEFAULTS.background);
     this.viewport.setSelection(objects, this.selIndex, this.key);
     if (this.player.timeSec > this.motion.durationSec) this.player.seek(this.motion.durationSec);
     this.refreshPoses();

@@ -2,6 +2,7 @@
 // itself (io/gltf) knows nothing of the DOM, so the command line shares it.
 import type { SceneDocument } from '../core/model/types.ts';
 import type { Viewport } from '../viewport/viewport.ts';
+import { withoutHelpers } from './export-view.ts';
 import { exportGltf, GLTF_MIME, type GltfFormat } from './gltf/index.ts';
 
 export type ExportKind = 'glb' | 'gltf' | 'png' | 'video';
@@ -30,12 +31,14 @@ export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfF
 }
 
 /**
- * The current view as PNG. It renders and reads the canvas in the same task, so the picture is
- * the one on screen even where the drawing buffer is not preserved.
+ * The current view as PNG, drawn as an export: objects only, grid and axes when the scene's
+ * `exportHelpers` is on (export-view.ts). It renders and reads the canvas in the same task, so the
+ * picture is that render even where the drawing buffer is not preserved; the next frame draws the
+ * editor's view again.
  */
-export function viewImage(viewport: Viewport): Promise<Blob> {
+export function viewImage(viewport: Viewport, showHelpers: boolean): Promise<Blob> {
+  withoutHelpers(viewport, showHelpers, () => viewport.renderer.render(viewport.scene, viewport.camera));
   viewport.requestRender();
-  viewport.frame();
   return new Promise((resolve, reject) => {
     viewport.renderer.domElement.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the canvas gave no image'))), 'image/png');
   });

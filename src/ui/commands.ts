@@ -37,6 +37,7 @@ export const COMMANDS: readonly Command[] = [
   { id: 'export-gltf', label: 'glTF as JSON (.gltf)…', run: (a) => a.exportFile('gltf') },
   { id: 'export-video', label: 'Video…', run: (a) => a.exportFile('video') },
   { id: 'export-png', label: 'Image (PNG)…', run: (a) => a.exportFile('png') },
+  { id: 'scene-settings', label: 'Scene settings…', run: (a) => a.showSceneSettings() },
   { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (a) => a.exportJson() },
 
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
@@ -81,6 +82,9 @@ export const COMMANDS: readonly Command[] = [
   camera('zoom-in', 'Zoom in', 'ArrowUp', '↑'),
   camera('zoom-out', 'Zoom out', 'ArrowDown', '↓'),
   camera('reset-view', 'Reset view', 'Home'),
+  { id: 'time-seconds', label: 'Seconds', run: (a) => a.setTimeDisplay('seconds'), checked: (a) => a.timeDisplay === 'seconds' },
+  { id: 'time-frames', label: 'Frames', run: (a) => a.setTimeDisplay('frames'), checked: (a) => a.timeDisplay === 'frames' },
+  { id: 'time-timecode', label: 'Timecode', run: (a) => a.setTimeDisplay('timecode'), checked: (a) => a.timeDisplay === 'timecode' },
   { id: 'wireframe', label: 'Wireframe', shortcut: 'Shift+Z', keys: key('z', true), run: (a) => a.setWireframe(!a.wireframe), checked: (a) => a.wireframe },
   { id: 'focus-view', label: 'Focus 3D view', shortcut: 'Ctrl+Shift+V', keys: ctrlKey('v', true), run: (a) => a.focusView() },
 

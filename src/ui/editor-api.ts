@@ -5,8 +5,16 @@ import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode } from '../viewport/viewport.ts';
+import type { TimeDisplay } from './time-format.ts';
 
 export type PlayState = 'playing' | 'playing-backward' | 'paused' | 'stopped';
+
+/** The scene-level settings of File ▸ Scene settings… (version 2; fps is version 1's). */
+export interface SceneSettings {
+  readonly fps: number;
+  readonly background: string;
+  readonly exportHelpers: boolean;
+}
 
 export interface Changes {
   doc?: boolean;
@@ -37,6 +45,8 @@ export interface EditorApi {
   readonly wireframe: boolean;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
+  /** How the timeline shows times: a preference, not in the file. */
+  readonly timeDisplay: TimeDisplay;
   /** Arrival times of the selected object's keys, for the timeline ticks. */
   keyTimes(): readonly number[];
   /** What the dope sheet and the speed graph draw from; the panels only read it. */
@@ -60,6 +70,10 @@ export interface EditorApi {
   /** The current key's colour as `#rrggbb` (version 2); a message when refused. */
   setKeyColor(color: string): string | undefined;
   setInterpolation(patch: Partial<Interpolation>): void;
+  /** Scene settings as one undo step (the dialog checks the ranges first). */
+  setSceneSettings(settings: SceneSettings): void;
+  showSceneSettings(): void;
+  setTimeDisplay(display: TimeDisplay): void;
 
   play(): void;
   playBackward(): void;

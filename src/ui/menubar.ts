@@ -6,7 +6,7 @@ import type { EditorApi } from './editor-api.ts';
 type Entry = string | '-' | { readonly label: string; readonly items: readonly Entry[] };
 
 const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
-  { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
+  { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
   { label: 'Edit', items: ['undo', 'redo', '-', 'rename', 'delete-object'] },
   { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'translate', 'rotate'] },
   {
@@ -15,7 +15,7 @@ const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
       { label: 'Show keyframes', items: ['show-active', 'show-all', 'show-none'] },
       '-',
       { label: 'Camera', items: ['view-front', 'view-right', 'view-back', 'view-left', '-', 'tilt-up', 'tilt-down', 'view-level', 'view-30', 'view-60', 'view-top'] },
-      'reset-view', '-', 'wireframe', '-', 'focus-view',
+      'reset-view', '-', { label: 'Show time as', items: ['time-seconds', 'time-frames', 'time-timecode'] }, '-', 'wireframe', '-', 'focus-view',
     ],
   },
   { label: 'Help', items: ['manual', 'shortcuts', '-', 'about'] },

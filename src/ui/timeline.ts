@@ -3,6 +3,7 @@
 // dope sheet and the speed graph on one shared time axis, in an area whose height the user drags.
 import { createDopeSheet, GUTTER_W } from './dope-sheet.ts';
 import { formatSeconds, h } from './dom.ts';
+import { formatTime, nextTimeDisplay } from './time-format.ts';
 import type { EditorApi } from './editor-api.ts';
 import { createSpeedGraph } from './speed-graph.ts';
 import { TimeView } from './time-view.ts';
@@ -23,8 +24,11 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
   fit.setAttribute('aria-label', 'Fit timeline');
   const graphToggle = h('button', { type: 'button', class: 'timeline-button', 'aria-pressed': 'true' }, 'Speed graph');
   graphToggle.setAttribute('aria-label', 'Show speed graph');
-  const bar = h('div', { class: 'timeline-bar' },
-    h('span', { class: 'time-box' }, time, h('span', { class: 'sep' }, ' / '), duration), track, state, fit, graphToggle);
+  // A click on the time switches seconds → frames → timecode (also in View ▸ Show time as).
+  const timeBox = h('span', { class: 'time-box', title: 'Click to show the time in seconds, frames or timecode' },
+    time, h('span', { class: 'sep' }, ' / '), duration);
+  timeBox.addEventListener('click', () => api.setTimeDisplay(nextTimeDisplay(api.timeDisplay)));
+  const bar = h('div', { class: 'timeline-bar' }, timeBox, track, state, fit, graphToggle);
 
   const resizer = h('div', {
     class: 'timeline-resize', role: 'separator', tabindex: 0, 'aria-orientation': 'horizontal',
@@ -53,13 +57,18 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
   let tickSel = '';
   let shownTime = NaN;
   let shownDuration = NaN;
+  let shownFormat = '';
   const refresh = (c: { doc?: boolean; selection?: boolean }) => {
     const d = api.durationSec;
     const t = api.timeSec;
     const playing = api.playState === 'playing' || api.playState === 'playing-backward';
+    const display = api.timeDisplay, fps = api.doc.fps;
+    const formatKey = `${display}@${fps}`;
+    const reformat = formatKey !== shownFormat;
+    shownFormat = formatKey;
     // Text changes only when what it shows changes (centiseconds), so playback makes few strings.
-    if (Math.round(t * 100) !== Math.round(shownTime * 100)) time.textContent = formatSeconds(t);
-    if (d !== shownDuration) duration.textContent = formatSeconds(d);
+    if (reformat || Math.round(t * 100) !== Math.round(shownTime * 100)) time.textContent = formatTime(t, display, fps);
+    if (reformat || d !== shownDuration) duration.textContent = formatTime(d, display, fps);
     shownTime = t;
     shownDuration = d;
     if (document.activeElement !== scrubber || playing) {
@@ -80,7 +89,7 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
       }));
     }
   };
-  api.onChange((c) => { if (c.time || c.doc || c.player || c.selection) refresh(c); });
+  api.onChange((c) => { if (c.time || c.doc || c.player || c.selection || c.view) refresh(c); });
   refresh({ doc: true, selection: true });
 }
 

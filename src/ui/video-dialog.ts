@@ -1,5 +1,6 @@
-// File ▸ Export ▸ Video…: format, size and fps, then a progress bar with frames done, time left
-// and Cancel. The export itself is io/video; this only asks and reports.
+// File ▸ Export ▸ Video…: format and size (the frame rate is the scene's fps, set in File ▸ Scene
+// settings…), then a progress bar with frames done, time left and Cancel. The export itself is
+// io/video; this only asks and reports.
 import type { VideoFormat } from '../io/video/export-video.ts';
 import { h } from './dom.ts';
 
@@ -7,7 +8,6 @@ export interface VideoRequest {
   readonly format: VideoFormat;
   readonly width: number;
   readonly height: number;
-  readonly fps: number;
 }
 
 export type RunVideo = (request: VideoRequest, onProgress: (done: number, total: number) => void, signal: AbortSignal) => Promise<void>;
@@ -22,7 +22,7 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
     h('option', { value: '720p' }, '1280 × 720 (720p)'), h('option', { value: '1080p' }, '1920 × 1080 (1080p)'), h('option', { value: 'custom' }, 'Custom'));
   const width = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 1280, 'aria-label': 'Width', disabled: true });
   const height = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 720, 'aria-label': 'Height', disabled: true });
-  const rate = h('input', { type: 'number', min: 1, max: 240, step: 'any', value: fps, 'aria-label': 'Frames per second' });
+  const rate = h('p', { class: 'video-note' }, `${fps} frames per second, the scene's (File ▸ Scene settings…)`);
   const progress = h('progress', { max: 1, value: 0, 'aria-label': 'Export progress' });
   const status = h('p', { role: 'status', class: 'video-status' }, '');
   const start = h('button', { type: 'button' }, 'Export');
@@ -30,7 +30,7 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
   const dialog = h('dialog', { class: 'dialog video-dialog', 'aria-label': 'Export video' },
     h('header', { class: 'dialog-head' }, h('h2', {}, 'Export video')),
     h('div', { class: 'dialog-body' },
-      label('Format', format), label('Size', size), label('Width', width), label('Height', height), label('Frames per second', rate),
+      label('Format', format), label('Size', size), label('Width', width), label('Height', height), rate,
       progress, status, h('div', { class: 'video-buttons' }, start, cancel)));
 
   size.addEventListener('change', () => {
@@ -45,9 +45,9 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
     else dialog.close();
   });
   start.addEventListener('click', () => {
-    const request: VideoRequest = { format: format.value as VideoFormat, width: Number(width.value), height: Number(height.value), fps: Number(rate.value) };
-    if (![request.width, request.height].every((v) => Number.isInteger(v) && v >= 16 && v <= 4096) || !(request.fps >= 1 && request.fps <= 240)) {
-      status.textContent = 'Width and height must be whole numbers from 16 to 4096, fps from 1 to 240.';
+    const request: VideoRequest = { format: format.value as VideoFormat, width: Number(width.value), height: Number(height.value) };
+    if (![request.width, request.height].every((v) => Number.isInteger(v) && v >= 16 && v <= 4096)) {
+      status.textContent = 'Width and height must be whole numbers from 16 to 4096.';
       return;
     }
     controller = new AbortController();

@@ -170,6 +170,15 @@ export class Viewport {
     this.refreshSelection(objects);
   }
 
+  /** The scene's background colour (`#rrggbb`, version 2's `background`). */
+  setBackground(hex: string): void {
+    const bg = this.scene.background;
+    if (bg instanceof Color && bg.getHexString() === hex.slice(1).toLowerCase()) return;
+    this.scene.background = new Color(hex);
+    this.renderer.setClearColor(hex);
+    this.requestRender();
+  }
+
   /** Paths sampled off the page for the scene about to be set (an opened file); see OverlayLayer.offerPaths. */
   offerPaths(paths: SampledPaths): void {
     this.overlays.offerPaths(paths);

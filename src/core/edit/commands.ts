@@ -77,3 +77,11 @@ function sameKeyframe(a: Keyframe, b: Keyframe): boolean {
     a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2]
   );
 }
+
+/** The scene-level fields (fps, and version 2's background and exportHelpers) as one step. */
+export function setSceneMeta(store: DocumentStore, patch: { fps?: number; background?: string; exportHelpers?: boolean }): boolean {
+  return store.transact('Scene settings', (d) => d.setMeta((m) => {
+    const next = { ...m, ...patch };
+    return next.fps === m.fps && next.background === m.background && next.exportHelpers === m.exportHelpers ? m : next;
+  }));
+}

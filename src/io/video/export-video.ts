@@ -2,14 +2,16 @@
 // viewport's scene and current camera into a canvas of the export size (its own WebGL renderer,
 // so the on-screen view keeps its size). MP4/H.264 and WebM/VP9 are encoded by mediabunny
 // (WebCodecs); AVI/MJPEG by our RIFF writer from the canvas' JPEG images. Editing helpers (paths,
-// key markers, gizmo, selection outline) are hidden in the frames; grid and axes stay.
+// key markers, gizmo, selection outline) are hidden in the frames; grid and axes only when the
+// scene's `exportHelpers` asks for them (io/export-view.ts). The frame rate is the scene's fps.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
-import { PerspectiveCamera, WebGLRenderer, type Object3D } from 'three';
+import { PerspectiveCamera, WebGLRenderer } from 'three';
+import { DEFAULTS } from '../../core/model/schema.ts';
 import type { SceneDocument } from '../../core/model/types.ts';
-import { POSE_STRIDE, SceneMotion } from '../../core/motion/index.ts';
-import { BACKGROUND_COLOR } from '../../viewport/colors.ts';
+import { LOOK_STRIDE, POSE_STRIDE, SceneMotion } from '../../core/motion/index.ts';
 import type { Viewport } from '../../viewport/viewport.ts';
 import { sampleCount } from '../gltf/scene-gltf.ts';
+import { withoutHelpers } from '../export-view.ts';
 import { AviMjpegWriter } from './avi.ts';
 
 export type VideoFormat = 'mp4' | 'webm' | 'avi';
@@ -20,7 +22,8 @@ export interface VideoExportOptions {
   readonly format: VideoFormat;
   readonly width: number;
   readonly height: number;
-  readonly fps: number;
+  /** Frames per second; the scene's fps when left out (the one source, File ▸ Scene settings…). */
+  readonly fps?: number;
   readonly signal?: AbortSignal;
   /** After each frame: frames done and in all. */
   readonly onProgress?: (done: number, total: number) => void;
@@ -34,24 +37,6 @@ export function videoFrameCount(durationSec: number, fps: number): number {
 export async function canExport(format: VideoFormat, width: number, height: number): Promise<boolean> {
   if (format === 'avi') return true;
   return canEncodeVideo(format === 'mp4' ? 'avc' : 'vp9', { width, height });
-}
-
-/** The scene's own objects, lights, grid and axes are drawn; every other child is hidden. */
-function withoutHelpers(viewport: Viewport, draw: () => void): void {
-  const keep = new Set<Object3D>(viewport.instanceMeshes);
-  const hidden: Object3D[] = [];
-  for (const child of viewport.scene.children) {
-    const light = (child as { isLight?: boolean }).isLight === true;
-    if (child.visible && !light && !keep.has(child) && child.name !== 'grid-axes') {
-      child.visible = false;
-      hidden.push(child);
-    }
-  }
-  try {
-    draw();
-  } finally {
-    for (const child of hidden) child.visible = true;
-  }
 }
 
 function abortError(): Error {
@@ -68,13 +53,17 @@ function canvasJpeg(canvas: HTMLCanvasElement): Promise<Uint8Array> {
 }
 
 export async function exportVideo(doc: SceneDocument, viewport: Viewport, options: VideoExportOptions): Promise<Blob> {
-  const { format, fps, signal } = options;
+  const { format, signal } = options;
+  const fps = options.fps ?? doc.fps;
+  const showHelpers = doc.exportHelpers ?? DEFAULTS.exportHelpers;
   // H.264 and VP9 in 4:2:0 need even sizes.
   const width = Math.max(2, Math.round(options.width / 2) * 2);
   const height = Math.max(2, Math.round(options.height / 2) * 2);
   const motion = new SceneMotion(doc.objects);
   const total = videoFrameCount(motion.durationSec, fps);
   const poses = new Float32Array(Math.max(1, doc.objects.length) * POSE_STRIDE);
+  // Scale and colour (version 2) only where a key sets them, as in the view.
+  const looks = motion.hasLooks ? new Float32Array(doc.objects.length * LOOK_STRIDE) : undefined;
 
   const canvas = document.createElement('canvas');
   canvas.width = width;
@@ -84,7 +73,7 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
   const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: format === 'avi' });
   renderer.setPixelRatio(1);
   renderer.setSize(width, height, false);
-  renderer.setClearColor(BACKGROUND_COLOR);
+  renderer.setClearColor(doc.background ?? DEFAULTS.background);
   const camera = new PerspectiveCamera();
   camera.copy(viewport.camera);
   camera.aspect = width / height;
@@ -92,8 +81,9 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
 
   const renderFrame = (i: number) => {
     motion.evaluate(i / fps, poses);
-    viewport.setPoses(poses);
-    withoutHelpers(viewport, () => renderer.render(viewport.scene, camera));
+    if (looks) motion.evaluateLooks(i / fps, looks);
+    viewport.setPoses(poses, looks);
+    withoutHelpers(viewport, showHelpers, () => renderer.render(viewport.scene, camera));
   };
 
   try {
