@@ -16,13 +16,13 @@ export interface GltfJson {
   asset: { version: '2.0'; generator: string };
   scene?: number;
   scenes?: { name?: string; nodes?: number[] }[];
-  nodes?: { name?: string; mesh?: number; translation?: number[]; rotation?: number[]; extras?: Record<string, unknown> }[];
+  nodes?: { name?: string; mesh?: number; translation?: number[]; rotation?: number[]; scale?: number[]; extras?: Record<string, unknown> }[];
   meshes?: { name?: string; primitives: { attributes: Record<string, number>; indices?: number; material?: number; mode?: number }[] }[];
   materials?: { name?: string; pbrMetallicRoughness: { baseColorFactor: number[]; metallicFactor: number; roughnessFactor: number } }[];
   animations?: {
     name?: string;
     samplers: { input: number; output: number; interpolation: 'LINEAR' | 'STEP' }[];
-    channels: { sampler: number; target: { node: number; path: 'translation' | 'rotation' } }[];
+    channels: { sampler: number; target: { node: number; path: 'translation' | 'rotation' | 'scale' } }[];
   }[];
   accessors?: GltfAccessor[];
   bufferViews?: { buffer: number; byteOffset: number; byteLength: number; target?: number }[];

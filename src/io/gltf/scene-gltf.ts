@@ -3,8 +3,11 @@
 // engine at t = i / fps, i = 0 … ceil(D · fps), LINEAR. The sampled poses carry everything the
 // engine does (arc-length timing, holds, Euler turns past 180°), so any glTF player reproduces the
 // motion without knowing our interpolation.
-import type { PrimitiveType, SceneDocument } from '../../core/model/types.ts';
-import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
+import { TYPE_COLOR_HEX } from '../../core/model/colors.ts';
+import type { Keyframe, PrimitiveType, SceneDocument } from '../../core/model/types.ts';
+import {
+  LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, frameCount, keyArrivalSec,
+} from '../../core/motion/index.ts';
 import { TYPE_COLOR } from '../../viewport/colors.ts';
 import { primitiveGeometry } from '../../viewport/instances.ts';
 import { ARRAY_BUFFER, BufferBuilder, ELEMENT_ARRAY_BUFFER, type GltfJson } from './document.ts';
@@ -37,6 +40,42 @@ function colorFactor(hex: number): number[] {
   const g = (hex >> 8) & 255;
   const b = hex & 255;
   return [r, g, b].map((c) => Math.round(srgbToLinear(c / 255) * 1e6) / 1e6).concat(1);
+}
+
+/**
+ * Version 2's per-key scale: a uniform VEC3 `scale` channel, sampled like translation, for the
+ * objects with a key that sets a scale (the others keep the default scale 1 and get no channel).
+ */
+function sampleScales(motion: SceneMotion, frames: number, fps: number): Map<number, Float32Array> {
+  const out = new Map<number, Float32Array>();
+  if (!motion.hasLooks) return out;
+  for (let i = 0; i < motion.count; i++) if (motion.lookKinds(i) & LOOK_SCALE) out.set(i, new Float32Array(frames * 3));
+  if (out.size === 0) return out;
+  const looks = new Float64Array(motion.count * LOOK_STRIDE);
+  for (let f = 0; f < frames; f++) {
+    motion.evaluateLooks(f / fps, looks);
+    for (const [i, a] of out) a.fill(looks[i * LOOK_STRIDE]!, f * 3, f * 3 + 3);
+  }
+  return out;
+}
+
+/**
+ * Version 2's per-key colour, which glTF 2.0 cannot animate without KHR_animation_pointer: kept
+ * in the node's extras as the keys' colours with their arrival and departure times, to be
+ * interpolated in linear RGB over each travel (docs/export.md). Nothing for objects without.
+ */
+function colorExtras(motion: SceneMotion, i: number, keys: readonly Keyframe[]): Record<string, unknown> {
+  if (!(motion.lookKinds(i) & LOOK_COLOR)) return {};
+  const m = motion.motion(i);
+  return {
+    inbetweenColor: {
+      interpolation: 'linear-rgb',
+      keys: keys.map((k, j) => {
+        const arrival = keyArrivalSec(m, j);
+        return { arrival, departure: arrival + k.hold, color: k.color ?? TYPE_COLOR_HEX[motion.motion(i).source.type] };
+      }),
+    },
+  };
 }
 
 interface PrimitiveAccessors { position: number; normal: number; indices: number }
@@ -94,6 +133,7 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
     }
   }
 
+  const scales = sampleScales(motion, frames, fps);
   const geometries = new Map<PrimitiveType, PrimitiveAccessors>();
   const materials = new Map<PrimitiveType, number>();
   json.nodes = [];
@@ -122,8 +162,9 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
       mesh: i,
       translation: Array.from(pose.subarray(o, o + 3)),
       rotation: Array.from(pose.subarray(o + 3, o + 7)),
-      extras: { inbetweenId: object.id, inbetweenType: object.type },
+      extras: { inbetweenId: object.id, inbetweenType: object.type, ...colorExtras(motion, i, object.keyframes) },
     });
+    if (scales.has(i)) json.nodes![i]!.scale = Array.from(scales.get(i)!.subarray(0, 3));
   });
 
   const input = buffer.accessor(times, 'SCALAR');
@@ -133,6 +174,11 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
     animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'translation' } });
     animation.samplers.push({ input, output: buffer.accessor(rotations[i]!, 'VEC4'), interpolation: 'LINEAR' });
     animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'rotation' } });
+    const scale = scales.get(i);
+    if (scale !== undefined) {
+      animation.samplers.push({ input, output: buffer.accessor(scale, 'VEC3'), interpolation: 'LINEAR' });
+      animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'scale' } });
+    }
   }
   json.animations = [animation];
   return { json, bin: buffer.finish(), frameCount: frames };
