@@ -121,8 +121,13 @@ describe('File ▸ Export ▸ Video…', () => {
   }
 
   it('Cancel stops an export and offers nothing', async () => {
+    // A long export: 240 fps, set where the frame rate lives (File ▸ Scene settings…).
+    await b.page.getByRole('menuitem', { name: 'File' }).click();
+    await b.page.getByRole('menuitem', { name: 'Scene settings…' }).click();
+    const settings = b.page.getByRole('dialog', { name: 'Scene settings' });
+    await settings.getByLabel('Frames per second').fill('240');
+    await settings.getByRole('button', { name: 'OK' }).click();
     const dialog = await openDialog('avi');
-    await dialog.getByLabel('Frames per second').fill('240');
     let downloads = 0;
     b.page.on('download', () => downloads++);
     await dialog.getByRole('button', { name: 'Export' }).click();

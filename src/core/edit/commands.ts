@@ -74,7 +74,8 @@ function sameKeyframe(a: Keyframe, b: Keyframe): boolean {
   return (
     a.speed === b.speed && a.tangent === b.tangent && a.hold === b.hold &&
     a.position[0] === b.position[0] && a.position[1] === b.position[1] && a.position[2] === b.position[2] &&
-    a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2]
+    a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2] &&
+    a.scale === b.scale && a.color === b.color
   );
 }
 
