@@ -261,7 +261,7 @@ describe('files', () => {
 
     await openFile(p, 'future.inbetween.json', JSON.stringify({ format: 'inbetween.scene', version: 99, objects: [] }));
     const future = p.getByRole('dialog', { name: 'Could not open future.inbetween.json' });
-    await expect(future.textContent()).resolves.toMatch(/version 99 is newer than this editor reads \(1\)/);
+    await expect(future.textContent()).resolves.toMatch(/version 99 is newer than this editor reads \(2\)/);
     await future.getByRole('button', { name: 'Close' }).click();
     expect(await scene(p)).toEqual(before);
     expect(await title(p)).toBe('good.inbetween.json – Inbetween');
