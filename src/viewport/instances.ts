@@ -145,7 +145,10 @@ export class InstanceLayer {
       c[slot * 3 + 1] = looks[l + 2] as number;
       c[slot * 3 + 2] = looks[l + 3] as number;
     }
-    for (const mesh of this.meshes) if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
+    for (let t = 0; t < 3; t++) {
+      const colors = (this.meshes[t] as InstancedMesh).instanceColor;
+      if (colors) colors.needsUpdate = true;
+    }
     this.looking = true;
   }
 

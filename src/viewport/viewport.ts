@@ -230,8 +230,12 @@ export class Viewport {
       outline.geometry = this.selectionGeometries[this.instances.typeIndexOf(h.index)] as BufferGeometry;
       outline.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
       outline.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
+      outline.scale.setScalar(this.hoverBaseScale * this.scaleOf(h.index));
     }
   }
+
+  /** The hover outline's own enlargement (key-handles.ts), times the object's scale. */
+  private readonly hoverBaseScale: number = this.handles.hoverOutline.scale.x;
 
   private scaleOf(i: number): number {
     const s = this.looks?.[i * LOOK_STRIDE];

@@ -1,6 +1,7 @@
 // Version 2 edits: a key's scale and colour, the scene settings, and the look of inserted keys.
 import { describe, expect, it } from 'vitest';
 import { setKeyframe, setSceneMeta } from './commands.ts';
+import { FIELD_RANGES, parseFieldValue } from './fields.ts';
 import { lookBetween } from './key-look.ts';
 import { DocumentStore } from './store.ts';
 import { doc, key, obj } from './test-helpers.ts';
@@ -19,6 +20,13 @@ describe('version 2 edits', () => {
     expect(s.doc.objects[0]?.keyframes[0]?.color).toBeUndefined();
     s.undo();
     expect(s.doc.objects[0]?.keyframes[0]?.scale).toBeUndefined();
+  });
+
+  it('the Scale field takes (0, 1000] and refuses 0 with a message', () => {
+    expect(parseFieldValue('0.01', FIELD_RANGES.scale)).toEqual({ ok: true, value: 0.01 });
+    expect(parseFieldValue('1000', FIELD_RANGES.scale)).toEqual({ ok: true, value: 1000 });
+    expect(parseFieldValue('0', FIELD_RANGES.scale)).toEqual({ ok: false, message: 'Must be a number greater than 0 and at most 1000' });
+    expect(parseFieldValue('1000.5', FIELD_RANGES.scale).ok).toBe(false);
   });
 
   it('the scene settings are one undo step; the same values record nothing', () => {
