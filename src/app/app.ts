@@ -11,7 +11,6 @@ import { createMenubar } from '../ui/menubar.ts';
 import { createObjectList } from '../ui/object-list.ts';
 import { createTimeline } from '../ui/timeline.ts';
 import { createToolbar } from '../ui/toolbar.ts';
-import { showSceneSettings } from '../ui/scene-settings-dialog.ts';
 import { showVideoDialog } from '../ui/video-dialog.ts';
 import { Viewport } from '../viewport/viewport.ts';
 import { installBenchHooks } from './bench-hooks.ts';
@@ -79,7 +78,6 @@ export function startApp(): Editor {
       } else if (kind === 'png') void viewImage(viewport, editor.doc.exportHelpers ?? false).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
-    showSceneSettings: () => { showSceneSettings(editor); },
     startRename: () => list.startRename(),
   };
 

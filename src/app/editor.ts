@@ -5,6 +5,7 @@ import {
 } from '../core/edit/commands.ts';
 import { setSceneMeta } from '../core/edit/commands.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
+import { showSceneSettings as showSceneSettingsDialog } from '../ui/scene-settings-dialog.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
@@ -26,8 +27,7 @@ import { newObject } from './records.ts';
 
 /** What the app shell does for the editor: the file and help commands of EditorApi (save takes a flag). */
 export type EditorHooks = Pick<EditorApi,
-  'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename'
-  | 'showSceneSettings'>
+  'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename'>
   & { save(saveAs: boolean): void };
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
@@ -289,7 +289,7 @@ export class Editor implements EditorApi {
   showShortcuts(): void { this.hooks?.showShortcuts(); }
   showAbout(): void { this.hooks?.showAbout(); }
   startRename(): void { this.hooks?.startRename(); }
-  showSceneSettings(): void { this.hooks?.showSceneSettings(); }
+  showSceneSettings(): void { showSceneSettingsDialog(this); }
 
   /** Replaces the document (New, Open): not an edit, so the history starts afresh. */
   load(doc: SceneDocument): void {

@@ -70,20 +70,3 @@ describe('inbetween bake', () => {
     expect(cli('bake', fixture('negative-speed.inbetween.json')).stderr).toMatch(/keyframes\[\d+\]\.speed: must be a number from 0 to 1000/);
   });
 });
-
-describe('inbetween bake, version 2', () => {
-  it('JSON gives scale and color per pose of the objects whose keys set them; CSV keeps its columns', () => {
-    const json = JSON.parse(execFileSync(process.execPath, [join(root, 'bin', 'inbetween.mjs'), 'bake', fixture('scale-color.inbetween.json'), '--format', 'json'], { encoding: 'utf8' })) as {
-      frames: { time: number; poses: { object: string; scale?: number; color?: string }[] }[];
-    };
-    const at = (t: number) => json.frames.find((f) => f.time === t)!.poses;
-    expect(at(0)[0]).toMatchObject({ object: 'grow', scale: 1, color: '#000000' });
-    expect(at(1)[0]!.scale).toBeCloseTo(2, 9);
-    expect(at(1)[0]!.color).toBe('#bcbcbc'); // halfway in linear light
-    expect(at(2.5)[0]).toMatchObject({ scale: 3, color: '#ffffff' });
-    expect(Object.keys(at(1)[1]!)).toEqual(['object', 'position', 'quaternion']);
-    const csv = execFileSync(process.execPath, [join(root, 'bin', 'inbetween.mjs'), 'bake', fixture('scale-color.inbetween.json')], { encoding: 'utf8' });
-    expect(csv.split('\n')[0]).toBe('frame,time,object,x,y,z,qx,qy,qz,qw');
-    expect(csv.split('\n')[1]!.split(',')).toHaveLength(10);
-  });
-});

@@ -1,11 +1,12 @@
 // `inbetween bake FILE [--fps N] [--format csv|json]` (SPEC §3): samples every object at
 // t = f / fps for f = 0 … ceil(duration · fps), in file order, poses from the engine in double
 // precision.
-import { LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
-import { linearToHex } from '../core/model/colors.ts';
+import { POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import { readSceneFile } from './read-scene.ts';
 import type { ValidateIo } from './validate.ts';
+import { linearToHex } from '../core/model/colors.ts';
+import { LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE } from '../core/motion/index.ts';
 
 export interface BakeIo extends ValidateIo {
   /** Raw output, written in chunks (a bake can be large). */
