@@ -20,7 +20,10 @@ async function saveAndRestore(a: Autosave, f: IDBFactory, doc: SceneDocument): P
     if (Date.now() - t0 > 10_000) throw new Error('save did not commit');
     await new Promise((r) => setTimeout(r, 1));
   }
-  const stored = await readAutosave(await openAutosaveDb(f));
+  // readAutosave gives the stored records, or (in the autosave work merged beside this one) an
+  // object that holds them as `stored`: this test reads either.
+  const read: unknown = await readAutosave(await openAutosaveDb(f));
+  const stored = (typeof read === 'object' && read !== null && 'stored' in read ? read.stored : read) as Parameters<typeof checkRestored>[0] | string;
   if (typeof stored === 'string') throw new Error(stored);
   const r = checkRestored(stored);
   if (r === 'unreadable') throw new Error(r);
