@@ -151,7 +151,7 @@ describe('scale and colour per key (item 13)', () => {
 });
 
 describe('time display and scene settings (item 9)', () => {
-  it('the time shows seconds, frames or timecode: a click on it or View ▸ Show time as, kept after a reload', async () => {
+  it('the time shows seconds, frames or timecode: a click on it or View ▸ Time display, kept after a reload', async () => {
     const p = b.page;
     await openScene(p, SCENE);
     await button(p, 'Next keyframe').click(); // the playhead goes to the key's arrival, 2 s
@@ -166,7 +166,7 @@ describe('time display and scene settings (item 9)', () => {
     await expect.poll(() => time.textContent()).toBe('2.00 s');
 
     await p.getByRole('menuitem', { name: 'View' }).click();
-    await p.getByRole('menuitem', { name: /^Show time as/ }).click();
+    await p.getByRole('menuitem', { name: /^Time display/ }).click();
     await p.getByRole('menuitemcheckbox', { name: /^Frames/ }).or(p.getByRole('menuitem', { name: /^Frames/ })).first().click();
     await expect.poll(() => time.textContent()).toBe('50 f');
     // A preference, not part of the scene.

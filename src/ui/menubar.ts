@@ -15,7 +15,7 @@ const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
       { label: 'Show keyframes', items: ['show-active', 'show-all', 'show-none'] },
       '-',
       { label: 'Camera', items: ['view-front', 'view-right', 'view-back', 'view-left', '-', 'tilt-up', 'tilt-down', 'view-level', 'view-30', 'view-60', 'view-top'] },
-      'reset-view', '-', { label: 'Show time as', items: ['time-seconds', 'time-frames', 'time-timecode'] }, '-', 'wireframe', '-', 'focus-view',
+      'reset-view', '-', { label: 'Time display', items: ['time-seconds', 'time-frames', 'time-timecode'] }, '-', 'wireframe', '-', 'focus-view',
     ],
   },
   { label: 'Help', items: ['manual', 'shortcuts', '-', 'about'] },

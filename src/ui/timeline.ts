@@ -24,7 +24,7 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
   fit.setAttribute('aria-label', 'Fit timeline');
   const graphToggle = h('button', { type: 'button', class: 'timeline-button', 'aria-pressed': 'true' }, 'Speed graph');
   graphToggle.setAttribute('aria-label', 'Show speed graph');
-  // A click on the time switches seconds → frames → timecode (also in View ▸ Show time as).
+  // A click on the time switches seconds → frames → timecode (also in View ▸ Time display).
   const timeBox = h('span', { class: 'time-box', title: 'Click to show the time in seconds, frames or timecode' },
     time, h('span', { class: 'sep' }, ' / '), duration);
   timeBox.addEventListener('click', () => api.setTimeDisplay(nextTimeDisplay(api.timeDisplay)));
