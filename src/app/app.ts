@@ -85,7 +85,7 @@ export function startApp(): Editor {
             editor.seek(editor.timeSec); // the view shows the playhead's poses again
           }
         });
-      } else if (kind === 'png') void viewImage(viewport).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
+      } else if (kind === 'png') void viewImage(viewport, editor.doc.exportHelpers ?? false).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
     startRename: () => list.startRename(),

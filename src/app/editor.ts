@@ -4,15 +4,21 @@ import {
   addObject, deleteKeyframe, deleteObject, insertKeyframe, patchKeyframe, renameObject, setInterpolation, setKeyframe,
 } from '../core/edit/commands.ts';
 import { insertCopies, placeCopies } from '../core/edit/copies.ts';
+import { setSceneMeta } from '../core/edit/commands.ts';
+import { DEFAULTS } from '../core/model/schema.ts';
+import { showSceneSettings as showSceneSettingsDialog } from '../ui/scene-settings-dialog.ts';
+import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
+import { COLOR_PATTERN } from '../core/model/check-fields.ts';
 import { nextObjectId } from '../core/model/factory.ts';
 import { standstillProblem } from '../core/model/standstill.ts';
 import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
+import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
-import type { Changes, EditorApi, PlayState } from '../ui/editor-api.ts';
+import type { Changes, EditorApi, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
@@ -37,12 +43,15 @@ export class Editor implements EditorApi {
   readonly motion = new SceneMotion();
   readonly player = new Player(() => this.motion.durationSec);
   private poses = new Float32Array(0);
+  /** Scale and colour per object (core/motion/look.ts), evaluated only while some key sets them. */
+  private looks = new Float32Array(0);
   private selectedId: ObjectId | undefined;
   private selIndex = -1;
   private key = 0;
   private show: ShowKeyframes = 'active';
   private mode: ToolMode = 'translate';
   private wire = false;
+  private display: TimeDisplay = loadTimeDisplay();
   private readonly listeners: ((c: Changes) => void)[] = [];
   private gesture: Gesture | undefined;
   private fieldGesture: Gesture | undefined;
@@ -99,6 +108,7 @@ export class Editor implements EditorApi {
   get cameraBelowGround(): boolean { return this.belowGround; }
   get canUndo(): boolean { return this.store.canUndo; }
   get canRedo(): boolean { return this.store.canRedo; }
+  get timeDisplay(): TimeDisplay { return this.display; }
 
   keyTimes(): readonly number[] {
     if (this.selIndex < 0) return [];
@@ -224,6 +234,14 @@ export class Editor implements EditorApi {
     return setKeyframe(this.store, o.id, this.key, keyPatch(k, field, value)) ? undefined : this.store.refusal;
   }
 
+  /** The current key's colour (`#rrggbb`); a message when it was refused. */
+  setKeyColor(color: string): string | undefined {
+    const o = this.selected;
+    if (!o || !o.keyframes[this.key]) return undefined;
+    if (!COLOR_PATTERN.test(color)) return 'Must be a colour #rrggbb';
+    return setKeyframe(this.store, o.id, this.key, { color: color.toLowerCase() }) ? undefined : this.store.refusal;
+  }
+
   previewKeyField(field: FieldName, value: number): void {
     const o = this.selected;
     const k = o?.keyframes[this.key];
@@ -237,6 +255,16 @@ export class Editor implements EditorApi {
   commitKeyField(): void {
     this.fieldGesture?.commit();
     this.fieldGesture = undefined;
+  }
+
+  setSceneSettings(settings: SceneSettings): void {
+    setSceneMeta(this.store, settings);
+  }
+
+  setTimeDisplay(display: TimeDisplay): void {
+    this.display = display;
+    saveTimeDisplay(display);
+    this.emit({ view: true, time: true });
   }
 
   setInterpolation(patch: Partial<Interpolation>): void {
@@ -339,6 +367,7 @@ export class Editor implements EditorApi {
   startRename(): void { this.hooks?.startRename(); }
   copy(): void { this.hooks?.copy(); }
   paste(): void { this.hooks?.paste(); }
+  showSceneSettings(): void { showSceneSettingsDialog(this); }
 
   /** Replaces the document (New, Open): not an edit, so the history starts afresh. */
   load(doc: SceneDocument): void {
@@ -359,7 +388,7 @@ export class Editor implements EditorApi {
       const wasPlaying = this.player.state;
       this.player.tick(dt);
       this.motion.evaluate(this.player.timeSec, this.poses);
-      this.viewport.setPoses(this.poses);
+      this.viewport.setPoses(this.poses, this.evaluateLooks());
       const ended = this.player.state !== wasPlaying;
       if (ended) this.viewport.setGizmoEnabled(true);
       this.emit(ended ? TIME_AND_PLAYER : TIME_ONLY);
@@ -369,7 +398,15 @@ export class Editor implements EditorApi {
 
   private refreshPoses(): void {
     this.motion.evaluate(this.player.timeSec, this.poses);
-    this.viewport.setPoses(this.poses);
+    this.viewport.setPoses(this.poses, this.evaluateLooks());
+  }
+
+  private evaluateLooks(): Float32Array | undefined {
+    if (!this.motion.hasLooks) return undefined;
+    const need = this.motion.count * LOOK_STRIDE;
+    if (this.looks.length < need) this.looks = new Float32Array(need * 2);
+    this.motion.evaluateLooks(this.player.timeSec, this.looks);
+    return this.looks;
   }
 
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
@@ -391,6 +428,7 @@ export class Editor implements EditorApi {
     this.key = o ? Math.min(this.key, o.keyframes.length - 1) : 0;
     if (this.ticks && doc.fps !== previous?.fps) this.viewport.setFrameTicks(doc.fps);
     this.viewport.setScene(objects, this.motion, structural, changed);
+    this.viewport.setBackground(doc.background ?? DEFAULTS.background);
     this.viewport.setSelection(objects, this.selIndex, this.key);
     if (this.player.timeSec > this.motion.durationSec) this.player.seek(this.motion.durationSec);
     // An edit of the current key (typed, dragged, undone) while not playing takes the playhead to
@@ -428,5 +466,6 @@ function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
     case 'speed': return { speed: v };
     case 'tangent': return { tangent: v };
     case 'hold': return { hold: v };
+    case 'scale': return { scale: v };
   }
 }

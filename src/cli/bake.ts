@@ -10,6 +10,8 @@ import { parseCount, parseFps, parseOptions } from './options.ts';
 import { readSceneFile } from './read-scene.ts';
 import { isSameFile, sameFileMessage } from './same-file.ts';
 import type { ValidateIo } from './validate.ts';
+import { linearToHex } from '../core/model/colors.ts';
+import { LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE } from '../core/motion/index.ts';
 
 export interface BakeIo extends ValidateIo {
   /** Raw output, in chunks (a bake can be gigabytes); resolves when the caller may send the next. */
@@ -109,6 +111,8 @@ export async function runBake(args: readonly string[], io: BakeIo, fs: AtomicFs 
 async function bake(scene: SceneDocument, motion: SceneMotion, fps: number, format: Format, write: (chunk: string) => Promise<void> | void): Promise<void> {
   const ids = scene.objects.map((o) => o.id);
   const pose = new Float64Array(ids.length * POSE_STRIDE);
+  // Version 2: `scale` and `color` per pose of the objects whose keys set them (SPEC §7); the CSV stays as it is.
+  const looks = format === 'json' && motion.hasLooks ? new Float64Array(ids.length * LOOK_STRIDE) : undefined;
   const frames = frameCount(motion.durationSec, fps);
   let buffer = format === 'csv'
     ? `${CSV_HEADER}\n`
@@ -124,10 +128,11 @@ async function bake(scene: SceneDocument, motion: SceneMotion, fps: number, form
         buffer += '\n';
       }
     } else {
+      if (looks) motion.evaluateLooks(t, looks);
       const poses = ids.map((id, i) => {
         const o = i * POSE_STRIDE;
         const p = Array.from(pose.subarray(o, o + POSE_STRIDE), num);
-        return `{"object":${JSON.stringify(id)},"position":[${p.slice(0, 3).join(',')}],"quaternion":[${p.slice(3).join(',')}]}`;
+        return `{"object":${JSON.stringify(id)},"position":[${p.slice(0, 3).join(',')}],"quaternion":[${p.slice(3).join(',')}]${looks ? lookFields(motion.lookKinds(i), looks, i * LOOK_STRIDE) : ''}}`;
       });
       buffer += `${f === 0 ? '' : ','}{"frame":${f},"time":${num(t)},"poses":[${poses.join(',')}]}`;
     }
@@ -138,6 +143,13 @@ async function bake(scene: SceneDocument, motion: SceneMotion, fps: number, form
   }
   if (format === 'json') buffer += ']}\n';
   await write(buffer);
+}
+
+function lookFields(kinds: number, looks: Float64Array, o: number): string {
+  let out = '';
+  if (kinds & LOOK_SCALE) out += `,"scale":${num(looks[o]!)}`;
+  if (kinds & LOOK_COLOR) out += `,"color":"${linearToHex(looks[o + 1]!, looks[o + 2]!, looks[o + 3]!)}"`;
+  return out;
 }
 
 /** RFC 4180 quoting for ids that contain a comma, quote or line break. */

@@ -43,6 +43,7 @@ export const COMMANDS: readonly Command[] = [
   { id: 'export-gltf', label: 'glTF as JSON (.gltf)…', run: (a) => a.exportFile('gltf') },
   { id: 'export-video', label: 'Video…', shortcut: 'Ctrl+Shift+E', keys: ctrlKey('e', true), run: (a) => a.exportFile('video') },
   { id: 'export-png', label: 'Image (PNG)…', run: (a) => a.exportFile('png') },
+  { id: 'scene-settings', label: 'Scene settings…', run: (a) => a.showSceneSettings() },
   { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (a) => a.exportJson() },
 
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
@@ -97,6 +98,9 @@ export const COMMANDS: readonly Command[] = [
   { id: 'frame-all', label: 'Frame all', shortcut: 'Shift+F', keys: key('f', true), run: (a) => a.frameAll() },
   { id: 'frame-ticks', label: 'Show frame ticks', run: (a) => a.setFrameTicks(!a.frameTicks), checked: (a) => a.frameTicks },
   { id: 'below-ground', label: 'Allow camera below ground', run: (a) => a.setCameraBelowGround(!a.cameraBelowGround), checked: (a) => a.cameraBelowGround },
+  { id: 'time-seconds', label: 'Seconds', run: (a) => a.setTimeDisplay('seconds'), checked: (a) => a.timeDisplay === 'seconds' },
+  { id: 'time-frames', label: 'Frames', run: (a) => a.setTimeDisplay('frames'), checked: (a) => a.timeDisplay === 'frames' },
+  { id: 'time-timecode', label: 'Timecode', run: (a) => a.setTimeDisplay('timecode'), checked: (a) => a.timeDisplay === 'timecode' },
   { id: 'wireframe', label: 'Wireframe', shortcut: 'Shift+Z', keys: key('z', true), run: (a) => a.setWireframe(!a.wireframe), checked: (a) => a.wireframe },
   // Taken before the browser's paste-as-plain-text (app.ts, capture phase): it works from a field.
   {

@@ -7,6 +7,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { SceneObject } from '../core/model/types.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
+import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
 import { applyCameraKey, HOME_POSITION, HOME_TARGET } from './camera-keys.ts';
 import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
@@ -44,6 +45,8 @@ export class Viewport {
   private motion: SceneMotion | undefined;
   private objects: readonly SceneObject[] = [];
   private poses: Float32Array = new Float32Array(0);
+  /** Scale and colour per object (LOOK_STRIDE each) while any key sets them, else undefined. */
+  private looks: Float32Array | undefined;
   private selected = -1;
   private currentKey = 0;
   private show: ShowKeyframes = 'active';
@@ -185,6 +188,15 @@ export class Viewport {
     this.refreshSelection(objects);
   }
 
+  /** The scene's background colour (`#rrggbb`, version 2's `background`). */
+  setBackground(hex: string): void {
+    const bg = this.scene.background;
+    if (bg instanceof Color && bg.getHexString() === hex.slice(1).toLowerCase()) return;
+    this.scene.background = new Color(hex);
+    this.renderer.setClearColor(hex);
+    this.requestRender();
+  }
+
   /** Paths sampled off the page for the scene about to be set (an opened file); see OverlayLayer.offerPaths. */
   offerPaths(paths: SampledPaths): void {
     this.overlays.offerPaths(paths);
@@ -208,11 +220,12 @@ export class Viewport {
     this.requestRender();
   }
 
-  /** Every frame while playing (or after an edit): poses into instances; no allocation. */
-  setPoses(poses: Float32Array): void {
+  /** Every frame while playing (or after an edit): poses (and scale and colour) into instances; no allocation. */
+  setPoses(poses: Float32Array, looks?: Float32Array): void {
     this.poses = poses;
+    this.looks = looks;
     this.posesVersion++;
-    this.instances.writePoses(poses);
+    this.instances.writePoses(poses, looks);
     this.placeSelection();
     this.dirty = true;
   }
@@ -225,6 +238,7 @@ export class Viewport {
       const o = i * POSE_STRIDE;
       this.selection.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
       this.selection.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
+      this.selection.scale.setScalar(1.18 * this.scaleOf(i));
     }
     const h = this.hover;
     const outline = this.handles.hoverOutline;
@@ -234,7 +248,16 @@ export class Viewport {
       outline.geometry = this.selectionGeometries[this.instances.typeIndexOf(h.index)] as BufferGeometry;
       outline.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
       outline.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
+      outline.scale.setScalar(this.hoverBaseScale * this.scaleOf(h.index));
     }
+  }
+
+  /** The hover outline's own enlargement (key-handles.ts), times the object's scale. */
+  private readonly hoverBaseScale: number = this.handles.hoverOutline.scale.x;
+
+  private scaleOf(i: number): number {
+    const s = this.looks?.[i * LOOK_STRIDE];
+    return s === undefined ? 1 : s;
   }
 
   requestRender(): void {

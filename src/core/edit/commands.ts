@@ -74,6 +74,15 @@ function sameKeyframe(a: Keyframe, b: Keyframe): boolean {
   return (
     a.speed === b.speed && a.tangent === b.tangent && a.hold === b.hold &&
     a.position[0] === b.position[0] && a.position[1] === b.position[1] && a.position[2] === b.position[2] &&
-    a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2]
+    a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2] &&
+    a.scale === b.scale && a.color === b.color
   );
+}
+
+/** The scene-level fields (fps, and version 2's background and exportHelpers) as one step. */
+export function setSceneMeta(store: DocumentStore, patch: { fps?: number; background?: string; exportHelpers?: boolean }): boolean {
+  return store.transact('Scene settings', (d) => d.setMeta((m) => {
+    const next = { ...m, ...patch };
+    return next.fps === m.fps && next.background === m.background && next.exportHelpers === m.exportHelpers ? m : next;
+  }));
 }

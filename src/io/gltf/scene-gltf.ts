@@ -8,9 +8,12 @@
 // a block of frames at a time, into the objects' sample arrays, which lie in the one output
 // buffer: linear in objects × frames, with the buffer's exact size known (and refused if too
 // large) before it is allocated.
-import type { PrimitiveType, SceneDocument } from '../../core/model/types.ts';
+import { TYPE_COLOR_HEX } from '../../core/model/colors.ts';
+import type { Keyframe, PrimitiveType, SceneDocument } from '../../core/model/types.ts';
 import { LIMITS } from '../../core/model/schema.ts';
-import { POSE_STRIDE, SceneMotion, forEachFrame, frameCount, planFrames } from '../../core/motion/index.ts';
+import {
+  LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, forEachFrame, frameCount, keyArrivalSec, planFrames,
+} from '../../core/motion/index.ts';
 import { TYPE_COLOR } from '../../viewport/colors.ts';
 import { primitiveGeometry } from '../../viewport/instances.ts';
 import { ARRAY_BUFFER, BufferBuilder, ELEMENT_ARRAY_BUFFER, FLOAT, UNSIGNED_INT, UNSIGNED_SHORT, type GltfJson } from './document.ts';
@@ -58,6 +61,42 @@ function colorFactor(hex: number): number[] {
   const g = (hex >> 8) & 255;
   const b = hex & 255;
   return [r, g, b].map((c) => Math.round(srgbToLinear(c / 255) * 1e6) / 1e6).concat(1);
+}
+
+/**
+ * Version 2's per-key scale: a uniform VEC3 `scale` channel, sampled like translation, for the
+ * objects with a key that sets a scale (the others keep the default scale 1 and get no channel).
+ */
+function sampleScales(motion: SceneMotion, frames: number, fps: number): Map<number, Float32Array> {
+  const out = new Map<number, Float32Array>();
+  if (!motion.hasLooks) return out;
+  for (let i = 0; i < motion.count; i++) if (motion.lookKinds(i) & LOOK_SCALE) out.set(i, new Float32Array(frames * 3));
+  if (out.size === 0) return out;
+  const looks = new Float64Array(motion.count * LOOK_STRIDE);
+  for (let f = 0; f < frames; f++) {
+    motion.evaluateLooks(f / fps, looks);
+    for (const [i, a] of out) a.fill(looks[i * LOOK_STRIDE]!, f * 3, f * 3 + 3);
+  }
+  return out;
+}
+
+/**
+ * Version 2's per-key colour, which glTF 2.0 cannot animate without KHR_animation_pointer: kept
+ * in the node's extras as the keys' colours with their arrival and departure times, to be
+ * interpolated in linear RGB over each travel (docs/export.md). Nothing for objects without.
+ */
+function colorExtras(motion: SceneMotion, i: number, keys: readonly Keyframe[]): Record<string, unknown> {
+  if (!(motion.lookKinds(i) & LOOK_COLOR)) return {};
+  const m = motion.motion(i);
+  return {
+    inbetweenColor: {
+      interpolation: 'linear-rgb',
+      keys: keys.map((k, j) => {
+        const arrival = keyArrivalSec(m, j);
+        return { arrival, departure: arrival + k.hold, color: k.color ?? TYPE_COLOR_HEX[motion.motion(i).source.type] };
+      }),
+    },
+  };
 }
 
 interface PrimitiveData { position: Float32Array; normal: Float32Array; indices: Uint16Array | Uint32Array }
@@ -114,6 +153,7 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   if (!plan.ok) return { ok: false, message: plan.message };
   const frames = plan.frames;
 
+  const scales = sampleScales(motion, frames, fps);
   // Keys in the order the file has always had them (nodes, meshes, materials, then the buffer's).
   json.nodes = [];
   json.meshes = [];
@@ -138,6 +178,9 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
     buffer.reserve(frames * 12);
     buffer.reserve(frames * 16);
   }
+  // Version 2: a scale view per object with scale keys, after the contiguous sample views.
+  const scaleViews = new Map<number, number>();
+  for (const i of scales.keys()) scaleViews.set(i, buffer.reserve(frames * 12));
   let names = 0;
   for (const object of scene.objects) names += 2 * object.name.length + object.id.length; // node and mesh name, id
   const tooLarge = sizeProblem(options.format ?? 'glb', n * MIN_JSON_BYTES_PER_OBJECT + names, buffer.byteLength);
@@ -151,6 +194,7 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
     if (!(e instanceof RangeError)) throw e;
     return { ok: false, message: `cannot allocate the glTF buffer of ${buffer.byteLength.toLocaleString('en-US')} bytes (${e.message}): use a lower fps or export fewer objects` };
   }
+  for (const [i, view] of scaleViews) buffer.write(view, scales.get(i)!);
   for (const [type, data] of geometryData) {
     const views = geometryViews.get(type)!;
     buffer.write(views.position, data.position);
@@ -229,8 +273,9 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
       mesh: i,
       translation: [start[o]!, start[o + 1]!, start[o + 2]!],
       rotation: [start[o + 3]!, start[o + 4]!, start[o + 5]!, start[o + 6]!],
-      extras: { inbetweenId: object.id, inbetweenType: object.type },
+      extras: { inbetweenId: object.id, inbetweenType: object.type, ...colorExtras(motion, i, object.keyframes) },
     });
+    if (scales.has(i)) json.nodes![i]!.scale = Array.from(scales.get(i)!.subarray(0, 3));
   });
 
   const input = buffer.accessor(timesView, FLOAT, 'SCALAR');
@@ -240,6 +285,11 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
     animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'translation' } });
     animation.samplers.push({ input, output: buffer.accessor(firstSampleView + 2 * i + 1, FLOAT, 'VEC4'), interpolation: 'LINEAR' });
     animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'rotation' } });
+    const scaleView = scaleViews.get(i);
+    if (scaleView !== undefined) {
+      animation.samplers.push({ input, output: buffer.accessor(scaleView, FLOAT, 'VEC3'), interpolation: 'LINEAR' });
+      animation.channels.push({ sampler: animation.samplers.length - 1, target: { node: i, path: 'scale' } });
+    }
   }
   json.animations = [animation];
   return { ok: true, parts: { json, bin: buffer.finish(), frameCount: frames } };
