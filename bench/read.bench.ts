@@ -5,6 +5,9 @@
 import { toSceneJson } from '../src/core/model/write.ts';
 import { parseScene, validateSceneJson } from '../src/core/model/validate.ts';
 import { createScene } from '../src/core/model/factory.ts';
+import { Report } from '../src/core/model/check-fields.ts';
+import { findDuplicateKeys } from '../src/core/model/duplicate-keys.ts';
+import { checkDurations } from '../src/core/model/duration-limit.ts';
 import { randomObject, rng } from './scenes.ts';
 
 const OBJECTS = 100_000;
@@ -40,7 +43,11 @@ const mb = (Buffer.byteLength(text) / 2 ** 20).toFixed(1);
 const parseMs = bestOf(() => JSON.parse(text));
 const validateMs = bestOf(() => validateSceneJson(json));
 const readMs = bestOf(() => parseScene(text));
+const duplicatesMs = bestOf(() => findDuplicateKeys(text, () => {}));
+const durationsMs = bestOf(() => checkDurations(json as Record<string, unknown>, new Report()));
 console.log(`${OBJECTS.toLocaleString('en')} objects, ${mb} MB`);
 console.log(`JSON.parse alone          ${parseMs.toFixed(0)} ms`);
 console.log(`validateSceneJson          ${validateMs.toFixed(0)} ms`);
 console.log(`parseScene (all of it)     ${readMs.toFixed(0)} ms`);
+console.log(`  of which duplicate keys  ${duplicatesMs.toFixed(0)} ms`);
+console.log(`  of which durations       ${durationsMs.toFixed(0)} ms`);

@@ -7,7 +7,7 @@ import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { nextObjectId } from '../core/model/factory.ts';
-import { standstillProblem } from '../core/model/standstill.ts';
+import { playabilityProblem } from '../core/model/playable.ts';
 import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
@@ -47,7 +47,7 @@ export class Editor implements EditorApi {
   hooks: EditorHooks | undefined;
 
   constructor(doc: SceneDocument, readonly viewport: Viewport) {
-    this.store = new DocumentStore(doc, undefined, (next, previous) => standstillProblem(next.objects, previous.objects));
+    this.store = new DocumentStore(doc, undefined, (next, previous) => playabilityProblem(next.objects, previous.objects));
     this.store.subscribe((d, prev) => this.onDocument(d, prev));
     this.onDocument(doc, undefined);
     if (doc.objects.length > 0) this.selectObject(0);

@@ -3,6 +3,7 @@
 // with its packed motion, its hot records at t = 0 and its sampled paths for the 3D view. It runs in a worker (load-worker.ts) for big
 // scenes, so the page never waits for it, and on the page itself for small ones
 // (scene-loader.ts assembles the chunks either way).
+import { decodeSceneBytes } from '../core/model/decode.ts';
 import { LIMITS } from '../core/model/schema.ts';
 import { parseScene } from '../core/model/validate.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
@@ -59,7 +60,11 @@ export async function runLoad(request: LoadRequest, post: Post, pause: () => Pro
     if (request.kind === 'file') {
       // Refused before reading a byte: a 70 MB file answers at once.
       if (request.file.size > LIMITS.maxFileBytes) return post({ type: 'refused', errors: [tooLargeMessage(request.file.size)] });
-      text = await request.file.text();
+      // The bytes, decoded by the one rule the command line uses too (UTF-8; UTF-16 is refused by
+      // name): file.text() would read UTF-16 with a byte order mark that the command line refuses.
+      const decoded = decodeSceneBytes(new Uint8Array(await request.file.arrayBuffer()));
+      if (!decoded.ok) return post({ type: 'refused', errors: [decoded.error.toString()] });
+      text = decoded.text;
     } else text = request.text;
     post({ type: 'progress', fraction: READ_DONE });
     const r = parseScene(text);

@@ -76,10 +76,31 @@ describe('loadScene', () => {
       'objects[0].keyframes: must have at least 1 keyframe (got 0)',
     ] });
     let read = false;
-    const huge = { size: 70 * 2 ** 20, text: () => { read = true; return Promise.resolve(''); } } as unknown as Blob;
+    const huge = { size: 70 * 2 ** 20, arrayBuffer: () => { read = true; return Promise.resolve(new ArrayBuffer(0)); } } as unknown as Blob;
     const r = await loadScene({ kind: 'file', file: huge }, { inPage: true });
     expect(r).toEqual({ kind: 'refused', errors: ['(root): the file is too large: 70 MB, more than the 64 MB a scene file may have'] });
     expect(read).toBe(false);
+  });
+
+  it('decodes a file by the command line\'s rule: UTF-16 is refused by name, UTF-8 with a byte order mark opens', async () => {
+    const text = textOf(sceneOf([object('a', 2)]));
+    const utf16 = new Uint8Array(2 + 2 * text.length);
+    utf16.set([0xff, 0xfe]);
+    for (let i = 0; i < text.length; i++) { utf16[2 + 2 * i] = text.charCodeAt(i) & 0xff; utf16[3 + 2 * i] = text.charCodeAt(i) >> 8; }
+    await expect(loadScene({ kind: 'file', file: new Blob([utf16]) }, { inPage: true })).resolves.toEqual({ kind: 'refused', errors: [
+      '(root): the file is UTF-16 (little-endian) text; scene files are UTF-8: save it as UTF-8 and open it again',
+    ] });
+    const bom = await loadScene({ kind: 'file', file: new Blob([new Uint8Array([0xef, 0xbb, 0xbf]), text]) }, { inPage: true });
+    expect(bom.kind === 'loaded' && bom.doc.objects.map((o) => o.id)).toEqual(['a']);
+    const latin1 = await loadScene({ kind: 'file', file: new Blob([text.replace('"a"', '"\u00e9"').slice(0, 40), new Uint8Array([0xe9]), '"}']) }, { inPage: true });
+    expect(latin1).toEqual({ kind: 'refused', errors: ['(root): the file is not UTF-8 text (first bad byte at offset 40)'] });
+  });
+
+  it('refuses an id of 10 million characters at once, with its place', async () => {
+    const text = JSON.stringify({ format: 'inbetween.scene', version: 1, objects: [{ id: 'x'.repeat(10_000_000), type: 'cube', keyframes: [{ position: [0, 0, 0] }] }] });
+    await expect(loadScene({ kind: 'file', file: new Blob([text]) }, { inPage: true })).resolves.toEqual({ kind: 'refused', errors: [
+      'objects[0].id: must be a string of at most 200 characters (got 10000000 characters)',
+    ] });
   });
 
   it('refuses more than 100,000 objects and more than 100,000 keys in one object, saying so', async () => {

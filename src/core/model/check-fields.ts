@@ -2,7 +2,7 @@
 // every problem with its path, and builds the record with defaults filled in and unknown fields
 // moved into `extra`.
 import { describeValue, displayPath, joinPath, plural, SceneError } from './errors.ts';
-import type { Field, ListField, RecordField, Vec3Field } from './schema-dsl.ts';
+import type { Field, ListField, RecordField, StringField, Vec3Field } from './schema-dsl.ts';
 
 /** Errors beyond this many are counted, not kept: a broken 64 MB file must not make 10⁷ errors. */
 export const MAX_ERRORS = 1000;
@@ -44,8 +44,9 @@ export function expected(field: Field): string {
     case 'number':
       return field.min === -Number.MAX_VALUE ? 'a finite number' : `a number from ${field.min} to ${field.max}`;
     case 'string':
-      if (field.maxLength !== undefined) return `a string of at most ${field.maxLength} characters`;
-      return field.minLength > 0 ? 'a non-empty string' : 'a string';
+      // A string that is too long has its own message (the length); this one is for the others.
+      if (field.minLength > 0) return 'a non-empty string';
+      return field.maxLength === undefined ? 'a string' : `a string of at most ${field.maxLength} characters`;
     case 'enum': return `one of ${field.values.map((v) => JSON.stringify(v)).join(', ')}`;
     case 'vec3': return 'an array of 3 finite numbers';
     case 'record': return 'an object';
@@ -55,14 +56,14 @@ export function expected(field: Field): string {
 
 const has = (o: JsonObject, key: string): boolean => Object.hasOwn(o, key);
 
-/** Checks `value` against `field`; returns the checked value or INVALID (after reporting why). */
-export function checkField(field: Field, value: unknown, path: string, r: Report, owner: JsonObject): Checked {
+/**
+ * Checks `value` against `field`; returns the checked value or INVALID (after reporting why).
+ * `checked` holds the fields of the same record checked so far (a default may come from one).
+ */
+export function checkField(field: Field, value: unknown, path: string, r: Report, checked: JsonObject): Checked {
   if (value === undefined) {
     if (field.kind === 'record' && !field.required) return checkRecord(field, {}, path, r);
-    if (field.kind === 'string' && field.defaultFrom !== undefined) {
-      const from = owner[field.defaultFrom];
-      return typeof from === 'string' ? from : INVALID; // the source field reports its own error
-    }
+    if (field.kind === 'string' && field.defaultFrom !== undefined) return defaultFrom(field, field.defaultFrom, path, r, checked);
     if ('default' in field && field.default !== undefined) {
       return Array.isArray(field.default) ? [...field.default] : field.default;
     }
@@ -85,8 +86,9 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
         ? value + 0 : bad();
     case 'string':
       if (typeof value !== 'string' || value.length < field.minLength) return bad();
+      // The length, not the text: an id of 10 million characters gets a one-line message at once.
       if (field.maxLength !== undefined && value.length > field.maxLength) {
-        r.add(path, `must be ${expected(field)} (got ${value.length} characters)`);
+        r.add(path, `must be a string of at most ${field.maxLength} characters (got ${value.length} characters)`);
         return INVALID;
       }
       return value;
@@ -99,6 +101,20 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
     case 'list':
       return checkList(field, value, path, r);
   }
+}
+
+/**
+ * A missing string that takes a sibling's value (the name takes the id) obeys its own limits too.
+ * A sibling that was itself refused is not in `checked`: it reported its own error.
+ */
+function defaultFrom(field: StringField, source: string, path: string, r: Report, checked: JsonObject): Checked {
+  const from = has(checked, source) ? checked[source] : undefined;
+  if (typeof from !== 'string') return INVALID;
+  if (field.maxLength !== undefined && from.length > field.maxLength) {
+    r.add(path, `is missing, so it takes the ${source}, which is longer than the ${field.maxLength} characters allowed here (got ${from.length} characters)`);
+    return INVALID;
+  }
+  return from;
 }
 
 function checkVec3(field: Vec3Field, value: unknown, path: string, r: Report, bad: () => typeof INVALID): Checked {
@@ -127,7 +143,7 @@ export function checkRecord(field: RecordField, value: unknown, path: string, r:
   const out: JsonObject = {};
   let ok = true;
   for (const [name, f] of Object.entries(field.fields)) {
-    const v = checkField(f, has(value, name) ? value[name] : undefined, joinPath(path, name), r, value);
+    const v = checkField(f, has(value, name) ? value[name] : undefined, joinPath(path, name), r, out);
     if (v === INVALID) ok = false;
     else out[name] = v;
   }

@@ -33,7 +33,10 @@ export interface StringField extends FieldBase {
   readonly kind: 'string';
   readonly minLength: number;
   readonly maxLength?: number;
-  /** When missing, take the value of this sibling field (the object's name defaults to its id). */
+  /**
+   * When missing, take the value of this sibling field (the object's name defaults to its id),
+   * which must come before it in the record. The value taken obeys this field's maxLength too.
+   */
   readonly defaultFrom?: string;
 }
 

@@ -60,7 +60,8 @@ export const interpolationSchema = record('Interpolation', {
 }, { optional: true }, 'How an object moves between its keys.');
 
 export const objectSchema = record('SceneObject', {
-  id: text({ minLength: 1 }, 'Stable identity; unique within the scene.'),
+  id: text({ minLength: 1, maxLength: LIMITS.maxIdLength },
+    `Stable identity; unique within the scene; at most ${LIMITS.maxIdLength} characters.`),
   name: text({ maxLength: LIMITS.maxNameLength, defaultFrom: 'id' },
     'Shown in the object list, always as text. Defaults to the id.'),
   type: oneOf(['cube', 'sphere', 'cone'], {}, 'The primitive.'),

@@ -4,6 +4,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { POSE_STRIDE, SceneMotion } from '../motion/index.ts';
+import { objectTooLongSec } from './duration-limit.ts';
 import { locateJsonError } from './json-error.ts';
 import { sceneJsonSchema } from './json-schema.ts';
 import type { Keyframe, ObjectId, SceneDocument, SceneObject } from './types.ts';
@@ -41,6 +42,14 @@ const fixStandstill = (keys: Keyframe[]): Keyframe[] => keys.map((k, i) => {
     ? { ...k, speed: 1 } : k;
 });
 
+/**
+ * Keys up to ±1e9 apart at speeds up to 1000 mostly make objects longer than the 24 h a scene may
+ * last (LIMITS.maxDurationSec): such an object keeps its first key's position on every key, so
+ * the extreme coordinates stay and only the holds take time.
+ */
+const fitDuration = (o: SceneObject): SceneObject => objectTooLongSec(o) === undefined ? o
+  : { ...o, keyframes: o.keyframes.map((k) => ({ ...k, position: o.keyframes[0]!.position })) };
+
 const objectArb: fc.Arbitrary<SceneObject> = fc.record({
   id: fc.string({ minLength: 1, maxLength: 12, unit: 'binary' }),
   name: fc.string({ maxLength: 60, unit: 'binary' }),
@@ -52,7 +61,7 @@ const objectArb: fc.Arbitrary<SceneObject> = fc.record({
   }).map(({ extra, ...i }) => withExtra(i, extra)),
   keyframes: fc.array(keyframeArb, { minLength: 1, maxLength: 8 }).map(fixStandstill),
   extra: extraOf(['id', 'name', 'type', 'interpolation', 'keyframes']),
-}).map(({ extra, id, ...o }) => withExtra({ id: id as ObjectId, ...o }, extra));
+}).map(({ extra, id, ...o }) => fitDuration(withExtra({ id: id as ObjectId, ...o }, extra)));
 
 export const sceneArb: fc.Arbitrary<SceneDocument> = fc.record({
   fps: inRange(1, 240),

@@ -1,7 +1,11 @@
-// Reading a scene file (SPEC §1): text → JSON → version gate and migrations → schema check →
-// the rules a schema cannot say (a segment that never ends). All errors are collected; a file
-// either loads completely or not at all. Never throws for bad input.
+// Reading a scene file (SPEC §1): text → JSON (no key twice in an object) → version gate and
+// migrations → schema check → the rules a schema cannot say (a segment that never ends, a scene
+// longer than 24 h). All errors are collected; a file either loads completely or not at all.
+// Never throws for bad input. Every reader (the editor's open and paste, the autosave restore,
+// the command line) goes through parseScene or validateSceneJson.
 import { checkField, checkRecord, INVALID, isPlainObject, Report, type JsonObject } from './check-fields.ts';
+import { findDuplicateKeys } from './duplicate-keys.ts';
+import { checkDurations } from './duration-limit.ts';
 import { describeValue, ROOT, SceneError } from './errors.ts';
 import { locateJsonError } from './json-error.ts';
 import { migrate, MIGRATIONS, type Migration } from './migrations.ts';
@@ -36,6 +40,11 @@ export function parseScene(text: string, options: ReadOptions = {}): SceneResult
       : `${at.message} at line ${at.line}, column ${at.column}`;
     return fail([new SceneError(ROOT, `not valid JSON: ${message}`)]);
   }
+  // JSON.parse kept the last of equal keys: which one the author meant is unknown, so refuse.
+  const duplicates = new Report();
+  findDuplicateKeys(body, (d) => duplicates.add(d.path,
+    `duplicate key ${describeValue(d.key)} at line ${d.line}, column ${d.column}: a key may appear only once in an object`));
+  if (duplicates.total > 0) return fail(duplicates.list());
   return validateSceneJson(json, options);
 }
 
@@ -69,6 +78,7 @@ export function validateSceneJson(value: unknown, options: ReadOptions = {}): Sc
   }
   const checked = checkRecord(sceneSchema, json, '', r);
   checkStandstill(json, r);
+  checkDurations(json, r);
   if (checked === INVALID || r.total > 0) return fail(r.list());
   return { ok: true, scene: checked as SceneDocument, warnings };
 }

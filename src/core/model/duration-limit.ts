@@ -1,0 +1,100 @@
+// The longest scene (LIMITS.maxDurationSec): checked on a file's JSON by the validator, and on
+// each edit by the editor. Speeds of 1e-6 make objects that last about 1e9 s, which no timeline,
+// frame loop, bake or float32 glTF time can hold.
+import { durationBeyondSec, TimingBuffers } from '../timing/duration.ts';
+import type { Report, JsonObject } from './check-fields.ts';
+import { isPlainObject } from './check-fields.ts';
+import { DEFAULTS, keyframeSchema, LIMITS } from './schema.ts';
+import type { PathInterpolation, SceneObject } from './types.ts';
+
+/** "1.2e9 s" for huge numbers, "86,400.1 s" near the limit (rounded up, so it never reads as the limit itself). */
+export function formatLongSec(sec: number): string {
+  if (sec >= 1e6) return `${sec.toExponential(1).replace('e+', 'e')} s`;
+  return `${(Math.ceil(sec * 10) / 10).toLocaleString('en', { maximumFractionDigits: 1 })} s`;
+}
+
+const LIMIT_TEXT = `${LIMITS.maxDurationSec.toLocaleString('en')} s (${LIMITS.maxDurationSec / 3600} h)`;
+
+/** `1.2e9 s; a scene may last at most 86,400 s (24 h)…`, after "lasts" or "would last". */
+export const overLimitText = (sec: number): string =>
+  `${formatLongSec(sec)}; a scene may last at most ${LIMIT_TEXT}: give it higher speeds or shorter holds`;
+
+const buffers = new TimingBuffers();
+
+/** The object's duration when it is over the limit, else undefined. */
+export function objectTooLongSec(o: SceneObject): number | undefined {
+  const keys = o.keyframes;
+  buffers.reserve(keys.length);
+  for (let i = 0; i < keys.length; i++) {
+    const k = keys[i]!;
+    buffers.positions.set(k.position, 3 * i);
+    buffers.tangentScales[i] = k.tangent;
+    buffers.speeds[i] = k.speed;
+    buffers.holds[i] = k.hold;
+  }
+  const sec = durationBeyondSec(buffers.input(o.interpolation.path, keys.length), LIMITS.maxDurationSec);
+  return sec > LIMITS.maxDurationSec ? sec : undefined;
+}
+
+/**
+ * Checked on the raw JSON, so it is reported alongside any other error. Only objects whose path
+ * and keys are valid take part (the others report their own errors), and none with a segment that
+ * never ends (checkStandstill reports it).
+ */
+export function checkDurations(json: JsonObject, r: Report): void {
+  const objects = json['objects'];
+  if (!Array.isArray(objects) || objects.length > LIMITS.maxObjects) return;
+  for (let oi = 0; oi < objects.length; oi++) {
+    const o: unknown = objects[oi];
+    if (!isPlainObject(o)) continue;
+    const path = pathOf(o['interpolation']);
+    const keys = o['keyframes'];
+    if (path === undefined || !Array.isArray(keys) || keys.length > LIMITS.maxKeyframesPerObject) continue;
+    if (!readKeys(keys)) continue;
+    const sec = durationBeyondSec(buffers.input(path, keys.length), LIMITS.maxDurationSec);
+    if (sec > LIMITS.maxDurationSec) r.add(`objects[${oi}]`, `lasts ${overLimitText(sec)}`);
+  }
+}
+
+const PATHS: readonly string[] = ['linear', 'catmull-rom', 'natural'];
+
+function pathOf(interpolation: unknown): PathInterpolation | undefined {
+  if (interpolation === undefined) return DEFAULTS.path;
+  if (!isPlainObject(interpolation)) return undefined;
+  const p = interpolation['path'] ?? DEFAULTS.path;
+  return typeof p === 'string' && PATHS.includes(p) ? p as PathInterpolation : undefined;
+}
+
+/** Fills the buffers from raw keys; false when a key is not valid or a segment never ends. */
+function readKeys(keys: readonly unknown[]): boolean {
+  buffers.reserve(keys.length);
+  const { positions, tangentScales, speeds, holds } = buffers;
+  for (let i = 0; i < keys.length; i++) {
+    const k: unknown = keys[i];
+    if (!isPlainObject(k)) return false;
+    const p = k['position'];
+    if (!Array.isArray(p) || p.length !== 3) return false;
+    for (let a = 0; a < 3; a++) {
+      const c: unknown = p[a];
+      if (typeof c !== 'number' || !(Math.abs(c) <= LIMITS.maxCoordinate)) return false;
+      positions[3 * i + a] = c;
+    }
+    const speed = inRange(k['speed'] ?? DEFAULTS.speed, KEY.speed.max);
+    const tangent = inRange(k['tangent'] ?? DEFAULTS.tangent, KEY.tangent.max);
+    const hold = inRange(k['hold'] ?? DEFAULTS.hold, KEY.hold.max);
+    if (speed === undefined || tangent === undefined || hold === undefined) return false;
+    speeds[i] = speed;
+    tangentScales[i] = tangent;
+    holds[i] = hold;
+    if (i > 0 && speeds[i - 1]! + speed < LIMITS.minSpeedSum && !samePoint(positions, i)) return false;
+  }
+  return true;
+}
+
+const KEY = keyframeSchema.fields;
+
+const inRange = (v: unknown, max: number): number | undefined =>
+  typeof v === 'number' && v >= 0 && v <= max ? v : undefined;
+
+const samePoint = (p: Float64Array, i: number): boolean =>
+  p[3 * i] === p[3 * i - 3] && p[3 * i + 1] === p[3 * i - 2] && p[3 * i + 2] === p[3 * i - 1];
