@@ -5,6 +5,7 @@ import { download, sceneFileBlob } from '../io/files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
 import { commandForKey } from '../ui/commands.ts';
 import { showAbout, showManual, showShortcuts } from '../ui/dialogs.ts';
+import { visibleLines } from '../ui/display-text.ts';
 import { isTyping } from '../ui/dom.ts';
 import { createKeyframePanel } from '../ui/keyframe-panel.ts';
 import { createMenubar } from '../ui/menubar.ts';
@@ -52,7 +53,7 @@ export function startApp(): Editor {
   createTimeline(el('timeline'), editor);
 
   const status = el('status');
-  const say = (text: string) => { status.textContent = text; };
+  const say = (text: string) => { status.textContent = visibleLines(text); }; // messages quote names
   const session = createFileSession(editor, say);
   const files = session.files;
 

@@ -8,6 +8,7 @@ import type { SceneDocument } from '../core/model/types.ts';
 import { Autosave, type AutosaveStats } from '../io/autosave.ts';
 import { SceneFiles } from '../io/files.ts';
 import { loadScene, type LoadedScene } from '../io/scene-loader.ts';
+import { visibleText } from '../ui/display-text.ts';
 import { showConfirm, showMessage } from '../ui/dialogs.ts';
 import { showProgress } from '../ui/progress-dialog.ts';
 import type { Editor } from './editor.ts';
@@ -51,7 +52,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   const isDirty = () => editor.store.position !== clean;
 
   const title = () => {
-    document.title = `${isDirty() ? '• ' : ''}${files.fileName} – Inbetween`;
+    document.title = `${isDirty() ? '• ' : ''}${visibleText(files.fileName)} – Inbetween`;
   };
   const persist = () => autosave?.schedule(editor.doc, { fileName: files.fileName, dirty: isDirty() });
   editor.store.subscribe(() => { title(); persist(); });

@@ -1,6 +1,7 @@
 // Help dialogs: the user manual (bundled from docs/manual.md), the shortcut list and About.
 import manual from '../../docs/manual.md?raw';
 import { COMMANDS } from './commands.ts';
+import { visibleLines, visibleText } from './display-text.ts';
 import { h } from './dom.ts';
 import { renderMarkdown } from './markdown.ts';
 
@@ -36,17 +37,19 @@ export function showAbout(): void {
     h('p', {}, 'Built with TypeScript and three.js. MIT licence.')));
 }
 
+/** Titles and texts quote file names, object names and ids: their hidden characters are shown (display-text.ts). */
 export function showMessage(title: string, text: string): void {
   const p = h('pre', { class: 'message' });
-  p.textContent = text;
-  showDialog(title, p);
+  p.textContent = visibleLines(text);
+  showDialog(visibleText(title), p);
 }
 
 /**
  * Our own confirm (not window.confirm: it blocks the page and tests cannot click it). The choice
  * runs inside the button's click, so what it starts (a file picker) has the user's activation.
  */
-export function showConfirm(title: string, text: string, confirmLabel: string, onConfirm: () => void): void {
+export function showConfirm(shownTitle: string, shownText: string, confirmLabel: string, onConfirm: () => void): void {
+  const title = visibleText(shownTitle), text = visibleLines(shownText);
   const ok = h('button', { type: 'button', class: 'dialog-button primary' }, confirmLabel);
   const cancel = h('button', { type: 'button', class: 'dialog-button' }, 'Cancel');
   const dialog = h('dialog', { class: 'dialog confirm', 'aria-label': title, role: 'alertdialog' },

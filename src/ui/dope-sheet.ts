@@ -5,6 +5,7 @@
 import { keyArrivalSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, timeGridLines, wheelPixels } from './canvas.ts';
+import { visibleText } from './display-text.ts';
 import { formatSeconds, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
 import { TimeView, formatTick, rulerStep } from './time-view.ts';
@@ -187,7 +188,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     let s = names.get(name);
     if (s === undefined) {
       if (names.size > 4096) names.clear();
-      s = fitText(c, name, GUTTER_W - 36);
+      s = fitText(c, visibleText(name), GUTTER_W - 36);
       names.set(name, s);
     }
     return s;
@@ -355,7 +356,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     const k = o?.keyframes[hit.key];
     if (!o || !k) return '';
     const at = formatSeconds(keyArrivalSec(api.motion.motion(hit.row), hit.key));
-    return `${o.name}: key ${hit.key + 1} at ${at}, speed ${k.speed}${k.hold > 0 ? `, hold ${k.hold} s` : ''}`;
+    return `${visibleText(o.name)}: key ${hit.key + 1} at ${at}, speed ${k.speed}${k.hold > 0 ? `, hold ${k.hold} s` : ''}`;
   };
 
   top.addEventListener('wheel', (e) => {

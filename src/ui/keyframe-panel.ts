@@ -5,6 +5,7 @@ import { FIELD_RANGES, type FieldName } from '../core/edit/fields.ts';
 import type { PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
+import { visibleText } from './display-text.ts';
 import { h, uniqueId } from './dom.ts';
 import { icon } from './icons.ts';
 import type { EditorApi } from './editor-api.ts';
@@ -21,7 +22,7 @@ const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: s
 
 export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
   const title = h('h2', { class: 'panel-title' }, 'Keyframe');
-  const objectName = h('p', { class: 'keyframe-object' });
+  const objectName = h('p', { class: 'keyframe-object', dir: 'auto' });
 
   const keyNumber = createNumberField({
     label: 'Keyframe number', range: { min: 1, max: 100000 }, step: 1, integer: true, commitSame: true,
@@ -92,7 +93,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
   const refresh = () => {
     const o = api.doc.objects[api.selectedIndex];
     const k = o?.keyframes[api.currentKey];
-    objectName.textContent = o ? o.name : 'No object selected';
+    objectName.textContent = o ? visibleText(o.name) : 'No object selected';
     objectName.classList.toggle('none', !o);
     keyNumber.setEnabled(!!o);
     keyNumber.set(o ? api.currentKey + 1 : undefined);

@@ -1,6 +1,7 @@
 // A number field that takes its value on Enter or when it loses focus. A value that is not a
 // number or out of range is refused with a message beside the field and never stored.
 import { parseFieldValue, type FieldRange } from '../core/edit/fields.ts';
+import { visibleLines } from './display-text.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
 
 export interface NumberField {
@@ -40,7 +41,7 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
   let range = o.range;
 
   const showError = (message: string) => {
-    error.textContent = message;
+    error.textContent = visibleLines(message); // a refusal may quote the object's name
     input.setAttribute('aria-invalid', 'true');
     element.classList.add('invalid');
   };

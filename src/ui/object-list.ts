@@ -1,7 +1,11 @@
 // The object list: a virtualised listbox (only the visible rows exist, so 10,000 objects stay
 // fast). Type marker in the thesis' colours, rename by double-click or F2, delete from the
-// right-click menu or with Delete. Names are set with textContent, never parsed as markup.
+// right-click menu or with Delete. Names are set with textContent, never parsed as markup, and
+// shown through visibleText in a <bdi> (display-text.ts): a right-to-left override cannot turn the
+// rows around.
+import { LIMITS } from '../core/model/schema.ts';
 import type { SceneObject } from '../core/model/types.ts';
+import { visibleText, nameElement } from './display-text.ts';
 import { h } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
 
@@ -54,12 +58,11 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
 
   const row = (o: SceneObject, i: number): HTMLElement => {
     const selected = i === api.selectedIndex;
-    const name = h('span', { class: 'object-name' });
-    name.textContent = o.name;
+    const name = nameElement(o.name, 'object-name');
     const option = h('div', {
       class: `object-row${selected ? ' selected' : ''}`, role: 'option', id: `object-option-${i}`,
       'aria-selected': String(selected), 'aria-setsize': objects().length, 'aria-posinset': i + 1,
-      'data-index': i, title: `${o.name} (${o.type}, ${o.keyframes.length} keyframe${o.keyframes.length === 1 ? '' : 's'})`,
+      'data-index': i, title: `${visibleText(o.name)} (${o.type}, ${o.keyframes.length} keyframe${o.keyframes.length === 1 ? '' : 's'})`,
     }, h('span', { class: `type-marker ${o.type}`, 'aria-hidden': 'true' }), name,
     h('span', { class: 'object-type' }, o.type));
     option.setAttribute('aria-label', o.name);
@@ -83,7 +86,7 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
     if (!o) return;
     finishRename(false);
     scrollIntoView(index);
-    const input = h('input', { class: 'rename-input', type: 'text', 'aria-label': 'Object name', maxlength: 200 });
+    const input = h('input', { class: 'rename-input', type: 'text', 'aria-label': 'Object name', maxlength: LIMITS.maxNameLength, dir: 'auto' });
     input.value = o.name;
     renaming = { index, input };
     input.addEventListener('keydown', (e) => {

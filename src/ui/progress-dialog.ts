@@ -1,6 +1,7 @@
 // "Opening big.inbetween.json… 40 %" with Cancel: shown while a scene loads, so the page stays
 // usable to look at and nothing can be edited into the scene that is about to be replaced. It
 // appears only when the work takes longer than a moment (small files open without a flash).
+import { visibleText } from './display-text.ts';
 import { h } from './dom.ts';
 
 export interface ProgressDialog {
@@ -14,7 +15,8 @@ export interface ProgressDialog {
 export const SHOW_AFTER_MS = 150;
 
 /** `title`: "Opening big.inbetween.json". Without `onCancel` there is no Cancel (and Escape does nothing). */
-export function showProgress(title: string, onCancel?: () => void): ProgressDialog {
+export function showProgress(shownTitle: string, onCancel?: () => void): ProgressDialog {
+  const title = visibleText(shownTitle); // it quotes the file name
   const progress = h('progress', { max: 1, value: 0, 'aria-label': title });
   progress.style.width = '100%';
   const text = h('p', { class: 'progress-text' }, `${title}…`);

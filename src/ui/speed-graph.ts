@@ -7,6 +7,7 @@ import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, sampleTiming, speedAtSec }
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, timeGridLines, wheelPixels } from './canvas.ts';
 import { GUTTER_W } from './dope-sheet.ts';
+import { nameElement, visibleText } from './display-text.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
 import { TimeView, niceCeil, rulerStep } from './time-view.ts';
@@ -64,9 +65,9 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     curves = { m, samples, maxSpeed: niceCeil(top * 1.05), maxDistance: niceCeil(m.pathLength * 1.05), arrivals };
     let slowest = Infinity, fastest = 0;
     for (const k of m.source.keyframes) { slowest = Math.min(slowest, k.speed); fastest = Math.max(fastest, k.speed); }
-    summary.textContent = `${m.source.name}: ${m.keyCount} ${m.keyCount === 1 ? 'key' : 'keys'} over ${formatNumber(m.durationSec)} s, `
+    summary.replaceChildren(nameElement(m.source.name), `: ${m.keyCount} ${m.keyCount === 1 ? 'key' : 'keys'} over ${formatNumber(m.durationSec)} s, `
       + `key speeds from ${formatNumber(slowest)} to ${formatNumber(fastest)} units/s, `
-      + `path ${formatNumber(m.pathLength)} units long.`;
+      + `path ${formatNumber(m.pathLength)} units long.`);
   };
 
   const draw = () => {
@@ -207,7 +208,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.font = FONT;
     c.textBaseline = 'middle';
     c.fillStyle = colors.text;
-    c.fillText(fitText(c, cv ? cv.m.source.name : 'Speed graph', GUTTER_W - 20), 10, 10);
+    c.fillText(fitText(c, cv ? visibleText(cv.m.source.name) : 'Speed graph', GUTTER_W - 20), 10, 10);
     c.fillStyle = SPEED_COLOR;
     c.fillRect(10, 26, 10, 2);
     c.fillText('speed, units/s', 26, 27);
