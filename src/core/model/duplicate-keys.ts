@@ -15,6 +15,9 @@ export interface DuplicateKey {
 
 const QUOTE = 0x22, BACKSLASH = 0x5c, COMMA = 0x2c, LF = 0x0a;
 const OPEN_OBJECT = 0x7b, CLOSE_OBJECT = 0x7d, OPEN_ARRAY = 0x5b, CLOSE_ARRAY = 0x5d;
+/** 1 for the characters the scan acts on: one table look-up skips all others. */
+const STRUCTURAL = new Uint8Array(CLOSE_OBJECT + 1);
+for (const c of [QUOTE, COMMA, LF, OPEN_OBJECT, CLOSE_OBJECT, OPEN_ARRAY, CLOSE_ARRAY]) STRUCTURAL[c] = 1;
 /** Objects with more keys than this look them up in a Set; smaller ones in a short array. */
 const LINEAR_KEYS = 16;
 
@@ -24,29 +27,37 @@ class Frame {
   /** The key being read (objects) or the item index (arrays), for the path of a report. */
   key = '';
   index = 0;
-  readonly keys: string[] = [];
-  readonly set = new Set<string>();
+  /** The first keys, in a reused array (`count` of them); a Set takes over beyond LINEAR_KEYS. */
+  private readonly keys: string[] = [];
+  private count = 0;
+  private set: Set<string> | undefined;
 
   open(isObject: boolean): void {
     this.isObject = isObject;
     this.key = '';
     this.index = 0;
-    this.keys.length = 0;
-    this.set.clear();
+    this.count = 0;
+    if (this.set !== undefined && this.set.size > 0) this.set.clear();
   }
 
   /** Records a key; false when the object already has it. */
   add(key: string): boolean {
     this.key = key;
     const keys = this.keys;
-    if (keys.length < LINEAR_KEYS) {
-      for (let i = 0; i < keys.length; i++) if (keys[i] === key) return false;
-      keys.push(key);
-      if (keys.length === LINEAR_KEYS) for (const k of keys) this.set.add(k);
+    const n = this.count;
+    if (n < LINEAR_KEYS) {
+      for (let i = 0; i < n; i++) if (keys[i] === key) return false;
+      keys[n] = key;
+      this.count = n + 1;
+      if (n + 1 === LINEAR_KEYS) {
+        this.set ??= new Set();
+        for (let i = 0; i <= n; i++) this.set.add(keys[i]!);
+      }
       return true;
     }
-    if (this.set.has(key)) return false;
-    this.set.add(key);
+    const set = this.set!;
+    if (set.has(key)) return false;
+    set.add(key);
     return true;
   }
 }
@@ -64,6 +75,7 @@ export function findDuplicateKeys(text: string, found: (d: DuplicateKey) => void
   const n = text.length;
   for (let i = 0; i < n; i++) {
     const c = text.charCodeAt(i);
+    if (c > CLOSE_OBJECT || STRUCTURAL[c] === 0) continue; // digits, letters, spaces, colons: most of the text
     if (c === QUOTE) {
       const end = stringEnd(text, i);
       if (expectKey) {
