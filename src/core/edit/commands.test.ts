@@ -37,6 +37,11 @@ describe('commands', () => {
     renameObject(s, A, '<img src=x onerror=alert(1)>' + 'x'.repeat(300));
     expect(s.doc.objects[0]?.name.length).toBe(200);
     expect(s.doc.objects[0]?.name.startsWith('<img')).toBe(true);
+    // Never inside a surrogate pair: the name stays well-formed text.
+    renameObject(s, A, `${'x'.repeat(199)}😀 and more`);
+    expect(s.doc.objects[0]?.name).toBe('x'.repeat(199));
+    renameObject(s, A, `${'x'.repeat(198)}😀 and more`);
+    expect(s.doc.objects[0]?.name).toBe(`${'x'.repeat(198)}😀`);
   });
 
   it('changes interpolation only when it differs', () => {

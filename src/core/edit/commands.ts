@@ -1,8 +1,8 @@
 // The editor's document edits, each one transaction (one undo step) on the store.
+import { LIMITS } from '../model/schema.ts';
 import type { Interpolation, Keyframe, ObjectId, SceneObject } from '../model/types.ts';
 import type { Draft, DocumentStore } from './store.ts';
 
-export const MAX_NAME_LENGTH = 200;
 
 export function addObject(store: DocumentStore, object: SceneObject, index = store.doc.objects.length): void {
   store.transact(`Add ${object.name}`, (d) => d.insert(index, object));
@@ -12,12 +12,19 @@ export function deleteObject(store: DocumentStore, id: ObjectId): boolean {
   return store.transact('Delete object', (d) => void d.remove(id));
 }
 
-/** Renames an object; names are cut to the file format's 200 characters. */
+/** Renames an object; names are cut to the file format's 200 characters (never inside a surrogate pair). */
 export function renameObject(store: DocumentStore, id: ObjectId, name: string): boolean {
-  const clean = name.slice(0, MAX_NAME_LENGTH);
+  const clean = cutName(name);
   return store.transact('Rename', (d) =>
     d.update(id, (o) => (o.name === clean ? o : { ...o, name: clean })),
   );
+}
+
+function cutName(name: string): string {
+  const max = LIMITS.maxNameLength;
+  if (name.length <= max) return name;
+  const high = name.charCodeAt(max - 1);
+  return name.slice(0, high >= 0xd800 && high <= 0xdbff ? max - 1 : max);
 }
 
 export function setInterpolation(store: DocumentStore, id: ObjectId, patch: Partial<Interpolation>): boolean {

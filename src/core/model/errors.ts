@@ -20,9 +20,14 @@ export function formatSceneError(e: { readonly path: string; readonly message: s
 
 const IDENTIFIER = /^[A-Za-z_$][\w$]*$/;
 
-/** Appends a key or index to a path: `objects` + 0 → `objects[0]`, + `a b` → `["a b"]`. */
+/**
+ * Appends a key or index to a path: `objects` + 0 → `objects[0]`, + `a b` → `["a b"]`. A key of
+ * an unknown field may be megabytes long: it is cut like a value (describeValue), so a message
+ * stays one line.
+ */
 export function joinPath(path: string, key: string | number): string {
   if (typeof key === 'number') return `${path}[${key}]`;
+  if (key.length > MAX_SHOWN_CHARS) return `${path}[${describeValue(key)}]`;
   if (!IDENTIFIER.test(key)) return `${path}[${JSON.stringify(key)}]`;
   return path === '' ? key : `${path}.${key}`;
 }

@@ -33,4 +33,13 @@ describe('factory', () => {
     const doc = createScene(objects);
     expect(validateSceneJson(JSON.parse(serializeScene(doc))).ok).toBe(true);
   });
+
+  it('stays unique and short next to ids with huge numbers (a file may hold cube- and 190 digits)', () => {
+    const ids = [`cube-${'9'.repeat(190)}`, `cube-${'1'.repeat(400)}`, 'cube-3'];
+    for (let i = 0; i < 3; i++) ids.push(nextObjectId('cube', ids).id);
+    expect(ids.slice(3)).toEqual(['cube-4', 'cube-5', 'cube-6']);
+    // Before, Number() read these as 1e190 and Infinity, and every new cube was "cube-Infinity".
+    expect(nextObjectId('cube', ['cube-999999999999999']).id).toBe('cube-1000000000000000');
+    expect(nextObjectId('cube', ['cube-999999999999999', 'cube-1000000000000000']).id).toBe('cube-1000000000000001');
+  });
 });

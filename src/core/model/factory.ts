@@ -40,15 +40,20 @@ const TITLES: Readonly<Record<PrimitiveType, string>> = { cube: 'Cube', sphere: 
 
 /**
  * The next free id and name for a new object of `type`: `cube-1` / `Cube 1`, then `cube-2`, …
- * One past the highest number in use, so it never collides with an existing id.
+ * One past the highest number in use. Numbers past 2^53 are left out (a file may hold
+ * `cube-` and 190 digits: Number() would give 1e190, and `cube-1e+190` twice), and a taken id is
+ * skipped, so the id never collides with an existing one and stays far below LIMITS.maxIdLength.
  */
 export function nextObjectId(type: PrimitiveType, existing: Iterable<string>): { id: ObjectId; name: string } {
-  const pattern = new RegExp(`^${type}-(\\d+)$`);
+  const pattern = new RegExp(`^${type}-(\\d{1,15})$`);
+  const taken = new Set<string>();
   let highest = 0;
   for (const id of existing) {
+    taken.add(id);
     const m = pattern.exec(id);
     if (m?.[1] !== undefined) highest = Math.max(highest, Number(m[1]));
   }
-  const n = highest + 1;
+  let n = highest + 1;
+  while (taken.has(`${type}-${n}`)) n++;
   return { id: asObjectId(`${type}-${n}`), name: `${TITLES[type]} ${n}` };
 }

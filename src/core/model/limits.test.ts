@@ -52,6 +52,14 @@ describe('ids', () => {
   });
 });
 
+describe('unknown fields', () => {
+  it('a key of 10 million characters is cut in the place of its error, like a value', () => {
+    const long = 'k'.repeat(10_000_000);
+    const text = `{"format": "inbetween.scene", "version": 1, "objects": [], "${long}": 1e400}`;
+    expect(errorsOf(parseScene(text))).toEqual([`["${'k'.repeat(40)}"… (10000000 characters)]: must be a finite number (got Infinity, a number too large to store)`]);
+  });
+});
+
 describe('duration', () => {
   it('refuses an object that lasts about 1e9 s (speeds of 1e-6), at the object, with the numbers', () => {
     const slow = obj('slow', [key([0, 0, 0], { speed: 1e-6 }), key([500, 0, 0], { speed: 1e-6 })], { interpolation: { path: 'linear' } });
