@@ -37,4 +37,16 @@ describe('object duration', () => {
       }
     }), { numRuns: 500 });
   });
+
+  it('the bound covers rounding: holds summed in another order than prepare sums them (a case fast-check found)', () => {
+    const o: SceneObject = {
+      id: 'obj' as SceneObject['id'], name: 'obj', type: 'cube', interpolation: { path: 'linear', rotation: 'euler' },
+      keyframes: [
+        { position: [0, 0, 0], rotation: [0, 0, 0], speed: 0.05, tangent: 0, hold: 2.544076139381128e-38 },
+        { position: [0, 0, -8.670508851654167e-30], rotation: [0, 0, 0], speed: 0.631623303012388, tangent: 0, hold: 2.4756298561299726e-15 },
+      ],
+    };
+    const exact = prepareMotion(o).durationSec;
+    expect(durationBeyondSec(inputOf(o), 2.475629856129998e-15)).toBe(exact);
+  });
 });

@@ -20,7 +20,11 @@ export interface TimingInput {
   readonly holds: Float64Array;
 }
 
-/** Rounding in the quadrature may put a length a hair above its bound; this covers it with room to spare. */
+/**
+ * Rounding (in the quadrature, and in sums taken in another order than prepare's) may put the
+ * exact duration a few ulps above the bound; this covers it with room to spare (1e5 keys make at
+ * most ~1e-11 of relative error).
+ */
 const BOUND_SLACK = 1 + 1e-9;
 
 /**
@@ -45,8 +49,9 @@ export function durationBeyondSec(input: TimingInput, limitSec: number, scratch:
     const m0x = tangents[a]! / 3, m0y = tangents[a + 1]! / 3, m0z = tangents[a + 2]! / 3;
     const m1x = tangents[b]! / 3, m1y = tangents[b + 1]! / 3, m1z = tangents[b + 2]! / 3;
     const polygon = Math.hypot(m0x, m0y, m0z) + Math.hypot(dx - m0x - m1x, dy - m0y - m1y, dz - m0z - m1z) + Math.hypot(m1x, m1y, m1z);
-    bound += (2 * polygon * BOUND_SLACK) / (input.speeds[i]! + input.speeds[i + 1]!);
+    bound += (2 * polygon) / (input.speeds[i]! + input.speeds[i + 1]!);
   }
+  bound *= BOUND_SLACK;
   return bound > limitSec ? exactDurationSec(input, scratch) : bound;
 }
 
