@@ -13,7 +13,7 @@ import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { COLOR_PATTERN } from '../core/model/check-fields.ts';
 import { nextObjectId } from '../core/model/factory.ts';
-import { standstillProblem } from '../core/model/standstill.ts';
+import { playabilityProblem } from '../core/model/playable.ts';
 import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
@@ -65,7 +65,7 @@ export class Editor implements EditorApi {
   say: (text: string) => void = () => undefined;
 
   constructor(doc: SceneDocument, readonly viewport: Viewport) {
-    this.store = new DocumentStore(doc, undefined, (next, previous) => standstillProblem(next.objects, previous.objects));
+    this.store = new DocumentStore(doc, undefined, (next, previous) => playabilityProblem(next.objects, previous.objects));
     this.store.subscribe((d, prev) => this.onDocument(d, prev));
     // The end of a drag changes what can be undone without changing the document.
     this.store.subscribeHistory(() => this.emit({ history: true }));

@@ -6,6 +6,7 @@ import { TYPE_COLOR_HEX } from '../core/model/colors.ts';
 import type { PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
+import { visibleText } from './display-text.ts';
 import { h, uniqueId } from './dom.ts';
 import { icon } from './icons.ts';
 import { keepFocusAboveBar } from './keep-clear.ts';
@@ -24,7 +25,7 @@ const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: s
 
 export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
   const title = h('h2', { class: 'panel-title' }, 'Keyframe');
-  const objectName = h('p', { class: 'keyframe-object' });
+  const objectName = h('p', { class: 'keyframe-object', dir: 'auto' });
 
   const keyNumber = createNumberField({
     label: 'Keyframe number', range: { min: 1, max: 100000 }, step: 1, integer: true, commitSame: true,
@@ -105,7 +106,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
     const now = o ? `${o.id}\u0000${api.currentKey}` : '';
     const fresh = now !== source;
     source = now;
-    objectName.textContent = o ? o.name : 'No object selected';
+    objectName.textContent = o ? visibleText(o.name) : 'No object selected';
     objectName.classList.toggle('none', !o);
     keyNumber.setEnabled(!!o);
     keyNumber.set(o ? api.currentKey + 1 : undefined, fresh);
