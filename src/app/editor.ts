@@ -215,6 +215,7 @@ export class Editor implements EditorApi {
     if (!o) return;
     const key = placeNewKey(o, this.motion.motion(this.selIndex), this.key);
     if (insertKeyframe(this.store, o.id, this.key, key)) this.selectKey(this.key + 1);
+    else if (this.store.refusal) this.say(this.store.refusal); // e.g. the motion would pass 24 h
   }
 
   deleteKeyframe(): void {
@@ -299,6 +300,7 @@ export class Editor implements EditorApi {
     if (!o || segment < 0 || segment >= o.keyframes.length - 1) return;
     const { keyframes, key } = insertOnPath(o, this.motion.motion(this.selIndex), segment, u);
     if (this.store.transact('Insert keyframe', (d) => d.update(o.id, (x) => ({ ...x, keyframes })))) this.selectKey(key);
+    else if (this.store.refusal) this.say(this.store.refusal);
   }
 
   // --- player ---

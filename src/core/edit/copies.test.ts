@@ -30,6 +30,19 @@ describe('placeCopies', () => {
     expect(placeCopies([cube('cube-1', 'Cube 1')], [o])).toEqual([o]);
   });
 
+  it('moves a copy of an object at the edge of the world inwards, so the file still opens', () => {
+    const edge = cube('edge', 'Edge', [1e9 - 4, 0, 1e9 - 4]);
+    const [copy] = placeCopies([edge], [edge]);
+    for (const k of copy?.keyframes ?? []) for (const c of k.position) expect(Math.abs(c)).toBeLessThanOrEqual(1e9);
+    expect(copy?.keyframes[0]?.position).toEqual([1e9 - 4 - COPY_OFFSET[0], 0, 1e9 - 4 - COPY_OFFSET[2]]);
+  });
+
+  it('never cuts a name inside a surrogate pair to make room for its number', () => {
+    const name = `${'y'.repeat(197)}😀`; // 199 UTF-16 units; " 2" leaves room for 198
+    const [copy] = placeCopies([cube('e', name)], [cube('e', name)]);
+    expect(copy?.name).toBe(`${'y'.repeat(197)} 2`);
+  });
+
   it('keeps ids and names within the format\'s 200 characters', () => {
     const long = cube('x'.repeat(200), 'y'.repeat(200));
     const [copy] = placeCopies([long], [long]);

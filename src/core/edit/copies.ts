@@ -21,15 +21,34 @@ function unique(wanted: string, used: Set<string>, sep: string, limit: number): 
   const base = stem(wanted, sep);
   for (let n = 2; ; n++) {
     const suffix = `${sep}${n}`;
-    const candidate = base.slice(0, limit - suffix.length) + suffix;
+    const candidate = cutAt(base, limit - suffix.length) + suffix;
     if (!used.has(candidate)) return candidate;
   }
 }
 
-const firstKey = (o: SceneObject) => o.keyframes[0]?.position;
-const sameSpot = (a: Vec3Tuple | undefined, b: Vec3Tuple | undefined) =>
-  a !== undefined && b !== undefined && a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
+/** The first `length` UTF-16 units of `text`, never ending in half a surrogate pair. */
+function cutAt(text: string, length: number): string {
+  const cut = text.slice(0, length);
+  const last = cut.charCodeAt(cut.length - 1);
+  return last >= 0xd800 && last <= 0xdbff ? cut.slice(0, -1) : cut;
+}
 
+/**
+ * +1 or −1 per axis: the way a copy of `o` moves aside. Towards −x or −z where moving on +x or +z
+ * could carry a key past the ±1e9 a file may hold (the saved file would not open again).
+ */
+function awayFromEdge(o: SceneObject): Vec3Tuple {
+  const reach = MAX_STEPS * Math.max(...COPY_OFFSET);
+  const dir = [1, 1, 1];
+  for (const k of o.keyframes) {
+    for (let a = 0; a < 3; a++) if (k.position[a]! + reach > LIMITS.maxCoordinate) dir[a] = -1;
+  }
+  return [dir[0]!, dir[1]!, dir[2]!];
+}
+
+const spotKey = (p: Vec3Tuple) => `${p[0]},${p[1]},${p[2]}`;
+
+const firstKey = (o: SceneObject) => o.keyframes[0]?.position;
 function shifted(o: SceneObject, by: Vec3Tuple): SceneObject {
   if (by[0] === 0 && by[1] === 0 && by[2] === 0) return o;
   return {
@@ -48,7 +67,9 @@ function shifted(o: SceneObject, by: Vec3Tuple): SceneObject {
 export function placeCopies(existing: readonly SceneObject[], incoming: readonly SceneObject[]): SceneObject[] {
   const ids = new Set<string>(existing.map((o) => o.id));
   const names = new Set<string>(existing.map((o) => o.name));
-  const starts: (Vec3Tuple | undefined)[] = existing.map(firstKey);
+  // Where objects start, as text keys: one lookup per step, not a scan of the scene.
+  const starts = new Set<string>();
+  for (const o of existing) { const p = firstKey(o); if (p) starts.add(spotKey(p)); }
   const out: SceneObject[] = [];
   for (const o of incoming) {
     const id = unique(o.id, ids, '-', LIMITS.maxIdLength) as ObjectId;
@@ -56,14 +77,13 @@ export function placeCopies(existing: readonly SceneObject[], incoming: readonly
     ids.add(id);
     names.add(name);
     const start = firstKey(o);
+    const dir = awayFromEdge(o);
+    const step: Vec3Tuple = [COPY_OFFSET[0] * dir[0], COPY_OFFSET[1] * dir[1], COPY_OFFSET[2] * dir[2]];
     let steps = 0;
-    let at: Vec3Tuple | undefined = start;
-    while (steps < MAX_STEPS && starts.some((s) => sameSpot(s, at))) {
-      steps++;
-      at = start && [start[0] + COPY_OFFSET[0] * steps, start[1] + COPY_OFFSET[1] * steps, start[2] + COPY_OFFSET[2] * steps];
-    }
-    const copy = shifted({ ...o, id, name }, [COPY_OFFSET[0] * steps, COPY_OFFSET[1] * steps, COPY_OFFSET[2] * steps]);
-    starts.push(firstKey(copy));
+    while (start && steps < MAX_STEPS && starts.has(spotKey([start[0] + step[0] * steps, start[1] + step[1] * steps, start[2] + step[2] * steps]))) steps++;
+    const copy = shifted({ ...o, id, name }, [step[0] * steps, step[1] * steps, step[2] * steps]);
+    const at = firstKey(copy);
+    if (at) starts.add(spotKey(at));
     out.push(copy);
   }
   return out;
