@@ -3,7 +3,7 @@
 // engine in double precision. To stdout with backpressure (output.ts), or atomically to OUT.
 import * as nodeFs from 'node:fs';
 import { LIMITS } from '../core/model/schema.ts';
-import { POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
+import { FrameSampler, POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import { AtomicFile, type AtomicFs } from './atomic-write.ts';
 import { parseCount, parseFps, parseOptions } from './options.ts';
@@ -117,9 +117,10 @@ async function bake(scene: SceneDocument, motion: SceneMotion, fps: number, form
   let buffer = format === 'csv'
     ? `${CSV_HEADER}\n`
     : `{"fps":${num(fps)},"duration":${num(motion.durationSec)},"frameCount":${frames},"objects":${JSON.stringify(ids)},"frames":[`;
-  for (let f = 0; f < frames; f++) {
-    const t = f / fps;
-    motion.evaluate(t, pose);
+  // The frame rule and the evaluation every export shares (core/motion/frames.ts).
+  const sampler = new FrameSampler(motion, fps, frames, pose);
+  while (sampler.next()) {
+    const f = sampler.frame, t = sampler.timeSec;
     if (format === 'csv') {
       for (let i = 0; i < ids.length; i++) {
         const o = i * POSE_STRIDE;
