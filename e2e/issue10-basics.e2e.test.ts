@@ -347,7 +347,6 @@ describe('the small things (item 12)', () => {
     await dialog.getByLabel('Size').selectOption('custom');
     await dialog.getByLabel('Width').fill('32');
     await dialog.getByLabel('Height').fill('32');
-    await dialog.getByLabel('Frames per second').fill('1');
     await expect(dialog.getByRole('button', { name: 'Cancel' }).count()).resolves.toBe(1);
     await Promise.all([p.waitForEvent('download'), dialog.getByRole('button', { name: 'Export' }).click()]);
     await expect.poll(() => dialog.getByRole('status').textContent()).toMatch(/^Done/);
