@@ -3,7 +3,9 @@
 // code is returned only once every byte is out (bin/inbetween.mjs sets it, never process.exit).
 import { BAKE_USAGE, runBake, type BakeIo } from './bake.ts';
 import { EXPORT_GLTF_USAGE, runExportGltf } from './export-gltf.ts';
+import { CONCAT_USAGE, runConcat } from './concat.ts';
 import { OutputFailed, StreamOutput } from './output.ts';
+import { RENDER_USAGE, runRender } from './render.ts';
 import { VALIDATE_USAGE, nodeIo, runValidate } from './validate.ts';
 
 const USAGE = [
@@ -13,6 +15,8 @@ const USAGE = [
   `  ${VALIDATE_USAGE.replace('usage: inbetween ', '')}    check scene files, list every error`,
   `  ${BAKE_USAGE.replace('usage: inbetween ', '')}    sample every object per frame`,
   `  ${EXPORT_GLTF_USAGE.replace('usage: inbetween ', '')}    the scene and its animation as glTF 2.0`,
+  `  ${RENDER_USAGE.replace('usage: inbetween ', '')}    video or PNG frames in headless Chromium`,
+  `  ${CONCAT_USAGE.replace('usage: inbetween ', '')}    join rendered parts without re-encoding`,
 ].join('\n');
 
 export interface CliIo extends BakeIo {
@@ -53,6 +57,8 @@ async function dispatch(argv: readonly string[], io: BakeIo): Promise<number> {
       case 'validate': return runValidate(rest, io);
       case 'bake': return await runBake(rest, io);
       case 'export-gltf': return runExportGltf(rest, io);
+      case 'render': return await runRender(rest, { ...io, ttyProgress: process.stderr.isTTY ? (t) => void process.stderr.write(t) : undefined });
+      case 'concat': return await runConcat(rest, io);
       case undefined:
       case '--help':
       case '-h':

@@ -22,6 +22,8 @@ export interface VideoExportOptions {
   readonly height: number;
   readonly fps: number;
   readonly signal?: AbortSignal;
+  /** Only these frames of the whole sequence (default: all). */
+  readonly frames?: FrameRange;
   /** After each frame: frames done and in all. */
   readonly onProgress?: (done: number, total: number) => void;
 }
@@ -67,21 +69,37 @@ function canvasJpeg(canvas: HTMLCanvasElement): Promise<Uint8Array> {
   });
 }
 
-export async function exportVideo(doc: SceneDocument, viewport: Viewport, options: VideoExportOptions): Promise<Blob> {
-  const { format, fps, signal } = options;
+/** Frames `first` … `last` (inclusive) of the whole sequence; frame i is still at t = i / fps. */
+export interface FrameRange {
+  readonly first: number;
+  readonly last: number;
+}
+
+/** One export-sized canvas that draws frame i of the scene as the video export does. */
+export interface FrameRenderer {
+  readonly canvas: HTMLCanvasElement;
+  /** Frames in the whole sequence, i = 0 … total − 1. */
+  readonly total: number;
+  render(i: number): void;
+  dispose(): void;
+}
+
+/**
+ * The export's drawing, shared by File ▸ Export ▸ Video… and `inbetween render` (which also
+ * reads PNG images off the canvas). `keepDrawingBuffer` is for readers that take the image after
+ * the drawing task (toBlob).
+ */
+export function createFrameRenderer(doc: SceneDocument, viewport: Viewport, size: { width: number; height: number; fps: number }, keepDrawingBuffer: boolean): FrameRenderer {
   // H.264 and VP9 in 4:2:0 need even sizes.
-  const width = Math.max(2, Math.round(options.width / 2) * 2);
-  const height = Math.max(2, Math.round(options.height / 2) * 2);
+  const width = Math.max(2, Math.round(size.width / 2) * 2);
+  const height = Math.max(2, Math.round(size.height / 2) * 2);
   const motion = new SceneMotion(doc.objects);
-  const total = videoFrameCount(motion.durationSec, fps);
   const poses = new Float32Array(Math.max(1, doc.objects.length) * POSE_STRIDE);
 
   const canvas = document.createElement('canvas');
   canvas.width = width;
   canvas.height = height;
-  // The encoders take the frame in the task that drew it (VideoFrame from the canvas); only the
-  // AVI path reads the canvas later (toBlob), so only it keeps the drawing buffer.
-  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: format === 'avi' });
+  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: keepDrawingBuffer });
   renderer.setPixelRatio(1);
   renderer.setSize(width, height, false);
   renderer.setClearColor(BACKGROUND_COLOR);
@@ -89,21 +107,39 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
   camera.copy(viewport.camera);
   camera.aspect = width / height;
   camera.updateProjectionMatrix();
-
-  const renderFrame = (i: number) => {
-    motion.evaluate(i / fps, poses);
-    viewport.setPoses(poses);
-    withoutHelpers(viewport, () => renderer.render(viewport.scene, camera));
+  return {
+    canvas,
+    total: videoFrameCount(motion.durationSec, size.fps),
+    render: (i) => {
+      motion.evaluate(i / size.fps, poses);
+      viewport.setPoses(poses);
+      withoutHelpers(viewport, () => renderer.render(viewport.scene, camera));
+    },
+    dispose: () => {
+      renderer.dispose();
+      renderer.forceContextLoss();
+    },
   };
+}
+
+export async function exportVideo(doc: SceneDocument, viewport: Viewport, options: VideoExportOptions): Promise<Blob> {
+  const { format, fps, signal } = options;
+  // The encoders take the frame in the task that drew it (VideoFrame from the canvas); only the
+  // AVI path reads the canvas later (toBlob), so only it keeps the drawing buffer.
+  const frames = createFrameRenderer(doc, viewport, options, format === 'avi');
+  const { canvas } = frames;
+  const first = options.frames?.first ?? 0;
+  const last = options.frames?.last ?? frames.total - 1;
+  const total = last - first + 1;
 
   try {
     if (format === 'avi') {
-      const avi = new AviMjpegWriter(width, height, fps);
-      for (let i = 0; i < total; i++) {
+      const avi = new AviMjpegWriter(canvas.width, canvas.height, fps);
+      for (let i = first; i <= last; i++) {
         if (signal?.aborted) throw abortError();
-        renderFrame(i);
+        frames.render(i);
         avi.add(await canvasJpeg(canvas));
-        options.onProgress?.(i + 1, total);
+        options.onProgress?.(i - first + 1, total);
       }
       return new Blob(avi.parts() as BlobPart[], { type: VIDEO_MIME.avi });
     }
@@ -113,11 +149,13 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
     output.addVideoTrack(source, { frameRate: fps });
     await output.start();
     try {
-      for (let i = 0; i < total; i++) {
+      for (let i = first; i <= last; i++) {
         if (signal?.aborted) throw abortError();
-        renderFrame(i);
+        frames.render(i);
+        // A part keeps its frames' times in the scene (MP4 gets an edit list), so parts join
+        // without retiming and the joined file's times are the single render's.
         await source.add(i / fps, 1 / fps);
-        options.onProgress?.(i + 1, total);
+        options.onProgress?.(i - first + 1, total);
       }
       if (signal?.aborted) throw abortError();
       await output.finalize();
@@ -128,7 +166,6 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
     if (!target.buffer) throw new Error('the encoder gave no output');
     return new Blob([target.buffer], { type: VIDEO_MIME[format] });
   } finally {
-    renderer.dispose();
-    renderer.forceContextLoss();
+    frames.dispose();
   }
 }
