@@ -73,17 +73,17 @@ async function openPart(path: string): Promise<Part> {
 const frames = (p: PartFrames): string => `frames ${p.first}-${p.end - 1}`;
 
 /** Undefined when the parts join into one continuous video; otherwise why not, naming the part. */
-export type PartFrames = Pick<Part, 'path' | 'codecString' | 'description' | 'width' | 'height' | 'fps' | 'first' | 'end'>;
+export type PartFrames = Pick<Part, 'path' | 'codec' | 'codecString' | 'description' | 'width' | 'height' | 'fps' | 'first' | 'end'>;
 
 export function checkParts(parts: readonly PartFrames[]): string | undefined {
   const [a] = parts;
   if (!a) return 'no parts given';
   for (const p of parts) {
-    if (p.codecString !== a.codecString || p.description !== a.description) {
-      return `${p.path}: its codec (${p.codecString}) differs from that of ${a.path} (${a.codecString}${p.codecString === a.codecString ? ', other settings' : ''}); parts join only when rendered alike`;
-    }
+    if (p.codec !== a.codec) return `${p.path}: its codec ${p.codec} (${p.codecString}) differs from ${a.path}'s ${a.codec} (${a.codecString})`;
     if (p.width !== a.width || p.height !== a.height) return `${p.path}: its size ${p.width}x${p.height} differs from ${a.path}'s ${a.width}x${a.height}`;
     if (Math.abs(p.fps - a.fps) > 1e-3 * a.fps) return `${p.path}: its frame rate ${p.fps} fps differs from ${a.path}'s ${a.fps} fps`;
+    // The decoder set-up (profile and level, H.264's SPS/PPS) goes once into the joined file.
+    if (p.codecString !== a.codecString || p.description !== a.description) return `${p.path}: its encoder settings (${p.codecString}) differ from those of ${a.path}; parts join only when rendered alike`;
   }
   for (let i = 1; i < parts.length; i++) {
     const prev = parts[i - 1]!;
