@@ -217,3 +217,38 @@ describe('frame ranges and inbetween concat', () => {
     expect(existsSync(at('refused.mp4'))).toBe(false);
   });
 });
+
+describe('render farm', () => {
+  it('a local Kubernetes Indexed Job: N pods with JOB_COMPLETION_INDEX 0…N−1 in parallel, then concat', async () => {
+    await ensure('full.mp4', SMALL);
+    const parts = at('farm');
+    mkdirSync(parts);
+    const N = 3;
+    // The pods' own entry point (deploy/render-job.yaml runs deploy/render-part.sh), all at once.
+    const pods = Array.from({ length: N }, (_, index) => new Promise<number | null>((resolve, reject) => {
+      const pod = spawn('sh', [join(ROOT, 'deploy', 'render-part.sh')], {
+        cwd: ROOT,
+        env: {
+          ...process.env, JOB_COMPLETION_INDEX: String(index), PARTS: String(N), SCENE, OUT_DIR: parts,
+          RENDER_ARGS: SMALL.join(' '), INBETWEEN: `${process.execPath} ${BIN}`,
+        },
+        stdio: ['ignore', 'inherit', 'inherit'],
+      });
+      pod.on('error', reject);
+      pod.on('close', resolve);
+    }));
+    expect(await Promise.all(pods)).toEqual([0, 0, 0]);
+    const names = readdirSync(parts).sort();
+    expect(names).toEqual(['part-0000.mp4', 'part-0001.mp4', 'part-0002.mp4']);
+    // 51 frames in 3 parts: floor(i·51/3) … floor((i+1)·51/3) − 1.
+    expectFrames(probe(join(parts, 'part-0000.mp4')), 0, 17, 25);
+    expectFrames(probe(join(parts, 'part-0001.mp4')), 17, 17, 25);
+    expectFrames(probe(join(parts, 'part-0002.mp4')), 34, 17, 25);
+    const r = await inbetween(['concat', ...names.map((n) => join(parts, n)), '-o', at('farm.mp4')]);
+    expect(r.code).toBe(0);
+    const joined = probe(at('farm.mp4'));
+    expectFrames(joined, 0, 51, 25);
+    expect(joined.duration).toBeCloseTo(probe(at('full.mp4')).duration, 3);
+    expect(meanDifference(decodeGray(at('farm.mp4')), decodeGray(at('full.mp4')))).toBeLessThan(2);
+  });
+});
