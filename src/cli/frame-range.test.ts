@@ -20,6 +20,7 @@ describe('--part I/N', () => {
   it('parses INDEX/COUNT and refuses what is not a part', () => {
     expect(parsePart('1/3', 51)).toEqual({ first: 17, last: 33 });
     expect(parsePart('0/1', 51)).toEqual({ first: 0, last: 50 });
+    expect(parsePart('07/16', 51)).toEqual(partFrames(7, 16, 51)); // `seq -w` pads the index
     expect(parsePart('3/3', 51)).toMatch(/^--part: must be INDEX\/COUNT .*got "3\/3"/);
     expect(parsePart('0/0', 51)).toMatch(/^--part: must be INDEX\/COUNT/);
     expect(parsePart('-1/3', 51)).toMatch(/^--part: must be INDEX\/COUNT/);
