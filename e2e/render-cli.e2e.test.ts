@@ -6,7 +6,9 @@ import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, 
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { afterAll, describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, inject, it } from 'vitest';
+import { launch } from './browser.ts';
+import { openEditor } from './helpers.ts';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const BIN = join(ROOT, 'bin', 'inbetween.mjs');
@@ -250,5 +252,37 @@ describe('render farm', () => {
     expectFrames(joined, 0, 51, 25);
     expect(joined.duration).toBeCloseTo(probe(at('full.mp4')).duration, 3);
     expect(meanDifference(decodeGray(at('farm.mp4')), decodeGray(at('full.mp4')))).toBeLessThan(2);
+  });
+});
+
+describe('the same frames as the editor', () => {
+  it('render gives the frames File ▸ Export ▸ Video… gives for the same scene, size and home view', async () => {
+    await ensure('full.avi', SMALL);
+    const b = await launch({ width: 900, height: 600 });
+    try {
+      const p = b.page;
+      await openEditor(p, inject('baseUrl'));
+      await p.getByRole('menuitem', { name: 'File' }).click();
+      const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
+      await chooser.setFiles(SCENE);
+      await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 2);
+      await p.getByRole('application', { name: '3D view' }).focus();
+      await p.keyboard.press('Home');
+      await p.getByRole('menuitem', { name: 'File' }).click();
+      await p.getByRole('menuitem', { name: /^Export/ }).click();
+      await p.getByRole('menuitem', { name: /^Video/ }).click();
+      const dialog = p.getByRole('dialog', { name: 'Export video' });
+      await dialog.getByLabel('Format').selectOption('avi');
+      await dialog.getByLabel('Size').selectOption('custom');
+      await dialog.getByLabel('Width').fill('320');
+      await dialog.getByLabel('Height').fill('180');
+      const [download] = await Promise.all([p.waitForEvent('download'), dialog.getByRole('button', { name: 'Export' }).click()]);
+      await download.saveAs(at('editor.avi'));
+    } finally {
+      await b.close();
+    }
+    // MJPEG: every frame is one JPEG of the canvas, so the same drawing gives the same pixels.
+    expect(probe(at('editor.avi')).frames).toBe(51);
+    expect(meanDifference(decodeGray(at('full.avi')), decodeGray(at('editor.avi')))).toBe(0);
   });
 });

@@ -1,4 +1,8 @@
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { browserProblem } from './chromium.ts';
 import { checkParts, type PartFrames } from './concat.ts';
 import { parseRenderArgs, parseSize } from './render.ts';
 
@@ -36,5 +40,16 @@ describe('concat checks', () => {
     expect(checkParts([part('a', 0, 17), part('b', 17, 30, { fps: 30 })])).toMatch(/^b: its frame rate 30 fps differs/);
     expect(checkParts([part('a', 0, 17), part('b', 17, 30, { codec: 'vp9', codecString: 'vp09.00.10.08' })])).toMatch(/^b: its codec vp9/);
     expect(checkParts([part('a', 0, 17), part('b', 17, 30, { description: 'cd' })])).toMatch(/^b: its encoder settings/);
+  });
+});
+
+describe('finding Chromium', () => {
+  it('says how to install one when the default is missing, and which --browser path failed', () => {
+    expect(browserProblem('/no/such/chromium', false)).toMatch(/^inbetween render: no Chromium found at \/no\/such\/chromium\. Install one \(Debian\/Ubuntu: `sudo apt-get install chromium`.*--browser PATH$/);
+    expect(browserProblem('/etc', true)).toMatch(/^inbetween render: --browser: no Chromium at "\/etc" \(not an executable file\)/);
+    const plain = join(mkdtempSync(join(tmpdir(), 'inbetween-browser-')), 'chromium');
+    writeFileSync(plain, 'not a program', { mode: 0o644 });
+    expect(browserProblem(plain, true)).toMatch(/not an executable file/);
+    expect(browserProblem(process.execPath, true)).toBeUndefined();
   });
 });
