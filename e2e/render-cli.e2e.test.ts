@@ -138,6 +138,10 @@ describe('inbetween render', () => {
     const r = await inbetween(['render', SCENE, '-o', join(dir, 'missing-folder', 'x.mp4')]);
     expect(r.code).toBe(1);
     expect(r.stderr).toMatch(/missing-folder\/x\.mp4: cannot write the output: no such folder; nothing rendered/);
+    mkdirSync(at('a-folder.mp4'));
+    const folder = await inbetween(['render', SCENE, '-o', at('a-folder.mp4')]);
+    expect(folder.code).toBe(1);
+    expect(folder.stderr).toMatch(/a-folder\.mp4: cannot write the output: it is a folder/);
     expect(existsSync(at('opt.mp4'))).toBe(false);
   });
 

@@ -131,6 +131,8 @@ function openSink(options: RenderOptions, total: number): Sink {
       abort: () => undefined,
     };
   }
+  // Found now, not after the render: a rename over a folder would fail at the very end.
+  if (isFolder(options.out)) throw Object.assign(new Error('a folder'), { code: 'EISDIR' });
   const file = new AtomicFile(options.out);
   let got = false;
   return {
@@ -153,7 +155,7 @@ function problem(e: unknown): string {
   if (code === 'EACCES' || code === 'EPERM' || code === 'EROFS') return 'permission denied';
   if (code === 'ENOENT') return 'no such folder';
   if (code === 'ENOTDIR' || code === 'EEXIST') return 'a file is in the way (PNG frames go into a folder)';
-  if (code === 'EISDIR') return 'it is a folder';
+  if (code === 'EISDIR') return 'it is a folder (a video goes into a file; --format png writes frames into a folder)';
   return e instanceof Error ? e.message : String(e);
 }
 
