@@ -7,6 +7,17 @@ import { canExport, createFrameRenderer, exportVideo } from '../io/video/export-
 import { Viewport } from '../viewport/viewport.ts';
 import { FRAME_PATH, VIDEO_PATH, type RenderJob } from './job.ts';
 
+/** Progress crosses to the command over the DevTools protocol: ten reports a second are plenty. */
+function progressReporter(): (done: number, total: number) => Promise<void> {
+  let last = -Infinity;
+  return async (done, total) => {
+    const now = performance.now();
+    if (done < total && now - last < 100) return;
+    last = now;
+    await window.inbetweenProgress?.(done, total);
+  };
+}
+
 async function send(path: string, body: Blob): Promise<void> {
   const response = await fetch(path, { method: 'POST', body });
   if (!response.ok) throw new Error(`the command refused ${path}: ${await response.text()}`);
@@ -24,13 +35,14 @@ async function renderPng(job: RenderJob, viewport: Viewport): Promise<void> {
   try {
     const total = job.last - job.first + 1;
     // One frame is encoded and sent while the next one is drawn.
+    const report = progressReporter();
     let previous: Promise<void> = Promise.resolve();
     for (let i = job.first; i <= job.last; i++) {
       frames.render(i);
       const png = await canvasPng(frames.canvas);
       await previous;
       previous = send(`${FRAME_PATH}${i}`, png);
-      await window.inbetweenProgress?.(i - job.first + 1, total);
+      await report(i - job.first + 1, total);
     }
     await previous;
   } finally {
@@ -54,10 +66,11 @@ async function render(job: RenderJob): Promise<void> {
   if (!(await canExport(job.format, job.width, job.height))) {
     throw new Error(`this Chromium cannot encode ${job.format} at ${job.width}×${job.height}`);
   }
+  const report = progressReporter();
   const blob = await exportVideo(doc, viewport, {
     format: job.format, width: job.width, height: job.height, fps: job.fps,
     frames: { first: job.first, last: job.last },
-    onProgress: (done, total) => void window.inbetweenProgress?.(done, total),
+    onProgress: (done, total) => void report(done, total),
   });
   await send(VIDEO_PATH, blob);
 }
