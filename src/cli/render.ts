@@ -270,7 +270,7 @@ export async function runRender(args: readonly string[], io: RenderIo): Promise<
       return outcome.signal === 'SIGINT' ? 130 : 143;
     }
     const seconds = (performance.now() - started) / 1000;
-    say(`inbetween render: wrote ${options.out}: frames ${range.first}-${range.last} (${count}) at ${options.width}x${options.height}, ${fps} fps, in ${seconds.toFixed(1)} s (${(count / seconds).toFixed(1)} frames/s)`);
+    say(`inbetween render: wrote ${options.out}: frames ${range.first}-${range.last} (${count}) at ${options.width}x${options.height}, ${fps} fps, in ${seconds.toFixed(1)} s with the browser's start (${(count / seconds).toFixed(1)} frames/s overall)`);
     return 0;
   } catch (e) {
     progress.end();
