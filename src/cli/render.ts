@@ -261,7 +261,8 @@ export async function runRender(args: readonly string[], io: RenderIo): Promise<
     // After a signal the page is closed under the work, which then fails: that failure is moot.
     const running = work();
     running.catch(() => undefined);
-    const outcome = await Promise.race([running, stopped]);
+    // A failure that comes from the stop itself (the browser went first) is still a stop.
+    const outcome = await Promise.race([running, stopped]).catch((e: unknown) => (halted ? stopped : Promise.reject(e)));
     progress.end();
     if (outcome.kind === 'stopped') {
       io.stderr(`inbetween render: stopped by ${outcome.signal}; ${options.format === 'png'
