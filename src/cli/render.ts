@@ -276,7 +276,9 @@ export async function runRender(args: readonly string[], io: RenderIo): Promise<
   } catch (e) {
     progress.end();
     const message = e instanceof Error ? e.message.split('\n')[0] : String(e);
-    io.stderr(`inbetween render: the render failed: ${message}${pageErrors.length ? ` (page: ${pageErrors.join('; ')})` : ''}; nothing written to ${options.out}`);
+    io.stderr(`inbetween render: the render failed: ${message}${pageErrors.length ? ` (page: ${pageErrors.join('; ')})` : ''}; ${options.format === 'png'
+      ? `the ${sink.framesWritten} frames written to ${options.out} are complete`
+      : `nothing written to ${options.out}`}`);
     return 1;
   } finally {
     process.off('SIGINT', onSignal);
