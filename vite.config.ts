@@ -15,5 +15,6 @@ export default defineConfig({
   plugins: [devInlineStyles],
   server: { host: '127.0.0.1', port: 5173, strictPort: false },
   preview: { host: '127.0.0.1', port: 4173 },
-  build: { target: 'es2022', sourcemap: true },
+  // export.html is the page `inbetween render` drives (src/export-page).
+  build: { target: 'es2022', sourcemap: true, rollupOptions: { input: { main: 'index.html', export: 'export.html' } } },
 });

@@ -1,5 +1,5 @@
 // Video export: frames rendered offline at exactly t = i / fps, i = 0 … ceil(D · fps) (the shared
-// FrameSampler; more than LIMITS.maxFrames frames are refused), with the viewport's scene and
+// frame rule of core/motion/frames.ts; more than LIMITS.maxFrames frames are refused), with the viewport's scene and
 // current camera into a canvas of the export size (its own WebGL renderer, so the on-screen view
 // keeps its size). MP4/H.264 and WebM/VP9 are encoded by mediabunny
 // (WebCodecs); AVI/MJPEG by our RIFF writer from the canvas' JPEG images. Editing helpers (paths,
@@ -7,9 +7,9 @@
 // scene's `exportHelpers` asks for them (io/export-view.ts). The frame rate is the scene's fps.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
 import { PerspectiveCamera, WebGLRenderer } from 'three';
-import { DEFAULTS } from '../../core/model/schema.ts';
+import { DEFAULTS, LIMITS } from '../../core/model/schema.ts';
 import type { SceneDocument } from '../../core/model/types.ts';
-import { FrameSampler, LOOK_STRIDE, POSE_STRIDE, SceneMotion, planFrames } from '../../core/motion/index.ts';
+import { LOOK_STRIDE, POSE_STRIDE, SceneMotion, frameCount, frameTimeSec, planFrames } from '../../core/motion/index.ts';
 import type { Viewport } from '../../viewport/viewport.ts';
 import { withoutHelpers } from '../export-view.ts';
 import { AviMjpegWriter } from './avi.ts';
@@ -25,6 +25,8 @@ export interface VideoExportOptions {
   /** Frames per second; the scene's fps when left out (the one source, File ▸ Scene settings…). */
   readonly fps?: number;
   readonly signal?: AbortSignal;
+  /** Only these frames of the whole sequence (default: all); `inbetween render --frames`. */
+  readonly frames?: FrameRange;
   /** After each frame: frames done and in all. */
   readonly onProgress?: (done: number, total: number) => void;
 }
@@ -53,29 +55,42 @@ function canvasJpeg(canvas: HTMLCanvasElement): Promise<Uint8Array> {
   });
 }
 
-export async function exportVideo(doc: SceneDocument, viewport: Viewport, options: VideoExportOptions): Promise<Blob> {
-  const { format, signal } = options;
-  const fps = options.fps ?? doc.fps;
-  const showHelpers = doc.exportHelpers ?? DEFAULTS.exportHelpers;
+/** Frames `first` … `last` (inclusive) of the whole sequence; frame i is still at t = i / fps. */
+export interface FrameRange {
+  readonly first: number;
+  readonly last: number;
+}
+
+/** One export-sized canvas that draws frame i of the scene as the video export does. */
+export interface FrameRenderer {
+  readonly canvas: HTMLCanvasElement;
+  /** Frames in the whole sequence, i = 0 … total − 1. */
+  readonly total: number;
+  render(i: number): void;
+  dispose(): void;
+}
+
+/**
+ * The export's drawing, shared by File ▸ Export ▸ Video… and `inbetween render` (which also
+ * reads PNG images off the canvas). `keepDrawingBuffer` is for readers that take the image after
+ * the drawing task (toBlob).
+ */
+export function createFrameRenderer(
+  doc: SceneDocument, viewport: Viewport, size: { width: number; height: number; fps: number }, keepDrawingBuffer: boolean,
+  motion: SceneMotion = new SceneMotion(doc.objects),
+): FrameRenderer {
   // H.264 and VP9 in 4:2:0 need even sizes.
-  const width = Math.max(2, Math.round(options.width / 2) * 2);
-  const height = Math.max(2, Math.round(options.height / 2) * 2);
-  const motion = new SceneMotion(doc.objects);
-  // Refused before a renderer or encoder exists: nothing to clean up, nothing downloaded.
-  const plan = planFrames(motion.durationSec, fps);
-  if (!plan.ok) throw new VideoExportRefused(plan.message);
-  const total = plan.frames;
+  const width = Math.max(2, Math.round(size.width / 2) * 2);
+  const height = Math.max(2, Math.round(size.height / 2) * 2);
   const poses = new Float32Array(Math.max(1, doc.objects.length) * POSE_STRIDE);
-  const frames = new FrameSampler(motion, fps, total, poses);
   // Scale and colour (version 2) only where a key sets them, as in the view.
   const looks = motion.hasLooks ? new Float32Array(doc.objects.length * LOOK_STRIDE) : undefined;
+  const showHelpers = doc.exportHelpers ?? DEFAULTS.exportHelpers;
 
   const canvas = document.createElement('canvas');
   canvas.width = width;
   canvas.height = height;
-  // The encoders take the frame in the task that drew it (VideoFrame from the canvas); only the
-  // AVI path reads the canvas later (toBlob), so only it keeps the drawing buffer.
-  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: format === 'avi' });
+  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: keepDrawingBuffer });
   renderer.setPixelRatio(1);
   renderer.setSize(width, height, false);
   renderer.setClearColor(doc.background ?? DEFAULTS.background);
@@ -83,24 +98,56 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
   camera.copy(viewport.camera);
   camera.aspect = width / height;
   camera.updateProjectionMatrix();
-
-  /** Evaluates and draws the next frame; false after the last. */
-  const renderNext = (): boolean => {
-    if (!frames.next()) return false;
-    if (looks) motion.evaluateLooks(frames.timeSec, looks);
-    viewport.setPoses(poses, looks);
-    withoutHelpers(viewport, showHelpers, () => renderer.render(viewport.scene, camera));
-    return true;
+  return {
+    canvas,
+    total: frameCount(motion.durationSec, size.fps),
+    render: (i) => {
+      const t = frameTimeSec(i, size.fps);
+      motion.evaluate(t, poses);
+      if (looks) motion.evaluateLooks(t, looks);
+      viewport.setPoses(poses, looks);
+      withoutHelpers(viewport, showHelpers, () => renderer.render(viewport.scene, camera));
+    },
+    dispose: () => {
+      renderer.dispose();
+      renderer.forceContextLoss();
+    },
   };
+}
+
+export async function exportVideo(doc: SceneDocument, viewport: Viewport, options: VideoExportOptions): Promise<Blob> {
+  const { format, signal } = options;
+  const fps = options.fps ?? doc.fps;
+  const motion = new SceneMotion(doc.objects);
+  // Refused before a renderer or encoder exists: nothing to clean up, nothing downloaded. A part
+  // (`render --frames`) is held to the cap by its own frame count, so a long scene can be split.
+  let first = 0, last: number;
+  if (options.frames) {
+    ({ first, last } = options.frames);
+    const count = last - first + 1;
+    if (count > LIMITS.maxFrames) {
+      throw new VideoExportRefused(`the part would have ${count.toLocaleString('en-US')} frames; the limit is ${LIMITS.maxFrames.toLocaleString('en-US')} frames per export: split it into smaller parts`);
+    }
+  } else {
+    const plan = planFrames(motion.durationSec, fps);
+    if (!plan.ok) throw new VideoExportRefused(plan.message);
+    last = plan.frames - 1;
+  }
+  const total = last - first + 1;
+  // The encoders take the frame in the task that drew it (VideoFrame from the canvas); only the
+  // AVI path reads the canvas later (toBlob), so only it keeps the drawing buffer.
+  const frames = createFrameRenderer(doc, viewport, { width: options.width, height: options.height, fps }, format === 'avi', motion);
+  const { canvas } = frames;
 
   try {
     if (format === 'avi') {
-      const avi = new AviMjpegWriter(width, height, fps);
-      while (!signal?.aborted && renderNext()) {
+      const avi = new AviMjpegWriter(canvas.width, canvas.height, fps);
+      for (let i = first; i <= last; i++) {
+        if (signal?.aborted) throw abortError();
+        frames.render(i);
         avi.add(await canvasJpeg(canvas));
-        options.onProgress?.(frames.frame + 1, total);
+        options.onProgress?.(i - first + 1, total);
       }
-      if (signal?.aborted) throw abortError();
       return new Blob(avi.parts() as BlobPart[], { type: VIDEO_MIME.avi });
     }
     const target = new BufferTarget();
@@ -109,9 +156,13 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
     output.addVideoTrack(source, { frameRate: fps });
     await output.start();
     try {
-      while (!signal?.aborted && renderNext()) {
-        await source.add(frames.timeSec, 1 / fps);
-        options.onProgress?.(frames.frame + 1, total);
+      for (let i = first; i <= last; i++) {
+        if (signal?.aborted) throw abortError();
+        frames.render(i);
+        // A part keeps its frames' times in the scene (MP4 gets an edit list), so parts join
+        // without retiming and the joined file's times are the single render's.
+        await source.add(frameTimeSec(i, fps), 1 / fps);
+        options.onProgress?.(i - first + 1, total);
       }
       if (signal?.aborted) throw abortError();
       await output.finalize();
@@ -122,7 +173,6 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
     if (!target.buffer) throw new Error('the encoder gave no output');
     return new Blob([target.buffer], { type: VIDEO_MIME[format] });
   } finally {
-    renderer.dispose();
-    renderer.forceContextLoss();
+    frames.dispose();
   }
 }
