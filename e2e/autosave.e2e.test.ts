@@ -268,6 +268,9 @@ describe('two tabs on one autosave', () => {
     // "Reload their work" in A (told when B kept its own): A shows what the autosave holds now.
     await conflict(a).getByRole('button', { name: 'Reload their work' }).click();
     await conflict(a).waitFor({ state: 'detached' });
+    // The notice goes at once; the restore that follows replaces the scene a moment later, so
+    // wait for it before editing (an edit typed before it lands is replaced by the restored scene).
+    await expect.poll(() => a.locator('#status').textContent()).toBe('Reloaded the work of the other tab');
     expect(await xs(a)).toContain(11);
     // And from then on A saves on top of it, no longer in conflict.
     const m = await committed(a);
