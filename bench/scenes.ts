@@ -1,7 +1,8 @@
 // Deterministic scenes for the benchmarks: objects with random keys (a fixed seed), so every run
 // measures the same work.
 
-import type { ObjectId, PathInterpolation, SceneObject } from '../src/core/model/types.ts';
+import { createObject, createScene, defaultKeyframe } from '../src/core/model/factory.ts';
+import type { Keyframe, ObjectId, PathInterpolation, PrimitiveType, SceneDocument, SceneObject } from '../src/core/model/types.ts';
 
 export function rng(seed: number): () => number {
   let state = seed >>> 0;
@@ -44,4 +45,26 @@ export function fixedDurationObjects(count: number, durationSec: number, seed = 
     const speed = Math.hypot(b.position[0] - a.position[0], b.position[1] - a.position[1], b.position[2] - a.position[2]) / durationSec;
     return { ...o, interpolation: { ...o.interpolation, path: 'linear' }, keyframes: [{ ...a, speed }, { ...b, speed }] };
   });
+}
+
+const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
+
+/**
+ * The scene of `npm run bench:viewport` (bench/page-hooks.ts): n objects of 8 catmull-rom keys with
+ * varied speeds, spread over the grid. Its own seed and generator, so the figures stay comparable
+ * with earlier runs.
+ */
+export function viewportScene(n: number): SceneDocument {
+  const objects: SceneObject[] = [];
+  let seed = 12345;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  for (let i = 0; i < n; i++) {
+    const keys: Keyframe[] = [];
+    const cx = rnd() * 90 - 45, cz = rnd() * 90 - 45;
+    for (let k = 0; k < 8; k++) {
+      keys.push({ ...defaultKeyframe([cx + rnd() * 10 - 5, rnd() * 8, cz + rnd() * 10 - 5]), speed: 1 + rnd() * 9, rotation: [0, k * 45, 0] });
+    }
+    objects.push(createObject(TYPES[i % 3] as PrimitiveType, `o-${i}`, `Object ${i}`, keys));
+  }
+  return createScene(objects);
 }

@@ -4,7 +4,7 @@
 // `--json` prints one JSON object as the last line.
 import { launch } from '../e2e/browser.ts';
 import { buildAndServe } from '../e2e/server.ts';
-import type { BenchResult, PickResult } from '../src/app/bench-hooks.ts';
+import type { BenchResult, PickResult } from './page-hooks.ts';
 
 // Frames per size: SwiftShader rasterises on the CPU, so a drawn frame of 10,000 objects takes
 // seconds of wall time; the JS time per frame is what is measured.

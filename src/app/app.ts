@@ -14,7 +14,6 @@ import { createTimeline } from '../ui/timeline.ts';
 import { createToolbar } from '../ui/toolbar.ts';
 import { showVideoDialog } from '../ui/video-dialog.ts';
 import { Viewport } from '../viewport/viewport.ts';
-import { installBenchHooks } from './bench-hooks.ts';
 import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboard.ts';
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
@@ -131,9 +130,13 @@ export function startApp(): Editor {
   // The automation surface appears once the autosaved session is back, so a test never reads
   // the start-up scene that the restore is about to replace.
   void session.start({ autosave: !bench }).finally(() => { window.inbetween = automation; });
-  // The benchmark drives the frames itself.
+  // The benchmark drives the frames itself. Its hooks are loaded only here, so Vite splits them
+  // into a chunk of their own and the product never downloads them.
   if (bench) {
-    installBenchHooks(editor);
+    void import('../../bench/page-hooks.ts').then(
+      ({ installBenchHooks }) => installBenchHooks(editor),
+      (error: unknown) => showMessage('Benchmark', `The benchmark hooks did not load: ${String(error)}`),
+    );
     return editor;
   }
 

@@ -1,10 +1,9 @@
 // Only with ?bench in the address: what `npm run bench:viewport` needs to measure the frame.
+// The app loads this file with a dynamic import, so Vite puts it in a chunk of its own and the
+// product's entry chunk carries none of it (e2e/bundle.e2e.test.ts checks the built files).
 import { Raycaster, Vector2 } from 'three';
-import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
-import type { Keyframe, PrimitiveType, SceneObject } from '../core/model/types.ts';
-import type { Editor } from './editor.ts';
-
-const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
+import type { Editor } from '../src/app/editor.ts';
+import { viewportScene } from './scenes.ts';
 
 export interface BenchResult {
   objects: number;
@@ -46,26 +45,10 @@ declare global {
   }
 }
 
-/** n objects of 8 catmull-rom keys with varied speeds, spread over the grid. */
-function benchScene(n: number) {
-  const objects: SceneObject[] = [];
-  let seed = 12345;
-  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
-  for (let i = 0; i < n; i++) {
-    const keys: Keyframe[] = [];
-    const cx = rnd() * 90 - 45, cz = rnd() * 90 - 45;
-    for (let k = 0; k < 8; k++) {
-      keys.push({ ...defaultKeyframe([cx + rnd() * 10 - 5, rnd() * 8, cz + rnd() * 10 - 5]), speed: 1 + rnd() * 9, rotation: [0, k * 45, 0] });
-    }
-    objects.push(createObject(TYPES[i % 3] as PrimitiveType, `o-${i}`, `Object ${i}`, keys));
-  }
-  return createScene(objects);
-}
-
 export function installBenchHooks(editor: Editor): void {
   window.inbetweenBench = {
     load: (n) => {
-      editor.load(benchScene(n));
+      editor.load(viewportScene(n));
       editor.setShowKeyframes('all');
     },
     // With render = false nothing is drawn, so the software rasteriser (SwiftShader, on the same
