@@ -1,6 +1,8 @@
 // Lint is part of `npm test`. The import rules below keep the layers honest (docs/architecture.md):
-// core imports nothing of ours and no three.js; viewport and io build on core only; ui may use
-// viewport and io; app wires everything.
+// core imports nothing of ours and no three.js; viewport builds on core only; io on core and
+// viewport, with no three.js of its own (what it renders goes through the viewport); ui may use
+// viewport and io; app wires everything. The type-aware rules read the TypeScript program
+// (tsconfig.json): a promise nobody awaits or handles loses its error without a word.
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
@@ -26,11 +28,20 @@ export default tseslint.config(
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
     },
   },
+  {
+    files: ['**/*.ts'],
+    languageOptions: { parserOptions: { projectService: true, tsconfigRootDir: import.meta.dirname } },
+    rules: {
+      '@typescript-eslint/no-floating-promises': 'error',
+      '@typescript-eslint/no-misused-promises': 'error',
+      '@typescript-eslint/await-thenable': 'error',
+    },
+  },
   layer(['src/core/**/*.ts'], ['three', 'three/*', '**/viewport/**', '**/ui/**', '**/io/**', '**/app/**', '**/cli/**', 'node:*'],
     'src/core is pure TypeScript: no three.js, no DOM, no Node, nothing outside core.'),
   layer(['src/viewport/**/*.ts'], ['**/ui/**', '**/io/**', '**/app/**', '**/cli/**'],
     'viewport builds on core only.'),
-  layer(['src/io/**/*.ts'], ['**/ui/**', '**/app/**', '**/cli/**'],
-    'io builds on core (and viewport for rendering) only.'),
+  layer(['src/io/**/*.ts'], ['three', 'three/*', '**/ui/**', '**/app/**', '**/cli/**'],
+    'io builds on core (and viewport for rendering) only; no three.js: what it renders goes through src/viewport.'),
   layer(['src/ui/**/*.ts'], ['**/app/**', '**/cli/**'], 'ui must not import app or cli.'),
 );

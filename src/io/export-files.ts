@@ -2,7 +2,7 @@
 // itself (io/gltf) knows nothing of the DOM, so the command line shares it.
 import type { SceneDocument } from '../core/model/types.ts';
 import type { Viewport } from '../viewport/viewport.ts';
-import { withoutHelpers } from './export-view.ts';
+import { withoutHelpers } from '../viewport/export-render.ts';
 import { exportGltf, GLTF_MIME, type GltfFormat } from './gltf/index.ts';
 
 export type ExportKind = 'glb' | 'gltf' | 'png' | 'video';
@@ -34,7 +34,7 @@ export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfF
 
 /**
  * The current view as PNG, drawn as an export: objects only, grid and axes when the scene's
- * `exportHelpers` is on (export-view.ts). It renders and reads the canvas in the same task, so the
+ * `exportHelpers` is on (viewport/export-render.ts). It renders and reads the canvas in the same task, so the
  * picture is that render even where the drawing buffer is not preserved; the next frame draws the
  * editor's view again.
  */

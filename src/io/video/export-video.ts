@@ -4,14 +4,13 @@
 // keeps its size). MP4/H.264 and WebM/VP9 are encoded by mediabunny
 // (WebCodecs); AVI/MJPEG by our RIFF writer from the canvas' JPEG images. Editing helpers (paths,
 // key markers, gizmo, selection outline) are hidden in the frames; grid and axes only when the
-// scene's `exportHelpers` asks for them (io/export-view.ts). The frame rate is the scene's fps.
+// scene's `exportHelpers` asks for them (viewport/export-render.ts). The frame rate is the scene's fps.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
-import { PerspectiveCamera, WebGLRenderer } from 'three';
 import { DEFAULTS, LIMITS } from '../../core/model/schema.ts';
 import type { SceneDocument } from '../../core/model/types.ts';
 import { LOOK_STRIDE, POSE_STRIDE, SceneMotion, frameCount, frameTimeSec, planFrames } from '../../core/motion/index.ts';
 import type { Viewport } from '../../viewport/viewport.ts';
-import { withoutHelpers } from '../export-view.ts';
+import { createExportRenderer } from '../../viewport/export-render.ts';
 import { AviMjpegWriter } from './avi.ts';
 
 export type VideoFormat = 'mp4' | 'webm' | 'avi';
@@ -90,14 +89,7 @@ export function createFrameRenderer(
   const canvas = document.createElement('canvas');
   canvas.width = width;
   canvas.height = height;
-  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: keepDrawingBuffer });
-  renderer.setPixelRatio(1);
-  renderer.setSize(width, height, false);
-  renderer.setClearColor(doc.background ?? DEFAULTS.background);
-  const camera = new PerspectiveCamera();
-  camera.copy(viewport.camera);
-  camera.aspect = width / height;
-  camera.updateProjectionMatrix();
+  const renderer = createExportRenderer(viewport, canvas, doc.background ?? DEFAULTS.background, keepDrawingBuffer);
   return {
     canvas,
     total: frameCount(motion.durationSec, size.fps),
@@ -106,12 +98,9 @@ export function createFrameRenderer(
       motion.evaluate(t, poses);
       if (looks) motion.evaluateLooks(t, looks);
       viewport.setPoses(poses, looks);
-      withoutHelpers(viewport, showHelpers, () => renderer.render(viewport.scene, camera));
+      renderer.draw(showHelpers);
     },
-    dispose: () => {
-      renderer.dispose();
-      renderer.forceContextLoss();
-    },
+    dispose: () => renderer.dispose(),
   };
 }
 
