@@ -1,6 +1,6 @@
 // Wiring: the viewport, the editor, the panels, the global shortcuts and window.inbetween.
 import { toSceneJson } from '../core/model/write.ts';
-import { downloadBlob, downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
+import { downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
 import { download, sceneFileBlob } from '../io/files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
 import { command, commandForKey } from '../ui/commands.ts';
@@ -78,13 +78,13 @@ export function startApp(): Editor {
         showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {
           try {
             const blob = await exportVideo(editor.doc, viewport, { ...request, onProgress, signal });
-            downloadBlob(blob, `${base}.${request.format}`);
+            download(blob, `${base}.${request.format}`);
             say(`Exported ${base}.${request.format}`);
           } finally {
             editor.seek(editor.timeSec); // the view shows the playhead's poses again
           }
         });
-      } else if (kind === 'png') void viewImage(viewport, editor.doc.exportHelpers ?? false).then((blob) => { downloadBlob(blob, `${base}.png`); say(`Exported ${base}.png`); });
+      } else if (kind === 'png') void viewImage(viewport, editor.doc.exportHelpers ?? false).then((blob) => { download(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
     startRename: () => list.startRename(),

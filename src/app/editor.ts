@@ -18,6 +18,7 @@ import type { Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, S
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
+import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -33,7 +34,6 @@ export type EditorHooks = Pick<EditorApi,
   'newScene' | 'open' | 'exportJson' | 'exportFile' | 'showManual' | 'showShortcuts' | 'showAbout' | 'startRename' | 'copy' | 'paste'>
   & { save(saveAs: boolean): void };
 
-const round3 = (v: number) => Math.round(v * 1000) / 1000;
 // The frame loop's change notices, made once (no allocation per frame).
 const TIME_ONLY: Changes = Object.freeze({ time: true });
 const TIME_AND_PLAYER: Changes = Object.freeze({ time: true, player: true });

@@ -3,6 +3,7 @@
 import type { SceneDocument } from '../core/model/types.ts';
 import type { Viewport } from '../viewport/viewport.ts';
 import { withoutHelpers } from '../viewport/export-render.ts';
+import { download } from './files.ts';
 import { exportGltf, GLTF_MIME, type GltfFormat } from './gltf/index.ts';
 
 export type ExportKind = 'glb' | 'gltf' | 'png' | 'video';
@@ -13,22 +14,12 @@ export function exportBaseName(sceneFileName: string): string {
   return base === '' ? 'scene' : base;
 }
 
-export function downloadBlob(blob: Blob, name: string): void {
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  a.click();
-  // Revoked later, not at once: some browsers start reading the download after click() returns.
-  setTimeout(() => URL.revokeObjectURL(url), 60_000);
-}
-
 /** Offers the glTF as a download and gives its name, or gives why it was refused (nothing downloaded). */
 export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfFormat): { ok: true; name: string } | { ok: false; message: string } {
   const result = exportGltf(doc, { format });
   if (!result.ok) return { ok: false, message: `The glTF was not exported: ${result.message}.` };
   const name = `${baseName}.${format}`;
-  downloadBlob(new Blob([result.bytes as BlobPart], { type: GLTF_MIME[format] }), name);
+  download(new Blob([result.bytes as BlobPart], { type: GLTF_MIME[format] }), name);
   return { ok: true, name };
 }
 

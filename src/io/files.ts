@@ -137,11 +137,14 @@ export class SceneFiles {
   }
 }
 
+/** Offers data as a download under `name`: every download of the app (scene files and exports) goes through here. */
 export function download(data: string | Blob, name: string, type = 'application/json'): void {
   const url = URL.createObjectURL(typeof data === 'string' ? new Blob([data], { type }) : data);
   const a = document.createElement('a');
   a.href = url;
   a.download = name;
   a.click();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
+  // Revoked later, not at once: some browsers start reading the download after click() returns,
+  // and a large export (a video) can take a while to be read.
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
 }

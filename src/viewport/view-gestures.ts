@@ -11,6 +11,7 @@
 import { Plane, Raycaster, Vector2, Vector3, type OrthographicCamera, type PerspectiveCamera } from 'three';
 import { ORTHO_BACK } from './projection.ts';
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
+import { round3 } from '../core/math/round.ts';
 import type { Vec3Tuple } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
@@ -166,7 +167,7 @@ export class ViewGestures {
       const along = closestAlongLine(this.raycaster.ray.origin, this.raycaster.ray.direction, d.origin, d.direction);
       let tangent = Math.max(0, (along * d.sign) / d.handleLength) * d.startTangent;
       if (e.shiftKey) tangent = Math.round(tangent / TANGENT_SNAP) * TANGENT_SNAP;
-      tangent = Math.min(TANGENT_MAX, Math.round(tangent * 1000) / 1000);
+      tangent = Math.min(TANGENT_MAX, round3(tangent));
       this.events.dragMove({ tangent });
       return;
     }

@@ -14,11 +14,11 @@ import { evaluatePose } from '../motion/evaluate.ts';
 import { SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_START, SEG_STRIDE, type PreparedMotion } from '../motion/prepared-motion.ts';
 import { computeTangents } from '../path/tangents.ts';
 import { arcLength, quadratureTolerance, gaussPanel } from '../timing/arc-length.ts';
+import { round3 } from '../math/round.ts';
 import { FIELD_RANGES } from './fields.ts';
 import { lookBetween } from './key-look.ts';
 
 const SAMPLES = 24;
-const round3 = (v: number) => Math.round(v * 1000) / 1000;
 
 export interface PathInsertion {
   /** The object's keys with the new one at index `segment + 1`. */

@@ -2,6 +2,7 @@
 // what the object shows there already (core/motion/look.ts: linear in the time fraction f, the
 // colour in linear RGB), so adding the key changes nothing on screen. Neither is set on the new
 // key when neither neighbour sets it.
+import { round3 } from '../math/round.ts';
 import { hexToNumber, linearToHex, srgbToLinear, TYPE_COLOR_HEX } from '../model/colors.ts';
 import type { Keyframe, PrimitiveType } from '../model/types.ts';
 
@@ -14,7 +15,7 @@ export function lookBetween(a: Keyframe, b: Keyframe, f: number, type: Primitive
   const out: { scale?: number; color?: string } = {};
   if (a.scale !== undefined || b.scale !== undefined) {
     const s0 = a.scale ?? 1, s1 = b.scale ?? 1;
-    out.scale = Math.max(1e-3, Math.round((s0 + f * (s1 - s0)) * 1000) / 1000);
+    out.scale = Math.max(1e-3, round3(s0 + f * (s1 - s0)));
   }
   if (a.color !== undefined || b.color !== undefined) {
     const c0 = linear(a.color ?? TYPE_COLOR_HEX[type]), c1 = linear(b.color ?? TYPE_COLOR_HEX[type]);
