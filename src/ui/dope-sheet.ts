@@ -2,6 +2,7 @@
 // holds as bars, a ruler in seconds and the playhead. Drawn on canvases and virtualised: only the
 // rows in view are drawn, and only when the document, the selection, the view or the scroll
 // changes. The playhead lives on a second canvas layered on top, so playback redraws one line.
+import { LIMITS } from '../core/model/schema.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, timeGridLines, wheelPixels } from './canvas.ts';
@@ -24,7 +25,7 @@ const ZOOM_PER_PX = 0.0025;
 interface Hit { readonly row: number; readonly key: number; readonly end: boolean }
 /** How far the pointer must move before a press on a diamond becomes a hold drag. */
 const DRAG_PX = 4;
-const MAX_HOLD_SEC = 3600;
+const MAX_HOLD_SEC = LIMITS.maxHoldSec;
 
 export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeView): void {
   const colors = readPalette();

@@ -12,6 +12,7 @@ import { Plane, Raycaster, Vector2, Vector3, type OrthographicCamera, type Persp
 import { ORTHO_BACK } from './projection.ts';
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { round3 } from '../core/math/round.ts';
+import { LIMITS } from '../core/model/schema.ts';
 import type { Vec3Tuple } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
@@ -52,7 +53,7 @@ export type Hover =
 const ROTATION_SNAP = Math.PI / 12;
 const TANGENT_SNAP = 0.1;
 const DRAG_THRESHOLD = 3; // pixels before a press on a marker becomes a drag
-const TANGENT_MAX = 10;
+const TANGENT_MAX = LIMITS.maxTangent;
 
 type State =
   | { kind: 'idle' }

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { keyframeSchema, LIMITS } from '../model/schema.ts';
 import { FIELD_RANGES, parseFieldValue } from './fields.ts';
 
 describe('parseFieldValue', () => {
@@ -15,5 +16,22 @@ describe('parseFieldValue', () => {
     }
     expect(parseFieldValue('1001', FIELD_RANGES.speed)).toMatchObject({ ok: false, message: 'Must be a number from 0 to 1000' });
     expect(parseFieldValue('11', FIELD_RANGES.tangent).ok).toBe(false);
+  });
+});
+
+describe('FIELD_RANGES', () => {
+  it('accept what the file format accepts for speed, tangent, hold and scale', () => {
+    const { fields } = keyframeSchema;
+    for (const name of ['speed', 'tangent', 'hold', 'scale'] as const) {
+      const field = fields[name];
+      expect({ min: FIELD_RANGES[name].min, max: FIELD_RANGES[name].max }, name).toEqual({ min: field.min, max: field.max });
+    }
+  });
+
+  it('keep positions and angles inside the file format limit', () => {
+    for (const name of ['positionX', 'positionY', 'positionZ', 'rotationX', 'rotationY', 'rotationZ'] as const) {
+      expect(FIELD_RANGES[name].max, name).toBeLessThanOrEqual(LIMITS.maxCoordinate);
+      expect(FIELD_RANGES[name].min, name).toBe(-FIELD_RANGES[name].max);
+    }
   });
 });

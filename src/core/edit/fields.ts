@@ -1,4 +1,6 @@
 // What the keyframe window's number fields accept (SPEC §1 ranges). A refused value is never stored.
+import { LIMITS } from '../model/schema.ts';
+
 export type FieldName =
   | 'positionX' | 'positionY' | 'positionZ' | 'rotationX' | 'rotationY' | 'rotationZ'
   | 'speed' | 'tangent' | 'hold' | 'scale';
@@ -10,18 +12,29 @@ export interface FieldRange {
   readonly exclusiveMin?: boolean;
 }
 
-/** Positions and angles only need to be finite; the others have the file format's ranges. */
+/**
+ * Narrower than the file's ±LIMITS.maxCoordinate (1e9), on purpose: a file may hold such values
+ * (they are read and kept), but the editor offers only what it can show and edit well. The view
+ * draws in float32, which near 1e6 already steps by 1/16 of a unit, so three decimals are no longer
+ * what is drawn; and 100 turns each way is more than any key needs, while a typed angle beyond it
+ * is almost always a slip that would spin the object hundreds of times between two keys. The
+ * ranges are documented in docs/scene-format.md.
+ */
+const EDITOR_MAX_POSITION = 1e6;
+const EDITOR_MAX_ANGLE = 36_000;
+
+/** Speed, tangent, hold and scale have the file format's ranges (schema LIMITS). */
 export const FIELD_RANGES: Readonly<Record<FieldName, FieldRange>> = {
-  positionX: { min: -1e6, max: 1e6 },
-  positionY: { min: -1e6, max: 1e6 },
-  positionZ: { min: -1e6, max: 1e6 },
-  rotationX: { min: -36000, max: 36000 },
-  rotationY: { min: -36000, max: 36000 },
-  rotationZ: { min: -36000, max: 36000 },
-  speed: { min: 0, max: 1000 },
-  tangent: { min: 0, max: 10 },
-  hold: { min: 0, max: 3600 },
-  scale: { min: 0, max: 1000, exclusiveMin: true },
+  positionX: { min: -EDITOR_MAX_POSITION, max: EDITOR_MAX_POSITION },
+  positionY: { min: -EDITOR_MAX_POSITION, max: EDITOR_MAX_POSITION },
+  positionZ: { min: -EDITOR_MAX_POSITION, max: EDITOR_MAX_POSITION },
+  rotationX: { min: -EDITOR_MAX_ANGLE, max: EDITOR_MAX_ANGLE },
+  rotationY: { min: -EDITOR_MAX_ANGLE, max: EDITOR_MAX_ANGLE },
+  rotationZ: { min: -EDITOR_MAX_ANGLE, max: EDITOR_MAX_ANGLE },
+  speed: { min: 0, max: LIMITS.maxSpeed },
+  tangent: { min: 0, max: LIMITS.maxTangent },
+  hold: { min: 0, max: LIMITS.maxHoldSec },
+  scale: { min: 0, max: LIMITS.maxScale, exclusiveMin: true },
 };
 
 export type ParsedNumber = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };

@@ -43,6 +43,12 @@ export const LIMITS = {
   maxFrames: 1_000_000,
   /** A key's uniform scale lies in (0, maxScale]. */
   maxScale: 1000,
+  /** A key's speed lies in [0, maxSpeed] world units per second. */
+  maxSpeed: 1000,
+  /** A key's tangent length factor lies in [0, maxTangent]. */
+  maxTangent: 10,
+  /** A key's hold lies in [0, maxHoldSec] seconds. */
+  maxHoldSec: 3600,
 } as const;
 
 export const keyframeSchema = record('Keyframe', {
@@ -50,11 +56,11 @@ export const keyframeSchema = record('Keyframe', {
     'Position in world units, each coordinate within ±1e9 (beyond that a path cannot be computed in double precision).'),
   rotation: vec3({ default: DEFAULTS.rotation, limit: LIMITS.maxCoordinate },
     'Euler XYZ in degrees: R = Rx · Ry · Rz (three.js order "XYZ"), each within ±1e9.'),
-  speed: number({ min: 0, max: 1000, default: DEFAULTS.speed },
+  speed: number({ min: 0, max: LIMITS.maxSpeed, default: DEFAULTS.speed },
     `World units per second with which the object passes this key. Two consecutive keys that lie apart need speeds that add up to at least ${LIMITS.minSpeedSum}, or the object would never arrive.`),
-  tangent: number({ min: 0, max: 10, default: DEFAULTS.tangent },
+  tangent: number({ min: 0, max: LIMITS.maxTangent, default: DEFAULTS.tangent },
     'Scales this key\'s tangent (the thesis\' "tangent length").'),
-  hold: number({ min: 0, max: 3600, default: DEFAULTS.hold },
+  hold: number({ min: 0, max: LIMITS.maxHoldSec, default: DEFAULTS.hold },
     'Seconds the object waits at this key after arriving.'),
   scale: number({ min: 0, max: LIMITS.maxScale, exclusiveMin: true, optional: true },
     'Version 2. Uniform scale of the object at this key, greater than 0 and at most 1000; not set means 1. Interpolated linearly in the segment\'s time fraction, as Euler rotation.'),
