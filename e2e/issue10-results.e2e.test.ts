@@ -2,12 +2,13 @@
 // the key's new arrival, also during a drag and after undo); a field's error goes when another
 // key or object feeds it; Undo and Redo follow the history after drags.
 import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
-import { PerspectiveCamera, Vector3 } from 'three';
+import { Vector3 } from 'three';
 import { evaluatePose } from '../src/core/motion/evaluate.ts';
 import { prepareMotion } from '../src/core/motion/prepare.ts';
 import { keyArrivalSec } from '../src/core/motion/query.ts';
 import type { SceneObject } from '../src/core/model/types.ts';
 import { launch, type Browser } from './browser.ts';
+import { toScreen, viewCamera } from './view-camera.ts';
 import { button, expectNoErrors, field, frames, openEditor, scene, time, typeValue, type SceneJson } from './helpers.ts';
 
 let b: Browser;
@@ -60,27 +61,9 @@ async function selectCubeKey(oneBased: number): Promise<void> {
   await frames(p);
 }
 
-async function viewCamera(): Promise<{ camera: PerspectiveCamera; box: { x: number; y: number; width: number; height: number } }> {
-  const p = b.page;
-  const box = await p.getByRole('application', { name: '3D view' }).boundingBox();
-  if (!box) throw new Error('no view');
-  const c = await p.evaluate(() => window.inbetween.getCamera());
-  const camera = new PerspectiveCamera(c.fov, box.width / box.height, c.near, c.far);
-  camera.position.fromArray(c.position);
-  camera.lookAt(new Vector3().fromArray(c.target));
-  camera.updateMatrixWorld();
-  return { camera, box };
-}
-
-async function toScreen(point: readonly number[]): Promise<[number, number]> {
-  const { camera, box } = await viewCamera();
-  const at = new Vector3(point[0], point[1], point[2]).project(camera);
-  return [box.x + ((at.x + 1) / 2) * box.width, box.y + ((1 - at.y) / 2) * box.height];
-}
-
 /** TransformControls' handle size at `at` (its own formula; our gizmo size is 0.8). */
 async function gizmoScale(at: Vector3): Promise<number> {
-  const { camera } = await viewCamera();
+  const { camera } = await viewCamera(b.page);
   return (at.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
 }
 
@@ -133,7 +116,7 @@ describe('after an edit of the current key the object is on that key (issue 10, 
     const p = b.page;
     await selectCubeKey(1);
     const start = (await cube()).keyframes[2]!.position;
-    const [x, y] = await toScreen(start);
+    const [x, y] = await toScreen(b.page, start);
     await press(x, y);
     await moveTo(x, y, x + 90, y - 30);
     expect((await cube()).keyframes[2]!.position).not.toEqual(start);
@@ -150,8 +133,8 @@ describe('after an edit of the current key the object is on that key (issue 10, 
     await playheadToEnd(); // even from elsewhere: the edit brings the playhead to the key
     const key = (await cube()).keyframes[1]!.position;
     const along = 0.45 * await gizmoScale(new Vector3(key[0], key[1], key[2]));
-    const [x, y] = await toScreen([key[0]! + along, key[1]!, key[2]!]);
-    const [x2, y2] = await toScreen([key[0]! + along + 5, key[1]!, key[2]!]);
+    const [x, y] = await toScreen(b.page, [key[0]! + along, key[1]!, key[2]!]);
+    const [x2, y2] = await toScreen(b.page, [key[0]! + along + 5, key[1]!, key[2]!]);
     await press(x, y);
     await moveTo(x, y, x2, y2);
     expect((await cube()).keyframes[1]!.position[0]).toBeGreaterThan(key[0]! + 2);
@@ -169,8 +152,8 @@ describe('after an edit of the current key the object is on that key (issue 10, 
     const before = (await cube()).keyframes[1]!;
     const key = new Vector3(...before.position);
     const r = 0.5 * await gizmoScale(key) * Math.SQRT1_2;
-    const [x, y] = await toScreen([key.x, key.y + r, key.z + r]);
-    const [x2, y2] = await toScreen([key.x, key.y + r - 3, key.z + r + 3]);
+    const [x, y] = await toScreen(b.page, [key.x, key.y + r, key.z + r]);
+    const [x2, y2] = await toScreen(b.page, [key.x, key.y + r - 3, key.z + r + 3]);
     await press(x, y);
     await moveTo(x, y, x2, y2);
     await p.mouse.up();
@@ -232,7 +215,7 @@ describe('Undo and Redo follow the history (issue 10, item 4)', () => {
   it('after a marker drag Undo looks enabled, and after undoing it Redo does', async () => {
     const p = b.page;
     await selectCubeKey(1);
-    const [x, y] = await toScreen((await cube()).keyframes[3]!.position);
+    const [x, y] = await toScreen(b.page, (await cube()).keyframes[3]!.position);
     await press(x, y);
     await moveTo(x, y, x + 40, y + 30);
     await p.mouse.up();
@@ -246,8 +229,8 @@ describe('Undo and Redo follow the history (issue 10, item 4)', () => {
     await selectCubeKey(2);
     const key = (await cube()).keyframes[1]!.position;
     const along = 0.45 * await gizmoScale(new Vector3(key[0], key[1], key[2]));
-    const [x, y] = await toScreen([key[0]! + along, key[1]!, key[2]!]);
-    const [x2, y2] = await toScreen([key[0]! + along + 3, key[1]!, key[2]!]);
+    const [x, y] = await toScreen(b.page, [key[0]! + along, key[1]!, key[2]!]);
+    const [x2, y2] = await toScreen(b.page, [key[0]! + along + 3, key[1]!, key[2]!]);
     await press(x, y);
     await moveTo(x, y, x2, y2);
     await p.mouse.up();

@@ -2,11 +2,12 @@
 // a tangent handle; pick keys and objects; Shift snaps; Escape cancels; double-click inserts a key
 // on the path; the rotate gizmo turns the key and the rotation fields follow.
 import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
-import { PerspectiveCamera, Plane, Raycaster, Vector2, Vector3 } from 'three';
+import { Plane, Raycaster, Vector2, Vector3 } from 'three';
 import { prepareMotion } from '../src/core/motion/prepare.ts';
 import { SEG_CUBIC, SEG_STRIDE } from '../src/core/motion/prepared-motion.ts';
 import type { SceneObject } from '../src/core/model/types.ts';
 import { launch, type Browser } from './browser.ts';
+import { toScreen, viewCamera } from './view-camera.ts';
 import { button, expectNoErrors, field, frames, openEditor, scene, type SceneJson } from './helpers.ts';
 
 let b: Browser;
@@ -20,27 +21,8 @@ afterAll(async () => {
   await b?.close();
 });
 
-/** The page's camera and the view's box, as three.js objects in this process. */
-async function viewCamera(): Promise<{ camera: PerspectiveCamera; box: { x: number; y: number; width: number; height: number } }> {
-  const p = b.page;
-  const box = await p.getByRole('application', { name: '3D view' }).boundingBox();
-  if (!box) throw new Error('no view');
-  const c = await p.evaluate(() => window.inbetween.getCamera());
-  const camera = new PerspectiveCamera(c.fov, box.width / box.height, c.near, c.far);
-  camera.position.fromArray(c.position);
-  camera.lookAt(new Vector3().fromArray(c.target));
-  camera.updateMatrixWorld();
-  return { camera, box };
-}
-
-async function toScreen(point: readonly number[]): Promise<[number, number]> {
-  const { camera, box } = await viewCamera();
-  const at = new Vector3(point[0], point[1], point[2]).project(camera);
-  return [box.x + ((at.x + 1) / 2) * box.width, box.y + ((1 - at.y) / 2) * box.height];
-}
-
 async function rayAt(x: number, y: number): Promise<Raycaster> {
-  const { camera, box } = await viewCamera();
+  const { camera, box } = await viewCamera(b.page);
   const r = new Raycaster();
   r.setFromCamera(new Vector2(((x - box.x) / box.width) * 2 - 1, -((y - box.y) / box.height) * 2 + 1), camera);
   return r;
@@ -63,7 +45,7 @@ async function drag(x: number, y: number, dx: number, dy: number, options: { shi
  * distance from the camera; our gizmo size is 0.8).
  */
 async function gizmoScale(at: Vector3): Promise<number> {
-  const { camera } = await viewCamera();
+  const { camera } = await viewCamera(b.page);
   return (at.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
 }
 
@@ -73,8 +55,8 @@ async function gizmoScale(at: Vector3): Promise<number> {
  */
 async function xArrowDrag(key: readonly number[], units: number): Promise<[number, number, number, number]> {
   const along = 0.45 * await gizmoScale(new Vector3(key[0], key[1], key[2]));
-  const [x, y] = await toScreen([key[0]! + along, key[1]!, key[2]!]);
-  const [x2, y2] = await toScreen([key[0]! + along + units, key[1]!, key[2]!]);
+  const [x, y] = await toScreen(b.page, [key[0]! + along, key[1]!, key[2]!]);
+  const [x2, y2] = await toScreen(b.page, [key[0]! + along + units, key[1]!, key[2]!]);
   return [x, y, x2, y2];
 }
 
@@ -104,10 +86,10 @@ describe('direct manipulation in the 3D view', () => {
     const p = b.page;
     await selectCubeKey(1);
     const before = (await cube()).keyframes[2]!.position; // not the current key: no gizmo on it
-    const [x, y] = await toScreen(before);
+    const [x, y] = await toScreen(b.page, before);
     await drag(x, y, 60, -40);
     // Where the pointer ended, on the plane through the key that faces the camera.
-    const { camera } = await viewCamera();
+    const { camera } = await viewCamera(b.page);
     const plane = new Plane().setFromNormalAndCoplanarPoint(camera.getWorldDirection(new Vector3()), new Vector3(...before));
     const expected = (await rayAt(x + 60, y - 40)).ray.intersectPlane(plane, new Vector3());
     const after = (await cube()).keyframes[2]!.position;
@@ -124,7 +106,7 @@ describe('direct manipulation in the 3D view', () => {
   it('with Shift held the dragged key snaps to the grid', async () => {
     const p = b.page;
     await selectCubeKey(1);
-    const [x, y] = await toScreen((await cube()).keyframes[3]!.position);
+    const [x, y] = await toScreen(b.page, (await cube()).keyframes[3]!.position);
     await drag(x, y, -45, 35, { shift: true });
     const after = (await cube()).keyframes[3]!.position;
     for (const v of after) expect(Math.abs(v / 2 - Math.round(v / 2))).toBeLessThan(1e-9);
@@ -137,7 +119,7 @@ describe('direct manipulation in the 3D view', () => {
     await selectCubeKey(1);
     const undoBefore = await button(p, 'Undo').isDisabled();
     const before = (await cube()).keyframes[2]!.position;
-    const [x, y] = await toScreen(before);
+    const [x, y] = await toScreen(b.page, before);
     await drag(x, y, 80, 30, { release: false });
     expect((await cube()).keyframes[2]!.position).not.toEqual(before); // the key follows live
     await p.keyboard.press('Escape');
@@ -152,7 +134,7 @@ describe('direct manipulation in the 3D view', () => {
     const p = b.page;
     await selectCubeKey(1);
     const before = (await cube()).keyframes[2]!.position;
-    const [x, y] = await toScreen(before);
+    const [x, y] = await toScreen(b.page, before);
     await drag(x, y, 50, 30, { release: false });
     await p.mouse.down({ button: 'right' });
     await p.mouse.up({ button: 'left' });
@@ -188,8 +170,8 @@ describe('direct manipulation in the 3D view', () => {
     const before = (await cube()).keyframes[1]!.position;
     const key = new Vector3(...before);
     const corner = 0.15 * await gizmoScale(key); // the square's centre sits at (0.15, 0, 0.15) of the handle size
-    const [x, y] = await toScreen([key.x + corner, key.y, key.z + corner]);
-    const [x2, y2] = await toScreen([key.x + corner + 3.3, key.y, key.z + corner + 2.2]);
+    const [x, y] = await toScreen(b.page, [key.x + corner, key.y, key.z + corner]);
+    const [x2, y2] = await toScreen(b.page, [key.x + corner + 3.3, key.y, key.z + corner + 2.2]);
     await drag(x, y, x2 - x, y2 - y);
     const free = (await cube()).keyframes[1]!.position;
     expect(free[1]).toBe(before[1]);
@@ -228,8 +210,8 @@ describe('direct manipulation in the 3D view', () => {
     const key = new Vector3(...o.keyframes[1]!.position);
     const t = new Vector3(m.tangents[3], m.tangents[4], m.tangents[5]).divideScalar(3); // drawn from P − m/3 to P + m/3
     const end = key.clone().add(t);
-    const [x, y] = await toScreen(end.toArray());
-    const [fx, fy] = await toScreen(key.clone().addScaledVector(t, 1.6).toArray());
+    const [x, y] = await toScreen(b.page, end.toArray());
+    const [fx, fy] = await toScreen(b.page, key.clone().addScaledVector(t, 1.6).toArray());
     await drag(x, y, fx - x, fy - y);
     const tangent = (await cube()).keyframes[1]!.tangent;
     expect(tangent).toBeGreaterThan(1.45);
@@ -245,7 +227,7 @@ describe('direct manipulation in the 3D view', () => {
     await group.getByRole('radio', { name: 'All objects' }).check();
     await selectCubeKey(1);
     const sphere = (await scene(p)).objects.find((x) => x.id === 'sphere-1')!;
-    const [x, y] = await toScreen(sphere.keyframes[3]!.position);
+    const [x, y] = await toScreen(b.page, sphere.keyframes[3]!.position);
     await p.mouse.move(x, y);
     await frames(p);
     await p.mouse.click(x, y);
@@ -258,7 +240,7 @@ describe('direct manipulation in the 3D view', () => {
     const p = b.page;
     await selectCubeKey(1);
     const cone = (await scene(p)).objects.find((x) => x.id === 'cone-1')!;
-    const [x, y] = await toScreen(cone.keyframes[0]!.position);
+    const [x, y] = await toScreen(b.page, cone.keyframes[0]!.position);
     const cursor = () => p.evaluate(() => document.querySelector<HTMLCanvasElement>('#viewport canvas')!.style.cursor);
     await p.mouse.move(x - 200, y - 200);
     await frames(p, 3);
@@ -277,7 +259,7 @@ describe('direct manipulation in the 3D view', () => {
     // The middle of segment 2 (key 2 → key 3), from the engine's own cubic.
     const c = m.seg, co = SEG_STRIDE + SEG_CUBIC;
     const at = [0, 1, 2].map((a) => ((c[co + 4 * a]! * 0.5 + c[co + 4 * a + 1]!) * 0.5 + c[co + 4 * a + 2]!) * 0.5 + c[co + 4 * a + 3]!);
-    const [x, y] = await toScreen(at);
+    const [x, y] = await toScreen(b.page, at);
     await p.mouse.dblclick(x, y);
     const after = await cube();
     expect(after.keyframes).toHaveLength(6);
@@ -299,8 +281,8 @@ describe('direct manipulation in the 3D view', () => {
     // The x ring (radius 0.5 of the gizmo's scale, in the key's y–z plane): press on it half-way
     // between the y and z axes (where no other ring passes) and pull along the ring.
     const r = 0.5 * scale * Math.SQRT1_2;
-    const [x, y] = await toScreen([key.x, key.y + r, key.z + r]);
-    const [x2, y2] = await toScreen([key.x, key.y + r - 3, key.z + r + 3]);
+    const [x, y] = await toScreen(b.page, [key.x, key.y + r, key.z + r]);
+    const [x2, y2] = await toScreen(b.page, [key.x, key.y + r - 3, key.z + r + 3]);
     await drag(x, y, x2 - x, y2 - y);
     const after = (await cube()).keyframes[0]!;
     expect(Math.abs(after.rotation[0]!)).toBeGreaterThan(5);

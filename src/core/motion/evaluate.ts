@@ -7,7 +7,7 @@
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import {
-  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE,
+  KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE, segmentAt,
   type PreparedMotion,
 } from './prepared-motion.ts';
 
@@ -115,12 +115,7 @@ function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number
     loadHold(m, 0, -Infinity, segCount === 0 ? Infinity : seg[SEG_START]!, hot, h);
     return;
   }
-  let lo = 0, hi = segCount - 1;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (seg[mid * SEG_STRIDE + SEG_START]! <= tSec) lo = mid;
-    else hi = mid - 1;
-  }
+  const lo = segmentAt(seg, segCount, tSec);
   const so = lo * SEG_STRIDE;
   const end = seg[so + SEG_START]! + seg[so + SEG_DURATION]!;
   if (!(tSec < end)) {

@@ -7,7 +7,7 @@
 
 import { hexToNumber, srgbToLinear, TYPE_COLOR_HEX } from '../model/colors.ts';
 import type { PrimitiveType, SceneObject } from '../model/types.ts';
-import { SEG_DURATION, SEG_START, SEG_STRIDE } from './prepared-motion.ts';
+import { SEG_DURATION, SEG_START, SEG_STRIDE, segmentAt } from './prepared-motion.ts';
 
 /** Numbers per object in a look buffer, and per key in a table: scale, then r, g, b in linear RGB. */
 export const LOOK_STRIDE = 4;
@@ -74,12 +74,7 @@ export function evaluateLook(look: PreparedLook, seg: Float64Array, keyCount: nu
   const segCount = keyCount - 1;
   let key = 0;
   if (segCount > 0 && tSec >= seg[SEG_START]!) {
-    let lo = 0, hi = segCount - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (seg[mid * SEG_STRIDE + SEG_START]! <= tSec) lo = mid;
-      else hi = mid - 1;
-    }
+    const lo = segmentAt(seg, segCount, tSec);
     const so = lo * SEG_STRIDE;
     const tau = tSec - seg[so + SEG_START]!;
     const duration = seg[so + SEG_DURATION]!;

@@ -39,3 +39,18 @@ export interface PreparedMotion {
   /** This object's own hot record (motion/evaluate.ts) for single-object evaluation; made on first use. */
   hot: Float64Array | undefined;
 }
+
+/**
+ * The last of `segCount` (> 0) segments whose travel starts at or before tSec: a binary search over
+ * SEG_START, which never decreases along the keys. 0 when tSec is before the first start; the
+ * caller decides what that means (a hold before the first travel).
+ */
+export function segmentAt(seg: Float64Array, segCount: number, tSec: number): number {
+  let lo = 0, hi = segCount - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (seg[mid * SEG_STRIDE + SEG_START]! <= tSec) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}
