@@ -8,7 +8,8 @@ import type { BrowserContext } from 'playwright-core';
 
 export const DEFAULT_CHROMIUM = '/usr/bin/chromium';
 
-const ARGS = [
+/** The flags headless Chromium needs here (root, no GPU: WebGL2 on SwiftShader); the browser tests use them too. */
+export const CHROMIUM_ARGS = [
   '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
 ];
@@ -37,7 +38,7 @@ export async function startChromium(executablePath: string): Promise<Chromium> {
   try {
     // No signal handlers of playwright's own: the command stops the browser itself on Ctrl+C.
     context = await chromium.launchPersistentContext(profile, {
-      executablePath, headless: true, args: ARGS, handleSIGINT: false, handleSIGTERM: false, handleSIGHUP: false,
+      executablePath, headless: true, args: CHROMIUM_ARGS, handleSIGINT: false, handleSIGTERM: false, handleSIGHUP: false,
     });
   } catch (e) {
     rmSync(profile, { recursive: true, force: true });
