@@ -14,7 +14,7 @@ export type GltfExport =
   | { readonly ok: true; readonly bytes: Uint8Array; readonly frameCount: number }
   | { readonly ok: false; readonly message: string };
 
-export { buildGltf, sampleCount, timeAccessorProblem, type GltfBuild } from './scene-gltf.ts';
+export { buildGltf, timeAccessorProblem, type GltfBuild } from './scene-gltf.ts';
 export { embeddedGltf, embeddedGltfText, glbBytes, packGlb } from './container.ts';
 export { GLB_MAX_BYTES, GLTF_MAX_CHARS, sizeProblem } from './limits.ts';
 

@@ -12,7 +12,7 @@ import { TYPE_COLOR_HEX } from '../../core/model/colors.ts';
 import type { Keyframe, PrimitiveType, SceneDocument } from '../../core/model/types.ts';
 import { LIMITS } from '../../core/model/schema.ts';
 import {
-  LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, forEachFrame, frameCount, keyArrivalSec, planFrames,
+  LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, forEachFrame, keyArrivalSec, planFrames,
 } from '../../core/motion/index.ts';
 import { TYPE_COLOR } from '../../viewport/colors.ts';
 import { primitiveGeometry } from '../../viewport/instances.ts';
@@ -36,9 +36,6 @@ export interface GltfParts {
 
 /** A build either gives the parts or says, in a sentence with the numbers, why it was refused. */
 export type GltfBuild = { readonly ok: true; readonly parts: GltfParts } | { readonly ok: false; readonly message: string };
-
-/** Frames at t = i / fps for i = 0 … ceil(D · fps), as `inbetween bake` samples: core/motion frameCount under its old name. */
-export const sampleCount = frameCount;
 
 /** The frames gathered before they are written out per object (see buildGltf), within BLOCK_BYTES. */
 const MAX_BLOCK_FRAMES = 32;
