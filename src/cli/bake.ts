@@ -6,7 +6,7 @@ import { LIMITS } from '../core/model/schema.ts';
 import { FrameSampler, POSE_STRIDE, SceneMotion, frameCount } from '../core/motion/index.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import { AtomicFile, type AtomicFs } from './atomic-write.ts';
-import { parseCount, parseFps, parseOptions } from './options.ts';
+import { commandOptions, parseCount, parseFps, parseOptions } from './options.ts';
 import { readSceneFile } from './read-scene.ts';
 import { isSameFile, sameFileMessage } from './same-file.ts';
 import type { ValidateIo } from './validate.ts';
@@ -60,16 +60,8 @@ function parseArgs(args: readonly string[]): BakeOptions | string {
 const num = (v: number): string => (v === 0 ? '0' : String(v));
 
 export async function runBake(args: readonly string[], io: BakeIo, fs: AtomicFs = nodeFs): Promise<number> {
-  if (args.includes('--help') || args.includes('-h')) {
-    io.stdout(BAKE_USAGE);
-    return 0;
-  }
-  const options = parseArgs(args);
-  if (typeof options === 'string') {
-    io.stderr(`inbetween bake: ${options}`);
-    io.stderr(BAKE_USAGE);
-    return 1;
-  }
+  const options = commandOptions('bake', BAKE_USAGE, args, io, parseArgs);
+  if (typeof options === 'number') return options;
   const { file, out, format, maxFrames } = options;
   if (out !== undefined && isSameFile(file, out)) {
     io.stderr(sameFileMessage('bake', file, out, 'nothing baked'));

@@ -4,7 +4,7 @@
 import { extname } from 'node:path';
 import { exportGltf, type GltfFormat } from '../io/gltf/index.ts';
 import { writeFileAtomic } from './atomic-write.ts';
-import { parseFps, parseOptions } from './options.ts';
+import { commandOptions, parseFps, parseOptions } from './options.ts';
 import { readSceneFile } from './read-scene.ts';
 import { isSameFile, sameFileMessage } from './same-file.ts';
 import type { ValidateIo } from './validate.ts';
@@ -42,16 +42,8 @@ function parseArgs(args: readonly string[]): ExportOptions | string {
 const nodeWrite: WriteBytes = (path, bytes) => writeFileAtomic(path, bytes);
 
 export function runExportGltf(args: readonly string[], io: ValidateIo, write: WriteBytes = nodeWrite): number {
-  if (args.includes('--help') || args.includes('-h')) {
-    io.stdout(EXPORT_GLTF_USAGE);
-    return 0;
-  }
-  const options = parseArgs(args);
-  if (typeof options === 'string') {
-    io.stderr(`inbetween export-gltf: ${options}`);
-    io.stderr(EXPORT_GLTF_USAGE);
-    return 1;
-  }
+  const options = commandOptions('export-gltf', EXPORT_GLTF_USAGE, args, io, parseArgs);
+  if (typeof options === 'number') return options;
   if (isSameFile(options.file, options.out)) {
     io.stderr(sameFileMessage('export-gltf', options.file, options.out, 'nothing exported'));
     return 1;

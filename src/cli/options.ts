@@ -51,3 +51,25 @@ export function parseCount(option: string, text: string | undefined): number | s
   const n = text !== undefined && WHOLE.test(text) ? Number(text) : NaN;
   return Number.isSafeInteger(n) ? n : `${option}: must be a whole number of at least 1, in decimal digits (got ${got(text)})`;
 }
+
+/**
+ * How every command starts: `--help` or `-h` prints its usage (exit 0); arguments that do not
+ * parse print `inbetween NAME: message` and the usage (exit 1). Otherwise the parsed options.
+ */
+export function commandOptions<T extends object>(
+  name: string, usage: string, args: readonly string[],
+  io: { stdout(line: string): void; stderr(line: string): void },
+  parse: (args: readonly string[]) => T | string,
+): T | number {
+  if (args.includes('--help') || args.includes('-h')) {
+    io.stdout(usage);
+    return 0;
+  }
+  const options = parse(args);
+  if (typeof options === 'string') {
+    io.stderr(`inbetween ${name}: ${options}`);
+    io.stderr(usage);
+    return 1;
+  }
+  return options;
+}

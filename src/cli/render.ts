@@ -14,7 +14,7 @@ import { AtomicFile, writeFileAtomic } from './atomic-write.ts';
 import { browserProblem, DEFAULT_CHROMIUM, startChromium, type Chromium } from './chromium.ts';
 import { ensureExportPage } from './export-page-build.ts';
 import { parseFrames, parsePart, pngName, type Frames } from './frame-range.ts';
-import { parseFps, parseOptions } from './options.ts';
+import { commandOptions, parseFps, parseOptions } from './options.ts';
 import { servePage, type PageServer } from './page-server.ts';
 import { createProgress } from './progress.ts';
 import { readSceneFile, type ReadIo } from './read-scene.ts';
@@ -167,16 +167,8 @@ export interface RenderIo extends ReadIo {
 type Outcome = { kind: 'done' } | { kind: 'stopped'; signal: NodeJS.Signals };
 
 export async function runRender(args: readonly string[], io: RenderIo): Promise<number> {
-  if (args.includes('--help') || args.includes('-h')) {
-    io.stdout(RENDER_USAGE);
-    return 0;
-  }
-  const options = parseRenderArgs(args);
-  if (typeof options === 'string') {
-    io.stderr(`inbetween render: ${options}`);
-    io.stderr(RENDER_USAGE);
-    return 1;
-  }
+  const options = commandOptions('render', RENDER_USAGE, args, io, parseRenderArgs);
+  if (typeof options === 'number') return options;
   if (isSameFile(options.file, options.out)) {
     io.stderr(sameFileMessage('render', options.file, options.out, 'nothing rendered'));
     return 1;
