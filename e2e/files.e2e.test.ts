@@ -486,6 +486,20 @@ describe('files', () => {
       expect(await big.evaluate(() => window.inbetween.getState())).toBe('stopped');
     });
 
+    it('resizing the window of a page that does not draw draws nothing (no frame of 100,000 objects holds the page)', async () => {
+      const from = await big.evaluate(() => performance.now());
+      const size = big.viewportSize() ?? { width: 1280, height: 720 };
+      await big.setViewportSize({ width: size.width - 40, height: size.height - 30 });
+      await big.waitForTimeout(1500);
+      await big.setViewportSize(size);
+      await big.waitForTimeout(1500);
+      const long = await big.evaluate((t) => (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
+        .filter((x) => x.start >= t).map((x) => Math.round(x.ms)), from);
+      // One SwiftShader frame of this scene holds the page for seconds; without a draw the resize is
+      // a layout pass of a few milliseconds.
+      expect(Math.max(0, ...long)).toBeLessThan(400);
+    });
+
     it('Save writes the 100,000 objects in a worker: no long task on the page, and the file reads back', async () => {
       await big.bringToFront();
       const from = await big.evaluate(() => performance.now());

@@ -51,6 +51,8 @@ export class Viewport {
   private currentKey = 0;
   private show: ShowKeyframes = 'active';
   private dirty = true;
+  /** Set by the first frame(): until then nobody draws this view (the benchmark page never does). */
+  private drawing = false;
   private gizmoEnabled = true;
   private events: ViewEvents | undefined;
   private readonly picker: Picker;
@@ -268,6 +270,7 @@ export class Viewport {
   frame(): boolean {
     this.gestures.frame();
     if (this.fly.step(performance.now())) this.controls.update();
+    this.drawing = true;
     if (!this.dirty) return false;
     this.dirty = false;
     this.renderer.render(this.scene, this.viewCamera);
@@ -399,7 +402,10 @@ export class Viewport {
     this.controls.rotateSpeed = (ORBIT_DEG_PER_PX * h) / 360;
     this.camera.updateProjectionMatrix();
     this.requestRender();
-    this.frame();
+    // Drawn at once, as the resize cleared the canvas (else one blank frame shows). Not before the
+    // app's frame loop has drawn: a page that never draws (?bench) must not draw here either, as
+    // one SwiftShader frame of a big scene holds the page for seconds.
+    if (this.drawing) this.frame();
   }
 
   private refreshSelection(objects: readonly SceneObject[]): void {
