@@ -2,7 +2,8 @@
 // The app loads this file with a dynamic import, so Vite puts it in a chunk of its own and the
 // product's entry chunk carries none of it (e2e/bundle.e2e.test.ts checks the built files).
 import { Raycaster, Vector2 } from 'three';
-import type { Editor } from '../src/app/editor.ts';
+import { FRAME_SPANS, type Editor } from '../src/app/editor.ts';
+import { REBUILD_KEYS, type Viewport } from '../src/viewport/viewport.ts';
 import { viewportScene } from './scenes.ts';
 
 export interface BenchResult {
@@ -19,6 +20,17 @@ export interface BenchResult {
   otherMs: number;
   drawCalls: number;
   triangles: number;
+}
+
+/** Rebuilds of every key marker (the viewport's `viewport rebuild keys` spans) per document change. */
+export interface RebuildResult {
+  objects: number;
+  /** Typed values (Enter in a field): one undo step each. */
+  edits: number;
+  rebuildsPerEdit: number;
+  /** Moves of a slider drag: each replaces the last, one undo step in all. */
+  moves: number;
+  rebuildsPerMove: number;
 }
 
 /** Milliseconds per pointer position over the view: what a hover or a click costs. */
@@ -41,11 +53,29 @@ declare global {
       load(n: number): void;
       measure(frames: number, render?: boolean): Promise<BenchResult>;
       pick(probes: number): PickResult;
+      rebuilds(edits: number): RebuildResult;
     };
   }
 }
 
-export function installBenchHooks(editor: Editor): void {
+/** The frame loop's spans (editor.ts FRAME_SPANS) while `run` goes on, summed by name. */
+function spanTotals(): { take(): Map<string, number> } {
+  const totals = new Map<string, number>();
+  const add = (list: PerformanceEntryList) => {
+    for (const e of list) totals.set(e.name, (totals.get(e.name) ?? 0) + e.duration);
+  };
+  const observer = new PerformanceObserver((list) => add(list.getEntries()));
+  observer.observe({ type: 'measure' });
+  return {
+    take: () => {
+      add(observer.takeRecords());
+      observer.disconnect();
+      return totals;
+    },
+  };
+}
+
+export function installBenchHooks(editor: Editor, viewport: Viewport): void {
   window.inbetweenBench = {
     load: (n) => {
       editor.load(viewportScene(n));
@@ -56,53 +86,58 @@ export function installBenchHooks(editor: Editor): void {
     measure: (frames, render = true) => new Promise((resolve) => {
       const WARM = 5;
       const times: number[] = [];
-      const viewport = editor.viewport;
-      const motion = editor.motion;
-      const realFrame = viewport.frame.bind(viewport);
-      const realEvaluate = motion.evaluate.bind(motion);
-      let renderMs = 0;
-      let evaluateMs = 0;
-      viewport.frame = () => {
-        if (!render) return false;
-        const r0 = performance.now();
-        const drawn = realFrame();
-        renderMs += performance.now() - r0;
-        return drawn;
-      };
-      motion.evaluate = (t, out) => {
-        const e0 = performance.now();
-        realEvaluate(t, out);
-        evaluateMs += performance.now() - e0;
-      };
+      let spans = spanTotals();
       editor.play();
       const step = () => {
-        if (times.length === WARM) renderMs = evaluateMs = 0;
+        if (times.length === WARM) { spans.take(); spans = spanTotals(); }
         const t0 = performance.now();
-        editor.frame(t0);
+        if (render) editor.frame(t0);
+        else editor.advance(t0);
         times.push(performance.now() - t0);
         if (times.length < frames + WARM) {
           requestAnimationFrame(step);
           return;
         }
         editor.pause();
-        viewport.frame = realFrame;
-        motion.evaluate = realEvaluate;
+        const totals = spans.take();
         const info = viewport.renderer.info.render;
         const measured = times.slice(WARM);
         const n = measured.length;
         const mean = measured.reduce((x, y) => x + y, 0) / n;
         const sorted = measured.sort((x, y) => x - y);
+        const evaluateMs = (totals.get(FRAME_SPANS.evaluate) ?? 0) / n;
+        const renderMs = (totals.get(FRAME_SPANS.render) ?? 0) / n;
         resolve({
           objects: editor.doc.objects.length, frames: n, jsMsPerFrame: mean,
           jsMsPerFrameP95: sorted[Math.floor(n * 0.95)] ?? mean,
-          evaluateMs: evaluateMs / n, renderMs: renderMs / n, otherMs: mean - (evaluateMs + renderMs) / n,
+          evaluateMs, renderMs, otherMs: mean - evaluateMs - renderMs,
           drawCalls: info.calls, triangles: info.triangles,
         });
       };
       requestAnimationFrame(step);
     }),
+    rebuilds: (edits) => {
+      editor.selectObject(0);
+      const count = (run: () => void) => {
+        const observer = new PerformanceObserver(() => undefined);
+        observer.observe({ type: 'measure' });
+        run();
+        const n = observer.takeRecords().filter((e) => e.name === REBUILD_KEYS).length;
+        observer.disconnect();
+        return n;
+      };
+      // Values that differ from the one before each time, so every call changes the document.
+      const speed = editor.doc.objects[0]?.keyframes[editor.currentKey]?.speed ?? 1;
+      const typed = count(() => {
+        for (let i = 0; i < edits; i++) editor.setKeyField('speed', i % 2 === 0 ? speed + 0.5 : speed);
+      });
+      const moved = count(() => {
+        for (let i = 0; i < edits; i++) editor.previewKeyField('speed', speed + (i + 1) / edits);
+        editor.commitKeyField();
+      });
+      return { objects: editor.doc.objects.length, edits, rebuildsPerEdit: typed / edits, moves: edits, rebuildsPerMove: moved / edits };
+    },
     pick: (probes) => {
-      const viewport = editor.viewport;
       const canvas = viewport.renderer.domElement;
       const w = canvas.clientWidth, h = canvas.clientHeight;
       let seed = 777;

@@ -1,15 +1,19 @@
 // `npm run bench:viewport`: JS milliseconds per frame and draw calls of the editor's frame
 // (evaluate every pose, write the instance matrices, render) at 1,000 and 10,000 objects of 8
 // catmull-rom keys with all paths and keyframes shown, in headless Chromium (WebGL2 on SwiftShader).
+// The split into evaluate and render comes from the frame loop's own user-timing spans
+// (app/editor.ts FRAME_SPANS); the marker rebuilds per edit from the viewport's.
 // `--json` prints one JSON object as the last line.
 import { launch } from '../e2e/browser.ts';
 import { buildAndServe } from '../e2e/server.ts';
-import type { BenchResult, PickResult } from './page-hooks.ts';
+import type { BenchResult, PickResult, RebuildResult } from './page-hooks.ts';
 
 // Frames per size: SwiftShader rasterises on the CPU, so a drawn frame of 10,000 objects takes
 // seconds of wall time; the JS time per frame is what is measured.
 const RUNS: readonly (readonly [number, number])[] = [[1000, 40], [10000, 16]];
 const IDLE_FRAMES = 120;
+/** Edits (and slider moves) whose key-marker rebuilds are counted. */
+const EDITS = 20;
 
 interface Row extends BenchResult {
   /** The same frame without drawing: no rasteriser competing for the two cores. */
@@ -20,6 +24,7 @@ const served = await buildAndServe({ skipBuild: process.argv.includes('--no-buil
 const b = await launch({ width: 1280, height: 800 });
 const rows: Row[] = [];
 const picks: PickResult[] = [];
+const rebuilds: RebuildResult[] = [];
 try {
   await b.page.goto(`${served.url}?bench`);
   await b.page.waitForFunction(() => window.inbetweenBench !== undefined);
@@ -29,9 +34,11 @@ try {
     const drawn = await b.page.evaluate((count) => window.inbetweenBench?.measure(count), frames);
     const idle = await b.page.evaluate((count) => window.inbetweenBench?.measure(count, false), IDLE_FRAMES);
     const pick = await b.page.evaluate(() => window.inbetweenBench?.pick(200));
-    if (!drawn || !idle || !pick) throw new Error('bench hooks missing');
+    const rebuild = await b.page.evaluate((count) => window.inbetweenBench?.rebuilds(count), EDITS);
+    if (!drawn || !idle || !pick || !rebuild) throw new Error('bench hooks missing');
     rows.push({ ...drawn, idle });
     picks.push(pick);
+    rebuilds.push(rebuild);
   }
 } finally {
   await b.close();
@@ -49,6 +56,11 @@ console.log('objects | ours: still  moving | three.js raycast | agree');
 for (const r of picks) {
   console.log(`${String(r.objects).padStart(7)} | ${f(r.pickMs, 11)} ${f(r.pickMovingMs, 7)} | ${f(r.threeRaycastMs, 16)} | ${r.agree}/${r.probes}`);
 }
+console.log('key-marker rebuilds per document change (all keyframes shown)');
+console.log('objects | per typed edit | per slider move');
+for (const r of rebuilds) {
+  console.log(`${String(r.objects).padStart(7)} | ${r.rebuildsPerEdit.toFixed(2).padStart(14)} | ${r.rebuildsPerMove.toFixed(2).padStart(15)}`);
+}
 const last = rows[rows.length - 1];
 if (last) {
   console.log(`targets at ${last.objects}: JS ≤ 4 ms per frame: ${last.jsMsPerFrame <= 4 ? 'met' : 'missed'} (drawn), ${last.idle.jsMsPerFrame <= 4 ? 'met' : 'missed'} (not drawn); ≤ 20 draw calls: ${last.drawCalls <= 20 ? 'met' : 'missed'}`);
@@ -64,6 +76,10 @@ if (process.argv.includes('--json')) {
     out[`viewport_idle_js_ms_per_frame_${r.objects}`] = r.idle.jsMsPerFrame;
     out[`viewport_idle_evaluate_ms_${r.objects}`] = r.idle.evaluateMs;
     out[`viewport_draw_calls_${r.objects}`] = r.drawCalls;
+  }
+  for (const r of rebuilds) {
+    out[`marker_rebuilds_per_edit_${r.objects}`] = r.rebuildsPerEdit;
+    out[`marker_rebuilds_per_move_${r.objects}`] = r.rebuildsPerMove;
   }
   for (const r of picks) {
     out[`pick_ms_${r.objects}`] = r.pickMs;

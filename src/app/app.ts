@@ -1,4 +1,5 @@
-// Wiring: the viewport, the editor, the panels, the global shortcuts and window.inbetween.
+// Wiring: the viewport, the editor, the shell (files, exports, clipboard, help and dialogs: the
+// ShellApi the menus and keys call), the panels, the global shortcuts and window.inbetween.
 import { toSceneJson } from '../core/model/write.ts';
 import { downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
 import { download, sceneFileBlob } from '../io/files.ts';
@@ -8,6 +9,8 @@ import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs
 import { isTyping } from '../ui/dom.ts';
 import { createKeyframePanel } from '../ui/keyframe-panel.ts';
 import { createMenubar } from '../ui/menubar.ts';
+import type { ShellApi } from '../ui/editor-api.ts';
+import { showSceneSettings } from '../ui/scene-settings-dialog.ts';
 import { createObjectList } from '../ui/object-list.ts';
 import { createStatusLine } from '../ui/status-line.ts';
 import { createTimeline } from '../ui/timeline.ts';
@@ -42,14 +45,10 @@ const el = (id: string): HTMLElement => {
   return e;
 };
 
-export function startApp(): Editor {
-  const viewport = new Viewport(el('viewport'));
-  const editor = new Editor(demoScene(), viewport);
-
-  createMenubar(el('menubar'), editor);
-  createToolbar(el('toolbar'), editor);
+export function startApp(): Editor<Viewport> {
+  const editor = new Editor(demoScene(), (session) => new Viewport(el('viewport'), session));
+  const viewport = editor.view;
   const list = createObjectList(el('objects-panel'), editor);
-  createKeyframePanel(el('keyframe-panel'), editor);
   createTimeline(el('timeline'), editor);
 
   const say = createStatusLine(el('status'));
@@ -62,10 +61,11 @@ export function startApp(): Editor {
   const session = createFileSession(editor, say);
   const files = session.files;
 
-  editor.hooks = {
+  const shell: ShellApi = {
     newScene: () => session.newScene(),
     open: () => session.open(),
-    save: (saveAs) => session.save(saveAs),
+    save: () => session.save(false),
+    saveAs: () => session.save(true),
     exportJson: () => { void sceneFileBlob(editor.doc).then(({ blob }) => download(blob, files.fileName)); },
     exportFile: (kind) => {
       const base = exportBaseName(files.fileName);
@@ -87,10 +87,19 @@ export function startApp(): Editor {
       } else if (kind === 'png') void viewImage(viewport, editor.doc.exportHelpers ?? false).then((blob) => { download(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
+    showSceneSettings: () => { showSceneSettings(editor); },
     startRename: () => list.startRename(),
     copy: () => copyToClipboard(editor, say),
     paste: () => pasteFromClipboard(editor, refusedPaste),
   };
+  createMenubar(el('menubar'), editor, shell);
+  createToolbar(el('toolbar'), editor, shell);
+  createKeyframePanel(el('keyframe-panel'), editor, shell);
+
+  // Escape during a drag in the view puts the document back as it was before the drag.
+  window.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && editor.cancelDrag()) e.preventDefault();
+  });
 
   // Ctrl+Shift+V is also the browser's "paste as plain text": taken here in the capture phase,
   // before any field sees it, so it moves focus to the 3D view from a field and pastes nothing.
@@ -98,7 +107,7 @@ export function startApp(): Editor {
   window.addEventListener('keydown', (e) => {
     if (!focusView.keys?.(e) || document.querySelector('dialog[open]')) return;
     e.preventDefault();
-    focusView.run(editor);
+    focusView.run(editor, shell);
   }, { capture: true });
 
   document.addEventListener('keydown', (e) => {
@@ -114,7 +123,7 @@ export function startApp(): Editor {
     if ((e.key === ' ' || e.key === 'Enter') && e.target instanceof HTMLButtonElement) return;
     if (e.target instanceof HTMLInputElement && !e.ctrlKey && !e.metaKey && !ANYWHERE.has(c.id)) return;
     e.preventDefault();
-    c.run(editor);
+    c.run(editor, shell);
   });
 
   const automation: InbetweenAutomation = Object.freeze({
@@ -134,7 +143,7 @@ export function startApp(): Editor {
   // into a chunk of their own and the product never downloads them.
   if (bench) {
     void import('../../bench/page-hooks.ts').then(
-      ({ installBenchHooks }) => installBenchHooks(editor),
+      ({ installBenchHooks }) => installBenchHooks(editor, viewport),
       (error: unknown) => showMessage('Benchmark', `The benchmark hooks did not load: ${String(error)}`),
     );
     return editor;

@@ -73,7 +73,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   const swapIn = (loaded: LoadedScene, name: string) => {
     files.fileName = name;
     editor.motion.adopt(loaded.doc.objects, loaded.motions, loaded.hot);
-    editor.viewport.offerPaths(loaded.paths);
+    editor.view.offerPaths(loaded.paths);
     editor.load(loaded.doc);
   };
 

@@ -1,6 +1,6 @@
 // Every command with its menu label and shortcut, in one table: the menu bar shows the shortcuts
 // beside the entries, the shortcut dialog lists them and the key handler runs them from here.
-import type { EditorApi } from './editor-api.ts';
+import type { EditorApi, ShellApi } from './editor-api.ts';
 import { NUMPAD_COMMANDS } from './numpad-commands.ts';
 
 export interface Command {
@@ -14,7 +14,8 @@ export interface Command {
   readonly viewOnly?: boolean;
   /** Where the key works, for the shortcut sheet, when that is not the usual place. */
   readonly where?: string;
-  run(api: EditorApi): void;
+  /** Editing goes to `api`; files, exports, the clipboard, help and dialogs to `shell`. */
+  run(api: EditorApi, shell: ShellApi): void;
   checked?(api: EditorApi): boolean;
   enabled?(api: EditorApi): boolean;
 }
@@ -35,26 +36,26 @@ function camera(id: string, label: string, k: string, shown = k): Command {
 }
 
 export const COMMANDS: readonly Command[] = [
-  { id: 'new', label: 'New', shortcut: 'Ctrl+Alt+N', keys: (e) => ctrl(e) && e.altKey && e.key.toLowerCase() === 'n', run: (a) => a.newScene() },
-  { id: 'open', label: 'Open…', shortcut: 'Ctrl+O', keys: ctrlKey('o'), run: (a) => a.open() },
-  { id: 'save', label: 'Save', shortcut: 'Ctrl+S', keys: ctrlKey('s'), run: (a) => a.save() },
-  { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (a) => a.saveAs() },
-  { id: 'export-glb', label: 'glTF (.glb)…', run: (a) => a.exportFile('glb') },
-  { id: 'export-gltf', label: 'glTF as JSON (.gltf)…', run: (a) => a.exportFile('gltf') },
-  { id: 'export-video', label: 'Video…', shortcut: 'Ctrl+Shift+E', keys: ctrlKey('e', true), run: (a) => a.exportFile('video') },
-  { id: 'export-png', label: 'Image (PNG)…', run: (a) => a.exportFile('png') },
-  { id: 'scene-settings', label: 'Scene settings…', run: (a) => a.showSceneSettings() },
-  { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (a) => a.exportJson() },
+  { id: 'new', label: 'New', shortcut: 'Ctrl+Alt+N', keys: (e) => ctrl(e) && e.altKey && e.key.toLowerCase() === 'n', run: (_, s) => s.newScene() },
+  { id: 'open', label: 'Open…', shortcut: 'Ctrl+O', keys: ctrlKey('o'), run: (_, s) => s.open() },
+  { id: 'save', label: 'Save', shortcut: 'Ctrl+S', keys: ctrlKey('s'), run: (_, s) => s.save() },
+  { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (_, s) => s.saveAs() },
+  { id: 'export-glb', label: 'glTF (.glb)…', run: (_, s) => s.exportFile('glb') },
+  { id: 'export-gltf', label: 'glTF as JSON (.gltf)…', run: (_, s) => s.exportFile('gltf') },
+  { id: 'export-video', label: 'Video…', shortcut: 'Ctrl+Shift+E', keys: ctrlKey('e', true), run: (_, s) => s.exportFile('video') },
+  { id: 'export-png', label: 'Image (PNG)…', run: (_, s) => s.exportFile('png') },
+  { id: 'scene-settings', label: 'Scene settings…', run: (_, s) => s.showSceneSettings() },
+  { id: 'export-json', label: 'Scene as JSON…', shortcut: 'Ctrl+E', keys: ctrlKey('e'), run: (_, s) => s.exportJson() },
 
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
   { id: 'redo', label: 'Redo', shortcut: 'Ctrl+Shift+Z', keys: (e) => ctrlKey('z', true)(e) || ctrlKey('y')(e), run: (a) => a.redo(), enabled: (a) => a.canRedo },
-  { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (a) => a.startRename(), enabled: hasObject },
+  { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (_, s) => s.startRename(), enabled: hasObject },
   { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
   { id: 'duplicate', label: 'Duplicate', shortcut: 'Ctrl+D', keys: ctrlKey('d'), run: (a) => a.duplicate(), enabled: hasObject },
   // No keys: Ctrl+C and Ctrl+V arrive as the browser's copy and paste events (app/clipboard.ts),
   // which carry the clipboard; a keydown handler taking them would stop those events.
-  { id: 'copy', label: 'Copy', shortcut: 'Ctrl+C', run: (a) => a.copy(), enabled: hasObject },
-  { id: 'paste', label: 'Paste', shortcut: 'Ctrl+V', run: (a) => a.paste() },
+  { id: 'copy', label: 'Copy', shortcut: 'Ctrl+C', run: (_, s) => s.copy(), enabled: hasObject },
+  { id: 'paste', label: 'Paste', shortcut: 'Ctrl+V', run: (_, s) => s.paste() },
 
   { id: 'add-cube', label: 'Cube', shortcut: 'Shift+C', keys: key('c', true), run: (a) => a.addObject('cube') },
   { id: 'add-sphere', label: 'Sphere', shortcut: 'Shift+S', keys: key('s', true), run: (a) => a.addObject('sphere') },
@@ -109,9 +110,9 @@ export const COMMANDS: readonly Command[] = [
   },
   ...NUMPAD_COMMANDS,
 
-  { id: 'manual', label: 'User manual', shortcut: 'F1', keys: key('F1'), run: (a) => a.showManual() },
-  { id: 'shortcuts', label: 'Keyboard shortcuts', shortcut: '?', keys: (e) => plain(e) && e.key === '?', run: (a) => a.showShortcuts() },
-  { id: 'about', label: 'About Inbetween', run: (a) => a.showAbout() },
+  { id: 'manual', label: 'User manual', shortcut: 'F1', keys: key('F1'), run: (_, s) => s.showManual() },
+  { id: 'shortcuts', label: 'Keyboard shortcuts', shortcut: '?', keys: (e) => plain(e) && e.key === '?', run: (_, s) => s.showShortcuts() },
+  { id: 'about', label: 'About Inbetween', run: (_, s) => s.showAbout() },
 ];
 
 export function command(id: string): Command {

@@ -1,11 +1,12 @@
-// What the panels need from the editor. The app implements it; ui never imports app.
+// What the panels need from the app, in two parts: EditorApi, the editing (app/editor.ts), and
+// ShellApi, files, export, help and dialogs (app/app.ts). ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
 import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { ToolMode } from '../viewport/viewport.ts';
+import type { ToolMode } from '../viewport/view-session.ts';
 import type { TimeDisplay } from './time-format.ts';
 
 export type PlayState = 'playing' | 'playing-backward' | 'paused' | 'stopped';
@@ -63,9 +64,6 @@ export interface EditorApi {
   selectObject(index: number): void;
   /** A copy of the selected object, moved aside, with a new id and name (one undo step). */
   duplicate(): void;
-  /** Edit ▸ Copy / Paste: the selected object as scene text through the clipboard. */
-  copy(): void;
-  paste(): void;
 
   selectKey(key: number): void;
   addKeyframe(): void;
@@ -80,7 +78,6 @@ export interface EditorApi {
   setInterpolation(patch: Partial<Interpolation>): void;
   /** Scene settings as one undo step (the dialog checks the ranges first). */
   setSceneSettings(settings: SceneSettings): void;
-  showSceneSettings(): void;
   setTimeDisplay(display: TimeDisplay): void;
 
   play(): void;
@@ -112,7 +109,10 @@ export interface EditorApi {
   setFrameTicks(on: boolean): void;
   /** Lets the camera orbit and pan below the ground (y = 0); off by default. */
   setCameraBelowGround(on: boolean): void;
+}
 
+/** The commands the app's shell carries out: files, exports, the clipboard, help and dialogs. */
+export interface ShellApi {
   newScene(): void;
   open(): void;
   save(): void;
@@ -120,9 +120,13 @@ export interface EditorApi {
   exportJson(): void;
   /** glTF (.glb or .gltf), the view as PNG, or a video (io/export-files.ts). */
   exportFile(kind: ExportKind): void;
-
+  /** Edit ▸ Copy / Paste: the selected object as scene text through the clipboard. */
+  copy(): void;
+  paste(): void;
+  /** The object list's name field for the selected object. */
+  startRename(): void;
+  showSceneSettings(): void;
   showManual(): void;
   showShortcuts(): void;
   showAbout(): void;
-  startRename(): void;
 }

@@ -10,7 +10,7 @@ import { visibleText } from './display-text.ts';
 import { h, uniqueId } from './dom.ts';
 import { icon } from './icons.ts';
 import { keepFocusAboveBar } from './keep-clear.ts';
-import type { EditorApi } from './editor-api.ts';
+import type { EditorApi, ShellApi } from './editor-api.ts';
 import { createColorField } from './color-field.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
 
@@ -23,7 +23,7 @@ const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: s
   { field: 'rotationZ', label: 'Rotation Z', step: 5, unit: '°' },
 ];
 
-export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
+export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: ShellApi): void {
   const title = h('h2', { class: 'panel-title' }, 'Keyframe');
   const objectName = h('p', { class: 'keyframe-object', dir: 'auto' });
 
@@ -89,7 +89,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi): void {
   for (const [id, name, glyph] of [['prev-key', 'Previous keyframe', 'prev'], ['add-key', 'Add keyframe', 'plus'], ['delete-key', 'Delete keyframe', 'minus'], ['next-key', 'Next keyframe', 'next']] as const) {
     const c = command(id);
     const b = h('button', { type: 'button', class: 'key-button', 'aria-label': name, title: `${name} (${c.shortcut ?? ''})` }, icon(glyph));
-    b.addEventListener('click', () => c.run(api));
+    b.addEventListener('click', () => c.run(api, shell));
     keyButtons.set(id, b);
     buttons.append(b);
   }

@@ -1,7 +1,7 @@
 // The menu bar: File, Edit, Object, View, Help (WAI-ARIA menubar pattern, shortcuts beside entries).
 import { command, type Command } from './commands.ts';
 import { h } from './dom.ts';
-import type { EditorApi } from './editor-api.ts';
+import type { EditorApi, ShellApi } from './editor-api.ts';
 import { handleMenuKey, menuItems, openSubmenu, setSubmenuOpen, type MenuHost } from './menu-keyboard.ts';
 
 type Entry = string | '-' | { readonly label: string; readonly items: readonly Entry[] };
@@ -22,7 +22,7 @@ const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
   { label: 'Help', items: ['manual', 'shortcuts', '-', 'about'] },
 ];
 
-export function createMenubar(root: HTMLElement, api: EditorApi): void {
+export function createMenubar(root: HTMLElement, api: EditorApi, shell: ShellApi): void {
   root.setAttribute('role', 'menubar');
   root.setAttribute('aria-label', 'Menu bar');
   const tops: HTMLButtonElement[] = [];
@@ -94,7 +94,7 @@ export function createMenubar(root: HTMLElement, api: EditorApi): void {
       const bar = open?.button;
       close();
       giveFocusBack(bar);
-      c.run(api);
+      c.run(api, shell);
     });
     return item;
   };

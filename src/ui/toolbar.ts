@@ -2,7 +2,7 @@
 import { command } from './commands.ts';
 import { h } from './dom.ts';
 import { icon } from './icons.ts';
-import type { EditorApi } from './editor-api.ts';
+import type { EditorApi, ShellApi } from './editor-api.ts';
 
 interface Tool {
   readonly name: string;
@@ -36,7 +36,7 @@ const GROUPS: readonly (readonly Tool[])[] = [
   ],
 ];
 
-export function createToolbar(root: HTMLElement, api: EditorApi): void {
+export function createToolbar(root: HTMLElement, api: EditorApi, shell: ShellApi): void {
   root.setAttribute('role', 'toolbar');
   root.setAttribute('aria-label', 'Tools');
   const buttons = new Map<string, HTMLButtonElement>();
@@ -48,7 +48,7 @@ export function createToolbar(root: HTMLElement, api: EditorApi): void {
         type: 'button', class: `tool ${t.cls ?? ''}`, 'aria-label': t.name,
         title: c.shortcut ? `${t.name} (${c.shortcut})` : t.name,
       }, icon(t.icon));
-      b.addEventListener('click', () => c.run(api));
+      b.addEventListener('click', () => c.run(api, shell));
       buttons.set(t.commandId, b);
       g.append(b);
     }

@@ -1,11 +1,13 @@
-// The 3D animation window: the only module besides its helpers that talks to three.js.
+// The 3D animation window: the only module besides its helpers that talks to three.js. It draws
+// the document the editor gives it and reads the selection and the view settings from the
+// session (view-session.ts), keeping no copy of them; it implements the editor's View (app/view.ts).
 import {
   AmbientLight, BackSide, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
   OrthographicCamera, PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import type { SceneObject } from '../core/model/types.ts';
+import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
@@ -19,14 +21,17 @@ import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
 import { KeyHandles } from './key-handles.ts';
 import { applyNumpadView, type NumpadView } from './numpad-views.ts';
 import { syncOrthographic } from './projection.ts';
-import { OverlayLayer, type SampledPaths, type ShowKeyframes } from './overlays.ts';
+import { OverlayLayer, type SampledPaths } from './overlays.ts';
 import { Picker } from './picker.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
+import { NO_SESSION, type SessionChanges, type ViewSession } from './view-session.ts';
 
-export type ToolMode = 'translate' | 'rotate';
+export type { ToolMode } from './view-session.ts';
 export type { ViewEvents } from './view-gestures.ts';
 
 const RAD = 180 / Math.PI;
+/** The user-timing name of a rebuild of every key marker. */
+export const REBUILD_KEYS = 'viewport rebuild keys';
 
 export class Viewport {
   readonly renderer: WebGLRenderer;
@@ -47,11 +52,7 @@ export class Viewport {
   private poses: Float32Array = new Float32Array(0);
   /** Scale and colour per object (LOOK_STRIDE each) while any key sets them, else undefined. */
   private looks: Float32Array | undefined;
-  private selected = -1;
-  private currentKey = 0;
-  private show: ShowKeyframes = 'active';
   private dirty = true;
-  private gizmoEnabled = true;
   private events: ViewEvents | undefined;
   private readonly picker: Picker;
   private readonly handles = new KeyHandles();
@@ -60,10 +61,13 @@ export class Viewport {
   private posesVersion = 0;
   private readonly fly: CameraFly;
   private readonly ticks = new FrameTicks();
-  private ticksFps = 0;
+  /** The scene's frames per second, where the frame ticks go while the session shows them. */
+  private fps = 0;
+  private readonly refresh = () => this.refreshSelection();
   private readonly ground: GroundLock;
 
-  constructor(readonly element: HTMLElement) {
+  /** `session`: what is selected and how the view is set; the export page has none. */
+  constructor(readonly element: HTMLElement, private readonly session: ViewSession = NO_SESSION) {
     this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.setClearColor(BACKGROUND_COLOR);
@@ -144,8 +148,23 @@ export class Viewport {
       dragEnd: () => { this.controls.enabled = true; this.events?.dragEnd(); },
       insertOnPath: (segment, u) => this.events?.insertOnPath(segment, u),
     });
+    session.subscribe((c) => this.onSession(c));
+    this.applyToolMode();
+    this.instances.setWireframe(session.wireframe);
+    this.ground.setAllowBelow(session.cameraBelowGround);
     new ResizeObserver(() => this.resize()).observe(element);
     this.resize();
+  }
+
+  /** What a change of the session means for the picture. */
+  private onSession(c: SessionChanges): void {
+    if (c.toolMode) this.applyToolMode();
+    if (c.wireframe) this.instances.setWireframe(this.session.wireframe);
+    if (c.cameraBelowGround) this.ground.setAllowBelow(this.session.cameraBelowGround);
+    // The gizmo hides while playing and comes back when the player stops.
+    if (c.player) this.placeGizmo();
+    if (c.selection || c.showKeyframes || c.frameTicks) this.session.whenSettled(this.refresh);
+    this.requestRender();
   }
 
   /** Where the view reports picks, drags and path insertions. */
@@ -164,17 +183,16 @@ export class Viewport {
     return this.gestures.dragging;
   }
 
-  setToolMode(mode: ToolMode): void {
+  private applyToolMode(): void {
+    const mode = this.session.toolMode;
     this.gizmo.setMode(mode);
     // Rotation rings follow the key's own axes (as the local axes show); arrows stay on the world's.
     this.gizmo.setSpace(mode === 'rotate' ? 'local' : 'world');
-    this.requestRender();
   }
 
-  /** Hides the gizmo (while playing) or shows it again. */
-  setGizmoEnabled(on: boolean): void {
-    this.gizmoEnabled = on;
-    this.placeGizmo();
+  /** The gizmo and the key handles show while the player is not running. */
+  private get gizmoEnabled(): boolean {
+    return !this.session.playing;
   }
 
   /**
@@ -183,9 +201,11 @@ export class Viewport {
    */
   setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = []): void {
     this.motion = motion;
+    this.objects = objects;
     if (structural) this.instances.layout(objects);
     if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
-    this.refreshSelection(objects);
+    // Once, after the editor has also settled the selection on the new document.
+    this.session.whenSettled(this.refresh);
   }
 
   /** The scene's background colour (`#rrggbb`, version 2's `background`). */
@@ -202,23 +222,6 @@ export class Viewport {
     this.overlays.offerPaths(paths);
   }
 
-  setSelection(objects: readonly SceneObject[], index: number, key: number): void {
-    this.selected = index;
-    this.currentKey = key;
-    this.refreshSelection(objects);
-  }
-
-  setShowKeyframes(show: ShowKeyframes): void {
-    this.show = show;
-    if (this.motion) this.overlays.rebuildKeys(this.motion, show, this.selected, this.currentKey);
-    this.placeGizmo();
-    this.requestRender();
-  }
-
-  setWireframe(on: boolean): void {
-    this.instances.setWireframe(on);
-    this.requestRender();
-  }
 
   /** Every frame while playing (or after an edit): poses (and scale and colour) into instances; no allocation. */
   setPoses(poses: Float32Array, looks?: Float32Array): void {
@@ -233,7 +236,7 @@ export class Viewport {
   /** The outline follows the selected object's pose. */
   private placeSelection(): void {
     const poses = this.poses;
-    const i = this.selected;
+    const i = this.session.selectedIndex;
     if (this.selection.visible && i >= 0 && (i + 1) * POSE_STRIDE <= poses.length) {
       const o = i * POSE_STRIDE;
       this.selection.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
@@ -343,20 +346,25 @@ export class Viewport {
     return this.fly.flying;
   }
 
-  /** Frame ticks on the selected path at `fps` frames per second; 0 hides them. */
-  setFrameTicks(fps: number): void {
-    this.ticksFps = fps;
-    this.refreshSelection(this.objects);
+  /** The scene's frames per second: the frame ticks (View ▸ Show frame ticks) are at each frame. */
+  setFrameRate(fps: number): void {
+    if (fps === this.fps) return;
+    this.fps = fps;
+    if (this.session.frameTicks) this.session.whenSettled(this.refresh);
   }
 
   get frameTickCount(): number {
     return this.ticks.count;
   }
 
-  /** Whether the camera may go below the ground (y = 0); off by default. */
-  setCameraBelowGround(on: boolean): void {
-    this.ground.setAllowBelow(on);
-    this.requestRender();
+  /** The point the camera orbits (a new object appears below it). */
+  get orbitTarget(): Vec3Tuple {
+    const t = this.controls.target;
+    return [t.x, t.y, t.z];
+  }
+
+  focus(): void {
+    this.element.focus();
   }
 
   /** The nearest object the ray hits (−1: none), through the picker's spatial index. */
@@ -366,11 +374,12 @@ export class Viewport {
 
   /** The current key while it can be edited in the view (an object selected, not playing). */
   private editable(): { motion: PreparedMotion; index: number; key: number; tangent: number; handles: boolean } | undefined {
-    const i = this.selected;
-    const key = this.objects[i]?.keyframes[this.currentKey];
+    const i = this.session.selectedIndex;
+    const k = this.session.currentKey;
+    const key = this.objects[i]?.keyframes[k];
     if (!key || !this.gizmoEnabled || !this.motion || i >= this.motion.count) return undefined;
     // With Show keyframes on None the handles are not drawn, so they cannot be grabbed either.
-    return { motion: this.motion.motion(i), index: i, key: this.currentKey, tangent: key.tangent, handles: this.show !== 'none' };
+    return { motion: this.motion.motion(i), index: i, key: k, tangent: key.tangent, handles: this.session.showKeyframes !== 'none' };
   }
 
   private setHover(hover: Hover): void {
@@ -402,26 +411,39 @@ export class Viewport {
     this.frame();
   }
 
-  private refreshSelection(objects: readonly SceneObject[]): void {
-    this.objects = objects;
-    const i = this.selected;
+  /** The selection outline, the selected path, the frame ticks, the key markers and the gizmo, from the session. */
+  private refreshSelection(): void {
+    const objects = this.objects;
+    const i = this.session.selectedIndex;
     const ok = i >= 0 && i < objects.length;
     this.selection.visible = ok;
     if (ok) this.selection.geometry = this.selectionGeometries[this.instances.typeIndexOf(i)] as BufferGeometry;
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
-    this.ticks.update(ok && this.ticksFps > 0 && this.motion && i < this.motion.count ? this.motion.motion(i) : undefined, this.ticksFps);
-    if (this.motion) this.overlays.rebuildKeys(this.motion, this.show, ok ? i : -1, this.currentKey);
+    const fps = this.session.frameTicks ? this.fps : 0;
+    this.ticks.update(ok && fps > 0 && this.motion && i < this.motion.count ? this.motion.motion(i) : undefined, fps);
+    if (this.motion) this.rebuildKeys(this.motion, ok ? i : -1);
     if (this.hover.kind !== 'none') this.setHover({ kind: 'none' }); // what was under the pointer may have moved
     this.placeGizmo();
     this.requestRender();
   }
 
+  /**
+   * Every key marker again: the costly part of a selection change, so it is one user-timing entry
+   * (`viewport rebuild keys`, read by `npm run bench:viewport` to count them per edit).
+   */
+  private rebuildKeys(motion: SceneMotion, selected: number): void {
+    const t0 = performance.now();
+    this.overlays.rebuildKeys(motion, this.session.showKeyframes, selected, this.session.currentKey);
+    performance.clearMeasures(REBUILD_KEYS);
+    performance.measure(REBUILD_KEYS, { start: t0, end: performance.now() });
+  }
+
   private placeGizmo(): void {
-    const key = this.objects[this.selected]?.keyframes[this.currentKey];
+    const key = this.objects[this.session.selectedIndex]?.keyframes[this.session.currentKey];
     const edit = this.editable();
     this.handles.showTangentEnds(edit?.handles ? this.picker.tangentEnds(edit.motion, edit.key) : undefined);
-    this.handles.showLocalAxes(key && this.gizmoEnabled && this.show !== 'none'
+    this.handles.showLocalAxes(key && this.gizmoEnabled && this.session.showKeyframes !== 'none'
       ? { x: key.position[0], y: key.position[1], z: key.position[2], rx: key.rotation[0] / RAD, ry: key.rotation[1] / RAD, rz: key.rotation[2] / RAD }
       : undefined);
     if (key && this.gizmoEnabled) {

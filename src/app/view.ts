@@ -1,0 +1,43 @@
+// What the editor needs from a view of the scene. The 3D viewport (viewport/viewport.ts)
+// implements it; test-support/test-editor.ts has one without WebGL. The view reads the session
+// (selection, tool mode, view settings) itself; the editor only tells it about the document, the
+// poses and the camera commands.
+import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { SceneMotion } from '../core/motion/scene-motion.ts';
+import type { NumpadView } from '../viewport/numpad-views.ts';
+import type { SampledPaths } from '../viewport/overlays.ts';
+import type { ViewEvents } from '../viewport/view-gestures.ts';
+
+export interface View {
+  /** Where the view reports picks, drags and path insertions. */
+  onEvents(events: ViewEvents): void;
+  /**
+   * The document changed: lay out the objects, re-sample the paths. `changed` lists the objects
+   * whose records changed when nothing was added, removed or retyped.
+   */
+  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[]): void;
+  /** The scene's background colour (`#rrggbb`). */
+  setBackground(hex: string): void;
+  /** The scene's frames per second (where the frame ticks go). */
+  setFrameRate(fps: number): void;
+  /** Paths sampled off the page for the scene about to be set (an opened file). */
+  offerPaths(paths: SampledPaths): void;
+  /** Poses (and scale and colour, while some key sets them) of every object at the playhead. */
+  setPoses(poses: Float32Array, looks?: Float32Array): void;
+  /** Draws if anything changed since the last frame; returns whether it drew. */
+  frame(): boolean;
+  /** The point the camera orbits: where a new object appears. */
+  readonly orbitTarget: Vec3Tuple;
+  /** A drag of the view's own (a marker, a tangent end, the gizmo) is going on. */
+  readonly dragging: boolean;
+  /** Escape: ends the view's drag (the editor restores the document). */
+  cancelDrag(): void;
+  /** The thesis' camera keys; false when the key is not one. */
+  cameraKey(key: string): boolean;
+  numpadView(view: NumpadView): void;
+  toggleProjection(): void;
+  /** Keyboard focus to the view. */
+  focus(): void;
+  /** Flies the camera to fit these objects' paths (or all); false when there is nothing to frame. */
+  frameObjects(indices: readonly number[] | 'all'): boolean;
+}
