@@ -48,19 +48,8 @@ const el = (id: string): HTMLElement => {
 export function startApp(): Editor<Viewport> {
   const editor = new Editor(demoScene(), (session) => new Viewport(el('viewport'), session));
   const viewport = editor.view;
-  const list = createObjectList(el('objects-panel'), editor);
-  createTimeline(el('timeline'), editor);
-
-  const say = createStatusLine(el('status'));
-  editor.say = say;
-  const refusedPaste = (message: string) => {
-    say('Nothing pasted');
-    showMessage('Nothing pasted', message);
-  };
-  installClipboard(editor, refusedPaste);
-  const session = createFileSession(editor, say);
-  const files = session.files;
-
+  // The shell's commands run later, from menus and keys: by then the file session and the object
+  // list below exist.
   const shell: ShellApi = {
     newScene: () => session.newScene(),
     open: () => session.open(),
@@ -94,7 +83,19 @@ export function startApp(): Editor<Viewport> {
   };
   createMenubar(el('menubar'), editor, shell);
   createToolbar(el('toolbar'), editor, shell);
+  const list = createObjectList(el('objects-panel'), editor);
   createKeyframePanel(el('keyframe-panel'), editor, shell);
+  createTimeline(el('timeline'), editor);
+
+  const say = createStatusLine(el('status'));
+  editor.say = say;
+  const refusedPaste = (message: string) => {
+    say('Nothing pasted');
+    showMessage('Nothing pasted', message);
+  };
+  installClipboard(editor, refusedPaste);
+  const session = createFileSession(editor, say);
+  const files = session.files;
 
   // Escape during a drag in the view puts the document back as it was before the drag.
   window.addEventListener('keydown', (e) => {
