@@ -91,8 +91,7 @@ export class Editor<V extends View = View> implements EditorApi {
       this.onDocument(doc, undefined);
       if (doc.objects.length > 0) this.selectObject(0);
     });
-    const view = this.view;
-    view.onEvents({
+    this.view.onEvents({
       pickObject: (i) => this.selectObject(i),
       pickKey: (object, key) => this.pickKey(object, key),
       dragStart: (kind) => {
