@@ -163,6 +163,33 @@ describe('TestEditor: keyframes', () => {
     expect(e.lastSaid).toBe('Undo Edit keyframe');
   });
 
+  it('lists the arrival times of the selected object\'s keys', () => {
+    const times = (e: TestEditor) => e.editor.keyTimes().map((t) => Math.round(t * 1e6) / 1e6);
+    expect(times(editor())).toEqual([0, 10, 20]);
+    expect(times(editor().select(1))).toEqual([0, 5]);
+  });
+
+  it('when an edit shortens the motion, the playhead stays within it', () => {
+    const e = editor().forward();
+    expect(e.timeSec).toBeCloseTo(20);
+    e.selectKey(2).deleteKey();
+    expect(e.timeSec).toBeCloseTo(10);
+  });
+
+  it('undoing an edit of the current key takes the playhead to the key\'s arrival again', () => {
+    const e = editor().selectKey(2).setField('speed', 4).seek(1).undo();
+    expect(e.key?.speed).toBe(1);
+    expect(e.timeSec).toBeCloseTo(20);
+  });
+
+  it('a key\'s scale reaches the view as the object\'s look; without one the view gets none', () => {
+    const e = editor();
+    expect(e.view.looks).toBeUndefined();
+    e.setField('scale', 2);
+    expect(e.key?.scale).toBe(2);
+    expect(e.view.looks?.[0]).toBeCloseTo(2);
+  });
+
   it('a slider drag shows every value and is one undo step', () => {
     const e = editor().slide('tangent', 1.5, 2, 2.5);
     expect(e.key?.tangent).toBe(2.5);
