@@ -222,7 +222,6 @@ export class Viewport {
     this.overlays.offerPaths(paths);
   }
 
-
   /** Every frame while playing (or after an edit): poses (and scale and colour) into instances; no allocation. */
   setPoses(poses: Float32Array, looks?: Float32Array): void {
     this.poses = poses;
