@@ -427,6 +427,15 @@ describe('TestEditor: one notice, one redraw', () => {
     }
   });
 
+  it('an edit that moves the selection (delete, undo of an add) is one redraw, of the new selection', () => {
+    const e = editor().select(1).clearLog().deleteObject();
+    expect(e.view.selectionRedraws).toBe(1);
+    expect(e.view.drawn).toMatchObject({ index: 0, key: 0 });
+    e.addCone().clearLog().undo();
+    expect(e.view.selectionRedraws).toBe(1);
+    expect(e.notices).toHaveLength(1);
+  });
+
   it('the view draws the selection that the session holds after an edit moved it', () => {
     const e = editor().select(1).clearLog().select(0).deleteObject();
     expect(e.view.drawn).toMatchObject({ index: 0, key: 0 });
