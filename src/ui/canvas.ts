@@ -1,31 +1,6 @@
-// What the timeline's canvases share: sizing to the element at the device's pixel ratio, the
-// colours (from the CSS variables, so the page and the canvases match), redraws once per frame.
+// What the timeline's canvases share: sizing to the element at the device's pixel ratio, redraws
+// once per frame, text that fits, the wheel and the pointer. (Their colours: time-palette.ts.)
 import type { TimeView } from './time-view.ts';
-
-export interface Palette {
-  readonly bg: string;
-  readonly panel: string;
-  readonly panel2: string;
-  readonly line: string;
-  readonly text: string;
-  readonly muted: string;
-  readonly accent: string;
-  readonly accent2: string;
-  readonly cube: string;
-  readonly sphere: string;
-  readonly cone: string;
-}
-
-export function readPalette(): Palette {
-  const css = getComputedStyle(document.documentElement);
-  const v = (name: string, fallback: string) => css.getPropertyValue(name).trim() || fallback;
-  return {
-    bg: v('--bg', '#15181d'), panel: v('--panel', '#1f232a'), panel2: v('--panel-2', '#262b33'),
-    line: v('--line', '#353b46'), text: v('--text', '#e6e9ef'), muted: v('--muted', '#9aa3b2'),
-    accent: v('--accent', '#ffc21a'), accent2: v('--accent-2', '#4c8dff'),
-    cube: v('--cube', '#d9453b'), sphere: v('--sphere', '#3b6fd9'), cone: v('--cone', '#3fae4a'),
-  };
-}
 
 /**
  * Sizes the canvas' backing store to widthPx × heightPx CSS pixels at the device pixel ratio, which

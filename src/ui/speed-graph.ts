@@ -5,20 +5,23 @@
 // curve and the values there are on a second canvas on top.
 import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, sampleTiming, speedAtSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
-import { begin, context2d, fitText, frameScheduler, localPoint, middleDragPans, readPalette, sizeCanvas, timeGridLines, wheelPixels } from './canvas.ts';
-import { GUTTER_W } from './dope-sheet.ts';
+import { fitText } from './canvas.ts';
 import { nameElement, visibleText } from './display-text.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
-import { TimeView, niceCeil, rulerStep } from './time-view.ts';
+import { GUTTER_W, canvasFont, nearestTime, valueToY } from './time-layout.ts';
+import { beginTimeGrid, clipToPlot, createTimePanel, gridStep, gutterEdge, shadeOutside } from './time-panel.ts';
+import { DISTANCE_COLOR, SPEED_COLOR } from './time-palette.ts';
+import { niceCeil, type TimeView } from './time-view.ts';
 
-const FONT = '11px system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif';
+// The browser tests find the curves by these.
+export { DISTANCE_COLOR, SPEED_COLOR };
+const FONT = canvasFont(11);
 /** Above the plot: the key numbers. Below: room under the zero line. */
 const TOP_PAD = 18, BOTTOM_PAD = 8;
-export const SPEED_COLOR = '#ff8c3a';
-export const DISTANCE_COLOR = '#5aa0ff';
 const SAMPLES_PER_SEGMENT = 24;
-const ZOOM_PER_PX = 0.0025;
+/** How near a key's number a click still takes it. */
+const LABEL_HIT_PX = 7;
 
 interface Curves {
   readonly m: PreparedMotion;
@@ -29,22 +32,22 @@ interface Curves {
 }
 
 export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeView): void {
-  const colors = readPalette();
-  const base = h('canvas', { class: 'graph-base', 'aria-hidden': 'true' });
   const summaryId = uniqueId('graph-summary');
-  const top = h('canvas', { class: 'graph-top', role: 'img', 'aria-label': 'Speed graph', 'aria-describedby': summaryId });
   const summary = h('p', { id: summaryId, class: 'visually-hidden' });
-  root.append(base, top, summary);
-  const bctx = context2d(base), tctx = context2d(top);
-
-  let width = 0, height = 0, dpr = 1;
-  let baseDirty = true;
+  const panel = createTimePanel(root, api, view, {
+    baseClass: 'graph-base', topClass: 'graph-top', host: root,
+    topAttrs: { role: 'img', 'aria-label': 'Speed graph', 'aria-describedby': summaryId },
+    wheel: 'plot', headerH: 0, setsAxisWidth: false, keepWhenHidden: true, panFrom: (x) => x >= GUTTER_W,
+    drawBase, drawOverPlayhead,
+  });
+  root.append(summary);
+  const { top, colors } = panel;
   let curves: Curves | undefined;
   let curvesKey = -1;
 
-  const plotTop = TOP_PAD, plotBottom = () => height - BOTTOM_PAD;
-  const ySpeed = (v: number, c: Curves) => plotBottom() - (v / c.maxSpeed) * (plotBottom() - plotTop);
-  const yDistance = (s: number, c: Curves) => plotBottom() - (s / c.maxDistance) * (plotBottom() - plotTop);
+  const plotTop = TOP_PAD, plotBottom = () => panel.height - BOTTOM_PAD;
+  const ySpeed = (v: number, c: Curves) => valueToY(v, c.maxSpeed, plotTop, plotBottom());
+  const yDistance = (s: number, c: Curves) => valueToY(s, c.maxDistance, plotTop, plotBottom());
 
   /** The curves of the selected object, made again only when its prepared motion changed. */
   const resample = () => {
@@ -70,16 +73,8 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       + `path ${formatNumber(m.pathLength)} units long.`);
   };
 
-  const draw = () => {
-    if (width <= 0 || height <= 0) return;
-    if (baseDirty) { drawBase(); baseDirty = false; }
-    drawTop();
-  };
-  const schedule = frameScheduler(draw);
-
-  function drawBase(): void {
-    const c = bctx;
-    begin(c, dpr);
+  function drawBase(c: CanvasRenderingContext2D): void {
+    const { width, height } = panel;
     c.fillStyle = colors.bg;
     c.fillRect(0, 0, width, height);
     c.font = FONT;
@@ -93,16 +88,12 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       c.textAlign = 'left';
       return;
     }
-    c.save();
-    c.beginPath();
-    c.rect(GUTTER_W, 0, width - GUTTER_W, height);
-    c.clip();
-    const x0 = view.timeToX(0), xEnd = view.timeToX(cv.m.durationSec);
-    c.fillStyle = '#0008';
-    if (x0 > GUTTER_W) c.fillRect(GUTTER_W, 0, x0 - GUTTER_W, height);
+    clipToPlot(c, 0, width, height);
+    shadeOutside(c, panel, 0, height);
+    const xEnd = view.timeToX(cv.m.durationSec);
     // Holds: the object stands, its speed is 0.
     const keys = cv.m.source.keyframes;
-    c.fillStyle = '#4c8dff22';
+    c.fillStyle = colors.holdShade;
     for (let k = 0; k < cv.m.keyCount; k++) {
       const hold = keys[k]!.hold;
       if (hold > 0) c.fillRect(view.timeToX(cv.arrivals[k]!), plotTop, hold * view.pxPerSec, plotBottom() - plotTop);
@@ -110,13 +101,13 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     drawGrid(c, cv);
     drawKeyMarkers(c, cv);
     // Distance under speed: speed is what the user sets, so it is on top.
-    drawCurve(c, cv, 2, DISTANCE_COLOR, 1.5, (s) => yDistance(s, cv));
-    drawCurve(c, cv, 1, SPEED_COLOR, 2, (v) => ySpeed(v, cv));
+    drawCurve(c, cv, 2, colors.distance, 1.5, (s) => yDistance(s, cv));
+    drawCurve(c, cv, 1, colors.speed, 2, (v) => ySpeed(v, cv));
     // After its end the object stands at its last key.
     if (xEnd < width) {
       c.setLineDash([4, 4]);
       c.lineWidth = 1.5;
-      c.strokeStyle = DISTANCE_COLOR;
+      c.strokeStyle = colors.distance;
       c.beginPath();
       c.moveTo(Math.max(GUTTER_W, xEnd), yDistance(cv.m.pathLength, cv));
       c.lineTo(width, yDistance(cv.m.pathLength, cv));
@@ -128,11 +119,8 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
   }
 
   function drawGrid(c: CanvasRenderingContext2D, cv: Curves): void {
-    const step = rulerStep(view.pxPerSec, 64);
-    c.strokeStyle = '#ffffff10';
-    c.lineWidth = 1;
-    c.beginPath();
-    timeGridLines(c, view, step.major, plotTop, plotBottom());
+    const width = panel.width;
+    beginTimeGrid(c, view, gridStep(view), colors.gridFaint, plotTop, plotBottom());
     for (let j = 0; j <= 4; j++) {
       const y = Math.round(ySpeed((cv.maxSpeed * j) / 4, cv)) + 0.5;
       c.moveTo(GUTTER_W, y);
@@ -145,14 +133,15 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       const label = formatNumber((cv.maxDistance * j) / 4);
       const w = c.measureText(label).width + 6;
       const y = ySpeed((cv.maxSpeed * j) / 4, cv) + 7;
-      c.fillStyle = '#15181dc0';
+      c.fillStyle = colors.labelBacking;
       c.fillRect(width - 4 - w, y - 6, w + 4, 12);
-      c.fillStyle = DISTANCE_COLOR;
+      c.fillStyle = colors.distance;
       c.fillText(label, width - 1 - w, y);
     }
   }
 
   function drawKeyMarkers(c: CanvasRenderingContext2D, cv: Curves): void {
+    const width = panel.width;
     const current = api.currentKey;
     let lastLabel = -Infinity;
     for (let k = 0; k < cv.m.keyCount; k++) {
@@ -160,7 +149,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       if (x < GUTTER_W - 20) continue;
       if (x > width + 20) break;
       const isCurrent = k === current;
-      c.strokeStyle = isCurrent ? colors.accent : '#9aa3b266';
+      c.strokeStyle = isCurrent ? colors.accent : colors.keyLine;
       c.setLineDash(isCurrent ? [] : [3, 3]);
       c.beginPath();
       c.moveTo(x, plotTop - 2);
@@ -202,21 +191,20 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
 
   function drawGutter(c: CanvasRenderingContext2D, cv: Curves | undefined): void {
     c.fillStyle = colors.panel;
-    c.fillRect(0, 0, GUTTER_W, height);
-    c.fillStyle = colors.line;
-    c.fillRect(GUTTER_W - 1, 0, 1, height);
+    c.fillRect(0, 0, GUTTER_W, panel.height);
+    gutterEdge(c, panel, panel.height);
     c.font = FONT;
     c.textBaseline = 'middle';
     c.fillStyle = colors.text;
     c.fillText(fitText(c, cv ? visibleText(cv.m.source.name) : 'Speed graph', GUTTER_W - 20), 10, 10);
-    c.fillStyle = SPEED_COLOR;
+    c.fillStyle = colors.speed;
     c.fillRect(10, 26, 10, 2);
     c.fillText('speed, units/s', 26, 27);
-    c.fillStyle = DISTANCE_COLOR;
+    c.fillStyle = colors.distance;
     c.fillRect(10, 42, 10, 2);
     c.fillText('distance, units', 26, 43);
     if (!cv) return;
-    c.fillStyle = SPEED_COLOR;
+    c.fillStyle = colors.speed;
     c.textAlign = 'right';
     for (let j = 0; j <= 4; j++) {
       const y = ySpeed((cv.maxSpeed * j) / 4, cv);
@@ -226,27 +214,17 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.textAlign = 'left';
   }
 
-  function drawTop(): void {
-    const c = tctx;
-    begin(c, dpr);
-    c.clearRect(0, 0, width, height);
-    const t = api.timeSec;
-    const x = Math.round(view.timeToX(t)) + 0.5;
-    if (x < GUTTER_W || x > width) return;
-    c.strokeStyle = colors.accent;
-    c.lineWidth = 1;
-    c.beginPath();
-    c.moveTo(x, 0);
-    c.lineTo(x, height);
-    c.stroke();
+  /** A dot on each curve at the playhead, and the values there. */
+  function drawOverPlayhead(c: CanvasRenderingContext2D, x: number): void {
+    const t = api.timeSec, width = panel.width;
     const cv = curves;
     if (!cv) return;
     const v = speedAtSec(cv.m, t), s = distanceAtSec(cv.m, t);
-    c.fillStyle = DISTANCE_COLOR;
+    c.fillStyle = colors.distance;
     c.beginPath();
     c.arc(x, yDistance(s, cv), 3.5, 0, 2 * Math.PI);
     c.fill();
-    c.fillStyle = SPEED_COLOR;
+    c.fillStyle = colors.speed;
     c.beginPath();
     c.arc(x, ySpeed(v, cv), 3.5, 0, 2 * Math.PI);
     c.fill();
@@ -255,73 +233,33 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     const text = `${v.toFixed(2)} units/s · ${s.toFixed(2)} units`;
     const w = c.measureText(text).width + 10;
     const bx = x + 8 + w > width ? x - 8 - w : x + 8;
-    c.fillStyle = '#15181dd0';
+    c.fillStyle = colors.readoutBacking;
     c.fillRect(bx, plotTop, w, 16);
     c.fillStyle = colors.text;
     c.fillText(text, bx + 5, plotTop + 8.5);
   }
 
-  // --- input: drag scrubs, a key number chooses that key, wheel zooms, Shift+wheel or middle-drag pans ---
-  const local = (e: MouseEvent) => localPoint(top, e);
-  const seekAt = (x: number) => api.seek(Math.min(api.durationSec, Math.max(0, view.xToTime(x))));
-  const keyLabelAt = (x: number, y: number): number => {
-    if (!curves || y > TOP_PAD) return -1;
-    let best = -1, bestD = 7;
-    for (let k = 0; k < curves.m.keyCount; k++) {
-      const d = Math.abs(view.timeToX(curves.arrivals[k]!) - x);
-      if (d <= bestD) { best = k; bestD = d; }
-    }
-    return best;
-  };
-  let drag: 'scrub' | undefined;
-  middleDragPans(top, (dx) => view.panBy(dx), (x) => x >= GUTTER_W);
+  // --- input: drag scrubs, a key number chooses that key; the wheel and middle-drag are the panel's ---
+  const keyLabelAt = (x: number, y: number): number =>
+    !curves || y > TOP_PAD ? -1 : nearestTime(view, x, curves.arrivals, LABEL_HIT_PX);
   top.addEventListener('pointerdown', (e) => {
-    const { x, y } = local(e);
+    const { x, y } = panel.local(e);
     if (x < GUTTER_W || e.button !== 0) return;
     const k = keyLabelAt(x, y);
     if (k >= 0) { api.selectKey(k); return; }
-    drag = 'scrub';
-    top.setPointerCapture(e.pointerId);
-    seekAt(x);
+    panel.beginScrub(e, x);
   });
   top.addEventListener('pointermove', (e) => {
-    const { x, y } = local(e);
-    if (drag === 'scrub') seekAt(x);
-    else top.style.cursor = keyLabelAt(x, y) >= 0 ? 'pointer' : 'default';
+    if (panel.dragging) return;
+    const { x, y } = panel.local(e);
+    top.style.cursor = keyLabelAt(x, y) >= 0 ? 'pointer' : 'default';
   });
-  const endDrag = () => { drag = undefined; };
-  top.addEventListener('pointerup', endDrag);
-  top.addEventListener('pointercancel', endDrag);
-  top.addEventListener('wheel', (e) => {
-    const { x } = local(e);
-    e.preventDefault();
-    const dy = wheelPixels(e, e.deltaY), dx = wheelPixels(e, e.deltaX);
-    if (e.shiftKey || Math.abs(dx) > Math.abs(dy)) view.panBy(-(e.shiftKey && dx === 0 ? dy : dx));
-    else view.zoomAt(Math.max(GUTTER_W, x), Math.exp(-dy * ZOOM_PER_PX));
-  }, { passive: false });
 
-  const layout = () => {
-    const w = root.clientWidth, hgt = root.clientHeight;
-    if ((w === width && hgt === height) || w === 0 || hgt === 0) return; // hidden: keep the drawing
-    width = w;
-    height = hgt;
-    dpr = sizeCanvas(base, w, hgt);
-    sizeCanvas(top, w, hgt);
-    baseDirty = true;
-    schedule();
-  };
-  new ResizeObserver(layout).observe(root);
-
-  view.onChange(() => { baseDirty = true; schedule(); });
   api.onChange((c) => {
     if (c.doc || c.selection) {
       resample();
-      baseDirty = true;
-      schedule();
-    } else if (c.time) {
-      if (baseDirty) schedule();
-      else if (width > 0) drawTop();
-    }
+      panel.invalidate(true);
+    } else if (c.time) panel.timeChanged();
   });
   resample();
 }

@@ -1,11 +1,12 @@
 // The timeline under the 3D view: a strip with the current time, the scrubber (ticks where the
 // selected object reaches its keys), the player state, Fit and the speed-graph switch; under it the
 // dope sheet and the speed graph on one shared time axis, in an area whose height the user drags.
-import { createDopeSheet, GUTTER_W } from './dope-sheet.ts';
+import { createDopeSheet } from './dope-sheet.ts';
 import { formatSeconds, h } from './dom.ts';
 import { formatTime, nextTimeDisplay } from './time-format.ts';
 import type { EditorApi } from './editor-api.ts';
 import { createSpeedGraph } from './speed-graph.ts';
+import { GUTTER_W } from './time-layout.ts';
 import { TimeView } from './time-view.ts';
 
 const STEPS = 10000;
