@@ -195,17 +195,14 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   /** Dragging a diamond or its hold bar's end sideways sets the hold: one undo step, none when cancelled. */
   const beginHoldDrag = (e: PointerEvent, start: Point, hit: Hit) => {
     const startHold = api.doc.objects[hit.row]?.keyframes[hit.key]?.hold ?? 0;
-    let moved = false;
     holding = true;
     panel.beginDrag(e, {
       move: (p, ev) => {
-        if (!moved && Math.abs(p.x - start.x) < DRAG_PX) return;
-        moved = true;
         // Whole frames (or ms): dividing gives 0.12, not 0.12000000000000001.
         const raw = startHold + (p.x - start.x) / view.pxPerSec;
         api.previewKeyField('hold', Math.min(MAX_HOLD_SEC, Math.max(0, snapSeconds(raw, ev.shiftKey ? 1000 : api.doc.fps))));
       },
-      end: (cancelled) => {
+      end: (cancelled, moved) => {
         holding = false;
         if (moved) {
           if (cancelled) api.previewKeyField('hold', startHold);
@@ -213,7 +210,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
         }
         view.setDuration(api.durationSec);
       },
-    });
+    }, { from: start, thresholdPx: DRAG_PX, axis: 'x' });
   };
 
   top.addEventListener('pointerdown', (e) => {

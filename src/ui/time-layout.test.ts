@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { GUTTER_W, RowAxis, ZOOM_PER_PX, nearestTime, seekTime, snapSeconds, timeSpan, valueToY, wheelAction, yToValue } from './time-layout.ts';
+import { GUTTER_W, RowAxis, ZOOM_PER_PX, nearestTime, pastThreshold, seekTime, snapSeconds, timeSpan, valueToY, wheelAction, yToValue } from './time-layout.ts';
 import { TimeView } from './time-view.ts';
 
 /** 100 px per second from x = GUTTER_W + 100 at 0 s: a view that is not fitted, for exact numbers. */
@@ -90,6 +90,18 @@ describe('time hit-testing', () => {
     expect(snapSeconds(0.1234, 1000)).toBe(0.123);
     expect(snapSeconds(Number.NaN, 25)).toBe(0);
     expect(snapSeconds(1, 0)).toBe(0);
+  });
+});
+
+describe('pastThreshold', () => {
+  it('turns a press into a drag only past the distance, along the drag\'s own axis', () => {
+    const from = { x: 100, y: 50 };
+    expect(pastThreshold(from, { x: 103.9, y: 90 }, 4, 'x')).toBe(false); // a hold drag ignores up and down
+    expect(pastThreshold(from, { x: 96, y: 50 }, 4, 'x')).toBe(true);
+    expect(pastThreshold(from, { x: 130, y: 53 }, 4, 'y')).toBe(false); // a speed drag ignores sideways
+    expect(pastThreshold(from, { x: 100, y: 46 }, 4, 'y')).toBe(true);
+    expect(pastThreshold(from, { x: 103, y: 52 }, 4, 'both')).toBe(false);
+    expect(pastThreshold(from, { x: 103, y: 54 }, 4, 'both')).toBe(true);
   });
 });
 

@@ -104,6 +104,15 @@ export function snapSeconds(sec: number, perSec: number): number {
   return Number.isFinite(sec) && perSec > 0 ? Math.round(sec * perSec) / perSec : 0;
 }
 
+/** Which way a drag counts: a time drag sideways, a value drag up and down, a box both. */
+export type DragAxis = 'x' | 'y' | 'both';
+
+/** Whether the pointer has gone at least px from `from` along `axis`, so a press becomes a drag. */
+export function pastThreshold(from: { x: number; y: number }, p: { x: number; y: number }, px: number, axis: DragAxis): boolean {
+  const dx = Math.abs(p.x - from.x), dy = Math.abs(p.y - from.y);
+  return (axis === 'x' ? dx : axis === 'y' ? dy : Math.hypot(dx, dy)) >= px;
+}
+
 /** A wheel turn, in pixels, with its modifiers. */
 export interface WheelInput {
   readonly x: number;

@@ -6,16 +6,25 @@
 import { begin, context2d, frameScheduler, localPoint, middleDragPans, sizeCanvas, timeGridLines, wheelPixels } from './canvas.ts';
 import { h } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
-import { GUTTER_W, RULER_LABEL_PX, canvasFont, seekTime, wheelAction } from './time-layout.ts';
+import { GUTTER_W, RULER_LABEL_PX, canvasFont, pastThreshold, seekTime, wheelAction, type DragAxis } from './time-layout.ts';
 import { readPalette, type Palette } from './time-palette.ts';
 import { formatTick, rulerStep, type RulerStep, type TimeView } from './time-view.ts';
 
 export interface Point { readonly x: number; readonly y: number }
 
-/** A drag in progress: each move, and its end (cancelled by Escape or a lost pointer). */
+/** A drag in progress. */
 export interface DragHandlers {
+  /** Each move, once the pointer has gone past the drag's threshold. */
   move(p: Point, e: PointerEvent): void;
-  end(cancelled: boolean): void;
+  /** Release; cancelled by Escape or a lost pointer; moved: whether any move was passed on. */
+  end(cancelled: boolean, moved: boolean): void;
+}
+
+/** Where a drag began and how far the pointer must go (along `axis`) before it moves anything. */
+export interface DragStart {
+  readonly from: Point;
+  readonly thresholdPx?: number;
+  readonly axis?: DragAxis;
 }
 
 export interface TimePanelOptions {
@@ -63,8 +72,11 @@ export interface TimePanel {
   local(e: MouseEvent): Point;
   /** Seeks to the second under x, within the scene. */
   seekAt(x: number): void;
-  /** Starts a drag that gets the pointer's moves (captured) until release. */
-  beginDrag(e: PointerEvent, handlers: DragHandlers): void;
+  /**
+   * Starts a drag that gets the pointer's moves (captured) until release: a click on a mark that
+   * becomes a drag of it (a hold's end, a key's time, a speed point's value) or a box.
+   */
+  beginDrag(e: PointerEvent, handlers: DragHandlers, start?: DragStart): void;
   /** Starts scrubbing: the playhead follows the pointer. */
   beginScrub(e: PointerEvent, x: number): void;
   /** Ends the drag as cancelled (Escape); false when there was none. */
@@ -81,7 +93,7 @@ export function createTimePanel(root: HTMLElement, api: EditorApi, view: TimeVie
 
   let width = 0, height = 0, dpr = 1;
   let baseDirty = true, topDirty = true;
-  let drag: DragHandlers | undefined;
+  let drag: DragHandlers | undefined, dragStart: DragStart | undefined, dragMoved = false;
 
   const draw = () => {
     if (width <= 0 || height <= 0) return;
@@ -143,8 +155,16 @@ export function createTimePanel(root: HTMLElement, api: EditorApi, view: TimeVie
   const endDrag = (cancelled: boolean) => {
     const d = drag;
     drag = undefined;
-    d?.end(cancelled);
+    d?.end(cancelled, dragMoved);
     return d !== undefined;
+  };
+  const dragMove = (e: PointerEvent) => {
+    if (!drag) return;
+    const p = local(e);
+    const s = dragStart;
+    if (!dragMoved && s && !pastThreshold(s.from, p, s.thresholdPx ?? 0, s.axis ?? 'both')) return;
+    dragMoved = true;
+    drag.move(p, e);
   };
 
   const panel: TimePanel = {
@@ -164,8 +184,10 @@ export function createTimePanel(root: HTMLElement, api: EditorApi, view: TimeVie
     layout,
     local,
     seekAt: (x) => api.seek(seekTime(view, x, api.durationSec)),
-    beginDrag(e, handlers) {
+    beginDrag(e, handlers, start) {
       drag = handlers;
+      dragStart = start;
+      dragMoved = false;
       top.setPointerCapture(e.pointerId);
     },
     beginScrub(e, x) {
@@ -176,7 +198,7 @@ export function createTimePanel(root: HTMLElement, api: EditorApi, view: TimeVie
   };
 
   // Registered before the panel's own listeners, so a drag gets its moves first.
-  top.addEventListener('pointermove', (e) => { drag?.move(local(e), e); });
+  top.addEventListener('pointermove', dragMove);
   top.addEventListener('pointerup', () => { endDrag(false); });
   top.addEventListener('pointercancel', () => { endDrag(true); });
   middleDragPans(top, (dx) => view.panBy(dx), o.panFrom);
