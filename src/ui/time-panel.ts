@@ -55,7 +55,7 @@ export interface TimePanelOptions {
 }
 
 export interface TimePanel {
-  readonly base: HTMLCanvasElement;
+  /** The upper canvas: it takes the pointer and the keys. */
   readonly top: HTMLCanvasElement;
   readonly colors: Palette;
   readonly view: TimeView;
@@ -66,8 +66,6 @@ export interface TimePanel {
   invalidate(all: boolean): void;
   /** The playhead moved: drawn at once when the rest is up to date (this runs in the frame loop). */
   timeChanged(): void;
-  /** Lays the panel out again (its content's size changed). */
-  layout(): void;
   /** The pointer in the panel's CSS px. */
   local(e: MouseEvent): Point;
   /** Seeks to the second under x, within the scene. */
@@ -168,7 +166,7 @@ export function createTimePanel(root: HTMLElement, api: EditorApi, view: TimeVie
   };
 
   const panel: TimePanel = {
-    base, top, colors, view,
+    top, colors, view,
     get width() { return width; },
     get height() { return height; },
     get dragging() { return drag !== undefined; },
@@ -181,7 +179,6 @@ export function createTimePanel(root: HTMLElement, api: EditorApi, view: TimeVie
       if (baseDirty) { topDirty = true; schedule(); }
       else if (width > 0) { drawTop(); topDirty = false; }
     },
-    layout,
     local,
     seekAt: (x) => api.seek(seekTime(view, x, api.durationSec)),
     beginDrag(e, handlers, start) {
