@@ -147,11 +147,15 @@ export const text = (
   kind: 'string', ...o, minLength: o.minLength ?? 0, required: o.defaultFrom === undefined, description,
 });
 
+/** One of `values`; `optional` as for number. */
 export const oneOf = (
   values: readonly string[],
-  o: { default?: string },
+  o: { default?: string; optional?: boolean },
   description: string,
-): EnumField => ({ kind: 'enum', values, ...o, required: o.default === undefined, description });
+): EnumField => ({
+  kind: 'enum', values, ...(o.default === undefined ? {} : { default: o.default }),
+  required: o.default === undefined && o.optional !== true, description,
+});
 
 export const vec3 = (o: { default?: Vec3Default; limit: number }, description: string): Vec3Field => ({
   kind: 'vec3', ...o, required: o.default === undefined, description,

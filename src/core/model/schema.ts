@@ -66,6 +66,10 @@ export const keyframeSchema = record('Keyframe', {
     'Version 2. Uniform scale of the object at this key, greater than 0 and at most 1000; not set means 1. Interpolated linearly in the segment\'s time fraction, as Euler rotation.'),
   color: color({ optional: true },
     'Version 2. The object\'s sRGB colour at this key; not set means the colour of its type (cube #d9453b, sphere #3b6fd9, cone #3fae4a). Interpolated in linear RGB in the segment\'s time fraction.'),
+  ease: oneOf(['linear', 'smooth'], { optional: true },
+    'Version 2. Speed profile of the segment that leaves this key: linear (constant acceleration) or smooth (acceleration zero at both keys); not set means the object\'s interpolation.ease.'),
+  time: number({ min: 0, max: LIMITS.maxDurationSec, optional: true },
+    'Version 2. Pins the key: its arrival in seconds from the start. The speeds since the previous pin are solved so that it holds (docs/motion.md); not set means not pinned.'),
 }, {}, 'One key of an object\'s path. Unknown fields are kept.');
 
 export const interpolationSchema = record('Interpolation', {
@@ -73,6 +77,8 @@ export const interpolationSchema = record('Interpolation', {
     'How the path runs through the keys.'),
   rotation: oneOf(['euler', 'quaternion'], { default: DEFAULTS.rotationInterpolation },
     'How orientation is interpolated between keys.'),
+  ease: oneOf(['linear', 'smooth'], { optional: true },
+    'Version 2. The speed profile of keys that do not set their own ease; not set means linear.'),
 }, { optional: true }, 'How an object moves between its keys.');
 
 export const objectSchema = record('SceneObject', {

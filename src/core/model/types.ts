@@ -6,6 +6,8 @@ export type ObjectId = string & { readonly __brand: 'ObjectId' };
 export type PrimitiveType = 'cube' | 'sphere' | 'cone';
 export type PathInterpolation = 'linear' | 'catmull-rom' | 'natural';
 export type RotationInterpolation = 'euler' | 'quaternion';
+/** Version 2: the speed profile of a segment (docs/motion.md). */
+export type Ease = 'linear' | 'smooth';
 
 export type Vec3Tuple = readonly [number, number, number];
 
@@ -23,6 +25,10 @@ export interface Keyframe {
   readonly scale?: number;
   /** Version 2: sRGB `#rrggbb` at this key; undefined means the type's colour (model/colors.ts). */
   readonly color?: string;
+  /** Version 2: speed profile of the segment leaving this key; undefined means the object's interpolation.ease. */
+  readonly ease?: Ease;
+  /** Version 2: pinned arrival in seconds from the start; undefined means not pinned. */
+  readonly time?: number;
   /** Fields this version does not know are kept, so a round trip never drops them. */
   readonly extra?: Readonly<Record<string, unknown>>;
 }
@@ -30,6 +36,8 @@ export interface Keyframe {
 export interface Interpolation {
   readonly path: PathInterpolation;
   readonly rotation: RotationInterpolation;
+  /** Version 2: default ease of keys without their own; undefined means linear. */
+  readonly ease?: Ease;
   readonly extra?: Readonly<Record<string, unknown>>;
 }
 
