@@ -11,7 +11,9 @@
 import { eulerXYZDegFromQuat } from '../math/quat.ts';
 import type { Keyframe, SceneObject, Vec3Tuple } from '../model/types.ts';
 import { evaluatePose } from '../motion/evaluate.ts';
-import { SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_START, SEG_STRIDE, type PreparedMotion } from '../motion/prepared-motion.ts';
+import { SEG_CUBIC, SEG_DURATION, SEG_START, SEG_STRIDE, type PreparedMotion } from '../motion/prepared-motion.ts';
+import { timeAtDistanceOnSegment } from '../motion/query.ts';
+import { easedSpeed } from '../timing/ease.ts';
 import { computeTangents } from '../path/tangents.ts';
 import { arcLength, quadratureTolerance, gaussPanel } from '../timing/arc-length.ts';
 import { round3 } from '../math/round.ts';
@@ -41,13 +43,10 @@ export function insertOnPath(object: SceneObject, motion: PreparedMotion, segmen
   // Where and when the object is at u.
   const point = cubicAt(c, co, uu);
   const s = arcLength(c, co, 0, uu, quadratureTolerance(gaussPanel(c, co, 0, 1)));
-  const duration = c[so + SEG_DURATION]!, halfAccel = c[so + SEG_HALF_ACCEL]!;
-  const v0 = a.speed;
-  // s = v0 τ + (a/2) τ², solved in the form that does not cancel when a is small.
-  const root = Math.sqrt(Math.max(0, v0 * v0 + 4 * halfAccel * s));
-  let tau = root + v0 > 0 ? (2 * s) / (v0 + root) : 0;
-  tau = Math.min(duration, Math.max(0, tau));
-  const speed = duration > 0 ? v0 + 2 * halfAccel * tau : (a.speed + b.speed) / 2;
+  const duration = c[so + SEG_DURATION]!;
+  const v0 = motion.speeds[segment]!, v1 = motion.speeds[segment + 1]!;
+  const tau = timeAtDistanceOnSegment(motion, segment, s);
+  const speed = duration > 0 ? easedSpeed(motion.ease[segment]!, tau, v0, v1, duration) : (v0 + v1) / 2;
   const f = duration > 0 ? tau / duration : uu;
 
   let rotation: Vec3Tuple;

@@ -5,6 +5,7 @@
 // chasing each object's tables. No allocation, no closures; branches only on prepared data.
 
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
+import { EASE_SMOOTH } from '../timing/ease.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import {
   KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE, segmentAt,
@@ -31,7 +32,9 @@ const H_PIECE = 11; // sStart, 1/width, c0 … c7 (PIECE_STRIDE numbers)
 const H_CUBIC = H_PIECE + PIECE_STRIDE; // 12 coefficients
 const H_ROT_KIND = H_CUBIC + 12; // ROT_CONST, ROT_EULER or ROT_SLERP
 const H_ROT = H_ROT_KIND + 1; // hold: the pose (7); const: q (4); euler: half angles (6); slerp: q0, q1, θ, 1/sin θ
-export const HOT_STRIDE = H_ROT + 10;
+const H_EASE = H_ROT + 10; // the segment's ease code (timing/ease.ts)
+const H_DV_T = H_EASE + 1; // (v1 − v0) · T, for the smooth profile
+export const HOT_STRIDE = H_DV_T + 1;
 
 const PHASE_HOLD = 0;
 const PHASE_TRAVEL = 1;
@@ -63,7 +66,14 @@ export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Arr
     return;
   }
   const tau = tSec - hot[h + H_START]!;
-  let s = tau * (hot[h + H_V0]! + hot[h + H_HALF_ACCEL]! * tau);
+  let s: number;
+  if (hot[h + H_EASE] === EASE_SMOOTH) {
+    // s(τ) = v0 τ + (v1 − v0) T (x³ − x⁴/2), x = τ / T.
+    const x = tau * hot[h + H_INV_DURATION]!;
+    s = tau * hot[h + H_V0]! + hot[h + H_DV_T]! * x * x * x * (1 - 0.5 * x);
+  } else {
+    s = tau * (hot[h + H_V0]! + hot[h + H_HALF_ACCEL]! * tau);
+  }
   const length = hot[h + H_LENGTH]!;
   if (s > length) s = length;
   else if (s < 0) s = 0;
@@ -127,7 +137,9 @@ function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number
   hot[h + H_PHASE] = PHASE_TRAVEL;
   hot[h + H_SEGMENT] = lo;
   hot[h + H_START] = seg[so + SEG_START]!;
-  hot[h + H_V0] = m.source.keyframes[lo]!.speed;
+  hot[h + H_V0] = m.speeds[lo]!;
+  hot[h + H_EASE] = m.ease[lo]!;
+  hot[h + H_DV_T] = (m.speeds[lo + 1]! - m.speeds[lo]!) * seg[so + SEG_DURATION]!;
   hot[h + H_HALF_ACCEL] = seg[so + SEG_HALF_ACCEL]!;
   hot[h + H_INV_DURATION] = 1 / seg[so + SEG_DURATION]!; // > 0: a point segment is never entered
   hot[h + H_LENGTH] = seg[so + SEG_LENGTH]!;

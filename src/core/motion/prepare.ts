@@ -9,6 +9,7 @@ import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/h
 import { segmentLength } from '../timing/arc-length.ts';
 import { FIT_TOLERANCE, PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
 import { halfAcceleration, segmentDurationSec } from '../timing/speed-profile.ts';
+import { keySpeeds, segmentEases } from '../timing/key-speeds.ts';
 import {
   KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE,
   type PreparedMotion,
@@ -69,7 +70,9 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   }
   pieceStart[segCount] = list.count;
 
-  const durationSec = layOutTiming(object, seg);
+  const speeds = new Float64Array(n), speedSolved = new Uint8Array(n);
+  keySpeeds(object.keyframes, seg, SEG_STRIDE, SEG_LENGTH, speeds, speedSolved);
+  const durationSec = layOutTiming(object, seg, speeds);
   for (let i = 0; i < segCount; i++) markConstantRotation(object, keyPose, i, seg, i * SEG_STRIDE);
 
   return {
@@ -84,6 +87,9 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     pathLength,
     fitTolerance,
     durationSec,
+    speeds,
+    speedSolved,
+    ease: segmentEases(object),
     rebuiltSegments,
     hot: undefined,
   };
@@ -110,15 +116,20 @@ function copyPieces(previous: PreparedMotion, j: number, list: PieceList): void 
   }
 }
 
-/** Hold h_0, segment 0, hold h_1, …, hold h_{n−1}: start times, durations, speeds. Returns the duration. */
-function layOutTiming(object: SceneObject, seg: Float64Array): number {
+/**
+ * Hold h_0, segment 0, hold h_1, …, hold h_{n−1}: start times, durations, speeds. Returns the
+ * duration. The clock is set to a pinned key's time on arrival, so rounding never carries past a pin.
+ */
+function layOutTiming(object: SceneObject, seg: Float64Array, speeds: Float64Array): number {
   const keys = object.keyframes;
   let t = 0;
   for (let i = 0; i < keys.length; i++) {
+    const pin = keys[i]!.time;
+    if (pin !== undefined) t = pin;
     t += keys[i]!.hold;
     if (i === keys.length - 1) break;
     const so = i * SEG_STRIDE;
-    const v0 = keys[i]!.speed, v1 = keys[i + 1]!.speed;
+    const v0 = speeds[i]!, v1 = speeds[i + 1]!;
     const duration = segmentDurationSec(seg[so + SEG_LENGTH]!, v0, v1);
     seg[so + SEG_START] = t;
     seg[so + SEG_DURATION] = duration;

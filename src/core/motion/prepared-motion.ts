@@ -34,6 +34,12 @@ export interface PreparedMotion {
   /** Absolute arc-length error the pieces were fitted to (a fraction of pathLength). */
   readonly fitTolerance: number;
   readonly durationSec: number;
+  /** Version 2: the speed used at each key: typed, or solved for a pin (timing/pins.ts). */
+  readonly speeds: Float64Array;
+  /** Per key: 1 where speeds[i] was solved for a pin, 0 where it is the typed speed. */
+  readonly speedSolved: Uint8Array;
+  /** Per segment: its speed profile, EASE_LINEAR or EASE_SMOOTH (timing/ease.ts). */
+  readonly ease: Uint8Array;
   /** How many segments' arc-length tables this preparation built (the rest were kept from the previous one). */
   readonly rebuiltSegments: number;
   /** This object's own hot record (motion/evaluate.ts) for single-object evaluation; made on first use. */

@@ -4,6 +4,7 @@
 import { cubicPoint } from '../path/hermite.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import { distanceAt } from '../timing/speed-profile.ts';
+import { EASE_SMOOTH, easedAcceleration, easedDistance, easedSpeed, timeAtDistance } from '../timing/ease.ts';
 import {
   KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_START, SEG_STRIDE, type PreparedMotion,
 } from './prepared-motion.ts';
@@ -58,8 +59,12 @@ export function distanceAtSec(m: PreparedMotion, tSec: number): number {
     const tau = tSec - m.seg[so + SEG_START]!;
     if (!(tau > 0)) return before;
     const length = m.seg[so + SEG_LENGTH]!;
-    if (tau < m.seg[so + SEG_DURATION]!) {
-      return before + Math.min(length, distanceAt(tau, m.source.keyframes[i]!.speed, m.seg[so + SEG_HALF_ACCEL]!));
+    const duration = m.seg[so + SEG_DURATION]!;
+    if (tau < duration) {
+      const s = m.ease[i] === EASE_SMOOTH
+        ? easedDistance(EASE_SMOOTH, tau, m.speeds[i]!, m.speeds[i + 1]!, duration)
+        : distanceAt(tau, m.speeds[i]!, m.seg[so + SEG_HALF_ACCEL]!);
+      return before + Math.min(length, s);
     }
     before += length;
   }
@@ -67,8 +72,8 @@ export function distanceAtSec(m: PreparedMotion, tSec: number): number {
 }
 
 /**
- * Speed along the path at time tSec (units/s): on segment i it changes linearly from v_i to
- * v_{i+1} (SPEC §2); 0 while holding, before the start and after the end. At an arrival with a
+ * Speed along the path at time tSec (units/s): on segment i it changes from v_i to v_{i+1} as the
+ * segment's ease says (linearly in time by default, SPEC §2); 0 while holding, before the start and after the end. At an arrival with a
  * hold it is already 0 (the left limit there is the key's speed).
  */
 export function speedAtSec(m: PreparedMotion, tSec: number): number {
@@ -76,9 +81,51 @@ export function speedAtSec(m: PreparedMotion, tSec: number): number {
     const so = i * SEG_STRIDE;
     const tau = tSec - m.seg[so + SEG_START]!;
     if (tau < 0) return 0;
-    if (tau < m.seg[so + SEG_DURATION]!) return m.source.keyframes[i]!.speed + 2 * m.seg[so + SEG_HALF_ACCEL]! * tau;
+    const duration = m.seg[so + SEG_DURATION]!;
+    if (tau < duration) {
+      return m.ease[i] === EASE_SMOOTH
+        ? easedSpeed(EASE_SMOOTH, tau, m.speeds[i]!, m.speeds[i + 1]!, duration)
+        : m.speeds[i]! + 2 * m.seg[so + SEG_HALF_ACCEL]! * tau;
+    }
   }
   return 0;
+}
+
+/** Tangential acceleration along the path at time tSec (units/s²); 0 while holding, before the start and after the end. */
+export function accelerationAtSec(m: PreparedMotion, tSec: number): number {
+  for (let i = 0; i < m.keyCount - 1; i++) {
+    const so = i * SEG_STRIDE;
+    const tau = tSec - m.seg[so + SEG_START]!;
+    if (tau < 0) return 0;
+    const duration = m.seg[so + SEG_DURATION]!;
+    if (tau < duration) return easedAcceleration(m.ease[i]!, tau, m.speeds[i]!, m.speeds[i + 1]!, duration);
+  }
+  return 0;
+}
+
+/** The speed used at key `key`: the typed one, or the one solved for a pin (see keySpeedFrom). */
+export function keySpeed(m: PreparedMotion, key: number): number {
+  if (key < 0 || key >= m.keyCount) throw new RangeError(`no key ${key} (object has ${m.keyCount})`);
+  return m.speeds[key]!;
+}
+
+/** Whether key `key`'s speed is the typed one or was solved so that a pinned key arrives on time. */
+export function keySpeedFrom(m: PreparedMotion, key: number): 'typed' | 'solved' {
+  if (key < 0 || key >= m.keyCount) throw new RangeError(`no key ${key} (object has ${m.keyCount})`);
+  return m.speedSolved[key] === 1 ? 'solved' : 'typed';
+}
+
+/** The moment the object leaves key `key`: its arrival plus its hold. */
+export function keyDepartureSec(m: PreparedMotion, key: number): number {
+  return keyArrivalSec(m, key) + m.source.keyframes[key]!.hold;
+}
+
+/** Seconds into segment `segment` at which the object has travelled s along it (the inverse of the ease, timing/ease.ts). */
+export function timeAtDistanceOnSegment(m: PreparedMotion, segment: number, s: number): number {
+  const so = segment * SEG_STRIDE;
+  const duration = m.seg[so + SEG_DURATION]!;
+  if (!(duration > 0)) return 0;
+  return timeAtDistance(m.ease[segment]!, s, m.speeds[segment]!, m.speeds[segment + 1]!, duration, m.seg[so + SEG_LENGTH]!);
 }
 
 /** Numbers per sample of sampleTiming: time (s), speed (units/s), distance (units). */
@@ -86,7 +133,7 @@ export const TIMING_STRIDE = 3;
 
 /**
  * The speed and distance curves over the object's whole duration, for the speed graph: per travelled
- * segment perSegment + 1 samples (speed is linear there, distance quadratic), and the corners where
+ * segment perSegment + 1 samples (speed is linear there, distance quadratic; smooth segments are curves, sampled the same), and the corners where
  * a hold starts and ends, so a jump of speed to 0 is two samples at one time. At least one sample.
  */
 export function sampleTiming(m: PreparedMotion, perSegment: number): Float64Array {
@@ -100,11 +147,17 @@ export function sampleTiming(m: PreparedMotion, perSegment: number): Float64Arra
     const so = i * SEG_STRIDE;
     const start = m.seg[so + SEG_START]!, duration = m.seg[so + SEG_DURATION]!;
     const length = m.seg[so + SEG_LENGTH]!, halfAccel = m.seg[so + SEG_HALF_ACCEL]!;
-    const v0 = keys[i]!.speed, v1 = keys[i + 1]!.speed;
+    const v0 = m.speeds[i]!, v1 = m.speeds[i + 1]!;
+    const smooth = m.ease[i] === EASE_SMOOTH;
     if (duration > 0) {
       for (let j = 0; j < n; j++) {
         const tau = (j / n) * duration;
-        out.push(start + tau, v0 + 2 * halfAccel * tau, before + Math.min(length, distanceAt(tau, v0, halfAccel)));
+        if (smooth) {
+          out.push(start + tau, easedSpeed(EASE_SMOOTH, tau, v0, v1, duration),
+            before + Math.min(length, easedDistance(EASE_SMOOTH, tau, v0, v1, duration)));
+        } else {
+          out.push(start + tau, v0 + 2 * halfAccel * tau, before + Math.min(length, distanceAt(tau, v0, halfAccel)));
+        }
       }
       out.push(start + duration, v1, before + length);
     }

@@ -1,6 +1,6 @@
 // Prepared motions packed into two flat arrays, so a worker can prepare a scene and hand the result
 // over by transferring two buffers instead of cloning five small arrays per object. Unpacking makes
-// views into those buffers: no copy, the same numbers bit for bit.
+// views into those buffers: no copy, the same numbers bit for bit (the two byte flag arrays are copied).
 
 import type { RotationInterpolation, SceneObject } from '../model/types.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
@@ -8,9 +8,9 @@ import { KEY_STRIDE, SEG_STRIDE, type PreparedMotion } from './prepared-motion.t
 
 export interface PackedMotions {
   readonly count: number;
-  /** Per object: keyCount, pieceCount, rotation (0 euler, 1 quaternion), rebuiltSegments, pieceStart. */
+  /** Per object: keyCount, pieceCount, rotation (0 euler, 1 quaternion), rebuiltSegments, pieceStart, speedSolved, ease. */
   readonly ints: Int32Array;
-  /** Per object: pathLength, fitTolerance, durationSec, keyPose, tangents, seg, pieces. */
+  /** Per object: pathLength, fitTolerance, durationSec, keyPose, tangents, seg, pieces, speeds. */
   readonly floats: Float64Array;
 }
 
@@ -22,8 +22,8 @@ const segCount = (keyCount: number) => Math.max(0, keyCount - 1);
 function sizes(m: PreparedMotion): { ints: number; floats: number } {
   const segs = segCount(m.keyCount);
   return {
-    ints: INT_HEAD + segs + 1,
-    floats: FLOAT_HEAD + KEY_STRIDE * m.keyCount + 3 * m.keyCount + SEG_STRIDE * segs + m.pieces.length,
+    ints: INT_HEAD + segs + 1 + m.keyCount + segs,
+    floats: FLOAT_HEAD + KEY_STRIDE * m.keyCount + 3 * m.keyCount + SEG_STRIDE * segs + m.pieces.length + m.keyCount,
   };
 }
 
@@ -44,10 +44,14 @@ export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
     ints[i++] = m.rebuiltSegments;
     ints.set(m.pieceStart, i);
     i += m.pieceStart.length;
+    ints.set(m.speedSolved, i);
+    i += m.keyCount;
+    ints.set(m.ease, i);
+    i += m.ease.length;
     floats[f++] = m.pathLength;
     floats[f++] = m.fitTolerance;
     floats[f++] = m.durationSec;
-    for (const a of [m.keyPose, m.tangents, m.seg, m.pieces]) {
+    for (const a of [m.keyPose, m.tangents, m.seg, m.pieces, m.speeds]) {
       floats.set(a, f);
       f += a.length;
     }
@@ -75,6 +79,11 @@ export function unpackMotions(packed: PackedMotions, sources: readonly SceneObje
     if (keyCount !== source.keyframes.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${source.keyframes.length}`);
     const pieceStart = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs + 1);
     i += INT_HEAD + segs + 1;
+    // Flags are bytes in the record but ints in the package: copied back (a few bytes per key).
+    const speedSolved = Uint8Array.from(ints.subarray(i, i + keyCount));
+    i += keyCount;
+    const ease = Uint8Array.from(ints.subarray(i, i + segs));
+    i += segs;
     const pathLength = floats[f]!, fitTolerance = floats[f + 1]!, durationSec = floats[f + 2]!;
     f += FLOAT_HEAD;
     out[k] = {
@@ -83,6 +92,8 @@ export function unpackMotions(packed: PackedMotions, sources: readonly SceneObje
       tangents: view(3 * keyCount),
       seg: view(SEG_STRIDE * segs),
       pieces: view(PIECE_STRIDE * pieceCount),
+      speeds: view(keyCount),
+      speedSolved, ease,
       pieceStart, pathLength, fitTolerance, durationSec, rebuiltSegments,
       hot: undefined,
     };
