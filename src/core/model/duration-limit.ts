@@ -4,8 +4,9 @@
 import { durationBeyondSec, TimingBuffers } from '../timing/duration.ts';
 import type { Report, JsonObject } from './check-fields.ts';
 import { isPlainObject } from './check-fields.ts';
+import { pinnedTiming } from './pin-check.ts';
 import { DEFAULTS, keyframeSchema, LIMITS } from './schema.ts';
-import type { PathInterpolation, SceneObject } from './types.ts';
+import type { PathInterpolation, SceneDocument, SceneObject } from './types.ts';
 
 /** "1.2e9 s" for huge numbers, "86,400.1 s" near the limit (rounded up, so it never reads as the limit itself). */
 export function formatLongSec(sec: number): string {
@@ -23,6 +24,8 @@ const buffers = new TimingBuffers();
 
 /** The object's duration when it is over the limit, else undefined. */
 export function objectTooLongSec(o: SceneObject): number | undefined {
+  const pinned = pinnedTiming(o);
+  if (pinned !== undefined) return pinned.durationSec > LIMITS.maxDurationSec ? pinned.durationSec : undefined;
   const keys = o.keyframes;
   buffers.reserve(keys.length);
   for (let i = 0; i < keys.length; i++) {
@@ -50,6 +53,7 @@ export function checkDurations(json: JsonObject, r: Report): void {
     const path = pathOf(o['interpolation']);
     const keys = o['keyframes'];
     if (path === undefined || !Array.isArray(keys) || keys.length > LIMITS.maxKeyframesPerObject) continue;
+    if (keys.some((k) => isPlainObject(k) && k['time'] !== undefined)) continue; // checkPins, with the solved speeds
     if (!readKeys(keys)) continue;
     const sec = durationBeyondSec(buffers.input(path, keys.length), LIMITS.maxDurationSec);
     if (sec > LIMITS.maxDurationSec) r.add(`objects[${oi}]`, `lasts ${overLimitText(sec)}`);
@@ -98,3 +102,16 @@ const inRange = (v: unknown, max: number): number | undefined =>
 
 const samePoint = (p: Float64Array, i: number): boolean =>
   p[3 * i] === p[3 * i - 3] && p[3 * i + 1] === p[3 * i - 2] && p[3 * i + 2] === p[3 * i - 1];
+
+/**
+ * Objects with pinned keys, once the scene is otherwise valid: the first pin each cannot meet, at
+ * that key's `time`, else its duration from the solved speeds against the limit.
+ */
+export function checkPins(scene: SceneDocument, r: Report): void {
+  scene.objects.forEach((o, oi) => {
+    const pinned = pinnedTiming(o);
+    if (pinned === undefined) return;
+    if (pinned.problem !== undefined) r.add(`objects[${oi}].keyframes[${pinned.problem.key}].time`, pinned.problem.message);
+    else if (pinned.durationSec > LIMITS.maxDurationSec) r.add(`objects[${oi}]`, `lasts ${overLimitText(pinned.durationSec)}`);
+  });
+}

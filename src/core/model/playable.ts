@@ -1,16 +1,22 @@
 // The editor's invariant for edits (DocumentStore): every object it holds can be played, baked and
 // exported, as every file it opens can. A message refuses the edit and is shown beside the field.
 import { objectTooLongSec, overLimitText } from './duration-limit.ts';
+import { pinnedTiming } from './pin-check.ts';
 import { neverEndingSegment, standstillProblem } from './standstill.ts';
 import type { SceneObject } from './types.ts';
 
-/** A message for the first changed object that could never arrive or lasts too long; undefined when all is well. */
+/**
+ * A message for the first changed object that could never arrive, has a pinned key it cannot reach
+ * in time, or lasts too long; undefined when all is well.
+ */
 export function playabilityProblem(objects: readonly SceneObject[], previous: readonly SceneObject[]): string | undefined {
   const standstill = standstillProblem(objects, previous);
   if (standstill !== undefined) return standstill;
   for (let i = 0; i < objects.length; i++) {
     const o = objects[i]!;
     if (o === previous[i] || neverEndingSegment(o.keyframes) >= 0) continue;
+    const problem = pinnedTiming(o)?.problem;
+    if (problem !== undefined) return `Key ${problem.key} of ${o.name} ${problem.message}.`;
     const sec = objectTooLongSec(o);
     if (sec !== undefined) return `${o.name} would last ${overLimitText(sec)}.`;
   }

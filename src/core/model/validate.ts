@@ -1,11 +1,11 @@
 // Reading a scene file (SPEC §1): text → JSON (no key twice in an object) → version gate and
 // migrations → schema check → the rules a schema cannot say (a segment that never ends, a scene
-// longer than 24 h). All errors are collected; a file either loads completely or not at all.
+// longer than 24 h, a pinned key that cannot be reached). All errors are collected; a file either loads completely or not at all.
 // Never throws for bad input. Every reader (the editor's open and paste, the autosave restore,
 // the command line) goes through parseScene or validateSceneJson.
 import { checkField, checkRecord, INVALID, isPlainObject, Report, type JsonObject } from './check-fields.ts';
 import { findDuplicateKeys } from './duplicate-keys.ts';
-import { checkDurations } from './duration-limit.ts';
+import { checkDurations, checkPins } from './duration-limit.ts';
 import { describeValue, ROOT, SceneError } from './errors.ts';
 import { locateJsonError } from './json-error.ts';
 import { migrate, MIGRATIONS, type Migration } from './migrations.ts';
@@ -81,6 +81,8 @@ export function validateSceneJson(value: unknown, options: ReadOptions = {}): Sc
   checkStandstill(json, r);
   checkDurations(json, r);
   if (checked === INVALID || r.total > 0) return fail(r.list());
+  checkPins(checked as SceneDocument, r);
+  if (r.total > 0) return fail(r.list());
   return { ok: true, scene: checked as SceneDocument, warnings };
 }
 

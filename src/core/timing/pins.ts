@@ -92,14 +92,17 @@ function solveRun(
     // No free speed (all typed 0) or no distance: the travel time is what it is.
     const fixed = A > 0 ? A / va : 0;
     if (Math.abs(fixed - travel) <= PIN_TOLERANCE_SEC) return undefined;
-    const why = vmax > 0 ? 'the keys since the previous pin lie on one point' : 'every speed since the previous pin is 0, so none can be solved';
+    const why = A === 0 && G === 0 ? 'the keys since the previous pin lie on one point' : 'every speed since the previous pin is 0, so none can be solved';
     return outOfReach(offset + travel, offset + fixed, travel < fixed) + ` (${why}; change a hold instead)`;
   }
   const cMax = LIMITS.maxSpeed / vmax;
+  // Only rounding is let through at the limits: a pin just past one would be missed by up to the slack.
+  const slack = 4 * Number.EPSILON * Math.max(1, Math.abs(offset + travel));
   const earliest = f(cMax);
-  if (travel < earliest - PIN_TOLERANCE_SEC) return outOfReach(offset + travel, offset + earliest, true);
-  const latest = cMin > 0 ? f(cMin) : Infinity;
-  if (travel > latest + PIN_TOLERANCE_SEC) return outOfReach(offset + travel, offset + latest, false);
+  if (travel < earliest - slack) return outOfReach(offset + travel, offset + earliest, true);
+  // Without segments that scale as 1/c the slowest is c = cMin (0 is allowed: the pinned key stops).
+  const latest = G > 0 && !(cMin > 0) ? Infinity : f(cMin);
+  if (travel > latest + slack) return outOfReach(offset + travel, offset + latest, false);
   let c: number;
   if (A > 0 && w > 0) c = solveFactor(f, A, va, w, G, travel, Math.max(cMin, Number.MIN_VALUE), cMax);
   else if (A > 0) c = G / (travel - A / va); // the first segment's time is fixed: A / va
