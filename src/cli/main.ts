@@ -6,6 +6,7 @@ import { EXPORT_GLTF_USAGE, runExportGltf } from './export-gltf.ts';
 import { CONCAT_USAGE, runConcat } from './concat.ts';
 import { OutputFailed, StreamOutput } from './output.ts';
 import { RENDER_USAGE, runRender } from './render.ts';
+import { TIMING_USAGE, runTiming } from './timing.ts';
 import { VALIDATE_USAGE, nodeIo, runValidate } from './validate.ts';
 
 const USAGE = [
@@ -17,6 +18,7 @@ const USAGE = [
   `  ${EXPORT_GLTF_USAGE.replace('usage: inbetween ', '')}    the scene and its animation as glTF 2.0`,
   `  ${RENDER_USAGE.replace('usage: inbetween ', '')}    video or PNG frames in headless Chromium`,
   `  ${CONCAT_USAGE.replace('usage: inbetween ', '')}    join rendered parts without re-encoding`,
+  `  ${TIMING_USAGE.replace('usage: inbetween ', '')}    arrival, departure and speed of every key`,
 ].join('\n');
 
 export interface CliIo extends BakeIo {
@@ -59,6 +61,7 @@ async function dispatch(argv: readonly string[], io: BakeIo): Promise<number> {
       case 'export-gltf': return runExportGltf(rest, io);
       case 'render': return await runRender(rest, { ...io, ttyProgress: process.stderr.isTTY ? (t) => void process.stderr.write(t) : undefined });
       case 'concat': return await runConcat(rest, io);
+      case 'timing': return await runTiming(rest, io);
       case undefined:
       case '--help':
       case '-h':
