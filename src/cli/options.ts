@@ -52,6 +52,12 @@ export function parseCount(option: string, text: string | undefined): number | s
   return Number.isSafeInteger(n) ? n : `${option}: must be a whole number of at least 1, in decimal digits (got ${got(text)})`;
 }
 
+/** A number greater than 0 written as a plain decimal, e.g. `--max-speed 12.5`. */
+export function parsePositive(option: string, text: string | undefined): number | string {
+  const n = text !== undefined && DECIMAL.test(text) ? Number(text) : NaN;
+  return n > 0 && Number.isFinite(n) ? n : `${option}: must be a number greater than 0, as a plain decimal like 12.5 (got ${got(text)})`;
+}
+
 /**
  * How every command starts: `--help` or `-h` prints its usage (exit 0); arguments that do not
  * parse print `inbetween NAME: message` and the usage (exit 1). Otherwise the parsed options.

@@ -97,11 +97,13 @@ describe('runValidate', () => {
   });
 
   it('explains its usage', () => {
-    expect(run([])).toEqual({ code: 1, out: [], err: ['inbetween validate: no file given', 'usage: inbetween validate FILE...'] });
-    expect(run(['--frobnicate', 'demo.inbetween.json']).code).toBe(1);
+    const usage = 'usage: inbetween validate FILE... [--max-speed V] [--max-accel A] [--max-lateral-accel G]';
+    expect(run([])).toEqual({ code: 1, out: [], err: ['inbetween validate: no file given', usage] });
+    expect(run(['--frobnicate', 'demo.inbetween.json'])).toEqual({ code: 1, out: [], err: ['inbetween validate: unknown option --frobnicate', usage] });
+    expect(run(['-', 'demo.inbetween.json'])).toEqual({ code: 1, out: [], err: ['inbetween validate: unknown option -', usage] });
     const help = run(['--help']);
     expect(help.code).toBe(0);
-    expect(help.out[0]).toBe('usage: inbetween validate FILE...');
+    expect(help.out[0]).toBe(usage);
   });
 });
 
