@@ -3,6 +3,8 @@
 
 import * as THREE from 'three';
 import { SceneMotion, POSE_STRIDE, keyArrivalSec } from '../src/core/motion/index.ts';
+import { segmentLengths } from '../src/core/model/pin-check.ts';
+import { solvePins } from '../src/core/timing/pins.ts';
 import type { Keyframe, SceneObject } from '../src/core/model/types.ts';
 import { refPose, refTimeline, type RefObject } from '../test-support/reference-motion.ts';
 import { randomObject, randomObjects, rng } from './scenes.ts';
@@ -176,6 +178,56 @@ function heapMb(objects: SceneObject[]): number {
   return (after - before) / (1 << 20);
 }
 
+/**
+ * Version 2 timing (issue 13): the frame loop with every segment `smooth` next to `linear` (same
+ * keys, alternating rounds), whether a smooth frame allocates, and the pin solver at 10,000 objects:
+ * alone (lengths given), and prepare with pins against prepare without.
+ */
+function timingFigures(linear: SceneObject[]): Record<string, number> {
+  const smooth = linear.map((o) => ({ ...o, interpolation: { ...o.interpolation, ease: 'smooth' as const } }));
+  const runLinear = engineRunner(linear), runSmooth = engineRunner(smooth);
+  runLinear(100);
+  runSmooth(100);
+  const [linearNs, smoothNs] = interleavedBest([() => runLinear(60), () => runSmooth(60)], 8);
+  // The frame loop alone (no timer, whose bigints allocate): any growth is evaluate's.
+  const smoothMotion = new SceneMotion(smooth);
+  const out = new Float32Array(smooth.length * POSE_STRIDE);
+  for (let f = 0; f < 100; f++) smoothMotion.evaluate(f / 60, out);
+  const gc = (globalThis as { gc?: () => void }).gc!;
+  gc();
+  const before = process.memoryUsage().heapUsed;
+  for (let f = 100; f < 400; f++) smoothMotion.evaluate(f / 60, out);
+  const growth = process.memoryUsage().heapUsed - before;
+  // Pins at keys 3 and 7, 10 % later than the typed speeds would arrive: every object is solved.
+  const plain = new SceneMotion(linear);
+  const pinned = linear.map((o, i) => {
+    const m = plain.motion(i);
+    return { ...o, keyframes: o.keyframes.map((k, j) => (j === 3 || j === 7 ? { ...k, time: keyArrivalSec(m, j) * 1.1 } : k)) };
+  });
+  const lengths = pinned.map(segmentLengths);
+  const speeds = new Float64Array(KEYS), solved = new Uint8Array(KEYS);
+  const [solverMs] = interleavedBest([() => {
+    const start = performance.now();
+    for (let i = 0; i < pinned.length; i++) {
+      if (solvePins(pinned[i]!.keyframes, lengths[i]!, speeds, solved) !== undefined) throw new Error(`pin of object ${i} not met`);
+    }
+    return performance.now() - start;
+  }], 5);
+  const [preparePlainMs, preparePinnedMs] = interleavedBest([
+    () => { const start = performance.now(); new SceneMotion(linear); return performance.now() - start; },
+    () => { const start = performance.now(); new SceneMotion(pinned); return performance.now() - start; },
+  ], 3);
+  return {
+    engine_linear_ns_per_object: linearNs!,
+    engine_smooth_ns_per_object: smoothNs!,
+    smooth_over_linear: smoothNs! / linearNs!,
+    smooth_300_frames_heap_growth_bytes: growth,
+    pin_solver_ms_10000_objects: solverMs!,
+    prepare_unpinned_ms_10000_objects: preparePlainMs!,
+    prepare_pinned_ms_10000_objects: preparePinnedMs!,
+  };
+}
+
 const objects = randomObjects(OBJECTS, KEYS, 1);
 const t0 = performance.now();
 const motion = new SceneMotion(objects);
@@ -202,6 +254,7 @@ results.edit_ms_10000_objects = edit10k!;
 results.edit_full_frame_ms_10_objects = full10!;
 results.edit_full_frame_ms_10000_objects = full10k!;
 results.heap_mb_10000_objects = heapMb(objects);
+Object.assign(results, timingFigures(objects));
 results.prepare_ms_10000_objects = prepareMs;
 for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);
 console.log(JSON.stringify(results));
