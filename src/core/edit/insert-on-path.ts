@@ -46,7 +46,11 @@ export function insertOnPath(object: SceneObject, motion: PreparedMotion, segmen
   const duration = c[so + SEG_DURATION]!;
   const v0 = motion.speeds[segment]!, v1 = motion.speeds[segment + 1]!;
   const tau = timeAtDistanceOnSegment(motion, segment, s);
-  const speed = duration > 0 ? easedSpeed(motion.ease[segment]!, tau, v0, v1, duration) : (v0 + v1) / 2;
+  const used = duration > 0 ? easedSpeed(motion.ease[segment]!, tau, v0, v1, duration) : (v0 + v1) / 2;
+  // In a run solved for a pin the new key joins key segment + 1's run: its typed speed is the one
+  // that the run's factor turns into the speed used here, so the motion stays as it was.
+  const factor = motion.speedSolved[segment + 1] === 1 && b.speed > 0 ? v1 / b.speed : 1;
+  const speed = used / factor;
   const f = duration > 0 ? tau / duration : uu;
 
   let rotation: Vec3Tuple;
@@ -65,6 +69,7 @@ export function insertOnPath(object: SceneObject, motion: PreparedMotion, segmen
     tangent: 1,
     hold: 0,
     ...lookBetween(a, b, f, object.type),
+    ...(a.ease === undefined ? {} : { ease: a.ease }), // both halves keep the segment's profile
   };
   const next = keys.slice();
   next.splice(segment + 1, 0, inserted);

@@ -6,6 +6,9 @@ import type { ObjectId } from '../model/types.ts';
 import { SceneMotion } from '../motion/scene-motion.ts';
 import { setInterpolation, setKeyframe } from './commands.ts';
 import { fitToDurationCommand } from './fit-duration.ts';
+import { insertOnPath } from './insert-on-path.ts';
+import { prepareMotion } from '../motion/prepare.ts';
+import { keyArrivalSec } from '../motion/query.ts';
 import { DocumentStore } from './store.ts';
 import { doc, key, obj } from './test-helpers.ts';
 
@@ -42,5 +45,20 @@ describe('Fit to duration through the store', () => {
     s.undo();
     expect(s.doc.objects[0]!.keyframes.map((k) => k.speed)).toEqual([1, 1, 1]);
     expect(fitToDurationCommand(s, -1)).toBe('The duration must be a number of seconds above 0 and at most 86400 (got -1).');
+  });
+});
+
+describe('a key inserted on the path of a pinned run', () => {
+  it('keeps the motion: its typed speed is the one the run’s factor turns into the speed there, and it keeps the segment’s ease', () => {
+    const o = obj('a', 'cube', [key(0), { ...key(10), ease: 'smooth' as const }, { ...key(20), time: 4 }, key(30)]);
+    const m = prepareMotion(o);
+    const r = insertOnPath(o, m, 1, 0.5);
+    const inserted = r.keyframes[r.key]!;
+    expect(inserted.ease).toBe('smooth');
+    const after = prepareMotion({ ...o, keyframes: r.keyframes });
+    // The run is solved with factor 5/2 (20 units in 4 s at typed speed 1): the new key's typed speed is about 1, not 2.5.
+    expect(inserted.speed).toBeCloseTo(1, 2);
+    expect(Math.abs(keyArrivalSec(after, 3) - 4)).toBeLessThanOrEqual(1e-9);
+    expect(keyArrivalSec(after, 4)).toBeCloseTo(keyArrivalSec(m, 3), 2);
   });
 });
