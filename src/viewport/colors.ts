@@ -2,12 +2,13 @@
 // since a key without a colour of its own shows its type's).
 import { hexToNumber, TYPE_COLOR_HEX } from '../core/model/colors.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
-import type { PrimitiveType } from '../core/model/types.ts';
+import type { ObjectType } from '../core/model/types.ts';
 
-export const TYPE_COLOR: Readonly<Record<PrimitiveType, number>> = {
+export const TYPE_COLOR: Readonly<Record<ObjectType, number>> = {
   cube: hexToNumber(TYPE_COLOR_HEX.cube),
   cone: hexToNumber(TYPE_COLOR_HEX.cone),
   sphere: hexToNumber(TYPE_COLOR_HEX.sphere),
+  camera: hexToNumber(TYPE_COLOR_HEX.camera),
 };
 
 export const PATH_COLOR = 0x8a93a6;

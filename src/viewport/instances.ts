@@ -65,7 +65,9 @@ export class InstanceLayer {
     }
     const perType = [0, 0, 0];
     for (let i = 0; i < n; i++) {
-      const t = TYPES.indexOf((objects[i] as SceneObject).type);
+      // Until the camera frustum lands (issue 12 §2), a camera shows as a cone instance.
+      const type = (objects[i] as SceneObject).type;
+      const t = TYPES.indexOf(type === 'camera' ? 'cone' : type);
       this.typeOf[i] = t;
       this.slotOf[i] = perType[t] as number;
       perType[t] = (perType[t] as number) + 1;

@@ -61,11 +61,12 @@ export function expected(field: Field): string {
         : `a number from ${field.min} to ${field.max}`;
     case 'color': return 'an sRGB colour "#rrggbb"';
     case 'boolean': return 'true or false';
+    case 'id-or-point': return 'an object id or a point [x, y, z]';
     case 'string':
       // A string that is too long has its own message (the length); this one is for the others.
       if (field.minLength > 0) return 'a non-empty string';
       return field.maxLength === undefined ? 'a string' : `a string of at most ${field.maxLength} characters`;
-    case 'enum': return `one of ${field.values.map((v) => JSON.stringify(v)).join(', ')}`;
+    case 'enum': return `one of ${field.values.map((v) => (field.plainValues === true ? v : JSON.stringify(v))).join(', ')}`;
     case 'vec3': return 'an array of 3 finite numbers';
     case 'record': return 'an object';
     case 'list': return 'an array';
@@ -82,7 +83,7 @@ const has = (o: JsonObject, key: string): boolean => Object.hasOwn(o, key);
  */
 export function checkField(field: Field, value: unknown, path: string, r: Report, checked: JsonObject): Checked {
   if (value === undefined) {
-    if (field.kind === 'record' && !field.required) return checkRecord(field, {}, path, r);
+    if (field.kind === 'record' && !field.required && field.absentWhenMissing !== true) return checkRecord(field, {}, path, r);
     if (field.kind === 'string' && field.defaultFrom !== undefined) return defaultFrom(field, field.defaultFrom, path, r, checked);
     if ('default' in field && field.default !== undefined) {
       return Array.isArray(field.default) ? [...field.default] : field.default;
@@ -122,6 +123,9 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
       return typeof value === 'string' && field.values.includes(value) ? value : bad();
     case 'vec3':
       return checkVec3(field, value, path, r, bad);
+    case 'id-or-point':
+      if (typeof value === 'string') return value.length > 0 ? value : bad();
+      return checkVec3({ ...field, kind: 'vec3', required: true }, value, path, r, bad);
     case 'record':
       return checkRecord(field, value, path, r);
     case 'list':

@@ -1,7 +1,7 @@
 // Building new records for the editor ("Add cube", "Add keyframe"), with the defaults of schema.ts.
 import { DEFAULTS, SCENE_FORMAT } from './schema.ts';
 import {
-  CURRENT_VERSION, type Keyframe, type ObjectId, type PrimitiveType, type SceneDocument, type SceneObject,
+  CURRENT_VERSION, type Keyframe, type ObjectId, type ObjectType, type SceneDocument, type SceneObject,
   type Vec3Tuple,
 } from './types.ts';
 
@@ -18,7 +18,7 @@ export function defaultKeyframe(position: Vec3Tuple = [0, 0, 0]): Keyframe {
 }
 
 export function createObject(
-  type: PrimitiveType,
+  type: ObjectType,
   id: string,
   name: string = id,
   keyframes: readonly Keyframe[] = [defaultKeyframe()],
@@ -36,7 +36,7 @@ export function createScene(objects: readonly SceneObject[] = [], fps: number = 
   return { format: SCENE_FORMAT, version: CURRENT_VERSION, fps, objects };
 }
 
-const TITLES: Readonly<Record<PrimitiveType, string>> = { cube: 'Cube', sphere: 'Sphere', cone: 'Cone' };
+const TITLES: Readonly<Record<ObjectType, string>> = { cube: 'Cube', sphere: 'Sphere', cone: 'Cone', camera: 'Camera' };
 
 /**
  * The next free id and name for a new object of `type`: `cube-1` / `Cube 1`, then `cube-2`, …
@@ -44,7 +44,7 @@ const TITLES: Readonly<Record<PrimitiveType, string>> = { cube: 'Cube', sphere: 
  * `cube-` and 190 digits: Number() would give 1e190, and `cube-1e+190` twice), and a taken id is
  * skipped, so the id never collides with an existing one and stays far below LIMITS.maxIdLength.
  */
-export function nextObjectId(type: PrimitiveType, existing: Iterable<string>): { id: ObjectId; name: string } {
+export function nextObjectId(type: ObjectType, existing: Iterable<string>): { id: ObjectId; name: string } {
   const pattern = new RegExp(`^${type}-(\\d{1,15})$`);
   const taken = new Set<string>();
   let highest = 0;

@@ -23,11 +23,11 @@ describe('sceneJsonSchema', () => {
     expect(o.required).toEqual(['id', 'type', 'keyframes']);
     expect(o.properties.id).toMatchObject({ type: 'string', minLength: 1 });
     expect(o.properties.name).toMatchObject({ type: 'string', maxLength: 200 });
-    expect(o.properties.type.enum).toEqual(['cube', 'sphere', 'cone']);
+    expect(o.properties.type.enum).toEqual(['cube', 'sphere', 'cone', 'camera']);
     expect(o.properties.keyframes).toMatchObject({ minItems: 1, maxItems: LIMITS.maxKeyframesPerObject });
     expect(o.additionalProperties).toBe(true);
     const i = s['$defs'].Interpolation;
-    expect(i.properties.path).toEqual(expect.objectContaining({ enum: ['linear', 'catmull-rom', 'natural'], default: 'catmull-rom' }));
+    expect(i.properties.path).toEqual(expect.objectContaining({ enum: ['linear', 'catmull-rom', 'natural', 'centripetal'], default: 'catmull-rom' }));
     expect(i.properties.rotation).toEqual(expect.objectContaining({ enum: ['euler', 'quaternion'], default: 'euler' }));
     const k = s['$defs'].Keyframe;
     expect(k.required).toEqual(['position']);

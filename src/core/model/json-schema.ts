@@ -66,7 +66,15 @@ function fieldSchema(field: Field, defs: Record<string, JsonObject>): JsonObject
         ...d, type: 'array', items: { type: 'number', minimum: -field.limit, maximum: field.limit },
         minItems: 3, maxItems: 3, default: field.default,
       };
-    case 'record': return { ...ref(field, defs), ...d, default: field.required ? undefined : {} };
+    case 'id-or-point':
+      return {
+        ...d, oneOf: [
+          { type: 'string', minLength: 1 },
+          { type: 'array', items: { type: 'number', minimum: -field.limit, maximum: field.limit }, minItems: 3, maxItems: 3 },
+        ],
+      };
+    case 'record':
+      return { ...ref(field, defs), ...d, default: field.required || field.absentWhenMissing === true ? undefined : {} };
     case 'list':
       return { ...d, type: 'array', items: ref(field.item, defs), minItems: field.minItems, maxItems: field.maxItems };
   }

@@ -46,6 +46,8 @@ export interface EnumField extends FieldBase {
   readonly kind: 'enum';
   readonly values: readonly string[];
   readonly default?: string;
+  /** Messages list the values without quotes (`one of +x, -x, …`): for values that are symbols, not words. */
+  readonly plainValues?: boolean;
 }
 
 /** Three finite numbers, each within ±limit. */
@@ -66,6 +68,12 @@ export interface BooleanField extends FieldBase {
   readonly default?: boolean;
 }
 
+/** Version 2: an object id (a non-empty string) or a point, three finite numbers within ±limit. */
+export interface IdOrPointField extends FieldBase {
+  readonly kind: 'id-or-point';
+  readonly limit: number;
+}
+
 export type FieldMap = Readonly<Record<string, Field>>;
 
 /** A JSON object with known fields; unknown fields are kept in `extra`. */
@@ -74,6 +82,8 @@ export interface RecordField<F extends FieldMap = FieldMap> extends FieldBase {
   /** Name of the definition in the JSON Schema (`$defs`). */
   readonly title: string;
   readonly fields: F;
+  /** An optional record that is missing stays missing (read and written as absent) instead of reading as `{}`. */
+  readonly absentWhenMissing?: boolean;
 }
 
 export interface ListField extends FieldBase {
@@ -96,6 +106,7 @@ export type Field =
   | Vec3Field
   | ColorField
   | BooleanField
+  | IdOrPointField
   | RecordField
   | ListField;
 
@@ -140,6 +151,11 @@ export const flag = (o: { default?: boolean; optional?: boolean }, description: 
   description,
 });
 
+/** An object id or a point `[x, y, z]`; `optional` as for number. */
+export const idOrPoint = (o: { limit: number; optional?: boolean }, description: string): IdOrPointField => ({
+  kind: 'id-or-point', limit: o.limit, required: o.optional !== true, description,
+});
+
 export const text = (
   o: { minLength?: number; maxLength?: number; defaultFrom?: string },
   description: string,
@@ -149,21 +165,32 @@ export const text = (
 
 export const oneOf = (
   values: readonly string[],
-  o: { default?: string },
+  o: { default?: string; optional?: boolean; plainValues?: boolean },
   description: string,
-): EnumField => ({ kind: 'enum', values, ...o, required: o.default === undefined, description });
+): EnumField => ({
+  kind: 'enum', values,
+  ...(o.default === undefined ? {} : { default: o.default }),
+  ...(o.plainValues === true ? { plainValues: true } : {}),
+  required: o.default === undefined && o.optional !== true, description,
+});
 
 export const vec3 = (o: { default?: Vec3Default; limit: number }, description: string): Vec3Field => ({
   kind: 'vec3', ...o, required: o.default === undefined, description,
 });
 
-/** A record; `optional` records that are missing are read as `{}`, so every field takes its default. */
+/**
+ * A record; `optional` records that are missing are read as `{}`, so every field takes its default,
+ * unless `absentWhenMissing` (version 2's `orientation`): then a missing record stays out of the file.
+ */
 export const record = <F extends FieldMap>(
   title: string,
   fields: F,
-  o: { optional?: boolean },
+  o: { optional?: boolean; absentWhenMissing?: boolean },
   description: string,
-): RecordField<F> => ({ kind: 'record', title, fields, required: !o.optional, description });
+): RecordField<F> => ({
+  kind: 'record', title, fields, required: o.optional !== true,
+  ...(o.absentWhenMissing === true ? { absentWhenMissing: true } : {}), description,
+});
 
 export const list = (
   item: RecordField,

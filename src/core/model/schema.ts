@@ -1,6 +1,6 @@
 // The scene file, version 2 (SPEC §1 and §7), described once. validate.ts, write.ts and json-schema.ts
 // are generated from this; factory.ts takes its defaults from here.
-import { color, flag, integer, list, literal, number, oneOf, record, text, vec3 } from './schema-dsl.ts';
+import { color, flag, idOrPoint, integer, list, literal, number, oneOf, record, text, vec3 } from './schema-dsl.ts';
 import { CURRENT_VERSION } from './types.ts';
 
 export const SCENE_FORMAT = 'inbetween.scene';
@@ -17,6 +17,8 @@ export const DEFAULTS = {
   background: '#1d2128',
   /** Grid, axes and axis letters in exported pictures (version 2): off, a render shows the scene only. */
   exportHelpers: false,
+  /** A camera key's vertical field of view in degrees when not set (version 2). */
+  fovDeg: 50,
 } as const;
 
 export const LIMITS = {
@@ -49,6 +51,9 @@ export const LIMITS = {
   maxTangent: 10,
   /** A key's hold lies in [0, maxHoldSec] seconds. */
   maxHoldSec: 3600,
+  /** A camera key's vertical field of view lies in [minFovDeg, maxFovDeg] degrees. */
+  minFovDeg: 5,
+  maxFovDeg: 120,
 } as const;
 
 export const keyframeSchema = record('Keyframe', {
@@ -66,22 +71,44 @@ export const keyframeSchema = record('Keyframe', {
     'Version 2. Uniform scale of the object at this key, greater than 0 and at most 1000; not set means 1. Interpolated linearly in the segment\'s time fraction, as Euler rotation.'),
   color: color({ optional: true },
     'Version 2. The object\'s sRGB colour at this key; not set means the colour of its type (cube #d9453b, sphere #3b6fd9, cone #3fae4a). Interpolated in linear RGB in the segment\'s time fraction.'),
+  roll: number({ min: -LIMITS.maxCoordinate, max: LIMITS.maxCoordinate, optional: true },
+    'Version 2. Degrees about the forward axis in the path and look-at orientation modes, within ±1e9; not set means 0. Interpolated linearly in the segment\'s time fraction.'),
+  fov: number({ min: LIMITS.minFovDeg, max: LIMITS.maxFovDeg, optional: true },
+    `Version 2. A camera's vertical field of view in degrees at this key, from ${LIMITS.minFovDeg} to ${LIMITS.maxFovDeg}; not set means ${DEFAULTS.fovDeg}. Interpolated linearly in the segment's time fraction. Other types ignore it.`),
 }, {}, 'One key of an object\'s path. Unknown fields are kept.');
 
 export const interpolationSchema = record('Interpolation', {
-  path: oneOf(['linear', 'catmull-rom', 'natural'], { default: DEFAULTS.path },
-    'How the path runs through the keys.'),
+  path: oneOf(['linear', 'catmull-rom', 'natural', 'centripetal'], { default: DEFAULTS.path },
+    'How the path runs through the keys (version 2 adds centripetal: Catmull-Rom with knot spacing |P_{i+1} − P_i|^0.5).'),
   rotation: oneOf(['euler', 'quaternion'], { default: DEFAULTS.rotationInterpolation },
     'How orientation is interpolated between keys.'),
+  closed: flag({ optional: true },
+    'Version 2. Whether the path runs on from the last key back to the first (tangents wrap around); not set means false.'),
 }, { optional: true }, 'How an object moves between its keys.');
+
+export const AXES = ['+x', '-x', '+y', '-y', '+z', '-z'] as const;
+
+export const orientationSchema = record('Orientation', {
+  mode: oneOf(['keys', 'path', 'look-at'], { default: 'keys' },
+    'keys: the typed rotations (version 1); path: the forward axis follows the path, the up axis a rotation-minimizing frame; look-at: the forward axis aims at the target.'),
+  target: idOrPoint({ limit: LIMITS.maxCoordinate, optional: true },
+    'For look-at: the id of an object (its position at the same time) or a fixed point [x, y, z].'),
+  forward: oneOf(AXES, { optional: true, plainValues: true },
+    'The local axis that points forward; not set means +x. Cameras always look along -z.'),
+  up: oneOf(AXES, { optional: true, plainValues: true },
+    'The local axis that points up; not set means +y (cameras always +y). Must not lie along forward.'),
+  bank: number({ min: 0, max: 1, default: 0 },
+    'In path mode: how much the object rolls into turns, φ = bank · atan(v² κ / 9.81), capped at ±80°.'),
+}, { optional: true, absentWhenMissing: true }, 'Version 2. How the object is oriented; not set means mode keys.');
 
 export const objectSchema = record('SceneObject', {
   id: text({ minLength: 1, maxLength: LIMITS.maxIdLength },
     `Stable identity; unique within the scene; at most ${LIMITS.maxIdLength} characters.`),
   name: text({ maxLength: LIMITS.maxNameLength, defaultFrom: 'id' },
     'Shown in the object list, always as text. Defaults to the id.'),
-  type: oneOf(['cube', 'sphere', 'cone'], {}, 'The primitive.'),
+  type: oneOf(['cube', 'sphere', 'cone', 'camera'], {}, 'The primitive, or (version 2) a camera.'),
   interpolation: interpolationSchema,
+  orientation: orientationSchema,
   keyframes: list(keyframeSchema,
     { itemNoun: 'keyframe', minItems: 1, maxItems: LIMITS.maxKeyframesPerObject },
     'The keys in path order.'),

@@ -4,7 +4,9 @@
 export type ObjectId = string & { readonly __brand: 'ObjectId' };
 
 export type PrimitiveType = 'cube' | 'sphere' | 'cone';
-export type PathInterpolation = 'linear' | 'catmull-rom' | 'natural';
+/** Version 2: a camera is an object too (it moves on a path, drawn as a frustum, never as a mesh). */
+export type ObjectType = PrimitiveType | 'camera';
+export type PathInterpolation = 'linear' | 'catmull-rom' | 'natural' | 'centripetal';
 export type RotationInterpolation = 'euler' | 'quaternion';
 
 export type Vec3Tuple = readonly [number, number, number];
@@ -23,6 +25,10 @@ export interface Keyframe {
   readonly scale?: number;
   /** Version 2: sRGB `#rrggbb` at this key; undefined means the type's colour (model/colors.ts). */
   readonly color?: string;
+  /** Version 2: degrees about the forward axis (path and look-at modes); undefined means 0. */
+  readonly roll?: number;
+  /** Version 2, cameras: vertical field of view in degrees, [5, 120]; undefined means 50. */
+  readonly fov?: number;
   /** Fields this version does not know are kept, so a round trip never drops them. */
   readonly extra?: Readonly<Record<string, unknown>>;
 }
@@ -30,14 +36,36 @@ export interface Keyframe {
 export interface Interpolation {
   readonly path: PathInterpolation;
   readonly rotation: RotationInterpolation;
+  /** Version 2: the path runs on from the last key back to the first; undefined means false. */
+  readonly closed?: boolean;
+  readonly extra?: Readonly<Record<string, unknown>>;
+}
+
+/** Version 2. One of the six signed local axes. */
+export type Axis = '+x' | '-x' | '+y' | '-y' | '+z' | '-z';
+export type OrientationMode = 'keys' | 'path' | 'look-at';
+
+/** Version 2: how an object is oriented (core/motion/orient.ts). */
+export interface Orientation {
+  readonly mode: OrientationMode;
+  /** look-at: an object id, or a fixed point. */
+  readonly target?: string | Vec3Tuple;
+  /** Undefined means +x; cameras always use -z. */
+  readonly forward?: Axis;
+  /** Undefined means +y; cameras always use +y. */
+  readonly up?: Axis;
+  /** [0, 1]: how much `path` mode rolls into turns. */
+  readonly bank: number;
   readonly extra?: Readonly<Record<string, unknown>>;
 }
 
 export interface SceneObject {
   readonly id: ObjectId;
   readonly name: string;
-  readonly type: PrimitiveType;
+  readonly type: ObjectType;
   readonly interpolation: Interpolation;
+  /** Version 2: undefined means mode `keys`. */
+  readonly orientation?: Orientation;
   readonly keyframes: readonly Keyframe[];
   readonly extra?: Readonly<Record<string, unknown>>;
 }

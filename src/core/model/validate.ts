@@ -8,6 +8,7 @@ import { findDuplicateKeys } from './duplicate-keys.ts';
 import { checkDurations } from './duration-limit.ts';
 import { describeValue, ROOT, SceneError } from './errors.ts';
 import { locateJsonError } from './json-error.ts';
+import { checkOrientations } from './orientation-check.ts';
 import { migrate, MIGRATIONS, type Migration } from './migrations.ts';
 import { DEFAULTS, LIMITS, sceneSchema } from './schema.ts';
 import { CURRENT_VERSION, type SceneDocument } from './types.ts';
@@ -80,6 +81,7 @@ export function validateSceneJson(value: unknown, options: ReadOptions = {}): Sc
   const checked = checkRecord(sceneSchema, json, '', r);
   checkStandstill(json, r);
   checkDurations(json, r);
+  checkOrientations(json, r);
   if (checked === INVALID || r.total > 0) return fail(r.list());
   return { ok: true, scene: checked as SceneDocument, warnings };
 }

@@ -41,7 +41,7 @@ function writeRecord(field: RecordField, value: JsonObject | undefined): JsonObj
 function writeField(field: Field, value: unknown, owner: JsonObject): unknown {
   if (value === undefined) {
     if (field.kind === 'string' && field.defaultFrom !== undefined) return owner[field.defaultFrom];
-    if (field.kind === 'record') return writeRecord(field, undefined);
+    if (field.kind === 'record') return field.absentWhenMissing === true ? undefined : writeRecord(field, undefined);
     if ('default' in field && field.default !== undefined) {
       return Array.isArray(field.default) ? [...field.default] : field.default;
     }
@@ -51,6 +51,7 @@ function writeField(field: Field, value: unknown, owner: JsonObject): unknown {
     case 'record': return writeRecord(field, value as JsonObject);
     case 'list': return (value as readonly JsonObject[]).map((item) => writeRecord(field.item, item));
     case 'vec3': return [...(value as readonly number[])];
+    case 'id-or-point': return typeof value === 'string' ? value : [...(value as readonly number[])];
     default: return value;
   }
 }

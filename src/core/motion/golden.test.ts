@@ -8,7 +8,7 @@ import type { SceneObject } from '../model/types.ts';
 import { evaluatePose, prepareMotion } from './index.ts';
 
 const toRef = (o: SceneObject): RefObject => ({
-  path: o.interpolation.path,
+  path: o.interpolation.path as RefObject['path'],
   rotation: o.interpolation.rotation,
   keys: o.keyframes.map((k) => ({
     position: [...k.position] as [number, number, number], rotation: [...k.rotation] as [number, number, number],

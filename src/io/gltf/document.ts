@@ -16,7 +16,9 @@ export interface GltfJson {
   asset: { version: '2.0'; generator: string };
   scene?: number;
   scenes?: { name?: string; nodes?: number[] }[];
-  nodes?: { name?: string; mesh?: number; translation?: number[]; rotation?: number[]; scale?: number[]; extras?: Record<string, unknown> }[];
+  nodes?: { name?: string; mesh?: number; camera?: number; translation?: number[]; rotation?: number[]; scale?: number[]; extras?: Record<string, unknown> }[];
+  /** Version 2: scene cameras (issue 12 §2). */
+  cameras?: { name?: string; type: 'perspective'; perspective: { yfov: number; aspectRatio: number; znear: number; zfar?: number } }[];
   meshes?: { name?: string; primitives: { attributes: Record<string, number>; indices?: number; material?: number; mode?: number }[] }[];
   materials?: { name?: string; pbrMetallicRoughness: { baseColorFactor: number[]; metallicFactor: number; roughnessFactor: number } }[];
   animations?: {

@@ -9,8 +9,8 @@
 // buffer: linear in objects × frames, with the buffer's exact size known (and refused if too
 // large) before it is allocated.
 import { TYPE_COLOR_HEX } from '../../core/model/colors.ts';
-import type { Keyframe, PrimitiveType, SceneDocument } from '../../core/model/types.ts';
-import { LIMITS } from '../../core/model/schema.ts';
+import type { Keyframe, ObjectType, PrimitiveType, SceneDocument } from '../../core/model/types.ts';
+import { DEFAULTS, LIMITS } from '../../core/model/schema.ts';
 import {
   LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, forEachFrame, keyArrivalSec, planFrames,
 } from '../../core/motion/index.ts';
@@ -26,6 +26,8 @@ export interface GltfBuildOptions {
   readonly fps?: number;
   readonly generator?: string;
   readonly animationName?: string;
+  /** Width / height of the pictures the file is meant for: a camera's aspectRatio (16:9 when left out). */
+  readonly aspect?: number;
 }
 
 export interface GltfParts {
@@ -96,6 +98,38 @@ function colorExtras(motion: SceneMotion, i: number, keys: readonly Keyframe[]):
   };
 }
 
+/** glTF wants a camera's yfov in radians; a file without fov keys has the default 50°. */
+function addCamera(json: GltfJson, name: string, keys: readonly Keyframe[], aspect: number | undefined): number {
+  json.cameras ??= [];
+  json.cameras.push({
+    name, type: 'perspective',
+    perspective: { yfov: ((keys[0]?.fov ?? DEFAULTS.fovDeg) * Math.PI) / 180, aspectRatio: aspect ?? 16 / 9, znear: CAMERA_NEAR, zfar: CAMERA_FAR },
+  });
+  return json.cameras.length - 1;
+}
+
+/** The viewport's clip planes (viewport/viewport.ts), so a player sees what the editor shows. */
+const CAMERA_NEAR = 0.1;
+const CAMERA_FAR = 2000;
+
+/**
+ * glTF 2.0 cannot animate yfov without KHR_animation_pointer, so the fov track is an extras entry:
+ * per key its arrival and departure (s) and the vertical fov (degrees), linear in between (docs/export.md).
+ */
+function cameraExtras(motion: SceneMotion, i: number, id: string, keys: readonly Keyframe[]): Record<string, unknown> {
+  const m = motion.motion(i);
+  return {
+    inbetweenId: id, inbetweenType: 'camera',
+    inbetweenFov: {
+      unit: 'degrees', interpolation: 'linear',
+      keys: keys.map((k, j) => {
+        const arrival = keyArrivalSec(m, j);
+        return { arrival, departure: arrival + k.hold, fov: k.fov ?? DEFAULTS.fovDeg };
+      }),
+    },
+  };
+}
+
 interface PrimitiveData { position: Float32Array; normal: Float32Array; indices: Uint16Array | Uint32Array }
 interface PrimitiveViews { position: number; normal: number; indices: number }
 interface PrimitiveAccessors { position: number; normal: number; indices: number }
@@ -160,7 +194,7 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const geometryData = new Map<PrimitiveType, PrimitiveData>();
   const geometryViews = new Map<PrimitiveType, PrimitiveViews>();
   for (const object of scene.objects) {
-    if (geometryData.has(object.type)) continue;
+    if (object.type === 'camera' || geometryData.has(object.type)) continue;
     const data = primitiveData(object.type);
     geometryData.set(object.type, data);
     geometryViews.set(object.type, {
@@ -240,9 +274,19 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const timeProblem = timeAccessorProblem(floats.subarray(timesAt, timesAt + frames), fps);
   if (timeProblem !== undefined) return { ok: false, message: timeProblem };
 
-  const geometries = new Map<PrimitiveType, PrimitiveAccessors>();
-  const materials = new Map<PrimitiveType, number>();
+  const geometries = new Map<ObjectType, PrimitiveAccessors>();
+  const materials = new Map<ObjectType, number>();
   scene.objects.forEach((object, i) => {
+    const o = i * POSE_STRIDE;
+    const base = {
+      name: object.name,
+      translation: [start[o]!, start[o + 1]!, start[o + 2]!],
+      rotation: [start[o + 3]!, start[o + 4]!, start[o + 5]!, start[o + 6]!],
+    };
+    if (object.type === 'camera') {
+      json.nodes!.push({ ...base, camera: addCamera(json, object.name, object.keyframes, options.aspect), extras: cameraExtras(motion, i, object.id, object.keyframes) });
+      return;
+    }
     let geometry = geometries.get(object.type);
     if (geometry === undefined) {
       const views = geometryViews.get(object.type)!;
@@ -264,12 +308,9 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
       name: object.name,
       primitives: [{ attributes: { POSITION: geometry.position, NORMAL: geometry.normal }, indices: geometry.indices, material }],
     });
-    const o = i * POSE_STRIDE;
     json.nodes!.push({
-      name: object.name,
-      mesh: i,
-      translation: [start[o]!, start[o + 1]!, start[o + 2]!],
-      rotation: [start[o + 3]!, start[o + 4]!, start[o + 5]!, start[o + 6]!],
+      ...base,
+      mesh: json.meshes!.length - 1,
       extras: { inbetweenId: object.id, inbetweenType: object.type, ...colorExtras(motion, i, object.keyframes) },
     });
     if (scales.has(i)) json.nodes![i]!.scale = Array.from(scales.get(i)!.subarray(0, 3));
