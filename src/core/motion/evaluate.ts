@@ -127,7 +127,7 @@ function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number
   hot[h + H_PHASE] = PHASE_TRAVEL;
   hot[h + H_SEGMENT] = lo;
   hot[h + H_START] = seg[so + SEG_START]!;
-  hot[h + H_V0] = m.source.keyframes[lo]!.speed;
+  hot[h + H_V0] = m.keys[lo]!.speed;
   hot[h + H_HALF_ACCEL] = seg[so + SEG_HALF_ACCEL]!;
   hot[h + H_INV_DURATION] = 1 / seg[so + SEG_DURATION]!; // > 0: a point segment is never entered
   hot[h + H_LENGTH] = seg[so + SEG_LENGTH]!;
@@ -142,7 +142,7 @@ function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number
   } else if (m.rotation === 'euler') {
     // Half angles in radians, linear in the fraction f of the segment.
     hot[h + H_ROT_KIND] = ROT_EULER;
-    const r0 = m.source.keyframes[lo]!.rotation, r1 = m.source.keyframes[lo + 1]!.rotation;
+    const r0 = m.keys[lo]!.rotation, r1 = m.keys[lo + 1]!.rotation;
     for (let a = 0; a < 3; a++) {
       hot[r + a] = r0[a]! * HALF_DEG_TO_RAD;
       hot[r + 3 + a] = (r1[a]! - r0[a]!) * HALF_DEG_TO_RAD;

@@ -7,6 +7,7 @@
 
 import { hexToNumber, srgbToLinear, TYPE_COLOR_HEX } from '../model/colors.ts';
 import type { ObjectType, SceneObject } from '../model/types.ts';
+import { motionKeys } from '../path/closed-keys.ts';
 import { SEG_DURATION, SEG_START, SEG_STRIDE, segmentAt } from './prepared-motion.ts';
 
 /** Numbers per object in a look buffer, and per key in a table: scale, then r, g, b in linear RGB. */
@@ -38,7 +39,7 @@ for (const t of ['cube', 'sphere', 'cone', 'camera'] as const) linearOf(TYPE_COL
 
 /** The object's table, or undefined when no key sets scale or colour. */
 export function prepareLook(object: SceneObject): PreparedLook | undefined {
-  const keys = object.keyframes;
+  const keys = motionKeys(object);
   let kinds = 0;
   for (const k of keys) {
     if (k.scale !== undefined) kinds |= LOOK_SCALE;

@@ -2,7 +2,9 @@
 // arc-length tables, the expensive part) is reused per segment when the segment's cubic did not
 // change, so moving one key of a catmull-rom path rebuilds only the segments that key touches.
 
-import type { SceneObject } from '../model/types.ts';
+import type { Keyframe, SceneObject } from '../model/types.ts';
+import { centripetalSegment } from '../path/centripetal.ts';
+import { isClosed, motionKeys } from '../path/closed-keys.ts';
 import { quatDot, quatFromEulerXYZDeg } from '../math/quat.ts';
 import { computeTangents } from '../path/tangents.ts';
 import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/hermite.ts';
@@ -21,7 +23,9 @@ import {
  * validator refuses such files first.
  */
 export function prepareMotion(object: SceneObject, previous?: PreparedMotion): PreparedMotion {
-  const keys = object.keyframes;
+  // A closed path runs through key 0 again at the end (path/closed-keys.ts): n = record keys + 1.
+  const keys = motionKeys(object);
+  const closed = isClosed(object);
   const n = keys.length;
   const segCount = Math.max(0, n - 1);
   const positions = new Float64Array(3 * n);
@@ -35,16 +39,25 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     quatFromEulerXYZDeg(keyPose, KEY_STRIDE * i + 3, k.rotation[0], k.rotation[1], k.rotation[2]);
   }
   const tangents = new Float64Array(3 * n);
-  computeTangents(object.interpolation.path, positions, scales, n, tangents, new Float64Array(n));
+  const kind = object.interpolation.path;
+  const own = closed ? n - 1 : n; // the record's keys
+  if (kind !== 'centripetal') computeTangents(kind, positions, scales, own, tangents, new Float64Array(n), closed);
+  if (closed) tangents.copyWithin(3 * own, 0, 3);
 
-  const straight = n < 3 || object.interpolation.path === 'linear';
+  const straight = own < 3 || kind === 'linear';
+  const centripetalM = new Float64Array(6);
   const seg = new Float64Array(SEG_STRIDE * segCount);
   const reuseFrom = new Int32Array(segCount).fill(-1);
   let pathLength = 0;
   for (let i = 0; i < segCount; i++) {
     const so = i * SEG_STRIDE;
     if (straight) linearCoefficients(positions, 3 * i, seg, so + SEG_CUBIC);
-    else hermiteCoefficients(positions, 3 * i, tangents, 3 * i, seg, so + SEG_CUBIC);
+    else if (kind === 'centripetal') {
+      centripetalSegment(positions, scales, own, closed, i, seg, so + SEG_CUBIC, centripetalM);
+      // The handles show each key's outgoing tangent; the last key of an open path its incoming one.
+      tangents.set(centripetalM.subarray(0, 3), 3 * i);
+      if (i === segCount - 1) tangents.set(centripetalM.subarray(3, 6), 3 * (i + 1));
+    } else hermiteCoefficients(positions, 3 * i, tangents, 3 * i, seg, so + SEG_CUBIC);
     const j = previous === undefined ? -1 : findSameCubic(previous, i, seg, so);
     reuseFrom[i] = j;
     seg[so + SEG_LENGTH] = j >= 0 ? previous!.seg[j * SEG_STRIDE + SEG_LENGTH]! : segmentLength(seg, so + SEG_CUBIC);
@@ -69,11 +82,12 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   }
   pieceStart[segCount] = list.count;
 
-  const durationSec = layOutTiming(object, seg);
-  for (let i = 0; i < segCount; i++) markConstantRotation(object, keyPose, i, seg, i * SEG_STRIDE);
+  const durationSec = layOutTiming(keys, seg);
+  for (let i = 0; i < segCount; i++) markConstantRotation(object, keys, keyPose, i, seg, i * SEG_STRIDE);
 
   return {
     source: object,
+    keys,
     keyCount: n,
     rotation: object.interpolation.rotation,
     keyPose,
@@ -111,8 +125,7 @@ function copyPieces(previous: PreparedMotion, j: number, list: PieceList): void 
 }
 
 /** Hold h_0, segment 0, hold h_1, …, hold h_{n−1}: start times, durations, speeds. Returns the duration. */
-function layOutTiming(object: SceneObject, seg: Float64Array): number {
-  const keys = object.keyframes;
+function layOutTiming(keys: readonly Keyframe[], seg: Float64Array): number {
   let t = 0;
   for (let i = 0; i < keys.length; i++) {
     t += keys[i]!.hold;
@@ -129,8 +142,8 @@ function layOutTiming(object: SceneObject, seg: Float64Array): number {
 }
 
 /** Flags segments along which the orientation does not change, so playback copies it. */
-function markConstantRotation(object: SceneObject, keyPose: Float64Array, i: number, seg: Float64Array, so: number): void {
-  const r0 = object.keyframes[i]!.rotation, r1 = object.keyframes[i + 1]!.rotation;
+function markConstantRotation(object: SceneObject, keys: readonly Keyframe[], keyPose: Float64Array, i: number, seg: Float64Array, so: number): void {
+  const r0 = keys[i]!.rotation, r1 = keys[i + 1]!.rotation;
   const same = object.interpolation.rotation === 'euler'
     ? r0[0] === r1[0] && r0[1] === r1[1] && r0[2] === r1[2]
     : Math.abs(quatDot(keyPose, KEY_STRIDE * i + 3, keyPose, KEY_STRIDE * (i + 1) + 3)) === 1;

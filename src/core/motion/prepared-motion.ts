@@ -1,7 +1,7 @@
 // The playback shape of one object: flat typed arrays prepared from its record once per edit,
 // read by evaluate every frame. Layout constants are shared by prepare, evaluate and query.
 
-import type { RotationInterpolation, SceneObject } from '../model/types.ts';
+import type { Keyframe, RotationInterpolation, SceneObject } from '../model/types.ts';
 
 /** Per key: x, y, z, qx, qy, qz, qw: the pose while holding at the key. */
 export const KEY_STRIDE = 7;
@@ -20,6 +20,9 @@ export const SEG_STRIDE = 17;
 
 export interface PreparedMotion {
   readonly source: SceneObject;
+  /** The keys the motion runs through: source.keyframes, and key 0 again at the end of a closed path. */
+  readonly keys: readonly Keyframe[];
+  /** keys.length. */
   readonly keyCount: number;
   readonly rotation: RotationInterpolation;
   readonly keyPose: Float64Array;

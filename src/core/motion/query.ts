@@ -59,7 +59,7 @@ export function distanceAtSec(m: PreparedMotion, tSec: number): number {
     if (!(tau > 0)) return before;
     const length = m.seg[so + SEG_LENGTH]!;
     if (tau < m.seg[so + SEG_DURATION]!) {
-      return before + Math.min(length, distanceAt(tau, m.source.keyframes[i]!.speed, m.seg[so + SEG_HALF_ACCEL]!));
+      return before + Math.min(length, distanceAt(tau, m.keys[i]!.speed, m.seg[so + SEG_HALF_ACCEL]!));
     }
     before += length;
   }
@@ -76,7 +76,7 @@ export function speedAtSec(m: PreparedMotion, tSec: number): number {
     const so = i * SEG_STRIDE;
     const tau = tSec - m.seg[so + SEG_START]!;
     if (tau < 0) return 0;
-    if (tau < m.seg[so + SEG_DURATION]!) return m.source.keyframes[i]!.speed + 2 * m.seg[so + SEG_HALF_ACCEL]! * tau;
+    if (tau < m.seg[so + SEG_DURATION]!) return m.keys[i]!.speed + 2 * m.seg[so + SEG_HALF_ACCEL]! * tau;
   }
   return 0;
 }
@@ -91,7 +91,7 @@ export const TIMING_STRIDE = 3;
  */
 export function sampleTiming(m: PreparedMotion, perSegment: number): Float64Array {
   const n = Math.max(1, Math.floor(perSegment));
-  const keys = m.source.keyframes;
+  const keys = m.keys;
   const out: number[] = [0, 0, 0];
   const h0 = keys[0]!.hold;
   if (h0 > 0) out.push(h0, 0, 0);

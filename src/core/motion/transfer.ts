@@ -4,6 +4,7 @@
 
 import type { RotationInterpolation, SceneObject } from '../model/types.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
+import { motionKeys } from '../path/closed-keys.ts';
 import { KEY_STRIDE, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
 export interface PackedMotions {
@@ -72,13 +73,14 @@ export function unpackMotions(packed: PackedMotions, sources: readonly SceneObje
     const rotation: RotationInterpolation = ints[i + 2] === 1 ? 'quaternion' : 'euler';
     const rebuiltSegments = ints[i + 3]!;
     const segs = segCount(keyCount);
-    if (keyCount !== source.keyframes.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${source.keyframes.length}`);
+    const keys = motionKeys(source);
+    if (keyCount !== keys.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${keys.length}`);
     const pieceStart = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs + 1);
     i += INT_HEAD + segs + 1;
     const pathLength = floats[f]!, fitTolerance = floats[f + 1]!, durationSec = floats[f + 2]!;
     f += FLOAT_HEAD;
     out[k] = {
-      source, keyCount, rotation,
+      source, keys, keyCount, rotation,
       keyPose: view(KEY_STRIDE * keyCount),
       tangents: view(3 * keyCount),
       seg: view(SEG_STRIDE * segs),

@@ -15,10 +15,16 @@ export function computeTangents(
   n: number,
   out: Float64Array,
   work: Float64Array,
+  closed = false,
 ): void {
   out.fill(0, 0, 3 * n);
   if (n < 3 || kind === 'linear') return;
   for (let axis = 0; axis < 3; axis++) {
+    if (closed) {
+      if (kind === 'natural') naturalCyclic(positions, n, axis, out);
+      else catmullRomCyclic(positions, n, axis, out);
+      continue;
+    }
     endTangents(positions, n, axis, out);
     if (kind === 'natural') naturalInterior(positions, n, axis, out, work);
     else catmullRomInterior(positions, n, axis, out);
@@ -63,4 +69,42 @@ function naturalInterior(p: Float64Array, n: number, a: number, out: Float64Arra
     prevC = c;
   }
   for (let i = last - 1; i >= 1; i--) out[3 * i + a] = out[3 * i + a]! - work[i]! * out[3 * (i + 1) + a]!;
+}
+
+/** Closed catmull-rom: m_i = (P_{i+1} − P_{i−1}) / 2 with indices modulo n (issue 12 §0). */
+function catmullRomCyclic(p: Float64Array, n: number, a: number, out: Float64Array): void {
+  for (let i = 0; i < n; i++) out[3 * i + a] = (p[3 * ((i + 1) % n) + a]! - p[3 * ((i - 1 + n) % n) + a]!) / 2;
+}
+
+/**
+ * Closed natural spline: m_{i−1} + 4 m_i + m_{i+1} = 3 (P_{i+1} − P_{i−1}) for every i, indices
+ * modulo n: a cyclic tridiagonal system. Sherman–Morrison on top of the Thomas algorithm: with
+ * γ = −4, B = A − u vᵀ is tridiagonal (b_0 = 4 − γ, b_{n−1} = 4 − 1/γ), u = (γ, 0, …, 0, 1),
+ * v = (1, 0, …, 0, 1/γ); solve B y = d and B z = u, then m = y − (v·y / (1 + v·z)) z. O(n).
+ */
+function naturalCyclic(p: Float64Array, n: number, a: number, out: Float64Array): void {
+  const gamma = -4;
+  const d = new Float64Array(n), u = new Float64Array(n);
+  for (let i = 0; i < n; i++) d[i] = 3 * (p[3 * ((i + 1) % n) + a]! - p[3 * ((i - 1 + n) % n) + a]!);
+  u[0] = gamma;
+  u[n - 1] = 1;
+  const y = thomas(n, 4 - gamma, 4 - 1 / gamma, d);
+  const z = thomas(n, 4 - gamma, 4 - 1 / gamma, u);
+  const factor = (y[0]! + y[n - 1]! / gamma) / (1 + z[0]! + z[n - 1]! / gamma);
+  for (let i = 0; i < n; i++) out[3 * i + a] = y[i]! - factor * z[i]!;
+}
+
+/** Thomas algorithm for tridiag(1, b_i, 1) x = r, with b_i = 4 except b_0 = first, b_{n−1} = last. */
+function thomas(n: number, first: number, last: number, r: Float64Array): Float64Array {
+  const c = new Float64Array(n), x = new Float64Array(n);
+  let denom = first;
+  c[0] = 1 / denom;
+  x[0] = r[0]! / denom;
+  for (let i = 1; i < n; i++) {
+    denom = (i === n - 1 ? last : 4) - c[i - 1]!;
+    c[i] = 1 / denom;
+    x[i] = (r[i]! - x[i - 1]!) / denom;
+  }
+  for (let i = n - 2; i >= 0; i--) x[i] = x[i]! - c[i]! * x[i + 1]!;
+  return x;
 }
