@@ -15,25 +15,28 @@ export type PoseArray = Float32Array | Float64Array;
 
 const HALF_DEG_TO_RAD = Math.PI / 360;
 
-// Hot record layout.
+// Hot record layout. The fields orient.ts reads after a frame's evaluation are exported.
 const H_T0 = 0; // the record is valid for t0 ≤ t < t1
 const H_T1 = 1;
-const H_PHASE = 2; // PHASE_HOLD or PHASE_TRAVEL
-const H_SEGMENT = 3;
-const H_START = 4; // travel start (s)
-const H_V0 = 5;
-const H_HALF_ACCEL = 6;
-const H_INV_DURATION = 7;
-const H_LENGTH = 8;
+export const H_PHASE = 2; // PHASE_HOLD or PHASE_TRAVEL
+export const H_SEGMENT = 3; // travel: the segment; hold: the key
+export const H_START = 4; // travel start (s)
+export const H_V0 = 5;
+export const H_HALF_ACCEL = 6;
+export const H_INV_DURATION = 7;
+export const H_LENGTH = 8;
 const H_S0 = 9; // the piece is valid for s0 ≤ s < s1
 const H_S1 = 10;
 const H_PIECE = 11; // sStart, 1/width, c0 … c7 (PIECE_STRIDE numbers)
 const H_CUBIC = H_PIECE + PIECE_STRIDE; // 12 coefficients
 const H_ROT_KIND = H_CUBIC + 12; // ROT_CONST, ROT_EULER or ROT_SLERP
 const H_ROT = H_ROT_KIND + 1; // hold: the pose (7); const: q (4); euler: half angles (6); slerp: q0, q1, θ, 1/sin θ
-export const HOT_STRIDE = H_ROT + 10;
+/** Travel: the curve parameter u and the distance s along the segment of the last evaluation (version 2, orient.ts). */
+export const H_U = H_ROT + 10;
+export const H_S = H_U + 1;
+export const HOT_STRIDE = H_S + 1;
 
-const PHASE_HOLD = 0;
+export const PHASE_HOLD = 0;
 const PHASE_TRAVEL = 1;
 const ROT_CONST = 0;
 const ROT_EULER = 1;
@@ -77,6 +80,8 @@ export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Arr
     sigma * (hot[p + 6]! + sigma * (hot[p + 7]! + sigma * (hot[p + 8]! + sigma * hot[p + 9]!))))));
   if (u < 0) u = 0;
   else if (u > 1) u = 1;
+  hot[h + H_U] = u;
+  hot[h + H_S] = s;
   const c = h + H_CUBIC;
   out[o] = ((hot[c]! * u + hot[c + 1]!) * u + hot[c + 2]!) * u + hot[c + 3]!;
   out[o + 1] = ((hot[c + 4]! * u + hot[c + 5]!) * u + hot[c + 6]!) * u + hot[c + 7]!;
@@ -168,6 +173,7 @@ function loadHold(m: PreparedMotion, key: number, t0: number, t1: number, hot: F
   hot[h + H_T0] = t0;
   hot[h + H_T1] = t1;
   hot[h + H_PHASE] = PHASE_HOLD;
+  hot[h + H_SEGMENT] = key;
   for (let k = 0; k < KEY_STRIDE; k++) hot[h + H_ROT + k] = m.keyPose[key * KEY_STRIDE + k]!;
 }
 

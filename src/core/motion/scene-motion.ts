@@ -5,7 +5,9 @@
 import type { SceneObject } from '../model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
+import { MODE_LOOK_AT, TARGET_SCRATCH, fovAt, orient, prepareFov, prepareOrientation, type PreparedOrientation } from './orient.ts';
 import { prepareMotion } from './prepare.ts';
+import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
 
 /** Numbers per object in an evaluate() buffer: x, y, z, qx, qy, qz, qw. */
@@ -22,6 +24,11 @@ export class SceneMotion {
   /** Per object its scale/colour table (look.ts), undefined for the many that have none. */
   private looks: (PreparedLook | undefined)[] = [];
   private lookCount = 0;
+  /** Version 2: per object its path/look-at table (orient.ts), undefined in mode keys; the indices that have one. */
+  private orients: (PreparedOrientation | undefined)[] = [];
+  private oriented = new Int32Array(0);
+  /** Version 2: per camera its fov per key. */
+  private fovs: (Float64Array | undefined)[] = [];
 
   constructor(objects: readonly SceneObject[] = []) {
     this.sync(objects);
@@ -59,6 +66,7 @@ export class SceneMotion {
     if (changed) {
       this.updateDuration();
       this.countLooks();
+      this.linkOrientations();
     }
   }
 
@@ -70,6 +78,8 @@ export class SceneMotion {
     this.hot = new Float64Array(objects.length * HOT_STRIDE);
     this.durations = new Float64Array(objects.length);
     this.looks = new Array<PreparedLook | undefined>(objects.length);
+    this.orients = new Array<PreparedOrientation | undefined>(objects.length);
+    this.fovs = new Array<Float64Array | undefined>(objects.length);
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i]!;
       const previous = byId.get(object.id);
@@ -78,6 +88,7 @@ export class SceneMotion {
         this.sources[i] = object;
         this.durations[i] = previous.durationSec;
         this.looks[i] = prepareLook(object);
+        this.prepareExtras(i, object, previous);
         clearHotRecord(this.hot, i * HOT_STRIDE);
       } else {
         this.place(i, object, previous);
@@ -85,6 +96,7 @@ export class SceneMotion {
     }
     this.updateDuration();
     this.countLooks();
+    this.linkOrientations();
   }
 
   /**
@@ -102,7 +114,11 @@ export class SceneMotion {
     this.durations = new Float64Array(n);
     for (let i = 0; i < n; i++) this.durations[i] = motions[i]!.durationSec;
     this.looks = objects.map(prepareLook);
+    this.orients = new Array<PreparedOrientation | undefined>(n);
+    this.fovs = new Array<Float64Array | undefined>(n);
+    for (let i = 0; i < n; i++) this.prepareExtras(i, objects[i]!, motions[i]!);
     this.countLooks();
+    this.linkOrientations();
     if (hot !== undefined) this.hot = hot;
     else {
       this.hot = new Float64Array(n * HOT_STRIDE);
@@ -117,7 +133,52 @@ export class SceneMotion {
     this.sources[i] = object;
     this.durations[i] = m.durationSec;
     this.looks[i] = prepareLook(object);
+    this.prepareExtras(i, object, m);
     clearHotRecord(this.hot, i * HOT_STRIDE);
+  }
+
+  /** Version 2: the orientation table and the camera's fov per key. */
+  private prepareExtras(i: number, object: SceneObject, m: PreparedMotion): void {
+    this.orients[i] = prepareOrientation(object, m);
+    this.fovs[i] = prepareFov(object, DEFAULTS.fovDeg);
+  }
+
+  /** Look-at targets by id → index, and the list of objects with an orientation pass. */
+  private linkOrientations(): void {
+    const list: number[] = [];
+    let byId: Map<string, number> | undefined;
+    for (let i = 0; i < this.orients.length; i++) {
+      const p = this.orients[i];
+      if (p === undefined) continue;
+      list.push(i);
+      if (p.mode !== MODE_LOOK_AT || p.targetId === undefined) continue;
+      byId ??= new Map(this.motions.map((m, k) => [m.source.id as string, k]));
+      // An id no longer in the scene (its object deleted): the object keeps its last orientation.
+      p.targetIndex = byId.get(p.targetId) ?? -2;
+    }
+    this.oriented = Int32Array.from(list);
+  }
+
+  /** Version 2: whether object i has a `path` or `look-at` orientation (else its typed rotations). */
+  isOriented(index: number): boolean {
+    return this.orients[index] !== undefined;
+  }
+
+  /** Version 2: whether object i is a camera (it has a fov). */
+  isCamera(index: number): boolean {
+    return this.fovs[index] !== undefined;
+  }
+
+  /**
+   * Version 2: camera i's vertical field of view in degrees at tSec (linear in the segment's time
+   * fraction, the key's during a hold); NaN for an object that is not a camera. No allocation.
+   */
+  fovAt(index: number, tSec: number): number {
+    const fov = this.fovs[index];
+    if (fov === undefined) return NaN;
+    const h = index * HOT_STRIDE;
+    evaluateWithHot(this.motion(index), tSec, this.hot, h, TARGET_SCRATCH, 0);
+    return fovAt(fov, this.hot, h, tSec);
   }
 
   private countLooks(): void {
@@ -156,11 +217,26 @@ export class SceneMotion {
     for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
       evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
     }
+    // Version 2: path and look-at orientations, once every position at tSec is known.
+    const oriented = this.oriented;
+    for (let k = 0; k < oriented.length; k++) {
+      const i = oriented[k]!;
+      const p = this.orients[i]!;
+      const target = p.targetIndex;
+      orient(motions[i]!, p, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+    }
   }
 
   /** Writes object i's pose only: the cheap refresh after an edit while the playhead stands still. */
   evaluateObject(index: number, tSec: number, out: Float32Array | Float64Array): void {
     evaluateWithHot(this.motion(index), tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE);
+    const p = this.orients[index];
+    if (p === undefined) return;
+    const target = p.targetIndex;
+    if (target >= 0 && target !== index) evaluateWithHot(this.motions[target]!, tSec, this.hot, target * HOT_STRIDE, TARGET_SCRATCH, 0);
+    const pose = target === index ? out : TARGET_SCRATCH;
+    const at = target === index ? index * POSE_STRIDE : 0;
+    orient(this.motions[index]!, p, tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
   }
 
   private updateDuration(): void {

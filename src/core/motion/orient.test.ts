@@ -1,0 +1,248 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { key, makeObject } from '../../../test-support/arbitraries.ts';
+import { referenceFrames, referenceLookAt, type V3 } from '../../../test-support/reference-frame.ts';
+import type { Keyframe, Orientation, PathInterpolation, SceneObject } from '../model/types.ts';
+import { HOT_STRIDE, H_SEGMENT, H_U, PHASE_HOLD, H_PHASE } from './evaluate.ts';
+import { SceneMotion } from './index.ts';
+import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE } from './prepared-motion.ts';
+import { doubleReflect } from './rmf.ts';
+
+const rotateByQ = (q: ArrayLike<number>, o: number, v: V3): V3 => {
+  const x = q[o]!, y = q[o + 1]!, z = q[o + 2]!, w = q[o + 3]!;
+  // v + 2 w (q × v) + 2 q × (q × v)
+  const cx = y * v[2] - z * v[1], cy = z * v[0] - x * v[2], cz = x * v[1] - y * v[0];
+  return [
+    v[0] + 2 * (w * cx + y * cz - z * cy),
+    v[1] + 2 * (w * cy + z * cx - x * cz),
+    v[2] + 2 * (w * cz + x * cy - y * cx),
+  ];
+};
+const angle = (a: V3, b: V3) => Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+
+const oriented = (keys: Keyframe[], path: PathInterpolation, orientation: Orientation, closed = false, id = 'obj'): SceneObject => ({
+  ...makeObject(keys, path, 'euler', id), interpolation: { path, rotation: 'euler', closed }, orientation,
+});
+
+/** Engine frame (forward +x, up +y) of object 0 at t, and where on the path (segment, u, hold?). */
+function engineFrame(sm: SceneMotion, t: number, out = new Float64Array(7 * sm.count)) {
+  sm.evaluate(t, out);
+  const hot = (sm as unknown as { hot: Float64Array }).hot;
+  return {
+    forward: rotateByQ(out, 3, [1, 0, 0]), up: rotateByQ(out, 3, [0, 1, 0]),
+    segment: hot[H_SEGMENT]!, u: hot[H_U]!, hold: hot[H_PHASE] === PHASE_HOLD, out,
+  };
+}
+
+function reference(sm: SceneMotion, closed: boolean) {
+  const m = sm.motion(0);
+  const cubics: number[][] = [], lengths: number[] = [];
+  for (let i = 0; i < m.keyCount - 1; i++) {
+    cubics.push(Array.from(m.seg.subarray(i * SEG_STRIDE + SEG_CUBIC, i * SEG_STRIDE + SEG_CUBIC + 12)));
+    lengths.push(m.seg[i * SEG_STRIDE + SEG_LENGTH]!);
+  }
+  return referenceFrames(cubics, lengths, closed);
+}
+
+const WAVY: Keyframe[] = [key([0, 0, 0], { speed: 2 }), key([5, 2, 1], { speed: 3 }), key([8, -1, 4]), key([4, 3, 9], { speed: 1.5 }), key([-2, 1, 6], { speed: 2.5 }), key([-4, 5, 0])];
+
+describe('path orientation against the independent reference (fine-step ODE of the frame)', () => {
+  for (const [path, closed] of [['catmull-rom', false], ['natural', false], ['centripetal', true], ['linear', false], ['natural', true]] as const) {
+    it(`${path}${closed ? ', closed' : ''}: forward is the unit tangent and up the rotation-minimizing normal within 1e-6 rad`, () => {
+      const sm = new SceneMotion([oriented(WAVY, path, { mode: 'path', bank: 0 }, closed)]);
+      const ref = reference(sm, closed);
+      let worstUp = 0, worstForward = 0;
+      for (let k = 0; k <= 300; k++) {
+        const f = engineFrame(sm, (k / 300) * sm.durationSec * 0.999);
+        if (f.hold) continue;
+        const r = ref.at(f.segment, f.u);
+        worstForward = Math.max(worstForward, angle(f.forward, r.t));
+        worstUp = Math.max(worstUp, angle(f.up, r.r));
+      }
+      expect(worstForward).toBeLessThan(1e-9);
+      expect(worstUp).toBeLessThan(1e-6);
+    });
+  }
+
+  it('starts with world +Y made orthogonal to the first tangent, and −Z when the path starts straight up', () => {
+    const flat = new SceneMotion([oriented([key([0, 0, 0]), key([3, 3, 0])], 'linear', { mode: 'path', bank: 0 })]);
+    const a = engineFrame(flat, 0);
+    expect(a.up[0]).toBeCloseTo(-Math.SQRT1_2, 12);
+    expect(a.up[1]).toBeCloseTo(Math.SQRT1_2, 12);
+    const up = new SceneMotion([oriented([key([0, 0, 0]), key([0, 3, 0])], 'linear', { mode: 'path', bank: 0 })]);
+    const b = engineFrame(up, 0.5);
+    expect(b.forward[1]).toBeCloseTo(1, 12);
+    expect(b.up[2]).toBeCloseTo(-1, 12);
+  });
+
+  it('turns by the minimal rotation at a corner of a linear path, and keeps the frame during a hold', () => {
+    const sm = new SceneMotion([oriented([key([0, 0, 0]), key([4, 0, 0], { hold: 1 }), key([4, 0, 4])], 'linear', { mode: 'path', bank: 0 })]);
+    const before = engineFrame(sm, 3.5), hold = engineFrame(sm, 4.5), after = engineFrame(sm, 5.5);
+    expect(hold.hold).toBe(true);
+    expect(angle(hold.forward, [1, 0, 0])).toBeLessThan(1e-12);
+    expect(angle(hold.up, before.up)).toBeLessThan(1e-12);
+    expect(angle(after.forward, [0, 0, 1])).toBeLessThan(1e-12);
+    expect(angle(after.up, [0, 1, 0])).toBeLessThan(1e-12);
+  });
+
+  it('spreads the closing twist of a closed path evenly, so the frame meets itself at the seam', () => {
+    const sm = new SceneMotion([oriented(WAVY, 'catmull-rom', { mode: 'path', bank: 0 }, true)]);
+    const end = engineFrame(sm, sm.durationSec - 1e-6), start = engineFrame(sm, 1e-6);
+    expect(angle(end.forward, start.forward)).toBeLessThan(1e-4);
+    expect(angle(end.up, start.up)).toBeLessThan(1e-4);
+    expect((sm as unknown as { orients: { twistPerLength: number }[] }).orients[0]!.twistPerLength).not.toBe(0);
+  });
+});
+
+describe('helix: the rotation-minimizing frame in closed form', () => {
+  it('double reflection at the engine\'s sample spacing matches Frenet rotated by −τ s, τ = c / (a² + c²)', () => {
+    const a = 3, c = 0.8, L = Math.hypot(a, c);
+    const tau = c / (a * a + c * c);
+    // The right-handed helix (a cos θ, a sin θ, c θ), arc length s = L θ.
+    const point = (th: number): V3 => [a * Math.cos(th), a * Math.sin(th), c * th];
+    const tangent = (th: number): V3 => [-a * Math.sin(th) / L, a * Math.cos(th) / L, c / L];
+    const normal = (th: number): V3 => [-Math.cos(th), -Math.sin(th), 0];
+    const binormal = (th: number): V3 => {
+      const t = tangent(th), n = normal(th);
+      return [t[1] * n[2] - t[2] * n[1], t[2] * n[0] - t[0] * n[2], t[0] * n[1] - t[1] * n[0]];
+    };
+    // The tangent turns by a/L per radian of θ; 0.02 rad per step, as orient.ts samples.
+    const steps = Math.ceil((4 * Math.PI * a) / L / 0.02);
+    const f = new Float64Array(9);
+    f.set(point(0), 0); f.set(tangent(0), 3); f.set(normal(0), 6);
+    let worst = 0;
+    for (let k = 1; k <= steps; k++) {
+      const th = (k / steps) * 4 * Math.PI;
+      const x = point(th), t = tangent(th);
+      const r = new Float64Array(3);
+      doubleReflect(f, 0, x[0], x[1], x[2], t[0], t[1], t[2], r, 0);
+      f.set(x, 0); f.set(t, 3); f.set(r, 6);
+      // Arc length s = L θ; the RMF normal is N cos(τ s) − B sin(τ s) … rotated by −τ s about t.
+      const s = L * th, n = normal(th), b = binormal(th);
+      const exact: V3 = [0, 1, 2].map((i) => n[i]! * Math.cos(-tau * s) + b[i]! * Math.sin(-tau * s)) as V3;
+      worst = Math.max(worst, angle([r[0]!, r[1]!, r[2]!], exact));
+    }
+    expect(worst).toBeLessThan(1e-6);
+  });
+});
+
+describe('properties (fast-check)', () => {
+  const coord = fc.double({ min: -20, max: 20, noNaN: true });
+  const keysArb = fc.array(fc.tuple(coord, coord, coord), { minLength: 2, maxLength: 6 }).map((ps) => ps.map((p) => key(p, { speed: 2 })));
+  it('the frame is orthonormal, forward is the unit tangent, and the twist rate about the tangent is zero', () => {
+    fc.assert(fc.property(keysArb, fc.constantFrom<PathInterpolation>('catmull-rom', 'natural', 'centripetal'), fc.double({ min: 0.05, max: 0.95, noNaN: true }), (keys, path, frac) => {
+      const sm = new SceneMotion([oriented(keys, path, { mode: 'path', bank: 0 })]);
+      const t = frac * sm.durationSec, h = 1e-5;
+      const a = engineFrame(sm, t), b = engineFrame(sm, t + h);
+      if (a.hold || b.hold || a.segment !== b.segment) return;
+      const m = sm.motion(0);
+      const o = a.segment * SEG_STRIDE + SEG_CUBIC;
+      const d = [0, 1, 2].map((k) => (3 * m.seg[o + 4 * k]! * a.u + 2 * m.seg[o + 4 * k + 1]!) * a.u + m.seg[o + 4 * k + 2]!) as V3;
+      const speed = Math.hypot(...d);
+      if (speed < 1e-3) return;
+      const side = rotateByQ(a.out, 3, [0, 0, 1]);
+      expect(Math.abs(Math.hypot(...a.up) - 1)).toBeLessThan(1e-6);
+      expect(Math.abs(a.up[0] * a.forward[0] + a.up[1] * a.forward[1] + a.up[2] * a.forward[2])).toBeLessThan(1e-6);
+      expect(angle(a.forward, d.map((v) => v / speed) as V3)).toBeLessThan(1e-6);
+      // Twist rate: the up vector's change seen along the side axis, per unit of arc length.
+      const du = [0, 1, 2].map((k) => (b.up[k]! - a.up[k]!)) as V3;
+      const ds = Math.hypot(b.out[0]! - a.out[0]!, b.out[1]! - a.out[1]!, b.out[2]! - a.out[2]!);
+      if (ds < 1e-9) return;
+      expect(Math.abs(du[0] * side[0] + du[1] * side[1] + du[2] * side[2]) / ds).toBeLessThan(1e-3);
+    }), { numRuns: 60 });
+  });
+});
+
+describe('roll and bank', () => {
+  const ring = (n = 12, r = 10, speed = 5) => Array.from({ length: n }, (_, i) => key([r * Math.cos((2 * Math.PI * i) / n), 0, r * Math.sin((2 * Math.PI * i) / n)], { speed }));
+
+  it('banks into the turn by φ = bank · atan(v² κ / 9.81), towards the centre, with κ from the path itself', () => {
+    for (const bank of [1, 0.5]) {
+      const sm = new SceneMotion([oriented(ring(), 'natural', { mode: 'path', bank }, true)]);
+      const f = engineFrame(sm, sm.durationSec / 3);
+      // κ = |Q′ × Q″| / |Q′|³ of the segment the object is on (a flat path: the whole curvature is lateral).
+      const m = sm.motion(0), o = f.segment * SEG_STRIDE + SEG_CUBIC, u = f.u;
+      const d1 = [0, 1, 2].map((k) => (3 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) * u + m.seg[o + 4 * k + 2]!) as V3;
+      const d2 = [0, 1, 2].map((k) => 6 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) as V3;
+      const kappa = Math.hypot(d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]) / Math.hypot(...d1) ** 3;
+      const phi = bank * Math.atan((25 * kappa) / 9.81);
+      const p = [f.out[0]!, f.out[1]!, f.out[2]!];
+      const inward = [-p[0]!, 0, -p[2]!].map((v) => v / Math.hypot(p[0]!, p[2]!)) as V3;
+      expect(Math.acos(f.up[1])).toBeCloseTo(phi, 9);
+      expect(f.up[0] * inward[0] + f.up[2] * inward[2]).toBeGreaterThan(0); // leans towards the centre
+      expect(phi).toBeGreaterThan(0.1 * bank);
+    }
+  });
+
+  it('caps the bank at ±80°', () => {
+    const sm = new SceneMotion([oriented(ring(12, 1, 500), 'natural', { mode: 'path', bank: 1 }, true)]);
+    const f = engineFrame(sm, sm.durationSec / 3);
+    expect(Math.acos(Math.min(1, f.up[1]))).toBeCloseTo((80 * Math.PI) / 180, 6);
+  });
+
+  it('rolls about the forward axis, linear in the time fraction, and holds the key\'s roll', () => {
+    const sm = new SceneMotion([oriented([key([0, 0, 0], { roll: 0 }), key([4, 0, 0], { roll: 90, hold: 1 })], 'linear', { mode: 'path', bank: 0 })]);
+    const mid = engineFrame(sm, 2), hold = engineFrame(sm, 4.5);
+    expect(angle(mid.up, [0, Math.SQRT1_2, Math.SQRT1_2])).toBeLessThan(1e-9);
+    expect(angle(hold.up, [0, 0, 1])).toBeLessThan(1e-9);
+  });
+});
+
+describe('look-at', () => {
+  it('aims the forward axis at another object at the same t, up = world +Y made orthogonal', () => {
+    const target = makeObject([key([10, 2, 0], { speed: 2 }), key([10, 2, 10], { speed: 2 })], 'linear', 'euler', 'target');
+    const eye = oriented([key([0, 0, 0]), key([0, 0, 5])], 'linear', { mode: 'look-at', target: 'target', bank: 0 });
+    const sm = new SceneMotion([eye, target]);
+    for (const t of [0, 1.5, 3, 7]) {
+      const f = engineFrame(sm, t);
+      const ref = referenceLookAt([f.out[0]!, f.out[1]!, f.out[2]!], [f.out[7]!, f.out[8]!, f.out[9]!])!;
+      expect(angle(f.forward, ref.t)).toBeLessThan(1e-9);
+      expect(angle(f.up, ref.r)).toBeLessThan(1e-9);
+    }
+  });
+
+  it('a camera looks along −z with +y up, at a fixed point', () => {
+    const cam: SceneObject = { ...oriented([key([0, 0, 10])], 'linear', { mode: 'look-at', target: [0, 0, 0], bank: 0 }), type: 'camera' };
+    const sm = new SceneMotion([cam]);
+    const out = new Float64Array(7);
+    sm.evaluate(0, out);
+    expect(angle(rotateByQ(out, 3, [0, 0, -1]), [0, 0, -1])).toBeLessThan(1e-12);
+    expect(angle(rotateByQ(out, 3, [0, 1, 0]), [0, 1, 0])).toBeLessThan(1e-12);
+    expect(sm.fovAt(0, 0)).toBe(50);
+  });
+
+  it('keeps the last valid orientation when the target is on the object or straight above, never NaN', () => {
+    const eye = oriented([key([0, 0, 0]), key([4, 0, 0], { speed: 1 })], 'linear', { mode: 'look-at', target: [2, 5, 0], bank: 0 });
+    const sm = new SceneMotion([eye]);
+    const out = new Float64Array(7);
+    sm.evaluate(1.9, out);
+    const before = Array.from(out.subarray(3));
+    sm.evaluate(2, out); // straight below the target
+    expect(Array.from(out.subarray(3))).toEqual(before);
+    const self = new SceneMotion([oriented([key([1, 1, 1])], 'linear', { mode: 'look-at', target: 'obj', bank: 0 })]);
+    self.evaluate(0, out);
+    expect(out.every(Number.isFinite)).toBe(true);
+  });
+
+  it('objects may look at each other', () => {
+    const a = oriented([key([0, 0, 0])], 'linear', { mode: 'look-at', target: 'b', bank: 0 }, false, 'a');
+    const b = oriented([key([5, 0, 0])], 'linear', { mode: 'look-at', target: 'a', bank: 0 }, false, 'b');
+    const sm = new SceneMotion([a, b]);
+    const out = new Float64Array(14);
+    sm.evaluate(0, out);
+    expect(angle(rotateByQ(out, 3, [1, 0, 0]), [1, 0, 0])).toBeLessThan(1e-12);
+    expect(angle(rotateByQ(out, 10, [1, 0, 0]), [-1, 0, 0])).toBeLessThan(1e-12);
+  });
+});
+
+describe('cameras: fov per key', () => {
+  it('is interpolated in the segment time fraction (a dolly zoom is two keys), held during holds', () => {
+    const cam: SceneObject = { ...makeObject([key([0, 0, 0], { fov: 30 }), key([4, 0, 0], { fov: 90, hold: 1 })], 'linear'), type: 'camera' };
+    const sm = new SceneMotion([cam]);
+    expect(sm.fovAt(0, 0)).toBe(30);
+    expect(sm.fovAt(0, 1)).toBeCloseTo(45, 12);
+    expect(sm.fovAt(0, 4.5)).toBe(90);
+    expect(sm.isCamera(0)).toBe(true);
+    expect(HOT_STRIDE).toBeGreaterThan(0);
+  });
+});
