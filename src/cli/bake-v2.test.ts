@@ -22,3 +22,31 @@ describe('inbetween bake, version 2', () => {
     expect(csv.split('\n')[1]!.split(',')).toHaveLength(10);
   });
 });
+
+describe('inbetween bake, orientation and cameras (issue 12)', () => {
+  const run = (...args: string[]) => execFileSync(process.execPath, [join(root, 'bin', 'inbetween.mjs'), 'bake', fixture('camera-orient.inbetween.json'), ...args], { encoding: 'utf8' });
+  // The image of a local axis under the quaternion [x, y, z, w].
+  const apply = (q: number[], v: [number, number, number]) => {
+    const [x, y, z, w] = q as [number, number, number, number];
+    const cx = y * v[2] - z * v[1], cy = z * v[0] - x * v[2], cz = x * v[1] - y * v[0];
+    return [v[0] + 2 * (w * cx + y * cz - z * cy), v[1] + 2 * (w * cy + z * cx - x * cz), v[2] + 2 * (w * cz + x * cy - y * cx)];
+  };
+
+  it('writes the final orientation (path, roll, look-at) in the quaternion columns, and JSON adds fov for cameras', () => {
+    const json = JSON.parse(run('--format', 'json')) as { frames: { time: number; poses: { object: string; quaternion: number[]; fov?: number }[] }[] };
+    const mid = json.frames.find((f) => f.time === 1)!.poses;
+    // The plane flies along +z with its +x forward, rolled 45° halfway.
+    const forward = apply(mid[0]!.quaternion, [1, 0, 0]);
+    expect(forward.map((v) => Math.round(v * 1e9) / 1e9 + 0)).toEqual([0, 0, 1]);
+    const up = apply(mid[0]!.quaternion, [0, 1, 0]);
+    expect(up[1]).toBeCloseTo(Math.SQRT1_2, 9);
+    // The camera (its −z) looks at the plane along −x; fov halfway between 30 and 60.
+    expect(apply(mid[1]!.quaternion, [0, 0, -1]).map((v) => Math.round(v * 1e9) / 1e9 + 0)).toEqual([-1, 0, 0]);
+    expect(mid[1]!.fov).toBeCloseTo(45, 9);
+    expect(Object.keys(mid[0]!)).toEqual(['object', 'position', 'quaternion']);
+    const csv = run().split('\n');
+    expect(csv[0]).toBe('frame,time,object,x,y,z,qx,qy,qz,qw');
+    const row = csv.find((l) => l.startsWith('4,1,plane,'))!.split(',').slice(6).map(Number);
+    expect(row.map((v, k) => Math.abs(v - mid[0]!.quaternion[k]!) < 1e-12)).toEqual([true, true, true, true]);
+  });
+});

@@ -125,7 +125,9 @@ async function bake(scene: SceneDocument, motion: SceneMotion, fps: number, form
       const poses = ids.map((id, i) => {
         const o = i * POSE_STRIDE;
         const p = Array.from(pose.subarray(o, o + POSE_STRIDE), num);
-        return `{"object":${JSON.stringify(id)},"position":[${p.slice(0, 3).join(',')}],"quaternion":[${p.slice(3).join(',')}]${looks ? lookFields(motion.lookKinds(i), looks, i * LOOK_STRIDE) : ''}}`;
+        // Version 2: a camera's vertical field of view (degrees) at this time.
+        const fov = motion.isCamera(i) ? `,"fov":${num(motion.fovAt(i, t))}` : '';
+        return `{"object":${JSON.stringify(id)},"position":[${p.slice(0, 3).join(',')}],"quaternion":[${p.slice(3).join(',')}]${fov}${looks ? lookFields(motion.lookKinds(i), looks, i * LOOK_STRIDE) : ''}}`;
       });
       buffer += `${f === 0 ? '' : ','}{"frame":${f},"time":${num(t)},"poses":[${poses.join(',')}]}`;
     }

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { validateBytes } from 'gltf-validator';
-import type { AnimationClip, KeyframeTrack } from 'three';
+import { AnimationMixer, LoopOnce, PerspectiveCamera, Quaternion, Vector3, type AnimationClip, type KeyframeTrack } from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
 import { createObject } from '../../core/model/factory.ts';
@@ -43,6 +43,7 @@ const scenes: Record<string, () => SceneDocument> = {
   'every path type': everyPath,
   'a single-key object': () => scene([object('only', 'sphere', 'catmull-rom', 'euler', [key([1, 2, 3], [0, 45, 0])])]),
   'an empty scene': () => scene([]),
+  'a camera looking at an object that follows its path': () => fromFixture('camera-orient.inbetween.json'),
 };
 
 // GLTFLoader fetches the .gltf's data URI through FileLoader, which reports progress with the
@@ -159,4 +160,44 @@ describe('glTF export', () => {
     expect(json.animations[0].samplers.every((s: { interpolation: string }) => s.interpolation === 'LINEAR')).toBe(true);
     expect(json.nodes.map((n: { name: string }) => n.name)).toEqual(demoScene().objects.map((o) => o.name));
   });
+});
+
+describe('glTF export of cameras (issue 12 §2)', () => {
+  for (const format of ['glb', 'gltf'] as const) {
+    it(`as .${format}: a perspective camera node (yfov in radians, aspect from the export size) that GLTFLoader plays back as the engine moves it, within 1e-4`, async () => {
+      const doc = fromFixture('camera-orient.inbetween.json');
+      const motion = new SceneMotion(doc.objects);
+      const bytes = exported(doc, { format, aspect: 4 / 3 });
+      const report = await validateBytes(bytes);
+      expect(report.issues.messages).toEqual([]);
+      const gltf = await load(bytes);
+      const node = gltf.scene.children[1]!;
+      expect(node.userData.inbetweenId).toBe('cam');
+      // three puts the camera itself in the node (or as its only child).
+      const camera = (node instanceof PerspectiveCamera ? node : node.children[0]) as PerspectiveCamera;
+      expect(camera).toBeInstanceOf(PerspectiveCamera);
+      expect(camera.fov).toBeCloseTo(30, 4);
+      expect(camera.aspect).toBeCloseTo(4 / 3, 6);
+      expect(node.userData.inbetweenFov.keys.map((k: { fov: number }) => k.fov)).toEqual([30, 60]);
+      const mixer = new AnimationMixer(gltf.scene);
+      const action = mixer.clipAction(gltf.animations[0]!);
+      action.setLoop(LoopOnce, 1);
+      action.clampWhenFinished = true; // the last sample at the end, not the first again
+      action.play();
+      const pose = new Float64Array(doc.objects.length * POSE_STRIDE);
+      const p = new Vector3(), q = new Quaternion();
+      const length = motion.motion(1).pathLength;
+      for (const t of [0, 0.25, 0.9, 1.5, 2]) {
+        mixer.setTime(t);
+        gltf.scene.updateMatrixWorld(true);
+        camera.getWorldPosition(p);
+        camera.getWorldQuaternion(q);
+        motion.evaluate(t, pose);
+        const at = POSE_STRIDE;
+        expect(Math.hypot(p.x - pose[at]!, p.y - pose[at + 1]!, p.z - pose[at + 2]!)).toBeLessThan(1e-4 * length);
+        const dot = Math.abs(q.x * pose[at + 3]! + q.y * pose[at + 4]! + q.z * pose[at + 5]! + q.w * pose[at + 6]!);
+        expect(2 * Math.acos(Math.min(1, dot))).toBeLessThan(1e-4);
+      }
+    });
+  }
 });
