@@ -201,6 +201,18 @@ results.edit_ms_10_objects = edit10!;
 results.edit_ms_10000_objects = edit10k!;
 results.edit_full_frame_ms_10_objects = full10!;
 results.edit_full_frame_ms_10000_objects = full10k!;
+// Version 2 (issue 12): the same objects in `path` mode (bank 0.5, so the bank term is paid) and in
+// `look-at` mode (each at the next object), against `keys` mode and the mixer of this run.
+const pathObjects = objects.map((o): SceneObject => ({ ...o, orientation: { mode: 'path', bank: 0.5 } }));
+const lookObjects = objects.map((o, i): SceneObject => ({ ...o, orientation: { mode: 'look-at', target: objects[(i + 1) % objects.length]!.id, bank: 0 } }));
+const orientRunners = [engineRunner(objects), engineRunner(pathObjects), engineRunner(lookObjects)];
+orientRunners.forEach((run) => run(60));
+const [keysNs, pathNs, lookNs] = interleavedBest(orientRunners.map((run) => () => run(60)), 8);
+results.orient_keys_ns_per_object = keysNs!;
+results.orient_path_ns_per_object = pathNs!;
+results.orient_look_at_ns_per_object = lookNs!;
+results.orient_path_over_keys = pathNs! / keysNs!;
+results.orient_look_at_over_keys = lookNs! / keysNs!;
 results.heap_mb_10000_objects = heapMb(objects);
 results.prepare_ms_10000_objects = prepareMs;
 for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);

@@ -28,7 +28,7 @@ export const H_LENGTH = 8;
 const H_S0 = 9; // the piece is valid for s0 ≤ s < s1
 const H_S1 = 10;
 const H_PIECE = 11; // sStart, 1/width, c0 … c7 (PIECE_STRIDE numbers)
-const H_CUBIC = H_PIECE + PIECE_STRIDE; // 12 coefficients
+export const H_CUBIC = H_PIECE + PIECE_STRIDE; // 12 coefficients (the current segment's, copied)
 const H_ROT_KIND = H_CUBIC + 12; // ROT_CONST, ROT_EULER or ROT_SLERP
 const H_ROT = H_ROT_KIND + 1; // hold: the pose (7); const: q (4); euler: half angles (6); slerp: q0, q1, θ, 1/sin θ
 /** Travel: the curve parameter u and the distance s along the segment of the last evaluation (version 2, orient.ts). */

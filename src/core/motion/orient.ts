@@ -10,7 +10,7 @@
 // one more double-reflection step from the sample before it.
 import type { Axis, SceneObject } from '../model/types.ts';
 import { isClosed, motionKeys } from '../path/closed-keys.ts';
-import { H_HALF_ACCEL, H_INV_DURATION, H_PHASE, H_S, H_SEGMENT, H_START, H_U, H_V0, PHASE_HOLD } from './evaluate.ts';
+import { H_CUBIC, H_HALF_ACCEL, H_INV_DURATION, H_PHASE, H_S, H_SEGMENT, H_START, H_U, H_V0, PHASE_HOLD } from './evaluate.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { doubleReflect, minimalRotate } from './rmf.ts';
 
@@ -19,15 +19,30 @@ export const MODE_LOOK_AT = 2;
 
 /** Per sample: position x, unit tangent t, normal r (the frame's up before twist, roll and bank). */
 export const SAMPLE_STRIDE = 9;
-/** Largest angle (rad) the tangent turns between two samples; with it the frame is within 1e-7 rad. */
-const MAX_TURN = 0.02;
+/** Largest angle (rad) the tangent turns between two samples: the frame stays within 5e-7 rad of the exact one (orient.test.ts). */
+const MAX_TURN = 0.05;
 const MAX_SAMPLES_PER_SEGMENT = 8192;
 const GRAVITY = 9.81;
 const MAX_BANK = (80 * Math.PI) / 180;
 const DEG = Math.PI / 180;
 
+// What a frame reads, packed into one array per object (`data`), so an object costs one or two
+// cache lines more than in keys mode instead of one per small array: axis columns and signs, bank,
+// twist rate, then per motion key (roll, arc length to the key, first sample of its segment), then
+// the samples.
+const D_AXIS_COLUMN = 0;
+const D_AXIS_SIGN = 3;
+const D_BANK = 6;
+const D_TWIST = 7;
+const D_KEYS = 8;
+const KEY_FIELDS = 3; // roll, keyLength, sampleStart
+
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
+  /** The packed per-frame data (above); samples is a view into it. */
+  readonly data: Float64Array;
+  /** Where the samples start in data. */
+  readonly samplesAt: number;
   /** Per local axis x, y, z: which frame column it is (0 forward, 1 up, 2 forward × up) and the sign. */
   readonly axisColumn: Int8Array;
   readonly axisSign: Float64Array;
@@ -88,9 +103,33 @@ export function prepareOrientation(object: SceneObject, m: PreparedMotion): Prep
     last: new Float64Array(5),
   };
   if (o.mode === 'look-at') {
-    return { mode: MODE_LOOK_AT, ...base, hasFrame: false, samples: new Float64Array(0), sampleStart: new Int32Array(0), keyLength: new Float64Array(0), twistPerLength: 0 };
+    const none = { hasFrame: false, samples: new Float64Array(0), sampleStart: new Int32Array(m.keyCount), keyLength: new Float64Array(m.keyCount), twistPerLength: 0 };
+    return { mode: MODE_LOOK_AT, ...base, ...none, ...pack(base, none, m.keyCount) };
   }
-  return { mode: MODE_PATH, ...base, ...preparePathFrames(m, isClosed(object)) };
+  const frames = preparePathFrames(m, isClosed(object));
+  return { mode: MODE_PATH, ...base, ...frames, ...pack(base, frames, m.keyCount) };
+}
+
+function pack(
+  base: { axisColumn: Int8Array; axisSign: Float64Array; roll: Float64Array; bank: number },
+  frames: PathFrames, keyCount: number,
+): { data: Float64Array; samplesAt: number; samples: Float64Array } {
+  const samplesAt = D_KEYS + KEY_FIELDS * keyCount;
+  const data = new Float64Array(samplesAt + frames.samples.length);
+  for (let b = 0; b < 3; b++) {
+    data[D_AXIS_COLUMN + b] = base.axisColumn[b]!;
+    data[D_AXIS_SIGN + b] = base.axisSign[b]!;
+  }
+  data[D_BANK] = base.bank;
+  data[D_TWIST] = frames.twistPerLength;
+  for (let k = 0; k < keyCount; k++) {
+    const at = D_KEYS + KEY_FIELDS * k;
+    data[at] = base.roll[k]!;
+    data[at + 1] = frames.keyLength[k] ?? 0;
+    data[at + 2] = frames.sampleStart[k] ?? 0;
+  }
+  data.set(frames.samples, samplesAt);
+  return { data, samplesAt, samples: data.subarray(samplesAt) };
 }
 
 interface PathFrames {
@@ -207,49 +246,54 @@ const TARGET = new Float64Array(7);
  * The path frame of object m at its hot record's current phase into T and R (R after the
  * closing twist); returns the bank angle (0 in a hold). Call right after evaluateWithHot at the same t.
  */
-function pathFrame(m: PreparedMotion, p: PreparedOrientation, hot: Float64Array, h: number): number {
-  const samples = p.samples;
+function pathFrame(p: PreparedOrientation, tSec: number, hot: Float64Array, h: number): number {
+  const d = p.data, base = p.samplesAt;
+  const twistRate = d[D_TWIST]!;
   if (hot[h + H_PHASE] === PHASE_HOLD) {
     const k = hot[h + H_SEGMENT]!;
     // At key k the frame the path arrived with (the start frame at key 0).
-    const so = (k === 0 ? p.sampleStart[0]! : p.sampleStart[k]! - 1) * SAMPLE_STRIDE;
-    T[0] = samples[so + 3]!; T[1] = samples[so + 4]!; T[2] = samples[so + 5]!;
-    R[0] = samples[so + 6]!; R[1] = samples[so + 7]!; R[2] = samples[so + 8]!;
-    twist(p.twistPerLength * p.keyLength[k]!);
+    const so = base + (k === 0 ? 0 : d[D_KEYS + KEY_FIELDS * k + 2]! - 1) * SAMPLE_STRIDE;
+    T[0] = d[so + 3]!; T[1] = d[so + 4]!; T[2] = d[so + 5]!;
+    R[0] = d[so + 6]!; R[1] = d[so + 7]!; R[2] = d[so + 8]!;
+    if (twistRate !== 0) twist(twistRate * d[D_KEYS + KEY_FIELDS * k + 1]!);
     return 0;
   }
   const i = hot[h + H_SEGMENT]!, u = hot[h + H_U]!;
-  const first = p.sampleStart[i]!, intervals = p.sampleStart[i + 1]! - first - 1;
+  const ki = D_KEYS + KEY_FIELDS * i;
+  const first = d[ki + 2]!, intervals = d[ki + KEY_FIELDS + 2]! - first - 1;
   let j = Math.floor(u * intervals);
   if (j >= intervals) j = intervals - 1;
   if (j < 0) j = 0;
-  const so = (first + j) * SAMPLE_STRIDE;
-  const c = m.seg, o = i * SEG_STRIDE + SEG_CUBIC;
+  const so = base + (first + j) * SAMPLE_STRIDE;
+  const c = hot, o = h + H_CUBIC;
   const x = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
   const y = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
   const z = ((c[o + 8]! * u + c[o + 9]!) * u + c[o + 10]!) * u + c[o + 11]!;
-  if (!unitTangent(c, o, u, T)) {
-    T[0] = samples[so + 3]!; T[1] = samples[so + 4]!; T[2] = samples[so + 5]!;
-  }
-  doubleReflect(samples, so, x, y, z, T[0]!, T[1]!, T[2]!, R, 0);
-  twist(p.twistPerLength * (p.keyLength[i]! + hot[h + H_S]!));
-  if (p.bank === 0) return 0;
-  // Signed curvature towards the side t × r: κ_lat = Q″·(t × r) / |Q′|².
   const dx = (3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!;
   const dy = (3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!;
   const dz = (3 * c[o + 8]! * u + 2 * c[o + 9]!) * u + c[o + 10]!;
+  const speed2 = dx * dx + dy * dy + dz * dz;
+  if (speed2 > 1e-24 * (x * x + y * y + z * z + 1)) {
+    const l = Math.sqrt(speed2);
+    T[0] = dx / l; T[1] = dy / l; T[2] = dz / l;
+  } else {
+    // Q′ = 0 here: the sample's tangent (the last one the path had).
+    T[0] = d[so + 3]!; T[1] = d[so + 4]!; T[2] = d[so + 5]!;
+  }
+  doubleReflect(d, so, x, y, z, T[0]!, T[1]!, T[2]!, R, 0);
+  if (twistRate !== 0) twist(twistRate * (d[ki + 1]! + hot[h + H_S]!));
+  const bank = d[D_BANK]!;
+  if (bank === 0 || !(speed2 > 0)) return 0;
+  // Signed curvature towards the side t × r: κ_lat = Q″·(t × r) / |Q′|².
   const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
   const sx = T[1]! * R[2]! - T[2]! * R[1]!, sy = T[2]! * R[0]! - T[0]! * R[2]!, sz = T[0]! * R[1]! - T[1]! * R[0]!;
-  const speed2 = dx * dx + dy * dy + dz * dz;
-  if (!(speed2 > 0)) return 0;
   const kappa = (ddx * sx + ddy * sy + ddz * sz) / speed2;
-  const t = TIME[0]! - hot[h + H_START]!;
-  const v = hot[h + H_V0]! + 2 * hot[h + H_HALF_ACCEL]! * t;
-  const phi = p.bank * Math.atan((v * v * kappa) / GRAVITY);
+  const tau = tSec - hot[h + H_START]!;
+  const v = hot[h + H_V0]! + 2 * hot[h + H_HALF_ACCEL]! * tau;
+  const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
   return phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
 }
 
-const TIME = new Float64Array(1);
 
 /** Turns R about T by angle a. */
 function twist(a: number): void {
@@ -263,10 +307,11 @@ function twist(a: number): void {
 
 /** The roll at the hot record's phase: the key's during a hold, linear in the time fraction while travelling. */
 function rollAt(p: PreparedOrientation, hot: Float64Array, h: number, tSec: number): number {
-  const k = hot[h + H_SEGMENT]!;
-  if (hot[h + H_PHASE] === PHASE_HOLD) return p.roll[k]!;
+  const d = p.data, at = D_KEYS + KEY_FIELDS * hot[h + H_SEGMENT]!;
+  const r0 = d[at]!;
+  if (hot[h + H_PHASE] === PHASE_HOLD) return r0;
   const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
-  return p.roll[k]! + f * (p.roll[k + 1]! - p.roll[k]!);
+  return r0 + f * (d[at + KEY_FIELDS]! - r0);
 }
 
 /**
@@ -281,8 +326,7 @@ export function orient(
   let angle: number;
   if (p.mode === MODE_PATH) {
     if (!p.hasFrame) return; // no tangent anywhere: the typed rotation stays
-    TIME[0] = tSec;
-    angle = pathFrame(m, p, hot, h) + rollAt(p, hot, h, tSec);
+    angle = pathFrame(p, tSec, hot, h) + rollAt(p, hot, h, tSec);
   } else {
     if (p.targetIndex === -2) {
       // The target id is not in the scene (its object was deleted): keep the last orientation.
@@ -321,8 +365,9 @@ function writeQuaternion(p: PreparedOrientation, out: Float32Array | Float64Arra
   COLS[3] = R[0]!; COLS[4] = R[1]!; COLS[5] = R[2]!;
   COLS[6] = T[1]! * R[2]! - T[2]! * R[1]!; COLS[7] = T[2]! * R[0]! - T[0]! * R[2]!; COLS[8] = T[0]! * R[1]! - T[1]! * R[0]!;
   // Rotation matrix column b = sign · frame column (local axis b is ± forward, up or side).
-  const ax = 3 * p.axisColumn[0]!, ay = 3 * p.axisColumn[1]!, az = 3 * p.axisColumn[2]!;
-  const sx = p.axisSign[0]!, sy = p.axisSign[1]!, sz = p.axisSign[2]!;
+  const d = p.data;
+  const ax = 3 * d[D_AXIS_COLUMN]!, ay = 3 * d[D_AXIS_COLUMN + 1]!, az = 3 * d[D_AXIS_COLUMN + 2]!;
+  const sx = d[D_AXIS_SIGN]!, sy = d[D_AXIS_SIGN + 1]!, sz = d[D_AXIS_SIGN + 2]!;
   const m00 = sx * COLS[ax]!, m10 = sx * COLS[ax + 1]!, m20 = sx * COLS[ax + 2]!;
   const m01 = sy * COLS[ay]!, m11 = sy * COLS[ay + 1]!, m21 = sy * COLS[ay + 2]!;
   const m02 = sz * COLS[az]!, m12 = sz * COLS[az + 1]!, m22 = sz * COLS[az + 2]!;

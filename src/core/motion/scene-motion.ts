@@ -5,7 +5,7 @@
 import type { SceneObject } from '../model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
-import { MODE_LOOK_AT, TARGET_SCRATCH, fovAt, orient, prepareFov, prepareOrientation, type PreparedOrientation } from './orient.ts';
+import { MODE_LOOK_AT, MODE_PATH, TARGET_SCRATCH, fovAt, orient, prepareFov, prepareOrientation, type PreparedOrientation } from './orient.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
@@ -27,6 +27,8 @@ export class SceneMotion {
   /** Version 2: per object its path/look-at table (orient.ts), undefined in mode keys; the indices that have one. */
   private orients: (PreparedOrientation | undefined)[] = [];
   private oriented = new Int32Array(0);
+  /** 1 for objects in `path` mode: oriented right after their position, while the hot record is in cache. */
+  private pathMode = new Uint8Array(0);
   /** Version 2: per camera its fov per key. */
   private fovs: (Float64Array | undefined)[] = [];
 
@@ -147,9 +149,14 @@ export class SceneMotion {
   private linkOrientations(): void {
     const list: number[] = [];
     let byId: Map<string, number> | undefined;
+    this.pathMode = new Uint8Array(this.orients.length);
     for (let i = 0; i < this.orients.length; i++) {
       const p = this.orients[i];
       if (p === undefined) continue;
+      if (p.mode === MODE_PATH) {
+        this.pathMode[i] = 1;
+        continue;
+      }
       list.push(i);
       if (p.mode !== MODE_LOOK_AT || p.targetId === undefined) continue;
       byId ??= new Map(this.motions.map((m, k) => [m.source.id as string, k]));
@@ -213,11 +220,12 @@ export class SceneMotion {
 
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
   evaluate(tSec: number, out: Float32Array | Float64Array): void {
-    const motions = this.motions, hot = this.hot;
+    const motions = this.motions, hot = this.hot, pathMode = this.pathMode;
     for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
       evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
+      if (pathMode[i] === 1) orient(motions[i]!, this.orients[i]!, tSec, hot, h, out, o, undefined, 0);
     }
-    // Version 2: path and look-at orientations, once every position at tSec is known.
+    // Version 2: look-at orientations, once every position at tSec is known.
     const oriented = this.oriented;
     for (let k = 0; k < oriented.length; k++) {
       const i = oriented[k]!;
