@@ -117,7 +117,7 @@ export function keySpeedFrom(m: PreparedMotion, key: number): 'typed' | 'solved'
 
 /** The moment the object leaves key `key`: its arrival plus its hold. */
 export function keyDepartureSec(m: PreparedMotion, key: number): number {
-  return keyArrivalSec(m, key) + m.source.keyframes[key]!.hold;
+  return keyArrivalSec(m, key) + m.keys[key]!.hold;
 }
 
 /** Seconds into segment `segment` at which the object has travelled s along it (the inverse of the ease, timing/ease.ts). */
@@ -138,7 +138,7 @@ export const TIMING_STRIDE = 3;
  */
 export function sampleTiming(m: PreparedMotion, perSegment: number): Float64Array {
   const n = Math.max(1, Math.floor(perSegment));
-  const keys = m.source.keyframes;
+  const keys = m.keys;
   const out: number[] = [0, 0, 0];
   const h0 = keys[0]!.hold;
   if (h0 > 0) out.push(h0, 0, 0);

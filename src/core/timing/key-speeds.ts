@@ -23,9 +23,8 @@ export function keySpeeds(
   if (problem !== undefined) throw new RangeError(`keyframes[${problem.key}].time: ${problem.message}`);
 }
 
-/** Per segment, the ease code of the key it leaves. */
-export function segmentEases(object: SceneObject): Uint8Array {
-  const keys = object.keyframes;
+/** Per segment of `keys` (the motion's keys: a closed path's end in key 0 again), the ease code of the key it leaves. */
+export function segmentEases(object: SceneObject, keys: readonly Keyframe[] = object.keyframes): Uint8Array {
   const out = new Uint8Array(Math.max(0, keys.length - 1));
   for (let i = 0; i < out.length; i++) out[i] = easeCode(easeOfKey(object, keys[i]!));
   return out;
