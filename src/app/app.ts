@@ -76,15 +76,11 @@ export function startApp(): Editor {
       } else if (kind === 'video') {
         editor.pause();
         showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {
-          try {
-            const blob = await exportVideo(editor.doc, viewport, { ...request, onProgress, signal });
-            download(blob, `${base}.${request.format}`);
-            say(`Exported ${base}.${request.format}`);
-          } finally {
-            editor.seek(editor.timeSec); // the view shows the playhead's poses again
-          }
+          const blob = await exportVideo(editor.doc, viewport, { ...request, onProgress, signal });
+          download(blob, `${base}.${request.format}`);
+          say(`Exported ${base}.${request.format}`);
         });
-      } else if (kind === 'png') void viewImage(viewport, editor.doc.exportHelpers ?? false).then((blob) => { download(blob, `${base}.png`); say(`Exported ${base}.png`); });
+      } else if (kind === 'png') void viewImage(viewport, editor.doc, editor.timeSec).then((blob) => { download(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
     startRename: () => list.startRename(),

@@ -1,6 +1,7 @@
 // The export page of `inbetween render`: the editor's own viewport and video export, without the
-// editor. Frames are drawn by createFrameRenderer / exportVideo (src/io/video), so a frame rendered
-// by the command is the frame File ▸ Export ▸ Video… gives for the same scene, size and home view.
+// editor. Frames are drawn by createFrameRenderer / exportVideo (src/io/video) off the screen from
+// the view's scene and the motion prepared here once, so a frame rendered by the command is the
+// frame File ▸ Export ▸ Video… gives for the same scene, size and home view.
 import { parseScene } from '../core/model/validate.ts';
 import { SceneMotion } from '../core/motion/index.ts';
 import { canExport, createFrameRenderer, exportVideo } from '../io/video/export-video.ts';

@@ -1,8 +1,8 @@
 // Browser side of the exports: the bytes become a download through a Blob URL. The glTF writer
 // itself (io/gltf) knows nothing of the DOM, so the command line shares it.
+import { DEFAULTS } from '../core/model/schema.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import type { Viewport } from '../viewport/viewport.ts';
-import { withoutHelpers } from '../viewport/export-render.ts';
 import { download } from './files.ts';
 import { exportGltf, GLTF_MIME, type GltfFormat } from './gltf/index.ts';
 
@@ -24,15 +24,22 @@ export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfF
 }
 
 /**
- * The current view as PNG, drawn as an export: objects only, grid and axes when the scene's
- * `exportHelpers` is on (viewport/export-render.ts). It renders and reads the canvas in the same task, so the
- * picture is that render even where the drawing buffer is not preserved; the next frame draws the
- * editor's view again.
+ * The current view as PNG, drawn as an export: the view's size and camera, the poses at `timeSec`
+ * (the playhead), objects only, grid and axes when the scene's `exportHelpers` is on. It is drawn
+ * off the screen (viewport/offscreen.ts), so the view itself is not touched.
  */
-export function viewImage(viewport: Viewport, showHelpers: boolean): Promise<Blob> {
-  withoutHelpers(viewport, showHelpers, () => viewport.renderer.render(viewport.scene, viewport.camera));
-  viewport.requestRender();
-  return new Promise((resolve, reject) => {
-    viewport.renderer.domElement.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the canvas gave no image'))), 'image/png');
+export async function viewImage(viewport: Viewport, doc: SceneDocument, timeSec: number): Promise<Blob> {
+  const live = viewport.renderer.domElement;
+  const offscreen = viewport.offscreen({
+    width: live.width, height: live.height, background: doc.background ?? DEFAULTS.background,
+    showGridAndAxes: doc.exportHelpers ?? DEFAULTS.exportHelpers, keepDrawingBuffer: true,
   });
+  try {
+    offscreen.render(viewport.cameraView, timeSec);
+    return await new Promise<Blob>((resolve, reject) => {
+      offscreen.canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the canvas gave no image'))), 'image/png');
+    });
+  } finally {
+    offscreen.dispose();
+  }
 }

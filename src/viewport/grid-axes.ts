@@ -3,6 +3,7 @@ import {
   BufferGeometry, CanvasTexture, Float32BufferAttribute, GridHelper, Group, LineBasicMaterial, LineSegments,
   Sprite, SpriteMaterial,
 } from 'three';
+import { alsoOnLayer, EXPORT_HELPERS_LAYER } from './layers.ts';
 
 /** The grid's cell size in world units: Shift snaps dragged keys to multiples of it. */
 export const GRID_STEP = 2;
@@ -29,6 +30,7 @@ export function createGridAndAxes(): Group {
   group.add(label('X', '#ff6b6b', AXIS_LENGTH + 1.5, 0, 0));
   group.add(label('Y', '#6be07a', 0, AXIS_LENGTH + 1.5, 0));
   group.add(label('Z', '#6b9bff', 0, 0, AXIS_LENGTH + 1.5));
+  alsoOnLayer(group, EXPORT_HELPERS_LAYER);
   return group;
 }
 

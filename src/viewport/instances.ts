@@ -1,12 +1,13 @@
 // One InstancedMesh per primitive type, so draw calls stay at three however many objects there are.
 import {
-  BoxGeometry, ConeGeometry, DynamicDrawUsage, InstancedBufferAttribute, InstancedMesh, MeshLambertMaterial, SphereGeometry,
+  BoxGeometry, Color, ConeGeometry, DynamicDrawUsage, InstancedBufferAttribute, InstancedMesh, MeshLambertMaterial, SphereGeometry,
   type BufferGeometry,
 } from 'three';
 import type { PrimitiveType, SceneObject } from '../core/model/types.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import { TYPE_COLOR } from './colors.ts';
+import { EXPORT_LAYER } from './layers.ts';
 
 export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
 
@@ -164,6 +165,50 @@ export class InstanceLayer {
     }
   }
 
+  /**
+   * Runs `draw` with the meshes showing `poses` (and `looks`) from `own`'s buffers instead of the
+   * view's, then gives the meshes their own buffers and colours back: an export draws the same
+   * meshes at another time while the view's poses, and the live renderer's copies of them on the
+   * GPU, stay as they are. Nothing is allocated once `own` has grown to the meshes' capacity.
+   */
+  drawWith(own: InstancePoses, poses: Float32Array, looks: Float32Array | undefined, draw: () => void): void {
+    const saved = own.saved;
+    for (let t = 0; t < 3; t++) {
+      const mesh = this.meshes[t] as InstancedMesh;
+      saved.matrices[t] = mesh.instanceMatrix;
+      saved.colors[t] = mesh.instanceColor;
+      const material = this.materials[t] as MeshLambertMaterial;
+      (saved.materialColors[t] as Color).copy(material.color);
+      // The type's colour unless the export's looks turn the material white (writeLooks).
+      material.color.setHex(TYPE_COLOR[TYPES[t] as PrimitiveType]);
+      let matrices = own.matrices[t];
+      if (matrices === undefined || matrices.count < mesh.instanceMatrix.count) {
+        matrices?.dispose();
+        matrices = new InstancedBufferAttribute(new Float32Array(mesh.instanceMatrix.count * 16), 16);
+        matrices.setUsage(DynamicDrawUsage);
+        own.matrices[t] = matrices;
+      }
+      mesh.instanceMatrix = matrices;
+      mesh.instanceColor = own.colors[t] ?? null;
+    }
+    const looking = this.looking;
+    this.looking = own.looking;
+    try {
+      this.writePoses(poses, looks);
+      own.looking = this.looking;
+      for (let t = 0; t < 3; t++) own.colors[t] = (this.meshes[t] as InstancedMesh).instanceColor ?? undefined;
+      draw();
+    } finally {
+      this.looking = looking;
+      for (let t = 0; t < 3; t++) {
+        const mesh = this.meshes[t] as InstancedMesh;
+        mesh.instanceMatrix = saved.matrices[t] as InstancedBufferAttribute;
+        mesh.instanceColor = saved.colors[t] ?? null;
+        (this.materials[t] as MeshLambertMaterial).color.copy(saved.materialColors[t] as Color);
+      }
+    }
+  }
+
   /** The object an instance stands for. */
   objectIndex(mesh: InstancedMesh, instance: number): number {
     const t = this.meshes.indexOf(mesh);
@@ -189,7 +234,25 @@ export class InstanceLayer {
     mesh.frustumCulled = false;
     mesh.count = 0;
     mesh.name = `instances-${type}`;
+    mesh.layers.enable(EXPORT_LAYER);
     return mesh;
+  }
+}
+
+/** An export's own instance buffers (InstanceLayer.drawWith); dispose() frees them. */
+export class InstancePoses {
+  readonly matrices: (InstancedBufferAttribute | undefined)[] = [undefined, undefined, undefined];
+  readonly colors: (InstancedBufferAttribute | undefined)[] = [undefined, undefined, undefined];
+  looking = false;
+  /** The view's buffers and colours while drawWith runs. */
+  readonly saved = {
+    matrices: [] as (InstancedBufferAttribute | undefined)[],
+    colors: [] as (InstancedBufferAttribute | null)[],
+    materialColors: [new Color(), new Color(), new Color()],
+  };
+
+  dispose(): void {
+    for (const a of [...this.matrices, ...this.colors]) a?.dispose();
   }
 }
 

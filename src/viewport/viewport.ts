@@ -17,7 +17,9 @@ import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
 import { KeyHandles } from './key-handles.ts';
+import { EXPORT_LAYER } from './layers.ts';
 import { applyNumpadView, type NumpadView } from './numpad-views.ts';
+import { OffscreenRenderer, type CameraView, type OffscreenOptions } from './offscreen.ts';
 import { syncOrthographic } from './projection.ts';
 import { OverlayLayer, type SampledPaths, type ShowKeyframes } from './overlays.ts';
 import { Picker } from './picker.ts';
@@ -71,11 +73,12 @@ export class Viewport {
     element.appendChild(this.renderer.domElement);
 
     this.scene.background = new Color(BACKGROUND_COLOR);
-    this.scene.add(new HemisphereLight(0xdfe8ff, 0x30343c, 1.6));
-    this.scene.add(new AmbientLight(0xffffff, 0.25));
     const sun = new DirectionalLight(0xffffff, 1.8);
     sun.position.set(30, 60, 40);
-    this.scene.add(sun);
+    for (const light of [new HemisphereLight(0xdfe8ff, 0x30343c, 1.6), new AmbientLight(0xffffff, 0.25), sun]) {
+      light.layers.enable(EXPORT_LAYER); // exports light the objects as the view does
+      this.scene.add(light);
+    }
     this.scene.add(createGridAndAxes());
 
     this.instances = new InstanceLayer((old, next) => {
@@ -290,6 +293,26 @@ export class Viewport {
     this.orthographic = !this.orthographic;
     this.gizmo.camera = this.viewCamera;
     this.requestRender();
+  }
+
+  /** The live camera as an export takes it (the perspective one, also while the view is orthographic). */
+  get cameraView(): CameraView {
+    const c = this.camera;
+    return { position: [c.position.x, c.position.y, c.position.z], quaternion: [c.quaternion.x, c.quaternion.y, c.quaternion.z, c.quaternion.w], fov: c.fov, near: c.near, far: c.far };
+  }
+
+  /** The length of the motion the view shows (its last key's time), 0 before setScene. */
+  get motionDurationSec(): number {
+    return this.motion?.durationSec ?? 0;
+  }
+
+  /**
+   * A renderer of this view's scene off the screen, at the times of the motion the editor gave the
+   * view (setScene): exports draw with it and the view stays as it is (offscreen.ts).
+   */
+  offscreen(options: OffscreenOptions): OffscreenRenderer {
+    if (!this.motion) throw new Error('the view has no scene to render yet (setScene comes first)');
+    return new OffscreenRenderer(this.scene, this.instances, this.motion, options);
   }
 
   get drawCalls(): number {

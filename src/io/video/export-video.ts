@@ -1,16 +1,17 @@
 // Video export: frames rendered offline at exactly t = i / fps, i = 0 … ceil(D · fps) (the shared
-// frame rule of core/motion/frames.ts; more than LIMITS.maxFrames frames are refused), with the viewport's scene and
-// current camera into a canvas of the export size (its own WebGL renderer, so the on-screen view
-// keeps its size). MP4/H.264 and WebM/VP9 are encoded by mediabunny
-// (WebCodecs); AVI/MJPEG by our RIFF writer from the canvas' JPEG images. Editing helpers (paths,
-// key markers, gizmo, selection outline) are hidden in the frames; grid and axes only when the
-// scene's `exportHelpers` asks for them (viewport/export-render.ts). The frame rate is the scene's fps.
+// frame rule of core/motion/frames.ts; more than LIMITS.maxFrames frames are refused), off the
+// screen (viewport/offscreen.ts): the view's scene and the motion the editor already prepared,
+// from the view's camera as it was when the export began, into a canvas of the export size. The
+// on-screen view keeps its size, camera, poses and helpers throughout. MP4/H.264 and WebM/VP9 are
+// encoded by mediabunny (WebCodecs); AVI/MJPEG by our RIFF writer from the canvas' JPEG images.
+// Editing helpers never appear; grid and axes only when the scene's `exportHelpers` asks for them.
+// The frame rate is the scene's fps.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
 import { DEFAULTS, LIMITS } from '../../core/model/schema.ts';
 import type { SceneDocument } from '../../core/model/types.ts';
-import { LOOK_STRIDE, POSE_STRIDE, SceneMotion, frameCount, frameTimeSec, planFrames } from '../../core/motion/index.ts';
+import { frameCount, frameTimeSec, planFrames } from '../../core/motion/index.ts';
+import type { CameraView } from '../../viewport/offscreen.ts';
 import type { Viewport } from '../../viewport/viewport.ts';
-import { createExportRenderer } from '../../viewport/export-render.ts';
 import { AviMjpegWriter } from './avi.ts';
 
 export type VideoFormat = 'mp4' | 'webm' | 'avi';
@@ -26,6 +27,8 @@ export interface VideoExportOptions {
   readonly signal?: AbortSignal;
   /** Only these frames of the whole sequence (default: all); `inbetween render --frames`. */
   readonly frames?: FrameRange;
+  /** The camera the frames are drawn from; the view's camera when the export begins if left out. */
+  readonly camera?: CameraView;
   /** After each frame: frames done and in all. */
   readonly onProgress?: (done: number, total: number) => void;
 }
@@ -71,43 +74,32 @@ export interface FrameRenderer {
 
 /**
  * The export's drawing, shared by File ▸ Export ▸ Video… and `inbetween render` (which also
- * reads PNG images off the canvas). `keepDrawingBuffer` is for readers that take the image after
- * the drawing task (toBlob).
+ * reads PNG images off the canvas). `doc` gives the background and `exportHelpers`; the motion is
+ * the view's (the editor's, set with setScene), not prepared again. `camera` defaults to the
+ * view's camera now. `keepDrawingBuffer` is for readers that take the image after the drawing
+ * task (toBlob).
  */
 export function createFrameRenderer(
   doc: SceneDocument, viewport: Viewport, size: { width: number; height: number; fps: number }, keepDrawingBuffer: boolean,
-  motion: SceneMotion = new SceneMotion(doc.objects),
+  camera: CameraView = viewport.cameraView,
 ): FrameRenderer {
   // H.264 and VP9 in 4:2:0 need even sizes.
   const width = Math.max(2, Math.round(size.width / 2) * 2);
   const height = Math.max(2, Math.round(size.height / 2) * 2);
-  const poses = new Float32Array(Math.max(1, doc.objects.length) * POSE_STRIDE);
-  // Scale and colour (version 2) only where a key sets them, as in the view.
-  const looks = motion.hasLooks ? new Float32Array(doc.objects.length * LOOK_STRIDE) : undefined;
-  const showHelpers = doc.exportHelpers ?? DEFAULTS.exportHelpers;
-
-  const canvas = document.createElement('canvas');
-  canvas.width = width;
-  canvas.height = height;
-  const renderer = createExportRenderer(viewport, canvas, doc.background ?? DEFAULTS.background, keepDrawingBuffer);
+  const offscreen = viewport.offscreen({
+    width, height, background: doc.background ?? DEFAULTS.background, showGridAndAxes: doc.exportHelpers ?? DEFAULTS.exportHelpers, keepDrawingBuffer,
+  });
   return {
-    canvas,
-    total: frameCount(motion.durationSec, size.fps),
-    render: (i) => {
-      const t = frameTimeSec(i, size.fps);
-      motion.evaluate(t, poses);
-      if (looks) motion.evaluateLooks(t, looks);
-      viewport.setPoses(poses, looks);
-      renderer.draw(showHelpers);
-    },
-    dispose: () => renderer.dispose(),
+    canvas: offscreen.canvas,
+    total: frameCount(offscreen.motion.durationSec, size.fps),
+    render: (i) => offscreen.render(camera, frameTimeSec(i, size.fps)),
+    dispose: () => offscreen.dispose(),
   };
 }
 
 export async function exportVideo(doc: SceneDocument, viewport: Viewport, options: VideoExportOptions): Promise<Blob> {
   const { format, signal } = options;
   const fps = options.fps ?? doc.fps;
-  const motion = new SceneMotion(doc.objects);
   // Refused before a renderer or encoder exists: nothing to clean up, nothing downloaded. A part
   // (`render --frames`) is held to the cap by its own frame count, so a long scene can be split.
   let first = 0, last: number;
@@ -118,14 +110,14 @@ export async function exportVideo(doc: SceneDocument, viewport: Viewport, option
       throw new VideoExportRefused(`the part would have ${count.toLocaleString('en-US')} frames; the limit is ${LIMITS.maxFrames.toLocaleString('en-US')} frames per export: split it into smaller parts`);
     }
   } else {
-    const plan = planFrames(motion.durationSec, fps);
+    const plan = planFrames(viewport.motionDurationSec, fps);
     if (!plan.ok) throw new VideoExportRefused(plan.message);
     last = plan.frames - 1;
   }
   const total = last - first + 1;
   // The encoders take the frame in the task that drew it (VideoFrame from the canvas); only the
   // AVI path reads the canvas later (toBlob), so only it keeps the drawing buffer.
-  const frames = createFrameRenderer(doc, viewport, { width: options.width, height: options.height, fps }, format === 'avi', motion);
+  const frames = createFrameRenderer(doc, viewport, { width: options.width, height: options.height, fps }, format === 'avi', options.camera);
   const { canvas } = frames;
 
   try {
