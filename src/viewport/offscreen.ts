@@ -51,6 +51,8 @@ export class OffscreenRenderer {
   private readonly poses: Float32Array;
   /** Scale and colour (version 2) only where a key sets them, as in the view. */
   private readonly looks: Float32Array | undefined;
+  /** Made once, so a frame allocates nothing. */
+  private readonly draw = (): void => this.renderer.render(this.scene, this.camera);
 
   constructor(
     private readonly scene: Scene, private readonly instances: InstanceLayer, readonly motion: SceneMotion, options: OffscreenOptions,
@@ -85,7 +87,7 @@ export class OffscreenRenderer {
     const liveBackground = scene.background;
     scene.background = this.background;
     try {
-      this.instances.drawWith(this.own, this.poses, this.looks, () => this.renderer.render(scene, c));
+      this.instances.drawWith(this.own, this.poses, this.looks, this.draw);
     } finally {
       scene.background = liveBackground;
     }
