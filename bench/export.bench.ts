@@ -51,7 +51,7 @@ try {
     const frames = Number(m[1]);
     const seconds = Number(m[2]);
     rows.push({ format, label, frames, seconds, fps: frames / seconds, bytes: path ? statSync(path).size : 0 });
-    await dialog.getByRole('button', { name: 'Cancel' }).click(); // closes the idle dialog
+    await dialog.getByRole('button', { name: 'Close' }).click(); // done: Cancel became Close
   }
   const bad = errors.filter((e) => !/favicon/.test(e));
   if (bad.length) throw new Error(`page errors: ${bad.join('\n')}`);
