@@ -48,9 +48,9 @@ export class OffscreenRenderer {
   private readonly camera = new PerspectiveCamera();
   private readonly background: Color;
   private readonly own = new InstancePoses();
-  private readonly poses: Float32Array;
+  private poses = new Float32Array(POSE_STRIDE);
   /** Scale and colour (version 2) only where a key sets them, as in the view. */
-  private readonly looks: Float32Array | undefined;
+  private looks: Float32Array | undefined;
   /** Made once, so a frame allocates nothing. */
   private readonly draw = (): void => this.renderer.render(this.scene, this.camera);
 
@@ -67,8 +67,6 @@ export class OffscreenRenderer {
     this.renderer.setClearColor(this.background);
     this.camera.layers.set(EXPORT_LAYER);
     if (options.showGridAndAxes) this.camera.layers.enable(EXPORT_HELPERS_LAYER);
-    this.poses = new Float32Array(Math.max(1, motion.count) * POSE_STRIDE);
-    this.looks = motion.hasLooks ? new Float32Array(motion.count * LOOK_STRIDE) : undefined;
   }
 
   /** Draws the scene as it is at `timeSec` from `view`; allocation-free after the first frame. */
@@ -81,8 +79,13 @@ export class OffscreenRenderer {
     c.far = view.far;
     c.aspect = view.aspect ?? this.canvas.width / this.canvas.height;
     c.updateProjectionMatrix();
-    this.motion.evaluate(timeSec, this.poses);
-    if (this.looks) this.motion.evaluateLooks(timeSec, this.looks);
+    const motion = this.motion;
+    // Sized to the motion as it is now: the editor's motion follows the document (SceneMotion.sync).
+    if (this.poses.length < motion.count * POSE_STRIDE) this.poses = new Float32Array(motion.count * POSE_STRIDE);
+    if (!motion.hasLooks) this.looks = undefined;
+    else if (!this.looks || this.looks.length < motion.count * LOOK_STRIDE) this.looks = new Float32Array(motion.count * LOOK_STRIDE);
+    motion.evaluate(timeSec, this.poses);
+    if (this.looks) motion.evaluateLooks(timeSec, this.looks);
     const scene = this.scene;
     const liveBackground = scene.background;
     scene.background = this.background;
