@@ -1,8 +1,11 @@
 // Lint is part of `npm test`. The import rules below keep the layers honest (docs/architecture.md):
 // core imports nothing of ours and no three.js; viewport builds on core only; io on core and
 // viewport, with no three.js of its own (what it renders goes through the viewport); ui may use
-// viewport and io; app wires everything. The type-aware rules read the TypeScript program
-// (tsconfig.json): a promise nobody awaits or handles loses its error without a word.
+// viewport and io; app wires everything. The TypeScript files also get typescript-eslint's
+// recommended-type-checked rules, which read the TypeScript program (tsconfig.json): a promise
+// nobody awaits or handles loses its error without a word, an `any` from JSON.parse spreads
+// unchecked, an assertion that changes nothing hides the real type. Hot loops read typed arrays
+// with `!` (noUncheckedIndexedAccess), never `as number`: one spelling for "this index exists".
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
@@ -28,14 +31,10 @@ export default tseslint.config(
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
     },
   },
+  ...tseslint.configs.recommendedTypeCheckedOnly.map((config) => ({ ...config, files: ['**/*.ts'] })),
   {
     files: ['**/*.ts'],
     languageOptions: { parserOptions: { projectService: true, tsconfigRootDir: import.meta.dirname } },
-    rules: {
-      '@typescript-eslint/no-floating-promises': 'error',
-      '@typescript-eslint/no-misused-promises': 'error',
-      '@typescript-eslint/await-thenable': 'error',
-    },
   },
   layer(['src/core/**/*.ts'], ['three', 'three/*', '**/viewport/**', '**/ui/**', '**/io/**', '**/app/**', '**/cli/**', 'node:*'],
     'src/core is pure TypeScript: no three.js, no DOM, no Node, nothing outside core.'),

@@ -40,7 +40,7 @@ const check = parseScene(text);
 if (!check.ok) throw new Error(`the bench scene is invalid: ${check.errors.slice(0, 3).join('; ')}`);
 
 const mb = (Buffer.byteLength(text) / 2 ** 20).toFixed(1);
-const parseMs = bestOf(() => JSON.parse(text));
+const parseMs = bestOf(() => void JSON.parse(text));
 const validateMs = bestOf(() => validateSceneJson(json));
 const readMs = bestOf(() => parseScene(text));
 const duplicatesMs = bestOf(() => findDuplicateKeys(text, () => {}));

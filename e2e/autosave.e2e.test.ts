@@ -114,6 +114,7 @@ describe('autosave that cannot write', () => {
       delete (window as { showSaveFilePicker?: unknown }).showSaveFilePicker; // Save falls back to a download
       const w = window as unknown as { refuseWrites: boolean };
       w.refuseWrites = false;
+      // eslint-disable-next-line @typescript-eslint/unbound-method -- the patch below calls it back with apply(this)
       const put = IDBObjectStore.prototype.put;
       IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
         if (w.refuseWrites) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
@@ -161,12 +162,12 @@ describe('autosave that cannot write', () => {
       await c.context.addInitScript(() => {
         const w = window as unknown as { aborted: string[]; showSaveFilePicker: unknown };
         w.aborted = [];
-        w.showSaveFilePicker = async () => ({
+        w.showSaveFilePicker = () => Promise.resolve({
           name: 'full-disk.inbetween.json',
-          createWritable: async () => ({
-            write: async () => { throw new DOMException('The disk is full.', 'QuotaExceededError'); },
-            close: async () => { throw new Error('closed after a failed write'); },
-            abort: async (why: unknown) => { w.aborted.push(String((why as Error).name)); },
+          createWritable: () => Promise.resolve({
+            write: () => Promise.reject(new DOMException('The disk is full.', 'QuotaExceededError')),
+            close: () => Promise.reject(new Error('closed after a failed write')),
+            abort: (why: unknown) => { w.aborted.push(String((why as Error).name)); return Promise.resolve(); },
           }),
         });
       });

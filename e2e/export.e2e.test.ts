@@ -40,8 +40,8 @@ describe('File ▸ Export', () => {
     const { name, bytes } = await exportFromMenu(/^glTF as JSON/);
     expect(name).toBe('scene.gltf');
     expect((await validateBytes(bytes)).issues.numErrors).toBe(0);
-    const json = JSON.parse(new TextDecoder().decode(bytes));
-    expect(json.nodes.map((n: { name: string }) => n.name)).toEqual(['Cube 1', 'Sphere 1', 'Cone 1']);
+    const json = JSON.parse(new TextDecoder().decode(bytes)) as { nodes: { name: string }[] };
+    expect(json.nodes.map((n) => n.name)).toEqual(['Cube 1', 'Sphere 1', 'Cone 1']);
   });
 
   it('Image (PNG) downloads the view as a PNG of the canvas size', async () => {

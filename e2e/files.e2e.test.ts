@@ -183,10 +183,10 @@ describe('files', () => {
       const w = window as unknown as { answer: string; written: string[]; showSaveFilePicker: unknown };
       w.answer = 'abort';
       w.written = [];
-      w.showSaveFilePicker = async () => {
-        if (w.answer === 'abort') throw new DOMException('The user aborted a request.', 'AbortError');
-        if (w.answer === 'refuse') throw new DOMException('Not allowed here.', 'NotAllowedError');
-        return { name: 'kept.inbetween.json', createWritable: async () => ({ write: async (t: Blob | string) => { w.written.push(typeof t === 'string' ? t : await t.text()); }, close: async () => {} }) };
+      w.showSaveFilePicker = () => {
+        if (w.answer === 'abort') return Promise.reject(new DOMException('The user aborted a request.', 'AbortError'));
+        if (w.answer === 'refuse') return Promise.reject(new DOMException('Not allowed here.', 'NotAllowedError'));
+        return Promise.resolve({ name: 'kept.inbetween.json', createWritable: () => Promise.resolve({ write: async (t: Blob | string) => { w.written.push(typeof t === 'string' ? t : await t.text()); }, close: () => Promise.resolve() }) });
       };
     });
     await openEditor(p, inject('baseUrl'));
@@ -222,10 +222,12 @@ describe('files', () => {
       w.picks = [];
       w.written = {};
       let n = 0;
-      w.showSaveFilePicker = async (o: { suggestedName: string }) => {
+      w.showSaveFilePicker = (o: { suggestedName: string }) => {
         const name = `picked-${++n}.inbetween.json`;
         w.picks.push(o.suggestedName);
-        return { name, createWritable: async () => { let text = ''; return { write: async (t: Blob | string) => { text += typeof t === 'string' ? t : await t.text(); }, close: async () => { w.written[name] = text; } }; } };
+        let text = '';
+        const writable = { write: async (t: Blob | string) => { text += typeof t === 'string' ? t : await t.text(); }, close: () => { w.written[name] = text; return Promise.resolve(); } };
+        return Promise.resolve({ name, createWritable: () => Promise.resolve(writable) });
       };
     });
     await openEditor(p, inject('baseUrl'));
@@ -404,9 +406,9 @@ describe('files', () => {
         const tx = req.result.transaction(['meta'], 'readwrite');
         tx.objectStore('meta').put({ format: 'inbetween.scene', version: 1, fps: 30, order: ['no-such-object'], fileName: 'x.inbetween.json', dirty: true }, 'header');
         tx.oncomplete = () => { req.result.close(); resolve(); };
-        tx.onerror = () => reject(tx.error);
+        tx.onerror = () => reject(tx.error ?? new Error('the transaction failed'));
       };
-      req.onerror = () => reject(req.error);
+      req.onerror = () => reject(req.error ?? new Error('the database did not open'));
     }));
     await p.reload();
     await p.waitForFunction(() => window.inbetween !== undefined);
@@ -425,7 +427,7 @@ describe('files', () => {
     const path = join(dir, 'big.inbetween.json');
     const tasks = (p: Page, from: string, to?: string) => p.evaluate(([a, z]) => {
       const mark = (name: string) => performance.getEntriesByName(name).at(-1)?.startTime;
-      const start = mark(a as string) ?? 0, end = z ? mark(z) ?? Infinity : Infinity;
+      const start = mark(a) ?? 0, end = z ? mark(z) ?? Infinity : Infinity;
       return (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
         .filter((t) => t.start >= start && t.start <= end).map((t) => Math.round(t.ms));
     }, [from, to] as const);

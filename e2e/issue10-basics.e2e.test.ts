@@ -59,7 +59,7 @@ function pathPoints(json: SceneJson, indices: readonly number[]): Vec[] {
 
 function threeCamera(c: Camera, aspect: number): PerspectiveCamera {
   const cam = new PerspectiveCamera(c.fov, aspect, 0.1, 2000);
-  cam.position.set(c.position[0]!, c.position[1]!, c.position[2]!);
+  cam.position.fromArray(c.position);
   cam.lookAt(new Vector3(c.target[0], c.target[1], c.target[2]));
   cam.updateMatrixWorld();
   return cam;
@@ -110,7 +110,7 @@ describe('the first view', () => {
     const json = await scene(p);
     const pts = await ndc(p, pathPoints(json, json.objects.map((_, i) => i)));
     const [x0, x1, y0, y1] = extent(pts);
-    expect(Math.max(Math.abs(x0), Math.abs(x1), Math.abs(y0), Math.abs(y1)), `NDC extent ${[x0, x1, y0, y1].map((v) => v.toFixed(2))}`).toBeLessThan(0.97);
+    expect(Math.max(Math.abs(x0), Math.abs(x1), Math.abs(y0), Math.abs(y1)), `NDC extent ${[x0, x1, y0, y1].map((v) => v.toFixed(2)).join(',')}`).toBeLessThan(0.97);
   });
 });
 

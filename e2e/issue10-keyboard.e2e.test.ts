@@ -239,7 +239,7 @@ describe('focus is never lost or hidden (issue 10, item 6)', () => {
     await p.getByRole('combobox', { name: 'Rotation interpolation' }).focus();
     await p.keyboard.press('Tab');
     await expect(p.evaluate(() => (document.activeElement as HTMLInputElement).type)).resolves.toBe('radio');
-    const radio = (await p.evaluate(() => document.activeElement!.getBoundingClientRect().toJSON())) as DOMRect;
+    const radio = await p.evaluate(() => { const r = document.activeElement!.getBoundingClientRect(); return { top: r.top, bottom: r.bottom }; });
     const bar = (await p.getByRole('group', { name: 'Keyframe buttons' }).boundingBox())!;
     const scroller = (await panel.boundingBox())!;
     expect(radio.bottom).toBeLessThanOrEqual(bar.y);

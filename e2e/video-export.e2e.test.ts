@@ -89,11 +89,17 @@ function engineCentre(t: number): [number, number] {
   const poses = new Float32Array(POSE_STRIDE);
   new SceneMotion(r.scene.objects).evaluate(t, poses);
   const camera = new PerspectiveCamera(45, W / H, 0.1, 2000);
-  camera.position.set(view.position[0]!, view.position[1]!, view.position[2]!);
+  camera.position.fromArray(view.position);
   camera.lookAt(new Vector3(view.target[0], view.target[1], view.target[2]));
   camera.updateMatrixWorld();
   const p = new Vector3(poses[0], poses[1], poses[2]).project(camera);
   return [(p.x + 1) / 2, (1 - p.y) / 2];
+}
+
+/** What these tests read of `ffprobe -show_streams -show_format -count_frames -of json`. */
+interface FfprobeInfo {
+  streams: { codec_name: string; width: number; height: number; nb_read_frames: string }[];
+  format: { duration: string };
 }
 
 describe('File ▸ Export ▸ Video…', () => {
@@ -104,8 +110,8 @@ describe('File ▸ Export ▸ Video…', () => {
       const file = join(process.env.KEEP_VIDEO ?? dir, `out.${format}`);
       await download.saveAs(file);
       await dialog.getByRole('button', { name: 'Close' }).click(); // done: Cancel became Close
-      const info = JSON.parse(execFileSync('ffprobe', ['-v', 'error', '-show_streams', '-show_format', '-count_frames', '-of', 'json', file], { encoding: 'utf8' }));
-      const s = info.streams[0];
+      const info = JSON.parse(execFileSync('ffprobe', ['-v', 'error', '-show_streams', '-show_format', '-count_frames', '-of', 'json', file], { encoding: 'utf8' })) as FfprobeInfo;
+      const s = info.streams[0]!;
       expect(s.codec_name).toBe(codec);
       expect([s.width, s.height]).toEqual([W, H]);
       expect(Number(s.nb_read_frames)).toBe(11); // D = 1 s at 10 fps

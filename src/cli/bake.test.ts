@@ -47,10 +47,10 @@ describe('inbetween bake', () => {
   it('writes JSON with the same samples', () => {
     const res = cli('bake', fixture('demo.inbetween.json'), '--format', 'json', '--fps', '4');
     expect(res.status).toBe(0);
-    const json = JSON.parse(res.stdout);
+    const json = JSON.parse(res.stdout) as { fps: number; frameCount: number; frames: { poses: { object: string }[] }[] };
     expect(json.fps).toBe(4);
     expect(json.frames.length).toBe(json.frameCount);
-    expect(json.frames[0].poses.map((p: { object: string }) => p.object)).toEqual(demo().objects.map((o) => o.id));
+    expect(json.frames[0]!.poses.map((p) => p.object)).toEqual(demo().objects.map((o) => o.id));
   });
 
   it('refuses bad files and bad options with a message and exit 1, no stack trace', () => {

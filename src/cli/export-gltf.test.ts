@@ -4,6 +4,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { validateBytes } from 'gltf-validator';
 import { afterAll, describe, expect, it } from 'vitest';
+import type { GltfJson } from '../io/gltf/document.ts';
 import { runExportGltf } from './export-gltf.ts';
 import { nodeIo } from './validate.ts';
 
@@ -37,8 +38,8 @@ describe('inbetween export-gltf', () => {
     const r = run(fixture('demo.inbetween.json'), '-o', join(dir, 'demo.gltf'), '--fps', '50');
     expect(r.err).toEqual([]);
     expect(r.code).toBe(0);
-    const json = JSON.parse(new TextDecoder().decode(r.written[0]!.bytes));
-    expect(json.buffers[0].uri).toMatch(/^data:application\/octet-stream;base64,/);
+    const json = JSON.parse(new TextDecoder().decode(r.written[0]!.bytes)) as GltfJson;
+    expect(json.buffers![0]!.uri).toMatch(/^data:application\/octet-stream;base64,/);
     expect(r.out[0]).toContain('at 50 fps');
     expect((await validateBytes(r.written[0]!.bytes)).issues.numErrors).toBe(0);
   });

@@ -28,7 +28,7 @@ export function createCliIo(stdout: NodeJS.WritableStream = process.stdout, stde
   const out = new StreamOutput(stdout);
   const err = new StreamOutput(stderr);
   return {
-    readFile: nodeIo.readFile,
+    readFile: (path) => nodeIo.readFile(path),
     stdout: (line) => out.line(line),
     stderr: (line) => err.line(line),
     write: (chunk) => out.write(chunk),

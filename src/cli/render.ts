@@ -57,13 +57,16 @@ export function parseSize(text: string | undefined): { width: number; height: nu
   return ok(width) && ok(height) ? { width, height } : `--size: must be WIDTHxHEIGHT in even whole pixels from 2 to ${MAX_SIZE}, like 1280x720 (got ${got(text)})`;
 }
 
-function formatOf(out: string, given: string | undefined, hasFormat: boolean): RenderFormat | string {
+const isFormat = (text: string | undefined): text is RenderFormat => FORMATS.some((f) => f === text);
+
+/** The format, or why it cannot be told. */
+function formatOf(out: string, given: string | undefined, hasFormat: boolean): { readonly format: RenderFormat } | string {
   if (hasFormat) {
-    return FORMATS.includes(given as RenderFormat) ? (given as RenderFormat) : `--format: must be one of ${FORMATS.join(', ')} (got ${got(given)})`;
+    return isFormat(given) ? { format: given } : `--format: must be one of ${FORMATS.join(', ')} (got ${got(given)})`;
   }
   const ext = extname(out).slice(1).toLowerCase();
-  if (FORMATS.includes(ext as RenderFormat) && ext !== 'png') return ext as RenderFormat;
-  if (out.endsWith('/') || isFolder(out)) return 'png';
+  if (isFormat(ext) && ext !== 'png') return { format: ext };
+  if (out.endsWith('/') || isFolder(out)) return { format: 'png' };
   return `-o: cannot tell the format from ${JSON.stringify(out)}; end it in .mp4, .webm or .avi, or give --format (png writes into a folder)`;
 }
 
@@ -88,8 +91,8 @@ export function parseRenderArgs(args: readonly string[]): RenderOptions | string
   if (file === undefined) return 'no scene file given';
   const out = values.out;
   if (out === undefined) return 'no output given (-o OUT.mp4, or -o FOLDER/ with --format png)';
-  const format = formatOf(out, values.format, 'format' in values);
-  if (!FORMATS.includes(format as RenderFormat)) return format;
+  const chosen = formatOf(out, values.format, 'format' in values);
+  if (typeof chosen === 'string') return chosen;
   const size = 'size' in values ? parseSize(values.size) : { width: 1280, height: 720 };
   if (typeof size === 'string') return size;
   let fps: number | undefined;
@@ -100,7 +103,7 @@ export function parseRenderArgs(args: readonly string[]): RenderOptions | string
   }
   if ('frames' in values && 'part' in values) return '--frames and --part both choose the frames: give one of them';
   return {
-    file, out, format: format as RenderFormat, ...size, fps, quiet,
+    file, out, format: chosen.format, ...size, fps, quiet,
     camera: values.camera, frames: values.frames, part: values.part, browser: values.browser,
   };
 }
@@ -254,7 +257,10 @@ export async function runRender(args: readonly string[], io: RenderIo): Promise<
     const running = work();
     running.catch(() => undefined);
     // A failure that comes from the stop itself (the browser went first) is still a stop.
-    const outcome = await Promise.race([running, stopped]).catch((e: unknown) => (halted ? stopped : Promise.reject(e)));
+    const outcome = await Promise.race([running, stopped]).catch((e: unknown) => {
+      if (halted) return stopped;
+      throw e;
+    });
     progress.end();
     if (outcome.kind === 'stopped') {
       io.stderr(`inbetween render: stopped by ${outcome.signal}; ${options.format === 'png'

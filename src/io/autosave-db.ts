@@ -115,7 +115,8 @@ export function storedFrom(header: Header | undefined, keys: readonly IDBValidKe
   if (header === undefined) return 'none';
   if (typeof header !== 'object' || header === null || !Array.isArray(header.order)) return 'unreadable';
   const byId = new Map<string, SceneObject>();
-  keys.forEach((k, i) => byId.set(String(k), values[i] as SceneObject));
+  // Objects are stored under their id, a string; any other key is not one of ours.
+  keys.forEach((k, i) => { if (typeof k === 'string') byId.set(k, values[i]!); });
   const objects: SceneObject[] = [];
   for (const id of header.order) {
     const o = byId.get(String(id));

@@ -44,19 +44,19 @@ async function save(a: Autosave, doc: SceneDocument, i = info): Promise<void> {
 async function raw(factory: IDBFactory): Promise<{ objects: Map<string, unknown>; header: Record<string, unknown> | undefined }> {
   const db = await openAutosaveDb(factory);
   const tx = db.transaction([OBJECTS, META], 'readonly');
-  const get = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject) => { r.onsuccess = () => resolve(r.result); r.onerror = () => reject(r.error); });
+  const get = <T>(r: IDBRequest<T>) => new Promise<T>((resolve, reject) => { r.onsuccess = () => resolve(r.result); r.onerror = () => reject(r.error ?? new Error('the request failed')); });
   const [keys, values, header] = await Promise.all([
-    get(tx.objectStore(OBJECTS).getAllKeys()), get(tx.objectStore(OBJECTS).getAll()), get(tx.objectStore(META).get(HEADER_KEY)),
+    get(tx.objectStore(OBJECTS).getAllKeys() as IDBRequest<string[]>), get(tx.objectStore(OBJECTS).getAll() as IDBRequest<unknown[]>), get(tx.objectStore(META).get(HEADER_KEY) as IDBRequest<unknown>),
   ]);
   db.close();
-  return { objects: new Map(keys.map((k, i) => [String(k), values[i]])), header: header as Record<string, unknown> | undefined };
+  return { objects: new Map(keys.map((k, i) => [k, values[i]])), header: header as Record<string, unknown> | undefined };
 }
 
 async function put(factory: IDBFactory, store: string, key: string, value: unknown): Promise<void> {
   const db = await openAutosaveDb(factory);
   const tx = db.transaction([store], 'readwrite');
   tx.objectStore(store).put(value, key);
-  await new Promise<void>((resolve, reject) => { tx.oncomplete = () => resolve(); tx.onerror = () => reject(tx.error); });
+  await new Promise<void>((resolve, reject) => { tx.oncomplete = () => resolve(); tx.onerror = () => reject(tx.error ?? new Error('the transaction failed')); });
   db.close();
 }
 
@@ -356,9 +356,9 @@ describe('Autosave', () => {
         for (const o of doc.objects) tx.objectStore(OBJECTS).put(o, o.id);
         tx.objectStore(META).put({ format: doc.format, version: doc.version, fps: doc.fps, order: ['a', 'b'], fileName: 'old.inbetween.json', dirty: true }, HEADER_KEY);
         tx.oncomplete = () => { db.close(); resolve(); };
-        tx.onabort = () => reject(tx.error);
+        tx.onabort = () => reject(tx.error ?? new Error('the transaction was aborted'));
       };
-      req.onerror = () => reject(req.error);
+      req.onerror = () => reject(req.error ?? new Error('the database did not open'));
     });
     const a = await autosave(f);
     const r = await a.restore();

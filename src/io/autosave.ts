@@ -32,8 +32,8 @@ export type AutosaveStatus =
 
 /** Why storage refused, in the words of the warning ("Changes are not being saved automatically: …"). */
 export function failureReason(e: unknown): string {
-  const name = e && typeof e === 'object' && 'name' in e ? String((e as { name: unknown }).name) : '';
-  const message = e instanceof Error || (e && typeof e === 'object' && 'message' in e) ? String((e as { message: unknown }).message) : '';
+  const name = e && typeof e === 'object' && 'name' in e ? String(e.name) : '';
+  const message = e instanceof Error || (e && typeof e === 'object' && 'message' in e) ? String(e.message) : '';
   switch (name) {
     case 'QuotaExceededError': return 'the browser\'s storage is full';
     case 'SecurityError': return 'the browser does not allow this page to store data (private browsing, or site data switched off)';
@@ -293,7 +293,8 @@ export class Autosave {
 
   /** A copy checked like a file ('unreadable' when damaged). */
   static checkCopy(copy: StoredCopy): Restored | 'unreadable' {
-    const objects = Array.isArray(copy.objects) ? copy.objects : [];
+    // A damaged copy may hold anything; Array.isArray alone would type it any[].
+    const objects: readonly SceneObject[] = Array.isArray(copy.objects) ? copy.objects : [];
     const stored = storedFrom(copy.header, objects.map((o) => String(o?.id)), objects, 0);
     return typeof stored === 'string' ? 'unreadable' : checkRestored(stored);
   }

@@ -4,7 +4,8 @@ import { h } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
 import { handleMenuKey, menuItems, openSubmenu, setSubmenuOpen, type MenuHost } from './menu-keyboard.ts';
 
-type Entry = string | '-' | { readonly label: string; readonly items: readonly Entry[] };
+/** A command's label, '-' for a separator line, or a submenu. */
+type Entry = string | { readonly label: string; readonly items: readonly Entry[] };
 
 const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
   { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },

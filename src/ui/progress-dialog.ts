@@ -6,7 +6,7 @@ import { h } from './dom.ts';
 
 export interface ProgressDialog {
   /** 0 … 1. */
-  set(fraction: number): void;
+  set: (fraction: number) => void;
   close(): void;
   /** The dialog element once it is shown (tests, focus). */
   readonly element: HTMLDialogElement;

@@ -97,7 +97,7 @@ export function createTimeline(root: HTMLElement, api: EditorApi): void {
 function makeResizable(handle: HTMLElement, panels: HTMLElement): void {
   const limits = () => {
     const area = panels.parentElement?.parentElement;
-    const max = area ? Math.max(MIN_PANELS_PX, area.clientHeight - MIN_VIEW_PX - (panels.parentElement!.clientHeight - panels.clientHeight)) : 600;
+    const max = area ? Math.max(MIN_PANELS_PX, area.clientHeight - MIN_VIEW_PX - (panels.parentElement.clientHeight - panels.clientHeight)) : 600;
     return { min: MIN_PANELS_PX, max };
   };
   const set = (px: number) => {

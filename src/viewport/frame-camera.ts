@@ -31,7 +31,7 @@ export function framing(camera: PerspectiveCamera, target: Vector3, points: Floa
   if (points.length < 3) return undefined;
   const box = new Box3();
   const p = new Vector3();
-  for (let i = 0; i < points.length; i += 3) box.expandByPoint(p.set(points[i]!, points[i + 1]!, points[i + 2]!));
+  for (let i = 0; i < points.length; i += 3) box.expandByPoint(p.fromArray(points, i));
   const centre = box.getCenter(new Vector3());
   const back = camera.position.clone().sub(target);
   if (back.lengthSq() < 1e-12) back.set(0, 0, 1);

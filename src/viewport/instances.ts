@@ -67,17 +67,17 @@ export class InstanceLayer {
     for (let i = 0; i < n; i++) {
       const t = TYPES.indexOf((objects[i] as SceneObject).type);
       this.typeOf[i] = t;
-      this.slotOf[i] = perType[t] as number;
-      perType[t] = (perType[t] as number) + 1;
+      this.slotOf[i] = perType[t]!;
+      perType[t] = perType[t]! + 1;
     }
-    for (let t = 0; t < 3; t++) if ((this.objectAt[t] as Uint32Array).length < (perType[t] as number)) this.objectAt[t] = new Uint32Array((perType[t] as number) * 2);
-    for (let i = 0; i < n; i++) (this.objectAt[this.typeOf[i] as number] as Uint32Array)[this.slotOf[i] as number] = i;
+    for (let t = 0; t < 3; t++) if (this.objectAt[t]!.length < perType[t]!) this.objectAt[t] = new Uint32Array(perType[t]! * 2);
+    for (let i = 0; i < n; i++) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
     const detail = detailFor(n);
     const detailChanged = detail !== this.detail;
     this.detail = detail;
     for (let t = 0; t < TYPES.length; t++) {
-      const need = perType[t] as number;
-      let mesh = this.meshes[t] as InstancedMesh;
+      const need = perType[t]!;
+      let mesh = this.meshes[t]!;
       if (mesh.instanceMatrix.count < need) {
         const next = this.makeMesh(t, Math.max(16, need * 2));
         this.onMeshesChanged(mesh, next);
@@ -102,17 +102,17 @@ export class InstanceLayer {
   writePoses(poses: Float32Array, looks?: Float32Array): void {
     const typeOf = this.typeOf;
     const slotOf = this.slotOf;
-    const a0 = (this.meshes[0] as InstancedMesh).instanceMatrix.array as Float32Array;
-    const a1 = (this.meshes[1] as InstancedMesh).instanceMatrix.array as Float32Array;
-    const a2 = (this.meshes[2] as InstancedMesh).instanceMatrix.array as Float32Array;
+    const a0 = this.meshes[0]!.instanceMatrix.array as Float32Array;
+    const a1 = this.meshes[1]!.instanceMatrix.array as Float32Array;
+    const a2 = this.meshes[2]!.instanceMatrix.array as Float32Array;
     for (let i = 0; i < this.count; i++) {
       const t = typeOf[i];
-      writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, (slotOf[i] as number) * 16, poses, i * POSE_STRIDE);
+      writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, slotOf[i]! * 16, poses, i * POSE_STRIDE);
     }
     if (looks !== undefined && looks.length >= this.count * LOOK_STRIDE) this.writeLooks(looks);
     else this.clearLooks();
     for (let t = 0; t < 3; t++) {
-      const mesh = this.meshes[t] as InstancedMesh;
+      const mesh = this.meshes[t]!;
       const range = this.ranges[t] as { start: number; count: number };
       // A zero-length range would mean "to the end of the array" to bufferSubData.
       if (mesh.count === 0) continue;
@@ -126,7 +126,7 @@ export class InstanceLayer {
   /** Scales each instance's matrix and sets its colour (materials white, so the colour is the key's). */
   private writeLooks(looks: Float32Array): void {
     for (let t = 0; t < 3; t++) {
-      const mesh = this.meshes[t] as InstancedMesh;
+      const mesh = this.meshes[t]!;
       const capacity = mesh.instanceMatrix.count;
       if (mesh.instanceColor === null || mesh.instanceColor.count < capacity) {
         mesh.instanceColor = new InstancedBufferAttribute(new Float32Array(capacity * 3), 3);
@@ -136,17 +136,17 @@ export class InstanceLayer {
     }
     const typeOf = this.typeOf, slotOf = this.slotOf;
     for (let i = 0; i < this.count; i++) {
-      const mesh = this.meshes[typeOf[i] as number] as InstancedMesh;
-      const slot = slotOf[i] as number, l = i * LOOK_STRIDE;
-      const m = mesh.instanceMatrix.array as Float32Array, c = (mesh.instanceColor as InstancedBufferAttribute).array as Float32Array;
-      const s = looks[l] as number, mo = slot * 16;
-      for (let k = 0; k < 11; k++) if (k % 4 !== 3) m[mo + k] = (m[mo + k] as number) * s;
-      c[slot * 3] = looks[l + 1] as number;
-      c[slot * 3 + 1] = looks[l + 2] as number;
-      c[slot * 3 + 2] = looks[l + 3] as number;
+      const mesh = this.meshes[typeOf[i]!]!;
+      const slot = slotOf[i]!, l = i * LOOK_STRIDE;
+      const m = mesh.instanceMatrix.array as Float32Array, c = mesh.instanceColor!.array as Float32Array;
+      const s = looks[l]!, mo = slot * 16;
+      for (let k = 0; k < 11; k++) if (k % 4 !== 3) m[mo + k] = m[mo + k]! * s;
+      c[slot * 3] = looks[l + 1]!;
+      c[slot * 3 + 1] = looks[l + 2]!;
+      c[slot * 3 + 2] = looks[l + 3]!;
     }
     for (let t = 0; t < 3; t++) {
-      const colors = (this.meshes[t] as InstancedMesh).instanceColor;
+      const colors = this.meshes[t]!.instanceColor;
       if (colors) colors.needsUpdate = true;
     }
     this.looking = true;
@@ -157,7 +157,7 @@ export class InstanceLayer {
     if (!this.looking) return;
     this.looking = false;
     for (let t = 0; t < 3; t++) {
-      const mesh = this.meshes[t] as InstancedMesh;
+      const mesh = this.meshes[t]!;
       mesh.instanceColor?.dispose();
       mesh.instanceColor = null;
       (this.materials[t] as MeshLambertMaterial).color.setHex(TYPE_COLOR[TYPES[t] as PrimitiveType]);
@@ -167,7 +167,7 @@ export class InstanceLayer {
   /** The object an instance stands for. */
   objectIndex(mesh: InstancedMesh, instance: number): number {
     const t = this.meshes.indexOf(mesh);
-    return t < 0 ? -1 : ((this.objectAt[t] as Uint32Array)[instance] ?? -1);
+    return t < 0 ? -1 : (this.objectAt[t]![instance] ?? -1);
   }
 
   typeIndexOf(objectIndex: number): number {
@@ -195,12 +195,12 @@ export class InstanceLayer {
 
 /** Column-major rotation-translation matrix from position + unit quaternion (scale 1). */
 export function writeMatrix(m: Float32Array, o: number, p: Float32Array, po: number): void {
-  const x = p[po + 3] as number, y = p[po + 4] as number, z = p[po + 5] as number, w = p[po + 6] as number;
+  const x = p[po + 3]!, y = p[po + 4]!, z = p[po + 5]!, w = p[po + 6]!;
   const x2 = x + x, y2 = y + y, z2 = z + z;
   const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
   const wx = w * x2, wy = w * y2, wz = w * z2;
   m[o] = 1 - (yy + zz); m[o + 1] = xy + wz; m[o + 2] = xz - wy; m[o + 3] = 0;
   m[o + 4] = xy - wz; m[o + 5] = 1 - (xx + zz); m[o + 6] = yz + wx; m[o + 7] = 0;
   m[o + 8] = xz + wy; m[o + 9] = yz - wx; m[o + 10] = 1 - (xx + yy); m[o + 11] = 0;
-  m[o + 12] = p[po] as number; m[o + 13] = p[po + 1] as number; m[o + 14] = p[po + 2] as number; m[o + 15] = 1;
+  m[o + 12] = p[po]!; m[o + 13] = p[po + 1]!; m[o + 14] = p[po + 2]!; m[o + 15] = 1;
 }

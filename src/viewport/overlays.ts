@@ -186,9 +186,9 @@ export class OverlayLayer {
     const attr = this.paths.geometry.getAttribute('position') as BufferAttribute;
     const pos = attr.array as Float32Array;
     for (const i of changed) {
-      const count = this.pointCount[i] as number;
+      const count = this.pointCount[i]!;
       if (count === 0) continue;
-      const start = this.pointStart[i] as number;
+      const start = this.pointStart[i]!;
       samplePath(motion.motion(i), this.samples, pos, start * 3);
       attr.addUpdateRange(start * 3, count * 3);
     }
@@ -200,7 +200,7 @@ export class OverlayLayer {
   selectPath(index: number): void {
     const ok = index >= 0 && index < this.pathStart.length;
     this.selectedPath.visible = ok && (this.pathCount[index] ?? 0) > 0;
-    if (ok) this.selectedPath.geometry.setDrawRange(this.pathStart[index] as number, this.pathCount[index] as number);
+    if (ok) this.selectedPath.geometry.setDrawRange(this.pathStart[index]!, this.pathCount[index]!);
   }
 
   /** Key markers and tangent lines for the objects `show` asks for; the current key stands out. */
@@ -222,7 +222,7 @@ export class OverlayLayer {
       const m = motion.motion(i);
       const hasTangents = segmentCount(m) > 0;
       for (let j = 0; j < m.keyCount; j++) {
-        const x = m.keyPose[j * KEY_STRIDE] as number, y = m.keyPose[j * KEY_STRIDE + 1] as number, z = m.keyPose[j * KEY_STRIDE + 2] as number;
+        const x = m.keyPose[j * KEY_STRIDE]!, y = m.keyPose[j * KEY_STRIDE + 1]!, z = m.keyPose[j * KEY_STRIDE + 2]!;
         markerPos[k * 3] = x; markerPos[k * 3 + 1] = y; markerPos[k * 3 + 2] = z;
         this.markerObject[k] = i;
         this.markerKey[k] = j;
@@ -240,7 +240,7 @@ export class OverlayLayer {
     const cur = this.currentKey.geometry.getAttribute('position') as BufferAttribute;
     const m = selected >= 0 && selected < n && show !== 'none' ? motion.motion(selected) : undefined;
     if (m && currentKey >= 0 && currentKey < m.keyCount) {
-      cur.setXYZ(0, m.keyPose[currentKey * KEY_STRIDE] as number, m.keyPose[currentKey * KEY_STRIDE + 1] as number, m.keyPose[currentKey * KEY_STRIDE + 2] as number);
+      cur.setXYZ(0, m.keyPose[currentKey * KEY_STRIDE]!, m.keyPose[currentKey * KEY_STRIDE + 1]!, m.keyPose[currentKey * KEY_STRIDE + 2]!);
       cur.needsUpdate = true;
       this.currentKey.geometry.setDrawRange(0, 1);
       this.currentKey.visible = true;
@@ -259,13 +259,13 @@ export class OverlayLayer {
   }
 
   markerOwner(marker: number): { object: number; key: number } {
-    return { object: this.markerObject[marker] as number, key: this.markerKey[marker] as number };
+    return { object: this.markerObject[marker]!, key: this.markerKey[marker]! };
   }
 
   /** Draws the tangent m as a handle from P − m/3 to P + m/3: the Bézier control points of the Hermite segment. */
   private writeTangent(m: PreparedMotion, j: number, x: number, y: number, z: number, out: Float32Array, t: number): number {
     keyTangent(m, j, this.tangent);
-    const tx = (this.tangent[0] as number) / 3, ty = (this.tangent[1] as number) / 3, tz = (this.tangent[2] as number) / 3;
+    const tx = this.tangent[0]! / 3, ty = this.tangent[1]! / 3, tz = this.tangent[2]! / 3;
     if (tx === 0 && ty === 0 && tz === 0) return t;
     out[t * 3] = x - tx; out[t * 3 + 1] = y - ty; out[t * 3 + 2] = z - tz;
     out[t * 3 + 3] = x + tx; out[t * 3 + 4] = y + ty; out[t * 3 + 5] = z + tz;

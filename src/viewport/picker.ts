@@ -3,7 +3,7 @@
 // move over 10,000 objects tests a handful of candidates, not every instance; the exact test of
 // a candidate object uses its real geometry.
 import {
-  Matrix4, Mesh, Quaternion, Vector3, type BufferGeometry, type Camera, type Intersection, type Raycaster,
+  Matrix4, Mesh, Quaternion, Vector3, type Camera, type Intersection, type Raycaster,
 } from 'three';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
@@ -72,8 +72,8 @@ export class Picker {
       if (c.t - OBJECT_RADIUS > bestDistance) break;
       const o = c.item * POSE_STRIDE;
       const probe = this.probes[this.instances.typeIndexOf(c.item)] as Mesh;
-      this.q.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
-      this.v.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
+      this.q.fromArray(poses, o + 3);
+      this.v.fromArray(poses, o);
       probe.matrixWorld.copy(this.matrix.compose(this.v, this.q, this.one));
       this.hits.length = 0;
       probe.raycast(raycaster, this.hits);
@@ -133,7 +133,7 @@ export class Picker {
     samplePath(m, PATH_SAMPLES, this.pathPoints, 0);
     const screen = new Float64Array(points * 3); // x, y in pixels, and whether in front
     for (let i = 0; i < points; i++) {
-      this.v.set(this.pathPoints[i * 3] as number, this.pathPoints[i * 3 + 1] as number, this.pathPoints[i * 3 + 2] as number).project(camera);
+      this.v.fromArray(this.pathPoints, i * 3).project(camera);
       screen[i * 3] = (this.v.x + 1) / 2 * width;
       screen[i * 3 + 1] = (1 - this.v.y) / 2 * height;
       screen[i * 3 + 2] = this.v.z < 1 ? 1 : 0;
@@ -142,8 +142,8 @@ export class Picker {
     let bestD = PICK_PIXELS;
     for (let i = 0; i + 1 < points; i++) {
       if (!screen[i * 3 + 2] || !screen[i * 3 + 5]) continue;
-      const ax = screen[i * 3] as number, ay = screen[i * 3 + 1] as number;
-      const bx = screen[i * 3 + 3] as number, by = screen[i * 3 + 4] as number;
+      const ax = screen[i * 3]!, ay = screen[i * 3 + 1]!;
+      const bx = screen[i * 3 + 3]!, by = screen[i * 3 + 4]!;
       const lx = bx - ax, ly = by - ay;
       const l2 = lx * lx + ly * ly;
       const f = l2 > 0 ? Math.max(0, Math.min(1, ((px - ax) * lx + (py - ay) * ly) / l2)) : 0;
@@ -158,6 +158,6 @@ export class Picker {
   }
 
   dispose(): void {
-    for (const p of this.probes) (p.geometry as BufferGeometry).dispose();
+    for (const p of this.probes) p.geometry.dispose();
   }
 }

@@ -236,8 +236,8 @@ export class Viewport {
     const i = this.selected;
     if (this.selection.visible && i >= 0 && (i + 1) * POSE_STRIDE <= poses.length) {
       const o = i * POSE_STRIDE;
-      this.selection.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
-      this.selection.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
+      this.selection.position.fromArray(poses, o);
+      this.selection.quaternion.fromArray(poses, o + 3);
       this.selection.scale.setScalar(1.18 * this.scaleOf(i));
     }
     const h = this.hover;
@@ -246,8 +246,8 @@ export class Viewport {
     if (h.kind === 'object' && outline.visible) {
       const o = h.index * POSE_STRIDE;
       outline.geometry = this.selectionGeometries[this.instances.typeIndexOf(h.index)] as BufferGeometry;
-      outline.position.set(poses[o] as number, poses[o + 1] as number, poses[o + 2] as number);
-      outline.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
+      outline.position.fromArray(poses, o);
+      outline.quaternion.fromArray(poses, o + 3);
       outline.scale.setScalar(this.hoverBaseScale * this.scaleOf(h.index));
     }
   }
@@ -330,7 +330,7 @@ export class Viewport {
     if (!motion) return false;
     const all = indices === 'all';
     const n = all ? motion.count : indices.length;
-    const list = Array.from({ length: n }, (_, j) => motion.motion(all ? j : (indices[j] as number)));
+    const list = Array.from({ length: n }, (_, j) => motion.motion(all ? j : indices[j]!));
     const to = framing(this.camera, this.controls.target, pathPoints(list));
     if (!to) return false;
     this.fly.start(to, performance.now());
@@ -380,7 +380,7 @@ export class Viewport {
     canvas.style.cursor = hover.kind === 'object' ? 'pointer' : hover.kind === 'marker' ? 'move' : hover.kind === 'tangent' ? 'ew-resize' : '';
     const m = hover.kind === 'marker' && this.motion && hover.object < this.motion.count ? this.motion.motion(hover.object) : undefined;
     const k = hover.kind === 'marker' ? hover.key * KEY_STRIDE : 0;
-    this.handles.showHoverPoint(m ? { x: m.keyPose[k] as number, y: m.keyPose[k + 1] as number, z: m.keyPose[k + 2] as number } : undefined);
+    this.handles.showHoverPoint(m ? { x: m.keyPose[k]!, y: m.keyPose[k + 1]!, z: m.keyPose[k + 2]! } : undefined);
     this.placeSelection();
     this.requestRender();
   }

@@ -160,7 +160,7 @@ function bestTangentScales(
     const r = new Float64Array(3);
     let scale = 0;
     for (const span of spans) {
-      const ns = span[0]!, ka = ns, kb = ns + 1;
+      const ns = span[0], ka = ns, kb = ns + 1;
       for (let j = 1; j < SAMPLES; j++) {
         const v = j / SAMPLES;
         const h00 = 2 * v * v * v - 3 * v * v + 1, h10 = v * v * v - 2 * v * v + v;

@@ -145,7 +145,7 @@ describe('DocumentStore', () => {
 
 describe('the store invariant', () => {
   it('refuses an edit that would make a segment never end, and a gesture keeps its last good state', () => {
-    const cube = createObject('cube', 'c' as never, 'C', [
+    const cube = createObject('cube', 'c', 'C', [
       { position: [0, 0, 0], rotation: [0, 0, 0], speed: 0, tangent: 1, hold: 0 },
       { position: [5, 0, 0], rotation: [0, 0, 0], speed: 1, tangent: 1, hold: 0 },
     ]);

@@ -270,7 +270,7 @@ const schema = sceneJsonSchema();
 function schemaAccepts(value: unknown, s: Json = schema): boolean {
   if (typeof s['$ref'] === 'string') {
     const name = s['$ref'].replace('#/$defs/', '');
-    return schemaAccepts(value, (schema['$defs'] as Record<string, Json>)[name] as Json);
+    return schemaAccepts(value, (schema['$defs'] as Record<string, Json>)[name]);
   }
   if ('const' in s && value !== s['const']) return false;
   if (Array.isArray(s['enum']) && !s['enum'].includes(value)) return false;
@@ -283,9 +283,9 @@ function schemaAccepts(value: unknown, s: Json = schema): boolean {
   if (type === 'array' && !Array.isArray(value)) return false;
   if (type === 'object' && (typeof value !== 'object' || value === null || Array.isArray(value))) return false;
   if (isNum) {
-    if (typeof s['minimum'] === 'number' && (value as number) < s['minimum']) return false;
-    if (typeof s['maximum'] === 'number' && (value as number) > s['maximum']) return false;
-    if (typeof s['exclusiveMinimum'] === 'number' && (value as number) <= s['exclusiveMinimum']) return false;
+    if (typeof s['minimum'] === 'number' && value < s['minimum']) return false;
+    if (typeof s['maximum'] === 'number' && value > s['maximum']) return false;
+    if (typeof s['exclusiveMinimum'] === 'number' && value <= s['exclusiveMinimum']) return false;
   }
   if (typeof value === 'string') {
     if (typeof s['minLength'] === 'number' && [...value].length < s['minLength']) return false;

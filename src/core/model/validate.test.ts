@@ -238,7 +238,7 @@ describe('parseScene', () => {
     if (!r.ok) {
       expect(r.errors[0]?.path).toBe('(root)');
       expect(r.errors[0]?.message).toBe('must be an object (got array)');
-      expect(`${r.errors[0]}`).toBe('(root): must be an object (got array)');
+      expect(String(r.errors[0])).toBe('(root): must be an object (got array)');
     }
   });
 });

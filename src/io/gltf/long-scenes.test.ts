@@ -12,6 +12,7 @@ import type { Keyframe, SceneDocument, SceneObject } from '../../core/model/type
 import { SceneMotion, frameCount } from '../../core/motion/index.ts';
 import { runExportGltf } from '../../cli/export-gltf.ts';
 import { nodeIo } from '../../cli/validate.ts';
+import type { GltfJson } from './document.ts';
 import { exportGltf, timeAccessorProblem } from './index.ts';
 
 const HOUR = 3600; // the longest hold one key may have
@@ -65,12 +66,12 @@ describe('glTF export of long scenes', () => {
     expect(report.issues.numErrors).toBe(0);
     const view = new DataView(r.bytes.buffer, r.bytes.byteOffset, r.bytes.byteLength);
     const jsonLength = view.getUint32(12, true);
-    const json = JSON.parse(new TextDecoder().decode(r.bytes.subarray(20, 20 + jsonLength)));
-    const input = json.accessors[json.animations[0].samplers[0].input];
+    const json = JSON.parse(new TextDecoder().decode(r.bytes.subarray(20, 20 + jsonLength))) as GltfJson;
+    const input = json.accessors![json.animations![0]!.samplers[0]!.input]!;
     expect(input).toMatchObject({ count: 950_401, min: [0], max: [86_400] });
     // Every sample time strictly above the one before, as float32 in the file.
     const binAt = 20 + jsonLength + 8;
-    const times = new Float32Array(r.bytes.buffer.slice(r.bytes.byteOffset + binAt + json.bufferViews[input.bufferView].byteOffset, r.bytes.byteOffset + binAt + json.bufferViews[input.bufferView].byteOffset + 950_401 * 4));
+    const times = new Float32Array(r.bytes.buffer.slice(r.bytes.byteOffset + binAt + json.bufferViews![input.bufferView]!.byteOffset, r.bytes.byteOffset + binAt + json.bufferViews![input.bufferView]!.byteOffset + 950_401 * 4));
     let increasing = true;
     for (let f = 1; f < times.length; f++) if (!(times[f]! > times[f - 1]!)) increasing = false;
     expect(increasing).toBe(true);

@@ -15,6 +15,9 @@ function fixture() {
   return r.scene;
 }
 
+// vitest types its asymmetric matchers as any; inside a literal they are just values to compare.
+const closeTo = (n: number): unknown => expect.closeTo(n, 9);
+
 describe('glTF export, version 2', () => {
   it('adds a uniform scale channel sampled from the engine, and the colour keys as node extras', () => {
     const doc = fixture();
@@ -25,7 +28,7 @@ describe('glTF export, version 2', () => {
     expect(channels.map((c) => `${c.target.node}.${c.target.path}`)).toEqual(['0.translation', '0.rotation', '0.scale', '1.translation', '1.rotation']);
     const sampler = json.animations![0]!.samplers[channels[2]!.sampler]!;
     const accessor = json.accessors![sampler.output]!;
-    const view = json.bufferViews![accessor.bufferView!]!;
+    const view = json.bufferViews![accessor.bufferView]!;
     const values = new Float32Array(bin.buffer.slice(bin.byteOffset + view.byteOffset + (accessor.byteOffset ?? 0), bin.byteOffset + view.byteOffset + (accessor.byteOffset ?? 0) + accessor.count * 12));
     const motion = new SceneMotion(doc.objects);
     const looks = new Float64Array(2 * LOOK_STRIDE);
@@ -38,7 +41,7 @@ describe('glTF export, version 2', () => {
     expect(json.nodes![0]!.scale).toEqual([1, 1, 1]);
     expect(json.nodes![0]!.extras!['inbetweenColor']).toEqual({
       interpolation: 'linear-rgb',
-      keys: [{ arrival: 0, departure: 0, color: '#000000' }, { arrival: expect.closeTo(2, 9), departure: expect.closeTo(2.5, 9), color: '#ffffff' }],
+      keys: [{ arrival: 0, departure: 0, color: '#000000' }, { arrival: closeTo(2), departure: closeTo(2.5), color: '#ffffff' }],
     });
     expect(json.nodes![1]!.extras!['inbetweenColor']).toBeUndefined();
     expect(json.nodes![1]!.scale).toBeUndefined();

@@ -9,6 +9,7 @@ import type { Keyframe, PathInterpolation, SceneDocument, SceneObject } from '..
 import { parseScene } from '../../core/model/validate.ts';
 import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
 import { demoScene } from '../../app/demo.ts';
+import type { GltfJson } from './document.ts';
 import { exportGltf, type GltfExportOptions } from './index.ts';
 
 const fixture = (name: string) => join(import.meta.dirname, '..', '..', 'cli', 'fixtures', name);
@@ -100,7 +101,7 @@ describe('glTF export', () => {
         const frames = frameCount(motion.durationSec, doc.fps);
         const pose = new Float64Array(doc.objects.length * POSE_STRIDE);
         const nodes = gltf.scene.children;
-        expect(nodes.map((n) => n.userData.inbetweenId)).toEqual(doc.objects.map((o) => o.id));
+        expect(nodes.map((n): unknown => n.userData.inbetweenId)).toEqual(doc.objects.map((o) => o.id));
         doc.objects.forEach((o, i) => {
           const node = nodes[i]!;
           expect(node.name.replace(/_/g, ' ')).toBe(o.name);
@@ -153,10 +154,10 @@ describe('glTF export', () => {
     const jsonLength = view.getUint32(12, true);
     expect(jsonLength % 4).toBe(0);
     expect(view.getUint32(20 + jsonLength, true) % 4).toBe(0);
-    const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength)));
-    expect(json.animations[0].channels.map((c: { target: { path: string } }) => c.target.path)).toEqual(
+    const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength))) as GltfJson;
+    expect(json.animations![0]!.channels.map((c) => c.target.path)).toEqual(
       demoScene().objects.flatMap(() => ['translation', 'rotation']));
-    expect(json.animations[0].samplers.every((s: { interpolation: string }) => s.interpolation === 'LINEAR')).toBe(true);
-    expect(json.nodes.map((n: { name: string }) => n.name)).toEqual(demoScene().objects.map((o) => o.name));
+    expect(json.animations![0]!.samplers.every((s) => s.interpolation === 'LINEAR')).toBe(true);
+    expect(json.nodes!.map((n) => n.name)).toEqual(demoScene().objects.map((o) => o.name));
   });
 });
