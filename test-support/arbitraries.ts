@@ -1,7 +1,11 @@
 // fast-check generators for scene objects, shared by the motion and model property tests.
 
 import fc from 'fast-check';
-import type { Keyframe, ObjectId, PathInterpolation, RotationInterpolation, SceneObject } from '../src/core/model/types.ts';
+import type { Keyframe, PathInterpolation, RotationInterpolation, SceneObject } from '../src/core/model/types.ts';
+import { makeObject } from './records.ts';
+
+// The records themselves come from the one factory (records.ts); re-exported for the motion tests.
+export { key, makeObject } from './records.ts';
 
 const coord = fc.double({ min: -50, max: 50, noNaN: true, noDefaultInfinity: true });
 const angle = fc.double({ min: -720, max: 720, noNaN: true, noDefaultInfinity: true });
@@ -22,12 +26,3 @@ export function objectArb(minKeys = 1, maxKeys = 8): fc.Arbitrary<SceneObject> {
   }).map(({ path, rotation, keyframes }) => makeObject(keyframes, path, rotation));
 }
 
-export function makeObject(
-  keyframes: readonly Keyframe[], path: PathInterpolation = 'catmull-rom', rotation: RotationInterpolation = 'euler', id = 'obj',
-): SceneObject {
-  return { id: id as ObjectId, name: id, type: 'cube', interpolation: { path, rotation }, keyframes };
-}
-
-export function key(position: [number, number, number], extra: Partial<Keyframe> = {}): Keyframe {
-  return { position, rotation: [0, 0, 0], speed: 1, tangent: 1, hold: 0, ...extra };
-}

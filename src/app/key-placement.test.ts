@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createObject, defaultKeyframe } from '../core/model/factory.ts';
+import { createObject, defaultKeyframe } from '../../test-support/records.ts';
 import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { prepareMotion } from '../core/motion/prepare.ts';
 import { samplePath } from '../core/motion/query.ts';

@@ -2,7 +2,7 @@
 // colour come back from a restore, and a change of a setting alone is written.
 import { IDBFactory } from 'fake-indexeddb';
 import { afterEach, describe, expect, it } from 'vitest';
-import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
+import { createObject, createScene, defaultKeyframe } from '../../test-support/records.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import { Autosave } from './autosave.ts';
 import { checkRestored, openAutosaveDb, readAutosave } from './autosave-db.ts';

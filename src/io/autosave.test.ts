@@ -1,7 +1,7 @@
 // The autosave against fake-indexeddb: a complete IndexedDB in memory (Node has none).
 import { IDBFactory } from 'fake-indexeddb';
 import { afterEach, describe, expect, it } from 'vitest';
-import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
+import { createObject, createScene, defaultKeyframe } from '../../test-support/records.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import fc from 'fast-check';
 import { Autosave, diffObjects, type AutosaveStatus } from './autosave.ts';

@@ -1,6 +1,6 @@
 // What Save writes opens again, however big the scene.
 import { describe, expect, it } from 'vitest';
-import { createObject, createScene } from '../core/model/factory.ts';
+import { createObject, createScene } from '../../test-support/records.ts';
 import { LIMITS } from '../core/model/schema.ts';
 import { exceedsUtf8Bytes, parseScene } from '../core/model/validate.ts';
 import { serializeScene } from '../core/model/write.ts';

@@ -2,7 +2,7 @@
 // arrives is exactly what the editor would have built itself.
 import { IDBFactory } from 'fake-indexeddb';
 import { afterEach, describe, expect, it } from 'vitest';
-import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
+import { createObject, createScene, defaultKeyframe } from '../../test-support/records.ts';
 import { LIMITS } from '../core/model/schema.ts';
 import { parseScene } from '../core/model/validate.ts';
 import { serializeScene } from '../core/model/write.ts';

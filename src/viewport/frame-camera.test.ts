@@ -1,6 +1,6 @@
 import { PerspectiveCamera, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { createObject, defaultKeyframe } from '../core/model/factory.ts';
+import { createObject, defaultKeyframe } from '../../test-support/records.ts';
 import { SceneMotion } from '../core/motion/scene-motion.ts';
 import { CameraFly, FLY_SEC, framing, pathPoints } from './frame-camera.ts';
 

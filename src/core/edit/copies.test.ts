@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createObject, createScene, defaultKeyframe } from '../model/factory.ts';
+import { createObject, createScene, defaultKeyframe } from '../../../test-support/records.ts';
 import type { SceneObject } from '../model/types.ts';
 import { COPY_OFFSET, insertCopies, placeCopies } from './copies.ts';
 import { DocumentStore } from './store.ts';

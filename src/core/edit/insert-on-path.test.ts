@@ -6,14 +6,13 @@ import { prepareMotion } from '../motion/prepare.ts';
 import { SEG_CUBIC, SEG_STRIDE } from '../motion/prepared-motion.ts';
 import { keyArrivalSec, samplePath } from '../motion/query.ts';
 import { insertOnPath } from './insert-on-path.ts';
-import { obj } from './test-helpers.ts';
+import { key, makeObject } from '../../../test-support/records.ts';
 
-function objectWith(path: PathInterpolation, keys: Keyframe[], rotation: RotationInterpolation = 'euler'): SceneObject {
-  return { ...obj('a'), interpolation: { path, rotation }, keyframes: keys };
-}
+const objectWith = (path: PathInterpolation, keys: Keyframe[], rotation: RotationInterpolation = 'euler'): SceneObject =>
+  makeObject(keys, path, rotation, 'a');
 
 const k = (x: number, y: number, z: number, speed = 2, rotation: [number, number, number] = [0, 0, 0]): Keyframe =>
-  ({ position: [x, y, z], rotation, speed, tangent: 1, hold: 0 });
+  key([x, y, z], { speed, rotation });
 
 /** Largest distance from a point of the new path to the old path (both sampled densely): the shape change. */
 function shapeChange(before: SceneObject, after: SceneObject): number {

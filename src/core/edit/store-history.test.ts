@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { DocumentStore } from './store.ts';
 import { patchKeyframe, renameObject } from './commands.ts';
-import { doc, key, obj } from './test-helpers.ts';
+import { createObject, createScene, key } from '../../../test-support/records.ts';
 import type { ObjectId } from '../model/types.ts';
 
 const id = (s: string) => s as ObjectId;
@@ -19,7 +19,7 @@ function watch(s: DocumentStore): { seen: () => [boolean, boolean] } {
 
 describe('DocumentStore history notices', () => {
   it('after a committed gesture a listener sees that it can undo', () => {
-    const s = new DocumentStore(doc([obj('a', 'cube', [key(0), key(5)])]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a', 'a', [key([0, 0, 0]), key([5, 0, 0])])]));
     const w = watch(s);
     const g = s.beginGesture('Move keyframe');
     g.update((d) => patchKeyframe(d, id('a'), 1, { position: [6, 0, 0] }));
@@ -30,7 +30,7 @@ describe('DocumentStore history notices', () => {
   });
 
   it('after a cancelled gesture the listener sees the state before it again', () => {
-    const s = new DocumentStore(doc([obj('a', 'cube', [key(0), key(5)])]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a', 'a', [key([0, 0, 0]), key([5, 0, 0])])]));
     renameObject(s, id('a'), 'A');
     const w = watch(s);
     const g = s.beginGesture('Move keyframe');
@@ -40,7 +40,7 @@ describe('DocumentStore history notices', () => {
   });
 
   it('a gesture that moved nothing still ends with the right state', () => {
-    const s = new DocumentStore(doc([obj('a', 'cube', [key(0), key(5)])]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a', 'a', [key([0, 0, 0]), key([5, 0, 0])])]));
     renameObject(s, id('a'), 'A');
     const w = watch(s);
     const g = s.beginGesture('Move keyframe');

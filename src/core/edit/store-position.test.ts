@@ -3,14 +3,14 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { renameObject, setKeyframe } from './commands.ts';
 import { DocumentStore } from './store.ts';
-import { doc, obj } from './test-helpers.ts';
+import { createObject, createScene } from '../../../test-support/records.ts';
 import type { ObjectId } from '../model/types.ts';
 
 const a = 'a' as ObjectId;
 
 describe('DocumentStore.position', () => {
   it('comes back when undo or redo returns to a state', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     const p0 = s.position;
     renameObject(s, a, 'x');
     const p1 = s.position;
@@ -27,7 +27,7 @@ describe('DocumentStore.position', () => {
   });
 
   it('a state with the same content reached by a new edit is a new position', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     const p0 = s.position;
     renameObject(s, a, 'x');
     renameObject(s, a, 'a');
@@ -36,7 +36,7 @@ describe('DocumentStore.position', () => {
   });
 
   it('a new edit after undoing past a position makes it unreachable', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     renameObject(s, a, 'x');
     const saved = s.position;
     s.undo();
@@ -48,7 +48,7 @@ describe('DocumentStore.position', () => {
   });
 
   it('a gesture in progress is a new position; committed it stays; cancelled it returns', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     const p0 = s.position;
     const g = s.beginGesture('Move');
     expect(s.position).toBe(p0); // nothing changed yet
@@ -67,16 +67,16 @@ describe('DocumentStore.position', () => {
   });
 
   it('reset starts a position never seen before', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     const p0 = s.position;
     renameObject(s, a, 'x');
     const p1 = s.position;
-    s.reset(doc([obj('b')]));
+    s.reset(createScene([createObject('cube', 'b')]));
     expect([p0, p1]).not.toContain(s.position);
   });
 
   it('past the history limit, the oldest reachable state keeps its own position', () => {
-    const s = new DocumentStore(doc([obj('a')]), 2);
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]), 2);
     const p0 = s.position;
     setKeyframe(s, a, 0, { speed: 2 });
     const p1 = s.position;
@@ -95,7 +95,7 @@ describe('DocumentStore.position', () => {
       fc.constant({ kind: 'redo' as const }),
     );
     fc.assert(fc.property(fc.array(op, { maxLength: 60 }), fc.integer({ min: 1, max: 8 }), (ops, limit) => {
-      const s = new DocumentStore(doc([obj('a')]), limit);
+      const s = new DocumentStore(createScene([createObject('cube', 'a')]), limit);
       const byPosition = new Map<number, string>([[s.position, JSON.stringify(s.doc)]]);
       for (const o of ops) {
         if (o.kind === 'edit') setKeyframe(s, a, 0, { speed: o.speed });

@@ -1,19 +1,18 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { DocumentStore, type Draft } from './store.ts';
-import { createObject, createScene } from '../model/factory.ts';
 import { standstillProblem } from '../model/standstill.ts';
 import { addObject, deleteObject, renameObject, setKeyframe, patchKeyframe } from './commands.ts';
-import { doc, key, obj } from './test-helpers.ts';
+import { createObject, createScene, key } from '../../../test-support/records.ts';
 import type { ObjectId } from '../model/types.ts';
 
 const id = (s: string) => s as ObjectId;
 
 describe('DocumentStore', () => {
   it('undoes and redoes one transaction', () => {
-    const s = new DocumentStore(doc());
+    const s = new DocumentStore(createScene());
     const start = s.doc;
-    addObject(s, obj('a'));
+    addObject(s, createObject('cube', 'a'));
     expect(s.doc.objects.map((o) => o.id)).toEqual(['a']);
     expect(s.undo()).toBe(true);
     expect(s.doc.objects).toEqual([]);
@@ -23,20 +22,20 @@ describe('DocumentStore', () => {
   });
 
   it('keeps untouched records by identity', () => {
-    const s = new DocumentStore(doc([obj('a'), obj('b')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a'), createObject('cube', 'b')]));
     const b = s.doc.objects[1];
     renameObject(s, id('a'), 'A');
     expect(s.doc.objects[1]).toBe(b);
   });
 
   it('records nothing for a change that changes nothing', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     expect(renameObject(s, id('a'), 'a')).toBe(false);
     expect(s.canUndo).toBe(false);
   });
 
   it('a new edit clears the redo stack', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     renameObject(s, id('a'), 'x');
     s.undo();
     expect(s.canRedo).toBe(true);
@@ -45,7 +44,7 @@ describe('DocumentStore', () => {
   });
 
   it('holds at least 200 steps', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     for (let i = 1; i <= 250; i++) setKeyframe(s, id('a'), 0, { speed: i });
     let steps = 0;
     while (s.undo()) steps++;
@@ -54,7 +53,7 @@ describe('DocumentStore', () => {
   });
 
   it('forgets the oldest steps past its limit', () => {
-    const s = new DocumentStore(doc([obj('a')]), 3);
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]), 3);
     for (let i = 1; i <= 5; i++) setKeyframe(s, id('a'), 0, { speed: i });
     let steps = 0;
     while (s.undo()) steps++;
@@ -63,7 +62,7 @@ describe('DocumentStore', () => {
   });
 
   it('a drag is one temporary transaction, replaced on each move and committed once', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     const seen: number[] = [];
     s.subscribe((d) => seen.push(d.objects[0]?.keyframes[0]?.position[0] ?? NaN));
     const g = s.beginGesture('Move key');
@@ -79,7 +78,7 @@ describe('DocumentStore', () => {
   });
 
   it('cancelling a gesture restores the document and records nothing', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     const before = s.doc;
     const g = s.beginGesture('Move key');
     g.update((d) => patchKeyframe(d, id('a'), 0, { position: [5, 0, 0] }));
@@ -89,7 +88,7 @@ describe('DocumentStore', () => {
   });
 
   it('a transaction during a gesture commits the gesture first', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     const g = s.beginGesture('Move key');
     g.update((d) => patchKeyframe(d, id('a'), 0, { position: [5, 0, 0] }));
     renameObject(s, id('a'), 'b');
@@ -102,9 +101,9 @@ describe('DocumentStore', () => {
   });
 
   it('reset replaces the document and forgets the history', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     deleteObject(s, id('a'));
-    s.reset(doc([obj('z')]));
+    s.reset(createScene([createObject('cube', 'z')]));
     expect(s.canUndo).toBe(false);
     expect(s.doc.objects[0]?.id).toBe('z');
   });
@@ -119,13 +118,13 @@ describe('DocumentStore', () => {
     );
     fc.assert(
       fc.property(fc.array(op, { maxLength: 60 }), (ops) => {
-        const s = new DocumentStore(doc([obj('o0'), obj('o1')]));
+        const s = new DocumentStore(createScene([createObject('cube', 'o0'), createObject('cube', 'o1')]));
         const start = s.doc;
         let next = 2;
         for (const o of ops) {
           const objects = s.doc.objects;
           const target = objects.length ? objects[('at' in o ? o.at : 0) % objects.length] : undefined;
-          if (o.t === 'add') addObject(s, obj(`o${next++}`, 'sphere', [key(next)]), o.at % (objects.length + 1));
+          if (o.t === 'add') addObject(s, createObject('sphere', `o${next}`, `o${next++}`, [key([next, 0, 0])]), o.at % (objects.length + 1));
           else if (o.t === 'del' && target) deleteObject(s, target.id);
           else if (o.t === 'edit' && target) setKeyframe(s, target.id, 0, { position: [o.x, 1, 2] });
           else if (o.t === 'undo') s.undo();

@@ -4,14 +4,14 @@ import { setKeyframe, setSceneMeta } from './commands.ts';
 import { FIELD_RANGES, parseFieldValue } from './fields.ts';
 import { lookBetween } from './key-look.ts';
 import { DocumentStore } from './store.ts';
-import { doc, key, obj } from './test-helpers.ts';
+import { createObject, createScene, key } from '../../../test-support/records.ts';
 import type { ObjectId } from '../model/types.ts';
 
 const A = 'a' as ObjectId;
 
 describe('version 2 edits', () => {
   it('a key\'s scale and colour are stored, one undo step each', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     expect(setKeyframe(s, A, 0, { scale: 2 })).toBe(true);
     expect(setKeyframe(s, A, 0, { color: '#102030' })).toBe(true);
     expect(s.doc.objects[0]?.keyframes[0]).toMatchObject({ scale: 2, color: '#102030' });
@@ -30,7 +30,7 @@ describe('version 2 edits', () => {
   });
 
   it('the scene settings are one undo step; the same values record nothing', () => {
-    const s = new DocumentStore(doc([obj('a')]));
+    const s = new DocumentStore(createScene([createObject('cube', 'a')]));
     expect(setSceneMeta(s, { fps: 30, background: '#ffffff', exportHelpers: true })).toBe(true);
     expect([s.doc.fps, s.doc.background, s.doc.exportHelpers]).toEqual([30, '#ffffff', true]);
     expect(setSceneMeta(s, { fps: 30, background: '#ffffff', exportHelpers: true })).toBe(false);
@@ -39,10 +39,10 @@ describe('version 2 edits', () => {
   });
 
   it('a key made between two others takes what the object shows there', () => {
-    expect(lookBetween(key(0), key(1), 0.5, 'cube')).toEqual({});
-    expect(lookBetween({ ...key(0), scale: 1 }, { ...key(1), scale: 3 }, 0.25, 'cube')).toEqual({ scale: 1.5 });
-    expect(lookBetween({ ...key(0), color: '#000000' }, { ...key(1), color: '#ffffff' }, 0.5, 'cube')).toEqual({ color: '#bcbcbc' });
+    expect(lookBetween(key([0, 0, 0]), key([1, 0, 0]), 0.5, 'cube')).toEqual({});
+    expect(lookBetween({ ...key([0, 0, 0]), scale: 1 }, { ...key([1, 0, 0]), scale: 3 }, 0.25, 'cube')).toEqual({ scale: 1.5 });
+    expect(lookBetween({ ...key([0, 0, 0]), color: '#000000' }, { ...key([1, 0, 0]), color: '#ffffff' }, 0.5, 'cube')).toEqual({ color: '#bcbcbc' });
     // An unset neighbour counts with its type's colour.
-    expect(lookBetween({ ...key(0), color: '#d9453b' }, key(1), 0.5, 'cube')).toEqual({ color: '#d9453b' });
+    expect(lookBetween({ ...key([0, 0, 0]), color: '#d9453b' }, key([1, 0, 0]), 0.5, 'cube')).toEqual({ color: '#d9453b' });
   });
 });

@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { validateBytes } from 'gltf-validator';
 import { afterAll, afterEach, describe, expect, it, vi } from 'vitest';
-import { createObject } from '../../core/model/factory.ts';
+import { createObject, createScene, key } from '../../../test-support/records.ts';
 import { LIMITS } from '../../core/model/schema.ts';
 import type { Keyframe, SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { SceneMotion, frameCount } from '../../core/motion/index.ts';
@@ -19,20 +19,17 @@ const HOUR = 3600; // the longest hold one key may have
 
 /** `objects` cubes that each hold 24 keys for an hour: 86,400 s, the longest scene allowed. */
 function dayLongScene(fps: number, objects = 1): SceneDocument {
-  const keys: Keyframe[] = Array.from({ length: 24 }, () => ({ position: [0, 0, 0], rotation: [0, 0, 0], speed: 1, tangent: 1, hold: HOUR }));
+  const keys: Keyframe[] = Array.from({ length: 24 }, () => key([0, 0, 0], { hold: HOUR }));
   const list: SceneObject[] = Array.from({ length: objects }, (_, i) => ({ ...createObject('cube', `cube-${i}`), keyframes: keys }));
-  return { format: 'inbetween.scene', version: 1, fps, objects: list };
+  return createScene(list, fps);
 }
 
 function moving(count: number): SceneDocument {
   const objects = Array.from({ length: count }, (_, i) => ({
     ...createObject((['cube', 'sphere', 'cone'] as const)[i % 3]!, `o-${i}`),
-    keyframes: [
-      { position: [i, 0, 0], rotation: [0, 0, 0], speed: 2, tangent: 1, hold: 0 },
-      { position: [i, 4, 3], rotation: [0, 90, 0], speed: 2, tangent: 1, hold: 0 },
-    ] as Keyframe[],
+    keyframes: [key([i, 0, 0], { speed: 2 }), key([i, 4, 3], { speed: 2, rotation: [0, 90, 0] })],
   }));
-  return { format: 'inbetween.scene', version: 1, fps: 25, objects };
+  return createScene(objects);
 }
 
 afterEach(() => vi.restoreAllMocks());

@@ -4,7 +4,7 @@ import { validateBytes } from 'gltf-validator';
 import type { AnimationClip, KeyframeTrack } from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
-import { createObject } from '../../core/model/factory.ts';
+import { createObject, createScene, defaultKeyframe } from '../../../test-support/records.ts';
 import type { Keyframe, PathInterpolation, SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { parseScene } from '../../core/model/validate.ts';
 import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
@@ -21,17 +21,13 @@ function fromFixture(name: string): SceneDocument {
 }
 
 const key = (position: [number, number, number], rotation: [number, number, number] = [0, 0, 0], speed = 2, hold = 0): Keyframe =>
-  ({ position, rotation, speed, tangent: 1, hold });
-
-function scene(objects: SceneObject[], fps = 25): SceneDocument {
-  return { format: 'inbetween.scene', version: 1, fps, objects };
-}
+  ({ ...defaultKeyframe(position), rotation, speed, hold });
 
 function object(id: string, type: SceneObject['type'], path: PathInterpolation, rotation: 'euler' | 'quaternion', keyframes: Keyframe[]): SceneObject {
-  return { ...createObject(type, id), name: `${type} ${id}`, interpolation: { path, rotation }, keyframes };
+  return { ...createObject(type, id, `${type} ${id}`, keyframes), interpolation: { path, rotation } };
 }
 
-const everyPath = (): SceneDocument => scene([
+const everyPath = (): SceneDocument => createScene([
   object('a', 'cube', 'linear', 'euler', [key([0, 0, 0]), key([3, 1, 0], [0, 720, 0], 4, 0.3), key([3, 1, 5], [90, 0, 45], 0)]),
   object('b', 'sphere', 'catmull-rom', 'quaternion', [key([-2, 0, 0], [0, 0, 0], 0), key([0, 3, 1], [180, 0, 0], 5), key([2, 0, 2], [0, 270, 0]), key([4, 2, 0])]),
   object('c', 'cone', 'natural', 'euler', [key([0, 0, -3]), key([1, 1, -4], [0, 0, 350], 7), key([2, 0, -3]), key([3, 2, -5], [-90, 30, 0], 1, 1)]),
@@ -42,8 +38,8 @@ const scenes: Record<string, () => SceneDocument> = {
   'the demo fixture': () => fromFixture('demo.inbetween.json'),
   'the editor demo': demoScene,
   'every path type': everyPath,
-  'a single-key object': () => scene([object('only', 'sphere', 'catmull-rom', 'euler', [key([1, 2, 3], [0, 45, 0])])]),
-  'an empty scene': () => scene([]),
+  'a single-key object': () => createScene([object('only', 'sphere', 'catmull-rom', 'euler', [key([1, 2, 3], [0, 45, 0])])]),
+  'an empty scene': () => createScene([]),
 };
 
 // GLTFLoader fetches the .gltf's data URI through FileLoader, which reports progress with the
