@@ -11,7 +11,7 @@ import {
   WebMOutputFormat, type InputVideoTrack, type VideoCodec,
 } from 'mediabunny';
 import { writeFileAtomic } from './atomic-write.ts';
-import { parseOptions } from './options.ts';
+import { commandOptions, parseOptions } from './options.ts';
 import type { ReadIo } from './read-scene.ts';
 import { isSameFile, sameFileMessage } from './same-file.ts';
 
@@ -113,29 +113,43 @@ async function join(parts: readonly Part[], container: 'mp4' | 'webm'): Promise<
   return new Uint8Array(target.buffer);
 }
 
+interface ConcatOptions {
+  readonly out: string;
+  readonly container: 'mp4' | 'webm';
+  /** The part files as given (any order). */
+  readonly parts: readonly string[];
+}
+
+const OPTION_NAMES = { '-o': 'out', '--output': 'out' } as const;
+
+export function parseConcatArgs(args: readonly string[]): ConcatOptions | string {
+  const parsed = parseOptions(args, OPTION_NAMES);
+  if (typeof parsed === 'string') return parsed;
+  const out = parsed.values.out;
+  if (out === undefined || out === '') return 'no output given (-o OUT.mp4 or -o OUT.webm)';
+  const ext = extname(out).toLowerCase();
+  const container = ext === '.mp4' ? 'mp4' : ext === '.webm' ? 'webm' : undefined;
+  if (!container) return `-o: the file name must end in .mp4 or .webm (got ${JSON.stringify(out)})`;
+  if (parsed.positionals.length === 0) return 'no parts given';
+  return { out, container, parts: parsed.positionals };
+}
+
 export async function runConcat(args: readonly string[], io: ReadIo): Promise<number> {
-  if (args.includes('--help') || args.includes('-h')) {
-    io.stdout(CONCAT_USAGE);
-    return 0;
-  }
-  const fail = (message: string, usage = false) => {
+  const options = commandOptions('concat', CONCAT_USAGE, args, io, parseConcatArgs);
+  if (typeof options === 'number') return options;
+  const { out, container } = options;
+  const fail = (message: string) => {
     io.stderr(`inbetween concat: ${message}`);
-    if (usage) io.stderr(CONCAT_USAGE);
     return 1;
   };
-  const parsed = parseOptions(args, { '-o': 'out', '--output': 'out' } as const);
-  if (typeof parsed === 'string') return fail(parsed, true);
-  const out = parsed.values.out;
-  if (out === undefined || out === '') return fail('no output given (-o OUT.mp4 or -o OUT.webm)', true);
-  const container = extname(out).toLowerCase() === '.mp4' ? 'mp4' : extname(out).toLowerCase() === '.webm' ? 'webm' : undefined;
-  if (!container) return fail(`-o: the file name must end in .mp4 or .webm (got ${JSON.stringify(out)})`, true);
-  if (parsed.positionals.length === 0) return fail('no parts given', true);
-  for (const p of parsed.positionals) {
-    if (isSameFile(p, out)) return fail(sameFileMessage('concat', p, out, 'nothing joined').replace('inbetween concat: ', ''));
+  const input = options.parts.find((p) => isSameFile(p, out));
+  if (input !== undefined) {
+    io.stderr(sameFileMessage('concat', input, out, 'nothing joined'));
+    return 1;
   }
   const parts: Part[] = [];
   try {
-    for (const path of parsed.positionals) parts.push(await openPart(path));
+    for (const path of options.parts) parts.push(await openPart(path));
     parts.sort((a, b) => a.first - b.first);
     const problem = checkParts(parts);
     if (problem !== undefined) return fail(`${problem}; nothing joined`);

@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { BIN, ROOT } from '../../test-support/cli-scenes.ts';
-import { parseCount, parseFps, parseOptions } from './options.ts';
+import { commandOptions, parseCount, parseFps, parseOptions } from './options.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-options-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -56,5 +56,37 @@ describe('--max-frames and the option grammar', () => {
     expect(parseOptions(['a', '--fps'], names)).toEqual({ values: { fps: undefined }, positionals: ['a'] });
     expect(parseOptions(['--loop'], names)).toBe('unknown option --loop');
     expect(parseOptions(['--toString'], names)).toBe('unknown option --toString');
+  });
+});
+
+describe('the grammar on node:util parseArgs', () => {
+  const names = { '-o': 'out', '--output': 'out', '--fps': 'fps' } as const;
+
+  it('takes a value that starts with "-" for the option before it, so the option refuses it by its own rule', () => {
+    expect(parseOptions(['--fps', '-5', 'a'], names)).toEqual({ values: { fps: '-5' }, positionals: ['a'] });
+    expect(parseFps('-5')).toBe('--fps: must be a number from 1 to 240 (got "-5")');
+    expect(parseOptions(['-o', '-'], names)).toEqual({ values: { out: '-' }, positionals: [] });
+  });
+
+  it('names an unknown option as it was typed: a short name glued to its value or to others is not ours', () => {
+    expect(parseOptions(['-ofile.glb'], names)).toBe('unknown option -ofile.glb');
+    expect(parseOptions(['-abc'], names)).toBe('unknown option -abc');
+    expect(parseOptions(['-o=x.glb'], names)).toBe('unknown option -o=x.glb');
+    expect(parseOptions(['--loop=3'], names)).toBe('unknown option --loop');
+    expect(parseOptions(['-5'], names)).toBe('unknown option -5');
+  });
+
+  it('reads everything after -- as positional, a file named "-x.json" included', () => {
+    expect(parseOptions(['-o', 'x.glb', '--', '-x.json', '--fps'], names)).toEqual({ values: { out: 'x.glb' }, positionals: ['-x.json', '--fps'] });
+  });
+
+  it('prints the usage for --help before --, and not for a file named --help after it', () => {
+    const lines: string[] = [];
+    const io = { stdout: (l: string) => lines.push(`out ${l}`), stderr: (l: string) => lines.push(`err ${l}`) };
+    const parse = (args: readonly string[]) => parseOptions(args, names);
+    expect(commandOptions('bake', 'usage: inbetween bake', ['a', '--help'], io, parse)).toBe(0);
+    expect(commandOptions('bake', 'usage: inbetween bake', ['--', '--help'], io, parse)).toEqual({ values: {}, positionals: ['--help'] });
+    expect(commandOptions('bake', 'usage: inbetween bake', ['--loop'], io, parse)).toBe(1);
+    expect(lines).toEqual(['out usage: inbetween bake', 'err inbetween bake: unknown option --loop', 'err usage: inbetween bake']);
   });
 });
