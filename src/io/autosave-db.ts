@@ -115,8 +115,8 @@ export function storedFrom(header: Header | undefined, keys: readonly IDBValidKe
   if (header === undefined) return 'none';
   if (typeof header !== 'object' || header === null || !Array.isArray(header.order)) return 'unreadable';
   const byId = new Map<string, SceneObject>();
-  // Objects are stored under their id, a string; any other key is not one of ours.
-  keys.forEach((k, i) => { if (typeof k === 'string') byId.set(k, values[i]!); });
+  // Objects are stored under their id, a string; a key of another kind still counts (a leftover).
+  keys.forEach((k, i) => byId.set(typeof k === 'string' ? k : JSON.stringify(k), values[i]!));
   const objects: SceneObject[] = [];
   for (const id of header.order) {
     const o = byId.get(String(id));

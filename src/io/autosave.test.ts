@@ -5,7 +5,7 @@ import { createObject, createScene, defaultKeyframe } from '../../test-support/r
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import fc from 'fast-check';
 import { Autosave, diffObjects, type AutosaveStatus } from './autosave.ts';
-import { checkRestored, HEADER_KEY, META, OBJECTS, openAutosaveDb, readAutosave } from './autosave-db.ts';
+import { checkRestored, HEADER_KEY, META, OBJECTS, openAutosaveDb, readAutosave, storedFrom, type Header } from './autosave-db.ts';
 
 const info = { fileName: 'scene.inbetween.json', dirty: true };
 const open: Autosave[] = [];
@@ -510,5 +510,16 @@ describe('diffObjects', () => {
       for (const op of ops) if ('put' in op) expect(prev).not.toContain(op.put);
       expect(sameOrder).toBe(a.length === b.length && a.every((i, k) => i === b[k]));
     }));
+  });
+});
+
+describe('storedFrom (the records of one read)', () => {
+  const header: Header = { format: 'inbetween.scene', version: 2, fps: 25, order: ['a'], fileName: 'a.inbetween.json', dirty: false };
+
+  it('finds the objects by their string ids, and counts a record under a key of another kind as a leftover', () => {
+    const a = createObject('cube', 'a');
+    const stored = storedFrom(header, ['a', 7], [a, createObject('cube', 'b')], 3);
+    expect(stored).toEqual({ header, objects: [a], leftovers: true, generation: 3 });
+    expect(storedFrom(header, ['a'], [a], 0)).toMatchObject({ objects: [a], leftovers: false });
   });
 });
