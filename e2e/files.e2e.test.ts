@@ -225,9 +225,11 @@ describe('files', () => {
       w.showSaveFilePicker = (o: { suggestedName: string }) => {
         const name = `picked-${++n}.inbetween.json`;
         w.picks.push(o.suggestedName);
-        let text = '';
-        const writable = { write: async (t: Blob | string) => { text += typeof t === 'string' ? t : await t.text(); }, close: () => { w.written[name] = text; return Promise.resolve(); } };
-        return Promise.resolve({ name, createWritable: () => Promise.resolve(writable) });
+        const createWritable = () => {
+          let text = '';
+          return Promise.resolve({ write: async (t: Blob | string) => { text += typeof t === 'string' ? t : await t.text(); }, close: () => { w.written[name] = text; return Promise.resolve(); } });
+        };
+        return Promise.resolve({ name, createWritable });
       };
     });
     await openEditor(p, inject('baseUrl'));
