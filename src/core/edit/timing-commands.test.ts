@@ -10,10 +10,10 @@ import { insertOnPath } from './insert-on-path.ts';
 import { prepareMotion } from '../motion/prepare.ts';
 import { keyArrivalSec } from '../motion/query.ts';
 import { DocumentStore } from './store.ts';
-import { doc, key, obj } from './test-helpers.ts';
+import { createObject, createScene, key } from '../../../test-support/records.ts';
 
 const A = 'a' as ObjectId;
-const store = () => new DocumentStore(doc([obj('a', 'cube', [key(0), key(10), key(20)])]), undefined,
+const store = () => new DocumentStore(createScene([createObject('cube', 'a', 'a', [key([0, 0, 0]), key([10, 0, 0]), key([20, 0, 0])])]), undefined,
   (next, previous) => playabilityProblem(next.objects, previous.objects));
 
 describe('timing edits', () => {
@@ -50,7 +50,7 @@ describe('Fit to duration through the store', () => {
 
 describe('a key inserted on the path of a pinned run', () => {
   it('keeps the motion: its typed speed is the one the run’s factor turns into the speed there, and it keeps the segment’s ease', () => {
-    const o = obj('a', 'cube', [key(0), { ...key(10), ease: 'smooth' as const }, { ...key(20), time: 4 }, key(30)]);
+    const o = createObject('cube', 'a', 'a', [key([0, 0, 0]), key([10, 0, 0], { ease: 'smooth' }), key([20, 0, 0], { time: 4 }), key([30, 0, 0])]);
     const m = prepareMotion(o);
     const r = insertOnPath(o, m, 1, 0.5);
     const inserted = r.keyframes[r.key]!;

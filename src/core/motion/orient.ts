@@ -280,13 +280,13 @@ function pathFrame(p: PreparedOrientation, tSec: number, hot: Float64Array, h: n
     // Q′ = 0 here: the sample's tangent (the last one the path had).
     T[0] = d[so + 3]!; T[1] = d[so + 4]!; T[2] = d[so + 5]!;
   }
-  doubleReflect(d, so, x, y, z, T[0]!, T[1]!, T[2]!, R, 0);
+  doubleReflect(d, so, x, y, z, T[0], T[1], T[2], R, 0);
   if (twistRate !== 0) twist(twistRate * (d[ki + 1]! + hot[h + H_S]!));
   const bank = d[D_BANK]!;
   if (bank === 0 || !(speed2 > 0)) return 0;
   // Signed curvature towards the side t × r: κ_lat = Q″·(t × r) / |Q′|².
   const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
-  const sx = T[1]! * R[2]! - T[2]! * R[1]!, sy = T[2]! * R[0]! - T[0]! * R[2]!, sz = T[0]! * R[1]! - T[1]! * R[0]!;
+  const sx = T[1] * R[2]! - T[2] * R[1]!, sy = T[2] * R[0]! - T[0] * R[2]!, sz = T[0] * R[1]! - T[1] * R[0]!;
   const kappa = (ddx * sx + ddy * sy + ddz * sz) / speed2;
   const tau = tSec - hot[h + H_START]!;
   const v = hot[h + H_V0]! + 2 * hot[h + H_HALF_ACCEL]! * tau;
@@ -346,8 +346,8 @@ export function orient(
     }
     T[0] = fx / l; T[1] = fy / l; T[2] = fz / l;
     // World +Y made orthogonal to the forward direction.
-    const ry = 1 - T[1]! * T[1]!, rl = Math.sqrt(ry);
-    R[0] = (-T[1]! * T[0]!) / rl; R[1] = ry / rl; R[2] = (-T[1]! * T[2]!) / rl;
+    const ry = 1 - T[1] * T[1], rl = Math.sqrt(ry);
+    R[0] = (-T[1] * T[0]) / rl; R[1] = ry / rl; R[2] = (-T[1] * T[2]) / rl;
     angle = rollAt(p, hot, h, tSec);
   }
   twist(angle);

@@ -134,7 +134,7 @@ function interpolate(x: Float64Array, y: Float64Array, coef: Float64Array): void
   for (let k = NODES - 2; k >= 0; k--) {
     const xk = x[k]!;
     for (let j = NODES - 1; j >= 1; j--) coef[j] = coef[j - 1]! - xk * coef[j]!;
-    coef[0] = dd[k]! - xk * coef[0]!;
+    coef[0] = dd[k]! - xk * coef[0];
   }
 }
 

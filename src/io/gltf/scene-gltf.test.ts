@@ -4,11 +4,12 @@ import { validateBytes } from 'gltf-validator';
 import { AnimationMixer, LoopOnce, PerspectiveCamera, Quaternion, Vector3, type AnimationClip, type KeyframeTrack } from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
-import { createObject } from '../../core/model/factory.ts';
+import { createObject, createScene, defaultKeyframe } from '../../../test-support/records.ts';
 import type { Keyframe, PathInterpolation, SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { parseScene } from '../../core/model/validate.ts';
 import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
 import { demoScene } from '../../app/demo.ts';
+import type { GltfJson } from './document.ts';
 import { exportGltf, type GltfExportOptions } from './index.ts';
 
 const fixture = (name: string) => join(import.meta.dirname, '..', '..', 'cli', 'fixtures', name);
@@ -20,17 +21,13 @@ function fromFixture(name: string): SceneDocument {
 }
 
 const key = (position: [number, number, number], rotation: [number, number, number] = [0, 0, 0], speed = 2, hold = 0): Keyframe =>
-  ({ position, rotation, speed, tangent: 1, hold });
-
-function scene(objects: SceneObject[], fps = 25): SceneDocument {
-  return { format: 'inbetween.scene', version: 1, fps, objects };
-}
+  ({ ...defaultKeyframe(position), rotation, speed, hold });
 
 function object(id: string, type: SceneObject['type'], path: PathInterpolation, rotation: 'euler' | 'quaternion', keyframes: Keyframe[]): SceneObject {
-  return { ...createObject(type, id), name: `${type} ${id}`, interpolation: { path, rotation }, keyframes };
+  return { ...createObject(type, id, `${type} ${id}`, keyframes), interpolation: { path, rotation } };
 }
 
-const everyPath = (): SceneDocument => scene([
+const everyPath = (): SceneDocument => createScene([
   object('a', 'cube', 'linear', 'euler', [key([0, 0, 0]), key([3, 1, 0], [0, 720, 0], 4, 0.3), key([3, 1, 5], [90, 0, 45], 0)]),
   object('b', 'sphere', 'catmull-rom', 'quaternion', [key([-2, 0, 0], [0, 0, 0], 0), key([0, 3, 1], [180, 0, 0], 5), key([2, 0, 2], [0, 270, 0]), key([4, 2, 0])]),
   object('c', 'cone', 'natural', 'euler', [key([0, 0, -3]), key([1, 1, -4], [0, 0, 350], 7), key([2, 0, -3]), key([3, 2, -5], [-90, 30, 0], 1, 1)]),
@@ -41,8 +38,8 @@ const scenes: Record<string, () => SceneDocument> = {
   'the demo fixture': () => fromFixture('demo.inbetween.json'),
   'the editor demo': demoScene,
   'every path type': everyPath,
-  'a single-key object': () => scene([object('only', 'sphere', 'catmull-rom', 'euler', [key([1, 2, 3], [0, 45, 0])])]),
-  'an empty scene': () => scene([]),
+  'a single-key object': () => createScene([object('only', 'sphere', 'catmull-rom', 'euler', [key([1, 2, 3], [0, 45, 0])])]),
+  'an empty scene': () => createScene([]),
   'a camera looking at an object that follows its path': () => fromFixture('camera-orient.inbetween.json'),
 };
 
@@ -101,7 +98,7 @@ describe('glTF export', () => {
         const frames = frameCount(motion.durationSec, doc.fps);
         const pose = new Float64Array(doc.objects.length * POSE_STRIDE);
         const nodes = gltf.scene.children;
-        expect(nodes.map((n) => n.userData.inbetweenId)).toEqual(doc.objects.map((o) => o.id));
+        expect(nodes.map((n): unknown => n.userData.inbetweenId)).toEqual(doc.objects.map((o) => o.id));
         doc.objects.forEach((o, i) => {
           const node = nodes[i]!;
           expect(node.name.replace(/_/g, ' ')).toBe(o.name);
@@ -154,11 +151,11 @@ describe('glTF export', () => {
     const jsonLength = view.getUint32(12, true);
     expect(jsonLength % 4).toBe(0);
     expect(view.getUint32(20 + jsonLength, true) % 4).toBe(0);
-    const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength)));
-    expect(json.animations[0].channels.map((c: { target: { path: string } }) => c.target.path)).toEqual(
+    const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength))) as GltfJson;
+    expect(json.animations![0]!.channels.map((c) => c.target.path)).toEqual(
       demoScene().objects.flatMap(() => ['translation', 'rotation']));
-    expect(json.animations[0].samplers.every((s: { interpolation: string }) => s.interpolation === 'LINEAR')).toBe(true);
-    expect(json.nodes.map((n: { name: string }) => n.name)).toEqual(demoScene().objects.map((o) => o.name));
+    expect(json.animations![0]!.samplers.every((s) => s.interpolation === 'LINEAR')).toBe(true);
+    expect(json.nodes!.map((n) => n.name)).toEqual(demoScene().objects.map((o) => o.name));
   });
 });
 
@@ -178,7 +175,7 @@ describe('glTF export of cameras (issue 12 §2)', () => {
       expect(camera).toBeInstanceOf(PerspectiveCamera);
       expect(camera.fov).toBeCloseTo(30, 4);
       expect(camera.aspect).toBeCloseTo(4 / 3, 6);
-      expect(node.userData.inbetweenFov.keys.map((k: { fov: number }) => k.fov)).toEqual([30, 60]);
+      expect((node.userData as { inbetweenFov: { keys: { fov: number }[] } }).inbetweenFov.keys.map((k) => k.fov)).toEqual([30, 60]);
       const mixer = new AnimationMixer(gltf.scene);
       const action = mixer.clipAction(gltf.animations[0]!);
       action.setLoop(LoopOnce, 1);
