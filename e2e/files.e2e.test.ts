@@ -260,7 +260,7 @@ describe('files', () => {
     await openFile(p, 'bad.inbetween.json', bad);
     const dialog = p.getByRole('dialog', { name: 'Could not open bad.inbetween.json' });
     const text = await dialog.textContent();
-    expect(text).toContain('objects[0].type: must be one of "cube", "sphere", "cone" (got "pyramid")');
+    expect(text).toContain('objects[0].type: must be one of "cube", "sphere", "cone", "model" (got "pyramid")');
     expect(text).toContain('objects[0].keyframes[0].speed: must be a number from 0 to 1000 (got -2)');
     await dialog.getByRole('button', { name: 'Close' }).click();
     expect(await scene(p)).toEqual(before);

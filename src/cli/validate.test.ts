@@ -55,7 +55,7 @@ describe('runValidate', () => {
     expect(r.err).toEqual([
       'fps: must be a number from 1 to 240 (got 0)',
       'objects[0].id: must be a non-empty string (got "")',
-      'objects[0].type: must be one of "cube", "sphere", "cone" (got "cylinder")',
+      'objects[0].type: must be one of "cube", "sphere", "cone", "model" (got "cylinder")',
       'objects[0].interpolation.path: must be one of "linear", "catmull-rom", "natural" (got "bezier")',
       'objects[0].keyframes[0].position: must be an array of 3 finite numbers (got 2 items)',
       'objects[0].keyframes[0].speed: must be a number from 0 to 1000 (got 1001)',

@@ -72,7 +72,7 @@ describe('loadScene', () => {
   it('refuses a bad file with every error, and a file over 64 MB before reading it', async () => {
     const bad = await loadScene({ kind: 'text', text: '{"format":"inbetween.scene","version":1,"objects":[{"id":"a","type":"pyramid","keyframes":[]}]}' }, { inPage: true });
     expect(bad).toEqual({ kind: 'refused', errors: [
-      'objects[0].type: must be one of "cube", "sphere", "cone" (got "pyramid")',
+      'objects[0].type: must be one of "cube", "sphere", "cone", "model" (got "pyramid")',
       'objects[0].keyframes: must have at least 1 keyframe (got 0)',
     ] });
     let read = false;

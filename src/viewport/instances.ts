@@ -65,7 +65,8 @@ export class InstanceLayer {
     }
     const perType = [0, 0, 0];
     for (let i = 0; i < n; i++) {
-      const t = TYPES.indexOf((objects[i] as SceneObject).type);
+      // Models (version 2) are not drawn here yet: the editor's model drawing is a later part of issue 15.
+      const t = TYPES.indexOf((objects[i] as SceneObject).type as PrimitiveType);
       this.typeOf[i] = t;
       this.slotOf[i] = perType[t] as number;
       perType[t] = (perType[t] as number) + 1;

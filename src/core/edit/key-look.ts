@@ -4,14 +4,14 @@
 // key when neither neighbour sets it.
 import { round3 } from '../math/round.ts';
 import { hexToNumber, linearToHex, srgbToLinear, TYPE_COLOR_HEX } from '../model/colors.ts';
-import type { Keyframe, PrimitiveType } from '../model/types.ts';
+import type { Keyframe, ObjectType } from '../model/types.ts';
 
 const linear = (hex: string): number[] => {
   const n = hexToNumber(hex);
   return [(n >> 16) & 255, (n >> 8) & 255, n & 255].map((c) => srgbToLinear(c / 255));
 };
 
-export function lookBetween(a: Keyframe, b: Keyframe, f: number, type: PrimitiveType): Pick<Keyframe, 'scale' | 'color'> {
+export function lookBetween(a: Keyframe, b: Keyframe, f: number, type: ObjectType): Pick<Keyframe, 'scale' | 'color'> {
   const out: { scale?: number; color?: string } = {};
   if (a.scale !== undefined || b.scale !== undefined) {
     const s0 = a.scale ?? 1, s1 = b.scale ?? 1;

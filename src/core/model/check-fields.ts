@@ -2,7 +2,9 @@
 // every problem with its path, and builds the record with defaults filled in and unknown fields
 // moved into `extra`.
 import { describeValue, displayPath, joinPath, plural, SceneError } from './errors.ts';
-import type { Field, ListField, RecordField, StringField, Vec3Field } from './schema-dsl.ts';
+import { base64Length, decodeBase64 } from './base64.ts';
+import { sha256Hex } from './sha256.ts';
+import type { BytesField, Field, ListField, RecordField, StringField, Vec3Field } from './schema-dsl.ts';
 
 /** Errors beyond this many are counted, not kept: a broken 64 MB file must not make 10⁷ errors. */
 export const MAX_ERRORS = 1000;
@@ -61,7 +63,9 @@ export function expected(field: Field): string {
         : `a number from ${field.min} to ${field.max}`;
     case 'color': return 'an sRGB colour "#rrggbb"';
     case 'boolean': return 'true or false';
+    case 'bytes': return 'base64 text';
     case 'string':
+      if (field.patternName !== undefined) return field.patternName;
       // A string that is too long has its own message (the length); this one is for the others.
       if (field.minLength > 0) return 'a non-empty string';
       return field.maxLength === undefined ? 'a string' : `a string of at most ${field.maxLength} characters`;
@@ -117,7 +121,9 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
         r.add(path, `must be a string of at most ${field.maxLength} characters (got ${value.length} characters)`);
         return INVALID;
       }
-      return value;
+      return field.pattern === undefined || field.pattern.test(value) ? value : bad();
+    case 'bytes':
+      return checkBytes(field, value, path, r, bad, checked);
     case 'enum':
       return typeof value === 'string' && field.values.includes(value) ? value : bad();
     case 'vec3':
@@ -159,6 +165,30 @@ function checkVec3(field: Vec3Field, value: unknown, path: string, r: Report, ba
     return 0;
   });
   return ok ? out : INVALID;
+}
+
+function checkBytes(field: BytesField, value: unknown, path: string, r: Report, bad: () => typeof INVALID, checked: JsonObject): Checked {
+  if (typeof value !== 'string') return bad();
+  // The size before the work: a 400 MB text is refused at once, not decoded first.
+  if (base64Length(value) > field.maxBytes) {
+    r.add(path, `must be at most ${field.maxBytes / 2 ** 20} MB (got ${(base64Length(value) / 2 ** 20).toFixed(1)} MB)`);
+    return INVALID;
+  }
+  const out = decodeBase64(value);
+  if (typeof out === 'string') {
+    r.add(path, out);
+    return INVALID;
+  }
+  // A hash that was itself refused is not in `checked`: it reported its own error.
+  const hash = field.hashIn === undefined ? undefined : checked[field.hashIn];
+  if (typeof hash === 'string') {
+    const actual = sha256Hex(out);
+    if (actual !== hash) {
+      r.add(`${path.slice(0, path.lastIndexOf('.') + 1)}${field.hashIn}`, `does not match its bytes (their SHA-256 is ${actual})`);
+      return INVALID;
+    }
+  }
+  return out;
 }
 
 export function checkRecord(field: RecordField, value: unknown, path: string, r: Report): Checked {

@@ -1,12 +1,14 @@
 // Colours the file refers to: each primitive type's own colour (the thesis' cubes red, cones
 // green, spheres blue), which a key without `color` shows, and the sRGB ↔ linear conversion that
 // colour interpolation runs in (IEC 61966-2-1).
-import type { PrimitiveType } from './types.ts';
+import type { ObjectType } from './types.ts';
 
-export const TYPE_COLOR_HEX: Readonly<Record<PrimitiveType, string>> = {
+export const TYPE_COLOR_HEX: Readonly<Record<ObjectType, string>> = {
   cube: '#d9453b',
   cone: '#3fae4a',
   sphere: '#3b6fd9',
+  // A key's colour tints a model's own materials (multiplies them): white leaves them as authored.
+  model: '#ffffff',
 };
 
 /** `#rrggbb` → 0xrrggbb. The text must match the schema's pattern (validated records do). */

@@ -23,7 +23,7 @@ describe('sceneJsonSchema', () => {
     expect(o.required).toEqual(['id', 'type', 'keyframes']);
     expect(o.properties.id).toMatchObject({ type: 'string', minLength: 1 });
     expect(o.properties.name).toMatchObject({ type: 'string', maxLength: 200 });
-    expect(o.properties.type.enum).toEqual(['cube', 'sphere', 'cone']);
+    expect(o.properties.type.enum).toEqual(['cube', 'sphere', 'cone', 'model']);
     expect(o.properties.keyframes).toMatchObject({ minItems: 1, maxItems: LIMITS.maxKeyframesPerObject });
     expect(o.additionalProperties).toBe(true);
     const i = s['$defs'].Interpolation;

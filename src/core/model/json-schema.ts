@@ -59,7 +59,9 @@ function fieldSchema(field: Field, defs: Record<string, JsonObject>): JsonObject
     case 'color': return { ...d, type: 'string', pattern: COLOR_PATTERN.source, default: field.default };
     case 'boolean': return { ...d, type: 'boolean', default: field.default };
     case 'string':
-      return { ...d, type: 'string', minLength: field.minLength, maxLength: field.maxLength };
+      return { ...d, type: 'string', minLength: field.minLength, maxLength: field.maxLength, pattern: field.pattern?.source };
+    case 'bytes':
+      return { ...d, type: 'string', contentEncoding: 'base64', contentMediaType: 'model/gltf-binary' };
     case 'enum': return { ...d, enum: field.values, default: field.default };
     case 'vec3':
       return {

@@ -40,6 +40,9 @@ export interface StringField extends FieldBase {
    * which must come before it in the record. The value taken obeys this field's maxLength too.
    */
   readonly defaultFrom?: string;
+  /** The whole text must match (an asset's SHA-256 in hex); `patternName` says what it is in messages. */
+  readonly pattern?: RegExp;
+  readonly patternName?: string;
 }
 
 export interface EnumField extends FieldBase {
@@ -66,6 +69,17 @@ export interface BooleanField extends FieldBase {
   readonly default?: boolean;
 }
 
+/**
+ * Bytes, written in the file as standard base64 text (RFC 4648 §4, with padding) and held in the
+ * document as a Uint8Array (an asset's GLB: the autosave stores it by structured clone, never as text).
+ */
+export interface BytesField extends FieldBase {
+  readonly kind: 'bytes';
+  readonly maxBytes: number;
+  /** A sibling string field, before this one, that must hold the SHA-256 of the bytes (hex). */
+  readonly hashIn?: string;
+}
+
 export type FieldMap = Readonly<Record<string, Field>>;
 
 /** A JSON object with known fields; unknown fields are kept in `extra`. */
@@ -85,6 +99,8 @@ export interface ListField extends FieldBase {
   readonly maxItems: number;
   /** A string field of the items whose values must differ between items. */
   readonly uniqueBy?: string;
+  /** Version 2 lists (the assets) may be missing: they stay missing, as optional numbers do. */
+  readonly optional?: boolean;
 }
 
 export type Field =
@@ -96,6 +112,7 @@ export type Field =
   | Vec3Field
   | ColorField
   | BooleanField
+  | BytesField
   | RecordField
   | ListField;
 
@@ -141,10 +158,16 @@ export const flag = (o: { default?: boolean; optional?: boolean }, description: 
 });
 
 export const text = (
-  o: { minLength?: number; maxLength?: number; defaultFrom?: string },
+  o: { minLength?: number; maxLength?: number; defaultFrom?: string; optional?: boolean; pattern?: RegExp; patternName?: string },
   description: string,
-): StringField => ({
-  kind: 'string', ...o, minLength: o.minLength ?? 0, required: o.defaultFrom === undefined, description,
+): StringField => {
+  const { optional, ...rest } = o;
+  return { kind: 'string', ...rest, minLength: o.minLength ?? 0, required: o.defaultFrom === undefined && optional !== true, description };
+};
+
+/** Base64 bytes of at most `maxBytes` once decoded. */
+export const bytes = (o: { maxBytes: number; hashIn?: string }, description: string): BytesField => ({
+  kind: 'bytes', ...o, required: true, description,
 });
 
 export const oneOf = (
@@ -153,8 +176,12 @@ export const oneOf = (
   description: string,
 ): EnumField => ({ kind: 'enum', values, ...o, required: o.default === undefined, description });
 
-export const vec3 = (o: { default?: Vec3Default; limit: number }, description: string): Vec3Field => ({
-  kind: 'vec3', ...o, required: o.default === undefined, description,
+export const vec3 = (o: { default?: Vec3Default; limit: number; optional?: boolean }, description: string): Vec3Field => ({
+  kind: 'vec3',
+  ...(o.default === undefined ? {} : { default: o.default }),
+  limit: o.limit,
+  required: o.default === undefined && o.optional !== true,
+  description,
 });
 
 /** A record; `optional` records that are missing are read as `{}`, so every field takes its default. */
@@ -167,6 +194,6 @@ export const record = <F extends FieldMap>(
 
 export const list = (
   item: RecordField,
-  o: { itemNoun: string; minItems: number; maxItems: number; uniqueBy?: string },
+  o: { itemNoun: string; minItems: number; maxItems: number; uniqueBy?: string; optional?: boolean },
   description: string,
-): ListField => ({ kind: 'list', item, ...o, required: true, description });
+): ListField => ({ kind: 'list', item, ...o, required: o.optional !== true, description });

@@ -1,6 +1,7 @@
 // The scene file, version 2 (SPEC §1 and §7), described once. validate.ts, write.ts and json-schema.ts
 // are generated from this; factory.ts takes its defaults from here.
-import { color, flag, integer, list, literal, number, oneOf, record, text, vec3 } from './schema-dsl.ts';
+import { bytes, color, flag, integer, list, literal, number, oneOf, record, text, vec3 } from './schema-dsl.ts';
+import { SHA256_PATTERN } from './sha256.ts';
 import { CURRENT_VERSION } from './types.ts';
 
 export const SCENE_FORMAT = 'inbetween.scene';
@@ -49,6 +50,21 @@ export const LIMITS = {
   maxTangent: 10,
   /** A key's hold lies in [0, maxHoldSec] seconds. */
   maxHoldSec: 3600,
+  /** One model's bytes (GLB) at most: 64 MB (issue 15). */
+  maxModelBytes: 64 * 1024 * 1024,
+  /** One model's triangles at most, over all its meshes as its scene draws them. */
+  maxModelTriangles: 5_000_000,
+  /** A model's textures are at most this many pixels wide and high. */
+  maxTextureSize: 8192,
+  /** Distinct models in one scene. */
+  maxAssets: 1000,
+  /**
+   * A file with assets may be larger than maxFileBytes by their base64 text, up to this in all
+   * (V8 strings end near 512 M characters); the rest of the file still obeys maxFileBytes.
+   */
+  maxFileBytesWithAssets: 400 * 1024 * 1024,
+  /** A model's pivot, in its own units, within ±maxPivot (as coordinates). */
+  maxPivot: 1e9,
 } as const;
 
 export const keyframeSchema = record('Keyframe', {
@@ -80,12 +96,29 @@ export const objectSchema = record('SceneObject', {
     `Stable identity; unique within the scene; at most ${LIMITS.maxIdLength} characters.`),
   name: text({ maxLength: LIMITS.maxNameLength, defaultFrom: 'id' },
     'Shown in the object list, always as text. Defaults to the id.'),
-  type: oneOf(['cube', 'sphere', 'cone'], {}, 'The primitive.'),
+  type: oneOf(['cube', 'sphere', 'cone', 'model'], {}, 'The primitive, or (version 2) "model": one of the scene\'s assets.'),
   interpolation: interpolationSchema,
   keyframes: list(keyframeSchema,
     { itemNoun: 'keyframe', minItems: 1, maxItems: LIMITS.maxKeyframesPerObject },
     'The keys in path order.'),
-}, {}, 'One animated primitive. Unknown fields are kept.');
+  asset: text({ minLength: 1, maxLength: LIMITS.maxIdLength, optional: true },
+    'Version 2, models only (required there): the id of the asset in `assets` that this object shows.'),
+  scale: number({ min: 0, max: LIMITS.maxScale, exclusiveMin: true, optional: true },
+    'Version 2, models only: uniform scale of the model, greater than 0 and at most 1000; not set means 1. Multiplies with the keys\' scale.'),
+  pivot: vec3({ limit: LIMITS.maxPivot, optional: true },
+    'Version 2, models only: the point of the model (in its own units, before `scale`) that the path drives; not set means [0, 0, 0], the model\'s origin.'),
+}, {}, 'One animated primitive or model. Unknown fields are kept.');
+
+export const assetSchema = record('Asset', {
+  id: text({ minLength: 1, maxLength: LIMITS.maxIdLength },
+    `Version 2. Stable identity of the asset, which objects name in \`asset\`; unique among the assets; at most ${LIMITS.maxIdLength} characters.`),
+  name: text({ maxLength: LIMITS.maxNameLength, defaultFrom: 'id' },
+    'The file or glTF scene name it was imported from. Defaults to the id.'),
+  hash: text({ pattern: SHA256_PATTERN, patternName: 'a SHA-256 of 64 lower-case hex digits' },
+    'SHA-256 of `bytes`, 64 lower-case hex digits: the autosave stores each asset once under it.'),
+  bytes: bytes({ maxBytes: LIMITS.maxModelBytes, hashIn: 'hash' },
+    'The model as a binary glTF (GLB), standard base64 with padding; at most 64 MB decoded.'),
+}, {}, 'Version 2: a model kept inside the scene. Unknown fields are kept.');
 
 export const sceneSchema = record('Scene', {
   format: literal(SCENE_FORMAT, 'Marks the file as an Inbetween scene.'),
@@ -99,4 +132,7 @@ export const sceneSchema = record('Scene', {
     `Version 2. Background colour (sRGB) of the view and of exported pictures; not set means ${DEFAULTS.background}.`),
   exportHelpers: flag({ optional: true },
     'Version 2. Whether the grid, the axes and the axis letters appear in exported videos and pictures; not set means false.'),
+  assets: list(assetSchema,
+    { itemNoun: 'asset', minItems: 0, maxItems: LIMITS.maxAssets, uniqueBy: 'id', optional: true },
+    'Version 2. The models that objects of type "model" show, each stored once however many objects use it; not set means none.'),
 }, {}, 'An Inbetween scene file (*.inbetween.json). Unknown fields are kept.');

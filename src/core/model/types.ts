@@ -4,6 +4,8 @@
 export type ObjectId = string & { readonly __brand: 'ObjectId' };
 
 export type PrimitiveType = 'cube' | 'sphere' | 'cone';
+/** Version 2: an object is a primitive or a model (one of the scene's assets). */
+export type ObjectType = PrimitiveType | 'model';
 export type PathInterpolation = 'linear' | 'catmull-rom' | 'natural';
 export type RotationInterpolation = 'euler' | 'quaternion';
 
@@ -36,9 +38,26 @@ export interface Interpolation {
 export interface SceneObject {
   readonly id: ObjectId;
   readonly name: string;
-  readonly type: PrimitiveType;
+  readonly type: ObjectType;
   readonly interpolation: Interpolation;
   readonly keyframes: readonly Keyframe[];
+  /** Version 2, models only (required there): the id of its asset in SceneDocument.assets. */
+  readonly asset?: string;
+  /** Version 2, models only: uniform scale in (0, 1000]; undefined means 1. Multiplies with the keys' scale. */
+  readonly scale?: number;
+  /** Version 2, models only: the model's point (own units, before scale) that the path drives; undefined means the origin. */
+  readonly pivot?: Vec3Tuple;
+  readonly extra?: Readonly<Record<string, unknown>>;
+}
+
+/** Version 2: a model kept in the scene, once however many objects show it. */
+export interface Asset {
+  readonly id: string;
+  readonly name: string;
+  /** SHA-256 of `bytes`, 64 lower-case hex digits (checked when read). */
+  readonly hash: string;
+  /** A binary glTF (GLB). Never changed in place: an edit never rewrites asset bytes. */
+  readonly bytes: Uint8Array;
   readonly extra?: Readonly<Record<string, unknown>>;
 }
 
@@ -51,6 +70,8 @@ export interface SceneDocument {
   readonly background?: string;
   /** Version 2: grid, axes and axis letters in exports; undefined means false. */
   readonly exportHelpers?: boolean;
+  /** Version 2: the models the objects of type 'model' name; undefined means none. */
+  readonly assets?: readonly Asset[];
   readonly extra?: Readonly<Record<string, unknown>>;
 }
 

@@ -103,8 +103,8 @@ describe('one message per kind of error', () => {
     ['name too long', scene([obj('a', undefined, { name: 'n'.repeat(201) })]),
       ['objects[0].name: must be a string of at most 200 characters (got 201 characters)']],
     ['name not text', scene([obj('a', undefined, { name: false })]), ['objects[0].name: must be a string of at most 200 characters (got false)']],
-    ['type unknown', scene([obj('a', undefined, { type: 'cylinder' })]), ['objects[0].type: must be one of "cube", "sphere", "cone" (got "cylinder")']],
-    ['type missing', scene([{ id: 'a', keyframes: [key([0, 0, 0])] }]), ['objects[0].type: is missing (must be one of "cube", "sphere", "cone")']],
+    ['type unknown', scene([obj('a', undefined, { type: 'cylinder' })]), ['objects[0].type: must be one of "cube", "sphere", "cone", "model" (got "cylinder")']],
+    ['type missing', scene([{ id: 'a', keyframes: [key([0, 0, 0])] }]), ['objects[0].type: is missing (must be one of "cube", "sphere", "cone", "model")']],
     ['interpolation not an object', scene([obj('a', undefined, { interpolation: 'linear' })]),
       ['objects[0].interpolation: must be an object (got "linear")']],
     ['path unknown', scene([obj('a', undefined, { interpolation: { path: 'bezier' } })]),
@@ -149,7 +149,7 @@ describe('one message per kind of error', () => {
 
   it('truncates long strings to about 40 characters', () => {
     const [e] = errors(scene([obj('a', undefined, { type: 'x'.repeat(300) })]));
-    expect(e).toBe(`objects[0].type: must be one of "cube", "sphere", "cone" (got "${'x'.repeat(40)}"… (300 characters))`);
+    expect(e).toBe(`objects[0].type: must be one of "cube", "sphere", "cone", "model" (got "${'x'.repeat(40)}"… (300 characters))`);
   });
 });
 
@@ -164,7 +164,7 @@ describe('collecting every error', () => {
     expect(errorsOf(r)).toEqual([
       'fps: must be a number from 1 to 240 (got 0)',
       'objects[0].id: must be a non-empty string (got "")',
-      'objects[0].type: must be one of "cube", "sphere", "cone" (got "cylinder")',
+      'objects[0].type: must be one of "cube", "sphere", "cone", "model" (got "cylinder")',
       'objects[0].keyframes[0].position: must be an array of 3 finite numbers (got 2 items)',
       'objects[0].keyframes[1].speed: must be a number from 0 to 1000 (got 1001)',
       'objects[0].keyframes[1].tangent: must be a number from 0 to 10 (got -1)',

@@ -26,8 +26,11 @@ const fail = (errors: readonly SceneError[]): SceneResult => ({ ok: false, error
 /** Parses and validates the text of a `*.inbetween.json` file. */
 export function parseScene(text: string, options: ReadOptions = {}): SceneResult {
   if (typeof text !== 'string') return fail([new SceneError(ROOT, `must be text (got ${describeValue(text)})`)]);
-  if (exceedsUtf8Bytes(text, LIMITS.maxFileBytes)) {
-    return fail([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytes / 2 ** 20} MB (the limit for a scene file)`)]);
+  // A file with models may be larger by their base64 text (checked once it is parsed, below).
+  const tooLarge = () => fail([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytes / 2 ** 20} MB (the limit for a scene file)`)]);
+  const large = exceedsUtf8Bytes(text, LIMITS.maxFileBytes);
+  if (large && exceedsUtf8Bytes(text, LIMITS.maxFileBytesWithAssets)) {
+    return fail([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytesWithAssets / 2 ** 20} MB with its models, or ${LIMITS.maxFileBytes / 2 ** 20} MB without them (the limits for a scene file)`)]);
   }
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text; // a UTF-8 byte order mark
   let json: unknown;
@@ -45,6 +48,7 @@ export function parseScene(text: string, options: ReadOptions = {}): SceneResult
   findDuplicateKeys(body, (d) => duplicates.add(d.path,
     `duplicate key ${describeValue(d.key)} at line ${d.line}, column ${d.column}: a key may appear only once in an object`));
   if (duplicates.total > 0) return fail(duplicates.list());
+  if (large && text.length - assetTextLength(json) > LIMITS.maxFileBytes) return tooLarge();
   return validateSceneJson(json, options);
 }
 
@@ -79,6 +83,7 @@ export function validateSceneJson(value: unknown, options: ReadOptions = {}): Sc
   }
   const checked = checkRecord(sceneSchema, json, '', r);
   checkStandstill(json, r);
+  checkModelRefs(json, r);
   checkDurations(json, r);
   if (checked === INVALID || r.total > 0) return fail(r.list());
   return { ok: true, scene: checked as SceneDocument, warnings };
@@ -107,6 +112,46 @@ function checkStandstill(json: JsonObject, r: Report): void {
       r.add(`objects[${oi}].keyframes[${i}].speed`, va === 0 && vb === 0
         ? `keys ${i - 1} and ${i} both have speed 0 but lie apart, so the object would never arrive`
         : `keys ${i - 1} and ${i} lie apart but their speeds (${va} and ${vb}) add up to less than ${LIMITS.minSpeedSum}, so the object would never arrive`);
+    }
+  });
+}
+
+/** Characters of the assets' base64 text: what a file with models may hold beyond maxFileBytes. */
+function assetTextLength(json: unknown): number {
+  const assets = isPlainObject(json) ? json['assets'] : undefined;
+  if (!Array.isArray(assets)) return 0;
+  let n = 0;
+  for (const a of assets) {
+    const b: unknown = isPlainObject(a) ? a['bytes'] : undefined;
+    if (typeof b === 'string') n += b.length;
+  }
+  return n;
+}
+
+const MODEL_FIELDS = ['asset', 'scale', 'pivot'] as const;
+
+/**
+ * A model names one of the scene's assets; `asset`, `scale` and `pivot` belong to models only
+ * (on a cube they would do nothing, silently). Checked on the raw JSON, beside every other error.
+ */
+function checkModelRefs(json: JsonObject, r: Report): void {
+  const objects = json['objects'];
+  if (!Array.isArray(objects) || objects.length > LIMITS.maxObjects) return;
+  const assets = json['assets'];
+  const ids = new Set<string>();
+  if (Array.isArray(assets)) for (const a of assets) if (isPlainObject(a) && typeof a['id'] === 'string') ids.add(a['id']);
+  objects.forEach((o: unknown, i) => {
+    if (!isPlainObject(o)) return;
+    const type = o['type'];
+    const asset = o['asset'];
+    if (type === 'model') {
+      if (asset === undefined) r.add(`objects[${i}].asset`, 'is missing (an object of type "model" names one of the scene\'s assets)');
+      else if (typeof asset === 'string' && asset !== '' && !ids.has(asset)) r.add(`objects[${i}].asset`, `no asset with id ${describeValue(asset)}`);
+      return;
+    }
+    if (typeof type !== 'string') return;
+    for (const f of MODEL_FIELDS) {
+      if (o[f] !== undefined) r.add(`objects[${i}].${f}`, `only an object of type "model" has a ${f} (this one is of type ${describeValue(type)})`);
     }
   });
 }

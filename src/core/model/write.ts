@@ -1,5 +1,6 @@
 // Writing a scene file: fields in schema order, every field explicit (defaults written out),
 // unknown fields (`extra`) merged back at their level after the known ones.
+import { encodeBase64 } from './base64.ts';
 import { copyJson } from './check-fields.ts';
 import type { Field, RecordField } from './schema-dsl.ts';
 import { sceneSchema } from './schema.ts';
@@ -51,6 +52,7 @@ function writeField(field: Field, value: unknown, owner: JsonObject): unknown {
     case 'record': return writeRecord(field, value as JsonObject);
     case 'list': return (value as readonly JsonObject[]).map((item) => writeRecord(field.item, item));
     case 'vec3': return [...(value as readonly number[])];
+    case 'bytes': return encodeBase64(value as Uint8Array);
     default: return value;
   }
 }

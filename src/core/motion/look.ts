@@ -6,7 +6,7 @@
 // during a hold, before the start and after the end, the key's own values.
 
 import { hexToNumber, srgbToLinear, TYPE_COLOR_HEX } from '../model/colors.ts';
-import type { PrimitiveType, SceneObject } from '../model/types.ts';
+import type { ObjectType, SceneObject } from '../model/types.ts';
 import { SEG_DURATION, SEG_START, SEG_STRIDE, segmentAt } from './prepared-motion.ts';
 
 /** Numbers per object in a look buffer, and per key in a table: scale, then r, g, b in linear RGB. */
@@ -31,10 +31,10 @@ function linearOf(hex: string, out: Float64Array, o: number): void {
 }
 
 /** The type's colour in linear RGB, per type (what an object without colour keys shows). */
-const TYPE_LINEAR: Readonly<Record<PrimitiveType, Float64Array>> = {
-  cube: new Float64Array(3), sphere: new Float64Array(3), cone: new Float64Array(3),
+const TYPE_LINEAR: Readonly<Record<ObjectType, Float64Array>> = {
+  cube: new Float64Array(3), sphere: new Float64Array(3), cone: new Float64Array(3), model: new Float64Array(3),
 };
-for (const t of ['cube', 'sphere', 'cone'] as const) linearOf(TYPE_COLOR_HEX[t], TYPE_LINEAR[t], 0);
+for (const t of ['cube', 'sphere', 'cone', 'model'] as const) linearOf(TYPE_COLOR_HEX[t], TYPE_LINEAR[t], 0);
 
 /** The object's table, or undefined when no key sets scale or colour. */
 export function prepareLook(object: SceneObject): PreparedLook | undefined {
@@ -57,7 +57,7 @@ export function prepareLook(object: SceneObject): PreparedLook | undefined {
 }
 
 /** Scale 1 and the type's colour: the look of an object without a table. */
-export function writeDefaultLook(type: PrimitiveType, out: Float32Array | Float64Array, o: number): void {
+export function writeDefaultLook(type: ObjectType, out: Float32Array | Float64Array, o: number): void {
   const c = TYPE_LINEAR[type];
   out[o] = 1;
   out[o + 1] = c[0]!;

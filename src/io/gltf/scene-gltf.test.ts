@@ -5,7 +5,7 @@ import type { AnimationClip, KeyframeTrack } from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
 import { createObject } from '../../core/model/factory.ts';
-import type { Keyframe, PathInterpolation, SceneDocument, SceneObject } from '../../core/model/types.ts';
+import type { Keyframe, PathInterpolation, PrimitiveType, SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { parseScene } from '../../core/model/validate.ts';
 import { POSE_STRIDE, SceneMotion, frameCount } from '../../core/motion/index.ts';
 import { demoScene } from '../../app/demo.ts';
@@ -26,7 +26,7 @@ function scene(objects: SceneObject[], fps = 25): SceneDocument {
   return { format: 'inbetween.scene', version: 1, fps, objects };
 }
 
-function object(id: string, type: SceneObject['type'], path: PathInterpolation, rotation: 'euler' | 'quaternion', keyframes: Keyframe[]): SceneObject {
+function object(id: string, type: PrimitiveType, path: PathInterpolation, rotation: 'euler' | 'quaternion', keyframes: Keyframe[]): SceneObject {
   return { ...createObject(type, id), name: `${type} ${id}`, interpolation: { path, rotation }, keyframes };
 }
 

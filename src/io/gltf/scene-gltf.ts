@@ -9,7 +9,7 @@
 // buffer: linear in objects × frames, with the buffer's exact size known (and refused if too
 // large) before it is allocated.
 import { TYPE_COLOR_HEX } from '../../core/model/colors.ts';
-import type { Keyframe, PrimitiveType, SceneDocument } from '../../core/model/types.ts';
+import type { Keyframe, PrimitiveType, SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { LIMITS } from '../../core/model/schema.ts';
 import {
   LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, forEachFrame, keyArrivalSec, planFrames,
@@ -132,9 +132,16 @@ export function timeAccessorProblem(times: Float32Array, fps: number): string | 
   return undefined;
 }
 
+/** Models are refused before the build (buildGltf), so every object it lays out is a primitive. */
+const primitiveOf = (object: SceneObject): PrimitiveType => object.type as PrimitiveType;
+
 export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}): GltfBuild {
   const fps = options.fps ?? scene.fps;
   if (!(Number.isFinite(fps) && fps > 0)) return { ok: false, message: `fps: must be a number above 0 (got ${fps})` };
+  const model = scene.objects.findIndex((o) => o.type === 'model');
+  if (model >= 0) {
+    return { ok: false, message: `objects[${model}]: the glTF export does not carry models yet (issue 15); remove the models or export the video instead` };
+  }
   const json: GltfJson = {
     asset: { version: '2.0', generator: options.generator ?? 'Inbetween' },
     scene: 0,
@@ -160,10 +167,11 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const geometryData = new Map<PrimitiveType, PrimitiveData>();
   const geometryViews = new Map<PrimitiveType, PrimitiveViews>();
   for (const object of scene.objects) {
-    if (geometryData.has(object.type)) continue;
-    const data = primitiveData(object.type);
-    geometryData.set(object.type, data);
-    geometryViews.set(object.type, {
+    const type = primitiveOf(object);
+    if (geometryData.has(type)) continue;
+    const data = primitiveData(type);
+    geometryData.set(type, data);
+    geometryViews.set(type, {
       position: buffer.reserve(data.position.byteLength, ARRAY_BUFFER),
       normal: buffer.reserve(data.normal.byteLength, ARRAY_BUFFER),
       indices: buffer.reserve(data.indices.byteLength, ELEMENT_ARRAY_BUFFER),
@@ -243,22 +251,23 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const geometries = new Map<PrimitiveType, PrimitiveAccessors>();
   const materials = new Map<PrimitiveType, number>();
   scene.objects.forEach((object, i) => {
-    let geometry = geometries.get(object.type);
+    const type = primitiveOf(object);
+    let geometry = geometries.get(type);
     if (geometry === undefined) {
-      const views = geometryViews.get(object.type)!;
-      const wide = geometryData.get(object.type)!.indices instanceof Uint32Array;
+      const views = geometryViews.get(type)!;
+      const wide = geometryData.get(type)!.indices instanceof Uint32Array;
       geometry = {
         position: buffer.accessor(views.position, FLOAT, 'VEC3'),
         normal: buffer.accessor(views.normal, FLOAT, 'VEC3'),
         indices: buffer.accessor(views.indices, wide ? UNSIGNED_INT : UNSIGNED_SHORT, 'SCALAR'),
       };
-      geometries.set(object.type, geometry);
+      geometries.set(type, geometry);
     }
-    let material = materials.get(object.type);
+    let material = materials.get(type);
     if (material === undefined) {
-      json.materials!.push({ name: object.type, pbrMetallicRoughness: { baseColorFactor: colorFactor(TYPE_COLOR[object.type]), metallicFactor: 0, roughnessFactor: 1 } });
+      json.materials!.push({ name: type, pbrMetallicRoughness: { baseColorFactor: colorFactor(TYPE_COLOR[type]), metallicFactor: 0, roughnessFactor: 1 } });
       material = json.materials!.length - 1;
-      materials.set(object.type, material);
+      materials.set(type, material);
     }
     json.meshes!.push({
       name: object.name,
