@@ -5,11 +5,12 @@
 // keeps one edit in a 10,000-object scene far below a frame on the main thread (no re-serialising
 // the whole scene, as three.js' editor did). A save of many records (the first after opening a big
 // file) is cut into slices of a few milliseconds inside one transaction, so it never freezes the
-// page and still lands whole or not at all.
-import type { SceneDocument, SceneObject } from '../core/model/types.ts';
+// page and still lands whole or not at all. Models' bytes are stored once per hash (`assets`), when
+// a model first appears: an edit to the objects never writes them again.
+import type { Asset, SceneDocument, SceneObject } from '../core/model/types.ts';
 import {
-  checkRestored, COPIES, DB_NAME, GENERATION_KEY, generationOf, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb,
-  readAutosave, request, storedFrom, type Generation, type Header, type Restored, type SessionInfo, type StoredCopy,
+  ASSETS, checkRestored, COPIES, DB_NAME, GENERATION_KEY, generationOf, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb,
+  readAutosave, request, storedFrom, type Generation, type Header, type Restored, type SessionInfo, type StoredAsset, type StoredCopy,
 } from './autosave-db.ts';
 
 export type { Restored, SessionInfo, StoredCopy } from './autosave-db.ts';
@@ -61,6 +62,8 @@ export interface AutosaveStats {
   /** Objects the last save wrote and deleted. */
   lastWritten: number;
   lastDeleted: number;
+  /** Models whose bytes the last save wrote (only ones not stored yet, by hash). */
+  lastAssetsWritten: number;
   /** Saves whose transaction completed. */
   committed: number;
   /** Saves that storage refused (each retry counts). */
@@ -84,6 +87,8 @@ interface Baseline {
   readonly saved: readonly SceneObject[];
   readonly header: Header | undefined;
   readonly unknownStore: boolean;
+  readonly assets: readonly Asset[] | undefined;
+  readonly hashes: ReadonlySet<string>;
 }
 
 /** 'take-over': the stored session (another tab's) is first put aside as a copy, then this one written whole. */
@@ -144,7 +149,7 @@ const newTabId = (): string =>
   typeof crypto !== 'undefined' && typeof crypto.randomUUID === 'function' ? crypto.randomUUID() : `${Date.now()}-${Math.random()}`;
 
 export class Autosave {
-  readonly stats: AutosaveStats = { saves: 0, lastCostMs: 0, longestSliceMs: 0, lastSlices: 0, lastWritten: 0, lastDeleted: 0, committed: 0, failed: 0 };
+  readonly stats: AutosaveStats = { saves: 0, lastCostMs: 0, longestSliceMs: 0, lastSlices: 0, lastWritten: 0, lastDeleted: 0, lastAssetsWritten: 0, committed: 0, failed: 0 };
   /** Told when saving starts failing, works again, or another tab saved newer work. */
   onStatus: (status: AutosaveStatus) => void = () => {};
   /** This tab (this page's lifetime): the generation record names the tab that wrote it. */
@@ -152,6 +157,10 @@ export class Autosave {
   /** The objects as last written (or adopted): what the store holds, in the header's order. */
   private saved: readonly SceneObject[] = [];
   private savedHeader: Header | undefined;
+  /** The assets list as last written: the same reference means no model was added or removed. */
+  private savedAssets: readonly Asset[] | undefined;
+  /** The hashes whose bytes the store holds, as far as this tab knows. */
+  private storedHashes: ReadonlySet<string> = new Set();
   /** The store may hold records this tab does not know of: clear it on the next save. */
   private unknownStore = true;
   /** The generation this tab last wrote or read: a stored one that differs is another tab's work. */
@@ -250,6 +259,8 @@ export class Autosave {
   adopt(doc: SceneDocument, info: SessionInfo, leftovers = false, generation = this.known): void {
     this.saved = doc.objects;
     this.savedHeader = headerOf(doc, info);
+    this.savedAssets = doc.assets;
+    this.storedHashes = new Set((doc.assets ?? []).map((a) => a.hash));
     this.unknownStore = leftovers;
     this.known = generation;
     this.conflict = false;
@@ -294,7 +305,7 @@ export class Autosave {
   /** A copy checked like a file ('unreadable' when damaged). */
   static checkCopy(copy: StoredCopy): Restored | 'unreadable' {
     const objects = Array.isArray(copy.objects) ? copy.objects : [];
-    const stored = storedFrom(copy.header, objects.map((o) => String(o?.id)), objects, 0);
+    const stored = storedFrom(copy.header, objects.map((o) => String(o?.id)), objects, 0, Array.isArray(copy.assets) ? copy.assets : []);
     return typeof stored === 'string' ? 'unreadable' : checkRestored(stored);
   }
 
@@ -400,8 +411,18 @@ export class Autosave {
     this.saved = [];
     this.savedHeader = undefined;
     this.unknownStore = true;
+    this.savedAssets = undefined;
+    this.storedHashes = new Set();
     // A running save that gets dropped must not bring back what this tab believed before it.
-    if (this.running && !this.running.done) this.running.before = { saved: [], header: undefined, unknownStore: true };
+    if (this.running && !this.running.done) this.running.before = { saved: [], header: undefined, unknownStore: true, assets: undefined, hashes: new Set() };
+  }
+
+  private restoreBaseline(before: Baseline): void {
+    this.saved = before.saved;
+    this.savedHeader = before.header;
+    this.unknownStore = before.unknownStore;
+    this.savedAssets = before.assets;
+    this.storedHashes = before.hashes;
   }
 
   /** Aborts the running save: the store keeps what it held before it, and so does the baseline. */
@@ -411,9 +432,7 @@ export class Autosave {
     run.done = true;
     try {
       run.tx.abort();
-      this.saved = run.before.saved;
-      this.savedHeader = run.before.header;
-      this.unknownStore = run.before.unknownStore;
+      this.restoreBaseline(run.before);
     } catch {
       this.forgetBaseline(); // it had finished meanwhile: the state is not known for sure
     }
@@ -423,7 +442,7 @@ export class Autosave {
   private putAside(doc: SceneDocument, info: SessionInfo): void {
     try {
       const tx = this.db.transaction([COPIES], 'readwrite');
-      const copy: StoredCopy = { id: this.tab, savedAt: Date.now(), header: headerOf(doc, info), objects: doc.objects };
+      const copy: StoredCopy = { id: this.tab, savedAt: Date.now(), header: headerOf(doc, info), objects: doc.objects, ...(doc.assets ? { assets: doc.assets } : {}) };
       tx.objectStore(COPIES).put(copy, copy.id);
     } catch {
       // The page is going away and storage refuses: nothing else can be done here.
@@ -432,11 +451,11 @@ export class Autosave {
 
   private write(doc: SceneDocument, info: SessionInfo, inOneGo: boolean, mode: WriteMode = { kind: 'normal' }): void {
     this.pendingSince = undefined;
-    const before: Baseline = { saved: this.saved, header: this.savedHeader, unknownStore: this.unknownStore };
+    const before: Baseline = { saved: this.saved, header: this.savedHeader, unknownStore: this.unknownStore, assets: this.savedAssets, hashes: this.storedHashes };
     let tx: IDBTransaction;
     try {
       if (this.lost) throw new DOMException('The storage connection was closed', 'InvalidStateError');
-      tx = this.db.transaction(mode.kind === 'take-over' ? [META, OBJECTS, COPIES] : [META, OBJECTS], 'readwrite');
+      tx = this.db.transaction(mode.kind === 'take-over' ? [META, OBJECTS, ASSETS, COPIES] : [META, OBJECTS, ASSETS], 'readwrite');
     } catch (e) {
       this.failed(e, { doc, info });
       return;
@@ -460,9 +479,7 @@ export class Autosave {
         run.done = true;
         tx.abort();
         this.pending ??= { doc, info };
-        this.saved = before.saved;
-        this.savedHeader = before.header;
-        this.unknownStore = before.unknownStore;
+        this.restoreBaseline(before);
         this.raiseConflict();
         return;
       }
@@ -502,13 +519,15 @@ export class Autosave {
   private putAsideStored(tx: IDBTransaction, dropCopy: string | undefined, then: () => void): void {
     const meta = tx.objectStore(META), objects = tx.objectStore(OBJECTS), copies = tx.objectStore(COPIES);
     const header = meta.get(HEADER_KEY), keys = objects.getAllKeys(), values = objects.getAll();
-    values.onsuccess = () => {
+    const assets = tx.objectStore(ASSETS).getAll();
+    assets.onsuccess = () => {
       const h = header.result as Header | undefined;
       if (h !== undefined) {
-        const stored = storedFrom(h, keys.result, values.result as SceneObject[], 0);
+        const stored = storedFrom(h, keys.result, values.result as SceneObject[], 0, assets.result as StoredAsset[]);
         // A damaged session is kept as it is (every record), so nothing of it is lost either.
         const kept = typeof stored === 'string' ? values.result as SceneObject[] : stored.objects;
-        const copy: StoredCopy = { id: `copy-${newTabId()}`, savedAt: Date.now(), header: h, objects: kept };
+        const models = typeof stored === 'string' ? undefined : stored.assets;
+        const copy: StoredCopy = { id: `copy-${newTabId()}`, savedAt: Date.now(), header: h, objects: kept, ...(models ? { assets: models } : {}) };
         copies.put(copy, copy.id);
       }
       if (dropCopy !== undefined) copies.delete(dropCopy);
@@ -523,10 +542,13 @@ export class Autosave {
     const store = tx.objectStore(OBJECTS);
     // Where the store may hold what this tab does not know of, it is cleared and written whole.
     const clear = whole || this.unknownStore;
-    if (clear) { store.clear(); this.unknownStore = false; }
+    if (clear) { store.clear(); tx.objectStore(ASSETS).clear(); this.unknownStore = false; this.storedHashes = new Set(); }
+    const assetsChanged = clear || doc.assets !== this.savedAssets;
+    const assetsWritten = assetsChanged ? this.writeAssets(tx, doc.assets ?? []) : 0;
+    this.savedAssets = doc.assets;
     const { ops, deleted, sameOrder } = diffObjects(clear ? [] : this.saved, doc.objects);
     const h = clear ? undefined : this.savedHeader;
-    const header = h && sameOrder && sameMeta(h, doc, info) ? undefined : headerOf(doc, info);
+    const header = h && sameOrder && !assetsChanged && sameMeta(h, doc, info) ? undefined : headerOf(doc, info);
     if (header) this.savedHeader = header;
     this.saved = doc.objects;
     // Nothing differs: the generation stays (another tab is not told of "newer" work that is the same).
@@ -535,6 +557,7 @@ export class Autosave {
     const stamp: Generation = { generation, tab: this.tab };
     this.stats.lastWritten = ops.length - deleted;
     this.stats.lastDeleted = deleted;
+    this.stats.lastAssetsWritten = assetsWritten;
     let cost = 0;
     let i = 0;
     // Each slice issues requests for a few milliseconds; the next slice starts from the success of
@@ -571,5 +594,27 @@ export class Autosave {
       }
     };
     guarded(t0);
+  }
+
+  /**
+   * Puts the bytes of the models the store does not hold yet (by hash) and deletes those no
+   * longer in the scene; returns how many were written. Asset records are content-addressed, so
+   * the same model in two scenes or under two ids is one record.
+   */
+  private writeAssets(tx: IDBTransaction, assets: readonly Asset[]): number {
+    const store = tx.objectStore(ASSETS);
+    const next = new Set<string>();
+    let written = 0;
+    for (const a of assets) {
+      if (next.has(a.hash)) continue;
+      next.add(a.hash);
+      if (this.storedHashes.has(a.hash)) continue;
+      const record: StoredAsset = { hash: a.hash, bytes: a.bytes };
+      store.put(record, a.hash);
+      written++;
+    }
+    for (const h of this.storedHashes) if (!next.has(h)) store.delete(h);
+    this.storedHashes = next;
+    return written;
   }
 }
