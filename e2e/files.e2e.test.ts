@@ -9,6 +9,9 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { encodeBase64 } from '../src/core/model/base64.ts';
+import { sha256Hex } from '../src/core/model/sha256.ts';
+import { manyTriangles } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
 import { button, expectNoErrors, field, openEditor, options, scene, typeValue, type SceneJson } from './helpers.ts';
 
@@ -524,13 +527,20 @@ describe('files', () => {
     });
   });
 
-  it('autosaving one edit at 10,000 objects costs the main thread at most 16 ms', async () => {
+  it('autosaving one edit at 10,000 objects costs the main thread at most 16 ms, also with a 20 MB model in the scene', async () => {
     const p = b.page;
     await p.reload(); // the state the other pages left
     await p.waitForFunction(() => window.inbetween !== undefined);
     const objects = Array.from({ length: 10_000 }, (_, i) => obj(`o${i}`, `Object ${i}`, i % 100));
+    // A real GLB of 20.6 MB (1.8 million triangles) kept as the scene's asset: the editor draws no
+    // models yet (a later part of issue 15), so no object shows it, but the autosave must carry it.
+    const glb = await manyTriangles(1_800_000, 1);
+    expect(glb.byteLength).toBeGreaterThan(20 * 2 ** 20);
+    const hash = sha256Hex(glb);
+    const withModel = JSON.stringify({ format: 'inbetween.scene', version: 2, fps: 30, objects,
+      assets: [{ id: 'big', name: 'Big.glb', hash, bytes: encodeBase64(glb) }] });
     const n0 = await committed(p);
-    await openFile(p, 'big.inbetween.json', file(objects));
+    await openFile(p, 'big.inbetween.json', withModel);
     await p.waitForFunction(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length === 10_000, undefined, { timeout: 60_000 });
     await autosaved(p, n0);
     await options(p).first().click();
@@ -542,10 +552,11 @@ describe('files', () => {
       const s = await p.evaluate(() => window.inbetweenAutosave!.stats);
       expect(s.lastWritten).toBe(1);
       expect(s.lastDeleted).toBe(0);
+      expect(s.lastAssetsWritten).toBe(0); // an edit never rewrites the model's bytes
       costs.push(s.lastCostMs);
     }
     costs.sort((x, y) => x - y);
-    console.log(`autosave main-thread cost per edit at 10,000 objects: median ${costs[4]?.toFixed(2)} ms, max ${costs[7]?.toFixed(2)} ms`);
+    console.log(`autosave main-thread cost per edit at 10,000 objects with a ${(glb.byteLength / 2 ** 20).toFixed(1)} MB model: median ${costs[4]?.toFixed(2)} ms, max ${costs[7]?.toFixed(2)} ms`);
     // The median, not the worst: one edit of eight may meet a GC pause or a busy core. Writing
     // every record instead of the changed one (10,000 structured clones per edit) is the regression
     // this bound is meant to catch.
@@ -569,9 +580,14 @@ describe('files', () => {
     });
     console.log(`restore of 10,000 objects: ${restoring.ms.toFixed(0)} ms; main-thread tasks over 50 ms meanwhile: ${JSON.stringify(restoring.long)}`);
     expect(Math.max(0, ...restoring.long)).toBeLessThan(250);
-    const back = await scene(p);
-    expect(back.objects.length).toBe(10_000);
-    expect(back.objects[0]?.keyframes[0]?.position[0]).toBe(17);
+    const back = await p.evaluate(() => {
+      const s = window.inbetween.getScene() as unknown as SceneJson & { assets?: { id: string; hash: string; bytes: string }[] };
+      return { count: s.objects.length, x: s.objects[0]?.keyframes[0]?.position[0], assets: s.assets?.map((a) => ({ id: a.id, hash: a.hash, length: a.bytes.length })) };
+    });
+    expect(back.count).toBe(10_000);
+    expect(back.x).toBe(17);
+    // the model came back from the autosave, bytes and all (its hash was checked on the way in)
+    expect(back.assets).toEqual([{ id: 'big', hash, length: encodeBase64(glb).length }]);
     expectNoErrors(errors.filter((e) => !PROBES.test(e)));
     expect(alerts).toBe(0);
   });

@@ -21,4 +21,13 @@ describe('inbetween bake, version 2', () => {
     expect(csv.split('\n')[0]).toBe('frame,time,object,x,y,z,qx,qy,qz,qw');
     expect(csv.split('\n')[1]!.split(',')).toHaveLength(10);
   });
+
+  it('bakes a scene with models: each model object has its path\'s poses, like a primitive', () => {
+    const json = JSON.parse(execFileSync(process.execPath, [join(root, 'bin', 'inbetween.mjs'), 'bake', fixture('models.inbetween.json'), '--format', 'json'], { encoding: 'utf8' })) as {
+      objects: string[]; frames: { time: number; poses: { object: string; position: number[] }[] }[];
+    };
+    expect(json.objects).toEqual(['tri-1', 'tri-2', 'cube']);
+    expect(json.frames.at(-1)!.poses[0]!.position[0]).toBeCloseTo(4, 9);
+    expect(json.frames[0]!.poses[1]!.position).toEqual([0, 2, 0]);
+  });
 });

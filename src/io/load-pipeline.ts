@@ -102,7 +102,10 @@ async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: b
     totalPoints += pathPoints(o.keyframes.length, samples);
   }
   const totalIndices = 2 * (totalKeys - objects.length) * samples; // every segment: samples lines of two ends
-  post({ type: 'begin', meta, count: objects.length, samples, pathPoints: totalPoints, pathIndices: totalIndices, ...(session ? { session } : {}) });
+  // The models' bytes are this worker's own copies (decoded from the file or the store): handed
+  // over, not copied, so a 20 MB model costs the page no structured clone.
+  const assetBuffers = (meta.assets ?? []).map((x) => x.bytes.buffer).filter((b, i, all): b is ArrayBuffer => b instanceof ArrayBuffer && all.indexOf(b) === i);
+  post({ type: 'begin', meta, count: objects.length, samples, pathPoints: totalPoints, pathIndices: totalIndices, ...(session ? { session } : {}) }, assetBuffers);
   const pose = new Float64Array(POSE_STRIDE);
   let doneKeys = 0, donePoints = 0;
   for (let from = 0; from < objects.length;) {
