@@ -117,10 +117,10 @@ describe('export-gltf and bake -o write atomically', () => {
   const scene = writeScene(dir, 'big.inbetween.json', sceneJson(200));
   const quiet = { ...nodeIo, stdout: () => {}, stderr: () => {} };
 
-  it('export-gltf on a full disk: exit 1, the old .glb untouched, no temporary file', () => {
+  it('export-gltf on a full disk: exit 1, the old .glb untouched, no temporary file', async () => {
     const path = oldFile('scene.glb');
     const err: string[] = [];
-    const code = runExportGltf([scene, '-o', path], { ...quiet, stderr: (l) => err.push(l) }, (p, b) => writeFileAtomic(p, b, fullDiskAfter(4096)));
+    const code = await runExportGltf([scene, '-o', path], { ...quiet, stderr: (l) => err.push(l) }, (p, b) => writeFileAtomic(p, b, fullDiskAfter(4096)));
     expect(code).toBe(1);
     expect(err.join('\n')).toMatch(/cannot write the file: ENOSPC/);
     expect(fs.readFileSync(path).equals(OLD)).toBe(true);

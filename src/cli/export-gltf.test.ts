@@ -13,11 +13,11 @@ const cli = (...args: string[]) => spawnSync(process.execPath, [join(root, 'bin'
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-gltf-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-function run(...args: string[]) {
+async function run(...args: string[]) {
   const out: string[] = [];
   const err: string[] = [];
   const written: { path: string; bytes: Uint8Array }[] = [];
-  const code = runExportGltf(args, { ...nodeIo, stdout: (l) => out.push(l), stderr: (l) => err.push(l) }, (path, bytes) => written.push({ path, bytes }));
+  const code = await runExportGltf(args, { ...nodeIo, stdout: (l) => out.push(l), stderr: (l) => err.push(l) }, (path, bytes) => written.push({ path, bytes }));
   return { code, out, err, written };
 }
 
@@ -34,7 +34,7 @@ describe('inbetween export-gltf', () => {
   });
 
   it('writes .gltf JSON with the buffer embedded when the name ends in .gltf, sampled at --fps', async () => {
-    const r = run(fixture('demo.inbetween.json'), '-o', join(dir, 'demo.gltf'), '--fps', '50');
+    const r = await run(fixture('demo.inbetween.json'), '-o', join(dir, 'demo.gltf'), '--fps', '50');
     expect(r.err).toEqual([]);
     expect(r.code).toBe(0);
     const json = JSON.parse(new TextDecoder().decode(r.written[0]!.bytes));
@@ -43,18 +43,36 @@ describe('inbetween export-gltf', () => {
     expect((await validateBytes(r.written[0]!.bytes)).issues.numErrors).toBe(0);
   });
 
-  it('refuses an invalid scene with its errors and exit 1, writing nothing', () => {
+  it('exports a scene with models from the command line: their meshes once, wrapper nodes animated, 0 validator errors', async () => {
+    const target = join(dir, 'models.glb');
+    const res = cli('export-gltf', fixture('models.inbetween.json'), '-o', target);
+    expect(res.stderr).toBe('');
+    expect(res.status).toBe(0);
+    expect(res.stdout).toMatch(/models\.glb: 3 objects, 41 samples at 10 fps, \d+ bytes/);
+    const bytes = new Uint8Array(readFileSync(target));
+    const report = await validateBytes(bytes);
+    expect(report.issues.numErrors).toBe(0);
+    const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + new DataView(bytes.buffer, bytes.byteOffset).getUint32(12, true)))) as {
+      meshes: unknown[]; nodes: { name: string; mesh?: number; children?: number[] }[];
+    };
+    expect(json.meshes).toHaveLength(2); // the cube and the model's one mesh, shared by both model objects
+    expect(json.nodes.slice(0, 3).map((n) => [n.name, n.mesh !== undefined, (n.children ?? []).length])).toEqual([
+      ['Triangle 1', false, 1], ['Triangle 2', false, 1], ['cube', true, 0],
+    ]);
+  });
+
+  it('refuses an invalid scene with its errors and exit 1, writing nothing', async () => {
     const res = cli('export-gltf', fixture('negative-speed.inbetween.json'), '-o', join(dir, 'bad.glb'));
     expect(res.status).toBe(1);
     expect(res.stderr).toMatch(/speed: must be a number from 0 to 1000/);
     expect(res.stderr).toMatch(/nothing exported/);
     expect(res.stderr).not.toMatch(/\n\s+at /);
-    const bad = run(fixture('bad-json.inbetween.json'), '-o', 'x.glb');
+    const bad = await run(fixture('bad-json.inbetween.json'), '-o', 'x.glb');
     expect(bad.code).toBe(1);
     expect(bad.written).toEqual([]);
   });
 
-  it('refuses a missing -o, a wrong extension, a missing file and unknown options with exit 1', () => {
+  it('refuses a missing -o, a wrong extension, a missing file and unknown options with exit 1', async () => {
     const cases: [string[], RegExp][] = [
       [[fixture('demo.inbetween.json')], /no output given/],
       [[fixture('demo.inbetween.json'), '-o'], /-o: needs a file name/],
@@ -65,20 +83,20 @@ describe('inbetween export-gltf', () => {
       [[], /no scene file given/],
     ];
     for (const [args, message] of cases) {
-      const r = run(...args);
+      const r = await run(...args);
       expect(r.code, args.join(' ')).toBe(1);
       expect(r.err.join('\n')).toMatch(message);
       expect(r.written).toEqual([]);
     }
   });
 
-  it('reports a file it cannot write with exit 1', () => {
+  it('reports a file it cannot write with exit 1', async () => {
     const res = cli('export-gltf', fixture('demo.inbetween.json'), '-o', join(dir, 'no', 'such', 'dir', 'x.glb'));
     expect(res.status).toBe(1);
     expect(res.stderr).toMatch(/cannot write the file/);
   });
 
-  it('refuses to write over its own input: the same name, a symbolic link or a hard link', () => {
+  it('refuses to write over its own input: the same name, a symbolic link or a hard link', async () => {
     const input = join(dir, 'scene.gltf');
     const text = readFileSync(fixture('demo.inbetween.json'), 'utf8');
     writeFileSync(input, text);

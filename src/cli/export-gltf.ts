@@ -2,7 +2,7 @@
 // animation sampled from the engine (src/io/gltf), written in Node without a browser. The output's
 // extension picks the container: .glb binary, .gltf JSON with the buffer embedded.
 import { extname } from 'node:path';
-import { exportGltf, type GltfFormat } from '../io/gltf/index.ts';
+import { exportGltfWithModels, type GltfFormat } from '../io/gltf/index.ts';
 import { writeFileAtomic } from './atomic-write.ts';
 import { commandOptions, parseFps, parseOptions } from './options.ts';
 import { readSceneFile } from './read-scene.ts';
@@ -41,7 +41,7 @@ function parseArgs(args: readonly string[]): ExportOptions | string {
 /** Atomic: a failed export leaves the old file as it was (atomic-write.ts). */
 const nodeWrite: WriteBytes = (path, bytes) => writeFileAtomic(path, bytes);
 
-export function runExportGltf(args: readonly string[], io: ValidateIo, write: WriteBytes = nodeWrite): number {
+export async function runExportGltf(args: readonly string[], io: ValidateIo, write: WriteBytes = nodeWrite): Promise<number> {
   const options = commandOptions('export-gltf', EXPORT_GLTF_USAGE, args, io, parseArgs);
   if (typeof options === 'number') return options;
   if (isSameFile(options.file, options.out)) {
@@ -51,7 +51,7 @@ export function runExportGltf(args: readonly string[], io: ValidateIo, write: Wr
   const scene = readSceneFile(options.file, io, 'nothing exported');
   if (scene === undefined) return 1;
   const fps = options.fps ?? scene.fps;
-  const result = exportGltf(scene, { format: options.format, fps });
+  const result = await exportGltfWithModels(scene, { format: options.format, fps });
   if (!result.ok) { io.stderr(`${options.file}: ${result.message}; nothing exported`); return 1; }
   const { bytes, frameCount: frames } = result;
   try {

@@ -103,12 +103,12 @@ describe('inbetween export-gltf of a long scene', () => {
   const dir = mkdtempSync(join(tmpdir(), 'inbetween-long-'));
   afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-  it('exits 1 with the message and writes nothing', () => {
+  it('exits 1 with the message and writes nothing', async () => {
     const file = join(dir, 'day.inbetween.json');
     const out = join(dir, 'day.glb');
     const err: string[] = [];
     const io = { ...nodeIo, readFile: () => new TextEncoder().encode(JSON.stringify(dayLongScene(25))), stdout: () => {}, stderr: (l: string) => { err.push(l); } };
-    expect(runExportGltf([file, '-o', out], io)).toBe(1);
+    expect(await runExportGltf([file, '-o', out], io)).toBe(1);
     expect(err).toEqual([`${file}: the export would have 2,160,001 samples (86,400 s at 25 fps); the limit is 1,000,000 samples per export: use at most 11.5 fps, or shorten the scene; nothing exported`]);
     expect(existsSync(out)).toBe(false);
   });

@@ -132,16 +132,18 @@ export function timeAccessorProblem(times: Float32Array, fps: number): string | 
   return undefined;
 }
 
-/** Models are refused before the build (buildGltf), so every object it lays out is a primitive. */
+/** The loops below skip models first (isModel), so every object they give a mesh is a primitive. */
 const primitiveOf = (object: SceneObject): PrimitiveType => object.type as PrimitiveType;
+/**
+ * A model's node is its wrapper: the path's animation and no mesh. Its own content goes under it
+ * afterwards (models-gltf.ts, with glTF Transform), so this build stays synchronous and
+ * primitive-only scenes come out exactly as before.
+ */
+const isModel = (object: SceneObject): boolean => object.type === 'model';
 
 export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}): GltfBuild {
   const fps = options.fps ?? scene.fps;
   if (!(Number.isFinite(fps) && fps > 0)) return { ok: false, message: `fps: must be a number above 0 (got ${fps})` };
-  const model = scene.objects.findIndex((o) => o.type === 'model');
-  if (model >= 0) {
-    return { ok: false, message: `objects[${model}]: the glTF export does not carry models yet (issue 15); remove the models or export the video instead` };
-  }
   const json: GltfJson = {
     asset: { version: '2.0', generator: options.generator ?? 'Inbetween' },
     scene: 0,
@@ -167,6 +169,7 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const geometryData = new Map<PrimitiveType, PrimitiveData>();
   const geometryViews = new Map<PrimitiveType, PrimitiveViews>();
   for (const object of scene.objects) {
+    if (isModel(object)) continue;
     const type = primitiveOf(object);
     if (geometryData.has(type)) continue;
     const data = primitiveData(type);
@@ -251,6 +254,18 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const geometries = new Map<PrimitiveType, PrimitiveAccessors>();
   const materials = new Map<PrimitiveType, number>();
   scene.objects.forEach((object, i) => {
+    const o = i * POSE_STRIDE;
+    const extras = { inbetweenId: object.id, inbetweenType: object.type, ...colorExtras(motion, i, object.keyframes) };
+    if (isModel(object)) {
+      json.nodes!.push({
+        name: object.name,
+        translation: [start[o]!, start[o + 1]!, start[o + 2]!],
+        rotation: [start[o + 3]!, start[o + 4]!, start[o + 5]!, start[o + 6]!],
+        extras: { ...extras, inbetweenAsset: object.asset },
+      });
+      if (scales.has(i)) json.nodes![i]!.scale = Array.from(scales.get(i)!.subarray(0, 3));
+      return;
+    }
     const type = primitiveOf(object);
     let geometry = geometries.get(type);
     if (geometry === undefined) {
@@ -273,13 +288,12 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
       name: object.name,
       primitives: [{ attributes: { POSITION: geometry.position, NORMAL: geometry.normal }, indices: geometry.indices, material }],
     });
-    const o = i * POSE_STRIDE;
     json.nodes!.push({
       name: object.name,
-      mesh: i,
+      mesh: json.meshes!.length - 1,
       translation: [start[o]!, start[o + 1]!, start[o + 2]!],
       rotation: [start[o + 3]!, start[o + 4]!, start[o + 5]!, start[o + 6]!],
-      extras: { inbetweenId: object.id, inbetweenType: object.type, ...colorExtras(motion, i, object.keyframes) },
+      extras,
     });
     if (scales.has(i)) json.nodes![i]!.scale = Array.from(scales.get(i)!.subarray(0, 3));
   });
