@@ -72,7 +72,7 @@ describe('models in the scene file (version 2)', () => {
       'objects[1].pivot[1]: must be a finite number (got NaN)',
     ]);
     expect(errors(scene([{ id: 'c', type: 'cube', asset: 'truck', scale: 2, keyframes: [{ position: [0, 0, 0] }] }]))).toEqual([
-      'objects[0].asset: only an object of type "model" has a asset (this one is of type "cube")',
+      'objects[0].asset: only an object of type "model" has an asset (this one is of type "cube")',
       'objects[0].scale: only an object of type "model" has a scale (this one is of type "cube")',
     ]);
   });

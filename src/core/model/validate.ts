@@ -151,7 +151,7 @@ function checkModelRefs(json: JsonObject, r: Report): void {
     }
     if (typeof type !== 'string') return;
     for (const f of MODEL_FIELDS) {
-      if (o[f] !== undefined) r.add(`objects[${i}].${f}`, `only an object of type "model" has a ${f} (this one is of type ${describeValue(type)})`);
+      if (o[f] !== undefined) r.add(`objects[${i}].${f}`, `only an object of type "model" has ${f === 'asset' ? 'an' : 'a'} ${f} (this one is of type ${describeValue(type)})`);
     }
   });
 }

@@ -39,10 +39,11 @@ export async function importModel(scene: SceneDocument, files: readonly ModelFil
   const fileName = files[0]?.name ?? 'model';
   const name = clip(read.info.sceneName || baseName(fileName));
   const assets = scene.assets ?? [];
-  if (!assets.some((a) => a.hash === sha256Hex(read.glb)) && assets.length >= LIMITS.maxAssets) {
+  const hash = sha256Hex(read.glb);
+  if (!assets.some((a) => a.hash === hash) && assets.length >= LIMITS.maxAssets) {
     return { ok: false, errors: [`the scene already holds ${LIMITS.maxAssets} models, the most a scene may hold`] };
   }
-  const { asset, isNew } = keepAsset(assets, read.glb, clip(fileName));
+  const { asset, isNew } = keepAsset(assets, read.glb, clip(fileName), hash);
   const id = options.id ?? freeId(scene.objects, 'model');
   const key: Keyframe = { position: options.position ?? [0, 0, 0], rotation: [0, 0, 0], speed: 1, tangent: 1, hold: 0 };
   const object: SceneObject = {
@@ -60,8 +61,7 @@ export async function importModel(scene: SceneDocument, files: readonly ModelFil
  * The asset for `bytes` among `assets`: the one with the same hash if there is one (dedupe),
  * else a new one whose id is taken from the hash (the same model gets the same id everywhere).
  */
-export function keepAsset(assets: readonly Asset[], bytes: Uint8Array, name: string): { asset: Asset; isNew: boolean } {
-  const hash = sha256Hex(bytes);
+export function keepAsset(assets: readonly Asset[], bytes: Uint8Array, name: string, hash = sha256Hex(bytes)): { asset: Asset; isNew: boolean } {
   const same = assets.find((a) => a.hash === hash);
   if (same) return { asset: same, isNew: false };
   const taken = new Set(assets.map((a) => a.id));
