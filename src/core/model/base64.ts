@@ -38,21 +38,31 @@ const value = (text: string, i: number): number => {
   return c < 128 ? (VALUE[c] as number) : -1;
 };
 
-export function encodeBase64(bytes: Uint8Array): string {
-  const parts: string[] = [];
-  // Chunks keep each joined piece small; one string per byte triple would be 3× slower.
-  const CHUNK = 3 * 16_384;
-  for (let start = 0; start < bytes.length; start += CHUNK) {
-    const end = Math.min(bytes.length, start + CHUNK);
-    let s = '';
-    for (let i = start; i < end; i += 3) {
-      const a = bytes[i] as number, b = i + 1 < end ? (bytes[i + 1] as number) : 0, c = i + 2 < end ? (bytes[i + 2] as number) : 0;
-      const bits = (a << 16) | (b << 8) | c;
-      s += ALPHABET[bits >> 18]! + ALPHABET[(bits >> 12) & 63]!
-        + (i + 1 < end ? ALPHABET[(bits >> 6) & 63]! : '=') + (i + 2 < end ? ALPHABET[bits & 63]! : '=');
-    }
-    parts.push(s);
-  }
-  return parts.join('');
-}
+const CODES = Uint8Array.from(ALPHABET, (c) => c.charCodeAt(0));
+const ASCII = new TextDecoder('latin1');
 
+export function encodeBase64(bytes: Uint8Array): string {
+  // ASCII codes first, then one decode: 30× faster than adding up 4-character strings (2.4 s for
+  // a 20 MB model).
+  const out = new Uint8Array(Math.ceil(bytes.length / 3) * 4);
+  const whole = bytes.length - (bytes.length % 3);
+  let o = 0;
+  for (let i = 0; i < whole; i += 3) {
+    const bits = ((bytes[i] as number) << 16) | ((bytes[i + 1] as number) << 8) | (bytes[i + 2] as number);
+    out[o++] = CODES[bits >> 18] as number;
+    out[o++] = CODES[(bits >> 12) & 63] as number;
+    out[o++] = CODES[(bits >> 6) & 63] as number;
+    out[o++] = CODES[bits & 63] as number;
+  }
+  const rest = bytes.length - whole;
+  if (rest > 0) {
+    const a = bytes[whole] as number, b = rest === 2 ? (bytes[whole + 1] as number) : 0;
+    const bits = (a << 16) | (b << 8);
+    out[o++] = CODES[bits >> 18] as number;
+    out[o++] = CODES[(bits >> 12) & 63] as number;
+    out[o++] = rest === 2 ? (CODES[(bits >> 6) & 63] as number) : 61; // '='
+    out[o++] = 61;
+  }
+  // Every code is ASCII, which windows-1252 ("latin1" in the Encoding standard) maps to itself.
+  return ASCII.decode(out);
+}
