@@ -61,7 +61,7 @@ export function encodeBase64(bytes: Uint8Array): string {
     out[o++] = CODES[bits >> 18] as number;
     out[o++] = CODES[(bits >> 12) & 63] as number;
     out[o++] = rest === 2 ? (CODES[(bits >> 6) & 63] as number) : 61; // '='
-    out[o++] = 61;
+    out[o] = 61;
   }
   // Every code is ASCII, which windows-1252 ("latin1" in the Encoding standard) maps to itself.
   return ASCII.decode(out);
