@@ -9,6 +9,7 @@ export const TYPE_COLOR: Readonly<Record<ObjectType, number>> = {
   cone: hexToNumber(TYPE_COLOR_HEX.cone),
   sphere: hexToNumber(TYPE_COLOR_HEX.sphere),
   camera: hexToNumber(TYPE_COLOR_HEX.camera),
+  model: hexToNumber(TYPE_COLOR_HEX.model),
 };
 
 export const PATH_COLOR = 0x8a93a6;

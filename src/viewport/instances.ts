@@ -66,9 +66,10 @@ export class InstanceLayer {
     }
     const perType = [0, 0, 0];
     for (let i = 0; i < n; i++) {
-      // Until the camera frustum lands (issue 12 §2), a camera shows as a cone instance.
-      const type = (objects[i] as SceneObject).type;
-      const t = TYPES.indexOf(type === 'camera' ? 'cone' : type);
+      // Until the camera frustum and model drawing land (issues 12 §2 and 15 §3), a camera shows as
+      // a cone instance and a model as a cube one.
+      const type = objects[i]!.type;
+      const t = TYPES.indexOf(type === 'camera' ? 'cone' : type === 'model' ? 'cube' : type);
       this.typeOf[i] = t;
       this.slotOf[i] = perType[t]!;
       perType[t] = perType[t]! + 1;

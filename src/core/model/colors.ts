@@ -9,6 +9,8 @@ export const TYPE_COLOR_HEX: Readonly<Record<ObjectType, string>> = {
   sphere: '#3b6fd9',
   /** Version 2: the colour a camera's frustum is drawn in. */
   camera: '#e0c060',
+  // A key's colour tints a model's own materials (multiplies them): white leaves them as authored.
+  model: '#ffffff',
 };
 
 /** `#rrggbb` → 0xrrggbb. The text must match the schema's pattern (validated records do). */

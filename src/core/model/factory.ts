@@ -36,7 +36,7 @@ export function createScene(objects: readonly SceneObject[] = [], fps: number = 
   return { format: SCENE_FORMAT, version: CURRENT_VERSION, fps, objects };
 }
 
-const TITLES: Readonly<Record<ObjectType, string>> = { cube: 'Cube', sphere: 'Sphere', cone: 'Cone', camera: 'Camera' };
+const TITLES: Readonly<Record<ObjectType, string>> = { cube: 'Cube', sphere: 'Sphere', cone: 'Cone', camera: 'Camera', model: 'Model' };
 
 /**
  * The next free id and name for a new object of `type`: `cube-1` / `Cube 1`, then `cube-2`, …

@@ -25,7 +25,7 @@ describe('sceneJsonSchema', () => {
     expect(at(o, 'required')).toEqual(['id', 'type', 'keyframes']);
     expect(at(o, 'properties', 'id')).toMatchObject({ type: 'string', minLength: 1 });
     expect(at(o, 'properties', 'name')).toMatchObject({ type: 'string', maxLength: 200 });
-    expect(at(o, 'properties', 'type', 'enum')).toEqual(['cube', 'sphere', 'cone', 'camera']);
+    expect(at(o, 'properties', 'type', 'enum')).toEqual(['cube', 'sphere', 'cone', 'camera', 'model']);
     expect(at(o, 'properties', 'keyframes')).toMatchObject({ minItems: 1, maxItems: LIMITS.maxKeyframesPerObject });
     expect(at(o, 'additionalProperties')).toBe(true);
     const i = at(s, '$defs', 'Interpolation');

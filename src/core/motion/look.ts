@@ -33,9 +33,9 @@ function linearOf(hex: string, out: Float64Array, o: number): void {
 
 /** The type's colour in linear RGB, per type (what an object without colour keys shows). */
 const TYPE_LINEAR: Readonly<Record<ObjectType, Float64Array>> = {
-  cube: new Float64Array(3), sphere: new Float64Array(3), cone: new Float64Array(3), camera: new Float64Array(3),
+  cube: new Float64Array(3), sphere: new Float64Array(3), cone: new Float64Array(3), camera: new Float64Array(3), model: new Float64Array(3),
 };
-for (const t of ['cube', 'sphere', 'cone', 'camera'] as const) linearOf(TYPE_COLOR_HEX[t], TYPE_LINEAR[t], 0);
+for (const t of ['cube', 'sphere', 'cone', 'camera', 'model'] as const) linearOf(TYPE_COLOR_HEX[t], TYPE_LINEAR[t], 0);
 
 /** The object's table, or undefined when no key sets scale or colour. */
 export function prepareLook(object: SceneObject): PreparedLook | undefined {

@@ -9,7 +9,7 @@
 // buffer: linear in objects × frames, with the buffer's exact size known (and refused if too
 // large) before it is allocated.
 import { TYPE_COLOR_HEX } from '../../core/model/colors.ts';
-import type { Keyframe, ObjectType, PrimitiveType, SceneDocument } from '../../core/model/types.ts';
+import type { Keyframe, ObjectType, PrimitiveType, SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { DEFAULTS, LIMITS } from '../../core/model/schema.ts';
 import {
   LOOK_COLOR, LOOK_SCALE, LOOK_STRIDE, POSE_STRIDE, SceneMotion, forEachFrame, keyArrivalSec, planFrames,
@@ -166,6 +166,15 @@ export function timeAccessorProblem(times: Float32Array, fps: number): string | 
   return undefined;
 }
 
+/** The loops below skip models first (isModel), so every object they give a mesh is a primitive. */
+const primitiveOf = (object: SceneObject): PrimitiveType => object.type as PrimitiveType;
+/**
+ * A model's node is its wrapper: the path's animation and no mesh. Its own content goes under it
+ * afterwards (models-gltf.ts, with glTF Transform), so this build stays synchronous and
+ * primitive-only scenes come out exactly as before.
+ */
+const isModel = (object: SceneObject): boolean => object.type === 'model';
+
 export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}): GltfBuild {
   const fps = options.fps ?? scene.fps;
   if (!(Number.isFinite(fps) && fps > 0)) return { ok: false, message: `fps: must be a number above 0 (got ${fps})` };
@@ -194,10 +203,12 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
   const geometryData = new Map<PrimitiveType, PrimitiveData>();
   const geometryViews = new Map<PrimitiveType, PrimitiveViews>();
   for (const object of scene.objects) {
-    if (object.type === 'camera' || geometryData.has(object.type)) continue;
-    const data = primitiveData(object.type);
-    geometryData.set(object.type, data);
-    geometryViews.set(object.type, {
+    if (object.type === 'camera' || isModel(object)) continue;
+    const type = primitiveOf(object);
+    if (geometryData.has(type)) continue;
+    const data = primitiveData(type);
+    geometryData.set(type, data);
+    geometryViews.set(type, {
       position: buffer.reserve(data.position.byteLength, ARRAY_BUFFER),
       normal: buffer.reserve(data.normal.byteLength, ARRAY_BUFFER),
       indices: buffer.reserve(data.indices.byteLength, ELEMENT_ARRAY_BUFFER),
@@ -287,22 +298,29 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
       json.nodes!.push({ ...base, camera: addCamera(json, object.name, object.keyframes, options.aspect), extras: cameraExtras(motion, i, object.id, object.keyframes) });
       return;
     }
-    let geometry = geometries.get(object.type);
+    const extras = { inbetweenId: object.id, inbetweenType: object.type, ...colorExtras(motion, i, object.keyframes) };
+    if (isModel(object)) {
+      json.nodes!.push({ ...base, extras: { ...extras, inbetweenAsset: object.asset } });
+      if (scales.has(i)) json.nodes![i]!.scale = Array.from(scales.get(i)!.subarray(0, 3));
+      return;
+    }
+    const type = primitiveOf(object);
+    let geometry = geometries.get(type);
     if (geometry === undefined) {
-      const views = geometryViews.get(object.type)!;
-      const wide = geometryData.get(object.type)!.indices instanceof Uint32Array;
+      const views = geometryViews.get(type)!;
+      const wide = geometryData.get(type)!.indices instanceof Uint32Array;
       geometry = {
         position: buffer.accessor(views.position, FLOAT, 'VEC3'),
         normal: buffer.accessor(views.normal, FLOAT, 'VEC3'),
         indices: buffer.accessor(views.indices, wide ? UNSIGNED_INT : UNSIGNED_SHORT, 'SCALAR'),
       };
-      geometries.set(object.type, geometry);
+      geometries.set(type, geometry);
     }
-    let material = materials.get(object.type);
+    let material = materials.get(type);
     if (material === undefined) {
-      json.materials!.push({ name: object.type, pbrMetallicRoughness: { baseColorFactor: colorFactor(TYPE_COLOR[object.type]), metallicFactor: 0, roughnessFactor: 1 } });
+      json.materials!.push({ name: type, pbrMetallicRoughness: { baseColorFactor: colorFactor(TYPE_COLOR[type]), metallicFactor: 0, roughnessFactor: 1 } });
       material = json.materials!.length - 1;
-      materials.set(object.type, material);
+      materials.set(type, material);
     }
     json.meshes!.push({
       name: object.name,
@@ -311,7 +329,7 @@ export function buildGltf(scene: SceneDocument, options: GltfBuildOptions = {}):
     json.nodes!.push({
       ...base,
       mesh: json.meshes!.length - 1,
-      extras: { inbetweenId: object.id, inbetweenType: object.type, ...colorExtras(motion, i, object.keyframes) },
+      extras,
     });
     if (scales.has(i)) json.nodes![i]!.scale = Array.from(scales.get(i)!.subarray(0, 3));
   });
