@@ -9,17 +9,17 @@ import { runValidate, type ValidateIo } from './validate.ts';
 
 const fixture = (name: string) => fileURLToPath(new URL(`fixtures/${name}`, import.meta.url));
 
-function run(args: string[]) {
+async function run(args: string[]) {
   const out: string[] = [];
   const err: string[] = [];
   const io: ValidateIo = { readFile: (path) => readFileSync(fixture(path)), stdout: (l) => out.push(l), stderr: (l) => err.push(l) };
-  return { code: runValidate(args, io), out, err };
+  return { code: await runValidate(args, io), out, err };
 }
 
 describe('inbetween validate --max-speed --max-accel --max-lateral-accel', () => {
-  it('lists every violation with object, segment, time and value, and exits 1', () => {
+  it('lists every violation with object, segment, time and value, and exits 1', async () => {
     // pinned.inbetween.json: runner at speed 2 (solved) on segments 0–1, then 2 → 3 on segment 2; plain at 2.
-    const r = run(['pinned.inbetween.json', '--max-speed', '2.5', '--max-accel', '0.3']);
+    const r = await run(['pinned.inbetween.json', '--max-speed', '2.5', '--max-accel', '0.3']);
     expect(r.code).toBe(1);
     expect(r.out).toEqual(['pinned.inbetween.json: valid (2 objects, 6 keyframes, fps 25)']);
     expect(r.err).toEqual([
@@ -28,7 +28,7 @@ describe('inbetween validate --max-speed --max-accel --max-lateral-accel', () =>
       'objects[0] (id "runner"), segment 2 (keys 2 to 3), at 13.200 s: acceleration 0.625 units/s² is above --max-accel 0.3',
       'pinned.inbetween.json: 2 violations of the limits',
     ]);
-    const ok = run(['pinned.inbetween.json', '--max-speed=3', '--max-accel', '0.7', '--max-lateral-accel', '1']);
+    const ok = await run(['pinned.inbetween.json', '--max-speed=3', '--max-accel', '0.7', '--max-lateral-accel', '1']);
     expect([ok.code, ok.err, ok.out[1]]).toEqual([0, [], 'pinned.inbetween.json: within the limits']);
   });
 
@@ -67,11 +67,11 @@ describe('inbetween validate --max-speed --max-accel --max-lateral-accel', () =>
     expect(speedAtSec(m, T / 2)).toBeCloseTo(2, 12);
   });
 
-  it('refuses a limit that is not a positive number, with today’s form of message', () => {
-    const r = run(['pinned.inbetween.json', '--max-speed', 'fast']);
+  it('refuses a limit that is not a positive number, with today’s form of message', async () => {
+    const r = await run(['pinned.inbetween.json', '--max-speed', 'fast']);
     expect(r.code).toBe(1);
     expect(r.err[0]).toBe('inbetween validate: --max-speed: must be a number greater than 0, as a plain decimal like 12.5 (got "fast")');
-    expect(run(['pinned.inbetween.json', '--max-accel']).err[0]).toBe('inbetween validate: --max-accel: must be a number greater than 0, as a plain decimal like 12.5 (got nothing)');
-    expect(run(['pinned.inbetween.json', '--max-lateral-accel', '0']).code).toBe(1);
+    expect((await run(['pinned.inbetween.json', '--max-accel'])).err[0]).toBe('inbetween validate: --max-accel: must be a number greater than 0, as a plain decimal like 12.5 (got nothing)');
+    expect((await run(['pinned.inbetween.json', '--max-lateral-accel', '0'])).code).toBe(1);
   });
 });
