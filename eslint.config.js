@@ -1,7 +1,7 @@
 // Lint is part of `npm test`. The import rules below keep the layers honest (docs/architecture.md):
 // core imports nothing of ours and no three.js; viewport builds on core only; io on core and
 // viewport, with no three.js of its own (what it renders goes through the viewport); ui may use
-// viewport and io; app wires everything. The TypeScript files also get typescript-eslint's
+// viewport and io; app wires everything. three.js is imported in src/viewport only (tests aside). The TypeScript files also get typescript-eslint's
 // recommended-type-checked rules, which read the TypeScript program (tsconfig.json): a promise
 // nobody awaits or handles loses its error without a word, an `any` from JSON.parse spreads
 // unchecked, an assertion that changes nothing hides the real type. Hot loops read typed arrays
@@ -42,5 +42,8 @@ export default tseslint.config(
     'viewport builds on core only.'),
   layer(['src/io/**/*.ts'], ['three', 'three/*', '**/ui/**', '**/app/**', '**/cli/**'],
     'io builds on core (and viewport for rendering) only; no three.js: what it renders goes through src/viewport.'),
-  layer(['src/ui/**/*.ts'], ['**/app/**', '**/cli/**'], 'ui must not import app or cli.'),
+  layer(['src/ui/**/*.ts'], ['three', 'three/*', '**/app/**', '**/cli/**'],
+    'ui must not import app or cli, nor three.js (three.js lives in src/viewport).'),
+  layer(['src/app/**/*.ts', 'src/cli/**/*.ts', 'src/export-page/**/*.ts', 'src/main.ts'], ['three', 'three/*'],
+    'three.js lives in src/viewport: app, the command line and the export page reach it through the viewport.'),
 );
