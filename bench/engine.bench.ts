@@ -165,6 +165,36 @@ function interleavedBest(runners: Array<() => number>, rounds: number): number[]
   return best;
 }
 
+/** Segments of the objects' paths (keys − 1 each): what preparing and three's getLengths both cover. */
+function segmentTotal(objects: readonly SceneObject[]): number {
+  return objects.reduce((n, o) => n + Math.max(0, o.keyframes.length - 1), 0);
+}
+
+/**
+ * Preparing the motion against three's crude arc-length table on the same paths, in alternating
+ * rounds, best of each: ns per segment. three's table is CatmullRomCurve3.getLengths (what
+ * getPointAt builds before its first answer) at 200 divisions per segment: getLengths(200) for
+ * each segment, as the issue measured it (34–42 µs per segment on the 2-core machine).
+ */
+function prepareVersusGetLengths(objects: readonly SceneObject[], rounds: number): { prepare: number; getLengths: number } {
+  const segments = segmentTotal(objects);
+  const curves = objects.map((o) => new THREE.CatmullRomCurve3(o.keyframes.map((k) => new THREE.Vector3(...k.position)), false, 'catmullrom', 0.5));
+  let prepare = Infinity, getLengths = Infinity;
+  for (let r = 0; r < rounds; r++) {
+    let start = process.hrtime.bigint();
+    const motion = new SceneMotion(objects);
+    prepare = Math.min(prepare, Number(process.hrtime.bigint() - start) / segments);
+    if (motion.count !== objects.length) throw new Error('unreachable');
+    start = process.hrtime.bigint();
+    for (const curve of curves) {
+      curve.needsUpdate = true; // the table is cached on the curve: every round builds it afresh
+      curve.getLengths(200 * (curve.points.length - 1));
+    }
+    getLengths = Math.min(getLengths, Number(process.hrtime.bigint() - start) / segments);
+  }
+  return { prepare, getLengths };
+}
+
 function heapMb(objects: SceneObject[]): number {
   const gc = (globalThis as { gc?: () => void }).gc;
   if (gc === undefined) throw new Error('run with node --expose-gc (npm run bench does)');
@@ -203,5 +233,11 @@ results.edit_full_frame_ms_10_objects = full10!;
 results.edit_full_frame_ms_10000_objects = full10k!;
 results.heap_mb_10000_objects = heapMb(objects);
 results.prepare_ms_10000_objects = prepareMs;
+const prep = prepareVersusGetLengths(objects.slice(0, 1000), 5);
+results.prepare_ns_per_segment = prep.prepare;
+results.three_getlengths_ns_per_segment = prep.getLengths;
+results.prepare_over_three_getlengths = prep.prepare / prep.getLengths;
+// 100,000 objects of the same kind, prepared for the heap figure only (a minute on a slow machine).
+results.heap_mb_100000_objects = heapMb(randomObjects(100_000, KEYS, 2));
 for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);
 console.log(JSON.stringify(results));
