@@ -91,4 +91,34 @@ describe('SceneMotion', () => {
     }
     expect(back).toEqual(fwd);
   });
+
+  it('adding and deleting objects keeps every other preparation and plays as a fresh preparation does', () => {
+    const make = (i: number) => makeObject([key([i, 0, 0]), key([i + 5, 2, i % 3]), key([i, 4, 6])], 'catmull-rom', 'euler', `o${i}`);
+    let list = Array.from({ length: 40 }, (_, i) => make(i));
+    const scene = new SceneMotion(list);
+    const out = new Float64Array(200 * POSE_STRIDE), want = new Float64Array(200 * POSE_STRIDE);
+    scene.evaluate(1.3, out); // every hot record loaded, so a kept record that went stale would show
+    let seed = 7;
+    const rnd = (n: number) => ((seed = (seed * 1103515245 + 12345) % 2147483648) % n);
+    for (let step = 0; step < 80; step++) {
+      const before = list.map((o, i) => [o, scene.motion(i)] as const);
+      const at = rnd(list.length + 1);
+      const op = rnd(4);
+      if (op === 0 || list.length < 2) list = [...list.slice(0, at), make(1000 + step), ...list.slice(at)];
+      else if (op === 1) list = list.filter((_, i) => i !== at % list.length);
+      else if (op === 2) { const i = at % list.length; list = [...list.slice(0, i), list[(i + 1) % list.length]!, ...list.slice(i + 1)].filter((o, j, all) => all.indexOf(o) === j); }
+      else list = [...list.slice(at), ...list.slice(0, at)]; // a rotation: every object moves
+      scene.sync(list);
+      for (const [o, m] of before) {
+        const i = list.indexOf(o);
+        if (i >= 0) expect(scene.motion(i)).toBe(m); // kept, not prepared again
+      }
+      const t = (step % 17) * 0.4;
+      scene.evaluate(t, out);
+      const fresh = new SceneMotion(list);
+      fresh.evaluate(t, want);
+      expect(Array.from(out.subarray(0, list.length * POSE_STRIDE))).toEqual(Array.from(want.subarray(0, list.length * POSE_STRIDE)));
+      expect(scene.durationSec).toBe(fresh.durationSec);
+    }
+  });
 });

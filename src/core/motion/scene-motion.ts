@@ -7,6 +7,7 @@ import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
 import { prepareMotion } from './prepare.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
+import { listSplice } from '../model/list-splice.ts';
 
 /** Numbers per object in an evaluate() buffer: x, y, z, qx, qy, qz, qw. */
 export const POSE_STRIDE = 7;
@@ -15,8 +16,18 @@ export class SceneMotion {
   private motions: PreparedMotion[] = [];
   /** The records the motions were prepared from, kept apart so sync compares pointers only. */
   private sources: SceneObject[] = [];
-  /** Every object's hot record, side by side, so a frame reads memory in order. */
+  /**
+   * Every object's hot record (HOT_STRIDE numbers each), side by side, so a frame reads memory in
+   * order. Object i's record is in slot slots[i]: a record stays in its slot when objects are
+   * added or removed before it, so adding or deleting one object moves no records (35 MB at
+   * 100,000 objects) and reloads no other object's segment.
+   */
   private hot: Float64Array = new Float64Array(0);
+  private slots = new Int32Array(0);
+  /** Slots handed out so far; freed ones wait in freeSlots. */
+  private slotsUsed = 0;
+  private freeSlots: number[] = [];
+  /** Per object its duration (the first `count` entries; the array has room to grow). */
   private durations = new Float64Array(0);
   private longestSec = 0;
   /** Per object its scale/colour table (look.ts), undefined for the many that have none. */
@@ -45,7 +56,7 @@ export class SceneMotion {
   /** Brings the prepared motion in line with `objects`; unchanged records keep their preparation. */
   sync(objects: readonly SceneObject[]): void {
     if (objects.length !== this.motions.length) {
-      this.rebuild(objects);
+      this.splice(objects);
       return;
     }
     let changed = false;
@@ -53,38 +64,97 @@ export class SceneMotion {
       const object = objects[i]!;
       if (object === this.sources[i]) continue;
       const previous = this.motions[i]!;
-      this.place(i, object, previous.source.id === object.id ? previous : undefined);
+      if (previous.source.id !== object.id) {
+        // Objects moved: match them by id (below), over the run that differs.
+        this.splice(objects);
+        return;
+      }
+      this.place(i, this.slots[i]!, object, previous);
       changed = true;
     }
-    if (changed) {
-      this.updateDuration();
-      this.countLooks();
+    if (changed) this.updateDuration();
+  }
+
+  /**
+   * Objects were inserted, removed or reordered: only the run where the lists differ
+   * (listSplice) is looked at, its old preparations matched by id; the rest keep theirs, their
+   * hot records and their slots. One added or deleted object costs the same at any scene size,
+   * but for moving the per-object pointers and numbers after it (memmove).
+   */
+  private splice(objects: readonly SceneObject[]): void {
+    const { head, removed, inserted } = listSplice(this.sources, objects);
+    const byId = new Map<string, { motion: PreparedMotion; slot: number; look: PreparedLook | undefined }>();
+    for (let i = head; i < head + removed; i++) {
+      byId.set(this.motions[i]!.source.id, { motion: this.motions[i]!, slot: this.slots[i]!, look: this.looks[i] });
+      if (this.looks[i] !== undefined) this.lookCount--;
+    }
+    const n = objects.length;
+    const oldCount = this.motions.length;
+    this.reserve(n);
+    // The numbers after the run move to their new places (typed arrays, so a memmove).
+    this.slots.copyWithin(head + inserted, head + removed, oldCount);
+    this.durations.copyWithin(head + inserted, head + removed, oldCount);
+    // Matched first, so the slots of the objects that went are free before any new one is taken.
+    const matched = new Array<{ motion: PreparedMotion; slot: number; look: PreparedLook | undefined } | undefined>(inserted);
+    for (let j = 0; j < inserted; j++) {
+      const id = objects[head + j]!.id;
+      matched[j] = byId.get(id);
+      byId.delete(id);
+    }
+    for (const gone of byId.values()) this.freeSlots.push(gone.slot);
+    const motions = new Array<PreparedMotion>(inserted);
+    const sources = new Array<SceneObject>(inserted);
+    const looks = new Array<PreparedLook | undefined>(inserted);
+    for (let j = 0; j < inserted; j++) {
+      const i = head + j;
+      const object = objects[i]!;
+      const previous = matched[j];
+      const slot = previous?.slot ?? this.takeSlot();
+      this.slots[i] = slot;
+      if (previous !== undefined && previous.motion.source === object) {
+        // The same record elsewhere in the list: its preparation and hot record still hold.
+        motions[j] = previous.motion;
+        looks[j] = previous.look;
+        this.durations[i] = previous.motion.durationSec;
+      } else {
+        const m = prepareMotion(object, previous?.motion);
+        motions[j] = m;
+        looks[j] = prepareLook(object);
+        this.durations[i] = m.durationSec;
+        clearHotRecord(this.hot, slot * HOT_STRIDE);
+      }
+      sources[j] = object;
+      if (looks[j] !== undefined) this.lookCount++;
+    }
+    spliceInto(this.motions, head, removed, motions);
+    spliceInto(this.sources, head, removed, sources);
+    spliceInto(this.looks, head, removed, looks);
+    this.updateDuration();
+  }
+
+  /** Room for n objects in the per-object arrays and for n hot records. */
+  private reserve(n: number): void {
+    if (this.durations.length < n) {
+      // A quarter more each time: a few grows while objects are added one by one.
+      const room = Math.max(n + (n >> 2), 16);
+      const slots = new Int32Array(room);
+      slots.set(this.slots);
+      this.slots = slots;
+      const durations = new Float64Array(room);
+      durations.set(this.durations);
+      this.durations = durations;
+    }
+    // Live objects never hold more than n slots, and free slots are taken first.
+    const need = Math.max(n, this.slotsUsed);
+    if (this.hot.length < need * HOT_STRIDE) {
+      const hot = new Float64Array(Math.max(need + (need >> 2), 16) * HOT_STRIDE);
+      hot.set(this.hot);
+      this.hot = hot;
     }
   }
 
-  /** Objects were inserted, removed or reordered: match old preparations by id. */
-  private rebuild(objects: readonly SceneObject[]): void {
-    const byId = new Map(this.motions.map((m) => [m.source.id, m]));
-    this.motions = new Array<PreparedMotion>(objects.length);
-    this.sources = new Array<SceneObject>(objects.length);
-    this.hot = new Float64Array(objects.length * HOT_STRIDE);
-    this.durations = new Float64Array(objects.length);
-    this.looks = new Array<PreparedLook | undefined>(objects.length);
-    for (let i = 0; i < objects.length; i++) {
-      const object = objects[i]!;
-      const previous = byId.get(object.id);
-      if (previous !== undefined && previous.source === object) {
-        this.motions[i] = previous;
-        this.sources[i] = object;
-        this.durations[i] = previous.durationSec;
-        this.looks[i] = prepareLook(object);
-        clearHotRecord(this.hot, i * HOT_STRIDE);
-      } else {
-        this.place(i, object, previous);
-      }
-    }
-    this.updateDuration();
-    this.countLooks();
+  private takeSlot(): number {
+    return this.freeSlots.pop() ?? this.slotsUsed++;
   }
 
   /**
@@ -101,6 +171,10 @@ export class SceneMotion {
     this.sources = objects.slice();
     this.durations = new Float64Array(n);
     for (let i = 0; i < n; i++) this.durations[i] = motions[i]!.durationSec;
+    this.slots = new Int32Array(n);
+    for (let i = 0; i < n; i++) this.slots[i] = i;
+    this.slotsUsed = n;
+    this.freeSlots = [];
     this.looks = objects.map(prepareLook);
     this.countLooks();
     if (hot !== undefined) this.hot = hot;
@@ -111,13 +185,15 @@ export class SceneMotion {
     this.updateDuration();
   }
 
-  private place(i: number, object: SceneObject, previous: PreparedMotion | undefined): void {
+  private place(i: number, slot: number, object: SceneObject, previous: PreparedMotion | undefined): void {
     const m = prepareMotion(object, previous);
     this.motions[i] = m;
     this.sources[i] = object;
     this.durations[i] = m.durationSec;
-    this.looks[i] = prepareLook(object);
-    clearHotRecord(this.hot, i * HOT_STRIDE);
+    const look = prepareLook(object);
+    this.lookCount += (look !== undefined ? 1 : 0) - (this.looks[i] !== undefined ? 1 : 0);
+    this.looks[i] = look;
+    clearHotRecord(this.hot, slot * HOT_STRIDE);
   }
 
   private countLooks(): void {
@@ -153,21 +229,37 @@ export class SceneMotion {
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
   evaluate(tSec: number, out: Float32Array | Float64Array): void {
     const motions = this.motions, hot = this.hot;
-    for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
-      evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
+    const slots = this.slots;
+    for (let i = 0, o = 0; i < motions.length; i++, o += POSE_STRIDE) {
+      evaluateWithHot(motions[i]!, tSec, hot, slots[i]! * HOT_STRIDE, out, o);
     }
   }
 
   /** Writes object i's pose only: the cheap refresh after an edit while the playhead stands still. */
   evaluateObject(index: number, tSec: number, out: Float32Array | Float64Array): void {
-    evaluateWithHot(this.motion(index), tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE);
+    evaluateWithHot(this.motion(index), tSec, this.hot, this.slots[index]! * HOT_STRIDE, out, index * POSE_STRIDE);
   }
 
   private updateDuration(): void {
     // A flat scan of a Float64Array: a few microseconds even at 100,000 objects.
     let longest = 0;
     const d = this.durations;
-    for (let i = 0; i < d.length; i++) if (d[i]! > longest) longest = d[i]!;
+    for (let i = 0; i < this.motions.length; i++) if (d[i]! > longest) longest = d[i]!;
     this.longestSec = longest;
   }
+}
+
+/**
+ * list.splice(at, removed, ...items) without spreading (a spread of 100,000 arguments overflows
+ * the stack): a small run is spliced in place, a large one rebuilds the list.
+ */
+function spliceInto<T>(list: T[], at: number, removed: number, items: readonly T[]): void {
+  if (items.length <= 1024) {
+    list.splice(at, removed, ...items);
+    return;
+  }
+  const rest = list.slice(at + removed);
+  list.length = at;
+  for (const x of items) list.push(x);
+  for (const x of rest) list.push(x);
 }
