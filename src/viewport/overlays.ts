@@ -8,6 +8,7 @@ import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
 import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
+import type { ListSplice } from '../core/model/list-splice.ts';
 import { CURRENT_KEY_COLOR, MARKER_COLOR, PATH_COLOR, SELECTED_PATH_COLOR, TANGENT_COLOR } from './colors.ts';
 import { pathPoints, samplePaths, samplesPerSegment } from './path-samples.ts';
 
@@ -30,6 +31,16 @@ function growable(itemSize: number): BufferAttribute {
   return a;
 }
 
+/** A larger copy of `attr` (room for at least `numbers`, twice that); the whole of it is uploaded once. */
+function grownAttribute(attr: BufferAttribute, numbers: number, itemSize: number): BufferAttribute {
+  const old = attr.array as Float32Array | Uint32Array;
+  const array = old instanceof Float32Array ? new Float32Array(numbers * 2) : new Uint32Array(numbers * 2);
+  array.set(old);
+  const next = new BufferAttribute(array, itemSize);
+  next.setUsage(DynamicDrawUsage);
+  return next;
+}
+
 function ensure(geometry: BufferGeometry, name: string, items: number, itemSize: number): Float32Array {
   const attr = geometry.getAttribute(name) as BufferAttribute;
   if (attr.count >= items) return attr.array as Float32Array;
@@ -50,6 +61,16 @@ export class OverlayLayer {
   private pointStart = new Uint32Array(0); // first point of object i's path in the position buffer
   private pointCount = new Uint32Array(0);
   private samples = 0;
+  /** Objects laid out, points and index entries in use (the draw range), and of those entries the ones in holes. */
+  private laidOut = 0;
+  private pointsUsed = 0;
+  private indicesUsed = 0;
+  private holeIndices = 0;
+  /**
+   * Path attributes whose whole content is still to be uploaded: three uploads only the update
+   * ranges when there are any, so a range added then would leave the rest of the buffer unsent.
+   */
+  private readonly wholePending = new WeakSet<BufferAttribute>();
   private readonly tangent = new Float64Array(3);
   /** Per marker: the object and key it stands for (for picking). */
   private markerObject = new Uint32Array(0);
@@ -114,10 +135,9 @@ export class OverlayLayer {
     }
     // The same sampling the loading worker does (path-samples.ts), so the two always agree.
     samplePaths(Array.from({ length: n }, (_, i) => motion.motion(i)), s, 0, pos, 0, index.array as Uint32Array, 0);
-    const positions = geometry.getAttribute('position') as BufferAttribute;
-    positions.clearUpdateRanges(); // the whole buffer goes up, not only the last edit's ranges
-    positions.needsUpdate = true;
-    index.needsUpdate = true;
+    // The whole buffers go up, not only the last edit's ranges.
+    this.uploadWhole(geometry.getAttribute('position') as BufferAttribute);
+    this.uploadWhole(index);
     geometry.setDrawRange(0, indices);
     const sel = this.selectedPath.geometry;
     sel.setAttribute('position', geometry.getAttribute('position'));
@@ -148,6 +168,10 @@ export class OverlayLayer {
       e += segs * s * 2;
     }
     this.samples = s;
+    this.laidOut = n;
+    this.pointsUsed = p;
+    this.indicesUsed = e;
+    this.holeIndices = 0;
     return { points: p, indices: e };
   }
 
@@ -165,6 +189,8 @@ export class OverlayLayer {
     geometry.setAttribute('position', positions);
     const index = new BufferAttribute(offered.index, 1);
     geometry.setIndex(index);
+    this.uploadWhole(positions);
+    this.uploadWhole(index);
     geometry.setDrawRange(0, indices);
     const sel = this.selectedPath.geometry;
     sel.setAttribute('position', positions);
@@ -190,10 +216,104 @@ export class OverlayLayer {
       if (count === 0) continue;
       const start = this.pointStart[i] as number;
       samplePath(motion.motion(i), this.samples, pos, start * 3);
-      attr.addUpdateRange(start * 3, count * 3);
+      this.uploadRange(attr, start * 3, count * 3);
     }
-    attr.needsUpdate = true;
     return true;
+  }
+
+  /**
+   * Objects were added or removed as one run (listSplice): instead of sampling every path again
+   * (140–200 ms at 100,000 objects), a removed object's lines become degenerate (a hole, no
+   * fragments) and an added object's path is sampled onto the end of the buffers, so an object's
+   * lines stay one range (the selected path) but the buffers are no longer in document order.
+   * Only the touched ranges are uploaded. Returns false where a full rebuild is needed: a long
+   * run, another sample count, or holes making up half the buffer (the rebuild packs it again).
+   */
+  splicePaths(motion: SceneMotion, splice: ListSplice): boolean {
+    this.offered = undefined;
+    const { head, removed, inserted } = splice;
+    const n = motion.count;
+    const old = this.laidOut;
+    if (removed > 64 || inserted > 64 || old !== head + removed + splice.tail || n !== head + inserted + splice.tail) return false;
+    if (samplesPerSegment(n) !== this.samples) return false;
+    const s = this.samples;
+    let addPoints = 0, addIndices = 0, holes = this.holeIndices;
+    for (let i = head; i < head + removed; i++) holes += this.pathCount[i] as number;
+    for (let i = head; i < head + inserted; i++) {
+      const segs = segmentCount(motion.motion(i));
+      addPoints += pathPoints(segs + 1, s);
+      addIndices += segs * s * 2;
+    }
+    if (holes * 2 > this.indicesUsed + addIndices) return false;
+    const geometry = this.paths.geometry;
+    let positions = geometry.getAttribute('position') as BufferAttribute;
+    let index = geometry.getIndex() as BufferAttribute;
+    const grown = positions.count < this.pointsUsed + addPoints || index.count < this.indicesUsed + addIndices;
+    if (positions.count < this.pointsUsed + addPoints) {
+      positions = grownAttribute(positions, (this.pointsUsed + addPoints) * 3, 3);
+      geometry.setAttribute('position', positions);
+    }
+    if (index.count < this.indicesUsed + addIndices) {
+      index = grownAttribute(index, this.indicesUsed + addIndices, 1);
+      geometry.setIndex(index);
+    }
+    const pos = positions.array as Float32Array, idx = index.array as Uint32Array;
+    if (grown) { this.uploadWhole(positions); this.uploadWhole(index); }
+    for (let i = head; i < head + removed; i++) {
+      const e = this.pathStart[i] as number, count = this.pathCount[i] as number;
+      if (count === 0) continue;
+      idx.fill(idx[e] as number, e, e + count);
+      this.uploadRange(index, e, count);
+    }
+    this.holeIndices = holes;
+    // The per-object tables after the run move to their new places.
+    if (this.pathStart.length < n) this.growTables(n);
+    for (const table of [this.pathStart, this.pathCount, this.pointStart, this.pointCount]) table.copyWithin(head + inserted, head + removed, old);
+    let p = this.pointsUsed, e = this.indicesUsed;
+    for (let i = head; i < head + inserted; i++) {
+      const m = motion.motion(i);
+      const segs = segmentCount(m);
+      const points = pathPoints(segs + 1, s);
+      this.pointStart[i] = p;
+      this.pointCount[i] = points;
+      this.pathStart[i] = e;
+      this.pathCount[i] = segs * s * 2;
+      if (points === 0) continue;
+      samplePath(m, s, pos, p * 3);
+      for (let k = 0; k < points - 1; k++) { idx[e++] = p + k; idx[e++] = p + k + 1; }
+      this.uploadRange(positions, p * 3, points * 3);
+      this.uploadRange(index, this.pathStart[i] as number, segs * s * 2);
+      p += points;
+    }
+    this.pointsUsed = p;
+    this.indicesUsed = e;
+    this.laidOut = n;
+    geometry.setDrawRange(0, e);
+    const sel = this.selectedPath.geometry;
+    sel.setAttribute('position', positions);
+    sel.setIndex(index);
+    return true;
+  }
+
+  /** The whole attribute goes up at the next draw (until then, ranges are not needed). */
+  private uploadWhole(attr: BufferAttribute): void {
+    attr.clearUpdateRanges();
+    this.wholePending.add(attr);
+    attr.onUpload(() => { this.wholePending.delete(attr); });
+    attr.needsUpdate = true;
+  }
+
+  private uploadRange(attr: BufferAttribute, start: number, count: number): void {
+    if (!this.wholePending.has(attr)) attr.addUpdateRange(start, count);
+    attr.needsUpdate = true;
+  }
+
+  private growTables(n: number): void {
+    const grow = (a: Uint32Array) => { const b = new Uint32Array(n * 2); b.set(a); return b; };
+    this.pathStart = grow(this.pathStart);
+    this.pathCount = grow(this.pathCount);
+    this.pointStart = grow(this.pointStart);
+    this.pointCount = grow(this.pointCount);
   }
 
   /** The selected object's path in the highlight colour (a range of the shared buffers). */

@@ -8,6 +8,7 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import { listSplice } from '../core/model/list-splice.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
@@ -202,10 +203,14 @@ export class Viewport {
    * lists the objects whose records changed when nothing was added, removed or retyped.
    */
   setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = []): void {
+    const before = this.objects;
     this.motion = motion;
     this.objects = objects;
     if (structural) this.instances.layout(objects);
-    if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
+    const kept = structural
+      ? this.overlays.splicePaths(motion, listSplice(before, objects))
+      : this.overlays.updatePaths(motion, changed);
+    if (!kept) this.overlays.rebuildPaths(motion);
     // Once, after the editor has also settled the selection on the new document.
     this.session.whenSettled(this.refresh);
   }
