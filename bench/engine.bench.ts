@@ -178,7 +178,11 @@ function segmentTotal(objects: readonly SceneObject[]): number {
  */
 function prepareVersusGetLengths(objects: readonly SceneObject[], rounds: number): { prepare: number; getLengths: number } {
   const segments = segmentTotal(objects);
-  const curves = objects.map((o) => new THREE.CatmullRomCurve3(o.keyframes.map((k) => new THREE.Vector3(...k.position)), false, 'catmullrom', 0.5));
+  const curves = objects.map((o) => {
+    const curve = new THREE.CatmullRomCurve3(o.keyframes.map((k) => new THREE.Vector3(...k.position)), false, 'catmullrom', 0.5);
+    curve.arcLengthDivisions = 200 * (o.keyframes.length - 1);
+    return curve;
+  });
   let prepare = Infinity, getLengths = Infinity;
   for (let r = 0; r < rounds; r++) {
     let start = process.hrtime.bigint();
@@ -186,10 +190,8 @@ function prepareVersusGetLengths(objects: readonly SceneObject[], rounds: number
     prepare = Math.min(prepare, Number(process.hrtime.bigint() - start) / segments);
     if (motion.count !== objects.length) throw new Error('unreachable');
     start = process.hrtime.bigint();
-    for (const curve of curves) {
-      curve.needsUpdate = true; // the table is cached on the curve: every round builds it afresh
-      curve.getLengths(200 * (curve.points.length - 1));
-    }
+    // updateArcLengths builds the table afresh (it is cached on the curve) at arcLengthDivisions.
+    for (const curve of curves) curve.updateArcLengths();
     getLengths = Math.min(getLengths, Number(process.hrtime.bigint() - start) / segments);
   }
   return { prepare, getLengths };
