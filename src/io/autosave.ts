@@ -6,6 +6,7 @@
 // the whole scene, as three.js' editor did). A save of many records (the first after opening a big
 // file) is cut into slices of a few milliseconds inside one transaction, so it never freezes the
 // page and still lands whole or not at all.
+import { listSplice } from '../core/model/list-splice.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import {
   checkRestored, COPIES, DB_NAME, GENERATION_KEY, generationOf, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb,
@@ -113,7 +114,8 @@ const sameMeta = (h: Header, doc: SceneDocument, info: SessionInfo): boolean =>
 /**
  * The writes that turn the stored objects `prev` into `next`. An edit keeps the objects where they
  * are, so the lists are first compared place by place (a pointer comparison per object: well under
- * a millisecond at 100,000); only when objects were added, removed or moved are they matched by id.
+ * a millisecond at 100,000); only when objects were added, removed or moved are they matched by id,
+ * and then only in the run where the lists differ (one object for an add, a delete or its undo).
  */
 export function diffObjects(prev: readonly SceneObject[], next: readonly SceneObject[]): { ops: Op[]; deleted: number; sameOrder: boolean } {
   const ops: Op[] = [];
@@ -128,15 +130,19 @@ export function diffObjects(prev: readonly SceneObject[], next: readonly SceneOb
     if (i === next.length) return { ops, deleted: 0, sameOrder: true };
     ops.length = 0;
   }
+  // Objects were added, removed or moved: only the run where the lists differ is matched by id
+  // (an id in it cannot be among the records both lists share before or after it).
+  const { head, removed, inserted } = listSplice(prev, next);
   const before = new Map<string, SceneObject>();
-  for (const o of prev) before.set(o.id, o);
+  for (let i = head; i < head + removed; i++) before.set((prev[i] as SceneObject).id, prev[i] as SceneObject);
   const ids = new Set<string>();
-  for (const o of next) {
+  for (let i = head; i < head + inserted; i++) {
+    const o = next[i] as SceneObject;
     ids.add(o.id);
     if (before.get(o.id) !== o) ops.push({ put: o });
   }
   let deleted = 0;
-  for (const o of prev) if (!ids.has(o.id)) { ops.push({ del: o.id }); deleted++; }
+  for (const [id] of before) if (!ids.has(id)) { ops.push({ del: id }); deleted++; }
   return { ops, deleted, sameOrder: false };
 }
 

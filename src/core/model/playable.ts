@@ -1,11 +1,17 @@
 // The editor's invariant for edits (DocumentStore): every object it holds can be played, baked and
 // exported, as every file it opens can. A message refuses the edit and is shown beside the field.
 import { objectTooLongSec, overLimitText } from './duration-limit.ts';
+import { listSplice } from './list-splice.ts';
 import { neverEndingSegment, standstillProblem } from './standstill.ts';
 import type { SceneObject } from './types.ts';
 
 /** A message for the first changed object that could never arrive or lasts too long; undefined when all is well. */
-export function playabilityProblem(objects: readonly SceneObject[], previous: readonly SceneObject[]): string | undefined {
+export function playabilityProblem(all: readonly SceneObject[], allPrevious: readonly SceneObject[]): string | undefined {
+  // Only the run where the lists differ can hold a changed record (a deleted object shifts the
+  // rest, which a place-by-place comparison would take for 100,000 changes).
+  const { head, removed, inserted } = listSplice(allPrevious, all);
+  const objects = all.slice(head, head + inserted);
+  const previous = removed === inserted ? allPrevious.slice(head, head + removed) : [];
   const standstill = standstillProblem(objects, previous);
   if (standstill !== undefined) return standstill;
   for (let i = 0; i < objects.length; i++) {
