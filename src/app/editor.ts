@@ -7,6 +7,7 @@ import {
 } from '../core/edit/commands.ts';
 import { insertCopies, placeCopies } from '../core/edit/copies.ts';
 import { setSceneMeta } from '../core/edit/commands.ts';
+import { listSplice } from '../core/model/list-splice.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
@@ -61,6 +62,8 @@ export class Editor<V extends View = View> implements EditorApi {
   readonly session = new Session(() => this.motion.durationSec, loadTimeDisplay());
   readonly view: V;
   private poses = new Float32Array(0);
+  /** The playhead second every pose in `poses` is for (NaN: not all of them are). */
+  private posedAt = NaN;
   /** Scale and colour per object (core/motion/look.ts), evaluated only while some key sets them. */
   private looks = new Float32Array(0);
   private readonly listeners: ((c: Changes) => void)[] = [];
@@ -435,9 +438,34 @@ export class Editor<V extends View = View> implements EditorApi {
   private refreshPoses(): void {
     const t0 = performance.now();
     this.motion.evaluate(this.player.timeSec, this.poses);
+    this.posedAt = this.player.timeSec;
     const looks = this.evaluateLooks();
     span(FRAME_SPANS.evaluate, t0, performance.now());
     this.view.setPoses(this.poses, looks);
+  }
+
+  /**
+   * After an edit at a playhead that stands still, only the changed objects get new poses: the
+   * others' poses move with them (one memmove) instead of every object being evaluated again (a
+   * few milliseconds at 100,000 objects, for an edit of one). Returns false when every pose must
+   * be evaluated: the playhead moved, many objects changed, or keys set scale or colour.
+   */
+  private refreshChangedPoses(before: readonly SceneObject[], after: readonly SceneObject[], structural: boolean, changed: readonly number[], poseCount: number): boolean {
+    if (this.posedAt !== this.player.timeSec || this.player.playing || this.motion.hasLooks || poseCount !== before.length) return false;
+    const t = this.player.timeSec, poses = this.poses;
+    const t0 = performance.now();
+    if (structural) {
+      const { head, removed, inserted } = listSplice(before, after);
+      if (inserted > 64) return false;
+      poses.copyWithin((head + inserted) * POSE_STRIDE, (head + removed) * POSE_STRIDE, before.length * POSE_STRIDE);
+      for (let i = head; i < head + inserted; i++) this.motion.evaluateObject(i, t, poses);
+    } else {
+      if (changed.length > 64) return false;
+      for (const i of changed) this.motion.evaluateObject(i, t, poses);
+    }
+    span(FRAME_SPANS.evaluate, t0, performance.now());
+    this.view.setPoses(poses, undefined);
+    return true;
   }
 
   private evaluateLooks(): Float32Array | undefined {
@@ -453,8 +481,13 @@ export class Editor<V extends View = View> implements EditorApi {
     const structural = !previous || isStructural(previous.objects, objects);
     const changed: number[] = [];
     if (previous && !structural) for (let i = 0; i < objects.length; i++) if (objects[i] !== previous.objects[i]) changed.push(i);
+    const poseCount = this.motion.count;
     this.motion.sync(objects);
-    if (this.poses.length < objects.length * POSE_STRIDE) this.poses = new Float32Array(Math.max(64, objects.length * 2) * POSE_STRIDE);
+    if (this.poses.length < objects.length * POSE_STRIDE) {
+      const grown = new Float32Array(Math.max(64, objects.length * 2) * POSE_STRIDE);
+      grown.set(this.poses.subarray(0, poseCount * POSE_STRIDE));
+      this.poses = grown;
+    }
     // Keep the selection on the same object; if it went away, on its neighbour in the list.
     const session = this.session;
     const id = session.selectedId;
@@ -476,7 +509,7 @@ export class Editor<V extends View = View> implements EditorApi {
     // the key's new arrival, as choosing the key does: the object stays on the key being edited.
     const keyEdited = !!o && !!previous && before !== undefined && o.keyframes[key] !== before;
     if (keyEdited && !this.player.playing) this.player.seek(keyArrivalSec(this.motion.motion(index), key));
-    this.refreshPoses();
+    if (!previous || !this.refreshChangedPoses(previous.objects, objects, structural, changed, poseCount)) this.refreshPoses();
     if (previous) {
       this.tell(BIT.doc | BIT.history | BIT.selection | BIT.time | (keyEdited ? BIT.player : 0));
       const label = this.replaying ?? this.store.latestLabel;
