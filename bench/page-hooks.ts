@@ -4,6 +4,7 @@
 import { Raycaster, Vector2 } from 'three';
 import { FRAME_SPANS, type Editor } from '../src/app/editor.ts';
 import { REBUILD_KEYS, type Viewport } from '../src/viewport/viewport.ts';
+import { diffObjects } from '../src/io/autosave.ts';
 import { viewportScene } from './scenes.ts';
 
 export interface BenchResult {
@@ -47,6 +48,20 @@ export interface PickResult {
   agree: number;
 }
 
+/** Main-thread milliseconds of one edit (median of several), at one scene size, nothing drawn. */
+export interface EditCostResult {
+  objects: number;
+  rounds: number;
+  /** The editor's own work for each edit: document, motion, poses, path buffers, pick index, panels. */
+  addMs: number;
+  deleteMs: number;
+  renameMs: number;
+  undoMs: number;
+  redoMs: number;
+  /** What the autosave's next save works out for that edit (diffObjects), on top. */
+  autosaveDiffMs: number;
+}
+
 declare global {
   interface Window {
     inbetweenBench?: {
@@ -54,6 +69,7 @@ declare global {
       measure(frames: number, render?: boolean): Promise<BenchResult>;
       pick(probes: number): PickResult;
       rebuilds(edits: number): RebuildResult;
+      edits(n: number, rounds: number, load?: boolean): Promise<EditCostResult>;
     };
   }
 }
@@ -116,6 +132,46 @@ export function installBenchHooks(editor: Editor, viewport: Viewport): void {
       };
       requestAnimationFrame(step);
     }),
+    // Objects of 3 keys: preparing 100,000 of 8 on the page would take minutes on a slow machine,
+    // and what an edit of one object costs should not depend on the others' keys.
+    edits: async (n, rounds, load = true) => {
+      if (load) {
+        editor.load(viewportScene(n, 3));
+        editor.setShowKeyframes('active');
+      }
+      const costs = { add: [] as number[], delete: [] as number[], rename: [] as number[], undo: [] as number[], redo: [] as number[], diff: [] as number[] };
+      const timed = (into: number[], run: () => void) => {
+        const before = editor.doc.objects;
+        const t0 = performance.now();
+        run();
+        into.push(performance.now() - t0);
+        const t1 = performance.now();
+        diffObjects(before, editor.doc.objects);
+        costs.diff.push(performance.now() - t1);
+      };
+      const settle = () => new Promise((resolve) => setTimeout(resolve, 0));
+      for (let r = 0; r < rounds; r++) {
+        timed(costs.add, () => editor.addObject('cube'));
+        await settle();
+        timed(costs.rename, () => editor.renameObject(editor.doc.objects.length - 1, `Renamed ${r}`));
+        await settle();
+        timed(costs.undo, () => editor.undo()); // the rename
+        await settle();
+        timed(costs.delete, () => editor.deleteObject(Math.floor(n / 2)));
+        await settle();
+        timed(costs.undo, () => editor.undo()); // the delete: the object comes back in its place
+        await settle();
+        timed(costs.redo, () => editor.redo());
+        await settle();
+        timed(costs.undo, () => editor.undo());
+        await settle();
+      }
+      const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)] ?? NaN; };
+      return {
+        objects: n, rounds, addMs: median(costs.add), deleteMs: median(costs.delete), renameMs: median(costs.rename),
+        undoMs: median(costs.undo), redoMs: median(costs.redo), autosaveDiffMs: median(costs.diff),
+      };
+    },
     rebuilds: (edits) => {
       editor.selectObject(0);
       const count = (run: () => void) => {

@@ -50,18 +50,18 @@ export function fixedDurationObjects(count: number, durationSec: number, seed = 
 const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
 
 /**
- * The scene of `npm run bench:viewport` (bench/page-hooks.ts): n objects of 8 catmull-rom keys with
+ * The scene of `npm run bench:viewport` (bench/page-hooks.ts): n objects of 8 (or keyCount) catmull-rom keys with
  * varied speeds, spread over the grid. Its own seed and generator, so the figures stay comparable
  * with earlier runs.
  */
-export function viewportScene(n: number): SceneDocument {
+export function viewportScene(n: number, keyCount = 8): SceneDocument {
   const objects: SceneObject[] = [];
   let seed = 12345;
   const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
   for (let i = 0; i < n; i++) {
     const keys: Keyframe[] = [];
     const cx = rnd() * 90 - 45, cz = rnd() * 90 - 45;
-    for (let k = 0; k < 8; k++) {
+    for (let k = 0; k < keyCount; k++) {
       keys.push({ ...defaultKeyframe([cx + rnd() * 10 - 5, rnd() * 8, cz + rnd() * 10 - 5]), speed: 1 + rnd() * 9, rotation: [0, k * 45, 0] });
     }
     objects.push(createObject(TYPES[i % 3] as PrimitiveType, `o-${i}`, `Object ${i}`, keys));

@@ -454,17 +454,16 @@ export class Editor<V extends View = View> implements EditorApi {
     if (this.posedAt !== this.player.timeSec || this.player.playing || this.motion.hasLooks || poseCount !== before.length) return false;
     const t = this.player.timeSec, poses = this.poses;
     const t0 = performance.now();
+    let posed: readonly number[] = changed;
     if (structural) {
       const { head, removed, inserted } = listSplice(before, after);
       if (inserted > 64) return false;
       poses.copyWithin((head + inserted) * POSE_STRIDE, (head + removed) * POSE_STRIDE, before.length * POSE_STRIDE);
-      for (let i = head; i < head + inserted; i++) this.motion.evaluateObject(i, t, poses);
-    } else {
-      if (changed.length > 64) return false;
-      for (const i of changed) this.motion.evaluateObject(i, t, poses);
-    }
+      posed = Array.from({ length: inserted }, (_, j) => head + j);
+    } else if (changed.length > 64) return false;
+    for (const i of posed) this.motion.evaluateObject(i, t, poses);
     span(FRAME_SPANS.evaluate, t0, performance.now());
-    this.view.setPoses(poses, undefined);
+    this.view.setPoses(poses, undefined, posed);
     return true;
   }
 

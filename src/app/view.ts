@@ -22,8 +22,11 @@ export interface View {
   setFrameRate(fps: number): void;
   /** Paths sampled off the page for the scene about to be set (an opened file). */
   offerPaths(paths: SampledPaths): void;
-  /** Poses (and scale and colour, while some key sets them) of every object at the playhead. */
-  setPoses(poses: Float32Array, looks?: Float32Array): void;
+  /**
+   * Poses (and scale and colour, while some key sets them) of every object at the playhead.
+   * `only`, after an edit: the objects whose poses changed (the others' are as last set).
+   */
+  setPoses(poses: Float32Array, looks?: Float32Array, only?: readonly number[]): void;
   /** Draws if anything changed since the last frame; returns whether it drew. */
   frame(): boolean;
   /** The point the camera orbits: where a new object appears. */

@@ -3,6 +3,7 @@ import {
   BoxGeometry, ConeGeometry, DynamicDrawUsage, InstancedBufferAttribute, InstancedMesh, MeshLambertMaterial, SphereGeometry,
   type BufferGeometry,
 } from 'three';
+import type { ListSplice } from '../core/model/list-splice.ts';
 import type { PrimitiveType, SceneObject } from '../core/model/types.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
@@ -95,11 +96,76 @@ export class InstanceLayer {
   }
 
   /**
+   * Objects were added or removed as one short run (listSplice): a removed object's slot takes its
+   * mesh's last instance (its matrix moves along), an added object takes the next slot of its mesh,
+   * and the other objects keep their slots, so nothing is re-laid out or uploaded but the slots
+   * touched. The added objects' matrices come with the next writePoses (`only`). Returns false
+   * where layout() is needed: a long run, a change of detail, or a mesh without room.
+   */
+  splice(objects: readonly SceneObject[], splice: ListSplice): boolean {
+    const { head, removed, inserted } = splice;
+    const n = objects.length, old = this.count;
+    if (removed > 64 || inserted > 64 || old !== head + removed + splice.tail || n !== head + inserted + splice.tail) return false;
+    if (detailFor(n) !== this.detail || this.looking || this.typeOf.length < n) return false;
+    const perType = this.meshes.map((m) => m.count);
+    for (let i = head; i < head + inserted; i++) perType[TYPES.indexOf((objects[i] as SceneObject).type)]!++;
+    for (let t = 0; t < 3; t++) {
+      if ((this.meshes[t] as InstancedMesh).instanceMatrix.count < (perType[t] as number) || (this.objectAt[t] as Uint32Array).length < (perType[t] as number)) return false;
+    }
+    const typeOf = this.typeOf, slotOf = this.slotOf;
+    for (let i = head + removed - 1; i >= head; i--) {
+      const t = typeOf[i] as number, slot = slotOf[i] as number;
+      const mesh = this.meshes[t] as InstancedMesh, at = this.objectAt[t] as Uint32Array;
+      const last = mesh.count - 1;
+      if (slot !== last) {
+        const m = mesh.instanceMatrix.array as Float32Array;
+        m.copyWithin(slot * 16, last * 16, last * 16 + 16);
+        this.sendSlot(mesh, slot);
+        const moved = at[last] as number;
+        at[slot] = moved;
+        slotOf[moved] = slot;
+      }
+      mesh.count = last;
+    }
+    typeOf.copyWithin(head + inserted, head + removed, old);
+    slotOf.copyWithin(head + inserted, head + removed, old);
+    const shift = inserted - removed;
+    if (shift !== 0) {
+      // The objects after the run are now numbered differently.
+      const from = head + removed;
+      for (let t = 0; t < 3; t++) {
+        const at = this.objectAt[t] as Uint32Array, count = (this.meshes[t] as InstancedMesh).count;
+        for (let k = 0; k < count; k++) if ((at[k] as number) >= from) at[k] = (at[k] as number) + shift;
+      }
+    }
+    for (let i = head; i < head + inserted; i++) {
+      const t = TYPES.indexOf((objects[i] as SceneObject).type);
+      const mesh = this.meshes[t] as InstancedMesh;
+      const slot = mesh.count++;
+      typeOf[i] = t;
+      slotOf[i] = slot;
+      (this.objectAt[t] as Uint32Array)[slot] = i;
+    }
+    this.count = n;
+    return true;
+  }
+
+  /** Uploads one more instance's matrix at the next draw (a range of its own). */
+  private sendSlot(mesh: InstancedMesh, slot: number): void {
+    mesh.instanceMatrix.addUpdateRange(slot * 16, 16);
+    mesh.instanceMatrix.needsUpdate = true;
+  }
+
+  /**
    * Copies the poses (POSE_STRIDE per object) into the instance matrices; no allocation. `looks`
    * (LOOK_STRIDE per object: scale, linear r, g, b), when the scene has any, scales the matrices
    * and colours the instances.
    */
-  writePoses(poses: Float32Array, looks?: Float32Array): void {
+  writePoses(poses: Float32Array, looks?: Float32Array, only?: readonly number[]): void {
+    if (only !== undefined && looks === undefined && !this.looking) {
+      this.writeSome(poses, only);
+      return;
+    }
     const typeOf = this.typeOf;
     const slotOf = this.slotOf;
     const a0 = (this.meshes[0] as InstancedMesh).instanceMatrix.array as Float32Array;
@@ -120,6 +186,18 @@ export class InstanceLayer {
       mesh.instanceMatrix.clearUpdateRanges();
       mesh.instanceMatrix.updateRanges.push(range);
       mesh.instanceMatrix.needsUpdate = true;
+    }
+  }
+
+  /** After an edit of a few objects: only their matrices are written and uploaded. */
+  private writeSome(poses: Float32Array, only: readonly number[]): void {
+    for (const i of only) {
+      if (i >= this.count) continue;
+      const mesh = this.meshes[this.typeOf[i] as number] as InstancedMesh;
+      const slot = this.slotOf[i] as number;
+      writeMatrix(mesh.instanceMatrix.array as Float32Array, slot * 16, poses, i * POSE_STRIDE);
+      // A whole-range upload already pending (the frame loop's) covers this slot too.
+      if (!mesh.instanceMatrix.updateRanges.includes(this.ranges[this.typeOf[i] as number] as { start: number; count: number })) this.sendSlot(mesh, slot);
     }
   }
 

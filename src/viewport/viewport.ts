@@ -62,6 +62,8 @@ export class Viewport {
   private readonly gestures: ViewGestures;
   private hover: Hover = { kind: 'none' };
   private posesVersion = 0;
+  /** After a full instance layout every slot needs its pose: the next setPoses writes them all. */
+  private allPosesDue = true;
   private readonly fly: CameraFly;
   private readonly ticks = new FrameTicks();
   /** The scene's frames per second, where the frame ticks go while the session shows them. */
@@ -206,10 +208,12 @@ export class Viewport {
     const before = this.objects;
     this.motion = motion;
     this.objects = objects;
-    if (structural) this.instances.layout(objects);
-    const kept = structural
-      ? this.overlays.splicePaths(motion, listSplice(before, objects))
-      : this.overlays.updatePaths(motion, changed);
+    const splice = structural ? listSplice(before, objects) : undefined;
+    if (splice && !this.instances.splice(objects, splice)) {
+      this.instances.layout(objects);
+      this.allPosesDue = true; // new slots: the next poses go to every instance
+    }
+    const kept = splice ? this.overlays.splicePaths(motion, splice) : this.overlays.updatePaths(motion, changed);
     if (!kept) this.overlays.rebuildPaths(motion);
     // Once, after the editor has also settled the selection on the new document.
     this.session.whenSettled(this.refresh);
@@ -229,12 +233,16 @@ export class Viewport {
     this.overlays.offerPaths(paths);
   }
 
-  /** Every frame while playing (or after an edit): poses (and scale and colour) into instances; no allocation. */
-  setPoses(poses: Float32Array, looks?: Float32Array): void {
+  /**
+   * Every frame while playing (or after an edit): poses (and scale and colour) into instances; no
+   * allocation. `only`: just these objects' poses changed (an edit at a standing playhead).
+   */
+  setPoses(poses: Float32Array, looks?: Float32Array, only?: readonly number[]): void {
     this.poses = poses;
     this.looks = looks;
     this.posesVersion++;
-    this.instances.writePoses(poses, looks);
+    this.instances.writePoses(poses, looks, this.allPosesDue ? undefined : only);
+    this.allPosesDue = false;
     this.placeSelection();
     this.dirty = true;
   }

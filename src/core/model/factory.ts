@@ -45,15 +45,21 @@ const TITLES: Readonly<Record<PrimitiveType, string>> = { cube: 'Cube', sphere: 
  * skipped, so the id never collides with an existing one and stays far below LIMITS.maxIdLength.
  */
 export function nextObjectId(type: PrimitiveType, existing: Iterable<string>): { id: ObjectId; name: string } {
+  const prefix = `${type}-`;
   const pattern = new RegExp(`^${type}-(\\d{1,15})$`);
-  const taken = new Set<string>();
   let highest = 0;
   for (const id of existing) {
-    taken.add(id);
+    // Most ids of a big scene are not this type's: the prefix test spares them the pattern.
+    if (!id.startsWith(prefix)) continue;
     const m = pattern.exec(id);
     if (m?.[1] !== undefined) highest = Math.max(highest, Number(m[1]));
   }
   let n = highest + 1;
-  while (taken.has(`${type}-${n}`)) n++;
+  // An id `type-n` above every number the pattern found cannot be taken, unless n has more digits
+  // than the pattern reads; only then are the ids looked up.
+  if (String(n).length > 15) {
+    const taken = new Set(existing);
+    while (taken.has(`${type}-${n}`)) n++;
+  }
   return { id: asObjectId(`${type}-${n}`), name: `${TITLES[type]} ${n}` };
 }
