@@ -70,6 +70,8 @@ declare global {
       pick(probes: number): PickResult;
       rebuilds(edits: number): RebuildResult;
       edits(n: number, rounds: number, load?: boolean): Promise<EditCostResult>;
+      /** Runs the frame loop without drawing for `frames` animation frames (the ?bench page has none of its own). */
+      advance(frames: number): Promise<void>;
     };
   }
 }
@@ -172,6 +174,15 @@ export function installBenchHooks(editor: Editor, viewport: Viewport): void {
         undoMs: median(costs.undo), redoMs: median(costs.redo), autosaveDiffMs: median(costs.diff),
       };
     },
+    advance: (frames) => new Promise((resolve) => {
+      let left = frames;
+      const step = (now: number) => {
+        editor.advance(now);
+        if (--left > 0) requestAnimationFrame(step);
+        else resolve();
+      };
+      requestAnimationFrame(step);
+    }),
     rebuilds: (edits) => {
       editor.selectObject(0);
       const count = (run: () => void) => {

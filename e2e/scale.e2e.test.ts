@@ -1,0 +1,116 @@
+// 100,000 objects of 2–8 keys: no main-thread task over 50 ms while playing, editing, adding,
+// deleting, undoing and redoing (issue 17), read from a PerformanceObserver of long tasks. The page
+// runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one frame of
+// this scene, which would be the drawing's cost, not the editor's); the bench hooks advance the
+// frame loop without drawing while playing.
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launch, type Browser } from './browser.ts';
+import { button, expectNoErrors, field, openEditor, scene, type SceneJson } from './helpers.ts';
+
+const COUNT = 100_000;
+let b: Browser;
+let p: Page;
+let errors: string[];
+const dir = mkdtempSync(join(tmpdir(), 'inbetween-e2e-scale-'));
+const path = join(dir, 'scale.inbetween.json');
+
+/** 2–8 keys per object on catmull-rom paths, a fixed pattern (the file is the same each run). */
+function bigFile(): string {
+  const objects = Array.from({ length: COUNT }, (_, i) => {
+    const keys = 2 + (i % 7);
+    return {
+      id: `o${i}`, name: `Object ${i}`, type: ['cube', 'sphere', 'cone'][i % 3],
+      interpolation: { path: 'catmull-rom', rotation: 'euler' },
+      keyframes: Array.from({ length: keys }, (_, k) => ({
+        position: [(i % 300) - 150 + k * 2, (k * 7 + i) % 5, Math.floor(i / 300) % 300 - 150 + (k % 2) * 3],
+        rotation: [0, k * 30, 0], speed: 1 + ((i + k) % 5),
+      })),
+    };
+  });
+  return JSON.stringify({ format: 'inbetween.scene', version: 1, fps: 30, objects });
+}
+
+/** Durations (ms) of the long tasks that started since `from` (a performance.now() of the page). */
+const longTasksSince = (from: number) => p.evaluate((t) => (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
+  .filter((x) => x.start >= t).map((x) => Math.round(x.ms)), from);
+const now = () => p.evaluate(() => performance.now());
+/** Lets the work that follows an action (panels redrawn in the next frames, timers) run. */
+const settle = () => p.waitForTimeout(600);
+
+beforeAll(async () => {
+  writeFileSync(path, bigFile());
+  b = await launch({ width: 1280, height: 800 });
+  p = b.page;
+  await p.addInitScript(() => {
+    const w = window as unknown as { longTasks: { start: number; ms: number }[] };
+    w.longTasks = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
+    }).observe({ type: 'longtask' });
+  });
+  p.on('dialog', (d) => void d.accept());
+  errors = await openEditor(p, `${inject('baseUrl')}?bench`);
+  await p.waitForFunction(() => window.inbetweenBench !== undefined);
+}, 120_000);
+afterAll(async () => {
+  await b?.close();
+  rmSync(dir, { recursive: true, force: true });
+});
+
+describe('100,000 objects of 2–8 keys, not drawn', () => {
+  const tasks: Record<string, number[]> = {};
+
+  it('opens; the longest main-thread task is the final swap', async () => {
+    const from = await now();
+    const t0 = Date.now();
+    const chooser = p.waitForEvent('filechooser');
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^Open/ }).click();
+    await (await chooser).setFiles(path);
+    await p.waitForFunction(() => document.title === 'scale.inbetween.json – Inbetween', undefined, { timeout: 120_000 });
+    const wall = Date.now() - t0;
+    await settle();
+    tasks.open = await longTasksSince(from);
+    console.log(`open ${COUNT} objects (2–8 keys): ${wall} ms to a playable scene; tasks over 50 ms: ${JSON.stringify(tasks.open)}`);
+    expect(await p.evaluate(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length)).toBe(COUNT);
+    // The target is no task over 50 ms; the swap (editor, view and panels take the scene in one
+    // task) is not there yet: see docs/architecture.md, "Opening without freezing the page". This
+    // bound catches work that moves back onto the page (checking or preparing: seconds).
+    expect(Math.max(0, ...tasks.open)).toBeLessThan(400);
+  }, 180_000);
+
+  it('plays, edits, adds, deletes, undoes and redoes with no main-thread task over 50 ms', async () => {
+    const step = async (name: string, act: () => Promise<void>) => {
+      const from = await now();
+      await act();
+      await settle();
+      tasks[name] = await longTasksSince(from);
+    };
+    await step('play', async () => {
+      await button(p, 'Play').click();
+      await p.evaluate(() => window.inbetweenBench?.advance(30));
+      await button(p, 'Pause').click();
+    });
+    await step('edit', async () => {
+      await field(p, 'Speed').fill('7');
+      await field(p, 'Speed').press('Enter');
+    });
+    await step('add', () => button(p, 'Add cube').click());
+    await step('delete', async () => {
+      await p.getByRole('listbox', { name: 'Objects' }).focus();
+      await p.keyboard.press('Delete');
+    });
+    await step('undo', () => p.keyboard.press('Control+z'));
+    await step('redo', () => p.keyboard.press('Control+Shift+z'));
+    console.log(`tasks over 50 ms at ${COUNT} objects: ${JSON.stringify(tasks)}`);
+    const objects = (await scene(p)).objects;
+    expect(objects).toHaveLength(COUNT); // added one, deleted it, undid and redid the delete
+    expect(objects[0]?.keyframes[0]?.speed).toBe(7);
+    for (const name of ['play', 'edit', 'add', 'delete', 'undo', 'redo']) expect({ [name]: tasks[name] }).toEqual({ [name]: [] });
+    expectNoErrors(errors);
+  }, 180_000);
+});
