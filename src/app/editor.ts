@@ -7,7 +7,7 @@ import {
 } from '../core/edit/commands.ts';
 import { insertCopies, placeCopies } from '../core/edit/copies.ts';
 import { setSceneMeta } from '../core/edit/commands.ts';
-import { listSplice } from '../core/model/list-splice.ts';
+import { listSplice, type ListSplice } from '../core/model/list-splice.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
@@ -450,13 +450,13 @@ export class Editor<V extends View = View> implements EditorApi {
    * few milliseconds at 100,000 objects, for an edit of one). Returns false when every pose must
    * be evaluated: the playhead moved, many objects changed, or keys set scale or colour.
    */
-  private refreshChangedPoses(before: readonly SceneObject[], after: readonly SceneObject[], structural: boolean, changed: readonly number[], poseCount: number): boolean {
+  private refreshChangedPoses(before: readonly SceneObject[], splice: ListSplice, structural: boolean, changed: readonly number[], poseCount: number): boolean {
     if (this.posedAt !== this.player.timeSec || this.player.playing || this.motion.hasLooks || poseCount !== before.length) return false;
     const t = this.player.timeSec, poses = this.poses;
     const t0 = performance.now();
     let posed: readonly number[] = changed;
     if (structural) {
-      const { head, removed, inserted } = listSplice(before, after);
+      const { head, removed, inserted } = splice;
       if (inserted > 64) return false;
       poses.copyWithin((head + inserted) * POSE_STRIDE, (head + removed) * POSE_STRIDE, before.length * POSE_STRIDE);
       posed = Array.from({ length: inserted }, (_, j) => head + j);
@@ -477,11 +477,15 @@ export class Editor<V extends View = View> implements EditorApi {
 
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
     const objects = doc.objects;
-    const structural = !previous || isStructural(previous.objects, objects);
+    // Where the lists differ, found once (pointer comparisons) and handed to everything that follows.
+    const splice = previous ? listSplice(previous.objects, objects) : undefined;
+    const structural = !previous || !splice || isStructural(previous.objects, objects, splice);
     const changed: number[] = [];
-    if (previous && !structural) for (let i = 0; i < objects.length; i++) if (objects[i] !== previous.objects[i]) changed.push(i);
+    if (previous && splice && !structural) {
+      for (let i = splice.head; i < splice.head + splice.inserted; i++) if (objects[i] !== previous.objects[i]) changed.push(i);
+    }
     const poseCount = this.motion.count;
-    this.motion.sync(objects);
+    this.motion.sync(objects, splice);
     if (this.poses.length < objects.length * POSE_STRIDE) {
       const grown = new Float32Array(Math.max(64, objects.length * 2) * POSE_STRIDE);
       grown.set(this.poses.subarray(0, poseCount * POSE_STRIDE));
@@ -490,7 +494,7 @@ export class Editor<V extends View = View> implements EditorApi {
     // Keep the selection on the same object; if it went away, on its neighbour in the list.
     const session = this.session;
     const id = session.selectedId;
-    let index = id === undefined ? -1 : objects.findIndex((o) => o.id === id);
+    let index = id === undefined ? -1 : likelyIndex(objects, id, session.selectedIndex, splice);
     if (index < 0 && id !== undefined && objects.length > 0) index = Math.min(session.selectedIndex, objects.length - 1);
     const o = objects[index];
     // The selected object as it was (at the same place unless objects were added or removed).
@@ -500,7 +504,7 @@ export class Editor<V extends View = View> implements EditorApi {
     // Called inside a session batch (the store's subscriber): the view redraws the selection once,
     // for the new document and the selection on it together.
     session.select(o?.id, index, key);
-    this.view.setScene(objects, this.motion, structural, changed);
+    this.view.setScene(objects, this.motion, structural, changed, splice);
     this.view.setBackground(doc.background ?? DEFAULTS.background);
     this.view.setFrameRate(doc.fps);
     if (this.player.timeSec > this.motion.durationSec) this.player.seek(this.motion.durationSec);
@@ -508,7 +512,7 @@ export class Editor<V extends View = View> implements EditorApi {
     // the key's new arrival, as choosing the key does: the object stays on the key being edited.
     const keyEdited = !!o && !!previous && before !== undefined && o.keyframes[key] !== before;
     if (keyEdited && !this.player.playing) this.player.seek(keyArrivalSec(this.motion.motion(index), key));
-    if (!previous || !this.refreshChangedPoses(previous.objects, objects, structural, changed, poseCount)) this.refreshPoses();
+    if (!previous || !splice || !this.refreshChangedPoses(previous.objects, splice, structural, changed, poseCount)) this.refreshPoses();
     if (previous) {
       this.tell(BIT.doc | BIT.history | BIT.selection | BIT.time | (keyEdited ? BIT.player : 0));
       const label = this.replaying ?? this.store.latestLabel;
@@ -523,13 +527,27 @@ function span(name: string, start: number, end: number): void {
   performance.measure(name, { start, end });
 }
 
-function isStructural(a: readonly SceneObject[], b: readonly SceneObject[]): boolean {
+/** Whether objects were added, removed or retyped; only the run where the lists differ can say. */
+function isStructural(a: readonly SceneObject[], b: readonly SceneObject[], splice: ListSplice): boolean {
   if (a.length !== b.length) return true;
-  for (let i = 0; i < a.length; i++) {
+  for (let i = splice.head; i < splice.head + splice.inserted; i++) {
     const x = a[i] as SceneObject, y = b[i] as SceneObject;
     if (x !== y && (x.id !== y.id || x.type !== y.type)) return true;
   }
   return false;
+}
+
+/**
+ * Where object `id` is now: at `was` (its place before) or moved by the splice, checked first, so
+ * an edit at 100,000 objects does not search the list; else the list is searched (-1: gone).
+ */
+function likelyIndex(objects: readonly SceneObject[], id: string, was: number, splice: ListSplice | undefined): number {
+  if (objects[was]?.id === id) return was;
+  if (splice && was >= splice.head + splice.removed) {
+    const moved = was + splice.inserted - splice.removed;
+    if (objects[moved]?.id === id) return moved;
+  }
+  return objects.findIndex((o) => o.id === id);
 }
 
 function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {

@@ -2,6 +2,7 @@
 // implements it; test-support/test-editor.ts has one without WebGL. The view reads the session
 // (selection, tool mode, view settings) itself; the editor only tells it about the document, the
 // poses and the camera commands.
+import type { ListSplice } from '../core/model/list-splice.ts';
 import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -15,7 +16,7 @@ export interface View {
    * The document changed: lay out the objects, re-sample the paths. `changed` lists the objects
    * whose records changed when nothing was added, removed or retyped.
    */
-  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[]): void;
+  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[], splice?: ListSplice): void;
   /** The scene's background colour (`#rrggbb`). */
   setBackground(hex: string): void;
   /** The scene's frames per second (where the frame ticks go). */

@@ -8,7 +8,7 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
-import { listSplice } from '../core/model/list-splice.ts';
+import { listSplice, type ListSplice } from '../core/model/list-splice.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
@@ -204,11 +204,11 @@ export class Viewport {
    * After the document changed: re-lays out instances and re-samples the overlays. `changed`
    * lists the objects whose records changed when nothing was added, removed or retyped.
    */
-  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = []): void {
+  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = [], known?: ListSplice): void {
     const before = this.objects;
     this.motion = motion;
     this.objects = objects;
-    const splice = structural ? listSplice(before, objects) : undefined;
+    const splice = structural ? known ?? listSplice(before, objects) : undefined;
     if (splice && !this.instances.splice(objects, splice)) {
       this.instances.layout(objects);
       this.allPosesDue = true; // new slots: the next poses go to every instance

@@ -7,7 +7,7 @@ import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
 import { prepareMotion } from './prepare.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
-import { listSplice } from '../model/list-splice.ts';
+import { listSplice, type ListSplice } from '../model/list-splice.ts';
 
 /** Numbers per object in an evaluate() buffer: x, y, z, qx, qy, qz, qw. */
 export const POSE_STRIDE = 7;
@@ -54,13 +54,15 @@ export class SceneMotion {
   }
 
   /** Brings the prepared motion in line with `objects`; unchanged records keep their preparation. */
-  sync(objects: readonly SceneObject[]): void {
+  sync(objects: readonly SceneObject[], known?: ListSplice): void {
     if (objects.length !== this.motions.length) {
-      this.splice(objects);
+      this.splice(objects, known);
       return;
     }
     let changed = false;
-    for (let i = 0; i < objects.length; i++) {
+    // Where the caller knows the run that differs (listSplice from the same lists), only it is looked at.
+    const from = known?.head ?? 0, to = known ? known.head + known.inserted : objects.length;
+    for (let i = from; i < to; i++) {
       const object = objects[i]!;
       if (object === this.sources[i]) continue;
       const previous = this.motions[i]!;
@@ -81,8 +83,11 @@ export class SceneMotion {
    * hot records and their slots. One added or deleted object costs the same at any scene size,
    * but for moving the per-object pointers and numbers after it (memmove).
    */
-  private splice(objects: readonly SceneObject[]): void {
-    const { head, removed, inserted } = listSplice(this.sources, objects);
+  private splice(objects: readonly SceneObject[], known?: ListSplice): void {
+    // A splice worked out by the caller is used only if it is one of these very lists' (counts agree).
+    const fits = known !== undefined && known.head + known.removed + known.tail === this.sources.length
+      && known.head + known.inserted + known.tail === objects.length;
+    const { head, removed, inserted } = fits ? known : listSplice(this.sources, objects);
     const byId = new Map<string, { motion: PreparedMotion; slot: number; look: PreparedLook | undefined }>();
     for (let i = head; i < head + removed; i++) {
       byId.set(this.motions[i]!.source.id, { motion: this.motions[i]!, slot: this.slots[i]!, look: this.looks[i] });
