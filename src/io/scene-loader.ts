@@ -66,7 +66,9 @@ export class SceneAssembler {
         this.meta = m.meta;
         this.session = m.session;
         this.count = m.count;
-        this.hot = new Float64Array(m.count * HOT_STRIDE);
+        // With room for objects added after the open (SceneMotion.adopt keeps it): the first add
+        // would otherwise copy every hot record into a larger array (35 MB at 100,000 objects).
+        this.hot = new Float64Array((m.count + Math.max(16, m.count >> 4)) * HOT_STRIDE);
         this.samples = m.samples;
         this.pathPositions = new Float32Array(m.pathPoints * 3);
         this.pathIndex = new Uint32Array(m.pathIndices);

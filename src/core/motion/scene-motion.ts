@@ -165,18 +165,21 @@ export class SceneMotion {
   /**
    * Takes motions prepared elsewhere (a worker, in slices) for exactly `objects`: motions[i] must
    * have been prepared from objects[i]. `hot`, when given, holds the objects' hot records side by
-   * side (HOT_STRIDE each), e.g. evaluated at the time the scene will be shown first.
+   * side (HOT_STRIDE each), e.g. evaluated at the time the scene will be shown first; records
+   * beyond the n-th are room for objects added later.
    */
   adopt(objects: readonly SceneObject[], motions: readonly PreparedMotion[], hot?: Float64Array): void {
     const n = objects.length;
     if (motions.length !== n) throw new RangeError(`${motions.length} motions for ${n} objects`);
-    if (hot !== undefined && hot.length !== n * HOT_STRIDE) throw new RangeError(`hot records for ${hot.length / HOT_STRIDE} objects, not ${n}`);
+    if (hot !== undefined && (hot.length < n * HOT_STRIDE || hot.length % HOT_STRIDE !== 0)) throw new RangeError(`hot records for ${hot.length / HOT_STRIDE} objects, not ${n}`);
     for (let i = 0; i < n; i++) if (motions[i]!.source !== objects[i]) throw new RangeError(`motion ${i} was not prepared from object ${i}`);
     this.motions = motions.slice();
     this.sources = objects.slice();
-    this.durations = new Float64Array(n);
+    // Room to add objects without growing (and copying) right after the scene opened.
+    const room = n + Math.max(16, n >> 4);
+    this.durations = new Float64Array(room);
     for (let i = 0; i < n; i++) this.durations[i] = motions[i]!.durationSec;
-    this.slots = new Int32Array(n);
+    this.slots = new Int32Array(room);
     for (let i = 0; i < n; i++) this.slots[i] = i;
     this.slotsUsed = n;
     this.freeSlots = [];
@@ -184,7 +187,7 @@ export class SceneMotion {
     this.countLooks();
     if (hot !== undefined) this.hot = hot;
     else {
-      this.hot = new Float64Array(n * HOT_STRIDE);
+      this.hot = new Float64Array(room * HOT_STRIDE);
       for (let i = 0; i < n; i++) clearHotRecord(this.hot, i * HOT_STRIDE);
     }
     this.updateDuration();
