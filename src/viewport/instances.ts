@@ -130,9 +130,9 @@ export class InstanceLayer {
     typeOf.copyWithin(head + inserted, head + removed, old);
     slotOf.copyWithin(head + inserted, head + removed, old);
     const shift = inserted - removed;
-    if (shift !== 0) {
+    const from = head + removed;
+    if (shift !== 0 && from < old) {
       // The objects after the run are now numbered differently.
-      const from = head + removed;
       for (let t = 0; t < 3; t++) {
         const at = this.objectAt[t] as Uint32Array, count = (this.meshes[t] as InstancedMesh).count;
         for (let k = 0; k < count; k++) if ((at[k] as number) >= from) at[k] = (at[k] as number) + shift;
