@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, openEditor, scene, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, field, openEditor, type SceneJson } from './helpers.ts';
 
 const COUNT = 100_000;
 let b: Browser;
@@ -38,6 +38,11 @@ function bigFile(): string {
 const longTasksSince = (from: number) => p.evaluate((t) => (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
   .filter((x) => x.start >= t).map((x) => Math.round(x.ms)), from);
 const now = () => p.evaluate(() => performance.now());
+/** The object count and the first object's first speed, read in the page (the whole scene is 40 MB of JSON). */
+const summary = () => p.evaluate(() => {
+  const objects = (window.inbetween.getScene() as unknown as SceneJson).objects;
+  return { count: objects.length, speed: objects[0]?.keyframes[0]?.speed };
+});
 /** Lets the work that follows an action (panels redrawn in the next frames, timers) run. */
 const settle = () => p.waitForTimeout(600);
 
@@ -76,7 +81,7 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     await settle();
     tasks.open = await longTasksSince(from);
     console.log(`open ${COUNT} objects (2–8 keys): ${wall} ms to a playable scene; tasks over 50 ms: ${JSON.stringify(tasks.open)}`);
-    expect(await p.evaluate(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length)).toBe(COUNT);
+    expect((await summary()).count).toBe(COUNT);
     // NOT the target: issue 17 asks for no task over 50 ms during the open too, and the open is not
     // there yet (measured here, 2 cores under load: chunk hand-overs of 50–245 ms and the final swap,
     // where editor, view and panels take the scene in one task, of 409–826 ms). This bound only
@@ -108,13 +113,13 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
       await field(p, 'Speed').fill('7');
       await field(p, 'Speed').press('Enter');
     });
-    expect((await scene(p)).objects[0]?.keyframes[0]?.speed).toBe(7);
+    expect((await summary()).speed).toBe(7);
     expect(long).toEqual([]);
   }, 120_000);
 
   it('adds an object with no task over 50 ms', async () => {
     const long = await step('add', () => button(p, 'Add cube').click());
-    expect((await scene(p)).objects).toHaveLength(COUNT + 1);
+    expect((await summary()).count).toBe(COUNT + 1);
     expect(long).toEqual([]);
   }, 120_000);
 
@@ -123,19 +128,19 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
       await p.getByRole('listbox', { name: 'Objects' }).focus();
       await p.keyboard.press('Delete');
     });
-    expect((await scene(p)).objects).toHaveLength(COUNT);
+    expect((await summary()).count).toBe(COUNT);
     expect(long).toEqual([]);
   }, 120_000);
 
   it('undoes the delete with no task over 50 ms', async () => {
     const long = await step('undo', () => p.keyboard.press('Control+z'));
-    expect((await scene(p)).objects).toHaveLength(COUNT + 1);
+    expect((await summary()).count).toBe(COUNT + 1);
     expect(long).toEqual([]);
   }, 120_000);
 
   it('redoes it with no task over 50 ms', async () => {
     const long = await step('redo', () => p.keyboard.press('Control+Shift+z'));
-    expect((await scene(p)).objects).toHaveLength(COUNT);
+    expect((await summary()).count).toBe(COUNT);
     expect(long).toEqual([]);
     expectNoErrors(errors);
   }, 120_000);
