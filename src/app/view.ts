@@ -2,6 +2,7 @@
 // implements it; test-support/test-editor.ts has one without WebGL. The view reads the session
 // (selection, tool mode, view settings) itself; the editor only tells it about the document, the
 // poses and the camera commands.
+import type { ListSplice } from '../core/model/list-splice.ts';
 import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -15,15 +16,18 @@ export interface View {
    * The document changed: lay out the objects, re-sample the paths. `changed` lists the objects
    * whose records changed when nothing was added, removed or retyped.
    */
-  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[]): void;
+  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[], splice?: ListSplice): void;
   /** The scene's background colour (`#rrggbb`). */
   setBackground(hex: string): void;
   /** The scene's frames per second (where the frame ticks go). */
   setFrameRate(fps: number): void;
   /** Paths sampled off the page for the scene about to be set (an opened file). */
   offerPaths(paths: SampledPaths): void;
-  /** Poses (and scale and colour, while some key sets them) of every object at the playhead. */
-  setPoses(poses: Float32Array, looks?: Float32Array): void;
+  /**
+   * Poses (and scale and colour, while some key sets them) of every object at the playhead.
+   * `only`, after an edit: the objects whose poses changed (the others' are as last set).
+   */
+  setPoses(poses: Float32Array, looks?: Float32Array, only?: readonly number[]): void;
   /** Draws if anything changed since the last frame; returns whether it drew. */
   frame(): boolean;
   /** The point the camera orbits: where a new object appears. */

@@ -8,6 +8,7 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import { listSplice, type ListSplice } from '../core/model/list-splice.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
@@ -63,6 +64,8 @@ export class Viewport {
   private readonly gestures: ViewGestures;
   private hover: Hover = { kind: 'none' };
   private posesVersion = 0;
+  /** After a full instance layout every slot needs its pose: the next setPoses writes them all. */
+  private allPosesDue = true;
   private readonly fly: CameraFly;
   private readonly ticks = new FrameTicks();
   /** The scene's frames per second, where the frame ticks go while the session shows them. */
@@ -204,11 +207,17 @@ export class Viewport {
    * After the document changed: re-lays out instances and re-samples the overlays. `changed`
    * lists the objects whose records changed when nothing was added, removed or retyped.
    */
-  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = []): void {
+  setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = [], known?: ListSplice): void {
+    const before = this.objects;
     this.motion = motion;
     this.objects = objects;
-    if (structural) this.instances.layout(objects);
-    if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
+    const splice = structural ? known ?? listSplice(before, objects) : undefined;
+    if (splice && !this.instances.splice(objects, splice)) {
+      this.instances.layout(objects);
+      this.allPosesDue = true; // new slots: the next poses go to every instance
+    }
+    const kept = splice ? this.overlays.splicePaths(motion, splice) : this.overlays.updatePaths(motion, changed);
+    if (!kept) this.overlays.rebuildPaths(motion);
     // Once, after the editor has also settled the selection on the new document.
     this.session.whenSettled(this.refresh);
   }
@@ -227,12 +236,16 @@ export class Viewport {
     this.overlays.offerPaths(paths);
   }
 
-  /** Every frame while playing (or after an edit): poses (and scale and colour) into instances; no allocation. */
-  setPoses(poses: Float32Array, looks?: Float32Array): void {
+  /**
+   * Every frame while playing (or after an edit): poses (and scale and colour) into instances; no
+   * allocation. `only`: just these objects' poses changed (an edit at a standing playhead).
+   */
+  setPoses(poses: Float32Array, looks?: Float32Array, only?: readonly number[]): void {
     this.poses = poses;
     this.looks = looks;
     this.posesVersion++;
-    this.instances.writePoses(poses, looks);
+    this.instances.writePoses(poses, looks, this.allPosesDue ? undefined : only);
+    this.allPosesDue = false;
     this.placeSelection();
     this.dirty = true;
   }

@@ -9,25 +9,49 @@ import { MODE_LOOK_AT, MODE_PATH, TARGET_SCRATCH, fovAt, orient, prepareFov, pre
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
+import { listSplice, type ListSplice } from '../model/list-splice.ts';
 
 /** Numbers per object in an evaluate() buffer: x, y, z, qx, qy, qz, qw. */
 export const POSE_STRIDE = 7;
+
+/** What a splice keeps of an object that left the run, to reuse when the same id comes back. */
+interface Kept {
+  readonly motion: PreparedMotion;
+  readonly slot: number;
+  readonly look: PreparedLook | undefined;
+  readonly orient: PreparedOrientation | undefined;
+  readonly fov: Float64Array | undefined;
+}
 
 export class SceneMotion {
   private motions: PreparedMotion[] = [];
   /** The records the motions were prepared from, kept apart so sync compares pointers only. */
   private sources: SceneObject[] = [];
-  /** Every object's hot record, side by side, so a frame reads memory in order. */
+  /**
+   * Every object's hot record (HOT_STRIDE numbers each), side by side, so a frame reads memory in
+   * order. Object i's record is in slot slots[i]: a record stays in its slot when objects are
+   * added or removed before it, so adding or deleting one object moves no records (35 MB at
+   * 100,000 objects) and reloads no other object's segment.
+   */
   private hot: Float64Array = new Float64Array(0);
+  private slots = new Int32Array(0);
+  /** Slots handed out so far; freed ones wait in freeSlots. */
+  private slotsUsed = 0;
+  private freeSlots: number[] = [];
+  /** Per object its duration (the first `count` entries; the array has room to grow). */
   private durations = new Float64Array(0);
   private longestSec = 0;
   /** Per object its scale/colour table (look.ts), undefined for the many that have none. */
   private looks: (PreparedLook | undefined)[] = [];
   private lookCount = 0;
-  /** Version 2: per object its path/look-at table (orient.ts), undefined in mode keys; the indices that have one. */
+  /** Version 2: per object its path/look-at table (orient.ts), undefined in mode keys. */
   private orients: (PreparedOrientation | undefined)[] = [];
+  /** The indices of the objects oriented after every position is known (look-at), ascending. */
   private oriented = new Int32Array(0);
-  /** 1 for objects in `path` mode: oriented right after their position, while the hot record is in cache. */
+  /**
+   * 1 for objects in `path` mode: oriented right after their position, while the hot record is in
+   * cache (the first `count` entries; room to grow, as durations).
+   */
   private pathMode = new Uint8Array(0);
   /** Version 2: per camera its fov per key. */
   private fovs: (Float64Array | undefined)[] = [];
@@ -52,118 +76,242 @@ export class SceneMotion {
   }
 
   /** Brings the prepared motion in line with `objects`; unchanged records keep their preparation. */
-  sync(objects: readonly SceneObject[]): void {
+  sync(objects: readonly SceneObject[], known?: ListSplice): void {
     if (objects.length !== this.motions.length) {
-      this.rebuild(objects);
+      this.splice(objects, known);
       return;
     }
-    let changed = false;
-    for (let i = 0; i < objects.length; i++) {
+    // Where the caller knows the run that differs (listSplice from the same lists), only it is looked at.
+    const from = known?.head ?? 0, to = known ? known.head + known.inserted : objects.length;
+    let first = -1, last = -1;
+    for (let i = from; i < to; i++) {
       const object = objects[i]!;
       if (object === this.sources[i]) continue;
       const previous = this.motions[i]!;
-      this.place(i, object, previous.source.id === object.id ? previous : undefined);
-      changed = true;
+      if (previous.source.id !== object.id) {
+        // Objects moved: match them by id (below), over the run that differs.
+        this.splice(objects);
+        return;
+      }
+      this.place(i, this.slots[i]!, object, previous);
+      if (first < 0) first = i;
+      last = i;
     }
-    if (changed) {
-      this.updateDuration();
-      this.countLooks();
-      this.linkOrientations();
+    if (first < 0) return;
+    this.updateDuration();
+    // No object came or went: the run of changed places is a splice of equal length.
+    this.relink(first, last + 1 - first, last + 1 - first);
+  }
+
+  /**
+   * Objects were inserted, removed or reordered: only the run where the lists differ
+   * (listSplice) is looked at, its old preparations matched by id; the rest keep theirs, their
+   * hot records and their slots. One added or deleted object costs the same at any scene size,
+   * but for moving the per-object pointers and numbers after it (memmove).
+   */
+  private splice(objects: readonly SceneObject[], known?: ListSplice): void {
+    // A splice worked out by the caller is used only if it is one of these very lists' (counts agree).
+    const fits = known !== undefined && known.head + known.removed + known.tail === this.sources.length
+      && known.head + known.inserted + known.tail === objects.length;
+    const { head, removed, inserted } = fits ? known : listSplice(this.sources, objects);
+    const byId = new Map<string, Kept>();
+    for (let i = head; i < head + removed; i++) {
+      byId.set(this.motions[i]!.source.id, {
+        motion: this.motions[i]!, slot: this.slots[i]!, look: this.looks[i], orient: this.orients[i], fov: this.fovs[i],
+      });
+      if (this.looks[i] !== undefined) this.lookCount--;
+    }
+    const n = objects.length;
+    const oldCount = this.motions.length;
+    this.reserve(n);
+    // The numbers after the run move to their new places (typed arrays, so a memmove).
+    this.slots.copyWithin(head + inserted, head + removed, oldCount);
+    this.durations.copyWithin(head + inserted, head + removed, oldCount);
+    this.pathMode.copyWithin(head + inserted, head + removed, oldCount);
+    // Matched first, so the slots of the objects that went are free before any new one is taken.
+    const matched = new Array<Kept | undefined>(inserted);
+    for (let j = 0; j < inserted; j++) {
+      const id = objects[head + j]!.id;
+      matched[j] = byId.get(id);
+      byId.delete(id);
+    }
+    for (const gone of byId.values()) this.freeSlots.push(gone.slot);
+    const motions = new Array<PreparedMotion>(inserted);
+    const sources = new Array<SceneObject>(inserted);
+    const looks = new Array<PreparedLook | undefined>(inserted);
+    const orients = new Array<PreparedOrientation | undefined>(inserted);
+    const fovs = new Array<Float64Array | undefined>(inserted);
+    for (let j = 0; j < inserted; j++) {
+      const i = head + j;
+      const object = objects[i]!;
+      const previous = matched[j];
+      const slot = previous?.slot ?? this.takeSlot();
+      this.slots[i] = slot;
+      if (previous !== undefined && previous.motion.source === object) {
+        // The same record elsewhere in the list: its preparations and hot record still hold (and a
+        // look-at object keeps its last orientation; its target index is re-linked below).
+        motions[j] = previous.motion;
+        looks[j] = previous.look;
+        orients[j] = previous.orient;
+        fovs[j] = previous.fov;
+        this.durations[i] = previous.motion.durationSec;
+      } else {
+        const m = prepareMotion(object, previous?.motion);
+        motions[j] = m;
+        looks[j] = prepareLook(object);
+        orients[j] = prepareOrientation(object, m);
+        carryTarget(orients[j], previous?.orient);
+        fovs[j] = prepareFov(object, DEFAULTS.fovDeg);
+        this.durations[i] = m.durationSec;
+        clearHotRecord(this.hot, slot * HOT_STRIDE);
+      }
+      this.pathMode[i] = orients[j]?.mode === MODE_PATH ? 1 : 0;
+      sources[j] = object;
+      if (looks[j] !== undefined) this.lookCount++;
+    }
+    spliceInto(this.motions, head, removed, motions);
+    spliceInto(this.sources, head, removed, sources);
+    spliceInto(this.looks, head, removed, looks);
+    spliceInto(this.orients, head, removed, orients);
+    spliceInto(this.fovs, head, removed, fovs);
+    this.updateDuration();
+    this.relink(head, removed, inserted);
+  }
+
+  /** Room for n objects in the per-object arrays and for n hot records. */
+  private reserve(n: number): void {
+    if (this.durations.length < n) {
+      // A quarter more each time: a few grows while objects are added one by one.
+      const room = Math.max(n + (n >> 2), 16);
+      const slots = new Int32Array(room);
+      slots.set(this.slots);
+      this.slots = slots;
+      const durations = new Float64Array(room);
+      durations.set(this.durations);
+      this.durations = durations;
+      const pathMode = new Uint8Array(room);
+      pathMode.set(this.pathMode);
+      this.pathMode = pathMode;
+    }
+    // Live objects never hold more than n slots, and free slots are taken first.
+    const need = Math.max(n, this.slotsUsed);
+    if (this.hot.length < need * HOT_STRIDE) {
+      const hot = new Float64Array(Math.max(need + (need >> 2), 16) * HOT_STRIDE);
+      hot.set(this.hot);
+      this.hot = hot;
     }
   }
 
-  /** Objects were inserted, removed or reordered: match old preparations by id. */
-  private rebuild(objects: readonly SceneObject[]): void {
-    const byId = new Map(this.motions.map((m) => [m.source.id, m]));
-    this.motions = new Array<PreparedMotion>(objects.length);
-    this.sources = new Array<SceneObject>(objects.length);
-    this.hot = new Float64Array(objects.length * HOT_STRIDE);
-    this.durations = new Float64Array(objects.length);
-    this.looks = new Array<PreparedLook | undefined>(objects.length);
-    this.orients = new Array<PreparedOrientation | undefined>(objects.length);
-    this.fovs = new Array<Float64Array | undefined>(objects.length);
-    for (let i = 0; i < objects.length; i++) {
-      const object = objects[i]!;
-      const previous = byId.get(object.id);
-      if (previous !== undefined && previous.source === object) {
-        this.motions[i] = previous;
-        this.sources[i] = object;
-        this.durations[i] = previous.durationSec;
-        this.looks[i] = prepareLook(object);
-        this.prepareExtras(i, object, previous);
-        clearHotRecord(this.hot, i * HOT_STRIDE);
-      } else {
-        this.place(i, object, previous);
-      }
-    }
-    this.updateDuration();
-    this.countLooks();
-    this.linkOrientations();
+  private takeSlot(): number {
+    return this.freeSlots.pop() ?? this.slotsUsed++;
   }
 
   /**
    * Takes motions prepared elsewhere (a worker, in slices) for exactly `objects`: motions[i] must
    * have been prepared from objects[i]. `hot`, when given, holds the objects' hot records side by
-   * side (HOT_STRIDE each), e.g. evaluated at the time the scene will be shown first.
+   * side (HOT_STRIDE each), e.g. evaluated at the time the scene will be shown first; records
+   * beyond the n-th are room for objects added later.
    */
   adopt(objects: readonly SceneObject[], motions: readonly PreparedMotion[], hot?: Float64Array): void {
     const n = objects.length;
     if (motions.length !== n) throw new RangeError(`${motions.length} motions for ${n} objects`);
-    if (hot !== undefined && hot.length !== n * HOT_STRIDE) throw new RangeError(`hot records for ${hot.length / HOT_STRIDE} objects, not ${n}`);
+    if (hot !== undefined && (hot.length < n * HOT_STRIDE || hot.length % HOT_STRIDE !== 0)) throw new RangeError(`hot records for ${hot.length / HOT_STRIDE} objects, not ${n}`);
     for (let i = 0; i < n; i++) if (motions[i]!.source !== objects[i]) throw new RangeError(`motion ${i} was not prepared from object ${i}`);
     this.motions = motions.slice();
     this.sources = objects.slice();
-    this.durations = new Float64Array(n);
+    // Room to add objects without growing (and copying) right after the scene opened.
+    const room = n + Math.max(16, n >> 4);
+    this.durations = new Float64Array(room);
     for (let i = 0; i < n; i++) this.durations[i] = motions[i]!.durationSec;
+    this.slots = new Int32Array(room);
+    for (let i = 0; i < n; i++) this.slots[i] = i;
+    this.slotsUsed = n;
+    this.freeSlots = [];
     this.looks = objects.map(prepareLook);
+    this.countLooks();
     this.orients = new Array<PreparedOrientation | undefined>(n);
     this.fovs = new Array<Float64Array | undefined>(n);
-    for (let i = 0; i < n; i++) this.prepareExtras(i, objects[i]!, motions[i]!);
-    this.countLooks();
-    this.linkOrientations();
+    this.pathMode = new Uint8Array(room);
+    this.oriented = new Int32Array(0);
+    for (let i = 0; i < n; i++) {
+      const p = prepareOrientation(objects[i]!, motions[i]!);
+      this.orients[i] = p;
+      this.pathMode[i] = p?.mode === MODE_PATH ? 1 : 0;
+      this.fovs[i] = prepareFov(objects[i]!, DEFAULTS.fovDeg);
+    }
+    // Every object is new: the whole list is the run to link.
+    this.relink(0, 0, n);
     if (hot !== undefined) this.hot = hot;
     else {
-      this.hot = new Float64Array(n * HOT_STRIDE);
+      this.hot = new Float64Array(room * HOT_STRIDE);
       for (let i = 0; i < n; i++) clearHotRecord(this.hot, i * HOT_STRIDE);
     }
     this.updateDuration();
   }
 
-  private place(i: number, object: SceneObject, previous: PreparedMotion | undefined): void {
+  private place(i: number, slot: number, object: SceneObject, previous: PreparedMotion | undefined): void {
     const m = prepareMotion(object, previous);
     this.motions[i] = m;
     this.sources[i] = object;
     this.durations[i] = m.durationSec;
-    this.looks[i] = prepareLook(object);
-    this.prepareExtras(i, object, m);
-    clearHotRecord(this.hot, i * HOT_STRIDE);
-  }
-
-  /** Version 2: the orientation table and the camera's fov per key. */
-  private prepareExtras(i: number, object: SceneObject, m: PreparedMotion): void {
-    this.orients[i] = prepareOrientation(object, m);
+    const look = prepareLook(object);
+    this.lookCount += (look !== undefined ? 1 : 0) - (this.looks[i] !== undefined ? 1 : 0);
+    this.looks[i] = look;
+    const p = prepareOrientation(object, m);
+    carryTarget(p, this.orients[i]);
+    this.orients[i] = p;
+    this.pathMode[i] = p?.mode === MODE_PATH ? 1 : 0;
     this.fovs[i] = prepareFov(object, DEFAULTS.fovDeg);
+    clearHotRecord(this.hot, slot * HOT_STRIDE);
   }
 
-  /** Look-at targets by id → index, and the list of objects with an orientation pass. */
-  private linkOrientations(): void {
+  /**
+   * After old places [head, head + removed) became new places [head, head + inserted): the list of
+   * look-at objects and their targets' indices follow. Indices before the run stay, those after it
+   * shift; a target inside the run is looked for there by id, and only a target id that is new to
+   * an object is looked for in the whole list. A target that is not in the scene gives −2: the
+   * object keeps its last orientation (orient.ts).
+   */
+  private relink(head: number, removed: number, inserted: number): void {
+    const end = head + removed, delta = inserted - removed;
     const list: number[] = [];
-    let byId: Map<string, number> | undefined;
-    this.pathMode = new Uint8Array(this.orients.length);
-    for (let i = 0; i < this.orients.length; i++) {
-      const p = this.orients[i];
-      if (p === undefined) continue;
-      if (p.mode === MODE_PATH) {
-        this.pathMode[i] = 1;
-        continue;
-      }
-      list.push(i);
-      if (p.mode !== MODE_LOOK_AT || p.targetId === undefined) continue;
-      byId ??= new Map(this.motions.map((m, k) => [m.source.id as string, k]));
-      // An id no longer in the scene (its object deleted): the object keeps its last orientation.
-      p.targetIndex = byId.get(p.targetId) ?? -2;
+    for (const i of this.oriented) {
+      if (i < head) list.push(i);
+      else if (i >= end) list.push(i + delta);
     }
+    for (let i = head; i < head + inserted; i++) {
+      const p = this.orients[i];
+      if (p !== undefined && p.mode !== MODE_PATH) list.push(i);
+    }
+    if (list.length === 0 && this.oriented.length === 0) return;
+    list.sort((a, b) => a - b);
     this.oriented = Int32Array.from(list);
+    let inRun: Map<string, number> | undefined;
+    let all: Map<string, number> | undefined;
+    const runIndex = (id: string): number => {
+      if (inRun === undefined) {
+        inRun = new Map();
+        for (let k = head; k < head + inserted; k++) inRun.set(this.sources[k]!.id, k);
+      }
+      return inRun.get(id) ?? -2;
+    };
+    const anyIndex = (id: string): number => {
+      all ??= new Map(this.sources.map((o, k) => [o.id as string, k]));
+      return all.get(id) ?? -2;
+    };
+    for (const i of list) {
+      const p = this.orients[i]!;
+      const id = p.targetId;
+      if (p.mode !== MODE_LOOK_AT || id === undefined) continue;
+      let t = p.targetIndex;
+      // UNLINKED: a new preparation; −2: not in the old list, so only the run can have brought it.
+      if (t === UNLINKED) t = anyIndex(id);
+      else if (t === -2 || (t >= head && t < end)) t = runIndex(id);
+      else if (t >= end) t += delta;
+      // The ids are unique, so this holds; checked all the same, as a wrong index turns an object away.
+      if (t >= 0 && this.sources[t]?.id !== id) t = anyIndex(id);
+      p.targetIndex = t;
+    }
   }
 
   /** Version 2: whether object i has a `path` or `look-at` orientation (else its typed rotations). */
@@ -183,7 +331,7 @@ export class SceneMotion {
   fovAt(index: number, tSec: number): number {
     const fov = this.fovs[index];
     if (fov === undefined) return NaN;
-    const h = index * HOT_STRIDE;
+    const h = this.slots[index]! * HOT_STRIDE;
     evaluateWithHot(this.motion(index), tSec, this.hot, h, TARGET_SCRATCH, 0);
     return fovAt(fov, this.hot, h, tSec);
   }
@@ -221,7 +369,9 @@ export class SceneMotion {
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
   evaluate(tSec: number, out: Float32Array | Float64Array): void {
     const motions = this.motions, hot = this.hot, pathMode = this.pathMode;
-    for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
+    const slots = this.slots;
+    for (let i = 0, o = 0; i < motions.length; i++, o += POSE_STRIDE) {
+      const h = slots[i]! * HOT_STRIDE;
       evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
       if (pathMode[i] === 1) orient(motions[i]!, this.orients[i]!, tSec, hot, h, out, o, undefined, 0);
     }
@@ -231,27 +381,57 @@ export class SceneMotion {
       const i = oriented[k]!;
       const p = this.orients[i]!;
       const target = p.targetIndex;
-      orient(motions[i]!, p, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+      orient(motions[i]!, p, tSec, hot, slots[i]! * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
     }
   }
 
   /** Writes object i's pose only: the cheap refresh after an edit while the playhead stands still. */
   evaluateObject(index: number, tSec: number, out: Float32Array | Float64Array): void {
-    evaluateWithHot(this.motion(index), tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE);
+    const h = this.slots[index]! * HOT_STRIDE;
+    evaluateWithHot(this.motion(index), tSec, this.hot, h, out, index * POSE_STRIDE);
     const p = this.orients[index];
     if (p === undefined) return;
     const target = p.targetIndex;
-    if (target >= 0 && target !== index) evaluateWithHot(this.motions[target]!, tSec, this.hot, target * HOT_STRIDE, TARGET_SCRATCH, 0);
+    if (target >= 0 && target !== index) {
+      evaluateWithHot(this.motions[target]!, tSec, this.hot, this.slots[target]! * HOT_STRIDE, TARGET_SCRATCH, 0);
+    }
     const pose = target === index ? out : TARGET_SCRATCH;
     const at = target === index ? index * POSE_STRIDE : 0;
-    orient(this.motions[index]!, p, tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
+    orient(this.motions[index]!, p, tSec, this.hot, h, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
   }
 
   private updateDuration(): void {
     // A flat scan of a Float64Array: a few microseconds even at 100,000 objects.
     let longest = 0;
     const d = this.durations;
-    for (let i = 0; i < d.length; i++) if (d[i]! > longest) longest = d[i]!;
+    for (let i = 0; i < this.motions.length; i++) if (d[i]! > longest) longest = d[i]!;
     this.longestSec = longest;
   }
+}
+
+/** A look-at preparation whose target index is not known yet (relink looks for it in the whole list). */
+const UNLINKED = -3;
+
+/**
+ * A new look-at preparation of an object: aiming at the same id as its previous one, it takes the
+ * previous target index (in the old places, which relink moves); else it is UNLINKED.
+ */
+function carryTarget(p: PreparedOrientation | undefined, previous: PreparedOrientation | undefined): void {
+  if (p?.mode !== MODE_LOOK_AT || p.targetId === undefined) return;
+  p.targetIndex = previous?.mode === MODE_LOOK_AT && previous.targetId === p.targetId ? previous.targetIndex : UNLINKED;
+}
+
+/**
+ * list.splice(at, removed, ...items) without spreading (a spread of 100,000 arguments overflows
+ * the stack): a small run is spliced in place, a large one rebuilds the list.
+ */
+function spliceInto<T>(list: T[], at: number, removed: number, items: readonly T[]): void {
+  if (items.length <= 1024) {
+    list.splice(at, removed, ...items);
+    return;
+  }
+  const rest = list.slice(at + removed);
+  list.length = at;
+  for (const x of items) list.push(x);
+  for (const x of rest) list.push(x);
 }
