@@ -121,4 +121,106 @@ describe('SceneMotion', () => {
       expect(scene.durationSec).toBe(fresh.durationSec);
     }
   });
+
+  describe('oriented objects and cameras across adds, deletes, moves and edits', () => {
+    // A mix of every kind whose preparation lives beside the motion: path mode, look-at at another
+    // object (by id), look-at at a fixed point, cameras with a fov per key, and plain objects.
+    const kinds = (i: number, rev = 0): SceneObject => {
+      // Rolls and fovs that differ per key, so a wrong hot record (another object's segment) shows.
+      const keys = [
+        key([i, 0, 0], { speed: 3, fov: 30 + (i % 5) * 10, roll: i % 7 }), key([i + 5 + rev, 2, i % 3], { fov: 70, roll: 40 }),
+        key([i, 4 + rev, 6], { speed: 2, fov: 40, roll: -20 }),
+      ];
+      const base = makeObject(keys, 'catmull-rom', 'euler', `o${i}`);
+      switch (i % 6) {
+        case 0: return { ...base, orientation: { mode: 'path', bank: 0.5 } };
+        case 1: return { ...base, orientation: { mode: 'look-at', target: `o${(i * 7 + rev) % 40}`, bank: 0 } };
+        case 2: return { ...base, type: 'camera', orientation: { mode: 'look-at', target: `o${(i + 3) % 40}`, bank: 0 } };
+        case 3: return { ...base, type: 'camera' };
+        case 4: return { ...base, orientation: { mode: 'look-at', target: [0, 20, i], bank: 0 } };
+        default: return base;
+      }
+    };
+    const targetOf = (o: SceneObject) => (typeof o.orientation?.target === 'string' ? o.orientation.target : undefined);
+
+    it('plays, poses one object and gives fovs as a fresh preparation does', () => {
+      let list = Array.from({ length: 40 }, (_, i) => kinds(i));
+      const scene = new SceneMotion(list);
+      const out = new Float64Array(200 * POSE_STRIDE), want = new Float64Array(200 * POSE_STRIDE), one = new Float64Array(200 * POSE_STRIDE);
+      scene.evaluate(1.3, out);
+      let seed = 11;
+      // The high bits of the generator: its low bits repeat after a few steps.
+      const rnd = (n: number) => Math.floor(((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648) * n);
+      let dangling = 0;
+      for (let step = 0; step < 160; step++) {
+        const at = rnd(list.length + 1);
+        const op = rnd(6);
+        if (op === 0 || list.length < 4) list = [...list.slice(0, at), kinds(40 + step), ...list.slice(at)];
+        else if (op === 1) list = list.filter((_, i) => i !== at % list.length);
+        else if (op === 2) { const i = at % list.length, j = rnd(list.length); const moved = list.filter((_, k) => k !== i); moved.splice(j, 0, list[i]!); list = moved; }
+        else if (op === 3) list = [...list.slice(at), ...list.slice(0, at)];
+        else if (op === 4) {
+          // An edit in place: the same id, other keys (and another target for a look-at).
+          const i = at % list.length, n = Number(list[i]!.id.slice(1));
+          list = list.map((o, k) => (k === i ? { ...kinds(n, 1 + step), id: o.id } : o));
+        } else {
+          // Undo of a delete: an object that went comes back, its old targets with it.
+          const gone = Array.from({ length: 40 + step }, (_, n) => n).filter((n) => !list.some((o) => o.id === `o${n}`));
+          if (gone.length > 0) list = [...list.slice(0, at), kinds(gone[rnd(gone.length)]!), ...list.slice(at)];
+        }
+        scene.sync(list);
+        const t = (step % 13) * 0.45;
+        scene.evaluate(t, out);
+        const fresh = new SceneMotion(list);
+        fresh.evaluate(t, want);
+        const ids = new Set(list.map((o) => o.id));
+        for (let i = 0; i < list.length; i++) {
+          const o = list[i]!, p = i * POSE_STRIDE;
+          const target = targetOf(o);
+          // A look-at object whose target went keeps its last orientation, which a fresh preparation has not seen.
+          const to = target !== undefined && !ids.has(target) ? (dangling++, 3) : POSE_STRIDE;
+          expect(Array.from(out.subarray(p, p + to)), `${o.id} at ${t}, step ${step}`).toEqual(Array.from(want.subarray(p, p + to)));
+          expect(scene.isOriented(i)).toBe(fresh.isOriented(i));
+          expect(scene.isCamera(i)).toBe(fresh.isCamera(i));
+          if (o.type === 'camera') expect(scene.fovAt(i, t)).toBe(fresh.fovAt(i, t));
+        }
+        const k = rnd(list.length);
+        scene.evaluateObject(k, t, one);
+        const pk = k * POSE_STRIDE;
+        const target = targetOf(list[k]!);
+        const to = target !== undefined && !ids.has(target) ? 3 : POSE_STRIDE;
+        expect(Array.from(one.subarray(pk, pk + to))).toEqual(Array.from(want.subarray(pk, pk + to)));
+        expect(scene.durationSec).toBe(fresh.durationSec);
+      }
+      expect(dangling).toBeGreaterThan(0); // the fuzz did delete targets
+    });
+
+    it('a look-at object keeps its last orientation when its target is deleted, follows it again when it comes back, wherever both move', () => {
+      const target = makeObject([key([10, 2, 0], { speed: 2 }), key([10, 2, 10], { speed: 2 })], 'linear', 'euler', 'target');
+      const eye: SceneObject = { ...makeObject([key([0, 0, 0]), key([0, 0, 5])], 'linear', 'euler', 'eye'), orientation: { mode: 'look-at', target: 'target', bank: 0 } };
+      const cam: SceneObject = { ...makeObject([key([0, 1, 0], { fov: 20 }), key([0, 1, 8], { fov: 80 })], 'linear', 'euler', 'cam'), type: 'camera', orientation: { mode: 'look-at', target: 'target', bank: 0 } };
+      const filler = (n: number) => Array.from({ length: n }, (_, i) => makeObject([key([i, 0, 0]), key([i, 3, 0])], 'linear', 'euler', `f${i}`));
+      const scene = new SceneMotion([eye, cam, target]);
+      const out = new Float64Array(100 * POSE_STRIDE);
+      scene.evaluate(1, out);
+      const eyeAt1 = Array.from(out.subarray(3, 7)), camAt1 = Array.from(out.subarray(10, 14));
+      // Delete the target and put objects before both: the two keep their orientation from t = 1.
+      let list = [...filler(5), eye, ...filler(3).map((o) => ({ ...o, id: `g${o.id}` })), cam];
+      scene.sync(list);
+      scene.evaluate(2, out);
+      expect(Array.from(out.subarray(5 * POSE_STRIDE + 3, 6 * POSE_STRIDE))).toEqual(eyeAt1);
+      expect(Array.from(out.subarray(9 * POSE_STRIDE + 3, 10 * POSE_STRIDE))).toEqual(camAt1);
+      expect(scene.fovAt(9, 2)).toBe(new SceneMotion([cam]).fovAt(0, 2));
+      // The target comes back first in the list: both aim at it again, as a fresh preparation does.
+      list = [target, ...list];
+      scene.sync(list);
+      const fresh = new SceneMotion(list), want = new Float64Array(100 * POSE_STRIDE);
+      for (const t of [0.5, 3, 6]) {
+        scene.evaluate(t, out);
+        fresh.evaluate(t, want);
+        expect(Array.from(out.subarray(0, list.length * POSE_STRIDE))).toEqual(Array.from(want.subarray(0, list.length * POSE_STRIDE)));
+        expect(scene.fovAt(10, t)).toBe(fresh.fovAt(10, t));
+      }
+    });
+  });
 });
