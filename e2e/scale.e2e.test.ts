@@ -1,18 +1,18 @@
 // 100,000 objects of 2–8 keys: main-thread tasks over 50 ms while opening, playing, editing, adding,
 // deleting, undoing and redoing (issue 17), read from a PerformanceObserver of long tasks.
 //
-// The 50 ms target of issue 17 is NOT met yet for the open, for play and for a typed edit (nor, on
-// this 2-core machine shared with other work, reliably for an add), so those figures are logged,
+// The 50 ms target of issue 17 is NOT met yet for the open and for a typed edit, nor reliably for
+// play and an add (on this 2-core machine shared with other work), so those figures are logged,
 // not asserted; what every test asserts is that the action did what it should to the scene. Measured
-// here (the scale17 branch's report, and the merge with main's orientations, 2 cores under load):
-//   open: chunk hand-overs of 50–940 ms and a final swap of 409–2,791 ms (47 s to a playable scene);
-//   play (30 frames): tasks of 51–65 ms, up to 472 ms under load;
-//   typed edit: one task of 96–297 ms;  add: none, or one of 103 ms under load;
-//   delete, undo, redo: no task over 50 ms, also under load — those three stay asserted.
-// The page
-// runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one frame of
-// this scene, which would be the drawing's cost, not the editor's); the bench hooks advance the
-// frame loop without drawing while playing.
+// on this 2-core machine (the merge with main's orientations and cameras; scale17's own report in brackets):
+//   run alone: open 16.6 s to a playable scene, tasks of 52–201 ms and a final swap of 405 ms;
+//     play (30 frames) no task over 50 ms; typed edit one task of 75 ms; add none;
+//   beside the unit suite: open 47 s, tasks up to 942 ms, final swap 2,791 ms [637 ms]; play tasks of
+//     51–472 ms [51, 65]; typed edit 297 ms [96]; add 103 ms;
+//   delete, undo, redo: no task over 50 ms in every run, also under load — those three stay asserted.
+// The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
+// frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
+// the frame loop without drawing while playing.
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
