@@ -173,7 +173,7 @@ describe('SceneMotion', () => {
         scene.evaluate(t, out);
         const fresh = new SceneMotion(list);
         fresh.evaluate(t, want);
-        const ids = new Set(list.map((o) => o.id));
+        const ids = new Set<string>(list.map((o) => o.id));
         for (let i = 0; i < list.length; i++) {
           const o = list[i]!, p = i * POSE_STRIDE;
           const target = targetOf(o);
@@ -199,13 +199,13 @@ describe('SceneMotion', () => {
       const target = makeObject([key([10, 2, 0], { speed: 2 }), key([10, 2, 10], { speed: 2 })], 'linear', 'euler', 'target');
       const eye: SceneObject = { ...makeObject([key([0, 0, 0]), key([0, 0, 5])], 'linear', 'euler', 'eye'), orientation: { mode: 'look-at', target: 'target', bank: 0 } };
       const cam: SceneObject = { ...makeObject([key([0, 1, 0], { fov: 20 }), key([0, 1, 8], { fov: 80 })], 'linear', 'euler', 'cam'), type: 'camera', orientation: { mode: 'look-at', target: 'target', bank: 0 } };
-      const filler = (n: number) => Array.from({ length: n }, (_, i) => makeObject([key([i, 0, 0]), key([i, 3, 0])], 'linear', 'euler', `f${i}`));
+      const filler = (n: number, prefix: string) => Array.from({ length: n }, (_, i) => makeObject([key([i, 0, 0]), key([i, 3, 0])], 'linear', 'euler', `${prefix}${i}`));
       const scene = new SceneMotion([eye, cam, target]);
       const out = new Float64Array(100 * POSE_STRIDE);
       scene.evaluate(1, out);
       const eyeAt1 = Array.from(out.subarray(3, 7)), camAt1 = Array.from(out.subarray(10, 14));
       // Delete the target and put objects before both: the two keep their orientation from t = 1.
-      let list = [...filler(5), eye, ...filler(3).map((o) => ({ ...o, id: `g${o.id}` })), cam];
+      let list = [...filler(5, 'f'), eye, ...filler(3, 'g'), cam];
       scene.sync(list);
       scene.evaluate(2, out);
       expect(Array.from(out.subarray(5 * POSE_STRIDE + 3, 6 * POSE_STRIDE))).toEqual(eyeAt1);
