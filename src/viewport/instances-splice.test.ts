@@ -61,4 +61,23 @@ describe('InstanceLayer.splice', () => {
     }
     expect(spliced).toBeGreaterThan(60);
   });
+
+  it('an added camera or model takes a slot of the mesh a full layout gives it (cone, cube)', () => {
+    const list = Array.from({ length: 12 }, (_, i) => make(i));
+    const layer = new InstanceLayer(() => undefined);
+    layer.layout(list);
+    const camera: SceneObject = { ...make(100), type: 'camera' };
+    const model: SceneObject = { ...make(101), type: 'model', asset: 'a' };
+    const after = [...list.slice(0, 4), camera, ...list.slice(4), model];
+    expect(layer.splice(after, listSplice(list, after))).toBe(true);
+    const poses = posesOf(after);
+    layer.writePoses(poses);
+    const shown = (i: number) => layer.meshes.findIndex((mesh: InstancedMesh) => {
+      for (let slot = 0; slot < mesh.count; slot++) if (layer.objectIndex(mesh, slot) === i) return true;
+      return false;
+    });
+    expect(TYPES[shown(4)]).toBe('cone');
+    expect(TYPES[shown(after.length - 1)]).toBe('cube');
+    expect(layer.meshes.reduce((n: number, mesh: InstancedMesh) => n + mesh.count, 0)).toBe(after.length);
+  });
 });
