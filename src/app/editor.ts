@@ -4,7 +4,9 @@
 // (test-support/test-editor.ts); keys and the file, help and export commands are the app's.
 import {
   addObject, deleteKeyframe, deleteObject, insertKeyframe, patchKeyframe, renameObject, setInterpolation, setKeyframe,
+  unpinKeyframe,
 } from '../core/edit/commands.ts';
+import { fitToDurationCommand } from '../core/edit/fit-duration.ts';
 import { insertCopies, placeCopies } from '../core/edit/copies.ts';
 import { setSceneMeta } from '../core/edit/commands.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
@@ -15,7 +17,7 @@ import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { COLOR_PATTERN } from '../core/model/check-fields.ts';
 import { nextObjectId } from '../core/model/factory.ts';
 import { playabilityProblem } from '../core/model/playable.ts';
-import type { Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { Ease, Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
@@ -23,7 +25,7 @@ import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { SessionChanges, ToolMode } from '../viewport/view-session.ts';
+import type { PathColoring, SessionChanges, ToolMode } from '../viewport/view-session.ts';
 import { placeNewKey } from './key-placement.ts';
 import { clipText, readClip } from './clipboard.ts';
 import type { Player } from './player.ts';
@@ -52,7 +54,7 @@ function notice(bits: number): Changes {
 }
 function sessionBits(c: SessionChanges): number {
   return (c.selection ? BIT.selection : 0) | (c.time ? BIT.time : 0) | (c.player ? BIT.player : 0)
-    | (c.toolMode || c.showKeyframes || c.wireframe || c.frameTicks || c.cameraBelowGround || c.timeDisplay ? BIT.view : 0);
+    | (c.toolMode || c.showKeyframes || c.wireframe || c.frameTicks || c.cameraBelowGround || c.timeDisplay || c.pathColoring ? BIT.view : 0);
 }
 
 export class Editor<V extends View = View> implements EditorApi {
@@ -135,6 +137,7 @@ export class Editor<V extends View = View> implements EditorApi {
   get canUndo(): boolean { return this.store.canUndo; }
   get canRedo(): boolean { return this.store.canRedo; }
   get timeDisplay(): TimeDisplay { return this.session.timeDisplay; }
+  get pathColoring(): PathColoring { return this.session.pathColoring; }
 
   keyTimes(): readonly number[] {
     const i = this.selectedIndex;
@@ -301,6 +304,56 @@ export class Editor<V extends View = View> implements EditorApi {
     this.fieldGesture = undefined;
   }
 
+  /** Escape during a slider or graph drag: the key is back as it was, and no undo step is left. */
+  cancelKeyField(): void {
+    if (!this.fieldGesture) return;
+    this.replaying = 'Drag cancelled';
+    this.fieldGesture.cancel();
+    this.replaying = undefined;
+    this.fieldGesture = undefined;
+  }
+
+  /** The current key's ease: the speed profile of the segment that leaves it (one undo step). */
+  setKeyEase(ease: Ease): void {
+    const o = this.selected;
+    const at = this.currentKey;
+    if (o?.keyframes[at]) setKeyframe(this.store, o.id, at, { ease });
+  }
+
+  /**
+   * Pins the current key to arrive at `tSec` (the first key always starts at 0, so it is not
+   * pinned). A message when the pin cannot be met; nothing changes then.
+   */
+  setKeyArrival(tSec: number): string | undefined {
+    const o = this.selected;
+    const at = this.currentKey;
+    if (!o?.keyframes[at] || at === 0) return undefined;
+    return setKeyframe(this.store, o.id, at, { time: tSec }) ? undefined : this.store.refusal;
+  }
+
+  /**
+   * The pin toggle: on pins the current key where it arrives now (nothing moves until its time is
+   * changed); off takes the pin away, and the typed speeds time the motion again.
+   */
+  setKeyPinned(on: boolean): string | undefined {
+    const o = this.selected;
+    const at = this.currentKey;
+    if (!o?.keyframes[at] || at === 0) return undefined;
+    if (!on) return unpinKeyframe(this.store, o.id, at) || !this.store.refusal ? undefined : this.store.refusal;
+    if (o.keyframes[at].time !== undefined) return undefined;
+    return this.setKeyArrival(keyArrivalSec(this.motion.motion(this.selectedIndex), at));
+  }
+
+  /**
+   * Edit ▸ Fit to duration…: every speed, or those of the selected objects, scaled by one factor so
+   * that the animation lasts `sec` (one undo step). A message when it cannot be done.
+   */
+  fitToDuration(sec: number, scope: 'all' | 'selected'): string | undefined {
+    const ids: ReadonlySet<ObjectId> | undefined = scope === 'all' ? undefined : new Set(this.session.selection.objects);
+    if (ids?.size === 0) return 'No object is selected.';
+    return fitToDurationCommand(this.store, sec, ids);
+  }
+
   setSceneSettings(settings: SceneSettings): void {
     setSceneMeta(this.store, settings);
   }
@@ -382,6 +435,7 @@ export class Editor<V extends View = View> implements EditorApi {
   setWireframe(on: boolean): void { this.session.setWireframe(on); }
   setFrameTicks(on: boolean): void { this.session.setFrameTicks(on); }
   setCameraBelowGround(on: boolean): void { this.session.setCameraBelowGround(on); }
+  setPathColoring(by: PathColoring): void { this.session.setPathColoring(by); }
   cameraKey(key: string): void { this.view.cameraKey(key); }
   numpadView(view: NumpadView): void { this.view.numpadView(view); }
   toggleProjection(): void { this.view.toggleProjection(); }

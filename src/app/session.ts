@@ -5,7 +5,7 @@
 import type { ObjectId } from '../core/model/types.ts';
 import type { TimeDisplay } from '../ui/time-format.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { Selection, SessionChanges, ToolMode, ViewSession } from '../viewport/view-session.ts';
+import type { PathColoring, Selection, SessionChanges, ToolMode, ViewSession } from '../viewport/view-session.ts';
 import { Player } from './player.ts';
 
 type Listener = (changes: SessionChanges) => void;
@@ -25,6 +25,7 @@ export class Session implements ViewSession {
   private wire = false;
   private ticks = false;
   private belowGround = false;
+  private coloring: PathColoring = 'none';
   private display: TimeDisplay;
   private readonly listeners = new Set<Listener>();
   private depth = 0;
@@ -48,6 +49,7 @@ export class Session implements ViewSession {
   get frameTicks(): boolean { return this.ticks; }
   get cameraBelowGround(): boolean { return this.belowGround; }
   get timeDisplay(): TimeDisplay { return this.display; }
+  get pathColoring(): PathColoring { return this.coloring; }
 
   /** Selects the object `id` (at `index` in the document) with its current key; undefined: nothing. */
   select(id: ObjectId | undefined, index: number, key: number): void {
@@ -70,6 +72,7 @@ export class Session implements ViewSession {
   setWireframe(on: boolean): void { if (on !== this.wire) { this.wire = on; this.note({ wireframe: true }); } }
   setFrameTicks(on: boolean): void { if (on !== this.ticks) { this.ticks = on; this.note({ frameTicks: true }); } }
   setCameraBelowGround(on: boolean): void { if (on !== this.belowGround) { this.belowGround = on; this.note({ cameraBelowGround: true }); } }
+  setPathColoring(by: PathColoring): void { if (by !== this.coloring) { this.coloring = by; this.note({ pathColoring: true }); } }
   setTimeDisplay(display: TimeDisplay): void { if (display !== this.display) { this.display = display; this.note({ timeDisplay: true }); } }
 
   /**

@@ -56,6 +56,7 @@ export const COMMANDS: readonly Command[] = [
   // which carry the clipboard; a keydown handler taking them would stop those events.
   { id: 'copy', label: 'Copy', shortcut: 'Ctrl+C', run: (_, s) => s.copy(), enabled: hasObject },
   { id: 'paste', label: 'Paste', shortcut: 'Ctrl+V', run: (_, s) => s.paste() },
+  { id: 'fit-duration', label: 'Fit to duration…', run: (_, s) => s.showFitToDuration() },
 
   { id: 'add-cube', label: 'Cube', shortcut: 'Shift+C', keys: key('c', true), run: (a) => a.addObject('cube') },
   { id: 'add-sphere', label: 'Sphere', shortcut: 'Shift+S', keys: key('s', true), run: (a) => a.addObject('sphere') },
@@ -102,6 +103,9 @@ export const COMMANDS: readonly Command[] = [
   { id: 'time-seconds', label: 'Seconds', run: (a) => a.setTimeDisplay('seconds'), checked: (a) => a.timeDisplay === 'seconds' },
   { id: 'time-frames', label: 'Frames', run: (a) => a.setTimeDisplay('frames'), checked: (a) => a.timeDisplay === 'frames' },
   { id: 'time-timecode', label: 'Timecode', run: (a) => a.setTimeDisplay('timecode'), checked: (a) => a.timeDisplay === 'timecode' },
+  { id: 'colour-none', label: 'None', run: (a) => a.setPathColoring('none'), checked: (a) => a.pathColoring === 'none' },
+  { id: 'colour-speed', label: 'Speed', run: (a) => a.setPathColoring('speed'), checked: (a) => a.pathColoring === 'speed' },
+  { id: 'colour-acceleration', label: 'Acceleration', run: (a) => a.setPathColoring('acceleration'), checked: (a) => a.pathColoring === 'acceleration' },
   { id: 'wireframe', label: 'Wireframe', shortcut: 'Shift+Z', keys: key('z', true), run: (a) => a.setWireframe(!a.wireframe), checked: (a) => a.wireframe },
   // Taken before the browser's paste-as-plain-text (app.ts, capture phase): it works from a field.
   {

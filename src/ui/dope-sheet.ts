@@ -124,6 +124,21 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
       diamond(c, currentX, cy, DIAMOND_R + 1);
       c.fill();
     }
+    drawPins(c, m, firstKey, t1, cy);
+  }
+
+  /** A pin over each key pinned to a time: its arrival is fixed, the speeds before it are solved. */
+  function drawPins(c: CanvasRenderingContext2D, m: PreparedMotion, firstKey: number, t1: number, cy: number): void {
+    const keys = m.source.keyframes;
+    c.strokeStyle = c.fillStyle = colors.pin;
+    c.lineWidth = 1.5;
+    for (let k = firstKey; k < m.keyCount; k++) {
+      if (keys[k]!.time === undefined) continue;
+      const a = keyArrivalSec(m, k);
+      if (a > t1) break;
+      const x = Math.round(view.timeToX(a)) + 0.5;
+      pin(c, x, cy);
+    }
   }
 
   function drawGutter(c: CanvasRenderingContext2D, first: number, last: number): void {
@@ -301,6 +316,17 @@ function diamond(c: CanvasRenderingContext2D, x: number, y: number, r: number): 
   c.lineTo(x, y + r);
   c.lineTo(x - r, y);
   c.closePath();
+}
+
+/** A pin stuck in above the diamond at (x, cy): a needle down to the diamond's top, a round head. */
+function pin(c: CanvasRenderingContext2D, x: number, cy: number): void {
+  c.beginPath();
+  c.moveTo(x + 1, cy - DIAMOND_R);
+  c.lineTo(x + 4, cy - DIAMOND_R - 3);
+  c.stroke();
+  c.beginPath();
+  c.arc(x + 5, cy - DIAMOND_R - 4, 2.5, 0, 2 * Math.PI);
+  c.fill();
 }
 
 /** The first key whose hold ends at or after tSec (arrival + hold never decreases along the keys). */

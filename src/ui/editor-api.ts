@@ -1,12 +1,12 @@
 // What the panels need from the app, in two parts: EditorApi, the editing (app/editor.ts), and
 // ShellApi, files, export, help and dialogs (app/app.ts). ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
-import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
+import type { Ease, Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { ToolMode } from '../viewport/view-session.ts';
+import type { PathColoring, ToolMode } from '../viewport/view-session.ts';
 import type { TimeDisplay } from './time-format.ts';
 
 export type PlayState = 'playing' | 'playing-backward' | 'paused' | 'stopped';
@@ -47,6 +47,8 @@ export interface EditorApi {
   readonly wireframe: boolean;
   readonly frameTicks: boolean;
   readonly cameraBelowGround: boolean;
+  /** View ▸ Colour paths by. */
+  readonly pathColoring: PathColoring;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
   /** How the timeline shows times: a preference, not in the file. */
@@ -73,6 +75,16 @@ export interface EditorApi {
   /** A slider drag: shows each value at once and becomes one undo step on commitKeyField(). */
   previewKeyField(field: FieldName, value: number): void;
   commitKeyField(): void;
+  /** Escape during such a drag: the key as it was, no undo step. */
+  cancelKeyField(): void;
+  /** The current key's ease (the segment leaving it). */
+  setKeyEase(ease: Ease): void;
+  /** Pins the current key to arrive at tSec; a message when that cannot be met (then nothing changes). */
+  setKeyArrival(tSec: number): string | undefined;
+  /** The pin toggle: on pins the key at its arrival now, off takes the pin away; a message when refused. */
+  setKeyPinned(on: boolean): string | undefined;
+  /** Edit ▸ Fit to duration…: all objects' speeds or the selected ones' scaled to last sec; a message when refused. */
+  fitToDuration(sec: number, scope: 'all' | 'selected'): string | undefined;
   /** The current key's colour as `#rrggbb` (version 2); a message when refused. */
   setKeyColor(color: string): string | undefined;
   setInterpolation(patch: Partial<Interpolation>): void;
@@ -109,6 +121,7 @@ export interface EditorApi {
   setFrameTicks(on: boolean): void;
   /** Lets the camera orbit and pan below the ground (y = 0); off by default. */
   setCameraBelowGround(on: boolean): void;
+  setPathColoring(by: PathColoring): void;
 }
 
 /** The commands the app's shell carries out: files, exports, the clipboard, help and dialogs. */
@@ -126,6 +139,8 @@ export interface ShellApi {
   /** The object list's name field for the selected object. */
   startRename(): void;
   showSceneSettings(): void;
+  /** Edit ▸ Fit to duration… */
+  showFitToDuration(): void;
   showManual(): void;
   showShortcuts(): void;
   showAbout(): void;

@@ -1,9 +1,10 @@
 // The keyframe window (thesis fig. 2.4): the current key's number, position, rotation, speed,
 // tangent length and hold; path and rotation interpolation; which keyframes the view shows;
 // and the keyframe buttons below.
-import { FIELD_RANGES, type FieldName } from '../core/edit/fields.ts';
+import { ARRIVAL_RANGE, FIELD_RANGES, type FieldName } from '../core/edit/fields.ts';
 import { TYPE_COLOR_HEX } from '../core/model/colors.ts';
-import type { PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
+import type { Ease, PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
+import { keyArrivalSec, keySpeed, keySpeedFrom } from '../core/motion/query.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
 import { visibleText } from './display-text.ts';
@@ -22,6 +23,14 @@ const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: s
   { field: 'rotationY', label: 'Rotation Y', step: 5, unit: '°' },
   { field: 'rotationZ', label: 'Rotation Z', step: 5, unit: '°' },
 ];
+
+function selectField(label: string, options: readonly string[], onChange: (v: string) => void): { select: HTMLSelectElement; element: HTMLElement } {
+  const id = uniqueId('select');
+  const s = h('select', { id });
+  for (const o of options) s.append(h('option', { value: o }, o));
+  s.addEventListener('change', () => onChange(s.value));
+  return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
+}
 
 export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: ShellApi): void {
   const title = h('h2', { class: 'panel-title' }, 'Keyframe');
@@ -55,20 +64,34 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
   // One drag of the slider is one undo step.
   slider.addEventListener('input', () => { sliderGesture = true; api.previewKeyField('speed', Number(slider.value)); });
   slider.addEventListener('change', () => { sliderGesture = false; api.commitKeyField(); });
+  // A speed solved for a pin is derived: shown, marked, and not typed (the pin decides it).
+  const derivedId = uniqueId('speed-derived');
+  const derived = h('span', { class: 'field-hint', id: derivedId }, '');
+  speed.append(derived);
+  const speedInput = fields.get('speed')?.input;
+  speedInput?.setAttribute('aria-describedby', `${speedInput.getAttribute('aria-describedby') ?? ''} ${derivedId}`.trim());
+
+  // Version 2 timing: the ease of the segment leaving this key, and its pinned arrival.
+  const easeSel = selectField('Ease', ['linear', 'smooth'], (v) => api.setKeyEase(v as Ease));
+  const arrive = createNumberField({ label: 'Arrive at', range: ARRIVAL_RANGE, step: 0.1, unit: 's', commit: (v) => api.setKeyArrival(v) });
+  const pinId = uniqueId('pin');
+  const pin = h('input', { type: 'checkbox', id: pinId, class: 'pin-toggle', 'aria-label': 'Pin arrival', title: 'Pin: the key arrives at this time; the speeds before it are solved' });
+  arrive.element.querySelector('.field-input')?.append(pin, h('label', { for: pinId, class: 'pin-label', 'aria-hidden': 'true' }, 'pin'));
+  pin.addEventListener('change', () => {
+    const refusal = api.setKeyPinned(pin.checked);
+    if (refusal !== undefined) {
+      pin.checked = !pin.checked;
+      arrive.showMessage(refusal);
+    }
+  });
   const motionGroup = h('fieldset', { class: 'group' }, h('legend', {}, 'Motion'),
-    speed, make('tangent', 'Tangent length', 0.1), make('hold', 'Hold', 0.5, 's'));
+    speed, make('tangent', 'Tangent length', 0.1), make('hold', 'Hold', 0.5, 's'), easeSel.element, arrive.element);
 
   // Version 2: scale and colour at this key (keys without them show 1 and the type's colour).
   const color = createColorField({ label: 'Color', commit: (v) => api.setKeyColor(v) });
   const look = h('fieldset', { class: 'group' }, h('legend', {}, 'Look'), make('scale', 'Scale', 0.1), color.element);
 
-  const select = (label: string, options: readonly string[], onChange: (v: string) => void) => {
-    const id = uniqueId('select');
-    const s = h('select', { id });
-    for (const o of options) s.append(h('option', { value: o }, o));
-    s.addEventListener('change', () => onChange(s.value));
-    return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
-  };
+  const select = selectField;
   const pathSel = select('Path', ['linear', 'catmull-rom', 'natural'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
   const rotSel = select('Rotation interpolation', ['euler', 'quaternion'], (v) => api.setInterpolation({ rotation: v as RotationInterpolation }));
   const interp = h('fieldset', { class: 'group' }, h('legend', {}, 'Interpolation'), pathSel.element, rotSel.element);
@@ -123,8 +146,21 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
       f.setEnabled(!!k);
       f.set(values[name], fresh);
     }
-    slider.disabled = !k;
-    if (k && !sliderGesture) slider.value = String(Math.min(10, Math.max(1, k.speed)));
+    // Timing: the speed the engine uses, the ease, and the arrival (pinned or not).
+    const m = o && k ? api.motion.motion(api.selectedIndex) : undefined;
+    const solved = !!m && keySpeedFrom(m, api.currentKey) === 'solved';
+    if (m && solved) fields.get('speed')?.set(keySpeed(m, api.currentKey), fresh);
+    fields.get('speed')?.setReadOnly(solved);
+    derived.textContent = solved ? 'derived: solved so that the pinned keys arrive on time' : '';
+    easeSel.select.disabled = !k;
+    if (o && k) easeSel.select.value = k.ease ?? o.interpolation.ease ?? 'linear';
+    const pinnable = !!k && api.currentKey > 0;
+    arrive.setEnabled(pinnable);
+    arrive.set(m ? keyArrivalSec(m, api.currentKey) : undefined, fresh);
+    pin.disabled = !pinnable;
+    pin.checked = k?.time !== undefined;
+    slider.disabled = !k || solved;
+    if (k && !sliderGesture) slider.value = String(Math.min(10, Math.max(1, m && solved ? keySpeed(m, api.currentKey) : k.speed)));
     pathSel.select.disabled = rotSel.select.disabled = !o;
     if (o) {
       pathSel.select.value = o.interpolation.path;

@@ -15,6 +15,10 @@ export interface NumberField {
   setEnabled(on: boolean): void;
   /** Changes the accepted range (the key number's maximum follows the number of keys). */
   setRange(range: FieldRange): void;
+  /** Shown but not typed into (a value derived from others: a speed solved for a pin). */
+  setReadOnly(on: boolean): void;
+  /** A refusal that came from elsewhere (a toggle beside the field), shown as a typed one's is. */
+  showMessage(message: string): void;
 }
 
 export interface NumberFieldOptions {
@@ -56,7 +60,7 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
   };
 
   const commit = (enter = false): boolean => {
-    if (stored === undefined || input.disabled) return true;
+    if (stored === undefined || input.disabled || input.readOnly) return true;
     const text = input.value;
     if (text === formatNumber(stored)) {
       clearError();
@@ -83,7 +87,7 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
       clearError();
       if (stored !== undefined) input.value = formatNumber(stored);
       input.select();
-    } else if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && stored !== undefined) {
+    } else if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && stored !== undefined && !input.readOnly) {
       e.preventDefault();
       const d = (e.key === 'ArrowUp' ? 1 : -1) * o.step * (e.shiftKey ? 10 : 1);
       const next = Math.min(range.max, Math.max(range.min, Math.round((stored + d) * 1e6) / 1e6));
@@ -117,5 +121,10 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
       input.disabled = !on;
       if (!on) clearError();
     },
+    setReadOnly(on) {
+      input.readOnly = on;
+      element.classList.toggle('derived', on);
+    },
+    showMessage: showError,
   };
 }

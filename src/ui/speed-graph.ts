@@ -2,14 +2,17 @@
 // (units) over time, on the dope sheet's time axis, with a marker where each key is reached and the
 // holds shaded, so the user sees the acceleration and braking their speed values make. The curves
 // are resampled only when the object's motion or the selection changes; the playhead, a dot on each
-// curve and the values there are on a second canvas on top.
-import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, sampleTiming, speedAtSec } from '../core/motion/query.ts';
+// curve and the values there are on a second canvas on top. Each key's speed is a point on the
+// speed curve: dragging it up or down sets that speed, live (one undo step; Escape cancels). A
+// speed solved for a pin is drawn hollow and is not dragged: the pin decides it.
+import { LIMITS } from '../core/model/schema.ts';
+import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, keySpeed, keySpeedFrom, sampleTiming, speedAtSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { fitText } from './canvas.ts';
 import { nameElement, visibleText } from './display-text.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
-import { GUTTER_W, canvasFont, nearestTime, valueToY } from './time-layout.ts';
+import { DRAG_PX, GUTTER_W, canvasFont, nearestTime, valueToY, yToValue } from './time-layout.ts';
 import { beginTimeGrid, clipToPlot, createTimePanel, gridStep, gutterEdge, shadeOutside } from './time-panel.ts';
 import { DISTANCE_COLOR, SPEED_COLOR } from './time-palette.ts';
 import { niceCeil, type TimeView } from './time-view.ts';
@@ -22,6 +25,9 @@ const TOP_PAD = 18, BOTTOM_PAD = 8;
 const SAMPLES_PER_SEGMENT = 24;
 /** How near a key's number a click still takes it. */
 const LABEL_HIT_PX = 7;
+/** A key's speed point: its radius, and how near it a press still takes it. */
+const POINT_R = 4;
+const POINT_HIT_PX = 8;
 
 interface Curves {
   readonly m: PreparedMotion;
@@ -29,6 +35,9 @@ interface Curves {
   readonly maxSpeed: number;
   readonly maxDistance: number;
   readonly arrivals: Float64Array;
+  /** The speed the engine uses at each key (typed, or solved for a pin), and which are solved. */
+  readonly speeds: Float64Array;
+  readonly solved: Uint8Array;
 }
 
 export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeView): void {
@@ -45,8 +54,11 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
   let curves: Curves | undefined;
   let curvesKey = -1;
 
+  /** While a speed point is dragged the speed axis stands still, so the point stays under the pointer. */
+  let axisHeld: number | undefined;
   const plotTop = TOP_PAD, plotBottom = () => panel.height - BOTTOM_PAD;
-  const ySpeed = (v: number, c: Curves) => valueToY(v, c.maxSpeed, plotTop, plotBottom());
+  const speedMax = (c: Curves) => axisHeld ?? c.maxSpeed;
+  const ySpeed = (v: number, c: Curves) => valueToY(v, speedMax(c), plotTop, plotBottom());
   const yDistance = (s: number, c: Curves) => valueToY(s, c.maxDistance, plotTop, plotBottom());
 
   /** The curves of the selected object, made again only when its prepared motion changed. */
@@ -64,10 +76,17 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     let top = 0;
     for (let o = 1; o < samples.length; o += TIMING_STRIDE) top = Math.max(top, samples[o]!);
     const arrivals = new Float64Array(m.keyCount);
-    for (let k = 0; k < m.keyCount; k++) arrivals[k] = keyArrivalSec(m, k);
-    curves = { m, samples, maxSpeed: niceCeil(top * 1.05), maxDistance: niceCeil(m.pathLength * 1.05), arrivals };
+    const speeds = new Float64Array(m.keyCount), solved = new Uint8Array(m.keyCount);
+    for (let k = 0; k < m.keyCount; k++) {
+      arrivals[k] = keyArrivalSec(m, k);
+      speeds[k] = keySpeed(m, k);
+      solved[k] = keySpeedFrom(m, k) === 'solved' ? 1 : 0;
+      top = Math.max(top, speeds[k]!);
+    }
+    // The axis from the speeds the engine uses (solved ones included), not the typed ones.
+    curves = { m, samples, maxSpeed: niceCeil(top * 1.05), maxDistance: niceCeil(m.pathLength * 1.05), arrivals, speeds, solved };
     let slowest = Infinity, fastest = 0;
-    for (const k of m.source.keyframes) { slowest = Math.min(slowest, k.speed); fastest = Math.max(fastest, k.speed); }
+    for (const v of speeds) { slowest = Math.min(slowest, v); fastest = Math.max(fastest, v); }
     summary.replaceChildren(nameElement(m.source.name), `: ${m.keyCount} ${m.keyCount === 1 ? 'key' : 'keys'} over ${formatNumber(m.durationSec)} s, `
       + `key speeds from ${formatNumber(slowest)} to ${formatNumber(fastest)} units/s, `
       + `path ${formatNumber(m.pathLength)} units long.`);
@@ -103,6 +122,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     // Distance under speed: speed is what the user sets, so it is on top.
     drawCurve(c, cv, 2, colors.distance, 1.5, (s) => yDistance(s, cv));
     drawCurve(c, cv, 1, colors.speed, 2, (v) => ySpeed(v, cv));
+    drawSpeedPoints(c, cv);
     // After its end the object stands at its last key.
     if (xEnd < width) {
       c.setLineDash([4, 4]);
@@ -122,7 +142,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     const width = panel.width;
     beginTimeGrid(c, view, gridStep(view), colors.gridFaint, plotTop, plotBottom());
     for (let j = 0; j <= 4; j++) {
-      const y = Math.round(ySpeed((cv.maxSpeed * j) / 4, cv)) + 0.5;
+      const y = Math.round(ySpeed((speedMax(cv) * j) / 4, cv)) + 0.5;
       c.moveTo(GUTTER_W, y);
       c.lineTo(width, y);
     }
@@ -132,7 +152,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     for (let j = 1; j <= 4; j++) {
       const label = formatNumber((cv.maxDistance * j) / 4);
       const w = c.measureText(label).width + 6;
-      const y = ySpeed((cv.maxSpeed * j) / 4, cv) + 7;
+      const y = ySpeed((speedMax(cv) * j) / 4, cv) + 7;
       c.fillStyle = colors.labelBacking;
       c.fillRect(width - 4 - w, y - 6, w + 4, 12);
       c.fillStyle = colors.distance;
@@ -164,6 +184,22 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       }
     }
     c.setLineDash([]);
+  }
+
+  /** A point at each key's speed: filled when typed (draggable), hollow when solved for a pin. */
+  function drawSpeedPoints(c: CanvasRenderingContext2D, cv: Curves): void {
+    c.lineWidth = 1.5;
+    for (let k = 0; k < cv.m.keyCount; k++) {
+      const x = view.timeToX(cv.arrivals[k]!), y = ySpeed(cv.speeds[k]!, cv);
+      if (x < GUTTER_W - POINT_R || x > panel.width + POINT_R) continue;
+      const current = k === api.currentKey;
+      c.beginPath();
+      c.arc(x, y, current ? POINT_R + 1 : POINT_R, 0, 2 * Math.PI);
+      c.fillStyle = cv.solved[k] === 1 ? colors.bg : current ? colors.accent : colors.speed;
+      c.strokeStyle = current ? colors.accent : colors.speed;
+      c.fill();
+      c.stroke();
+    }
   }
 
   function drawCurve(c: CanvasRenderingContext2D, cv: Curves, field: 1 | 2, color: string, lineWidth: number, y: (v: number) => number): void {
@@ -207,9 +243,10 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.fillStyle = colors.speed;
     c.textAlign = 'right';
     for (let j = 0; j <= 4; j++) {
-      const y = ySpeed((cv.maxSpeed * j) / 4, cv);
+      const max = speedMax(cv);
+      const y = ySpeed((max * j) / 4, cv);
       if (y < 52 && j < 4) continue; // leave the legend readable in a short graph
-      c.fillText(formatNumber((cv.maxSpeed * j) / 4), GUTTER_W - 6, Math.max(plotTop, Math.min(plotBottom() - 4, y)));
+      c.fillText(formatNumber((max * j) / 4), GUTTER_W - 6, Math.max(plotTop, Math.min(plotBottom() - 4, y)));
     }
     c.textAlign = 'left';
   }
@@ -239,20 +276,71 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.fillText(text, bx + 5, plotTop + 8.5);
   }
 
-  // --- input: drag scrubs, a key number chooses that key; the wheel and middle-drag are the panel's ---
+  // --- input: a speed point drags its speed, a key number chooses that key, elsewhere a drag
+  // scrubs; the wheel and middle-drag are the panel's ---
   const keyLabelAt = (x: number, y: number): number =>
     !curves || y > TOP_PAD ? -1 : nearestTime(view, x, curves.arrivals, LABEL_HIT_PX);
+  /** The key whose speed point is nearest (x, y) within POINT_HIT_PX; -1 when none (the later one on a tie). */
+  const speedPointAt = (x: number, y: number): number => {
+    const cv = curves;
+    if (!cv) return -1;
+    let best = -1, bestD = POINT_HIT_PX;
+    for (let k = 0; k < cv.m.keyCount; k++) {
+      const d = Math.hypot(view.timeToX(cv.arrivals[k]!) - x, ySpeed(cv.speeds[k]!, cv) - y);
+      if (d <= bestD) { best = k; bestD = d; }
+    }
+    return best;
+  };
+
+  /** Up and down sets the key's speed (0.01 units/s, with Shift 0.001): one undo step, none when cancelled. */
+  const beginSpeedDrag = (e: PointerEvent, from: { x: number; y: number }, key: number, max: number) => {
+    api.selectKey(key);
+    axisHeld = max;
+    // Escape reaches the window wherever focus is; taken first, so nothing else acts on it.
+    const onKey = (ev: KeyboardEvent) => {
+      if (ev.key !== 'Escape') return;
+      ev.preventDefault();
+      ev.stopPropagation();
+      panel.cancelDrag();
+    };
+    window.addEventListener('keydown', onKey, true);
+    panel.beginDrag(e, {
+      move: (p, ev) => {
+        const per = ev.shiftKey ? 1000 : 100;
+        const v = Math.round(yToValue(p.y, max, plotTop, plotBottom()) * per) / per;
+        api.previewKeyField('speed', Math.min(LIMITS.maxSpeed, Math.max(0, v)));
+      },
+      end: (cancelled, moved) => {
+        window.removeEventListener('keydown', onKey, true);
+        axisHeld = undefined;
+        if (moved) {
+          if (cancelled) api.cancelKeyField();
+          else api.commitKeyField();
+        }
+        panel.invalidate(true);
+      },
+    }, { from, thresholdPx: DRAG_PX, axis: 'y' });
+  };
+
   top.addEventListener('pointerdown', (e) => {
     const { x, y } = panel.local(e);
     if (x < GUTTER_W || e.button !== 0) return;
     const k = keyLabelAt(x, y);
     if (k >= 0) { api.selectKey(k); return; }
+    const point = speedPointAt(x, y);
+    if (point >= 0 && curves) {
+      if (curves.solved[point] === 1) api.selectKey(point);
+      else beginSpeedDrag(e, { x, y }, point, curves.maxSpeed);
+      return;
+    }
     panel.beginScrub(e, x);
   });
   top.addEventListener('pointermove', (e) => {
     if (panel.dragging) return;
     const { x, y } = panel.local(e);
-    top.style.cursor = keyLabelAt(x, y) >= 0 ? 'pointer' : 'default';
+    const point = speedPointAt(x, y);
+    top.style.cursor = point >= 0 ? (curves?.solved[point] === 1 ? 'not-allowed' : 'ns-resize') : keyLabelAt(x, y) >= 0 ? 'pointer' : 'default';
+    top.title = point >= 0 && curves ? `Key ${point + 1}: ${formatNumber(curves.speeds[point]!)} units/s${curves.solved[point] === 1 ? ' (solved for a pin)' : ' — drag up or down to change'}` : '';
   });
 
   api.onChange((c) => {

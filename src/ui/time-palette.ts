@@ -33,6 +33,8 @@ const CANVAS_COLORS = {
   /** Behind the distance scale, and behind the values at the playhead. */
   labelBacking: '#15181dc0',
   readoutBacking: '#15181dd0',
+  /** The pin over a key pinned to a time (version 2's `time`). */
+  pin: '#ff5a7a',
 } as const;
 
 /** The theme colours the canvases read from styles.css, by custom property. */

@@ -5,6 +5,9 @@ import type { ShowKeyframes } from './overlays.ts';
 
 export type ToolMode = 'translate' | 'rotate';
 
+/** View ▸ Colour paths by: the paths in one colour, or coloured by the engine's speed or acceleration. */
+export type PathColoring = 'none' | 'speed' | 'acceleration';
+
 /** A key of an object, by the object's id and the key's place in its list. */
 export interface KeyRef {
   readonly object: ObjectId;
@@ -33,6 +36,7 @@ export interface SessionChanges {
   readonly frameTicks?: true;
   readonly cameraBelowGround?: true;
   readonly timeDisplay?: true;
+  readonly pathColoring?: true;
 }
 
 export interface ViewSession {
@@ -46,6 +50,7 @@ export interface ViewSession {
   readonly wireframe: boolean;
   readonly frameTicks: boolean;
   readonly cameraBelowGround: boolean;
+  readonly pathColoring: PathColoring;
   /** Called once per change (a batch of changes is one call); returns the unsubscribe. */
   subscribe(listener: (changes: SessionChanges) => void): () => void;
   /** Runs `fn` now, or once when the batch in progress ends (the same `fn` queued twice runs once). */
@@ -65,6 +70,7 @@ export const NO_SESSION: ViewSession = Object.freeze({
   wireframe: false,
   frameTicks: false,
   cameraBelowGround: false,
+  pathColoring: 'none',
   subscribe: () => () => undefined,
   whenSettled: (fn: () => void) => fn(),
 });

@@ -54,6 +54,20 @@ export function setKeyframe(store: DocumentStore, id: ObjectId, key: number, pat
   return store.transact('Edit keyframe', (d) => patchKeyframe(d, id, key, patch));
 }
 
+/** Takes key `key`'s pin away (its `time`), so its speed is the typed one again. */
+export function unpinKeyframe(store: DocumentStore, id: ObjectId, key: number): boolean {
+  return store.transact('Unpin keyframe', (d) =>
+    d.update(id, (o) => {
+      const old = o.keyframes[key];
+      if (old?.time === undefined) return o;
+      const { time: _pin, ...rest } = old;
+      const keyframes = o.keyframes.slice();
+      keyframes[key] = rest;
+      return { ...o, keyframes };
+    }),
+  );
+}
+
 /** Inserts `keyframe` after key `after` (SPEC §1: new keys go after the current one). */
 export function insertKeyframe(store: DocumentStore, id: ObjectId, after: number, keyframe: Keyframe): boolean {
   return store.transact('Add keyframe', (d) =>

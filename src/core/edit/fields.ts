@@ -37,6 +37,9 @@ export const FIELD_RANGES: Readonly<Record<FieldName, FieldRange>> = {
   scale: { min: 0, max: LIMITS.maxScale, exclusiveMin: true },
 };
 
+/** The keyframe window's Arrive at field: a pin's time in seconds from the start (the file's range). */
+export const ARRIVAL_RANGE: FieldRange = { min: 0, max: LIMITS.maxDurationSec };
+
 export type ParsedNumber = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
 
 /** Parses what the user typed: a plain decimal number (comma accepted as decimal point) in range. */
