@@ -7,9 +7,12 @@ import {
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
 import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
+import { samplePathValues, valueRange } from '../core/motion/path-values.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
 import { CURRENT_KEY_COLOR, MARKER_COLOR, PATH_COLOR, SELECTED_PATH_COLOR, TANGENT_COLOR } from './colors.ts';
+import { rampColor, rampPosition } from './path-colors.ts';
 import { pathPoints, samplePaths, samplesPerSegment } from './path-samples.ts';
+import type { PathColoring } from './view-session.ts';
 
 export type ShowKeyframes = 'active' | 'all' | 'none';
 
@@ -58,6 +61,10 @@ export class OverlayLayer {
   /** Counts marker rebuilds, so the picker knows when to rebuild its index. */
   markerVersion = 0;
   private offered: SampledPaths | undefined;
+  /** View ▸ Colour paths by: the value at each path point (laid out as the positions) and its range. */
+  private coloring: PathColoring = 'none';
+  private values = new Float32Array(0);
+  private range = { min: 0, max: 0 };
 
   constructor() {
     const pathGeometry = new BufferGeometry();
@@ -122,6 +129,7 @@ export class OverlayLayer {
     const sel = this.selectedPath.geometry;
     sel.setAttribute('position', geometry.getAttribute('position'));
     sel.setIndex(index);
+    this.recolor(motion, undefined);
   }
 
   /**
@@ -169,6 +177,7 @@ export class OverlayLayer {
     const sel = this.selectedPath.geometry;
     sel.setAttribute('position', positions);
     sel.setIndex(index);
+    this.recolor(motion, undefined);
     return true;
   }
 
@@ -193,7 +202,65 @@ export class OverlayLayer {
       attr.addUpdateRange(start * 3, count * 3);
     }
     attr.needsUpdate = true;
+    this.recolor(motion, changed);
     return true;
+  }
+
+  /** View ▸ Colour paths by: every path coloured by the engine's speed or acceleration, or in one colour. */
+  setColoring(motion: SceneMotion | undefined, by: PathColoring): void {
+    if (by === this.coloring) return;
+    this.coloring = by;
+    const on = by !== 'none';
+    const paths = this.paths.material as LineBasicMaterial, selected = this.selectedPath.material as LineBasicMaterial;
+    paths.vertexColors = selected.vertexColors = on;
+    paths.color.set(on ? 0xffffff : PATH_COLOR);
+    selected.color.set(on ? 0xffffff : SELECTED_PATH_COLOR);
+    paths.needsUpdate = selected.needsUpdate = true;
+    if (!on) {
+      this.values = new Float32Array(0);
+      this.range = { min: 0, max: 0 };
+      return;
+    }
+    if (motion) this.recolor(motion, undefined);
+  }
+
+  /** The range the legend shows: the smallest and largest value on any path. */
+  get colorRange(): { readonly min: number; readonly max: number } {
+    return this.range;
+  }
+
+  /**
+   * The values of the `changed` objects' paths (all when undefined) from the engine, then every
+   * point's colour from the range over all paths (an edit can move the range).
+   */
+  private recolor(motion: SceneMotion, changed: readonly number[] | undefined): void {
+    const by = this.coloring;
+    if (by === 'none') return;
+    const geometry = this.paths.geometry;
+    const points = (geometry.getAttribute('position') as BufferAttribute).count;
+    const fresh = changed === undefined || this.values.length !== points;
+    if (fresh) this.values = new Float32Array(points);
+    const n = motion.count;
+    const sample = (i: number) => {
+      if ((this.pointCount[i] ?? 0) > 0) samplePathValues(motion.motion(i), this.samples, by, this.values, this.pointStart[i] as number);
+    };
+    if (fresh) for (let i = 0; i < n; i++) sample(i);
+    else for (const i of changed) sample(i);
+    let used = 0;
+    for (let i = 0; i < n; i++) used = Math.max(used, (this.pointStart[i] ?? 0) + (this.pointCount[i] ?? 0));
+    this.range = valueRange(this.values, 0, used);
+    let color = geometry.getAttribute('color') as BufferAttribute | undefined;
+    if (!color || color.count !== points) {
+      color = new BufferAttribute(new Float32Array(points * 3), 3);
+      color.setUsage(DynamicDrawUsage);
+      geometry.setAttribute('color', color);
+      this.selectedPath.geometry.setAttribute('color', color);
+    }
+    const rgb = color.array as Float32Array;
+    const { min, max } = this.range;
+    for (let p = 0; p < used; p++) rampColor(rampPosition(this.values[p]!, min, max), rgb, p * 3);
+    color.clearUpdateRanges();
+    color.needsUpdate = true;
   }
 
   /** The selected object's path in the highlight colour (a range of the shared buffers). */

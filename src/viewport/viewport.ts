@@ -22,6 +22,7 @@ import { KeyHandles } from './key-handles.ts';
 import { applyNumpadView, type NumpadView } from './numpad-views.ts';
 import { syncOrthographic } from './projection.ts';
 import { OverlayLayer, type SampledPaths } from './overlays.ts';
+import { PathLegend } from './path-colors.ts';
 import { Picker } from './picker.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
 import { NO_SESSION, type SessionChanges, type ViewSession } from './view-session.ts';
@@ -67,6 +68,8 @@ export class Viewport {
   private fps = 0;
   private readonly refresh = () => this.refreshSelection();
   private readonly ground: GroundLock;
+  /** What the path colours mean (View ▸ Colour paths by). */
+  private readonly legend: PathLegend;
 
   /** `session`: what is selected and how the view is set; the export page has none. */
   constructor(readonly element: HTMLElement, private readonly session: ViewSession = NO_SESSION) {
@@ -150,6 +153,7 @@ export class Viewport {
       dragEnd: () => { this.controls.enabled = true; this.events?.dragEnd(); },
       insertOnPath: (segment, u) => this.events?.insertOnPath(segment, u),
     });
+    this.legend = new PathLegend(element);
     session.subscribe((c) => this.onSession(c));
     this.applyToolMode();
     this.instances.setWireframe(session.wireframe);
@@ -163,6 +167,7 @@ export class Viewport {
     if (c.toolMode) this.applyToolMode();
     if (c.wireframe) this.instances.setWireframe(this.session.wireframe);
     if (c.cameraBelowGround) this.ground.setAllowBelow(this.session.cameraBelowGround);
+    if (c.pathColoring) this.applyPathColoring();
     // The gizmo hides while playing and comes back when the player stops.
     if (c.player) this.placeGizmo();
     if (c.selection || c.showKeyframes || c.frameTicks) this.session.whenSettled(this.refresh);
@@ -183,6 +188,13 @@ export class Viewport {
 
   get dragging(): boolean {
     return this.gestures.dragging;
+  }
+
+  /** The paths in one colour, or by the engine's speed or acceleration, with the legend. */
+  private applyPathColoring(): void {
+    const by = this.session.pathColoring;
+    this.overlays.setColoring(this.motion, by);
+    this.legend.show(by, this.overlays.colorRange);
   }
 
   private applyToolMode(): void {
@@ -206,6 +218,7 @@ export class Viewport {
     this.objects = objects;
     if (structural) this.instances.layout(objects);
     if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
+    if (this.session.pathColoring !== 'none') this.legend.show(this.session.pathColoring, this.overlays.colorRange);
     // Once, after the editor has also settled the selection on the new document.
     this.session.whenSettled(this.refresh);
   }
