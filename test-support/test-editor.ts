@@ -5,7 +5,7 @@
 // session, what the status line was told, the panels' notices, the view's calls).
 import type { FieldName } from '../src/core/edit/fields.ts';
 import { createScene } from '../src/core/model/factory.ts';
-import type { Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
+import type { Ease, Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
 import type { SceneMotion } from '../src/core/motion/scene-motion.ts';
 import { Editor } from '../src/app/editor.ts';
 import type { Session } from '../src/app/session.ts';
@@ -15,7 +15,7 @@ import type { TimeDisplay } from '../src/ui/time-format.ts';
 import type { NumpadView } from '../src/viewport/numpad-views.ts';
 import type { SampledPaths, ShowKeyframes } from '../src/viewport/overlays.ts';
 import type { DragKind, ViewEvents } from '../src/viewport/view-gestures.ts';
-import type { SessionChanges, ToolMode } from '../src/viewport/view-session.ts';
+import type { PathColoring, SessionChanges, ToolMode } from '../src/viewport/view-session.ts';
 
 /**
  * A View that keeps what it was told instead of drawing it. It redraws "the selection" the way the
@@ -138,7 +138,20 @@ export class TestEditor {
     this.editor.commitKeyField();
     return this;
   }
+  /** A drag of a speed point in the speed graph (or the slider) through `values`, then Escape. */
+  slideAndCancel(field: FieldName, ...values: number[]): this {
+    for (const v of values) this.editor.previewKeyField(field, v);
+    this.editor.cancelKeyField();
+    return this;
+  }
   setInterpolation(patch: Partial<Interpolation>): this { this.editor.setInterpolation(patch); return this; }
+  setEase(ease: Ease): this { this.editor.setKeyEase(ease); return this; }
+  /** The Arrive at field: pins the current key; a refusal lands in `refusal`. */
+  arriveAt(tSec: number): this { this.refusal = this.editor.setKeyArrival(tSec); return this; }
+  /** The Pin arrival check box. */
+  pin(on: boolean): this { this.refusal = this.editor.setKeyPinned(on); return this; }
+  /** Edit ▸ Fit to duration…; a refusal lands in `refusal`. */
+  fitToDuration(sec: number, scope: 'all' | 'selected' = 'all'): this { this.refusal = this.editor.fitToDuration(sec, scope); return this; }
   setSceneSettings(settings: SceneSettings): this { this.editor.setSceneSettings(settings); return this; }
 
   // --- what the view reports (pointer gestures in the 3D view) ---
@@ -194,6 +207,7 @@ export class TestEditor {
   setFrameTicks(on: boolean): this { this.editor.setFrameTicks(on); return this; }
   setCameraBelowGround(on: boolean): this { this.editor.setCameraBelowGround(on); return this; }
   setTimeDisplay(display: TimeDisplay): this { this.editor.setTimeDisplay(display); return this; }
+  setPathColoring(by: PathColoring): this { this.editor.setPathColoring(by); return this; }
   frameSelected(): this { this.editor.frameSelected(); return this; }
   frameAll(): this { this.editor.frameAll(); return this; }
 

@@ -66,4 +66,12 @@ describe('Fit to duration', () => {
     expect(fitToDuration(before, 0)).toEqual({ ok: false, message: 'The duration must be a number of seconds above 0 and at most 86400 (got 0).' });
     expect(fitToDuration([before[2]!], 5)).toEqual({ ok: false, message: 'Nothing moves, so no speed can make the animation last longer or shorter.' });
   });
+
+  it('an object left alone that lasts the target exactly (up to rounding) is not refused as longer', () => {
+    // Two straight 10-unit segments at speed 1: 20 s, whose sum of quadrature lengths is a hair over.
+    const fixed = makeObject([key([0, 0, 0]), key([10, 0, 0]), key([10, 0, 10])], 'linear', 'euler', 'fixed');
+    const moved = makeObject([key([0, 0, 0], { speed: 2 }), key([0, 10, 0], { speed: 2 })], 'linear', 'euler', 'moved');
+    const r = fitToDuration([fixed, moved], duration([fixed]), new Set(['moved' as ObjectId]));
+    expect(r.ok ? 'ok' : r.message).toBe('ok');
+  });
 });

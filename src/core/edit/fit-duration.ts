@@ -43,6 +43,9 @@ function timingOf(o: SceneObject): Timing {
   return { holds, travel, speeds, arrivals, maxSpeed };
 }
 
+/** How much longer than the target an object left alone may be by rounding alone. */
+const FIT_TOLERANCE_SEC = 1e-9;
+
 const sec = (s: number): string => `${Number(s.toFixed(3))} s`;
 
 /**
@@ -73,7 +76,9 @@ export function fitToDuration(objects: readonly SceneObject[], targetSec: number
     }
     factor = Math.max(factor, t.travel / (targetSec - t.holds));
   }
-  if (longestFixed > targetSec) {
+  // Within the pins' 1e-9 s: an object that lasts the target exactly (its sum of travel times off
+  // by a rounding) is not "longer".
+  if (longestFixed > targetSec + FIT_TOLERANCE_SEC) {
     return { ok: false, message: `An object that is not scaled lasts ${sec(longestFixed)}, longer than ${sec(targetSec)}.` };
   }
   if (factor === 0) return { ok: false, message: 'Nothing moves, so no speed can make the animation last longer or shorter.' };
