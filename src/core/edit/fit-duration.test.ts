@@ -71,7 +71,8 @@ describe('Fit to duration', () => {
     // Two straight 10-unit segments at speed 1: 20 s, whose sum of quadrature lengths is a hair over.
     const fixed = makeObject([key([0, 0, 0]), key([10, 0, 0]), key([10, 0, 10])], 'linear', 'euler', 'fixed');
     const moved = makeObject([key([0, 0, 0], { speed: 2 }), key([0, 10, 0], { speed: 2 })], 'linear', 'euler', 'moved');
-    const r = fitToDuration([fixed, moved], duration([fixed]), new Set(['moved' as ObjectId]));
+    expect(duration([fixed])).not.toBe(20);
+    const r = fitToDuration([fixed, moved], 20, new Set(['moved' as ObjectId]));
     expect(r.ok ? 'ok' : r.message).toBe('ok');
   });
 });
