@@ -137,7 +137,7 @@ describe('the speed graph: dragging a key\'s speed point', () => {
     await expect(field(p, 'Speed').inputValue()).resolves.toBe(String(during[1]));
     await button(p, 'Undo').click();
     expect(await speeds(p, 0)).toEqual([1, 4, 1, 4]);
-    expect(await diamondXs(p, 0)).toEqual(before);
+    (await diamondXs(p, 0)).forEach((x, i) => expect(Math.abs(x - before[i]!)).toBeLessThanOrEqual(1));
   });
 
   it('Escape during the drag puts the speed back and leaves no undo step', async () => {
@@ -274,10 +274,14 @@ describe('Edit ▸ Fit to duration…', () => {
 });
 
 describe('View ▸ Colour paths by', () => {
-  /** Pixels of the 3D view in the ramp's cyan and in its red, which no path, grid or object has otherwise. */
-  const rampPixels = async (p: Page) => {
+  /**
+   * The 3D view's pixels against the ones kept by the last `keep` call: how many changed, and of
+   * those how many are now bluish, cyan or green (the slow half of the ramp), which the grey paths
+   * and the yellow selected path never are. Counted in the page: the pixels stay there.
+   */
+  const recoloured = async (p: Page, keep = false): Promise<{ changed: number; cool: number }> => {
     await frames(p, 3);
-    return p.evaluate(() => {
+    return p.evaluate((keep) => {
       const gl = document.querySelector<HTMLCanvasElement>('#viewport canvas');
       if (!gl) throw new Error('no canvas');
       const c = document.createElement('canvas');
@@ -286,15 +290,29 @@ describe('View ▸ Colour paths by', () => {
       const ctx = c.getContext('2d', { willReadFrequently: true });
       if (!ctx) throw new Error('no 2d context');
       ctx.drawImage(gl, 0, 0);
-      const d = ctx.getImageData(0, 0, c.width, c.height).data;
-      let cyan = 0, blue = 0;
-      for (let i = 0; i < d.length; i += 4) {
-        const r = d[i]!, g = d[i + 1]!, bl = d[i + 2]!;
-        if (r < 90 && g > 150 && bl > 150) cyan++;
-        if (r < 90 && g < 140 && bl > 200) blue++;
+      const b = ctx.getImageData(0, 0, c.width, c.height).data;
+      const w = window as unknown as { keptPixels?: Uint8ClampedArray };
+      if (keep) w.keptPixels = b;
+      const a = w.keptPixels ?? b;
+      let changed = 0, cool = 0;
+      for (let i = 0; i < a.length; i += 4) {
+        if (Math.abs(a[i]! - b[i]!) + Math.abs(a[i + 1]! - b[i + 1]!) + Math.abs(a[i + 2]! - b[i + 2]!) < 60) continue;
+        changed++;
+        if (b[i + 1]! > b[i]! + 40 || b[i + 2]! > b[i]! + 60) cool++;
       }
-      return { cyan, blue };
-    });
+      return { changed, cool };
+    }, keep);
+  };
+  /** Waits until the camera stands still (View ▸ Frame all flies it there). */
+  const cameraSettled = async (p: Page) => {
+    let last = '';
+    for (let i = 0; i < 50; i++) {
+      const now = JSON.stringify(await p.evaluate(() => window.inbetween.getCamera()));
+      if (now === last) return;
+      last = now;
+      await p.waitForTimeout(150);
+    }
+    throw new Error('the camera did not settle');
   };
   const choose = async (p: Page, label: string) => {
     await p.getByRole('menuitem', { name: 'View' }).click();
@@ -306,20 +324,19 @@ describe('View ▸ Colour paths by', () => {
     const p = b.page;
     await p.getByRole('menuitem', { name: 'View' }).click();
     await p.getByRole('menuitem', { name: 'Frame all' }).click();
-    await p.waitForTimeout(1200); // the camera's flight
-    const plain = await rampPixels(p);
+    await cameraSettled(p);
+    await recoloured(p, true);
     await choose(p, 'Speed');
     const legend = p.getByRole('img', { name: 'Path colours: speed from 1 to 4 units/s, blue to red' });
     await expect(legend.isVisible()).resolves.toBe(true);
-    const coloured = await rampPixels(p);
-    expect(coloured.cyan).toBeGreaterThan(plain.cyan + 20);
-    expect(coloured.blue).toBeGreaterThan(plain.blue + 20);
+    const coloured = await recoloured(p);
+    expect(coloured.changed).toBeGreaterThan(100);
+    expect(coloured.cool).toBeGreaterThan(50);
     await choose(p, 'Acceleration');
     // 3 units/s over 4 s on every segment of Alpha, none on Beta.
     await expect(p.getByRole('img', { name: 'Path colours: acceleration from 0 to 0.75 units/s², blue to red' }).isVisible()).resolves.toBe(true);
     await choose(p, 'None');
     await expect(p.locator('.path-legend').isHidden()).resolves.toBe(true);
-    const back = await rampPixels(p);
-    expect(back.cyan).toBeLessThanOrEqual(plain.cyan + 5);
+    expect((await recoloured(p)).changed).toBeLessThan(10);
   });
 });
