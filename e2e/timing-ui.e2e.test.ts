@@ -340,3 +340,16 @@ describe('View ▸ Colour paths by', () => {
     expect((await recoloured(p)).changed).toBeLessThan(10);
   });
 });
+
+describe('the manual', () => {
+  it('shows the picture of a pinned dope sheet and a smooth speed graph', async () => {
+    const p = b.page;
+    await p.getByRole('menuitem', { name: 'Help' }).click();
+    await p.getByRole('menuitem', { name: 'User manual' }).click();
+    const picture = p.getByRole('dialog', { name: 'User manual' }).getByRole('img', { name: /^The timeline with a pinned key/ });
+    await picture.scrollIntoViewIfNeeded();
+    await p.waitForFunction(() => [...document.querySelectorAll<HTMLImageElement>('.manual-picture img')].every((i) => i.complete));
+    await expect(picture.evaluate((i) => (i as HTMLImageElement).naturalWidth)).resolves.toBeGreaterThan(600);
+    await p.keyboard.press('Escape');
+  });
+});

@@ -1,7 +1,15 @@
 // Just enough Markdown for the bundled manual: headings, paragraphs, lists, tables, `code`,
-// **bold** and [links](#a-heading). Builds elements with textContent, so nothing in the text is
+// **bold**, [links](#a-heading) and pictures on a line of their own, `![what it shows](manual-x.png)`
+// (the docs/manual-*.png files, bundled by Vite; another name shows its description). Builds elements with textContent, so nothing in the text is
 // ever parsed as markup. Headings get GitHub's anchors, so `#the-timeline` works here as on GitHub.
 import { h } from './dom.ts';
+
+/** The manual's pictures, by file name: Vite bundles them and gives their address. */
+const PICTURES: Readonly<Record<string, string>> = Object.fromEntries(
+  Object.entries(import.meta.glob<string>('../../docs/manual-*.png', { eager: true, query: '?url', import: 'default' }))
+    .map(([path, url]) => [path.slice(path.lastIndexOf('/') + 1), url]),
+);
+const PICTURE = /^!\[([^\]]*)\]\(([^)\s]+)\)$/;
 
 export function renderMarkdown(source: string): DocumentFragment {
   const out = document.createDocumentFragment();
@@ -42,6 +50,11 @@ export function renderMarkdown(source: string): DocumentFragment {
       }
       out.append(table);
     } else if (line.trim() === '') {
+      i++;
+    } else if (PICTURE.test(line.trim())) {
+      const [, alt = '', file = ''] = PICTURE.exec(line.trim()) ?? [];
+      const url = PICTURES[file];
+      out.append(url === undefined ? h('p', {}, alt) : h('figure', { class: 'manual-picture' }, h('img', { src: url, alt }), h('figcaption', {}, alt)));
       i++;
     } else {
       const para: string[] = [];
