@@ -28,7 +28,7 @@ const MENU_KEYS: readonly (readonly [string, string])[] = [
   ['Next or previous item', '↓ ↑'],
   ['First or last item', 'Home End'],
   ['Next item starting with a letter', 'the letter'],
-  ['Open a submenu (Export ▸, Show keyframes ▸, Camera ▸)', '→, Enter or Space'],
+  ['Open a submenu (Export ▸, Show keyframes ▸, Camera ▸, Colour paths by ▸)', '→, Enter or Space'],
   ['Close a submenu', '← or Escape'],
   ['Next or previous menu', '→ ←'],
   ['Choose an item (focus goes back where it was)', 'Enter or Space'],
