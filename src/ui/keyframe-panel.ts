@@ -24,14 +24,6 @@ const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: s
   { field: 'rotationZ', label: 'Rotation Z', step: 5, unit: '°' },
 ];
 
-function selectField(label: string, options: readonly string[], onChange: (v: string) => void): { select: HTMLSelectElement; element: HTMLElement } {
-  const id = uniqueId('select');
-  const s = h('select', { id });
-  for (const o of options) s.append(h('option', { value: o }, o));
-  s.addEventListener('change', () => onChange(s.value));
-  return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
-}
-
 export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: ShellApi): void {
   const title = h('h2', { class: 'panel-title' }, 'Keyframe');
   const objectName = h('p', { class: 'keyframe-object', dir: 'auto' });
@@ -64,6 +56,20 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
   // One drag of the slider is one undo step.
   slider.addEventListener('input', () => { sliderGesture = true; api.previewKeyField('speed', Number(slider.value)); });
   slider.addEventListener('change', () => { sliderGesture = false; api.commitKeyField(); });
+  const motionGroup = h('fieldset', { class: 'group' }, h('legend', {}, 'Motion'),
+    speed, make('tangent', 'Tangent length', 0.1), make('hold', 'Hold', 0.5, 's'));
+
+  // Version 2: scale and colour at this key (keys without them show 1 and the type's colour).
+  const color = createColorField({ label: 'Color', commit: (v) => api.setKeyColor(v) });
+  const look = h('fieldset', { class: 'group' }, h('legend', {}, 'Look'), make('scale', 'Scale', 0.1), color.element);
+
+  const select = (label: string, options: readonly string[], onChange: (v: string) => void) => {
+    const id = uniqueId('select');
+    const s = h('select', { id });
+    for (const o of options) s.append(h('option', { value: o }, o));
+    s.addEventListener('change', () => onChange(s.value));
+    return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
+  };
   // A speed solved for a pin is derived: shown, marked, and not typed (the pin decides it).
   const derivedId = uniqueId('speed-derived');
   const derived = h('span', { class: 'field-hint', id: derivedId }, '');
@@ -72,7 +78,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
   speedInput?.setAttribute('aria-describedby', `${speedInput.getAttribute('aria-describedby') ?? ''} ${derivedId}`.trim());
 
   // Version 2 timing: the ease of the segment leaving this key, and its pinned arrival.
-  const easeSel = selectField('Ease', ['linear', 'smooth'], (v) => api.setKeyEase(v as Ease));
+  const easeSel = select('Ease', ['linear', 'smooth'], (v) => api.setKeyEase(v as Ease));
   const arrive = createNumberField({ label: 'Arrive at', range: ARRIVAL_RANGE, step: 0.1, unit: 's', commit: (v) => api.setKeyArrival(v) });
   const pinId = uniqueId('pin');
   const pin = h('input', { type: 'checkbox', id: pinId, class: 'pin-toggle', 'aria-label': 'Pin arrival', title: 'Pin: the key arrives at this time; the speeds before it are solved' });
@@ -84,14 +90,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
       arrive.showMessage(refusal);
     }
   });
-  const motionGroup = h('fieldset', { class: 'group' }, h('legend', {}, 'Motion'),
-    speed, make('tangent', 'Tangent length', 0.1), make('hold', 'Hold', 0.5, 's'), easeSel.element, arrive.element);
-
-  // Version 2: scale and colour at this key (keys without them show 1 and the type's colour).
-  const color = createColorField({ label: 'Color', commit: (v) => api.setKeyColor(v) });
-  const look = h('fieldset', { class: 'group' }, h('legend', {}, 'Look'), make('scale', 'Scale', 0.1), color.element);
-
-  const select = selectField;
+  motionGroup.append(easeSel.element, arrive.element);
   const pathSel = select('Path', ['linear', 'catmull-rom', 'natural'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
   const rotSel = select('Rotation interpolation', ['euler', 'quaternion'], (v) => api.setInterpolation({ rotation: v as RotationInterpolation }));
   const interp = h('fieldset', { class: 'group' }, h('legend', {}, 'Interpolation'), pathSel.element, rotSel.element);

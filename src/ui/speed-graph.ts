@@ -186,17 +186,19 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.setLineDash([]);
   }
 
-  /** A point at each key's speed: filled when typed (draggable), hollow when solved for a pin. */
+  /**
+   * A point at each key's speed: filled when typed (draggable), hollow when solved for a pin. The
+   * same for the current key (its key line says which it is), so choosing a key redraws no point.
+   */
   function drawSpeedPoints(c: CanvasRenderingContext2D, cv: Curves): void {
     c.lineWidth = 1.5;
+    c.strokeStyle = colors.speed;
     for (let k = 0; k < cv.m.keyCount; k++) {
       const x = view.timeToX(cv.arrivals[k]!), y = ySpeed(cv.speeds[k]!, cv);
       if (x < GUTTER_W - POINT_R || x > panel.width + POINT_R) continue;
-      const current = k === api.currentKey;
       c.beginPath();
-      c.arc(x, y, current ? POINT_R + 1 : POINT_R, 0, 2 * Math.PI);
-      c.fillStyle = cv.solved[k] === 1 ? colors.bg : current ? colors.accent : colors.speed;
-      c.strokeStyle = current ? colors.accent : colors.speed;
+      c.arc(x, y, POINT_R, 0, 2 * Math.PI);
+      c.fillStyle = cv.solved[k] === 1 ? colors.bg : colors.speed;
       c.fill();
       c.stroke();
     }
