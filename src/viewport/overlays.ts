@@ -248,8 +248,21 @@ export class OverlayLayer {
     else for (const i of changed) sample(i);
     let used = 0;
     for (let i = 0; i < n; i++) used = Math.max(used, (this.pointStart[i] ?? 0) + (this.pointCount[i] ?? 0));
+    const was = this.range;
     this.range = valueRange(this.values, 0, used);
     let color = geometry.getAttribute('color') as BufferAttribute | undefined;
+    const { min, max } = this.range;
+    if (color && color.count === points && !fresh && min === was.min && max === was.max) {
+      // The same range: only the edited paths change colour.
+      const rgb = color.array as Float32Array;
+      for (const i of changed) {
+        const start = this.pointStart[i] as number, count = this.pointCount[i] as number;
+        for (let p = start; p < start + count; p++) rampColor(rampPosition(this.values[p]!, min, max), rgb, p * 3);
+        color.addUpdateRange(start * 3, count * 3);
+      }
+      color.needsUpdate = true;
+      return;
+    }
     if (!color || color.count !== points) {
       color = new BufferAttribute(new Float32Array(points * 3), 3);
       color.setUsage(DynamicDrawUsage);
@@ -257,7 +270,6 @@ export class OverlayLayer {
       this.selectedPath.geometry.setAttribute('color', color);
     }
     const rgb = color.array as Float32Array;
-    const { min, max } = this.range;
     for (let p = 0; p < used; p++) rampColor(rampPosition(this.values[p]!, min, max), rgb, p * 3);
     color.clearUpdateRanges();
     color.needsUpdate = true;

@@ -75,6 +75,22 @@ describe('OverlayLayer: Colour paths by', () => {
     expect((layer.paths.material as LineBasicMaterial).vertexColors).toBe(false);
   });
 
+  it('an edit within the range recolours the edited path only', () => {
+    const first = objects();
+    const layer = new OverlayLayer();
+    const motion = new SceneMotion(first);
+    layer.rebuildPaths(motion);
+    layer.setColoring(motion, 'speed');
+    const before = Array.from(colors(layer)!.slice(0, 25 * 3));
+    const edited = first.slice();
+    edited[1] = { ...first[1]!, keyframes: first[1]!.keyframes.map((k) => ({ ...k, speed: 3 })) };
+    motion.sync(edited);
+    expect(layer.updatePaths(motion, [1])).toBe(true);
+    expect(layer.colorRange).toEqual({ min: 1, max: 4 });
+    close(point(colors(layer)!, 30), rgb(2 / 3));
+    expect(Array.from(colors(layer)!.slice(0, 25 * 3))).toEqual(before);
+  });
+
   it('acceleration: a steady path has none', () => {
     const motion = new SceneMotion(objects());
     const layer = new OverlayLayer();
