@@ -21,6 +21,7 @@ import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboa
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
 import { createFileSession } from './file-session.ts';
+import { chooseModelFiles, installModelDrop } from './model-import.ts';
 
 export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
@@ -53,6 +54,7 @@ export function startApp(): Editor<Viewport> {
   const shell: ShellApi = {
     newScene: () => session.newScene(),
     open: () => session.open(),
+    importModel: () => chooseModelFiles(editor, say),
     save: () => session.save(false),
     saveAs: () => session.save(true),
     exportJson: () => { void sceneFileBlob(editor.doc).then(({ blob }) => download(blob, files.fileName)); },
@@ -90,6 +92,8 @@ export function startApp(): Editor<Viewport> {
     showMessage('Nothing pasted', message);
   };
   installClipboard(editor, refusedPaste);
+  // Before the file session's own drop listener: a dropped model is imported, not opened.
+  installModelDrop(editor, say);
   const session = createFileSession(editor, say);
   const files = session.files;
 

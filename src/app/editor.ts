@@ -7,6 +7,7 @@ import {
 } from '../core/edit/commands.ts';
 import { insertCopies, placeCopies } from '../core/edit/copies.ts';
 import { setSceneMeta } from '../core/edit/commands.ts';
+import { importModel, type ModelFile } from '../io/models/import-model.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
@@ -194,6 +195,34 @@ export class Editor<V extends View = View> implements EditorApi {
       for (let k = 0; k < m.keyCount; k++) if (keyArrivalSec(m, k) <= this.player.timeSec) key = k;
     }
     this.session.select(o?.id, index, key);
+  }
+
+  /**
+   * File ▸ Import model…, Ctrl+I and a dropped model: `files` (the model first, then any files a
+   * .gltf names) become a model object with one key at the view's target, selected; one undo step,
+   * which also takes the asset away when the import added it. Resolves to the reasons it was
+   * refused (the scene untouched) or to an empty list.
+   */
+  async importModel(files: readonly ModelFile[], fit = true): Promise<readonly string[]> {
+    const t = this.view.orbitTarget;
+    const position: Vec3Tuple = [round3(t[0]), round3(t[1]), round3(t[2])];
+    const r = await importModel(this.doc, files, { position, fit });
+    if (!r.ok) return r.errors;
+    // Built on the document as it was when the read began; an edit meanwhile may have taken the id.
+    const taken = new Set(this.doc.objects.map((o) => o.id as string));
+    let object = r.object;
+    for (let n = 2; taken.has(object.id); n++) object = { ...r.object, id: `${r.object.id}-${n}` as SceneObject['id'] };
+    const asset = r.asset;
+    let done = false;
+    this.session.batch(() => {
+      done = this.store.transact(`Import ${object.name}`, (d) => {
+        const assets = d.doc.assets ?? [];
+        if (!assets.some((a) => a.id === asset.id)) d.setMeta((m) => ({ ...m, assets: [...assets, asset] }));
+        d.insert(this.doc.objects.length, object);
+      });
+      if (done) this.selectObject(this.doc.objects.length - 1);
+    });
+    return done ? [] : [this.store.refusal ?? 'the scene refused the model'];
   }
 
   /** Edit ▸ Duplicate: a copy of the selected object beside it, selected; one undo step. */
@@ -468,6 +497,7 @@ export class Editor<V extends View = View> implements EditorApi {
     // Called inside a session batch (the store's subscriber): the view redraws the selection once,
     // for the new document and the selection on it together.
     session.select(o?.id, index, key);
+    this.view.setAssets?.(doc.assets ?? []);
     this.view.setScene(objects, this.motion, structural, changed);
     this.view.setBackground(doc.background ?? DEFAULTS.background);
     this.view.setFrameRate(doc.fps);

@@ -2,7 +2,7 @@
 // implements it; test-support/test-editor.ts has one without WebGL. The view reads the session
 // (selection, tool mode, view settings) itself; the editor only tells it about the document, the
 // poses and the camera commands.
-import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { Asset, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { SampledPaths } from '../viewport/overlays.ts';
@@ -16,6 +16,8 @@ export interface View {
    * whose records changed when nothing was added, removed or retyped.
    */
   setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[]): void;
+  /** The scene's models (version 2's assets), before setScene names them; a view without models skips it. */
+  setAssets?(assets: readonly Asset[]): void;
   /** The scene's background colour (`#rrggbb`). */
   setBackground(hex: string): void;
   /** The scene's frames per second (where the frame ticks go). */

@@ -115,6 +115,8 @@ export interface EditorApi {
 export interface ShellApi {
   newScene(): void;
   open(): void;
+  /** File ▸ Import model…: choose a .glb or .gltf (with its files) and add it as a model object. */
+  importModel(): void;
   save(): void;
   saveAs(): void;
   exportJson(): void;

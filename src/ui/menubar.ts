@@ -8,7 +8,7 @@ import { handleMenuKey, menuItems, openSubmenu, setSubmenuOpen, type MenuHost } 
 type Entry = string | { readonly label: string; readonly items: readonly Entry[] };
 
 const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
-  { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
+  { label: 'File', items: ['new', 'open', 'import-model', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
   { label: 'Edit', items: ['undo', 'redo', '-', 'rename', 'delete-object', '-', 'duplicate', 'copy', 'paste'] },
   { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'translate', 'rotate'] },
   {

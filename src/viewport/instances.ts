@@ -8,8 +8,11 @@ import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import { TYPE_COLOR } from './colors.ts';
 import { EXPORT_LAYER } from './layers.ts';
+import { ModelLayer } from './model-instances.ts';
 
 export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
+/** The type index of an object drawn as a model (by the ModelLayer, not these meshes). */
+export const MODEL_TYPE = 3;
 
 /**
  * Above these many objects the spheres and cones get fewer facets (they are small on screen then):
@@ -48,7 +51,14 @@ export class InstanceLayer {
   /** Reused each frame: only the instances in use are uploaded, without allocating a range. */
   private readonly ranges = [{ start: 0, count: 0 }, { start: 0, count: 0 }, { start: 0, count: 0 }];
 
-  constructor(private readonly onMeshesChanged: (old: InstancedMesh, next: InstancedMesh) => void) {
+  /**
+   * `models` draws the objects of type `model` (model-instances.ts); layout, writePoses and
+   * drawWith pass them on, so the view and the exports draw models where they draw primitives.
+   */
+  constructor(
+    private readonly onMeshesChanged: (old: InstancedMesh, next: InstancedMesh) => void,
+    readonly models: ModelLayer = new ModelLayer(() => undefined),
+  ) {
     for (let t = 0; t < TYPES.length; t++) {
       const type = TYPES[t] as PrimitiveType;
       const material = new MeshLambertMaterial({ color: TYPE_COLOR[type] });
@@ -66,16 +76,19 @@ export class InstanceLayer {
     }
     const perType = [0, 0, 0];
     for (let i = 0; i < n; i++) {
-      // Until the camera frustum and model drawing land (issues 12 §2 and 15 §3), a camera shows as
-      // a cone instance and a model as a cube one.
+      // Until the camera frustum lands (issue 12 §2), a camera shows as a cone instance.
       const type = objects[i]!.type;
-      const t = TYPES.indexOf(type === 'camera' ? 'cone' : type === 'model' ? 'cube' : type);
+      if (type === 'model') {
+        this.typeOf[i] = MODEL_TYPE;
+        continue;
+      }
+      const t = TYPES.indexOf(type === 'camera' ? 'cone' : type);
       this.typeOf[i] = t;
       this.slotOf[i] = perType[t]!;
       perType[t] = perType[t]! + 1;
     }
     for (let t = 0; t < 3; t++) if (this.objectAt[t]!.length < perType[t]!) this.objectAt[t] = new Uint32Array(perType[t]! * 2);
-    for (let i = 0; i < n; i++) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
+    for (let i = 0; i < n; i++) if (this.typeOf[i] !== MODEL_TYPE) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
     const detail = detailFor(n);
     const detailChanged = detail !== this.detail;
     this.detail = detail;
@@ -111,10 +124,12 @@ export class InstanceLayer {
     const a2 = this.meshes[2]!.instanceMatrix.array as Float32Array;
     for (let i = 0; i < this.count; i++) {
       const t = typeOf[i];
+      if (t === MODEL_TYPE) continue;
       writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, slotOf[i]! * 16, poses, i * POSE_STRIDE);
     }
     if (looks !== undefined && looks.length >= this.count * LOOK_STRIDE) this.writeLooks(looks);
     else this.clearLooks();
+    this.models.writePoses(poses, looks);
     for (let t = 0; t < 3; t++) {
       const mesh = this.meshes[t]!;
       const range = this.ranges[t] as { start: number; count: number };
@@ -140,6 +155,7 @@ export class InstanceLayer {
     }
     const typeOf = this.typeOf, slotOf = this.slotOf;
     for (let i = 0; i < this.count; i++) {
+      if (typeOf[i] === MODEL_TYPE) continue;
       const mesh = this.meshes[typeOf[i]!]!;
       const slot = slotOf[i]!, l = i * LOOK_STRIDE;
       const m = mesh.instanceMatrix.array as Float32Array, c = mesh.instanceColor!.array as Float32Array;
@@ -200,7 +216,7 @@ export class InstanceLayer {
       this.writePoses(poses, looks);
       own.looking = this.looking;
       for (let t = 0; t < 3; t++) own.colors[t] = (this.meshes[t] as InstancedMesh).instanceColor ?? undefined;
-      draw();
+      this.models.drawWith(own.modelBuffers, poses, looks, draw);
     } finally {
       this.looking = looking;
       for (let t = 0; t < 3; t++) {
@@ -215,7 +231,7 @@ export class InstanceLayer {
   /** The object an instance stands for. */
   objectIndex(mesh: InstancedMesh, instance: number): number {
     const t = this.meshes.indexOf(mesh);
-    return t < 0 ? -1 : (this.objectAt[t]![instance] ?? -1);
+    return t < 0 ? this.models.objectIndex(mesh, instance) : (this.objectAt[t]![instance] ?? -1);
   }
 
   typeIndexOf(objectIndex: number): number {
@@ -223,6 +239,7 @@ export class InstanceLayer {
   }
 
   setWireframe(on: boolean): void {
+    this.models.setWireframe(on);
     for (const m of this.materials) m.wireframe = on;
   }
 
@@ -247,6 +264,8 @@ export class InstancePoses {
   readonly matrices: (InstancedBufferAttribute | undefined)[] = [undefined, undefined, undefined];
   readonly colors: (InstancedBufferAttribute | undefined)[] = [undefined, undefined, undefined];
   looking = false;
+  /** The export's own buffers for the model meshes (ModelLayer.drawWith). */
+  readonly modelBuffers = new Map<InstancedMesh, { matrices: InstancedBufferAttribute; colors: InstancedBufferAttribute }>();
   /** The view's buffers and colours while drawWith runs. */
   readonly saved = {
     matrices: [] as (InstancedBufferAttribute | undefined)[],
@@ -256,6 +275,10 @@ export class InstancePoses {
 
   dispose(): void {
     for (const a of [...this.matrices, ...this.colors]) a?.dispose();
+    for (const b of this.modelBuffers.values()) {
+      b.matrices.dispose();
+      b.colors.dispose();
+    }
   }
 }
 

@@ -3,14 +3,14 @@
 // move over 10,000 objects tests a handful of candidates, not every instance; the exact test of
 // a candidate object uses its real geometry.
 import {
-  Matrix4, Mesh, Quaternion, Vector3, type Camera, type Intersection, type Raycaster,
+  Matrix4, Mesh, Quaternion, Sphere, Vector3, type Camera, type Intersection, type Raycaster,
 } from 'three';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
 import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import type { InstanceLayer } from './instances.ts';
-import { primitiveGeometry, TYPES } from './instances.ts';
+import { MODEL_TYPE, primitiveGeometry, TYPES } from './instances.ts';
 import type { OverlayLayer } from './overlays.ts';
 import { PickIndex, type RayCandidate } from './pick-index.ts';
 
@@ -40,6 +40,9 @@ export class Picker {
   private readonly q = new Quaternion();
   private readonly v = new Vector3();
   private readonly one = new Vector3(1, 1, 1);
+  private readonly sphere = new Sphere();
+  private readonly hit = new Vector3();
+  private radius = OBJECT_RADIUS;
   private readonly tangent = new Float64Array(3);
   private pathPoints = new Float64Array(0);
 
@@ -53,8 +56,11 @@ export class Picker {
    * whenever they do, so the tree is refitted (or rebuilt) only when something moved.
    */
   objectAt(raycaster: Raycaster, poses: Float32Array, count: number, posesVersion: number): number {
-    if (count !== this.objectsBuiltFor || this.refits > 120) {
-      this.objects.build(poses, POSE_STRIDE, count, OBJECT_RADIUS);
+    // Models can be larger than any primitive: the tree's spheres take the largest of them.
+    const radius = Math.max(OBJECT_RADIUS, this.instances.models.largestRadius);
+    if (count !== this.objectsBuiltFor || this.refits > 120 || radius !== this.radius) {
+      this.radius = radius;
+      this.objects.build(poses, POSE_STRIDE, count, radius);
       this.objectsBuiltFor = count;
       this.refits = 0;
     } else if (posesVersion !== this.posesSeen) {
@@ -69,8 +75,16 @@ export class Picker {
     let best = -1;
     let bestDistance = Infinity;
     for (const c of order) {
-      if (c.t - OBJECT_RADIUS > bestDistance) break;
+      if (c.t - radius > bestDistance) break;
       const o = c.item * POSE_STRIDE;
+      if (this.instances.typeIndexOf(c.item) === MODEL_TYPE) {
+        const d = this.modelHit(raycaster, poses, c.item);
+        if (d < bestDistance) {
+          bestDistance = d;
+          best = c.item;
+        }
+        continue;
+      }
       const probe = this.probes[this.instances.typeIndexOf(c.item)] as Mesh;
       this.q.fromArray(poses, o + 3);
       this.v.fromArray(poses, o);
@@ -85,6 +99,18 @@ export class Picker {
       }
     }
     return best;
+  }
+
+  /** Distance along the ray to the model's bounding sphere at its pose, or Infinity (not loaded, missed). */
+  private modelHit(raycaster: Raycaster, poses: Float32Array, index: number): number {
+    const bounds = this.instances.models.boundsOf(index);
+    if (!bounds) return Infinity;
+    const o = index * POSE_STRIDE;
+    this.q.fromArray(poses, o + 3);
+    this.sphere.center.copy(bounds.center).applyQuaternion(this.q).add(this.v.fromArray(poses, o));
+    this.sphere.radius = bounds.radius;
+    const at = raycaster.ray.intersectSphere(this.sphere, this.hit);
+    return at ? at.distanceTo(raycaster.ray.origin) : Infinity;
   }
 
   /** The keyframe marker nearest the ray within PICK_PIXELS, front-most on a tie. */

@@ -2,12 +2,12 @@
 // the document the editor gives it and reads the selection and the view settings from the
 // session (view-session.ts), keeping no copy of them; it implements the editor's View (app/view.ts).
 import {
-  AmbientLight, BackSide, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
-  OrthographicCamera, PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
+  AmbientLight, BackSide, BoxGeometry, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
+  OrthographicCamera, PerspectiveCamera, Scene, Vector3, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { Asset, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
@@ -17,7 +17,8 @@ import { CameraFly, framing, pathPoints } from './frame-camera.ts';
 import { FrameTicks } from './frame-ticks.ts';
 import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
-import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
+import { InstanceLayer, MODEL_TYPE, primitiveGeometry, TYPES } from './instances.ts';
+import { ModelLayer } from './model-instances.ts';
 import { KeyHandles } from './key-handles.ts';
 import { EXPORT_LAYER } from './layers.ts';
 import { applyNumpadView, type NumpadView } from './numpad-views.ts';
@@ -90,8 +91,9 @@ export class Viewport {
     this.instances = new InstanceLayer((old, next) => {
       this.scene.remove(old);
       this.scene.add(next);
-    });
+    }, new ModelLayer(() => this.modelLoaded()));
     for (const mesh of this.instances.meshes) this.scene.add(mesh);
+    this.scene.add(this.instances.models.group);
     const o = this.overlays;
     this.scene.add(o.paths, o.selectedPath, o.markers, o.currentKey, o.tangents);
 
@@ -208,10 +210,46 @@ export class Viewport {
     this.motion = motion;
     this.objects = objects;
     if (structural) this.instances.layout(objects);
+    this.instances.models.setObjects(objects);
     if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
     // Once, after the editor has also settled the selection on the new document.
     this.session.whenSettled(this.refresh);
   }
+
+  /** The scene's models (its assets): each is parsed once, then drawn for the objects that name it. */
+  setAssets(assets: readonly Asset[]): void {
+    this.instances.models.setAssets(assets);
+  }
+
+  /** Whether every model of the scene is parsed and drawn (or refused). */
+  get modelsSettled(): boolean {
+    return this.instances.models.settled;
+  }
+
+  /** A model finished parsing: its instances, outline and picking bounds exist now. */
+  private modelLoaded(): void {
+    this.outlineBoxes.clear();
+    this.refreshSelection();
+    this.dirty = true;
+  }
+
+  /** The outline's shape for object `i`: its primitive, or the box of its model (cached per size). */
+  private outlineGeometry(i: number): BufferGeometry {
+    const t = this.instances.typeIndexOf(i);
+    if (t !== MODEL_TYPE) return this.selectionGeometries[t] as BufferGeometry;
+    const b = this.instances.models.boundsOf(i);
+    if (!b) return this.selectionGeometries[0] as BufferGeometry;
+    const key = `${b.box.min.toArray().join()} ${b.box.max.toArray().join()}`;
+    let g = this.outlineBoxes.get(key);
+    if (!g) {
+      const size = b.box.getSize(new Vector3()), c = b.box.getCenter(new Vector3());
+      g = new BoxGeometry(size.x || 0.01, size.y || 0.01, size.z || 0.01).translate(c.x, c.y, c.z);
+      this.outlineBoxes.set(key, g);
+    }
+    return g;
+  }
+
+  private readonly outlineBoxes = new Map<string, BufferGeometry>();
 
   /** The scene's background colour (`#rrggbb`, version 2's `background`). */
   setBackground(hex: string): void {
@@ -252,7 +290,7 @@ export class Viewport {
     outline.visible = h.kind === 'object' && h.index !== i && (h.index + 1) * POSE_STRIDE <= poses.length;
     if (h.kind === 'object' && outline.visible) {
       const o = h.index * POSE_STRIDE;
-      outline.geometry = this.selectionGeometries[this.instances.typeIndexOf(h.index)] as BufferGeometry;
+      outline.geometry = this.outlineGeometry(h.index);
       outline.position.fromArray(poses, o);
       outline.quaternion.fromArray(poses, o + 3);
       outline.scale.setScalar(this.hoverBaseScale * this.scaleOf(h.index));
@@ -445,7 +483,7 @@ export class Viewport {
     const i = this.session.selectedIndex;
     const ok = i >= 0 && i < objects.length;
     this.selection.visible = ok;
-    if (ok) this.selection.geometry = this.selectionGeometries[this.instances.typeIndexOf(i)] as BufferGeometry;
+    if (ok) this.selection.geometry = this.outlineGeometry(i);
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
     const fps = this.session.frameTicks ? this.fps : 0;
