@@ -122,6 +122,8 @@ export class TestEditor {
   rename(name: string, index = this.selectedIndex): this { this.editor.renameObject(index, name); return this; }
   select(index: number): this { this.editor.selectObject(index); return this; }
   duplicate(): this { this.editor.duplicate(); return this; }
+  /** File ▸ Import model… with these files (the model first); the reasons it was refused, or []. */
+  async importModel(files: readonly { name: string; bytes: Uint8Array }[], fit = true): Promise<readonly string[]> { return this.editor.importModel(files, fit); }
   copy(): this { this.clipboard = this.editor.copyText(); return this; }
   /** Pastes `text`, or what copy() put on the clipboard; a refusal lands in `refusal`. */
   paste(text = this.clipboard ?? ''): this { this.refusal = this.editor.pasteText(text); return this; }
