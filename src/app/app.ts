@@ -29,6 +29,8 @@ export interface InbetweenAutomation {
   getState(): string;
   /** The view's camera (world position, orbit target, vertical field of view in degrees; orthographic or not), for tests. */
   getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number; projection: 'perspective' | 'orthographic' };
+  /** The view's last frame, for tests: its draw calls, and whether every model of the scene is parsed and drawn. */
+  getView(): { drawCalls: number; modelsReady: boolean };
 }
 
 declare global {
@@ -128,6 +130,7 @@ export function startApp(): Editor<Viewport> {
   });
 
   const automation: InbetweenAutomation = Object.freeze({
+    getView: () => ({ drawCalls: viewport.drawCalls, modelsReady: viewport.modelsSettled }),
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,

@@ -49,6 +49,7 @@ export class ModelLayer {
   /** By content hash: the same bytes are parsed once whatever their asset id. */
   private readonly models = new Map<string, Entry>();
   private hashOf = new Map<string, string>();
+  private readonly assetOf = new Map<string, Asset>();
   private objects: readonly SceneObject[] = [];
   /** Per object index: the model's hash, or undefined for a primitive or camera. */
   private modelOf: (string | undefined)[] = [];
@@ -67,12 +68,16 @@ export class ModelLayer {
     alsoOnLayer(this.group, EXPORT_LAYER);
   }
 
-  /** The scene's assets: new ones start loading, ones no longer named are freed. */
+  /**
+   * The scene's assets; the models of those gone are freed. A model is parsed only once an object
+   * shows it (setObjects): an asset no object names costs nothing on screen.
+   */
   setAssets(assets: readonly Asset[]): void {
     const hashOf = new Map<string, string>();
+    this.assetOf.clear();
     for (const asset of assets) {
       hashOf.set(asset.id, asset.hash);
-      if (!this.models.has(asset.hash)) this.load(asset);
+      this.assetOf.set(asset.hash, asset);
     }
     const kept = new Set(hashOf.values());
     for (const [hash, entry] of this.models) {
@@ -89,7 +94,9 @@ export class ModelLayer {
     this.modelOf.length = objects.length;
     for (let i = 0; i < objects.length; i++) {
       const o = objects[i]!;
-      this.modelOf[i] = o.type === 'model' && o.asset !== undefined ? this.hashOf.get(o.asset) : undefined;
+      const hash = o.type === 'model' && o.asset !== undefined ? this.hashOf.get(o.asset) : undefined;
+      this.modelOf[i] = hash;
+      if (hash !== undefined && !this.models.has(hash)) this.load(this.assetOf.get(hash)!);
     }
     for (const entry of this.models.values()) if (entry.state === 'ready') this.assign(entry);
     if (this.poses) this.writePoses(this.poses, this.looks);
@@ -204,7 +211,7 @@ export class ModelLayer {
       const k = tint ? looks[i * LOOK_STRIDE]! : 1;
       const s = o.scale ?? 1, p = o.pivot;
       // pose · S(k) · T(−s·p) · S(s)
-      this.v.set(poses[po]!, poses[po + 1]!, poses[po + 2]!);
+      this.v.set(poses[po]!, poses[po + 1]!, poses[po + 2]);
       this.q.set(poses[po + 3]!, poses[po + 4]!, poses[po + 5]!, poses[po + 6]!);
       this.s.set(k, k, k);
       this.m.compose(this.v, this.q, this.s);

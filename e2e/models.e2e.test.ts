@@ -1,0 +1,186 @@
+// Models in the editor (issue 15 §1, §3): File ▸ Import model… and dropping a model add a model
+// object at the view's target (one undo step, the asset with it); a bad model is refused with the
+// scene kept; the model is drawn (pixels), 1,000 copies stay within the draw-call bound, the
+// autosave brings the models back after a reload. The test models are the Khronos samples of
+// src/io/models/fixtures (licences in its README).
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { readModel } from '../src/io/models/read-model.ts';
+import { sampleFile } from '../src/io/models/model-fixtures.ts';
+import { launch, type Browser } from './browser.ts';
+import { expectNoErrors, frames, openEditor, options, scene, viewPixels } from './helpers.ts';
+
+let b: Browser;
+let errors: string[];
+
+interface ModelScene {
+  objects: { id: string; name: string; type: string; asset?: string; scale?: number; keyframes: { position: number[] }[] }[];
+  assets?: { id: string; name: string; hash: string; bytes: string }[];
+}
+
+beforeAll(async () => {
+  b = await launch({ width: 1100, height: 700 });
+  b.page.on('dialog', (d) => void d.accept());
+  errors = await openEditor(b.page, inject('baseUrl'));
+});
+afterAll(async () => {
+  await b?.close();
+});
+
+const modelScene = (p: Page) => scene(p) as unknown as Promise<ModelScene>;
+const view = (p: Page) => p.evaluate(() => window.inbetween.getView());
+const modelsReady = (p: Page) => p.waitForFunction(() => window.inbetween.getView().modelsReady);
+
+/** An empty scene (File ▸ New, its one object deleted), so what is drawn is the model's. */
+async function emptyScene(p: Page): Promise<void> {
+  await p.keyboard.press('Control+Alt+N');
+  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length <= 1);
+  while ((await options(p).count()) > 0) {
+    await options(p).first().click();
+    await p.keyboard.press('Delete');
+  }
+}
+
+/** Share of the view's centre (the middle ninth) that is not background. */
+async function centreCover(p: Page): Promise<number> {
+  const { grey } = await viewPixels(p);
+  const w = 96, h = 60, bg = grey[0] ?? 0;
+  let n = 0, all = 0;
+  for (let y = h / 3; y < (2 * h) / 3; y++) {
+    for (let x = w / 3; x < (2 * w) / 3; x++) {
+      all++;
+      if (Math.abs((grey[Math.floor(y) * w + Math.floor(x)] ?? 0) - bg) > 8) n++;
+    }
+  }
+  return n / all;
+}
+
+async function dropFiles(p: Page, files: { name: string; bytes: Uint8Array }[]): Promise<void> {
+  await p.evaluate((list) => {
+    const dt = new DataTransfer();
+    for (const f of list) dt.items.add(new File([new Uint8Array(f.bytes)], f.name));
+    const target = document.querySelector('#viewport canvas') ?? document.body;
+    target.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    target.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, files.map((f) => ({ name: f.name, bytes: [...f.bytes] })));
+}
+
+describe('models in the editor', () => {
+  it('File ▸ Import model… adds the model at the view target, drawn; Undo takes it and its asset away', async () => {
+    const p = b.page;
+    await emptyScene(p);
+    const empty = await centreCover(p);
+    const target = (await p.evaluate(() => window.inbetween.getCamera())).target;
+    const chooser = p.waitForEvent('filechooser');
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^Import model/ }).click();
+    const f = sampleFile('BoxTextured');
+    await (await chooser).setFiles({ name: f.name, mimeType: 'model/gltf+json', buffer: Buffer.from(f.bytes) });
+    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+    const s = await modelScene(p);
+    expect(s.objects[0]).toMatchObject({ type: 'model', name: 'BoxTextured', asset: s.assets?.[0]?.id });
+    expect(s.objects[0]?.keyframes).toHaveLength(1);
+    for (let i = 0; i < 3; i++) expect(s.objects[0]?.keyframes[0]?.position[i]).toBeCloseTo(target[i] ?? 0, 3);
+    expect(s.objects[0]?.scale).toBeCloseTo(2, 5); // Fit to 2 units: the sample is 1 unit wide
+    expect(s.assets).toHaveLength(1);
+    await modelsReady(p);
+    const drawn = await centreCover(p);
+    expect(drawn).toBeGreaterThan(empty + 0.05);
+    // The object list names it; Ctrl+Z is one step back to the empty scene, asset and all.
+    await expect.poll(() => options(p).allTextContents()).toEqual([expect.stringContaining('BoxTextured')]);
+    await p.locator('#viewport canvas').click({ position: { x: 5, y: 5 } });
+    await p.keyboard.press('Control+z');
+    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 0);
+    expect((await modelScene(p)).assets ?? []).toEqual([]);
+    await frames(p, 3);
+    expect(await centreCover(p)).toBeLessThan(drawn);
+  });
+
+  it('Ctrl+I is File ▸ Import model…; the toolbar button too', async () => {
+    const p = b.page;
+    await p.locator('#viewport canvas').click({ position: { x: 5, y: 5 } });
+    const byKey = p.waitForEvent('filechooser');
+    await p.keyboard.press('Control+i');
+    await (await byKey).setFiles([]);
+    const byButton = p.waitForEvent('filechooser');
+    await p.getByRole('button', { name: 'Import model', exact: true }).click();
+    const f = sampleFile('Box');
+    await (await byButton).setFiles({ name: f.name, mimeType: 'model/gltf+json', buffer: Buffer.from(f.bytes) });
+    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { type: string }[] }).objects.some((o) => o.type === 'model'));
+  });
+
+  it('dropping a .glb onto the view imports it (named after its file), not opened as a scene', async () => {
+    const p = b.page;
+    await emptyScene(p);
+    const read = await readModel([sampleFile('BoxTextured')]);
+    if (!read.ok) throw new Error(read.errors.join('\n'));
+    const titleBefore = await p.title();
+    await dropFiles(p, [{ name: 'Crate.glb', bytes: read.glb }]);
+    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+    const s = await modelScene(p);
+    expect(s.objects[0]).toMatchObject({ type: 'model', name: 'Crate' });
+    expect(await p.title()).toBe(`• ${titleBefore.replace(/^• /, '')}`);
+    await modelsReady(p);
+    expect(await centreCover(p)).toBeGreaterThan(0.05);
+  });
+
+  it('a corrupt model is refused with a message naming it; the scene stays as it was', async () => {
+    const p = b.page;
+    const before = await modelScene(p);
+    const broken = new Uint8Array([0x67, 0x6c, 0x54, 0x46, 2, 0, 0, 0, 200, 0, 0, 0, 1, 2, 3, 4]);
+    await dropFiles(p, [{ name: 'broken.glb', bytes: broken }]);
+    const dialog = p.getByRole('dialog', { name: 'Could not import broken.glb' });
+    await dialog.waitFor({ state: 'visible' });
+    expect((await dialog.textContent())?.length).toBeGreaterThan(30);
+    await p.keyboard.press('Escape');
+    expect(await modelScene(p)).toEqual(before);
+  });
+
+  it('1,000 objects sharing a model are drawn within 20 + its primitives draw calls', async () => {
+    const p = b.page;
+    const read = await readModel([sampleFile('BoxTextured')]);
+    if (!read.ok) throw new Error(read.errors.join('\n'));
+    const s = await modelScene(p);
+    const asset = s.assets![0]!;
+    const objects = Array.from({ length: 1000 }, (_, i) => ({
+      id: `m${i}`, name: `Crate ${i}`, type: 'model', asset: asset.id, scale: 0.5,
+      interpolation: { path: 'linear', rotation: 'euler' },
+      keyframes: [{ position: [(i % 40) - 20, 0, Math.floor(i / 40) - 12], speed: 1 }, { position: [(i % 40) - 20, 3, Math.floor(i / 40) - 12], speed: 1 }],
+    }));
+    const text = JSON.stringify({ format: 'inbetween.scene', version: 2, fps: 30, objects, assets: [asset] });
+    await dropFiles(p, [{ name: 'crates.inbetween.json', bytes: new TextEncoder().encode(text) }]);
+    const discard = p.getByRole('button', { name: 'Discard changes' });
+    await Promise.race([
+      discard.click().catch(() => undefined),
+      p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1000),
+    ]);
+    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1000, undefined, { timeout: 60_000 });
+    await modelsReady(p);
+    await p.getByRole('button', { name: 'Play', exact: true }).click();
+    await frames(p, 6);
+    const calls = (await view(p)).drawCalls;
+    await p.getByRole('button', { name: 'Pause', exact: true }).click();
+    console.log(`1,000 copies of BoxTextured (${read.info.primitives} primitive): ${calls} draw calls`);
+    expect(calls).toBeGreaterThan(0);
+    expect(calls).toBeLessThanOrEqual(20 + read.info.primitives);
+  });
+
+  it('the autosave brings the models back after a reload, drawn', async () => {
+    const p = b.page;
+    await emptyScene(p);
+    const n0 = await p.evaluate(() => window.inbetweenAutosave?.stats.committed ?? 0);
+    await dropFiles(p, [sampleFile('BoxTextured')]);
+    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+    const before = await modelScene(p);
+    await p.waitForFunction((n) => (window.inbetweenAutosave?.stats.committed ?? 0) > n, n0);
+    await p.reload();
+    await p.waitForFunction(() => window.inbetween !== undefined);
+    const after = await modelScene(p);
+    expect(after.objects).toEqual(before.objects);
+    expect(after.assets?.map((a) => a.hash)).toEqual(before.assets?.map((a) => a.hash));
+    expect(after.assets?.[0]?.bytes).toBe(before.assets?.[0]?.bytes);
+    await modelsReady(p);
+    expect(await centreCover(p)).toBeGreaterThan(0.05);
+    expectNoErrors(errors);
+  });
+});
