@@ -8,6 +8,7 @@ import {
 import { insertCopies, placeCopies } from '../core/edit/copies.ts';
 import { setSceneMeta } from '../core/edit/commands.ts';
 import { importModel, type ModelFile } from '../io/models/import-model.ts';
+import { readModel, type ModelInfo } from '../io/models/read-model.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
@@ -123,6 +124,28 @@ export class Editor<V extends View = View> implements EditorApi {
   get player(): Player { return this.session.player; }
   get doc(): SceneDocument { return this.store.doc; }
   get selectedIndex(): number { return this.session.selectedIndex; }
+
+  /** What each model holds, by content hash: from its import, else read once in the background. */
+  private readonly modelInfo = new Map<string, ModelInfo | 'reading'>();
+  modelSizesVersion = 0;
+
+  modelSize(index: number): string | undefined {
+    const o = this.doc.objects[index];
+    const asset = o?.type === 'model' ? this.doc.assets?.find((a) => a.id === o.asset) : undefined;
+    if (!asset) return undefined;
+    const mb = `${(asset.bytes.byteLength / 2 ** 20).toFixed(asset.bytes.byteLength < 2 ** 20 ? 2 : 1)} MB`;
+    const info = this.modelInfo.get(asset.hash);
+    if (info === undefined) {
+      this.modelInfo.set(asset.hash, 'reading');
+      void readModel([{ name: asset.name, bytes: asset.bytes }]).then((r) => {
+        if (!r.ok) return;
+        this.modelInfo.set(asset.hash, r.info);
+        this.modelSizesVersion++;
+        this.tell(BIT.doc);
+      });
+    }
+    return typeof info === 'object' ? `${info.triangles.toLocaleString('en')} triangle${info.triangles === 1 ? '' : 's'}, ${mb}` : mb;
+  }
   get currentKey(): number { return this.session.currentKey; }
   get timeSec(): number { return this.player.timeSec; }
   get durationSec(): number { return this.motion.durationSec; }
@@ -208,6 +231,7 @@ export class Editor<V extends View = View> implements EditorApi {
     const position: Vec3Tuple = [round3(t[0]), round3(t[1]), round3(t[2])];
     const r = await importModel(this.doc, files, { position, fit });
     if (!r.ok) return r.errors;
+    this.modelInfo.set(r.asset.hash, r.info);
     // Built on the document as it was when the read began; an edit meanwhile may have taken the id.
     const taken = new Set(this.doc.objects.map((o) => o.id as string));
     let object = r.object;

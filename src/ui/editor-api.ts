@@ -37,6 +37,10 @@ export interface MotionQuery {
 export interface EditorApi {
   readonly doc: SceneDocument;
   readonly selectedIndex: number;
+  /** A model object's size for the object list ("12 triangles, 0.1 MB"); undefined for other objects. */
+  modelSize(index: number): string | undefined;
+  /** Changes whenever a model's size became known (the list draws its rows again). */
+  readonly modelSizesVersion: number;
   readonly currentKey: number;
   readonly timeSec: number;
   readonly durationSec: number;

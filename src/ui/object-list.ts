@@ -27,7 +27,7 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
   list.append(spacer);
   root.append(heading, list, empty);
 
-  let rendered: { from: number; to: number; doc: unknown; selected: number } = { from: 0, to: 0, doc: undefined, selected: -2 };
+  let rendered: { from: number; to: number; doc: unknown; selected: number; sizes: number } = { from: 0, to: 0, doc: undefined, selected: -2, sizes: -1 };
   let renaming: { index: number; input: HTMLInputElement } | undefined;
   let contextMenu: HTMLElement | undefined;
 
@@ -42,8 +42,8 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
     const height = list.clientHeight || 300;
     const from = Math.max(0, Math.floor(top / ROW_HEIGHT) - OVERSCAN);
     const to = Math.min(n, Math.ceil((top + height) / ROW_HEIGHT) + OVERSCAN);
-    if (!force && rendered.from === from && rendered.to === to && rendered.doc === all && rendered.selected === api.selectedIndex) return;
-    rendered = { from, to, doc: all, selected: api.selectedIndex };
+    if (!force && rendered.from === from && rendered.to === to && rendered.doc === all && rendered.selected === api.selectedIndex && rendered.sizes === api.modelSizesVersion) return;
+    rendered = { from, to, doc: all, selected: api.selectedIndex, sizes: api.modelSizesVersion };
     const rows: HTMLElement[] = [];
     for (let i = from; i < to; i++) rows.push(row(all[i] as SceneObject, i));
     spacer.replaceChildren(...rows);
@@ -65,10 +65,16 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
       'aria-selected': String(selected), 'aria-setsize': objects().length, 'aria-posinset': i + 1,
       'data-index': i, title: `${visibleText(o.name)} (${o.type}, ${o.keyframes.length} keyframe${o.keyframes.length === 1 ? '' : 's'})`,
     }, h('span', { class: `type-marker ${o.type}`, 'aria-hidden': 'true' }), name,
-    h('span', { class: 'object-type' }, o.type));
+    h('span', { class: 'object-type' }, o.type), ...modelSize(i));
     option.setAttribute('aria-label', o.name);
     option.style.top = `${i * ROW_HEIGHT}px`;
     return option;
+  };
+
+  /** A model's triangles and megabytes beside its type (issue 15 §1). */
+  const modelSize = (i: number): HTMLElement[] => {
+    const size = api.modelSize(i);
+    return size === undefined ? [] : [h('span', { class: 'object-size' }, size)];
   };
 
   const indexOf = (target: EventTarget | null): number => {

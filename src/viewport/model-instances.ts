@@ -211,8 +211,8 @@ export class ModelLayer {
       const k = tint ? looks[i * LOOK_STRIDE]! : 1;
       const s = o.scale ?? 1, p = o.pivot;
       // pose · S(k) · T(−s·p) · S(s)
-      this.v.set(poses[po]!, poses[po + 1]!, poses[po + 2]);
-      this.q.set(poses[po + 3]!, poses[po + 4]!, poses[po + 5]!, poses[po + 6]!);
+      this.v.fromArray(poses, po);
+      this.q.fromArray(poses, po + 3);
       this.s.set(k, k, k);
       this.m.compose(this.v, this.q, this.s);
       this.a.makeScale(s, s, s);
