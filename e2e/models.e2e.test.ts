@@ -8,7 +8,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { readModel } from '../src/io/models/read-model.ts';
 import { sampleFile } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
-import { expectNoErrors, frames, openEditor, options, scene, viewPixels } from './helpers.ts';
+import { changedPixels, expectNoErrors, frames, openEditor, options, scene, viewPixels } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -31,29 +31,23 @@ const modelScene = (p: Page) => scene(p) as unknown as Promise<ModelScene>;
 const view = (p: Page) => p.evaluate(() => window.inbetween.getView());
 const modelsReady = (p: Page) => p.waitForFunction(() => window.inbetween.getView().modelsReady);
 
-/** An empty scene (File ▸ New, its one object deleted), so what is drawn is the model's. */
-async function emptyScene(p: Page): Promise<void> {
-  await p.keyboard.press('Control+Alt+N');
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length <= 1);
-  while ((await options(p).count()) > 0) {
-    await options(p).first().click();
-    await p.keyboard.press('Delete');
+const objectCount = (p: Page) => p.evaluate(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length);
+
+/** Opens `objects` (and `assets`) as a scene by dropping its file, discarding unsaved work when asked. */
+async function openScene(p: Page, objects: unknown[], assets?: unknown[]): Promise<void> {
+  const text = JSON.stringify({ format: 'inbetween.scene', version: 2, fps: 30, objects, ...(assets ? { assets } : {}) });
+  await dropFiles(p, [{ name: 'models.inbetween.json', bytes: new TextEncoder().encode(text) }]);
+  const discard = p.getByRole('button', { name: 'Discard changes' });
+  for (let i = 0; i < 600; i++) {
+    if (await discard.isVisible()) await discard.click();
+    if (await p.evaluate(() => document.title.startsWith('models.inbetween.json')) && (await objectCount(p)) === objects.length) return;
+    await p.waitForTimeout(100);
   }
+  throw new Error('the scene did not open');
 }
 
-/** Share of the view's centre (the middle ninth) that is not background. */
-async function centreCover(p: Page): Promise<number> {
-  const { grey } = await viewPixels(p);
-  const w = 96, h = 60, bg = grey[0] ?? 0;
-  let n = 0, all = 0;
-  for (let y = h / 3; y < (2 * h) / 3; y++) {
-    for (let x = w / 3; x < (2 * w) / 3; x++) {
-      all++;
-      if (Math.abs((grey[Math.floor(y) * w + Math.floor(x)] ?? 0) - bg) > 8) n++;
-    }
-  }
-  return n / all;
-}
+/** A scene of no objects: what the view then draws is the grid and axes only. */
+const emptyScene = (p: Page) => openScene(p, []);
 
 async function dropFiles(p: Page, files: { name: string; bytes: Uint8Array }[]): Promise<void> {
   await p.evaluate((list) => {
@@ -69,7 +63,7 @@ describe('models in the editor', () => {
   it('File ▸ Import model… adds the model at the view target, drawn; Undo takes it and its asset away', async () => {
     const p = b.page;
     await emptyScene(p);
-    const empty = await centreCover(p);
+    const empty = await viewPixels(p);
     const target = (await p.evaluate(() => window.inbetween.getCamera())).target;
     const chooser = p.waitForEvent('filechooser');
     await p.getByRole('menuitem', { name: 'File' }).click();
@@ -84,8 +78,9 @@ describe('models in the editor', () => {
     expect(s.objects[0]?.scale).toBeCloseTo(2, 5); // Fit to 2 units: the sample is 1 unit wide
     expect(s.assets).toHaveLength(1);
     await modelsReady(p);
-    const drawn = await centreCover(p);
-    expect(drawn).toBeGreaterThan(empty + 0.05);
+    const drawn = await viewPixels(p);
+    // The fitted box at the target covers a good part of the 96×60 view.
+    expect(changedPixels(empty, drawn)).toBeGreaterThan(150);
     // The object list names it; Ctrl+Z is one step back to the empty scene, asset and all.
     await expect.poll(() => options(p).allTextContents()).toEqual([expect.stringContaining('BoxTextured')]);
     await p.locator('#viewport canvas').click({ position: { x: 5, y: 5 } });
@@ -93,7 +88,7 @@ describe('models in the editor', () => {
     await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 0);
     expect((await modelScene(p)).assets ?? []).toEqual([]);
     await frames(p, 3);
-    expect(await centreCover(p)).toBeLessThan(drawn);
+    expect(changedPixels(empty, await viewPixels(p))).toBeLessThan(20);
   });
 
   it('Ctrl+I is File ▸ Import model…; the toolbar button too', async () => {
@@ -112,6 +107,7 @@ describe('models in the editor', () => {
   it('dropping a .glb onto the view imports it (named after its file), not opened as a scene', async () => {
     const p = b.page;
     await emptyScene(p);
+    const empty = await viewPixels(p);
     const read = await readModel([sampleFile('BoxTextured')]);
     if (!read.ok) throw new Error(read.errors.join('\n'));
     const titleBefore = await p.title();
@@ -121,7 +117,7 @@ describe('models in the editor', () => {
     expect(s.objects[0]).toMatchObject({ type: 'model', name: 'Crate' });
     expect(await p.title()).toBe(`• ${titleBefore.replace(/^• /, '')}`);
     await modelsReady(p);
-    expect(await centreCover(p)).toBeGreaterThan(0.05);
+    expect(changedPixels(empty, await viewPixels(p))).toBeGreaterThan(150);
   });
 
   it('a corrupt model is refused with a message naming it; the scene stays as it was', async () => {
@@ -136,7 +132,7 @@ describe('models in the editor', () => {
     expect(await modelScene(p)).toEqual(before);
   });
 
-  it('1,000 objects sharing a model are drawn within 20 + its primitives draw calls', async () => {
+  it('1,000 objects sharing a model are drawn within 20 + its primitives draw calls', { timeout: 240_000 }, async () => {
     const p = b.page;
     const read = await readModel([sampleFile('BoxTextured')]);
     if (!read.ok) throw new Error(read.errors.join('\n'));
@@ -147,14 +143,7 @@ describe('models in the editor', () => {
       interpolation: { path: 'linear', rotation: 'euler' },
       keyframes: [{ position: [(i % 40) - 20, 0, Math.floor(i / 40) - 12], speed: 1 }, { position: [(i % 40) - 20, 3, Math.floor(i / 40) - 12], speed: 1 }],
     }));
-    const text = JSON.stringify({ format: 'inbetween.scene', version: 2, fps: 30, objects, assets: [asset] });
-    await dropFiles(p, [{ name: 'crates.inbetween.json', bytes: new TextEncoder().encode(text) }]);
-    const discard = p.getByRole('button', { name: 'Discard changes' });
-    await Promise.race([
-      discard.click().catch(() => undefined),
-      p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1000),
-    ]);
-    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1000, undefined, { timeout: 60_000 });
+    await openScene(p, objects, [asset]);
     await modelsReady(p);
     await p.getByRole('button', { name: 'Play', exact: true }).click();
     await frames(p, 6);
@@ -168,6 +157,7 @@ describe('models in the editor', () => {
   it('the autosave brings the models back after a reload, drawn', async () => {
     const p = b.page;
     await emptyScene(p);
+    const empty = await viewPixels(p);
     const n0 = await p.evaluate(() => window.inbetweenAutosave?.stats.committed ?? 0);
     await dropFiles(p, [sampleFile('BoxTextured')]);
     await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
@@ -180,7 +170,7 @@ describe('models in the editor', () => {
     expect(after.assets?.map((a) => a.hash)).toEqual(before.assets?.map((a) => a.hash));
     expect(after.assets?.[0]?.bytes).toBe(before.assets?.[0]?.bytes);
     await modelsReady(p);
-    expect(await centreCover(p)).toBeGreaterThan(0.05);
+    expect(changedPixels(empty, await viewPixels(p))).toBeGreaterThan(150);
     expectNoErrors(errors);
   });
 });

@@ -125,6 +125,23 @@ export class Editor<V extends View = View> implements EditorApi {
   get doc(): SceneDocument { return this.store.doc; }
   get selectedIndex(): number { return this.session.selectedIndex; }
 
+  setModelFields(patch: { scale?: number; pivot?: Vec3Tuple }): string | undefined {
+    const o = this.selected;
+    if (o?.type !== 'model') return 'only a model has a model scale and pivot';
+    const next: SceneObject = { ...o };
+    if (patch.scale !== undefined) {
+      if (patch.scale === 1) delete (next as { scale?: number }).scale;
+      else (next as { scale?: number }).scale = patch.scale;
+    }
+    if (patch.pivot !== undefined) {
+      const zero = patch.pivot.every((v) => v === 0);
+      if (zero) delete (next as { pivot?: Vec3Tuple }).pivot;
+      else (next as { pivot?: Vec3Tuple }).pivot = patch.pivot;
+    }
+    this.store.transact(patch.scale !== undefined ? 'Model scale' : 'Pivot', (d) => d.update(o.id, () => next));
+    return this.store.refusal;
+  }
+
   /** What each model holds, by content hash: from its import, else read once in the background. */
   private readonly modelInfo = new Map<string, ModelInfo | 'reading'>();
   modelSizesVersion = 0;

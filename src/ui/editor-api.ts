@@ -1,7 +1,7 @@
 // What the panels need from the app, in two parts: EditorApi, the editing (app/editor.ts), and
 // ShellApi, files, export, help and dialogs (app/app.ts). ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
-import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
+import type { Interpolation, PrimitiveType, SceneDocument, Vec3Tuple } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -39,6 +39,8 @@ export interface EditorApi {
   readonly selectedIndex: number;
   /** A model object's size for the object list ("12 triangles, 0.1 MB"); undefined for other objects. */
   modelSize(index: number): string | undefined;
+  /** A model object's own scale and pivot (one undo step); a message when refused. */
+  setModelFields(patch: { scale?: number; pivot?: Vec3Tuple }): string | undefined;
   /** Changes whenever a model's size became known (the list draws its rows again). */
   readonly modelSizesVersion: number;
   readonly currentKey: number;

@@ -12,6 +12,7 @@ import { icon } from './icons.ts';
 import { keepFocusAboveBar } from './keep-clear.ts';
 import type { EditorApi, ShellApi } from './editor-api.ts';
 import { createColorField } from './color-field.ts';
+import { createModelFields } from './model-fields.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
 
 const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: string }[] = [
@@ -94,7 +95,8 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     buttons.append(b);
   }
 
-  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, interp);
+  const model = createModelFields(api);
+  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, model.element, interp);
   root.append(title, objectName, body, show, buttons);
   keepFocusAboveBar(root, buttons);
 
@@ -130,6 +132,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
       pathSel.select.value = o.interpolation.path;
       rotSel.select.value = o.interpolation.rotation;
     }
+    model.refresh(fresh);
     for (const [value, r] of radios) r.checked = api.showKeyframes === value;
     for (const [id, b] of keyButtons) {
       const n = o?.keyframes.length ?? 0;

@@ -20,7 +20,7 @@ export interface FieldRange {
  * is almost always a slip that would spin the object hundreds of times between two keys. The
  * ranges are documented in docs/scene-format.md.
  */
-const EDITOR_MAX_POSITION = 1e6;
+export const EDITOR_MAX_POSITION = 1e6;
 const EDITOR_MAX_ANGLE = 36_000;
 
 /** Speed, tangent, hold and scale have the file format's ranges (schema LIMITS). */
