@@ -1,6 +1,6 @@
 // Editor.importModel through TestEditor: the model object, its key at the view's target, one undo
 // step that also takes away the asset the import added, and a refused model leaving the scene be.
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
 import { sampleFile } from '../io/models/model-fixtures.ts';
 import { TestEditor } from '../../test-support/test-editor.ts';
@@ -56,5 +56,31 @@ describe('TestEditor: import a model', () => {
     const e = editor();
     await e.importModel([sampleFile('Box')], false);
     expect(e.selected?.scale).toBeUndefined();
+  });
+
+  it('sets the model scale and pivot on the object, one undo step each; refuses them on a cube', async () => {
+    const e = editor();
+    await e.importModel([sampleFile('Box')]);
+    expect(e.editor.setModelFields({ scale: 3.5 })).toBeUndefined();
+    expect(e.editor.setModelFields({ pivot: [0, -0.5, 0] })).toBeUndefined();
+    expect(e.selected).toMatchObject({ scale: 3.5, pivot: [0, -0.5, 0] });
+    e.undo();
+    expect(e.selected?.pivot).toBeUndefined();
+    expect(e.selected?.scale).toBe(3.5);
+    e.select(0);
+    expect(e.editor.setModelFields({ scale: 2 })).toMatch(/only a model/);
+    expect(e.objects[0]?.scale).toBeUndefined();
+  });
+
+  it('gives the object list a model\'s triangles and megabytes, also for a model it did not import', async () => {
+    const e = editor();
+    await e.importModel([sampleFile('BoxTextured')]);
+    expect(e.editor.modelSize(1)).toMatch(/^12 triangles, 0\.\d\d MB$/);
+    expect(e.editor.modelSize(0)).toBeUndefined();
+    const opened = new TestEditor(e.doc);
+    const version = opened.editor.modelSizesVersion;
+    expect(opened.editor.modelSize(1)).toMatch(/^0\.\d\d MB$/); // read in the background
+    await vi.waitFor(() => expect(opened.editor.modelSizesVersion).toBeGreaterThan(version));
+    expect(opened.editor.modelSize(1)).toMatch(/^12 triangles, 0\.\d\d MB$/);
   });
 });
