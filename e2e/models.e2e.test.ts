@@ -46,8 +46,17 @@ async function openScene(p: Page, objects: unknown[], assets?: unknown[]): Promi
   throw new Error('the scene did not open');
 }
 
-/** A scene of no objects: what the view then draws is the grid and axes only. */
-const emptyScene = (p: Page) => openScene(p, []);
+/**
+ * A scene of no objects, the camera wheeled in on its target (where an import puts the model), so
+ * a fitted model fills much of the view while the gizmo keeps its size on screen.
+ */
+async function emptyScene(p: Page): Promise<void> {
+  await openScene(p, []);
+  const box = (await p.locator('#viewport canvas').boundingBox())!;
+  await p.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 8; i++) await p.mouse.wheel(0, -400);
+  await frames(p, 4);
+}
 
 async function dropFiles(p: Page, files: { name: string; bytes: Uint8Array }[]): Promise<void> {
   await p.evaluate((list) => {
