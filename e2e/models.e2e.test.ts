@@ -8,7 +8,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { readModel } from '../src/io/models/read-model.ts';
 import { sampleFile } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
-import { changedPixels, expectNoErrors, frames, openEditor, options, scene, viewPixels } from './helpers.ts';
+import { changedPixels, expectNoErrors, frames, openEditor, options, scene, typeValue, viewPixels } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -31,6 +31,7 @@ const modelScene = (p: Page) => scene(p) as unknown as Promise<ModelScene>;
 const view = (p: Page) => p.evaluate(() => window.inbetween.getView());
 const modelsReady = (p: Page) => p.waitForFunction(() => window.inbetween.getView().modelsReady);
 
+const selectedRow = (p: Page) => p.getByRole('listbox', { name: 'Objects' }).getByRole('option', { selected: true });
 const objectCount = (p: Page) => p.evaluate(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length);
 
 /** Opens `objects` (and `assets`) as a scene by dropping its file, discarding unsaved work when asked. */
@@ -127,6 +128,27 @@ describe('models in the editor', () => {
     expect(await p.title()).toBe(`• ${titleBefore.replace(/^• /, '')}`);
     await modelsReady(p);
     expect(changedPixels(empty, await viewPixels(p))).toBeGreaterThan(150);
+  });
+
+  it('a click on the model selects it (picking), and its Model scale and Pivot fields edit it', async () => {
+    const p = b.page;
+    const s = await modelScene(p);
+    const model = s.objects[0]!;
+    const cube = { id: 'far', name: 'Far cube', type: 'cube', interpolation: { path: 'linear', rotation: 'euler' }, keyframes: [{ position: [60, 0, 60], speed: 1 }] };
+    await openScene(p, [cube, model], s.assets);
+    await modelsReady(p);
+    await options(p).first().click();
+    await expect.poll(() => selectedRow(p).getAttribute('aria-label')).toBe('Far cube');
+    // The model sits at the view's target, the centre of the (wheeled-in) view.
+    const box = (await p.locator('#viewport canvas').boundingBox())!;
+    await p.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+    await expect.poll(() => selectedRow(p).getAttribute('aria-label')).toBe('Crate');
+    await expect.poll(() => selectedRow(p).textContent()).toMatch(/12 triangles, 0\.\d\d MB/);
+    await typeValue(p, 'Model scale', '0.5');
+    await typeValue(p, 'Pivot Y', '0.25');
+    const after = (await modelScene(p)).objects[1] as { scale?: number; pivot?: number[] };
+    expect(after.scale).toBe(0.5);
+    expect(after.pivot).toEqual([0, 0.25, 0]);
   });
 
   it('a corrupt model is refused with a message naming it; the scene stays as it was', async () => {
