@@ -22,6 +22,7 @@ import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboa
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
 import { createFileSession } from './file-session.ts';
+import { chooseModelFiles, installModelDrop } from './model-import.ts';
 
 export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
@@ -29,6 +30,8 @@ export interface InbetweenAutomation {
   getState(): string;
   /** The view's camera (world position, orbit target, vertical field of view in degrees; orthographic or not), for tests. */
   getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number; projection: 'perspective' | 'orthographic' };
+  /** The view's last frame, for tests: its draw calls, and whether every model of the scene is parsed and drawn. */
+  getView(): { drawCalls: number; modelsReady: boolean };
 }
 
 declare global {
@@ -54,6 +57,7 @@ export function startApp(): Editor<Viewport> {
   const shell: ShellApi = {
     newScene: () => session.newScene(),
     open: () => session.open(),
+    importModel: () => chooseModelFiles(editor, say),
     save: () => session.save(false),
     saveAs: () => session.save(true),
     exportJson: () => { void sceneFileBlob(editor.doc).then(({ blob }) => download(blob, files.fileName)); },
@@ -92,6 +96,8 @@ export function startApp(): Editor<Viewport> {
     showMessage('Nothing pasted', message);
   };
   installClipboard(editor, refusedPaste);
+  // Before the file session's own drop listener: a dropped model is imported, not opened.
+  installModelDrop(editor, say);
   const session = createFileSession(editor, say);
   const files = session.files;
 
@@ -126,6 +132,7 @@ export function startApp(): Editor<Viewport> {
   });
 
   const automation: InbetweenAutomation = Object.freeze({
+    getView: () => ({ drawCalls: viewport.drawCalls, modelsReady: viewport.modelsSettled }),
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,

@@ -9,6 +9,8 @@ import {
 import { fitToDurationCommand } from '../core/edit/fit-duration.ts';
 import { insertCopies, placeCopies } from '../core/edit/copies.ts';
 import { setSceneMeta } from '../core/edit/commands.ts';
+import { importModel, type ModelFile } from '../io/models/import-model.ts';
+import { readModel, type ModelInfo } from '../io/models/read-model.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
@@ -124,6 +126,45 @@ export class Editor<V extends View = View> implements EditorApi {
   get player(): Player { return this.session.player; }
   get doc(): SceneDocument { return this.store.doc; }
   get selectedIndex(): number { return this.session.selectedIndex; }
+
+  setModelFields(patch: { scale?: number; pivot?: Vec3Tuple }): string | undefined {
+    const o = this.selected;
+    if (o?.type !== 'model') return 'only a model has a model scale and pivot';
+    const next: SceneObject = { ...o };
+    if (patch.scale !== undefined) {
+      if (patch.scale === 1) delete (next as { scale?: number }).scale;
+      else (next as { scale?: number }).scale = patch.scale;
+    }
+    if (patch.pivot !== undefined) {
+      const zero = patch.pivot.every((v) => v === 0);
+      if (zero) delete (next as { pivot?: Vec3Tuple }).pivot;
+      else (next as { pivot?: Vec3Tuple }).pivot = patch.pivot;
+    }
+    this.store.transact(patch.scale !== undefined ? 'Model scale' : 'Pivot', (d) => d.update(o.id, () => next));
+    return this.store.refusal;
+  }
+
+  /** What each model holds, by content hash: from its import, else read once in the background. */
+  private readonly modelInfo = new Map<string, ModelInfo | 'reading'>();
+  modelSizesVersion = 0;
+
+  modelSize(index: number): string | undefined {
+    const o = this.doc.objects[index];
+    const asset = o?.type === 'model' ? this.doc.assets?.find((a) => a.id === o.asset) : undefined;
+    if (!asset) return undefined;
+    const mb = `${(asset.bytes.byteLength / 2 ** 20).toFixed(asset.bytes.byteLength < 2 ** 20 ? 2 : 1)} MB`;
+    const info = this.modelInfo.get(asset.hash);
+    if (info === undefined) {
+      this.modelInfo.set(asset.hash, 'reading');
+      void readModel([{ name: asset.name, bytes: asset.bytes }]).then((r) => {
+        if (!r.ok) return;
+        this.modelInfo.set(asset.hash, r.info);
+        this.modelSizesVersion++;
+        this.tell(BIT.doc);
+      });
+    }
+    return typeof info === 'object' ? `${info.triangles.toLocaleString('en')} triangle${info.triangles === 1 ? '' : 's'}, ${mb}` : mb;
+  }
   get currentKey(): number { return this.session.currentKey; }
   get timeSec(): number { return this.player.timeSec; }
   get durationSec(): number { return this.motion.durationSec; }
@@ -197,6 +238,35 @@ export class Editor<V extends View = View> implements EditorApi {
       for (let k = 0; k < m.keyCount; k++) if (keyArrivalSec(m, k) <= this.player.timeSec) key = k;
     }
     this.session.select(o?.id, index, key);
+  }
+
+  /**
+   * File ▸ Import model…, Ctrl+I and a dropped model: `files` (the model first, then any files a
+   * .gltf names) become a model object with one key at the view's target, selected; one undo step,
+   * which also takes the asset away when the import added it. Resolves to the reasons it was
+   * refused (the scene untouched) or to an empty list.
+   */
+  async importModel(files: readonly ModelFile[], fit = true): Promise<readonly string[]> {
+    const t = this.view.orbitTarget;
+    const position: Vec3Tuple = [round3(t[0]), round3(t[1]), round3(t[2])];
+    const r = await importModel(this.doc, files, { position, fit });
+    if (!r.ok) return r.errors;
+    this.modelInfo.set(r.asset.hash, r.info);
+    // Built on the document as it was when the read began; an edit meanwhile may have taken the id.
+    const taken = new Set(this.doc.objects.map((o) => o.id as string));
+    let object = r.object;
+    for (let n = 2; taken.has(object.id); n++) object = { ...r.object, id: `${r.object.id}-${n}` as SceneObject['id'] };
+    const asset = r.asset;
+    let done = false;
+    this.session.batch(() => {
+      done = this.store.transact(`Import ${object.name}`, (d) => {
+        const assets = d.doc.assets ?? [];
+        if (!assets.some((a) => a.id === asset.id)) d.setMeta((m) => ({ ...m, assets: [...assets, asset] }));
+        d.insert(this.doc.objects.length, object);
+      });
+      if (done) this.selectObject(this.doc.objects.length - 1);
+    });
+    return done ? [] : [this.store.refusal ?? 'the scene refused the model'];
   }
 
   /** Edit ▸ Duplicate: a copy of the selected object beside it, selected; one undo step. */
@@ -522,6 +592,7 @@ export class Editor<V extends View = View> implements EditorApi {
     // Called inside a session batch (the store's subscriber): the view redraws the selection once,
     // for the new document and the selection on it together.
     session.select(o?.id, index, key);
+    this.view.setAssets?.(doc.assets ?? []);
     this.view.setScene(objects, this.motion, structural, changed);
     this.view.setBackground(doc.background ?? DEFAULTS.background);
     this.view.setFrameRate(doc.fps);
