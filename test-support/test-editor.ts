@@ -5,12 +5,13 @@
 // session, what the status line was told, the panels' notices, the view's calls).
 import type { FieldName } from '../src/core/edit/fields.ts';
 import { createScene } from '../src/core/model/factory.ts';
-import type { Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
+import type { Ease, Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
 import type { SceneMotion } from '../src/core/motion/scene-motion.ts';
 import { Editor } from '../src/app/editor.ts';
 import type { Session } from '../src/app/session.ts';
 import type { View } from '../src/app/view.ts';
-import type { Changes, PlayState, SceneSettings } from '../src/ui/editor-api.ts';
+import type { Changes, KeyAt, PlayState, SceneSettings } from '../src/ui/editor-api.ts';
+import { keyArrivalSec } from '../src/core/motion/query.ts';
 import type { TimeDisplay } from '../src/ui/time-format.ts';
 import type { NumpadView } from '../src/viewport/numpad-views.ts';
 import type { SampledPaths, ShowKeyframes } from '../src/viewport/overlays.ts';
@@ -137,6 +138,34 @@ export class TestEditor {
     for (const v of values) this.editor.previewKeyField(field, v);
     this.editor.commitKeyField();
     return this;
+  }
+  // --- multi-selection and keys in time ---
+  ctrlSelect(index: number): this { this.editor.extendObjectSelection(index, 'toggle'); return this; }
+  shiftSelect(index: number): this { this.editor.extendObjectSelection(index, 'range'); return this; }
+  boxObjects(indices: readonly number[], add = false): this { this.editor.selectObjectsIn(indices, add); return this; }
+  toggleKey(object: number, key: number): this { this.editor.toggleKey(object, key); return this; }
+  boxKeys(keys: readonly KeyAt[], add = false): this { this.editor.selectKeysIn(keys, add); return this; }
+  deleteSelection(): this { this.editor.deleteSelection(); return this; }
+  setEase(ease: Ease): this { this.refusal = this.editor.setKeysEase(ease); return this; }
+  /** A diamond's drag through `times`; `end: false` leaves it going (for Escape); `refusal` is the last move's. */
+  dragKeyTime(object: number, key: number, times: readonly number[], later = false, end = true): this {
+    for (const t of times) this.refusal = this.editor.previewKeyTime(object, key, t, later);
+    if (end) this.editor.endTimeDrag(false);
+    return this;
+  }
+  /** A drag with S through `factors`. */
+  dragScale(factors: readonly number[], end = true): this {
+    for (const f of factors) this.refusal = this.editor.previewScaleKeys(f);
+    if (end) this.editor.endTimeDrag(false);
+    return this;
+  }
+  scaleKeys(factor: number): this { this.refusal = this.editor.scaleSelectedKeys(factor); return this; }
+  /** Arrival of each key of object `index` (seconds). */
+  arrivals(index = this.selectedIndex): number[] {
+    const m = this.editor.motion.motion(index);
+    const out: number[] = [];
+    for (let k = 0; k < m.keyCount; k++) out.push(keyArrivalSec(m, k));
+    return out;
   }
   setInterpolation(patch: Partial<Interpolation>): this { this.editor.setInterpolation(patch); return this; }
   setSceneSettings(settings: SceneSettings): this { this.editor.setSceneSettings(settings); return this; }

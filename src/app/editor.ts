@@ -11,25 +11,34 @@ import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
+import { retimeKeys, scaleKeyTimes } from '../core/edit/retime.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { COLOR_PATTERN } from '../core/model/check-fields.ts';
 import { nextObjectId } from '../core/model/factory.ts';
 import { playabilityProblem } from '../core/model/playable.ts';
-import type { Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { Ease, Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { round3 } from '../core/math/round.ts';
-import type { Changes, EditorApi, PlayState, SceneSettings } from '../ui/editor-api.ts';
+import type { Changes, EditorApi, KeyAt, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { SessionChanges, ToolMode } from '../viewport/view-session.ts';
+import type { KeyRef, Selection, SessionChanges, ToolMode } from '../viewport/view-session.ts';
 import { placeNewKey } from './key-placement.ts';
 import { clipText, readClip } from './clipboard.ts';
 import type { Player } from './player.ts';
 import { newObject } from './records.ts';
 import { Session } from './session.ts';
 import type { View } from './view.ts';
+
+/** A drag in time in the dope sheet: its gesture, the document before it and its keys' arrivals then. */
+interface TimeDrag {
+  readonly gesture: Gesture;
+  readonly base: SceneDocument;
+  /** Per object index, each key's arrival before the drag. */
+  readonly arrivals: Map<number, number[]>;
+}
 
 // The frame loop's notices, made once (no allocation per frame).
 const TIME_ONLY: SessionChanges = Object.freeze({ time: true });
@@ -73,6 +82,11 @@ export class Editor<V extends View = View> implements EditorApi {
   };
   private gesture: Gesture | undefined;
   private fieldGesture: Gesture | undefined;
+  /** A time drag in the dope sheet (retime or scale): the gesture and the arrivals before it. */
+  private timeDrag: TimeDrag | undefined;
+  /** The other selected objects' keys a gizmo move carries along, with their positions before it. */
+  private groupMove: { object: ObjectId; key: number; from: Vec3Tuple }[] = [];
+  private groupFrom: Vec3Tuple | undefined;
   private lastFrameMs = -1;
   /** Set while undo or redo replays a step, so the status line says which. */
   private replaying: string | undefined;
@@ -97,6 +111,7 @@ export class Editor<V extends View = View> implements EditorApi {
       dragStart: (kind) => {
         this.gesture?.commit();
         this.gesture = this.store.beginGesture(kind === 'move' ? 'Move keyframe' : kind === 'rotate' ? 'Rotate keyframe' : 'Tangent length');
+        this.startGroupMove(kind === 'move');
       },
       dragMove: (patch) => this.dragKey(patch),
       dragEnd: () => { this.gesture?.commit(); this.gesture = undefined; },
@@ -109,6 +124,7 @@ export class Editor<V extends View = View> implements EditorApi {
    * was before it. Returns whether there was one to cancel.
    */
   cancelDrag(): boolean {
+    if (this.timeDrag) { this.endTimeDrag(true); return true; }
     if (!(this.gesture || this.view.dragging)) return false;
     this.replaying = 'Drag cancelled';
     this.gesture?.cancel();
@@ -123,6 +139,7 @@ export class Editor<V extends View = View> implements EditorApi {
   get doc(): SceneDocument { return this.store.doc; }
   get selectedIndex(): number { return this.session.selectedIndex; }
   get currentKey(): number { return this.session.currentKey; }
+  get selection(): Selection { return this.session.selection; }
   get timeSec(): number { return this.player.timeSec; }
   get durationSec(): number { return this.motion.durationSec; }
   get playState(): PlayState { return this.player.state; }
@@ -274,6 +291,8 @@ export class Editor<V extends View = View> implements EditorApi {
     const at = this.currentKey;
     const k = o?.keyframes[at];
     if (!o || !k) return undefined;
+    // A typed value goes to every selected key (the keyframe window showed "—" where they differ).
+    if (this.session.selection.keys.length > 1) return this.patchSelectedKeys((x) => keyPatch(x, field, value), 'Edit keyframe');
     return setKeyframe(this.store, o.id, at, keyPatch(k, field, value)) ? undefined : this.store.refusal;
   }
 
@@ -292,6 +311,14 @@ export class Editor<V extends View = View> implements EditorApi {
     const k = o?.keyframes[key];
     if (!o || !k) return;
     this.fieldGesture ??= this.store.beginGesture('Edit keyframe');
+    if (this.session.selection.keys.length > 1) {
+      const byObject = this.selectedKeysByObject();
+      const objects = this.doc.objects;
+      this.fieldGesture.update((d) => {
+        for (const [i, keys] of byObject) for (const x of keys) patchKeyframe(d, objects[i]!.id, x, keyPatch(objects[i]!.keyframes[x]!, field, value));
+      });
+      return;
+    }
     const patch = keyPatch(k, field, value);
     this.fieldGesture.update((d) => patchKeyframe(d, o.id, key, patch));
   }
@@ -316,6 +343,296 @@ export class Editor<V extends View = View> implements EditorApi {
     if (o) setInterpolation(this.store, o.id, patch);
   }
 
+  // --- multi-selection ---
+  /**
+   * Ctrl-click (`toggle`): the object joins the selection or leaves it. Shift-click (`range`):
+   * every object from the first selected one to this one, in list order.
+   */
+  extendObjectSelection(index: number, how: 'toggle' | 'range'): void {
+    const o = this.doc.objects[index];
+    const sel = this.session.selection;
+    if (!o) return;
+    if (sel.objects.length === 0) { this.selectObject(index); return; }
+    let ids: ObjectId[];
+    if (how === 'range') {
+      const from = Math.max(0, this.selectedIndex);
+      ids = [sel.objects[0]!];
+      const step = index >= from ? 1 : -1;
+      for (let i = from; i !== index + step; i += step) ids.push(this.doc.objects[i]!.id);
+    } else if (sel.objects.includes(o.id)) {
+      ids = sel.objects.filter((x) => x !== o.id);
+    } else {
+      ids = [...sel.objects, o.id];
+    }
+    this.selectObjectIds(ids, sel.keys.filter((r) => ids.includes(r.object)));
+  }
+
+  /** A box in the view: the objects inside it (added to the selection with `add`). */
+  selectObjectsIn(indices: readonly number[], add: boolean): void {
+    const objects = this.doc.objects;
+    const ids: ObjectId[] = add ? [...this.session.selection.objects] : [];
+    for (const i of indices) { const o = objects[i]; if (o && !ids.includes(o.id)) ids.push(o.id); }
+    if (ids.length === 0 && !add) { this.session.select(undefined, -1, 0); return; }
+    this.selectObjectIds(ids, add ? this.session.selection.keys : []);
+  }
+
+  /** Shift-click on a key in the dope sheet: it joins the selected keys (and becomes current) or leaves them. */
+  toggleKey(object: number, key: number): void {
+    const o = this.doc.objects[object];
+    if (!o || !o.keyframes[key]) return;
+    const sel = this.session.selection;
+    const isIn = sel.keys.some((r) => r.object === o.id && r.key === key);
+    if (isIn && sel.keys.length > 1) {
+      const keys = sel.keys.filter((r) => !(r.object === o.id && r.key === key));
+      const first = keys[0]!;
+      this.selectKeyRefs(keys, first);
+      return;
+    }
+    if (isIn) return;
+    const ref: KeyRef = { object: o.id, key };
+    const keys = sel.objects.length === 0 ? [ref] : [ref, ...sel.keys];
+    this.selectKeyRefs(keys, ref);
+  }
+
+  /** A box in the dope sheet: the keys inside it, across objects (added to the selection with `add`). */
+  selectKeysIn(keys: readonly KeyAt[], add: boolean): void {
+    const objects = this.doc.objects;
+    const refs: KeyRef[] = add ? [...this.session.selection.keys] : [];
+    for (const k of keys) {
+      const o = objects[k.object];
+      if (o && o.keyframes[k.key]) refs.push({ object: o.id, key: k.key });
+    }
+    const first = add ? this.session.selection.keys[0] ?? refs[0] : refs[0];
+    if (!first) return;
+    this.selectKeyRefs(refs, first);
+  }
+
+  /** The selected keys become `refs`; `current` (one of them) is the current key, its object the first. */
+  private selectKeyRefs(refs: readonly KeyRef[], current: KeyRef): void {
+    const index = this.indexOfId(current.object);
+    if (index < 0) return;
+    const ids = [current.object];
+    for (const r of refs) if (!ids.includes(r.object)) ids.push(r.object);
+    this.session.batch(() => {
+      this.session.selectMany(ids, refs, index, current.key);
+      this.player.seek(keyArrivalSec(this.motion.motion(index), current.key));
+      this.refreshPoses();
+      this.session.playerChanged();
+    });
+  }
+
+  /** Objects `ids` selected (the first one first), with those of `keys` that belong to them. */
+  private selectObjectIds(ids: readonly ObjectId[], keys: readonly KeyRef[]): void {
+    const first = ids[0];
+    if (first === undefined) { this.session.select(undefined, -1, 0); return; }
+    const index = this.indexOfId(first);
+    if (index < 0) return;
+    const key = first === this.session.selectedId ? this.currentKey : this.keyAtPlayhead(index);
+    this.session.selectMany(ids, keys.filter((r) => r.object !== first || r.key === key), index, key);
+  }
+
+  private indexOfId(id: ObjectId): number {
+    const objects = this.doc.objects;
+    const i = this.selectedIndex;
+    if (objects[i]?.id === id) return i;
+    return objects.findIndex((o) => o.id === id);
+  }
+
+  /** The key object `index` last reached at the playhead. */
+  private keyAtPlayhead(index: number): number {
+    const m = this.motion.motion(index);
+    let key = 0;
+    for (let k = 0; k < m.keyCount; k++) if (keyArrivalSec(m, k) <= this.player.timeSec) key = k;
+    return key;
+  }
+
+  /** The selected keys grouped by object index (document order of the keys kept as selected). */
+  private selectedKeysByObject(): Map<number, number[]> {
+    const out = new Map<number, number[]>();
+    const objects = this.doc.objects;
+    const wanted = new Set(this.session.selection.keys.map((r) => r.object));
+    const at = new Map<ObjectId, number>();
+    if (wanted.size === 1) { const id = [...wanted][0]!; at.set(id, this.indexOfId(id)); }
+    else for (let i = 0; i < objects.length && at.size < wanted.size; i++) if (wanted.has(objects[i]!.id)) at.set(objects[i]!.id, i);
+    for (const r of this.session.selection.keys) {
+      const i = at.get(r.object);
+      if (i === undefined || i < 0 || !objects[i]!.keyframes[r.key]) continue;
+      const list = out.get(i) ?? [];
+      if (!list.includes(r.key)) list.push(r.key);
+      out.set(i, list);
+    }
+    for (const list of out.values()) list.sort((a, b) => a - b);
+    return out;
+  }
+
+  /**
+   * Delete: several selected keys are deleted (each object keeps at least one key: its first of
+   * the selected ones stays when all would go); else several selected objects; else the selected
+   * object, as before multi-selection. One undo step.
+   */
+  deleteSelection(): void {
+    const sel = this.session.selection;
+    if (sel.keys.length > 1) this.deleteSelectedKeys();
+    else if (sel.objects.length > 1) this.deleteSelectedObjects();
+    else this.deleteObject(this.selectedIndex);
+  }
+
+  private deleteSelectedKeys(): void {
+    const byObject = this.selectedKeysByObject();
+    const objects = this.doc.objects;
+    let count = 0;
+    const plan: { id: ObjectId; keyframes: Keyframe[] }[] = [];
+    for (const [i, keys] of byObject) {
+      const o = objects[i]!;
+      const drop = new Set(keys.length >= o.keyframes.length ? keys.slice(1) : keys);
+      if (drop.size === 0) continue;
+      count += drop.size;
+      plan.push({ id: o.id, keyframes: o.keyframes.filter((_, k) => !drop.has(k)) });
+    }
+    if (count === 0) { this.say('Nothing deleted: an object keeps at least one keyframe'); return; }
+    const label = count === 1 ? 'Delete keyframe' : `Delete ${count} keyframes`;
+    this.session.batch(() => {
+      const done = this.store.transact(label, (d) => { for (const p of plan) d.update(p.id, (o) => ({ ...o, keyframes: p.keyframes })); });
+      if (!done) { if (this.store.refusal) this.say(this.store.refusal); return; }
+      const o = this.selected;
+      if (o) this.session.select(o.id, this.selectedIndex, Math.min(this.currentKey, o.keyframes.length - 1));
+    });
+  }
+
+  private deleteSelectedObjects(): void {
+    const ids = this.session.selection.objects;
+    const label = `Delete ${ids.length} objects`;
+    if (!this.store.transact(label, (d) => { for (const id of ids) d.remove(id); }) && this.store.refusal) this.say(this.store.refusal);
+  }
+
+  /** Ease for every selected key (the current key when only it is selected): one undo step. */
+  setKeysEase(ease: Ease): string | undefined {
+    return this.patchSelectedKeys(() => ({ ease }), 'Set ease');
+  }
+
+  /** `patch(key)` written to every selected key as one transaction; a refusal's message. */
+  private patchSelectedKeys(patch: (k: Keyframe) => Partial<Keyframe>, label: string): string | undefined {
+    const byObject = this.selectedKeysByObject();
+    const objects = this.doc.objects;
+    const n = [...byObject.values()].reduce((a, l) => a + l.length, 0);
+    if (n === 0) return undefined;
+    const done = this.store.transact(n === 1 ? label : `${label} of ${n} keyframes`, (d) => {
+      for (const [i, keys] of byObject) for (const k of keys) patchKeyframe(d, objects[i]!.id, k, patch(objects[i]!.keyframes[k]!));
+    });
+    return done ? undefined : this.store.refusal;
+  }
+
+  // --- keys in time (the dope sheet's drags) ---
+  /**
+   * One move of a diamond's drag: key `key` of object `object` pinned to `timeSec` (with `later`,
+   * every later key moves with it). Shown at once; endTimeDrag makes it one undo step. A time the
+   * pins cannot meet is not stored: its message is returned and said.
+   */
+  previewKeyTime(object: number, key: number, timeSec: number, later: boolean): string | undefined {
+    const o = this.doc.objects[object];
+    if (!o) return undefined;
+    const drag = this.startTimeDrag(later ? 'Move keyframes in time' : 'Retime keyframe', [object]);
+    const arrivals = drag.arrivals.get(object)!;
+    const base = this.timeDragBase(object);
+    const next = retimeKeys(base, arrivals, key, timeSec, later);
+    if (typeof next === 'string') { this.say(next); return next; }
+    drag.gesture.update((d) => d.update(o.id, (x) => ({ ...x, keyframes: next })));
+    return this.refused();
+  }
+
+  /** A drag with S: the selected keys' times scaled by `factor` around the first selected key (pins). */
+  previewScaleKeys(factor: number): string | undefined {
+    const byObject = this.selectedKeysByObject();
+    const drag = this.startTimeDrag('Scale key times', [...byObject.keys()]);
+    const problem = this.scaledKeys(byObject, drag.arrivals, factor);
+    if (typeof problem === 'string') { this.say(problem); return problem; }
+    drag.gesture.update((d) => { for (const p of problem) d.update(p.id, (x) => ({ ...x, keyframes: p.keyframes })); });
+    return this.refused();
+  }
+
+  /** The drag in time ends: one undo step, or (cancelled: Escape) the document as before it. */
+  endTimeDrag(cancelled: boolean): void {
+    const drag = this.timeDrag;
+    if (!drag) return;
+    this.timeDrag = undefined;
+    if (cancelled) {
+      this.replaying = 'Drag cancelled';
+      drag.gesture.cancel();
+      this.replaying = undefined;
+    } else drag.gesture.commit();
+  }
+
+  /** A typed factor: the selected keys' times scaled around the first selected key, one undo step. */
+  scaleSelectedKeys(factor: number): string | undefined {
+    const byObject = this.selectedKeysByObject();
+    const arrivals = new Map<number, number[]>();
+    for (const i of byObject.keys()) arrivals.set(i, this.arrivalsOf(i));
+    const plan = this.scaledKeys(byObject, arrivals, factor);
+    if (typeof plan === 'string') return plan;
+    if (plan.length === 0) return 'Select two or more keys to scale in time (Shift-click or a box in the dope sheet)';
+    const done = this.store.transact('Scale key times', (d) => { for (const p of plan) d.update(p.id, (x) => ({ ...x, keyframes: p.keyframes })); });
+    return done || !this.store.refusal ? undefined : this.store.refusal;
+  }
+
+  private scaledKeys(byObject: Map<number, number[]>, arrivals: Map<number, number[]>, factor: number): { id: ObjectId; keyframes: Keyframe[] }[] | string {
+    if (!(Number.isFinite(factor) && factor > 0)) return `The time scale must be a number above 0 (got ${formatFactor(factor)})`;
+    let anchor = Infinity, n = 0;
+    for (const [i, keys] of byObject) for (const k of keys) { anchor = Math.min(anchor, arrivals.get(i)![k]!); n++; }
+    if (n < 2) return [];
+    const objects = this.timeDragDoc.objects;
+    const out: { id: ObjectId; keyframes: Keyframe[] }[] = [];
+    for (const [i, keys] of byObject) {
+      const o = objects[i]!;
+      out.push({ id: o.id, keyframes: scaleKeyTimes(o.keyframes, arrivals.get(i)!, keys, anchor, factor) });
+    }
+    return out;
+  }
+
+  /** The document before the drag in time (its keys are what each move starts from). */
+  private get timeDragDoc(): SceneDocument { return this.timeDrag?.base ?? this.doc; }
+  private timeDragBase(object: number): readonly Keyframe[] { return this.timeDragDoc.objects[object]!.keyframes; }
+
+  private startTimeDrag(label: string, objects: readonly number[]): TimeDrag {
+    if (this.timeDrag) return this.timeDrag;
+    const arrivals = new Map<number, number[]>();
+    for (const i of objects) arrivals.set(i, this.arrivalsOf(i));
+    this.timeDrag = { gesture: this.store.beginGesture(label), arrivals, base: this.doc };
+    return this.timeDrag;
+  }
+
+  private arrivalsOf(index: number): number[] {
+    const m = this.motion.motion(index);
+    const out: number[] = [];
+    for (let k = 0; k < m.keyCount; k++) out.push(keyArrivalSec(m, k));
+    return out;
+  }
+
+  private refused(): string | undefined {
+    const r = this.store.refusal;
+    if (r !== undefined) this.say(r);
+    return r;
+  }
+
+  /** At the start of a gizmo move: the other selected objects' keys that move along with it. */
+  private startGroupMove(move: boolean): void {
+    this.groupMove = [];
+    this.groupFrom = undefined;
+    const sel = this.session.selection;
+    const o = this.selected;
+    if (!move || !o || sel.objects.length < 2) return;
+    this.groupFrom = o.keyframes[this.currentKey]?.position;
+    for (const id of sel.objects.slice(1)) {
+      const i = this.indexOfId(id);
+      const other = this.doc.objects[i];
+      if (!other) continue;
+      const keys = sel.keys.filter((r) => r.object === id).map((r) => r.key);
+      for (const k of keys.length > 0 ? keys : [this.keyAtPlayhead(i)]) {
+        const p = other.keyframes[k]?.position;
+        if (p) this.groupMove.push({ object: id, key: k, from: p });
+      }
+    }
+  }
+
   /** One move of a drag in the view: replaces the gesture's previous move (one undo step in all). */
   private dragKey(move: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }): void {
     const o = this.selected;
@@ -328,7 +645,16 @@ export class Editor<V extends View = View> implements EditorApi {
       ...(r && { rotation: [round3(r[0]), round3(r[1]), round3(r[2])] }),
       ...(move.tangent !== undefined && { tangent: move.tangent }),
     };
-    g.update((d) => patchKeyframe(d, o.id, key, patch));
+    const from = this.groupFrom;
+    g.update((d) => {
+      patchKeyframe(d, o.id, key, patch);
+      // Selected objects move together: each by the same offset as the gizmo's key.
+      if (!p || !from) return;
+      const dx = p[0] - from[0], dy = p[1] - from[1], dz = p[2] - from[2];
+      for (const m of this.groupMove) {
+        patchKeyframe(d, m.object, m.key, { position: [round3(m.from[0] + dx), round3(m.from[1] + dy), round3(m.from[2] + dz)] });
+      }
+    });
   }
 
   /** A click on a keyframe marker in the view: its object and that key become current. */
@@ -448,6 +774,17 @@ export class Editor<V extends View = View> implements EditorApi {
     return this.looks;
   }
 
+  /** After an edit: the multi-selection without the objects and keys that are gone. */
+  private keepSelection(objects: readonly SceneObject[], index: number, key: number): void {
+    const sel = this.session.selection;
+    const byId = new Map<ObjectId, SceneObject>();
+    const wanted = new Set(sel.objects);
+    for (let i = 0; i < objects.length && byId.size < wanted.size; i++) if (wanted.has(objects[i]!.id)) byId.set(objects[i]!.id, objects[i]!);
+    const ids = sel.objects.filter((x) => byId.has(x));
+    const keys = sel.keys.filter((r) => (byId.get(r.object)?.keyframes.length ?? 0) > r.key);
+    this.session.selectMany(ids, keys, index, key);
+  }
+
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
     const objects = doc.objects;
     const structural = !previous || isStructural(previous.objects, objects);
@@ -467,7 +804,8 @@ export class Editor<V extends View = View> implements EditorApi {
     const key = o ? Math.min(session.currentKey, o.keyframes.length - 1) : 0;
     // Called inside a session batch (the store's subscriber): the view redraws the selection once,
     // for the new document and the selection on it together.
-    session.select(o?.id, index, key);
+    if (session.many && o && o.id === id) this.keepSelection(objects, index, key);
+    else session.select(o?.id, index, key);
     this.view.setScene(objects, this.motion, structural, changed);
     this.view.setBackground(doc.background ?? DEFAULTS.background);
     this.view.setFrameRate(doc.fps);
@@ -483,6 +821,10 @@ export class Editor<V extends View = View> implements EditorApi {
       if (label !== undefined) this.say(label);
     }
   }
+}
+
+function formatFactor(f: number): string {
+  return Number.isNaN(f) ? 'not a number' : String(f);
 }
 
 /** One user-timing entry per name: the latest span, not a list that grows every frame. */

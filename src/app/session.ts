@@ -5,7 +5,7 @@
 import type { ObjectId } from '../core/model/types.ts';
 import type { TimeDisplay } from '../ui/time-format.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { Selection, SessionChanges, ToolMode, ViewSession } from '../viewport/view-session.ts';
+import type { KeyRef, Selection, SessionChanges, ToolMode, ViewSession } from '../viewport/view-session.ts';
 import { Player } from './player.ts';
 
 type Listener = (changes: SessionChanges) => void;
@@ -53,16 +53,47 @@ export class Session implements ViewSession {
   select(id: ObjectId | undefined, index: number, key: number): void {
     const i = id === undefined ? -1 : index;
     const k = id === undefined ? 0 : key;
-    if (id === this.selectedId && i === this.index && k === this.key) return;
+    if (id === this.selectedId && i === this.index && k === this.key && !this.many) return;
     this.sel = id === undefined ? NOTHING : Object.freeze({ objects: Object.freeze([id]), keys: Object.freeze([Object.freeze({ object: id, key: k })]) });
     this.index = i;
     this.key = k;
     this.note(SELECTION);
   }
 
-  /** The current key of the selected object. */
+  /**
+   * Several objects and keys: `objects[0]` is the first selected object (at `index`, with its
+   * current key `key`), the one the keyframe window and the gizmo show. `keys` is every selected
+   * key; the current key is put first when it is missing. Duplicates are dropped.
+   */
+  selectMany(objects: readonly ObjectId[], keys: readonly KeyRef[], index: number, key: number): void {
+    const first = objects[0];
+    if (first === undefined) { this.select(undefined, -1, 0); return; }
+    const ids = [...new Set(objects)];
+    const seen = new Set<string>();
+    const refs: KeyRef[] = [];
+    for (const r of [{ object: first, key }, ...keys]) {
+      const name = `${r.object}\u0000${r.key}`;
+      if (seen.has(name)) continue;
+      seen.add(name);
+      refs.push(Object.freeze({ object: r.object, key: r.key }));
+      if (!ids.includes(r.object)) ids.push(r.object);
+    }
+    if (index === this.index && key === this.key && sameRefs(ids, refs, this.sel)) return;
+    this.sel = Object.freeze({ objects: Object.freeze(ids), keys: Object.freeze(refs) });
+    this.index = index;
+    this.key = key;
+    this.note(SELECTION);
+  }
+
+  /** Whether more than one object or more than one key is selected. */
+  get many(): boolean { return this.sel.objects.length > 1 || this.sel.keys.length > 1; }
+
+  /** The current key of the selected object (the rest of a multi-selection stays). */
   setKey(key: number): void {
-    this.select(this.selectedId, this.index, key);
+    if (!this.many) { this.select(this.selectedId, this.index, key); return; }
+    const id = this.selectedId;
+    if (id === undefined || key === this.key) return;
+    this.selectMany(this.sel.objects, this.sel.keys.filter((r) => !(r.object === id && r.key === this.key)), this.index, key);
   }
 
   setToolMode(mode: ToolMode): void { if (mode !== this.mode) { this.mode = mode; this.note({ toolMode: true }); } }
@@ -127,4 +158,11 @@ export class Session implements ViewSession {
       this.depth = 0;
     }
   }
+}
+
+function sameRefs(ids: readonly ObjectId[], refs: readonly KeyRef[], sel: Selection): boolean {
+  if (ids.length !== sel.objects.length || refs.length !== sel.keys.length) return false;
+  for (let i = 0; i < ids.length; i++) if (ids[i] !== sel.objects[i]) return false;
+  for (let i = 0; i < refs.length; i++) if (refs[i]!.object !== sel.keys[i]!.object || refs[i]!.key !== sel.keys[i]!.key) return false;
+  return true;
 }

@@ -50,7 +50,7 @@ export const COMMANDS: readonly Command[] = [
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
   { id: 'redo', label: 'Redo', shortcut: 'Ctrl+Shift+Z', keys: (e) => ctrlKey('z', true)(e) || ctrlKey('y')(e), run: (a) => a.redo(), enabled: (a) => a.canRedo },
   { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (_, s) => s.startRename(), enabled: hasObject },
-  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
+  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteSelection(), enabled: hasObject },
   { id: 'duplicate', label: 'Duplicate', shortcut: 'Ctrl+D', keys: ctrlKey('d'), run: (a) => a.duplicate(), enabled: hasObject },
   // No keys: Ctrl+C and Ctrl+V arrive as the browser's copy and paste events (app/clipboard.ts),
   // which carry the clipboard; a keydown handler taking them would stop those events.

@@ -1,12 +1,12 @@
 // What the panels need from the app, in two parts: EditorApi, the editing (app/editor.ts), and
 // ShellApi, files, export, help and dialogs (app/app.ts). ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
-import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
+import type { Ease, Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { ToolMode } from '../viewport/view-session.ts';
+import type { Selection, ToolMode } from '../viewport/view-session.ts';
 import type { TimeDisplay } from './time-format.ts';
 
 export type PlayState = 'playing' | 'playing-backward' | 'paused' | 'stopped';
@@ -27,6 +27,12 @@ export interface Changes {
   history?: boolean;
 }
 
+/** A key by its object's place in the document and its own place in the object's keys. */
+export interface KeyAt {
+  readonly object: number;
+  readonly key: number;
+}
+
 /** Read access to the prepared motion of every object (core/motion/scene-motion.ts), in document order. */
 export interface MotionQuery {
   readonly count: number;
@@ -38,6 +44,8 @@ export interface EditorApi {
   readonly doc: SceneDocument;
   readonly selectedIndex: number;
   readonly currentKey: number;
+  /** Every selected object (the first is selectedIndex's) and every selected key (SPEC §7). */
+  readonly selection: Selection;
   readonly timeSec: number;
   readonly durationSec: number;
   readonly playState: PlayState;
@@ -62,6 +70,26 @@ export interface EditorApi {
   deleteObject(index: number): void;
   renameObject(index: number, name: string): void;
   selectObject(index: number): void;
+  /** Ctrl-click (toggle) or Shift-click (range) in the object list. */
+  extendObjectSelection(index: number, how: 'toggle' | 'range'): void;
+  /** A box in the view: these objects are selected (added to the selection with `add`). */
+  selectObjectsIn(indices: readonly number[], add: boolean): void;
+  /** Shift-click on a dope-sheet key: it joins the selected keys or leaves them. */
+  toggleKey(object: number, key: number): void;
+  /** A box in the dope sheet: these keys are selected (added with `add`). */
+  selectKeysIn(keys: readonly KeyAt[], add: boolean): void;
+  /** Delete: several selected keys, else several selected objects, else the selected object. */
+  deleteSelection(): void;
+  /** Ease of every selected key, one undo step; a message when refused. */
+  setKeysEase(ease: Ease): string | undefined;
+  /** A diamond's drag: the key pinned to timeSec (`later`: the later keys move with it); a refusal's message. */
+  previewKeyTime(object: number, key: number, timeSec: number, later: boolean): string | undefined;
+  /** A drag with S: the selected keys' times scaled around the first selected key; a refusal's message. */
+  previewScaleKeys(factor: number): string | undefined;
+  /** Ends a drag in time: one undo step, or cancelled (Escape) the document as before. */
+  endTimeDrag(cancelled: boolean): void;
+  /** The selected keys' times scaled by a typed factor around the first selected key (pins); a message when refused. */
+  scaleSelectedKeys(factor: number): string | undefined;
   /** A copy of the selected object, moved aside, with a new id and name (one undo step). */
   duplicate(): void;
 
