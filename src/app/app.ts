@@ -26,6 +26,8 @@ export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
   getTime(): number;
   getState(): string;
+  /** The ids of the selected objects and the selected keys as `{ object, key }` (keys from 0; SPEC §7). */
+  getSelection(): { objects: string[]; keys: { object: string; key: number }[] };
   /** The view's camera (world position, orbit target, vertical field of view in degrees; orthographic or not), for tests. */
   getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number; projection: 'perspective' | 'orthographic' };
 }
@@ -131,6 +133,10 @@ export function startApp(): Editor<Viewport> {
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,
+    getSelection: () => {
+      const sel = editor.selection;
+      return { objects: [...sel.objects], keys: sel.keys.map((r) => ({ object: r.object, key: r.key })) };
+    },
     getCamera: () => {
       const c = viewport.camera;
       return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far, projection: viewport.projection };

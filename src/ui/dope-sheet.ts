@@ -8,7 +8,7 @@ import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { fitText } from './canvas.ts';
 import { visibleText } from './display-text.ts';
 import { formatSeconds, h, uniqueId } from './dom.ts';
-import type { EditorApi } from './editor-api.ts';
+import type { EditorApi, KeyAt } from './editor-api.ts';
 import { DRAG_PX, GUTTER_W, KEY_ZOOM, ROW_H, RULER_H, RowAxis, canvasFont, snapSeconds } from './time-layout.ts';
 import { beginTimeGrid, clipToPlot, createTimePanel, drawRuler, gridStep, gutterEdge, shadeOutside, type Point } from './time-panel.ts';
 import type { TimeView } from './time-view.ts';
@@ -29,8 +29,11 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   const hintId = uniqueId('dope-hint');
   const hint = h('p', { id: hintId, class: 'visually-hidden' },
     'One row per object, a diamond where each key is reached, bars for holds. Click a diamond to choose its key; '
-    + 'drag a diamond or the end of its hold bar sideways to change how long the key holds (whole frames; with Shift, '
-    + 'finer; Escape cancels). Click or drag elsewhere to move the playhead. Wheel scrolls the rows; Ctrl+wheel, or the wheel over the ruler, '
+    + 'Shift-click adds keys to the selection or takes them out, Shift-drag on empty space boxes keys in, across objects. '
+    + 'Drag a diamond sideways to pin its key to a new time (with Alt, every later key moves with it; with Shift, '
+    + 'whole frames); drag the end of its hold bar to change how long the key holds (whole frames; with Shift, '
+    + 'finer). Hold S and drag to scale the selected keys in time around the first of them. Escape cancels a drag. '
+    + 'Click or drag elsewhere to move the playhead. Wheel scrolls the rows; Ctrl+wheel, or the wheel over the ruler, '
     + 'zooms the time; Shift+wheel or middle-drag pans. Keys: left and right arrows step a frame, up and down choose '
     + 'the object, plus and minus zoom, Home fits the whole scene.');
   const stack = h('div', { class: 'dope-stack' });
@@ -38,6 +41,23 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   root.append(stack, spacer, hint);
 
   let shownSel = -2;
+  /** The selected objects and keys by id, made again when the selection changes (drawRow reads them). */
+  let selectedObjects = new Set<string>();
+  let selectedKeys = new Map<string, Set<number>>();
+  let shownSelection: unknown;
+  const readSelection = () => {
+    const sel = api.selection;
+    if (sel === shownSelection) return;
+    shownSelection = sel;
+    selectedObjects = new Set(sel.objects);
+    selectedKeys = new Map();
+    for (const r of sel.keys) {
+      let set = selectedKeys.get(r.object);
+      if (!set) selectedKeys.set(r.object, set = new Set());
+      set.add(r.key);
+    }
+  };
+  const rowSelected = (r: number) => r === api.selectedIndex || (selectedObjects.size > 1 && selectedObjects.has(api.doc.objects[r]?.id ?? ''));
   const names = new Map<string, string>();
   const rowCount = () => api.doc.objects.length;
   const scrollTop = () => root.scrollTop;
@@ -62,9 +82,10 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     c.fillRect(0, 0, width, height);
     const { first, last } = rows.visible(scrollTop(), height, rowCount());
     const step = gridStep(view);
+    readSelection();
     // Row backgrounds, then the grid, then what each row holds.
     for (let r = first; r <= last; r++) {
-      c.fillStyle = r === api.selectedIndex ? colors.selection : r % 2 === 1 ? colors.rowAlt : colors.bg;
+      c.fillStyle = rowSelected(r) ? colors.selection : r % 2 === 1 ? colors.rowAlt : colors.bg;
       c.fillRect(0, rowTop(r), width, ROW_H);
     }
     clipToPlot(c, RULER_H, width, height - RULER_H);
@@ -82,7 +103,10 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   function drawRow(c: CanvasRenderingContext2D, row: number, cy: number): void {
     if (row >= api.motion.count) return;
     const m = api.motion.motion(row);
-    const selected = row === api.selectedIndex;
+    const selected = rowSelected(row);
+    const current = row === api.selectedIndex;
+    const picked = selectedKeys.get(api.doc.objects[row]?.id ?? '');
+    const many = picked !== undefined && api.selection.keys.length > 1;
     const width = panel.width;
     const t0 = view.xToTime(GUTTER_W - HIT_PX), t1 = view.xToTime(width + HIT_PX);
     // The travel: a thin line from the start to the object's end.
@@ -108,16 +132,28 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     c.fillStyle = selected ? colors.keySelected : colors.key;
     c.beginPath();
     let lastX = -Infinity, currentX = NaN;
+    const chosen: number[] = [];
     for (let k = firstKey; k < m.keyCount; k++) {
       const a = keyArrivalSec(m, k);
       if (a > t1) break;
       const x = Math.round(view.timeToX(a));
-      if (selected && k === api.currentKey) { currentX = x; continue; }
+      if (current && k === api.currentKey) { currentX = x; continue; }
+      if (many && picked.has(k)) { chosen.push(x); continue; }
       if (x === lastX) continue;
       lastX = x;
       diamond(c, x, cy, DIAMOND_R);
     }
     c.fill();
+    // The other selected keys: the accent, with a ring so they read apart from the current key.
+    if (chosen.length > 0) {
+      c.fillStyle = colors.accent;
+      c.strokeStyle = colors.keySelected;
+      c.lineWidth = 1;
+      c.beginPath();
+      for (const x of chosen) diamond(c, x, cy, DIAMOND_R);
+      c.fill();
+      c.stroke();
+    }
     if (!Number.isNaN(currentX)) {
       c.fillStyle = colors.accent;
       c.beginPath();
@@ -137,7 +173,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
       const o = objects[r];
       if (!o) continue;
       const y = rowTop(r), cy = y + ROW_H / 2;
-      if (r === api.selectedIndex) {
+      if (rowSelected(r)) {
         c.fillStyle = colors.selection;
         c.fillRect(0, y, GUTTER_W, ROW_H);
       }
@@ -213,16 +249,137 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     }, { from: start, thresholdPx: DRAG_PX, axis: 'x' });
   };
 
+  /**
+   * Dragging a diamond sideways pins its key to the time under the pointer (Alt: the later keys
+   * move with it; Shift: whole frames). One undo step; a time the pins cannot meet is not stored
+   * and the status line says why.
+   */
+  const beginTimeDrag = (e: PointerEvent, start: Point, hit: Hit) => {
+    const from = keyArrivalSec(api.motion.motion(hit.row), hit.key);
+    holding = true;
+    panel.beginDrag(e, {
+      move: (p, ev) => {
+        const raw = from + (p.x - start.x) / view.pxPerSec;
+        api.previewKeyTime(hit.row, hit.key, ev.shiftKey ? snapSeconds(raw, api.doc.fps) : raw, ev.altKey);
+      },
+      end: (cancelled) => {
+        holding = false;
+        api.endTimeDrag(cancelled);
+        view.setDuration(api.durationSec);
+      },
+    }, { from: start, thresholdPx: DRAG_PX, axis: 'x' });
+  };
+
+  /** With S held: the selected keys' times scale around the first of them as the pointer moves from where it was pressed. */
+  const beginScaleDrag = (e: PointerEvent, start: Point) => {
+    const anchor = firstSelectedArrival();
+    const startSec = view.xToTime(start.x);
+    if (anchor === undefined || Math.abs(startSec - anchor) * view.pxPerSec < DRAG_PX) {
+      panel.beginDrag(e, { move: () => {}, end: () => {} });
+      return;
+    }
+    holding = true;
+    panel.beginDrag(e, {
+      move: (p) => { api.previewScaleKeys((view.xToTime(p.x) - anchor) / (startSec - anchor)); },
+      end: (cancelled) => {
+        holding = false;
+        api.endTimeDrag(cancelled);
+        view.setDuration(api.durationSec);
+      },
+    }, { from: start, thresholdPx: DRAG_PX, axis: 'x' });
+  };
+
+  const firstSelectedArrival = (): number | undefined => {
+    const objects = api.doc.objects;
+    let best: number | undefined;
+    const index = new Map<string, number>();
+    for (const r of api.selection.keys) {
+      let i = index.get(r.object);
+      if (i === undefined) {
+        i = objects[api.selectedIndex]?.id === r.object ? api.selectedIndex : objects.findIndex((o) => o.id === r.object);
+        index.set(r.object, i);
+      }
+      if (i < 0 || i >= api.motion.count) continue;
+      const a = keyArrivalSec(api.motion.motion(i), r.key);
+      if (best === undefined || a < best) best = a;
+    }
+    return best;
+  };
+
+  /** Shift-drag on empty space: a box; the keys inside it join the selection, across objects. */
+  const box = h('div', { class: 'dope-box', hidden: true, 'aria-hidden': 'true' });
+  stack.append(box);
+  const beginBox = (e: PointerEvent, start: Point) => {
+    const show = (p: Point) => {
+      box.hidden = false;
+      const x0 = Math.min(start.x, p.x), y0 = Math.min(start.y, p.y);
+      box.style.left = `${x0}px`;
+      box.style.top = `${y0}px`;
+      box.style.width = `${Math.abs(p.x - start.x)}px`;
+      box.style.height = `${Math.abs(p.y - start.y)}px`;
+    };
+    let last = start;
+    panel.beginDrag(e, {
+      move: (p) => { last = p; show(p); },
+      end: (cancelled, moved) => {
+        box.hidden = true;
+        if (!cancelled && moved) api.selectKeysIn(keysInBox(start, last), true);
+      },
+    }, { from: start, thresholdPx: DRAG_PX });
+  };
+
+  const keysInBox = (a: Point, b: Point): KeyAt[] => {
+    const x0 = Math.min(a.x, b.x), x1 = Math.max(a.x, b.x);
+    const r0 = rowAt(Math.max(RULER_H, Math.min(a.y, b.y))), r1 = rowAt(Math.max(a.y, b.y));
+    const last = r1 < 0 ? rowCount() - 1 : r1;
+    const out: KeyAt[] = [];
+    if (r0 < 0) return out;
+    const t0 = view.xToTime(x0 - DIAMOND_R);
+    for (let row = r0; row <= last && row < api.motion.count; row++) {
+      const m = api.motion.motion(row);
+      for (let k = firstKeyEndingAfter(m, t0); k < m.keyCount; k++) {
+        const x = view.timeToX(keyArrivalSec(m, k));
+        if (x > x1 + DIAMOND_R) break;
+        if (x >= x0 - DIAMOND_R) out.push({ object: row, key: k });
+      }
+    }
+    return out;
+  };
+
+  /** S held down over the dope sheet while several keys are selected: a drag scales them in time. */
+  let scaling = false;
+  top.addEventListener('keydown', (e) => {
+    if (e.key.toLowerCase() !== 's' || e.ctrlKey || e.metaKey || e.altKey || api.selection.keys.length < 2) return;
+    scaling = true;
+    e.preventDefault(); // not Stop (the S key's command elsewhere)
+  });
+  top.addEventListener('keyup', (e) => { if (e.key.toLowerCase() === 's') scaling = false; });
+  top.addEventListener('blur', () => { scaling = false; });
+  // Escape cancels a drag of this panel wherever the focus is; taken before the app's handler.
+  window.addEventListener('keydown', (e) => {
+    if (e.key !== 'Escape' || !panel.dragging) return;
+    e.preventDefault();
+    e.stopPropagation();
+    panel.cancelDrag();
+  }, { capture: true });
+
   top.addEventListener('pointerdown', (e) => {
     const p = panel.local(e);
     if (e.button !== 0) return;
+    if (scaling && p.x >= GUTTER_W) { beginScaleDrag(e, p); return; }
     const hit = hitAt(p.x, p.y);
+    if (hit && e.shiftKey && !hit.end) {
+      api.toggleKey(hit.row, hit.key);
+      return;
+    }
     if (hit) {
       if (hit.row !== api.selectedIndex) api.selectObject(hit.row);
       api.selectKey(hit.key);
-      beginHoldDrag(e, p, hit);
+      if (hit.end) beginHoldDrag(e, p, hit);
+      else beginTimeDrag(e, p, hit);
       return;
     }
+    if (e.shiftKey && p.x >= GUTTER_W && p.y >= RULER_H) { beginBox(e, p); return; }
     if (p.x < GUTTER_W) {
       const row = rowAt(p.y);
       if (row >= 0 && row !== api.selectedIndex) api.selectObject(row);
@@ -234,7 +391,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     if (panel.dragging) return;
     const { x, y } = panel.local(e);
     const hit = hitAt(x, y);
-    top.style.cursor = hit?.end ? 'ew-resize' : hit || (x < GUTTER_W && rowAt(y) >= 0) ? 'pointer' : 'default';
+    top.style.cursor = hit?.end || (hit && !e.shiftKey) ? 'ew-resize' : hit || (x < GUTTER_W && rowAt(y) >= 0) ? 'pointer' : 'default';
     top.title = hit ? keyTitle(hit) : '';
   });
 
@@ -247,11 +404,6 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
   };
 
   top.addEventListener('keydown', (e) => {
-    if (e.key === 'Escape' && holding) {
-      e.preventDefault();
-      panel.cancelDrag();
-      return;
-    }
     if (e.ctrlKey || e.metaKey || e.altKey || (e.shiftKey && e.key !== '+')) return;
     const frame = 1 / api.doc.fps;
     const px = view.timeToX(api.timeSec);

@@ -13,6 +13,7 @@ import { keepFocusAboveBar } from './keep-clear.ts';
 import type { EditorApi, ShellApi } from './editor-api.ts';
 import { createColorField } from './color-field.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
+import { isMixed, selectedKeyframes } from './selected-keys.ts';
 
 const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: string }[] = [
   { field: 'positionX', label: 'Position X', step: 0.5 },
@@ -119,9 +120,13 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     };
     color.setEnabled(!!k);
     color.set(o && k ? (k.color ?? TYPE_COLOR_HEX[o.type]) : undefined);
+    // Several keys selected: a field where they differ shows "—" (a typed value goes to all).
+    const chosen = selectedKeyframes(api.doc, api.selection, api.selectedIndex);
     for (const [name, f] of fields) {
       f.setEnabled(!!k);
-      f.set(values[name], fresh);
+      const v = values[name];
+      if (v !== undefined && isMixed(chosen, name)) f.setMixed(v, fresh);
+      else f.set(v, fresh);
     }
     slider.disabled = !k;
     if (k && !sliderGesture) slider.value = String(Math.min(10, Math.max(1, k.speed)));

@@ -4,6 +4,9 @@ import { parseFieldValue, type FieldRange } from '../core/edit/fields.ts';
 import { visibleLines } from './display-text.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
 
+/** What a field shows where the selected keys' values differ. */
+export const MIXED = '—';
+
 export interface NumberField {
   readonly element: HTMLElement;
   readonly input: HTMLInputElement;
@@ -12,6 +15,11 @@ export interface NumberField {
    * field), replaces refused text and clears its message: the message was about a value gone.
    */
   set(value: number | undefined, fresh?: boolean): void;
+  /**
+   * Several selected keys differ here: the field shows MIXED ("—"); a value typed then is
+   * committed even when it equals `value` (it goes to all of them). set() ends it.
+   */
+  setMixed(value: number, fresh?: boolean): void;
   setEnabled(on: boolean): void;
   /** Changes the accepted range (the key number's maximum follows the number of keys). */
   setRange(range: FieldRange): void;
@@ -42,7 +50,9 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     h('span', { class: 'field-input' }, input, o.unit ? h('span', { class: 'unit', 'aria-hidden': 'true' }, o.unit) : null),
     error);
   let stored: number | undefined;
+  let mixed = false;
   let range = o.range;
+  const shown = () => (mixed ? MIXED : stored === undefined ? '' : formatNumber(stored));
 
   const showError = (message: string) => {
     error.textContent = visibleLines(message); // a refusal may quote the object's name
@@ -58,7 +68,8 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
   const commit = (enter = false): boolean => {
     if (stored === undefined || input.disabled) return true;
     const text = input.value;
-    if (text === formatNumber(stored)) {
+    if (text === shown() || (mixed && text.trim() === '')) {
+      if (mixed) input.value = MIXED;
       clearError();
       if (enter && o.commitSame) o.commit(stored);
       return true;
@@ -67,7 +78,7 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     if (!parsed.ok) { showError(parsed.message); return false; }
     if (o.integer && !Number.isInteger(parsed.value)) { showError('Must be a whole number'); return false; }
     clearError();
-    if (parsed.value !== stored || (enter && o.commitSame)) {
+    if (mixed || parsed.value !== stored || (enter && o.commitSame)) {
       const refusal = o.commit(parsed.value);
       if (typeof refusal === 'string') { showError(refusal); return false; }
     }
@@ -81,9 +92,9 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
     } else if (e.key === 'Escape') {
       e.preventDefault();
       clearError();
-      if (stored !== undefined) input.value = formatNumber(stored);
+      if (stored !== undefined) input.value = shown();
       input.select();
-    } else if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && stored !== undefined) {
+    } else if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && stored !== undefined && !mixed) {
       e.preventDefault();
       const d = (e.key === 'ArrowUp' ? 1 : -1) * o.step * (e.shiftKey ? 10 : 1);
       const next = Math.min(range.max, Math.max(range.min, Math.round((stored + d) * 1e6) / 1e6));
@@ -94,19 +105,30 @@ export function createNumberField(o: NumberFieldOptions): NumberField {
   });
   input.addEventListener('blur', () => {
     // Leaving a bad value keeps the message but shows the stored value again: it was not taken.
-    if (!commit() && stored !== undefined) input.value = formatNumber(stored);
+    if (!commit() && stored !== undefined) input.value = shown();
   });
 
   return {
     element, input,
     set(value, fresh = false) {
-      const replaced = fresh || value !== stored;
+      const replaced = fresh || value !== stored || mixed;
+      mixed = false;
       stored = value;
       const text = value === undefined ? '' : formatNumber(value);
       if (replaced) clearError();
       if (document.activeElement !== input || !element.classList.contains('invalid')) input.value = text;
+      input.removeAttribute('aria-valuetext');
       if (value === undefined) input.removeAttribute('aria-valuenow');
       else input.setAttribute('aria-valuenow', String(value));
+    },
+    setMixed(value, fresh = false) {
+      const replaced = fresh || !mixed;
+      mixed = true;
+      stored = value;
+      if (replaced) clearError();
+      if (document.activeElement !== input || !element.classList.contains('invalid')) input.value = MIXED;
+      input.removeAttribute('aria-valuenow');
+      input.setAttribute('aria-valuetext', 'mixed');
     },
     setRange(r) {
       range = r;

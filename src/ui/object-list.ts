@@ -20,14 +20,16 @@ export interface ObjectList {
 export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList {
   const heading = h('h2', { class: 'panel-title', id: 'objects-title' }, 'Objects');
   const list = h('div', {
-    class: 'object-list', role: 'listbox', 'aria-label': 'Objects', tabindex: 0,
+    class: 'object-list', role: 'listbox', 'aria-label': 'Objects', tabindex: 0, 'aria-multiselectable': 'true',
   });
   const spacer = h('div', { class: 'object-spacer', role: 'presentation' });
   const empty = h('p', { class: 'object-empty' }, 'No objects yet. Add a cube, sphere or cone from the toolbar.');
   list.append(spacer);
   root.append(heading, list, empty);
 
-  let rendered: { from: number; to: number; doc: unknown; selected: number } = { from: 0, to: 0, doc: undefined, selected: -2 };
+  let rendered: { from: number; to: number; doc: unknown; selected: unknown } = { from: 0, to: 0, doc: undefined, selected: undefined };
+  /** The other selected objects (Ctrl/Shift-click), by id; empty when one is selected. */
+  let others = new Set<string>();
   let renaming: { index: number; input: HTMLInputElement } | undefined;
   let contextMenu: HTMLElement | undefined;
 
@@ -42,8 +44,10 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
     const height = list.clientHeight || 300;
     const from = Math.max(0, Math.floor(top / ROW_HEIGHT) - OVERSCAN);
     const to = Math.min(n, Math.ceil((top + height) / ROW_HEIGHT) + OVERSCAN);
-    if (!force && rendered.from === from && rendered.to === to && rendered.doc === all && rendered.selected === api.selectedIndex) return;
-    rendered = { from, to, doc: all, selected: api.selectedIndex };
+    const sel = api.selection;
+    if (!force && rendered.from === from && rendered.to === to && rendered.doc === all && rendered.selected === sel) return;
+    rendered = { from, to, doc: all, selected: sel };
+    others = sel.objects.length > 1 ? new Set(sel.objects) : new Set();
     const rows: HTMLElement[] = [];
     for (let i = from; i < to; i++) rows.push(row(all[i] as SceneObject, i));
     spacer.replaceChildren(...rows);
@@ -51,14 +55,14 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
       const label = spacer.querySelector(`[data-index="${renaming.index}"] .object-name`);
       label?.replaceWith(renaming.input);
     }
-    const sel = api.selectedIndex;
+    const current = api.selectedIndex;
     // Only a row that exists can be the active descendant (the others are not rendered).
-    if (sel >= from && sel < to) list.setAttribute('aria-activedescendant', `object-option-${sel}`);
+    if (current >= from && current < to) list.setAttribute('aria-activedescendant', `object-option-${current}`);
     else list.removeAttribute('aria-activedescendant');
   };
 
   const row = (o: SceneObject, i: number): HTMLElement => {
-    const selected = i === api.selectedIndex;
+    const selected = i === api.selectedIndex || others.has(o.id);
     const name = nameElement(o.name, 'object-name');
     const option = h('div', {
       class: `object-row${selected ? ' selected' : ''}`, role: 'option', id: `object-option-${i}`,
@@ -144,7 +148,11 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
   list.addEventListener('scroll', () => render());
   list.addEventListener('click', (e) => {
     const i = indexOf(e.target);
-    if (i >= 0) api.selectObject(i);
+    if (i < 0) return;
+    // Ctrl (⌘) adds or removes one object, Shift takes the range from the first selected.
+    if (e.ctrlKey || e.metaKey) api.extendObjectSelection(i, 'toggle');
+    else if (e.shiftKey) api.extendObjectSelection(i, 'range');
+    else api.selectObject(i);
   });
   list.addEventListener('dblclick', (e) => {
     const i = indexOf(e.target);
