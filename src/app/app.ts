@@ -11,6 +11,7 @@ import { createKeyframePanel } from '../ui/keyframe-panel.ts';
 import { createMenubar } from '../ui/menubar.ts';
 import type { ShellApi } from '../ui/editor-api.ts';
 import { showSceneSettings } from '../ui/scene-settings-dialog.ts';
+import { showScaleKeysDialog } from '../ui/scale-keys-dialog.ts';
 import { createObjectList } from '../ui/object-list.ts';
 import { createStatusLine } from '../ui/status-line.ts';
 import { createTimeline } from '../ui/timeline.ts';
@@ -79,6 +80,7 @@ export function startApp(): Editor<Viewport> {
     },
     showManual, showShortcuts, showAbout,
     showSceneSettings: () => { showSceneSettings(editor); },
+    showScaleKeys: () => { showScaleKeysDialog(editor); },
     startRename: () => list.startRename(),
     copy: () => copyToClipboard(editor, say),
     paste: () => pasteFromClipboard(editor, refusedPaste),

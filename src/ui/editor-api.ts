@@ -154,6 +154,8 @@ export interface ShellApi {
   /** The object list's name field for the selected object. */
   startRename(): void;
   showSceneSettings(): void;
+  /** Object ▸ Scale key times…: the dialog for a typed factor. */
+  showScaleKeys(): void;
   showManual(): void;
   showShortcuts(): void;
   showAbout(): void;

@@ -9,7 +9,7 @@ type Entry = string | '-' | { readonly label: string; readonly items: readonly E
 const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
   { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
   { label: 'Edit', items: ['undo', 'redo', '-', 'rename', 'delete-object', '-', 'duplicate', 'copy', 'paste'] },
-  { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'translate', 'rotate'] },
+  { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'scale-keys', 'ease-linear', 'ease-smooth', '-', 'translate', 'rotate'] },
   {
     label: 'View',
     items: [
