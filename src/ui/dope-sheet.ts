@@ -256,18 +256,29 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
    */
   const beginTimeDrag = (e: PointerEvent, start: Point, hit: Hit) => {
     const from = keyArrivalSec(api.motion.motion(hit.row), hit.key);
+    // Shift-click (no drag) adds the key to the selection or takes it out; Shift-drag snaps.
+    const toggle = e.shiftKey;
+    let chosen = !toggle;
     holding = true;
     panel.beginDrag(e, {
       move: (p, ev) => {
+        if (!chosen) { chosen = true; choose(hit); }
         const raw = from + (p.x - start.x) / view.pxPerSec;
         api.previewKeyTime(hit.row, hit.key, ev.shiftKey ? snapSeconds(raw, api.doc.fps) : raw, ev.altKey);
       },
-      end: (cancelled) => {
+      end: (cancelled, moved) => {
         holding = false;
+        if (!moved && toggle && !cancelled) api.toggleKey(hit.row, hit.key);
         api.endTimeDrag(cancelled);
         view.setDuration(api.durationSec);
       },
     }, { from: start, thresholdPx: DRAG_PX, axis: 'x' });
+  };
+
+  /** The key alone becomes the selection, current, with its object. */
+  const choose = (hit: Hit) => {
+    if (hit.row !== api.selectedIndex) api.selectObject(hit.row);
+    api.selectKey(hit.key);
   };
 
   /** With S held: the selected keys' times scale around the first of them as the pointer moves from where it was pressed. */
@@ -368,13 +379,8 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     if (e.button !== 0) return;
     if (scaling && p.x >= GUTTER_W) { beginScaleDrag(e, p); return; }
     const hit = hitAt(p.x, p.y);
-    if (hit && e.shiftKey && !hit.end) {
-      api.toggleKey(hit.row, hit.key);
-      return;
-    }
     if (hit) {
-      if (hit.row !== api.selectedIndex) api.selectObject(hit.row);
-      api.selectKey(hit.key);
+      if (!(e.shiftKey && !hit.end)) choose(hit);
       if (hit.end) beginHoldDrag(e, p, hit);
       else beginTimeDrag(e, p, hit);
       return;
