@@ -247,6 +247,26 @@ describe('multi-selection', () => {
     expect((await doc(p)).objects.map((o) => o.id)).toEqual(['gamma']);
     await button(p, 'Undo').click();
     expect((await doc(p)).objects.map((o) => o.id)).toEqual(['alpha', 'beta', 'gamma']);
+  });
+
+  it('a Shift-drag in the view boxes objects into the selection; a plain drag still orbits', async () => {
+    const p = b.page;
+    await options(p).nth(1).click();
+    expect((await selection(p)).objects).toEqual(['beta']);
+    const view = (await p.locator('#viewport').boundingBox())!;
+    const camera = () => p.evaluate(() => window.inbetween.getCamera().position);
+    // A box in the top-left corner holds no object (they all stand at the origin, in the middle).
+    await p.keyboard.down('Shift');
+    await drag(p, { x: view.x + 10, y: view.y + 10 }, { x: view.x + 60, y: view.y + 60 });
+    expect((await selection(p)).objects).toEqual(['beta']);
+    const before = await camera();
+    // A box over the whole view takes all three, Beta staying first.
+    await drag(p, { x: view.x + 5, y: view.y + 5 }, { x: view.x + view.width - 5, y: view.y + view.height - 5 });
+    await p.keyboard.up('Shift');
+    expect((await selection(p)).objects).toEqual(['beta', 'alpha', 'gamma']);
+    expect(await camera()).toEqual(before);
+    await drag(p, { x: view.x + 100, y: view.y + 100 }, { x: view.x + 200, y: view.y + 120 });
+    expect(await camera()).not.toEqual(before);
     expectNoErrors(errors);
   });
 });

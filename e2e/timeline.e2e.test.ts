@@ -304,7 +304,7 @@ describe('the dope sheet', () => {
     await expect(p.getByRole('option', { name: 'Alpha' }).getAttribute('aria-selected')).resolves.toBe('true');
   });
 
-  it('dragging a hold bar\'s end changes the hold as one undo step; Escape cancels; a diamond pulls out a hold', async () => {
+  it('dragging a hold bar\'s end changes the hold as one undo step; Escape cancels; a diamond\'s drag pins its key instead', async () => {
     const p = b.page;
     const [alpha] = (await diamonds(p, 1)) as [Diamond[]];
     const x = mapping(alpha[0]!.x, 0, alpha[3]!.x, 21);
@@ -336,16 +336,17 @@ describe('the dope sheet', () => {
     await p.mouse.up();
     expect(await hold(0, 1)).toBe(1);
     expect(await undo.isEnabled()).toBe(canUndo);
-    // Beta's second key (4 s) has no hold: dragging its diamond to the right gives it one.
+    // Beta's second key (4 s) has no hold: dragging its diamond to the right retimes it (a pin,
+    // e2e/multisel.e2e.test.ts) and gives it no hold.
     await p.mouse.move(box.x + x(4), box.y + rowY(1));
     await p.mouse.down();
     await p.mouse.move(box.x + x(5), box.y + rowY(1), { steps: 4 });
     await p.mouse.up();
-    expect(await hold(1, 1)).toBe(1);
-    const beta = ((await diamonds(p, 2)) as [Diamond[], Diamond[]])[1];
-    expect(Math.abs(beta[2]!.x - x(9))).toBeLessThan(1.5);
-    await undo.click();
     expect(await hold(1, 1)).toBe(0);
+    const pinned = (await scene(p)).objects[1]!.keyframes[1] as { time?: number };
+    expect(Math.abs(pinned.time! - 5)).toBeLessThan(0.05);
+    await undo.click();
+    expect(((await scene(p)).objects[1]!.keyframes[1] as { time?: number }).time).toBeUndefined();
   });
 
   it('while playing, only the playhead layer is redrawn', async () => {

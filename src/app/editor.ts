@@ -116,6 +116,8 @@ export class Editor<V extends View = View> implements EditorApi {
       dragMove: (patch) => this.dragKey(patch),
       dragEnd: () => { this.gesture?.commit(); this.gesture = undefined; },
       insertOnPath: (segment, u) => this.insertOnPath(segment, u),
+      boxSelect: (indices) => this.selectObjectsIn(indices, true),
+      toggleObject: (i) => this.extendObjectSelection(i, 'toggle'),
     });
   }
 

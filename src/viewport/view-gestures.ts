@@ -4,7 +4,8 @@
 //   2. the gizmo (TransformControls: axes, planes, centre; it handles its own drag);
 //   3. a keyframe marker: press selects the key, dragging moves it in the plane facing the camera;
 //   4. an object: a click selects it;
-//   5. otherwise the camera orbits (OrbitControls).
+//   5. otherwise the camera orbits (OrbitControls); with Shift, a drag draws a box that adds the
+//      objects inside it to the selection, and a Shift-click adds or removes one object.
 // Double-clicking the selected object's path inserts a key there. Shift snaps: positions to the
 // grid, rotations to 15°, tangent lengths to tenths. Our listeners run in the capture phase on the
 // view's element, so a press we take never reaches OrbitControls or the gizmo.
@@ -30,6 +31,10 @@ export interface ViewEvents {
   dragMove(patch: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }): void;
   dragEnd(): void;
   insertOnPath(segment: number, u: number): void;
+  /** Shift-drag on empty space: the objects whose centre lies in the box join the selection. */
+  boxSelect(indices: readonly number[]): void;
+  /** Shift-click on an object: it joins the selection or leaves it. */
+  toggleObject(index: number): void;
 }
 
 /** What the gestures need from the view. */
@@ -41,6 +46,8 @@ export interface GestureHost {
   /** The selected object's motion and current key while editing is possible (not playing). */
   editable(): { motion: PreparedMotion; index: number; key: number; tangent: number; handles: boolean } | undefined;
   objectUnder(raycaster: Raycaster): number;
+  /** The objects whose centre is drawn inside the box (the view's CSS px). */
+  objectsInBox(x0: number, y0: number, x1: number, y1: number): number[];
   setHover(hover: Hover): void;
 }
 
@@ -59,6 +66,7 @@ type State =
   | { kind: 'idle' }
   | { kind: 'click'; x: number; y: number } // a press that may become a click (or an orbit)
   | { kind: 'marker-pressed'; x: number; y: number; pointer: number }
+  | { kind: 'box'; x: number; y: number; pointer: number; moved: boolean }
   | { kind: 'marker-drag'; plane: Plane; offset: Vector3; pointer: number }
   | { kind: 'tangent-drag'; origin: Vector3; direction: Vector3; handleLength: number; startTangent: number; sign: number; pointer: number };
 
@@ -68,8 +76,14 @@ export class ViewGestures {
   private readonly ndc = new Vector2();
   private hoverAt: { x: number; y: number } | undefined;
   private readonly hit = new Vector3();
+  /** The box of a Shift-drag, drawn over the canvas. */
+  private readonly box: HTMLElement;
 
   constructor(private readonly host: GestureHost, element: HTMLElement, private readonly events: ViewEvents) {
+    this.box = element.ownerDocument.createElement('div');
+    this.box.className = 'view-box';
+    this.box.hidden = true;
+    element.append(this.box);
     element.addEventListener('pointerdown', (e) => this.down(e), { capture: true });
     element.addEventListener('pointermove', (e) => this.move(e), { capture: true });
     element.addEventListener('pointerup', (e) => this.up(e), { capture: true });
@@ -88,6 +102,7 @@ export class ViewGestures {
     const s = this.state;
     if ('pointer' in s && this.host.canvas.hasPointerCapture(s.pointer)) this.host.canvas.releasePointerCapture(s.pointer);
     this.state = { kind: 'idle' };
+    this.box.hidden = true;
     // Ends TransformControls' drag as its pointerup would; our 'dragging-changed' handler then
     // reports dragEnd, which the editor ignores after a cancel.
     if (this.host.gizmo.dragging) this.host.gizmo.pointerUp(null);
@@ -128,7 +143,23 @@ export class ViewGestures {
       this.state = { kind: 'marker-pressed', x, y, pointer: e.pointerId };
       return;
     }
+    if (e.shiftKey) {
+      // Taken before OrbitControls (whose Shift-drag would pan; the right button still pans).
+      e.stopPropagation();
+      this.host.canvas.setPointerCapture(e.pointerId);
+      this.state = { kind: 'box', x, y, pointer: e.pointerId, moved: false };
+      return;
+    }
     this.state = { kind: 'click', x, y };
+  }
+
+  private drawBox(s: { x: number; y: number }, x: number, y: number): void {
+    const b = this.box;
+    b.hidden = false;
+    b.style.left = `${Math.min(s.x, x)}px`;
+    b.style.top = `${Math.min(s.y, y)}px`;
+    b.style.width = `${Math.abs(x - s.x)}px`;
+    b.style.height = `${Math.abs(y - s.y)}px`;
   }
 
   private move(e: PointerEvent): void {
@@ -137,6 +168,13 @@ export class ViewGestures {
     this.host.gizmo.setRotationSnap(e.shiftKey ? ROTATION_SNAP : null);
     const { x, y } = this.local(e);
     const s = this.state;
+    if (s.kind === 'box') {
+      e.stopPropagation();
+      if (!s.moved && Math.hypot(x - s.x, y - s.y) < DRAG_THRESHOLD) return;
+      s.moved = true;
+      this.drawBox(s, x, y);
+      return;
+    }
     if (s.kind === 'marker-pressed') {
       e.stopPropagation();
       if (Math.hypot(x - s.x, y - s.y) < DRAG_THRESHOLD) return;
@@ -181,7 +219,17 @@ export class ViewGestures {
     // pointerup comes once, for the last button let go (which need not be the left one), so a
     // drag ends here whatever the button.
     if ('pointer' in s && this.host.canvas.hasPointerCapture(s.pointer)) this.host.canvas.releasePointerCapture(s.pointer);
-    if (s.kind === 'marker-drag' || s.kind === 'tangent-drag') {
+    if (s.kind === 'box') {
+      e.stopPropagation();
+      this.box.hidden = true;
+      const { x, y } = this.local(e);
+      if (s.moved) this.events.boxSelect(this.host.objectsInBox(Math.min(s.x, x), Math.min(s.y, y), Math.max(s.x, x), Math.max(s.y, y)));
+      else {
+        this.aim(x, y);
+        const index = this.host.objectUnder(this.raycaster);
+        if (index >= 0) this.events.toggleObject(index);
+      }
+    } else if (s.kind === 'marker-drag' || s.kind === 'tangent-drag') {
       e.stopPropagation();
       this.events.dragEnd();
     } else if (s.kind === 'marker-pressed') {

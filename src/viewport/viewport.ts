@@ -3,7 +3,7 @@
 // session (view-session.ts), keeping no copy of them; it implements the editor's View (app/view.ts).
 import {
   AmbientLight, BackSide, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
-  OrthographicCamera, PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
+  OrthographicCamera, PerspectiveCamera, Scene, Vector3, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
@@ -141,6 +141,7 @@ export class Viewport {
       picker: this.picker,
       editable: () => this.editable(),
       objectUnder: (raycaster) => this.objectUnder(raycaster),
+      objectsInBox: (x0, y0, x1, y1) => this.objectsInBox(x0, y0, x1, y1),
       setHover: (hover) => this.setHover(hover),
     }, element, {
       pickObject: (i) => this.events?.pickObject(i),
@@ -149,6 +150,8 @@ export class Viewport {
       dragMove: (patch) => this.events?.dragMove(patch),
       dragEnd: () => { this.controls.enabled = true; this.events?.dragEnd(); },
       insertOnPath: (segment, u) => this.events?.insertOnPath(segment, u),
+      boxSelect: (indices) => this.events?.boxSelect(indices),
+      toggleObject: (i) => this.events?.toggleObject(i),
     });
     session.subscribe((c) => this.onSession(c));
     this.applyToolMode();
@@ -372,6 +375,24 @@ export class Viewport {
   /** The nearest object the ray hits (−1: none), through the picker's spatial index. */
   private objectUnder(raycaster: Raycaster): number {
     return this.picker.objectAt(raycaster, this.poses, Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE)), this.posesVersion);
+  }
+
+  /** The objects whose posed centre projects inside the box (CSS px of the view), in document order. */
+  private objectsInBox(x0: number, y0: number, x1: number, y1: number): number[] {
+    const cam = this.viewCamera;
+    cam.updateMatrixWorld();
+    const w = Math.max(1, this.element.clientWidth), h = Math.max(1, this.element.clientHeight);
+    const n = Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE));
+    const v = new Vector3();
+    const out: number[] = [];
+    for (let i = 0; i < n; i++) {
+      const o = i * POSE_STRIDE;
+      v.set(this.poses[o]!, this.poses[o + 1]!, this.poses[o + 2]!).project(cam);
+      if (v.z < -1 || v.z > 1) continue; // behind the camera or past its far plane
+      const x = ((v.x + 1) / 2) * w, y = ((1 - v.y) / 2) * h;
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) out.push(i);
+    }
+    return out;
   }
 
   /** The current key while it can be edited in the view (an object selected, not playing). */
