@@ -35,6 +35,21 @@ describe('Session', () => {
     expect([s.selectedIndex, s.currentKey]).toEqual([-1, 0]);
   });
 
+  it('holds several objects and keys; the current key comes first, duplicates go, one notice', () => {
+    const { s, heard } = session();
+    s.selectMany([id('a'), id('b'), id('a')], [{ object: id('b'), key: 2 }, { object: id('b'), key: 2 }], 4, 1);
+    expect(s.selection).toEqual({ objects: ['a', 'b'], keys: [{ object: 'a', key: 1 }, { object: 'b', key: 2 }] });
+    expect([s.selectedId, s.selectedIndex, s.currentKey, s.many]).toEqual(['a', 4, 1, true]);
+    s.selectMany([id('a'), id('b')], [{ object: id('b'), key: 2 }], 4, 1);
+    expect(heard).toEqual([{ selection: true }]);
+    // Another current key keeps the rest; select() makes it one object again.
+    s.setKey(3);
+    expect(s.selection.keys).toEqual([{ object: 'a', key: 3 }, { object: 'b', key: 2 }]);
+    s.select(id('a'), 4, 3);
+    expect(s.selection).toEqual({ objects: ['a'], keys: [{ object: 'a', key: 3 }] });
+    expect(s.many).toBe(false);
+  });
+
   it('a batch is one notice with all its changes', () => {
     const { s, heard } = session();
     const r = s.batch(() => {
