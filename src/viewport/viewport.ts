@@ -387,7 +387,7 @@ export class Viewport {
     const out: number[] = [];
     for (let i = 0; i < n; i++) {
       const o = i * POSE_STRIDE;
-      v.set(this.poses[o]!, this.poses[o + 1]!, this.poses[o + 2]!).project(cam);
+      v.fromArray(this.poses, o).project(cam);
       if (v.z < -1 || v.z > 1) continue; // behind the camera or past its far plane
       const x = ((v.x + 1) / 2) * w, y = ((1 - v.y) / 2) * h;
       if (x >= x0 && x <= x1 && y >= y0 && y <= y1) out.push(i);
