@@ -77,6 +77,23 @@ async function at(p: Page): Promise<(t: number, row: number) => { x: number; y: 
   return (t, row) => ({ x: box.x + x0 + ((x21 - x0) * t) / 21, y: box.y + rowY(row) });
 }
 
+/** Pixels of the view in the selection outline's colour (#ffd54a). */
+async function outlinePixels(p: Page): Promise<number> {
+  await frames(p, 3);
+  return p.evaluate(() => {
+    const gl = document.querySelector<HTMLCanvasElement>('#viewport canvas')!;
+    const c = document.createElement('canvas');
+    c.width = gl.width;
+    c.height = gl.height;
+    const ctx = c.getContext('2d', { willReadFrequently: true })!;
+    ctx.drawImage(gl, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - 0xff) + Math.abs(d[i + 1]! - 0xd5) + Math.abs(d[i + 2]! - 0x4a) < 40) n++;
+    return n;
+  });
+}
+
 async function drag(p: Page, from: { x: number; y: number }, to: { x: number; y: number }, end = true): Promise<void> {
   await p.mouse.move(from.x, from.y);
   await p.mouse.down();
@@ -255,6 +272,8 @@ describe('multi-selection', () => {
     expect((await selection(p)).objects).toEqual(['beta']);
     const view = (await p.locator('#viewport').boundingBox())!;
     const camera = () => p.evaluate(() => window.inbetween.getCamera().position);
+    const oneOutline = await outlinePixels(p);
+    expect(oneOutline).toBeGreaterThan(0);
     // A box in the top-left corner holds no object (they all stand at the origin, in the middle).
     await p.keyboard.down('Shift');
     await drag(p, { x: view.x + 10, y: view.y + 10 }, { x: view.x + 60, y: view.y + 60 });
@@ -265,6 +284,8 @@ describe('multi-selection', () => {
     await p.keyboard.up('Shift');
     expect((await selection(p)).objects).toEqual(['beta', 'alpha', 'gamma']);
     expect(await camera()).toEqual(before);
+    // The other selected objects are outlined too: more of the selection colour in the view.
+    expect(await outlinePixels(p)).toBeGreaterThan(oneOutline * 1.2);
     await drag(p, { x: view.x + 100, y: view.y + 100 }, { x: view.x + 200, y: view.y + 120 });
     expect(await camera()).not.toEqual(before);
     expectNoErrors(errors);

@@ -23,6 +23,7 @@ import { applyNumpadView, type NumpadView } from './numpad-views.ts';
 import { syncOrthographic } from './projection.ts';
 import { OverlayLayer, type SampledPaths } from './overlays.ts';
 import { Picker } from './picker.ts';
+import { SelectionOutlines } from './selection-outlines.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
 import { NO_SESSION, type SessionChanges, type ViewSession } from './view-session.ts';
 
@@ -44,6 +45,8 @@ export class Viewport {
   private readonly instances: InstanceLayer;
   private readonly overlays = new OverlayLayer();
   private readonly selection: Mesh;
+  /** The outlines of the other selected objects (multi-selection). */
+  private readonly others: SelectionOutlines;
   private readonly selectionGeometries: BufferGeometry[];
   private readonly gizmo: TransformControls;
   private readonly gizmoTarget = new Object3D();
@@ -98,6 +101,8 @@ export class Viewport {
     this.selection.visible = false;
     this.selection.name = 'selection';
     this.scene.add(this.selection);
+    this.others = new SelectionOutlines(this.selectionGeometries, SELECTION_COLOR, (old, next) => { this.scene.remove(old); this.scene.add(next); });
+    for (const m of this.others.meshes) this.scene.add(m);
     for (const o of this.handles.all) this.scene.add(o);
     this.picker = new Picker(this.instances, this.overlays);
 
@@ -247,6 +252,7 @@ export class Viewport {
       this.selection.quaternion.set(poses[o + 3] as number, poses[o + 4] as number, poses[o + 5] as number, poses[o + 6] as number);
       this.selection.scale.setScalar(1.18 * this.scaleOf(i));
     }
+    this.others.place(poses, this.scaleOfObject);
     const h = this.hover;
     const outline = this.handles.hoverOutline;
     outline.visible = h.kind === 'object' && h.index !== i && (h.index + 1) * POSE_STRIDE <= poses.length;
@@ -261,6 +267,8 @@ export class Viewport {
 
   /** The hover outline's own enlargement (key-handles.ts), times the object's scale. */
   private readonly hoverBaseScale: number = this.handles.hoverOutline.scale.x;
+
+  private readonly scaleOfObject = (i: number): number => this.scaleOf(i);
 
   private scaleOf(i: number): number {
     const s = this.looks?.[i * LOOK_STRIDE];
@@ -444,6 +452,7 @@ export class Viewport {
     const ok = i >= 0 && i < objects.length;
     this.selection.visible = ok;
     if (ok) this.selection.geometry = this.selectionGeometries[this.instances.typeIndexOf(i)] as BufferGeometry;
+    this.others.set(this.otherSelected(), (x) => this.instances.typeIndexOf(x));
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
     const fps = this.session.frameTicks ? this.fps : 0;
@@ -452,6 +461,17 @@ export class Viewport {
     if (this.hover.kind !== 'none') this.setHover({ kind: 'none' }); // what was under the pointer may have moved
     this.placeGizmo();
     this.requestRender();
+  }
+
+  /** The indices of the selected objects after the first (none without a multi-selection). */
+  private otherSelected(): number[] {
+    const ids = this.session.selection.objects;
+    if (ids.length < 2) return [];
+    const wanted = new Set(ids.slice(1));
+    const out: number[] = [];
+    const objects = this.objects;
+    for (let i = 0; i < objects.length && out.length < wanted.size; i++) if (wanted.has(objects[i]!.id)) out.push(i);
+    return out;
   }
 
   /**
