@@ -6,7 +6,9 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { GUTTER_W, ROW_H, RULER_H } from '../src/ui/dope-sheet.ts';
+import { Vector3 } from 'three';
 import { launch, type Browser } from './browser.ts';
+import { toScreen, viewCamera } from './view-camera.ts';
 import { button, expectNoErrors, field, frames, openEditor, options, typeValue } from './helpers.ts';
 
 let b: Browser;
@@ -288,6 +290,36 @@ describe('multi-selection', () => {
     expect(await outlinePixels(p)).toBeGreaterThan(oneOutline * 1.2);
     await drag(p, { x: view.x + 100, y: view.y + 100 }, { x: view.x + 200, y: view.y + 120 });
     expect(await camera()).not.toEqual(before);
+  });
+
+  it('the gizmo moves the selected objects together, as one undo step', async () => {
+    const p = b.page;
+    await button(p, 'Stop').click();
+    await options(p).nth(0).click();
+    await options(p).nth(2).click({ modifiers: ['Control'] });
+    await p.getByRole('application', { name: '3D view' }).focus();
+    await p.keyboard.press('Home');
+    await frames(p);
+    // The gizmo's +x arrow at Alpha's first key (the origin): its pick zone is 0 … 0.6 of the
+    // handle's size along x (TransformControls' size: proportional to the distance; ours is 0.8).
+    const { camera } = await viewCamera(p);
+    const size = (new Vector3(0, 0, 0).distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
+    const [x, y] = await toScreen(p, [0.45 * size, 0, 0]);
+    const [x2, y2] = await toScreen(p, [0.45 * size + 3, 0, 0]);
+    await p.mouse.move(x, y);
+    await frames(p);
+    await p.mouse.down();
+    for (let i = 1; i <= 10; i++) await p.mouse.move(x + ((x2 - x) * i) / 10, y + ((y2 - y) * i) / 10);
+    await p.mouse.up();
+    const o = (await doc(p)).objects;
+    const ax = o[0]!.keyframes[0]!.position;
+    expect(ax[0]).toBeGreaterThan(2.5);
+    expect(ax[0]).toBeLessThan(3.5);
+    expect(o[2]!.keyframes[0]!.position).toEqual(ax);
+    expect(o[1]!.keyframes[0]!.position).toEqual([0, 0, 0]);
+    await button(p, 'Undo').click();
+    const back = (await doc(p)).objects;
+    expect([back[0]!.keyframes[0]!.position, back[2]!.keyframes[0]!.position]).toEqual([[0, 0, 0], [0, 0, 0]]);
     expectNoErrors(errors);
   });
 });
