@@ -210,6 +210,25 @@ describe('multi-selection', () => {
     expect((await doc(p)).objects.map((x) => x.keyframes.length)).toEqual([4, 3, 2]);
   });
 
+  it('Object ▸ Ease selected keys sets the ease of every selected key, one undo step', async () => {
+    const p = b.page;
+    const pos = await at(p);
+    await p.mouse.click(pos(5, 0).x, pos(5, 0).y);
+    const a = pos(3.5, 0), z = pos(11.5, 1);
+    await p.keyboard.down('Shift');
+    await drag(p, { x: a.x, y: a.y - 8 }, { x: z.x, y: z.y + 8 });
+    await p.keyboard.up('Shift');
+    expect((await selection(p)).keys).toHaveLength(4);
+    await p.getByRole('menuitem', { name: 'Object' }).click();
+    await p.getByRole('menuitem', { name: 'Ease selected keys: smooth' }).click();
+    const o = (await doc(p)).objects;
+    expect(o[0]!.keyframes.map((x) => x.ease)).toEqual([undefined, 'smooth', 'smooth', undefined]);
+    expect(o[1]!.keyframes.map((x) => x.ease)).toEqual([undefined, 'smooth', 'smooth']);
+    await expect(status(p)).resolves.toBe('Set ease of 4 keyframes');
+    await button(p, 'Undo').click();
+    expect((await doc(p)).objects[1]!.keyframes.map((x) => x.ease)).toEqual([undefined, undefined, undefined]);
+  });
+
   it('holding S, a drag scales the selected keys in time around the first; Escape cancels; Undo', async () => {
     const p = b.page;
     const pos = await at(p);

@@ -277,7 +277,8 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
 
   /** The key alone becomes the selection, current, with its object. */
   const choose = (hit: Hit) => {
-    if (hit.row !== api.selectedIndex) api.selectObject(hit.row);
+    // selectObject also ends a multi-selection on the same object.
+    api.selectObject(hit.row);
     api.selectKey(hit.key);
   };
 
