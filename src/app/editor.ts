@@ -366,16 +366,18 @@ export class Editor<V extends View = View> implements EditorApi {
     } else {
       ids = [...sel.objects, o.id];
     }
-    this.selectObjectIds(ids, sel.keys.filter((r) => ids.includes(r.object)));
+    const kept = new Set(ids);
+    this.selectObjectIds(ids, sel.keys.filter((r) => kept.has(r.object)));
   }
 
   /** A box in the view: the objects inside it (added to the selection with `add`). */
   selectObjectsIn(indices: readonly number[], add: boolean): void {
     const objects = this.doc.objects;
-    const ids: ObjectId[] = add ? [...this.session.selection.objects] : [];
-    for (const i of indices) { const o = objects[i]; if (o && !ids.includes(o.id)) ids.push(o.id); }
-    if (ids.length === 0 && !add) { this.session.select(undefined, -1, 0); return; }
-    this.selectObjectIds(ids, add ? this.session.selection.keys : []);
+    // A Set: a box may take 100,000 objects.
+    const ids = new Set<ObjectId>(add ? this.session.selection.objects : []);
+    for (const i of indices) { const o = objects[i]; if (o) ids.add(o.id); }
+    if (ids.size === 0 && !add) { this.session.select(undefined, -1, 0); return; }
+    this.selectObjectIds([...ids], add ? this.session.selection.keys : []);
   }
 
   /** Shift-click on a key in the dope sheet: it joins the selected keys (and becomes current) or leaves them. */
@@ -413,10 +415,10 @@ export class Editor<V extends View = View> implements EditorApi {
   private selectKeyRefs(refs: readonly KeyRef[], current: KeyRef): void {
     const index = this.indexOfId(current.object);
     if (index < 0) return;
-    const ids = [current.object];
-    for (const r of refs) if (!ids.includes(r.object)) ids.push(r.object);
+    const ids = new Set([current.object]);
+    for (const r of refs) ids.add(r.object);
     this.session.batch(() => {
-      this.session.selectMany(ids, refs, index, current.key);
+      this.session.selectMany([...ids], refs, index, current.key);
       this.player.seek(keyArrivalSec(this.motion.motion(index), current.key));
       this.refreshPoses();
       this.session.playerChanged();

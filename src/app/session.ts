@@ -68,7 +68,7 @@ export class Session implements ViewSession {
   selectMany(objects: readonly ObjectId[], keys: readonly KeyRef[], index: number, key: number): void {
     const first = objects[0];
     if (first === undefined) { this.select(undefined, -1, 0); return; }
-    const ids = [...new Set(objects)];
+    const idSet = new Set(objects);
     const seen = new Set<string>();
     const refs: KeyRef[] = [];
     for (const r of [{ object: first, key }, ...keys]) {
@@ -76,8 +76,9 @@ export class Session implements ViewSession {
       if (seen.has(name)) continue;
       seen.add(name);
       refs.push(Object.freeze({ object: r.object, key: r.key }));
-      if (!ids.includes(r.object)) ids.push(r.object);
+      idSet.add(r.object);
     }
+    const ids = [...idSet];
     if (index === this.index && key === this.key && sameRefs(ids, refs, this.sel)) return;
     this.sel = Object.freeze({ objects: Object.freeze(ids), keys: Object.freeze(refs) });
     this.index = index;
