@@ -12,6 +12,7 @@ import { createMenubar } from '../ui/menubar.ts';
 import type { ShellApi } from '../ui/editor-api.ts';
 import { showSceneSettings } from '../ui/scene-settings-dialog.ts';
 import { showFitToDuration } from '../ui/fit-duration-dialog.ts';
+import { showScaleKeysDialog } from '../ui/scale-keys-dialog.ts';
 import { createObjectList } from '../ui/object-list.ts';
 import { createStatusLine } from '../ui/status-line.ts';
 import { createTimeline } from '../ui/timeline.ts';
@@ -28,6 +29,8 @@ export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
   getTime(): number;
   getState(): string;
+  /** The ids of the selected objects and the selected keys as `{ object, key }` (keys from 0; SPEC §7). */
+  getSelection(): { objects: string[]; keys: { object: string; key: number }[] };
   /** The view's camera (world position, orbit target, vertical field of view in degrees; orthographic or not), for tests. */
   getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number; projection: 'perspective' | 'orthographic' };
   /** The view's last frame, for tests: its draw calls, and whether every model of the scene is parsed and drawn. */
@@ -79,6 +82,7 @@ export function startApp(): Editor<Viewport> {
     showManual, showShortcuts, showAbout,
     showSceneSettings: () => { showSceneSettings(editor); },
     showFitToDuration: () => { showFitToDuration(editor); },
+    showScaleKeys: () => { showScaleKeysDialog(editor); },
     startRename: () => list.startRename(),
     copy: () => copyToClipboard(editor, say),
     paste: () => pasteFromClipboard(editor, refusedPaste),
@@ -136,6 +140,10 @@ export function startApp(): Editor<Viewport> {
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,
+    getSelection: () => {
+      const sel = editor.selection;
+      return { objects: [...sel.objects], keys: sel.keys.map((r) => ({ object: r.object, key: r.key })) };
+    },
     getCamera: () => {
       const c = viewport.camera;
       return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far, projection: viewport.projection };

@@ -51,7 +51,7 @@ export const COMMANDS: readonly Command[] = [
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
   { id: 'redo', label: 'Redo', shortcut: 'Ctrl+Shift+Z', keys: (e) => ctrlKey('z', true)(e) || ctrlKey('y')(e), run: (a) => a.redo(), enabled: (a) => a.canRedo },
   { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (_, s) => s.startRename(), enabled: hasObject },
-  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
+  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteSelection(), enabled: hasObject },
   { id: 'duplicate', label: 'Duplicate', shortcut: 'Ctrl+D', keys: ctrlKey('d'), run: (a) => a.duplicate(), enabled: hasObject },
   // No keys: Ctrl+C and Ctrl+V arrive as the browser's copy and paste events (app/clipboard.ts),
   // which carry the clipboard; a keydown handler taking them would stop those events.
@@ -64,6 +64,9 @@ export const COMMANDS: readonly Command[] = [
   { id: 'add-cone', label: 'Cone', shortcut: 'Shift+N', keys: key('n', true), run: (a) => a.addObject('cone') },
   { id: 'add-key', label: 'Add keyframe', shortcut: 'I', keys: key('i'), run: (a) => a.addKeyframe(), enabled: hasObject },
   { id: 'delete-key', label: 'Delete keyframe', shortcut: 'Alt+I', keys: (e) => e.altKey && !ctrl(e) && e.key.toLowerCase() === 'i', run: (a) => a.deleteKeyframe(), enabled: hasObject },
+  { id: 'scale-keys', label: 'Scale key times…', run: (_, s) => s.showScaleKeys(), enabled: (a) => a.selection.keys.length > 1 },
+  { id: 'ease-linear', label: 'Ease selected keys: linear', run: (a) => a.setKeysEase('linear'), enabled: hasObject },
+  { id: 'ease-smooth', label: 'Ease selected keys: smooth', run: (a) => a.setKeysEase('smooth'), enabled: hasObject },
   { id: 'prev-key', label: 'Previous keyframe', shortcut: 'Page Up', keys: key('PageUp'), run: (a) => a.selectKey(a.currentKey - 1), enabled: hasObject },
   { id: 'next-key', label: 'Next keyframe', shortcut: 'Page Down', keys: key('PageDown'), run: (a) => a.selectKey(a.currentKey + 1), enabled: hasObject },
   { id: 'translate', label: 'Translate mode', shortcut: 'W', keys: key('w'), run: (a) => a.setToolMode('translate'), checked: (a) => a.toolMode === 'translate' },

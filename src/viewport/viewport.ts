@@ -27,6 +27,7 @@ import { syncOrthographic } from './projection.ts';
 import { OverlayLayer, type SampledPaths } from './overlays.ts';
 import { PathLegend } from './path-colors.ts';
 import { Picker } from './picker.ts';
+import { SelectionOutlines } from './selection-outlines.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
 import { NO_SESSION, type SessionChanges, type ViewSession } from './view-session.ts';
 
@@ -48,6 +49,8 @@ export class Viewport {
   private readonly instances: InstanceLayer;
   private readonly overlays = new OverlayLayer();
   private readonly selection: Mesh;
+  /** The outlines of the other selected objects (multi-selection). */
+  private readonly others: SelectionOutlines;
   private readonly selectionGeometries: BufferGeometry[];
   private readonly gizmo: TransformControls;
   private readonly gizmoTarget = new Object3D();
@@ -106,6 +109,8 @@ export class Viewport {
     this.selection.visible = false;
     this.selection.name = 'selection';
     this.scene.add(this.selection);
+    this.others = new SelectionOutlines(this.selectionGeometries, SELECTION_COLOR, (old, next) => { this.scene.remove(old); this.scene.add(next); });
+    for (const m of this.others.meshes) this.scene.add(m);
     for (const o of this.handles.all) this.scene.add(o);
     this.picker = new Picker(this.instances, this.overlays);
 
@@ -149,6 +154,7 @@ export class Viewport {
       picker: this.picker,
       editable: () => this.editable(),
       objectUnder: (raycaster) => this.objectUnder(raycaster),
+      objectsInBox: (x0, y0, x1, y1) => this.objectsInBox(x0, y0, x1, y1),
       setHover: (hover) => this.setHover(hover),
     }, element, {
       pickObject: (i) => this.events?.pickObject(i),
@@ -157,6 +163,8 @@ export class Viewport {
       dragMove: (patch) => this.events?.dragMove(patch),
       dragEnd: () => { this.controls.enabled = true; this.events?.dragEnd(); },
       insertOnPath: (segment, u) => this.events?.insertOnPath(segment, u),
+      boxSelect: (indices) => this.events?.boxSelect(indices),
+      toggleObject: (i) => this.events?.toggleObject(i),
     });
     this.legend = new PathLegend(element);
     session.subscribe((c) => this.onSession(c));
@@ -298,6 +306,7 @@ export class Viewport {
       this.selection.quaternion.fromArray(poses, o + 3);
       this.selection.scale.setScalar(1.18 * this.scaleOf(i));
     }
+    this.others.place(poses, this.scaleOfObject);
     const h = this.hover;
     const outline = this.handles.hoverOutline;
     outline.visible = h.kind === 'object' && h.index !== i && (h.index + 1) * POSE_STRIDE <= poses.length;
@@ -312,6 +321,8 @@ export class Viewport {
 
   /** The hover outline's own enlargement (key-handles.ts), times the object's scale. */
   private readonly hoverBaseScale: number = this.handles.hoverOutline.scale.x;
+
+  private readonly scaleOfObject = (i: number): number => this.scaleOf(i);
 
   private scaleOf(i: number): number {
     const s = this.looks?.[i * LOOK_STRIDE];
@@ -448,6 +459,24 @@ export class Viewport {
     return this.picker.objectAt(raycaster, this.poses, Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE)), this.posesVersion);
   }
 
+  /** The objects whose posed centre projects inside the box (CSS px of the view), in document order. */
+  private objectsInBox(x0: number, y0: number, x1: number, y1: number): number[] {
+    const cam = this.viewCamera;
+    cam.updateMatrixWorld();
+    const w = Math.max(1, this.element.clientWidth), h = Math.max(1, this.element.clientHeight);
+    const n = Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE));
+    const v = new Vector3();
+    const out: number[] = [];
+    for (let i = 0; i < n; i++) {
+      const o = i * POSE_STRIDE;
+      v.fromArray(this.poses, o).project(cam);
+      if (v.z < -1 || v.z > 1) continue; // behind the camera or past its far plane
+      const x = ((v.x + 1) / 2) * w, y = ((1 - v.y) / 2) * h;
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) out.push(i);
+    }
+    return out;
+  }
+
   /** The current key while it can be edited in the view (an object selected, not playing). */
   private editable(): { motion: PreparedMotion; index: number; key: number; tangent: number; handles: boolean } | undefined {
     const i = this.session.selectedIndex;
@@ -497,6 +526,7 @@ export class Viewport {
     const ok = i >= 0 && i < objects.length;
     this.selection.visible = ok;
     if (ok) this.selection.geometry = this.outlineGeometry(i);
+    this.others.set(this.otherSelected(), (x) => this.instances.typeIndexOf(x));
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
     const fps = this.session.frameTicks ? this.fps : 0;
@@ -505,6 +535,17 @@ export class Viewport {
     if (this.hover.kind !== 'none') this.setHover({ kind: 'none' }); // what was under the pointer may have moved
     this.placeGizmo();
     this.requestRender();
+  }
+
+  /** The indices of the selected objects after the first (none without a multi-selection). */
+  private otherSelected(): number[] {
+    const ids = this.session.selection.objects;
+    if (ids.length < 2) return [];
+    const wanted = new Set(ids.slice(1));
+    const out: number[] = [];
+    const objects = this.objects;
+    for (let i = 0; i < objects.length && out.length < wanted.size; i++) if (wanted.has(objects[i]!.id)) out.push(i);
+    return out;
   }
 
   /**
