@@ -1,62 +1,91 @@
 // Orientation modes `path` and `look-at`, roll and bank (version 2, issue 12 §1; formulas in
-// docs/motion.md#orientation-version-2). Prepared per object next to its motion; evaluated in a pass
-// of its own after the positions (a look-at target's position at the same t must be known), and
-// only for the objects that have a mode other than `keys`, so `keys` objects and scenes without
-// orientation stay bit-identical and as fast as before. Per frame: no allocation.
+// docs/motion.md#orientation-version-2). Prepared per object next to its motion; evaluated after
+// the positions (a look-at target's position at the same t must be known), and only for the
+// objects that have a mode other than `keys`, so `keys` objects and scenes without orientation
+// stay bit-identical and as fast as before. Per frame: no allocation.
 //
-// `path`: the rotation-minimizing frame is precomputed at prepare time by double reflection
-// (rmf.ts) at samples uniform in the curve parameter of each segment, dense enough that the
-// turning of the tangent between two samples stays below MAX_TURN; a frame between samples is
-// one more double-reflection step from the sample before it.
+// `path`: each segment is cut at knots u_j (as few as keep the fit below TOLERANCE). Between two
+// knots the frame is the knot's frame turned by the minimal rotation that takes its tangent a to
+// the current tangent t (cheap and exact for a planar turn), then twisted about t by θ(σ), the
+// angle between that reference and the rotation-minimizing frame: a smooth function with θ(0) =
+// θ′(0) = 0, stored as a degree-7 polynomial in σ = (u − u_j) / (u_{j+1} − u_j). Its rate has a closed form
+// (the holonomy of the great-circle reference, rmf.ts twistRate), integrated at prepare time by
+// Gauss–Legendre quadrature. Like the arc-length pieces, the current knot interval is copied into
+// a scene-wide per-object record when the playhead enters it, so a frame reads that record and
+// the hot record only, and the tables stay small (the dense samples of before took ~20 KB per
+// object on the bench's random paths and missed the cache every frame).
 import type { Axis, SceneObject } from '../model/types.ts';
 import { isClosed, motionKeys } from '../path/closed-keys.ts';
 import { H_CUBIC, H_HALF_ACCEL, H_INV_DURATION, H_PHASE, H_S, H_SEGMENT, H_START, H_U, H_V0, PHASE_HOLD } from './evaluate.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
-import { doubleReflect, minimalRotate } from './rmf.ts';
+import { minimalRotate, twistRate } from './rmf.ts';
 
 export const MODE_PATH = 1;
 export const MODE_LOOK_AT = 2;
 
-/** Per sample: position x, unit tangent t, normal r (the frame's up before twist, roll and bank). */
-export const SAMPLE_STRIDE = 9;
-/** Largest angle (rad) the tangent turns between two samples: the frame stays within 5e-7 rad of the exact one (orient.test.ts). */
-const MAX_TURN = 0.05;
-const MAX_SAMPLES_PER_SEGMENT = 8192;
+/** Largest error (rad) of a knot interval's θ fit, checked at prepare time at points the fit was not made at. */
+const TOLERANCE = 1e-7;
+/** Largest angle (rad) the tangent may turn inside one knot interval (keeps 1 + a·t away from 0). */
+const MAX_TURN = 1.0;
+/** Narrowest knot interval (in u): a cusp (Q′ = 0 inside a segment) stops the splitting here. */
+const MIN_WIDTH = 2 ** -24;
 const GRAVITY = 9.81;
 const MAX_BANK = (80 * Math.PI) / 180;
 const DEG = Math.PI / 180;
 
-// What a frame reads, packed into one array per object (`data`), so an object costs one or two
-// cache lines more than in keys mode instead of one per small array: axis columns and signs, bank,
-// twist rate, then per motion key (roll, arc length to the key, first sample of its segment), then
-// the samples.
-const D_AXIS_COLUMN = 0;
-const D_AXIS_SIGN = 3;
-const D_BANK = 6;
-const D_TWIST = 7;
-const D_KEYS = 8;
-const KEY_FIELDS = 3; // roll, keyLength, sampleStart
+// A knot interval in the cold table: u0, u1, the knot frame's quaternion (through the local
+// axes), its tangent a and normal r, and θ's coefficients c2 … c7.
+const IV_U0 = 0, IV_U1 = 1, IV_Q = 2, IV_A = 6, IV_R = 9, IV_C = 12;
+/** θ(σ) = σ² (c2 + σ (c3 + … + σ c7)): six coefficients. */
+const FIT_TERMS = 6;
+const IV_STRIDE = IV_C + FIT_TERMS;
+
+// The per-object record a frame reads (one REC_STRIDE slot per oriented object, side by side in
+// the scene's array, like the hot records): constants, then the segment and knot interval the
+// playhead was last in.
+const R_MODE = 0;
+const R_BANK = 1;
+const R_TWIST = 2; // closing twist, rad per unit of arc length
+const R_FORWARD = 3; // the local forward axis (3)
+const R_AXIS_COLUMN = 6; // per local axis x, y, z: 0 forward, 1 up, 2 forward × up (3)
+const R_AXIS_SIGN = 9; // (3)
+const R_TARGET = 12; // look-at: target index (−1 a fixed point, −2 an id not in the scene)
+const R_POINT = 13; // look-at: the fixed point (3)
+const R_LAST = 16; // look-at: the last valid quaternion (4), and at +4 1 once there is one
+const R_LOADED = 21; // the phase the segment fields hold: travel on segment i → i, hold at key k → −1 − k
+const R_ROLL0 = 22;
+const R_ROLL1 = 23;
+const R_KEY_LENGTH = 24; // arc length from the first key to the segment's (or hold's) key
+const R_LO = 25; // the knot interval holds lo ≤ u < hi
+const R_HI = 26;
+const R_U0 = 27;
+const R_INV_WIDTH = 28;
+const R_Q = 29; // the knot frame's quaternion (4); in a hold, the key's
+const R_A = 33; // (3)
+const R_R = 36; // (3)
+const R_C = 39; // θ's coefficients (FIT_TERMS)
+export const REC_STRIDE = R_C + FIT_TERMS;
 
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
-  /** The packed per-frame data (above); samples is a view into it. */
-  readonly data: Float64Array;
-  /** Where the samples start in data. */
-  readonly samplesAt: number;
   /** Per local axis x, y, z: which frame column it is (0 forward, 1 up, 2 forward × up) and the sign. */
   readonly axisColumn: Int8Array;
   readonly axisSign: Float64Array;
+  /** The local forward axis as a vector. */
+  readonly forward: Float64Array;
   /** Per motion key: roll in radians. */
   readonly roll: Float64Array;
   readonly bank: number;
   // path
   /** False when the path has no tangent anywhere (one key, or every key at one point): the typed rotation stays. */
   readonly hasFrame: boolean;
-  readonly samples: Float64Array;
-  /** Segment i's samples are [sampleStart[i], sampleStart[i + 1]), at u = j / (count − 1). */
-  readonly sampleStart: Int32Array;
   /** Arc length from the first key to key k. */
   readonly keyLength: Float64Array;
+  /** Per key the quaternion of the frame the path arrives with (the start frame at key 0), before roll and closing twist. */
+  readonly keyFrame: Float64Array;
+  /** Segment i's knot intervals are [intervalStart[i], intervalStart[i + 1]), IV_STRIDE numbers each in intervals. */
+  readonly intervalStart: Int32Array;
+  readonly intervals: Float64Array;
   /** Closed paths: the closing twist spread evenly, radians per unit of arc length. */
   readonly twistPerLength: number;
   // look-at
@@ -64,8 +93,6 @@ export interface PreparedOrientation {
   targetIndex: number;
   readonly targetId: string | undefined;
   readonly targetPoint: Float64Array;
-  /** The last valid orientation (quaternion) and, at [4], 1 once there is one. */
-  readonly last: Float64Array;
 }
 
 const AXIS_VECTORS: Readonly<Record<Axis, readonly [number, number, number]>> = {
@@ -93,107 +120,171 @@ export function prepareOrientation(object: SceneObject, m: PreparedMotion): Prep
     axisSign[b] = cols[c]!;
   }
   const keys = motionKeys(object);
-  const roll = Float64Array.from(keys, (k) => (k.roll ?? 0) * DEG);
   const target = o.target;
   const base = {
-    axisColumn, axisSign, roll, bank: o.bank,
+    axisColumn, axisSign, forward: Float64Array.from(F), roll: Float64Array.from(keys, (k) => (k.roll ?? 0) * DEG), bank: o.bank,
     targetIndex: typeof target === 'string' ? -2 : -1,
     targetId: typeof target === 'string' ? target : undefined,
     targetPoint: Float64Array.from(Array.isArray(target) ? target : [0, 0, 0]),
-    last: new Float64Array(5),
   };
   if (o.mode === 'look-at') {
-    const none = { hasFrame: false, samples: new Float64Array(0), sampleStart: new Int32Array(m.keyCount), keyLength: new Float64Array(m.keyCount), twistPerLength: 0 };
-    return { mode: MODE_LOOK_AT, ...base, ...none, ...pack(base, none, m.keyCount) };
+    return {
+      mode: MODE_LOOK_AT, ...base, hasFrame: false, keyLength: new Float64Array(m.keyCount), keyFrame: new Float64Array(4 * m.keyCount),
+      intervalStart: new Int32Array(m.keyCount), intervals: new Float64Array(0), twistPerLength: 0,
+    };
   }
-  const frames = preparePathFrames(m, isClosed(object));
-  return { mode: MODE_PATH, ...base, ...frames, ...pack(base, frames, m.keyCount) };
-}
-
-function pack(
-  base: { axisColumn: Int8Array; axisSign: Float64Array; roll: Float64Array; bank: number },
-  frames: PathFrames, keyCount: number,
-): { data: Float64Array; samplesAt: number; samples: Float64Array } {
-  const samplesAt = D_KEYS + KEY_FIELDS * keyCount;
-  const data = new Float64Array(samplesAt + frames.samples.length);
-  for (let b = 0; b < 3; b++) {
-    data[D_AXIS_COLUMN + b] = base.axisColumn[b]!;
-    data[D_AXIS_SIGN + b] = base.axisSign[b]!;
-  }
-  data[D_BANK] = base.bank;
-  data[D_TWIST] = frames.twistPerLength;
-  for (let k = 0; k < keyCount; k++) {
-    const at = D_KEYS + KEY_FIELDS * k;
-    data[at] = base.roll[k]!;
-    data[at + 1] = frames.keyLength[k] ?? 0;
-    data[at + 2] = frames.sampleStart[k] ?? 0;
-  }
-  data.set(frames.samples, samplesAt);
-  return { data, samplesAt, samples: data.subarray(samplesAt) };
+  return { mode: MODE_PATH, ...base, ...preparePathFrames(m, isClosed(object), axisColumn, axisSign) };
 }
 
 interface PathFrames {
-  hasFrame: boolean; samples: Float64Array; sampleStart: Int32Array; keyLength: Float64Array; twistPerLength: number;
+  hasFrame: boolean; keyLength: Float64Array; keyFrame: Float64Array; intervalStart: Int32Array; intervals: Float64Array; twistPerLength: number;
 }
 
-/** The rotation-minimizing frame along the whole path, by double reflection (rmf.ts). */
-export function preparePathFrames(m: PreparedMotion, closed: boolean): PathFrames {
+// Gauss–Legendre, 5 points on [0, 1] (exact for degree 9).
+const GL_X = [0.04691007703066800, 0.23076534494715845, 0.5, 0.76923465505284155, 0.95308992296933200];
+const GL_W = [0.11846344252809454, 0.23931433524968324, 0.28444444444444444, 0.23931433524968324, 0.11846344252809454];
+/** θ is integrated over SUB equal parts of a knot interval; the fit is made at the even part ends, checked at the odd ones. */
+const SUB = 2 * FIT_TERMS;
+const FIT_INVERSE = invert(Array.from({ length: FIT_TERMS }, (_, k) => {
+  const s = (2 * (k + 1)) / SUB;
+  return Array.from({ length: FIT_TERMS }, (_, p) => s ** (p + 2));
+}));
+
+/** The inverse of a square matrix (Gauss–Jordan with partial pivoting), row-major. */
+function invert(rows: number[][]): Float64Array {
+  const n = rows.length;
+  const a = rows.map((r, i) => [...r, ...r.map((_, j) => (i === j ? 1 : 0))]);
+  for (let c = 0; c < n; c++) {
+    let p = c;
+    for (let r = c + 1; r < n; r++) if (Math.abs(a[r]![c]!) > Math.abs(a[p]![c]!)) p = r;
+    [a[c], a[p]] = [a[p]!, a[c]!];
+    const d = a[c]![c]!;
+    for (let k = 0; k < 2 * n; k++) a[c]![k]! /= d;
+    for (let r = 0; r < n; r++) {
+      if (r === c) continue;
+      const f = a[r]![c]!;
+      for (let k = 0; k < 2 * n; k++) a[r]![k]! -= f * a[c]![k]!;
+    }
+  }
+  return Float64Array.from(a.flatMap((r) => r.slice(n)));
+}
+
+/** Prepare-time scratch for one knot interval's fit. */
+const FIT = { theta: new Float64Array(SUB + 1), c: new Float64Array(FIT_TERMS), end: new Float64Array(3), ok: false };
+
+/**
+ * Fits θ on [ua, ub] of the cubic at seg[c..] from the knot tangent a: θ at the part ends by
+ * quadrature of rmf.ts twistRate, the polynomial through the even ones, checked at the odd ones.
+ * FIT.end is the unit tangent at ub; FIT.ok whether the fit and the turn are within bounds.
+ */
+function fitInterval(seg: Float64Array, c: number, ua: number, ub: number, a: Float64Array): void {
+  const w = ub - ua, th = FIT.theta;
+  let minCos = 1;
+  th[0] = 0;
+  for (let e = 0; e < SUB; e++) {
+    let sum = 0;
+    for (let g = 0; g < 5; g++) {
+      const u = ua + ((e + GL_X[g]!) / SUB) * w;
+      sum += GL_W[g]! * twistRate(seg, c, u, a, TANGENT);
+      const cos = a[0]! * TANGENT[0]! + a[1]! * TANGENT[1]! + a[2]! * TANGENT[2]!;
+      if (cos < minCos) minCos = cos;
+    }
+    th[e + 1] = th[e]! + (sum * w) / SUB;
+  }
+  const cf = FIT.c;
+  for (let r = 0; r < FIT_TERMS; r++) {
+    let sum = 0;
+    for (let k = 0; k < FIT_TERMS; k++) sum += FIT_INVERSE[FIT_TERMS * r + k]! * th[2 * (k + 1)]!;
+    cf[r] = sum;
+  }
+  let worst = 0;
+  for (let e = 1; e < SUB; e += 2) worst = Math.max(worst, Math.abs(theta(cf, e / SUB) - th[e]!));
+  if (!tangentLimit(seg, c, ub, -1, FIT.end)) FIT.end.set(a);
+  const endCos = a[0]! * FIT.end[0]! + a[1]! * FIT.end[1]! + a[2]! * FIT.end[2]!;
+  FIT.ok = worst <= TOLERANCE && Math.min(minCos, endCos) > Math.cos(MAX_TURN);
+}
+
+function theta(c: ArrayLike<number>, s: number): number {
+  let v = 0;
+  for (let k = FIT_TERMS - 1; k >= 0; k--) v = c[k]! + s * v;
+  return s * s * v;
+}
+
+const TANGENT = new Float64Array(3);
+
+/** The rotation-minimizing frame along the whole path: knot intervals per segment, their θ fits, and the frame at each key. */
+export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn: Int8Array, axisSign: Float64Array): PathFrames {
   const segCount = Math.max(0, m.keyCount - 1);
   const seg = m.seg;
-  const sampleStart = new Int32Array(segCount + 1);
   const keyLength = new Float64Array(m.keyCount);
-  const d = new Float64Array(3);
-  let total = 0;
-  for (let i = 0; i < segCount; i++) {
-    sampleStart[i] = total;
-    total += samplesFor(seg, i * SEG_STRIDE + SEG_CUBIC, seg[i * SEG_STRIDE + SEG_LENGTH]!, d) + 1;
-    keyLength[i + 1] = keyLength[i]! + seg[i * SEG_STRIDE + SEG_LENGTH]!;
-  }
-  sampleStart[segCount] = total;
-  const samples = new Float64Array(total * SAMPLE_STRIDE);
-  // The first valid tangent anywhere starts the frame: world +Y made orthogonal to it (−Z near ±Y).
+  const keyFrame = new Float64Array(4 * m.keyCount);
+  const intervalStart = new Int32Array(segCount + 1);
+  for (let i = 0; i < segCount; i++) keyLength[i + 1] = keyLength[i]! + seg[i * SEG_STRIDE + SEG_LENGTH]!;
+  // The first tangent anywhere starts the frame: world +Y made orthogonal to it (−Z near ±Y).
   const t0 = new Float64Array(3);
   let found = false;
   for (let i = 0; i < segCount && !found; i++) {
-    const c = i * SEG_STRIDE + SEG_CUBIC, count = sampleStart[i + 1]! - sampleStart[i]!;
-    for (let j = 0; j < count && !found; j++) found = unitTangent(seg, c, j / (count - 1), t0);
+    if (seg[i * SEG_STRIDE + SEG_LENGTH]! > 0) found = tangentLimit(seg, i * SEG_STRIDE + SEG_CUBIC, 0, 1, t0);
   }
-  if (!found) return { hasFrame: false, samples, sampleStart, keyLength, twistPerLength: 0 };
+  if (!found) return { hasFrame: false, keyLength, keyFrame, intervalStart, intervals: new Float64Array(0), twistPerLength: 0 };
   const r0 = new Float64Array(3);
   startNormal(t0, r0);
-  let prev = -1;
-  const t = new Float64Array(3), x = new Float64Array(3);
+  const a = Float64Array.from(t0), r = Float64Array.from(r0), next = new Float64Array(3);
+  const out: number[] = [];
+  const q = new Float64Array(4);
+  frameQuaternion(axisColumn, axisSign, a, r, keyFrame, 0);
+  const stack: number[] = [];
   for (let i = 0; i < segCount; i++) {
-    const c = i * SEG_STRIDE + SEG_CUBIC, first = sampleStart[i]!, count = sampleStart[i + 1]! - first;
-    for (let j = 0; j < count; j++) {
-      const u = j / (count - 1);
-      const so = (first + j) * SAMPLE_STRIDE;
-      cubicAt(seg, c, u, x);
-      if (!unitTangent(seg, c, u, t)) t.set(prev < 0 ? t0 : samples.subarray(prev + 3, prev + 6)); // prepare time: a view is fine
-      samples.set(x, so);
-      samples.set(t, so + 3);
-      if (prev < 0) samples.set(r0, so + 6);
-      else doubleReflect(samples, prev, x[0]!, x[1]!, x[2]!, t[0]!, t[1]!, t[2]!, samples, so + 6);
-      prev = so;
+    intervalStart[i] = out.length / IV_STRIDE;
+    const c = i * SEG_STRIDE + SEG_CUBIC;
+    if (seg[i * SEG_STRIDE + SEG_LENGTH]! > 0) {
+      // A corner at the key (or the start of a segment after a point): the minimal rotation onto the new tangent.
+      if (tangentLimit(seg, c, 0, 1, next)) {
+        minimalRotate(a, 0, r, 0, next[0]!, next[1]!, next[2]!, r, 0);
+        a.set(next);
+      }
+      const pieces = Math.max(1, Math.ceil(totalTurn(seg, c) / (0.8 * MAX_TURN)));
+      for (let k = pieces; k >= 1; k--) stack.push(k / pieces);
+      let ua = 0;
+      while (stack.length > 0) {
+        const ub = stack[stack.length - 1]!;
+        fitInterval(seg, c, ua, ub, a);
+        if (!FIT.ok && ub - ua > MIN_WIDTH) {
+          stack.push((ua + ub) / 2);
+          continue;
+        }
+        stack.pop();
+        const cf = FIT.c;
+        if (!cf.every(Number.isFinite)) cf.fill(0);
+        frameQuaternion(axisColumn, axisSign, a, r, q, 0);
+        out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, ...cf);
+        // The frame at ub: the reference (minimal rotation onto the tangent there) twisted by θ(1).
+        const e = FIT.end;
+        minimalRotate(a, 0, r, 0, e[0]!, e[1]!, e[2]!, r, 0);
+        a.set(e);
+        turnAbout(a, r, theta(cf, 1));
+        ua = ub;
+      }
     }
+    frameQuaternion(axisColumn, axisSign, a, r, keyFrame, 4 * (i + 1));
   }
+  intervalStart[segCount] = out.length / IV_STRIDE;
   let twistPerLength = 0;
   const length = keyLength[m.keyCount - 1]!;
-  if (closed && length > 0 && prev >= 0) {
+  if (closed && length > 0) {
     // Turn the frame at the end onto the start's tangent, and measure what is left about it.
     const end = new Float64Array(3);
-    minimalRotate(samples, prev + 3, samples, prev + 6, t0[0]!, t0[1]!, t0[2]!, end, 0);
+    minimalRotate(a, 0, r, 0, t0[0]!, t0[1]!, t0[2]!, end, 0);
     const cx = end[1]! * r0[2]! - end[2]! * r0[1]!, cy = end[2]! * r0[0]! - end[0]! * r0[2]!, cz = end[0]! * r0[1]! - end[1]! * r0[0]!;
     const angle = Math.atan2(cx * t0[0]! + cy * t0[1]! + cz * t0[2]!, end[0]! * r0[0]! + end[1]! * r0[1]! + end[2]! * r0[2]!);
     twistPerLength = angle / length;
   }
-  return { hasFrame: true, samples, sampleStart, keyLength, twistPerLength };
+  return { hasFrame: true, keyLength, keyFrame, intervalStart, intervals: Float64Array.from(out), twistPerLength };
 }
 
-/** Samples (intervals) for one segment: the tangent turns at most MAX_TURN between two. A point segment has 1. */
-function samplesFor(seg: Float64Array, c: number, length: number, d: Float64Array): number {
-  if (!(length > 0)) return 1;
-  const probes = 64;
+/** How far (rad) the tangent turns along a segment, from 64 probes (it sets the first cut into knot intervals). */
+function totalTurn(seg: Float64Array, c: number): number {
+  const probes = 64, d = TANGENT;
   let turn = 0, px = 0, py = 0, pz = 0, have = false;
   for (let k = 0; k <= probes; k++) {
     if (!unitTangent(seg, c, k / probes, d)) continue;
@@ -201,7 +292,16 @@ function samplesFor(seg: Float64Array, c: number, length: number, d: Float64Arra
     px = d[0]!; py = d[1]!; pz = d[2]!;
     have = true;
   }
-  return Math.min(MAX_SAMPLES_PER_SEGMENT, Math.max(4, Math.ceil(turn / MAX_TURN)));
+  return turn;
+}
+
+/** r (⊥ the unit t) turned about t by angle θ: r cos θ + (t × r) sin θ. */
+function turnAbout(t: Float64Array, r: Float64Array, angle: number): void {
+  const c = Math.cos(angle), s = Math.sin(angle);
+  const sx = t[1]! * r[2]! - t[2]! * r[1]!, sy = t[2]! * r[0]! - t[0]! * r[2]!, sz = t[0]! * r[1]! - t[1]! * r[0]!;
+  const x = c * r[0]! + s * sx, y = c * r[1]! + s * sy, z = c * r[2]! + s * sz;
+  const l = Math.sqrt(x * x + y * y + z * z);
+  r[0] = x / l; r[1] = y / l; r[2] = z / l;
 }
 
 function startNormal(t: Float64Array, r: Float64Array): void {
@@ -214,12 +314,6 @@ function startNormal(t: Float64Array, r: Float64Array): void {
   r[0] = rx / l;
   r[1] = ry / l;
   r[2] = rz / l;
-}
-
-function cubicAt(c: Float64Array, o: number, u: number, out: Float64Array): void {
-  out[0] = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
-  out[1] = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
-  out[2] = ((c[o + 8]! * u + c[o + 9]!) * u + c[o + 10]!) * u + c[o + 11]!;
 }
 
 /** The unit tangent Q′(u) / |Q′(u)| into out; false (out untouched) where Q′ is zero. */
@@ -236,138 +330,34 @@ function unitTangent(c: Float64Array, o: number, u: number, out: Float64Array): 
   return true;
 }
 
-// Per-frame scratch: the frame (t, r) and its basis columns.
-const T = new Float64Array(3);
-const R = new Float64Array(3);
-const COLS = new Float64Array(9);
-const TARGET = new Float64Array(7);
-
 /**
- * The path frame of object m at its hot record's current phase into T and R (R after the
- * closing twist); returns the bank angle (0 in a hold). Call right after evaluateWithHot at the same t.
+ * The tangent at u, or where Q′(u) = 0 its limit from the side `dir` (+1 after u, −1 before):
+ * the direction of ±Q″(u), else of Q‴ (a key with tangent 0 starts and ends its segments at rest).
  */
-function pathFrame(p: PreparedOrientation, tSec: number, hot: Float64Array, h: number): number {
-  const d = p.data, base = p.samplesAt;
-  const twistRate = d[D_TWIST]!;
-  if (hot[h + H_PHASE] === PHASE_HOLD) {
-    const k = hot[h + H_SEGMENT]!;
-    // At key k the frame the path arrived with (the start frame at key 0).
-    const so = base + (k === 0 ? 0 : d[D_KEYS + KEY_FIELDS * k + 2]! - 1) * SAMPLE_STRIDE;
-    T[0] = d[so + 3]!; T[1] = d[so + 4]!; T[2] = d[so + 5]!;
-    R[0] = d[so + 6]!; R[1] = d[so + 7]!; R[2] = d[so + 8]!;
-    if (twistRate !== 0) twist(twistRate * d[D_KEYS + KEY_FIELDS * k + 1]!);
-    return 0;
+function tangentLimit(c: Float64Array, o: number, u: number, dir: number, out: Float64Array): boolean {
+  if (unitTangent(c, o, u, out)) return true;
+  let x = dir * (6 * c[o]! * u + 2 * c[o + 1]!), y = dir * (6 * c[o + 4]! * u + 2 * c[o + 5]!), z = dir * (6 * c[o + 8]! * u + 2 * c[o + 9]!);
+  let l = Math.sqrt(x * x + y * y + z * z);
+  if (!(l > 1e-12 * (Math.abs(c[o]!) + Math.abs(c[o + 4]!) + Math.abs(c[o + 8]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 9]!)))) {
+    x = c[o]!; y = c[o + 4]!; z = c[o + 8]!;
+    l = Math.sqrt(x * x + y * y + z * z);
+    if (!(l > 0)) return false;
   }
-  const i = hot[h + H_SEGMENT]!, u = hot[h + H_U]!;
-  const ki = D_KEYS + KEY_FIELDS * i;
-  const first = d[ki + 2]!, intervals = d[ki + KEY_FIELDS + 2]! - first - 1;
-  let j = Math.floor(u * intervals);
-  if (j >= intervals) j = intervals - 1;
-  if (j < 0) j = 0;
-  const so = base + (first + j) * SAMPLE_STRIDE;
-  const c = hot, o = h + H_CUBIC;
-  const x = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
-  const y = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
-  const z = ((c[o + 8]! * u + c[o + 9]!) * u + c[o + 10]!) * u + c[o + 11]!;
-  const dx = (3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!;
-  const dy = (3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!;
-  const dz = (3 * c[o + 8]! * u + 2 * c[o + 9]!) * u + c[o + 10]!;
-  const speed2 = dx * dx + dy * dy + dz * dz;
-  if (speed2 > 1e-24 * (x * x + y * y + z * z + 1)) {
-    const l = Math.sqrt(speed2);
-    T[0] = dx / l; T[1] = dy / l; T[2] = dz / l;
-  } else {
-    // Q′ = 0 here: the sample's tangent (the last one the path had).
-    T[0] = d[so + 3]!; T[1] = d[so + 4]!; T[2] = d[so + 5]!;
-  }
-  doubleReflect(d, so, x, y, z, T[0], T[1], T[2], R, 0);
-  if (twistRate !== 0) twist(twistRate * (d[ki + 1]! + hot[h + H_S]!));
-  const bank = d[D_BANK]!;
-  if (bank === 0 || !(speed2 > 0)) return 0;
-  // Signed curvature towards the side t × r: κ_lat = Q″·(t × r) / |Q′|².
-  const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
-  const sx = T[1] * R[2]! - T[2] * R[1]!, sy = T[2] * R[0]! - T[0] * R[2]!, sz = T[0] * R[1]! - T[1] * R[0]!;
-  const kappa = (ddx * sx + ddy * sy + ddz * sz) / speed2;
-  const tau = tSec - hot[h + H_START]!;
-  const v = hot[h + H_V0]! + 2 * hot[h + H_HALF_ACCEL]! * tau;
-  const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
-  return phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
+  out[0] = x / l;
+  out[1] = y / l;
+  out[2] = z / l;
+  return true;
 }
 
-
-/** Turns R about T by angle a. */
-function twist(a: number): void {
-  if (a === 0) return;
-  const c = Math.cos(a), s = Math.sin(a);
-  const sx = T[1]! * R[2]! - T[2]! * R[1]!, sy = T[2]! * R[0]! - T[0]! * R[2]!, sz = T[0]! * R[1]! - T[1]! * R[0]!;
-  R[0] = c * R[0]! + s * sx;
-  R[1] = c * R[1]! + s * sy;
-  R[2] = c * R[2]! + s * sz;
-}
-
-/** The roll at the hot record's phase: the key's during a hold, linear in the time fraction while travelling. */
-function rollAt(p: PreparedOrientation, hot: Float64Array, h: number, tSec: number): number {
-  const d = p.data, at = D_KEYS + KEY_FIELDS * hot[h + H_SEGMENT]!;
-  const r0 = d[at]!;
-  if (hot[h + H_PHASE] === PHASE_HOLD) return r0;
-  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
-  return r0 + f * (d[at + KEY_FIELDS]! - r0);
-}
-
-/**
- * Overwrites the quaternion out[o+3..o+6] of object m (whose position is out[o..o+2], evaluated
- * with hot[h..] at tSec) with its `path` or `look-at` orientation. `targetPose` is the look-at
- * target's pose (x, y, z first) and its offset, or undefined for a fixed point.
- */
-export function orient(
-  m: PreparedMotion, p: PreparedOrientation, tSec: number, hot: Float64Array, h: number,
-  out: Float32Array | Float64Array, o: number, targetPose: Float32Array | Float64Array | undefined, to: number,
-): void {
-  let angle: number;
-  if (p.mode === MODE_PATH) {
-    if (!p.hasFrame) return; // no tangent anywhere: the typed rotation stays
-    angle = pathFrame(p, tSec, hot, h) + rollAt(p, hot, h, tSec);
-  } else {
-    if (p.targetIndex === -2) {
-      // The target id is not in the scene (its object was deleted): keep the last orientation.
-      if (p.last[4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = p.last[k]!;
-      return;
-    }
-    const tx = targetPose === undefined ? p.targetPoint[0]! : targetPose[to]!;
-    const ty = targetPose === undefined ? p.targetPoint[1]! : targetPose[to + 1]!;
-    const tz = targetPose === undefined ? p.targetPoint[2]! : targetPose[to + 2]!;
-    const fx = tx - out[o]!, fy = ty - out[o + 1]!, fz = tz - out[o + 2]!;
-    const l = Math.sqrt(fx * fx + fy * fy + fz * fz);
-    const scale = Math.abs(tx) + Math.abs(ty) + Math.abs(tz) + 1;
-    // The target on the object, or straight above or below it: the last valid orientation stays.
-    if (!(l > 1e-9 * scale) || Math.abs(fy / l) > 1 - 1e-12) {
-      if (p.last[4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = p.last[k]!;
-      return;
-    }
-    T[0] = fx / l; T[1] = fy / l; T[2] = fz / l;
-    // World +Y made orthogonal to the forward direction.
-    const ry = 1 - T[1] * T[1], rl = Math.sqrt(ry);
-    R[0] = (-T[1] * T[0]) / rl; R[1] = ry / rl; R[2] = (-T[1] * T[2]) / rl;
-    angle = rollAt(p, hot, h, tSec);
-  }
-  twist(angle);
-  writeQuaternion(p, out, o + 3);
-  if (p.mode === MODE_LOOK_AT) {
-    for (let k = 0; k < 4; k++) p.last[k] = out[o + 3 + k]!;
-    p.last[4] = 1;
-  }
-}
-
-/** The rotation taking the local forward axis to T and the local up axis to R, as a quaternion. */
-function writeQuaternion(p: PreparedOrientation, out: Float32Array | Float64Array, q: number): void {
-  // Frame columns: forward T, up R, side T × R.
-  COLS[0] = T[0]!; COLS[1] = T[1]!; COLS[2] = T[2]!;
-  COLS[3] = R[0]!; COLS[4] = R[1]!; COLS[5] = R[2]!;
-  COLS[6] = T[1]! * R[2]! - T[2]! * R[1]!; COLS[7] = T[2]! * R[0]! - T[0]! * R[2]!; COLS[8] = T[0]! * R[1]! - T[1]! * R[0]!;
+/** The rotation taking the local forward axis to t and the local up axis to r (three numbers each), as a quaternion into out[q..q+3]. */
+function frameQuaternion(axisColumn: ArrayLike<number>, axisSign: ArrayLike<number>, t: ArrayLike<number>, r: ArrayLike<number>, out: Float32Array | Float64Array, q: number): void {
+  // Frame columns: forward t, up r, side t × r.
+  COLS[0] = t[0]!; COLS[1] = t[1]!; COLS[2] = t[2]!;
+  COLS[3] = r[0]!; COLS[4] = r[1]!; COLS[5] = r[2]!;
+  COLS[6] = t[1]! * r[2]! - t[2]! * r[1]!; COLS[7] = t[2]! * r[0]! - t[0]! * r[2]!; COLS[8] = t[0]! * r[1]! - t[1]! * r[0]!;
   // Rotation matrix column b = sign · frame column (local axis b is ± forward, up or side).
-  const d = p.data;
-  const ax = 3 * d[D_AXIS_COLUMN]!, ay = 3 * d[D_AXIS_COLUMN + 1]!, az = 3 * d[D_AXIS_COLUMN + 2]!;
-  const sx = d[D_AXIS_SIGN]!, sy = d[D_AXIS_SIGN + 1]!, sz = d[D_AXIS_SIGN + 2]!;
+  const ax = 3 * axisColumn[0]!, ay = 3 * axisColumn[1]!, az = 3 * axisColumn[2]!;
+  const sx = axisSign[0]!, sy = axisSign[1]!, sz = axisSign[2]!;
   const m00 = sx * COLS[ax]!, m10 = sx * COLS[ax + 1]!, m20 = sx * COLS[ax + 2]!;
   const m01 = sy * COLS[ay]!, m11 = sy * COLS[ay + 1]!, m21 = sy * COLS[ay + 2]!;
   const m02 = sz * COLS[az]!, m12 = sz * COLS[az + 1]!, m22 = sz * COLS[az + 2]!;
@@ -388,6 +378,228 @@ function writeQuaternion(p: PreparedOrientation, out: Float32Array | Float64Arra
     w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
   }
   out[q] = x; out[q + 1] = y; out[q + 2] = z; out[q + 3] = w;
+}
+
+// Per-frame scratch.
+const COLS = new Float64Array(9);
+const T = new Float64Array(3);
+const R = new Float64Array(3);
+const AXIS = new Float64Array(6);
+const TARGET = new Float64Array(7);
+
+/** Writes object p's constants into its record rec[ro..ro+REC_STRIDE) and marks its interval cache empty. */
+export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number): void {
+  rec.fill(0, ro, ro + REC_STRIDE);
+  rec[ro + R_MODE] = p.mode;
+  rec[ro + R_BANK] = p.bank;
+  rec[ro + R_TWIST] = p.twistPerLength;
+  for (let b = 0; b < 3; b++) {
+    rec[ro + R_FORWARD + b] = p.forward[b]!;
+    rec[ro + R_AXIS_COLUMN + b] = p.axisColumn[b]!;
+    rec[ro + R_AXIS_SIGN + b] = p.axisSign[b]!;
+    rec[ro + R_POINT + b] = p.targetPoint[b]!;
+  }
+  rec[ro + R_TARGET] = p.targetIndex;
+  rec[ro + R_LOADED] = NaN; // matches no phase
+  rec[ro + R_LO] = Infinity;
+  rec[ro + R_HI] = -Infinity;
+}
+
+/** Keeps a record (its last look-at orientation and interval cache) for the same preparation, with a new target index. */
+export function relinkRecord(p: PreparedOrientation, rec: Float64Array, ro: number): void {
+  rec[ro + R_TARGET] = p.targetIndex;
+}
+
+/** Copies the phase's roll, arc length and (in a hold) the key's frame into the record; the interval cache is emptied. */
+function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: number): void {
+  rec[ro + R_LOADED] = code;
+  rec[ro + R_LO] = Infinity;
+  rec[ro + R_HI] = -Infinity;
+  const k = code < 0 ? -1 - code : code;
+  rec[ro + R_ROLL0] = p.roll[k]!;
+  rec[ro + R_ROLL1] = code < 0 ? p.roll[k]! : p.roll[k + 1]!;
+  rec[ro + R_KEY_LENGTH] = p.keyLength[k]!;
+  if (code < 0) for (let n = 0; n < 4; n++) rec[ro + R_Q + n] = p.keyFrame[4 * k + n]!;
+}
+
+/** Finds segment i's knot interval that holds u (binary search) and copies it into the record. */
+function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number): void {
+  const iv = p.intervals;
+  const first = p.intervalStart[i]!, end = p.intervalStart[i + 1]!;
+  let lo = first, hi = end - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (iv[mid * IV_STRIDE + IV_U0]! <= u) lo = mid;
+    else hi = mid - 1;
+  }
+  const b = lo * IV_STRIDE;
+  const u0 = iv[b + IV_U0]!, u1 = iv[b + IV_U1]!;
+  rec[ro + R_LO] = lo === first ? -Infinity : u0;
+  rec[ro + R_HI] = lo + 1 < end ? u1 : Infinity;
+  rec[ro + R_U0] = u0;
+  rec[ro + R_INV_WIDTH] = 1 / (u1 - u0);
+  for (let n = 0; n < 4; n++) rec[ro + R_Q + n] = iv[b + IV_Q + n]!;
+  for (let n = 0; n < 3; n++) {
+    rec[ro + R_A + n] = iv[b + IV_A + n]!;
+    rec[ro + R_R + n] = iv[b + IV_R + n]!;
+  }
+  for (let n = 0; n < FIT_TERMS; n++) rec[ro + R_C + n] = iv[b + IV_C + n]!;
+}
+
+/** The roll at the hot record's phase: the key's during a hold, linear in the time fraction while travelling. */
+function rollAt(rec: Float64Array, ro: number, hot: Float64Array, h: number, tSec: number): number {
+  const r0 = rec[ro + R_ROLL0]!;
+  if (hot[h + H_PHASE] === PHASE_HOLD) return r0;
+  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
+  return r0 + f * (rec[ro + R_ROLL1]! - r0);
+}
+
+/** out[o..o+3] = q[qo..] ⊗ (the rotation by `angle` about the local forward axis), normalised. */
+function writeTwisted(
+  rec: Float64Array, ro: number,
+  qx: number, qy: number, qz: number, qw: number, angle: number, out: Float32Array | Float64Array, o: number,
+): void {
+  const s = Math.sin(0.5 * angle), c = Math.cos(0.5 * angle);
+  const bx = s * rec[ro + R_FORWARD]!, by = s * rec[ro + R_FORWARD + 1]!, bz = s * rec[ro + R_FORWARD + 2]!;
+  const x = qw * bx + qx * c + qy * bz - qz * by;
+  const y = qw * by - qx * bz + qy * c + qz * bx;
+  const z = qw * bz + qx * by - qy * bx + qz * c;
+  const w = qw * c - qx * bx - qy * by - qz * bz;
+  const l = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[o] = x * l; out[o + 1] = y * l; out[o + 2] = z * l; out[o + 3] = w * l;
+}
+
+/** `path`: the object's quaternion at the hot record's phase into out[q..q+3]. Call right after evaluateWithHot at the same t. */
+function orientPath(p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, q: number): void {
+  const hold = hot[h + H_PHASE] === PHASE_HOLD;
+  const i = hot[h + H_SEGMENT]!;
+  const code = hold ? -1 - i : i;
+  if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
+  const twist = rec[ro + R_TWIST]!;
+  if (hold) {
+    // At key k the frame the path arrived with.
+    const angle = twist * rec[ro + R_KEY_LENGTH]! + rec[ro + R_ROLL0]!;
+    writeTwisted(rec, ro, rec[ro + R_Q]!, rec[ro + R_Q + 1]!, rec[ro + R_Q + 2]!, rec[ro + R_Q + 3]!, angle, out, q);
+    return;
+  }
+  const u = hot[h + H_U]!;
+  if (!(u >= rec[ro + R_LO]! && u < rec[ro + R_HI]!)) loadInterval(p, rec, ro, i, u);
+  const c = hot, o = h + H_CUBIC;
+  const dx = (3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!;
+  const dy = (3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!;
+  const dz = (3 * c[o + 8]! * u + 2 * c[o + 9]!) * u + c[o + 10]!;
+  const speed2 = dx * dx + dy * dy + dz * dz;
+  const ax = rec[ro + R_A]!, ay = rec[ro + R_A + 1]!, az = rec[ro + R_A + 2]!;
+  let tx = ax, ty = ay, tz = az;
+  // Q′ = 0 here (a segment's end at rest): the knot's tangent.
+  if (speed2 > 1e-24 * (c[o + 3]! * c[o + 3]! + c[o + 7]! * c[o + 7]! + c[o + 11]! * c[o + 11]! + 1)) {
+    const l = 1 / Math.sqrt(speed2);
+    tx = dx * l; ty = dy * l; tz = dz * l;
+  }
+  // The minimal rotation taking a to t: the quaternion (a × t, 1 + a·t) normalised.
+  const n = 1 + ax * tx + ay * ty + az * tz;
+  let mx = ay * tz - az * ty, my = az * tx - ax * tz, mz = ax * ty - ay * tx, mw = n;
+  const ml = mx * mx + my * my + mz * mz + mw * mw;
+  if (!(ml > 1e-24)) { mx = 0; my = 0; mz = 0; mw = 1; } // a reversal (a cusp): no minimal rotation
+  const sigma = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!;
+  const cc = ro + R_C;
+  const beta = sigma * sigma * (rec[cc]! + sigma * (rec[cc + 1]! + sigma * (rec[cc + 2]! + sigma * (rec[cc + 3]! + sigma * (rec[cc + 4]! + sigma * rec[cc + 5]!)))))
+    + twist * (rec[ro + R_KEY_LENGTH]! + hot[h + H_S]!);
+  let angle = beta + rollAt(rec, ro, hot, h, tSec);
+  const bank = rec[ro + R_BANK]!;
+  if (bank !== 0 && speed2 > 0) angle += bankAngle(rec, ro, tSec, hot, h, u, tx, ty, tz, n, beta, speed2, bank);
+  // q = m ⊗ q_knot, then the twist about the local forward axis.
+  const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
+  writeTwisted(rec, ro,
+    mw * kx + mx * kw + my * kz - mz * ky,
+    mw * ky - mx * kz + my * kw + mz * kx,
+    mw * kz + mx * ky - my * kx + mz * kw,
+    mw * kw - mx * kx - my * ky - mz * kz,
+    angle, out, q);
+}
+
+/** φ = bank · atan(v² κ / g), κ the signed curvature towards the side axis t × r of the frame turned by beta; capped at ±80°. */
+function bankAngle(
+  rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
+  u: number, tx: number, ty: number, tz: number, n: number, beta: number, speed2: number, bank: number,
+): number {
+  // The reference normal: r_knot turned by the minimal rotation a → t (Rodrigues, rmf.ts minimalRotate).
+  const ax = rec[ro + R_A]!, ay = rec[ro + R_A + 1]!, az = rec[ro + R_A + 2]!;
+  const rx = rec[ro + R_R]!, ry = rec[ro + R_R + 1]!, rz = rec[ro + R_R + 2]!;
+  const wx = ay * tz - az * ty, wy = az * tx - ax * tz, wz = ax * ty - ay * tx;
+  const k = n > 1e-12 ? (wx * rx + wy * ry + wz * rz) / n : 0;
+  const cs = n - 1;
+  const px = cs * rx + (wy * rz - wz * ry) + k * wx, py = cs * ry + (wz * rx - wx * rz) + k * wy, pz = cs * rz + (wx * ry - wy * rx) + k * wz;
+  const sx = ty * pz - tz * py, sy = tz * px - tx * pz, sz = tx * py - ty * px;
+  const c = hot, o = h + H_CUBIC;
+  const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
+  // The side axis after the turn by beta: s cos β − r sin β.
+  const cb = Math.cos(beta), sb = Math.sin(beta);
+  const kappa = (cb * (ddx * sx + ddy * sy + ddz * sz) - sb * (ddx * px + ddy * py + ddz * pz)) / speed2;
+  const tau = tSec - hot[h + H_START]!;
+  const v = hot[h + H_V0]! + 2 * hot[h + H_HALF_ACCEL]! * tau;
+  const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
+  return phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
+}
+
+/** `look-at` into out[o+3..o+6] (position at out[o..o+2]). */
+function orientLookAt(
+  p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
+  out: Float32Array | Float64Array, o: number, targetPose: Float32Array | Float64Array | undefined, to: number,
+): void {
+  const last = ro + R_LAST;
+  if (rec[ro + R_TARGET] === -2) {
+    // The target id is not in the scene (its object was deleted): keep the last orientation.
+    if (rec[last + 4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = rec[last + k]!;
+    return;
+  }
+  const tx = targetPose === undefined ? rec[ro + R_POINT]! : targetPose[to]!;
+  const ty = targetPose === undefined ? rec[ro + R_POINT + 1]! : targetPose[to + 1]!;
+  const tz = targetPose === undefined ? rec[ro + R_POINT + 2]! : targetPose[to + 2]!;
+  const fx = tx - out[o]!, fy = ty - out[o + 1]!, fz = tz - out[o + 2]!;
+  const l = Math.sqrt(fx * fx + fy * fy + fz * fz);
+  const scale = Math.abs(tx) + Math.abs(ty) + Math.abs(tz) + 1;
+  // The target on the object, or straight above or below it: the last valid orientation stays.
+  if (!(l > 1e-9 * scale) || Math.abs(fy / l) > 1 - 1e-12) {
+    if (rec[last + 4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = rec[last + k]!;
+    return;
+  }
+  const code = hot[h + H_PHASE] === PHASE_HOLD ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
+  if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
+  T[0] = fx / l; T[1] = fy / l; T[2] = fz / l;
+  // World +Y made orthogonal to the forward direction, then turned by the roll about it.
+  const ry = 1 - T[1] * T[1], rl = Math.sqrt(ry);
+  R[0] = (-T[1] * T[0]) / rl; R[1] = ry / rl; R[2] = (-T[1] * T[2]) / rl;
+  const roll = rollAt(rec, ro, hot, h, tSec);
+  if (roll !== 0) {
+    const c = Math.cos(roll), s = Math.sin(roll);
+    const sx = T[1] * R[2]! - T[2] * R[1]!, sy = T[2] * R[0]! - T[0] * R[2]!, sz = T[0] * R[1]! - T[1] * R[0]!;
+    R[0] = c * R[0]! + s * sx; R[1] = c * R[1]! + s * sy; R[2] = c * R[2]! + s * sz;
+  }
+  for (let b = 0; b < 3; b++) {
+    AXIS[b] = rec[ro + R_AXIS_COLUMN + b]!;
+    AXIS[3 + b] = rec[ro + R_AXIS_SIGN + b]!;
+  }
+  frameQuaternion(AXIS, AXIS.subarray(3), T, R, out, o + 3);
+  for (let k = 0; k < 4; k++) rec[last + k] = out[o + 3 + k]!;
+  rec[last + 4] = 1;
+}
+
+/**
+ * Overwrites the quaternion out[o+3..o+6] of object m (whose position is out[o..o+2], evaluated
+ * with hot[h..] at tSec) with its `path` or `look-at` orientation, reading and refreshing its
+ * record rec[ro..ro+REC_STRIDE) (initRecord). `targetPose` is the look-at target's pose (x, y, z
+ * first) and its offset, or undefined for a fixed point.
+ */
+export function orient(
+  p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
+  out: Float32Array | Float64Array, o: number, targetPose: Float32Array | Float64Array | undefined, to: number,
+): void {
+  if (rec[ro + R_MODE] === MODE_PATH) {
+    if (p.hasFrame) orientPath(p, rec, ro, tSec, hot, h, out, o + 3); // else no tangent anywhere: the typed rotation stays
+  } else {
+    orientLookAt(p, rec, ro, tSec, hot, h, out, o, targetPose, to);
+  }
 }
 
 /** Scratch for a look-at target's pose when only one object is evaluated (SceneMotion.evaluateObject). */

@@ -1,5 +1,6 @@
-// The rotation-minimizing frame's two steps (issue 12 §1), shared by prepare (orient.ts) and the
-// per-frame evaluation; plain numbers in and out through a scratch array, no allocation.
+// The rotation-minimizing frame's building blocks (issue 12 §1) for orient.ts: double reflection
+// (the helix test's and the docs' reference step), the minimal rotation at corners, and the
+// twist rate the knot intervals integrate; plain numbers in and out, no allocation.
 //
 // Double reflection (Wang, Jüttler, Zheng and Liu, ACM TOG 2008): from the frame (x0, t0, r0) to the
 // point x1 with unit tangent t1, reflect in the plane bisecting x0 x1 (v1 = x1 − x0), then in the
@@ -72,4 +73,30 @@ function orthonormalize(rx: number, ry: number, rz: number, tx: number, ty: numb
   out[o] = rx / l;
   out[o + 1] = ry / l;
   out[o + 2] = rz / l;
+}
+
+/**
+ * The rate dθ/du at u of the twist θ that takes the reference frame (the knot frame at tangent a
+ * turned by the minimal rotation onto t(u)) to the rotation-minimizing frame, about t, for the
+ * cubic at c[o..o+11] (power basis). The reference is parallel transport along the great circle
+ * from a to t, the RMF along the tangent's own path on the sphere; the angle between them is the
+ * area enclosed (holonomy), which grows at a · (t × dt/du) / (1 + a·t) = a · (Q′ × Q″) / (|Q′|² (1 + a·t)).
+ * The unit tangent goes to tOut (a where Q′ = 0, where the rate is 0).
+ */
+export function twistRate(c: Float64Array, o: number, u: number, a: Float64Array, tOut: Float64Array): number {
+  const dx = (3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!;
+  const dy = (3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!;
+  const dz = (3 * c[o + 8]! * u + 2 * c[o + 9]!) * u + c[o + 10]!;
+  const l2 = dx * dx + dy * dy + dz * dz;
+  if (!(l2 > 0)) {
+    tOut[0] = a[0]!; tOut[1] = a[1]!; tOut[2] = a[2]!;
+    return 0;
+  }
+  const l = Math.sqrt(l2);
+  tOut[0] = dx / l; tOut[1] = dy / l; tOut[2] = dz / l;
+  const n = 1 + a[0]! * tOut[0] + a[1]! * tOut[1] + a[2]! * tOut[2];
+  if (!(n > 1e-9)) return 0;
+  const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
+  const triple = a[0]! * (dy * ddz - dz * ddy) + a[1]! * (dz * ddx - dx * ddz) + a[2]! * (dx * ddy - dy * ddx);
+  return triple / (l2 * n);
 }

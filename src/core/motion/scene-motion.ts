@@ -5,7 +5,10 @@
 import type { SceneObject } from '../model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
-import { MODE_LOOK_AT, MODE_PATH, TARGET_SCRATCH, fovAt, orient, prepareFov, prepareOrientation, type PreparedOrientation } from './orient.ts';
+import {
+  MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, prepareFov, prepareOrientation, relinkRecord,
+  type PreparedOrientation,
+} from './orient.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
@@ -27,6 +30,12 @@ export class SceneMotion {
   /** Version 2: per object its path/look-at table (orient.ts), undefined in mode keys; the indices that have one. */
   private orients: (PreparedOrientation | undefined)[] = [];
   private oriented = new Int32Array(0);
+  /** Per object the offset of its orientation record in `records` (orient.ts), −1 in mode keys. */
+  private recordAt = new Int32Array(0);
+  /** The oriented objects' records side by side (REC_STRIDE each): a frame reads these and the hot records only. */
+  private records = new Float64Array(0);
+  /** Which preparation each record was made for, so an edit elsewhere keeps it (and a look-at's last orientation). */
+  private recordOwners: (PreparedOrientation | undefined)[] = [];
   /** 1 for objects in `path` mode: oriented right after their position, while the hot record is in cache. */
   private pathMode = new Uint8Array(0);
   /** Version 2: per camera its fov per key. */
@@ -145,23 +154,46 @@ export class SceneMotion {
     this.fovs[i] = prepareFov(object, DEFAULTS.fovDeg);
   }
 
-  /** Look-at targets by id → index, and the list of objects with an orientation pass. */
+  /** Look-at targets by id → index, the list of objects with a look-at pass, and every oriented object's record. */
   private linkOrientations(): void {
     const list: number[] = [];
     let byId: Map<string, number> | undefined;
-    this.pathMode = new Uint8Array(this.orients.length);
-    for (let i = 0; i < this.orients.length; i++) {
+    const n = this.orients.length;
+    this.pathMode = new Uint8Array(n);
+    const oldAt = this.recordAt, oldRecords = this.records, oldOwners = this.recordOwners;
+    const kept = new Map<PreparedOrientation, number>();
+    for (let i = 0; i < oldOwners.length; i++) {
+      const owner = oldOwners[i];
+      if (owner !== undefined && i < oldAt.length && oldAt[i]! >= 0) kept.set(owner, oldAt[i]!);
+    }
+    let count = 0;
+    for (const p of this.orients) if (p !== undefined) count++;
+    this.recordAt = new Int32Array(n).fill(-1);
+    this.records = new Float64Array(count * REC_STRIDE);
+    this.recordOwners = new Array<PreparedOrientation | undefined>(n);
+    for (let i = 0, slot = 0; i < n; i++) {
       const p = this.orients[i];
       if (p === undefined) continue;
-      if (p.mode === MODE_PATH) {
-        this.pathMode[i] = 1;
-        continue;
+      if (p.mode === MODE_PATH) this.pathMode[i] = 1;
+      else {
+        list.push(i);
+        if (p.mode === MODE_LOOK_AT && p.targetId !== undefined) {
+          byId ??= new Map(this.motions.map((m, k) => [m.source.id as string, k]));
+          // An id no longer in the scene (its object deleted): the object keeps its last orientation.
+          p.targetIndex = byId.get(p.targetId) ?? -2;
+        }
       }
-      list.push(i);
-      if (p.mode !== MODE_LOOK_AT || p.targetId === undefined) continue;
-      byId ??= new Map(this.motions.map((m, k) => [m.source.id as string, k]));
-      // An id no longer in the scene (its object deleted): the object keeps its last orientation.
-      p.targetIndex = byId.get(p.targetId) ?? -2;
+      const ro = slot * REC_STRIDE;
+      slot++;
+      this.recordAt[i] = ro;
+      this.recordOwners[i] = p;
+      const old = kept.get(p);
+      if (old !== undefined) {
+        this.records.set(oldRecords.subarray(old, old + REC_STRIDE), ro);
+        relinkRecord(p, this.records, ro);
+      } else {
+        initRecord(p, this.records, ro);
+      }
     }
     this.oriented = Int32Array.from(list);
   }
@@ -223,7 +255,7 @@ export class SceneMotion {
     const motions = this.motions, hot = this.hot, pathMode = this.pathMode;
     for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
       evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
-      if (pathMode[i] === 1) orient(motions[i]!, this.orients[i]!, tSec, hot, h, out, o, undefined, 0);
+      if (pathMode[i] === 1) orient(this.orients[i]!, this.records, this.recordAt[i]!, tSec, hot, h, out, o, undefined, 0);
     }
     // Version 2: look-at orientations, once every position at tSec is known.
     const oriented = this.oriented;
@@ -231,7 +263,7 @@ export class SceneMotion {
       const i = oriented[k]!;
       const p = this.orients[i]!;
       const target = p.targetIndex;
-      orient(motions[i]!, p, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+      orient(p, this.records, this.recordAt[i]!, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
     }
   }
 
@@ -244,7 +276,7 @@ export class SceneMotion {
     if (target >= 0 && target !== index) evaluateWithHot(this.motions[target]!, tSec, this.hot, target * HOT_STRIDE, TARGET_SCRATCH, 0);
     const pose = target === index ? out : TARGET_SCRATCH;
     const at = target === index ? index * POSE_STRIDE : 0;
-    orient(this.motions[index]!, p, tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
+    orient(p, this.records, this.recordAt[index]!, tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
   }
 
   private updateDuration(): void {
