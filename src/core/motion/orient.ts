@@ -43,7 +43,7 @@ const IV_STRIDE = IV_C + FIT_TERMS;
 // The per-object record a frame reads (one REC_STRIDE slot per oriented object, side by side in
 // the scene's array, like the hot records): constants, then the segment and knot interval the
 // playhead was last in.
-const R_MODE = 0;
+const R_MODE = 0; // MODE_PATH, MODE_LOOK_AT, or 0 for a path with no tangent anywhere (the typed rotation stays)
 const R_BANK = 1;
 const R_TWIST = 2; // closing twist, rad per unit of arc length
 const R_FORWARD = 3; // the local forward axis (3)
@@ -232,7 +232,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
   const a = Float64Array.from(t0), r = Float64Array.from(r0), next = new Float64Array(3);
   const out: number[] = [];
   const q = new Float64Array(4);
-  frameQuaternion(axisColumn, axisSign, a, r, keyFrame, 0);
+  frameQuaternion(axisColumn, 0, axisSign, 0, a, r, keyFrame, 0);
   const stack: number[] = [];
   for (let i = 0; i < segCount; i++) {
     intervalStart[i] = out.length / IV_STRIDE;
@@ -256,7 +256,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         stack.pop();
         const cf = FIT.c;
         if (!cf.every(Number.isFinite)) cf.fill(0);
-        frameQuaternion(axisColumn, axisSign, a, r, q, 0);
+        frameQuaternion(axisColumn, 0, axisSign, 0, a, r, q, 0);
         out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, ...cf);
         // The frame at ub: the reference (minimal rotation onto the tangent there) twisted by θ(1).
         const e = FIT.end;
@@ -266,7 +266,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         ua = ub;
       }
     }
-    frameQuaternion(axisColumn, axisSign, a, r, keyFrame, 4 * (i + 1));
+    frameQuaternion(axisColumn, 0, axisSign, 0, a, r, keyFrame, 4 * (i + 1));
   }
   intervalStart[segCount] = out.length / IV_STRIDE;
   let twistPerLength = 0;
@@ -350,14 +350,17 @@ function tangentLimit(c: Float64Array, o: number, u: number, dir: number, out: F
 }
 
 /** The rotation taking the local forward axis to t and the local up axis to r (three numbers each), as a quaternion into out[q..q+3]. */
-function frameQuaternion(axisColumn: ArrayLike<number>, axisSign: ArrayLike<number>, t: ArrayLike<number>, r: ArrayLike<number>, out: Float32Array | Float64Array, q: number): void {
+function frameQuaternion(
+  axisColumn: ArrayLike<number>, ac: number, axisSign: ArrayLike<number>, as: number,
+  t: ArrayLike<number>, r: ArrayLike<number>, out: Float32Array | Float64Array, q: number,
+): void {
   // Frame columns: forward t, up r, side t × r.
   COLS[0] = t[0]!; COLS[1] = t[1]!; COLS[2] = t[2]!;
   COLS[3] = r[0]!; COLS[4] = r[1]!; COLS[5] = r[2]!;
   COLS[6] = t[1]! * r[2]! - t[2]! * r[1]!; COLS[7] = t[2]! * r[0]! - t[0]! * r[2]!; COLS[8] = t[0]! * r[1]! - t[1]! * r[0]!;
   // Rotation matrix column b = sign · frame column (local axis b is ± forward, up or side).
-  const ax = 3 * axisColumn[0]!, ay = 3 * axisColumn[1]!, az = 3 * axisColumn[2]!;
-  const sx = axisSign[0]!, sy = axisSign[1]!, sz = axisSign[2]!;
+  const ax = 3 * axisColumn[ac]!, ay = 3 * axisColumn[ac + 1]!, az = 3 * axisColumn[ac + 2]!;
+  const sx = axisSign[as]!, sy = axisSign[as + 1]!, sz = axisSign[as + 2]!;
   const m00 = sx * COLS[ax]!, m10 = sx * COLS[ax + 1]!, m20 = sx * COLS[ax + 2]!;
   const m01 = sy * COLS[ay]!, m11 = sy * COLS[ay + 1]!, m21 = sy * COLS[ay + 2]!;
   const m02 = sz * COLS[az]!, m12 = sz * COLS[az + 1]!, m22 = sz * COLS[az + 2]!;
@@ -384,13 +387,12 @@ function frameQuaternion(axisColumn: ArrayLike<number>, axisSign: ArrayLike<numb
 const COLS = new Float64Array(9);
 const T = new Float64Array(3);
 const R = new Float64Array(3);
-const AXIS = new Float64Array(6);
 const TARGET = new Float64Array(7);
 
 /** Writes object p's constants into its record rec[ro..ro+REC_STRIDE) and marks its interval cache empty. */
 export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number): void {
   rec.fill(0, ro, ro + REC_STRIDE);
-  rec[ro + R_MODE] = p.mode;
+  rec[ro + R_MODE] = p.mode === MODE_PATH && !p.hasFrame ? 0 : p.mode;
   rec[ro + R_BANK] = p.bank;
   rec[ro + R_TWIST] = p.twistPerLength;
   for (let b = 0; b < 3; b++) {
@@ -566,21 +568,18 @@ function orientLookAt(
   }
   const code = hot[h + H_PHASE] === PHASE_HOLD ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
   if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
-  T[0] = fx / l; T[1] = fy / l; T[2] = fz / l;
+  const il = 1 / l;
+  T[0] = fx * il; T[1] = fy * il; T[2] = fz * il;
   // World +Y made orthogonal to the forward direction, then turned by the roll about it.
-  const ry = 1 - T[1] * T[1], rl = Math.sqrt(ry);
-  R[0] = (-T[1] * T[0]) / rl; R[1] = ry / rl; R[2] = (-T[1] * T[2]) / rl;
+  const rl = Math.sqrt(1 - T[1] * T[1]), k = -T[1] / rl;
+  R[0] = k * T[0]; R[1] = rl; R[2] = k * T[2];
   const roll = rollAt(rec, ro, hot, h, tSec);
   if (roll !== 0) {
     const c = Math.cos(roll), s = Math.sin(roll);
     const sx = T[1] * R[2]! - T[2] * R[1]!, sy = T[2] * R[0]! - T[0] * R[2]!, sz = T[0] * R[1]! - T[1] * R[0]!;
     R[0] = c * R[0]! + s * sx; R[1] = c * R[1]! + s * sy; R[2] = c * R[2]! + s * sz;
   }
-  for (let b = 0; b < 3; b++) {
-    AXIS[b] = rec[ro + R_AXIS_COLUMN + b]!;
-    AXIS[3 + b] = rec[ro + R_AXIS_SIGN + b]!;
-  }
-  frameQuaternion(AXIS, AXIS.subarray(3), T, R, out, o + 3);
+  frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, T, R, out, o + 3);
   for (let k = 0; k < 4; k++) rec[last + k] = out[o + 3 + k]!;
   rec[last + 4] = 1;
 }
@@ -595,11 +594,14 @@ export function orient(
   p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
   out: Float32Array | Float64Array, o: number, targetPose: Float32Array | Float64Array | undefined, to: number,
 ): void {
-  if (rec[ro + R_MODE] === MODE_PATH) {
-    if (p.hasFrame) orientPath(p, rec, ro, tSec, hot, h, out, o + 3); // else no tangent anywhere: the typed rotation stays
-  } else {
-    orientLookAt(p, rec, ro, tSec, hot, h, out, o, targetPose, to);
-  }
+  const mode = rec[ro + R_MODE];
+  if (mode === MODE_PATH) orientPath(p, rec, ro, tSec, hot, h, out, o + 3);
+  else if (mode === MODE_LOOK_AT) orientLookAt(p, rec, ro, tSec, hot, h, out, o, targetPose, to);
+}
+
+/** The look-at target's index in the scene kept in a record (−1 a fixed point, −2 an id not in the scene): the loop reads it without touching the preparation. */
+export function recordTarget(rec: Float64Array, ro: number): number {
+  return rec[ro + R_TARGET]!;
 }
 
 /** Scratch for a look-at target's pose when only one object is evaluated (SceneMotion.evaluateObject). */

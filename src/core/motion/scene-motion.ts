@@ -6,7 +6,7 @@ import type { SceneObject } from '../model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
 import {
-  MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, prepareFov, prepareOrientation, relinkRecord,
+  MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, prepareFov, prepareOrientation, recordTarget, relinkRecord,
   type PreparedOrientation,
 } from './orient.ts';
 import { prepareMotion } from './prepare.ts';
@@ -258,12 +258,11 @@ export class SceneMotion {
       if (pathMode[i] === 1) orient(this.orients[i]!, this.records, this.recordAt[i]!, tSec, hot, h, out, o, undefined, 0);
     }
     // Version 2: look-at orientations, once every position at tSec is known.
-    const oriented = this.oriented;
+    const oriented = this.oriented, records = this.records, recordAt = this.recordAt, orients = this.orients;
     for (let k = 0; k < oriented.length; k++) {
-      const i = oriented[k]!;
-      const p = this.orients[i]!;
-      const target = p.targetIndex;
-      orient(p, this.records, this.recordAt[i]!, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+      const i = oriented[k]!, ro = recordAt[i]!;
+      const target = recordTarget(records, ro);
+      orient(orients[i]!, records, ro, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
     }
   }
 
