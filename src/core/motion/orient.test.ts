@@ -94,6 +94,60 @@ describe('path orientation against the independent reference (fine-step ODE of t
   });
 });
 
+describe('path frame tables (issue 12 §1 performance)', () => {
+  // Random paths like the bench's (8 keys in a 80 × 20 × 80 box, speeds 1–10): they turn sharply.
+  const random = (seed: number, n = 8): Keyframe[] => {
+    let state = seed;
+    const next = () => ((state = (Math.imul(state, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+    return Array.from({ length: n }, () => key([next() * 80 - 40, next() * 20, next() * 80 - 40], { speed: 1 + next() * 9 }));
+  };
+  const tableBytes = (sm: SceneMotion) => {
+    const p = (sm as unknown as { orients: Record<string, unknown>[] }).orients[0]!;
+    return Object.values(p).reduce<number>((sum, v) => sum + (ArrayBuffer.isView(v) ? v.byteLength : 0), 0);
+  };
+
+  it('keeps a random 8-key path within 1e-6 rad of the reference with a table of a few kilobytes', () => {
+    let bytes = 0;
+    for (let seed = 1; seed <= 6; seed++) {
+      const sm = new SceneMotion([oriented(random(seed), 'catmull-rom', { mode: 'path', bank: 0 })]);
+      bytes += tableBytes(sm);
+      const ref = reference(sm, false);
+      let worst = 0;
+      for (let k = 0; k <= 150; k++) {
+        const f = engineFrame(sm, (k / 150) * sm.durationSec * 0.999);
+        if (f.hold) continue;
+        worst = Math.max(worst, angle(f.up, ref.at(f.segment, f.u).r));
+      }
+      expect(worst).toBeLessThan(1e-6);
+    }
+    // The dense samples of before took about 20 KB per such object; the knot intervals a third of that at most.
+    expect(bytes / 6).toBeLessThan(8000);
+  });
+
+  it('keeps every other object\'s record (and a look-at\'s last valid orientation) through an edit elsewhere', () => {
+    const eye = oriented([key([0, 0, 0]), key([4, 0, 0], { speed: 1 })], 'linear', { mode: 'look-at', target: [2, 5, 0], bank: 0 }, false, 'eye');
+    const other = makeObject([key([9, 9, 9]), key([9, 9, 0])], 'linear', 'euler', 'other');
+    const sm = new SceneMotion([eye, other]);
+    const out = new Float64Array(14);
+    sm.evaluate(1.9, out);
+    const before = Array.from(out.subarray(3, 7));
+    sm.sync([eye, { ...other, name: 'renamed' }]);
+    sm.evaluate(2, out); // straight below the target: the last valid orientation, kept across the edit
+    expect(Array.from(out.subarray(3, 7))).toEqual(before);
+  });
+
+  it('evaluates the same frame whichever order the playhead visits times in (the cached knot interval is only a cache)', () => {
+    const objects = [oriented(random(7), 'natural', { mode: 'path', bank: 0.5 })];
+    const forward = new SceneMotion(objects), jumping = new SceneMotion(objects);
+    const a = new Float64Array(7), b = new Float64Array(7);
+    const times = Array.from({ length: 40 }, (_, k) => (k / 40) * forward.durationSec);
+    const shuffled = [...times].sort((x, y) => Math.sin(x * 7.1) - Math.sin(y * 7.1));
+    const seen = new Map<number, number[]>();
+    for (const t of times) { forward.evaluate(t, a); seen.set(t, Array.from(a)); }
+    for (const t of shuffled) { jumping.evaluate(t, b); expect(Array.from(b)).toEqual(seen.get(t)); }
+  });
+});
+
 describe('helix: the rotation-minimizing frame in closed form', () => {
   it('double reflection at the engine\'s sample spacing matches Frenet rotated by −τ s, τ = c / (a² + c²)', () => {
     const a = 3, c = 0.8, L = Math.hypot(a, c);
