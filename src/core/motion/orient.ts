@@ -141,7 +141,8 @@ interface PathFrames {
 }
 
 // Gauss–Legendre, 5 points on [0, 1] (exact for degree 9).
-const GL_X = [0.04691007703066800, 0.23076534494715845, 0.5, 0.76923465505284155, 0.95308992296933200];
+const GL_A = 0.906179845938664, GL_B = 0.538469310105683;
+const GL_X = [0.5 - 0.5 * GL_A, 0.5 - 0.5 * GL_B, 0.5, 0.5 + 0.5 * GL_B, 0.5 + 0.5 * GL_A];
 const GL_W = [0.11846344252809454, 0.23931433524968324, 0.28444444444444444, 0.23931433524968324, 0.11846344252809454];
 /** θ is integrated over SUB equal parts of a knot interval; the fit is made at the even part ends, checked at the odd ones. */
 const SUB = 2 * FIT_TERMS;
@@ -576,8 +577,8 @@ function orientLookAt(
   const roll = rollAt(rec, ro, hot, h, tSec);
   if (roll !== 0) {
     const c = Math.cos(roll), s = Math.sin(roll);
-    const sx = T[1] * R[2]! - T[2] * R[1]!, sy = T[2] * R[0]! - T[0] * R[2]!, sz = T[0] * R[1]! - T[1] * R[0]!;
-    R[0] = c * R[0]! + s * sx; R[1] = c * R[1]! + s * sy; R[2] = c * R[2]! + s * sz;
+    const sx = T[1] * R[2] - T[2] * R[1], sy = T[2] * R[0] - T[0] * R[2], sz = T[0] * R[1] - T[1] * R[0];
+    R[0] = c * R[0] + s * sx; R[1] = c * R[1] + s * sy; R[2] = c * R[2] + s * sz;
   }
   frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, T, R, out, o + 3);
   for (let k = 0; k < 4; k++) rec[last + k] = out[o + 3 + k]!;
