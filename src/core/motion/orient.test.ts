@@ -255,6 +255,17 @@ describe('look-at', () => {
     }
   });
 
+  it('rolls a look-at about its forward axis, linear in the time fraction, the key\'s roll during a hold', () => {
+    const eye = oriented([key([0, 0, 0], { roll: 0 }), key([0, 0, 4], { roll: 90, hold: 1 })], 'linear', { mode: 'look-at', target: [10, 0, 2], bank: 0 });
+    const sm = new SceneMotion([eye]);
+    for (const [t, rollDeg] of [[0, 0], [2, 45], [4.5, 90]] as const) {
+      const f = engineFrame(sm, t);
+      const ref = referenceLookAt([f.out[0]!, f.out[1]!, f.out[2]!], [10, 0, 2], (rollDeg * Math.PI) / 180)!;
+      expect(angle(f.forward, ref.t)).toBeLessThan(1e-9);
+      expect(angle(f.up, ref.r)).toBeLessThan(1e-9);
+    }
+  });
+
   it('a camera looks along −z with +y up, at a fixed point', () => {
     const cam: SceneObject = { ...oriented([key([0, 0, 10])], 'linear', { mode: 'look-at', target: [0, 0, 0], bank: 0 }), type: 'camera' };
     const sm = new SceneMotion([cam]);

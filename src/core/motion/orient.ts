@@ -64,7 +64,8 @@ const R_Q = 29; // the knot frame's quaternion (4); in a hold, the key's
 const R_A = 33; // (3)
 const R_R = 36; // (3)
 const R_C = 39; // θ's coefficients (FIT_TERMS)
-export const REC_STRIDE = R_C + FIT_TERMS;
+const R_HAS_ROLL = R_C + FIT_TERMS; // 1 when a key has a roll (else a look-at frame never reads the hot record)
+export const REC_STRIDE = R_HAS_ROLL + 1;
 
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
@@ -403,6 +404,7 @@ export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number
     rec[ro + R_POINT + b] = p.targetPoint[b]!;
   }
   rec[ro + R_TARGET] = p.targetIndex;
+  rec[ro + R_HAS_ROLL] = p.roll.some((r) => r !== 0) ? 1 : 0;
   rec[ro + R_LOADED] = NaN; // matches no phase
   rec[ro + R_LO] = Infinity;
   rec[ro + R_HI] = -Infinity;
@@ -567,14 +569,17 @@ function orientLookAt(
     if (rec[last + 4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = rec[last + k]!;
     return;
   }
-  const code = hot[h + H_PHASE] === PHASE_HOLD ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
-  if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
   const il = 1 / l;
   T[0] = fx * il; T[1] = fy * il; T[2] = fz * il;
   // World +Y made orthogonal to the forward direction, then turned by the roll about it.
   const rl = Math.sqrt(1 - T[1] * T[1]), k = -T[1] / rl;
   R[0] = k * T[0]; R[1] = rl; R[2] = k * T[2];
-  const roll = rollAt(rec, ro, hot, h, tSec);
+  let roll = 0;
+  if (rec[ro + R_HAS_ROLL] === 1) {
+    const code = hot[h + H_PHASE] === PHASE_HOLD ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
+    if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
+    roll = rollAt(rec, ro, hot, h, tSec);
+  }
   if (roll !== 0) {
     const c = Math.cos(roll), s = Math.sin(roll);
     const sx = T[1] * R[2] - T[2] * R[1], sy = T[2] * R[0] - T[0] * R[2], sz = T[0] * R[1] - T[1] * R[0];
