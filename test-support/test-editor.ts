@@ -65,6 +65,8 @@ export class TestView implements View {
   numpadView(view: NumpadView): void { this.calls.push(`numpadView ${view}`); }
   toggleProjection(): void { this.calls.push('toggleProjection'); }
   focus(): void { this.calls.push('focus'); }
+  lookingThrough = -1;
+  lookThrough(index: number): void { this.lookingThrough = index; this.calls.push(`lookThrough ${index}`); }
   frameObjects(indices: readonly number[] | 'all'): boolean {
     this.framed = indices;
     return indices === 'all' ? this.objects.length > 0 : indices.length > 0;
@@ -118,6 +120,8 @@ export class TestEditor {
   addCube(): this { return this.addObject('cube'); }
   addSphere(): this { return this.addObject('sphere'); }
   addCone(): this { return this.addObject('cone'); }
+  addCamera(): this { this.editor.addCamera(); return this; }
+  lookThrough(): this { this.editor.lookThroughCamera(); return this; }
   deleteObject(index = this.selectedIndex): this { this.editor.deleteObject(index); return this; }
   rename(name: string, index = this.selectedIndex): this { this.editor.renameObject(index, name); return this; }
   select(index: number): this { this.editor.selectObject(index); return this; }

@@ -174,6 +174,21 @@ export class Editor<V extends View = View> implements EditorApi {
     });
   }
 
+  /**
+   * Object ▸ Add camera: a camera where a new object goes, one unit up so that it is not in the
+   * ground. It keeps its typed rotations (orientation `keys`, looking down −z) until the user sets
+   * another orientation; its key has the default field of view.
+   */
+  addCamera(): void {
+    const { id, name } = nextObjectId('camera', this.doc.objects.map((o) => o.id));
+    const t = this.view.orbitTarget;
+    const at: Vec3Tuple = [Math.round(t[0]), Math.max(1, Math.round(t[1])), Math.round(t[2])];
+    this.session.batch(() => {
+      addObject(this.store, newObject('camera', id, name, at));
+      this.selectObject(this.doc.objects.length - 1);
+    });
+  }
+
   deleteObject(index: number): void {
     const o = this.doc.objects[index];
     // Said, because a key press deleted it: the user sees what went (and that Undo brings it back).
@@ -392,6 +407,25 @@ export class Editor<V extends View = View> implements EditorApi {
   }
   frameAll(): void {
     if (this.view.frameObjects('all')) this.say('Framed all objects');
+  }
+
+  get lookingThrough(): number { return this.view.lookingThrough; }
+
+  lookThroughCamera(): void {
+    if (this.view.lookingThrough >= 0) {
+      this.view.lookThrough(-1);
+      this.say('Free view');
+      return;
+    }
+    const objects = this.doc.objects;
+    const selected = this.selected?.type === 'camera' ? this.selectedIndex : -1;
+    const index = selected >= 0 ? selected : objects.findIndex((o) => o.type === 'camera');
+    if (index < 0) {
+      this.say('No camera to look through: add one with Object ▸ Add camera');
+      return;
+    }
+    this.view.lookThrough(index);
+    this.say(`Looking through ${objects[index]!.name}`);
   }
 
   /** Replaces the document (New, Open): not an edit, so the history starts afresh. */

@@ -42,6 +42,7 @@ export class Session implements ViewSession {
   get selectedIndex(): number { return this.index; }
   get currentKey(): number { return this.key; }
   get playing(): boolean { return this.player.playing; }
+  get timeSec(): number { return this.player.timeSec; }
   get toolMode(): ToolMode { return this.mode; }
   get showKeyframes(): ShowKeyframes { return this.show; }
   get wireframe(): boolean { return this.wire; }

@@ -40,4 +40,8 @@ export interface View {
   focus(): void;
   /** Flies the camera to fit these objects' paths (or all); false when there is nothing to frame. */
   frameObjects(indices: readonly number[] | 'all'): boolean;
+  /** Shows the picture of camera object `index` (letterboxed, named); −1: back to the free view. */
+  lookThrough(index: number): void;
+  /** The camera object the view looks through, −1 for the free view (an orbit or view key leaves it). */
+  readonly lookingThrough: number;
 }

@@ -60,6 +60,7 @@ export const COMMANDS: readonly Command[] = [
   { id: 'add-cube', label: 'Cube', shortcut: 'Shift+C', keys: key('c', true), run: (a) => a.addObject('cube') },
   { id: 'add-sphere', label: 'Sphere', shortcut: 'Shift+S', keys: key('s', true), run: (a) => a.addObject('sphere') },
   { id: 'add-cone', label: 'Cone', shortcut: 'Shift+N', keys: key('n', true), run: (a) => a.addObject('cone') },
+  { id: 'add-camera', label: 'Add camera', run: (a) => a.addCamera() },
   { id: 'add-key', label: 'Add keyframe', shortcut: 'I', keys: key('i'), run: (a) => a.addKeyframe(), enabled: hasObject },
   { id: 'delete-key', label: 'Delete keyframe', shortcut: 'Alt+I', keys: (e) => e.altKey && !ctrl(e) && e.key.toLowerCase() === 'i', run: (a) => a.deleteKeyframe(), enabled: hasObject },
   { id: 'prev-key', label: 'Previous keyframe', shortcut: 'Page Up', keys: key('PageUp'), run: (a) => a.selectKey(a.currentKey - 1), enabled: hasObject },

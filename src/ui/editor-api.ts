@@ -59,6 +59,8 @@ export interface EditorApi {
   onChange(listener: (changes: Changes) => void): void;
 
   addObject(type: PrimitiveType): void;
+  /** Object ▸ Add camera: a camera (version 2) at the view's target, selected; one undo step. */
+  addCamera(): void;
   deleteObject(index: number): void;
   renameObject(index: number, name: string): void;
   selectObject(index: number): void;
@@ -109,6 +111,10 @@ export interface EditorApi {
   setFrameTicks(on: boolean): void;
   /** Lets the camera orbit and pan below the ground (y = 0); off by default. */
   setCameraBelowGround(on: boolean): void;
+  /** View ▸ Look through camera (Numpad 0): the selected camera, else the first; again, the free view. */
+  lookThroughCamera(): void;
+  /** The index of the camera the view looks through, −1 for the free view. */
+  readonly lookingThrough: number;
 }
 
 /** The commands the app's shell carries out: files, exports, the clipboard, help and dialogs. */

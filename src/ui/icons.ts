@@ -6,6 +6,7 @@ const ICONS: Record<string, readonly (readonly [string, Record<string, string>])
   cube: [['rect', { x: '2.5', y: '2.5', width: '11', height: '11', rx: '1.5' }]],
   sphere: [['circle', { cx: '8', cy: '8', r: '6' }]],
   cone: [['path', { d: 'M8 1.5 14.5 14h-13z' }]],
+  camera: [['path', { d: 'M1.5 4.5h8v7h-8zM10.5 7l4-2.5v7l-4-2.5z' }]],
   translate: [['path', { d: 'M8 1 5.5 3.5h1.8v3.8H3.5V5.5L1 8l2.5 2.5V8.7h3.8v3.8H5.5L8 15l2.5-2.5H8.7V8.7h3.8v1.8L15 8l-2.5-2.5v1.8H8.7V3.5h1.8z' }]],
   rotate: [['path', { d: 'M8 2.2a5.8 5.8 0 1 0 5.6 7.3h-1.8A4.1 4.1 0 1 1 8 3.9c1.1 0 2.1.4 2.9 1.2L9 7h5V2l-1.9 1.9A5.8 5.8 0 0 0 8 2.2z' }]],
   undo: [['path', { d: 'M6 3 1.5 7 6 11V8.3h3.5a3 3 0 0 1 0 6H8V16h1.5a4.7 4.7 0 0 0 0-9.4H6z' }]],

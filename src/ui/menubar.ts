@@ -10,14 +10,14 @@ type Entry = string | { readonly label: string; readonly items: readonly Entry[]
 const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
   { label: 'File', items: ['new', 'open', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
   { label: 'Edit', items: ['undo', 'redo', '-', 'rename', 'delete-object', '-', 'duplicate', 'copy', 'paste'] },
-  { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'translate', 'rotate'] },
+  { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', 'add-camera', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'translate', 'rotate'] },
   {
     label: 'View',
     items: [
       { label: 'Show keyframes', items: ['show-active', 'show-all', 'show-none'] },
       '-',
       { label: 'Camera', items: ['view-front', 'view-right', 'view-back', 'view-left', '-', 'tilt-up', 'tilt-down', 'view-level', 'view-30', 'view-60', 'view-top'] },
-      'reset-view', 'frame-selected', 'frame-all', 'below-ground', '-', { label: 'Time display', items: ['time-seconds', 'time-frames', 'time-timecode'] }, '-', 'wireframe', 'frame-ticks', '-', 'focus-view',
+      'reset-view', 'frame-selected', 'frame-all', 'look-through', 'below-ground', '-', { label: 'Time display', items: ['time-seconds', 'time-frames', 'time-timecode'] }, '-', 'wireframe', 'frame-ticks', '-', 'focus-view',
     ],
   },
   { label: 'Help', items: ['manual', 'shortcuts', '-', 'about'] },

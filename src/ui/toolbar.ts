@@ -16,6 +16,7 @@ const GROUPS: readonly (readonly Tool[])[] = [
     { name: 'Add cube', icon: 'cube', commandId: 'add-cube', cls: 'cube' },
     { name: 'Add sphere', icon: 'sphere', commandId: 'add-sphere', cls: 'sphere' },
     { name: 'Add cone', icon: 'cone', commandId: 'add-cone', cls: 'cone' },
+    { name: 'Add camera', icon: 'camera', commandId: 'add-camera', cls: 'camera' },
   ],
   [
     { name: 'Translate', icon: 'translate', commandId: 'translate' },

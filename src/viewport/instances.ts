@@ -10,6 +10,8 @@ import { TYPE_COLOR } from './colors.ts';
 import { EXPORT_LAYER } from './layers.ts';
 
 export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
+/** typeIndexOf() of a camera: no mesh draws it (camera-frustum.ts draws its frustum as lines). */
+export const CAMERA_TYPE_INDEX = TYPES.length;
 
 /**
  * Above these many objects the spheres and cones get fewer facets (they are small on screen then):
@@ -66,16 +68,19 @@ export class InstanceLayer {
     }
     const perType = [0, 0, 0];
     for (let i = 0; i < n; i++) {
-      // Until the camera frustum and model drawing land (issues 12 §2 and 15 §3), a camera shows as
-      // a cone instance and a model as a cube one.
+      // Until model drawing lands (issue 15 §3), a model shows as a cube instance.
       const type = objects[i]!.type;
-      const t = TYPES.indexOf(type === 'camera' ? 'cone' : type === 'model' ? 'cube' : type);
+      if (type === 'camera') {
+        this.typeOf[i] = CAMERA_TYPE_INDEX;
+        continue;
+      }
+      const t = TYPES.indexOf(type === 'model' ? 'cube' : type);
       this.typeOf[i] = t;
       this.slotOf[i] = perType[t]!;
       perType[t] = perType[t]! + 1;
     }
     for (let t = 0; t < 3; t++) if (this.objectAt[t]!.length < perType[t]!) this.objectAt[t] = new Uint32Array(perType[t]! * 2);
-    for (let i = 0; i < n; i++) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
+    for (let i = 0; i < n; i++) if (this.typeOf[i]! < CAMERA_TYPE_INDEX) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
     const detail = detailFor(n);
     const detailChanged = detail !== this.detail;
     this.detail = detail;
@@ -111,6 +116,7 @@ export class InstanceLayer {
     const a2 = this.meshes[2]!.instanceMatrix.array as Float32Array;
     for (let i = 0; i < this.count; i++) {
       const t = typeOf[i];
+      if (t === CAMERA_TYPE_INDEX) continue;
       writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, slotOf[i]! * 16, poses, i * POSE_STRIDE);
     }
     if (looks !== undefined && looks.length >= this.count * LOOK_STRIDE) this.writeLooks(looks);
@@ -140,6 +146,7 @@ export class InstanceLayer {
     }
     const typeOf = this.typeOf, slotOf = this.slotOf;
     for (let i = 0; i < this.count; i++) {
+      if (typeOf[i] === CAMERA_TYPE_INDEX) continue;
       const mesh = this.meshes[typeOf[i]!]!;
       const slot = slotOf[i]!, l = i * LOOK_STRIDE;
       const m = mesh.instanceMatrix.array as Float32Array, c = mesh.instanceColor!.array as Float32Array;

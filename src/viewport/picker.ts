@@ -11,6 +11,7 @@ import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import type { InstanceLayer } from './instances.ts';
 import { primitiveGeometry, TYPES } from './instances.ts';
+import { frustumPickGeometry } from './camera-frustum.ts';
 import type { OverlayLayer } from './overlays.ts';
 import { PickIndex, type RayCandidate } from './pick-index.ts';
 
@@ -44,8 +45,9 @@ export class Picker {
   private pathPoints = new Float64Array(0);
 
   constructor(private readonly instances: InstanceLayer, private readonly overlays: OverlayLayer) {
-    // One unattached mesh per type: placed on a candidate's pose for the exact ray test.
-    this.probes = TYPES.map((t) => new Mesh(primitiveGeometry(t)));
+    // One unattached mesh per type, and a camera's pyramid last (CAMERA_TYPE_INDEX): placed on a
+    // candidate's pose for the exact ray test.
+    this.probes = [...TYPES.map((t) => new Mesh(primitiveGeometry(t))), new Mesh(frustumPickGeometry())];
   }
 
   /**

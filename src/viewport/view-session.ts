@@ -41,6 +41,8 @@ export interface ViewSession {
   readonly selectedIndex: number;
   readonly currentKey: number;
   readonly playing: boolean;
+  /** The playhead, in seconds (a camera's fov is drawn and looked through at it). */
+  readonly timeSec: number;
   readonly toolMode: ToolMode;
   readonly showKeyframes: ShowKeyframes;
   readonly wireframe: boolean;
@@ -60,6 +62,7 @@ export const NO_SESSION: ViewSession = Object.freeze({
   selectedIndex: -1,
   currentKey: 0,
   playing: false,
+  timeSec: 0,
   toolMode: 'translate',
   showKeyframes: 'active',
   wireframe: false,

@@ -12,6 +12,7 @@ import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
 import { applyCameraKey, HOME_POSITION, HOME_TARGET } from './camera-keys.ts';
+import { CameraFrustums, frustumPickGeometry } from './camera-frustum.ts';
 import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { CameraFly, framing, pathPoints } from './frame-camera.ts';
 import { FrameTicks } from './frame-ticks.ts';
@@ -19,6 +20,7 @@ import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
 import { KeyHandles } from './key-handles.ts';
+import { LookThrough } from './look-through.ts';
 import { EXPORT_LAYER } from './layers.ts';
 import { applyNumpadView, type NumpadView } from './numpad-views.ts';
 import { OffscreenRenderer, type CameraView, type OffscreenOptions } from './offscreen.ts';
@@ -69,6 +71,10 @@ export class Viewport {
   private fps = 0;
   private readonly refresh = () => this.refreshSelection();
   private readonly ground: GroundLock;
+  private readonly frustums = new CameraFrustums();
+  private readonly through: LookThrough;
+  /** The id of the camera looked through, so that it is found again after an edit moves it in the list. */
+  private throughId: string | undefined;
 
   /** `session`: what is selected and how the view is set; the export page has none. */
   constructor(readonly element: HTMLElement, private readonly session: ViewSession = NO_SESSION) {
@@ -95,7 +101,10 @@ export class Viewport {
     const o = this.overlays;
     this.scene.add(o.paths, o.selectedPath, o.markers, o.currentKey, o.tangents);
 
-    this.selectionGeometries = TYPES.map((t) => primitiveGeometry(t));
+    this.scene.add(this.frustums.lines);
+    this.through = new LookThrough(element);
+    // A camera's outline is its frustum's pyramid (at CAMERA_TYPE_INDEX, after the primitives).
+    this.selectionGeometries = [...TYPES.map((t) => primitiveGeometry(t)), frustumPickGeometry()];
     this.selection = new Mesh(this.selectionGeometries[0], new MeshBasicMaterial({ color: SELECTION_COLOR, side: BackSide }));
     this.selection.scale.setScalar(1.18);
     this.selection.visible = false;
@@ -110,8 +119,12 @@ export class Viewport {
     this.controls.update();
     this.controls.addEventListener('change', () => this.requestRender());
     this.fly = new CameraFly(this.camera, this.controls.target);
-    // The user takes the camera: a flight in progress ends where it is.
-    this.controls.addEventListener('start', () => this.fly.stop());
+    // The user takes the camera: a flight in progress ends where it is, and looking through a
+    // scene camera ends (the free camera is where it was).
+    this.controls.addEventListener('start', () => { this.fly.stop(); this.lookThrough(-1); });
+    // A click while looking through: the picture is not the free camera's, so what the pointer
+    // picks would not be what it points at; the click goes to the free view.
+    element.addEventListener('pointerdown', () => this.lookThrough(-1), { capture: true });
     this.ground = new GroundLock(this.camera, this.controls);
     this.scene.add(this.ticks.points);
 
@@ -207,7 +220,15 @@ export class Viewport {
   setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[] = []): void {
     this.motion = motion;
     this.objects = objects;
-    if (structural) this.instances.layout(objects);
+    if (structural) {
+      this.instances.layout(objects);
+      this.frustums.layout(objects);
+    }
+    if (this.throughId !== undefined) {
+      const at = objects.findIndex((o) => o.id === this.throughId && o.type === 'camera');
+      if (at < 0) this.lookThrough(-1);
+      else this.through.start(at, objects[at]!.name);
+    }
     if (structural || !this.overlays.updatePaths(motion, changed)) this.overlays.rebuildPaths(motion);
     // Once, after the editor has also settled the selection on the new document.
     this.session.whenSettled(this.refresh);
@@ -233,6 +254,7 @@ export class Viewport {
     this.looks = looks;
     this.posesVersion++;
     this.instances.writePoses(poses, looks);
+    if (this.frustums.count > 0) this.frustums.write(poses, this.fovNow);
     this.placeSelection();
     this.dirty = true;
   }
@@ -271,6 +293,28 @@ export class Viewport {
     this.dirty = true;
   }
 
+  /** Camera object i's field of view at the playhead (degrees; NaN for an object that is not one). */
+  private readonly fovNow = (i: number): number => this.motion?.fovAt(i, this.session.timeSec) ?? NaN;
+
+  /** View ▸ Look through camera: camera object `index`'s picture; −1 back to the free view. */
+  lookThrough(index: number): void {
+    const o = this.objects[index];
+    if (index >= 0 && o?.type === 'camera') {
+      this.fly.stop();
+      this.throughId = o.id;
+      this.through.start(index, o.name);
+    } else {
+      if (this.through.index < 0) return;
+      this.throughId = undefined;
+      this.through.stop();
+    }
+    this.requestRender();
+  }
+
+  get lookingThrough(): number {
+    return this.through.index;
+  }
+
   /** Renders if anything changed since the last frame; returns whether it rendered. */
   frame(): boolean {
     this.gestures.frame();
@@ -278,7 +322,12 @@ export class Viewport {
     this.drawing = true;
     if (!this.dirty) return false;
     this.dirty = false;
-    this.renderer.render(this.scene, this.viewCamera);
+    if (this.through.index >= 0) {
+      this.through.place(this.poses, this.fovNow(this.through.index));
+      this.through.render(this.renderer, this.scene);
+    } else {
+      this.renderer.render(this.scene, this.viewCamera);
+    }
     return true;
   }
 
@@ -295,6 +344,7 @@ export class Viewport {
 
   /** Numpad 5: perspective ↔ orthographic. The gizmo picks and sizes its handles with the same camera. */
   toggleProjection(): void {
+    this.lookThrough(-1);
     this.orthographic = !this.orthographic;
     this.gizmo.camera = this.viewCamera;
     this.requestRender();
@@ -335,6 +385,7 @@ export class Viewport {
 
   cameraKey(key: string): boolean {
     this.fly.stop();
+    this.lookThrough(-1);
     if (!applyCameraKey({ camera: this.camera, target: this.controls.target }, key)) return false;
     this.controls.update();
     this.requestRender();
@@ -342,6 +393,7 @@ export class Viewport {
   }
 
   numpadView(view: NumpadView): void {
+    this.lookThrough(-1);
     if (view === 'bottom') this.ground.allowChosenView();
     else this.ground.endChosenView();
     applyNumpadView({ camera: this.camera, target: this.controls.target }, view);
@@ -361,6 +413,7 @@ export class Viewport {
     const list = Array.from({ length: n }, (_, j) => motion.motion(all ? j : indices[j]!));
     const to = framing(this.camera, this.controls.target, pathPoints(list));
     if (!to) return false;
+    this.lookThrough(-1);
     this.fly.start(to, performance.now());
     this.requestRender();
     return true;
