@@ -17,6 +17,7 @@ import { createTimeline } from '../ui/timeline.ts';
 import { createToolbar } from '../ui/toolbar.ts';
 import { showVideoDialog } from '../ui/video-dialog.ts';
 import { Viewport } from '../viewport/viewport.ts';
+import { sceneCameraAt } from '../viewport/scene-camera.ts';
 import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboard.ts';
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
@@ -65,10 +66,14 @@ export function startApp(): Editor<Viewport> {
       } else if (kind === 'video') {
         editor.pause();
         showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {
-          const blob = await exportVideo(editor.doc, viewport, { ...request, onProgress, signal });
+          // A scene camera is looked up when the export starts: the one chosen, where it is now.
+          const through = request.camera === undefined ? -1 : editor.doc.objects.findIndex((o) => o.id === request.camera && o.type === 'camera');
+          if (request.camera !== undefined && through < 0) throw new Error('the chosen camera is no longer in the scene');
+          const camera = through >= 0 ? sceneCameraAt(editor.motion, through) : undefined;
+          const blob = await exportVideo(editor.doc, viewport, { ...request, camera, onProgress, signal });
           download(blob, `${base}.${request.format}`);
           say(`Exported ${base}.${request.format}`);
-        });
+        }, editor.doc.objects.filter((o) => o.type === 'camera').map((o) => ({ id: o.id, name: o.name })));
       } else if (kind === 'png') void viewImage(viewport, editor.doc, editor.timeSec).then((blob) => { download(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,

@@ -7,6 +7,7 @@
 // PNG frame likewise, so Ctrl+C or SIGTERM leaves no half-written file under a final name.
 import { accessSync, constants, mkdirSync, statSync } from 'node:fs';
 import { extname, join } from 'node:path';
+import type { SceneObject } from '../core/model/types.ts';
 import { toSceneJson } from '../core/model/write.ts';
 import { SceneMotion, frameCount } from '../core/motion/index.ts';
 import type { RenderFormat, RenderJob } from '../export-page/job.ts';
@@ -178,9 +179,9 @@ export async function runRender(args: readonly string[], io: RenderIo): Promise<
   }
   const scene = readSceneFile(options.file, io, 'nothing rendered');
   if (scene === undefined) return 1;
-  if (options.camera !== undefined) {
-    // The scene format has no cameras yet (SPEC §7 adds them): every name is unknown.
-    io.stderr(`inbetween render: --camera: the scene has no camera named ${JSON.stringify(options.camera)} (it has no cameras; without --camera the editor's home view is used)`);
+  const camera = options.camera === undefined ? undefined : findCamera(scene.objects, options.camera);
+  if (typeof camera === 'object') {
+    io.stderr(`inbetween render: --camera: ${camera.problem}; nothing rendered`);
     return 1;
   }
   const fps = options.fps ?? scene.fps;
@@ -243,7 +244,10 @@ export async function runRender(args: readonly string[], io: RenderIo): Promise<
     await page.exposeFunction('inbetweenProgress', (done: number, all: number) => { if (!options.quiet) progress.update(done, all); });
     await page.goto(`${server.url}export.html`);
     await page.waitForFunction(() => window.inbetweenRender !== undefined);
-    const job: RenderJob = { sceneJson: JSON.stringify(toSceneJson(scene)), format: options.format, width: options.width, height: options.height, fps, ...range };
+    const job: RenderJob = {
+      sceneJson: JSON.stringify(toSceneJson(scene)), format: options.format, width: options.width, height: options.height, fps, ...range,
+      ...(camera !== undefined && { camera }),
+    };
     await page.evaluate((j) => window.inbetweenRender!(j), job);
     if (halted) return stopped;
     if (options.format === 'png' && sink.framesWritten !== count) throw new Error(`the page sent ${sink.framesWritten} of ${count} frames`);
@@ -284,4 +288,23 @@ export async function runRender(args: readonly string[], io: RenderIo): Promise<
     sink.abort();
     await cleanup();
   }
+}
+
+/**
+ * `--camera NAME`: the id of the scene's camera object named NAME (or, failing that, with the id
+ * NAME); a problem that lists the scene's cameras when there is none or several.
+ */
+export function findCamera(objects: readonly SceneObject[], name: string): string | { problem: string } {
+  const cameras = objects.filter((o) => o.type === 'camera');
+  const named = cameras.filter((o) => o.name === name);
+  if (named.length === 1) return named[0]!.id;
+  const list = cameras.map((o) => `${JSON.stringify(o.name)} (id ${o.id})`).join(', ');
+  if (named.length > 1) return { problem: `${named.length} cameras are named ${JSON.stringify(name)}: give one's id instead (${named.map((o) => o.id).join(', ')})` };
+  const byId = cameras.find((o) => o.id === name);
+  if (byId) return byId.id;
+  return {
+    problem: cameras.length === 0
+      ? `the scene has no camera named ${JSON.stringify(name)} (it has no cameras; without --camera the editor's home view is used)`
+      : `the scene has no camera named ${JSON.stringify(name)}; its cameras: ${list}`,
+  };
 }

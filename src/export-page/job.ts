@@ -13,6 +13,8 @@ export interface RenderJob {
   /** Frames first … last (inclusive) of the whole sequence. */
   readonly first: number;
   readonly last: number;
+  /** The id of the camera object the frames are seen through (`--camera`); the home view when left out. */
+  readonly camera?: string;
 }
 
 /** The page POSTs a video here once it is complete, and each PNG frame to FRAME_PATH + its number. */

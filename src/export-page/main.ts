@@ -5,6 +5,7 @@
 import { parseScene } from '../core/model/validate.ts';
 import { SceneMotion } from '../core/motion/index.ts';
 import { canExport, createFrameRenderer, exportVideo } from '../io/video/export-video.ts';
+import { sceneCameraAt, type ExportCamera } from '../viewport/scene-camera.ts';
 import { Viewport } from '../viewport/viewport.ts';
 import { FRAME_PATH, VIDEO_PATH, type RenderJob } from './job.ts';
 
@@ -30,9 +31,9 @@ function canvasPng(canvas: HTMLCanvasElement): Promise<Blob> {
   });
 }
 
-async function renderPng(job: RenderJob, viewport: Viewport): Promise<void> {
+async function renderPng(job: RenderJob, viewport: Viewport, camera: ExportCamera | undefined): Promise<void> {
   const doc = sceneOf(job);
-  const frames = createFrameRenderer(doc, viewport, job, true);
+  const frames = createFrameRenderer(doc, viewport, job, true, camera);
   try {
     const total = job.last - job.first + 1;
     // One frame is encoded and sent while the next one is drawn.
@@ -57,20 +58,30 @@ function sceneOf(job: RenderJob) {
   return parsed.scene;
 }
 
+/** `--camera`: the camera object's view at each frame's time; the viewport's home view without it. */
+function cameraOf(job: RenderJob, ids: readonly string[], motion: SceneMotion): ExportCamera | undefined {
+  if (job.camera === undefined) return undefined;
+  const index = ids.indexOf(job.camera);
+  if (index < 0 || !motion.isCamera(index)) throw new Error(`the scene has no camera with id ${JSON.stringify(job.camera)}`);
+  return sceneCameraAt(motion, index);
+}
+
 async function render(job: RenderJob): Promise<void> {
   const element = document.getElementById('view');
   if (!element) throw new Error('missing #view');
   const viewport = new Viewport(element);
   const doc = sceneOf(job);
-  viewport.setScene(doc.objects, new SceneMotion(doc.objects), true);
-  if (job.format === 'png') return renderPng(job, viewport);
+  const motion = new SceneMotion(doc.objects);
+  viewport.setScene(doc.objects, motion, true);
+  const camera = cameraOf(job, doc.objects.map((o) => o.id), motion);
+  if (job.format === 'png') return renderPng(job, viewport, camera);
   if (!(await canExport(job.format, job.width, job.height))) {
     throw new Error(`this Chromium cannot encode ${job.format} at ${job.width}×${job.height}`);
   }
   const report = progressReporter();
   const blob = await exportVideo(doc, viewport, {
     format: job.format, width: job.width, height: job.height, fps: job.fps,
-    frames: { first: job.first, last: job.last },
+    frames: { first: job.first, last: job.last }, camera,
     onProgress: (done, total) => void report(done, total),
   });
   await send(VIDEO_PATH, blob);

@@ -1,6 +1,6 @@
-// File ▸ Export ▸ Video…: format and size (the frame rate is the scene's fps, set in File ▸ Scene
-// settings…), then a progress bar with frames done, time left and Cancel. The export itself is
-// io/video; this only asks and reports.
+// File ▸ Export ▸ Video…: format, size and camera (the frame rate is the scene's fps, set in File ▸
+// Scene settings…), then a progress bar with frames done, time left and Cancel. The export itself
+// is io/video; this only asks and reports.
 import type { VideoFormat } from '../io/video/export-video.ts';
 import { h } from './dom.ts';
 
@@ -8,13 +8,27 @@ export interface VideoRequest {
   readonly format: VideoFormat;
   readonly width: number;
   readonly height: number;
+  /** The id of the scene camera the frames are seen through; undefined: the current view. */
+  readonly camera: string | undefined;
 }
+
+/** A camera object of the scene, as the Camera choice lists it. */
+export interface CameraChoice {
+  readonly id: string;
+  readonly name: string;
+}
+
+/**
+ * The camera chosen last, for the next time the dialog opens (this page's session; not in the
+ * file). A scene without that camera (another file, the camera deleted) starts on the current view.
+ */
+let rememberedCamera: string | undefined;
 
 export type RunVideo = (request: VideoRequest, onProgress: (done: number, total: number) => void, signal: AbortSignal) => Promise<void>;
 
 const SIZES: Record<string, [number, number]> = { '720p': [1280, 720], '1080p': [1920, 1080] };
 
-export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
+export function showVideoDialog(fps: number, run: RunVideo, cameras: readonly CameraChoice[] = []): HTMLDialogElement {
   const label = (text: string, control: HTMLElement) => h('label', { class: 'video-row' }, h('span', {}, text), control);
   const format = h('select', { 'aria-label': 'Format' },
     h('option', { value: 'mp4' }, 'MP4 (H.264)'), h('option', { value: 'webm' }, 'WebM (VP9)'), h('option', { value: 'avi' }, 'AVI (Motion JPEG)'));
@@ -22,6 +36,10 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
     h('option', { value: '720p' }, '1280 × 720 (720p)'), h('option', { value: '1080p' }, '1920 × 1080 (1080p)'), h('option', { value: 'custom' }, 'Custom'));
   const width = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 1280, 'aria-label': 'Width', disabled: true });
   const height = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 720, 'aria-label': 'Height', disabled: true });
+  const camera = h('select', { 'aria-label': 'Camera' },
+    h('option', { value: '' }, 'Current view'), ...cameras.map((c) => h('option', { value: c.id }, c.name)));
+  if (cameras.some((c) => c.id === rememberedCamera)) camera.value = rememberedCamera!;
+  camera.addEventListener('change', () => { rememberedCamera = camera.value === '' ? undefined : camera.value; });
   const rate = h('p', { class: 'video-note' }, `${fps} frames per second, the scene's (File ▸ Scene settings…)`);
   const progress = h('progress', { max: 1, value: 0, 'aria-label': 'Export progress' });
   const status = h('p', { role: 'status', class: 'video-status' }, '');
@@ -30,7 +48,7 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
   const dialog = h('dialog', { class: 'dialog video-dialog', 'aria-label': 'Export video' },
     h('header', { class: 'dialog-head' }, h('h2', {}, 'Export video')),
     h('div', { class: 'dialog-body' },
-      label('Format', format), label('Size', size), label('Width', width), label('Height', height), rate,
+      label('Format', format), label('Size', size), label('Width', width), label('Height', height), label('Camera', camera), rate,
       progress, status, h('div', { class: 'video-buttons' }, start, cancel)));
 
   size.addEventListener('change', () => {
@@ -45,7 +63,9 @@ export function showVideoDialog(fps: number, run: RunVideo): HTMLDialogElement {
     else dialog.close();
   });
   start.addEventListener('click', () => {
-    const request: VideoRequest = { format: format.value as VideoFormat, width: Number(width.value), height: Number(height.value) };
+    const request: VideoRequest = {
+      format: format.value as VideoFormat, width: Number(width.value), height: Number(height.value), camera: camera.value === '' ? undefined : camera.value,
+    };
     if (![request.width, request.height].every((v) => Number.isInteger(v) && v >= 16 && v <= 4096)) {
       status.textContent = 'Width and height must be whole numbers from 16 to 4096.';
       return;

@@ -10,7 +10,7 @@ import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebM
 import { DEFAULTS, LIMITS } from '../../core/model/schema.ts';
 import type { SceneDocument } from '../../core/model/types.ts';
 import { frameCount, frameTimeSec, planFrames } from '../../core/motion/index.ts';
-import type { CameraView } from '../../viewport/offscreen.ts';
+import { cameraViewAt, type ExportCamera } from '../../viewport/scene-camera.ts';
 import type { Viewport } from '../../viewport/viewport.ts';
 import { AviMjpegWriter } from './avi.ts';
 
@@ -27,8 +27,11 @@ export interface VideoExportOptions {
   readonly signal?: AbortSignal;
   /** Only these frames of the whole sequence (default: all); `inbetween render --frames`. */
   readonly frames?: FrameRange;
-  /** The camera the frames are drawn from; the view's camera when the export begins if left out. */
-  readonly camera?: CameraView;
+  /**
+   * The camera the frames are drawn from: a fixed view (the view's camera when the export begins
+   * if left out) or, for a camera object of the scene, its view at each frame's time (scene-camera.ts).
+   */
+  readonly camera?: ExportCamera;
   /** After each frame: frames done and in all. */
   readonly onProgress?: (done: number, total: number) => void;
 }
@@ -76,12 +79,12 @@ export interface FrameRenderer {
  * The export's drawing, shared by File ▸ Export ▸ Video… and `inbetween render` (which also
  * reads PNG images off the canvas). `doc` gives the background and `exportHelpers`; the motion is
  * the view's (the editor's, set with setScene), not prepared again. `camera` defaults to the
- * view's camera now. `keepDrawingBuffer` is for readers that take the image after the drawing
+ * view's camera now; a scene camera gives its view at each frame's time. `keepDrawingBuffer` is for readers that take the image after the drawing
  * task (toBlob).
  */
 export function createFrameRenderer(
   doc: SceneDocument, viewport: Viewport, size: { width: number; height: number; fps: number }, keepDrawingBuffer: boolean,
-  camera: CameraView = viewport.cameraView,
+  camera: ExportCamera = viewport.cameraView,
 ): FrameRenderer {
   // H.264 and VP9 in 4:2:0 need even sizes.
   const width = Math.max(2, Math.round(size.width / 2) * 2);
@@ -92,7 +95,10 @@ export function createFrameRenderer(
   return {
     canvas: offscreen.canvas,
     total: frameCount(offscreen.motion.durationSec, size.fps),
-    render: (i) => offscreen.render(camera, frameTimeSec(i, size.fps)),
+    render: (i) => {
+      const t = frameTimeSec(i, size.fps);
+      offscreen.render(cameraViewAt(camera, t), t);
+    },
     dispose: () => offscreen.dispose(),
   };
 }
