@@ -101,7 +101,7 @@ export class CameraFrustums {
       const qx = poses[o + 3]!, qy = poses[o + 4]!, qz = poses[o + 5]!, qw = poses[o + 6]!;
       for (let s = 0; s < VERTICES; s++) {
         const p = SEGMENTS[s]! * 3;
-        v.set(local[p]!, local[p + 1]!, local[p + 2]!);
+        v.set(local[p]!, local[p + 1]!, local[p + 2]);
         // v' = q v q*, written out so a frame allocates nothing.
         const ix = qw * v.x + qy * v.z - qz * v.y, iy = qw * v.y + qz * v.x - qx * v.z;
         const iz = qw * v.z + qx * v.y - qy * v.x, iw = -qx * v.x - qy * v.y - qz * v.z;
@@ -111,6 +111,6 @@ export class CameraFrustums {
         out[w + 2] = poses[o + 2]! + iz * qw + iw * -qz + ix * -qy - iy * -qx;
       }
     }
-    (this.geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
+    this.geometry.getAttribute('position').needsUpdate = true;
   }
 }

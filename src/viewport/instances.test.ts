@@ -6,7 +6,7 @@ import { key, makeObject } from '../../test-support/arbitraries.ts';
 import type { ObjectId, SceneObject } from '../core/model/types.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
-import { InstanceLayer, InstancePoses } from './instances.ts';
+import { CAMERA_TYPE_INDEX, InstanceLayer, InstancePoses } from './instances.ts';
 import { EXPORT_LAYER } from './layers.ts';
 
 const objects: SceneObject[] = [
@@ -65,5 +65,20 @@ describe('InstanceLayer.drawWith', () => {
     const layer = new InstanceLayer(() => {});
     layer.layout(Array.from({ length: 100 }, (_, i) => ({ ...objects[0]!, id: `o${i}` as ObjectId })));
     for (const mesh of layer.meshes) expect(mesh.layers.isEnabled(EXPORT_LAYER) && mesh.layers.isEnabled(0)).toBe(true);
+  });
+});
+
+describe('InstanceLayer and cameras', () => {
+  it('draws no mesh instance for a camera (its frustum is lines) and keeps the others in their slots', () => {
+    const layer = new InstanceLayer(() => {});
+    const cam: SceneObject = { ...makeObject([key([9, 9, 9])]), id: 'cam' as ObjectId, type: 'camera' };
+    const list = [objects[0]!, cam, { ...objects[0]!, id: 'c' as ObjectId, type: 'cone' as const }];
+    layer.layout(list);
+    expect(layer.meshes.map((m) => m.count)).toEqual([1, 0, 1]);
+    expect(layer.typeIndexOf(1)).toBe(CAMERA_TYPE_INDEX);
+    const motion = new SceneMotion(list);
+    layer.writePoses(posesAt(motion, 0));
+    expect(at(layer.meshes[2]!, 0)).toEqual([0, 0, 0]);
+    expect(layer.objectIndex(layer.meshes[2]!, 0)).toBe(2);
   });
 });

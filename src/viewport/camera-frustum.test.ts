@@ -1,0 +1,61 @@
+// The camera frustum's shape (it stays inside the picking sphere), the letterbox and a camera
+// object's view for exports (look-at aims its −z at the target; fov from its keys).
+import { Quaternion, Vector3 } from 'three';
+import { describe, expect, it } from 'vitest';
+import { createObject, defaultKeyframe } from '../core/model/factory.ts';
+import { SceneMotion } from '../core/motion/scene-motion.ts';
+import { CAMERA_ASPECT, frustumPickGeometry, frustumPoints } from './camera-frustum.ts';
+import { letterbox } from './look-through.ts';
+import { OBJECT_RADIUS } from './picker.ts';
+import { sceneCameraAt } from './scene-camera.ts';
+
+describe('camera frustum', () => {
+  it('fits the sphere picking assumes for every object, at every fov, and opens down −z', () => {
+    const p = new Float64Array(24);
+    for (const fov of [5, 50, 90, 120]) {
+      frustumPoints(fov, CAMERA_ASPECT, p);
+      for (let i = 0; i < 8; i++) expect(Math.hypot(p[i * 3]!, p[i * 3 + 1]!, p[i * 3 + 2]!)).toBeLessThan(OBJECT_RADIUS);
+      expect(p[5]).toBeLessThan(0);
+      // The rectangle's height over its distance is the fov's.
+      expect(Math.atan(p[4]! / -p[5]!) * 2 * 180 / Math.PI).toBeCloseTo(fov, 6);
+    }
+  });
+
+  it('pick pyramid faces point outward (a ray from outside hits a front face)', () => {
+    const g = frustumPickGeometry();
+    const pos = g.getAttribute('position');
+    const centre = new Vector3(0, 0, -0.6);
+    for (let f = 0; f < pos.count / 3; f++) {
+      const [a, b, c] = [0, 1, 2].map((j) => new Vector3().fromBufferAttribute(pos, f * 3 + j)) as [Vector3, Vector3, Vector3];
+      const n = b.clone().sub(a).cross(c.clone().sub(a));
+      expect(n.dot(a.clone().add(b).add(c).divideScalar(3).sub(centre))).toBeGreaterThan(0);
+    }
+  });
+
+  it('letterboxes to the aspect: bars above and below on a tall view, at the sides on a wide one', () => {
+    expect(letterbox(800, 800, 16 / 9)).toEqual({ x: 0, y: 175, width: 800, height: 450 });
+    expect(letterbox(2000, 900, 16 / 9)).toEqual({ x: 200, y: 0, width: 1600, height: 900 });
+  });
+});
+
+describe('sceneCameraAt', () => {
+  it('looks down −z at its look-at target, with the fov of its keys at each time', () => {
+    const cam = {
+      ...createObject('camera', 'cam', 'Cam', [{ ...defaultKeyframe([10, 5, 10]), fov: 40 }, { ...defaultKeyframe([-10, 5, 10]), fov: 60 }]),
+      orientation: { mode: 'look-at' as const, target: 'cube', bank: 0 },
+    };
+    const cube = createObject('cube', 'cube', 'Cube', [defaultKeyframe([0, 1, 0])]);
+    const motion = new SceneMotion([cube, cam]);
+    const at = sceneCameraAt(motion, 1);
+    const end = motion.durationSec;
+    for (const t of [0, end / 3, end]) {
+      const v = at(t);
+      const forward = new Vector3(0, 0, -1).applyQuaternion(new Quaternion(...v.quaternion));
+      const toTarget = new Vector3(0, 1, 0).sub(new Vector3(...v.position)).normalize();
+      expect(forward.angleTo(toTarget)).toBeLessThan(1e-5);
+    }
+    expect(at(0).fov).toBeCloseTo(40, 9);
+    expect(at(end / 2).fov).toBeCloseTo(50, 6);
+    expect(() => sceneCameraAt(motion, 0)).toThrow(/not a camera/);
+  });
+});
