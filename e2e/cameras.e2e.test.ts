@@ -45,11 +45,14 @@ afterAll(async () => {
   rmSync(dir, { recursive: true, force: true });
 });
 
-async function openScene(): Promise<void> {
+/** File ▸ Open… of the test scene; `dirty`: the scene has edits, so Open asks first. */
+async function openScene(dirty = false): Promise<void> {
   const p = b.page;
   await p.getByRole('menuitem', { name: 'File' }).click();
-  const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-  await chooser.setFiles(file);
+  const chooser = p.waitForEvent('filechooser');
+  await p.getByRole('menuitem', { name: /^Open/ }).click();
+  if (dirty) await p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' }).click();
+  await (await chooser).setFiles(file);
   await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects.at(-1)?.id === 'camera-1');
 }
 
@@ -117,7 +120,7 @@ describe('cameras in the editor', () => {
 
   it('Numpad 0 looks through the camera: letterboxed, named, the look-at target at the centre, also while playing; a view key leaves', async () => {
     const p = b.page;
-    await openScene();
+    await openScene(true); // the test before added a camera
     const view = p.getByRole('application', { name: '3D view' });
     await view.focus();
     await p.keyboard.press('Numpad0');
