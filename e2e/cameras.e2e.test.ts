@@ -45,13 +45,15 @@ afterAll(async () => {
   rmSync(dir, { recursive: true, force: true });
 });
 
-/** File ▸ Open… of the test scene; `dirty`: the scene has edits, so Open asks first. */
-async function openScene(dirty = false): Promise<void> {
+/** File ▸ Open… of the test scene, past the question about unsaved edits when a test before made some. */
+async function openScene(): Promise<void> {
   const p = b.page;
   await p.getByRole('menuitem', { name: 'File' }).click();
   const chooser = p.waitForEvent('filechooser');
   await p.getByRole('menuitem', { name: /^Open/ }).click();
-  if (dirty) await p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' }).click();
+  const discard = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
+  const first = await Promise.race([chooser.then(() => 'chooser'), discard.waitFor().then(() => 'ask')]);
+  if (first === 'ask') await discard.click();
   await (await chooser).setFiles(file);
   await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects.at(-1)?.id === 'camera-1');
 }
@@ -120,7 +122,7 @@ describe('cameras in the editor', () => {
 
   it('Numpad 0 looks through the camera: letterboxed, named, the look-at target at the centre, also while playing; a view key leaves', async () => {
     const p = b.page;
-    await openScene(true); // the test before added a camera
+    await openScene();
     const view = p.getByRole('application', { name: '3D view' });
     await view.focus();
     await p.keyboard.press('Numpad0');
@@ -130,10 +132,11 @@ describe('cameras in the editor', () => {
     const check = async () => {
       const { data, w, h } = await viewRgba();
       const r = letterboxOf(w, h);
-      // Black bars: the first row and the last one are black where the picture is not.
-      expect(r.y).toBeGreaterThan(10);
-      for (const x of [5, Math.round(w / 2), w - 5]) expect(data.slice((2 * w + x) * 4, (2 * w + x) * 4 + 3)).toEqual([0, 0, 0]);
-      const red = redCentre(data, w, h, 4, r.x, r.y + 2, r.width, r.height - 4);
+      // Black bars where the picture is not: above and below it, or at its sides.
+      expect(Math.max(r.x, r.y)).toBeGreaterThan(10);
+      const bar = r.y > r.x ? [[5, 2], [Math.round(w / 2), 2], [w - 5, h - 3]] : [[2, 5], [2, Math.round(h / 2)], [w - 3, h - 5]];
+      for (const [x, y] of bar as [number, number][]) expect(data.slice((y * w + x) * 4, (y * w + x) * 4 + 3), `${x}, ${y}`).toEqual([0, 0, 0]);
+      const red = redCentre(data, w, h, 4, r.x + 2, r.y + 2, r.width - 4, r.height - 4);
       expect(red.count).toBeGreaterThan(30);
       expect(Math.abs(red.x - 0.5), `x ${red.x.toFixed(3)}`).toBeLessThan(0.06);
       expect(Math.abs(red.y - 0.5), `y ${red.y.toFixed(3)}`).toBeLessThan(0.06);
@@ -149,7 +152,9 @@ describe('cameras in the editor', () => {
     // A view key returns to the free view: no bars, no name.
     await p.keyboard.press('1');
     await expect.poll(() => label.isVisible()).toBe(false);
-    const { data, w } = await viewRgba();
+    const { data, w, h } = await viewRgba();
+    const y = Math.round(h / 2);
+    expect(data.slice((y * w + 2) * 4, (y * w + 2) * 4 + 3)).not.toEqual([0, 0, 0]);
     expect(data.slice((2 * w + 5) * 4, (2 * w + 5) * 4 + 3)).not.toEqual([0, 0, 0]);
   });
 
