@@ -11,8 +11,10 @@ import { EXPORT_LAYER } from './layers.ts';
 import { ModelLayer } from './model-instances.ts';
 
 export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
+/** typeIndexOf() of a camera: no mesh draws it (camera-frustum.ts draws its frustum as lines); the picker's and the outline's pyramid sit at this index, after the primitives. */
+export const CAMERA_TYPE_INDEX = TYPES.length;
 /** The type index of an object drawn as a model (by the ModelLayer, not these meshes). */
-export const MODEL_TYPE = 3;
+export const MODEL_TYPE = CAMERA_TYPE_INDEX + 1;
 
 /**
  * Above these many objects the spheres and cones get fewer facets (they are small on screen then):
@@ -76,19 +78,22 @@ export class InstanceLayer {
     }
     const perType = [0, 0, 0];
     for (let i = 0; i < n; i++) {
-      // Until the camera frustum lands (issue 12 §2), a camera shows as a cone instance.
       const type = objects[i]!.type;
       if (type === 'model') {
         this.typeOf[i] = MODEL_TYPE;
         continue;
       }
-      const t = TYPES.indexOf(type === 'camera' ? 'cone' : type);
+      if (type === 'camera') {
+        this.typeOf[i] = CAMERA_TYPE_INDEX;
+        continue;
+      }
+      const t = TYPES.indexOf(type);
       this.typeOf[i] = t;
       this.slotOf[i] = perType[t]!;
       perType[t] = perType[t]! + 1;
     }
     for (let t = 0; t < 3; t++) if (this.objectAt[t]!.length < perType[t]!) this.objectAt[t] = new Uint32Array(perType[t]! * 2);
-    for (let i = 0; i < n; i++) if (this.typeOf[i] !== MODEL_TYPE) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
+    for (let i = 0; i < n; i++) if (this.typeOf[i]! < TYPES.length) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
     const detail = detailFor(n);
     const detailChanged = detail !== this.detail;
     this.detail = detail;
@@ -124,7 +129,7 @@ export class InstanceLayer {
     const a2 = this.meshes[2]!.instanceMatrix.array as Float32Array;
     for (let i = 0; i < this.count; i++) {
       const t = typeOf[i];
-      if (t === MODEL_TYPE) continue;
+      if (t === MODEL_TYPE || t === CAMERA_TYPE_INDEX) continue;
       writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, slotOf[i]! * 16, poses, i * POSE_STRIDE);
     }
     if (looks !== undefined && looks.length >= this.count * LOOK_STRIDE) this.writeLooks(looks);
@@ -155,7 +160,7 @@ export class InstanceLayer {
     }
     const typeOf = this.typeOf, slotOf = this.slotOf;
     for (let i = 0; i < this.count; i++) {
-      if (typeOf[i] === MODEL_TYPE) continue;
+      if (typeOf[i] === MODEL_TYPE || typeOf[i] === CAMERA_TYPE_INDEX) continue;
       const mesh = this.meshes[typeOf[i]!]!;
       const slot = slotOf[i]!, l = i * LOOK_STRIDE;
       const m = mesh.instanceMatrix.array as Float32Array, c = mesh.instanceColor!.array as Float32Array;
