@@ -4,6 +4,7 @@
 // Each action returns the TestEditor; what it did is read from the getters (the document, the
 // session, what the status line was told, the panels' notices, the view's calls).
 import type { FieldName } from '../src/core/edit/fields.ts';
+import type { OrientationPatch } from '../src/core/edit/orientation-commands.ts';
 import { createScene } from '../src/core/model/factory.ts';
 import type { Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
 import type { SceneMotion } from '../src/core/motion/scene-motion.ts';
@@ -139,6 +140,8 @@ export class TestEditor {
     return this;
   }
   setInterpolation(patch: Partial<Interpolation>): this { this.editor.setInterpolation(patch); return this; }
+  /** Version 2: orientation mode, target, axes, bank; a refusal lands in `refusal`. */
+  setOrientation(patch: OrientationPatch): this { this.refusal = this.editor.setOrientation(patch); return this; }
   setSceneSettings(settings: SceneSettings): this { this.editor.setSceneSettings(settings); return this; }
 
   // --- what the view reports (pointer gestures in the 3D view) ---

@@ -11,6 +11,7 @@ import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
+import { setOrientation, type OrientationPatch } from '../core/edit/orientation-commands.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { COLOR_PATTERN } from '../core/model/check-fields.ts';
 import { nextObjectId } from '../core/model/factory.ts';
@@ -274,6 +275,7 @@ export class Editor<V extends View = View> implements EditorApi {
     const at = this.currentKey;
     const k = o?.keyframes[at];
     if (!o || !k) return undefined;
+    if (field.startsWith('rotation') && rotationUnused(o)) return ROTATION_UNUSED;
     return setKeyframe(this.store, o.id, at, keyPatch(k, field, value)) ? undefined : this.store.refusal;
   }
 
@@ -314,6 +316,12 @@ export class Editor<V extends View = View> implements EditorApi {
   setInterpolation(patch: Partial<Interpolation>): void {
     const o = this.selected;
     if (o) setInterpolation(this.store, o.id, patch);
+  }
+
+  /** Version 2: the selected object's orientation as one undo step; a message when refused. */
+  setOrientation(patch: OrientationPatch): string | undefined {
+    const o = this.selected;
+    return o ? setOrientation(this.store, o.id, patch) : undefined;
   }
 
   /** One move of a drag in the view: replaces the gesture's previous move (one undo step in all). */
@@ -500,6 +508,12 @@ function isStructural(a: readonly SceneObject[], b: readonly SceneObject[]): boo
   return false;
 }
 
+/** Follow path and look at set the orientation: the typed rotations are kept in the file but unused. */
+export function rotationUnused(o: SceneObject): boolean {
+  return o.orientation !== undefined && o.orientation.mode !== 'keys';
+}
+const ROTATION_UNUSED = 'Rotation is not used while Orientation is follow path or look at (edit Roll instead)';
+
 function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
   const p = k.position;
   const r = k.rotation;
@@ -514,5 +528,7 @@ function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
     case 'tangent': return { tangent: v };
     case 'hold': return { hold: v };
     case 'scale': return { scale: v };
+    case 'roll': return { roll: v };
+    case 'fov': return { fov: v };
   }
 }

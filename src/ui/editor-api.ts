@@ -1,6 +1,7 @@
 // What the panels need from the app, in two parts: EditorApi, the editing (app/editor.ts), and
 // ShellApi, files, export, help and dialogs (app/app.ts). ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
+import type { OrientationPatch } from '../core/edit/orientation-commands.ts';
 import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
@@ -76,6 +77,8 @@ export interface EditorApi {
   /** The current key's colour as `#rrggbb` (version 2); a message when refused. */
   setKeyColor(color: string): string | undefined;
   setInterpolation(patch: Partial<Interpolation>): void;
+  /** Version 2: mode, look-at target, axes and bank as one undo step; a message when refused. */
+  setOrientation(patch: OrientationPatch): string | undefined;
   /** Scene settings as one undo step (the dialog checks the ranges first). */
   setSceneSettings(settings: SceneSettings): void;
   setTimeDisplay(display: TimeDisplay): void;

@@ -31,7 +31,8 @@ export function setInterpolation(store: DocumentStore, id: ObjectId, patch: Part
   return store.transact('Interpolation', (d) =>
     d.update(id, (o) => {
       const next = { ...o.interpolation, ...patch };
-      if (next.path === o.interpolation.path && next.rotation === o.interpolation.rotation && next.ease === o.interpolation.ease) return o;
+      if (next.path === o.interpolation.path && next.rotation === o.interpolation.rotation && next.ease === o.interpolation.ease
+        && next.closed === o.interpolation.closed) return o;
       return { ...o, interpolation: next };
     }),
   );
@@ -82,7 +83,8 @@ function sameKeyframe(a: Keyframe, b: Keyframe): boolean {
     a.speed === b.speed && a.tangent === b.tangent && a.hold === b.hold &&
     a.position[0] === b.position[0] && a.position[1] === b.position[1] && a.position[2] === b.position[2] &&
     a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2] &&
-    a.scale === b.scale && a.color === b.color && a.ease === b.ease && a.time === b.time
+    a.scale === b.scale && a.color === b.color && a.ease === b.ease && a.time === b.time &&
+    a.roll === b.roll && a.fov === b.fov
   );
 }
 

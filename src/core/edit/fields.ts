@@ -3,7 +3,8 @@ import { LIMITS } from '../model/schema.ts';
 
 export type FieldName =
   | 'positionX' | 'positionY' | 'positionZ' | 'rotationX' | 'rotationY' | 'rotationZ'
-  | 'speed' | 'tangent' | 'hold' | 'scale';
+  | 'speed' | 'tangent' | 'hold' | 'scale'
+  | 'roll' | 'fov';
 
 export interface FieldRange {
   readonly min: number;
@@ -35,7 +36,12 @@ export const FIELD_RANGES: Readonly<Record<FieldName, FieldRange>> = {
   tangent: { min: 0, max: LIMITS.maxTangent },
   hold: { min: 0, max: LIMITS.maxHoldSec },
   scale: { min: 0, max: LIMITS.maxScale, exclusiveMin: true },
+  roll: { min: -EDITOR_MAX_ANGLE, max: EDITOR_MAX_ANGLE },
+  fov: { min: LIMITS.minFovDeg, max: LIMITS.maxFovDeg },
 };
+
+/** Version 2: the object's bank (orientation.bank), [0, 1]. */
+export const BANK_RANGE: FieldRange = { min: 0, max: 1 };
 
 export type ParsedNumber = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
 
