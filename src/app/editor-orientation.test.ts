@@ -67,7 +67,7 @@ describe('TestEditor: orientation (issue 12 §3)', () => {
     const e = editor().setOrientation({ mode: 'path' });
     const tilt = () => {
       e.seek(2.6); // in the bend round (10, 1, 0)
-      const [x, y, z, w] = Array.from(e.view.poses.subarray(3, 7)) as [number, number, number, number];
+      const [x, , z] = Array.from(e.view.poses.subarray(3, 7)) as [number, number, number, number];
       return 1 - 2 * (x * x + z * z); // world y of the local +y axis
     };
     expect(tilt()).toBeCloseTo(1, 3);

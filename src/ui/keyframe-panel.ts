@@ -13,6 +13,7 @@ import { keepFocusAboveBar } from './keep-clear.ts';
 import type { EditorApi, ShellApi } from './editor-api.ts';
 import { createColorField } from './color-field.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
+import { createOrientationFields } from './orientation-fields.ts';
 
 const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: string }[] = [
   { field: 'positionX', label: 'Position X', step: 0.5 },
@@ -69,9 +70,21 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     s.addEventListener('change', () => onChange(s.value));
     return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
   };
-  const pathSel = select('Path', ['linear', 'catmull-rom', 'natural'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
+  const pathSel = select('Path', ['linear', 'catmull-rom', 'natural', 'centripetal'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
   const rotSel = select('Rotation interpolation', ['euler', 'quaternion'], (v) => api.setInterpolation({ rotation: v as RotationInterpolation }));
   const interp = h('fieldset', { class: 'group' }, h('legend', {}, 'Interpolation'), pathSel.element, rotSel.element);
+
+  // Version 2: the path runs on from the last key back to the first.
+  const closedId = uniqueId('closed');
+  const closed = h('input', { id: closedId, type: 'checkbox' });
+  closed.addEventListener('change', () => api.setInterpolation({ closed: closed.checked }));
+  interp.append(h('div', { class: 'field check-field' }, h('label', { for: closedId }, 'Closed path'), h('span', { class: 'field-input' }, closed)));
+
+  // Version 2: Orientation, Target, axes, Bank, Roll, Field of view; and while the orientation is
+  // follow path or look at, the typed rotations are kept in the file but unused, so read-only.
+  const facing = createOrientationFields(api);
+  const rotationNote = h('p', { class: 'field-note', hidden: true }, 'Not used while Orientation is follow path or look at: kept for keys mode.');
+  rotation.append(rotationNote);
 
   const radioName = uniqueId('show');
   const show = h('fieldset', { class: 'group show-keyframes', role: 'radiogroup', 'aria-label': 'Show keyframes' }, h('legend', {}, 'Show keyframes'));
@@ -94,7 +107,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     buttons.append(b);
   }
 
-  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, interp);
+  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, interp, facing.element);
   root.append(title, objectName, body, show, buttons);
   keepFocusAboveBar(root, buttons);
 
@@ -116,6 +129,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
       positionX: k?.position[0], positionY: k?.position[1], positionZ: k?.position[2],
       rotationX: k?.rotation[0], rotationY: k?.rotation[1], rotationZ: k?.rotation[2],
       speed: k?.speed, tangent: k?.tangent, hold: k?.hold, scale: k ? (k.scale ?? 1) : undefined,
+      roll: k ? (k.roll ?? 0) : undefined, fov: k?.fov,
     };
     color.setEnabled(!!k);
     color.set(o && k ? (k.color ?? TYPE_COLOR_HEX[o.type]) : undefined);
@@ -130,6 +144,12 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
       pathSel.select.value = o.interpolation.path;
       rotSel.select.value = o.interpolation.rotation;
     }
+    closed.disabled = !o;
+    closed.checked = o?.interpolation.closed === true;
+    facing.refresh(o, k, api.doc.objects, fresh);
+    const unused = o?.orientation !== undefined && o.orientation.mode !== 'keys';
+    rotationNote.hidden = !unused;
+    for (const f of FIELDS) if (f.field.startsWith('rotation')) fields.get(f.field)!.input.readOnly = unused;
     for (const [value, r] of radios) r.checked = api.showKeyframes === value;
     for (const [id, b] of keyButtons) {
       const n = o?.keyframes.length ?? 0;

@@ -1,0 +1,155 @@
+// Issue 12 §3 in the real page: the keyframe window's orientation controls. Follow path with Bank
+// on a curve changes what the view draws in the bend; look-at offers the other objects or a point;
+// the Rotation fields are read-only while unused; refused values get a message beside the field.
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launch, type Browser } from './browser.ts';
+import { changedPixels, expectNoErrors, field, frames, openEditor, typeValue, viewPixels } from './helpers.ts';
+
+const dir = mkdtempSync(join(tmpdir(), 'inbetween-orient-'));
+let b: Browser;
+let errors: string[];
+
+// A long flat plane (a scaled cube would be round; a cube shows its tilt well enough up close) on a
+// bend, fast enough to bank hard, and a ball to look at.
+const SCENE = {
+  format: 'inbetween.scene', version: 2, fps: 25,
+  objects: [
+    {
+      id: 'plane', name: 'Plane', type: 'cube', interpolation: { path: 'catmull-rom', rotation: 'euler' },
+      keyframes: [
+        { position: [-6, 1, 0], rotation: [0, 30, 0], speed: 8, scale: 2 },
+        { position: [0, 1, 0], rotation: [0, 60, 0], speed: 8, scale: 2 },
+        { position: [0, 1, 6], speed: 8, scale: 2 },
+      ],
+    },
+    { id: 'ball', name: 'Ball', type: 'sphere', interpolation: { path: 'linear', rotation: 'euler' }, keyframes: [{ position: [0, 1, -8] }] },
+  ],
+};
+
+interface Orientation { mode: string; target?: string | number[]; forward?: string; up?: string; bank?: number }
+interface Scene { objects: { orientation?: Orientation; interpolation: { path: string; closed?: boolean }; keyframes: { rotation?: number[]; roll?: number }[] }[] }
+const getScene = (p: Page) => p.evaluate(() => window.inbetween.getScene() as unknown as Scene);
+const plane = async (p: Page) => (await getScene(p)).objects[0]!;
+const choice = (p: Page, name: string) => p.getByRole('combobox', { name, exact: true });
+
+async function openScene(p: Page, json: unknown): Promise<void> {
+  const file = join(dir, 'scene.inbetween.json');
+  writeFileSync(file, JSON.stringify(json));
+  await p.getByRole('menuitem', { name: 'File' }).click();
+  const chooser = p.waitForEvent('filechooser');
+  await p.getByRole('menuitem', { name: /^Open/ }).click();
+  const discard = p.getByRole('alertdialog').getByRole('button', { name: 'Discard changes' });
+  const first = await Promise.race([chooser.then(() => 'picker' as const), discard.waitFor({ state: 'visible' }).then(() => 'question' as const)]);
+  if (first === 'question') await discard.click();
+  await (await chooser).setFiles(file);
+  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects[0]?.id === 'plane');
+  await frames(p, 3);
+}
+
+async function undo(p: Page): Promise<void> {
+  await p.getByRole('application', { name: '3D view' }).focus();
+  await p.keyboard.press('Control+z');
+  await frames(p);
+}
+
+beforeAll(async () => {
+  b = await launch();
+  errors = await openEditor(b.page, inject('baseUrl'));
+  await openScene(b.page, SCENE);
+  await b.page.getByRole('option', { name: 'Plane' }).click();
+});
+afterAll(async () => {
+  await b?.close();
+});
+
+describe('orientation in the keyframe window (issue 12 §3)', () => {
+  it('keys mode shows only the Orientation choice; follow path shows axes, Bank and Roll', async () => {
+    const p = b.page;
+    await expect(choice(p, 'Orientation').inputValue()).resolves.toBe('keys');
+    for (const name of ['Forward axis', 'Up axis', 'Target']) await expect(choice(p, name).isVisible()).resolves.toBe(false);
+    for (const name of ['Bank', 'Roll', 'Field of view']) await expect(field(p, name).isVisible()).resolves.toBe(false);
+    await choice(p, 'Orientation').selectOption({ label: 'follow path' });
+    expect((await plane(p)).orientation).toEqual({ mode: 'path', bank: 0 });
+    for (const name of ['Forward axis', 'Up axis']) await expect(choice(p, name).isVisible()).resolves.toBe(true);
+    for (const name of ['Bank', 'Roll']) await expect(field(p, name).isVisible()).resolves.toBe(true);
+    await expect(choice(p, 'Target').isVisible()).resolves.toBe(false);
+    await expect(field(p, 'Field of view').isVisible()).resolves.toBe(false);
+  });
+
+  it('the Rotation fields say they are unused and are read-only; back in keys they hold the typed values', async () => {
+    const p = b.page;
+    await expect(p.getByText('Not used while Orientation is follow path or look at').isVisible()).resolves.toBe(true);
+    const ry = field(p, 'Rotation Y');
+    await expect(ry.getAttribute('readonly')).resolves.not.toBeNull();
+    await ry.focus();
+    await p.keyboard.press('ArrowUp');
+    expect((await plane(p)).keyframes[0]!.rotation).toEqual([0, 30, 0]);
+    await choice(p, 'Orientation').selectOption({ label: 'keys' });
+    await expect(ry.getAttribute('readonly')).resolves.toBeNull();
+    await expect(ry.inputValue()).resolves.toBe('30');
+    await choice(p, 'Orientation').selectOption({ label: 'follow path' });
+  });
+
+  it('Bank rolls the plane into the bend: the view changes there, and Undo takes it back', async () => {
+    const p = b.page;
+    await typeValue(p, 'Keyframe number', '2'); // the playhead goes to key 2, in the bend
+    const flat = await viewPixels(p);
+    await typeValue(p, 'Bank', '1');
+    expect((await plane(p)).orientation?.bank).toBe(1);
+    const banked = await viewPixels(p);
+    expect(changedPixels(flat, banked)).toBeGreaterThan(20);
+    await undo(p);
+    expect((await plane(p)).orientation?.bank).toBe(0);
+    expect(changedPixels(flat, await viewPixels(p))).toBeLessThan(changedPixels(flat, banked));
+  });
+
+  it('refuses a Bank above 1 and an up axis along the forward axis, with a message beside the field', async () => {
+    const p = b.page;
+    await typeValue(p, 'Bank', '2');
+    await expect(p.getByText('Must be a number from 0 to 1').isVisible()).resolves.toBe(true);
+    expect((await plane(p)).orientation?.bank).toBe(0);
+    await choice(p, 'Up axis').selectOption('-x');
+    await expect(p.getByText(/up axis must not lie along the forward axis/).isVisible()).resolves.toBe(true);
+    await expect(choice(p, 'Up axis').inputValue()).resolves.toBe('+y');
+    expect((await plane(p)).orientation?.up).toBeUndefined();
+  });
+
+  it('Roll at the current key is one undo step', async () => {
+    const p = b.page;
+    await typeValue(p, 'Roll', '45');
+    expect((await plane(p)).keyframes[1]!.roll).toBe(45);
+    await undo(p);
+    expect((await plane(p)).keyframes[1]!.roll).toBeUndefined();
+  });
+
+  it('look at offers the other objects, then a point with X, Y and Z', async () => {
+    const p = b.page;
+    await choice(p, 'Orientation').selectOption({ label: 'look at' });
+    expect((await plane(p)).orientation).toMatchObject({ mode: 'look-at', target: 'ball' });
+    const target = choice(p, 'Target');
+    await expect(target.isVisible()).resolves.toBe(true);
+    await expect(target.locator('option').allTextContents()).resolves.toEqual(['Ball', 'Point (X, Y, Z)']);
+    await expect(field(p, 'Bank').isVisible()).resolves.toBe(false);
+    await target.selectOption({ label: 'Point (X, Y, Z)' });
+    expect((await plane(p)).orientation?.target).toEqual([0, 1, -8]); // where the ball stood
+    await typeValue(p, 'Target X', '3');
+    expect((await plane(p)).orientation?.target).toEqual([3, 1, -8]);
+    await undo(p);
+    expect((await plane(p)).orientation?.target).toEqual([0, 1, -8]);
+  });
+
+  it('Closed path and the centripetal Path', async () => {
+    const p = b.page;
+    await p.getByRole('checkbox', { name: 'Closed path' }).check();
+    expect((await plane(p)).interpolation.closed).toBe(true);
+    await choice(p, 'Path').selectOption('centripetal');
+    expect((await plane(p)).interpolation.path).toBe('centripetal');
+    await undo(p);
+    expect((await plane(p)).interpolation).toMatchObject({ path: 'catmull-rom', closed: true });
+    expectNoErrors(errors);
+  });
+});
