@@ -97,6 +97,9 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
   it('Bank rolls the plane into the bend: the view changes there, and Undo takes it back', async () => {
     const p = b.page;
     await typeValue(p, 'Keyframe number', '2'); // the playhead goes to key 2, in the bend
+    await p.getByRole('application', { name: '3D view' }).focus();
+    await p.keyboard.press('f'); // View ▸ Frame selected: the plane's path fills the view
+    await frames(p, 30);
     const flat = await viewPixels(p);
     await typeValue(p, 'Bank', '1');
     expect((await plane(p)).orientation?.bank).toBe(1);

@@ -98,7 +98,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
     for (let k = firstKey; k < m.keyCount; k++) {
       const a = keyArrivalSec(m, k);
       if (a > t1) break;
-      const hold = keys[k]!.hold;
+      const hold = keys[k]?.hold ?? 0; // a closed path's repeated key 0 at the end has none
       if (hold > 0) {
         const x = view.timeToX(a), w = Math.max(1, hold * view.pxPerSec);
         c.fillRect(x, cy - 4, w, 8);
@@ -180,7 +180,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
       if (kx > x + HIT_PX) break;
       const d = Math.abs(kx - x);
       if (d <= bestD) { best = { row, key: k, end: false }; bestD = d; }
-      const hold = keys[k]!.hold;
+      const hold = keys[k]?.hold ?? 0; // a closed path's repeated key 0 at the end has none
       if (hold > 0) {
         const de = Math.abs(view.timeToX(a + hold) - x);
         // The diamond wins a tie: a short hold's end sits on it.
@@ -309,7 +309,7 @@ function firstKeyEndingAfter(m: PreparedMotion, tSec: number): number {
   let lo = 0, hi = m.keyCount - 1;
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
-    if (keyArrivalSec(m, mid) + keys[mid]!.hold < tSec) lo = mid + 1;
+    if (keyArrivalSec(m, mid) + (keys[mid]?.hold ?? 0) < tSec) lo = mid + 1;
     else hi = mid;
   }
   return lo;

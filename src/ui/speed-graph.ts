@@ -95,7 +95,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     const keys = cv.m.source.keyframes;
     c.fillStyle = colors.holdShade;
     for (let k = 0; k < cv.m.keyCount; k++) {
-      const hold = keys[k]!.hold;
+      const hold = keys[k]?.hold ?? 0; // a closed path's repeated key 0 at the end has none
       if (hold > 0) c.fillRect(view.timeToX(cv.arrivals[k]!), plotTop, hold * view.pxPerSec, plotBottom() - plotTop);
     }
     drawGrid(c, cv);
