@@ -22,3 +22,5 @@ export const BACKGROUND_COLOR = hexToNumber(DEFAULTS.background);
 export const HOVER_COLOR = 0x7fd4ff;
 /** Frame ticks on the selected path: apart from the yellow path, the white markers and the blue hover. */
 export const FRAME_TICK_COLOR = 0xff6fd8;
+/** Version 2: the up tick beside each forward tick (frame-axes.ts), green as three's y axis. */
+export const FRAME_TICK_UP_COLOR = 0x7ee787;

@@ -15,6 +15,7 @@ import { applyCameraKey, HOME_POSITION, HOME_TARGET } from './camera-keys.ts';
 import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { CameraFly, framing, pathPoints } from './frame-camera.ts';
 import { FrameTicks } from './frame-ticks.ts';
+import { FrameAxes } from './frame-axes.ts';
 import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
@@ -65,6 +66,8 @@ export class Viewport {
   private posesVersion = 0;
   private readonly fly: CameraFly;
   private readonly ticks = new FrameTicks();
+  /** Version 2: forward/up ticks in the final orientation beside the frame ticks. */
+  private readonly frameAxes = new FrameAxes();
   /** The scene's frames per second, where the frame ticks go while the session shows them. */
   private fps = 0;
   private readonly refresh = () => this.refreshSelection();
@@ -114,6 +117,7 @@ export class Viewport {
     this.controls.addEventListener('start', () => this.fly.stop());
     this.ground = new GroundLock(this.camera, this.controls);
     this.scene.add(this.ticks.points);
+    this.scene.add(this.frameAxes.lines);
 
     this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
     this.gizmo.setSize(0.8);
@@ -382,6 +386,11 @@ export class Viewport {
     return this.ticks.count;
   }
 
+  /** Version 2: the forward/up tick pairs drawn beside the frame ticks (frame-axes.ts). */
+  get frameAxisCount(): number {
+    return this.frameAxes.ticks;
+  }
+
   /** The point the camera orbits (a new object appears below it). */
   get orbitTarget(): Vec3Tuple {
     const t = this.controls.target;
@@ -450,6 +459,7 @@ export class Viewport {
     this.overlays.selectPath(ok ? i : -1);
     const fps = this.session.frameTicks ? this.fps : 0;
     this.ticks.update(ok && fps > 0 && this.motion && i < this.motion.count ? this.motion.motion(i) : undefined, fps);
+    this.frameAxes.update(ok && fps > 0 ? this.motion : undefined, i, fps);
     if (this.motion) this.rebuildKeys(this.motion, ok ? i : -1);
     if (this.hover.kind !== 'none') this.setHover({ kind: 'none' }); // what was under the pointer may have moved
     this.placeGizmo();
