@@ -154,7 +154,7 @@ export class TestEditor {
   pickKey(object: number, key: number): this { this.events.pickKey(object, key); return this; }
   insertOnPath(segment: number, u: number): this { this.events.insertOnPath(segment, u); return this; }
   /** A drag in the view: each move replaces the last; `end: false` leaves it going (for Escape). */
-  drag(kind: DragKind, moves: readonly { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }[], end = true): this {
+  drag(kind: DragKind, moves: readonly { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number; roll?: number }[], end = true): this {
     this.view.dragging = true;
     this.events.dragStart(kind);
     for (const m of moves) this.events.dragMove(m);

@@ -113,4 +113,19 @@ describe('TestEditor: orientation (issue 12 §3)', () => {
     expect(e.key?.fov).toBe(30);
     expect(e.editor.motion.fovAt(0, 0)).toBeCloseTo(30, 9);
   });
+
+  it('the rotate gizmo on a follow path object drags Roll: one undo step; Escape puts it back', () => {
+    const e = editor().setOrientation({ mode: 'path' });
+    e.drag('roll', [{ roll: 10 }, { roll: 25.00041 }]);
+    expect(e.key?.roll).toBe(25);
+    expect(e.key?.rotation).toEqual([0, 30, 0]);
+    e.undo();
+    expect(e.key?.roll).toBeUndefined();
+    e.drag('roll', [{ roll: 60 }], false);
+    expect(e.key?.roll).toBe(60);
+    e.escape();
+    expect(e.key?.roll).toBeUndefined();
+    e.undo(); // the cancelled drag left no step: this undoes follow path
+    expect(e.selected?.orientation).toBeUndefined();
+  });
 });

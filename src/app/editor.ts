@@ -97,7 +97,7 @@ export class Editor<V extends View = View> implements EditorApi {
       pickKey: (object, key) => this.pickKey(object, key),
       dragStart: (kind) => {
         this.gesture?.commit();
-        this.gesture = this.store.beginGesture(kind === 'move' ? 'Move keyframe' : kind === 'rotate' ? 'Rotate keyframe' : 'Tangent length');
+        this.gesture = this.store.beginGesture(kind === 'move' ? 'Move keyframe' : kind === 'rotate' ? 'Rotate keyframe' : kind === 'roll' ? 'Roll' : 'Tangent length');
       },
       dragMove: (patch) => this.dragKey(patch),
       dragEnd: () => { this.gesture?.commit(); this.gesture = undefined; },
@@ -325,7 +325,7 @@ export class Editor<V extends View = View> implements EditorApi {
   }
 
   /** One move of a drag in the view: replaces the gesture's previous move (one undo step in all). */
-  private dragKey(move: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }): void {
+  private dragKey(move: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number; roll?: number }): void {
     const o = this.selected;
     const g = this.gesture;
     if (!o || !g) return;
@@ -335,6 +335,7 @@ export class Editor<V extends View = View> implements EditorApi {
       ...(p && { position: [round3(p[0]), round3(p[1]), round3(p[2])] }),
       ...(r && { rotation: [round3(r[0]), round3(r[1]), round3(r[2])] }),
       ...(move.tangent !== undefined && { tangent: move.tangent }),
+      ...(move.roll !== undefined && { roll: round3(move.roll) }),
     };
     g.update((d) => patchKeyframe(d, o.id, key, patch));
   }

@@ -19,7 +19,8 @@ import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
 import { GRID_STEP } from './grid-axes.ts';
 import { PICK_PIXELS, type Picker } from './picker.ts';
 
-export type DragKind = 'move' | 'rotate' | 'tangent';
+/** `roll`: the rotate gizmo on a follow path / look-at object (roll-ring.ts). */
+export type DragKind = 'move' | 'rotate' | 'tangent' | 'roll';
 
 /** What the view tells the editor. */
 export interface ViewEvents {
@@ -27,7 +28,7 @@ export interface ViewEvents {
   pickKey(object: number, key: number): void;
   /** A drag starts: from here until dragEnd every dragMove replaces the last (one undo step). */
   dragStart(kind: DragKind): void;
-  dragMove(patch: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }): void;
+  dragMove(patch: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number; roll?: number }): void;
   dragEnd(): void;
   insertOnPath(segment: number, u: number): void;
 }

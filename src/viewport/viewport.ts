@@ -16,6 +16,7 @@ import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { CameraFly, framing, pathPoints } from './frame-camera.ts';
 import { FrameTicks } from './frame-ticks.ts';
 import { FrameAxes } from './frame-axes.ts';
+import { RollRing } from './roll-ring.ts';
 import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
 import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
@@ -68,6 +69,8 @@ export class Viewport {
   private readonly ticks = new FrameTicks();
   /** Version 2: forward/up ticks in the final orientation beside the frame ticks. */
   private readonly frameAxes = new FrameAxes();
+  /** Version 2: the rotate gizmo edits Roll on follow path / look-at objects. */
+  private readonly rollRing = new RollRing();
   /** The scene's frames per second, where the frame ticks go while the session shows them. */
   private fps = 0;
   private readonly refresh = () => this.refreshSelection();
@@ -126,7 +129,7 @@ export class Viewport {
     this.gizmo.addEventListener('change', () => this.requestRender());
     this.gizmo.addEventListener('dragging-changed', (e) => {
       this.controls.enabled = !e.value;
-      if (e.value) this.events?.dragStart(this.gizmo.mode === 'rotate' ? 'rotate' : 'move');
+      if (e.value) this.events?.dragStart(this.rollRing.active ? 'roll' : this.gizmo.mode === 'rotate' ? 'rotate' : 'move');
       else {
         this.events?.dragEnd();
         this.placeGizmo(); // back on the key, also after Escape cancelled the drag
@@ -136,6 +139,7 @@ export class Viewport {
       if (!this.gizmo.dragging) return; // the reset after a cancel is not a move
       const p = this.gizmoTarget.position;
       const r = this.gizmoTarget.rotation;
+      if (this.rollRing.active) return this.events?.dragMove({ roll: this.rollRing.rollOf(this.gizmoTarget) });
       this.events?.dragMove(this.gizmo.mode === 'rotate' ? { rotation: [r.x * RAD, r.y * RAD, r.z * RAD] } : { position: [p.x, p.y, p.z] });
     });
 
@@ -167,7 +171,7 @@ export class Viewport {
 
   /** What a change of the session means for the picture. */
   private onSession(c: SessionChanges): void {
-    if (c.toolMode) this.applyToolMode();
+    if (c.toolMode) { this.applyToolMode(); this.placeGizmo(); }
     if (c.wireframe) this.instances.setWireframe(this.session.wireframe);
     if (c.cameraBelowGround) this.ground.setAllowBelow(this.session.cameraBelowGround);
     // The gizmo hides while playing and comes back when the player stops.
@@ -488,6 +492,7 @@ export class Viewport {
       if (!this.gizmo.dragging) {
         this.gizmoTarget.position.set(key.position[0], key.position[1], key.position[2]);
         this.gizmoTarget.rotation.set(key.rotation[0] / RAD, key.rotation[1] / RAD, key.rotation[2] / RAD, 'XYZ');
+        this.rollRing.place(this.gizmo, this.gizmoTarget, this.motion, this.session.selectedIndex, this.session.currentKey, key);
       }
       if (!this.gizmo.object) this.gizmo.attach(this.gizmoTarget);
     } else if (this.gizmo.object) {
