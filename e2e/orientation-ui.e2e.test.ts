@@ -7,7 +7,9 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { changedPixels, expectNoErrors, field, frames, openEditor, typeValue, viewPixels } from './helpers.ts';
+import { Vector3 } from 'three';
+import { button, changedPixels, expectNoErrors, field, frames, openEditor, typeValue, viewPixels } from './helpers.ts';
+import { toScreen, viewCamera } from './view-camera.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-orient-'));
 let b: Browser;
@@ -127,6 +129,45 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
     expect((await plane(p)).keyframes[1]!.roll).toBe(45);
     await undo(p);
     expect((await plane(p)).keyframes[1]!.roll).toBeUndefined();
+  });
+
+  it('the rotate gizmo edits Roll at the key (the Rotation stays), one undo step; Escape cancels', async () => {
+    const p = b.page;
+    await typeValue(p, 'Keyframe number', '1');
+    // On a straight first segment the plane faces exactly +x at key 1.
+    await choice(p, 'Path').selectOption('linear');
+    await button(p, 'Rotate').click();
+    await frames(p, 3);
+    // Key 1 faces +x (the path's direction) with +y up: the forward ring lies in the y–z
+    // plane, radius 0.5 of the gizmo's scale. Press half-way between y and z and pull along it.
+    const at = new Vector3(-6, 1, 0);
+    const { camera } = await viewCamera(p);
+    const scale = (at.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
+    const r = 0.5 * scale * Math.SQRT1_2;
+    const [x, y] = await toScreen(p, [at.x, at.y + r, at.z + r]);
+    const [x2, y2] = await toScreen(p, [at.x, at.y + r - 3, at.z + r + 3]);
+    const drag = async (release: boolean) => {
+      await p.mouse.move(x, y);
+      await frames(p);
+      await p.mouse.down();
+      for (let i = 1; i <= 10; i++) await p.mouse.move(x + ((x2 - x) * i) / 10, y + ((y2 - y) * i) / 10);
+      if (release) await p.mouse.up();
+    };
+    await drag(true);
+    const key = (await plane(p)).keyframes[0]!;
+    expect(Math.abs(key.roll ?? 0)).toBeGreaterThan(5);
+    expect(key.rotation).toEqual([0, 30, 0]);
+    await expect(field(p, 'Roll').inputValue()).resolves.toBe(String(key.roll));
+    await button(p, 'Undo').click();
+    expect((await plane(p)).keyframes[0]!.roll).toBeUndefined();
+    await drag(false);
+    expect(Math.abs((await plane(p)).keyframes[0]!.roll ?? 0)).toBeGreaterThan(5);
+    await p.keyboard.press('Escape');
+    await p.mouse.up();
+    expect((await plane(p)).keyframes[0]!.roll).toBeUndefined();
+    await button(p, 'Translate').click();
+    await button(p, 'Undo').click(); // back to catmull-rom
+    expect((await plane(p)).interpolation.path).toBe('catmull-rom');
   });
 
   it('look at offers the other objects, then a point with X, Y and Z', async () => {
