@@ -10,6 +10,7 @@ import { launch, type Browser } from './browser.ts';
 import { Vector3 } from 'three';
 import { button, changedPixels, expectNoErrors, field, frames, openEditor, typeValue, viewPixels } from './helpers.ts';
 import { toScreen, viewCamera } from './view-camera.ts';
+import { BANK_COLOR } from '../src/ui/speed-graph.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-orient-'));
 let b: Browser;
@@ -50,6 +51,21 @@ async function openScene(p: Page, json: unknown): Promise<void> {
   await (await chooser).setFiles(file);
   await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects[0]?.id === 'plane');
   await frames(p, 3);
+}
+
+/** Pixels of the speed graph's canvas within a tolerance of one colour. */
+async function graphPixels(p: Page, color: string): Promise<number> {
+  await frames(p);
+  return p.evaluate((hex) => {
+    const c = document.querySelector<HTMLCanvasElement>('#timeline .graph-base');
+    const ctx = c?.getContext('2d');
+    if (!c || !ctx) throw new Error('no speed graph canvas');
+    const want = [1, 3, 5].map((i) => Number.parseInt(hex.slice(i, i + 2), 16));
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let count = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - want[0]!) + Math.abs(d[i + 1]! - want[1]!) + Math.abs(d[i + 2]! - want[2]!) < 40) count++;
+    return count;
+  }, color);
 }
 
 async function undo(p: Page): Promise<void> {
@@ -110,6 +126,22 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
     await undo(p);
     expect((await plane(p)).orientation?.bank).toBe(0);
     expect(changedPixels(flat, await viewPixels(p))).toBeLessThan(changedPixels(flat, banked));
+  });
+
+  it('the speed graph draws the bank angle on request, for a banking object only', async () => {
+    const p = b.page;
+    const toggle = button(p, 'Bank angle');
+    await expect(toggle.isVisible()).resolves.toBe(false); // bank 0: nothing to draw
+    await typeValue(p, 'Bank', '1');
+    await expect(toggle.isVisible()).resolves.toBe(true);
+    const off = await graphPixels(p, BANK_COLOR);
+    await toggle.click();
+    await expect(toggle.getAttribute('aria-pressed')).resolves.toBe('true');
+    expect(await graphPixels(p, BANK_COLOR)).toBeGreaterThan(off + 100);
+    await toggle.click();
+    expect(await graphPixels(p, BANK_COLOR)).toBe(off);
+    await undo(p);
+    await expect(toggle.isVisible()).resolves.toBe(false);
   });
 
   it('refuses a Bank above 1 and an up axis along the forward axis, with a message beside the field', async () => {

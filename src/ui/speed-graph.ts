@@ -5,6 +5,7 @@
 // curve and the values there are on a second canvas on top.
 import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, sampleTiming, speedAtSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
+import { bankAngles } from '../core/motion/bank-curve.ts';
 import { fitText } from './canvas.ts';
 import { nameElement, visibleText } from './display-text.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
@@ -16,6 +17,8 @@ import { niceCeil, type TimeView } from './time-view.ts';
 
 // The browser tests find the curves by these.
 export { DISTANCE_COLOR, SPEED_COLOR };
+/** Version 2: the optional bank-angle curve (follow path with Bank above 0), on a ±90° scale. */
+export const BANK_COLOR = '#c792ea';
 const FONT = canvasFont(11);
 /** Above the plot: the key numbers. Below: room under the zero line. */
 const TOP_PAD = 18, BOTTOM_PAD = 8;
@@ -29,6 +32,8 @@ interface Curves {
   readonly maxSpeed: number;
   readonly maxDistance: number;
   readonly arrivals: Float64Array;
+  /** Version 2: degrees at each sample's time, when the object banks (core/motion/bank-curve.ts). */
+  readonly bank: Float64Array | undefined;
 }
 
 export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeView): void {
@@ -42,6 +47,15 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
   });
   root.append(summary);
   const { top, colors } = panel;
+  // Version 2: the bank-angle curve is off until asked for; the toggle shows only for a banking object.
+  let showBank = false;
+  const bankToggle = h('button', { type: 'button', class: 'graph-bank-toggle', 'aria-pressed': 'false', hidden: true }, 'Bank angle');
+  bankToggle.addEventListener('click', () => {
+    showBank = !showBank;
+    bankToggle.setAttribute('aria-pressed', String(showBank));
+    panel.invalidate(true);
+  });
+  root.append(bankToggle);
   let curves: Curves | undefined;
   let curvesKey = -1;
 
@@ -57,15 +71,20 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     curvesKey = i;
     if (!m) {
       curves = undefined;
+      bankToggle.hidden = true;
       summary.textContent = 'No object selected.';
       return;
     }
     const samples = sampleTiming(m, SAMPLES_PER_SEGMENT);
+    const times = new Float64Array(samples.length / TIMING_STRIDE);
+    for (let j = 0; j < times.length; j++) times[j] = samples[j * TIMING_STRIDE]!;
+    const bank = bankAngles(m.source, times);
+    bankToggle.hidden = bank === undefined;
     let top = 0;
     for (let o = 1; o < samples.length; o += TIMING_STRIDE) top = Math.max(top, samples[o]!);
     const arrivals = new Float64Array(m.keyCount);
     for (let k = 0; k < m.keyCount; k++) arrivals[k] = keyArrivalSec(m, k);
-    curves = { m, samples, maxSpeed: niceCeil(top * 1.05), maxDistance: niceCeil(m.pathLength * 1.05), arrivals };
+    curves = { m, samples, maxSpeed: niceCeil(top * 1.05), maxDistance: niceCeil(m.pathLength * 1.05), arrivals, bank };
     let slowest = Infinity, fastest = 0;
     for (const k of m.source.keyframes) { slowest = Math.min(slowest, k.speed); fastest = Math.max(fastest, k.speed); }
     summary.replaceChildren(nameElement(m.source.name), `: ${m.keyCount} ${m.keyCount === 1 ? 'key' : 'keys'} over ${formatNumber(m.durationSec)} s, `
@@ -103,6 +122,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     // Distance under speed: speed is what the user sets, so it is on top.
     drawCurve(c, cv, 2, colors.distance, 1.5, (s) => yDistance(s, cv));
     drawCurve(c, cv, 1, colors.speed, 2, (v) => ySpeed(v, cv));
+    if (showBank && cv.bank) drawBank(c, cv, cv.bank);
     // After its end the object stands at its last key.
     if (xEnd < width) {
       c.setLineDash([4, 4]);
@@ -189,6 +209,27 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.stroke();
   }
 
+  /** The bank angle, −90° at the bottom of the plot to +90° at the top, with its zero line. */
+  function drawBank(c: CanvasRenderingContext2D, cv: Curves, bank: Float64Array): void {
+    const yBank = (deg: number) => valueToY(deg + 90, 180, plotTop, plotBottom());
+    c.strokeStyle = BANK_COLOR;
+    c.lineWidth = 1;
+    c.setLineDash([2, 4]);
+    c.beginPath();
+    c.moveTo(GUTTER_W, yBank(0));
+    c.lineTo(panel.width, yBank(0));
+    c.stroke();
+    c.setLineDash([]);
+    c.lineWidth = 1.5;
+    c.beginPath();
+    for (let j = 0; j < bank.length; j++) {
+      const x = view.timeToX(cv.samples[j * TIMING_STRIDE]!), y = yBank(bank[j]!);
+      if (j === 0) c.moveTo(x, y);
+      else c.lineTo(x, y);
+    }
+    c.stroke();
+  }
+
   function drawGutter(c: CanvasRenderingContext2D, cv: Curves | undefined): void {
     c.fillStyle = colors.panel;
     c.fillRect(0, 0, GUTTER_W, panel.height);
@@ -203,6 +244,11 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.fillStyle = colors.distance;
     c.fillRect(10, 42, 10, 2);
     c.fillText('distance, units', 26, 43);
+    if (showBank && cv?.bank) {
+      c.fillStyle = BANK_COLOR;
+      c.fillRect(10, 58, 10, 2);
+      c.fillText('bank, ±90°', 26, 59);
+    }
     if (!cv) return;
     c.fillStyle = colors.speed;
     c.textAlign = 'right';
