@@ -237,13 +237,18 @@ describe('focus is never lost or hidden (issue 10, item 6)', () => {
     const panel = p.locator('#keyframe-panel');
     await panel.evaluate((e) => { e.scrollTop = 0; });
     await p.getByRole('combobox', { name: 'Rotation interpolation' }).focus();
-    await p.keyboard.press('Tab');
-    await expect(p.evaluate(() => (document.activeElement as HTMLInputElement).type)).resolves.toBe('radio');
-    const radio = await p.evaluate(() => { const r = document.activeElement!.getBoundingClientRect(); return { top: r.top, bottom: r.bottom }; });
     const bar = (await p.getByRole('group', { name: 'Keyframe buttons' }).boundingBox())!;
     const scroller = (await panel.boundingBox())!;
-    expect(radio.bottom).toBeLessThanOrEqual(bar.y);
-    expect(radio.top).toBeGreaterThanOrEqual(scroller.y);
+    // Every control Tab reaches on the way to the Show keyframes radios (version 2 added Closed
+    // path and the orientation controls between them) comes into view above the bar.
+    for (let i = 0; i < 12; i++) {
+      await p.keyboard.press('Tab');
+      const at = await p.evaluate(() => { const e = document.activeElement as HTMLInputElement; const r = e.getBoundingClientRect(); return { type: e.type, top: r.top, bottom: r.bottom }; });
+      expect(at.bottom).toBeLessThanOrEqual(bar.y);
+      expect(at.top).toBeGreaterThanOrEqual(scroller.y);
+      if (at.type === 'radio') break;
+    }
+    await expect(p.evaluate(() => (document.activeElement as HTMLInputElement).type)).resolves.toBe('radio');
     for (const name of ['Previous keyframe', 'Add keyframe']) {
       await button(p, name).focus();
       const r = (await button(p, name).boundingBox())!;
