@@ -218,6 +218,29 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
     expect((await plane(p)).orientation?.target).toEqual([0, 1, -8]);
   });
 
+  it('View ▸ Show frame ticks shows the banking along the path before anything plays', async () => {
+    const p = b.page;
+    await choice(p, 'Orientation').selectOption({ label: 'follow path' });
+    await typeValue(p, 'Keyframe number', '1');
+    const bankChange = async () => {
+      const flat = await viewPixels(p);
+      await typeValue(p, 'Bank', '1');
+      const banked = await viewPixels(p);
+      await undo(p);
+      return changedPixels(flat, banked);
+    };
+    const without = await bankChange();
+    const menu = async () => {
+      await p.getByRole('menuitem', { name: 'View' }).click();
+      await p.getByRole('menuitemcheckbox', { name: /Show frame ticks/ }).click();
+      await frames(p, 3);
+    };
+    await menu();
+    // The up ticks in the bend lean over: more of the picture changes than the plane alone.
+    expect(await bankChange()).toBeGreaterThan(without + 10);
+    await menu();
+  });
+
   it('Closed path and the centripetal Path', async () => {
     const p = b.page;
     await p.getByRole('checkbox', { name: 'Closed path' }).check();
