@@ -1,4 +1,4 @@
-// Takes the manual's banking picture (docs/banking.png): a plane on a closed loop in follow path
+// Takes the manual's banking picture (docs/manual-banking.png): a plane on a closed loop in follow path
 // mode with Bank 1, View ▸ Show frame ticks on, so the up ticks lean into the turns.
 // `npx tsx e2e/banking-picture.ts [out.png] [--no-build]` (as e2e/screenshot.ts).
 import { mkdtempSync, writeFileSync } from 'node:fs';
@@ -7,7 +7,7 @@ import { join } from 'node:path';
 import { launch } from './browser.ts';
 import { buildAndServe } from './server.ts';
 
-const out = process.argv.slice(2).find((a) => !a.startsWith('--')) ?? 'docs/banking.png';
+const out = process.argv.slice(2).find((a) => !a.startsWith('--')) ?? 'docs/manual-banking.png';
 const key = (position: number[], speed = 6) => ({ position, speed, scale: 0.6 });
 const SCENE = {
   format: 'inbetween.scene', version: 2, fps: 25,
