@@ -140,9 +140,9 @@ export class TestEditor {
     return this;
   }
   setInterpolation(patch: Partial<Interpolation>): this { this.editor.setInterpolation(patch); return this; }
+  setSceneSettings(settings: SceneSettings): this { this.editor.setSceneSettings(settings); return this; }
   /** Version 2: orientation mode, target, axes, bank; a refusal lands in `refusal`. */
   setOrientation(patch: OrientationPatch): this { this.refusal = this.editor.setOrientation(patch); return this; }
-  setSceneSettings(settings: SceneSettings): this { this.editor.setSceneSettings(settings); return this; }
 
   // --- what the view reports (pointer gestures in the 3D view) ---
   private get events(): ViewEvents {

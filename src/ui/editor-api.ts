@@ -1,7 +1,6 @@
 // What the panels need from the app, in two parts: EditorApi, the editing (app/editor.ts), and
 // ShellApi, files, export, help and dialogs (app/app.ts). ui never imports app.
 import type { FieldName } from '../core/edit/fields.ts';
-import type { OrientationPatch } from '../core/edit/orientation-commands.ts';
 import type { Interpolation, PrimitiveType, SceneDocument } from '../core/model/types.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
@@ -9,6 +8,7 @@ import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { ToolMode } from '../viewport/view-session.ts';
 import type { TimeDisplay } from './time-format.ts';
+import type { OrientationPatch } from '../core/edit/orientation-commands.ts';
 
 export type PlayState = 'playing' | 'playing-backward' | 'paused' | 'stopped';
 

@@ -70,11 +70,12 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     s.addEventListener('change', () => onChange(s.value));
     return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
   };
-  const pathSel = select('Path', ['linear', 'catmull-rom', 'natural', 'centripetal'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
+  const pathSel = select('Path', ['linear', 'catmull-rom', 'natural'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
   const rotSel = select('Rotation interpolation', ['euler', 'quaternion'], (v) => api.setInterpolation({ rotation: v as RotationInterpolation }));
   const interp = h('fieldset', { class: 'group' }, h('legend', {}, 'Interpolation'), pathSel.element, rotSel.element);
 
-  // Version 2: the path runs on from the last key back to the first.
+  // Version 2: centripetal Catmull-Rom (no cusps); and the path runs on from the last key back to the first.
+  pathSel.select.append(h('option', { value: 'centripetal' }, 'centripetal'));
   const closedId = uniqueId('closed');
   const closed = h('input', { id: closedId, type: 'checkbox' });
   closed.addEventListener('change', () => api.setInterpolation({ closed: closed.checked }));

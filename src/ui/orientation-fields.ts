@@ -2,8 +2,8 @@
 // object's Orientation (keys / follow path / look at), its look-at Target (another object, or a
 // point with X/Y/Z), Forward axis, Up axis and Bank; the current key's Roll and, for cameras, its
 // Field of view. A control that does not apply to the object's mode or type is hidden.
-import { BANK_RANGE, FIELD_RANGES } from '../core/edit/fields.ts';
-import { AXIS_CHOICES } from '../core/edit/orientation-commands.ts';
+import { FIELD_RANGES } from '../core/edit/fields.ts';
+import { AXIS_CHOICES, BANK_RANGE } from '../core/edit/orientation-commands.ts';
 import type { Axis, Keyframe, OrientationMode, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { visibleText } from './display-text.ts';

@@ -32,8 +32,6 @@ interface Curves {
   readonly maxSpeed: number;
   readonly maxDistance: number;
   readonly arrivals: Float64Array;
-  /** Version 2: degrees at each sample's time, when the object banks (core/motion/bank-curve.ts). */
-  readonly bank: Float64Array | undefined;
 }
 
 export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeView): void {
@@ -49,6 +47,8 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
   const { top, colors } = panel;
   // Version 2: the bank-angle curve is off until asked for; the toggle shows only for a banking object.
   let showBank = false;
+  /** Degrees at each of the curves' sample times, when the selected object banks (core/motion/bank-curve.ts). */
+  let bank: Float64Array | undefined;
   const bankToggle = h('button', { type: 'button', class: 'graph-bank-toggle', 'aria-pressed': 'false', hidden: true }, 'Bank angle');
   bankToggle.addEventListener('click', () => {
     showBank = !showBank;
@@ -71,6 +71,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     curvesKey = i;
     if (!m) {
       curves = undefined;
+      bank = undefined;
       bankToggle.hidden = true;
       summary.textContent = 'No object selected.';
       return;
@@ -78,13 +79,13 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     const samples = sampleTiming(m, SAMPLES_PER_SEGMENT);
     const times = new Float64Array(samples.length / TIMING_STRIDE);
     for (let j = 0; j < times.length; j++) times[j] = samples[j * TIMING_STRIDE]!;
-    const bank = bankAngles(m.source, times);
+    bank = bankAngles(m.source, times);
     bankToggle.hidden = bank === undefined;
     let top = 0;
     for (let o = 1; o < samples.length; o += TIMING_STRIDE) top = Math.max(top, samples[o]!);
     const arrivals = new Float64Array(m.keyCount);
     for (let k = 0; k < m.keyCount; k++) arrivals[k] = keyArrivalSec(m, k);
-    curves = { m, samples, maxSpeed: niceCeil(top * 1.05), maxDistance: niceCeil(m.pathLength * 1.05), arrivals, bank };
+    curves = { m, samples, maxSpeed: niceCeil(top * 1.05), maxDistance: niceCeil(m.pathLength * 1.05), arrivals };
     let slowest = Infinity, fastest = 0;
     for (const k of m.source.keyframes) { slowest = Math.min(slowest, k.speed); fastest = Math.max(fastest, k.speed); }
     summary.replaceChildren(nameElement(m.source.name), `: ${m.keyCount} ${m.keyCount === 1 ? 'key' : 'keys'} over ${formatNumber(m.durationSec)} s, `
@@ -122,7 +123,6 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     // Distance under speed: speed is what the user sets, so it is on top.
     drawCurve(c, cv, 2, colors.distance, 1.5, (s) => yDistance(s, cv));
     drawCurve(c, cv, 1, colors.speed, 2, (v) => ySpeed(v, cv));
-    if (showBank && cv.bank) drawBank(c, cv, cv.bank);
     // After its end the object stands at its last key.
     if (xEnd < width) {
       c.setLineDash([4, 4]);
@@ -134,6 +134,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       c.stroke();
       c.setLineDash([]);
     }
+    if (showBank && bank) drawBank(c, cv, bank);
     c.restore();
     drawGutter(c, cv);
   }
@@ -244,7 +245,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.fillStyle = colors.distance;
     c.fillRect(10, 42, 10, 2);
     c.fillText('distance, units', 26, 43);
-    if (showBank && cv?.bank) {
+    if (showBank && cv && bank) {
       c.fillStyle = BANK_COLOR;
       c.fillRect(10, 58, 10, 2);
       c.fillText('bank, ±90°', 26, 59);

@@ -40,9 +40,6 @@ export const FIELD_RANGES: Readonly<Record<FieldName, FieldRange>> = {
   fov: { min: LIMITS.minFovDeg, max: LIMITS.maxFovDeg },
 };
 
-/** Version 2: the object's bank (orientation.bank), [0, 1]. */
-export const BANK_RANGE: FieldRange = { min: 0, max: 1 };
-
 export type ParsedNumber = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
 
 /** Parses what the user typed: a plain decimal number (comma accepted as decimal point) in range. */

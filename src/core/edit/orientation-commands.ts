@@ -3,9 +3,13 @@
 // reading (orientation-check.ts) are checked here first, so the editor never holds a scene it could
 // not save: look-at always has a target, and the up axis never lies along the forward axis.
 import type { Axis, ObjectId, Orientation, SceneObject, Vec3Tuple } from '../model/types.ts';
+import type { FieldRange } from './fields.ts';
 import type { DocumentStore } from './store.ts';
 
 export type OrientationPatch = Partial<Pick<Orientation, 'mode' | 'target' | 'forward' | 'up' | 'bank'>>;
+
+/** The Bank field's range (orientation.bank). */
+export const BANK_RANGE: FieldRange = { min: 0, max: 1 };
 
 /** The orientation an object has when its file says none (mode keys, bank 0). */
 export const NO_ORIENTATION: Orientation = Object.freeze({ mode: 'keys', bank: 0 });
