@@ -4,6 +4,7 @@
 // Each action returns the TestEditor; what it did is read from the getters (the document, the
 // session, what the status line was told, the panels' notices, the view's calls).
 import type { FieldName } from '../src/core/edit/fields.ts';
+import type { OrientationPatch } from '../src/core/edit/orientation-commands.ts';
 import { createScene } from '../src/core/model/factory.ts';
 import type { Ease, Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
 import type { SceneMotion } from '../src/core/motion/scene-motion.ts';
@@ -188,6 +189,8 @@ export class TestEditor {
   /** Edit ▸ Fit to duration…; a refusal lands in `refusal`. */
   fitToDuration(sec: number, scope: 'all' | 'selected' = 'all'): this { this.refusal = this.editor.fitToDuration(sec, scope); return this; }
   setSceneSettings(settings: SceneSettings): this { this.editor.setSceneSettings(settings); return this; }
+  /** Version 2: orientation mode, target, axes, bank; a refusal lands in `refusal`. */
+  setOrientation(patch: OrientationPatch): this { this.refusal = this.editor.setOrientation(patch); return this; }
 
   // --- what the view reports (pointer gestures in the 3D view) ---
   private get events(): ViewEvents {
@@ -199,7 +202,7 @@ export class TestEditor {
   pickKey(object: number, key: number): this { this.events.pickKey(object, key); return this; }
   insertOnPath(segment: number, u: number): this { this.events.insertOnPath(segment, u); return this; }
   /** A drag in the view: each move replaces the last; `end: false` leaves it going (for Escape). */
-  drag(kind: DragKind, moves: readonly { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }[], end = true): this {
+  drag(kind: DragKind, moves: readonly { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number; roll?: number }[], end = true): this {
     this.view.dragging = true;
     this.events.dragStart(kind);
     for (const m of moves) this.events.dragMove(m);

@@ -16,6 +16,7 @@ import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-f
 import type { FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { retimeKeys, scaleKeyTimes } from '../core/edit/retime.ts';
+import { setOrientation, type OrientationPatch } from '../core/edit/orientation-commands.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { COLOR_PATTERN } from '../core/model/check-fields.ts';
 import { nextObjectId } from '../core/model/factory.ts';
@@ -114,7 +115,7 @@ export class Editor<V extends View = View> implements EditorApi {
       pickKey: (object, key) => this.pickKey(object, key),
       dragStart: (kind) => {
         this.gesture?.commit();
-        this.gesture = this.store.beginGesture(kind === 'move' ? 'Move keyframe' : kind === 'rotate' ? 'Rotate keyframe' : 'Tangent length');
+        this.gesture = this.store.beginGesture(kind === 'move' ? 'Move keyframe' : kind === 'rotate' ? 'Rotate keyframe' : kind === 'roll' ? 'Roll' : 'Tangent length');
         this.startGroupMove(kind === 'move');
       },
       dragMove: (patch) => this.dragKey(patch),
@@ -381,6 +382,7 @@ export class Editor<V extends View = View> implements EditorApi {
     const at = this.currentKey;
     const k = o?.keyframes[at];
     if (!o || !k) return undefined;
+    if (field.startsWith('rotation') && rotationUnused(o)) return ROTATION_UNUSED;
     // A typed value goes to every selected key (the keyframe window showed "—" where they differ).
     if (this.session.selection.keys.length > 1) return this.patchSelectedKeys((x) => keyPatch(x, field, value), 'Edit keyframe');
     return setKeyframe(this.store, o.id, at, keyPatch(k, field, value)) ? undefined : this.store.refusal;
@@ -775,8 +777,14 @@ export class Editor<V extends View = View> implements EditorApi {
     }
   }
 
+  /** Version 2: the selected object's orientation as one undo step; a message when refused. */
+  setOrientation(patch: OrientationPatch): string | undefined {
+    const o = this.selected;
+    return o ? setOrientation(this.store, o.id, patch) : undefined;
+  }
+
   /** One move of a drag in the view: replaces the gesture's previous move (one undo step in all). */
-  private dragKey(move: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }): void {
+  private dragKey(move: { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number; roll?: number }): void {
     const o = this.selected;
     const g = this.gesture;
     if (!o || !g) return;
@@ -786,6 +794,7 @@ export class Editor<V extends View = View> implements EditorApi {
       ...(p && { position: [round3(p[0]), round3(p[1]), round3(p[2])] }),
       ...(r && { rotation: [round3(r[0]), round3(r[1]), round3(r[2])] }),
       ...(move.tangent !== undefined && { tangent: move.tangent }),
+      ...(move.roll !== undefined && { roll: round3(move.roll) }),
     };
     const from = this.groupFrom;
     g.update((d) => {
@@ -1005,6 +1014,12 @@ function isStructural(a: readonly SceneObject[], b: readonly SceneObject[]): boo
   return false;
 }
 
+/** Follow path and look at set the orientation: the typed rotations are kept in the file but unused. */
+export function rotationUnused(o: SceneObject): boolean {
+  return o.orientation !== undefined && o.orientation.mode !== 'keys';
+}
+const ROTATION_UNUSED = 'Rotation is not used while Orientation is follow path or look at (edit Roll instead)';
+
 function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
   const p = k.position;
   const r = k.rotation;
@@ -1019,5 +1034,7 @@ function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
     case 'tangent': return { tangent: v };
     case 'hold': return { hold: v };
     case 'scale': return { scale: v };
+    case 'roll': return { roll: v };
+    case 'fov': return { fov: v };
   }
 }

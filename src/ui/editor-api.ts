@@ -8,6 +8,7 @@ import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import type { PathColoring, Selection, ToolMode } from '../viewport/view-session.ts';
 import type { TimeDisplay } from './time-format.ts';
+import type { OrientationPatch } from '../core/edit/orientation-commands.ts';
 
 export type PlayState = 'playing' | 'playing-backward' | 'paused' | 'stopped';
 
@@ -124,6 +125,8 @@ export interface EditorApi {
   /** The current key's colour as `#rrggbb` (version 2); a message when refused. */
   setKeyColor(color: string): string | undefined;
   setInterpolation(patch: Partial<Interpolation>): void;
+  /** Version 2: mode, look-at target, axes and bank as one undo step; a message when refused. */
+  setOrientation(patch: OrientationPatch): string | undefined;
   /** Scene settings as one undo step (the dialog checks the ranges first). */
   setSceneSettings(settings: SceneSettings): void;
   setTimeDisplay(display: TimeDisplay): void;

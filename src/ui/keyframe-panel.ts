@@ -16,6 +16,7 @@ import { createColorField } from './color-field.ts';
 import { createModelFields } from './model-fields.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
 import { isMixed, selectedKeyframes } from './selected-keys.ts';
+import { createOrientationFields } from './orientation-fields.ts';
 
 const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: string }[] = [
   { field: 'positionX', label: 'Position X', step: 0.5 },
@@ -97,6 +98,19 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
   const rotSel = select('Rotation interpolation', ['euler', 'quaternion'], (v) => api.setInterpolation({ rotation: v as RotationInterpolation }));
   const interp = h('fieldset', { class: 'group' }, h('legend', {}, 'Interpolation'), pathSel.element, rotSel.element);
 
+  // Version 2: centripetal Catmull-Rom (no cusps); and the path runs on from the last key back to the first.
+  pathSel.select.append(h('option', { value: 'centripetal' }, 'centripetal'));
+  const closedId = uniqueId('closed');
+  const closed = h('input', { id: closedId, type: 'checkbox' });
+  closed.addEventListener('change', () => api.setInterpolation({ closed: closed.checked }));
+  interp.append(h('div', { class: 'field check-field' }, h('label', { for: closedId }, 'Closed path'), h('span', { class: 'field-input' }, closed)));
+
+  // Version 2: Orientation, Target, axes, Bank, Roll, Field of view; and while the orientation is
+  // follow path or look at, the typed rotations are kept in the file but unused, so read-only.
+  const facing = createOrientationFields(api);
+  const rotationNote = h('p', { class: 'field-note', hidden: true }, 'Not used while Orientation is follow path or look at: kept for keys mode.');
+  rotation.append(rotationNote);
+
   const radioName = uniqueId('show');
   const show = h('fieldset', { class: 'group show-keyframes', role: 'radiogroup', 'aria-label': 'Show keyframes' }, h('legend', {}, 'Show keyframes'));
   const radios = new Map<ShowKeyframes, HTMLInputElement>();
@@ -119,7 +133,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
   }
 
   const model = createModelFields(api);
-  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, model.element, interp);
+  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, model.element, interp, facing.element);
   root.append(title, objectName, body, show, buttons);
   keepFocusAboveBar(root, buttons);
 
@@ -141,6 +155,7 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
       positionX: k?.position[0], positionY: k?.position[1], positionZ: k?.position[2],
       rotationX: k?.rotation[0], rotationY: k?.rotation[1], rotationZ: k?.rotation[2],
       speed: k?.speed, tangent: k?.tangent, hold: k?.hold, scale: k ? (k.scale ?? 1) : undefined,
+      roll: k ? (k.roll ?? 0) : undefined, fov: k?.fov,
     };
     color.setEnabled(!!k);
     color.set(o && k ? (k.color ?? TYPE_COLOR_HEX[o.type]) : undefined);
@@ -173,6 +188,12 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
       rotSel.select.value = o.interpolation.rotation;
     }
     model.refresh(fresh);
+    closed.disabled = !o;
+    closed.checked = o?.interpolation.closed === true;
+    facing.refresh(o, k, api.doc.objects, fresh);
+    const unused = o?.orientation !== undefined && o.orientation.mode !== 'keys';
+    rotationNote.hidden = !unused;
+    for (const f of FIELDS) if (f.field.startsWith('rotation')) fields.get(f.field)!.input.readOnly = unused;
     for (const [value, r] of radios) r.checked = api.showKeyframes === value;
     for (const [id, b] of keyButtons) {
       const n = o?.keyframes.length ?? 0;

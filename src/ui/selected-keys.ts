@@ -1,5 +1,6 @@
 // The records of the selected keys (the keyframe window shows "—" where they differ, and a typed
 // value goes to all of them: app/editor.ts). Pure: no DOM.
+import { DEFAULTS } from '../core/model/schema.ts';
 import type { FieldName } from '../core/edit/fields.ts';
 import type { Keyframe, SceneDocument } from '../core/model/types.ts';
 import type { Selection } from '../viewport/view-session.ts';
@@ -34,6 +35,8 @@ export function fieldValue(k: Keyframe, field: FieldName): number {
     case 'tangent': return k.tangent;
     case 'hold': return k.hold;
     case 'scale': return k.scale ?? 1;
+    case 'roll': return k.roll ?? 0;
+    case 'fov': return k.fov ?? DEFAULTS.fovDeg;
   }
 }
 

@@ -8,6 +8,7 @@
 import { LIMITS } from '../core/model/schema.ts';
 import { TIMING_STRIDE, distanceAtSec, keyArrivalSec, keySpeed, keySpeedFrom, sampleTiming, speedAtSec } from '../core/motion/query.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
+import { bankAngles } from '../core/motion/bank-curve.ts';
 import { fitText } from './canvas.ts';
 import { nameElement, visibleText } from './display-text.ts';
 import { formatNumber, h, uniqueId } from './dom.ts';
@@ -19,6 +20,8 @@ import { niceCeil, type TimeView } from './time-view.ts';
 
 // The browser tests find the curves by these.
 export { DISTANCE_COLOR, SPEED_COLOR };
+/** Version 2: the optional bank-angle curve (follow path with Bank above 0), on a ±90° scale. */
+export const BANK_COLOR = '#c792ea';
 const FONT = canvasFont(11);
 /** Above the plot: the key numbers. Below: room under the zero line. */
 const TOP_PAD = 18, BOTTOM_PAD = 8;
@@ -51,6 +54,17 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
   });
   root.append(summary);
   const { top, colors } = panel;
+  // Version 2: the bank-angle curve is off until asked for; the toggle shows only for a banking object.
+  let showBank = false;
+  /** Degrees at each of the curves' sample times, when the selected object banks (core/motion/bank-curve.ts). */
+  let bank: Float64Array | undefined;
+  const bankToggle = h('button', { type: 'button', class: 'graph-bank-toggle', 'aria-pressed': 'false', hidden: true }, 'Bank angle');
+  bankToggle.addEventListener('click', () => {
+    showBank = !showBank;
+    bankToggle.setAttribute('aria-pressed', String(showBank));
+    panel.invalidate(true);
+  });
+  root.append(bankToggle);
   let curves: Curves | undefined;
   let curvesKey = -1;
 
@@ -69,10 +83,16 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     curvesKey = i;
     if (!m) {
       curves = undefined;
+      bank = undefined;
+      bankToggle.hidden = true;
       summary.textContent = 'No object selected.';
       return;
     }
     const samples = sampleTiming(m, SAMPLES_PER_SEGMENT);
+    const times = new Float64Array(samples.length / TIMING_STRIDE);
+    for (let j = 0; j < times.length; j++) times[j] = samples[j * TIMING_STRIDE]!;
+    bank = bankAngles(m.source, times);
+    bankToggle.hidden = bank === undefined;
     let top = 0;
     for (let o = 1; o < samples.length; o += TIMING_STRIDE) top = Math.max(top, samples[o]!);
     const arrivals = new Float64Array(m.keyCount);
@@ -114,7 +134,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     const keys = cv.m.source.keyframes;
     c.fillStyle = colors.holdShade;
     for (let k = 0; k < cv.m.keyCount; k++) {
-      const hold = keys[k]!.hold;
+      const hold = keys[k]?.hold ?? 0; // a closed path's repeated key 0 at the end has none
       if (hold > 0) c.fillRect(view.timeToX(cv.arrivals[k]!), plotTop, hold * view.pxPerSec, plotBottom() - plotTop);
     }
     drawGrid(c, cv);
@@ -134,6 +154,7 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
       c.stroke();
       c.setLineDash([]);
     }
+    if (showBank && bank) drawBank(c, cv, bank);
     c.restore();
     drawGutter(c, cv);
   }
@@ -227,6 +248,27 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.stroke();
   }
 
+  /** The bank angle, −90° at the bottom of the plot to +90° at the top, with its zero line. */
+  function drawBank(c: CanvasRenderingContext2D, cv: Curves, bank: Float64Array): void {
+    const yBank = (deg: number) => valueToY(deg + 90, 180, plotTop, plotBottom());
+    c.strokeStyle = BANK_COLOR;
+    c.lineWidth = 1;
+    c.setLineDash([2, 4]);
+    c.beginPath();
+    c.moveTo(GUTTER_W, yBank(0));
+    c.lineTo(panel.width, yBank(0));
+    c.stroke();
+    c.setLineDash([]);
+    c.lineWidth = 1.5;
+    c.beginPath();
+    for (let j = 0; j < bank.length; j++) {
+      const x = view.timeToX(cv.samples[j * TIMING_STRIDE]!), y = yBank(bank[j]!);
+      if (j === 0) c.moveTo(x, y);
+      else c.lineTo(x, y);
+    }
+    c.stroke();
+  }
+
   function drawGutter(c: CanvasRenderingContext2D, cv: Curves | undefined): void {
     c.fillStyle = colors.panel;
     c.fillRect(0, 0, GUTTER_W, panel.height);
@@ -241,6 +283,11 @@ export function createSpeedGraph(root: HTMLElement, api: EditorApi, view: TimeVi
     c.fillStyle = colors.distance;
     c.fillRect(10, 42, 10, 2);
     c.fillText('distance, units', 26, 43);
+    if (showBank && cv && bank) {
+      c.fillStyle = BANK_COLOR;
+      c.fillRect(10, 58, 10, 2);
+      c.fillText('bank, ±90°', 26, 59);
+    }
     if (!cv) return;
     c.fillStyle = colors.speed;
     c.textAlign = 'right';
