@@ -163,3 +163,21 @@ describe('the store invariant', () => {
     expect(store.refusal).toBeUndefined();
   });
 });
+
+describe('deleting a look-at target', () => {
+  it('turns the looker\'s target into the point where the target started, so the scene stays readable; undo brings both back', async () => {
+    const { createObject, createScene, key } = await import('../../../test-support/records.ts');
+    const { validateSceneJson } = await import('../model/validate.ts');
+    const { toSceneJson } = await import('../model/write.ts');
+    const target = createObject('cube', 'target', 'target', [key([3, 4, 5])]);
+    const looker = { ...createObject('camera', 'cam', 'cam', [key([0, 0, 0])]), orientation: { mode: 'look-at' as const, target: 'target', bank: 0 } };
+    const store = new DocumentStore(createScene([target, looker]));
+    store.transact('Delete object', (d) => void d.remove(target.id));
+    expect(store.doc.objects).toHaveLength(1);
+    expect(store.doc.objects[0]!.orientation?.target).toEqual([3, 4, 5]);
+    expect(validateSceneJson(toSceneJson(store.doc)).ok).toBe(true);
+    store.undo();
+    expect(store.doc.objects.map((o) => o.id)).toEqual(['target', 'cam']);
+    expect(store.doc.objects[1]!.orientation?.target).toBe('target');
+  });
+});

@@ -48,6 +48,13 @@ export class Draft {
     const object = this.objects[index] as SceneObject;
     this.objects.splice(index, 1);
     this.changes.push({ kind: 'remove', index, object });
+    // An object that looked at this one now looks at the point where it started: a look-at target
+    // that names no object would make the scene unreadable (objects[i].orientation.target).
+    const point = object.keyframes[0]?.position;
+    for (const o of this.objects) {
+      if (o.orientation?.target !== id || point === undefined) continue;
+      this.update(o.id, (x) => ({ ...x, orientation: { ...x.orientation!, target: [point[0], point[1], point[2]] } }));
+    }
     return object;
   }
 
