@@ -13,7 +13,7 @@ import { importModel, type ModelFile } from '../io/models/import-model.ts';
 import { readModel, type ModelInfo } from '../io/models/read-model.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
-import type { FieldName } from '../core/edit/fields.ts';
+import { keyPatch, type FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { retimeKeys, scaleKeyTimes } from '../core/edit/retime.ts';
 import { setOrientation, type OrientationPatch } from '../core/edit/orientation-commands.ts';
@@ -1020,21 +1020,3 @@ export function rotationUnused(o: SceneObject): boolean {
 }
 const ROTATION_UNUSED = 'Rotation is not used while Orientation is follow path or look at (edit Roll instead)';
 
-function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
-  const p = k.position;
-  const r = k.rotation;
-  switch (field) {
-    case 'positionX': return { position: [v, p[1], p[2]] };
-    case 'positionY': return { position: [p[0], v, p[2]] };
-    case 'positionZ': return { position: [p[0], p[1], v] };
-    case 'rotationX': return { rotation: [v, r[1], r[2]] };
-    case 'rotationY': return { rotation: [r[0], v, r[2]] };
-    case 'rotationZ': return { rotation: [r[0], r[1], v] };
-    case 'speed': return { speed: v };
-    case 'tangent': return { tangent: v };
-    case 'hold': return { hold: v };
-    case 'scale': return { scale: v };
-    case 'roll': return { roll: v };
-    case 'fov': return { fov: v };
-  }
-}

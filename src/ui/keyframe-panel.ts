@@ -1,7 +1,7 @@
 // The keyframe window (thesis fig. 2.4): the current key's number, position, rotation, speed,
 // tangent length and hold; path and rotation interpolation; which keyframes the view shows;
 // and the keyframe buttons below.
-import { ARRIVAL_RANGE, FIELD_RANGES, type FieldName } from '../core/edit/fields.ts';
+import { ARRIVAL_RANGE, FIELD_RANGES, keyFieldValue, type FieldName } from '../core/edit/fields.ts';
 import { TYPE_COLOR_HEX } from '../core/model/colors.ts';
 import type { Ease, PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
 import { keyArrivalSec, keySpeed, keySpeedFrom } from '../core/motion/query.ts';
@@ -151,19 +151,13 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     keyNumber.set(o ? api.currentKey + 1 : undefined, fresh);
     keyNumber.setRange({ min: 1, max: o?.keyframes.length ?? 1 });
     keyCount.textContent = o ? `of ${o.keyframes.length}` : '';
-    const values: Record<FieldName, number | undefined> = {
-      positionX: k?.position[0], positionY: k?.position[1], positionZ: k?.position[2],
-      rotationX: k?.rotation[0], rotationY: k?.rotation[1], rotationZ: k?.rotation[2],
-      speed: k?.speed, tangent: k?.tangent, hold: k?.hold, scale: k ? (k.scale ?? 1) : undefined,
-      roll: k ? (k.roll ?? 0) : undefined, fov: k?.fov,
-    };
     color.setEnabled(!!k);
     color.set(o && k ? (k.color ?? TYPE_COLOR_HEX[o.type]) : undefined);
     // Several keys selected: a field where they differ shows "—" (a typed value goes to all).
     const chosen = selectedKeyframes(api.doc, api.selection, api.selectedIndex);
     for (const [name, f] of fields) {
       f.setEnabled(!!k);
-      const v = values[name];
+      const v = k ? keyFieldValue(k, name) : undefined;
       if (v !== undefined && isMixed(chosen, name)) f.setMixed(v, fresh);
       else f.set(v, fresh);
     }

@@ -1,7 +1,6 @@
 // The records of the selected keys (the keyframe window shows "—" where they differ, and a typed
 // value goes to all of them: app/editor.ts). Pure: no DOM.
-import { DEFAULTS } from '../core/model/schema.ts';
-import type { FieldName } from '../core/edit/fields.ts';
+import { keyFieldValue as fieldValue, type FieldName } from '../core/edit/fields.ts';
 import type { Keyframe, SceneDocument } from '../core/model/types.ts';
 import type { Selection } from '../viewport/view-session.ts';
 
@@ -22,23 +21,6 @@ export function selectedKeyframes(doc: SceneDocument, selection: Selection, sele
   return out;
 }
 
-/** A key's value of a keyframe-window field (scale: 1 where the key sets none). */
-export function fieldValue(k: Keyframe, field: FieldName): number {
-  switch (field) {
-    case 'positionX': return k.position[0];
-    case 'positionY': return k.position[1];
-    case 'positionZ': return k.position[2];
-    case 'rotationX': return k.rotation[0];
-    case 'rotationY': return k.rotation[1];
-    case 'rotationZ': return k.rotation[2];
-    case 'speed': return k.speed;
-    case 'tangent': return k.tangent;
-    case 'hold': return k.hold;
-    case 'scale': return k.scale ?? 1;
-    case 'roll': return k.roll ?? 0;
-    case 'fov': return k.fov ?? DEFAULTS.fovDeg;
-  }
-}
 
 /** Whether the keys differ in `field`. */
 export function isMixed(keys: readonly Keyframe[], field: FieldName): boolean {

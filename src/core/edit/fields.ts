@@ -1,5 +1,6 @@
 // What the keyframe window's number fields accept (SPEC §1 ranges). A refused value is never stored.
-import { LIMITS } from '../model/schema.ts';
+import { DEFAULTS, LIMITS } from '../model/schema.ts';
+import type { Keyframe } from '../model/types.ts';
 
 export type FieldName =
   | 'positionX' | 'positionY' | 'positionZ' | 'rotationX' | 'rotationY' | 'rotationZ'
@@ -60,4 +61,42 @@ export function parseFieldValue(text: string, range: FieldRange): ParsedNumber {
     return { ok: false, message: `Must be a number from ${range.min} to ${range.max}` };
   }
   return { ok: true, value: Object.is(value, -0) ? 0 : value };
+}
+
+/** A key's value of a keyframe-window field (what the field shows; scale 1, roll 0 and fov 50 where the key sets none). */
+export function keyFieldValue(k: Keyframe, field: FieldName): number {
+  switch (field) {
+    case 'positionX': return k.position[0];
+    case 'positionY': return k.position[1];
+    case 'positionZ': return k.position[2];
+    case 'rotationX': return k.rotation[0];
+    case 'rotationY': return k.rotation[1];
+    case 'rotationZ': return k.rotation[2];
+    case 'speed': return k.speed;
+    case 'tangent': return k.tangent;
+    case 'hold': return k.hold;
+    case 'scale': return k.scale ?? 1;
+    case 'roll': return k.roll ?? 0;
+    case 'fov': return k.fov ?? DEFAULTS.fovDeg;
+  }
+}
+
+/** The other direction: the change to key `k` that sets `field` to `v`. */
+export function keyPatch(k: Keyframe, field: FieldName, v: number): Partial<Keyframe> {
+  const p = k.position;
+  const r = k.rotation;
+  switch (field) {
+    case 'positionX': return { position: [v, p[1], p[2]] };
+    case 'positionY': return { position: [p[0], v, p[2]] };
+    case 'positionZ': return { position: [p[0], p[1], v] };
+    case 'rotationX': return { rotation: [v, r[1], r[2]] };
+    case 'rotationY': return { rotation: [r[0], v, r[2]] };
+    case 'rotationZ': return { rotation: [r[0], r[1], v] };
+    case 'speed': return { speed: v };
+    case 'tangent': return { tangent: v };
+    case 'hold': return { hold: v };
+    case 'scale': return { scale: v };
+    case 'roll': return { roll: v };
+    case 'fov': return { fov: v };
+  }
 }
