@@ -98,6 +98,7 @@ export function createOrientationFields(api: EditorApi): OrientationFields {
   const element = h('fieldset', { class: 'group orientation-fields' }, h('legend', {}, 'Facing'),
     mode.element, target.element, ...point.map((f) => f.element), forward.element, up.element, bank.element, roll.element, fov.element);
 
+  let targetsFor: { objects: readonly SceneObject[] | undefined; id: string | undefined; target: unknown } = { objects: undefined, id: undefined, target: undefined };
   return {
     element,
     refresh(o, k, objects, fresh) {
@@ -108,9 +109,15 @@ export function createOrientationFields(api: EditorApi): OrientationFields {
       mode.set(m, fresh);
       const t = or?.target;
       const p = pointOf(t);
-      const others = objects.filter((x) => x.id !== o?.id || t === x.id);
-      target.options([...others.map((x) => ({ value: `id:${x.id}`, label: visibleText(x.name) })), { value: POINT, label: 'Point (X, Y, Z)' }]);
-      target.set(typeof t === 'string' ? `id:${t}` : POINT, fresh);
+      // The target list names every other object: built only while it shows (look at), and again
+      // only when the objects or the selection changed, so a big scene's edits and its opening do
+      // not build an option per object each time.
+      if (m === 'look-at' && (targetsFor.objects !== objects || targetsFor.id !== o?.id || targetsFor.target !== t)) {
+        targetsFor = { objects, id: o?.id, target: t };
+        const others = objects.filter((x) => x.id !== o?.id || t === x.id);
+        target.options([...others.map((x) => ({ value: `id:${x.id}`, label: visibleText(x.name) })), { value: POINT, label: 'Point (X, Y, Z)' }]);
+      }
+      if (m === 'look-at') target.set(typeof t === 'string' ? `id:${t}` : POINT, fresh);
       forward.set(or?.forward ?? '+x', fresh);
       up.set(or?.up ?? '+y', fresh);
       for (let i = 0; i < 3; i++) point[i]!.set(p?.[i], fresh);
