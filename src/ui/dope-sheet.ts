@@ -165,7 +165,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
 
   /** A pin over each key pinned to a time: its arrival is fixed, the speeds before it are solved. */
   function drawPins(c: CanvasRenderingContext2D, m: PreparedMotion, firstKey: number, t1: number, cy: number): void {
-    const keys = m.source.keyframes;
+    const keys = m.keys; // the motion's keys: a closed path ends in key 0 again
     c.strokeStyle = c.fillStyle = colors.pin;
     c.lineWidth = 1.5;
     for (let k = firstKey; k < m.keyCount; k++) {
