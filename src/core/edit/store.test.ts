@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { DocumentStore, type Draft } from './store.ts';
+import { validateSceneJson } from '../model/validate.ts';
+import { toSceneJson } from '../model/write.ts';
 import { standstillProblem } from '../model/standstill.ts';
 import { addObject, deleteObject, renameObject, setKeyframe, patchKeyframe } from './commands.ts';
 import { createObject, createScene, key } from '../../../test-support/records.ts';
@@ -165,10 +167,7 @@ describe('the store invariant', () => {
 });
 
 describe('deleting a look-at target', () => {
-  it('turns the looker\'s target into the point where the target started, so the scene stays readable; undo brings both back', async () => {
-    const { createObject, createScene, key } = await import('../../../test-support/records.ts');
-    const { validateSceneJson } = await import('../model/validate.ts');
-    const { toSceneJson } = await import('../model/write.ts');
+  it('turns the looker\'s target into the point where the target started, so the scene stays readable; undo brings both back', () => {
     const target = createObject('cube', 'target', 'target', [key([3, 4, 5])]);
     const looker = { ...createObject('camera', 'cam', 'cam', [key([0, 0, 0])]), orientation: { mode: 'look-at' as const, target: 'target', bank: 0 } };
     const store = new DocumentStore(createScene([target, looker]));
