@@ -4,18 +4,20 @@
 // Each action returns the TestEditor; what it did is read from the getters (the document, the
 // session, what the status line was told, the panels' notices, the view's calls).
 import type { FieldName } from '../src/core/edit/fields.ts';
+import type { OrientationPatch } from '../src/core/edit/orientation-commands.ts';
 import { createScene } from '../src/core/model/factory.ts';
-import type { Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
+import type { Ease, Interpolation, Keyframe, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../src/core/model/types.ts';
 import type { SceneMotion } from '../src/core/motion/scene-motion.ts';
 import { Editor } from '../src/app/editor.ts';
 import type { Session } from '../src/app/session.ts';
 import type { View } from '../src/app/view.ts';
-import type { Changes, PlayState, SceneSettings } from '../src/ui/editor-api.ts';
+import type { Changes, KeyAt, PlayState, SceneSettings } from '../src/ui/editor-api.ts';
+import { keyArrivalSec } from '../src/core/motion/query.ts';
 import type { TimeDisplay } from '../src/ui/time-format.ts';
 import type { NumpadView } from '../src/viewport/numpad-views.ts';
 import type { SampledPaths, ShowKeyframes } from '../src/viewport/overlays.ts';
 import type { DragKind, ViewEvents } from '../src/viewport/view-gestures.ts';
-import type { SessionChanges, ToolMode } from '../src/viewport/view-session.ts';
+import type { PathColoring, SessionChanges, ToolMode } from '../src/viewport/view-session.ts';
 
 /**
  * A View that keeps what it was told instead of drawing it. It redraws "the selection" the way the
@@ -65,6 +67,8 @@ export class TestView implements View {
   numpadView(view: NumpadView): void { this.calls.push(`numpadView ${view}`); }
   toggleProjection(): void { this.calls.push('toggleProjection'); }
   focus(): void { this.calls.push('focus'); }
+  lookingThrough = -1;
+  lookThrough(index: number): void { this.lookingThrough = index; this.calls.push(`lookThrough ${index}`); }
   frameObjects(indices: readonly number[] | 'all'): boolean {
     this.framed = indices;
     return indices === 'all' ? this.objects.length > 0 : indices.length > 0;
@@ -118,10 +122,14 @@ export class TestEditor {
   addCube(): this { return this.addObject('cube'); }
   addSphere(): this { return this.addObject('sphere'); }
   addCone(): this { return this.addObject('cone'); }
+  addCamera(): this { this.editor.addCamera(); return this; }
+  lookThrough(): this { this.editor.lookThroughCamera(); return this; }
   deleteObject(index = this.selectedIndex): this { this.editor.deleteObject(index); return this; }
   rename(name: string, index = this.selectedIndex): this { this.editor.renameObject(index, name); return this; }
   select(index: number): this { this.editor.selectObject(index); return this; }
   duplicate(): this { this.editor.duplicate(); return this; }
+  /** File ▸ Import model… with these files (the model first); the reasons it was refused, or []. */
+  async importModel(files: readonly { name: string; bytes: Uint8Array }[], fit = true): Promise<readonly string[]> { return this.editor.importModel(files, fit); }
   copy(): this { this.clipboard = this.editor.copyText(); return this; }
   /** Pastes `text`, or what copy() put on the clipboard; a refusal lands in `refusal`. */
   paste(text = this.clipboard ?? ''): this { this.refusal = this.editor.pasteText(text); return this; }
@@ -138,8 +146,51 @@ export class TestEditor {
     this.editor.commitKeyField();
     return this;
   }
+  /** A drag of a speed point in the speed graph (or the slider) through `values`, then Escape. */
+  slideAndCancel(field: FieldName, ...values: number[]): this {
+    for (const v of values) this.editor.previewKeyField(field, v);
+    this.editor.cancelKeyField();
+    return this;
+  }
+  // --- multi-selection and keys in time ---
+  ctrlSelect(index: number): this { this.editor.extendObjectSelection(index, 'toggle'); return this; }
+  shiftSelect(index: number): this { this.editor.extendObjectSelection(index, 'range'); return this; }
+  boxObjects(indices: readonly number[], add = false): this { this.editor.selectObjectsIn(indices, add); return this; }
+  toggleKey(object: number, key: number): this { this.editor.toggleKey(object, key); return this; }
+  boxKeys(keys: readonly KeyAt[], add = false): this { this.editor.selectKeysIn(keys, add); return this; }
+  deleteSelection(): this { this.editor.deleteSelection(); return this; }
+  setSelectedKeysEase(ease: Ease): this { this.refusal = this.editor.setKeysEase(ease); return this; }
+  /** A diamond's drag through `times`; `end: false` leaves it going (for Escape); `refusal` is the last move's. */
+  dragKeyTime(object: number, key: number, times: readonly number[], later = false, end = true): this {
+    for (const t of times) this.refusal = this.editor.previewKeyTime(object, key, t, later);
+    if (end) this.editor.endTimeDrag(false);
+    return this;
+  }
+  /** A drag with S through `factors`. */
+  dragScale(factors: readonly number[], end = true): this {
+    for (const f of factors) this.refusal = this.editor.previewScaleKeys(f);
+    if (end) this.editor.endTimeDrag(false);
+    return this;
+  }
+  scaleKeys(factor: number): this { this.refusal = this.editor.scaleSelectedKeys(factor); return this; }
+  /** Arrival of each key of object `index` (seconds). */
+  arrivals(index = this.selectedIndex): number[] {
+    const m = this.editor.motion.motion(index);
+    const out: number[] = [];
+    for (let k = 0; k < m.keyCount; k++) out.push(keyArrivalSec(m, k));
+    return out;
+  }
   setInterpolation(patch: Partial<Interpolation>): this { this.editor.setInterpolation(patch); return this; }
+  setEase(ease: Ease): this { this.editor.setKeyEase(ease); return this; }
+  /** The Arrive at field: pins the current key; a refusal lands in `refusal`. */
+  arriveAt(tSec: number): this { this.refusal = this.editor.setKeyArrival(tSec); return this; }
+  /** The Pin arrival check box. */
+  pin(on: boolean): this { this.refusal = this.editor.setKeyPinned(on); return this; }
+  /** Edit ▸ Fit to duration…; a refusal lands in `refusal`. */
+  fitToDuration(sec: number, scope: 'all' | 'selected' = 'all'): this { this.refusal = this.editor.fitToDuration(sec, scope); return this; }
   setSceneSettings(settings: SceneSettings): this { this.editor.setSceneSettings(settings); return this; }
+  /** Version 2: orientation mode, target, axes, bank; a refusal lands in `refusal`. */
+  setOrientation(patch: OrientationPatch): this { this.refusal = this.editor.setOrientation(patch); return this; }
 
   // --- what the view reports (pointer gestures in the 3D view) ---
   private get events(): ViewEvents {
@@ -151,7 +202,7 @@ export class TestEditor {
   pickKey(object: number, key: number): this { this.events.pickKey(object, key); return this; }
   insertOnPath(segment: number, u: number): this { this.events.insertOnPath(segment, u); return this; }
   /** A drag in the view: each move replaces the last; `end: false` leaves it going (for Escape). */
-  drag(kind: DragKind, moves: readonly { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number }[], end = true): this {
+  drag(kind: DragKind, moves: readonly { position?: Vec3Tuple; rotation?: Vec3Tuple; tangent?: number; roll?: number }[], end = true): this {
     this.view.dragging = true;
     this.events.dragStart(kind);
     for (const m of moves) this.events.dragMove(m);
@@ -194,6 +245,7 @@ export class TestEditor {
   setFrameTicks(on: boolean): this { this.editor.setFrameTicks(on); return this; }
   setCameraBelowGround(on: boolean): this { this.editor.setCameraBelowGround(on); return this; }
   setTimeDisplay(display: TimeDisplay): this { this.editor.setTimeDisplay(display); return this; }
+  setPathColoring(by: PathColoring): this { this.editor.setPathColoring(by); return this; }
   frameSelected(): this { this.editor.frameSelected(); return this; }
   frameAll(): this { this.editor.frameAll(); return this; }
 

@@ -11,23 +11,31 @@ import { createKeyframePanel } from '../ui/keyframe-panel.ts';
 import { createMenubar } from '../ui/menubar.ts';
 import type { ShellApi } from '../ui/editor-api.ts';
 import { showSceneSettings } from '../ui/scene-settings-dialog.ts';
+import { showFitToDuration } from '../ui/fit-duration-dialog.ts';
+import { showScaleKeysDialog } from '../ui/scale-keys-dialog.ts';
 import { createObjectList } from '../ui/object-list.ts';
 import { createStatusLine } from '../ui/status-line.ts';
 import { createTimeline } from '../ui/timeline.ts';
 import { createToolbar } from '../ui/toolbar.ts';
 import { showVideoDialog } from '../ui/video-dialog.ts';
 import { Viewport } from '../viewport/viewport.ts';
+import { sceneCameraAt } from '../viewport/scene-camera.ts';
 import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboard.ts';
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
 import { createFileSession } from './file-session.ts';
+import { chooseModelFiles, installModelDrop } from './model-import.ts';
 
 export interface InbetweenAutomation {
   getScene(): Record<string, unknown>;
   getTime(): number;
   getState(): string;
+  /** The ids of the selected objects and the selected keys as `{ object, key }` (keys from 0; SPEC §7). */
+  getSelection(): { objects: string[]; keys: { object: string; key: number }[] };
   /** The view's camera (world position, orbit target, vertical field of view in degrees; orthographic or not), for tests. */
   getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number; projection: 'perspective' | 'orthographic' };
+  /** The view's last frame, for tests: its draw calls, and whether every model of the scene is parsed and drawn. */
+  getView(): { drawCalls: number; modelsReady: boolean };
 }
 
 declare global {
@@ -53,6 +61,7 @@ export function startApp(): Editor<Viewport> {
   const shell: ShellApi = {
     newScene: () => session.newScene(),
     open: () => session.open(),
+    importModel: () => chooseModelFiles(editor, say),
     save: () => session.save(false),
     saveAs: () => session.save(true),
     exportJson: () => { void sceneFileBlob(editor.doc).then(({ blob }) => download(blob, files.fileName)); },
@@ -65,14 +74,20 @@ export function startApp(): Editor<Viewport> {
       } else if (kind === 'video') {
         editor.pause();
         showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {
-          const blob = await exportVideo(editor.doc, viewport, { ...request, onProgress, signal });
+          // A scene camera is looked up when the export starts: the one chosen, where it is now.
+          const through = request.camera === undefined ? -1 : editor.doc.objects.findIndex((o) => o.id === request.camera && o.type === 'camera');
+          if (request.camera !== undefined && through < 0) throw new Error('the chosen camera is no longer in the scene');
+          const camera = through >= 0 ? sceneCameraAt(editor.motion, through) : undefined;
+          const blob = await exportVideo(editor.doc, viewport, { ...request, camera, onProgress, signal });
           download(blob, `${base}.${request.format}`);
           say(`Exported ${base}.${request.format}`);
-        });
+        }, editor.doc.objects.filter((o) => o.type === 'camera').map((o) => ({ id: o.id, name: o.name })));
       } else if (kind === 'png') void viewImage(viewport, editor.doc, editor.timeSec).then((blob) => { download(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,
     showSceneSettings: () => { showSceneSettings(editor); },
+    showFitToDuration: () => { showFitToDuration(editor); },
+    showScaleKeys: () => { showScaleKeysDialog(editor); },
     startRename: () => list.startRename(),
     copy: () => copyToClipboard(editor, say),
     paste: () => pasteFromClipboard(editor, refusedPaste),
@@ -90,6 +105,8 @@ export function startApp(): Editor<Viewport> {
     showMessage('Nothing pasted', message);
   };
   installClipboard(editor, refusedPaste);
+  // Before the file session's own drop listener: a dropped model is imported, not opened.
+  installModelDrop(editor, say);
   const session = createFileSession(editor, say);
   const files = session.files;
 
@@ -124,9 +141,14 @@ export function startApp(): Editor<Viewport> {
   });
 
   const automation: InbetweenAutomation = Object.freeze({
+    getView: () => ({ drawCalls: viewport.drawCalls, modelsReady: viewport.modelsSettled }),
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,
+    getSelection: () => {
+      const sel = editor.selection;
+      return { objects: [...sel.objects], keys: sel.keys.map((r) => ({ object: r.object, key: r.key })) };
+    },
     getCamera: () => {
       const c = viewport.camera;
       return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far, projection: viewport.projection };

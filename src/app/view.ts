@@ -3,7 +3,7 @@
 // (selection, tool mode, view settings) itself; the editor only tells it about the document, the
 // poses and the camera commands.
 import type { ListSplice } from '../core/model/list-splice.ts';
-import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { Asset, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import type { SceneMotion } from '../core/motion/scene-motion.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { SampledPaths } from '../viewport/overlays.ts';
@@ -17,6 +17,8 @@ export interface View {
    * whose records changed when nothing was added, removed or retyped.
    */
   setScene(objects: readonly SceneObject[], motion: SceneMotion, structural: boolean, changed: readonly number[], splice?: ListSplice): void;
+  /** The scene's models (version 2's assets), before setScene names them; a view without models skips it. */
+  setAssets?(assets: readonly Asset[]): void;
   /** The scene's background colour (`#rrggbb`). */
   setBackground(hex: string): void;
   /** The scene's frames per second (where the frame ticks go). */
@@ -44,4 +46,8 @@ export interface View {
   focus(): void;
   /** Flies the camera to fit these objects' paths (or all); false when there is nothing to frame. */
   frameObjects(indices: readonly number[] | 'all'): boolean;
+  /** Shows the picture of camera object `index` (letterboxed, named); −1: back to the free view. */
+  lookThrough(index: number): void;
+  /** The camera object the view looks through, −1 for the free view (an orbit or view key leaves it). */
+  readonly lookingThrough: number;
 }

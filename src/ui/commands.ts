@@ -38,6 +38,7 @@ function camera(id: string, label: string, k: string, shown = k): Command {
 export const COMMANDS: readonly Command[] = [
   { id: 'new', label: 'New', shortcut: 'Ctrl+Alt+N', keys: (e) => ctrl(e) && e.altKey && e.key.toLowerCase() === 'n', run: (_, s) => s.newScene() },
   { id: 'open', label: 'Open…', shortcut: 'Ctrl+O', keys: ctrlKey('o'), run: (_, s) => s.open() },
+  { id: 'import-model', label: 'Import model…', shortcut: 'Ctrl+I', keys: ctrlKey('i'), run: (_, s) => s.importModel() },
   { id: 'save', label: 'Save', shortcut: 'Ctrl+S', keys: ctrlKey('s'), run: (_, s) => s.save() },
   { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (_, s) => s.saveAs() },
   { id: 'export-glb', label: 'glTF (.glb)…', run: (_, s) => s.exportFile('glb') },
@@ -50,18 +51,23 @@ export const COMMANDS: readonly Command[] = [
   { id: 'undo', label: 'Undo', shortcut: 'Ctrl+Z', keys: ctrlKey('z'), run: (a) => a.undo(), enabled: (a) => a.canUndo },
   { id: 'redo', label: 'Redo', shortcut: 'Ctrl+Shift+Z', keys: (e) => ctrlKey('z', true)(e) || ctrlKey('y')(e), run: (a) => a.redo(), enabled: (a) => a.canRedo },
   { id: 'rename', label: 'Rename object', shortcut: 'F2', keys: key('F2'), run: (_, s) => s.startRename(), enabled: hasObject },
-  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteObject(a.selectedIndex), enabled: hasObject },
+  { id: 'delete-object', label: 'Delete object', shortcut: 'Delete', keys: (e) => plain(e) && !e.shiftKey && e.code === 'Delete', run: (a) => a.deleteSelection(), enabled: hasObject },
   { id: 'duplicate', label: 'Duplicate', shortcut: 'Ctrl+D', keys: ctrlKey('d'), run: (a) => a.duplicate(), enabled: hasObject },
   // No keys: Ctrl+C and Ctrl+V arrive as the browser's copy and paste events (app/clipboard.ts),
   // which carry the clipboard; a keydown handler taking them would stop those events.
   { id: 'copy', label: 'Copy', shortcut: 'Ctrl+C', run: (_, s) => s.copy(), enabled: hasObject },
   { id: 'paste', label: 'Paste', shortcut: 'Ctrl+V', run: (_, s) => s.paste() },
+  { id: 'fit-duration', label: 'Fit to duration…', run: (_, s) => s.showFitToDuration() },
 
   { id: 'add-cube', label: 'Cube', shortcut: 'Shift+C', keys: key('c', true), run: (a) => a.addObject('cube') },
   { id: 'add-sphere', label: 'Sphere', shortcut: 'Shift+S', keys: key('s', true), run: (a) => a.addObject('sphere') },
   { id: 'add-cone', label: 'Cone', shortcut: 'Shift+N', keys: key('n', true), run: (a) => a.addObject('cone') },
+  { id: 'add-camera', label: 'Add camera', run: (a) => a.addCamera() },
   { id: 'add-key', label: 'Add keyframe', shortcut: 'I', keys: key('i'), run: (a) => a.addKeyframe(), enabled: hasObject },
   { id: 'delete-key', label: 'Delete keyframe', shortcut: 'Alt+I', keys: (e) => e.altKey && !ctrl(e) && e.key.toLowerCase() === 'i', run: (a) => a.deleteKeyframe(), enabled: hasObject },
+  { id: 'scale-keys', label: 'Scale key times…', run: (_, s) => s.showScaleKeys(), enabled: (a) => a.selection.keys.length > 1 },
+  { id: 'ease-linear', label: 'Ease selected keys: linear', run: (a) => a.setKeysEase('linear'), enabled: hasObject },
+  { id: 'ease-smooth', label: 'Ease selected keys: smooth', run: (a) => a.setKeysEase('smooth'), enabled: hasObject },
   { id: 'prev-key', label: 'Previous keyframe', shortcut: 'Page Up', keys: key('PageUp'), run: (a) => a.selectKey(a.currentKey - 1), enabled: hasObject },
   { id: 'next-key', label: 'Next keyframe', shortcut: 'Page Down', keys: key('PageDown'), run: (a) => a.selectKey(a.currentKey + 1), enabled: hasObject },
   { id: 'translate', label: 'Translate mode', shortcut: 'W', keys: key('w'), run: (a) => a.setToolMode('translate'), checked: (a) => a.toolMode === 'translate' },
@@ -102,6 +108,9 @@ export const COMMANDS: readonly Command[] = [
   { id: 'time-seconds', label: 'Seconds', run: (a) => a.setTimeDisplay('seconds'), checked: (a) => a.timeDisplay === 'seconds' },
   { id: 'time-frames', label: 'Frames', run: (a) => a.setTimeDisplay('frames'), checked: (a) => a.timeDisplay === 'frames' },
   { id: 'time-timecode', label: 'Timecode', run: (a) => a.setTimeDisplay('timecode'), checked: (a) => a.timeDisplay === 'timecode' },
+  { id: 'colour-none', label: 'None', run: (a) => a.setPathColoring('none'), checked: (a) => a.pathColoring === 'none' },
+  { id: 'colour-speed', label: 'Speed', run: (a) => a.setPathColoring('speed'), checked: (a) => a.pathColoring === 'speed' },
+  { id: 'colour-acceleration', label: 'Acceleration', run: (a) => a.setPathColoring('acceleration'), checked: (a) => a.pathColoring === 'acceleration' },
   { id: 'wireframe', label: 'Wireframe', shortcut: 'Shift+Z', keys: key('z', true), run: (a) => a.setWireframe(!a.wireframe), checked: (a) => a.wireframe },
   // Taken before the browser's paste-as-plain-text (app.ts, capture phase): it works from a field.
   {

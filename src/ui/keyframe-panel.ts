@@ -1,9 +1,10 @@
 // The keyframe window (thesis fig. 2.4): the current key's number, position, rotation, speed,
 // tangent length and hold; path and rotation interpolation; which keyframes the view shows;
 // and the keyframe buttons below.
-import { FIELD_RANGES, type FieldName } from '../core/edit/fields.ts';
+import { ARRIVAL_RANGE, FIELD_RANGES, keyFieldValue, type FieldName } from '../core/edit/fields.ts';
 import { TYPE_COLOR_HEX } from '../core/model/colors.ts';
-import type { PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
+import type { Ease, PathInterpolation, RotationInterpolation } from '../core/model/types.ts';
+import { keyArrivalSec, keySpeed, keySpeedFrom } from '../core/motion/query.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
 import { command } from './commands.ts';
 import { visibleText } from './display-text.ts';
@@ -12,7 +13,10 @@ import { icon } from './icons.ts';
 import { keepFocusAboveBar } from './keep-clear.ts';
 import type { EditorApi, ShellApi } from './editor-api.ts';
 import { createColorField } from './color-field.ts';
+import { createModelFields } from './model-fields.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
+import { isMixed, selectedKeyframes } from './selected-keys.ts';
+import { createOrientationFields } from './orientation-fields.ts';
 
 const FIELDS: readonly { field: FieldName; label: string; step: number; unit?: string }[] = [
   { field: 'positionX', label: 'Position X', step: 0.5 },
@@ -69,9 +73,43 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     s.addEventListener('change', () => onChange(s.value));
     return { select: s, element: h('div', { class: 'field' }, h('label', { for: id }, label), h('span', { class: 'field-input' }, s)) };
   };
+  // A speed solved for a pin is derived: shown, marked, and not typed (the pin decides it).
+  const derivedId = uniqueId('speed-derived');
+  const derived = h('span', { class: 'field-hint', id: derivedId }, '');
+  speed.append(derived);
+  const speedInput = fields.get('speed')?.input;
+  speedInput?.setAttribute('aria-describedby', `${speedInput.getAttribute('aria-describedby') ?? ''} ${derivedId}`.trim());
+
+  // Version 2 timing: the ease of the segment leaving this key, and its pinned arrival.
+  const easeSel = select('Ease', ['linear', 'smooth'], (v) => api.setKeyEase(v as Ease));
+  const arrive = createNumberField({ label: 'Arrive at', range: ARRIVAL_RANGE, step: 0.1, unit: 's', commit: (v) => api.setKeyArrival(v) });
+  const pinId = uniqueId('pin');
+  const pin = h('input', { type: 'checkbox', id: pinId, class: 'pin-toggle', 'aria-label': 'Pin arrival', title: 'Pin: the key arrives at this time; the speeds before it are solved' });
+  arrive.element.querySelector('.field-input')?.append(pin, h('label', { for: pinId, class: 'pin-label', 'aria-hidden': 'true' }, 'pin'));
+  pin.addEventListener('change', () => {
+    const refusal = api.setKeyPinned(pin.checked);
+    if (refusal !== undefined) {
+      pin.checked = !pin.checked;
+      arrive.showMessage(refusal);
+    }
+  });
+  motionGroup.append(easeSel.element, arrive.element);
   const pathSel = select('Path', ['linear', 'catmull-rom', 'natural'], (v) => api.setInterpolation({ path: v as PathInterpolation }));
   const rotSel = select('Rotation interpolation', ['euler', 'quaternion'], (v) => api.setInterpolation({ rotation: v as RotationInterpolation }));
   const interp = h('fieldset', { class: 'group' }, h('legend', {}, 'Interpolation'), pathSel.element, rotSel.element);
+
+  // Version 2: centripetal Catmull-Rom (no cusps); and the path runs on from the last key back to the first.
+  pathSel.select.append(h('option', { value: 'centripetal' }, 'centripetal'));
+  const closedId = uniqueId('closed');
+  const closed = h('input', { id: closedId, type: 'checkbox' });
+  closed.addEventListener('change', () => api.setInterpolation({ closed: closed.checked }));
+  interp.append(h('div', { class: 'field check-field' }, h('label', { for: closedId }, 'Closed path'), h('span', { class: 'field-input' }, closed)));
+
+  // Version 2: Orientation, Target, axes, Bank, Roll, Field of view; and while the orientation is
+  // follow path or look at, the typed rotations are kept in the file but unused, so read-only.
+  const facing = createOrientationFields(api);
+  const rotationNote = h('p', { class: 'field-note', hidden: true }, 'Not used while Orientation is follow path or look at: kept for keys mode.');
+  rotation.append(rotationNote);
 
   const radioName = uniqueId('show');
   const show = h('fieldset', { class: 'group show-keyframes', role: 'radiogroup', 'aria-label': 'Show keyframes' }, h('legend', {}, 'Show keyframes'));
@@ -94,7 +132,8 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     buttons.append(b);
   }
 
-  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, interp);
+  const model = createModelFields(api);
+  const body = h('div', { class: 'keyframe-body' }, keyNumber.element, position, rotation, motionGroup, look, model.element, interp, facing.element);
   root.append(title, objectName, body, show, buttons);
   keepFocusAboveBar(root, buttons);
 
@@ -112,24 +151,43 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
     keyNumber.set(o ? api.currentKey + 1 : undefined, fresh);
     keyNumber.setRange({ min: 1, max: o?.keyframes.length ?? 1 });
     keyCount.textContent = o ? `of ${o.keyframes.length}` : '';
-    const values: Record<FieldName, number | undefined> = {
-      positionX: k?.position[0], positionY: k?.position[1], positionZ: k?.position[2],
-      rotationX: k?.rotation[0], rotationY: k?.rotation[1], rotationZ: k?.rotation[2],
-      speed: k?.speed, tangent: k?.tangent, hold: k?.hold, scale: k ? (k.scale ?? 1) : undefined,
-    };
     color.setEnabled(!!k);
     color.set(o && k ? (k.color ?? TYPE_COLOR_HEX[o.type]) : undefined);
+    // Several keys selected: a field where they differ shows "—" (a typed value goes to all).
+    const chosen = selectedKeyframes(api.doc, api.selection, api.selectedIndex);
     for (const [name, f] of fields) {
       f.setEnabled(!!k);
-      f.set(values[name], fresh);
+      const v = k ? keyFieldValue(k, name) : undefined;
+      if (v !== undefined && isMixed(chosen, name)) f.setMixed(v, fresh);
+      else f.set(v, fresh);
     }
-    slider.disabled = !k;
-    if (k && !sliderGesture) slider.value = String(Math.min(10, Math.max(1, k.speed)));
+    // Timing: the speed the engine uses, the ease, and the arrival (pinned or not).
+    const m = o && k ? api.motion.motion(api.selectedIndex) : undefined;
+    const solved = !!m && keySpeedFrom(m, api.currentKey) === 'solved';
+    if (m && solved) fields.get('speed')?.set(keySpeed(m, api.currentKey), fresh);
+    fields.get('speed')?.setReadOnly(solved);
+    derived.textContent = solved ? 'derived: solved so that the pinned keys arrive on time' : '';
+    easeSel.select.disabled = !k;
+    if (o && k) easeSel.select.value = k.ease ?? o.interpolation.ease ?? 'linear';
+    const pinnable = !!k && api.currentKey > 0;
+    arrive.setEnabled(pinnable);
+    arrive.set(m ? keyArrivalSec(m, api.currentKey) : undefined, fresh);
+    pin.disabled = !pinnable;
+    pin.checked = k?.time !== undefined;
+    slider.disabled = !k || solved;
+    if (k && !sliderGesture) slider.value = String(Math.min(10, Math.max(1, m && solved ? keySpeed(m, api.currentKey) : k.speed)));
     pathSel.select.disabled = rotSel.select.disabled = !o;
     if (o) {
       pathSel.select.value = o.interpolation.path;
       rotSel.select.value = o.interpolation.rotation;
     }
+    model.refresh(fresh);
+    closed.disabled = !o;
+    closed.checked = o?.interpolation.closed === true;
+    facing.refresh(o, k, api.doc.objects, fresh);
+    const unused = o?.orientation !== undefined && o.orientation.mode !== 'keys';
+    rotationNote.hidden = !unused;
+    for (const f of FIELDS) if (f.field.startsWith('rotation')) fields.get(f.field)!.input.readOnly = unused;
     for (const [value, r] of radios) r.checked = api.showKeyframes === value;
     for (const [id, b] of keyButtons) {
       const n = o?.keyframes.length ?? 0;

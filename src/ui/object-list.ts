@@ -20,14 +20,16 @@ export interface ObjectList {
 export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList {
   const heading = h('h2', { class: 'panel-title', id: 'objects-title' }, 'Objects');
   const list = h('div', {
-    class: 'object-list', role: 'listbox', 'aria-label': 'Objects', tabindex: 0,
+    class: 'object-list', role: 'listbox', 'aria-label': 'Objects', tabindex: 0, 'aria-multiselectable': 'true',
   });
   const spacer = h('div', { class: 'object-spacer', role: 'presentation' });
   const empty = h('p', { class: 'object-empty' }, 'No objects yet. Add a cube, sphere or cone from the toolbar.');
   list.append(spacer);
   root.append(heading, list, empty);
 
-  let rendered: { from: number; to: number; doc: unknown; selected: number } = { from: 0, to: 0, doc: undefined, selected: -2 };
+  let rendered: { from: number; to: number; doc: unknown; selected: unknown; sizes: number } = { from: 0, to: 0, doc: undefined, selected: undefined, sizes: -1 };
+  /** The other selected objects (Ctrl/Shift-click), by id; empty when one is selected. */
+  let others = new Set<string>();
   let renaming: { index: number; input: HTMLInputElement } | undefined;
   let contextMenu: HTMLElement | undefined;
 
@@ -42,8 +44,10 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
     const height = list.clientHeight || 300;
     const from = Math.max(0, Math.floor(top / ROW_HEIGHT) - OVERSCAN);
     const to = Math.min(n, Math.ceil((top + height) / ROW_HEIGHT) + OVERSCAN);
-    if (!force && rendered.from === from && rendered.to === to && rendered.doc === all && rendered.selected === api.selectedIndex) return;
-    rendered = { from, to, doc: all, selected: api.selectedIndex };
+    const sel = api.selection;
+    if (!force && rendered.from === from && rendered.to === to && rendered.doc === all && rendered.selected === sel && rendered.sizes === api.modelSizesVersion) return;
+    rendered = { from, to, doc: all, selected: sel, sizes: api.modelSizesVersion };
+    others = sel.objects.length > 1 ? new Set(sel.objects) : new Set();
     const rows: HTMLElement[] = [];
     for (let i = from; i < to; i++) rows.push(row(all[i] as SceneObject, i));
     spacer.replaceChildren(...rows);
@@ -51,24 +55,30 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
       const label = spacer.querySelector(`[data-index="${renaming.index}"] .object-name`);
       label?.replaceWith(renaming.input);
     }
-    const sel = api.selectedIndex;
+    const current = api.selectedIndex;
     // Only a row that exists can be the active descendant (the others are not rendered).
-    if (sel >= from && sel < to) list.setAttribute('aria-activedescendant', `object-option-${sel}`);
+    if (current >= from && current < to) list.setAttribute('aria-activedescendant', `object-option-${current}`);
     else list.removeAttribute('aria-activedescendant');
   };
 
   const row = (o: SceneObject, i: number): HTMLElement => {
-    const selected = i === api.selectedIndex;
+    const selected = i === api.selectedIndex || others.has(o.id);
     const name = nameElement(o.name, 'object-name');
     const option = h('div', {
       class: `object-row${selected ? ' selected' : ''}`, role: 'option', id: `object-option-${i}`,
       'aria-selected': String(selected), 'aria-setsize': objects().length, 'aria-posinset': i + 1,
       'data-index': i, title: `${visibleText(o.name)} (${o.type}, ${o.keyframes.length} keyframe${o.keyframes.length === 1 ? '' : 's'})`,
     }, h('span', { class: `type-marker ${o.type}`, 'aria-hidden': 'true' }), name,
-    h('span', { class: 'object-type' }, o.type));
+    h('span', { class: 'object-type' }, o.type), ...modelSize(i));
     option.setAttribute('aria-label', o.name);
     option.style.top = `${i * ROW_HEIGHT}px`;
     return option;
+  };
+
+  /** A model's triangles and megabytes beside its type (issue 15 §1). */
+  const modelSize = (i: number): HTMLElement[] => {
+    const size = api.modelSize(i);
+    return size === undefined ? [] : [h('span', { class: 'object-size' }, size)];
   };
 
   const indexOf = (target: EventTarget | null): number => {
@@ -144,7 +154,11 @@ export function createObjectList(root: HTMLElement, api: EditorApi): ObjectList 
   list.addEventListener('scroll', () => render());
   list.addEventListener('click', (e) => {
     const i = indexOf(e.target);
-    if (i >= 0) api.selectObject(i);
+    if (i < 0) return;
+    // Ctrl (⌘) adds or removes one object, Shift takes the range from the first selected.
+    if (e.ctrlKey || e.metaKey) api.extendObjectSelection(i, 'toggle');
+    else if (e.shiftKey) api.extendObjectSelection(i, 'range');
+    else api.selectObject(i);
   });
   list.addEventListener('dblclick', (e) => {
     const i = indexOf(e.target);

@@ -32,7 +32,8 @@ function expectDrawn(layer: InstanceLayer, list: readonly SceneObject[], poses: 
       expect(Array.from((mesh.instanceMatrix.array as Float32Array).subarray(slot * 16, slot * 16 + 16))).toEqual(Array.from(want));
     }
   });
-  expect(seen.size).toBe(list.length);
+  // Cameras and models have no primitive instance (frustums and model-instances.ts draw them).
+  expect(seen.size).toBe(list.filter((o) => (TYPES as readonly string[]).includes(o.type)).length);
 }
 
 describe('InstanceLayer.splice', () => {
@@ -62,7 +63,7 @@ describe('InstanceLayer.splice', () => {
     expect(spliced).toBeGreaterThan(60);
   });
 
-  it('an added camera or model takes a slot of the mesh a full layout gives it (cone, cube)', () => {
+  it('an added camera or model takes no primitive instance, as a full layout gives it (frustums and model meshes draw them)', () => {
     const list = Array.from({ length: 12 }, (_, i) => make(i));
     const layer = new InstanceLayer(() => undefined);
     layer.layout(list);
@@ -76,8 +77,13 @@ describe('InstanceLayer.splice', () => {
       for (let slot = 0; slot < mesh.count; slot++) if (layer.objectIndex(mesh, slot) === i) return true;
       return false;
     });
-    expect(TYPES[shown(4)]).toBe('cone');
-    expect(TYPES[shown(after.length - 1)]).toBe('cube');
-    expect(layer.meshes.reduce((n: number, mesh: InstancedMesh) => n + mesh.count, 0)).toBe(after.length);
+    expect(shown(4)).toBe(-1);
+    expect(shown(after.length - 1)).toBe(-1);
+    expect(layer.meshes.reduce((n: number, mesh: InstancedMesh) => n + mesh.count, 0)).toBe(after.length - 2);
+    expectDrawn(layer, after, poses);
+    // And the same as a full layout of the same list.
+    const full = new InstanceLayer(() => undefined);
+    full.layout(after);
+    expect(full.meshes.map((m: InstancedMesh) => m.count)).toEqual(layer.meshes.map((m: InstancedMesh) => m.count));
   });
 });

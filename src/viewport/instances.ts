@@ -9,8 +9,13 @@ import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import { TYPE_COLOR } from './colors.ts';
 import { EXPORT_LAYER } from './layers.ts';
+import { ModelLayer } from './model-instances.ts';
 
 export const TYPES: readonly PrimitiveType[] = ['cube', 'sphere', 'cone'];
+/** typeIndexOf() of a camera: no mesh draws it (camera-frustum.ts draws its frustum as lines); the picker's and the outline's pyramid sit at this index, after the primitives. */
+export const CAMERA_TYPE_INDEX = TYPES.length;
+/** The type index of an object drawn as a model (by the ModelLayer, not these meshes). */
+export const MODEL_TYPE = CAMERA_TYPE_INDEX + 1;
 
 /**
  * Above these many objects the spheres and cones get fewer facets (they are small on screen then):
@@ -30,8 +35,9 @@ export function detailFor(objectCount: number): Detail {
  * The instanced mesh an object of this type is drawn with. Until the camera frustum and model
  * drawing land (issues 12 §2 and 15 §3), a camera shows as a cone instance and a model as a cube one.
  */
+/** The primitive mesh an object is drawn with; cameras (frustums) and models (model-instances.ts) have none. */
 function meshOf(type: ObjectType): number {
-  return TYPES.indexOf(type === 'camera' ? 'cone' : type === 'model' ? 'cube' : type);
+  return type === 'camera' ? CAMERA_TYPE_INDEX : type === 'model' ? MODEL_TYPE : TYPES.indexOf(type);
 }
 
 export function primitiveGeometry(type: PrimitiveType, detail: Detail = 0): BufferGeometry {
@@ -57,7 +63,14 @@ export class InstanceLayer {
   /** Reused each frame: only the instances in use are uploaded, without allocating a range. */
   private readonly ranges = [{ start: 0, count: 0 }, { start: 0, count: 0 }, { start: 0, count: 0 }];
 
-  constructor(private readonly onMeshesChanged: (old: InstancedMesh, next: InstancedMesh) => void) {
+  /**
+   * `models` draws the objects of type `model` (model-instances.ts); layout, writePoses and
+   * drawWith pass them on, so the view and the exports draw models where they draw primitives.
+   */
+  constructor(
+    private readonly onMeshesChanged: (old: InstancedMesh, next: InstancedMesh) => void,
+    readonly models: ModelLayer = new ModelLayer(() => undefined),
+  ) {
     for (let t = 0; t < TYPES.length; t++) {
       const type = TYPES[t] as PrimitiveType;
       const material = new MeshLambertMaterial({ color: TYPE_COLOR[type] });
@@ -77,11 +90,12 @@ export class InstanceLayer {
     for (let i = 0; i < n; i++) {
       const t = meshOf(objects[i]!.type);
       this.typeOf[i] = t;
+      if (t >= TYPES.length) continue; // a camera or a model: no primitive instance
       this.slotOf[i] = perType[t]!;
       perType[t] = perType[t]! + 1;
     }
     for (let t = 0; t < 3; t++) if (this.objectAt[t]!.length < perType[t]!) this.objectAt[t] = new Uint32Array(perType[t]! * 2);
-    for (let i = 0; i < n; i++) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
+    for (let i = 0; i < n; i++) if (this.typeOf[i]! < TYPES.length) this.objectAt[this.typeOf[i]!]![this.slotOf[i]!] = i;
     const detail = detailFor(n);
     const detailChanged = detail !== this.detail;
     this.detail = detail;
@@ -117,13 +131,17 @@ export class InstanceLayer {
     if (removed > 64 || inserted > 64 || old !== head + removed + splice.tail || n !== head + inserted + splice.tail) return false;
     if (detailFor(n) !== this.detail || this.looking || this.typeOf.length < n) return false;
     const perType = this.meshes.map((m) => m.count);
-    for (let i = head; i < head + inserted; i++) perType[meshOf((objects[i] as SceneObject).type)]!++;
+    for (let i = head; i < head + inserted; i++) {
+      const t = meshOf((objects[i] as SceneObject).type);
+      if (t < TYPES.length) perType[t]!++;
+    }
     for (let t = 0; t < 3; t++) {
       if ((this.meshes[t] as InstancedMesh).instanceMatrix.count < (perType[t] as number) || (this.objectAt[t] as Uint32Array).length < (perType[t] as number)) return false;
     }
     const typeOf = this.typeOf, slotOf = this.slotOf;
     for (let i = head + removed - 1; i >= head; i--) {
       const t = typeOf[i] as number, slot = slotOf[i] as number;
+      if (t >= TYPES.length) continue; // a camera or a model: no primitive instance
       const mesh = this.meshes[t] as InstancedMesh, at = this.objectAt[t] as Uint32Array;
       const last = mesh.count - 1;
       if (slot !== last) {
@@ -149,6 +167,8 @@ export class InstanceLayer {
     }
     for (let i = head; i < head + inserted; i++) {
       const t = meshOf((objects[i] as SceneObject).type);
+      typeOf[i] = t;
+      if (t >= TYPES.length) continue;
       const mesh = this.meshes[t] as InstancedMesh;
       const slot = mesh.count++;
       typeOf[i] = t;
@@ -182,10 +202,12 @@ export class InstanceLayer {
     const a2 = this.meshes[2]!.instanceMatrix.array as Float32Array;
     for (let i = 0; i < this.count; i++) {
       const t = typeOf[i];
+      if (t === MODEL_TYPE || t === CAMERA_TYPE_INDEX) continue;
       writeMatrix(t === 0 ? a0 : t === 1 ? a1 : a2, slotOf[i]! * 16, poses, i * POSE_STRIDE);
     }
     if (looks !== undefined && looks.length >= this.count * LOOK_STRIDE) this.writeLooks(looks);
     else this.clearLooks();
+    this.models.writePoses(poses, looks);
     for (let t = 0; t < 3; t++) {
       const mesh = this.meshes[t]!;
       const range = this.ranges[t] as { start: number; count: number };
@@ -223,6 +245,7 @@ export class InstanceLayer {
     }
     const typeOf = this.typeOf, slotOf = this.slotOf;
     for (let i = 0; i < this.count; i++) {
+      if (typeOf[i] === MODEL_TYPE || typeOf[i] === CAMERA_TYPE_INDEX) continue;
       const mesh = this.meshes[typeOf[i]!]!;
       const slot = slotOf[i]!, l = i * LOOK_STRIDE;
       const m = mesh.instanceMatrix.array as Float32Array, c = mesh.instanceColor!.array as Float32Array;
@@ -283,7 +306,7 @@ export class InstanceLayer {
       this.writePoses(poses, looks);
       own.looking = this.looking;
       for (let t = 0; t < 3; t++) own.colors[t] = (this.meshes[t] as InstancedMesh).instanceColor ?? undefined;
-      draw();
+      this.models.drawWith(own.modelBuffers, poses, looks, draw);
     } finally {
       this.looking = looking;
       for (let t = 0; t < 3; t++) {
@@ -298,7 +321,7 @@ export class InstanceLayer {
   /** The object an instance stands for. */
   objectIndex(mesh: InstancedMesh, instance: number): number {
     const t = this.meshes.indexOf(mesh);
-    return t < 0 ? -1 : (this.objectAt[t]![instance] ?? -1);
+    return t < 0 ? this.models.objectIndex(mesh, instance) : (this.objectAt[t]![instance] ?? -1);
   }
 
   typeIndexOf(objectIndex: number): number {
@@ -306,6 +329,7 @@ export class InstanceLayer {
   }
 
   setWireframe(on: boolean): void {
+    this.models.setWireframe(on);
     for (const m of this.materials) m.wireframe = on;
   }
 
@@ -330,6 +354,8 @@ export class InstancePoses {
   readonly matrices: (InstancedBufferAttribute | undefined)[] = [undefined, undefined, undefined];
   readonly colors: (InstancedBufferAttribute | undefined)[] = [undefined, undefined, undefined];
   looking = false;
+  /** The export's own buffers for the model meshes (ModelLayer.drawWith). */
+  readonly modelBuffers = new Map<InstancedMesh, { matrices: InstancedBufferAttribute; colors: InstancedBufferAttribute }>();
   /** The view's buffers and colours while drawWith runs. */
   readonly saved = {
     matrices: [] as (InstancedBufferAttribute | undefined)[],
@@ -339,6 +365,10 @@ export class InstancePoses {
 
   dispose(): void {
     for (const a of [...this.matrices, ...this.colors]) a?.dispose();
+    for (const b of this.modelBuffers.values()) {
+      b.matrices.dispose();
+      b.colors.dispose();
+    }
   }
 }
 

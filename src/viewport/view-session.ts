@@ -5,6 +5,9 @@ import type { ShowKeyframes } from './overlays.ts';
 
 export type ToolMode = 'translate' | 'rotate';
 
+/** View ▸ Colour paths by: the paths in one colour, or coloured by the engine's speed or acceleration. */
+export type PathColoring = 'none' | 'speed' | 'acceleration';
+
 /** A key of an object, by the object's id and the key's place in its list. */
 export interface KeyRef {
   readonly object: ObjectId;
@@ -33,6 +36,7 @@ export interface SessionChanges {
   readonly frameTicks?: true;
   readonly cameraBelowGround?: true;
   readonly timeDisplay?: true;
+  readonly pathColoring?: true;
 }
 
 export interface ViewSession {
@@ -41,11 +45,14 @@ export interface ViewSession {
   readonly selectedIndex: number;
   readonly currentKey: number;
   readonly playing: boolean;
+  /** The playhead, in seconds (a camera's fov is drawn and looked through at it). */
+  readonly timeSec: number;
   readonly toolMode: ToolMode;
   readonly showKeyframes: ShowKeyframes;
   readonly wireframe: boolean;
   readonly frameTicks: boolean;
   readonly cameraBelowGround: boolean;
+  readonly pathColoring: PathColoring;
   /** Called once per change (a batch of changes is one call); returns the unsubscribe. */
   subscribe(listener: (changes: SessionChanges) => void): () => void;
   /** Runs `fn` now, or once when the batch in progress ends (the same `fn` queued twice runs once). */
@@ -60,11 +67,13 @@ export const NO_SESSION: ViewSession = Object.freeze({
   selectedIndex: -1,
   currentKey: 0,
   playing: false,
+  timeSec: 0,
   toolMode: 'translate',
   showKeyframes: 'active',
   wireframe: false,
   frameTicks: false,
   cameraBelowGround: false,
+  pathColoring: 'none',
   subscribe: () => () => undefined,
   whenSettled: (fn: () => void) => fn(),
 });

@@ -2,30 +2,37 @@
 // the document the editor gives it and reads the selection and the view settings from the
 // session (view-session.ts), keeping no copy of them; it implements the editor's View (app/view.ts).
 import {
-  AmbientLight, BackSide, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
-  OrthographicCamera, PerspectiveCamera, Scene, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
+  AmbientLight, BackSide, BoxGeometry, Color, DirectionalLight, HemisphereLight, Mesh, MeshBasicMaterial, Object3D,
+  OrthographicCamera, PerspectiveCamera, Scene, Vector3, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import type { SceneObject, Vec3Tuple } from '../core/model/types.ts';
+import type { Asset, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { listSplice, type ListSplice } from '../core/model/list-splice.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, type SceneMotion } from '../core/motion/scene-motion.ts';
 import { applyCameraKey, HOME_POSITION, HOME_TARGET } from './camera-keys.ts';
+import { CameraFrustums, frustumPickGeometry } from './camera-frustum.ts';
 import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { CameraFly, framing, pathPoints } from './frame-camera.ts';
 import { FrameTicks } from './frame-ticks.ts';
+import { FrameAxes } from './frame-axes.ts';
+import { RollRing } from './roll-ring.ts';
 import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
-import { InstanceLayer, primitiveGeometry, TYPES } from './instances.ts';
+import { InstanceLayer, MODEL_TYPE, primitiveGeometry, TYPES } from './instances.ts';
+import { ModelLayer } from './model-instances.ts';
 import { KeyHandles } from './key-handles.ts';
+import { LookThrough } from './look-through.ts';
 import { EXPORT_LAYER } from './layers.ts';
 import { applyNumpadView, type NumpadView } from './numpad-views.ts';
 import { OffscreenRenderer, type CameraView, type OffscreenOptions } from './offscreen.ts';
 import { syncOrthographic } from './projection.ts';
 import { OverlayLayer, type SampledPaths } from './overlays.ts';
+import { PathLegend } from './path-colors.ts';
 import { Picker } from './picker.ts';
+import { SelectionOutlines } from './selection-outlines.ts';
 import { ViewGestures, type Hover, type ViewEvents } from './view-gestures.ts';
 import { NO_SESSION, type SessionChanges, type ViewSession } from './view-session.ts';
 
@@ -47,6 +54,8 @@ export class Viewport {
   private readonly instances: InstanceLayer;
   private readonly overlays = new OverlayLayer();
   private readonly selection: Mesh;
+  /** The outlines of the other selected objects (multi-selection). */
+  private readonly others: SelectionOutlines;
   private readonly selectionGeometries: BufferGeometry[];
   private readonly gizmo: TransformControls;
   private readonly gizmoTarget = new Object3D();
@@ -68,10 +77,20 @@ export class Viewport {
   private allPosesDue = true;
   private readonly fly: CameraFly;
   private readonly ticks = new FrameTicks();
+  /** Version 2: forward/up ticks in the final orientation beside the frame ticks. */
+  private readonly frameAxes = new FrameAxes();
+  /** Version 2: the rotate gizmo edits Roll on follow path / look-at objects. */
+  private readonly rollRing = new RollRing();
   /** The scene's frames per second, where the frame ticks go while the session shows them. */
   private fps = 0;
   private readonly refresh = () => this.refreshSelection();
   private readonly ground: GroundLock;
+  /** What the path colours mean (View ▸ Colour paths by). */
+  private readonly legend: PathLegend;
+  private readonly frustums = new CameraFrustums();
+  private readonly through: LookThrough;
+  /** The id of the camera looked through, so that it is found again after an edit moves it in the list. */
+  private throughId: string | undefined;
 
   /** `session`: what is selected and how the view is set; the export page has none. */
   constructor(readonly element: HTMLElement, private readonly session: ViewSession = NO_SESSION) {
@@ -93,17 +112,23 @@ export class Viewport {
     this.instances = new InstanceLayer((old, next) => {
       this.scene.remove(old);
       this.scene.add(next);
-    });
+    }, new ModelLayer(() => this.modelLoaded()));
     for (const mesh of this.instances.meshes) this.scene.add(mesh);
+    this.scene.add(this.instances.models.group);
     const o = this.overlays;
     this.scene.add(o.paths, o.selectedPath, o.markers, o.currentKey, o.tangents);
 
-    this.selectionGeometries = TYPES.map((t) => primitiveGeometry(t));
+    this.scene.add(this.frustums.lines);
+    this.through = new LookThrough(element);
+    // A camera's outline is its frustum's pyramid (at CAMERA_TYPE_INDEX, after the primitives).
+    this.selectionGeometries = [...TYPES.map((t) => primitiveGeometry(t)), frustumPickGeometry()];
     this.selection = new Mesh(this.selectionGeometries[0], new MeshBasicMaterial({ color: SELECTION_COLOR, side: BackSide }));
     this.selection.scale.setScalar(1.18);
     this.selection.visible = false;
     this.selection.name = 'selection';
     this.scene.add(this.selection);
+    this.others = new SelectionOutlines(this.selectionGeometries, SELECTION_COLOR, (old, next) => { this.scene.remove(old); this.scene.add(next); });
+    for (const m of this.others.meshes) this.scene.add(m);
     for (const o of this.handles.all) this.scene.add(o);
     this.picker = new Picker(this.instances, this.overlays);
 
@@ -113,10 +138,15 @@ export class Viewport {
     this.controls.update();
     this.controls.addEventListener('change', () => this.requestRender());
     this.fly = new CameraFly(this.camera, this.controls.target);
-    // The user takes the camera: a flight in progress ends where it is.
-    this.controls.addEventListener('start', () => this.fly.stop());
+    // The user takes the camera: a flight in progress ends where it is, and looking through a
+    // scene camera ends (the free camera is where it was).
+    this.controls.addEventListener('start', () => { this.fly.stop(); this.lookThrough(-1); });
+    // A click while looking through: the picture is not the free camera's, so what the pointer
+    // picks would not be what it points at; the click goes to the free view.
+    element.addEventListener('pointerdown', () => this.lookThrough(-1), { capture: true });
     this.ground = new GroundLock(this.camera, this.controls);
     this.scene.add(this.ticks.points);
+    this.scene.add(this.frameAxes.lines);
 
     this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
     this.gizmo.setSize(0.8);
@@ -125,7 +155,7 @@ export class Viewport {
     this.gizmo.addEventListener('change', () => this.requestRender());
     this.gizmo.addEventListener('dragging-changed', (e) => {
       this.controls.enabled = !e.value;
-      if (e.value) this.events?.dragStart(this.gizmo.mode === 'rotate' ? 'rotate' : 'move');
+      if (e.value) this.events?.dragStart(this.rollRing.active ? 'roll' : this.gizmo.mode === 'rotate' ? 'rotate' : 'move');
       else {
         this.events?.dragEnd();
         this.placeGizmo(); // back on the key, also after Escape cancelled the drag
@@ -135,6 +165,7 @@ export class Viewport {
       if (!this.gizmo.dragging) return; // the reset after a cancel is not a move
       const p = this.gizmoTarget.position;
       const r = this.gizmoTarget.rotation;
+      if (this.rollRing.active) return this.events?.dragMove({ roll: this.rollRing.rollOf(this.gizmoTarget) });
       this.events?.dragMove(this.gizmo.mode === 'rotate' ? { rotation: [r.x * RAD, r.y * RAD, r.z * RAD] } : { position: [p.x, p.y, p.z] });
     });
 
@@ -147,6 +178,7 @@ export class Viewport {
       picker: this.picker,
       editable: () => this.editable(),
       objectUnder: (raycaster) => this.objectUnder(raycaster),
+      objectsInBox: (x0, y0, x1, y1) => this.objectsInBox(x0, y0, x1, y1),
       setHover: (hover) => this.setHover(hover),
     }, element, {
       pickObject: (i) => this.events?.pickObject(i),
@@ -155,7 +187,10 @@ export class Viewport {
       dragMove: (patch) => this.events?.dragMove(patch),
       dragEnd: () => { this.controls.enabled = true; this.events?.dragEnd(); },
       insertOnPath: (segment, u) => this.events?.insertOnPath(segment, u),
+      boxSelect: (indices) => this.events?.boxSelect(indices),
+      toggleObject: (i) => this.events?.toggleObject(i),
     });
+    this.legend = new PathLegend(element);
     session.subscribe((c) => this.onSession(c));
     this.applyToolMode();
     this.instances.setWireframe(session.wireframe);
@@ -166,9 +201,10 @@ export class Viewport {
 
   /** What a change of the session means for the picture. */
   private onSession(c: SessionChanges): void {
-    if (c.toolMode) this.applyToolMode();
+    if (c.toolMode) { this.applyToolMode(); this.placeGizmo(); }
     if (c.wireframe) this.instances.setWireframe(this.session.wireframe);
     if (c.cameraBelowGround) this.ground.setAllowBelow(this.session.cameraBelowGround);
+    if (c.pathColoring) this.applyPathColoring();
     // The gizmo hides while playing and comes back when the player stops.
     if (c.player) this.placeGizmo();
     if (c.selection || c.showKeyframes || c.frameTicks) this.session.whenSettled(this.refresh);
@@ -189,6 +225,13 @@ export class Viewport {
 
   get dragging(): boolean {
     return this.gestures.dragging;
+  }
+
+  /** The paths in one colour, or by the engine's speed or acceleration, with the legend. */
+  private applyPathColoring(): void {
+    const by = this.session.pathColoring;
+    this.overlays.setColoring(this.motion, by);
+    this.legend.show(by, this.overlays.colorRange);
   }
 
   private applyToolMode(): void {
@@ -216,11 +259,54 @@ export class Viewport {
       this.instances.layout(objects);
       this.allPosesDue = true; // new slots: the next poses go to every instance
     }
+    if (structural) this.frustums.layout(objects);
+    this.instances.models.setObjects(objects);
+    if (this.throughId !== undefined) {
+      const at = objects.findIndex((o) => o.id === this.throughId && o.type === 'camera');
+      if (at < 0) this.lookThrough(-1);
+      else this.through.start(at, objects[at]!.name);
+    }
     const kept = splice ? this.overlays.splicePaths(motion, splice) : this.overlays.updatePaths(motion, changed);
     if (!kept) this.overlays.rebuildPaths(motion);
+    if (this.session.pathColoring !== 'none') this.legend.show(this.session.pathColoring, this.overlays.colorRange);
     // Once, after the editor has also settled the selection on the new document.
     this.session.whenSettled(this.refresh);
   }
+
+  /** The scene's models (its assets): each is parsed once, then drawn for the objects that name it. */
+  setAssets(assets: readonly Asset[]): void {
+    this.instances.models.setAssets(assets);
+  }
+
+  /** Whether every model of the scene is parsed and drawn (or refused). */
+  get modelsSettled(): boolean {
+    return this.instances.models.settled;
+  }
+
+  /** A model finished parsing: its instances, outline and picking bounds exist now. */
+  private modelLoaded(): void {
+    this.outlineBoxes.clear();
+    this.refreshSelection();
+    this.dirty = true;
+  }
+
+  /** The outline's shape for object `i`: its primitive, or the box of its model (cached per size). */
+  private outlineGeometry(i: number): BufferGeometry {
+    const t = this.instances.typeIndexOf(i);
+    if (t !== MODEL_TYPE) return this.selectionGeometries[t] as BufferGeometry;
+    const b = this.instances.models.boundsOf(i);
+    if (!b) return this.selectionGeometries[0] as BufferGeometry;
+    const key = `${b.box.min.toArray().join()} ${b.box.max.toArray().join()}`;
+    let g = this.outlineBoxes.get(key);
+    if (!g) {
+      const size = b.box.getSize(new Vector3()), c = b.box.getCenter(new Vector3());
+      g = new BoxGeometry(size.x || 0.01, size.y || 0.01, size.z || 0.01).translate(c.x, c.y, c.z);
+      this.outlineBoxes.set(key, g);
+    }
+    return g;
+  }
+
+  private readonly outlineBoxes = new Map<string, BufferGeometry>();
 
   /** The scene's background colour (`#rrggbb`, version 2's `background`). */
   setBackground(hex: string): void {
@@ -246,6 +332,7 @@ export class Viewport {
     this.posesVersion++;
     this.instances.writePoses(poses, looks, this.allPosesDue ? undefined : only);
     this.allPosesDue = false;
+    if (this.frustums.count > 0) this.frustums.write(poses, this.fovNow);
     this.placeSelection();
     this.dirty = true;
   }
@@ -260,12 +347,13 @@ export class Viewport {
       this.selection.quaternion.fromArray(poses, o + 3);
       this.selection.scale.setScalar(1.18 * this.scaleOf(i));
     }
+    this.others.place(poses, this.scaleOfObject);
     const h = this.hover;
     const outline = this.handles.hoverOutline;
     outline.visible = h.kind === 'object' && h.index !== i && (h.index + 1) * POSE_STRIDE <= poses.length;
     if (h.kind === 'object' && outline.visible) {
       const o = h.index * POSE_STRIDE;
-      outline.geometry = this.selectionGeometries[this.instances.typeIndexOf(h.index)] as BufferGeometry;
+      outline.geometry = this.outlineGeometry(h.index);
       outline.position.fromArray(poses, o);
       outline.quaternion.fromArray(poses, o + 3);
       outline.scale.setScalar(this.hoverBaseScale * this.scaleOf(h.index));
@@ -274,6 +362,8 @@ export class Viewport {
 
   /** The hover outline's own enlargement (key-handles.ts), times the object's scale. */
   private readonly hoverBaseScale: number = this.handles.hoverOutline.scale.x;
+
+  private readonly scaleOfObject = (i: number): number => this.scaleOf(i);
 
   private scaleOf(i: number): number {
     const s = this.looks?.[i * LOOK_STRIDE];
@@ -284,6 +374,28 @@ export class Viewport {
     this.dirty = true;
   }
 
+  /** Camera object i's field of view at the playhead (degrees; NaN for an object that is not one). */
+  private readonly fovNow = (i: number): number => this.motion?.fovAt(i, this.session.timeSec) ?? NaN;
+
+  /** View ▸ Look through camera: camera object `index`'s picture; −1 back to the free view. */
+  lookThrough(index: number): void {
+    const o = this.objects[index];
+    if (index >= 0 && o?.type === 'camera') {
+      this.fly.stop();
+      this.throughId = o.id;
+      this.through.start(index, o.name);
+    } else {
+      if (this.through.index < 0) return;
+      this.throughId = undefined;
+      this.through.stop();
+    }
+    this.requestRender();
+  }
+
+  get lookingThrough(): number {
+    return this.through.index;
+  }
+
   /** Renders if anything changed since the last frame; returns whether it rendered. */
   frame(): boolean {
     this.gestures.frame();
@@ -291,7 +403,12 @@ export class Viewport {
     this.drawing = true;
     if (!this.dirty) return false;
     this.dirty = false;
-    this.renderer.render(this.scene, this.viewCamera);
+    if (this.through.index >= 0) {
+      this.through.place(this.poses, this.fovNow(this.through.index));
+      this.through.render(this.renderer, this.scene);
+    } else {
+      this.renderer.render(this.scene, this.viewCamera);
+    }
     return true;
   }
 
@@ -308,6 +425,7 @@ export class Viewport {
 
   /** Numpad 5: perspective ↔ orthographic. The gizmo picks and sizes its handles with the same camera. */
   toggleProjection(): void {
+    this.lookThrough(-1);
     this.orthographic = !this.orthographic;
     this.gizmo.camera = this.viewCamera;
     this.requestRender();
@@ -348,6 +466,7 @@ export class Viewport {
 
   cameraKey(key: string): boolean {
     this.fly.stop();
+    this.lookThrough(-1);
     if (!applyCameraKey({ camera: this.camera, target: this.controls.target }, key)) return false;
     this.controls.update();
     this.requestRender();
@@ -355,6 +474,7 @@ export class Viewport {
   }
 
   numpadView(view: NumpadView): void {
+    this.lookThrough(-1);
     if (view === 'bottom') this.ground.allowChosenView();
     else this.ground.endChosenView();
     applyNumpadView({ camera: this.camera, target: this.controls.target }, view);
@@ -374,6 +494,7 @@ export class Viewport {
     const list = Array.from({ length: n }, (_, j) => motion.motion(all ? j : indices[j]!));
     const to = framing(this.camera, this.controls.target, pathPoints(list));
     if (!to) return false;
+    this.lookThrough(-1);
     this.fly.start(to, performance.now());
     this.requestRender();
     return true;
@@ -395,6 +516,11 @@ export class Viewport {
     return this.ticks.count;
   }
 
+  /** Version 2: the forward/up tick pairs drawn beside the frame ticks (frame-axes.ts). */
+  get frameAxisCount(): number {
+    return this.frameAxes.ticks;
+  }
+
   /** The point the camera orbits (a new object appears below it). */
   get orbitTarget(): Vec3Tuple {
     const t = this.controls.target;
@@ -408,6 +534,24 @@ export class Viewport {
   /** The nearest object the ray hits (−1: none), through the picker's spatial index. */
   private objectUnder(raycaster: Raycaster): number {
     return this.picker.objectAt(raycaster, this.poses, Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE)), this.posesVersion);
+  }
+
+  /** The objects whose posed centre projects inside the box (CSS px of the view), in document order. */
+  private objectsInBox(x0: number, y0: number, x1: number, y1: number): number[] {
+    const cam = this.viewCamera;
+    cam.updateMatrixWorld();
+    const w = Math.max(1, this.element.clientWidth), h = Math.max(1, this.element.clientHeight);
+    const n = Math.min(this.objects.length, Math.floor(this.poses.length / POSE_STRIDE));
+    const v = new Vector3();
+    const out: number[] = [];
+    for (let i = 0; i < n; i++) {
+      const o = i * POSE_STRIDE;
+      v.fromArray(this.poses, o).project(cam);
+      if (v.z < -1 || v.z > 1) continue; // behind the camera or past its far plane
+      const x = ((v.x + 1) / 2) * w, y = ((1 - v.y) / 2) * h;
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) out.push(i);
+    }
+    return out;
   }
 
   /** The current key while it can be edited in the view (an object selected, not playing). */
@@ -458,15 +602,28 @@ export class Viewport {
     const i = this.session.selectedIndex;
     const ok = i >= 0 && i < objects.length;
     this.selection.visible = ok;
-    if (ok) this.selection.geometry = this.selectionGeometries[this.instances.typeIndexOf(i)] as BufferGeometry;
+    if (ok) this.selection.geometry = this.outlineGeometry(i);
+    this.others.set(this.otherSelected(), (x) => this.instances.typeIndexOf(x));
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
     const fps = this.session.frameTicks ? this.fps : 0;
     this.ticks.update(ok && fps > 0 && this.motion && i < this.motion.count ? this.motion.motion(i) : undefined, fps);
+    this.frameAxes.update(ok && fps > 0 ? this.motion : undefined, i, fps);
     if (this.motion) this.rebuildKeys(this.motion, ok ? i : -1);
     if (this.hover.kind !== 'none') this.setHover({ kind: 'none' }); // what was under the pointer may have moved
     this.placeGizmo();
     this.requestRender();
+  }
+
+  /** The indices of the selected objects after the first (none without a multi-selection). */
+  private otherSelected(): number[] {
+    const ids = this.session.selection.objects;
+    if (ids.length < 2) return [];
+    const wanted = new Set(ids.slice(1));
+    const out: number[] = [];
+    const objects = this.objects;
+    for (let i = 0; i < objects.length && out.length < wanted.size; i++) if (wanted.has(objects[i]!.id)) out.push(i);
+    return out;
   }
 
   /**
@@ -491,6 +648,7 @@ export class Viewport {
       if (!this.gizmo.dragging) {
         this.gizmoTarget.position.set(key.position[0], key.position[1], key.position[2]);
         this.gizmoTarget.rotation.set(key.rotation[0] / RAD, key.rotation[1] / RAD, key.rotation[2] / RAD, 'XYZ');
+        this.rollRing.place(this.gizmo, this.gizmoTarget, this.motion, this.session.selectedIndex, this.session.currentKey, key);
       }
       if (!this.gizmo.object) this.gizmo.attach(this.gizmoTarget);
     } else if (this.gizmo.object) {

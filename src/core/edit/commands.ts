@@ -31,7 +31,8 @@ export function setInterpolation(store: DocumentStore, id: ObjectId, patch: Part
   return store.transact('Interpolation', (d) =>
     d.update(id, (o) => {
       const next = { ...o.interpolation, ...patch };
-      if (next.path === o.interpolation.path && next.rotation === o.interpolation.rotation && next.ease === o.interpolation.ease) return o;
+      if (next.path === o.interpolation.path && next.rotation === o.interpolation.rotation && next.ease === o.interpolation.ease
+        && next.closed === o.interpolation.closed) return o;
       return { ...o, interpolation: next };
     }),
   );
@@ -52,6 +53,20 @@ export function patchKeyframe(draft: Draft, id: ObjectId, key: number, patch: Pa
 
 export function setKeyframe(store: DocumentStore, id: ObjectId, key: number, patch: Partial<Keyframe>): boolean {
   return store.transact('Edit keyframe', (d) => patchKeyframe(d, id, key, patch));
+}
+
+/** Takes key `key`'s pin away (its `time`), so its speed is the typed one again. */
+export function unpinKeyframe(store: DocumentStore, id: ObjectId, key: number): boolean {
+  return store.transact('Unpin keyframe', (d) =>
+    d.update(id, (o) => {
+      const old = o.keyframes[key];
+      if (old?.time === undefined) return o;
+      const { time: _pin, ...rest } = old;
+      const keyframes = o.keyframes.slice();
+      keyframes[key] = rest;
+      return { ...o, keyframes };
+    }),
+  );
 }
 
 /** Inserts `keyframe` after key `after` (SPEC §1: new keys go after the current one). */
@@ -82,7 +97,8 @@ function sameKeyframe(a: Keyframe, b: Keyframe): boolean {
     a.speed === b.speed && a.tangent === b.tangent && a.hold === b.hold &&
     a.position[0] === b.position[0] && a.position[1] === b.position[1] && a.position[2] === b.position[2] &&
     a.rotation[0] === b.rotation[0] && a.rotation[1] === b.rotation[1] && a.rotation[2] === b.rotation[2] &&
-    a.scale === b.scale && a.color === b.color && a.ease === b.ease && a.time === b.time
+    a.scale === b.scale && a.color === b.color && a.ease === b.ease && a.time === b.time &&
+    a.roll === b.roll && a.fov === b.fov
   );
 }
 

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { DocumentStore, type Draft } from './store.ts';
+import { validateSceneJson } from '../model/validate.ts';
+import { toSceneJson } from '../model/write.ts';
 import { standstillProblem } from '../model/standstill.ts';
 import { addObject, deleteObject, renameObject, setKeyframe, patchKeyframe } from './commands.ts';
 import { createObject, createScene, key } from '../../../test-support/records.ts';
@@ -161,5 +163,20 @@ describe('the store invariant', () => {
     g.commit();
     expect(store.transact('speed 2', (d) => setSpeed(d, 2))).toBe(true);
     expect(store.refusal).toBeUndefined();
+  });
+});
+
+describe('deleting a look-at target', () => {
+  it('turns the looker\'s target into the point where the target started, so the scene stays readable; undo brings both back', () => {
+    const target = createObject('cube', 'target', 'target', [key([3, 4, 5])]);
+    const looker = { ...createObject('camera', 'cam', 'cam', [key([0, 0, 0])]), orientation: { mode: 'look-at' as const, target: 'target', bank: 0 } };
+    const store = new DocumentStore(createScene([target, looker]));
+    store.transact('Delete object', (d) => void d.remove(target.id));
+    expect(store.doc.objects).toHaveLength(1);
+    expect(store.doc.objects[0]!.orientation?.target).toEqual([3, 4, 5]);
+    expect(validateSceneJson(toSceneJson(store.doc)).ok).toBe(true);
+    store.undo();
+    expect(store.doc.objects.map((o) => o.id)).toEqual(['target', 'cam']);
+    expect(store.doc.objects[1]!.orientation?.target).toBe('target');
   });
 });

@@ -5,7 +5,10 @@
 import type { SceneObject } from '../model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
-import { MODE_LOOK_AT, MODE_PATH, TARGET_SCRATCH, fovAt, orient, prepareFov, prepareOrientation, type PreparedOrientation } from './orient.ts';
+import {
+  MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, prepareFov, prepareOrientation, recordTarget, relinkRecord,
+  type PreparedOrientation,
+} from './orient.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
@@ -21,6 +24,8 @@ interface Kept {
   readonly look: PreparedLook | undefined;
   readonly orient: PreparedOrientation | undefined;
   readonly fov: Float64Array | undefined;
+  /** Its orientation record's offset in `records`, −1 in mode keys. */
+  readonly rec: number;
 }
 
 export class SceneMotion {
@@ -53,6 +58,16 @@ export class SceneMotion {
    * cache (the first `count` entries; room to grow, as durations).
    */
   private pathMode = new Uint8Array(0);
+  /**
+   * Per object the offset of its orientation record in `records` (orient.ts), −1 in mode keys (the
+   * first `count` entries, as durations). Records are handed out like hot-record slots: a splice
+   * moves offsets, never records, and a moved object keeps its record (a look-at's last orientation).
+   */
+  private recordAt = new Int32Array(0);
+  /** The oriented objects' records (REC_STRIDE each): a frame reads these and the hot records only. */
+  private records = new Float64Array(0);
+  private recordsUsed = 0;
+  private freeRecords: number[] = [];
   /** Version 2: per camera its fov per key. */
   private fovs: (Float64Array | undefined)[] = [];
 
@@ -118,6 +133,7 @@ export class SceneMotion {
     for (let i = head; i < head + removed; i++) {
       byId.set(this.motions[i]!.source.id, {
         motion: this.motions[i]!, slot: this.slots[i]!, look: this.looks[i], orient: this.orients[i], fov: this.fovs[i],
+        rec: this.recordAt[i]!,
       });
       if (this.looks[i] !== undefined) this.lookCount--;
     }
@@ -128,6 +144,7 @@ export class SceneMotion {
     this.slots.copyWithin(head + inserted, head + removed, oldCount);
     this.durations.copyWithin(head + inserted, head + removed, oldCount);
     this.pathMode.copyWithin(head + inserted, head + removed, oldCount);
+    this.recordAt.copyWithin(head + inserted, head + removed, oldCount);
     // Matched first, so the slots of the objects that went are free before any new one is taken.
     const matched = new Array<Kept | undefined>(inserted);
     for (let j = 0; j < inserted; j++) {
@@ -135,7 +152,10 @@ export class SceneMotion {
       matched[j] = byId.get(id);
       byId.delete(id);
     }
-    for (const gone of byId.values()) this.freeSlots.push(gone.slot);
+    for (const gone of byId.values()) {
+      this.freeSlots.push(gone.slot);
+      if (gone.rec >= 0) this.freeRecords.push(gone.rec);
+    }
     const motions = new Array<PreparedMotion>(inserted);
     const sources = new Array<SceneObject>(inserted);
     const looks = new Array<PreparedLook | undefined>(inserted);
@@ -155,6 +175,7 @@ export class SceneMotion {
         orients[j] = previous.orient;
         fovs[j] = previous.fov;
         this.durations[i] = previous.motion.durationSec;
+        this.recordAt[i] = previous.rec;
       } else {
         const m = prepareMotion(object, previous?.motion);
         motions[j] = m;
@@ -164,6 +185,7 @@ export class SceneMotion {
         fovs[j] = prepareFov(object, DEFAULTS.fovDeg);
         this.durations[i] = m.durationSec;
         clearHotRecord(this.hot, slot * HOT_STRIDE);
+        this.recordAt[i] = this.placeRecord(orients[j], previous?.rec ?? -1);
       }
       this.pathMode[i] = orients[j]?.mode === MODE_PATH ? 1 : 0;
       sources[j] = object;
@@ -192,6 +214,9 @@ export class SceneMotion {
       const pathMode = new Uint8Array(room);
       pathMode.set(this.pathMode);
       this.pathMode = pathMode;
+      const recordAt = new Int32Array(room);
+      recordAt.set(this.recordAt);
+      this.recordAt = recordAt;
     }
     // Live objects never hold more than n slots, and free slots are taken first.
     const need = Math.max(n, this.slotsUsed);
@@ -204,6 +229,33 @@ export class SceneMotion {
 
   private takeSlot(): number {
     return this.freeSlots.pop() ?? this.slotsUsed++;
+  }
+
+  /**
+   * The record for a new preparation `p` of an object whose record was at `old` (−1 for none): the
+   * same offset re-initialised, a new one, or none (freed) when p is in mode keys.
+   */
+  private placeRecord(p: PreparedOrientation | undefined, old: number): number {
+    if (p === undefined) {
+      if (old >= 0) this.freeRecords.push(old);
+      return -1;
+    }
+    let ro = old;
+    if (ro < 0) {
+      const free = this.freeRecords.pop();
+      if (free !== undefined) ro = free;
+      else {
+        ro = this.recordsUsed * REC_STRIDE;
+        this.recordsUsed++;
+        if (this.records.length < this.recordsUsed * REC_STRIDE) {
+          const records = new Float64Array(Math.max(this.recordsUsed * 2, 16) * REC_STRIDE);
+          records.set(this.records);
+          this.records = records;
+        }
+      }
+    }
+    initRecord(p, this.records, ro);
+    return ro;
   }
 
   /**
@@ -232,12 +284,17 @@ export class SceneMotion {
     this.orients = new Array<PreparedOrientation | undefined>(n);
     this.fovs = new Array<Float64Array | undefined>(n);
     this.pathMode = new Uint8Array(room);
+    this.recordAt = new Int32Array(room);
+    this.records = new Float64Array(0);
+    this.recordsUsed = 0;
+    this.freeRecords = [];
     this.oriented = new Int32Array(0);
     for (let i = 0; i < n; i++) {
       const p = prepareOrientation(objects[i]!, motions[i]!);
       this.orients[i] = p;
       this.pathMode[i] = p?.mode === MODE_PATH ? 1 : 0;
       this.fovs[i] = prepareFov(objects[i]!, DEFAULTS.fovDeg);
+      this.recordAt[i] = this.placeRecord(p, -1);
     }
     // Every object is new: the whole list is the run to link.
     this.relink(0, 0, n);
@@ -261,6 +318,7 @@ export class SceneMotion {
     carryTarget(p, this.orients[i]);
     this.orients[i] = p;
     this.pathMode[i] = p?.mode === MODE_PATH ? 1 : 0;
+    this.recordAt[i] = this.placeRecord(p, this.recordAt[i]!);
     this.fovs[i] = prepareFov(object, DEFAULTS.fovDeg);
     clearHotRecord(this.hot, slot * HOT_STRIDE);
   }
@@ -311,6 +369,7 @@ export class SceneMotion {
       // The ids are unique, so this holds; checked all the same, as a wrong index turns an object away.
       if (t >= 0 && this.sources[t]?.id !== id) t = anyIndex(id);
       p.targetIndex = t;
+      relinkRecord(p, this.records, this.recordAt[i]!);
     }
   }
 
@@ -373,15 +432,14 @@ export class SceneMotion {
     for (let i = 0, o = 0; i < motions.length; i++, o += POSE_STRIDE) {
       const h = slots[i]! * HOT_STRIDE;
       evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
-      if (pathMode[i] === 1) orient(motions[i]!, this.orients[i]!, tSec, hot, h, out, o, undefined, 0);
+      if (pathMode[i] === 1) orient(this.orients[i]!, this.records, this.recordAt[i]!, tSec, hot, h, out, o, undefined, 0);
     }
     // Version 2: look-at orientations, once every position at tSec is known.
-    const oriented = this.oriented;
+    const oriented = this.oriented, records = this.records, recordAt = this.recordAt, orients = this.orients;
     for (let k = 0; k < oriented.length; k++) {
-      const i = oriented[k]!;
-      const p = this.orients[i]!;
-      const target = p.targetIndex;
-      orient(motions[i]!, p, tSec, hot, slots[i]! * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+      const i = oriented[k]!, ro = recordAt[i]!;
+      const target = recordTarget(records, ro);
+      orient(orients[i]!, records, ro, tSec, hot, slots[i]! * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
     }
   }
 
@@ -397,7 +455,7 @@ export class SceneMotion {
     }
     const pose = target === index ? out : TARGET_SCRATCH;
     const at = target === index ? index * POSE_STRIDE : 0;
-    orient(this.motions[index]!, p, tSec, this.hot, h, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
+    orient(p, this.records, this.recordAt[index]!, tSec, this.hot, h, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
   }
 
   private updateDuration(): void {
