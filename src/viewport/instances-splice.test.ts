@@ -72,6 +72,8 @@ describe('InstanceLayer.splice', () => {
     const after = [...list.slice(0, 4), camera, ...list.slice(4), model];
     expect(layer.splice(after, listSplice(list, after))).toBe(true);
     const poses = posesOf(after);
+    // An edit's poses for the added camera and model alone (a standing playhead) write no primitive.
+    expect(() => layer.writePoses(poses, undefined, [4, after.length - 1])).not.toThrow();
     layer.writePoses(poses);
     const shown = (i: number) => layer.meshes.findIndex((mesh: InstancedMesh) => {
       for (let slot = 0; slot < mesh.count; slot++) if (layer.objectIndex(mesh, slot) === i) return true;

@@ -222,14 +222,19 @@ export class InstanceLayer {
 
   /** After an edit of a few objects: only their matrices are written and uploaded. */
   private writeSome(poses: Float32Array, only: readonly number[]): void {
+    let models = false;
     for (const i of only) {
       if (i >= this.count) continue;
-      const mesh = this.meshes[this.typeOf[i] as number] as InstancedMesh;
+      const t = this.typeOf[i] as number;
+      if (t === MODEL_TYPE) models = true;
+      if (t >= TYPES.length) continue; // a camera (its frustum is written by the view) or a model (below)
+      const mesh = this.meshes[t] as InstancedMesh;
       const slot = this.slotOf[i] as number;
       writeMatrix(mesh.instanceMatrix.array as Float32Array, slot * 16, poses, i * POSE_STRIDE);
       // A whole-range upload already pending (the frame loop's) covers this slot too.
-      if (!mesh.instanceMatrix.updateRanges.includes(this.ranges[this.typeOf[i] as number] as { start: number; count: number })) this.sendSlot(mesh, slot);
+      if (!mesh.instanceMatrix.updateRanges.includes(this.ranges[t] as { start: number; count: number })) this.sendSlot(mesh, slot);
     }
+    if (models) this.models.writePoses(poses, undefined);
   }
 
   /** Scales each instance's matrix and sets its colour (materials white, so the colour is the key's). */
