@@ -86,10 +86,39 @@ async function viewRgba(): Promise<{ data: number[]; w: number; h: number }> {
   });
 }
 
-/** Where the 16:9 picture sits in a w × h view while looking through (black bars around it). */
-function letterboxOf(w: number, h: number): { x: number; y: number; width: number; height: number } {
-  if (w / h > 16 / 9) return { x: Math.round((w - h * 16 / 9) / 2), y: 0, width: Math.round(h * 16 / 9), height: h };
-  return { x: 0, y: Math.round((h - w * 9 / 16) / 2), width: w, height: Math.round(w * 9 / 16) };
+/** Where the picture of `aspect` (16:9 unless an export size was chosen) sits in a w × h view while looking through (black bars around it). */
+function letterboxOf(w: number, h: number, aspect = 16 / 9): { x: number; y: number; width: number; height: number } {
+  if (w / h > aspect) return { x: Math.round((w - h * aspect) / 2), y: 0, width: Math.round(h * aspect), height: h };
+  return { x: 0, y: Math.round((h - w / aspect) / 2), width: w, height: Math.round(w / aspect) };
+}
+
+/** File ▸ Export ▸ Video…: the dialog. */
+async function openVideoDialog() {
+  const p = b.page;
+  await p.getByRole('menuitem', { name: 'File' }).click();
+  await p.getByRole('menuitem', { name: /^Export/ }).click();
+  await p.getByRole('menuitem', { name: /^Video/ }).click();
+  return p.getByRole('dialog', { name: 'Export video' });
+}
+
+/** While looking through: black bars outside the picture of `aspect`, the picture (not black) just inside its edges, the red cube in its middle. */
+async function expectLetterbox(aspect: number): Promise<void> {
+  const { data, w, h } = await viewRgba();
+  const r = letterboxOf(w, h, aspect);
+  const px = (x: number, y: number) => data.slice((y * w + x) * 4, (y * w + x) * 4 + 3);
+  const sides = r.y > r.x;
+  expect(Math.max(r.x, r.y), 'bars').toBeGreaterThan(10);
+  // Halfway into each bar, and 4 px inside the picture's edge, at the middle of the edge.
+  const bars = sides ? [[Math.round(w / 2), Math.round(r.y / 2)], [Math.round(w / 2), h - 1 - Math.round(r.y / 2)]]
+    : [[Math.round(r.x / 2), Math.round(h / 2)], [w - 1 - Math.round(r.x / 2), Math.round(h / 2)]];
+  const inside = sides ? [[Math.round(w / 2), r.y + 4], [Math.round(w / 2), r.y + r.height - 5]]
+    : [[r.x + 4, Math.round(h / 2)], [r.x + r.width - 5, Math.round(h / 2)]];
+  for (const [x, y] of bars as [number, number][]) expect(px(x, y), `bar ${x}, ${y}`).toEqual([0, 0, 0]);
+  for (const [x, y] of inside as [number, number][]) expect(px(x, y), `picture ${x}, ${y}`).not.toEqual([0, 0, 0]);
+  const red = redCentre(data, w, h, 4, r.x + 2, r.y + 2, r.width - 4, r.height - 4);
+  expect(red.count).toBeGreaterThan(30);
+  expect(Math.abs(red.x - 0.5), `x ${red.x.toFixed(3)}`).toBeLessThan(0.06);
+  expect(Math.abs(red.y - 0.5), `y ${red.y.toFixed(3)}`).toBeLessThan(0.06);
 }
 
 describe('cameras in the editor', () => {
@@ -158,16 +187,38 @@ describe('cameras in the editor', () => {
     expect(data.slice((2 * w + 5) * 4, (2 * w + 5) * 4 + 3)).not.toEqual([0, 0, 0]);
   });
 
+  it("the letterbox is the video export's size: a square export, then 4:3, then 720p again, changed while looking through", async () => {
+    const p = b.page;
+    await openScene();
+    const view = p.getByRole('application', { name: '3D view' });
+    await view.focus();
+    await p.keyboard.press('Numpad0');
+    await expect.poll(() => p.locator('.look-through-name').isVisible()).toBe(true);
+    await expectLetterbox(16 / 9);
+    let dialog = await openVideoDialog();
+    await dialog.getByLabel('Size').selectOption('custom');
+    await dialog.getByLabel('Width').fill('480');
+    await dialog.getByLabel('Height').fill('480');
+    await dialog.getByRole('button', { name: 'Cancel' }).click();
+    await expect.poll(() => p.locator('.look-through-name').isVisible()).toBe(true);
+    await expectLetterbox(1);
+    // Opened again, the dialog shows the size kept; 4:3 typed there.
+    dialog = await openVideoDialog();
+    expect(await dialog.getByLabel('Size').inputValue()).toBe('custom');
+    expect([await dialog.getByLabel('Width').inputValue(), await dialog.getByLabel('Height').inputValue()]).toEqual(['480', '480']);
+    await dialog.getByLabel('Width').fill('640');
+    await dialog.getByRole('button', { name: 'Cancel' }).click();
+    await expectLetterbox(4 / 3);
+    dialog = await openVideoDialog();
+    await dialog.getByLabel('Size').selectOption('720p');
+    await dialog.getByRole('button', { name: 'Cancel' }).click();
+    await expectLetterbox(16 / 9);
+  });
+
   it('Export ▸ Video through the camera: the dialog lists it and remembers it; the target stays at the centre of the frames', async () => {
     const p = b.page;
     await openScene();
-    const openDialog = async () => {
-      await p.getByRole('menuitem', { name: 'File' }).click();
-      await p.getByRole('menuitem', { name: /^Export/ }).click();
-      await p.getByRole('menuitem', { name: /^Video/ }).click();
-      return p.getByRole('dialog', { name: 'Export video' });
-    };
-    let dialog = await openDialog();
+    let dialog = await openVideoDialog();
     const camera = dialog.getByLabel('Camera');
     expect(await camera.locator('option').allTextContents()).toEqual(['Current view', 'Cam']);
     expect(await camera.inputValue()).toBe('');
@@ -185,7 +236,7 @@ describe('cameras in the editor', () => {
     expect(info.streams[0]).toMatchObject({ codec_name: 'h264', width: 160, height: 90, nb_read_frames: '21' });
     expectCentred(out, 160, 90, [0, 10, 20]);
     // Opened again, the dialog has the camera chosen.
-    dialog = await openDialog();
+    dialog = await openVideoDialog();
     expect(await dialog.getByLabel('Camera').inputValue()).toBe('camera-1');
     await dialog.getByRole('button', { name: 'Cancel' }).click();
   });

@@ -81,7 +81,7 @@ export function startApp(): Editor<Viewport> {
           const blob = await exportVideo(editor.doc, viewport, { ...request, camera, onProgress, signal });
           download(blob, `${base}.${request.format}`);
           say(`Exported ${base}.${request.format}`);
-        }, editor.doc.objects.filter((o) => o.type === 'camera').map((o) => ({ id: o.id, name: o.name })));
+        }, editor.doc.objects.filter((o) => o.type === 'camera').map((o) => ({ id: o.id, name: o.name })), editor);
       } else if (kind === 'png') void viewImage(viewport, editor.doc, editor.timeSec).then((blob) => { download(blob, `${base}.png`); say(`Exported ${base}.png`); });
     },
     showManual, showShortcuts, showAbout,

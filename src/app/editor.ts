@@ -30,7 +30,7 @@ import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, KeyAt, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { KeyRef, PathColoring, Selection, SessionChanges, ToolMode } from '../viewport/view-session.ts';
+import type { ExportSize, KeyRef, PathColoring, Selection, SessionChanges, ToolMode } from '../viewport/view-session.ts';
 import { placeNewKey } from './key-placement.ts';
 import { clipText, readClip } from './clipboard.ts';
 import type { Player } from './player.ts';
@@ -202,6 +202,7 @@ export class Editor<V extends View = View> implements EditorApi {
   get canRedo(): boolean { return this.store.canRedo; }
   get timeDisplay(): TimeDisplay { return this.session.timeDisplay; }
   get pathColoring(): PathColoring { return this.session.pathColoring; }
+  get exportSize(): ExportSize { return this.session.exportSize; }
 
   keyTimes(): readonly number[] {
     const i = this.selectedIndex;
@@ -863,6 +864,7 @@ export class Editor<V extends View = View> implements EditorApi {
   setFrameTicks(on: boolean): void { this.session.setFrameTicks(on); }
   setCameraBelowGround(on: boolean): void { this.session.setCameraBelowGround(on); }
   setPathColoring(by: PathColoring): void { this.session.setPathColoring(by); }
+  setExportSize(width: number, height: number): void { this.session.setExportSize(width, height); }
   cameraKey(key: string): void { this.view.cameraKey(key); }
   numpadView(view: NumpadView): void { this.view.numpadView(view); }
   toggleProjection(): void { this.view.toggleProjection(); }

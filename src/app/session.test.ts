@@ -23,6 +23,15 @@ describe('Session', () => {
     expect(heard).toEqual([{ selection: true }, { toolMode: true }, { showKeyframes: true }]);
   });
 
+  it("keeps the video export's size, 1280 × 720 until one is chosen, with one notice per change", () => {
+    const { s, heard } = session();
+    expect(s.exportSize).toEqual({ width: 1280, height: 720 });
+    s.setExportSize(640, 640);
+    s.setExportSize(640, 640);
+    expect(s.exportSize).toEqual({ width: 640, height: 640 });
+    expect(heard).toEqual([{ exportSize: true }]);
+  });
+
   it('holds the selection as object ids and {object, key} pairs', () => {
     const { s } = session();
     s.select(id('cube-1'), 3, 1);

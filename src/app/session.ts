@@ -5,7 +5,7 @@
 import type { ObjectId } from '../core/model/types.ts';
 import type { TimeDisplay } from '../ui/time-format.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { KeyRef, PathColoring, Selection, SessionChanges, ToolMode, ViewSession } from '../viewport/view-session.ts';
+import { DEFAULT_EXPORT_SIZE, type ExportSize, type KeyRef, type PathColoring, type Selection, type SessionChanges, type ToolMode, type ViewSession } from '../viewport/view-session.ts';
 import { Player } from './player.ts';
 
 type Listener = (changes: SessionChanges) => void;
@@ -27,6 +27,7 @@ export class Session implements ViewSession {
   private belowGround = false;
   private coloring: PathColoring = 'none';
   private display: TimeDisplay;
+  private videoSize: ExportSize = DEFAULT_EXPORT_SIZE;
   private readonly listeners = new Set<Listener>();
   private depth = 0;
   private pending: Mutable<SessionChanges> | undefined;
@@ -51,6 +52,7 @@ export class Session implements ViewSession {
   get cameraBelowGround(): boolean { return this.belowGround; }
   get timeDisplay(): TimeDisplay { return this.display; }
   get pathColoring(): PathColoring { return this.coloring; }
+  get exportSize(): ExportSize { return this.videoSize; }
 
   /** Selects the object `id` (at `index` in the document) with its current key; undefined: nothing. */
   select(id: ObjectId | undefined, index: number, key: number): void {
@@ -107,6 +109,11 @@ export class Session implements ViewSession {
   setCameraBelowGround(on: boolean): void { if (on !== this.belowGround) { this.belowGround = on; this.note({ cameraBelowGround: true }); } }
   setPathColoring(by: PathColoring): void { if (by !== this.coloring) { this.coloring = by; this.note({ pathColoring: true }); } }
   setTimeDisplay(display: TimeDisplay): void { if (display !== this.display) { this.display = display; this.note({ timeDisplay: true }); } }
+  setExportSize(width: number, height: number): void {
+    if (width === this.videoSize.width && height === this.videoSize.height) return;
+    this.videoSize = Object.freeze({ width, height });
+    this.note({ exportSize: true });
+  }
 
   /**
    * After the player was driven (play, seek, a frame's tick): the notice for it. `changes` is

@@ -6,7 +6,7 @@ import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import type { ExportKind } from '../io/export-files.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
 import type { ShowKeyframes } from '../viewport/overlays.ts';
-import type { PathColoring, Selection, ToolMode } from '../viewport/view-session.ts';
+import type { ExportSize, PathColoring, Selection, ToolMode } from '../viewport/view-session.ts';
 import type { TimeDisplay } from './time-format.ts';
 import type { OrientationPatch } from '../core/edit/orientation-commands.ts';
 
@@ -165,6 +165,9 @@ export interface EditorApi {
   lookThroughCamera(): void;
   /** The index of the camera the view looks through, −1 for the free view. */
   readonly lookingThrough: number;
+  /** The video export's size, remembered for the page (not in the file); cameras are looked through at its aspect. */
+  readonly exportSize: ExportSize;
+  setExportSize(width: number, height: number): void;
 }
 
 /** The commands the app's shell carries out: files, exports, the clipboard, help and dialogs. */

@@ -2,6 +2,7 @@
 // Scene settings…), then a progress bar with frames done, time left and Cancel. The export itself
 // is io/video; this only asks and reports.
 import type { VideoFormat } from '../io/video/export-video.ts';
+import type { ExportSize } from '../viewport/view-session.ts';
 import { h } from './dom.ts';
 
 export interface VideoRequest {
@@ -24,18 +25,33 @@ export interface CameraChoice {
  */
 let rememberedCamera: string | undefined;
 
+/**
+ * Where the chosen size is kept: the editor's session (EditorApi), for the next time the dialog
+ * opens and because Look through camera letterboxes at its aspect ratio and the view draws the
+ * cameras' frustums with it. A size is kept as soon as it is chosen or typed (whole, 16 to 4096).
+ */
+export interface SizeSetting {
+  readonly exportSize: ExportSize;
+  setExportSize(width: number, height: number): void;
+}
+
 export type RunVideo = (request: VideoRequest, onProgress: (done: number, total: number) => void, signal: AbortSignal) => Promise<void>;
 
 const SIZES: Record<string, [number, number]> = { '720p': [1280, 720], '1080p': [1920, 1080] };
 
-export function showVideoDialog(fps: number, run: RunVideo, cameras: readonly CameraChoice[] = []): HTMLDialogElement {
+const isSide = (v: number) => Number.isInteger(v) && v >= 16 && v <= 4096;
+
+export function showVideoDialog(fps: number, run: RunVideo, cameras: readonly CameraChoice[], sizeSetting: SizeSetting): HTMLDialogElement {
   const label = (text: string, control: HTMLElement) => h('label', { class: 'video-row' }, h('span', {}, text), control);
   const format = h('select', { 'aria-label': 'Format' },
     h('option', { value: 'mp4' }, 'MP4 (H.264)'), h('option', { value: 'webm' }, 'WebM (VP9)'), h('option', { value: 'avi' }, 'AVI (Motion JPEG)'));
   const size = h('select', { 'aria-label': 'Size' },
     h('option', { value: '720p' }, '1280 × 720 (720p)'), h('option', { value: '1080p' }, '1920 × 1080 (1080p)'), h('option', { value: 'custom' }, 'Custom'));
-  const width = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 1280, 'aria-label': 'Width', disabled: true });
-  const height = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: 720, 'aria-label': 'Height', disabled: true });
+  const kept = sizeSetting.exportSize;
+  const preset = Object.keys(SIZES).find((k) => SIZES[k]![0] === kept.width && SIZES[k]![1] === kept.height);
+  size.value = preset ?? 'custom';
+  const width = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: kept.width, 'aria-label': 'Width', disabled: preset !== undefined });
+  const height = h('input', { type: 'number', min: 16, max: 4096, step: 2, value: kept.height, 'aria-label': 'Height', disabled: preset !== undefined });
   const camera = h('select', { 'aria-label': 'Camera' },
     h('option', { value: '' }, 'Current view'), ...cameras.map((c) => h('option', { value: c.id }, c.name)));
   if (cameras.some((c) => c.id === rememberedCamera)) camera.value = rememberedCamera!;
@@ -51,11 +67,18 @@ export function showVideoDialog(fps: number, run: RunVideo, cameras: readonly Ca
       label('Format', format), label('Size', size), label('Width', width), label('Height', height), label('Camera', camera), rate,
       progress, status, h('div', { class: 'video-buttons' }, start, cancel)));
 
+  const keep = () => {
+    const [w, hgt] = [Number(width.value), Number(height.value)];
+    if (isSide(w) && isSide(hgt)) sizeSetting.setExportSize(w, hgt);
+  };
   size.addEventListener('change', () => {
-    const preset = SIZES[size.value];
-    width.disabled = height.disabled = preset !== undefined;
-    if (preset) [width.value, height.value] = [String(preset[0]), String(preset[1])];
+    const chosen = SIZES[size.value];
+    width.disabled = height.disabled = chosen !== undefined;
+    if (chosen) [width.value, height.value] = [String(chosen[0]), String(chosen[1])];
+    keep();
   });
+  width.addEventListener('input', keep);
+  height.addEventListener('input', keep);
 
   let controller: AbortController | undefined;
   cancel.addEventListener('click', () => {
@@ -66,7 +89,7 @@ export function showVideoDialog(fps: number, run: RunVideo, cameras: readonly Ca
     const request: VideoRequest = {
       format: format.value as VideoFormat, width: Number(width.value), height: Number(height.value), camera: camera.value === '' ? undefined : camera.value,
     };
-    if (![request.width, request.height].every((v) => Number.isInteger(v) && v >= 16 && v <= 4096)) {
+    if (![request.width, request.height].every(isSide)) {
       status.textContent = 'Width and height must be whole numbers from 16 to 4096.';
       return;
     }

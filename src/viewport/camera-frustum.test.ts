@@ -4,7 +4,7 @@ import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { createObject, defaultKeyframe } from '../core/model/factory.ts';
 import { SceneMotion } from '../core/motion/scene-motion.ts';
-import { CAMERA_ASPECT, frustumPickGeometry, frustumPoints } from './camera-frustum.ts';
+import { CAMERA_ASPECT, CameraFrustums, frustumPickGeometry, frustumPoints } from './camera-frustum.ts';
 import { letterbox } from './look-through.ts';
 import { OBJECT_RADIUS } from './picker.ts';
 import { sceneCameraAt } from './scene-camera.ts';
@@ -30,6 +30,25 @@ describe('camera frustum', () => {
       const n = b.clone().sub(a).cross(c.clone().sub(a));
       expect(n.dot(a.clone().add(b).add(c).divideScalar(3).sub(centre))).toBeGreaterThan(0);
     }
+  });
+
+  it("is drawn at the export's aspect: a square export gives a square picture rectangle, the default 16:9", () => {
+    const frustums = new CameraFrustums();
+    frustums.layout([createObject('camera', 'cam', 'Cam', [defaultKeyframe([0, 0, 0])])]);
+    // At the origin, unturned: the segments' vertices are the camera-frame points (segment 0 and 1
+    // start at the apex and end at the rectangle's top left and top right, segment 2 at bottom right).
+    const pose = Float32Array.of(0, 0, 0, 0, 0, 0, 1);
+    const rectangle = (): number => {
+      const p = frustums.lines.geometry.getAttribute('position');
+      const [topLeft, topRight, bottomRight] = [1, 3, 5].map((v) => new Vector3().fromBufferAttribute(p, v)) as [Vector3, Vector3, Vector3];
+      return (topRight.x - topLeft.x) / (topRight.y - bottomRight.y);
+    };
+    frustums.write(pose, () => 50, 1);
+    expect(rectangle()).toBeCloseTo(1, 6);
+    frustums.write(pose, () => 50, 4 / 3);
+    expect(rectangle()).toBeCloseTo(4 / 3, 6);
+    frustums.write(pose, () => 50);
+    expect(rectangle()).toBeCloseTo(16 / 9, 6);
   });
 
   it('letterboxes to the aspect: bars above and below on a tall view, at the sides on a wide one', () => {

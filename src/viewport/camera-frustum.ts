@@ -8,7 +8,10 @@ import type { SceneObject } from '../core/model/types.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import { TYPE_COLOR } from './colors.ts';
 
-/** The picture's width / height a camera is drawn, looked through and exported with by default (1280 × 720). */
+/**
+ * The picture's width / height a camera is drawn, looked through and exported with by default
+ * (1280 × 720). In the editor the video export's chosen size takes its place (Session.exportSize).
+ */
 export const CAMERA_ASPECT = 16 / 9;
 /**
  * How far the frustum's far corners are from the camera, in world units: inside the sphere the
@@ -90,14 +93,17 @@ export class CameraFrustums {
     this.geometry.setDrawRange(0, list.length * VERTICES);
   }
 
-  /** Places every frustum on its camera's pose, shaped by its fov now (`fovAt(index)`, degrees). */
-  write(poses: Float32Array, fovAt: (index: number) => number): void {
+  /**
+   * Places every frustum on its camera's pose, shaped by its fov now (`fovAt(index)`, degrees) and
+   * the picture's `aspect` (width / height: the video export's).
+   */
+  write(poses: Float32Array, fovAt: (index: number) => number, aspect = CAMERA_ASPECT): void {
     const cams = this.cameras, out = this.positions, local = this.local, v = this.v;
     for (let c = 0; c < cams.length; c++) {
       const i = cams[c]!, o = i * POSE_STRIDE;
       if (o + POSE_STRIDE > poses.length) break;
       const fov = fovAt(i);
-      frustumPoints(Number.isFinite(fov) ? fov : 50, CAMERA_ASPECT, local);
+      frustumPoints(Number.isFinite(fov) ? fov : 50, aspect, local);
       const qx = poses[o + 3]!, qy = poses[o + 4]!, qz = poses[o + 5]!, qw = poses[o + 6]!;
       for (let s = 0; s < VERTICES; s++) {
         const p = SEGMENTS[s]! * 3;

@@ -37,20 +37,21 @@ export class LookThrough {
     this.label.hidden = true;
   }
 
-  /** The camera object's pose (POSE_STRIDE per object) and its fov in degrees now. */
-  place(poses: Float32Array, fovDeg: number): void {
+  /** The camera object's pose (POSE_STRIDE per object), its fov in degrees now and the picture's aspect (width / height). */
+  place(poses: Float32Array, fovDeg: number, aspect = CAMERA_ASPECT): void {
     const o = this.index * POSE_STRIDE;
     if (this.index < 0 || o + POSE_STRIDE > poses.length) return;
     this.camera.position.fromArray(poses, o);
     this.camera.quaternion.fromArray(poses, o + 3);
     this.camera.fov = Number.isFinite(fovDeg) ? fovDeg : 50;
+    this.camera.aspect = aspect;
     this.camera.updateProjectionMatrix();
   }
 
-  /** Black bars, then the picture in the largest CAMERA_ASPECT rectangle centred in the canvas. */
+  /** Black bars, then the picture in the largest rectangle of the camera's aspect (place's) centred in the canvas. */
   render(renderer: WebGLRenderer, scene: Scene): void {
     const { x: w, y: h } = renderer.getSize(this.size);
-    const r = letterbox(w, h, CAMERA_ASPECT);
+    const r = letterbox(w, h, this.camera.aspect);
     renderer.getClearColor(this.clear);
     const alpha = renderer.getClearAlpha();
     renderer.setScissorTest(false);

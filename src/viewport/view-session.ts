@@ -8,6 +8,15 @@ export type ToolMode = 'translate' | 'rotate';
 /** View ▸ Colour paths by: the paths in one colour, or coloured by the engine's speed or acceleration. */
 export type PathColoring = 'none' | 'speed' | 'acceleration';
 
+/** The video export's picture size in pixels (File ▸ Export ▸ Video…, remembered for the page). */
+export interface ExportSize {
+  readonly width: number;
+  readonly height: number;
+}
+
+/** What the export dialog starts with before the user chose a size: 720p, 16:9. */
+export const DEFAULT_EXPORT_SIZE: ExportSize = Object.freeze({ width: 1280, height: 720 });
+
 /** A key of an object, by the object's id and the key's place in its list. */
 export interface KeyRef {
   readonly object: ObjectId;
@@ -37,6 +46,8 @@ export interface SessionChanges {
   readonly cameraBelowGround?: true;
   readonly timeDisplay?: true;
   readonly pathColoring?: true;
+  /** The video export's size (so the letterbox and the cameras' frustums). */
+  readonly exportSize?: true;
 }
 
 export interface ViewSession {
@@ -53,6 +64,8 @@ export interface ViewSession {
   readonly frameTicks: boolean;
   readonly cameraBelowGround: boolean;
   readonly pathColoring: PathColoring;
+  /** The video export's size: a camera is looked through and drawn at its aspect ratio. */
+  readonly exportSize: ExportSize;
   /** Called once per change (a batch of changes is one call); returns the unsubscribe. */
   subscribe(listener: (changes: SessionChanges) => void): () => void;
   /** Runs `fn` now, or once when the batch in progress ends (the same `fn` queued twice runs once). */
@@ -74,6 +87,7 @@ export const NO_SESSION: ViewSession = Object.freeze({
   frameTicks: false,
   cameraBelowGround: false,
   pathColoring: 'none',
+  exportSize: DEFAULT_EXPORT_SIZE,
   subscribe: () => () => undefined,
   whenSettled: (fn: () => void) => fn(),
 });

@@ -205,6 +205,7 @@ export class Viewport {
     if (c.wireframe) this.instances.setWireframe(this.session.wireframe);
     if (c.cameraBelowGround) this.ground.setAllowBelow(this.session.cameraBelowGround);
     if (c.pathColoring) this.applyPathColoring();
+    if (c.exportSize && this.frustums.count > 0) this.frustums.write(this.poses, this.fovNow, this.exportAspect);
     // The gizmo hides while playing and comes back when the player stops.
     if (c.player) this.placeGizmo();
     if (c.selection || c.showKeyframes || c.frameTicks) this.session.whenSettled(this.refresh);
@@ -332,7 +333,7 @@ export class Viewport {
     this.posesVersion++;
     this.instances.writePoses(poses, looks, this.allPosesDue ? undefined : only);
     this.allPosesDue = false;
-    if (this.frustums.count > 0) this.frustums.write(poses, this.fovNow);
+    if (this.frustums.count > 0) this.frustums.write(poses, this.fovNow, this.exportAspect);
     this.placeSelection();
     this.dirty = true;
   }
@@ -374,6 +375,12 @@ export class Viewport {
     this.dirty = true;
   }
 
+  /** A camera's picture is the video export's: its width / height. */
+  private get exportAspect(): number {
+    const { width, height } = this.session.exportSize;
+    return width / height;
+  }
+
   /** Camera object i's field of view at the playhead (degrees; NaN for an object that is not one). */
   private readonly fovNow = (i: number): number => this.motion?.fovAt(i, this.session.timeSec) ?? NaN;
 
@@ -404,7 +411,7 @@ export class Viewport {
     if (!this.dirty) return false;
     this.dirty = false;
     if (this.through.index >= 0) {
-      this.through.place(this.poses, this.fovNow(this.through.index));
+      this.through.place(this.poses, this.fovNow(this.through.index), this.exportAspect);
       this.through.render(this.renderer, this.scene);
     } else {
       this.renderer.render(this.scene, this.viewCamera);
