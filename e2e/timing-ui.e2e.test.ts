@@ -237,9 +237,9 @@ describe('Edit ▸ Fit to duration…', () => {
     await dialog.getByRole('textbox', { name: 'Duration' }).fill('24');
     await dialog.getByRole('button', { name: 'Fit' }).click();
     await expect(dialog.isVisible()).resolves.toBe(false);
-    const a = await speeds(p, 0), c = await speeds(p, 1);
-    [0.5, 2, 0.5, 2].forEach((v, i) => expect(a[i]).toBeCloseTo(v, 9));
-    c.forEach((v) => expect(v).toBeCloseTo(1, 9));
+    // Written as the field shows them: 0.5, not 0.49999999999999994.
+    expect(await speeds(p, 0)).toEqual([0.5, 2, 0.5, 2]);
+    expect(await speeds(p, 1)).toEqual([1, 1]);
     await button(p, 'Undo').click();
     expect(await speeds(p, 0)).toEqual([1, 4, 1, 4]);
     expect(await speeds(p, 1)).toEqual([2, 2]);
@@ -266,7 +266,7 @@ describe('Edit ▸ Fit to duration…', () => {
     await dialog.getByRole('radio', { name: 'Selected objects' }).check();
     await dialog.getByRole('textbox', { name: 'Duration' }).fill('12');
     await dialog.getByRole('button', { name: 'Fit' }).click();
-    (await speeds(p, 1)).forEach((v) => expect(v).toBeCloseTo(1, 9));
+    expect(await speeds(p, 1)).toEqual([1, 1]);
     expect(await speeds(p, 0)).toEqual([1, 4, 1, 4]);
     await button(p, 'Undo').click();
     expect(await speeds(p, 1)).toEqual([2, 2]);

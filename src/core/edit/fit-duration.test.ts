@@ -1,5 +1,6 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { key, makeObject } from '../../../test-support/arbitraries.ts';
+import { key, makeObject, objectArb } from '../../../test-support/arbitraries.ts';
 import type { ObjectId, SceneObject } from '../model/types.ts';
 import { SceneMotion } from '../motion/scene-motion.ts';
 import { keyArrivalSec } from '../motion/query.ts';
@@ -24,10 +25,45 @@ describe('Fit to duration', () => {
       r.objects.forEach((o, i) => o.keyframes.forEach((k, j) => {
         const old = before[i]!.keyframes[j]!;
         expect(k.hold).toBe(old.hold);
-        if (i < 2) expect(k.speed / old.speed).toBeCloseTo(r.factor, 12);
+        // One factor, up to the rounding of the written speeds (a few parts in 1e10 here).
+        if (i < 2) expect(Math.abs(k.speed / old.speed / r.factor - 1)).toBeLessThan(1e-8);
       }));
       expect(r.objects[2]).toBe(before[2]); // nothing to scale: the same record
     }
+  });
+
+  it('writes speeds with the fewest digits that keep the duration: its own length gives back 2, 4, 1 and 3, not 4.000000000000001', () => {
+    const before = scene();
+    const speeds = (objects: readonly SceneObject[]) => objects.map((o) => o.keyframes.map((k) => k.speed));
+    const own = fitToDuration(before, duration(before));
+    expect(own.ok && speeds(own.objects)).toEqual(speeds(before));
+    // Without holds, twice as long: exactly half the speeds.
+    const plain = [makeObject([key([0, 0, 0], { speed: 2 }), key([10, 0, 0], { speed: 4 }), key([10, 3, 0], { speed: 3 })], 'linear', 'euler', 'p')];
+    const twice = fitToDuration(plain, 2 * duration(plain));
+    expect(twice.ok && speeds(twice.objects)).toEqual([[1, 2, 1.5]]);
+    // Any other length: about ten significant digits, which is what 1e-9 s of a few seconds needs.
+    const r = fitToDuration(before, 4.5);
+    expect(r.ok && speeds(r.objects)).toEqual([[3.93750332, 7.87500665, 1.96875166], [1.968751662, 5.906254985], [1]]);
+    expect(r.ok && Math.abs(duration(r.objects) - 4.5)).toBeLessThanOrEqual(1e-9);
+  });
+
+  it('on random scenes the rounded speeds still make the scene last the target within 1e-9 s (fast-check)', () => {
+    const scenes = fc.array(objectArb(2, 6), { minLength: 1, maxLength: 4 })
+      .map((objects) => objects.map((o, i) => ({ ...o, id: `o${i}` as ObjectId, name: `o${i}` })));
+    fc.assert(fc.property(scenes, fc.double({ min: 0.2, max: 5, noNaN: true }), (objects, stretch) => {
+      const target = duration(objects) * stretch;
+      const r = fitToDuration(objects, target);
+      if (!r.ok) return;
+      expect(Math.abs(duration(r.objects) - target)).toBeLessThanOrEqual(1e-9);
+      r.objects.forEach((o, i) => {
+        if (o === objects[i]) return;
+        o.keyframes.forEach((k, j) => {
+          expect(Number(k.speed.toPrecision(15))).toBe(k.speed);
+          // What the Speed field shows (four decimals) is the exact factor's.
+          expect(Math.abs(k.speed - objects[i]!.keyframes[j]!.speed * r.factor)).toBeLessThanOrEqual(0.5e-4 + 1e-12);
+        });
+      });
+    }), { numRuns: 200 });
   });
 
   it('scales only the chosen objects, and refuses when one left alone lasts longer than the target', () => {

@@ -4,7 +4,9 @@
 // H + S / c (H its holds, S its travel). The scene lasts the longest object; the smallest c that
 // brings every scaled object to the target or under is c = max over them of S / (target − H), and
 // then the longest one lasts the target exactly. Pinned keys move with the motion: each pin is set
-// to the key's new arrival, so the solver (timing/pins.ts) gives the scaled speeds back.
+// to the key's new arrival, so the solver (timing/pins.ts) gives the scaled speeds back. The
+// speeds written are rounded to the fewest significant digits that keep the object's duration
+// within ROUNDING_SEC of the exact fit (4, not 4.000000000000001, when the factor is 1 by rounding).
 import { segmentLengths } from '../model/pin-check.ts';
 import { playabilityProblem } from '../model/playable.ts';
 import { LIMITS } from '../model/schema.ts';
@@ -17,13 +19,15 @@ export type FitResult =
   | { readonly ok: true; readonly objects: readonly SceneObject[]; readonly factor: number }
   | { readonly ok: false; readonly message: string };
 
-/** One object's timing: holds, travel, and the speeds and arrivals the engine uses. */
-interface Timing { holds: number; travel: number; speeds: Float64Array; arrivals: Float64Array; maxSpeed: number }
+/** One object's timing: holds, travel, and the speeds and arrivals the engine uses, from its segments' lengths. */
+interface Timing { holds: number; travel: number; speeds: Float64Array; arrivals: Float64Array; maxSpeed: number; lengths: Float64Array }
 
 function timingOf(o: SceneObject): Timing {
-  const keys = o.keyframes;
+  return keyTiming(o.keyframes, segmentLengths(o));
+}
+
+function keyTiming(keys: readonly Keyframe[], lengths: Float64Array): Timing {
   const n = keys.length;
-  const lengths = segmentLengths(o);
   const speeds = new Float64Array(n);
   if (hasPins(keys)) solvePins(keys, lengths, speeds, new Uint8Array(n)); // the document's pins are met
   else for (let i = 0; i < n; i++) speeds[i] = keys[i]!.speed;
@@ -40,11 +44,22 @@ function timingOf(o: SceneObject): Timing {
       t += T;
     }
   }
-  return { holds, travel, speeds, arrivals, maxSpeed };
+  return { holds, travel, speeds, arrivals, maxSpeed, lengths };
 }
 
-/** How much longer than the target an object left alone may be by rounding alone. */
+/** How much longer than the target an object left alone may be by rounding alone (the pins' 1e-9 s). */
 const FIT_TOLERANCE_SEC = 1e-9;
+/**
+ * How far the rounding of the written speeds may move a scaled object's duration from the exact
+ * fit: half the tolerance, so the scene still lasts the target within FIT_TOLERANCE_SEC.
+ */
+const ROUNDING_SEC = FIT_TOLERANCE_SEC / 2;
+/**
+ * How far rounding may move one speed: half the last decimal the Speed field shows (four,
+ * ui/dom.ts formatNumber), so the field shows what the exact factor gives even where the duration
+ * hardly depends on a speed (a segment of almost no length).
+ */
+const SPEED_ROUNDING = 0.5e-4;
 
 const sec = (s: number): string => `${Number(s.toFixed(3))} s`;
 
@@ -96,7 +111,7 @@ export function fitToDuration(objects: readonly SceneObject[], targetSec: number
   return problem === undefined ? { ok: true, objects: out, factor } : { ok: false, message: problem };
 }
 
-/** Typed speeds × c; pins at the arrivals of the scaled motion (holds unchanged, travel / c). */
+/** Typed speeds × c (rounded, see roundedSpeeds); pins at the arrivals of the scaled motion (holds unchanged, travel / c). */
 function scaled(o: SceneObject, t: Timing, c: number): SceneObject {
   const keys = o.keyframes;
   let arrival = 0;
@@ -105,7 +120,32 @@ function scaled(o: SceneObject, t: Timing, c: number): SceneObject {
     const speed = Math.min(LIMITS.maxSpeed, k.speed * c);
     return k.time === undefined ? { ...k, speed } : { ...k, speed, time: i === 0 ? 0 : arrival };
   });
-  return { ...o, keyframes: next };
+  return { ...o, keyframes: roundedSpeeds(next, t.lengths) };
+}
+
+const lasts = (t: Timing): number => t.holds + t.travel;
+
+/**
+ * The keys with their speeds at the fewest significant digits (the same count for every key of
+ * the object, 1 to 15) that move no speed by more than SPEED_ROUNDING and the duration by no more
+ * than ROUNDING_SEC; the keys as they are when no count does (a double needs up to 17 digits). The
+ * duration is the engine's: pins solved.
+ */
+function roundedSpeeds(keys: readonly Keyframe[], lengths: Float64Array): readonly Keyframe[] {
+  const exact = lasts(keyTiming(keys, lengths));
+  digits: for (let digits = 1; digits <= 15; digits++) {
+    let changed = false;
+    const rounded: Keyframe[] = [];
+    for (const k of keys) {
+      const speed = Math.min(LIMITS.maxSpeed, Number(k.speed.toPrecision(digits)));
+      if (!(Math.abs(speed - k.speed) <= SPEED_ROUNDING)) continue digits;
+      changed ||= speed !== k.speed;
+      rounded.push(speed === k.speed ? k : { ...k, speed });
+    }
+    if (!changed) return keys;
+    if (Math.abs(lasts(keyTiming(rounded, lengths)) - exact) <= ROUNDING_SEC) return rounded;
+  }
+  return keys;
 }
 
 /**
