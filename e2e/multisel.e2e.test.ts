@@ -252,7 +252,7 @@ describe('multi-selection', () => {
     // Longer than key 2's fixed speed allows (10 units at 2 u/s slowing to 0 take 10 s): refused and said.
     await drag(p, pos(11, 2), pos(21, 2));
     await p.keyboard.up('s');
-    await expect(status(p)).resolves.toMatch(/^Key 2 of Alpha cannot be reached as late as [0-9.]+ s, the latest possible is 16.00 s/);
+    await expect(status(p)).resolves.toMatch(/^Key 3 of Alpha cannot be reached as late as [0-9.]+ s, the latest possible is 16.00 s/);
     expect((await doc(p)).objects[0]!.keyframes[2]!.time).toBeLessThanOrEqual(16);
     await button(p, 'Undo').click();
     await button(p, 'Undo').click();

@@ -204,7 +204,7 @@ describe('the keyframe window: Ease, Arrive at and the pin', () => {
     await typeValue(p, 'Keyframe number', '4');
     await typeValue(p, 'Arrive at', '1');
     const message = p.locator('.field', { has: field(p, 'Arrive at') }).locator('.field-error');
-    await expect(message.textContent()).resolves.toMatch(/^Key 3 of Alpha cannot be reached by 1\.00 s, the earliest possible is/);
+    await expect(message.textContent()).resolves.toMatch(/^Key 4 of Alpha cannot be reached by 1\.00 s, the earliest possible is/);
     expect((await v2(p)).objects[0]!.keyframes[3]!.time).toBeUndefined();
   });
 

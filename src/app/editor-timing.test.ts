@@ -46,7 +46,7 @@ describe('TestEditor: pins', () => {
 
   it('refuses a pin that cannot be reached, with the reason, and changes nothing', () => {
     const e = editor().selectKey(2).arriveAt(0.01);
-    expect(e.refusal).toBe('Key 2 of Cube 1 cannot be reached by 0.01 s, the earliest possible is 0.02 s.');
+    expect(e.refusal).toBe('Key 3 of Cube 1 cannot be reached by 0.01 s, the earliest possible is 0.02 s.');
     expect(e.key?.time).toBeUndefined();
     expect(e.editor.canUndo).toBe(false);
   });

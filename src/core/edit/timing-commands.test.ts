@@ -32,7 +32,7 @@ describe('timing edits', () => {
     expect(s.doc.objects[0]!.keyframes[2]!.time).toBe(5);
     // 20 units at most at speed 1000: 0.02 s is the earliest.
     expect(setKeyframe(s, A, 2, { time: 0.01 })).toBe(false);
-    expect(s.refusal).toBe('Key 2 of a cannot be reached by 0.01 s, the earliest possible is 0.02 s.');
+    expect(s.refusal).toBe('Key 3 of a cannot be reached by 0.01 s, the earliest possible is 0.02 s.');
     expect(s.doc.objects[0]!.keyframes[2]!.time).toBe(5);
   });
 });

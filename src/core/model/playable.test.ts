@@ -5,9 +5,9 @@ import type { Keyframe, SceneObject } from './types.ts';
 
 const line = (name: string, xs: number[], extra: Partial<Keyframe>[] = []): SceneObject =>
   ({ ...makeObject(xs.map((x, i) => key([x, 0, 0], extra[i] ?? {})), 'linear', 'euler', name), name });
-// Key 4 is pinned at 3 s, but 3,420 units at the default speed take 3.42 s at least.
+// Key 5 (keyframes[4]) is pinned at 3 s, but 3,420 units at the default speed take 3.42 s at least.
 const refused = (name: string) => line(name, [0, 1000, 2000, 3000, 3420], [{}, {}, {}, {}, { time: 3 }]);
-const message = (name: string) => `Key 4 of ${name} cannot be reached by 3.00 s, the earliest possible is 3.42 s.`;
+const message = (name: string) => `Key 5 of ${name} cannot be reached by 3.00 s, the earliest possible is 3.42 s.`;
 
 describe('playabilityProblem looks at the run of objects that changed', () => {
   const scene = Array.from({ length: 50 }, (_, i) => line(`o${i}`, [0, 10, 20], [{}, { time: 3 }]));

@@ -24,7 +24,8 @@ export function playabilityProblem(all: readonly SceneObject[], allPrevious: rea
     const o = objects[i]!;
     if (o === previous[i] || neverEndingSegment(o.keyframes) >= 0) continue;
     const problem = pinnedTiming(o)?.problem;
-    if (problem !== undefined) return `Key ${problem.key} of ${o.name} ${problem.message}.`;
+    // Keys counted from 1, as the keyframe window numbers them (the located file paths count from 0).
+    if (problem !== undefined) return `Key ${problem.key + 1} of ${o.name} ${problem.message}.`;
     const sec = objectTooLongSec(o);
     if (sec !== undefined) return `${o.name} would last ${overLimitText(sec)}.`;
   }

@@ -114,7 +114,7 @@ describe('pinned keys', () => {
     const first = line([0, 10]);
     const o = line([0, 1000, 2000, 3000, 3420], [{}, {}, {}, {}, { time: 3 }]);
     expect(fileErrors([first, o])).toEqual(['objects[1].keyframes[4].time: cannot be reached by 3.00 s, the earliest possible is 3.42 s']);
-    expect(playabilityProblem([o], [])).toBe('Key 4 of obj cannot be reached by 3.00 s, the earliest possible is 3.42 s.');
+    expect(playabilityProblem([o], [])).toBe('Key 5 of obj cannot be reached by 3.00 s, the earliest possible is 3.42 s.');
   });
 
   it('refuses a time before the previous pin, and one later than a run can be stretched', () => {
