@@ -208,10 +208,16 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
     expect((await plane(p)).orientation).toMatchObject({ mode: 'look-at', target: 'ball' });
     const target = choice(p, 'Target');
     await expect(target.isVisible()).resolves.toBe(true);
-    await expect(target.locator('option').allTextContents()).resolves.toEqual(['Ball', 'Point (X, Y, Z)']);
+    await expect(target.inputValue()).resolves.toBe('Ball');
     await expect(field(p, 'Bank').isVisible()).resolves.toBe(false);
-    await target.selectOption({ label: 'Point (X, Y, Z)' });
+    // ↓ opens the list (every other object, then the point), ↓ again moves to the point, Enter takes it.
+    await target.click();
+    await p.keyboard.press('ArrowDown');
+    await expect(p.getByRole('listbox', { name: 'Target' }).getByRole('option').allTextContents()).resolves.toEqual(['Ball', 'Point (X, Y, Z)']);
+    await p.keyboard.press('ArrowDown');
+    await p.keyboard.press('Enter');
     expect((await plane(p)).orientation?.target).toEqual([0, 1, -8]); // where the ball stood
+    await expect(target.inputValue()).resolves.toBe('Point (X, Y, Z)');
     await typeValue(p, 'Target X', '3');
     expect((await plane(p)).orientation?.target).toEqual([3, 1, -8]);
     await undo(p);
@@ -249,6 +255,56 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
     expect((await plane(p)).interpolation.path).toBe('centripetal');
     await undo(p);
     expect((await plane(p)).interpolation).toMatchObject({ path: 'catmull-rom', closed: true });
+    expectNoErrors(errors);
+  });
+});
+
+describe('the Target choice in a scene of 5,000 objects', () => {
+  const BALLS = 5000;
+  const big = {
+    ...SCENE,
+    objects: [
+      { ...SCENE.objects[0], orientation: { mode: 'look-at', target: 'ball-1' } },
+      ...Array.from({ length: BALLS }, (_, i) => ({
+        id: `ball-${i + 1}`, name: `Ball ${i + 1}`, type: 'sphere', interpolation: { path: 'linear', rotation: 'euler' },
+        keyframes: [{ position: [(i % 100) - 50, 1, -10 - Math.floor(i / 100)] }],
+      })),
+    ],
+  };
+  const listed = (p: Page) => p.getByRole('listbox', { name: 'Target' }).getByRole('option');
+
+  it('typing part of a name lists the matches (never more than 200) and Enter or a click sets the target', async () => {
+    const p = b.page;
+    await openScene(p, big);
+    await p.waitForFunction((n) => (window.inbetween.getScene().objects as unknown[]).length === n, BALLS + 1);
+    await p.getByRole('option', { name: 'Plane' }).click();
+    const target = choice(p, 'Target');
+    await expect(target.inputValue()).resolves.toBe('Ball 1');
+    await target.click();
+    await p.keyboard.type('ball');
+    // Every ball matches: the first 200 are listed, and the point; the rest are found by typing more.
+    await expect(listed(p).count()).resolves.toBe(201);
+    await expect(p.locator('.target-more').textContent()).resolves.toBe('200 of 5000 objects listed: type more of the name');
+    await p.keyboard.type(' 4321');
+    await expect(listed(p).allTextContents()).resolves.toEqual(['Ball 4321', 'Point (X, Y, Z)']);
+    await p.keyboard.press('Enter');
+    expect((await plane(p)).orientation?.target).toBe('ball-4321');
+    await expect(target.inputValue()).resolves.toBe('Ball 4321');
+    // Still in the field (the name chosen is selected): Ball 77 and Ball 770 … 779; a click on one takes it.
+    await p.keyboard.type('ball 77');
+    await expect(listed(p).count()).resolves.toBe(12);
+    await listed(p).getByText('Ball 775', { exact: true }).click();
+    expect((await plane(p)).orientation?.target).toBe('ball-775');
+    // Escape closes the list and changes nothing; nothing found says so. (Focused from elsewhere, the field selects its text.)
+    await p.getByRole('application', { name: '3D view' }).focus();
+    await target.click();
+    await p.keyboard.type('no such ball');
+    await expect(listed(p).allTextContents()).resolves.toEqual(['Point (X, Y, Z)']);
+    await expect(p.locator('.target-more').textContent()).resolves.toBe('No object\'s name holds "no such ball"');
+    await p.keyboard.press('Escape');
+    await expect(p.getByRole('listbox', { name: 'Target' }).isVisible()).resolves.toBe(false);
+    await expect(target.inputValue()).resolves.toBe('Ball 775');
+    expect((await plane(p)).orientation?.target).toBe('ball-775');
     expectNoErrors(errors);
   });
 });

@@ -6,17 +6,14 @@ import { FIELD_RANGES } from '../core/edit/fields.ts';
 import { AXIS_CHOICES, BANK_RANGE } from '../core/edit/orientation-commands.ts';
 import type { Axis, Keyframe, OrientationMode, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
-import { visibleText } from './display-text.ts';
 import { h, uniqueId } from './dom.ts';
 import type { EditorApi } from './editor-api.ts';
 import { createNumberField, type NumberField } from './number-field.ts';
+import { createTargetChoice } from './target-choice.ts';
 
 const MODES: readonly { value: OrientationMode; label: string }[] = [
   { value: 'keys', label: 'keys' }, { value: 'path', label: 'follow path' }, { value: 'look-at', label: 'look at' },
 ];
-/** The Target choice's value for a fixed point (object ids are offered as `id:` + the id). */
-const POINT = 'point';
-
 /** The look-at target as a point, or undefined when it names an object (or there is none). */
 function pointOf(t: string | Vec3Tuple | undefined): Vec3Tuple | undefined {
   return typeof t === 'string' ? undefined : t;
@@ -67,8 +64,8 @@ export interface OrientationFields {
 export function createOrientationFields(api: EditorApi): OrientationFields {
   const mode = choice('Orientation', (v) => api.setOrientation({ mode: v as OrientationMode }));
   mode.options(MODES);
-  const target = choice('Target', (v) => {
-    if (v !== POINT) return api.setOrientation({ target: v.slice(3) });
+  const target = createTargetChoice('Target', (v) => {
+    if (v !== 'point') return api.setOrientation({ target: v.id });
     const o = api.doc.objects[api.selectedIndex];
     // A point starts where the object it looked at stood at its first key, so the view does not jump.
     const was = o?.orientation?.target;
@@ -98,7 +95,6 @@ export function createOrientationFields(api: EditorApi): OrientationFields {
   const element = h('fieldset', { class: 'group orientation-fields' }, h('legend', {}, 'Facing'),
     mode.element, target.element, ...point.map((f) => f.element), forward.element, up.element, bank.element, roll.element, fov.element);
 
-  let targetsFor: { objects: readonly SceneObject[] | undefined; id: string | undefined; target: unknown } = { objects: undefined, id: undefined, target: undefined };
   return {
     element,
     refresh(o, k, objects, fresh) {
@@ -109,15 +105,8 @@ export function createOrientationFields(api: EditorApi): OrientationFields {
       mode.set(m, fresh);
       const t = or?.target;
       const p = pointOf(t);
-      // The target list names every other object: built only while it shows (look at), and again
-      // only when the objects or the selection changed, so a big scene's edits and its opening do
-      // not build an option per object each time.
-      if (m === 'look-at' && (targetsFor.objects !== objects || targetsFor.id !== o?.id || targetsFor.target !== t)) {
-        targetsFor = { objects, id: o?.id, target: t };
-        const others = objects.filter((x) => x.id !== o?.id || t === x.id);
-        target.options([...others.map((x) => ({ value: `id:${x.id}`, label: visibleText(x.name) })), { value: POINT, label: 'Point (X, Y, Z)' }]);
-      }
-      if (m === 'look-at') target.set(typeof t === 'string' ? `id:${t}` : POINT, fresh);
+      // The Target choice lists objects only for what is typed into it (target-choice.ts).
+      if (m === 'look-at') target.set(objects, o?.id, t, fresh);
       forward.set(or?.forward ?? '+x', fresh);
       up.set(or?.up ?? '+y', fresh);
       for (let i = 0; i < 3; i++) point[i]!.set(p?.[i], fresh);
