@@ -9,6 +9,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PerspectiveCamera, Vector3 } from 'three';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { ROW_H, RULER_H } from '../src/ui/dope-sheet.ts';
 import { launch, type Browser } from './browser.ts';
 import { frames, openEditor, options, scene, state, time } from './helpers.ts';
 
@@ -213,6 +214,34 @@ describe('cameras in the editor', () => {
     await dialog.getByLabel('Size').selectOption('720p');
     await dialog.getByRole('button', { name: 'Cancel' }).click();
     await expectLetterbox(16 / 9);
+  });
+
+  it("the dope sheet marks the camera's row as the object list does: its own triangle in the frustum's colour, not the cone's", async () => {
+    const p = b.page;
+    await openScene();
+    await frames(p, 3);
+    // Pixels of each row's mark (12 × 12 CSS px, centred 15 px from the left), by colour.
+    const marks = await p.evaluate(({ rulerH, rowH }) => {
+      const c = document.querySelector<HTMLCanvasElement>('#timeline .dope-base')!;
+      const dpr = c.width / c.clientWidth;
+      const ctx = c.getContext('2d')!;
+      const near = (d: Uint8ClampedArray, i: number, hex: string) => [1, 3, 5].every((k, j) => Math.abs(d[i + j]! - Number.parseInt(hex.slice(k, k + 2), 16)) < 24);
+      return [0, 1].map((row) => {
+        const cy = rulerH + row * rowH + rowH / 2;
+        const [x0, y0, size] = [Math.floor(9 * dpr), Math.floor((cy - 6) * dpr), Math.ceil(12 * dpr)];
+        const d = ctx.getImageData(x0, y0, size, size).data;
+        const count = { camera: 0, cone: 0, cube: 0 };
+        for (let i = 0; i < d.length; i += 4) {
+          if (near(d, i, '#e0c060')) count.camera++;
+          if (near(d, i, '#3fae4a')) count.cone++;
+          if (near(d, i, '#d9453b')) count.cube++;
+        }
+        return count;
+      });
+    }, { rulerH: RULER_H, rowH: ROW_H });
+    expect(marks[0]!.cube).toBeGreaterThan(30);
+    expect(marks[1]!.camera).toBeGreaterThan(20);
+    expect(marks[1]!.cone).toBe(0);
   });
 
   it('Export ▸ Video through the camera: the dialog lists it and remembers it; the target stays at the centre of the frames', async () => {

@@ -12,6 +12,7 @@ import type { EditorApi, KeyAt } from './editor-api.ts';
 import { DRAG_PX, GUTTER_W, KEY_ZOOM, ROW_H, RULER_H, RowAxis, canvasFont, snapSeconds } from './time-layout.ts';
 import { beginTimeGrid, clipToPlot, createTimePanel, drawRuler, gridStep, gutterEdge, shadeOutside, type Point } from './time-panel.ts';
 import type { TimeView } from './time-view.ts';
+import { drawTypeMarker } from './type-marker.ts';
 
 // The browser tests measure the dope sheet by these.
 export { GUTTER_W, ROW_H, RULER_H };
@@ -192,12 +193,7 @@ export function createDopeSheet(root: HTMLElement, api: EditorApi, view: TimeVie
         c.fillStyle = colors.selection;
         c.fillRect(0, y, GUTTER_W, ROW_H);
       }
-      c.fillStyle = o.type === 'cube' ? colors.cube : o.type === 'sphere' ? colors.sphere : colors.cone;
-      c.beginPath();
-      if (o.type === 'cube') c.rect(10, cy - 5, 10, 10);
-      else if (o.type === 'sphere') c.arc(15, cy, 5.5, 0, 2 * Math.PI);
-      else { c.moveTo(15, cy - 6); c.lineTo(21, cy + 5); c.lineTo(9, cy + 5); c.closePath(); }
-      c.fill();
+      drawTypeMarker(c, o.type, 15, cy, colors);
       c.fillStyle = colors.text;
       // Names are the user's text: drawn as text, never parsed.
       c.fillText(shortName(c, o.name), 28, cy + 0.5);

@@ -40,7 +40,7 @@ const CANVAS_COLORS = {
 /** The theme colours the canvases read from styles.css, by custom property. */
 const THEME = {
   bg: '--bg', panel: '--panel', line: '--line', text: '--text', muted: '--muted', accent: '--accent',
-  selection: '--selection', cube: '--cube', sphere: '--sphere', cone: '--cone',
+  selection: '--selection', cube: '--cube', sphere: '--sphere', cone: '--cone', camera: '--camera', model: '--model',
 } as const;
 
 export type Palette = { readonly [K in keyof typeof THEME]: string } & typeof CANVAS_COLORS;
