@@ -220,6 +220,10 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
     await expect(target.inputValue()).resolves.toBe('Point (X, Y, Z)');
     await typeValue(p, 'Target X', '3');
     expect((await plane(p)).orientation?.target).toEqual([3, 1, -8]);
+    // The point chosen again is the same point: nothing starts over.
+    await target.click();
+    for (const key of ['ArrowDown', 'ArrowDown', 'Enter']) await p.keyboard.press(key);
+    expect((await plane(p)).orientation?.target).toEqual([3, 1, -8]);
     await undo(p);
     expect((await plane(p)).orientation?.target).toEqual([0, 1, -8]);
   });

@@ -128,8 +128,9 @@ export function createTargetChoice(label: string, pick: (value: TargetPick) => s
     const p = picks[i];
     if (p === undefined) return;
     close();
-    const refusal = pick(p);
-    say(refusal);
+    // What is stored already is not stored again (a point picked again would start over).
+    const same = p === 'point' ? current === undefined : p.id === current;
+    if (!same) say(pick(p));
     input.value = shown;
     input.select();
   };
@@ -160,8 +161,8 @@ export function createTargetChoice(label: string, pick: (value: TargetPick) => s
       input.select();
     }
   });
-  // pointerdown would take the focus from the field (and close the list) before the click.
-  list.addEventListener('pointerdown', (e) => e.preventDefault());
+  // A press on the list would take the focus from the field (and close the list) before the click.
+  list.addEventListener('mousedown', (e) => e.preventDefault());
   list.addEventListener('click', (e) => {
     const item = (e.target as Element).closest('[role="option"]');
     if (item) choose([...list.children].indexOf(item));
