@@ -3,7 +3,7 @@
 // picture's centre while the player runs, a video export through the camera (ffprobe, and the
 // target at the centre of decoded frames), and `inbetween render --camera NAME`.
 import { execFileSync, spawn } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -268,6 +268,21 @@ describe('cameras in the editor', () => {
     dialog = await openVideoDialog();
     expect(await dialog.getByLabel('Camera').inputValue()).toBe('camera-1');
     await dialog.getByRole('button', { name: 'Cancel' }).click();
+  });
+
+  it("Export ▸ glTF writes the camera node with the video export's aspect (4:3 chosen in the dialog)", async () => {
+    const p = b.page;
+    const dialog = await openVideoDialog();
+    await dialog.getByLabel('Size').selectOption('custom');
+    await dialog.getByLabel('Width').fill('400');
+    await dialog.getByLabel('Height').fill('300');
+    await dialog.getByRole('button', { name: 'Cancel' }).click();
+    await p.getByRole('menuitem', { name: 'File' }).click();
+    await p.getByRole('menuitem', { name: /^Export/ }).click();
+    const [download] = await Promise.all([p.waitForEvent('download'), p.getByRole('menuitem', { name: /^glTF as JSON/ }).click()]);
+    const json = JSON.parse(readFileSync(await download.path(), 'utf8')) as { cameras: { perspective: { aspectRatio: number } }[] };
+    expect(json.cameras).toHaveLength(1);
+    expect(json.cameras[0]!.perspective.aspectRatio).toBeCloseTo(4 / 3, 9);
   });
 });
 

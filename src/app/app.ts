@@ -68,7 +68,9 @@ export function startApp(): Editor<Viewport> {
     exportFile: (kind) => {
       const base = exportBaseName(files.fileName);
       if (kind === 'glb' || kind === 'gltf') {
-        const r = downloadGltf(editor.doc, base, kind);
+        // A camera node's aspect is the one the user renders at: the video export's size.
+        const size = editor.session.exportSize;
+        const r = downloadGltf(editor.doc, base, kind, size.width / size.height);
         if (r.ok) say(`Exported ${r.name}`);
         else showMessage('Export glTF', r.message);
       } else if (kind === 'video') {

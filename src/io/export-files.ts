@@ -14,9 +14,14 @@ export function exportBaseName(sceneFileName: string): string {
   return base === '' ? 'scene' : base;
 }
 
-/** Offers the glTF as a download and gives its name, or gives why it was refused (nothing downloaded). */
-export function downloadGltf(doc: SceneDocument, baseName: string, format: GltfFormat): { ok: true; name: string } | { ok: false; message: string } {
-  const result = exportGltf(doc, { format });
+/**
+ * Offers the glTF as a download and gives its name, or gives why it was refused (nothing downloaded).
+ * `aspect` (width / height of the video export's size) is the cameras' aspectRatio.
+ */
+export function downloadGltf(
+  doc: SceneDocument, baseName: string, format: GltfFormat, aspect?: number,
+): { ok: true; name: string } | { ok: false; message: string } {
+  const result = exportGltf(doc, { format, aspect });
   if (!result.ok) return { ok: false, message: `The glTF was not exported: ${result.message}.` };
   const name = `${baseName}.${format}`;
   download(new Blob([result.bytes as BlobPart], { type: GLTF_MIME[format] }), name);
