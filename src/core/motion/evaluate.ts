@@ -7,6 +7,7 @@
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { EASE_SMOOTH } from '../timing/ease.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
+import { ensurePieces } from './pieces.ts';
 import {
   KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE, segmentAt,
   type PreparedMotion,
@@ -191,8 +192,9 @@ function loadHold(m: PreparedMotion, key: number, t0: number, t1: number, hot: F
 
 /** Finds the piece of the current segment that holds s (binary search) and copies it in. */
 function loadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): void {
-  const pieces = m.pieces;
   const i = hot[h + H_SEGMENT]!;
+  ensurePieces(m, i); // built on the segment's first entry (pieces.ts)
+  const pieces = m.pieces;
   const first = m.pieceStart[i]!, end = m.pieceStart[i + 1]!;
   let lo = first, hi = end - 1;
   while (lo < hi) {

@@ -1,6 +1,9 @@
-// Records → typed arrays for one object (SPEC §2). Work that depends only on the path (the
-// arc-length tables, the expensive part) is reused per segment when the segment's cubic did not
-// change, so moving one key of a catmull-rom path rebuilds only the segments that key touches.
+// Records → typed arrays for one object (SPEC §2). Preparing computes the path, the segment
+// lengths and the timing; the arc-length pieces (the expensive part) are built when a segment is
+// first entered (pieces.ts). Pieces already built are kept per segment when the segment's cubic did
+// not change, so moving one key of a catmull-rom path drops only the tables of the segments it touches.
+// All numbers of one object live in two buffers (one of floats, one of ints and flags), viewed by
+// the fields: a typed array with its own buffer costs about 200 bytes besides its numbers.
 
 import type { Keyframe, SceneObject } from '../model/types.ts';
 import { centripetalSegment } from '../path/centripetal.ts';
@@ -9,7 +12,7 @@ import { quatDot, quatFromEulerXYZDeg } from '../math/quat.ts';
 import { computeTangents } from '../path/tangents.ts';
 import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/hermite.ts';
 import { segmentLength } from '../timing/arc-length.ts';
-import { FIT_TOLERANCE, PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
+import { FIT_TOLERANCE, PIECE_STRIDE } from '../timing/inverse-table.ts';
 import { halfAcceleration, segmentDurationSec } from '../timing/speed-profile.ts';
 import { keySpeeds, segmentEases } from '../timing/key-speeds.ts';
 import {
@@ -17,12 +20,17 @@ import {
   type PreparedMotion,
 } from './prepared-motion.ts';
 
+/** The pieces of a motion none of whose segments is built yet (never written: building replaces it). */
+const NO_PIECES = new Float64Array(0);
+
 /**
- * Prepares one object for playback. `previous`, when given, is the same object's last preparation:
- * segments whose cubic is unchanged keep their arc-length tables.
+ * Prepares one object for playback: ready to evaluate at any time, its arc-length pieces built per
+ * segment on first entry (pieces.ts). `previous`, when given, is the same object's last
+ * preparation: segments whose cubic is unchanged keep the pieces it had built.
  * Throws RangeError for a segment that could never end (both speeds 0, keys apart); the scene
  * validator refuses such files first.
  */
+
 export function prepareMotion(object: SceneObject, previous?: PreparedMotion): PreparedMotion {
   // A closed path runs through key 0 again at the end (path/closed-keys.ts): n = record keys + 1.
   const keys = motionKeys(object);
@@ -31,7 +39,18 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   const segCount = Math.max(0, n - 1);
   const positions = new Float64Array(3 * n);
   const scales = new Float64Array(n);
-  const keyPose = new Float64Array(KEY_STRIDE * n);
+  const floats = new Float64Array((KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segCount);
+  let f = 0;
+  const floatView = (length: number) => floats.subarray(f, (f += length));
+  const keyPose = floatView(KEY_STRIDE * n);
+  const tangents = floatView(3 * n);
+  const seg = floatView(SEG_STRIDE * segCount);
+  const speeds = floatView(n);
+  // pieceStart (segCount + 1 int32s), then the byte flags speedSolved (n) and ease (segCount).
+  const ints = new ArrayBuffer(4 * (segCount + 1) + n + segCount);
+  const pieceStart = new Int32Array(ints, 0, segCount + 1);
+  const speedSolved = new Uint8Array(ints, 4 * (segCount + 1), n);
+  const ease = new Uint8Array(ints, 4 * (segCount + 1) + n, segCount);
   for (let i = 0; i < n; i++) {
     const k = keys[i]!;
     positions.set(k.position, 3 * i);
@@ -39,7 +58,6 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     keyPose.set(k.position, KEY_STRIDE * i);
     quatFromEulerXYZDeg(keyPose, KEY_STRIDE * i + 3, k.rotation[0], k.rotation[1], k.rotation[2]);
   }
-  const tangents = new Float64Array(3 * n);
   const kind = object.interpolation.path;
   const own = closed ? n - 1 : n; // the record's keys
   if (kind !== 'centripetal') computeTangents(kind, positions, scales, own, tangents, new Float64Array(n), closed);
@@ -47,7 +65,6 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
 
   const straight = own < 3 || kind === 'linear';
   const centripetalM = new Float64Array(6);
-  const seg = new Float64Array(SEG_STRIDE * segCount);
   const reuseFrom = new Int32Array(segCount).fill(-1);
   let pathLength = 0;
   for (let i = 0; i < segCount; i++) {
@@ -68,23 +85,24 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   // while it still meets the contract for the new length.
   const fitTolerance = FIT_TOLERANCE * pathLength;
   const reusable = previous !== undefined && previous.fitTolerance <= 2 * fitTolerance;
-  const pieceStart = new Int32Array(segCount + 1);
-  const list = new PieceList();
-  let rebuiltSegments = 0;
+  let rebuiltSegments = 0, kept = 0;
   for (let i = 0; i < segCount; i++) {
-    const so = i * SEG_STRIDE;
-    pieceStart[i] = list.count;
-    if (reusable && reuseFrom[i]! >= 0) {
-      copyPieces(previous, reuseFrom[i]!, list);
-    } else {
-      buildInverseTable(seg, so + SEG_CUBIC, seg[so + SEG_LENGTH]!, fitTolerance, list);
-      rebuiltSegments++;
+    pieceStart[i] = kept;
+    const j = reusable ? reuseFrom[i]! : -1;
+    if (j < 0) rebuiltSegments++;
+    else kept += previous!.pieceStart[j + 1]! - previous!.pieceStart[j]!;
+  }
+  pieceStart[segCount] = kept;
+  const pieces = kept === 0 ? NO_PIECES : new Float64Array(kept * PIECE_STRIDE);
+  if (kept > 0) {
+    for (let i = 0; i < segCount; i++) {
+      const j = reuseFrom[i]!;
+      if (pieceStart[i + 1] !== pieceStart[i]) pieces.set(previous!.pieces.subarray(previous!.pieceStart[j]! * PIECE_STRIDE, previous!.pieceStart[j + 1]! * PIECE_STRIDE), pieceStart[i]! * PIECE_STRIDE);
     }
   }
-  pieceStart[segCount] = list.count;
 
-  const speeds = new Float64Array(n), speedSolved = new Uint8Array(n);
   keySpeeds(keys, seg, SEG_STRIDE, SEG_LENGTH, speeds, speedSolved);
+  ease.set(segmentEases(object, keys));
   const durationSec = layOutTiming(keys, seg, speeds);
   for (let i = 0; i < segCount; i++) markConstantRotation(object, keys, keyPose, i, seg, i * SEG_STRIDE);
 
@@ -96,14 +114,14 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     keyPose,
     tangents,
     seg,
-    pieces: list.data.slice(0, list.count * PIECE_STRIDE),
+    pieces,
     pieceStart,
     pathLength,
     fitTolerance,
     durationSec,
     speeds,
     speedSolved,
-    ease: segmentEases(object, keys),
+    ease,
     rebuiltSegments,
     hot: undefined,
   };
@@ -120,14 +138,6 @@ function findSameCubic(previous: PreparedMotion, i: number, seg: Float64Array, s
 function sameCubic(a: Float64Array, ao: number, b: Float64Array, bo: number): boolean {
   for (let k = 0; k < CUBIC_STRIDE; k++) if (a[ao + SEG_CUBIC + k] !== b[bo + SEG_CUBIC + k]) return false;
   return true;
-}
-
-function copyPieces(previous: PreparedMotion, j: number, list: PieceList): void {
-  const first = previous.pieceStart[j]!, end = previous.pieceStart[j + 1]!;
-  for (let p = first; p < end; p++) {
-    const o = p * PIECE_STRIDE;
-    list.push(previous.pieces[o]!, previous.pieces[o + 1]!, previous.pieces.subarray(o + 2, o + PIECE_STRIDE));
-  }
 }
 
 /**

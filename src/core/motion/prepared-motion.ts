@@ -29,9 +29,12 @@ export interface PreparedMotion {
   /** Scaled tangents m_i, xyz per key (zero for straight paths). */
   readonly tangents: Float64Array;
   readonly seg: Float64Array;
-  /** Pieces of u(s), PIECE_STRIDE numbers each (timing/inverse-table.ts), all segments in order. */
-  readonly pieces: Float64Array;
-  /** Segment i's pieces are [pieceStart[i], pieceStart[i + 1]). */
+  /**
+   * Pieces of u(s), PIECE_STRIDE numbers each (timing/inverse-table.ts), the built segments' in
+   * segment order. Replaced (one segment longer) when a segment is first entered (pieces.ts).
+   */
+  pieces: Float64Array;
+  /** Segment i's pieces are [pieceStart[i], pieceStart[i + 1]); none (equal) until it is built. */
   readonly pieceStart: Int32Array;
   readonly pathLength: number;
   /** Absolute arc-length error the pieces were fitted to (a fraction of pathLength). */
@@ -43,7 +46,10 @@ export interface PreparedMotion {
   readonly speedSolved: Uint8Array;
   /** Per segment: its speed profile, EASE_LINEAR or EASE_SMOOTH (timing/ease.ts). */
   readonly ease: Uint8Array;
-  /** How many segments' arc-length tables this preparation built (the rest were kept from the previous one). */
+  /**
+   * How many segments' arc-length tables this preparation could not keep from the previous one (a
+   * changed cubic, or a tolerance the old fit no longer meets): they are built afresh on entry.
+   */
   readonly rebuiltSegments: number;
   /** This object's own hot record (motion/evaluate.ts) for single-object evaluation; made on first use. */
   hot: Float64Array | undefined;

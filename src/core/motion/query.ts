@@ -3,6 +3,7 @@
 
 import { cubicPoint } from '../path/hermite.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
+import { ensurePieces } from './pieces.ts';
 import { distanceAt } from '../timing/speed-profile.ts';
 import { EASE_SMOOTH, easedAcceleration, easedDistance, easedSpeed, timeAtDistance } from '../timing/ease.ts';
 import {
@@ -171,6 +172,7 @@ export function sampleTiming(m: PreparedMotion, perSegment: number): Float64Arra
 
 /** The curve parameter u on segment `segment` at distance s from its start (the prepared inverse). */
 export function parameterAtDistance(m: PreparedMotion, segment: number, s: number): number {
+  ensurePieces(m, segment);
   const first = m.pieceStart[segment]!, end = m.pieceStart[segment + 1]!;
   let j = first;
   while (j + 1 < end && m.pieces[(j + 1) * PIECE_STRIDE]! <= s) j++;

@@ -1,6 +1,7 @@
 // Prepared motions packed into two flat arrays, so a worker can prepare a scene and hand the result
 // over by transferring two buffers instead of cloning five small arrays per object. Unpacking makes
 // views into those buffers: no copy, the same numbers bit for bit (the two byte flag arrays are copied).
+// Only the arc-length pieces built so far travel (pieces.ts); the page builds the others on entry.
 
 import type { RotationInterpolation, SceneObject } from '../model/types.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
@@ -81,11 +82,12 @@ export function unpackMotions(packed: PackedMotions, sources: readonly SceneObje
     if (keyCount !== keys.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${keys.length}`);
     const pieceStart = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs + 1);
     i += INT_HEAD + segs + 1;
-    // Flags are bytes in the record but ints in the package: copied back (a few bytes per key).
-    const speedSolved = Uint8Array.from(ints.subarray(i, i + keyCount));
-    i += keyCount;
-    const ease = Uint8Array.from(ints.subarray(i, i + segs));
-    i += segs;
+    // Flags are bytes in the record but ints in the package: copied back (a few bytes per key),
+    // into one buffer for both (a buffer of its own costs about 200 bytes).
+    const flags = new Uint8Array(keyCount + segs);
+    flags.set(ints.subarray(i, i + keyCount + segs));
+    const speedSolved = flags.subarray(0, keyCount), ease = flags.subarray(keyCount);
+    i += keyCount + segs;
     const pathLength = floats[f]!, fitTolerance = floats[f + 1]!, durationSec = floats[f + 2]!;
     f += FLOAT_HEAD;
     out[k] = {
