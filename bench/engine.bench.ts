@@ -3,6 +3,7 @@
 
 import * as THREE from 'three';
 import { SceneMotion, POSE_STRIDE, keyArrivalSec } from '../src/core/motion/index.ts';
+import { ensureAllPieces } from '../src/core/motion/pieces.ts';
 import { segmentLengths } from '../src/core/model/pin-check.ts';
 import { solvePins } from '../src/core/timing/pins.ts';
 import type { Keyframe, SceneObject } from '../src/core/model/types.ts';
@@ -25,6 +26,9 @@ type Runner = (frames: number) => number;
 
 function engineRunner(objects: SceneObject[]): Runner {
   const motion = new SceneMotion(objects);
+  // The frame loop once every segment has been entered (its pieces built: first_entry_ns_per_segment
+  // reports that cost), so the figure is the steady per-frame cost, as before pieces were lazy.
+  enterEverySegment(motion);
   const out = new Float32Array(objects.length * POSE_STRIDE);
   let t = 0;
   return (frames) => {
@@ -172,42 +176,57 @@ function segmentTotal(objects: readonly SceneObject[]): number {
   return objects.reduce((n, o) => n + Math.max(0, o.keyframes.length - 1), 0);
 }
 
+/** Every segment of every object entered once: the arc-length pieces that preparing defers (pieces.ts). */
+function enterEverySegment(motion: SceneMotion): void {
+  for (let i = 0; i < motion.count; i++) ensureAllPieces(motion.motion(i));
+}
+
 /**
  * Preparing the motion against three's crude arc-length table on the same paths, in alternating
  * rounds, best of each: ns per segment. three's table is CatmullRomCurve3.getLengths (what
  * getPointAt builds before its first answer) at 200 divisions per segment: getLengths(200) for
  * each segment, as the issue measured it (34–42 µs per segment on the 2-core machine).
+ * `prepare` is the cost to a scene that plays (new SceneMotion); `firstEntry` is what that leaves
+ * for later: the arc-length pieces of every segment, built when the playhead first enters it.
  */
-function prepareVersusGetLengths(objects: readonly SceneObject[], rounds: number): { prepare: number; getLengths: number } {
+function prepareVersusGetLengths(objects: readonly SceneObject[], rounds: number): { prepare: number; firstEntry: number; getLengths: number } {
   const segments = segmentTotal(objects);
   const curves = objects.map((o) => {
     const curve = new THREE.CatmullRomCurve3(o.keyframes.map((k) => new THREE.Vector3(...k.position)), false, 'catmullrom', 0.5);
     curve.arcLengthDivisions = 200 * (o.keyframes.length - 1);
     return curve;
   });
-  let prepare = Infinity, getLengths = Infinity;
+  let prepare = Infinity, firstEntry = Infinity, getLengths = Infinity;
   for (let r = 0; r < rounds; r++) {
     let start = process.hrtime.bigint();
     const motion = new SceneMotion(objects);
     prepare = Math.min(prepare, Number(process.hrtime.bigint() - start) / segments);
-    if (motion.count !== objects.length) throw new Error('unreachable');
+    start = process.hrtime.bigint();
+    enterEverySegment(motion);
+    firstEntry = Math.min(firstEntry, Number(process.hrtime.bigint() - start) / segments);
     start = process.hrtime.bigint();
     // updateArcLengths builds the table afresh (it is cached on the curve) at arcLengthDivisions.
     for (const curve of curves) curve.updateArcLengths();
     getLengths = Math.min(getLengths, Number(process.hrtime.bigint() - start) / segments);
   }
-  return { prepare, getLengths };
+  return { prepare, firstEntry, getLengths };
 }
 
-function heapMb(objects: SceneObject[]): number {
+/**
+ * Heap (JS heap and array buffers) of a SceneMotion of `objects`, right after preparing and after
+ * every segment has been entered once (a played-through scene, all arc-length pieces built).
+ */
+function heapMb(objects: SceneObject[]): { prepared: number; played: number } {
   const gc = (globalThis as { gc?: () => void }).gc;
   if (gc === undefined) throw new Error('run with node --expose-gc (npm run bench does)');
   const used = () => { gc(); gc(); const m = process.memoryUsage(); return m.heapUsed + m.arrayBuffers; };
   const before = used();
   const motion = new SceneMotion(objects);
-  const after = used();
+  const prepared = used();
+  enterEverySegment(motion);
+  const played = used();
   if (motion.count !== objects.length) throw new Error('unreachable');
-  return (after - before) / (1 << 20);
+  return { prepared: (prepared - before) / (1 << 20), played: (played - before) / (1 << 20) };
 }
 
 /**
@@ -223,6 +242,7 @@ function timingFigures(linear: SceneObject[]): Record<string, number> {
   const [linearNs, smoothNs] = interleavedBest([() => runLinear(60), () => runSmooth(60)], 8);
   // The frame loop alone (no timer, whose bigints allocate): any growth is evaluate's.
   const smoothMotion = new SceneMotion(smooth);
+  enterEverySegment(smoothMotion); // a first entry allocates its segment's pieces; a frame must not
   const out = new Float32Array(smooth.length * POSE_STRIDE);
   for (let f = 0; f < 100; f++) smoothMotion.evaluate(f / 60, out);
   const gc = (globalThis as { gc?: () => void }).gc!;
@@ -297,14 +317,20 @@ results.orient_path_ns_per_object = pathNs!;
 results.orient_look_at_ns_per_object = lookNs!;
 results.orient_path_over_keys = pathNs! / keysNs!;
 results.orient_look_at_over_keys = lookNs! / keysNs!;
-results.heap_mb_10000_objects = heapMb(objects);
+const heap10k = heapMb(objects);
+results.heap_mb_10000_objects = heap10k.prepared;
+results.heap_mb_10000_objects_played = heap10k.played;
 Object.assign(results, timingFigures(objects));
 results.prepare_ms_10000_objects = prepareMs;
 const prep = prepareVersusGetLengths(objects.slice(0, 1000), 5);
 results.prepare_ns_per_segment = prep.prepare;
+results.first_entry_ns_per_segment = prep.firstEntry;
 results.three_getlengths_ns_per_segment = prep.getLengths;
 results.prepare_over_three_getlengths = prep.prepare / prep.getLengths;
+results.prepare_and_first_entry_over_three_getlengths = (prep.prepare + prep.firstEntry) / prep.getLengths;
 // 100,000 objects of the same kind, prepared for the heap figure only (a minute on a slow machine).
-results.heap_mb_100000_objects = heapMb(randomObjects(100_000, KEYS, 2));
+const heap100k = heapMb(randomObjects(100_000, KEYS, 2));
+results.heap_mb_100000_objects = heap100k.prepared;
+results.heap_mb_100000_objects_played = heap100k.played;
 for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);
 console.log(JSON.stringify(results));

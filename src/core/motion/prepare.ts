@@ -2,8 +2,8 @@
 // lengths and the timing; the arc-length pieces (the expensive part) are built when a segment is
 // first entered (pieces.ts). Pieces already built are kept per segment when the segment's cubic did
 // not change, so moving one key of a catmull-rom path drops only the tables of the segments it touches.
-// All numbers of one object live in two buffers (one of floats, one of ints and flags), viewed by
-// the fields: a typed array with its own buffer costs about 200 bytes besides its numbers.
+// All numbers of one object live in one buffer, viewed by the fields: a typed array with a buffer of
+// its own costs about 200 bytes besides its numbers (a view of a shared one about 100).
 
 import type { Keyframe, SceneObject } from '../model/types.ts';
 import { centripetalSegment } from '../path/centripetal.ts';
@@ -39,18 +39,24 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   const segCount = Math.max(0, n - 1);
   const positions = new Float64Array(3 * n);
   const scales = new Float64Array(n);
-  const floats = new Float64Array((KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segCount);
+  // One buffer: the floats, then pieceStart (segCount + 1 int32s), then the byte flags speedSolved
+  // (n) and ease (segCount).
+  const floatCount = (KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segCount;
+  const intAt = 8 * floatCount, flagAt = intAt + 4 * (segCount + 1);
+  const buffer = new ArrayBuffer(flagAt + n + segCount);
   let f = 0;
-  const floatView = (length: number) => floats.subarray(f, (f += length));
+  const floatView = (length: number) => {
+    const view = new Float64Array(buffer, 8 * f, length);
+    f += length;
+    return view;
+  };
   const keyPose = floatView(KEY_STRIDE * n);
   const tangents = floatView(3 * n);
   const seg = floatView(SEG_STRIDE * segCount);
   const speeds = floatView(n);
-  // pieceStart (segCount + 1 int32s), then the byte flags speedSolved (n) and ease (segCount).
-  const ints = new ArrayBuffer(4 * (segCount + 1) + n + segCount);
-  const pieceStart = new Int32Array(ints, 0, segCount + 1);
-  const speedSolved = new Uint8Array(ints, 4 * (segCount + 1), n);
-  const ease = new Uint8Array(ints, 4 * (segCount + 1) + n, segCount);
+  const pieceStart = new Int32Array(buffer, intAt, segCount + 1);
+  const speedSolved = new Uint8Array(buffer, flagAt, n);
+  const ease = new Uint8Array(buffer, flagAt + n, segCount);
   for (let i = 0; i < n; i++) {
     const k = keys[i]!;
     positions.set(k.position, 3 * i);

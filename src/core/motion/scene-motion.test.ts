@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
 import { POSE_STRIDE, SceneMotion, prepareMotion } from './index.ts';
+import { ensureAllPieces } from './pieces.ts';
 import { SEG_LENGTH, SEG_STRIDE } from './prepared-motion.ts';
 
 const objects = (): SceneObject[] => [
@@ -29,6 +30,8 @@ describe('SceneMotion', () => {
     scene.sync(next);
     expect(scene.motion(1)).toBe(untouched);
     const fresh = prepareMotion(edited);
+    ensureAllPieces(scene.motion(0));
+    ensureAllPieces(fresh);
     expect(Array.from(scene.motion(0).pieces)).toEqual(Array.from(fresh.pieces));
     expect(Array.from(scene.motion(0).seg)).toEqual(Array.from(fresh.seg));
     // Only the segments whose shape the moved key touches got new arc-length tables.

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { objectArb } from '../../../test-support/arbitraries.ts';
 import type { ObjectId, SceneObject } from '../model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
+import { ensureAllPieces } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
 import { packMotions, unpackMotions } from './transfer.ts';
@@ -17,6 +18,8 @@ describe('packMotions / unpackMotions', () => {
   it('gives back every array and number bit for bit, and structured clone keeps it so', () => {
     fc.assert(fc.property(fc.array(objectArb(1, 8), { minLength: 0, maxLength: 6 }), (objects) => {
       const motions = objects.map((o) => prepareMotion(o));
+      // Some with every arc-length piece built, some with none (pieces are built on entry).
+      motions.forEach((m, i) => { if (i % 2 === 0) ensureAllPieces(m); });
       const packed = structuredClone(packMotions(motions));
       const back = unpackMotions(packed, objects);
       back.forEach((m, i) => {
@@ -26,6 +29,26 @@ describe('packMotions / unpackMotions', () => {
         for (const k of ['keyPose', 'tangents', 'seg', 'pieces', 'pieceStart'] as const) expect(Array.from(m[k])).toEqual(Array.from(o[k]));
       });
     }));
+  });
+
+  it('a motion sent with only some pieces built (at t = 0, as the loading worker does) builds the rest where it lands, and plays as one prepared there', () => {
+    fc.assert(fc.property(fc.array(objectArb(2, 8), { minLength: 1, maxLength: 5 }), fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 1, maxLength: 20 }), (objects, seeds) => {
+      const sent = objects.map((o) => prepareMotion(o));
+      const hot = new Float64Array(objects.length * HOT_STRIDE);
+      const scratch = new Float64Array(POSE_STRIDE);
+      sent.forEach((m, i) => { clearHotRecord(hot, i * HOT_STRIDE); evaluateWithHot(m, 0, hot, i * HOT_STRIDE, scratch, 0); });
+      const scene = new SceneMotion();
+      scene.adopt(objects, unpackMotions(structuredClone(packMotions(sent)), objects), structuredClone(hot));
+      const reference = new SceneMotion(objects);
+      const duration = reference.durationSec;
+      for (const x of [...seeds, ...seeds.map((y) => 1 - y)]) expect(poses(scene, x * duration * 1.1)).toEqual(poses(reference, x * duration * 1.1));
+      for (let i = 0; i < objects.length; i++) {
+        ensureAllPieces(scene.motion(i));
+        ensureAllPieces(reference.motion(i));
+        expect(Array.from(scene.motion(i).pieces)).toEqual(Array.from(reference.motion(i).pieces));
+        expect(Array.from(scene.motion(i).pieceStart)).toEqual(Array.from(reference.motion(i).pieceStart));
+      }
+    }), { numRuns: 60 });
   });
 
   it('refuses motions that do not fit their objects', () => {
