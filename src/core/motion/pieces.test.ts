@@ -131,3 +131,30 @@ describe('lazy arc-length pieces', () => {
     expect(Array.from(after.pieces)).toEqual(Array.from(fresh.pieces));
   });
 });
+
+describe('SceneMotion.buildAhead', () => {
+  it('builds the pieces no playback needed yet, a few at a time, again after an edit, and plays the same', () => {
+    const objects = [wavy(5, 'a'), wavy(3, 'b'), wavy(4, 'c')];
+    const scene = new SceneMotion(objects), reference = new SceneMotion(objects);
+    const segments = () => Array.from({ length: scene.count }, (_, k) => built(scene.motion(k)));
+    expect(scene.buildAhead(3)).toBe(3);
+    expect(segments()).toEqual([[true, true, true, false], [false, false], [false, false, false]]);
+    // A segment the playhead entered is not built twice.
+    scene.evaluateObject(2, scene.motion(2).seg[SEG_START]! + 1e-3, new Float64Array(3 * POSE_STRIDE));
+    expect(scene.buildAhead(100)).toBe(1 + 2 + 2);
+    expect(scene.buildAhead(100)).toBe(0);
+    expect(segments().flat().every((b) => b)).toBe(true);
+    // An edit to b drops the tables of its changed segments; buildAhead finds them again.
+    const moved = { ...objects[1]!, keyframes: objects[1]!.keyframes.map((k, i) => (i === 2 ? { ...k, position: [9, 9, 9] as const } : k)) };
+    scene.sync([objects[0]!, moved, objects[2]!]);
+    reference.sync([objects[0]!, moved, objects[2]!]);
+    expect(segments()[1]).toEqual([false, false]);
+    expect(scene.buildAhead(100)).toBe(2);
+    const a = new Float64Array(3 * POSE_STRIDE), b = new Float64Array(3 * POSE_STRIDE);
+    for (const t of playheadTimes(scene.durationSec, [0.7, 0.2])) {
+      scene.evaluate(t, a);
+      reference.evaluate(t, b);
+      expect(Array.from(a)).toEqual(Array.from(b));
+    }
+  });
+});

@@ -9,6 +9,7 @@ import {
   MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, prepareFov, prepareOrientation, recordTarget, relinkRecord,
   type PreparedOrientation,
 } from './orient.ts';
+import { ensurePieces, hasPieces } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
@@ -70,6 +71,8 @@ export class SceneMotion {
   private freeRecords: number[] = [];
   /** Version 2: per camera its fov per key. */
   private fovs: (Float64Array | undefined)[] = [];
+  /** Every object before this index has all its arc-length pieces built (buildAhead). */
+  private aheadFrom = 0;
 
   constructor(objects: readonly SceneObject[] = []) {
     this.sync(objects);
@@ -82,6 +85,26 @@ export class SceneMotion {
   /** The scene lasts as long as its longest object. */
   get durationSec(): number {
     return this.longestSec;
+  }
+
+  /**
+   * Builds up to `maxSegments` arc-length pieces that no playback has needed yet (pieces.ts), in
+   * object order, so that a later jump of the playhead finds them built. For idle time: the page
+   * calls it while it has time left. Returns how many it built; 0 once every segment has its pieces.
+   */
+  buildAhead(maxSegments: number): number {
+    let built = 0;
+    while (this.aheadFrom < this.motions.length) {
+      const m = this.motions[this.aheadFrom]!;
+      for (let i = 0; i < m.keyCount - 1; i++) {
+        if (hasPieces(m, i)) continue;
+        if (built >= maxSegments) return built;
+        ensurePieces(m, i);
+        built++;
+      }
+      this.aheadFrom++;
+    }
+    return built;
   }
 
   motion(index: number): PreparedMotion {
@@ -116,6 +139,7 @@ export class SceneMotion {
     this.updateDuration();
     // No object came or went: the run of changed places is a splice of equal length.
     this.relink(first, last + 1 - first, last + 1 - first);
+    this.aheadFrom = Math.min(this.aheadFrom, first);
   }
 
   /**
@@ -198,6 +222,7 @@ export class SceneMotion {
     spliceInto(this.fovs, head, removed, fovs);
     this.updateDuration();
     this.relink(head, removed, inserted);
+    this.aheadFrom = Math.min(this.aheadFrom, head);
   }
 
   /** Room for n objects in the per-object arrays and for n hot records. */
@@ -271,6 +296,7 @@ export class SceneMotion {
     for (let i = 0; i < n; i++) if (motions[i]!.source !== objects[i]) throw new RangeError(`motion ${i} was not prepared from object ${i}`);
     this.motions = motions.slice();
     this.sources = objects.slice();
+    this.aheadFrom = 0;
     // Room to add objects without growing (and copying) right after the scene opened.
     const room = n + Math.max(16, n >> 4);
     this.durations = new Float64Array(room);
