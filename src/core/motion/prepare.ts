@@ -30,7 +30,6 @@ const NO_PIECES = new Float64Array(0);
  * Throws RangeError for a segment that could never end (both speeds 0, keys apart); the scene
  * validator refuses such files first.
  */
-
 export function prepareMotion(object: SceneObject, previous?: PreparedMotion): PreparedMotion {
   // A closed path runs through key 0 again at the end (path/closed-keys.ts): n = record keys + 1.
   const keys = motionKeys(object);
@@ -91,21 +90,12 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   // while it still meets the contract for the new length.
   const fitTolerance = FIT_TOLERANCE * pathLength;
   const reusable = previous !== undefined && previous.fitTolerance <= 2 * fitTolerance;
-  let rebuiltSegments = 0, kept = 0;
+  let rebuiltSegments = 0;
   for (let i = 0; i < segCount; i++) {
-    pieceStart[i] = kept;
-    const j = reusable ? reuseFrom[i]! : -1;
-    if (j < 0) rebuiltSegments++;
-    else kept += previous!.pieceStart[j + 1]! - previous!.pieceStart[j]!;
+    if (!reusable) reuseFrom[i] = -1;
+    if (reuseFrom[i]! < 0) rebuiltSegments++;
   }
-  pieceStart[segCount] = kept;
-  const pieces = kept === 0 ? NO_PIECES : new Float64Array(kept * PIECE_STRIDE);
-  if (kept > 0) {
-    for (let i = 0; i < segCount; i++) {
-      const j = reuseFrom[i]!;
-      if (pieceStart[i + 1] !== pieceStart[i]) pieces.set(previous!.pieces.subarray(previous!.pieceStart[j]! * PIECE_STRIDE, previous!.pieceStart[j + 1]! * PIECE_STRIDE), pieceStart[i]! * PIECE_STRIDE);
-    }
-  }
+  const pieces = keptPieces(previous, reuseFrom, pieceStart);
 
   keySpeeds(keys, seg, SEG_STRIDE, SEG_LENGTH, speeds, speedSolved);
   ease.set(segmentEases(object, keys));
@@ -131,6 +121,30 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     rebuiltSegments,
     hot: undefined,
   };
+}
+
+/**
+ * The pieces `previous` had built for the segments kept from it (reuseFrom[i] ≥ 0: its segment),
+ * in segment order; fills pieceStart (segments with none get none: built on entry).
+ */
+function keptPieces(previous: PreparedMotion | undefined, reuseFrom: Int32Array, pieceStart: Int32Array): Float64Array {
+  const segCount = reuseFrom.length;
+  let count = 0;
+  for (let i = 0; i < segCount; i++) {
+    pieceStart[i] = count;
+    const j = reuseFrom[i]!;
+    if (j >= 0) count += previous!.pieceStart[j + 1]! - previous!.pieceStart[j]!;
+  }
+  pieceStart[segCount] = count;
+  if (count === 0) return NO_PIECES;
+  const pieces = new Float64Array(count * PIECE_STRIDE);
+  for (let i = 0; i < segCount; i++) {
+    const j = reuseFrom[i]!;
+    if (j < 0) continue;
+    const from = previous!.pieceStart[j]! * PIECE_STRIDE, to = previous!.pieceStart[j + 1]! * PIECE_STRIDE;
+    pieces.set(previous!.pieces.subarray(from, to), pieceStart[i]! * PIECE_STRIDE);
+  }
+  return pieces;
 }
 
 /** Index of a segment of `previous` near i (same index, or one off after an insert or delete) with the same cubic, or −1. */
