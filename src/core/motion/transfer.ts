@@ -82,12 +82,11 @@ export function unpackMotions(packed: PackedMotions, sources: readonly SceneObje
     if (keyCount !== keys.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${keys.length}`);
     const pieceStart = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs + 1);
     i += INT_HEAD + segs + 1;
-    // Flags are bytes in the record but ints in the package: copied back (a few bytes per key),
-    // into one buffer for both (a buffer of its own costs about 200 bytes).
-    const flags = new Uint8Array(keyCount + segs);
-    flags.set(ints.subarray(i, i + keyCount + segs));
-    const speedSolved = flags.subarray(0, keyCount), ease = flags.subarray(keyCount);
-    i += keyCount + segs;
+    // Flags are bytes in the record but ints in the package: copied back (a few bytes per key).
+    const speedSolved = Uint8Array.from(ints.subarray(i, i + keyCount));
+    i += keyCount;
+    const ease = Uint8Array.from(ints.subarray(i, i + segs));
+    i += segs;
     const pathLength = floats[f]!, fitTolerance = floats[f + 1]!, durationSec = floats[f + 2]!;
     f += FLOAT_HEAD;
     out[k] = {
