@@ -1,6 +1,9 @@
-// Records → typed arrays for one object (SPEC §2). Work that depends only on the path (the
-// arc-length tables, the expensive part) is reused per segment when the segment's cubic did not
-// change, so moving one key of a catmull-rom path rebuilds only the segments that key touches.
+// Records → typed arrays for one object (SPEC §2). Preparing computes the path, the segment
+// lengths and the timing; the arc-length pieces (the expensive part) are built when a segment is
+// first entered (pieces.ts). Pieces already built are kept per segment when the segment's cubic did
+// not change, so moving one key of a catmull-rom path drops only the tables of the segments it touches.
+// All numbers of one object live in one buffer, viewed by the fields: a typed array with a buffer of
+// its own costs about 200 bytes besides its numbers (a view of a shared one about 100).
 
 import type { Keyframe, SceneObject } from '../model/types.ts';
 import { centripetalSegment } from '../path/centripetal.ts';
@@ -9,7 +12,7 @@ import { quatDot, quatFromEulerXYZDeg } from '../math/quat.ts';
 import { computeTangents } from '../path/tangents.ts';
 import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/hermite.ts';
 import { segmentLength } from '../timing/arc-length.ts';
-import { FIT_TOLERANCE, PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
+import { FIT_TOLERANCE, PIECE_STRIDE } from '../timing/inverse-table.ts';
 import { halfAcceleration, segmentDurationSec } from '../timing/speed-profile.ts';
 import { keySpeeds, segmentEases } from '../timing/key-speeds.ts';
 import {
@@ -17,9 +20,13 @@ import {
   type PreparedMotion,
 } from './prepared-motion.ts';
 
+/** The pieces of a motion none of whose segments is built yet (never written: building replaces it). */
+const NO_PIECES = new Float64Array(0);
+
 /**
- * Prepares one object for playback. `previous`, when given, is the same object's last preparation:
- * segments whose cubic is unchanged keep their arc-length tables.
+ * Prepares one object for playback: ready to evaluate at any time, its arc-length pieces built per
+ * segment on first entry (pieces.ts). `previous`, when given, is the same object's last
+ * preparation: segments whose cubic is unchanged keep the pieces it had built.
  * Throws RangeError for a segment that could never end (both speeds 0, keys apart); the scene
  * validator refuses such files first.
  */
@@ -31,7 +38,24 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   const segCount = Math.max(0, n - 1);
   const positions = new Float64Array(3 * n);
   const scales = new Float64Array(n);
-  const keyPose = new Float64Array(KEY_STRIDE * n);
+  // One buffer: the floats, then pieceStart (segCount + 1 int32s), then the byte flags speedSolved
+  // (n) and ease (segCount).
+  const floatCount = (KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segCount;
+  const intAt = 8 * floatCount, flagAt = intAt + 4 * (segCount + 1);
+  const buffer = new ArrayBuffer(flagAt + n + segCount);
+  let f = 0;
+  const floatView = (length: number) => {
+    const view = new Float64Array(buffer, 8 * f, length);
+    f += length;
+    return view;
+  };
+  const keyPose = floatView(KEY_STRIDE * n);
+  const tangents = floatView(3 * n);
+  const seg = floatView(SEG_STRIDE * segCount);
+  const speeds = floatView(n);
+  const pieceStart = new Int32Array(buffer, intAt, segCount + 1);
+  const speedSolved = new Uint8Array(buffer, flagAt, n);
+  const ease = new Uint8Array(buffer, flagAt + n, segCount);
   for (let i = 0; i < n; i++) {
     const k = keys[i]!;
     positions.set(k.position, 3 * i);
@@ -39,7 +63,6 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     keyPose.set(k.position, KEY_STRIDE * i);
     quatFromEulerXYZDeg(keyPose, KEY_STRIDE * i + 3, k.rotation[0], k.rotation[1], k.rotation[2]);
   }
-  const tangents = new Float64Array(3 * n);
   const kind = object.interpolation.path;
   const own = closed ? n - 1 : n; // the record's keys
   if (kind !== 'centripetal') computeTangents(kind, positions, scales, own, tangents, new Float64Array(n), closed);
@@ -47,7 +70,6 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
 
   const straight = own < 3 || kind === 'linear';
   const centripetalM = new Float64Array(6);
-  const seg = new Float64Array(SEG_STRIDE * segCount);
   const reuseFrom = new Int32Array(segCount).fill(-1);
   let pathLength = 0;
   for (let i = 0; i < segCount; i++) {
@@ -68,23 +90,15 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   // while it still meets the contract for the new length.
   const fitTolerance = FIT_TOLERANCE * pathLength;
   const reusable = previous !== undefined && previous.fitTolerance <= 2 * fitTolerance;
-  const pieceStart = new Int32Array(segCount + 1);
-  const list = new PieceList();
   let rebuiltSegments = 0;
   for (let i = 0; i < segCount; i++) {
-    const so = i * SEG_STRIDE;
-    pieceStart[i] = list.count;
-    if (reusable && reuseFrom[i]! >= 0) {
-      copyPieces(previous, reuseFrom[i]!, list);
-    } else {
-      buildInverseTable(seg, so + SEG_CUBIC, seg[so + SEG_LENGTH]!, fitTolerance, list);
-      rebuiltSegments++;
-    }
+    if (!reusable) reuseFrom[i] = -1;
+    if (reuseFrom[i]! < 0) rebuiltSegments++;
   }
-  pieceStart[segCount] = list.count;
+  const pieces = keptPieces(previous, reuseFrom, pieceStart);
 
-  const speeds = new Float64Array(n), speedSolved = new Uint8Array(n);
   keySpeeds(keys, seg, SEG_STRIDE, SEG_LENGTH, speeds, speedSolved);
+  ease.set(segmentEases(object, keys));
   const durationSec = layOutTiming(keys, seg, speeds);
   for (let i = 0; i < segCount; i++) markConstantRotation(object, keys, keyPose, i, seg, i * SEG_STRIDE);
 
@@ -96,17 +110,41 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     keyPose,
     tangents,
     seg,
-    pieces: list.data.slice(0, list.count * PIECE_STRIDE),
+    pieces,
     pieceStart,
     pathLength,
     fitTolerance,
     durationSec,
     speeds,
     speedSolved,
-    ease: segmentEases(object, keys),
+    ease,
     rebuiltSegments,
     hot: undefined,
   };
+}
+
+/**
+ * The pieces `previous` had built for the segments kept from it (reuseFrom[i] ≥ 0: its segment),
+ * in segment order; fills pieceStart (segments with none get none: built on entry).
+ */
+function keptPieces(previous: PreparedMotion | undefined, reuseFrom: Int32Array, pieceStart: Int32Array): Float64Array {
+  const segCount = reuseFrom.length;
+  let count = 0;
+  for (let i = 0; i < segCount; i++) {
+    pieceStart[i] = count;
+    const j = reuseFrom[i]!;
+    if (j >= 0) count += previous!.pieceStart[j + 1]! - previous!.pieceStart[j]!;
+  }
+  pieceStart[segCount] = count;
+  if (count === 0) return NO_PIECES;
+  const pieces = new Float64Array(count * PIECE_STRIDE);
+  for (let i = 0; i < segCount; i++) {
+    const j = reuseFrom[i]!;
+    if (j < 0) continue;
+    const from = previous!.pieceStart[j]! * PIECE_STRIDE, to = previous!.pieceStart[j + 1]! * PIECE_STRIDE;
+    pieces.set(previous!.pieces.subarray(from, to), pieceStart[i]! * PIECE_STRIDE);
+  }
+  return pieces;
 }
 
 /** Index of a segment of `previous` near i (same index, or one off after an insert or delete) with the same cubic, or −1. */
@@ -120,14 +158,6 @@ function findSameCubic(previous: PreparedMotion, i: number, seg: Float64Array, s
 function sameCubic(a: Float64Array, ao: number, b: Float64Array, bo: number): boolean {
   for (let k = 0; k < CUBIC_STRIDE; k++) if (a[ao + SEG_CUBIC + k] !== b[bo + SEG_CUBIC + k]) return false;
   return true;
-}
-
-function copyPieces(previous: PreparedMotion, j: number, list: PieceList): void {
-  const first = previous.pieceStart[j]!, end = previous.pieceStart[j + 1]!;
-  for (let p = first; p < end; p++) {
-    const o = p * PIECE_STRIDE;
-    list.push(previous.pieces[o]!, previous.pieces[o + 1]!, previous.pieces.subarray(o + 2, o + PIECE_STRIDE));
-  }
 }
 
 /**

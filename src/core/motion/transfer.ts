@@ -1,6 +1,7 @@
 // Prepared motions packed into two flat arrays, so a worker can prepare a scene and hand the result
 // over by transferring two buffers instead of cloning five small arrays per object. Unpacking makes
 // views into those buffers: no copy, the same numbers bit for bit (the two byte flag arrays are copied).
+// Only the arc-length pieces built so far travel (pieces.ts); the page builds the others on entry.
 
 import type { RotationInterpolation, SceneObject } from '../model/types.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
