@@ -3,6 +3,10 @@
 // and the arc-length piece are copied into a small "hot record", and each frame reads only that
 // record. A scene keeps all hot records in one array, so a frame streams through memory instead of
 // chasing each object's tables. No allocation, no closures; branches only on prepared data.
+//
+// What a frame reads comes first in the record and nothing it does not need sits between: a
+// travelling object with Euler rotation reads the first 37 of its 44 numbers, and a frame writes
+// nothing back (only an oriented object stores u and s for orient.ts).
 
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { EASE_SMOOTH } from '../timing/ease.ts';
@@ -19,31 +23,41 @@ const HALF_DEG_TO_RAD = Math.PI / 360;
 // Hot record layout. The fields orient.ts reads after a frame's evaluation are exported.
 const H_T0 = 0; // the record is valid for t0 ≤ t < t1
 const H_T1 = 1;
-export const H_PHASE = 2; // PHASE_HOLD or PHASE_TRAVEL
-export const H_SEGMENT = 3; // travel: the segment; hold: the key
-export const H_START = 4; // travel start (s)
-export const H_V0 = 5;
-export const H_HALF_ACCEL = 6;
-export const H_INV_DURATION = 7;
-export const H_LENGTH = 8;
-const H_S0 = 9; // the piece is valid for s0 ≤ s < s1
-const H_S1 = 10;
-const H_PIECE = 11; // sStart, 1/width, c0 … c7 (PIECE_STRIDE numbers)
+/** PHASE_HOLD, PHASE_HOLD_POSED, PHASE_LINEAR or PHASE_SMOOTH: a hold, or travel with that speed profile. */
+export const H_PHASE = 2;
+export const H_START = 3; // travel start (s)
+export const H_V0 = 4;
+/** Linear: (v1 − v0) / 2T, half the acceleration; smooth: (v1 − v0) · T (timing/ease.ts). */
+export const H_ACCEL = 5;
+export const H_INV_DURATION = 6;
+// The piece is valid for sStart ≤ s < S1. The first piece starts at 0 and the last ends at the
+// segment's length L (not at ∞), so an s inside the window needs no clamp to [0, L]: the frame
+// makes one test for both, and only an s outside takes the slow path that clamps and looks up.
+const H_S1 = 7;
+const H_PIECE = 8; // sStart, 1/width, c0 … c7 (PIECE_STRIDE numbers)
 export const H_CUBIC = H_PIECE + PIECE_STRIDE; // 12 coefficients (the current segment's, copied)
 const H_ROT_KIND = H_CUBIC + 12; // ROT_CONST, ROT_EULER or ROT_SLERP
 const H_ROT = H_ROT_KIND + 1; // hold: the pose (7); const: q (4); euler: half angles (6); slerp: q0, q1, θ, 1/sin θ
-const H_EASE = H_ROT + 10; // the segment's ease code (timing/ease.ts)
-const H_DV_T = H_EASE + 1; // (v1 − v0) · T, for the smooth profile
+/** Travel: the segment; hold: the key. Read when a piece is looked up, not per frame. */
+export const H_SEGMENT = H_ROT + 10;
 /** Travel: the curve parameter u and the distance s along the segment of the last evaluation (version 2, orient.ts). */
-export const H_U = H_DV_T + 1;
+export const H_U = H_SEGMENT + 1;
 export const H_S = H_U + 1;
 export const HOT_STRIDE = H_S + 1;
 
+/** A hold; PHASE_HOLD_POSED: a hold whose pose the scene loop has written into its output buffer (scene-motion.ts). */
 export const PHASE_HOLD = 0;
-const PHASE_TRAVEL = 1;
+const PHASE_HOLD_POSED = 1;
+const PHASE_LINEAR = 2;
+const PHASE_SMOOTH = 3;
 const ROT_CONST = 0;
 const ROT_EULER = 1;
 const ROT_SLERP = 2;
+
+/** What a hold does with the output (evaluateWithHot's `holds`). */
+export const HOLDS_WRITE = 0; // write the pose (any single evaluation)
+export const HOLDS_MARK = 1; // write it and mark it as standing in this output (the scene loop, a buffer it did not write last)
+export const HOLDS_SKIP = 2; // skip a hold already marked (the scene loop, the buffer it wrote last frame)
 
 /** Marks a hot record as empty, so the next evaluation loads it. */
 export function clearHotRecord(hot: Float64Array, h: number): void {
@@ -51,36 +65,98 @@ export function clearHotRecord(hot: Float64Array, h: number): void {
   hot[h + H_T1] = -Infinity;
 }
 
+/** Whether the hot record holds a hold (at key hot[h + H_SEGMENT]) rather than travel. */
+export function inHold(hot: Float64Array, h: number): boolean {
+  return hot[h + H_PHASE]! < PHASE_LINEAR;
+}
+
 /**
  * Writes x, y, z, qx, qy, qz, qw of object `m` at playhead tSec into out[o..o+6], using (and
- * refreshing) the hot record at hot[h..h+HOT_STRIDE).
+ * refreshing) the hot record at hot[h..h+HOT_STRIDE). `holds` is for the scene loop: a hold
+ * writes the same 7 numbers every frame, so once they stand in the loop's output it may skip them.
  */
-export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, out: PoseArray, o: number): void {
+export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, out: PoseArray, o: number, holds = HOLDS_WRITE): void {
   if (!(tSec >= hot[h + H_T0]! && tSec < hot[h + H_T1]!)) loadPhase(m, tSec, hot, h);
-  const r = h + H_ROT;
-  if (hot[h + H_PHASE] === PHASE_HOLD) {
+  const phase = hot[h + H_PHASE]!;
+  if (phase < PHASE_LINEAR) {
+    if (phase === PHASE_HOLD_POSED && holds === HOLDS_SKIP) return;
+    writeHold(hot, h, out, o);
+    hot[h + H_PHASE] = holds === HOLDS_WRITE ? PHASE_HOLD : PHASE_HOLD_POSED;
+    return;
+  }
+  travelPosition(m, hot, h, arcLengthAt(m, tSec, hot, h, phase), out, o);
+  writeTypedRotation(hot, h, tSec, out, o);
+}
+
+/**
+ * As evaluateWithHot without the typed rotation, for an object whose orientation orient.ts
+ * writes (`path`, `look-at`): the position, and u and s into the hot record for orient.
+ */
+export function evaluatePositionWithHot(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, out: PoseArray, o: number): void {
+  if (!(tSec >= hot[h + H_T0]! && tSec < hot[h + H_T1]!)) loadPhase(m, tSec, hot, h);
+  const phase = hot[h + H_PHASE]!;
+  if (phase < PHASE_LINEAR) {
+    const r = h + H_ROT;
     out[o] = hot[r]!;
     out[o + 1] = hot[r + 1]!;
     out[o + 2] = hot[r + 2]!;
-    out[o + 3] = hot[r + 3]!;
-    out[o + 4] = hot[r + 4]!;
-    out[o + 5] = hot[r + 5]!;
-    out[o + 6] = hot[r + 6]!;
     return;
   }
+  const s = arcLengthAt(m, tSec, hot, h, phase);
+  hot[h + H_U] = travelPosition(m, hot, h, s, out, o);
+  hot[h + H_S] = s;
+}
+
+/**
+ * Travel: the engine's speed ds/dt at tSec on the loaded segment, of its own profile (the
+ * derivative of arcLengthAt's s(τ)): linear v0 + 2·(half acceleration)·τ, smooth v0 + (v1 − v0)(3x² − 2x³).
+ */
+export function speedWithHot(hot: Float64Array, h: number, tSec: number): number {
+  const tau = tSec - hot[h + H_START]!;
+  if (hot[h + H_PHASE] === PHASE_SMOOTH) {
+    const invT = hot[h + H_INV_DURATION]!, x = tau * invT;
+    return hot[h + H_V0]! + hot[h + H_ACCEL]! * invT * x * x * (3 - 2 * x);
+  }
+  return hot[h + H_V0]! + 2 * hot[h + H_ACCEL]! * tau;
+}
+
+function writeHold(hot: Float64Array, h: number, out: PoseArray, o: number): void {
+  const r = h + H_ROT;
+  out[o] = hot[r]!;
+  out[o + 1] = hot[r + 1]!;
+  out[o + 2] = hot[r + 2]!;
+  out[o + 3] = hot[r + 3]!;
+  out[o + 4] = hot[r + 4]!;
+  out[o + 5] = hot[r + 5]!;
+  out[o + 6] = hot[r + 6]!;
+}
+
+/** Travel: the distance along the segment at tSec, inside the current piece's window (the piece is loaded when it leaves it). */
+function arcLengthAt(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, phase: number): number {
   const tau = tSec - hot[h + H_START]!;
   let s: number;
-  if (hot[h + H_EASE] === EASE_SMOOTH) {
+  if (phase === PHASE_SMOOTH) {
     // s(τ) = v0 τ + (v1 − v0) T (x³ − x⁴/2), x = τ / T.
     const x = tau * hot[h + H_INV_DURATION]!;
-    s = tau * hot[h + H_V0]! + hot[h + H_DV_T]! * x * x * x * (1 - 0.5 * x);
+    s = tau * hot[h + H_V0]! + hot[h + H_ACCEL]! * x * x * x * (1 - 0.5 * x);
   } else {
-    s = tau * (hot[h + H_V0]! + hot[h + H_HALF_ACCEL]! * tau);
+    s = tau * (hot[h + H_V0]! + hot[h + H_ACCEL]! * tau);
   }
-  const length = hot[h + H_LENGTH]!;
+  if (s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!) return s;
+  return clampAndLoadPiece(m, s, hot, h);
+}
+
+/** s outside the piece's window: clamped to [0, L], and the piece that holds it copied in. */
+function clampAndLoadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): number {
+  const length = m.seg[hot[h + H_SEGMENT]! * SEG_STRIDE + SEG_LENGTH]!;
   if (s > length) s = length;
   else if (s < 0) s = 0;
-  if (!(s >= hot[h + H_S0]! && s < hot[h + H_S1]!)) loadPiece(m, s, hot, h);
+  if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) loadPiece(m, s, hot, h);
+  return s;
+}
+
+/** Writes the position at distance s (in the loaded piece) into out[o..o+2] and returns the curve parameter u. */
+function travelPosition(m: PreparedMotion, hot: Float64Array, h: number, s: number, out: PoseArray, o: number): number {
   const p = h + H_PIECE;
   let sigma = (s - hot[p]!) * hot[p + 1]!;
   if (sigma > 1) sigma = 1;
@@ -90,12 +166,27 @@ export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Arr
     sigma * (hot[p + 6]! + sigma * (hot[p + 7]! + sigma * (hot[p + 8]! + sigma * hot[p + 9]!))))));
   if (u < 0) u = 0;
   else if (u > 1) u = 1;
-  hot[h + H_U] = u;
-  hot[h + H_S] = s;
   const c = h + H_CUBIC;
   out[o] = ((hot[c]! * u + hot[c + 1]!) * u + hot[c + 2]!) * u + hot[c + 3]!;
   out[o + 1] = ((hot[c + 4]! * u + hot[c + 5]!) * u + hot[c + 6]!) * u + hot[c + 7]!;
   out[o + 2] = ((hot[c + 8]! * u + hot[c + 9]!) * u + hot[c + 10]!) * u + hot[c + 11]!;
+  return u;
+}
+
+/**
+ * The typed rotation at tSec into out[o+3..o+6], from a hot record loaded for tSec (evaluateWithHot,
+ * or evaluatePositionWithHot for an oriented object that falls back to it: a look-at with no valid
+ * orientation yet).
+ */
+export function writeTypedRotation(hot: Float64Array, h: number, tSec: number, out: PoseArray, o: number): void {
+  const r = h + H_ROT;
+  if (hot[h + H_PHASE]! < PHASE_LINEAR) {
+    out[o + 3] = hot[r + 3]!;
+    out[o + 4] = hot[r + 4]!;
+    out[o + 5] = hot[r + 5]!;
+    out[o + 6] = hot[r + 6]!;
+    return;
+  }
   const kind = hot[h + H_ROT_KIND];
   if (kind === ROT_CONST) {
     out[o + 3] = hot[r]!;
@@ -104,21 +195,25 @@ export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Arr
     out[o + 6] = hot[r + 3]!;
     return;
   }
-  const f = tau * hot[h + H_INV_DURATION]!;
+  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
   if (kind === ROT_EULER) {
     quatFromHalfAnglesXYZ(out, o + 3, hot[r]! + f * hot[r + 3]!, hot[r + 1]! + f * hot[r + 4]!, hot[r + 2]! + f * hot[r + 5]!);
     return;
   }
+  slerp(hot, r, f, out, o + 3);
+}
+
+function slerp(hot: Float64Array, r: number, f: number, out: PoseArray, q: number): void {
   const theta = hot[r + 8]!, invSin = hot[r + 9]!;
   let w0 = 1 - f, w1 = f;
   if (invSin > 0) {
     w0 = Math.sin(w0 * theta) * invSin;
     w1 = Math.sin(w1 * theta) * invSin;
   }
-  out[o + 3] = w0 * hot[r]! + w1 * hot[r + 4]!;
-  out[o + 4] = w0 * hot[r + 1]! + w1 * hot[r + 5]!;
-  out[o + 5] = w0 * hot[r + 2]! + w1 * hot[r + 6]!;
-  out[o + 6] = w0 * hot[r + 3]! + w1 * hot[r + 7]!;
+  out[q] = w0 * hot[r]! + w1 * hot[r + 4]!;
+  out[q + 1] = w0 * hot[r + 1]! + w1 * hot[r + 5]!;
+  out[q + 2] = w0 * hot[r + 2]! + w1 * hot[r + 6]!;
+  out[q + 3] = w0 * hot[r + 3]! + w1 * hot[r + 7]!;
 }
 
 /** Finds the phase that holds tSec (binary search over segment starts) and copies it into the hot record. */
@@ -139,16 +234,14 @@ function loadPhase(m: PreparedMotion, tSec: number, hot: Float64Array, h: number
   }
   hot[h + H_T0] = seg[so + SEG_START]!;
   hot[h + H_T1] = end;
-  hot[h + H_PHASE] = PHASE_TRAVEL;
+  const smooth = m.ease[lo] === EASE_SMOOTH;
+  hot[h + H_PHASE] = smooth ? PHASE_SMOOTH : PHASE_LINEAR;
   hot[h + H_SEGMENT] = lo;
   hot[h + H_START] = seg[so + SEG_START]!;
   hot[h + H_V0] = m.speeds[lo]!;
-  hot[h + H_EASE] = m.ease[lo]!;
-  hot[h + H_DV_T] = (m.speeds[lo + 1]! - m.speeds[lo]!) * seg[so + SEG_DURATION]!;
-  hot[h + H_HALF_ACCEL] = seg[so + SEG_HALF_ACCEL]!;
+  hot[h + H_ACCEL] = smooth ? (m.speeds[lo + 1]! - m.speeds[lo]!) * seg[so + SEG_DURATION]! : seg[so + SEG_HALF_ACCEL]!;
   hot[h + H_INV_DURATION] = 1 / seg[so + SEG_DURATION]!; // > 0: a point segment is never entered
-  hot[h + H_LENGTH] = seg[so + SEG_LENGTH]!;
-  hot[h + H_S0] = Infinity; // no piece yet
+  hot[h + H_PIECE] = Infinity; // no piece yet
   hot[h + H_S1] = -Infinity;
   for (let k = 0; k < 12; k++) hot[h + H_CUBIC + k] = seg[so + SEG_CUBIC + k]!;
   const r = h + H_ROT;
@@ -189,7 +282,7 @@ function loadHold(m: PreparedMotion, key: number, t0: number, t1: number, hot: F
   for (let k = 0; k < KEY_STRIDE; k++) hot[h + H_ROT + k] = m.keyPose[key * KEY_STRIDE + k]!;
 }
 
-/** Finds the piece of the current segment that holds s (binary search) and copies it in. */
+/** Finds the piece of the current segment that holds s (binary search) and copies it in, with its window. */
 function loadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): void {
   const pieces = m.pieces;
   const i = hot[h + H_SEGMENT]!;
@@ -201,8 +294,7 @@ function loadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): 
     else hi = mid - 1;
   }
   const p = lo * PIECE_STRIDE;
-  hot[h + H_S0] = lo === first ? -Infinity : pieces[p]!;
-  hot[h + H_S1] = lo + 1 < end ? pieces[p + PIECE_STRIDE]! : Infinity;
+  hot[h + H_S1] = lo + 1 < end ? pieces[p + PIECE_STRIDE]! : m.seg[i * SEG_STRIDE + SEG_LENGTH]!;
   for (let k = 0; k < PIECE_STRIDE; k++) hot[h + H_PIECE + k] = pieces[p + k]!;
 }
 

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
 import { referenceFrames, referenceLookAt, type V3 } from '../../../test-support/reference-frame.ts';
 import type { Keyframe, Orientation, PathInterpolation, SceneObject } from '../model/types.ts';
-import { HOT_STRIDE, H_SEGMENT, H_U, PHASE_HOLD, H_PHASE } from './evaluate.ts';
+import { HOT_STRIDE, H_SEGMENT, H_U, inHold } from './evaluate.ts';
 import { SceneMotion } from './index.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE } from './prepared-motion.ts';
 import { doubleReflect } from './rmf.ts';
@@ -30,7 +30,7 @@ function engineFrame(sm: SceneMotion, t: number, out = new Float64Array(7 * sm.c
   const hot = (sm as unknown as { hot: Float64Array }).hot;
   return {
     forward: rotateByQ(out, 3, [1, 0, 0]), up: rotateByQ(out, 3, [0, 1, 0]),
-    segment: hot[H_SEGMENT]!, u: hot[H_U]!, hold: hot[H_PHASE] === PHASE_HOLD, out,
+    segment: hot[H_SEGMENT]!, u: hot[H_U]!, hold: inHold(hot, 0), out,
   };
 }
 

@@ -16,7 +16,7 @@
 // object on the bench's random paths and missed the cache every frame).
 import type { Axis, SceneObject } from '../model/types.ts';
 import { isClosed, motionKeys } from '../path/closed-keys.ts';
-import { H_CUBIC, H_HALF_ACCEL, H_INV_DURATION, H_PHASE, H_S, H_SEGMENT, H_START, H_U, H_V0, PHASE_HOLD } from './evaluate.ts';
+import { H_CUBIC, H_INV_DURATION, H_S, H_SEGMENT, H_START, H_U, inHold, speedWithHot, writeTypedRotation } from './evaluate.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { minimalRotate, twistRate } from './rmf.ts';
 
@@ -41,31 +41,34 @@ const FIT_TERMS = 6;
 const IV_STRIDE = IV_C + FIT_TERMS;
 
 // The per-object record a frame reads (one REC_STRIDE slot per oriented object, side by side in
-// the scene's array, like the hot records): constants, then the segment and knot interval the
-// playhead was last in.
+// the scene's array, like the hot records): constants, then what the playhead's phase and knot
+// interval give, in the order a `path` frame reads them. A look-at record has no knot interval and
+// keeps its own fields in that place, so neither mode reads past what it uses.
 const R_MODE = 0; // MODE_PATH, MODE_LOOK_AT, or 0 for a path with no tangent anywhere (the typed rotation stays)
 const R_BANK = 1;
 const R_TWIST = 2; // closing twist, rad per unit of arc length
 const R_FORWARD = 3; // the local forward axis (3)
-const R_AXIS_COLUMN = 6; // per local axis x, y, z: 0 forward, 1 up, 2 forward × up (3)
-const R_AXIS_SIGN = 9; // (3)
-const R_TARGET = 12; // look-at: target index (−1 a fixed point, −2 an id not in the scene)
-const R_POINT = 13; // look-at: the fixed point (3)
-const R_LAST = 16; // look-at: the last valid quaternion (4), and at +4 1 once there is one
-const R_LOADED = 21; // the phase the segment fields hold: travel on segment i → i, hold at key k → −1 − k
-const R_ROLL0 = 22;
-const R_ROLL1 = 23;
-const R_KEY_LENGTH = 24; // arc length from the first key to the segment's (or hold's) key
-const R_LO = 25; // the knot interval holds lo ≤ u < hi
-const R_HI = 26;
-const R_U0 = 27;
-const R_INV_WIDTH = 28;
-const R_Q = 29; // the knot frame's quaternion (4); in a hold, the key's
-const R_A = 33; // (3)
-const R_R = 36; // (3)
-const R_C = 39; // θ's coefficients (FIT_TERMS)
-const R_HAS_ROLL = R_C + FIT_TERMS; // 1 when a key has a roll (else a look-at frame never reads the hot record)
-export const REC_STRIDE = R_HAS_ROLL + 1;
+const R_LOADED = 6; // the phase the phase fields hold: travel on segment i → i, hold at key k → −1 − k
+const R_ROLL0 = 7; // roll at the phase's start (rad)
+const R_ROLL_RATE = 8; // roll change over the segment (rad); 0 in a hold
+const R_TWIST0 = 9; // the closing twist at the phase's key: twist · arc length to it
+// path: the knot interval (hold: R_Q is the final orientation at the key)
+const R_LO = 10; // the knot interval holds lo ≤ u < hi
+const R_HI = 11;
+const R_U0 = 12;
+const R_INV_WIDTH = 13;
+const R_Q = 14; // the knot frame's quaternion (4)
+const R_A = 18; // its tangent (3)
+const R_R = 21; // its normal (3)
+const R_C = 24; // θ's coefficients (FIT_TERMS)
+// look-at, in the knot interval's place
+const R_TARGET = 10; // target index (−1 a fixed point, −2 an id not in the scene)
+const R_POINT = 11; // the fixed point (3)
+const R_LAST = 14; // the last valid quaternion (4), and at +4 1 once there is one
+const R_AXIS_COLUMN = 19; // per local axis x, y, z: 0 forward, 1 up, 2 forward × up (3)
+const R_AXIS_SIGN = 22; // (3)
+const R_HAS_ROLL = 25; // 1 when a key has a roll (else a look-at frame never reads the hot record)
+export const REC_STRIDE = R_C + FIT_TERMS;
 
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
@@ -234,7 +237,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
   const a = Float64Array.from(t0), r = Float64Array.from(r0), next = new Float64Array(3);
   const out: number[] = [];
   const q = new Float64Array(4);
-  frameQuaternion(axisColumn, 0, axisSign, 0, a, r, keyFrame, 0);
+  frameQuaternion(axisColumn, 0, axisSign, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, keyFrame, 0);
   const stack: number[] = [];
   for (let i = 0; i < segCount; i++) {
     intervalStart[i] = out.length / IV_STRIDE;
@@ -258,7 +261,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         stack.pop();
         const cf = FIT.c;
         if (!cf.every(Number.isFinite)) cf.fill(0);
-        frameQuaternion(axisColumn, 0, axisSign, 0, a, r, q, 0);
+        frameQuaternion(axisColumn, 0, axisSign, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, q, 0);
         out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, ...cf);
         // The frame at ub: the reference (minimal rotation onto the tangent there) twisted by θ(1).
         const e = FIT.end;
@@ -268,7 +271,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         ua = ub;
       }
     }
-    frameQuaternion(axisColumn, 0, axisSign, 0, a, r, keyFrame, 4 * (i + 1));
+    frameQuaternion(axisColumn, 0, axisSign, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, keyFrame, 4 * (i + 1));
   }
   intervalStart[segCount] = out.length / IV_STRIDE;
   let twistPerLength = 0;
@@ -351,80 +354,83 @@ function tangentLimit(c: Float64Array, o: number, u: number, dir: number, out: F
   return true;
 }
 
-/** The rotation taking the local forward axis to t and the local up axis to r (three numbers each), as a quaternion into out[q..q+3]. */
+/**
+ * The rotation taking the local forward axis to t and the local up axis to r, as a quaternion into
+ * out[q..q+3]; which frame column each local axis is, and its sign, from axisColumn[ac..] and axisSign[as..].
+ */
 function frameQuaternion(
   axisColumn: ArrayLike<number>, ac: number, axisSign: ArrayLike<number>, as: number,
-  t: ArrayLike<number>, r: ArrayLike<number>, out: Float32Array | Float64Array, q: number,
+  tx: number, ty: number, tz: number, rx: number, ry: number, rz: number, out: Float32Array | Float64Array, q: number,
 ): void {
   // Frame columns: forward t, up r, side t × r.
-  COLS[0] = t[0]!; COLS[1] = t[1]!; COLS[2] = t[2]!;
-  COLS[3] = r[0]!; COLS[4] = r[1]!; COLS[5] = r[2]!;
-  COLS[6] = t[1]! * r[2]! - t[2]! * r[1]!; COLS[7] = t[2]! * r[0]! - t[0]! * r[2]!; COLS[8] = t[0]! * r[1]! - t[1]! * r[0]!;
+  COLS[0] = tx; COLS[1] = ty; COLS[2] = tz;
+  COLS[3] = rx; COLS[4] = ry; COLS[5] = rz;
+  COLS[6] = ty * rz - tz * ry; COLS[7] = tz * rx - tx * rz; COLS[8] = tx * ry - ty * rx;
   // Rotation matrix column b = sign · frame column (local axis b is ± forward, up or side).
   const ax = 3 * axisColumn[ac]!, ay = 3 * axisColumn[ac + 1]!, az = 3 * axisColumn[ac + 2]!;
   const sx = axisSign[as]!, sy = axisSign[as + 1]!, sz = axisSign[as + 2]!;
-  const m00 = sx * COLS[ax]!, m10 = sx * COLS[ax + 1]!, m20 = sx * COLS[ax + 2]!;
-  const m01 = sy * COLS[ay]!, m11 = sy * COLS[ay + 1]!, m21 = sy * COLS[ay + 2]!;
-  const m02 = sz * COLS[az]!, m12 = sz * COLS[az + 1]!, m22 = sz * COLS[az + 2]!;
-  // Shepperd: divide by the largest of the four candidates, never by a small number.
-  const tr = m00 + m11 + m22;
-  let x: number, y: number, z: number, w: number;
-  if (tr > 0) {
-    const s = 0.5 / Math.sqrt(tr + 1);
-    w = 0.25 / s; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
-  } else if (m00 > m11 && m00 > m22) {
-    const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
-    w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
-  } else if (m11 > m22) {
-    const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
-    w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
-  } else {
-    const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
-    w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
-  }
-  out[q] = x; out[q + 1] = y; out[q + 2] = z; out[q + 3] = w;
+  shepperd(
+    sx * COLS[ax]!, sx * COLS[ax + 1]!, sx * COLS[ax + 2]!,
+    sy * COLS[ay]!, sy * COLS[ay + 1]!, sy * COLS[ay + 2]!,
+    sz * COLS[az]!, sz * COLS[az + 1]!, sz * COLS[az + 2]!, out, q,
+  );
 }
 
 // Per-frame scratch.
 const COLS = new Float64Array(9);
-const T = new Float64Array(3);
-const R = new Float64Array(3);
 const TARGET = new Float64Array(7);
 
-/** Writes object p's constants into its record rec[ro..ro+REC_STRIDE) and marks its interval cache empty. */
+/** Writes object p's constants into its record rec[ro..ro+REC_STRIDE) and marks its phase and interval cache empty. */
 export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number): void {
   rec.fill(0, ro, ro + REC_STRIDE);
   rec[ro + R_MODE] = p.mode === MODE_PATH && !p.hasFrame ? 0 : p.mode;
   rec[ro + R_BANK] = p.bank;
   rec[ro + R_TWIST] = p.twistPerLength;
+  for (let b = 0; b < 3; b++) rec[ro + R_FORWARD + b] = p.forward[b]!;
+  rec[ro + R_LOADED] = NaN; // matches no phase
+  if (p.mode === MODE_PATH) {
+    rec[ro + R_LO] = Infinity;
+    rec[ro + R_HI] = -Infinity;
+    return;
+  }
   for (let b = 0; b < 3; b++) {
-    rec[ro + R_FORWARD + b] = p.forward[b]!;
     rec[ro + R_AXIS_COLUMN + b] = p.axisColumn[b]!;
     rec[ro + R_AXIS_SIGN + b] = p.axisSign[b]!;
     rec[ro + R_POINT + b] = p.targetPoint[b]!;
   }
   rec[ro + R_TARGET] = p.targetIndex;
   rec[ro + R_HAS_ROLL] = p.roll.some((r) => r !== 0) ? 1 : 0;
-  rec[ro + R_LOADED] = NaN; // matches no phase
-  rec[ro + R_LO] = Infinity;
-  rec[ro + R_HI] = -Infinity;
 }
 
 /** Keeps a record (its last look-at orientation and interval cache) for the same preparation, with a new target index. */
 export function relinkRecord(p: PreparedOrientation, rec: Float64Array, ro: number): void {
-  rec[ro + R_TARGET] = p.targetIndex;
+  if (p.mode === MODE_LOOK_AT) rec[ro + R_TARGET] = p.targetIndex;
 }
 
-/** Copies the phase's roll, arc length and (in a hold) the key's frame into the record; the interval cache is emptied. */
+/** Whether a record's object is oriented per frame (false: a path with no tangent anywhere keeps its typed rotations). */
+export function recordOrients(rec: Float64Array, ro: number): boolean {
+  return rec[ro + R_MODE] !== 0;
+}
+
+/**
+ * Copies the phase's roll and closing twist into the record, once when the playhead enters it.
+ * The interval cache is emptied; in a `path` hold the final orientation at the key is worked out
+ * here, since it stands for the whole hold.
+ */
 function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: number): void {
   rec[ro + R_LOADED] = code;
-  rec[ro + R_LO] = Infinity;
-  rec[ro + R_HI] = -Infinity;
   const k = code < 0 ? -1 - code : code;
   rec[ro + R_ROLL0] = p.roll[k]!;
-  rec[ro + R_ROLL1] = code < 0 ? p.roll[k]! : p.roll[k + 1]!;
-  rec[ro + R_KEY_LENGTH] = p.keyLength[k]!;
-  if (code < 0) for (let n = 0; n < 4; n++) rec[ro + R_Q + n] = p.keyFrame[4 * k + n]!;
+  rec[ro + R_ROLL_RATE] = code < 0 ? 0 : p.roll[k + 1]! - p.roll[k]!;
+  rec[ro + R_TWIST0] = p.twistPerLength * p.keyLength[k]!;
+  if (p.mode !== MODE_PATH) return;
+  rec[ro + R_LO] = Infinity;
+  rec[ro + R_HI] = -Infinity;
+  if (code < 0) {
+    // At key k the frame the path arrived with, turned by the closing twist and the key's roll.
+    const f = p.keyFrame, q = 4 * k;
+    writeTwisted(rec, ro, f[q]!, f[q + 1]!, f[q + 2]!, f[q + 3]!, rec[ro + R_TWIST0]! + rec[ro + R_ROLL0]!, rec, ro + R_Q);
+  }
 }
 
 /** Finds segment i's knot interval that holds u (binary search) and copies it into the record. */
@@ -451,15 +457,7 @@ function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: 
   for (let n = 0; n < FIT_TERMS; n++) rec[ro + R_C + n] = iv[b + IV_C + n]!;
 }
 
-/** The roll at the hot record's phase: the key's during a hold, linear in the time fraction while travelling. */
-function rollAt(rec: Float64Array, ro: number, hot: Float64Array, h: number, tSec: number): number {
-  const r0 = rec[ro + R_ROLL0]!;
-  if (hot[h + H_PHASE] === PHASE_HOLD) return r0;
-  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
-  return r0 + f * (rec[ro + R_ROLL1]! - r0);
-}
-
-/** out[o..o+3] = q[qo..] ⊗ (the rotation by `angle` about the local forward axis), normalised. */
+/** out[o..o+3] = q ⊗ (the rotation by `angle` about the local forward axis), normalised. */
 function writeTwisted(
   rec: Float64Array, ro: number,
   qx: number, qy: number, qz: number, qw: number, angle: number, out: Float32Array | Float64Array, o: number,
@@ -474,17 +472,19 @@ function writeTwisted(
   out[o] = x * l; out[o + 1] = y * l; out[o + 2] = z * l; out[o + 3] = w * l;
 }
 
-/** `path`: the object's quaternion at the hot record's phase into out[q..q+3]. Call right after evaluateWithHot at the same t. */
-function orientPath(p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, q: number): void {
-  const hold = hot[h + H_PHASE] === PHASE_HOLD;
+/**
+ * `path`: the object's quaternion into out[q..q+3], reading its record rec[ro..] and the hot
+ * record hot[h..] that evaluatePositionWithHot has just refreshed at the same tSec.
+ */
+export function orientPath(
+  p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, q: number,
+): void {
+  const hold = inHold(hot, h);
   const i = hot[h + H_SEGMENT]!;
   const code = hold ? -1 - i : i;
   if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
-  const twist = rec[ro + R_TWIST]!;
   if (hold) {
-    // At key k the frame the path arrived with.
-    const angle = twist * rec[ro + R_KEY_LENGTH]! + rec[ro + R_ROLL0]!;
-    writeTwisted(rec, ro, rec[ro + R_Q]!, rec[ro + R_Q + 1]!, rec[ro + R_Q + 2]!, rec[ro + R_Q + 3]!, angle, out, q);
+    out[q] = rec[ro + R_Q]!; out[q + 1] = rec[ro + R_Q + 1]!; out[q + 2] = rec[ro + R_Q + 2]!; out[q + 3] = rec[ro + R_Q + 3]!;
     return;
   }
   const u = hot[h + H_U]!;
@@ -501,16 +501,16 @@ function orientPath(p: PreparedOrientation, rec: Float64Array, ro: number, tSec:
     const l = 1 / Math.sqrt(speed2);
     tx = dx * l; ty = dy * l; tz = dz * l;
   }
-  // The minimal rotation taking a to t: the quaternion (a × t, 1 + a·t) normalised.
+  // The minimal rotation taking a to t: the quaternion (a × t, 1 + a·t), normalised at the end.
   const n = 1 + ax * tx + ay * ty + az * tz;
   let mx = ay * tz - az * ty, my = az * tx - ax * tz, mz = ax * ty - ay * tx, mw = n;
-  const ml = mx * mx + my * my + mz * mz + mw * mw;
-  if (!(ml > 1e-24)) { mx = 0; my = 0; mz = 0; mw = 1; } // a reversal (a cusp): no minimal rotation
+  if (!(mx * mx + my * my + mz * mz + mw * mw > 1e-24)) { mx = 0; my = 0; mz = 0; mw = 1; } // a reversal (a cusp): no minimal rotation
   const sigma = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!;
   const cc = ro + R_C;
-  const beta = sigma * sigma * (rec[cc]! + sigma * (rec[cc + 1]! + sigma * (rec[cc + 2]! + sigma * (rec[cc + 3]! + sigma * (rec[cc + 4]! + sigma * rec[cc + 5]!)))))
-    + twist * (rec[ro + R_KEY_LENGTH]! + hot[h + H_S]!);
-  let angle = beta + rollAt(rec, ro, hot, h, tSec);
+  const beta = sigma * sigma * (rec[cc]! + sigma * (rec[cc + 1]! + sigma * (rec[cc + 2]! + sigma * (rec[cc + 3]! + sigma * (rec[cc + 4]! + sigma * rec[cc + 5]!)))));
+  // Roll is linear in the segment's time fraction, the closing twist in the arc length.
+  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
+  let angle = beta + rec[ro + R_TWIST0]! + rec[ro + R_TWIST]! * hot[h + H_S]! + rec[ro + R_ROLL0]! + f * rec[ro + R_ROLL_RATE]!;
   const bank = rec[ro + R_BANK]!;
   if (bank !== 0 && speed2 > 0) angle += bankAngle(rec, ro, tSec, hot, h, u, tx, ty, tz, n, beta, speed2, bank);
   // q = m ⊗ q_knot, then the twist about the local forward axis.
@@ -523,7 +523,11 @@ function orientPath(p: PreparedOrientation, rec: Float64Array, ro: number, tSec:
     angle, out, q);
 }
 
-/** φ = bank · atan(v² κ / g), κ the signed curvature towards the side axis t × r of the frame turned by beta; capped at ±80°. */
+/**
+ * φ = bank · atan(v² κ / g), with v the engine's speed at tSec (evaluate.ts speedWithHot: the
+ * segment's own profile, linear or smooth) and κ the signed curvature towards the side axis t × r
+ * of the frame turned by beta; capped at ±80°.
+ */
 function bankAngle(
   rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
   u: number, tx: number, ty: number, tz: number, n: number, beta: number, speed2: number, bank: number,
@@ -541,21 +545,53 @@ function bankAngle(
   // The side axis after the turn by beta: s cos β − r sin β.
   const cb = Math.cos(beta), sb = Math.sin(beta);
   const kappa = (cb * (ddx * sx + ddy * sy + ddz * sz) - sb * (ddx * px + ddy * py + ddz * pz)) / speed2;
-  const tau = tSec - hot[h + H_START]!;
-  const v = hot[h + H_V0]! + 2 * hot[h + H_HALF_ACCEL]! * tau;
+  const v = speedWithHot(hot, h, tSec);
   const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
   return phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
 }
 
-/** `look-at` into out[o+3..o+6] (position at out[o..o+2]). */
-function orientLookAt(
+/** The quaternion of the rotation matrix with columns (m00, m10, m20), (m01, m11, m21), (m02, m12, m22), into out[q..q+3]. */
+function shepperd(
+  m00: number, m10: number, m20: number, m01: number, m11: number, m21: number, m02: number, m12: number, m22: number,
+  out: Float32Array | Float64Array, q: number,
+): void {
+  // Shepperd: divide by the largest of the four candidates, never by a small number.
+  const tr = m00 + m11 + m22;
+  let x: number, y: number, z: number, w: number;
+  if (tr > 0) {
+    const s = 0.5 / Math.sqrt(tr + 1);
+    w = 0.25 / s; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
+  } else if (m00 > m11 && m00 > m22) {
+    const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
+    w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
+  } else if (m11 > m22) {
+    const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
+    w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
+  } else {
+    const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
+    w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
+  }
+  out[q] = x; out[q + 1] = y; out[q + 2] = z; out[q + 3] = w;
+}
+
+/** The last valid look-at orientation into out[o+3..], or, before there is one, the typed rotation. */
+function keepLast(rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, o: number): void {
+  const last = ro + R_LAST;
+  if (rec[last + 4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = rec[last + k]!;
+  else writeTypedRotation(hot, h, tSec, out, o);
+}
+
+/**
+ * `look-at` into out[o+3..o+6] (position at out[o..o+2], evaluated with hot[h..] at tSec);
+ * `targetPose` holds the target's position at `to`, or is undefined for a fixed point.
+ */
+export function orientLookAt(
   p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
   out: Float32Array | Float64Array, o: number, targetPose: Float32Array | Float64Array | undefined, to: number,
 ): void {
-  const last = ro + R_LAST;
   if (rec[ro + R_TARGET] === -2) {
     // The target id is not in the scene (its object was deleted): keep the last orientation.
-    if (rec[last + 4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = rec[last + k]!;
+    keepLast(rec, ro, tSec, hot, h, out, o);
     return;
   }
   const tx = targetPose === undefined ? rec[ro + R_POINT]! : targetPose[to]!;
@@ -566,35 +602,39 @@ function orientLookAt(
   const scale = Math.abs(tx) + Math.abs(ty) + Math.abs(tz) + 1;
   // The target on the object, or straight above or below it: the last valid orientation stays.
   if (!(l > 1e-9 * scale) || Math.abs(fy / l) > 1 - 1e-12) {
-    if (rec[last + 4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = rec[last + k]!;
+    keepLast(rec, ro, tSec, hot, h, out, o);
     return;
   }
   const il = 1 / l;
-  T[0] = fx * il; T[1] = fy * il; T[2] = fz * il;
+  const Tx = fx * il, Ty = fy * il, Tz = fz * il;
   // World +Y made orthogonal to the forward direction, then turned by the roll about it.
-  const rl = Math.sqrt(1 - T[1] * T[1]), k = -T[1] / rl;
-  R[0] = k * T[0]; R[1] = rl; R[2] = k * T[2];
+  const rl = Math.sqrt(1 - Ty * Ty), k = -Ty / rl;
+  let Rx = k * Tx, Ry = rl, Rz = k * Tz;
   let roll = 0;
   if (rec[ro + R_HAS_ROLL] === 1) {
-    const code = hot[h + H_PHASE] === PHASE_HOLD ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
+    const hold = inHold(hot, h);
+    const code = hold ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
     if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
-    roll = rollAt(rec, ro, hot, h, tSec);
+    roll = rec[ro + R_ROLL0]!;
+    if (!hold) roll += (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]! * rec[ro + R_ROLL_RATE]!;
   }
   if (roll !== 0) {
     const c = Math.cos(roll), s = Math.sin(roll);
-    const sx = T[1] * R[2] - T[2] * R[1], sy = T[2] * R[0] - T[0] * R[2], sz = T[0] * R[1] - T[1] * R[0];
-    R[0] = c * R[0] + s * sx; R[1] = c * R[1] + s * sy; R[2] = c * R[2] + s * sz;
+    const sx = Ty * Rz - Tz * Ry, sy = Tz * Rx - Tx * Rz, sz = Tx * Ry - Ty * Rx;
+    Rx = c * Rx + s * sx; Ry = c * Ry + s * sy; Rz = c * Rz + s * sz;
   }
-  frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, T, R, out, o + 3);
-  for (let k = 0; k < 4; k++) rec[last + k] = out[o + 3 + k]!;
+  frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, Tx, Ty, Tz, Rx, Ry, Rz, out, o + 3);
+  const last = ro + R_LAST;
+  for (let n = 0; n < 4; n++) rec[last + n] = out[o + 3 + n]!;
   rec[last + 4] = 1;
 }
 
 /**
  * Overwrites the quaternion out[o+3..o+6] of object m (whose position is out[o..o+2], evaluated
- * with hot[h..] at tSec) with its `path` or `look-at` orientation, reading and refreshing its
- * record rec[ro..ro+REC_STRIDE) (initRecord). `targetPose` is the look-at target's pose (x, y, z
- * first) and its offset, or undefined for a fixed point.
+ * with hot[h..] at tSec by evaluatePositionWithHot) with its `path` or `look-at` orientation,
+ * reading and refreshing its record rec[ro..ro+REC_STRIDE) (initRecord). `targetPose` is the
+ * look-at target's pose (x, y, z first) and its offset, or undefined for a fixed point. The
+ * scene's frame loop calls orientPath and orientLookAt directly.
  */
 export function orient(
   p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
@@ -603,6 +643,7 @@ export function orient(
   const mode = rec[ro + R_MODE];
   if (mode === MODE_PATH) orientPath(p, rec, ro, tSec, hot, h, out, o + 3);
   else if (mode === MODE_LOOK_AT) orientLookAt(p, rec, ro, tSec, hot, h, out, o, targetPose, to);
+  else writeTypedRotation(hot, h, tSec, out, o);
 }
 
 /** The look-at target's index in the scene kept in a record (−1 a fixed point, −2 an id not in the scene): the loop reads it without touching the preparation. */
@@ -622,7 +663,7 @@ export function prepareFov(object: SceneObject, fallback: number): Float64Array 
 /** The camera's fov at the hot record's phase (call after evaluateWithHot at tSec), in the segment's time fraction. */
 export function fovAt(fov: Float64Array, hot: Float64Array, h: number, tSec: number): number {
   const k = hot[h + H_SEGMENT]!;
-  if (hot[h + H_PHASE] === PHASE_HOLD) return fov[k]!;
+  if (inHold(hot, h)) return fov[k]!;
   const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
   return fov[k]! + f * (fov[k + 1]! - fov[k]!);
 }

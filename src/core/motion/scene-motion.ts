@@ -3,11 +3,11 @@
 // tells), which keeps the cost of an edit independent of the number of objects.
 
 import type { SceneObject } from '../model/types.ts';
-import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
+import { HOLDS_MARK, HOLDS_SKIP, HOT_STRIDE, clearHotRecord, evaluatePositionWithHot, evaluateWithHot, type PoseArray } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
 import {
-  MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, prepareFov, prepareOrientation, recordTarget, relinkRecord,
-  type PreparedOrientation,
+  MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, orientLookAt, orientPath, prepareFov, prepareOrientation, recordOrients,
+  recordTarget, relinkRecord, type PreparedOrientation,
 } from './orient.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
@@ -15,6 +15,10 @@ import type { PreparedMotion } from './prepared-motion.ts';
 
 /** Numbers per object in an evaluate() buffer: x, y, z, qx, qy, qz, qw. */
 export const POSE_STRIDE = 7;
+
+const FRAME_TYPED = 0;
+const FRAME_PATH = 1;
+const FRAME_LOOK_AT = 2;
 
 export class SceneMotion {
   private motions: PreparedMotion[] = [];
@@ -36,8 +40,14 @@ export class SceneMotion {
   private records = new Float64Array(0);
   /** Which preparation each record was made for, so an edit elsewhere keeps it (and a look-at's last orientation). */
   private recordOwners: (PreparedOrientation | undefined)[] = [];
-  /** 1 for objects in `path` mode: oriented right after their position, while the hot record is in cache. */
-  private pathMode = new Uint8Array(0);
+  /**
+   * Per object what a frame does: FRAME_TYPED (position and typed rotation), FRAME_PATH (oriented
+   * right after its position, while the hot record is in cache), FRAME_LOOK_AT (position; oriented
+   * once every position is known).
+   */
+  private frameKind = new Uint8Array(0);
+  /** The buffer the last evaluate() wrote: where a hold's pose still stands, so it is not written again. */
+  private posedInto: PoseArray | undefined;
   /** Version 2: per camera its fov per key. */
   private fovs: (Float64Array | undefined)[] = [];
 
@@ -87,6 +97,7 @@ export class SceneMotion {
     this.motions = new Array<PreparedMotion>(objects.length);
     this.sources = new Array<SceneObject>(objects.length);
     this.hot = new Float64Array(objects.length * HOT_STRIDE);
+    this.posedInto = undefined;
     this.durations = new Float64Array(objects.length);
     this.looks = new Array<PreparedLook | undefined>(objects.length);
     this.orients = new Array<PreparedOrientation | undefined>(objects.length);
@@ -130,6 +141,7 @@ export class SceneMotion {
     for (let i = 0; i < n; i++) this.prepareExtras(i, objects[i]!, motions[i]!);
     this.countLooks();
     this.linkOrientations();
+    this.posedInto = undefined;
     if (hot !== undefined) this.hot = hot;
     else {
       this.hot = new Float64Array(n * HOT_STRIDE);
@@ -159,7 +171,7 @@ export class SceneMotion {
     const list: number[] = [];
     let byId: Map<string, number> | undefined;
     const n = this.orients.length;
-    this.pathMode = new Uint8Array(n);
+    this.frameKind = new Uint8Array(n);
     const oldAt = this.recordAt, oldRecords = this.records, oldOwners = this.recordOwners;
     const kept = new Map<PreparedOrientation, number>();
     for (let i = 0; i < oldOwners.length; i++) {
@@ -174,10 +186,11 @@ export class SceneMotion {
     for (let i = 0, slot = 0; i < n; i++) {
       const p = this.orients[i];
       if (p === undefined) continue;
-      if (p.mode === MODE_PATH) this.pathMode[i] = 1;
+      if (p.mode === MODE_PATH) this.frameKind[i] = FRAME_PATH;
       else {
+        this.frameKind[i] = FRAME_LOOK_AT;
         list.push(i);
-        if (p.mode === MODE_LOOK_AT && p.targetId !== undefined) {
+        if (p.targetId !== undefined) {
           byId ??= new Map(this.motions.map((m, k) => [m.source.id as string, k]));
           // An id no longer in the scene (its object deleted): the object keeps its last orientation.
           p.targetIndex = byId.get(p.targetId) ?? -2;
@@ -194,6 +207,8 @@ export class SceneMotion {
       } else {
         initRecord(p, this.records, ro);
       }
+      // A path with no tangent anywhere keeps its typed rotations.
+      if (!recordOrients(this.records, ro)) this.frameKind[i] = FRAME_TYPED;
     }
     this.oriented = Int32Array.from(list);
   }
@@ -252,27 +267,40 @@ export class SceneMotion {
 
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
   evaluate(tSec: number, out: Float32Array | Float64Array): void {
-    const motions = this.motions, hot = this.hot, pathMode = this.pathMode;
+    const motions = this.motions, hot = this.hot, frameKind = this.frameKind;
+    const records = this.records, recordAt = this.recordAt, orients = this.orients;
+    // A hold writes the same pose every frame: into the buffer the last frame wrote, it is written once.
+    const holds = out === this.posedInto ? HOLDS_SKIP : HOLDS_MARK;
+    this.posedInto = out;
     for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
-      evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
-      if (pathMode[i] === 1) orient(this.orients[i]!, this.records, this.recordAt[i]!, tSec, hot, h, out, o, undefined, 0);
+      const kind = frameKind[i];
+      if (kind === FRAME_TYPED) {
+        evaluateWithHot(motions[i]!, tSec, hot, h, out, o, holds);
+      } else {
+        // Oriented: the typed rotation would be overwritten, so it is not worked out.
+        evaluatePositionWithHot(motions[i]!, tSec, hot, h, out, o);
+        if (kind === FRAME_PATH) orientPath(orients[i]!, records, recordAt[i]!, tSec, hot, h, out, o + 3);
+      }
     }
     // Version 2: look-at orientations, once every position at tSec is known.
-    const oriented = this.oriented, records = this.records, recordAt = this.recordAt, orients = this.orients;
+    const oriented = this.oriented;
     for (let k = 0; k < oriented.length; k++) {
       const i = oriented[k]!, ro = recordAt[i]!;
       const target = recordTarget(records, ro);
-      orient(orients[i]!, records, ro, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+      orientLookAt(orients[i]!, records, ro, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
     }
   }
 
   /** Writes object i's pose only: the cheap refresh after an edit while the playhead stands still. */
   evaluateObject(index: number, tSec: number, out: Float32Array | Float64Array): void {
-    evaluateWithHot(this.motion(index), tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE);
     const p = this.orients[index];
-    if (p === undefined) return;
+    if (p === undefined) {
+      evaluateWithHot(this.motion(index), tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE);
+      return;
+    }
+    evaluatePositionWithHot(this.motion(index), tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE);
     const target = p.targetIndex;
-    if (target >= 0 && target !== index) evaluateWithHot(this.motions[target]!, tSec, this.hot, target * HOT_STRIDE, TARGET_SCRATCH, 0);
+    if (target >= 0 && target !== index) evaluatePositionWithHot(this.motions[target]!, tSec, this.hot, target * HOT_STRIDE, TARGET_SCRATCH, 0);
     const pose = target === index ? out : TARGET_SCRATCH;
     const at = target === index ? index * POSE_STRIDE : 0;
     orient(p, this.records, this.recordAt[index]!, tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
