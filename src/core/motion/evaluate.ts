@@ -54,10 +54,11 @@ const ROT_CONST = 0;
 const ROT_EULER = 1;
 const ROT_SLERP = 2;
 
-/** What a hold does with the output (evaluateWithHot's `holds`). */
-export const HOLDS_WRITE = 0; // write the pose (any single evaluation)
-export const HOLDS_MARK = 1; // write it and mark it as standing in this output (the scene loop, a buffer it did not write last)
-export const HOLDS_SKIP = 2; // skip a hold already marked (the scene loop, the buffer it wrote last frame)
+/** What evaluateWithHot writes (its `mode`). */
+export const POSE_WRITE = 0; // the pose (any single evaluation)
+export const POSE_MARK = 1; // the pose, and a hold marked as standing in this output (the scene loop, a buffer it did not write last)
+export const POSE_SKIP_HELD = 2; // as POSE_MARK, but a hold already marked is skipped (the scene loop, the buffer it wrote last frame)
+export const POSE_POSITION = 3; // the position only, and u and s into the hot record (an object orient.ts turns)
 
 /** Marks a hot record as empty, so the next evaluation loads it. */
 export function clearHotRecord(hot: Float64Array, h: number): void {
@@ -72,39 +73,74 @@ export function inHold(hot: Float64Array, h: number): boolean {
 
 /**
  * Writes x, y, z, qx, qy, qz, qw of object `m` at playhead tSec into out[o..o+6], using (and
- * refreshing) the hot record at hot[h..h+HOT_STRIDE). `holds` is for the scene loop: a hold
- * writes the same 7 numbers every frame, so once they stand in the loop's output it may skip them.
+ * refreshing) the hot record at hot[h..h+HOT_STRIDE). `mode` is for the scene loop: a hold writes
+ * the same 7 numbers every frame, so once they stand in the loop's output it may skip them; an
+ * object in `path` or `look-at` mode needs no typed rotation (orient.ts overwrites it).
+ * The frame is one call per object with its arithmetic written out here rather than in helpers:
+ * V8 inlines only up to a budget of bytecode per caller, and a call it does not inline passes
+ * and returns numbers boxed, an allocation each (quatFromHalfAnglesXYZ, slerp and the piece
+ * lookup fit the budget together).
  */
-export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, out: PoseArray, o: number, holds = HOLDS_WRITE): void {
+export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, out: PoseArray, o: number, mode = POSE_WRITE): void {
   if (!(tSec >= hot[h + H_T0]! && tSec < hot[h + H_T1]!)) loadPhase(m, tSec, hot, h);
   const phase = hot[h + H_PHASE]!;
   if (phase < PHASE_LINEAR) {
-    if (phase === PHASE_HOLD_POSED && holds === HOLDS_SKIP) return;
+    if (mode === POSE_POSITION) {
+      out[o] = hot[h + H_ROT]!;
+      out[o + 1] = hot[h + H_ROT + 1]!;
+      out[o + 2] = hot[h + H_ROT + 2]!;
+      return;
+    }
+    if (phase === PHASE_HOLD_POSED && mode === POSE_SKIP_HELD) return;
     writeHold(hot, h, out, o);
-    hot[h + H_PHASE] = holds === HOLDS_WRITE ? PHASE_HOLD : PHASE_HOLD_POSED;
+    hot[h + H_PHASE] = mode === POSE_WRITE ? PHASE_HOLD : PHASE_HOLD_POSED;
     return;
   }
-  travelPosition(m, hot, h, arcLengthAt(m, tSec, hot, h, phase), out, o);
-  writeTypedRotation(hot, h, tSec, out, o);
+  const tau = tSec - hot[h + H_START]!;
+  let s: number;
+  if (phase === PHASE_SMOOTH) {
+    // s(τ) = v0 τ + (v1 − v0) T (x³ − x⁴/2), x = τ / T.
+    const x = tau * hot[h + H_INV_DURATION]!;
+    s = tau * hot[h + H_V0]! + hot[h + H_ACCEL]! * x * x * x * (1 - 0.5 * x);
+  } else {
+    s = tau * (hot[h + H_V0]! + hot[h + H_ACCEL]! * tau);
+  }
+  if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) s = clampAndLoadPiece(m, s, hot, h);
+  const p = h + H_PIECE;
+  let sigma = (s - hot[p]!) * hot[p + 1]!;
+  if (sigma > 1) sigma = 1;
+  else if (sigma < 0) sigma = 0;
+  // Horner on the piece's degree-7 polynomial u(σ).
+  let u = hot[p + 2]! + sigma * (hot[p + 3]! + sigma * (hot[p + 4]! + sigma * (hot[p + 5]! +
+    sigma * (hot[p + 6]! + sigma * (hot[p + 7]! + sigma * (hot[p + 8]! + sigma * hot[p + 9]!))))));
+  if (u < 0) u = 0;
+  else if (u > 1) u = 1;
+  const c = h + H_CUBIC;
+  out[o] = ((hot[c]! * u + hot[c + 1]!) * u + hot[c + 2]!) * u + hot[c + 3]!;
+  out[o + 1] = ((hot[c + 4]! * u + hot[c + 5]!) * u + hot[c + 6]!) * u + hot[c + 7]!;
+  out[o + 2] = ((hot[c + 8]! * u + hot[c + 9]!) * u + hot[c + 10]!) * u + hot[c + 11]!;
+  if (mode === POSE_POSITION) {
+    hot[h + H_U] = u;
+    hot[h + H_S] = s;
+    return;
+  }
+  const r = h + H_ROT;
+  const kind = hot[h + H_ROT_KIND];
+  if (kind === ROT_CONST) {
+    out[o + 3] = hot[r]!;
+    out[o + 4] = hot[r + 1]!;
+    out[o + 5] = hot[r + 2]!;
+    out[o + 6] = hot[r + 3]!;
+    return;
+  }
+  const f = tau * hot[h + H_INV_DURATION]!;
+  if (kind === ROT_EULER) quatFromHalfAnglesXYZ(out, o + 3, hot[r]! + f * hot[r + 3]!, hot[r + 1]! + f * hot[r + 4]!, hot[r + 2]! + f * hot[r + 5]!);
+  else slerp(hot, r, f, out, o + 3);
 }
 
-/**
- * As evaluateWithHot without the typed rotation, for an object whose orientation orient.ts
- * writes (`path`, `look-at`): the position, and u and s into the hot record for orient.
- */
+/** As evaluateWithHot without the typed rotation (POSE_POSITION), for an object whose orientation orient.ts writes. */
 export function evaluatePositionWithHot(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, out: PoseArray, o: number): void {
-  if (!(tSec >= hot[h + H_T0]! && tSec < hot[h + H_T1]!)) loadPhase(m, tSec, hot, h);
-  const phase = hot[h + H_PHASE]!;
-  if (phase < PHASE_LINEAR) {
-    const r = h + H_ROT;
-    out[o] = hot[r]!;
-    out[o + 1] = hot[r + 1]!;
-    out[o + 2] = hot[r + 2]!;
-    return;
-  }
-  const s = arcLengthAt(m, tSec, hot, h, phase);
-  hot[h + H_U] = travelPosition(m, hot, h, s, out, o);
-  hot[h + H_S] = s;
+  evaluateWithHot(m, tSec, hot, h, out, o, POSE_POSITION);
 }
 
 /**
@@ -131,21 +167,6 @@ function writeHold(hot: Float64Array, h: number, out: PoseArray, o: number): voi
   out[o + 6] = hot[r + 6]!;
 }
 
-/** Travel: the distance along the segment at tSec, inside the current piece's window (the piece is loaded when it leaves it). */
-function arcLengthAt(m: PreparedMotion, tSec: number, hot: Float64Array, h: number, phase: number): number {
-  const tau = tSec - hot[h + H_START]!;
-  let s: number;
-  if (phase === PHASE_SMOOTH) {
-    // s(τ) = v0 τ + (v1 − v0) T (x³ − x⁴/2), x = τ / T.
-    const x = tau * hot[h + H_INV_DURATION]!;
-    s = tau * hot[h + H_V0]! + hot[h + H_ACCEL]! * x * x * x * (1 - 0.5 * x);
-  } else {
-    s = tau * (hot[h + H_V0]! + hot[h + H_ACCEL]! * tau);
-  }
-  if (s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!) return s;
-  return clampAndLoadPiece(m, s, hot, h);
-}
-
 /** s outside the piece's window: clamped to [0, L], and the piece that holds it copied in. */
 function clampAndLoadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): number {
   const length = m.seg[hot[h + H_SEGMENT]! * SEG_STRIDE + SEG_LENGTH]!;
@@ -153,54 +174,6 @@ function clampAndLoadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: n
   else if (s < 0) s = 0;
   if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) loadPiece(m, s, hot, h);
   return s;
-}
-
-/** Writes the position at distance s (in the loaded piece) into out[o..o+2] and returns the curve parameter u. */
-function travelPosition(m: PreparedMotion, hot: Float64Array, h: number, s: number, out: PoseArray, o: number): number {
-  const p = h + H_PIECE;
-  let sigma = (s - hot[p]!) * hot[p + 1]!;
-  if (sigma > 1) sigma = 1;
-  else if (sigma < 0) sigma = 0;
-  // Horner on the piece's degree-7 polynomial u(σ).
-  let u = hot[p + 2]! + sigma * (hot[p + 3]! + sigma * (hot[p + 4]! + sigma * (hot[p + 5]! +
-    sigma * (hot[p + 6]! + sigma * (hot[p + 7]! + sigma * (hot[p + 8]! + sigma * hot[p + 9]!))))));
-  if (u < 0) u = 0;
-  else if (u > 1) u = 1;
-  const c = h + H_CUBIC;
-  out[o] = ((hot[c]! * u + hot[c + 1]!) * u + hot[c + 2]!) * u + hot[c + 3]!;
-  out[o + 1] = ((hot[c + 4]! * u + hot[c + 5]!) * u + hot[c + 6]!) * u + hot[c + 7]!;
-  out[o + 2] = ((hot[c + 8]! * u + hot[c + 9]!) * u + hot[c + 10]!) * u + hot[c + 11]!;
-  return u;
-}
-
-/**
- * The typed rotation at tSec into out[o+3..o+6], from a hot record loaded for tSec (evaluateWithHot,
- * or evaluatePositionWithHot for an oriented object that falls back to it: a look-at with no valid
- * orientation yet).
- */
-export function writeTypedRotation(hot: Float64Array, h: number, tSec: number, out: PoseArray, o: number): void {
-  const r = h + H_ROT;
-  if (hot[h + H_PHASE]! < PHASE_LINEAR) {
-    out[o + 3] = hot[r + 3]!;
-    out[o + 4] = hot[r + 4]!;
-    out[o + 5] = hot[r + 5]!;
-    out[o + 6] = hot[r + 6]!;
-    return;
-  }
-  const kind = hot[h + H_ROT_KIND];
-  if (kind === ROT_CONST) {
-    out[o + 3] = hot[r]!;
-    out[o + 4] = hot[r + 1]!;
-    out[o + 5] = hot[r + 2]!;
-    out[o + 6] = hot[r + 3]!;
-    return;
-  }
-  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
-  if (kind === ROT_EULER) {
-    quatFromHalfAnglesXYZ(out, o + 3, hot[r]! + f * hot[r + 3]!, hot[r + 1]! + f * hot[r + 4]!, hot[r + 2]! + f * hot[r + 5]!);
-    return;
-  }
-  slerp(hot, r, f, out, o + 3);
 }
 
 function slerp(hot: Float64Array, r: number, f: number, out: PoseArray, q: number): void {

@@ -16,7 +16,7 @@
 // object on the bench's random paths and missed the cache every frame).
 import type { Axis, SceneObject } from '../model/types.ts';
 import { isClosed, motionKeys } from '../path/closed-keys.ts';
-import { H_CUBIC, H_INV_DURATION, H_S, H_SEGMENT, H_START, H_U, inHold, speedWithHot, writeTypedRotation } from './evaluate.ts';
+import { H_CUBIC, H_INV_DURATION, H_S, H_SEGMENT, H_START, H_U, evaluateWithHot, inHold, speedWithHot } from './evaluate.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { minimalRotate, twistRate } from './rmf.ts';
 
@@ -512,7 +512,26 @@ export function orientPath(
   const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
   let angle = beta + rec[ro + R_TWIST0]! + rec[ro + R_TWIST]! * hot[h + H_S]! + rec[ro + R_ROLL0]! + f * rec[ro + R_ROLL_RATE]!;
   const bank = rec[ro + R_BANK]!;
-  if (bank !== 0 && speed2 > 0) angle += bankAngle(rec, ro, tSec, hot, h, u, tx, ty, tz, n, beta, speed2, bank);
+  if (bank !== 0 && speed2 > 0) {
+    // Bank, φ = bank · atan(v² κ / g), written out here rather than in a helper: a call V8 does not
+    // inline passes and returns its numbers boxed, ten allocations per object and frame.
+    // v is the engine's speed at tSec (evaluate.ts speedWithHot: the segment's own profile, linear
+    // or smooth); κ the signed curvature towards the side axis t × r of the frame turned by beta.
+    // The reference normal: r_knot turned by the minimal rotation a → t (Rodrigues, rmf.ts
+    // minimalRotate), with the axis a × t = (mx, my, mz).
+    const rx = rec[ro + R_R]!, ry = rec[ro + R_R + 1]!, rz = rec[ro + R_R + 2]!;
+    const k = n > 1e-12 ? (mx * rx + my * ry + mz * rz) / n : 0;
+    const cs = n - 1;
+    const px = cs * rx + (my * rz - mz * ry) + k * mx, py = cs * ry + (mz * rx - mx * rz) + k * my, pz = cs * rz + (mx * ry - my * rx) + k * mz;
+    const sx = ty * pz - tz * py, sy = tz * px - tx * pz, sz = tx * py - ty * px;
+    const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
+    // The side axis after the turn by beta: s cos β − r sin β.
+    const cb = Math.cos(beta), sb = Math.sin(beta);
+    const kappa = (cb * (ddx * sx + ddy * sy + ddz * sz) - sb * (ddx * px + ddy * py + ddz * pz)) / speed2;
+    const v = speedWithHot(hot, h, tSec);
+    const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
+    angle += phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
+  }
   // q = m ⊗ q_knot, then the twist about the local forward axis.
   const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
   writeTwisted(rec, ro,
@@ -521,33 +540,6 @@ export function orientPath(
     mw * kz + mx * ky - my * kx + mz * kw,
     mw * kw - mx * kx - my * ky - mz * kz,
     angle, out, q);
-}
-
-/**
- * φ = bank · atan(v² κ / g), with v the engine's speed at tSec (evaluate.ts speedWithHot: the
- * segment's own profile, linear or smooth) and κ the signed curvature towards the side axis t × r
- * of the frame turned by beta; capped at ±80°.
- */
-function bankAngle(
-  rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
-  u: number, tx: number, ty: number, tz: number, n: number, beta: number, speed2: number, bank: number,
-): number {
-  // The reference normal: r_knot turned by the minimal rotation a → t (Rodrigues, rmf.ts minimalRotate).
-  const ax = rec[ro + R_A]!, ay = rec[ro + R_A + 1]!, az = rec[ro + R_A + 2]!;
-  const rx = rec[ro + R_R]!, ry = rec[ro + R_R + 1]!, rz = rec[ro + R_R + 2]!;
-  const wx = ay * tz - az * ty, wy = az * tx - ax * tz, wz = ax * ty - ay * tx;
-  const k = n > 1e-12 ? (wx * rx + wy * ry + wz * rz) / n : 0;
-  const cs = n - 1;
-  const px = cs * rx + (wy * rz - wz * ry) + k * wx, py = cs * ry + (wz * rx - wx * rz) + k * wy, pz = cs * rz + (wx * ry - wy * rx) + k * wz;
-  const sx = ty * pz - tz * py, sy = tz * px - tx * pz, sz = tx * py - ty * px;
-  const c = hot, o = h + H_CUBIC;
-  const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
-  // The side axis after the turn by beta: s cos β − r sin β.
-  const cb = Math.cos(beta), sb = Math.sin(beta);
-  const kappa = (cb * (ddx * sx + ddy * sy + ddz * sz) - sb * (ddx * px + ddy * py + ddz * pz)) / speed2;
-  const v = speedWithHot(hot, h, tSec);
-  const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
-  return phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
 }
 
 /** The quaternion of the rotation matrix with columns (m00, m10, m20), (m01, m11, m21), (m02, m12, m22), into out[q..q+3]. */
@@ -574,11 +566,16 @@ function shepperd(
   out[q] = x; out[q + 1] = y; out[q + 2] = z; out[q + 3] = w;
 }
 
-/** The last valid look-at orientation into out[o+3..], or, before there is one, the typed rotation. */
-function keepLast(rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, o: number): void {
+/**
+ * The last valid look-at orientation into out[o+3..], or, before there is one, the typed rotation
+ * (the pose again from the hot record, loaded for tSec: the same position, now with the rotation).
+ */
+function keepLast(
+  m: PreparedMotion, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, o: number,
+): void {
   const last = ro + R_LAST;
   if (rec[last + 4] === 1) for (let k = 0; k < 4; k++) out[o + 3 + k] = rec[last + k]!;
-  else writeTypedRotation(hot, h, tSec, out, o);
+  else evaluateWithHot(m, tSec, hot, h, out, o);
 }
 
 /**
@@ -586,12 +583,12 @@ function keepLast(rec: Float64Array, ro: number, tSec: number, hot: Float64Array
  * `targetPose` holds the target's position at `to`, or is undefined for a fixed point.
  */
 export function orientLookAt(
-  p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
+  p: PreparedOrientation, m: PreparedMotion, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
   out: Float32Array | Float64Array, o: number, targetPose: Float32Array | Float64Array | undefined, to: number,
 ): void {
   if (rec[ro + R_TARGET] === -2) {
     // The target id is not in the scene (its object was deleted): keep the last orientation.
-    keepLast(rec, ro, tSec, hot, h, out, o);
+    keepLast(m, rec, ro, tSec, hot, h, out, o);
     return;
   }
   const tx = targetPose === undefined ? rec[ro + R_POINT]! : targetPose[to]!;
@@ -602,7 +599,7 @@ export function orientLookAt(
   const scale = Math.abs(tx) + Math.abs(ty) + Math.abs(tz) + 1;
   // The target on the object, or straight above or below it: the last valid orientation stays.
   if (!(l > 1e-9 * scale) || Math.abs(fy / l) > 1 - 1e-12) {
-    keepLast(rec, ro, tSec, hot, h, out, o);
+    keepLast(m, rec, ro, tSec, hot, h, out, o);
     return;
   }
   const il = 1 / l;
@@ -637,13 +634,13 @@ export function orientLookAt(
  * scene's frame loop calls orientPath and orientLookAt directly.
  */
 export function orient(
-  p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
+  p: PreparedOrientation, m: PreparedMotion, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number,
   out: Float32Array | Float64Array, o: number, targetPose: Float32Array | Float64Array | undefined, to: number,
 ): void {
   const mode = rec[ro + R_MODE];
   if (mode === MODE_PATH) orientPath(p, rec, ro, tSec, hot, h, out, o + 3);
-  else if (mode === MODE_LOOK_AT) orientLookAt(p, rec, ro, tSec, hot, h, out, o, targetPose, to);
-  else writeTypedRotation(hot, h, tSec, out, o);
+  else if (mode === MODE_LOOK_AT) orientLookAt(p, m, rec, ro, tSec, hot, h, out, o, targetPose, to);
+  else evaluateWithHot(m, tSec, hot, h, out, o);
 }
 
 /** The look-at target's index in the scene kept in a record (−1 a fixed point, −2 an id not in the scene): the loop reads it without touching the preparation. */

@@ -3,7 +3,7 @@
 // tells), which keeps the cost of an edit independent of the number of objects.
 
 import type { SceneObject } from '../model/types.ts';
-import { HOLDS_MARK, HOLDS_SKIP, HOT_STRIDE, clearHotRecord, evaluatePositionWithHot, evaluateWithHot, type PoseArray } from './evaluate.ts';
+import { POSE_MARK, POSE_SKIP_HELD, HOT_STRIDE, clearHotRecord, evaluatePositionWithHot, evaluateWithHot, type PoseArray } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
 import {
   MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, orientLookAt, orientPath, prepareFov, prepareOrientation, recordOrients,
@@ -270,7 +270,7 @@ export class SceneMotion {
     const motions = this.motions, hot = this.hot, frameKind = this.frameKind;
     const records = this.records, recordAt = this.recordAt, orients = this.orients;
     // A hold writes the same pose every frame: into the buffer the last frame wrote, it is written once.
-    const holds = out === this.posedInto ? HOLDS_SKIP : HOLDS_MARK;
+    const holds = out === this.posedInto ? POSE_SKIP_HELD : POSE_MARK;
     this.posedInto = out;
     for (let i = 0, o = 0, h = 0; i < motions.length; i++, o += POSE_STRIDE, h += HOT_STRIDE) {
       const kind = frameKind[i];
@@ -287,7 +287,7 @@ export class SceneMotion {
     for (let k = 0; k < oriented.length; k++) {
       const i = oriented[k]!, ro = recordAt[i]!;
       const target = recordTarget(records, ro);
-      orientLookAt(orients[i]!, records, ro, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+      orientLookAt(orients[i]!, motions[i]!, records, ro, tSec, hot, i * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
     }
   }
 
@@ -303,7 +303,7 @@ export class SceneMotion {
     if (target >= 0 && target !== index) evaluatePositionWithHot(this.motions[target]!, tSec, this.hot, target * HOT_STRIDE, TARGET_SCRATCH, 0);
     const pose = target === index ? out : TARGET_SCRATCH;
     const at = target === index ? index * POSE_STRIDE : 0;
-    orient(p, this.records, this.recordAt[index]!, tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
+    orient(p, this.motions[index]!, this.records, this.recordAt[index]!, tSec, this.hot, index * HOT_STRIDE, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
   }
 
   private updateDuration(): void {
