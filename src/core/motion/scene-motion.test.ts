@@ -1,7 +1,8 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
-import { POSE_STRIDE, SceneMotion, prepareMotion } from './index.ts';
+import { POSE_STRIDE, SceneMotion, keyArrivalSec, prepareMotion } from './index.ts';
 import { SEG_LENGTH, SEG_STRIDE } from './prepared-motion.ts';
 
 const objects = (): SceneObject[] => [
@@ -90,5 +91,52 @@ describe('SceneMotion', () => {
       back.unshift(out[0]!, out[2]!, out[3]!);
     }
     expect(back).toEqual(fwd);
+  });
+
+  it('a hold is written once into the buffer the last frame wrote, and whatever else runs in between, every frame shows what a fresh scene shows', () => {
+    // Holds between the keys, a camera (fovAt), a `path` and a `look-at` object beside the typed ones.
+    const held = (id: string, dx: number): SceneObject => makeObject(
+      [key([dx, 0, 0], { hold: 0.5 }), key([dx + 4, 1, 0], { hold: 1.5, rotation: [0, 90, 0] }), key([dx + 4, 1, 6], { rotation: [30, 0, 10] })],
+      'catmull-rom', 'euler', id,
+    );
+    const base: SceneObject[] = [
+      held('h0', 0), held('h1', 10),
+      { ...held('p', 20), orientation: { mode: 'path', bank: 0.5 } },
+      { ...held('l', 30), orientation: { mode: 'look-at', target: [0, 50, 200], bank: 0 } },
+      { ...held('cam', 40), type: 'camera' },
+    ];
+    // Times anywhere, and often inside one of the three holds (at key 0, at key 1, after the end).
+    const first = new SceneMotion(base).motion(0);
+    const time = fc.oneof(
+      fc.double({ min: 0, max: first.durationSec + 1, noNaN: true }),
+      fc.constantFrom(0.25, keyArrivalSec(first, 1) + 0.5, keyArrivalSec(first, 1) + 1.2, first.durationSec + 0.5),
+    );
+    const op = fc.oneof(
+      fc.record({ kind: fc.constant('frame' as const), t: time, other: fc.boolean() }),
+      fc.record({ kind: fc.constant('object' as const), i: fc.integer({ min: 0, max: 4 }), t: time, other: fc.boolean() }),
+      fc.record({ kind: fc.constant('fov' as const), t: time }),
+      fc.record({ kind: fc.constant('edit' as const), i: fc.integer({ min: 0, max: 4 }), hold: fc.double({ min: 0, max: 2, noNaN: true }) }),
+    );
+    fc.assert(fc.property(fc.array(op, { minLength: 1, maxLength: 40 }), (ops) => {
+      let list = base.slice();
+      const scene = new SceneMotion(list);
+      const a = new Float32Array(list.length * POSE_STRIDE), b = new Float32Array(list.length * POSE_STRIDE);
+      for (const o of ops) {
+        if (o.kind === 'frame') {
+          const out = o.other ? b : a;
+          scene.evaluate(o.t, out);
+          const fresh = new Float32Array(list.length * POSE_STRIDE);
+          new SceneMotion(list).evaluate(o.t, fresh);
+          expect(Array.from(out)).toEqual(Array.from(fresh));
+        } else if (o.kind === 'object') {
+          scene.evaluateObject(o.i, o.t, o.other ? b : a);
+        } else if (o.kind === 'fov') {
+          expect(scene.fovAt(4, o.t)).toBe(50);
+        } else {
+          list = list.map((x, i) => (i === o.i ? { ...x, keyframes: x.keyframes.map((k, j) => (j === 1 ? { ...k, hold: o.hold } : k)) } : x));
+          scene.sync(list);
+        }
+      }
+    }), { numRuns: 200 });
   });
 });
