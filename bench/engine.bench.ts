@@ -23,10 +23,10 @@ function bestOf(rounds: number, run: () => number): number {
 /** A frame-loop runner: each call measures `frames` frames and returns ns per object. */
 type Runner = (frames: number) => number;
 
-function engineRunner(objects: SceneObject[]): Runner {
+function engineRunner(objects: SceneObject[], startSec = 0): Runner {
   const motion = new SceneMotion(objects);
   const out = new Float32Array(objects.length * POSE_STRIDE);
-  let t = 0;
+  let t = startSec;
   return (frames) => {
     const start = process.hrtime.bigint();
     for (let f = 0; f < frames; f++) motion.evaluate((t += 1 / 60), out);
@@ -238,6 +238,11 @@ const loop = frameLoopNs(engineRunner(objects), threeMixerRunner(objects, motion
 results.engine_ns_per_object = loop.engine;
 results.three_mixer_ns_per_object = loop.mixer;
 results.mixer_over_engine = results.three_mixer_ns_per_object / results.engine_ns_per_object;
+// The same objects after their last key, every one in its final hold: a hold already standing in
+// the output is not written again (core/motion/evaluate.ts), so this is the loop's own cost.
+const [travelNs, heldNs] = interleavedBest([engineRunner(objects), engineRunner(objects, 1e6)].map((run) => { run(60); return () => run(60); }), 8);
+results.engine_held_ns_per_object = heldNs!;
+results.engine_held_over_travel = heldNs! / travelNs!;
 results.three_getpointat_ns_per_call = threeGetPointAtNsPerCall(objects[0]!);
 const e16 = engineArcLengthError(16, 400), e256 = engineArcLengthError(256, 300);
 results.arclength_error_max = Math.max(e16, e256);
