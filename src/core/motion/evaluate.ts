@@ -40,7 +40,10 @@ const H_ROT_KIND = H_CUBIC + 12; // ROT_CONST, ROT_EULER or ROT_SLERP
 const H_ROT = H_ROT_KIND + 1; // hold: the pose (7); const: q (4); euler: half angles (6); slerp: q0, q1, θ, 1/sin θ
 /** Travel: the segment; hold: the key. Read when a piece is looked up, not per frame. */
 export const H_SEGMENT = H_ROT + 10;
-/** Travel: the curve parameter u and the distance s along the segment of the last evaluation (version 2, orient.ts). */
+/**
+ * Travel: the curve parameter u and the distance s along the segment of the last evaluation
+ * (written for orient.ts in POSE_POSITION mode; s is also where a piece lookup gets its s).
+ */
 export const H_U = H_SEGMENT + 1;
 export const H_S = H_U + 1;
 export const HOT_STRIDE = H_S + 1;
@@ -105,7 +108,12 @@ export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Arr
   } else {
     s = tau * (hot[h + H_V0]! + hot[h + H_ACCEL]! * tau);
   }
-  if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) s = clampAndLoadPiece(m, s, hot, h);
+  if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) {
+    // Through the record, not as an argument: a number passed to a call is boxed (an allocation).
+    hot[h + H_S] = s;
+    clampAndLoadPiece(m, hot, h);
+    s = hot[h + H_S]!;
+  }
   const p = h + H_PIECE;
   let sigma = (s - hot[p]!) * hot[p + 1]!;
   if (sigma > 1) sigma = 1;
@@ -167,13 +175,14 @@ function writeHold(hot: Float64Array, h: number, out: PoseArray, o: number): voi
   out[o + 6] = hot[r + 6]!;
 }
 
-/** s outside the piece's window: clamped to [0, L], and the piece that holds it copied in. */
-function clampAndLoadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): number {
+/** hot[h + H_S], an s outside the piece's window: clamped to [0, L] there, and the piece that holds it copied in. */
+function clampAndLoadPiece(m: PreparedMotion, hot: Float64Array, h: number): void {
   const length = m.seg[hot[h + H_SEGMENT]! * SEG_STRIDE + SEG_LENGTH]!;
+  let s = hot[h + H_S]!;
   if (s > length) s = length;
   else if (s < 0) s = 0;
+  hot[h + H_S] = s;
   if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) loadPiece(m, s, hot, h);
-  return s;
 }
 
 function slerp(hot: Float64Array, r: number, f: number, out: PoseArray, q: number): void {
