@@ -68,6 +68,7 @@ const R_LAST = 14; // the last valid quaternion (4), and at +4 1 once there is o
 const R_AXIS_COLUMN = 19; // per local axis x, y, z: 0 forward, 1 up, 2 forward × up (3)
 const R_AXIS_SIGN = 22; // (3)
 const R_HAS_ROLL = 25; // 1 when a key has a roll (else a look-at frame never reads the hot record)
+const R_PLAIN_AXES = 26; // 1 for forward +x, up +y: the frame's columns are the rotation's
 export const REC_STRIDE = R_C + FIT_TERMS;
 
 export interface PreparedOrientation {
@@ -400,6 +401,8 @@ export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number
   }
   rec[ro + R_TARGET] = p.targetIndex;
   rec[ro + R_HAS_ROLL] = p.roll.some((r) => r !== 0) ? 1 : 0;
+  const c = p.axisColumn, sg = p.axisSign;
+  rec[ro + R_PLAIN_AXES] = c[0] === 0 && c[1] === 1 && c[2] === 2 && sg[0] === 1 && sg[1] === 1 && sg[2] === 1 ? 1 : 0;
 }
 
 /** Keeps a record (its last look-at orientation and interval cache) for the same preparation, with a new target index. */
@@ -620,7 +623,12 @@ export function orientLookAt(
     const sx = Ty * Rz - Tz * Ry, sy = Tz * Rx - Tx * Rz, sz = Tx * Ry - Ty * Rx;
     Rx = c * Rx + s * sx; Ry = c * Ry + s * sy; Rz = c * Rz + s * sz;
   }
-  frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, Tx, Ty, Tz, Rx, Ry, Rz, out, o + 3);
+  if (rec[ro + R_PLAIN_AXES] === 1) {
+    // The default axes (most objects): the matrix is (forward, up, forward × up) as it stands.
+    shepperd(Tx, Ty, Tz, Rx, Ry, Rz, Ty * Rz - Tz * Ry, Tz * Rx - Tx * Rz, Tx * Ry - Ty * Rx, out, o + 3);
+  } else {
+    frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, Tx, Ty, Tz, Rx, Ry, Rz, out, o + 3);
+  }
   const last = ro + R_LAST;
   for (let n = 0; n < 4; n++) rec[last + n] = out[o + 3 + n]!;
   rec[last + 4] = 1;
