@@ -3,11 +3,11 @@
 // tells), which keeps the cost of an edit independent of the number of objects.
 
 import type { SceneObject } from '../model/types.ts';
-import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
+import { POSE_MARK, POSE_SKIP_HELD, HOT_STRIDE, clearHotRecord, evaluatePositionWithHot, evaluateWithHot, type PoseArray } from './evaluate.ts';
 import { LOOK_STRIDE, evaluateLook, prepareLook, writeDefaultLook, type PreparedLook } from './look.ts';
 import {
-  MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, prepareFov, prepareOrientation, recordTarget, relinkRecord,
-  type PreparedOrientation,
+  MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, orientLookAt, orientPath, prepareFov, prepareOrientation,
+  recordOrients, recordTarget, relinkRecord, type PreparedOrientation,
 } from './orient.ts';
 import { ensurePieces, hasPieces } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
@@ -17,6 +17,10 @@ import { listSplice, type ListSplice } from '../model/list-splice.ts';
 
 /** Numbers per object in an evaluate() buffer: x, y, z, qx, qy, qz, qw. */
 export const POSE_STRIDE = 7;
+
+const FRAME_TYPED = 0;
+const FRAME_PATH = 1;
+const FRAME_LOOK_AT = 2;
 
 /** What a splice keeps of an object that left the run, to reuse when the same id comes back. */
 interface Kept {
@@ -55,10 +59,13 @@ export class SceneMotion {
   /** The indices of the objects oriented after every position is known (look-at), ascending. */
   private oriented = new Int32Array(0);
   /**
-   * 1 for objects in `path` mode: oriented right after their position, while the hot record is in
-   * cache (the first `count` entries; room to grow, as durations).
+   * Per object what a frame does (the first `count` entries; room to grow, as durations):
+   * FRAME_TYPED (position and typed rotation), FRAME_PATH (oriented right after its position,
+   * while the hot record is in cache), FRAME_LOOK_AT (position; oriented once every position is known).
    */
-  private pathMode = new Uint8Array(0);
+  private frameKind = new Uint8Array(0);
+  /** The buffer the last evaluate() wrote: where a hold's pose still stands, so it is not written again. */
+  private posedInto: PoseArray | undefined;
   /**
    * Per object the offset of its orientation record in `records` (orient.ts), −1 in mode keys (the
    * first `count` entries, as durations). Records are handed out like hot-record slots: a splice
@@ -167,7 +174,9 @@ export class SceneMotion {
     // The numbers after the run move to their new places (typed arrays, so a memmove).
     this.slots.copyWithin(head + inserted, head + removed, oldCount);
     this.durations.copyWithin(head + inserted, head + removed, oldCount);
-    this.pathMode.copyWithin(head + inserted, head + removed, oldCount);
+    this.frameKind.copyWithin(head + inserted, head + removed, oldCount);
+    // Poses move to other places in the caller's buffer while hot records stay in their slots.
+    this.posedInto = undefined;
     this.recordAt.copyWithin(head + inserted, head + removed, oldCount);
     // Matched first, so the slots of the objects that went are free before any new one is taken.
     const matched = new Array<Kept | undefined>(inserted);
@@ -211,7 +220,7 @@ export class SceneMotion {
         clearHotRecord(this.hot, slot * HOT_STRIDE);
         this.recordAt[i] = this.placeRecord(orients[j], previous?.rec ?? -1);
       }
-      this.pathMode[i] = orients[j]?.mode === MODE_PATH ? 1 : 0;
+      this.frameKind[i] = this.kindOf(orients[j], this.recordAt[i]);
       sources[j] = object;
       if (looks[j] !== undefined) this.lookCount++;
     }
@@ -236,9 +245,9 @@ export class SceneMotion {
       const durations = new Float64Array(room);
       durations.set(this.durations);
       this.durations = durations;
-      const pathMode = new Uint8Array(room);
-      pathMode.set(this.pathMode);
-      this.pathMode = pathMode;
+      const frameKind = new Uint8Array(room);
+      frameKind.set(this.frameKind);
+      this.frameKind = frameKind;
       const recordAt = new Int32Array(room);
       recordAt.set(this.recordAt);
       this.recordAt = recordAt;
@@ -250,6 +259,13 @@ export class SceneMotion {
       hot.set(this.hot);
       this.hot = hot;
     }
+  }
+
+  /** What a frame does for an object with orientation `p` and its record at `ro`. */
+  private kindOf(p: PreparedOrientation | undefined, ro: number): number {
+    // A path with no tangent anywhere keeps its typed rotations.
+    if (p === undefined || !recordOrients(this.records, ro)) return FRAME_TYPED;
+    return p.mode === MODE_PATH ? FRAME_PATH : FRAME_LOOK_AT;
   }
 
   private takeSlot(): number {
@@ -309,7 +325,8 @@ export class SceneMotion {
     this.countLooks();
     this.orients = new Array<PreparedOrientation | undefined>(n);
     this.fovs = new Array<Float64Array | undefined>(n);
-    this.pathMode = new Uint8Array(room);
+    this.frameKind = new Uint8Array(room);
+    this.posedInto = undefined;
     this.recordAt = new Int32Array(room);
     this.records = new Float64Array(0);
     this.recordsUsed = 0;
@@ -318,9 +335,9 @@ export class SceneMotion {
     for (let i = 0; i < n; i++) {
       const p = prepareOrientation(objects[i]!, motions[i]!);
       this.orients[i] = p;
-      this.pathMode[i] = p?.mode === MODE_PATH ? 1 : 0;
       this.fovs[i] = prepareFov(objects[i]!, DEFAULTS.fovDeg);
       this.recordAt[i] = this.placeRecord(p, -1);
+      this.frameKind[i] = this.kindOf(p, this.recordAt[i]!);
     }
     // Every object is new: the whole list is the run to link.
     this.relink(0, 0, n);
@@ -343,8 +360,8 @@ export class SceneMotion {
     const p = prepareOrientation(object, m);
     carryTarget(p, this.orients[i]);
     this.orients[i] = p;
-    this.pathMode[i] = p?.mode === MODE_PATH ? 1 : 0;
     this.recordAt[i] = this.placeRecord(p, this.recordAt[i]!);
+    this.frameKind[i] = this.kindOf(p, this.recordAt[i]);
     this.fovs[i] = prepareFov(object, DEFAULTS.fovDeg);
     clearHotRecord(this.hot, slot * HOT_STRIDE);
   }
@@ -453,35 +470,47 @@ export class SceneMotion {
 
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
   evaluate(tSec: number, out: Float32Array | Float64Array): void {
-    const motions = this.motions, hot = this.hot, pathMode = this.pathMode;
-    const slots = this.slots;
+    const motions = this.motions, hot = this.hot, frameKind = this.frameKind, slots = this.slots;
+    const records = this.records, recordAt = this.recordAt, orients = this.orients;
+    // A hold writes the same pose every frame: into the buffer the last frame wrote, it is written once.
+    const holds = out === this.posedInto ? POSE_SKIP_HELD : POSE_MARK;
+    this.posedInto = out;
     for (let i = 0, o = 0; i < motions.length; i++, o += POSE_STRIDE) {
       const h = slots[i]! * HOT_STRIDE;
-      evaluateWithHot(motions[i]!, tSec, hot, h, out, o);
-      if (pathMode[i] === 1) orient(this.orients[i]!, this.records, this.recordAt[i]!, tSec, hot, h, out, o, undefined, 0);
+      const kind = frameKind[i];
+      if (kind === FRAME_TYPED) {
+        evaluateWithHot(motions[i]!, tSec, hot, h, out, o, holds);
+      } else {
+        // Oriented: the typed rotation would be overwritten, so it is not worked out.
+        evaluatePositionWithHot(motions[i]!, tSec, hot, h, out, o);
+        if (kind === FRAME_PATH) orientPath(orients[i]!, records, recordAt[i]!, tSec, hot, h, out, o + 3);
+      }
     }
     // Version 2: look-at orientations, once every position at tSec is known.
-    const oriented = this.oriented, records = this.records, recordAt = this.recordAt, orients = this.orients;
+    const oriented = this.oriented;
     for (let k = 0; k < oriented.length; k++) {
       const i = oriented[k]!, ro = recordAt[i]!;
       const target = recordTarget(records, ro);
-      orient(orients[i]!, records, ro, tSec, hot, slots[i]! * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
+      orientLookAt(orients[i]!, motions[i]!, records, ro, tSec, hot, slots[i]! * HOT_STRIDE, out, i * POSE_STRIDE, target >= 0 ? out : undefined, target * POSE_STRIDE);
     }
   }
 
   /** Writes object i's pose only: the cheap refresh after an edit while the playhead stands still. */
   evaluateObject(index: number, tSec: number, out: Float32Array | Float64Array): void {
     const h = this.slots[index]! * HOT_STRIDE;
-    evaluateWithHot(this.motion(index), tSec, this.hot, h, out, index * POSE_STRIDE);
     const p = this.orients[index];
-    if (p === undefined) return;
+    if (p === undefined) {
+      evaluateWithHot(this.motion(index), tSec, this.hot, h, out, index * POSE_STRIDE);
+      return;
+    }
+    evaluatePositionWithHot(this.motion(index), tSec, this.hot, h, out, index * POSE_STRIDE);
     const target = p.targetIndex;
     if (target >= 0 && target !== index) {
-      evaluateWithHot(this.motions[target]!, tSec, this.hot, this.slots[target]! * HOT_STRIDE, TARGET_SCRATCH, 0);
+      evaluatePositionWithHot(this.motions[target]!, tSec, this.hot, this.slots[target]! * HOT_STRIDE, TARGET_SCRATCH, 0);
     }
     const pose = target === index ? out : TARGET_SCRATCH;
     const at = target === index ? index * POSE_STRIDE : 0;
-    orient(p, this.records, this.recordAt[index]!, tSec, this.hot, h, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
+    orient(p, this.motions[index]!, this.records, this.recordAt[index]!, tSec, this.hot, h, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
   }
 
   private updateDuration(): void {
