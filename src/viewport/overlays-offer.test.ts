@@ -4,6 +4,7 @@ import type { BufferAttribute } from 'three';
 import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../test-support/arbitraries.ts';
 import type { ObjectId, SceneObject } from '../core/model/types.ts';
+import { listSplice } from '../core/model/list-splice.ts';
 import { SceneMotion } from '../core/motion/scene-motion.ts';
 import { OverlayLayer } from './overlays.ts';
 import { pathPoints, samplePaths, samplesPerSegment } from './path-samples.ts';
@@ -57,5 +58,22 @@ describe('OverlayLayer.offerPaths', () => {
     layer.offerPaths(offer);
     layer.rebuildPaths(motion);
     expect(buffers(layer).positions).not.toBe(offer.positions);
+  });
+});
+
+describe('an offer at an open that replaces a scene', () => {
+  it('survives the splice the view tries first, so the rebuild takes it instead of sampling again', () => {
+    const layer = new OverlayLayer();
+    const before = new SceneMotion(objects.slice(0, 1));
+    layer.rebuildPaths(before);
+    const after = new SceneMotion(objects);
+    const offer = sampled(after);
+    layer.offerPaths(offer);
+    // What Viewport.setScene does for a structural change: a splice first, a rebuild if it declines.
+    const spliced = layer.splicePaths(after, listSplice(objects.slice(0, 1), objects));
+    expect(spliced).toBe(false);
+    layer.rebuildPaths(after);
+    expect(buffers(layer).positions).toBe(offer.positions);
+    expect(buffers(layer).index).toBe(offer.index);
   });
 });

@@ -240,7 +240,9 @@ export class OverlayLayer {
    * run, another sample count, or holes making up half the buffer (the rebuild packs it again).
    */
   splicePaths(motion: SceneMotion, splice: ListSplice): boolean {
-    this.offered = undefined;
+    // Paths offered for a whole new scene (an open): the rebuild that follows takes them. Dropping
+    // the offer here had the page sample 100,000 paths again (~200 ms) right after the worker did.
+    if (this.offered !== undefined) return false;
     // Coloured paths keep a colour per point in document order: those are rebuilt whole.
     if (this.coloring !== 'none') return false;
     const { head, removed, inserted } = splice;
