@@ -75,7 +75,9 @@ export class Editor<V extends View = View> implements EditorApi {
   readonly motion = new SceneMotion();
   readonly session = new Session(() => this.motion.durationSec, loadTimeDisplay());
   readonly view: V;
-  private poses = new Float32Array(0);
+  private poses: Float32Array = new Float32Array(0);
+  /** Poses at t = 0 handed to load(), for the onDocument of that load only. */
+  private startPoses: Float32Array | undefined;
   /** The playhead second every pose in `poses` is for (NaN: not all of them are). */
   private posedAt = NaN;
   /** Scale and colour per object (core/motion/look.ts), evaluated only while some key sets them. */
@@ -894,11 +896,21 @@ export class Editor<V extends View = View> implements EditorApi {
     this.say(`Looking through ${objects[index]!.name}`);
   }
 
-  /** Replaces the document (New, Open): not an edit, so the history starts afresh. */
-  load(doc: SceneDocument): void {
+  /**
+   * Replaces the document (New, Open): not an edit, so the history starts afresh. `start`: every
+   * object's pose at t = 0 before orientation, computed where the motion was prepared (the loading
+   * worker), so an open of 100,000 objects does not evaluate them all again in the swap; the
+   * editor keeps the buffer (room beyond the objects is room for added ones).
+   */
+  load(doc: SceneDocument, start?: Float32Array): void {
     this.session.batch(() => {
       this.player.stop();
-      this.store.reset(doc);
+      this.startPoses = start;
+      try {
+        this.store.reset(doc);
+      } finally {
+        this.startPoses = undefined;
+      }
       // A new document is not an edit of the current key: whatever onDocument did to the playhead
       // (the same object id in both documents), a loaded scene starts stopped at 0.
       this.player.stop();
@@ -964,6 +976,17 @@ export class Editor<V extends View = View> implements EditorApi {
     return true;
   }
 
+  /** The poses at t = 0 from load(): only the oriented objects (path, look-at) are evaluated here. */
+  private takeStartPoses(): void {
+    const t0 = performance.now();
+    const motion = this.motion, poses = this.poses;
+    for (let i = 0; i < motion.count; i++) if (motion.isOriented(i)) motion.evaluateObject(i, 0, poses);
+    this.posedAt = 0;
+    const looks = this.evaluateLooks();
+    span(FRAME_SPANS.evaluate, t0, performance.now());
+    this.view.setPoses(poses, looks);
+  }
+
   private evaluateLooks(): Float32Array | undefined {
     if (!this.motion.hasLooks) return undefined;
     const need = this.motion.count * LOOK_STRIDE;
@@ -994,7 +1017,9 @@ export class Editor<V extends View = View> implements EditorApi {
     }
     const poseCount = this.motion.count;
     this.motion.sync(objects, splice);
-    if (this.poses.length < objects.length * POSE_STRIDE) {
+    const start = this.startPoses !== undefined && this.startPoses.length >= objects.length * POSE_STRIDE && this.player.timeSec === 0 ? this.startPoses : undefined;
+    if (start) this.poses = start;
+    else if (this.poses.length < objects.length * POSE_STRIDE) {
       const grown = new Float32Array(Math.max(64, objects.length * 2) * POSE_STRIDE);
       grown.set(this.poses.subarray(0, poseCount * POSE_STRIDE));
       this.poses = grown;
@@ -1022,7 +1047,8 @@ export class Editor<V extends View = View> implements EditorApi {
     // the key's new arrival, as choosing the key does: the object stays on the key being edited.
     const keyEdited = !!o && !!previous && before !== undefined && o.keyframes[key] !== before;
     if (keyEdited && !this.player.playing) this.player.seek(keyArrivalSec(this.motion.motion(index), key));
-    if (!previous || !splice || !this.refreshChangedPoses(previous.objects, splice, structural, changed, poseCount)) this.refreshPoses();
+    if (start) this.takeStartPoses();
+    else if (!previous || !splice || !this.refreshChangedPoses(previous.objects, splice, structural, changed, poseCount)) this.refreshPoses();
     if (previous) {
       this.tell(BIT.doc | BIT.history | BIT.selection | BIT.time | (keyEdited ? BIT.player : 0));
       const label = this.replaying ?? this.store.latestLabel;

@@ -72,9 +72,14 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   /** The loaded scene replaces the open one at once, with the motion the loader prepared. */
   const swapIn = (loaded: LoadedScene, name: string) => {
     files.fileName = name;
-    editor.motion.adopt(loaded.doc.objects, loaded.motions, loaded.hot);
+    const t0 = performance.now();
+    editor.motion.adopt(loaded.doc.objects, loaded.motions, loaded.hot, loaded.tables);
     editor.view.offerPaths(loaded.paths);
-    editor.load(loaded.doc);
+    const t1 = performance.now();
+    editor.load(loaded.doc, loaded.poses);
+    // Where the open's time went (scene-loader.ts LoadTimes, and the swap's parts), for the
+    // browser tests and the profiler.
+    performance.mark('inbetween:open-times', { detail: { ...loaded.times, adopt: t1 - t0, load: performance.now() - t1 } });
   };
 
   /** Runs `go` at once, or after the user agreed to drop the unsaved changes. */

@@ -10,8 +10,8 @@ import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { pathPoints, samplePaths, samplesPerSegment } from '../viewport/path-samples.ts';
 import { Autosave } from './autosave.ts';
-import { CHUNK_KEYS, CHUNK_OBJECTS, runLoad, type LoadMessage } from './load-pipeline.ts';
-import { loadScene, type LoadedScene } from './scene-loader.ts';
+import { CHUNK_KEYS, CHUNK_OBJECTS, runHelperJob, runLoad, type Helper, type LoadMessage, type PrepareJob } from './load-pipeline.ts';
+import { loadScene, SceneAssembler, type LoadedScene, type LoadOutcome } from './scene-loader.ts';
 
 const object = (id: string, keys: number, x = 0): SceneObject => createObject(id.length % 2 ? 'cube' : 'cone', id, id,
   Array.from({ length: keys }, (_, k) => ({ ...defaultKeyframe([x + k * 2, Math.sin(k) * 3, k % 3]), speed: 1 + (k % 4), rotation: [k * 10, 0, 0 - k * 5] })));
@@ -124,6 +124,53 @@ describe('loadScene', () => {
     await new Promise((resolve) => setTimeout(resolve, 50));
     expect(progress).toBe(at);
     expect(progress).toBeLessThan(1);
+  });
+});
+
+/** Helpers on the page: each runs the jobs it got after the current task, the newest first if `lifo`. */
+function pageHelpers(count: number, post: (m: LoadMessage) => void, order: 'fifo' | 'lifo'): Helper[] {
+  return Array.from({ length: count }, () => {
+    const queue: PrepareJob[] = [];
+    return (job: PrepareJob) => {
+      queue.push(job);
+      if (queue.length === 1) setTimeout(() => { while (queue.length > 0) runHelperJob((order === 'fifo' ? queue.shift() : queue.pop())!, post); }, 0);
+    };
+  });
+}
+
+describe('runLoad with helpers', () => {
+  it('shares the chunks out, and the assembly puts chunks that come in any order in their places', async () => {
+    const objects = Array.from({ length: 4 * CHUNK_OBJECTS + 7 }, (_, i) => object(`o${i}`, 1 + (i % 3), i));
+    const text = textOf(sceneOf(objects));
+    const alone = await loaded(text);
+    for (const [helpers, order] of [[1, 'lifo'], [3, 'fifo']] as const) {
+      const assembler = new SceneAssembler(undefined, helpers + 1);
+      let outcome: LoadOutcome | undefined;
+      const fromHelpers: number[] = [];
+      const take = (m: LoadMessage) => { outcome ??= assembler.take(m); };
+      const post = (m: LoadMessage) => { if (m.type === 'chunk') fromHelpers.push(m.at); take(m); };
+      await runLoad({ kind: 'text', text }, take, () => new Promise((resolve) => setTimeout(resolve, 0)), pageHelpers(helpers, post, order));
+      while (outcome === undefined) await new Promise((resolve) => setTimeout(resolve, 1));
+      if (outcome.kind !== 'loaded') throw new Error(outcome.kind);
+      // The helpers did their share, and not in order: the scene is still the one loaded alone.
+      expect(fromHelpers.length).toBeGreaterThanOrEqual(Math.floor(5 / (helpers + 1)) * helpers);
+      expect(outcome.doc).toEqual(alone.doc);
+      expect(outcome.hot).toEqual(alone.hot);
+      expect(outcome.paths.positions).toEqual(alone.paths.positions);
+      expect(outcome.paths.index).toEqual(alone.paths.index);
+      expect(outcome.motions.map((m) => [m.source.id, m.durationSec, Array.from(m.pieces)])).toEqual(alone.motions.map((m) => [m.source.id, m.durationSec, Array.from(m.pieces)]));
+      expect(outcome.times.workers).toBe(helpers + 1);
+    }
+  });
+
+  it('a helper that fails fails the load', async () => {
+    const text = textOf(sceneOf(Array.from({ length: 3 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 2, i))));
+    const assembler = new SceneAssembler();
+    let outcome: LoadOutcome | undefined;
+    const take = (m: LoadMessage) => { outcome ??= assembler.take(m); };
+    const broken: Helper = (job) => runHelperJob({ ...job, objects: '[{"id":' }, take);
+    await runLoad({ kind: 'text', text }, take, async () => {}, [broken]);
+    expect(outcome?.kind).toBe('failed');
   });
 });
 

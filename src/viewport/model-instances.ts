@@ -91,6 +91,12 @@ export class ModelLayer {
   /** Which objects show which model (after any edit: `scale` and `pivot` are read from here). */
   setObjects(objects: readonly SceneObject[]): void {
     this.objects = objects;
+    // A scene without assets shows no model: nothing to look at per object (a scene opened with
+    // 100,000 objects spent ~50 ms here writing 100,000 undefined entries).
+    if (this.hashOf.size === 0) {
+      this.modelOf = [];
+      return;
+    }
     this.modelOf.length = objects.length;
     for (let i = 0; i < objects.length; i++) {
       const o = objects[i]!;

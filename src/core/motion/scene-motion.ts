@@ -264,7 +264,7 @@ export class SceneMotion {
    * side (HOT_STRIDE each), e.g. evaluated at the time the scene will be shown first; records
    * beyond the n-th are room for objects added later.
    */
-  adopt(objects: readonly SceneObject[], motions: readonly PreparedMotion[], hot?: Float64Array): void {
+  adopt(objects: readonly SceneObject[], motions: readonly PreparedMotion[], hot?: Float64Array, tables?: ObjectTables): void {
     const n = objects.length;
     if (motions.length !== n) throw new RangeError(`${motions.length} motions for ${n} objects`);
     if (hot !== undefined && (hot.length < n * HOT_STRIDE || hot.length % HOT_STRIDE !== 0)) throw new RangeError(`hot records for ${hot.length / HOT_STRIDE} objects, not ${n}`);
@@ -279,10 +279,12 @@ export class SceneMotion {
     for (let i = 0; i < n; i++) this.slots[i] = i;
     this.slotsUsed = n;
     this.freeSlots = [];
-    this.looks = objects.map(prepareLook);
+    // Built beside the loading (prepareObjectTables, a chunk at a time) or here.
+    const t = tables?.looks.length === n && tables.orients.length === n && tables.fovs.length === n ? tables : prepareObjectTables(objects, motions, 0, n);
+    this.looks = t.looks;
     this.countLooks();
-    this.orients = new Array<PreparedOrientation | undefined>(n);
-    this.fovs = new Array<Float64Array | undefined>(n);
+    this.orients = t.orients;
+    this.fovs = t.fovs;
     this.pathMode = new Uint8Array(room);
     this.recordAt = new Int32Array(room);
     this.records = new Float64Array(0);
@@ -290,10 +292,8 @@ export class SceneMotion {
     this.freeRecords = [];
     this.oriented = new Int32Array(0);
     for (let i = 0; i < n; i++) {
-      const p = prepareOrientation(objects[i]!, motions[i]!);
-      this.orients[i] = p;
+      const p = this.orients[i];
       this.pathMode[i] = p?.mode === MODE_PATH ? 1 : 0;
-      this.fovs[i] = prepareFov(objects[i]!, DEFAULTS.fovDeg);
       this.recordAt[i] = this.placeRecord(p, -1);
     }
     // Every object is new: the whole list is the run to link.
@@ -465,6 +465,29 @@ export class SceneMotion {
     for (let i = 0; i < this.motions.length; i++) if (d[i]! > longest) longest = d[i]!;
     this.longestSec = longest;
   }
+}
+
+/** The per-object tables besides the motion that SceneMotion.adopt takes: scale/colour, orientation, fov. */
+export interface ObjectTables {
+  readonly looks: (PreparedLook | undefined)[];
+  readonly orients: (PreparedOrientation | undefined)[];
+  readonly fovs: (Float64Array | undefined)[];
+}
+
+/**
+ * Fills objects [from, to) of `out` (a new one for all n when not given): what adopt would build,
+ * so an open can build it a chunk at a time as the chunks arrive instead of in the swap.
+ */
+export function prepareObjectTables(objects: readonly SceneObject[], motions: readonly PreparedMotion[], from: number, to: number, out?: ObjectTables): ObjectTables {
+  const n = objects.length;
+  const t = out ?? { looks: new Array<PreparedLook | undefined>(n), orients: new Array<PreparedOrientation | undefined>(n), fovs: new Array<Float64Array | undefined>(n) };
+  for (let i = from; i < to; i++) {
+    const o = objects[i]!;
+    t.looks[i] = prepareLook(o);
+    t.orients[i] = prepareOrientation(o, motions[i]!);
+    t.fovs[i] = prepareFov(o, DEFAULTS.fovDeg);
+  }
+  return t;
 }
 
 /** A look-at preparation whose target index is not known yet (relink looks for it in the whole list). */
