@@ -915,7 +915,11 @@ export class Editor<V extends View = View> implements EditorApi {
       // (the same object id in both documents), a loaded scene starts stopped at 0.
       this.player.stop();
       this.selectObject(doc.objects.length > 0 ? 0 : -1);
-      this.playerChanged();
+      // onDocument posed every object at the playhead already, unless it moved it (evaluating
+      // 100,000 objects twice was ~20 ms of an open's swap).
+      this.lastFrameMs = -1;
+      if (this.posedAt !== this.player.timeSec) this.refreshPoses();
+      this.session.playerChanged();
     });
   }
 

@@ -12,7 +12,26 @@ import { visibleText } from '../ui/display-text.ts';
 import { showConfirm, showMessage } from '../ui/dialogs.ts';
 import { hideNotice, showNotice } from '../ui/notice-banner.ts';
 import { showProgress } from '../ui/progress-dialog.ts';
+import { SceneMotion } from '../core/motion/scene-motion.ts';
 import type { Editor } from './editor.ts';
+
+/** A loaded scene with its motion adopted, ready to be swapped in. */
+interface Staged {
+  readonly loaded: LoadedScene;
+  readonly motion: SceneMotion;
+  readonly adoptMs: number;
+}
+
+/** Resolves in a later task (scheduler.yield where there is one): what the page must draw or hear first goes in between. */
+function nextTask(): Promise<void> {
+  const s = (globalThis as { scheduler?: { yield?: () => Promise<void> } }).scheduler;
+  if (s?.yield) return s.yield();
+  return new Promise((resolve) => {
+    const c = new MessageChannel();
+    c.port1.onmessage = () => resolve();
+    c.port2.postMessage(undefined);
+  });
+}
 
 declare global {
   interface Window {
@@ -69,17 +88,31 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     persist();
   };
 
-  /** The loaded scene replaces the open one at once, with the motion the loader prepared. */
-  const swapIn = (loaded: LoadedScene, name: string) => {
+  /**
+   * The motion of a loaded scene, adopted aside in a task of its own (tens of milliseconds at
+   * 100,000 objects), after the task that closed the progress dialog: the open scene stays as it
+   * is meanwhile, and the swap (swapIn) only takes it over.
+   */
+  const stage = async (loaded: LoadedScene): Promise<Staged> => {
+    await nextTask();
+    const t0 = performance.now();
+    const motion = new SceneMotion();
+    motion.adopt(loaded.doc.objects, loaded.motions, loaded.hot, loaded.tables);
+    const adoptMs = performance.now() - t0;
+    await nextTask();
+    return { loaded, motion, adoptMs };
+  };
+
+  /** The loaded scene replaces the open one in one task, with the motion the loader prepared. */
+  const swapIn = ({ loaded, motion, adoptMs }: Staged, name: string) => {
     files.fileName = name;
     const t0 = performance.now();
-    editor.motion.adopt(loaded.doc.objects, loaded.motions, loaded.hot, loaded.tables);
+    editor.motion.takeFrom(motion);
     editor.view.offerPaths(loaded.paths);
-    const t1 = performance.now();
     editor.load(loaded.doc, loaded.poses);
     // Where the open's time went (scene-loader.ts LoadTimes, and the swap's parts), for the
     // browser tests and the profiler.
-    performance.mark('inbetween:open-times', { detail: { ...loaded.times, adopt: t1 - t0, load: performance.now() - t1 } });
+    performance.mark('inbetween:open-times', { detail: { ...loaded.times, adopt: adoptMs, swap: performance.now() - t0 } });
   };
 
   /** Runs `go` at once, or after the user agreed to drop the unsaved changes. */
@@ -99,12 +132,13 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     const control = new AbortController();
     loading = control;
     const progress = showProgress(`Opening ${file.name}`, () => control.abort());
-    void loadScene({ kind: 'file', file }, { signal: control.signal, onProgress: progress.set, inPage: file.size <= IN_PAGE_BYTES }).then((r) => {
+    void loadScene({ kind: 'file', file }, { signal: control.signal, onProgress: progress.set, inPage: file.size <= IN_PAGE_BYTES }).then(async (r) => {
       progress.close();
+      const staged = r.kind === 'loaded' ? await stage(r) : undefined;
       loading = undefined;
-      if (r.kind === 'loaded') {
+      if (staged) {
         const go = () => {
-          swapIn(r, file.name);
+          swapIn(staged, file.name);
           files.forget();
           clean = editor.store.position;
           title();
@@ -176,7 +210,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     if (r.kind === 'unreadable') { say(UNREADABLE_AUTOSAVE); return 'go-on'; }
     if (r.kind === 'failed') { showMessage('Autosave not restored', KEPT_AUTOSAVE(r.message)); return 'keep-off'; }
     if (r.kind !== 'loaded' || !r.session) return 'go-on';
-    swapIn(r, r.session.fileName);
+    swapIn(await stage(r), r.session.fileName);
     store.adopt(r.doc, r.session, r.session.leftovers, r.session.generation);
     clean = r.session.dirty ? -1 : editor.store.position;
     title();

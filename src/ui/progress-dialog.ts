@@ -13,6 +13,7 @@ export interface ProgressDialog {
 }
 
 export const SHOW_AFTER_MS = 150;
+const SHOW_EVERY_MS = 100;
 
 /** `title`: "Opening big.inbetween.json". Without `onCancel` there is no Cancel (and Escape does nothing). */
 export function showProgress(shownTitle: string, onCancel?: () => void): ProgressDialog {
@@ -29,6 +30,7 @@ export function showProgress(shownTitle: string, onCancel?: () => void): Progres
     if (!open) return;
     open = false;
     clearTimeout(timer);
+    clearTimeout(shownLater);
     if (dialog.open) dialog.close();
     dialog.remove();
   };
@@ -46,16 +48,24 @@ export function showProgress(shownTitle: string, onCancel?: () => void): Progres
     cancel?.focus();
   }, SHOW_AFTER_MS);
   let shownPercent = -1;
+  let wanted = 0, shownLater: ReturnType<typeof setTimeout> | undefined;
+  // Written at most every SHOW_EVERY_MS, however many chunks arrive meanwhile: each write to the
+  // bar costs the page a few milliseconds (style, accessibility), 100 times in a big open.
+  const show = () => {
+    shownLater = undefined;
+    progress.value = wanted;
+    const percent = Math.floor(wanted * 100);
+    if (percent !== shownPercent) {
+      shownPercent = percent;
+      text.textContent = `${title}… ${percent} %`;
+    }
+  };
   return {
     element: dialog,
     set: (fraction) => {
-      const f = Math.max(0, Math.min(1, fraction));
-      progress.value = f;
-      const percent = Math.floor(f * 100);
-      if (percent !== shownPercent) {
-        shownPercent = percent;
-        text.textContent = `${title}… ${percent} %`;
-      }
+      wanted = Math.max(0, Math.min(1, fraction));
+      if (shownPercent < 0) show(); // the first at once: the dialog never shows without a figure
+      else if (shownLater === undefined && open) shownLater = setTimeout(show, SHOW_EVERY_MS);
     },
     close,
   };

@@ -306,6 +306,15 @@ export class SceneMotion {
     this.updateDuration();
   }
 
+  /**
+   * Becomes `other` (a SceneMotion adopted aside, in a task of its own, while this one still showed
+   * the open scene): every field is taken over, in one step. `other` must not be used afterwards.
+   */
+  takeFrom(other: SceneMotion): void {
+    // Every own field, so a field added later is carried too.
+    Object.assign(this, other);
+  }
+
   private place(i: number, slot: number, object: SceneObject, previous: PreparedMotion | undefined): void {
     const m = prepareMotion(object, previous);
     this.motions[i] = m;
