@@ -905,6 +905,9 @@ export class Editor<V extends View = View> implements EditorApi {
   load(doc: SceneDocument, start?: Float32Array): void {
     this.session.batch(() => {
       this.player.stop();
+      // Nothing of the old document is kept selected: onDocument would otherwise look for the old
+      // selection's id through the whole new list (100,000 string compares) to select object 0.
+      this.session.select(undefined, -1, 0);
       this.startPoses = start;
       try {
         this.store.reset(doc);

@@ -108,7 +108,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     files.fileName = name;
     const t0 = performance.now();
     editor.motion.takeFrom(motion);
-    editor.view.offerPaths(loaded.paths);
+    editor.view.offerPaths(loaded.paths, { objects: loaded.doc.objects, kinds: loaded.kinds });
     editor.load(loaded.doc, loaded.poses);
     // Where the open's time went (scene-loader.ts LoadTimes, and the swap's parts), for the
     // browser tests and the profiler.

@@ -24,7 +24,7 @@ export interface View {
   /** The scene's frames per second (where the frame ticks go). */
   setFrameRate(fps: number): void;
   /** Paths sampled off the page for the scene about to be set (an opened file). */
-  offerPaths(paths: SampledPaths): void;
+  offerPaths(paths: SampledPaths, kinds?: { readonly objects: readonly SceneObject[]; readonly kinds: Uint8Array }): void;
   /**
    * Poses (and scale and colour, while some key sets them) of every object at the playhead.
    * `only`, after an edit: the objects whose poses changed (the others' are as last set).

@@ -7,6 +7,7 @@ import { HOT_STRIDE } from '../core/motion/evaluate.ts';
 import { POSE_STRIDE, prepareObjectTables, type ObjectTables } from '../core/motion/scene-motion.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { unpackMotions } from '../core/motion/transfer.ts';
+import { meshOf } from '../viewport/instances.ts';
 import type { SampledPaths } from '../viewport/overlays.ts';
 import type { SessionInfo } from './autosave-db.ts';
 import { CHECK_DONE, runLoad, type DocumentMeta, type LoadMessage, type LoadRequest } from './load-pipeline.ts';
@@ -46,6 +47,8 @@ export interface LoadedScene {
   readonly hot: Float64Array;
   readonly tables: ObjectTables;
   readonly poses: Float32Array;
+  /** meshOf of each object's type (Viewport.offerPaths): the swap lays out instances without reading the records. */
+  readonly kinds: Uint8Array;
   /** The 3D view's path buffers for these motions (Viewport.offerPaths). */
   readonly paths: SampledPaths;
   /** From an autosave: the session it was saved with. */
@@ -85,6 +88,7 @@ export class SceneAssembler {
   private motions: PreparedMotion[] = [];
   private hot = new Float64Array(0);
   private poses = new Float32Array(0);
+  private kinds = new Uint8Array(0);
   private tables: ObjectTables = { looks: [], orients: [], fovs: [] };
   private samples = 0;
   private pathPositions = new Float32Array(0);
@@ -116,6 +120,7 @@ export class SceneAssembler {
         // would otherwise copy every hot record into a larger array (35 MB at 100,000 objects).
         this.hot = new Float64Array((m.count + Math.max(16, m.count >> 4)) * HOT_STRIDE);
         this.poses = new Float32Array((m.count + Math.max(16, m.count >> 4)) * POSE_STRIDE);
+        this.kinds = new Uint8Array(m.count);
         this.tables = { looks: new Array<undefined>(m.count), orients: new Array<undefined>(m.count), fovs: new Array<undefined>(m.count) };
         this.samples = m.samples;
         this.pathPositions = new Float32Array(m.pathPoints * 3);
@@ -130,6 +135,7 @@ export class SceneAssembler {
         for (let i = 0; i < objects.length; i++) {
           this.objects[at + i] = objects[i]!;
           this.motions[at + i] = motions[i]!;
+          this.kinds[at + i] = meshOf(objects[i]!.type);
         }
         this.hot.set(m.hot, at * HOT_STRIDE);
         this.poses.set(m.poses, at * POSE_STRIDE);
@@ -167,7 +173,7 @@ export class SceneAssembler {
     if (!this.meta || this.placed !== this.count || this.chunks !== this.expected) return { kind: 'failed', message: `the loader sent ${this.placed} of ${this.count} objects` };
     const doc: SceneDocument = { ...this.meta, objects: this.objects };
     const paths: SampledPaths = { motions: this.motions, samples: this.samples, positions: this.pathPositions, index: this.pathIndex };
-    return { kind: 'loaded', doc, motions: this.motions, hot: this.hot, tables: this.tables, poses: this.poses, paths, ...(this.session ? { session: this.session } : {}), times: { ...this.times } };
+    return { kind: 'loaded', doc, motions: this.motions, hot: this.hot, tables: this.tables, poses: this.poses, kinds: this.kinds, paths, ...(this.session ? { session: this.session } : {}), times: { ...this.times } };
   }
 }
 

@@ -77,9 +77,11 @@ export class CameraFrustums {
   }
 
   /** Which objects are cameras; called when objects are added, removed or retyped. */
-  layout(objects: readonly SceneObject[]): void {
+  /** `isCamera`, when given, says which objects are cameras without reading 100,000 records (an open). */
+  layout(objects: readonly SceneObject[], isCamera?: (i: number) => boolean): void {
     const list: number[] = [];
-    objects.forEach((o, i) => { if (o.type === 'camera') list.push(i); });
+    if (isCamera) for (let i = 0; i < objects.length; i++) { if (isCamera(i)) list.push(i); }
+    else objects.forEach((o, i) => { if (o.type === 'camera') list.push(i); });
     this.cameras = Uint32Array.from(list);
     if (this.positions.length !== list.length * VERTICES * 3) {
       this.positions = new Float32Array(list.length * VERTICES * 3);

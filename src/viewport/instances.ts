@@ -36,7 +36,8 @@ export function detailFor(objectCount: number): Detail {
  * drawing land (issues 12 §2 and 15 §3), a camera shows as a cone instance and a model as a cube one.
  */
 /** The primitive mesh an object is drawn with; cameras (frustums) and models (model-instances.ts) have none. */
-function meshOf(type: ObjectType): number {
+/** An object type's index: its mesh (TYPES), CAMERA_TYPE_INDEX or MODEL_TYPE. */
+export function meshOf(type: ObjectType): number {
   return type === 'camera' ? CAMERA_TYPE_INDEX : type === 'model' ? MODEL_TYPE : TYPES.indexOf(type);
 }
 
@@ -80,7 +81,8 @@ export class InstanceLayer {
   }
 
   /** Assigns every object its mesh and slot; called when objects are added, removed or retyped. */
-  layout(objects: readonly SceneObject[]): void {
+  /** `kinds[i]`, when given, is meshOf(objects[i].type), worked out beside the loading of an opened file. */
+  layout(objects: readonly SceneObject[], kinds?: Uint8Array): void {
     const n = objects.length;
     if (this.typeOf.length < n) {
       this.typeOf = new Uint8Array(n * 2);
@@ -88,7 +90,7 @@ export class InstanceLayer {
     }
     const perType = [0, 0, 0];
     for (let i = 0; i < n; i++) {
-      const t = meshOf(objects[i]!.type);
+      const t = kinds ? kinds[i]! : meshOf(objects[i]!.type);
       this.typeOf[i] = t;
       if (t >= TYPES.length) continue; // a camera or a model: no primitive instance
       this.slotOf[i] = perType[t]!;

@@ -21,7 +21,7 @@ import { FrameAxes } from './frame-axes.ts';
 import { RollRing } from './roll-ring.ts';
 import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
-import { InstanceLayer, MODEL_TYPE, primitiveGeometry, TYPES } from './instances.ts';
+import { CAMERA_TYPE_INDEX, InstanceLayer, MODEL_TYPE, primitiveGeometry, TYPES } from './instances.ts';
 import { ModelLayer } from './model-instances.ts';
 import { KeyHandles } from './key-handles.ts';
 import { LookThrough } from './look-through.ts';
@@ -255,11 +255,14 @@ export class Viewport {
     this.motion = motion;
     this.objects = objects;
     const splice = structural ? known ?? listSplice(before, objects) : undefined;
+    // Type indices of an opened file's objects, worked out as its chunks arrived (offerPaths).
+    const kinds = this.offeredKinds?.objects === objects ? this.offeredKinds.kinds : undefined;
+    this.offeredKinds = undefined;
     if (splice && !this.instances.splice(objects, splice)) {
-      this.instances.layout(objects);
+      this.instances.layout(objects, kinds);
       this.allPosesDue = true; // new slots: the next poses go to every instance
     }
-    if (structural) this.frustums.layout(objects);
+    if (structural) this.frustums.layout(objects, kinds ? (i) => kinds[i] === CAMERA_TYPE_INDEX : undefined);
     this.instances.models.setObjects(objects);
     if (this.throughId !== undefined) {
       const at = objects.findIndex((o) => o.id === this.throughId && o.type === 'camera');
@@ -317,10 +320,17 @@ export class Viewport {
     this.requestRender();
   }
 
-  /** Paths sampled off the page for the scene about to be set (an opened file); see OverlayLayer.offerPaths. */
-  offerPaths(paths: SampledPaths): void {
+  /**
+   * Paths sampled off the page for the scene about to be set (an opened file); see
+   * OverlayLayer.offerPaths. `kinds`: meshOf of each of `objects`, taken by the next setScene of
+   * exactly these objects, so the swap reads no object record to lay out the instances.
+   */
+  offerPaths(paths: SampledPaths, kinds?: { readonly objects: readonly SceneObject[]; readonly kinds: Uint8Array }): void {
     this.overlays.offerPaths(paths);
+    this.offeredKinds = kinds;
   }
+
+  private offeredKinds: { readonly objects: readonly SceneObject[]; readonly kinds: Uint8Array } | undefined;
 
   /**
    * Every frame while playing (or after an edit): poses (and scale and colour) into instances; no
