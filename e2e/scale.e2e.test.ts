@@ -1,20 +1,23 @@
 // 100,000 objects of 2–8 keys: main-thread tasks over 50 ms while opening, playing, editing, adding,
 // deleting, undoing and redoing (issue 17), read from a PerformanceObserver of long tasks.
 //
-// The 50 ms target of issue 17 is NOT met yet for the open and for a typed edit, nor reliably for
-// play and an add (on this 2-core machine shared with other work), so those figures are logged,
-// not asserted; what every test asserts is that the action did what it should to the scene. Measured
-// on this 2-core machine (the merge with main's orientations and cameras; scale17's own report in brackets):
-//   run alone: open 16.6 s to a playable scene, tasks of 52–201 ms and a final swap of 405 ms;
-//     play (30 frames) no task over 50 ms; typed edit one task of 75 ms; add none;
-//   beside the unit suite: open 47 s, tasks up to 942 ms, final swap 2,791 ms [637 ms]; play tasks of
-//     51–472 ms [51, 65]; typed edit 297 ms [96]; add 103 ms;
+// The open: two workers prepare the chunks, the page takes each in (JSON text, a few ms), adopts
+// the motion aside and swaps in one short task (app/file-session.ts). Its tasks are asserted under
+// 50 ms where the machine is not loaded, else logged, with the time of each stage. Measured here
+// (load average 10–13 from other sessions; main at c32f2ad in the same run): 28 s → 13–18 s to a
+// playable scene, tasks of up to 980 ms → up to 70–210 ms, the swap 400–980 ms → 110–160 ms.
+// The 50 ms target of issue 17 is NOT met yet for a typed edit, nor reliably for play and an add
+// (on this 2-core machine shared with other work), so those figures are logged, not asserted;
+// what every test asserts is that the action did what it should to the scene. Measured on this
+// 2-core machine (the merge with main's orientations and cameras; scale17's own report in brackets):
+//   run alone: play (30 frames) no task over 50 ms; typed edit one task of 75 ms; add none;
+//   beside the unit suite: play tasks of 51–472 ms [51, 65]; typed edit 297 ms [96]; add 103 ms;
 //   delete, undo, redo: no task over 50 ms in every run, also under load — those three stay asserted.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { availableParallelism, loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
@@ -79,7 +82,7 @@ afterAll(async () => {
 describe('100,000 objects of 2–8 keys, not drawn', () => {
   const tasks: Record<string, number[]> = {};
 
-  it('opens; the longest main-thread task is the final swap', async () => {
+  it('opens: no main-thread task over 50 ms on an unloaded machine; the stages are logged', async () => {
     const from = await now();
     const t0 = Date.now();
     const chooser = p.waitForEvent('filechooser');
@@ -91,10 +94,20 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     await settle();
     tasks.open = await longTasksSince(from);
     console.log(`open ${COUNT} objects (2–8 keys): ${wall} ms to a playable scene; tasks over 50 ms: ${JSON.stringify(tasks.open)}`);
+    // Where the time went (app/file-session.ts): read and check in the loading worker, the sums over
+    // the chunks of prepare, sample and pack (in `workers` workers side by side), the page's share
+    // of taking the chunks in (and its longest chunk), the motion adopted aside, the final swap.
+    const stages = await p.evaluate(() => (performance.getEntriesByName('inbetween:open-times').at(-1) as PerformanceMark | undefined)?.detail as Record<string, number> | undefined);
+    console.log(`open stages (ms): ${Object.entries(stages ?? {}).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')}`);
+    expect(stages?.workers).toBeGreaterThanOrEqual(1);
     expect((await summary()).count).toBe(COUNT);
-    // Not asserted: issue 17's 50 ms is not met by the open (see the top of the file); the longest
-    // task is the final swap, where editor, view and panels take the scene in one task.
-    console.log(`open: longest task ${Math.max(0, ...tasks.open)} ms (target 50 ms, not met yet)`);
+    expect(await p.evaluate(() => window.inbetween.getState())).toBe('stopped');
+    // A long task's length is wall time: where other work shares the two cores every task of the
+    // page stretches with the load (here, beside seven other sessions' builds and tests, 3–5×),
+    // so the 50 ms of issue 17 is asserted only where the machine is not loaded; else it is logged.
+    const load = loadavg()[0]!, cores = availableParallelism();
+    if (load <= cores) expect(Math.max(0, ...tasks.open)).toBeLessThan(50);
+    else console.log(`open: longest task ${Math.max(0, ...tasks.open)} ms, not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
   }, 180_000);
 
   /** Runs `act`, lets what follows it run, and returns the long tasks (ms) that started meanwhile. */
