@@ -134,7 +134,14 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
     const progress = showProgress(`Opening ${file.name}`, () => control.abort());
     void loadScene({ kind: 'file', file }, { signal: control.signal, onProgress: progress.set, inPage: file.size <= IN_PAGE_BYTES }).then(async (r) => {
       progress.close();
-      const staged = r.kind === 'loaded' ? await stage(r) : undefined;
+      let staged: Staged | undefined;
+      try {
+        staged = r.kind === 'loaded' ? await stage(r) : undefined;
+      } catch (e) {
+        // A motion that does not fit its objects (a bug): the open scene stays, and it is said.
+        loading = undefined;
+        return showMessage(`Could not open ${file.name}`, e instanceof Error ? e.message : String(e));
+      }
       loading = undefined;
       if (staged) {
         const go = () => {
