@@ -4,8 +4,9 @@
 // The open: two workers prepare the chunks, the page takes each in (JSON text, a few ms), adopts
 // the motion aside and swaps in one short task (app/file-session.ts). Its tasks are asserted under
 // 50 ms where the machine is not loaded, else logged, with the time of each stage. Measured here
-// (load average 10–13 from other sessions; main at c32f2ad in the same run): 28 s → 13–18 s to a
-// playable scene, tasks of up to 980 ms → up to 70–210 ms, the swap 400–980 ms → 110–160 ms.
+// with `npm run bench:open -- --base c32f2ad` and its forerunner (load average 9–15 from other
+// sessions, main in the same run): 28–44 s → 18–41 s to a playable scene (1.0–1.5×: the cores were
+// busy), longest task 0.8–2.0 s (main's swap) → 130–630 ms, tasks over 50 ms 38–51 → 15–36.
 // The 50 ms target of issue 17 is NOT met yet for a typed edit, nor reliably for play and an add
 // (on this 2-core machine shared with other work), so those figures are logged, not asserted;
 // what every test asserts is that the action did what it should to the scene. Measured on this
