@@ -20,7 +20,7 @@ import { retimeKeys, scaleKeyTimes } from '../core/edit/retime.ts';
 import { setOrientation, type OrientationPatch } from '../core/edit/orientation-commands.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { COLOR_PATTERN } from '../core/model/check-fields.ts';
-import { nextObjectId } from '../core/model/factory.ts';
+import { ObjectIds } from '../core/edit/object-ids.ts';
 import { playabilityProblem } from '../core/model/playable.ts';
 import type { Ease, Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
@@ -96,6 +96,8 @@ export class Editor<V extends View = View> implements EditorApi {
   private groupMove: { object: ObjectId; key: number; from: Vec3Tuple }[] = [];
   private groupFrom: Vec3Tuple | undefined;
   private lastFrameMs = -1;
+  /** The next free id per type, kept up with each edit (no look through every id per Add). */
+  private readonly ids = new ObjectIds();
   /** Set while undo or redo replays a step, so the status line says which. */
   private replaying: string | undefined;
   /** Where the editor reports what it just did (the status bar). */
@@ -104,13 +106,13 @@ export class Editor<V extends View = View> implements EditorApi {
   /** `createView` builds the view on the editor's session (the viewport in the app, a test view in tests). */
   constructor(doc: SceneDocument, createView: (session: Session) => V) {
     this.view = createView(this.session);
-    this.store = new DocumentStore(doc, undefined, (next, previous) => playabilityProblem(next.objects, previous.objects));
-    this.store.subscribe((d, prev) => this.session.batch(() => this.onDocument(d, prev)));
+    this.store = new DocumentStore(doc, undefined, (next, previous, splice) => playabilityProblem(next.objects, previous.objects, splice));
+    this.store.subscribe((d, prev, splice) => this.session.batch(() => this.onDocument(d, prev, splice)));
     // The end of a drag changes what can be undone without changing the document.
     this.store.subscribeHistory(() => this.tell(BIT.history));
     this.session.subscribe((c) => this.tell(sessionBits(c)));
     this.session.batch(() => {
-      this.onDocument(doc, undefined);
+      this.onDocument(doc, undefined, undefined);
       if (doc.objects.length > 0) this.selectObject(0);
     });
     this.view.onEvents({
@@ -232,7 +234,7 @@ export class Editor<V extends View = View> implements EditorApi {
 
   // --- objects ---
   addObject(type: PrimitiveType): void {
-    const { id, name } = nextObjectId(type, this.doc.objects.map((o) => o.id));
+    const { id, name } = this.ids.nextFor(type);
     const t = this.view.orbitTarget;
     const at: Vec3Tuple = [Math.round(t[0]), 0, Math.round(t[2])];
     this.session.batch(() => {
@@ -247,7 +249,7 @@ export class Editor<V extends View = View> implements EditorApi {
    * another orientation; its key has the default field of view.
    */
   addCamera(): void {
-    const { id, name } = nextObjectId('camera', this.doc.objects.map((o) => o.id));
+    const { id, name } = this.ids.nextFor('camera');
     const t = this.view.orbitTarget;
     const at: Vec3Tuple = [Math.round(t[0]), Math.max(1, Math.round(t[1])), Math.round(t[2])];
     this.session.batch(() => {
@@ -259,12 +261,12 @@ export class Editor<V extends View = View> implements EditorApi {
   deleteObject(index: number): void {
     const o = this.doc.objects[index];
     // Said, because a key press deleted it: the user sees what went (and that Undo brings it back).
-    if (o && deleteObject(this.store, o.id)) this.say(`Deleted ${o.name}`);
+    if (o && deleteObject(this.store, o.id, index)) this.say(`Deleted ${o.name}`);
   }
 
   renameObject(index: number, name: string): void {
     const o = this.doc.objects[index];
-    if (o) renameObject(this.store, o.id, name);
+    if (o) renameObject(this.store, o.id, name, index);
   }
 
   selectObject(index: number): void {
@@ -388,7 +390,7 @@ export class Editor<V extends View = View> implements EditorApi {
     if (field.startsWith('rotation') && rotationUnused(o)) return ROTATION_UNUSED;
     // A typed value goes to every selected key (the keyframe window showed "—" where they differ).
     if (this.session.selection.keys.length > 1) return this.patchSelectedKeys((x) => keyPatch(x, field, value), 'Edit keyframe');
-    return setKeyframe(this.store, o.id, at, keyPatch(k, field, value)) ? undefined : this.store.refusal;
+    return setKeyframe(this.store, o.id, at, keyPatch(k, field, value), this.selectedIndex) ? undefined : this.store.refusal;
   }
 
   /** The current key's colour (`#rrggbb`); a message when it was refused. */
@@ -397,7 +399,7 @@ export class Editor<V extends View = View> implements EditorApi {
     const at = this.currentKey;
     if (!o || !o.keyframes[at]) return undefined;
     if (!COLOR_PATTERN.test(color)) return 'Must be a colour #rrggbb';
-    return setKeyframe(this.store, o.id, at, { color: color.toLowerCase() }) ? undefined : this.store.refusal;
+    return setKeyframe(this.store, o.id, at, { color: color.toLowerCase() }, this.selectedIndex) ? undefined : this.store.refusal;
   }
 
   previewKeyField(field: FieldName, value: number): void {
@@ -414,8 +416,8 @@ export class Editor<V extends View = View> implements EditorApi {
       });
       return;
     }
-    const patch = keyPatch(k, field, value);
-    this.fieldGesture.update((d) => patchKeyframe(d, o.id, key, patch));
+    const patch = keyPatch(k, field, value), index = this.selectedIndex;
+    this.fieldGesture.update((d) => patchKeyframe(d, o.id, key, patch, index));
   }
 
   commitKeyField(): void {
@@ -436,7 +438,7 @@ export class Editor<V extends View = View> implements EditorApi {
   setKeyEase(ease: Ease): void {
     const o = this.selected;
     const at = this.currentKey;
-    if (o?.keyframes[at]) setKeyframe(this.store, o.id, at, { ease });
+    if (o?.keyframes[at]) setKeyframe(this.store, o.id, at, { ease }, this.selectedIndex);
   }
 
   /**
@@ -447,7 +449,7 @@ export class Editor<V extends View = View> implements EditorApi {
     const o = this.selected;
     const at = this.currentKey;
     if (!o?.keyframes[at] || at === 0) return undefined;
-    return setKeyframe(this.store, o.id, at, { time: tSec }) ? undefined : this.store.refusal;
+    return setKeyframe(this.store, o.id, at, { time: tSec }, this.selectedIndex) ? undefined : this.store.refusal;
   }
 
   /**
@@ -799,9 +801,9 @@ export class Editor<V extends View = View> implements EditorApi {
       ...(move.tangent !== undefined && { tangent: move.tangent }),
       ...(move.roll !== undefined && { roll: round3(move.roll) }),
     };
-    const from = this.groupFrom;
+    const from = this.groupFrom, index = this.selectedIndex;
     g.update((d) => {
-      patchKeyframe(d, o.id, key, patch);
+      patchKeyframe(d, o.id, key, patch, index);
       // Selected objects move together: each by the same offset as the gizmo's key.
       if (!p || !from) return;
       const dx = p[0] - from[0], dy = p[1] - from[1], dz = p[2] - from[2];
@@ -983,16 +985,18 @@ export class Editor<V extends View = View> implements EditorApi {
     this.session.selectMany(ids, keys, index, key);
   }
 
-  private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
+  private onDocument(doc: SceneDocument, previous: SceneDocument | undefined, known?: ListSplice): void {
     const objects = doc.objects;
-    // Where the lists differ, found once (pointer comparisons) and handed to everything that follows.
-    const splice = previous ? listSplice(previous.objects, objects) : undefined;
+    // Where the lists differ, from the store's changes (or found once by pointer comparisons), and
+    // handed to everything that follows.
+    const splice = previous ? known ?? listSplice(previous.objects, objects) : undefined;
     const structural = !previous || !splice || isStructural(previous.objects, objects, splice);
     const changed: number[] = [];
     if (previous && splice && !structural) {
       for (let i = splice.head; i < splice.head + splice.inserted; i++) if (objects[i] !== previous.objects[i]) changed.push(i);
     }
     const poseCount = this.motion.count;
+    this.ids.follow(previous?.objects ?? [], objects, splice);
     this.motion.sync(objects, splice);
     if (this.poses.length < objects.length * POSE_STRIDE) {
       const grown = new Float32Array(Math.max(64, objects.length * 2) * POSE_STRIDE);
@@ -1006,7 +1010,7 @@ export class Editor<V extends View = View> implements EditorApi {
     if (index < 0 && id !== undefined && objects.length > 0) index = Math.min(session.selectedIndex, objects.length - 1);
     const o = objects[index];
     // The selected object as it was (at the same place unless objects were added or removed).
-    const was = previous && o ? (previous.objects[index]?.id === o.id ? previous.objects[index] : previous.objects.find((x) => x.id === o.id)) : undefined;
+    const was = previous && o ? recordBefore(previous.objects, o.id, index, splice) : undefined;
     const before = was?.keyframes[session.currentKey];
     const key = o ? Math.min(session.currentKey, o.keyframes.length - 1) : 0;
     // Called inside a session batch (the store's subscriber): the view redraws the selection once,
@@ -1061,7 +1065,26 @@ function likelyIndex(objects: readonly SceneObject[], id: string, was: number, s
     const moved = was + splice.inserted - splice.removed;
     if (objects[moved]?.id === id) return moved;
   }
+  if (splice && was >= splice.head && was < splice.head + splice.removed) {
+    // It was in the run that changed: it is in the new run or gone (ids are unique).
+    for (let i = splice.head; i < splice.head + splice.inserted; i++) if (objects[i]!.id === id) return i;
+    return -1;
+  }
   return objects.findIndex((o) => o.id === id);
+}
+
+/**
+ * Object `id`'s record in the list before the edit, from its place `at` now: outside the run it
+ * was at the place the splice maps it to; inside, it is looked for in the old run only (ids are
+ * unique, so it cannot be elsewhere). Undefined for an object the edit added.
+ */
+function recordBefore(before: readonly SceneObject[], id: string, at: number, splice: ListSplice | undefined): SceneObject | undefined {
+  if (!splice) return before.find((x) => x.id === id);
+  const { head, removed, inserted } = splice;
+  if (at < head) return before[at];
+  if (at >= head + inserted) return before[at - inserted + removed];
+  for (let i = head; i < head + removed; i++) if (before[i]!.id === id) return before[i];
+  return undefined;
 }
 
 /** Follow path and look at set the orientation: the typed rotations are kept in the file but unused. */

@@ -4,6 +4,7 @@
 // layer 0 only, so no export draws it (layers.ts). Picking and the selection outline use a solid
 // pyramid of the same shape (frustumPickGeometry).
 import { BufferAttribute, BufferGeometry, DynamicDrawUsage, LineBasicMaterial, LineSegments, Vector3 } from 'three';
+import type { ListSplice } from '../core/model/list-splice.ts';
 import type { SceneObject } from '../core/model/types.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
 import { TYPE_COLOR } from './colors.ts';
@@ -80,6 +81,26 @@ export class CameraFrustums {
   layout(objects: readonly SceneObject[]): void {
     const list: number[] = [];
     objects.forEach((o, i) => { if (o.type === 'camera') list.push(i); });
+    this.setCameras(list);
+  }
+
+  /**
+   * Objects came or went in one run (list-splice.ts): the cameras before it stay, those after it
+   * move by the change in count, and the run's own are looked at; nothing else of the list is read
+   * (an add at 100,000 objects costs what it does at 100).
+   */
+  splice(objects: readonly SceneObject[], splice: ListSplice): void {
+    const { head, removed, inserted } = splice;
+    const list: number[] = [];
+    const cams = this.cameras;
+    let c = 0;
+    for (; c < cams.length && cams[c]! < head; c++) list.push(cams[c]!);
+    for (let i = head; i < head + inserted; i++) if (objects[i]!.type === 'camera') list.push(i);
+    for (; c < cams.length; c++) if (cams[c]! >= head + removed) list.push(cams[c]! + inserted - removed);
+    this.setCameras(list);
+  }
+
+  private setCameras(list: readonly number[]): void {
     this.cameras = Uint32Array.from(list);
     if (this.positions.length !== list.length * VERTICES * 3) {
       this.positions = new Float32Array(list.length * VERTICES * 3);

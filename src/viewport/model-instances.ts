@@ -9,6 +9,7 @@ import {
   type BufferGeometry, type Material, type Object3D,
 } from 'three';
 import { GLTFLoader, type GLTFParser } from 'three/addons/loaders/GLTFLoader.js';
+import type { ListSplice } from '../core/model/list-splice.ts';
 import type { Asset, SceneObject } from '../core/model/types.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
@@ -53,6 +54,10 @@ export class ModelLayer {
   private objects: readonly SceneObject[] = [];
   /** Per object index: the model's hash, or undefined for a primitive or camera. */
   private modelOf: (string | undefined)[] = [];
+  /** How many objects show a model (modelOf is left empty while none does). */
+  private modelCount = 0;
+  /** The assets changed since the last setObjects: every object's model is looked up again. */
+  private assetsChanged = false;
   private poses: Float32Array | undefined;
   private looks: Float32Array | undefined;
   private wireframe = false;
@@ -85,26 +90,73 @@ export class ModelLayer {
       if (entry.state === 'ready') this.free(entry);
       this.models.delete(hash);
     }
+    if (hashOf.size !== this.hashOf.size || [...hashOf].some(([id, h]) => this.hashOf.get(id) !== h)) this.assetsChanged = true;
     this.hashOf = hashOf;
   }
 
-  /** Which objects show which model (after any edit: `scale` and `pivot` are read from here). */
-  setObjects(objects: readonly SceneObject[]): void {
+  /**
+   * Which objects show which model (after any edit: `scale` and `pivot` are read from here).
+   * `splice` (the run where the list differs from the last one) or, for an edit that added and
+   * removed nothing, `changed` (the places whose record changed) limit the look to those places;
+   * while no object shows a model before or after, nothing else is done, so an edit at 100,000
+   * objects without models costs what it does at 100.
+   */
+  setObjects(objects: readonly SceneObject[], splice?: ListSplice, changed?: readonly number[]): void {
+    const before = this.objects;
     this.objects = objects;
-    this.modelOf.length = objects.length;
-    for (let i = 0; i < objects.length; i++) {
-      const o = objects[i]!;
-      const hash = o.type === 'model' && o.asset !== undefined ? this.hashOf.get(o.asset) : undefined;
-      this.modelOf[i] = hash;
-      if (hash !== undefined && !this.models.has(hash)) this.load(this.assetOf.get(hash)!);
+    const had = this.modelCount;
+    const assetsChanged = this.assetsChanged;
+    this.assetsChanged = false;
+    const fits = splice !== undefined && splice.inserted <= 1024 && !assetsChanged;
+    if (fits && splice.head + splice.removed + splice.tail === before.length && splice.head + splice.inserted + splice.tail === objects.length) {
+      const { head, removed, inserted } = splice;
+      if (had === 0) {
+        // modelOf is empty while no object shows a model: only the new run can bring one.
+        for (let i = head; i < head + inserted && this.modelCount === 0; i++) if (objects[i]!.type === 'model') this.modelCount = 1;
+        if (this.modelCount === 0) return;
+        this.scan(objects);
+      } else {
+        const hashes: (string | undefined)[] = [];
+        for (let i = head; i < head + inserted; i++) hashes.push(this.hashFor(objects[i]!));
+        for (let i = head; i < head + removed; i++) if (this.modelOf[i] !== undefined) this.modelCount--;
+        for (const h of hashes) if (h !== undefined) this.modelCount++;
+        this.modelOf.splice(head, removed, ...hashes);
+      }
+    } else if (changed && !assetsChanged && before.length === objects.length && had === 0) {
+      let any = false;
+      for (const i of changed) if (objects[i]?.type === 'model') any = true;
+      if (!any) return;
+      this.scan(objects);
+    } else {
+      this.scan(objects);
     }
+    if (this.modelCount === 0 && had === 0) return;
     for (const entry of this.models.values()) if (entry.state === 'ready') this.assign(entry);
     if (this.poses) this.writePoses(this.poses, this.looks);
   }
 
+  /** Every object's model, counted (modelOf empty when none shows one). */
+  private scan(objects: readonly SceneObject[]): void {
+    this.modelOf.length = objects.length;
+    this.modelCount = 0;
+    for (let i = 0; i < objects.length; i++) {
+      const hash = this.hashFor(objects[i]!);
+      this.modelOf[i] = hash;
+      if (hash !== undefined) this.modelCount++;
+    }
+    if (this.modelCount === 0) this.modelOf.length = 0;
+  }
+
+  /** The hash of the model object `o` shows (its parse started if it is new), else undefined. */
+  private hashFor(o: SceneObject): string | undefined {
+    const hash = o.type === 'model' && o.asset !== undefined ? this.hashOf.get(o.asset) : undefined;
+    if (hash !== undefined && !this.models.has(hash)) this.load(this.assetOf.get(hash)!);
+    return hash;
+  }
+
   /** Whether some object of the scene is drawn as a model. */
   get hasModels(): boolean {
-    return this.modelOf.some((h) => h !== undefined);
+    return this.modelCount > 0;
   }
 
   /** The object's bounds in its own frame (pivot and scale applied), once its model is loaded. */

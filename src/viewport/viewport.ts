@@ -254,13 +254,17 @@ export class Viewport {
     const before = this.objects;
     this.motion = motion;
     this.objects = objects;
-    const splice = structural ? known ?? listSplice(before, objects) : undefined;
+    // A splice the editor worked out is used only if it is one of these very lists' (counts agree).
+    const fits = known !== undefined && known.head + known.removed + known.tail === before.length
+      && known.head + known.inserted + known.tail === objects.length;
+    const splice = structural ? (fits ? known : listSplice(before, objects)) : undefined;
     if (splice && !this.instances.splice(objects, splice)) {
       this.instances.layout(objects);
       this.allPosesDue = true; // new slots: the next poses go to every instance
     }
-    if (structural) this.frustums.layout(objects);
-    this.instances.models.setObjects(objects);
+    if (splice) this.frustums.splice(objects, splice);
+    else if (structural) this.frustums.layout(objects);
+    this.instances.models.setObjects(objects, splice ?? (fits ? known : undefined), changed);
     if (this.throughId !== undefined) {
       const at = objects.findIndex((o) => o.id === this.throughId && o.type === 'camera');
       if (at < 0) this.lookThrough(-1);

@@ -8,15 +8,16 @@ export function addObject(store: DocumentStore, object: SceneObject, index = sto
   store.transact(`Add ${object.name}`, (d) => d.insert(index, object));
 }
 
-export function deleteObject(store: DocumentStore, id: ObjectId): boolean {
-  return store.transact('Delete object', (d) => void d.remove(id));
+/** `at` (here and below): where the caller believes the object is, tried before a search by id. */
+export function deleteObject(store: DocumentStore, id: ObjectId, at?: number): boolean {
+  return store.transact('Delete object', (d) => void d.remove(id, at));
 }
 
 /** Renames an object; names are cut to the file format's 200 characters (never inside a surrogate pair). */
-export function renameObject(store: DocumentStore, id: ObjectId, name: string): boolean {
+export function renameObject(store: DocumentStore, id: ObjectId, name: string, at?: number): boolean {
   const clean = cutName(name);
   return store.transact('Rename', (d) =>
-    d.update(id, (o) => (o.name === clean ? o : { ...o, name: clean })),
+    d.update(id, (o) => (o.name === clean ? o : { ...o, name: clean }), at),
   );
 }
 
@@ -39,7 +40,7 @@ export function setInterpolation(store: DocumentStore, id: ObjectId, patch: Part
 }
 
 /** Changes fields of one key inside a draft (used by transactions and by drag gestures). */
-export function patchKeyframe(draft: Draft, id: ObjectId, key: number, patch: Partial<Keyframe>): void {
+export function patchKeyframe(draft: Draft, id: ObjectId, key: number, patch: Partial<Keyframe>, at?: number): void {
   draft.update(id, (o) => {
     const old = o.keyframes[key];
     if (!old) return o;
@@ -48,11 +49,11 @@ export function patchKeyframe(draft: Draft, id: ObjectId, key: number, patch: Pa
     const keyframes = o.keyframes.slice();
     keyframes[key] = next;
     return { ...o, keyframes };
-  });
+  }, at);
 }
 
-export function setKeyframe(store: DocumentStore, id: ObjectId, key: number, patch: Partial<Keyframe>): boolean {
-  return store.transact('Edit keyframe', (d) => patchKeyframe(d, id, key, patch));
+export function setKeyframe(store: DocumentStore, id: ObjectId, key: number, patch: Partial<Keyframe>, at?: number): boolean {
+  return store.transact('Edit keyframe', (d) => patchKeyframe(d, id, key, patch, at));
 }
 
 /** Takes key `key`'s pin away (its `time`), so its speed is the typed one again. */

@@ -1,12 +1,20 @@
 // The document store: the one place the scene document changes. Each change is a transaction of
 // recorded diffs (history.ts); undo and redo replay them backwards and forwards. A gesture (a drag)
 // is a temporary transaction that is replaced on every move and committed once (Theatre.js).
+import { spliceBetween, spliceOfChanges, type ListSplice } from '../model/list-splice.ts';
 import type { ObjectId, SceneDocument, SceneObject } from '../model/types.ts';
 import { applyChanges, invertChanges, type Change, type DocumentMeta, type Transaction } from './history.ts';
 
 export const DEFAULT_HISTORY_LIMIT = 500;
 
-export type StoreListener = (doc: SceneDocument, previous: SceneDocument) => void;
+/**
+ * Told of every new document. `splice`: where the object lists differ, worked out from the
+ * recorded changes (no pass over the list); undefined for a reset, where anything may differ.
+ */
+export type StoreListener = (doc: SceneDocument, previous: SceneDocument, splice: ListSplice | undefined) => void;
+
+/** Vets an edit (see DocumentStore); `splice` says where the object lists differ. */
+export type StoreInvariant = (next: SceneDocument, previous: SceneDocument, splice: ListSplice) => string | undefined;
 
 /** Builds the changes of one transaction against the document as it stands. */
 export class Draft {
@@ -28,12 +36,17 @@ export class Draft {
     return this.objects;
   }
 
-  indexOf(id: ObjectId): number {
+  /**
+   * Where object `id` is; `at`, where the caller believes it is (the editor knows the selected
+   * object's place), is tried first, so an edit at 100,000 objects does not search the list.
+   */
+  indexOf(id: ObjectId, at = -1): number {
+    if (this.objects[at]?.id === id) return at;
     return this.objects.findIndex((o) => o.id === id);
   }
 
-  get(id: ObjectId): SceneObject | undefined {
-    return this.objects[this.indexOf(id)];
+  get(id: ObjectId, at?: number): SceneObject | undefined {
+    return this.objects[this.indexOf(id, at)];
   }
 
   insert(index: number, object: SceneObject): void {
@@ -42,8 +55,8 @@ export class Draft {
     this.changes.push({ kind: 'insert', index: at, object });
   }
 
-  remove(id: ObjectId): SceneObject | undefined {
-    const index = this.indexOf(id);
+  remove(id: ObjectId, at?: number): SceneObject | undefined {
+    const index = this.indexOf(id, at);
     if (index < 0) return undefined;
     const object = this.objects[index] as SceneObject;
     this.objects.splice(index, 1);
@@ -59,8 +72,8 @@ export class Draft {
   }
 
   /** Replaces an object's record with what `fn` returns; a no-op when `fn` returns the same record. */
-  update(id: ObjectId, fn: (object: SceneObject) => SceneObject): void {
-    const index = this.indexOf(id);
+  update(id: ObjectId, fn: (object: SceneObject) => SceneObject, at?: number): void {
+    const index = this.indexOf(id, at);
     if (index < 0) return;
     const before = this.objects[index] as SceneObject;
     const after = fn(before);
@@ -98,7 +111,7 @@ export class DocumentStore {
   private readonly redoStack: Step[] = [];
   private readonly listeners = new Set<StoreListener>();
   private readonly historyListeners = new Set<() => void>();
-  private gesture: { label: string; base: SceneDocument; changes: Change[]; serial: number } | undefined;
+  private gesture: { label: string; base: SceneDocument; changes: Change[]; serial: number; splice: ListSplice } | undefined;
   /** Serials are never reused, so a state that left the history can never be named again. */
   private nextSerial = 1;
   /** The position of the state below the oldest step (the document as reset, or after a forgotten step). */
@@ -114,7 +127,7 @@ export class DocumentStore {
   constructor(
     doc: SceneDocument,
     readonly historyLimit = DEFAULT_HISTORY_LIMIT,
-    private readonly invariant: (next: SceneDocument, previous: SceneDocument) => string | undefined = () => undefined,
+    private readonly invariant: StoreInvariant = () => undefined,
   ) {
     this.current = doc;
   }
@@ -175,17 +188,21 @@ export class DocumentStore {
     this.commitGesture();
     const draft = new Draft(this.current);
     fn(draft);
-    this.refusal = draft.changes.length === 0 ? undefined : this.invariant(draft.doc, this.current);
-    if (draft.changes.length === 0 || this.refusal !== undefined) return false;
+    if (draft.changes.length === 0) { this.refusal = undefined; return false; }
+    const splice = spliceOfChanges(draft.changes, this.current.objects.length);
+    this.refusal = this.invariant(draft.doc, this.current, splice);
+    if (this.refusal !== undefined) return false;
     this.push({ label, changes: draft.changes, serial: this.nextSerial++ });
-    this.setDoc(draft.doc);
+    this.setDoc(draft.doc, splice);
     return true;
   }
 
   /** Starts a gesture: changes show at once, and become one undo step on commit. */
   beginGesture(label: string): Gesture {
     this.commitGesture();
-    const state = { label, base: this.current, changes: [] as Change[], serial: this.nextSerial++ };
+    const length = this.current.objects.length;
+    // The run the current move changed against the base (none yet).
+    const state = { label, base: this.current, changes: [] as Change[], serial: this.nextSerial++, splice: { head: length, tail: 0, removed: 0, inserted: 0 } };
     this.gesture = state;
     this.historyChanged();
     const live = () => this.gesture === state;
@@ -194,10 +211,14 @@ export class DocumentStore {
         if (!live()) return;
         const draft = new Draft(state.base);
         fn(draft);
-        this.refusal = this.invariant(draft.doc, state.base);
+        const splice = spliceOfChanges(draft.changes, state.base.objects.length);
+        this.refusal = this.invariant(draft.doc, state.base, splice);
         if (this.refusal !== undefined) return;
+        // Each move is rebuilt from the base: against the previous move, both runs may differ.
+        const between = spliceBetween(state.splice, splice);
         state.changes = draft.changes;
-        this.setDoc(draft.doc);
+        state.splice = splice;
+        this.setDoc(draft.doc, between);
       },
       commit: () => {
         if (live()) this.commitGesture();
@@ -205,7 +226,8 @@ export class DocumentStore {
       cancel: () => {
         if (!live()) return;
         this.gesture = undefined;
-        this.setDoc(state.base);
+        const length = state.base.objects.length;
+        this.setDoc(state.base, spliceBetween(state.splice, { head: length, tail: 0, removed: 0, inserted: 0 }));
         this.historyChanged();
       },
     };
@@ -216,7 +238,8 @@ export class DocumentStore {
     const tx = this.undoStack.pop();
     if (!tx) return false;
     this.redoStack.push(tx);
-    this.setDoc(applyChanges(this.current, invertChanges(tx.changes)));
+    const changes = invertChanges(tx.changes);
+    this.setDoc(applyChanges(this.current, changes), spliceOfChanges(changes, this.current.objects.length));
     return true;
   }
 
@@ -225,7 +248,7 @@ export class DocumentStore {
     const tx = this.redoStack.pop();
     if (!tx) return false;
     this.undoStack.push(tx);
-    this.setDoc(applyChanges(this.current, tx.changes));
+    this.setDoc(applyChanges(this.current, tx.changes), spliceOfChanges(tx.changes, this.current.objects.length));
     return true;
   }
 
@@ -235,7 +258,7 @@ export class DocumentStore {
     this.undoStack.length = 0;
     this.redoStack.length = 0;
     this.basePosition = this.nextSerial++;
-    this.setDoc(doc);
+    this.setDoc(doc, undefined);
   }
 
   private commitGesture(): void {
@@ -257,10 +280,10 @@ export class DocumentStore {
     this.redoStack.length = 0;
   }
 
-  private setDoc(doc: SceneDocument): void {
+  private setDoc(doc: SceneDocument, splice: ListSplice | undefined): void {
     const previous = this.current;
     if (doc === previous) return;
     this.current = doc;
-    for (const listener of this.listeners) listener(doc, previous);
+    for (const listener of this.listeners) listener(doc, previous, splice);
   }
 }

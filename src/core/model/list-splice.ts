@@ -23,3 +23,48 @@ export function listSplice<T>(before: readonly T[], after: readonly T[]): ListSp
   while (tail < min - head && before[m - 1 - tail] === after[n - 1 - tail]) tail++;
   return { head, tail, removed: m - head - tail, inserted: n - head - tail };
 }
+
+/** One primitive list change, as the document store records them (core/edit/history.ts). */
+export interface IndexedChange {
+  readonly kind: 'insert' | 'remove' | 'update' | 'meta';
+  readonly index?: number;
+}
+
+/**
+ * The run that changes `changes` make to a list of `length` records, applied in order, without
+ * looking at the list: a place before every change's index is never touched or moved, and a
+ * place after every change's index keeps its distance from the end. So an edit of one object at
+ * 100,000 costs the same as at 100. Not always the smallest run (a record put back where it was
+ * still counts), but every place outside it holds the same record in both lists.
+ */
+export function spliceOfChanges(changes: readonly IndexedChange[], length: number): ListSplice {
+  let head = length, tail = length, n = length;
+  for (const c of changes) {
+    if (c.kind === 'meta' || c.index === undefined) continue;
+    const i = c.index;
+    head = Math.min(head, i);
+    if (c.kind === 'insert') {
+      tail = Math.min(tail, n - i);
+      n++;
+    } else {
+      tail = Math.min(tail, n - 1 - i);
+      if (c.kind === 'remove') n--;
+    }
+  }
+  head = Math.min(head, n, length);
+  tail = Math.min(tail, n - head, length - head);
+  return { head, tail, removed: length - head - tail, inserted: n - head - tail };
+}
+
+/**
+ * Splices `a` (base → x) and `b` (base → y) of one base list: the run that turns x into y (a
+ * gesture's previous move into its next). A place outside both runs holds the base's record in
+ * x and in y. A run of nothing (x or y is the base) leaves the other's run as it is.
+ */
+export function spliceBetween(a: ListSplice, b: ListSplice): ListSplice {
+  const x = a.head + a.inserted + a.tail, y = b.head + b.inserted + b.tail;
+  if (a.removed === 0 && a.inserted === 0) return b;
+  if (b.removed === 0 && b.inserted === 0) return { head: a.head, tail: a.tail, removed: a.inserted, inserted: a.removed };
+  const head = Math.min(a.head, b.head), tail = Math.min(a.tail, b.tail);
+  return { head, tail, removed: x - head - tail, inserted: y - head - tail };
+}

@@ -1,7 +1,7 @@
 // The editor's invariant for edits (DocumentStore): every object it holds can be played, baked and
 // exported, as every file it opens can. A message refuses the edit and is shown beside the field.
 import { objectTooLongSec, overLimitText } from './duration-limit.ts';
-import { listSplice } from './list-splice.ts';
+import { listSplice, type ListSplice } from './list-splice.ts';
 import { pinnedTiming } from './pin-check.ts';
 import { neverEndingSegment, standstillProblem } from './standstill.ts';
 import type { SceneObject } from './types.ts';
@@ -10,12 +10,13 @@ import type { SceneObject } from './types.ts';
  * A message for the first changed object that could never arrive, has a pinned key it cannot reach
  * in time, or lasts too long; undefined when all is well.
  */
-export function playabilityProblem(all: readonly SceneObject[], allPrevious: readonly SceneObject[]): string | undefined {
+export function playabilityProblem(all: readonly SceneObject[], allPrevious: readonly SceneObject[], known?: ListSplice): string | undefined {
   // Only the run where the lists differ can hold a changed record (a deleted object shifts the
   // rest, which a place-by-place comparison would take for 100,000 changes). Every check below
   // (standstill, pins, duration) looks at one object's own keys only, so the records outside the
-  // run, the very ones checked when they were made, need no second look.
-  const { head, removed, inserted } = listSplice(allPrevious, all);
+  // run, the very ones checked when they were made, need no second look. The store knows the run
+  // from its changes (`known`), which spares a pass over 100,000 objects per edit.
+  const { head, removed, inserted } = known ?? listSplice(allPrevious, all);
   const objects = all.slice(head, head + inserted);
   const previous = removed === inserted ? allPrevious.slice(head, head + removed) : [];
   const standstill = standstillProblem(objects, previous);
