@@ -48,3 +48,42 @@ describe('Editor: edits at a standing playhead pose only what changed', () => {
     expectPosesOfWholeScene(t);
   });
 });
+
+/**
+ * Objects whose id and type count how often they are read: an edit proportional to what it
+ * changes reads a few objects' ids, whatever the scene's size; one that looks through the whole
+ * list (a search by id, every id for the next free name, every type) reads thousands.
+ */
+function countingScene(n: number): { doc: ReturnType<typeof createScene>; reads: () => number; reset: () => void } {
+  let reads = 0;
+  const objects = scene(n).objects.map((o) => {
+    const { id, type, ...rest } = o;
+    const counted = { ...rest } as typeof o;
+    Object.defineProperty(counted, 'id', { enumerable: true, get: () => { reads++; return id; } });
+    Object.defineProperty(counted, 'type', { enumerable: true, get: () => { reads++; return type; } });
+    return counted;
+  });
+  return { doc: createScene(objects), reads: () => reads, reset: () => { reads = 0; } };
+}
+
+describe('Editor: an edit of one object reads a few objects, not the whole list', () => {
+  it('adds, deletes, renames, undoes and redoes at 3,000 objects reading fewer than 100 ids and types each', () => {
+    const c = countingScene(3000);
+    const t = new TestEditor(c.doc);
+    // The first Add gathers the ids of each type once (ObjectIds); later ones follow the edits.
+    t.select(1500).addCube().undo();
+    const cost: Record<string, number> = {};
+    const measure = (name: string, act: () => void) => { c.reset(); act(); cost[name] = c.reads(); };
+    measure('add', () => t.addCube());
+    measure('rename', () => t.rename('New name'));
+    measure('undo rename', () => t.undo());
+    measure('delete', () => t.select(1500).deleteObject());
+    measure('undo delete', () => t.undo());
+    measure('redo delete', () => t.redo());
+    measure('typed speed', () => t.select(10).setField('speed', 3));
+    const over = Object.entries(cost).filter(([, reads]) => reads >= 100);
+    expect(over).toEqual([]);
+    expect(t.objects.length).toBe(3000);
+    expect(t.objects.some((o) => o.id === 'cube-1')).toBe(true);
+  });
+});

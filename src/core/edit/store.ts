@@ -4,6 +4,7 @@
 import { spliceBetween, spliceOfChanges, type ListSplice } from '../model/list-splice.ts';
 import type { ObjectId, SceneDocument, SceneObject } from '../model/types.ts';
 import { applyChanges, invertChanges, type Change, type DocumentMeta, type Transaction } from './history.ts';
+import { LookTargets } from './look-targets.ts';
 
 export const DEFAULT_HISTORY_LIMIT = 500;
 
@@ -22,7 +23,11 @@ export class Draft {
   private objects: SceneObject[];
   private meta: DocumentMeta;
 
-  constructor(doc: SceneDocument) {
+  /**
+   * `lookers`: the objects of `doc` looking at an id, when the store keeps that index (else every
+   * object is read on a remove).
+   */
+  constructor(doc: SceneDocument, private readonly lookers?: (id: ObjectId) => Iterable<ObjectId>) {
     this.objects = doc.objects.slice();
     const { objects: _objects, ...meta } = doc;
     this.meta = meta;
@@ -64,10 +69,19 @@ export class Draft {
     // An object that looked at this one now looks at the point where it started: a look-at target
     // that names no object would make the scene unreadable (objects[i].orientation.target).
     const point = object.keyframes[0]?.position;
-    for (const o of this.objects) {
-      if (o.orientation?.target !== id || point === undefined) continue;
+    if (point === undefined) return object;
+    const retarget = (o: SceneObject | undefined) => {
+      if (o?.orientation?.target !== id) return;
       this.update(o.id, (x) => ({ ...x, orientation: { ...x.orientation!, target: [point[0], point[1], point[2]] } }));
+    };
+    if (!this.lookers) {
+      for (const o of this.objects) retarget(o);
+      return object;
     }
+    // Those that looked at it before this draft, and those this draft changed (they may look at it now).
+    const candidates = new Set<ObjectId>(this.lookers(id));
+    for (const c of this.changes) if (c.kind === 'insert') candidates.add(c.object.id); else if (c.kind === 'update') candidates.add(c.after.id);
+    for (const other of candidates) retarget(this.get(other));
     return object;
   }
 
@@ -111,6 +125,8 @@ export class DocumentStore {
   private readonly redoStack: Step[] = [];
   private readonly listeners = new Set<StoreListener>();
   private readonly historyListeners = new Set<() => void>();
+  /** Who looks at whom, kept up with every document (a delete finds its lookers without a scan). */
+  private readonly looks = new LookTargets();
   private gesture: { label: string; base: SceneDocument; changes: Change[]; serial: number; splice: ListSplice } | undefined;
   /** Serials are never reused, so a state that left the history can never be named again. */
   private nextSerial = 1;
@@ -130,6 +146,7 @@ export class DocumentStore {
     private readonly invariant: StoreInvariant = () => undefined,
   ) {
     this.current = doc;
+    this.looks.follow([], doc.objects, undefined);
   }
 
   get doc(): SceneDocument {
@@ -186,7 +203,7 @@ export class DocumentStore {
   /** Runs one transaction; returns false (and records nothing) when it changed nothing. */
   transact(label: string, fn: (draft: Draft) => void): boolean {
     this.commitGesture();
-    const draft = new Draft(this.current);
+    const draft = new Draft(this.current, (id) => this.looks.lookersOf(id));
     fn(draft);
     if (draft.changes.length === 0) { this.refusal = undefined; return false; }
     const splice = spliceOfChanges(draft.changes, this.current.objects.length);
@@ -284,6 +301,7 @@ export class DocumentStore {
     const previous = this.current;
     if (doc === previous) return;
     this.current = doc;
+    this.looks.follow(previous.objects, doc.objects, splice);
     for (const listener of this.listeners) listener(doc, previous, splice);
   }
 }
