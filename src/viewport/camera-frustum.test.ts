@@ -59,3 +59,31 @@ describe('sceneCameraAt', () => {
     expect(() => sceneCameraAt(motion, 0)).toThrow(/not a camera/);
   });
 });
+
+describe('CameraFrustums follow splices', () => {
+  it('an add or delete gives the cameras layout() would, reading only the objects of the run', async () => {
+    const { CameraFrustums } = await import('./camera-frustum.ts');
+    let reads = 0;
+    const counted = (type: 'cube' | 'camera', id: string) => {
+      const o = createObject(type, id, id, [defaultKeyframe([0, 0, 0])]);
+      return Object.defineProperty({ ...o }, 'type', { enumerable: true, get: () => { reads++; return type; } });
+    };
+    const objects = Array.from({ length: 3000 }, (_, i) => counted(i % 700 === 3 ? 'camera' : 'cube', `o${i}`));
+    const f = new CameraFrustums(), g = new CameraFrustums();
+    f.layout(objects);
+    const cameras = (x: InstanceType<typeof CameraFrustums>) => Array.from((x as unknown as { cameras: Uint32Array }).cameras);
+    const steps: [typeof objects, { head: number; tail: number; removed: number; inserted: number }][] = [];
+    const withCamera = [...objects.slice(0, 1000), counted('camera', 'new'), ...objects.slice(1000)];
+    steps.push([withCamera, { head: 1000, tail: 2000, removed: 0, inserted: 1 }]);
+    const deleted = [...withCamera.slice(0, 3), ...withCamera.slice(4)];
+    steps.push([deleted, { head: 3, tail: withCamera.length - 4, removed: 1, inserted: 0 }]);
+    for (const [list, splice] of steps) {
+      reads = 0;
+      f.splice(list, splice);
+      expect(reads).toBeLessThan(5);
+      g.layout(list);
+      expect(cameras(f)).toEqual(cameras(g));
+      expect(f.count).toBe(g.count);
+    }
+  });
+});

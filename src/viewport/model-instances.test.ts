@@ -76,3 +76,43 @@ describe('ModelLayer', () => {
     expect(layer.hasModels).toBe(false);
   });
 });
+
+describe('ModelLayer follows splices', () => {
+  const cube = (id: string) => createObject('cube', id, id, [defaultKeyframe([0, 0, 0])]);
+
+  it('reads only the run of an edit while no object shows a model, and picks up a model added or removed by one', async () => {
+    const asset = await boxAsset();
+    let ready!: () => void;
+    const loaded = new Promise<void>((r) => { ready = r; });
+    const layer = new ModelLayer(() => ready());
+    layer.setAssets([asset]);
+    let reads = 0;
+    const counted = (id: string): SceneObject => {
+      const o = cube(id);
+      return Object.defineProperty<SceneObject>({ ...o }, 'type', { enumerable: true, get: () => { reads++; return o.type; } });
+    };
+    const objects = Array.from({ length: 2000 }, (_, i) => counted(`o${i}`));
+    layer.setObjects(objects);
+    reads = 0;
+    const added = [...objects.slice(0, 1000), counted('new'), ...objects.slice(1000)];
+    layer.setObjects(added, { head: 1000, tail: 1000, removed: 0, inserted: 1 });
+    expect(reads).toBeLessThan(5);
+    expect(layer.hasModels).toBe(false);
+
+    const withModel = [...added.slice(0, 5), model('m', asset.id), ...added.slice(5)];
+    layer.setObjects(withModel, { head: 5, tail: added.length - 5, removed: 0, inserted: 1 });
+    expect(layer.hasModels).toBe(true);
+    await loaded;
+    expect(layer.meshes[0]!.count).toBe(1);
+    expect(layer.objectIndex(layer.meshes[0]!, 0)).toBe(5);
+    // An object added before it moves the model's instance to the next object index.
+    const shifted = [cube('first'), ...withModel];
+    layer.setObjects(shifted, { head: 0, tail: withModel.length, removed: 0, inserted: 1 });
+    expect(layer.objectIndex(layer.meshes[0]!, 0)).toBe(6);
+    layer.setObjects(withModel, { head: 0, tail: withModel.length, removed: 1, inserted: 0 });
+    expect(layer.objectIndex(layer.meshes[0]!, 0)).toBe(5);
+    layer.setObjects(added, { head: 5, tail: added.length - 5, removed: 1, inserted: 0 });
+    expect(layer.hasModels).toBe(false);
+    expect(layer.meshes[0]!.count).toBe(0);
+  });
+});
