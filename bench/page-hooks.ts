@@ -5,6 +5,7 @@ import { Raycaster, Vector2 } from 'three';
 import { FRAME_SPANS, type Editor } from '../src/app/editor.ts';
 import { REBUILD_KEYS, type Viewport } from '../src/viewport/viewport.ts';
 import { diffObjects } from '../src/io/autosave.ts';
+import type { ListSplice } from '../src/core/model/list-splice.ts';
 import { viewportScene } from './scenes.ts';
 
 export interface BenchResult {
@@ -142,13 +143,17 @@ export function installBenchHooks(editor: Editor, viewport: Viewport): void {
         editor.setShowKeyframes('active');
       }
       const costs = { add: [] as number[], delete: [] as number[], rename: [] as number[], undo: [] as number[], redo: [] as number[], diff: [] as number[] };
+      // The autosave gets each edit's splice from the store (file-session.ts) and diffs with it.
+      let splice: ListSplice | undefined;
+      const unsubscribe = editor.store.subscribe((_d, _p, s) => { splice = s; });
       const timed = (into: number[], run: () => void) => {
         const before = editor.doc.objects;
+        splice = undefined;
         const t0 = performance.now();
         run();
         into.push(performance.now() - t0);
         const t1 = performance.now();
-        diffObjects(before, editor.doc.objects);
+        diffObjects(before, editor.doc.objects, splice);
         costs.diff.push(performance.now() - t1);
       };
       const settle = () => new Promise((resolve) => setTimeout(resolve, 0));
@@ -168,6 +173,7 @@ export function installBenchHooks(editor: Editor, viewport: Viewport): void {
         timed(costs.undo, () => editor.undo());
         await settle();
       }
+      unsubscribe();
       const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)] ?? NaN; };
       return {
         objects: n, rounds, addMs: median(costs.add), deleteMs: median(costs.delete), renameMs: median(costs.rename),

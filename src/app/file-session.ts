@@ -4,7 +4,8 @@
 // a worker behind a progress dialog (io/scene-loader.ts); the open scene stays as it is until the
 // new one is complete, and Cancel keeps it.
 import { createScene } from '../core/model/factory.ts';
-import type { SceneDocument } from '../core/model/types.ts';
+import type { ListSplice } from '../core/model/list-splice.ts';
+import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { Autosave, type AutosaveStats, type AutosaveStatus, type StoredCopy } from '../io/autosave.ts';
 import { SceneFiles } from '../io/files.ts';
 import { loadScene, type LoadedScene } from '../io/scene-loader.ts';
@@ -58,8 +59,10 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
   const title = () => {
     document.title = `${isDirty() ? '• ' : ''}${visibleText(files.fileName)} – Inbetween`;
   };
-  const persist = () => autosave?.schedule(editor.doc, { fileName: files.fileName, dirty: isDirty() });
-  editor.store.subscribe(() => { title(); persist(); });
+  const persist = (change?: { previous: readonly SceneObject[]; splice: ListSplice }) =>
+    autosave?.schedule(editor.doc, { fileName: files.fileName, dirty: isDirty() }, change);
+  // The store's splice goes along, so the save compares only the objects an edit changed.
+  editor.store.subscribe((_doc, previous, splice) => { title(); persist(splice && { previous: previous.objects, splice }); });
 
   const replace = (doc: SceneDocument, name: string) => {
     files.fileName = name;

@@ -513,6 +513,73 @@ describe('diffObjects', () => {
   });
 });
 
+describe('Autosave follows the editor\'s splices', () => {
+  /** The list as a proxy counting the places read, so a save that compares every object shows. */
+  const counting = (list: SceneObject[], reads: { n: number }): SceneObject[] => new Proxy(list, {
+    get: (t, k, r) => { if (typeof k === 'string' && /^\d+$/.test(k)) reads.n++; return Reflect.get(t, k, r) as unknown; },
+  });
+
+  it('writes two edits among 3,000 objects reading only the places they changed', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const base = Array.from({ length: 3000 }, (_, i) => object(`o${i}`));
+    const doc0 = scene(base);
+    await save(a, doc0);
+    const reads = { n: 0 };
+    const edited = base.slice();
+    edited[1200] = object('o1200', 7);
+    const doc1 = { ...doc0, objects: counting(edited, reads) };
+    a.schedule(doc1, info, { previous: doc0.objects, splice: { head: 1200, tail: 1799, removed: 1, inserted: 1 } });
+    // Two edits before one save: their runs join (the places between them are compared too).
+    const again = edited.slice();
+    again[1210] = object('o1210', 8);
+    const doc2 = { ...doc0, objects: counting(again, reads) };
+    a.schedule(doc2, info, { previous: doc1.objects, splice: { head: 1210, tail: 1789, removed: 1, inserted: 1 } });
+    const n = a.stats.committed;
+    reads.n = 0;
+    a.flush();
+    await committed(a, n + 1);
+    expect(reads.n).toBeLessThan(50);
+    expect(a.stats.lastWritten).toBe(2);
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc.objects[1200]).toEqual(edited[1200]);
+    expect(r.doc.objects[1210]).toEqual(again[1210]);
+  });
+
+  it('a delete is matched by id in its run only (the header, which lists the order, is rewritten)', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc0 = scene(Array.from({ length: 300 }, (_, i) => object(`o${i}`)));
+    await save(a, doc0);
+    const doc1 = { ...doc0, objects: doc0.objects.filter((_, i) => i !== 100) };
+    a.schedule(doc1, info, { previous: doc0.objects, splice: { head: 100, tail: 199, removed: 1, inserted: 0 } });
+    const n = a.stats.committed;
+    a.flush();
+    await committed(a, n + 1);
+    expect([a.stats.lastWritten, a.stats.lastDeleted]).toEqual([0, 1]);
+    const r = await (await autosave(f)).restore();
+    if (typeof r === 'string') throw new Error(r);
+    expect(r.doc.objects.map((o) => o.id)).toEqual(doc1.objects.map((o) => o.id));
+  });
+
+  it('compares the lists when an edit came without its splice', async () => {
+    const f = new IDBFactory();
+    const a = await autosave(f);
+    const doc0 = scene([object('a'), object('b'), object('c')]);
+    await save(a, doc0);
+    const doc1 = { ...doc0, objects: [doc0.objects[0]!, object('b', 2), doc0.objects[2]!] };
+    a.schedule(doc1, info);
+    // The next edit's splice starts from a list the autosave cannot relate to what it wrote.
+    const doc2 = { ...doc1, objects: [object('a', 3), ...doc1.objects.slice(1)] };
+    a.schedule(doc2, info, { previous: doc1.objects, splice: { head: 0, tail: 2, removed: 1, inserted: 1 } });
+    const n = a.stats.committed;
+    a.flush();
+    await committed(a, n + 1);
+    expect(a.stats.lastWritten).toBe(2);
+  });
+});
+
 describe('storedFrom (the records of one read)', () => {
   const header: Header = { format: 'inbetween.scene', version: 2, fps: 25, order: ['a'], fileName: 'a.inbetween.json', dirty: false };
 

@@ -7,7 +7,7 @@
 // file) is cut into slices of a few milliseconds inside one transaction, so it never freezes the
 // page and still lands whole or not at all. Models' bytes are stored once per hash (`assets`), when
 // a model first appears: an edit to the objects never writes them again.
-import { listSplice } from '../core/model/list-splice.ts';
+import { listSplice, spliceThen, type ListSplice } from '../core/model/list-splice.ts';
 import type { Asset, SceneDocument, SceneObject } from '../core/model/types.ts';
 import {
   ASSETS, checkRestored, COPIES, DB_NAME, GENERATION_KEY, generationOf, HEADER_KEY, headerOf, META, OBJECTS, openAutosaveDb,
@@ -122,22 +122,26 @@ const sameMeta = (h: Header, doc: SceneDocument, info: SessionInfo): boolean =>
  * a millisecond at 100,000); only when objects were added, removed or moved are they matched by id,
  * and then only in the run where the lists differ (one object for an add, a delete or its undo).
  */
-export function diffObjects(prev: readonly SceneObject[], next: readonly SceneObject[]): { ops: Op[]; deleted: number; sameOrder: boolean } {
+export function diffObjects(prev: readonly SceneObject[], next: readonly SceneObject[], known?: ListSplice): { ops: Op[]; deleted: number; sameOrder: boolean } {
   const ops: Op[] = [];
+  // `known`: the run where the lists differ, followed from the editor's edits (the store's splices),
+  // so not even a pointer per object is compared.
+  const fits = known !== undefined && known.head + known.removed + known.tail === prev.length && known.head + known.inserted + known.tail === next.length;
   if (prev.length === next.length) {
-    let i = 0;
-    for (; i < next.length; i++) {
+    let i = fits ? known.head : 0;
+    const end = fits ? known.head + known.inserted : next.length;
+    for (; i < end; i++) {
       const a = prev[i] as SceneObject, b = next[i] as SceneObject;
       if (a === b) continue;
       if (a.id !== b.id) break;
       ops.push({ put: b });
     }
-    if (i === next.length) return { ops, deleted: 0, sameOrder: true };
+    if (i === end) return { ops, deleted: 0, sameOrder: true };
     ops.length = 0;
   }
   // Objects were added, removed or moved: only the run where the lists differ is matched by id
   // (an id in it cannot be among the records both lists share before or after it).
-  const { head, removed, inserted } = listSplice(prev, next);
+  const { head, removed, inserted } = fits ? known : listSplice(prev, next);
   const before = new Map<string, SceneObject>();
   for (let i = head; i < head + removed; i++) before.set((prev[i] as SceneObject).id, prev[i] as SceneObject);
   const ids = new Set<string>();
@@ -179,6 +183,12 @@ export class Autosave {
   /** The browser closed the connection (storage cleared, a disk error): reopen before the next write. */
   private lost = false;
   private pending: { doc: SceneDocument; info: SessionInfo } | undefined;
+  /**
+   * From the objects last written (`from`, which is `saved`) to the latest scheduled (`to`): the
+   * run where they differ, followed edit by edit. Undefined when not known (the next save then
+   * compares the lists).
+   */
+  private chain: { from: readonly SceneObject[]; to: readonly SceneObject[]; splice: ListSplice } | undefined;
   /** When the oldest change in `pending` came (performance.now), for the longest wait. */
   private pendingSince: number | undefined;
   private timer: ReturnType<typeof setTimeout> | undefined;
@@ -264,6 +274,7 @@ export class Autosave {
    */
   adopt(doc: SceneDocument, info: SessionInfo, leftovers = false, generation = this.known): void {
     this.saved = doc.objects;
+    this.chain = undefined;
     this.savedHeader = headerOf(doc, info);
     this.savedAssets = doc.assets;
     this.storedHashes = new Set((doc.assets ?? []).map((a) => a.hash));
@@ -323,7 +334,8 @@ export class Autosave {
   }
 
   /** Schedules a save of this state: 300 ms after the last change, and at most MAX_WAIT_MS after the first one not yet saved. */
-  schedule(doc: SceneDocument, info: SessionInfo): void {
+  schedule(doc: SceneDocument, info: SessionInfo, change?: { previous: readonly SceneObject[]; splice: ListSplice }): void {
+    this.follow(doc.objects, change);
     this.pending = { doc, info };
     // Until the user chose (conflict) or storage works again (the retry is on its way), the change waits.
     if (this.conflict || this.failures > 0) return;
@@ -414,8 +426,21 @@ export class Autosave {
     this.flush();
   }
 
+  /**
+   * The objects are now `objects`; `change`: the edit from `previous` and where it differs
+   * (undefined: not known, as after an open).
+   */
+  private follow(objects: readonly SceneObject[], change: { previous: readonly SceneObject[]; splice: ListSplice } | undefined): void {
+    const c = this.chain;
+    if (!change) this.chain = undefined;
+    else if (c && c.to === change.previous) this.chain = { from: c.from, to: objects, splice: spliceThen(c.splice, change.splice) };
+    else if (change.previous === this.saved) this.chain = { from: this.saved, to: objects, splice: change.splice };
+    else this.chain = undefined;
+  }
+
   private forgetBaseline(): void {
     this.saved = [];
+    this.chain = undefined;
     this.savedHeader = undefined;
     this.unknownStore = true;
     this.savedAssets = undefined;
@@ -426,6 +451,7 @@ export class Autosave {
 
   private restoreBaseline(before: Baseline): void {
     this.saved = before.saved;
+    this.chain = undefined;
     this.savedHeader = before.header;
     this.unknownStore = before.unknownStore;
     this.savedAssets = before.assets;
@@ -553,11 +579,15 @@ export class Autosave {
     const assetsChanged = clear || doc.assets !== this.savedAssets;
     const assetsWritten = assetsChanged ? this.writeAssets(tx, doc.assets ?? []) : 0;
     this.savedAssets = doc.assets;
-    const { ops, deleted, sameOrder } = diffObjects(clear ? [] : this.saved, doc.objects);
+    const c = this.chain;
+    const known = !clear && c && c.from === this.saved && c.to === doc.objects ? c.splice : undefined;
+    const { ops, deleted, sameOrder } = diffObjects(clear ? [] : this.saved, doc.objects, known);
     const h = clear ? undefined : this.savedHeader;
     const header = h && sameOrder && !assetsChanged && sameMeta(h, doc, info) ? undefined : headerOf(doc, info);
     if (header) this.savedHeader = header;
     this.saved = doc.objects;
+    // Later edits are followed from what this save writes.
+    this.chain = c?.to === doc.objects ? { from: doc.objects, to: doc.objects, splice: { head: doc.objects.length, tail: 0, removed: 0, inserted: 0 } } : undefined;
     // Nothing differs: the generation stays (another tab is not told of "newer" work that is the same).
     const empty = !clear && ops.length === 0 && !header;
     run.generation = empty ? generation - 1 : generation;

@@ -68,3 +68,15 @@ export function spliceBetween(a: ListSplice, b: ListSplice): ListSplice {
   const head = Math.min(a.head, b.head), tail = Math.min(a.tail, b.tail);
   return { head, tail, removed: x - head - tail, inserted: y - head - tail };
 }
+
+/**
+ * Splices one after the other: `a` (x → y), then `b` (y → z); the run that turns x into z. A
+ * place outside both runs holds the same record in x, y and z.
+ */
+export function spliceThen(a: ListSplice, b: ListSplice): ListSplice {
+  if (a.removed === 0 && a.inserted === 0) return b;
+  if (b.removed === 0 && b.inserted === 0) return a;
+  const x = a.head + a.removed + a.tail, z = b.head + b.inserted + b.tail;
+  const head = Math.min(a.head, b.head), tail = Math.min(a.tail, b.tail);
+  return { head, tail, removed: x - head - tail, inserted: z - head - tail };
+}
