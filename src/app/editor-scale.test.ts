@@ -5,6 +5,7 @@ import { describe, expect, it, vi } from 'vitest';
 import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { TestEditor } from '../../test-support/test-editor.ts';
+import { Editor } from './editor.ts';
 
 const scene = (n: number) => createScene(Array.from({ length: n }, (_, i) => createObject(
   (['cube', 'sphere', 'cone'] as const)[i % 3]!, `o-${i}`, `Object ${i}`,
@@ -85,5 +86,45 @@ describe('Editor: an edit of one object reads a few objects, not the whole list'
     expect(over).toEqual([]);
     expect(t.objects.length).toBe(3000);
     expect(t.objects.some((o) => o.id === 'cube-1')).toBe(true);
+  });
+});
+
+describe('Editor: above posesPerTask objects, a standing playhead is posed in slices', () => {
+  it('poses the selected object at once, the rest a task at a time, and ends with every pose of the whole scene', () => {
+    vi.useFakeTimers();
+    const kept = Editor.posesPerTask;
+    Editor.posesPerTask = 8;
+    try {
+      const t = new TestEditor(scene(30));
+      const evaluateAll = vi.spyOn(t.editor.motion, 'evaluate');
+      const one = vi.spyOn(t.editor.motion, 'evaluateObject');
+      t.select(17).seek(1.3);
+      expect(evaluateAll).not.toHaveBeenCalled();
+      expect(one.mock.calls.map((c) => c[0])).toEqual([17]);
+      const want = new Float32Array(30 * POSE_STRIDE);
+      new SceneMotion(t.objects).evaluate(1.3, want);
+      expect(Array.from(t.view.poses.subarray(17 * POSE_STRIDE, 18 * POSE_STRIDE))).toEqual(Array.from(want.subarray(17 * POSE_STRIDE, 18 * POSE_STRIDE)));
+      expect(t.editor.posesSettled).toBe(false);
+      const perTask: number[] = [];
+      while (!t.editor.posesSettled) {
+        one.mockClear();
+        vi.advanceTimersToNextTimer();
+        perTask.push(one.mock.calls.length);
+      }
+      expect(perTask).toEqual([8, 8, 8, 6]);
+      expectPosesOfWholeScene(t);
+      // An edit while slices run starts them again, on the new document.
+      t.seek(0.4);
+      t.select(3).deleteObject();
+      vi.runAllTimers();
+      expectPosesOfWholeScene(t);
+      expect(evaluateAll).not.toHaveBeenCalled();
+      // Playing evaluates each frame whole.
+      t.editor.play();
+      expect(evaluateAll).toHaveBeenCalledTimes(1);
+    } finally {
+      Editor.posesPerTask = kept;
+      vi.useRealTimers();
+    }
   });
 });

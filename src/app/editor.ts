@@ -905,7 +905,9 @@ export class Editor<V extends View = View> implements EditorApi {
       // (the same object id in both documents), a loaded scene starts stopped at 0.
       this.player.stop();
       this.selectObject(doc.objects.length > 0 ? 0 : -1);
-      this.playerChanged();
+      this.lastFrameMs = -1;
+      this.refreshPoses(false);
+      this.session.playerChanged();
     });
   }
 
@@ -934,13 +936,76 @@ export class Editor<V extends View = View> implements EditorApi {
     this.session.playerChanged(this.player.state !== wasPlaying ? TIME_AND_PLAYER : TIME_ONLY);
   }
 
-  private refreshPoses(): void {
+  /**
+   * Above this many objects, every pose evaluated again while the player stands (a seek, an edit
+   * that moves the playhead to its key, a pause) is done in tasks of this many objects, so no
+   * task evaluates 100,000 objects at once (60–300 ms on a loaded 2-core machine; the 50 ms of
+   * issue 17). Playing evaluates each frame whole. Tests lower it.
+   */
+  static posesPerTask = 20_000;
+  /** The evaluation in slices under way: its timer and the buffer it fills. */
+  private slicing: { timer: ReturnType<typeof setTimeout> } | undefined;
+  private sliceBuffer = new Float32Array(0);
+
+  /** `inSlices`: false for a new document (New, Open), which is shown whole in its first frame. */
+  private refreshPoses(inSlices = true): void {
+    this.stopSlices();
+    const n = this.motion.count;
+    if (inSlices && !this.player.playing && !this.motion.hasLooks && n > Editor.posesPerTask) {
+      this.refreshPosesInSlices(n);
+      return;
+    }
     const t0 = performance.now();
     this.motion.evaluate(this.player.timeSec, this.poses);
     this.posedAt = this.player.timeSec;
     const looks = this.evaluateLooks();
     span(FRAME_SPANS.evaluate, t0, performance.now());
     this.view.setPoses(this.poses, looks);
+  }
+
+  /**
+   * The selected object is posed at once (the gizmo and the outline follow it); every object is
+   * evaluated into a second buffer, posesPerTask per task, and the view takes that buffer whole
+   * when it is complete. Until then it shows the poses it had. A new refresh, a frame or an edit
+   * starts again from the start (stopSlices).
+   */
+  private refreshPosesInSlices(n: number): void {
+    const t = this.player.timeSec;
+    this.posedAt = NaN; // the poses are of two times until the slices are done
+    const sel = this.selectedIndex;
+    if (sel >= 0 && sel < n) {
+      this.motion.evaluateObject(sel, t, this.poses);
+      this.view.setPoses(this.poses, undefined, [sel]);
+    }
+    if (this.sliceBuffer.length < this.poses.length) this.sliceBuffer = new Float32Array(this.poses.length);
+    const buffer = this.sliceBuffer;
+    let next = 0;
+    const step = () => {
+      const end = Math.min(n, next + Editor.posesPerTask);
+      for (let i = next; i < end; i++) this.motion.evaluateObject(i, t, buffer);
+      next = end;
+      if (next < n) {
+        this.slicing = { timer: setTimeout(step, 0) };
+        return;
+      }
+      this.slicing = undefined;
+      this.sliceBuffer = this.poses;
+      this.poses = buffer;
+      this.posedAt = t;
+      this.view.setPoses(this.poses, undefined);
+    };
+    this.slicing = { timer: setTimeout(step, 0) };
+  }
+
+  private stopSlices(): void {
+    if (!this.slicing) return;
+    clearTimeout(this.slicing.timer);
+    this.slicing = undefined;
+  }
+
+  /** Whether every pose is evaluated for the playhead (no evaluation in slices under way). */
+  get posesSettled(): boolean {
+    return this.slicing === undefined;
   }
 
   /**
@@ -1003,6 +1068,11 @@ export class Editor<V extends View = View> implements EditorApi {
       grown.set(this.poses.subarray(0, poseCount * POSE_STRIDE));
       this.poses = grown;
     }
+    if (this.slicing && splice && structural && poseCount === (previous?.objects.length ?? -1)) {
+      // Slices under way: the poses shown move with their objects until the new ones are complete.
+      const { head, removed, inserted } = splice;
+      this.poses.copyWithin((head + inserted) * POSE_STRIDE, (head + removed) * POSE_STRIDE, poseCount * POSE_STRIDE);
+    }
     // Keep the selection on the same object; if it went away, on its neighbour in the list.
     const session = this.session;
     const id = session.selectedId;
@@ -1026,7 +1096,8 @@ export class Editor<V extends View = View> implements EditorApi {
     // the key's new arrival, as choosing the key does: the object stays on the key being edited.
     const keyEdited = !!o && !!previous && before !== undefined && o.keyframes[key] !== before;
     if (keyEdited && !this.player.playing) this.player.seek(keyArrivalSec(this.motion.motion(index), key));
-    if (!previous || !splice || !this.refreshChangedPoses(previous.objects, splice, structural, changed, poseCount)) this.refreshPoses();
+    if (!previous || !splice) this.refreshPoses(false);
+    else if (!this.refreshChangedPoses(previous.objects, splice, structural, changed, poseCount)) this.refreshPoses();
     if (previous) {
       this.tell(BIT.doc | BIT.history | BIT.selection | BIT.time | (keyEdited ? BIT.player : 0));
       const label = this.replaying ?? this.store.latestLabel;
