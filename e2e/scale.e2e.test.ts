@@ -1,15 +1,16 @@
 // 100,000 objects of 2–8 keys: main-thread tasks over 50 ms while opening, playing, editing, adding,
 // deleting, undoing and redoing (issue 17), read from a PerformanceObserver of long tasks.
 //
-// The 50 ms target of issue 17 is NOT met yet for the open and for a typed edit, nor reliably for
-// play and an add (on this 2-core machine shared with other work), so those figures are logged,
-// not asserted; what every test asserts is that the action did what it should to the scene. Measured
-// on this 2-core machine (the merge with main's orientations and cameras; scale17's own report in brackets):
-//   run alone: open 16.6 s to a playable scene, tasks of 52–201 ms and a final swap of 405 ms;
-//     play (30 frames) no task over 50 ms; typed edit one task of 75 ms; add none;
-//   beside the unit suite: open 47 s, tasks up to 942 ms, final swap 2,791 ms [637 ms]; play tasks of
-//     51–472 ms [51, 65]; typed edit 297 ms [96]; add 103 ms;
-//   delete, undo, redo: no task over 50 ms in every run, also under load — those three stay asserted.
+// Asserted: no task over 50 ms for a typed edit, an add, a delete, an undo and a redo. Edits cost
+// what they change (the store's splices, edits3), and a typed edit that takes the playhead to its
+// key poses the 100,000 objects 20,000 per task (Editor.posesPerTask): that re-evaluation was the
+// 75–297 ms task. Logged only: the open (helper open3's) and play, where each frame evaluates every
+// object in one task (the engine's cost per frame, issue 17 target 4). Measured on this 2-core
+// machine shared with other helpers (load average 9–11), edits3:
+//   open 22.8 s to a playable scene, final swap 1,180 ms; play one task of 55 ms;
+//   typed edit, add, delete, undo, redo: none (before edits3, same load: edit 99–285 ms, add 65–154 ms,
+//   and delete 68, undo 58, redo 103 ms in one run).
+// Run alone before (scale17 merged): play none, typed edit 75 ms, add none.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.
@@ -107,7 +108,7 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     return tasks[name];
   };
 
-  it('plays 30 frames (evaluated and posed, not drawn); its long tasks are logged (50 ms not met yet)', async () => {
+  it('plays 30 frames (evaluated and posed, not drawn); its long tasks are logged (a frame evaluates every object)', async () => {
     await step('play', async () => {
       await button(p, 'Play').click();
       await p.evaluate(() => window.inbetweenBench?.advance(30));
@@ -116,17 +117,20 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     await button(p, 'Play').waitFor();
   }, 120_000);
 
-  it('takes a typed value; its long tasks are logged (50 ms not met yet)', async () => {
-    await step('edit', async () => {
+  it('takes a typed value with no task over 50 ms (the playhead goes to the key: poses in slices)', async () => {
+    const long = await step('edit', async () => {
       await field(p, 'Speed').fill('7');
       await field(p, 'Speed').press('Enter');
     });
     expect((await summary()).speed).toBe(7);
+    expect(await p.evaluate(() => window.inbetween.getView().posesSettled)).toBe(true);
+    expect(long).toEqual([]);
   }, 120_000);
 
-  it('adds an object; its long tasks are logged (50 ms not met reliably under load)', async () => {
-    await step('add', () => button(p, 'Add cube').click());
+  it('adds an object with no task over 50 ms', async () => {
+    const long = await step('add', () => button(p, 'Add cube').click());
     expect((await summary()).count).toBe(COUNT + 1);
+    expect(long).toEqual([]);
   }, 120_000);
 
   it('deletes it with no task over 50 ms', async () => {

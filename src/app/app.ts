@@ -35,7 +35,8 @@ export interface InbetweenAutomation {
   /** The view's camera (world position, orbit target, vertical field of view in degrees; orthographic or not), for tests. */
   getCamera(): { position: number[]; target: number[]; fov: number; near: number; far: number; projection: 'perspective' | 'orthographic' };
   /** The view's last frame, for tests: its draw calls, and whether every model of the scene is parsed and drawn. */
-  getView(): { drawCalls: number; modelsReady: boolean };
+  /** posesSettled: every pose is evaluated for the playhead (no evaluation in slices under way, Editor.posesPerTask). */
+  getView(): { drawCalls: number; modelsReady: boolean; posesSettled: boolean };
 }
 
 declare global {
@@ -141,7 +142,7 @@ export function startApp(): Editor<Viewport> {
   });
 
   const automation: InbetweenAutomation = Object.freeze({
-    getView: () => ({ drawCalls: viewport.drawCalls, modelsReady: viewport.modelsSettled }),
+    getView: () => ({ drawCalls: viewport.drawCalls, modelsReady: viewport.modelsSettled, posesSettled: editor.posesSettled }),
     getScene: () => toSceneJson(editor.doc),
     getTime: () => editor.timeSec,
     getState: () => editor.playState,

@@ -79,3 +79,31 @@ describe('PickIndex', () => {
     expect(query(index, [0, 5, 0], [0, -1, 0], 0)).toEqual([]);
   });
 });
+
+describe('PickIndex.splice', () => {
+  it('after adds and deletes (and a refit) finds exactly what a linear scan of the new list finds', () => {
+    fc.assert(fc.property(
+      fc.array(coord(40), { minLength: 600, maxLength: 600 }),
+      fc.array(fc.tuple(fc.nat(199), fc.integer({ min: 0, max: 3 }), fc.integer({ min: 0, max: 3 }), coord(40), coord(40)), { minLength: 1, maxLength: 12 }),
+      fc.tuple(coord(60), coord(60), coord(60)),
+      fc.tuple(coord(1), coord(1), coord(1)),
+      (raw, splices, origin, dir) => {
+        let points = Array.from({ length: 200 }, (_, i) => [raw[i * 3]!, raw[i * 3 + 1]!, raw[i * 3 + 2]!]);
+        const index = new PickIndex();
+        index.build(Float64Array.from(points.flat()), 3, points.length, 1.4);
+        for (const [at, removed, inserted, x, z] of splices) {
+          const head = Math.min(at, points.length);
+          const gone = Math.min(removed, points.length - head);
+          const added = Array.from({ length: inserted }, (_, k) => [x + k, 0, z]);
+          points = [...points.slice(0, head), ...added, ...points.slice(head + gone)];
+          expect(index.splice(head, gone, inserted)).toBe(true);
+          const flat = Float64Array.from(points.flat());
+          index.refit(flat, 3);
+          const d = unit(dir);
+          expect(query(index, origin, d, 0.05)).toEqual(bruteForce(flat, points.length, 1.4, origin, d, 0.05));
+        }
+        expect(index.itemCount).toBe(points.length);
+      },
+    ), { numRuns: 100 });
+  });
+});

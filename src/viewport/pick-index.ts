@@ -8,6 +8,10 @@
 // moved, the tree's shape is kept) is one backward pass over the nodes.
 
 const LEAF_SIZE = 8;
+/** An item of the tree that was removed by a splice (skipped until the next build). */
+const GONE = 0xffffffff;
+/** Items added by splices since the build, tested one by one; past this many the tree is built again. */
+const MAX_EXTRA = 256;
 
 /** One item near the ray: where along the ray it lies (t) and how far it is from the ray (off). */
 export interface RayCandidate {
@@ -29,9 +33,48 @@ export class PickIndex {
   private right = new Uint32Array(0);
   private nodes = 0;
   private readonly stack: number[] = [];
+  /** Items added since the build (splice), outside the tree. */
+  private extra: number[] = [];
+  /** Items of the tree removed since the build. */
+  private gone = 0;
+  /** The places of `order` the tree holds (the count at the build). */
+  private built = 0;
 
   get itemCount(): number {
     return this.count;
+  }
+
+  /** Whether enough items came or went since the build that it is worth building again. */
+  get worn(): boolean {
+    return this.extra.length > MAX_EXTRA || this.gone * 4 > this.count;
+  }
+
+  /**
+   * Items [head, head + removed) went and `inserted` new ones took their place (an add or a delete
+   * of objects, numbered as in the list): the removed leave the tree, the later items are
+   * renumbered, the new ones are kept beside the tree until the next build. Their centres come
+   * with the next refit. Returns false where the tree must be built again (no room for the centres).
+   */
+  splice(head: number, removed: number, inserted: number): boolean {
+    const count = this.count + inserted - removed;
+    if (this.centers.length < count * 3) return false;
+    const end = head + removed, delta = inserted - removed;
+    const order = this.order;
+    for (let s = 0; s < this.built; s++) {
+      const item = order[s]!;
+      if (item === GONE || item < head) continue;
+      if (item < end) { order[s] = GONE; this.gone++; } else order[s] = item + delta;
+    }
+    const extra: number[] = [];
+    for (const item of this.extra) {
+      if (item < head) extra.push(item);
+      else if (item >= end) extra.push(item + delta);
+    }
+    for (let i = head; i < head + inserted; i++) extra.push(i);
+    this.extra = extra;
+    this.centers.copyWithin((head + inserted) * 3, end * 3, this.count * 3);
+    this.count = count;
+    return true;
   }
 
   /**
@@ -41,10 +84,14 @@ export class PickIndex {
   build(source: ArrayLike<number>, stride: number, count: number, radius: number): void {
     this.count = count;
     this.radius = radius;
-    if (this.centers.length < count * 3) this.centers = new Float64Array(count * 3);
+    // Room for objects added later (splice) without building again.
+    if (this.centers.length < count * 3) this.centers = new Float64Array((count + (count >> 3) + 64) * 3);
     if (this.order.length < count) this.order = new Uint32Array(count);
     this.copyCenters(source, stride);
     for (let i = 0; i < count; i++) this.order[i] = i;
+    this.extra = [];
+    this.gone = 0;
+    this.built = count;
     const maxNodes = Math.max(1, 2 * Math.ceil(count / (LEAF_SIZE / 2)));
     if (this.start.length < maxNodes) {
       this.bounds = new Float64Array(maxNodes * 6);
@@ -81,9 +128,22 @@ export class PickIndex {
    */
   queryRay(o: ArrayLike<number>, d: ArrayLike<number>, tanTolerance: number, out: RayCandidate[]): number {
     let found = 0;
-    if (this.nodes === 0) return 0;
     const ox = o[0]!, oy = o[1]!, oz = o[2]!, dx = d[0]!, dy = d[1]!, dz = d[2]!;
     const b = this.bounds, c = this.centers, r = this.radius;
+    const test = (item: number) => {
+      const px = c[item * 3]! - ox, py = c[item * 3 + 1]! - oy, pz = c[item * 3 + 2]! - oz;
+      const t = px * dx + py * dy + pz * dz;
+      if (t < -r) return;
+      const off = Math.sqrt(Math.max(0, px * px + py * py + pz * pz - t * t));
+      if (off > r + tanTolerance * Math.max(0, t)) return;
+      const slot = out[found];
+      if (slot) {
+        slot.item = item; slot.t = t; slot.off = off;
+      } else out.push({ item, t, off });
+      found++;
+    };
+    for (const item of this.extra) test(item);
+    if (this.nodes === 0) return found;
     const stack = this.stack;
     stack.length = 0;
     stack.push(0);
@@ -103,16 +163,7 @@ export class PickIndex {
       }
       for (let s = this.start[n]!, end = s + count; s < end; s++) {
         const item = this.order[s]!;
-        const px = c[item * 3]! - ox, py = c[item * 3 + 1]! - oy, pz = c[item * 3 + 2]! - oz;
-        const t = px * dx + py * dy + pz * dz;
-        if (t < -r) continue;
-        const off = Math.sqrt(Math.max(0, px * px + py * py + pz * pz - t * t));
-        if (off > r + tanTolerance * Math.max(0, t)) continue;
-        const slot = out[found];
-        if (slot) {
-          slot.item = item; slot.t = t; slot.off = off;
-        } else out.push({ item, t, off });
-        found++;
+        if (item !== GONE) test(item);
       }
     }
     return found;
@@ -132,6 +183,7 @@ export class PickIndex {
     const b = this.bounds, c = this.centers;
     let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
     for (let s = from; s < to; s++) {
+      if (this.order[s] === GONE) continue;
       const i = this.order[s]! * 3;
       const x = c[i]!, y = c[i + 1]!, z = c[i + 2]!;
       if (x < x0) x0 = x;

@@ -5,6 +5,7 @@
 import {
   Matrix4, Mesh, Quaternion, Sphere, Vector3, type Camera, type Intersection, type Raycaster,
 } from 'three';
+import type { ListSplice } from '../core/model/list-splice.ts';
 import type { PreparedMotion } from '../core/motion/prepared-motion.ts';
 import { KEY_STRIDE } from '../core/motion/prepared-motion.ts';
 import { keyTangent, samplePath, segmentCount } from '../core/motion/query.ts';
@@ -60,7 +61,7 @@ export class Picker {
   objectAt(raycaster: Raycaster, poses: Float32Array, count: number, posesVersion: number): number {
     // Models can be larger than any primitive: the tree's spheres take the largest of them.
     const radius = Math.max(OBJECT_RADIUS, this.instances.models.largestRadius);
-    if (count !== this.objectsBuiltFor || this.refits > 120 || radius !== this.radius) {
+    if (count !== this.objectsBuiltFor || this.refits > 120 || radius !== this.radius || this.objects.worn) {
       this.radius = radius;
       this.objects.build(poses, POSE_STRIDE, count, radius);
       this.objectsBuiltFor = count;
@@ -113,6 +114,20 @@ export class Picker {
     this.sphere.radius = bounds.radius;
     const at = raycaster.ray.intersectSphere(this.sphere, this.hit);
     return at ? at.distanceTo(raycaster.ray.origin) : Infinity;
+  }
+
+  /**
+   * Objects came or went in one run (list-splice.ts): the tree follows (PickIndex.splice) instead
+   * of being built again over 100,000 objects on the next pointer move; the new objects' centres
+   * come with the next refit, as the poses changed.
+   */
+  splice(splice: ListSplice): void {
+    const { head, removed, inserted, tail } = splice;
+    if (this.objectsBuiltFor !== head + removed + tail || !this.objects.splice(head, removed, inserted)) {
+      this.objectsBuiltFor = -1;
+      return;
+    }
+    this.objectsBuiltFor = head + inserted + tail;
   }
 
   /** The keyframe marker nearest the ray within PICK_PIXELS, front-most on a tie. */

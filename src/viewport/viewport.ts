@@ -262,6 +262,7 @@ export class Viewport {
       this.instances.layout(objects);
       this.allPosesDue = true; // new slots: the next poses go to every instance
     }
+    if (splice) this.picker.splice(splice);
     if (splice) this.frustums.splice(objects, splice);
     else if (structural) this.frustums.layout(objects);
     this.instances.models.setObjects(objects, splice ?? (fits ? known : undefined), changed);
