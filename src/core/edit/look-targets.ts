@@ -12,9 +12,15 @@ export class LookTargets {
   /** The document's objects are now `objects`; `splice`: where they differ from `before` (undefined: anywhere). */
   follow(before: readonly SceneObject[], objects: readonly SceneObject[], splice: ListSplice | undefined): void {
     this.objects = objects;
+    if (!splice) {
+      // A new document: gathered now, in the task that takes it in (a few ms at 100,000), so the
+      // first delete is as short as the others.
+      this.byTarget = undefined;
+      this.lookersOf('' as ObjectId);
+      return;
+    }
     const map = this.byTarget;
     if (!map) return;
-    if (!splice) { this.byTarget = undefined; return; }
     const { head, removed, inserted } = splice;
     for (let i = head; i < head + removed; i++) take(map, before[i]!, -1);
     for (let i = head; i < head + inserted; i++) take(map, objects[i]!, 1);

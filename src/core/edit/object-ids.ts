@@ -21,13 +21,15 @@ export class ObjectIds {
    */
   follow(before: readonly SceneObject[], objects: readonly SceneObject[], splice: ListSplice | undefined): void {
     this.objects = objects;
-    const byType = this.byType;
-    if (!byType) return;
     if (!splice) {
-      this.byType = undefined;
+      // A new document (New, Open): gathered now, in the task that takes the document in, so the
+      // first Add is as short as the others.
       this.next.clear();
+      this.gather();
       return;
     }
+    const byType = this.byType;
+    if (!byType) return;
     const { head, removed, inserted } = splice;
     for (let i = head; i < head + removed; i++) this.take(byType, before[i]!.id, -1);
     for (let i = head; i < head + inserted; i++) this.take(byType, objects[i]!.id, 1);
@@ -46,7 +48,12 @@ export class ObjectIds {
   private gather(): Map<ObjectType, Set<string>> {
     const byType = new Map<ObjectType, Set<string>>(TYPES.map((t) => [t, new Set<string>()]));
     this.byType = byType;
-    for (const o of this.objects) this.take(byType, o.id, 1);
+    // One look at each id: its text before the first '-' names the only type it could count for.
+    for (const o of this.objects) {
+      const id = o.id, dash = id.indexOf('-');
+      if (dash < 0) continue;
+      byType.get(id.slice(0, dash) as ObjectType)?.add(id);
+    }
     return byType;
   }
 
