@@ -3,7 +3,7 @@
 //
 // Asserted: no task over 50 ms for a typed edit, an add, a delete, an undo and a redo. Edits cost
 // what they change (the store's splices, edits3), and a typed edit that takes the playhead to its
-// key poses the 100,000 objects 20,000 per task (Editor.posesPerTask): that re-evaluation was the
+// key poses the 100,000 objects 10,000 per task (Editor.posesPerTask): that re-evaluation was the
 // 75–297 ms task. Logged only: the open (helper open3's) and play, where each frame evaluates every
 // object in one task (the engine's cost per frame, issue 17 target 4). Measured on this 2-core
 // machine shared with other helpers (load average 9–11), edits3:

@@ -942,7 +942,7 @@ export class Editor<V extends View = View> implements EditorApi {
    * task evaluates 100,000 objects at once (60–300 ms on a loaded 2-core machine; the 50 ms of
    * issue 17). Playing evaluates each frame whole. Tests lower it.
    */
-  static posesPerTask = 20_000;
+  static posesPerTask = 10_000;
   /** The evaluation in slices under way: its timer and the buffer it fills. */
   private slicing: { timer: ReturnType<typeof setTimeout> } | undefined;
   private sliceBuffer = new Float32Array(0);
