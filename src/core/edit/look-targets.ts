@@ -13,10 +13,9 @@ export class LookTargets {
   follow(before: readonly SceneObject[], objects: readonly SceneObject[], splice: ListSplice | undefined): void {
     this.objects = objects;
     if (!splice) {
-      // A new document: gathered now, in the task that takes it in (a few ms at 100,000), so the
-      // first delete is as short as the others.
+      // A new document: gathered on the first delete (a look at each object, a few ms at
+      // 100,000), not in the open's own task.
       this.byTarget = undefined;
-      this.lookersOf('' as ObjectId);
       return;
     }
     const map = this.byTarget;

@@ -22,10 +22,10 @@ export class ObjectIds {
   follow(before: readonly SceneObject[], objects: readonly SceneObject[], splice: ListSplice | undefined): void {
     this.objects = objects;
     if (!splice) {
-      // A new document (New, Open): gathered now, in the task that takes the document in, so the
-      // first Add is as short as the others.
+      // A new document (New, Open): gathered on the first Add (one indexOf per id, a few ms at
+      // 100,000), not in the open's own task.
       this.next.clear();
-      this.gather();
+      this.byType = undefined;
       return;
     }
     const byType = this.byType;
