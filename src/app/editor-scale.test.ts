@@ -5,6 +5,7 @@ import { describe, expect, it, vi } from 'vitest';
 import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { TestEditor } from '../../test-support/test-editor.ts';
+import { Editor } from './editor.ts';
 
 const scene = (n: number) => createScene(Array.from({ length: n }, (_, i) => createObject(
   (['cube', 'sphere', 'cone'] as const)[i % 3]!, `o-${i}`, `Object ${i}`,
@@ -46,5 +47,84 @@ describe('Editor: edits at a standing playhead pose only what changed', () => {
     expect(evaluateAll).toHaveBeenCalledTimes(1);
     t.select(4).deleteObject();
     expectPosesOfWholeScene(t);
+  });
+});
+
+/**
+ * Objects whose id and type count how often they are read: an edit proportional to what it
+ * changes reads a few objects' ids, whatever the scene's size; one that looks through the whole
+ * list (a search by id, every id for the next free name, every type) reads thousands.
+ */
+function countingScene(n: number): { doc: ReturnType<typeof createScene>; reads: () => number; reset: () => void } {
+  let reads = 0;
+  const objects = scene(n).objects.map((o) => {
+    const { id, type, ...rest } = o;
+    const counted = { ...rest } as typeof o;
+    Object.defineProperty(counted, 'id', { enumerable: true, get: () => { reads++; return id; } });
+    Object.defineProperty(counted, 'type', { enumerable: true, get: () => { reads++; return type; } });
+    return counted;
+  });
+  return { doc: createScene(objects), reads: () => reads, reset: () => { reads = 0; } };
+}
+
+describe('Editor: an edit of one object reads a few objects, not the whole list', () => {
+  it('adds, deletes, renames, undoes and redoes at 3,000 objects reading fewer than 100 ids and types each', () => {
+    const c = countingScene(3000);
+    const t = new TestEditor(c.doc);
+    // The first Add gathers the ids of each type once (ObjectIds); later ones follow the edits.
+    t.select(1500).addCube().undo();
+    const cost: Record<string, number> = {};
+    const measure = (name: string, act: () => void) => { c.reset(); act(); cost[name] = c.reads(); };
+    measure('add', () => t.addCube());
+    measure('rename', () => t.rename('New name'));
+    measure('undo rename', () => t.undo());
+    measure('delete', () => t.select(1500).deleteObject());
+    measure('undo delete', () => t.undo());
+    measure('redo delete', () => t.redo());
+    measure('typed speed', () => t.select(10).setField('speed', 3));
+    const over = Object.entries(cost).filter(([, reads]) => reads >= 100);
+    expect(over).toEqual([]);
+    expect(t.objects.length).toBe(3000);
+    expect(t.objects.some((o) => o.id === 'cube-1')).toBe(true);
+  });
+});
+
+describe('Editor: above posesPerTask objects, a standing playhead is posed in slices', () => {
+  it('poses the selected object at once, the rest a task at a time, and ends with every pose of the whole scene', () => {
+    vi.useFakeTimers();
+    const kept = Editor.posesPerTask;
+    Editor.posesPerTask = 8;
+    try {
+      const t = new TestEditor(scene(30));
+      const evaluateAll = vi.spyOn(t.editor.motion, 'evaluate');
+      const one = vi.spyOn(t.editor.motion, 'evaluateObject');
+      t.select(17).seek(1.3);
+      expect(evaluateAll).not.toHaveBeenCalled();
+      expect(one.mock.calls.map((c) => c[0])).toEqual([17]);
+      const want = new Float32Array(30 * POSE_STRIDE);
+      new SceneMotion(t.objects).evaluate(1.3, want);
+      expect(Array.from(t.view.poses.subarray(17 * POSE_STRIDE, 18 * POSE_STRIDE))).toEqual(Array.from(want.subarray(17 * POSE_STRIDE, 18 * POSE_STRIDE)));
+      expect(t.editor.posesSettled).toBe(false);
+      const perTask: number[] = [];
+      while (!t.editor.posesSettled) {
+        one.mockClear();
+        vi.advanceTimersToNextTimer();
+        perTask.push(one.mock.calls.length);
+      }
+      expect(perTask).toEqual([8, 8, 8, 6]);
+      expectPosesOfWholeScene(t);
+      // An edit while slices run starts them again, on the new document.
+      t.seek(0.4);
+      t.select(3).deleteObject();
+      vi.runAllTimers();
+      expectPosesOfWholeScene(t);
+      expect(evaluateAll).not.toHaveBeenCalled();
+      // Playing evaluates each frame whole.
+      t.editor.play();
+      expect(evaluateAll).toHaveBeenCalledTimes(1);
+    } finally {
+      Editor.posesPerTask = kept;
+      vi.useRealTimers();
+    }
   });
 });

@@ -20,7 +20,7 @@ import { retimeKeys, scaleKeyTimes } from '../core/edit/retime.ts';
 import { setOrientation, type OrientationPatch } from '../core/edit/orientation-commands.ts';
 import { DocumentStore, type Gesture } from '../core/edit/store.ts';
 import { COLOR_PATTERN } from '../core/model/check-fields.ts';
-import { nextObjectId } from '../core/model/factory.ts';
+import { ObjectIds } from '../core/edit/object-ids.ts';
 import { playabilityProblem } from '../core/model/playable.ts';
 import type { Ease, Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocument, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { keyArrivalSec } from '../core/motion/query.ts';
@@ -98,6 +98,8 @@ export class Editor<V extends View = View> implements EditorApi {
   private groupMove: { object: ObjectId; key: number; from: Vec3Tuple }[] = [];
   private groupFrom: Vec3Tuple | undefined;
   private lastFrameMs = -1;
+  /** The next free id per type, kept up with each edit (no look through every id per Add). */
+  private readonly ids = new ObjectIds();
   /** Set while undo or redo replays a step, so the status line says which. */
   private replaying: string | undefined;
   /** Where the editor reports what it just did (the status bar). */
@@ -106,13 +108,13 @@ export class Editor<V extends View = View> implements EditorApi {
   /** `createView` builds the view on the editor's session (the viewport in the app, a test view in tests). */
   constructor(doc: SceneDocument, createView: (session: Session) => V) {
     this.view = createView(this.session);
-    this.store = new DocumentStore(doc, undefined, (next, previous) => playabilityProblem(next.objects, previous.objects));
-    this.store.subscribe((d, prev) => this.session.batch(() => this.onDocument(d, prev)));
+    this.store = new DocumentStore(doc, undefined, (next, previous, splice) => playabilityProblem(next.objects, previous.objects, splice));
+    this.store.subscribe((d, prev, splice) => this.session.batch(() => this.onDocument(d, prev, splice)));
     // The end of a drag changes what can be undone without changing the document.
     this.store.subscribeHistory(() => this.tell(BIT.history));
     this.session.subscribe((c) => this.tell(sessionBits(c)));
     this.session.batch(() => {
-      this.onDocument(doc, undefined);
+      this.onDocument(doc, undefined, undefined);
       if (doc.objects.length > 0) this.selectObject(0);
     });
     this.view.onEvents({
@@ -235,7 +237,7 @@ export class Editor<V extends View = View> implements EditorApi {
 
   // --- objects ---
   addObject(type: PrimitiveType): void {
-    const { id, name } = nextObjectId(type, this.doc.objects.map((o) => o.id));
+    const { id, name } = this.ids.nextFor(type);
     const t = this.view.orbitTarget;
     const at: Vec3Tuple = [Math.round(t[0]), 0, Math.round(t[2])];
     this.session.batch(() => {
@@ -250,7 +252,7 @@ export class Editor<V extends View = View> implements EditorApi {
    * another orientation; its key has the default field of view.
    */
   addCamera(): void {
-    const { id, name } = nextObjectId('camera', this.doc.objects.map((o) => o.id));
+    const { id, name } = this.ids.nextFor('camera');
     const t = this.view.orbitTarget;
     const at: Vec3Tuple = [Math.round(t[0]), Math.max(1, Math.round(t[1])), Math.round(t[2])];
     this.session.batch(() => {
@@ -262,12 +264,12 @@ export class Editor<V extends View = View> implements EditorApi {
   deleteObject(index: number): void {
     const o = this.doc.objects[index];
     // Said, because a key press deleted it: the user sees what went (and that Undo brings it back).
-    if (o && deleteObject(this.store, o.id)) this.say(`Deleted ${o.name}`);
+    if (o && deleteObject(this.store, o.id, index)) this.say(`Deleted ${o.name}`);
   }
 
   renameObject(index: number, name: string): void {
     const o = this.doc.objects[index];
-    if (o) renameObject(this.store, o.id, name);
+    if (o) renameObject(this.store, o.id, name, index);
   }
 
   selectObject(index: number): void {
@@ -391,7 +393,7 @@ export class Editor<V extends View = View> implements EditorApi {
     if (field.startsWith('rotation') && rotationUnused(o)) return ROTATION_UNUSED;
     // A typed value goes to every selected key (the keyframe window showed "—" where they differ).
     if (this.session.selection.keys.length > 1) return this.patchSelectedKeys((x) => keyPatch(x, field, value), 'Edit keyframe');
-    return setKeyframe(this.store, o.id, at, keyPatch(k, field, value)) ? undefined : this.store.refusal;
+    return setKeyframe(this.store, o.id, at, keyPatch(k, field, value), this.selectedIndex) ? undefined : this.store.refusal;
   }
 
   /** The current key's colour (`#rrggbb`); a message when it was refused. */
@@ -400,7 +402,7 @@ export class Editor<V extends View = View> implements EditorApi {
     const at = this.currentKey;
     if (!o || !o.keyframes[at]) return undefined;
     if (!COLOR_PATTERN.test(color)) return 'Must be a colour #rrggbb';
-    return setKeyframe(this.store, o.id, at, { color: color.toLowerCase() }) ? undefined : this.store.refusal;
+    return setKeyframe(this.store, o.id, at, { color: color.toLowerCase() }, this.selectedIndex) ? undefined : this.store.refusal;
   }
 
   previewKeyField(field: FieldName, value: number): void {
@@ -417,8 +419,8 @@ export class Editor<V extends View = View> implements EditorApi {
       });
       return;
     }
-    const patch = keyPatch(k, field, value);
-    this.fieldGesture.update((d) => patchKeyframe(d, o.id, key, patch));
+    const patch = keyPatch(k, field, value), index = this.selectedIndex;
+    this.fieldGesture.update((d) => patchKeyframe(d, o.id, key, patch, index));
   }
 
   commitKeyField(): void {
@@ -439,7 +441,7 @@ export class Editor<V extends View = View> implements EditorApi {
   setKeyEase(ease: Ease): void {
     const o = this.selected;
     const at = this.currentKey;
-    if (o?.keyframes[at]) setKeyframe(this.store, o.id, at, { ease });
+    if (o?.keyframes[at]) setKeyframe(this.store, o.id, at, { ease }, this.selectedIndex);
   }
 
   /**
@@ -450,7 +452,7 @@ export class Editor<V extends View = View> implements EditorApi {
     const o = this.selected;
     const at = this.currentKey;
     if (!o?.keyframes[at] || at === 0) return undefined;
-    return setKeyframe(this.store, o.id, at, { time: tSec }) ? undefined : this.store.refusal;
+    return setKeyframe(this.store, o.id, at, { time: tSec }, this.selectedIndex) ? undefined : this.store.refusal;
   }
 
   /**
@@ -802,9 +804,9 @@ export class Editor<V extends View = View> implements EditorApi {
       ...(move.tangent !== undefined && { tangent: move.tangent }),
       ...(move.roll !== undefined && { roll: round3(move.roll) }),
     };
-    const from = this.groupFrom;
+    const from = this.groupFrom, index = this.selectedIndex;
     g.update((d) => {
-      patchKeyframe(d, o.id, key, patch);
+      patchKeyframe(d, o.id, key, patch, index);
       // Selected objects move together: each by the same offset as the gizmo's key.
       if (!p || !from) return;
       const dx = p[0] - from[0], dy = p[1] - from[1], dz = p[2] - from[2];
@@ -923,7 +925,7 @@ export class Editor<V extends View = View> implements EditorApi {
       // onDocument posed every object at the playhead already, unless it moved it (evaluating
       // 100,000 objects twice was ~20 ms of an open's swap).
       this.lastFrameMs = -1;
-      if (this.posedAt !== this.player.timeSec) this.refreshPoses();
+      if (this.posedAt !== this.player.timeSec) this.refreshPoses(false);
       this.session.playerChanged();
     });
   }
@@ -953,13 +955,76 @@ export class Editor<V extends View = View> implements EditorApi {
     this.session.playerChanged(this.player.state !== wasPlaying ? TIME_AND_PLAYER : TIME_ONLY);
   }
 
-  private refreshPoses(): void {
+  /**
+   * Above this many objects, every pose evaluated again while the player stands (a seek, an edit
+   * that moves the playhead to its key, a pause) is done in tasks of this many objects, so no
+   * task evaluates 100,000 objects at once (60–300 ms on a loaded 2-core machine; the 50 ms of
+   * issue 17). Playing evaluates each frame whole. Tests lower it.
+   */
+  static posesPerTask = 10_000;
+  /** The evaluation in slices under way: its timer and the buffer it fills. */
+  private slicing: { timer: ReturnType<typeof setTimeout> } | undefined;
+  private sliceBuffer: Float32Array = new Float32Array(0);
+
+  /** `inSlices`: false for a new document (New, Open), which is shown whole in its first frame. */
+  private refreshPoses(inSlices = true): void {
+    this.stopSlices();
+    const n = this.motion.count;
+    if (inSlices && !this.player.playing && !this.motion.hasLooks && n > Editor.posesPerTask) {
+      this.refreshPosesInSlices(n);
+      return;
+    }
     const t0 = performance.now();
     this.motion.evaluate(this.player.timeSec, this.poses);
     this.posedAt = this.player.timeSec;
     const looks = this.evaluateLooks();
     span(FRAME_SPANS.evaluate, t0, performance.now());
     this.view.setPoses(this.poses, looks);
+  }
+
+  /**
+   * The selected object is posed at once (the gizmo and the outline follow it); every object is
+   * evaluated into a second buffer, posesPerTask per task, and the view takes that buffer whole
+   * when it is complete. Until then it shows the poses it had. A new refresh, a frame or an edit
+   * starts again from the start (stopSlices).
+   */
+  private refreshPosesInSlices(n: number): void {
+    const t = this.player.timeSec;
+    this.posedAt = NaN; // the poses are of two times until the slices are done
+    const sel = this.selectedIndex;
+    if (sel >= 0 && sel < n) {
+      this.motion.evaluateObject(sel, t, this.poses);
+      this.view.setPoses(this.poses, undefined, [sel]);
+    }
+    if (this.sliceBuffer.length < this.poses.length) this.sliceBuffer = new Float32Array(this.poses.length);
+    const buffer = this.sliceBuffer;
+    let next = 0;
+    const step = () => {
+      const end = Math.min(n, next + Editor.posesPerTask);
+      for (let i = next; i < end; i++) this.motion.evaluateObject(i, t, buffer);
+      next = end;
+      if (next < n) {
+        this.slicing = { timer: setTimeout(step, 0) };
+        return;
+      }
+      this.slicing = undefined;
+      this.sliceBuffer = this.poses;
+      this.poses = buffer;
+      this.posedAt = t;
+      this.view.setPoses(this.poses, undefined);
+    };
+    this.slicing = { timer: setTimeout(step, 0) };
+  }
+
+  private stopSlices(): void {
+    if (!this.slicing) return;
+    clearTimeout(this.slicing.timer);
+    this.slicing = undefined;
+  }
+
+  /** Whether every pose is evaluated for the playhead (no evaluation in slices under way). */
+  get posesSettled(): boolean {
+    return this.slicing === undefined;
   }
 
   /**
@@ -1015,16 +1080,18 @@ export class Editor<V extends View = View> implements EditorApi {
     this.session.selectMany(ids, keys, index, key);
   }
 
-  private onDocument(doc: SceneDocument, previous: SceneDocument | undefined): void {
+  private onDocument(doc: SceneDocument, previous: SceneDocument | undefined, known?: ListSplice): void {
     const objects = doc.objects;
-    // Where the lists differ, found once (pointer comparisons) and handed to everything that follows.
-    const splice = previous ? listSplice(previous.objects, objects) : undefined;
+    // Where the lists differ, from the store's changes (or found once by pointer comparisons), and
+    // handed to everything that follows.
+    const splice = previous ? known ?? listSplice(previous.objects, objects) : undefined;
     const structural = !previous || !splice || isStructural(previous.objects, objects, splice);
     const changed: number[] = [];
     if (previous && splice && !structural) {
       for (let i = splice.head; i < splice.head + splice.inserted; i++) if (objects[i] !== previous.objects[i]) changed.push(i);
     }
     const poseCount = this.motion.count;
+    this.ids.follow(previous?.objects ?? [], objects, splice);
     this.motion.sync(objects, splice);
     const start = this.startPoses !== undefined && this.startPoses.length >= objects.length * POSE_STRIDE && this.player.timeSec === 0 ? this.startPoses : undefined;
     if (start) this.poses = start;
@@ -1033,6 +1100,11 @@ export class Editor<V extends View = View> implements EditorApi {
       grown.set(this.poses.subarray(0, poseCount * POSE_STRIDE));
       this.poses = grown;
     }
+    if (this.slicing && splice && structural && poseCount === (previous?.objects.length ?? -1)) {
+      // Slices under way: the poses shown move with their objects until the new ones are complete.
+      const { head, removed, inserted } = splice;
+      this.poses.copyWithin((head + inserted) * POSE_STRIDE, (head + removed) * POSE_STRIDE, poseCount * POSE_STRIDE);
+    }
     // Keep the selection on the same object; if it went away, on its neighbour in the list.
     const session = this.session;
     const id = session.selectedId;
@@ -1040,7 +1112,7 @@ export class Editor<V extends View = View> implements EditorApi {
     if (index < 0 && id !== undefined && objects.length > 0) index = Math.min(session.selectedIndex, objects.length - 1);
     const o = objects[index];
     // The selected object as it was (at the same place unless objects were added or removed).
-    const was = previous && o ? (previous.objects[index]?.id === o.id ? previous.objects[index] : previous.objects.find((x) => x.id === o.id)) : undefined;
+    const was = previous && o ? recordBefore(previous.objects, o.id, index, splice) : undefined;
     const before = was?.keyframes[session.currentKey];
     const key = o ? Math.min(session.currentKey, o.keyframes.length - 1) : 0;
     // Called inside a session batch (the store's subscriber): the view redraws the selection once,
@@ -1057,7 +1129,8 @@ export class Editor<V extends View = View> implements EditorApi {
     const keyEdited = !!o && !!previous && before !== undefined && o.keyframes[key] !== before;
     if (keyEdited && !this.player.playing) this.player.seek(keyArrivalSec(this.motion.motion(index), key));
     if (start) this.takeStartPoses();
-    else if (!previous || !splice || !this.refreshChangedPoses(previous.objects, splice, structural, changed, poseCount)) this.refreshPoses();
+    else if (!previous || !splice) this.refreshPoses(false);
+    else if (!this.refreshChangedPoses(previous.objects, splice, structural, changed, poseCount)) this.refreshPoses();
     if (previous) {
       this.tell(BIT.doc | BIT.history | BIT.selection | BIT.time | (keyEdited ? BIT.player : 0));
       const label = this.replaying ?? this.store.latestLabel;
@@ -1096,7 +1169,26 @@ function likelyIndex(objects: readonly SceneObject[], id: string, was: number, s
     const moved = was + splice.inserted - splice.removed;
     if (objects[moved]?.id === id) return moved;
   }
+  if (splice && was >= splice.head && was < splice.head + splice.removed) {
+    // It was in the run that changed: it is in the new run or gone (ids are unique).
+    for (let i = splice.head; i < splice.head + splice.inserted; i++) if (objects[i]!.id === id) return i;
+    return -1;
+  }
   return objects.findIndex((o) => o.id === id);
+}
+
+/**
+ * Object `id`'s record in the list before the edit, from its place `at` now: outside the run it
+ * was at the place the splice maps it to; inside, it is looked for in the old run only (ids are
+ * unique, so it cannot be elsewhere). Undefined for an object the edit added.
+ */
+function recordBefore(before: readonly SceneObject[], id: string, at: number, splice: ListSplice | undefined): SceneObject | undefined {
+  if (!splice) return before.find((x) => x.id === id);
+  const { head, removed, inserted } = splice;
+  if (at < head) return before[at];
+  if (at >= head + inserted) return before[at - inserted + removed];
+  for (let i = head; i < head + removed; i++) if (before[i]!.id === id) return before[i];
+  return undefined;
 }
 
 /** Follow path and look at set the orientation: the typed rotations are kept in the file but unused. */

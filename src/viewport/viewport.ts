@@ -255,7 +255,10 @@ export class Viewport {
     const before = this.objects;
     this.motion = motion;
     this.objects = objects;
-    const splice = structural ? known ?? listSplice(before, objects) : undefined;
+    // A splice the editor worked out is used only if it is one of these very lists' (counts agree).
+    const fits = known !== undefined && known.head + known.removed + known.tail === before.length
+      && known.head + known.inserted + known.tail === objects.length;
+    const splice = structural ? (fits ? known : listSplice(before, objects)) : undefined;
     // Type indices of an opened file's objects, worked out as its chunks arrived (offerPaths).
     const kinds = this.offeredKinds?.objects === objects ? this.offeredKinds.kinds : undefined;
     this.offeredKinds = undefined;
@@ -263,8 +266,12 @@ export class Viewport {
       this.instances.layout(objects, kinds);
       this.allPosesDue = true; // new slots: the next poses go to every instance
     }
-    if (structural) this.frustums.layout(objects, kinds ? (i) => kinds[i] === CAMERA_TYPE_INDEX : undefined);
-    this.instances.models.setObjects(objects);
+    if (splice) this.picker.splice(splice);
+    // An opened file's cameras come from its type indices (no read of 100,000 records); an edit's from its run.
+    if (kinds) this.frustums.layout(objects, (i) => kinds[i] === CAMERA_TYPE_INDEX);
+    else if (splice) this.frustums.splice(objects, splice);
+    else if (structural) this.frustums.layout(objects);
+    this.instances.models.setObjects(objects, splice ?? (fits ? known : undefined), changed);
     if (this.throughId !== undefined) {
       const at = objects.findIndex((o) => o.id === this.throughId && o.type === 'camera');
       if (at < 0) this.lookThrough(-1);
