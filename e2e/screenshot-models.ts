@@ -1,4 +1,4 @@
-// Takes the manual's picture of a textured model on a path (docs/models.png): the Khronos
+// Takes the manual's picture of a textured model on a path (docs/manual-models.png): the Khronos
 // BoxTextured sample (src/io/models/fixtures, licence in its README) on a three-key path,
 // paused on the way. `npx tsx e2e/screenshot-models.ts [out.png] [--no-build]`.
 import { encodeBase64 } from '../src/core/model/base64.ts';
@@ -8,7 +8,7 @@ import { readModel } from '../src/io/models/read-model.ts';
 import { launch } from './browser.ts';
 import { buildAndServe } from './server.ts';
 
-const out = process.argv.slice(2).find((a) => !a.startsWith('--')) ?? 'docs/models.png';
+const out = process.argv.slice(2).find((a) => !a.startsWith('--')) ?? 'docs/manual-models.png';
 const served = await buildAndServe({ skipBuild: process.argv.includes('--no-build') });
 const b = await launch({ width: 1280, height: 760 });
 try {

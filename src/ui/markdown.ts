@@ -9,7 +9,12 @@ const PICTURES: Readonly<Record<string, string>> = Object.fromEntries(
   Object.entries(import.meta.glob<string>('../../docs/manual-*.png', { eager: true, query: '?url', import: 'default' }))
     .map(([path, url]) => [path.slice(path.lastIndexOf('/') + 1), url]),
 );
-const PICTURE = /^!\[([^\]]*)\]\(([^)\s]+)\)$/;
+export const PICTURE = /^!\[([^\]]*)\]\(([^)\s]+)\)$/;
+
+/** The bundled address of a manual picture (`manual-x.png`), undefined for a name not bundled. */
+export function pictureUrl(file: string): string | undefined {
+  return PICTURES[file];
+}
 
 export function renderMarkdown(source: string): DocumentFragment {
   const out = document.createDocumentFragment();
@@ -53,7 +58,7 @@ export function renderMarkdown(source: string): DocumentFragment {
       i++;
     } else if (PICTURE.test(line.trim())) {
       const [, alt = '', file = ''] = PICTURE.exec(line.trim()) ?? [];
-      const url = PICTURES[file];
+      const url = pictureUrl(file);
       out.append(url === undefined ? h('p', {}, alt) : h('figure', { class: 'manual-picture' }, h('img', { src: url, alt }), h('figcaption', {}, alt)));
       i++;
     } else {
