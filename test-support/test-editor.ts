@@ -129,7 +129,8 @@ export class TestEditor {
   select(index: number): this { this.editor.selectObject(index); return this; }
   duplicate(): this { this.editor.duplicate(); return this; }
   /** File ▸ Import model… with these files (the model first); the reasons it was refused, or []. */
-  async importModel(files: readonly { name: string; bytes: Uint8Array }[], fit = true): Promise<readonly string[]> { return this.editor.importModel(files, fit); }
+  /** `fit` left out: the editor's File ▸ Fit imported models to 2 units. */
+  async importModel(files: readonly { name: string; bytes: Uint8Array }[], fit?: boolean): Promise<readonly string[]> { return this.editor.importModel(files, fit); }
   copy(): this { this.clipboard = this.editor.copyText(); return this; }
   /** Pastes `text`, or what copy() put on the clipboard; a refusal lands in `refusal`. */
   paste(text = this.clipboard ?? ''): this { this.refusal = this.editor.pasteText(text); return this; }

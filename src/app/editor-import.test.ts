@@ -58,6 +58,18 @@ describe('TestEditor: import a model', () => {
     expect(e.selected?.scale).toBeUndefined();
   });
 
+  it('File ▸ Fit imported models to 2 units is on by default; turned off, an import keeps the model at scale 1', async () => {
+    const e = editor();
+    expect(e.editor.fitImports).toBe(true);
+    e.editor.setFitImports(false);
+    expect(e.editor.fitImports).toBe(false);
+    await e.importModel([sampleFile('Box')]);
+    expect(e.selected?.scale).toBeUndefined();
+    e.editor.setFitImports(true);
+    await e.importModel([sampleFile('Box')]);
+    expect(e.selected?.scale).toBe(2);
+  });
+
   it('sets the model scale and pivot on the object, one undo step each; refuses them on a cube', async () => {
     const e = editor();
     await e.importModel([sampleFile('Box')]);

@@ -14,6 +14,7 @@ import { importModel, type ModelFile } from '../io/models/import-model.ts';
 import { readModel, type ModelInfo } from '../io/models/read-model.ts';
 import { DEFAULTS } from '../core/model/schema.ts';
 import { loadTimeDisplay, saveTimeDisplay, type TimeDisplay } from '../ui/time-format.ts';
+import { loadFitImports, saveFitImports } from './fit-imports.ts';
 import { keyPatch, type FieldName } from '../core/edit/fields.ts';
 import { insertOnPath } from '../core/edit/insert-on-path.ts';
 import { retimeKeys, scaleKeyTimes } from '../core/edit/retime.ts';
@@ -203,6 +204,14 @@ export class Editor<V extends View = View> implements EditorApi {
   get timeDisplay(): TimeDisplay { return this.session.timeDisplay; }
   get pathColoring(): PathColoring { return this.session.pathColoring; }
   get exportSize(): ExportSize { return this.session.exportSize; }
+  /** File ▸ Fit imported models to 2 units: a preference (fit-imports.ts), read when a model is imported. */
+  get fitImports(): boolean { return this.fit; }
+  private fit = loadFitImports();
+
+  setFitImports(on: boolean): void {
+    this.fit = on;
+    saveFitImports(on);
+  }
 
   keyTimes(): readonly number[] {
     const i = this.selectedIndex;
@@ -285,7 +294,7 @@ export class Editor<V extends View = View> implements EditorApi {
    * which also takes the asset away when the import added it. Resolves to the reasons it was
    * refused (the scene untouched) or to an empty list.
    */
-  async importModel(files: readonly ModelFile[], fit = true): Promise<readonly string[]> {
+  async importModel(files: readonly ModelFile[], fit = this.fit): Promise<readonly string[]> {
     const t = this.view.orbitTarget;
     const position: Vec3Tuple = [round3(t[0]), round3(t[1]), round3(t[2])];
     const r = await importModel(this.doc, files, { position, fit });

@@ -1,8 +1,9 @@
 // The page side of importing a model (issue 15 §1): File ▸ Import model… (Ctrl+I) and the
 // toolbar button open a file chooser; dropping a .glb, or a .gltf with the files it names, onto
-// the window or the view imports it instead of opening it as a scene. "Fit to 2 units" is on:
-// a model arrives at a size that fits the view whatever its units. A refused model says why in a
-// message and leaves the scene as it was.
+// the window or the view imports it instead of opening it as a scene. "Fit to 2 units" is on
+// unless File ▸ Fit imported models to 2 units is turned off (app/fit-imports.ts): a model arrives
+// at a size that fits the view whatever its units. A refused model says why in a message and
+// leaves the scene as it was.
 import { showMessage } from '../ui/dialogs.ts';
 import type { Editor } from './editor.ts';
 import type { View } from './view.ts';

@@ -39,6 +39,7 @@ export const COMMANDS: readonly Command[] = [
   { id: 'new', label: 'New', shortcut: 'Ctrl+Alt+N', keys: (e) => ctrl(e) && e.altKey && e.key.toLowerCase() === 'n', run: (_, s) => s.newScene() },
   { id: 'open', label: 'Open…', shortcut: 'Ctrl+O', keys: ctrlKey('o'), run: (_, s) => s.open() },
   { id: 'import-model', label: 'Import model…', shortcut: 'Ctrl+I', keys: ctrlKey('i'), run: (_, s) => s.importModel() },
+  { id: 'fit-imports', label: 'Fit imported models to 2 units', run: (a) => a.setFitImports(!a.fitImports), checked: (a) => a.fitImports },
   { id: 'save', label: 'Save', shortcut: 'Ctrl+S', keys: ctrlKey('s'), run: (_, s) => s.save() },
   { id: 'save-as', label: 'Save As…', shortcut: 'Ctrl+Shift+S', keys: ctrlKey('s', true), run: (_, s) => s.saveAs() },
   { id: 'export-glb', label: 'glTF (.glb)…', run: (_, s) => s.exportFile('glb') },

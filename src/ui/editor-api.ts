@@ -158,6 +158,9 @@ export interface EditorApi {
   frameAll(): void;
   /** Dots on the selected path at each frame of the scene's fps. */
   setFrameTicks(on: boolean): void;
+  /** File ▸ Fit imported models to 2 units (a preference, on by default): an import sets the model's scale from its size. */
+  readonly fitImports: boolean;
+  setFitImports(on: boolean): void;
   /** Lets the camera orbit and pan below the ground (y = 0); off by default. */
   setCameraBelowGround(on: boolean): void;
   setPathColoring(by: PathColoring): void;

@@ -8,7 +8,7 @@ import { handleMenuKey, menuItems, openSubmenu, setSubmenuOpen, type MenuHost } 
 type Entry = string | { readonly label: string; readonly items: readonly Entry[] };
 
 const MENUS: readonly { label: string; items: readonly Entry[] }[] = [
-  { label: 'File', items: ['new', 'open', 'import-model', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
+  { label: 'File', items: ['new', 'open', 'import-model', 'fit-imports', '-', 'save', 'save-as', '-', 'scene-settings', '-', { label: 'Export', items: ['export-json', '-', 'export-video', 'export-glb', 'export-gltf', 'export-png'] }] },
   { label: 'Edit', items: ['undo', 'redo', '-', 'rename', 'delete-object', '-', 'duplicate', 'copy', 'paste', '-', 'fit-duration'] },
   { label: 'Object', items: ['add-cube', 'add-sphere', 'add-cone', 'add-camera', '-', 'add-key', 'delete-key', 'prev-key', 'next-key', '-', 'scale-keys', 'ease-linear', 'ease-smooth', '-', 'translate', 'rotate'] },
   {
@@ -87,7 +87,7 @@ export function createMenubar(root: HTMLElement, api: EditorApi, shell: ShellApi
       'aria-checked': checkable ? String(c.checked?.(api) ?? false) : undefined,
       'aria-disabled': enabled ? undefined : 'true',
       'aria-keyshortcuts': c.shortcut,
-    }, h('span', { class: 'menu-check' }, checkable && c.checked?.(api) ? '✓' : ''),
+    }, h('span', { class: 'menu-check', 'aria-hidden': 'true' }, checkable && c.checked?.(api) ? '✓' : ''), // aria-checked says it
     h('span', { class: 'menu-label' }, c.label), h('span', { class: 'menu-key' }, c.shortcut ?? ''));
     item.addEventListener('click', (e) => {
       e.stopPropagation();
