@@ -70,9 +70,10 @@ export function startApp(): Editor<Viewport> {
       if (kind === 'glb' || kind === 'gltf') {
         // A camera node's aspect is the one the user renders at: the video export's size.
         const size = editor.session.exportSize;
-        const r = downloadGltf(editor.doc, base, kind, size.width / size.height);
-        if (r.ok) say(`Exported ${r.name}`);
-        else showMessage('Export glTF', r.message);
+        void downloadGltf(editor.doc, base, kind, size.width / size.height).then((r) => {
+          if (r.ok) say(`Exported ${r.name}`);
+          else showMessage('Export glTF', r.message);
+        });
       } else if (kind === 'video') {
         editor.pause();
         showVideoDialog(editor.doc.fps, async (request, onProgress, signal) => {

@@ -4,7 +4,7 @@ import { DEFAULTS } from '../core/model/schema.ts';
 import type { SceneDocument } from '../core/model/types.ts';
 import type { Viewport } from '../viewport/viewport.ts';
 import { download } from './files.ts';
-import { exportGltf, GLTF_MIME, type GltfFormat } from './gltf/index.ts';
+import { exportGltf, GLTF_MIME, type GltfExport, type GltfFormat } from './gltf/index.ts';
 
 export type ExportKind = 'glb' | 'gltf' | 'png' | 'video';
 
@@ -16,12 +16,21 @@ export function exportBaseName(sceneFileName: string): string {
 
 /**
  * Offers the glTF as a download and gives its name, or gives why it was refused (nothing downloaded).
- * `aspect` (width / height of the video export's size) is the cameras' aspectRatio.
+ * `aspect` (width / height of the video export's size) is the cameras' aspectRatio. A scene with
+ * models goes through glTF Transform (asynchronous, as the command line's export-gltf), which
+ * carries each model's content; its code loads only then, as a chunk of its own.
  */
-export function downloadGltf(
+export async function downloadGltf(
   doc: SceneDocument, baseName: string, format: GltfFormat, aspect?: number,
-): { ok: true; name: string } | { ok: false; message: string } {
-  const result = exportGltf(doc, { format, aspect });
+): Promise<{ ok: true; name: string } | { ok: false; message: string }> {
+  let result: GltfExport;
+  try {
+    result = doc.objects.some((o) => o.type === 'model')
+      ? await (await import('./gltf/models-gltf.ts')).exportGltfWithModels(doc, { format, aspect })
+      : exportGltf(doc, { format, aspect });
+  } catch (e) { // the chunk did not load (the app was updated or went offline meanwhile)
+    result = { ok: false, message: `the model exporter did not load (${e instanceof Error ? e.message : String(e)})` };
+  }
   if (!result.ok) return { ok: false, message: `The glTF was not exported: ${result.message}.` };
   const name = `${baseName}.${format}`;
   download(new Blob([result.bytes as BlobPart], { type: GLTF_MIME[format] }), name);
