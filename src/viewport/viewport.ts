@@ -127,8 +127,10 @@ export class Viewport {
     this.selection.visible = false;
     this.selection.name = 'selection';
     this.scene.add(this.selection);
-    this.others = new SelectionOutlines(this.selectionGeometries, SELECTION_COLOR, (old, next) => { this.scene.remove(old); this.scene.add(next); });
-    for (const m of this.others.meshes) this.scene.add(m);
+    this.others = new SelectionOutlines(SELECTION_COLOR, (old, next) => {
+      if (old) this.scene.remove(old);
+      if (next) this.scene.add(next);
+    });
     for (const o of this.handles.all) this.scene.add(o);
     this.picker = new Picker(this.instances, this.overlays);
 
@@ -610,7 +612,7 @@ export class Viewport {
     const ok = i >= 0 && i < objects.length;
     this.selection.visible = ok;
     if (ok) this.selection.geometry = this.outlineGeometry(i);
-    this.others.set(this.otherSelected(), (x) => this.instances.typeIndexOf(x));
+    this.others.set(this.otherSelected(), (x) => this.outlineGeometry(x));
     this.placeSelection();
     this.overlays.selectPath(ok ? i : -1);
     const fps = this.session.frameTicks ? this.fps : 0;
