@@ -550,8 +550,8 @@ describe('files', () => {
     await p.reload(); // the state the other pages left
     await p.waitForFunction(() => window.inbetween !== undefined);
     const objects = Array.from({ length: 10_000 }, (_, i) => obj(`o${i}`, `Object ${i}`, i % 100));
-    // A real GLB of 20.6 MB (1.8 million triangles) kept as the scene's asset: the editor draws no
-    // models yet (a later part of issue 15), so no object shows it, but the autosave must carry it.
+    // A real GLB of 20.6 MB (1.8 million triangles) kept as the scene's asset: no object shows it
+    // (drawing 1.8 million triangles is not what is measured here), but the autosave must carry it.
     const glb = await manyTriangles(1_800_000, 1);
     expect(glb.byteLength).toBeGreaterThan(20 * 2 ** 20);
     const hash = sha256Hex(glb);
