@@ -2,7 +2,8 @@
 // animation sampled from the engine (src/io/gltf), written in Node without a browser. The output's
 // extension picks the container: .glb binary, .gltf JSON with the buffer embedded.
 import { extname } from 'node:path';
-import { exportGltfWithModels, type GltfFormat } from '../io/gltf/index.ts';
+import type { GltfFormat } from '../io/gltf/index.ts';
+import { exportGltfWithModels } from '../io/gltf/models-gltf.ts';
 import { writeFileAtomic } from './atomic-write.ts';
 import { commandOptions, parseFps, parseOptions } from './options.ts';
 import { readSceneFile } from './read-scene.ts';

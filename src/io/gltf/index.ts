@@ -18,9 +18,11 @@ export { buildGltf, timeAccessorProblem, type GltfBuild } from './scene-gltf.ts'
 export { embeddedGltf, embeddedGltfText, glbBytes, packGlb } from './container.ts';
 export { GLB_MAX_BYTES, GLTF_MAX_CHARS, sizeProblem } from './limits.ts';
 
-export { exportGltfWithModels } from './models-gltf.ts';
-
-/** Primitives only (synchronous); a scene with models goes through exportGltfWithModels (glTF Transform is asynchronous). */
+/**
+ * Primitives only (synchronous); a scene with models goes through exportGltfWithModels of
+ * ./models-gltf.ts (glTF Transform is asynchronous). It is not re-exported here, so the editor,
+ * which imports this module, loads glTF Transform's functions only when it exports models.
+ */
 export function exportGltf(scene: SceneDocument, options: GltfExportOptions = {}): GltfExport {
   const model = scene.objects.findIndex((o) => o.type === 'model');
   if (model >= 0) return { ok: false, message: `objects[${model}] is a model: its content is exported by exportGltfWithModels` };

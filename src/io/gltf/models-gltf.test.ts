@@ -11,7 +11,8 @@ import type { SceneDocument, SceneObject } from '../../core/model/types.ts';
 import { POSE_STRIDE, SceneMotion } from '../../core/motion/index.ts';
 import { importModel } from '../models/import-model.ts';
 import { sampleFile, type SampleName } from '../models/model-fixtures.ts';
-import { exportGltf, exportGltfWithModels } from './index.ts';
+import { exportGltf } from './index.ts';
+import { exportGltfWithModels } from './models-gltf.ts';
 
 const g = globalThis as { ProgressEvent?: unknown };
 g.ProgressEvent ??= class ProgressEvent extends Event {
