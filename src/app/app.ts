@@ -3,6 +3,7 @@
 import { toSceneJson } from '../core/model/write.ts';
 import { downloadGltf, exportBaseName, viewImage } from '../io/export-files.ts';
 import { download, sceneFileBlob } from '../io/files.ts';
+import { useBundledDecoders } from '../io/models/decoder-files.ts';
 import { exportVideo } from '../io/video/export-video.ts';
 import { command, commandForKey } from '../ui/commands.ts';
 import { showAbout, showManual, showMessage, showShortcuts } from '../ui/dialogs.ts';
@@ -54,6 +55,7 @@ const el = (id: string): HTMLElement => {
 };
 
 export function startApp(): Editor<Viewport> {
+  useBundledDecoders(); // glTF Transform's Draco decoder, from this origin (the view's are in viewport/model-decoders.ts)
   const editor = new Editor(demoScene(), (session) => new Viewport(el('viewport'), session));
   const viewport = editor.view;
   // The shell's commands run later, from menus and keys: by then the file session and the object

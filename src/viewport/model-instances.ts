@@ -6,7 +6,7 @@
 // nodes, io/gltf/models-gltf.ts), so the path drives the model's chosen point.
 import {
   Box3, DynamicDrawUsage, Group, InstancedBufferAttribute, InstancedMesh, Matrix4, Mesh, Quaternion, Sphere, TextureLoader, Vector3,
-  type BufferGeometry, type Material, type Object3D,
+  type BufferGeometry, type Material, type Object3D, type WebGLRenderer,
 } from 'three';
 import { GLTFLoader, type GLTFParser } from 'three/addons/loaders/GLTFLoader.js';
 import type { Asset, SceneObject } from '../core/model/types.ts';
@@ -63,7 +63,8 @@ export class ModelLayer {
   private readonly s = new Vector3();
 
   /** `onReady` is told when a model finished loading (the view draws again). */
-  constructor(private readonly onReady: () => void) {
+  /** `renderer`: the one that draws the models; KTX2 textures need it to pick their GPU format. */
+  constructor(private readonly onReady: () => void, private readonly renderer?: WebGLRenderer) {
     this.group.name = 'models';
     alsoOnLayer(this.group, EXPORT_LAYER);
   }
@@ -253,7 +254,9 @@ export class ModelLayer {
       (parser as unknown as { textureLoader: TextureLoader }).textureLoader = new TextureLoader(parser.options.manager);
       return { name: 'inbetween_texture_loader' };
     });
-    loader.parseAsync(buffer, '').then((gltf) => {
+    // The decoders' module is imported when the first model loads: the command line, which
+    // reaches this file through the exports but draws nothing, never imports its `?url` files.
+    import('./model-decoders.ts').then(({ withDecoders }) => withDecoders(loader, this.renderer).parseAsync(buffer, '')).then((gltf) => {
       if (this.models.get(hash)?.state !== 'loading') return; // removed meanwhile
       const entry: Loaded & { state: 'ready' } = { state: 'ready', ...partsOf(gltf.scene), meshes: [], objectAt: new Uint32Array(0), count: 0 };
       this.models.set(hash, entry);

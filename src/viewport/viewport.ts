@@ -109,7 +109,7 @@ export class Viewport {
     this.instances = new InstanceLayer((old, next) => {
       this.scene.remove(old);
       this.scene.add(next);
-    }, new ModelLayer(() => this.modelLoaded()));
+    }, new ModelLayer(() => this.modelLoaded(), this.renderer));
     for (const mesh of this.instances.meshes) this.scene.add(mesh);
     this.scene.add(this.instances.models.group);
     const o = this.overlays;

@@ -4,11 +4,11 @@
 // wrapper, through a "pivot" node that applies the object's scale and pivot. The copies share the
 // meshes, so 500 objects of one model store its mesh once. A model's own animations are not
 // exported: the editor does not play them (they stay in the scene file's asset).
-import { Document, Logger, Node, Skin, WebIO } from '@gltf-transform/core';
-import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import { Document, Node, Skin, type Extension, type WebIO } from '@gltf-transform/core';
 import { copyToDocument, unpartition } from '@gltf-transform/functions';
 import { encodeBase64 } from '../../core/model/base64.ts';
 import type { Asset, SceneDocument, SceneObject } from '../../core/model/types.ts';
+import { COMPRESSIONS, dropCompression, modelIO } from '../models/decoders.ts';
 import { glbBytes } from './container.ts';
 import { sizeProblem } from './limits.ts';
 import { buildGltf, type GltfBuildOptions } from './scene-gltf.ts';
@@ -17,8 +17,6 @@ export type GltfModelExport =
   | { readonly ok: true; readonly bytes: Uint8Array; readonly frameCount: number }
   | { readonly ok: false; readonly message: string };
 
-const newIO = () => new WebIO().registerExtensions(ALL_EXTENSIONS).setLogger(new Logger(Logger.Verbosity.SILENT));
-
 /** The scene as glTF with its models' content; for any scene (without models it is the plain build). */
 export async function exportGltfWithModels(scene: SceneDocument, options: GltfBuildOptions = {}): Promise<GltfModelExport> {
   const built = buildGltf(scene, options);
@@ -26,7 +24,7 @@ export async function exportGltfWithModels(scene: SceneDocument, options: GltfBu
   const packed = glbBytes(built.parts.json, built.parts.bin);
   if (!packed.ok) return packed;
   try {
-    const io = newIO();
+    const io = await modelIO();
     const doc = await io.readBinary(packed.bytes);
     // readBinary keeps the order of the nodes: node i is object i's (scene-gltf.ts).
     const wrappers = doc.getRoot().listNodes().slice(0, scene.objects.length);
@@ -50,7 +48,10 @@ export async function exportGltfWithModels(scene: SceneDocument, options: GltfBu
       used.add(asset.id);
       for (const root of modelRoots) pivot.addChild(first ? root : cloneTree(doc, root));
     }
-    await doc.transform(unpartition()); // one buffer, as a GLB needs
+    // Compressed models (Draco, meshopt) were decoded on reading and are written plain: the
+    // export needs no encoder, and whoever reads it no decoder. One buffer, as a GLB needs.
+    await dropCompression(doc);
+    await doc.transform(unpartition());
     if (options.format === 'gltf') return { ok: true, bytes: await embeddedText(io, doc), frameCount: built.parts.frameCount };
     const bytes = await io.writeBinary(doc);
     return { ok: true, bytes, frameCount: built.parts.frameCount };
@@ -66,6 +67,14 @@ async function copyModel(io: WebIO, doc: Document, asset: Asset): Promise<Node[]
   const scene = source.getRoot().getDefaultScene() ?? source.getRoot().listScenes()[0];
   const roots = scene?.listChildren() ?? [];
   const map = copyToDocument(doc, source, roots);
+  // copyToDocument moves the properties, not the extensions that write them: without this a
+  // quantized model (KHR_mesh_quantization, which meshopt files use) loses its declaration, and a
+  // material extension is not written at all. The compressions are dropped on writing (below).
+  for (const x of source.getRoot().listExtensionsUsed()) {
+    if ((COMPRESSIONS as readonly string[]).includes(x.extensionName)) continue;
+    const copy = doc.createExtension(x.constructor as new (doc: Document) => Extension);
+    if (x.isRequired()) copy.setRequired(true);
+  }
   return roots.map((r) => map.get(r) as Node);
 }
 

@@ -1,7 +1,12 @@
 // The Khronos sample models the tests read (fixtures/, with their licences in fixtures/README.md),
 // and bigger models built from them with glTF Transform. Test code only.
 import { readFileSync } from 'node:fs';
-import { Document, WebIO } from '@gltf-transform/core';
+import { Document, Logger, WebIO, type GLTF } from '@gltf-transform/core';
+import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import { draco, meshopt } from '@gltf-transform/functions';
+import draco3d from 'draco3d';
+import { MeshoptDecoder } from 'meshoptimizer/decoder';
+import { MeshoptEncoder } from 'meshoptimizer/encoder';
 
 export type SampleName = 'Box' | 'BoxTextured' | 'BoxAnimated' | 'RiggedSimple';
 export const SAMPLES: readonly SampleName[] = ['Box', 'BoxTextured', 'BoxAnimated', 'RiggedSimple'];
@@ -24,4 +29,25 @@ export async function manyTriangles(triangles: number, nodes: number): Promise<U
   const scene = doc.createScene('Many');
   for (let i = 0; i < nodes; i++) scene.addChild(doc.createNode(`n${i}`).setMesh(mesh).setTranslation([i, 0, 0]));
   return new WebIO().writeBinary(doc);
+}
+
+export type Compression = 'draco' | 'meshopt';
+
+/**
+ * A sample model as a GLB compressed by glTF Transform's own draco() or meshopt() (the encoders
+ * of draco3d and meshoptimizer, in Node): the compressed test models are made here from the
+ * Khronos originals, never stored.
+ */
+export async function compressedSample(name: SampleName, compression: Compression): Promise<Uint8Array> {
+  const io = new WebIO().registerExtensions(ALL_EXTENSIONS).registerDependencies({
+    'draco3d.encoder': await draco3d.createEncoderModule(),
+    'draco3d.decoder': await draco3d.createDecoderModule(),
+    'meshopt.encoder': MeshoptEncoder,
+    'meshopt.decoder': MeshoptDecoder,
+  }).setLogger(new Logger(Logger.Verbosity.SILENT));
+  await MeshoptEncoder.ready;
+  await MeshoptDecoder.ready;
+  const doc = await io.readJSON({ json: sampleJson(name) as unknown as GLTF.IGLTF, resources: {} });
+  await doc.transform(compression === 'draco' ? draco() : meshopt({ encoder: MeshoptEncoder }));
+  return io.writeBinary(doc);
 }

@@ -2,10 +2,10 @@
 // (@gltf-transform/core and its extensions): no glTF parser of our own. The result is the model as
 // a GLB (what a scene's asset holds, whatever the user dropped) and what it holds, or a list of
 // sentences saying why it was refused. Never throws for bad input; the same in the browser and Node.
-import { Document, ImageUtils, Logger, WebIO, getBounds, type JSONDocument, type Primitive } from '@gltf-transform/core';
-import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import { Document, ImageUtils, getBounds, type JSONDocument, type Primitive } from '@gltf-transform/core';
 import { locateJsonError } from '../../core/model/json-error.ts';
 import { LIMITS } from '../../core/model/schema.ts';
+import { dropCompression, modelIO, usesCompression } from './decoders.ts';
 
 /** One file the user gave: a model, or a file that a .gltf names (a .bin, a texture). */
 export interface ModelFile {
@@ -48,10 +48,6 @@ const MB = (n: number) => `${(n / 2 ** 20).toFixed(1)} MB`;
 
 const GLB_MAGIC = 0x46546c67; // "glTF"
 
-function newIO(): WebIO {
-  return new WebIO().registerExtensions(ALL_EXTENSIONS).setLogger(new Logger(Logger.Verbosity.SILENT));
-}
-
 /**
  * Reads `files[0]` (the model: .glb or .gltf) with the rest as the files a .gltf may name.
  * The limits of LIMITS (64 MB, 5 million triangles, 8192 px textures) are checked here.
@@ -62,8 +58,9 @@ export async function readModel(files: readonly ModelFile[]): Promise<ModelRead>
   if (main.bytes.byteLength > LIMITS.maxModelBytes) {
     return refuse(`${main.name}: the model is ${MB(main.bytes.byteLength)}, more than the ${MB(LIMITS.maxModelBytes)} a model may have`);
   }
-  const io = newIO();
   let doc: Document;
+  const io = await modelIO().catch((e: unknown) => e instanceof Error ? e : new Error(String(e)));
+  if (io instanceof Error) return refuse(`${main.name}: the model decoders could not start (${io.message})`);
   try {
     if (isGlb(main.bytes)) doc = await io.readBinary(main.bytes);
     else {
@@ -82,7 +79,14 @@ export async function readModel(files: readonly ModelFile[]): Promise<ModelRead>
   if (typeof checked === 'string') return refuse(checked);
   let glb: Uint8Array;
   try {
-    glb = await io.writeBinary(doc);
+    // A compressed GLB is kept as given: writing it again would decode it (or, for Draco, encode
+    // it once more, lossily). A compressed .gltf becomes a GLB of the decoded geometry.
+    const compressed = usesCompression(doc);
+    if (compressed && isGlb(main.bytes)) glb = main.bytes;
+    else {
+      if (compressed) await dropCompression(doc);
+      glb = await io.writeBinary(doc);
+    }
   } catch (e) {
     return refuse(`${main.name}: the model could not be written as a GLB (${e instanceof Error ? e.message : String(e)})`);
   }
