@@ -6,7 +6,7 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { readModel } from '../src/io/models/read-model.ts';
-import { sampleFile } from '../src/io/models/model-fixtures.ts';
+import { compressedSample, sampleFile } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
 import { changedPixels, expectNoErrors, frames, openEditor, options, scene, typeValue, viewPixels } from './helpers.ts';
 
@@ -204,4 +204,54 @@ describe('models in the editor', () => {
     expect(changedPixels(empty, await viewPixels(p))).toBeGreaterThan(150);
     expectNoErrors(errors);
   });
+});
+
+describe('compressed models in the editor', () => {
+  // Draco and meshopt GLBs made from the Khronos sample with glTF Transform's draco() / meshopt().
+  for (const compression of ['draco', 'meshopt'] as const) {
+    it(`File ▸ Import model… draws a ${compression}-compressed model with decoders from the app's own origin: no other origin asked, no CSP violation`, async () => {
+      const p = b.page;
+      await emptyScene(p);
+      const empty = await viewPixels(p);
+      const origin = new URL(inject('baseUrl')).origin;
+      const requests: string[] = [];
+      const onRequest = (r: { url(): string }) => requests.push(r.url());
+      p.on('request', onRequest);
+      const consoleLines: string[] = [];
+      const onConsole = (m: { text(): string }) => consoleLines.push(m.text());
+      p.on('console', onConsole);
+      await p.evaluate(() => {
+        const w = window as unknown as { cspViolations: string[] };
+        w.cspViolations = [];
+        document.addEventListener('securitypolicyviolation', (e) => w.cspViolations.push(`${e.violatedDirective}: ${e.blockedURI}`));
+      });
+      try {
+        const glb = await compressedSample('BoxTextured', compression);
+        const chooser = p.waitForEvent('filechooser');
+        await p.getByRole('menuitem', { name: 'File' }).click();
+        await p.getByRole('menuitem', { name: /^Import model/ }).click();
+        await (await chooser).setFiles({ name: `Crate-${compression}.glb`, mimeType: 'model/gltf-binary', buffer: Buffer.from(glb) });
+        await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+        const s = await modelScene(p);
+        expect(s.objects[0]).toMatchObject({ type: 'model', name: `Crate-${compression}` });
+        // The asset keeps the file's compressed bytes.
+        expect(Buffer.from(s.assets![0]!.bytes, 'base64').equals(Buffer.from(glb))).toBe(true);
+        await modelsReady(p);
+        expect(changedPixels(empty, await viewPixels(p))).toBeGreaterThan(150);
+        await expect.poll(() => selectedRow(p).textContent()).toMatch(/12 triangles/);
+      } finally {
+        p.off('request', onRequest);
+        p.off('console', onConsole);
+      }
+      const elsewhere = requests.filter((u) => !u.startsWith(`${origin}/`) && !/^(blob|data):/.test(u));
+      expect(elsewhere).toEqual([]);
+      if (compression === 'draco') {
+        // Both Draco decoders came from here: the view's (three) and glTF Transform's (draco3d).
+        expect(requests.filter((u) => /draco_decoder-[\w-]+\.wasm$/.test(u)).length).toBeGreaterThanOrEqual(2);
+      }
+      expect(await p.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
+      expect(consoleLines.filter((l) => /Content Security Policy|Refused to/i.test(l))).toEqual([]);
+      expectNoErrors(errors);
+    });
+  }
 });

@@ -1,12 +1,13 @@
 // The decoders three's GLTFLoader needs to draw compressed models (issue 15): Draco meshes, meshopt
-// buffers and KTX2/Basis textures. Their files are three's own copies (three/examples/jsm/libs),
+// buffers and KTX2/Basis textures. Their files are three's own copies (three/examples/jsm/libs;
+// Draco's glTF build, the smaller one),
 // which Vite serves from the app's origin (`?url`: emitted into the build as assets), so a model
 // never makes the editor fetch from anywhere else; the page's CSP allows their WebAssembly with
 // 'wasm-unsafe-eval' and keeps connect-src 'self'. Each decoder starts on the first model that
 // needs it, in a worker of its own (DRACOLoader, KTX2Loader) or inline (meshopt).
 import { LoadingManager, type WebGLRenderer } from 'three';
-import dracoWasmUrl from 'three/addons/libs/draco/draco_decoder.wasm?url';
-import dracoWrapperUrl from 'three/addons/libs/draco/draco_wasm_wrapper.js?url';
+import dracoWasmUrl from 'three/addons/libs/draco/gltf/draco_decoder.wasm?url';
+import dracoWrapperUrl from 'three/addons/libs/draco/gltf/draco_wasm_wrapper.js?url';
 import basisWasmUrl from 'three/addons/libs/basis/basis_transcoder.wasm?url';
 import basisJsUrl from 'three/addons/libs/basis/basis_transcoder.js?url';
 import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';

@@ -7,7 +7,7 @@
 import { Logger, WebIO, type Document } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { unpartition } from '@gltf-transform/functions';
-import type { DracoModule } from 'draco3d';
+import type { DracoModule } from 'draco3d/draco_decoder_nodejs.js';
 import { MeshoptDecoder } from 'meshoptimizer/decoder';
 
 let dracoWasm: (() => Promise<ArrayBuffer>) | undefined;
@@ -22,8 +22,8 @@ export function setDracoWasm(load: () => Promise<ArrayBuffer>): void {
 function dracoDecoder(): Promise<DracoModule> {
   // Imported when first needed: in the browser it is a chunk of its own, off the start-up path.
   draco ??= (async () => {
-    const { default: draco3d } = await import('draco3d');
-    return draco3d.createDecoderModule(dracoWasm ? { wasmBinary: await dracoWasm() } : {});
+    const { default: createDecoderModule } = await import('draco3d/draco_decoder_nodejs.js');
+    return createDecoderModule(dracoWasm ? { wasmBinary: await dracoWasm() } : {});
   })();
   // A failed start (the .wasm could not be had) is tried again on the next read.
   draco.catch(() => { draco = undefined; });
