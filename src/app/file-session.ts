@@ -188,7 +188,7 @@ export function createFileSession(editor: Editor, say: (text: string) => void): 
       persist();
       say(`Saved ${saved.name}`);
       if (saved.oversized) {
-        showMessage(`${saved.name} is larger than 64 MB`, `It was written, but a scene file may have at most 64 MB, so Inbetween cannot open it again as it is. The autosave keeps the scene; remove objects or keys to make the file smaller.`);
+        showMessage(`${saved.name} is too large to open again`, `It was written, but a scene file may have at most 64 MB besides its models (and 400 MB with them), so Inbetween cannot open it again as it is. The autosave keeps the scene; remove objects, keys or models to make the file smaller.`);
       }
     }, (e: unknown) => showMessage(`Could not save ${files.fileName}`, `${String(e)}\n${autosave && !autosave.inConflict ? 'The autosave still has your work; try' : 'Your work is still in this tab; try'} Save As… to write elsewhere.`));
   };

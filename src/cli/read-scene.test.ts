@@ -1,5 +1,6 @@
 // The size guard and the decoding rule for every command (issue 11, items 7 and 11): a regular
-// file's size is checked before reading, a device or pipe is read up to 64 MB + 1 byte, and all
+// file's size is checked before reading, a device or pipe is read up to 400 MB + 1 byte (the limit
+// for a file with models; 64 MB without them is checked on the text), and all
 // three commands refuse with the same message; UTF-16 is refused naming the encoding.
 import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync, truncateSync, writeFileSync } from 'node:fs';
@@ -30,16 +31,16 @@ function measured(args: string[]) {
 }
 
 const streamRefusal = (file: string): string =>
-  `${file}: cannot read the file: larger than 64 MB, the limit for a scene file (a device or pipe: stopped reading after ${LIMITS.maxFileBytes + 1} bytes)`;
+  `${file}: cannot read the file: larger than 400 MB, the limit for a scene file with models (a device or pipe: stopped reading after ${LIMITS.maxFileBytesWithAssets + 1} bytes)`;
 
 describe('the size guard, the same for validate, bake and export-gltf', () => {
-  it.each(COMMANDS)('/dev/zero (%s): exit 1 with the 64 MB message, memory bounded', (command) => {
+  it.each(COMMANDS)('/dev/zero (%s): exit 1 with the 400 MB message, memory bounded', (command) => {
     const r = measured(run(command, '/dev/zero'));
     expect(r.stderr.trim()).toBe(streamRefusal('/dev/zero'));
     expect(r.status).toBe(1);
     expect(r.stdout).toBe('');
-    // 64 MB read plus the runtime: far from the 16.9 GB the old reader took before it crashed.
-    if (r.peakMb !== undefined) expect(r.peakMb).toBeLessThan(400);
+    // 400 MB read plus the runtime: far from the 16.9 GB the old reader took before it crashed.
+    if (r.peakMb !== undefined) expect(r.peakMb).toBeLessThan(800);
   });
 
   it.each(COMMANDS)('a sparse 1 GB file (%s) is refused from its size, without reading it', (command) => {
@@ -47,7 +48,7 @@ describe('the size guard, the same for validate, bake and export-gltf', () => {
     writeFileSync(file, '');
     truncateSync(file, 2 ** 30);
     const r = measured(run(command, file));
-    expect(r.stderr.trim()).toBe(`${file}: cannot read the file: larger than 64 MB, the limit for a scene file (1073741824 bytes)`);
+    expect(r.stderr.trim()).toBe(`${file}: cannot read the file: larger than 400 MB, the limit for a scene file with models (1073741824 bytes)`);
     expect(r.status).toBe(1);
     if (r.peakMb !== undefined) expect(r.peakMb).toBeLessThan(200);
   });

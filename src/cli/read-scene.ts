@@ -16,11 +16,15 @@ export interface ReadIo {
   stderr(line: string): void;
 }
 
-/** More bytes than a scene file may have; `size` is known for a regular file only. */
+/**
+ * More bytes than a scene file may have; `size` is known for a regular file only. The limit is the
+ * one for a file with models (maxFileBytesWithAssets): whether models make up the bytes past
+ * maxFileBytes only the text tells, and parseScene checks that.
+ */
 export class FileTooLarge extends Error {
   constructor(readonly size: number | undefined) {
-    super(`larger than ${LIMITS.maxFileBytes / 2 ** 20} MB, the limit for a scene file (${size === undefined
-      ? `a device or pipe: stopped reading after ${LIMITS.maxFileBytes + 1} bytes`
+    super(`larger than ${LIMITS.maxFileBytesWithAssets / 2 ** 20} MB, the limit for a scene file with models (${size === undefined
+      ? `a device or pipe: stopped reading after ${LIMITS.maxFileBytesWithAssets + 1} bytes`
       : `${size} bytes`})`);
   }
 }
@@ -32,7 +36,7 @@ const CHUNK_BYTES = 1 << 20;
  * without reading a byte; a device or pipe (/dev/zero, a FIFO) has no size, so at most
  * `limit` + 1 bytes are read, and the one past the limit refuses it.
  */
-export function readBoundedFile(path: string, limit: number = LIMITS.maxFileBytes): Uint8Array {
+export function readBoundedFile(path: string, limit: number = LIMITS.maxFileBytesWithAssets): Uint8Array {
   const fd = openSync(path, 'r');
   try {
     const stat = fstatSync(fd);
@@ -65,7 +69,7 @@ export function readSceneFile(file: string, io: ReadIo, refusal?: string): Scene
   let bytes: Uint8Array;
   try {
     bytes = io.readFile(file);
-    if (bytes.byteLength > LIMITS.maxFileBytes) throw new FileTooLarge(bytes.byteLength);
+    if (bytes.byteLength > LIMITS.maxFileBytesWithAssets) throw new FileTooLarge(bytes.byteLength);
   } catch (e) {
     io.stderr(`${file}: cannot read the file: ${readProblem(e)}`);
     return undefined;

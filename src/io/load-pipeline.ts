@@ -44,9 +44,14 @@ export const CHUNK_OBJECTS = 2_000;
 const READ_DONE = 0.05;
 const CHECK_DONE = 0.25;
 
+/**
+ * A file over maxFileBytesWithAssets is refused before a byte is read. One below it is read even
+ * past maxFileBytes, since only its text tells whether models make up the rest; parseScene then
+ * refuses one whose text besides the models' base64 is over maxFileBytes.
+ */
 export function tooLargeMessage(bytes: number): string {
   const mb = (n: number) => `${(n / 2 ** 20).toFixed(n % 2 ** 20 === 0 ? 0 : 1)} MB`;
-  return `(root): the file is too large: ${mb(bytes)}, more than the ${mb(LIMITS.maxFileBytes)} a scene file may have`;
+  return `(root): the file is too large: ${mb(bytes)}, more than the ${mb(LIMITS.maxFileBytesWithAssets)} a scene file with models may have (${mb(LIMITS.maxFileBytes)} without them)`;
 }
 
 /**
@@ -58,8 +63,8 @@ export async function runLoad(request: LoadRequest, post: Post, pause: () => Pro
     if (request.kind === 'autosave') return await loadAutosave(post, pause);
     let text: string;
     if (request.kind === 'file') {
-      // Refused before reading a byte: a 70 MB file answers at once.
-      if (request.file.size > LIMITS.maxFileBytes) return post({ type: 'refused', errors: [tooLargeMessage(request.file.size)] });
+      // Refused before reading a byte: a 500 MB file answers at once.
+      if (request.file.size > LIMITS.maxFileBytesWithAssets) return post({ type: 'refused', errors: [tooLargeMessage(request.file.size)] });
       // The bytes, decoded by the one rule the command line uses too (UTF-8; UTF-16 is refused by
       // name): file.text() would read UTF-16 with a byte order mark that the command line refuses.
       const decoded = decodeSceneBytes(new Uint8Array(await request.file.arrayBuffer()));

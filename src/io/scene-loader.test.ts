@@ -69,16 +69,16 @@ describe('loadScene', () => {
     expect(r.paths.index.length).toBe(0);
   });
 
-  it('refuses a bad file with every error, and a file over 64 MB before reading it', async () => {
+  it('refuses a bad file with every error, and a file over 400 MB (the limit with models) before reading it', async () => {
     const bad = await loadScene({ kind: 'text', text: '{"format":"inbetween.scene","version":1,"objects":[{"id":"a","type":"pyramid","keyframes":[]}]}' }, { inPage: true });
     expect(bad).toEqual({ kind: 'refused', errors: [
       'objects[0].type: must be one of "cube", "sphere", "cone", "camera", "model" (got "pyramid")',
       'objects[0].keyframes: must have at least 1 keyframe (got 0)',
     ] });
     let read = false;
-    const huge = { size: 70 * 2 ** 20, arrayBuffer: () => { read = true; return Promise.resolve(new ArrayBuffer(0)); } } as unknown as Blob;
+    const huge = { size: 470 * 2 ** 20, arrayBuffer: () => { read = true; return Promise.resolve(new ArrayBuffer(0)); } } as unknown as Blob;
     const r = await loadScene({ kind: 'file', file: huge }, { inPage: true });
-    expect(r).toEqual({ kind: 'refused', errors: ['(root): the file is too large: 70 MB, more than the 64 MB a scene file may have'] });
+    expect(r).toEqual({ kind: 'refused', errors: ['(root): the file is too large: 470 MB, more than the 400 MB a scene file with models may have (64 MB without them)'] });
     expect(read).toBe(false);
   });
 
