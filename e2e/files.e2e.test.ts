@@ -2,11 +2,11 @@
 // Open by the picker and by dropping a file, the bad-file dialog, asking before unsaved work is
 // dropped, autosave after a reload and after the page was closed, names as text, and the
 // Content-Security-Policy. Then the limits: 100,000 objects open without a long task on the page
-// (with progress and Cancel), a 70 MB file is refused at once; the main-thread cost of
+// (with progress and Cancel), a 70 MB file without models is refused with the 64 MB limit, a 450 MB one at once (400 MB with models); the main-thread cost of
 // autosaving one edit at 10,000 objects and of restoring them.
-import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync, truncateSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { basename, join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { encodeBase64 } from '../src/core/model/base64.ts';
@@ -96,7 +96,8 @@ describe('files', () => {
   it('runs under a Content-Security-Policy that forbids inline script, with no violation', async () => {
     const p = b.page;
     const csp = await p.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
-    expect(csp).toMatch(/script-src 'self'(;|$)/);
+    // Scripts from this origin only; WebAssembly too (the bundled model decoders), but no eval.
+    expect(csp).toMatch(/script-src 'self' 'wasm-unsafe-eval'(;|$)/);
     expect(csp).toContain("connect-src 'self'");
     expect(await violations(p)).toEqual([]);
     // An injected inline script does not run (the console errors these probes cause are ours, not the app's: see PROBES).
@@ -110,7 +111,7 @@ describe('files', () => {
     expect(ran).toBe(false);
     await p.waitForTimeout(50);
     // No eval, and nothing fetched from elsewhere (so a scene file cannot make the editor call out).
-    expect(csp).not.toContain('unsafe-eval');
+    expect(csp).not.toContain("'unsafe-eval'");
     const fetched = await p.evaluate(async () => {
       let fetched = false;
       try { await fetch('http://127.0.0.2:9/x'); fetched = true; } catch { /* refused */ }
@@ -522,25 +523,34 @@ describe('files', () => {
       expect(saved.objects[99_999]).toMatchObject({ id: 'o99999', name: 'Object 99999', keyframes: [{ position: [99, 0, 0] }, { position: [103, 0, 0] }] });
     });
 
-    it('a 70 MB file is refused at once, with the limit in the message', async () => {
+    it('a 70 MB file without models is refused with the 64 MB limit, a 450 MB file at once with the 400 MB one; the scene stays', async () => {
       const huge = join(dir, 'huge.inbetween.json');
       const head = '{"format":"inbetween.scene","version":1,"objects":[],"pad":"', tail = '"}';
       writeFileSync(huge, `${head}${'x'.repeat(70 * 2 ** 20 - head.length - tail.length)}${tail}`);
+      const sparse = join(dir, 'sparse.inbetween.json');
+      writeFileSync(sparse, '');
+      truncateSync(sparse, 450 * 2 ** 20);
       try {
         const before = await title(big);
         await big.bringToFront();
-        const chooser = big.waitForEvent('filechooser');
-        await big.getByRole('menuitem', { name: 'File' }).click();
-        await big.getByRole('menuitem', { name: /^Open/ }).click();
-        const t0 = Date.now();
-        await (await chooser).setFiles(huge);
-        const dialog = big.getByRole('dialog', { name: 'Could not open huge.inbetween.json' });
-        await expect(dialog.textContent()).resolves.toContain('(root): the file is too large: 70 MB, more than the 64 MB a scene file may have');
-        console.log(`70 MB file refused after ${Date.now() - t0} ms`);
-        await dialog.getByRole('button', { name: 'Close' }).click();
-        expect(await title(big)).toBe(before);
+        for (const [file, message] of [
+          [huge, '(root): the file is too large: more than 64 MB (the limit for a scene file)'],
+          [sparse, '(root): the file is too large: 450 MB, more than the 400 MB a scene file with models may have (64 MB without them)'],
+        ] as const) {
+          const chooser = big.waitForEvent('filechooser');
+          await big.getByRole('menuitem', { name: 'File' }).click();
+          await big.getByRole('menuitem', { name: /^Open/ }).click();
+          const t0 = Date.now();
+          await (await chooser).setFiles(file);
+          const dialog = big.getByRole('dialog', { name: `Could not open ${basename(file)}` });
+          await expect(dialog.textContent()).resolves.toContain(message);
+          console.log(`${basename(file)} refused after ${Date.now() - t0} ms`);
+          await dialog.getByRole('button', { name: 'Close' }).click();
+          expect(await title(big)).toBe(before);
+        }
       } finally {
         rmSync(huge, { force: true });
+        rmSync(sparse, { force: true });
       }
     });
   });
