@@ -230,6 +230,7 @@ describe('compressed models in the editor', () => {
         const chooser = p.waitForEvent('filechooser');
         await p.getByRole('menuitem', { name: 'File' }).click();
         await p.getByRole('menuitem', { name: /^Import model/ }).click();
+        const t0 = Date.now();
         await (await chooser).setFiles({ name: `Crate-${compression}.glb`, mimeType: 'model/gltf-binary', buffer: Buffer.from(glb) });
         await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
         const s = await modelScene(p);
@@ -237,6 +238,7 @@ describe('compressed models in the editor', () => {
         // The asset keeps the file's compressed bytes.
         expect(Buffer.from(s.assets![0]!.bytes, 'base64').equals(Buffer.from(glb))).toBe(true);
         await modelsReady(p);
+        console.log(`File ▸ Import model… of BoxTextured as ${compression} (${glb.byteLength} bytes): drawn after ${Date.now() - t0} ms`);
         expect(changedPixels(empty, await viewPixels(p))).toBeGreaterThan(150);
         await expect.poll(() => selectedRow(p).textContent()).toMatch(/12 triangles/);
       } finally {
@@ -245,9 +247,14 @@ describe('compressed models in the editor', () => {
       }
       const elsewhere = requests.filter((u) => !u.startsWith(`${origin}/`) && !/^(blob|data):/.test(u));
       expect(elsewhere).toEqual([]);
+      // Everything the page loaded since it opened came from here. For Draco that includes both
+      // decoders: the view's (three's, fetched now) and glTF Transform's (draco3d's, fetched with
+      // the first model this page read, perhaps in an earlier test).
+      const loaded = await p.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name));
+      expect(loaded.filter((u) => !u.startsWith(`${origin}/`) && !/^(blob|data):/.test(u))).toEqual([]);
       if (compression === 'draco') {
-        // Both Draco decoders came from here: the view's (three) and glTF Transform's (draco3d).
-        expect(requests.filter((u) => /draco_decoder-[\w-]+\.wasm$/.test(u)).length).toBeGreaterThanOrEqual(2);
+        expect(requests.some((u) => /draco_decoder-[\w-]+\.wasm$/.test(u))).toBe(true);
+        expect(loaded.filter((u) => /draco_decoder-[\w-]+\.wasm$/.test(u)).length).toBe(2);
       }
       expect(await p.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
       expect(consoleLines.filter((l) => /Content Security Policy|Refused to/i.test(l))).toEqual([]);
