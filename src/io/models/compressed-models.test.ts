@@ -16,7 +16,7 @@ import type { ObjectId, SceneDocument } from '../../core/model/types.ts';
 import { serializeScene } from '../../core/model/write.ts';
 import { exportGltfWithModels } from '../gltf/index.ts';
 import { importModel } from './import-model.ts';
-import { compressedSample, sampleFile, type Compression, type SampleName } from './model-fixtures.ts';
+import { compressedSample, ktx2Sample, sampleFile, type Compression, type SampleName } from './model-fixtures.ts';
 import { readModel, type ModelInfo } from './read-model.ts';
 
 const COMPRESSIONS: readonly Compression[] = ['draco', 'meshopt'];
@@ -139,5 +139,14 @@ describe('the command line with compressed models', () => {
     expect(res.status).toBe(0);
     const report = await validateBytes(new Uint8Array(readFileSync(target)));
     expect(report.issues.messages.filter((m) => m.severity === 0)).toEqual([]);
+  });
+});
+
+describe('KTX2 textures', () => {
+  it('a model whose texture is KTX2/Basis (KHR_texture_basisu) imports with the texture sized by its container', async () => {
+    const r = await readModel([{ name: 'BoxTextured-ktx2.glb', bytes: await ktx2Sample() }]);
+    if (!r.ok) throw new Error(r.errors.join('\n'));
+    expect(r.info.extensions).toContain('KHR_texture_basisu');
+    expect([r.info.triangles, r.info.textures, r.info.largestTexture]).toEqual([12, 1, 211]);
   });
 });

@@ -2,7 +2,7 @@
 // and bigger models built from them with glTF Transform. Test code only.
 import { readFileSync } from 'node:fs';
 import { Document, Logger, WebIO, type GLTF } from '@gltf-transform/core';
-import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import { ALL_EXTENSIONS, KHRTextureBasisu } from '@gltf-transform/extensions';
 import { draco, meshopt } from '@gltf-transform/functions';
 import draco3d from 'draco3d';
 import { MeshoptDecoder } from 'meshoptimizer/decoder';
@@ -49,5 +49,18 @@ export async function compressedSample(name: SampleName, compression: Compressio
   await MeshoptDecoder.ready;
   const doc = await io.readJSON({ json: sampleJson(name) as unknown as GLTF.IGLTF, resources: {} });
   await doc.transform(compression === 'draco' ? draco() : meshopt({ encoder: MeshoptEncoder }));
+  return io.writeBinary(doc);
+}
+
+/**
+ * BoxTextured with its texture as KTX2/Basis (KHR_texture_basisu): fixtures/BoxTextured-logo.ktx2
+ * is the sample's own PNG encoded by Basis Universal (see fixtures/README.md).
+ */
+export async function ktx2Sample(): Promise<Uint8Array> {
+  const io = new WebIO().registerExtensions(ALL_EXTENSIONS).setLogger(new Logger(Logger.Verbosity.SILENT));
+  const doc = await io.readJSON({ json: sampleJson('BoxTextured') as unknown as GLTF.IGLTF, resources: {} });
+  const ktx2 = new Uint8Array(readFileSync(new URL('./fixtures/BoxTextured-logo.ktx2', import.meta.url)));
+  doc.createExtension(KHRTextureBasisu).setRequired(true);
+  for (const texture of doc.getRoot().listTextures()) texture.setImage(ktx2).setMimeType('image/ktx2').setURI('logo.ktx2');
   return io.writeBinary(doc);
 }
