@@ -14,7 +14,7 @@ import { createScene, defaultKeyframe } from '../../core/model/factory.ts';
 import { sha256Hex } from '../../core/model/sha256.ts';
 import type { ObjectId, SceneDocument } from '../../core/model/types.ts';
 import { serializeScene } from '../../core/model/write.ts';
-import { exportGltfWithModels } from '../gltf/index.ts';
+import { exportGltfWithModels } from '../gltf/models-gltf.ts';
 import { importModel } from './import-model.ts';
 import { compressedSample, ktx2Sample, sampleFile, type Compression, type SampleName } from './model-fixtures.ts';
 import { readModel, type ModelInfo } from './read-model.ts';
