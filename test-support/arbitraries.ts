@@ -18,11 +18,18 @@ export const keyframeArb: fc.Arbitrary<Keyframe> = fc.record({
   hold: fc.oneof(fc.constant(0), fc.double({ min: 0, max: 2, noNaN: true })),
 });
 
+/**
+ * Objects of every path kind (centripetal too), open or closed (a closed path runs on from the last
+ * key back to key 0, path/closed-keys.ts).
+ */
 export function objectArb(minKeys = 1, maxKeys = 8): fc.Arbitrary<SceneObject> {
   return fc.record({
-    path: fc.constantFrom<PathInterpolation>('linear', 'catmull-rom', 'natural'),
+    path: fc.constantFrom<PathInterpolation>('linear', 'catmull-rom', 'natural', 'centripetal'),
     rotation: fc.constantFrom<RotationInterpolation>('euler', 'quaternion'),
+    closed: fc.boolean(),
     keyframes: fc.array(keyframeArb, { minLength: minKeys, maxLength: maxKeys }),
-  }).map(({ path, rotation, keyframes }) => makeObject(keyframes, path, rotation));
+  }).map(({ path, rotation, closed, keyframes }) => {
+    const o = makeObject(keyframes, path, rotation);
+    return closed ? { ...o, interpolation: { ...o.interpolation, closed } } : o;
+  });
 }
-

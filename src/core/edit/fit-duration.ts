@@ -38,8 +38,9 @@ function keyTiming(keys: readonly Keyframe[], lengths: Float64Array): Timing {
     holds += keys[i]!.hold;
     t += keys[i]!.hold;
     maxSpeed = Math.max(maxSpeed, speeds[i]!);
-    if (i + 1 < n) {
-      const T = segmentDurationSec(lengths[i]!, speeds[i]!, speeds[i + 1]!);
+    if (i < lengths.length) {
+      // A closed path's last segment runs back to key 0, met again at its typed speed (path/closed-keys.ts: never solved for a pin).
+      const T = segmentDurationSec(lengths[i]!, speeds[i]!, i + 1 === n ? keys[0]!.speed : speeds[i + 1]!);
       travel += T;
       t += T;
     }

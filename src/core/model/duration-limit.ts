@@ -1,6 +1,7 @@
 // The longest scene (LIMITS.maxDurationSec): checked on a file's JSON by the validator, and on
 // each edit by the editor. Speeds of 1e-6 make objects that last about 1e9 s, which no timeline,
 // frame loop, bake or float32 glTF time can hold.
+import { isClosed } from '../path/closed-keys.ts';
 import { durationBeyondSec, TimingBuffers } from '../timing/duration.ts';
 import type { Report, JsonObject } from './check-fields.ts';
 import { isPlainObject } from './check-fields.ts';
@@ -35,7 +36,7 @@ export function objectTooLongSec(o: SceneObject): number | undefined {
     buffers.speeds[i] = k.speed;
     buffers.holds[i] = k.hold;
   }
-  const sec = durationBeyondSec(buffers.input(o.interpolation.path, keys.length), LIMITS.maxDurationSec);
+  const sec = durationBeyondSec(buffers.input(o.interpolation.path, keys.length, isClosed(o)), LIMITS.maxDurationSec);
   return sec > LIMITS.maxDurationSec ? sec : undefined;
 }
 
@@ -54,13 +55,18 @@ export function checkDurations(json: JsonObject, r: Report): void {
     const keys = o['keyframes'];
     if (path === undefined || !Array.isArray(keys) || keys.length > LIMITS.maxKeyframesPerObject) continue;
     if (keys.some((k) => isPlainObject(k) && k['time'] !== undefined)) continue; // checkPins, with the solved speeds
-    if (!readKeys(keys)) continue;
-    const sec = durationBeyondSec(buffers.input(path, keys.length), LIMITS.maxDurationSec);
+    const closed = closedRaw(o) && keys.length >= 2;
+    if (!readKeys(keys, closed)) continue;
+    const sec = durationBeyondSec(buffers.input(path, keys.length, closed), LIMITS.maxDurationSec);
     if (sec > LIMITS.maxDurationSec) r.add(`objects[${oi}]`, `lasts ${overLimitText(sec)}`);
   }
 }
 
-const PATHS: readonly string[] = ['linear', 'catmull-rom', 'natural'];
+const PATHS: readonly string[] = ['linear', 'catmull-rom', 'natural', 'centripetal'];
+
+/** `interpolation.closed` is true in the raw JSON (its own check reports any other value). */
+export const closedRaw = (o: unknown): boolean =>
+  isPlainObject(o) && isPlainObject(o['interpolation']) && o['interpolation']['closed'] === true;
 
 function pathOf(interpolation: unknown): PathInterpolation | undefined {
   if (interpolation === undefined) return DEFAULTS.path;
@@ -69,8 +75,8 @@ function pathOf(interpolation: unknown): PathInterpolation | undefined {
   return typeof p === 'string' && PATHS.includes(p) ? p as PathInterpolation : undefined;
 }
 
-/** Fills the buffers from raw keys; false when a key is not valid or a segment never ends. */
-function readKeys(keys: readonly unknown[]): boolean {
+/** Fills the buffers from raw keys; false when a key is not valid or a segment (the closing one too) never ends. */
+function readKeys(keys: readonly unknown[], closed: boolean): boolean {
   buffers.reserve(keys.length);
   const { positions, tangentScales, speeds, holds } = buffers;
   for (let i = 0; i < keys.length; i++) {
@@ -90,9 +96,10 @@ function readKeys(keys: readonly unknown[]): boolean {
     speeds[i] = speed;
     tangentScales[i] = tangent;
     holds[i] = hold;
-    if (i > 0 && speeds[i - 1]! + speed < LIMITS.minSpeedSum && !samePoint(positions, i)) return false;
+    if (i > 0 && speeds[i - 1]! + speed < LIMITS.minSpeedSum && !samePoint(positions, i, i - 1)) return false;
   }
-  return true;
+  const last = keys.length - 1;
+  return !closed || speeds[last]! + speeds[0]! >= LIMITS.minSpeedSum || samePoint(positions, last, 0);
 }
 
 const KEY = keyframeSchema.fields;
@@ -100,8 +107,8 @@ const KEY = keyframeSchema.fields;
 const inRange = (v: unknown, max: number): number | undefined =>
   typeof v === 'number' && v >= 0 && v <= max ? v : undefined;
 
-const samePoint = (p: Float64Array, i: number): boolean =>
-  p[3 * i] === p[3 * i - 3] && p[3 * i + 1] === p[3 * i - 2] && p[3 * i + 2] === p[3 * i - 1];
+const samePoint = (p: Float64Array, i: number, j: number): boolean =>
+  p[3 * i] === p[3 * j] && p[3 * i + 1] === p[3 * j + 1] && p[3 * i + 2] === p[3 * j + 2];
 
 /**
  * Objects with pinned keys, once the scene is otherwise valid: the first pin each cannot meet, at

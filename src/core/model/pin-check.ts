@@ -1,8 +1,9 @@
 // Pinned keys that cannot be met (core/timing/pins.ts), checked where a scene comes in: the file
 // validator (located errors) and the editor's edit check (a message beside the field). Objects with
 // pins also get their duration from the solved speeds here, since the typed ones no longer say it.
-import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/hermite.ts';
-import { computeTangents } from '../path/tangents.ts';
+import { isClosed, motionKeys } from '../path/closed-keys.ts';
+import { CUBIC_STRIDE } from '../path/hermite.ts';
+import { MotionSegments } from '../path/motion-segments.ts';
 import { segmentLength } from '../timing/arc-length.ts';
 import { hasPins, solvePins, type PinProblem } from '../timing/pins.ts';
 import { segmentDurationSec } from '../timing/speed-profile.ts';
@@ -16,8 +17,9 @@ export interface PinnedTiming {
 
 /** Solves the object's pins as prepare does (same lengths, same speeds); undefined when it has none. */
 export function pinnedTiming(o: SceneObject): PinnedTiming | undefined {
-  const keys = o.keyframes;
-  if (!hasPins(keys)) return undefined;
+  if (!hasPins(o.keyframes)) return undefined;
+  // A closed path ends in key 0 again, unpinned (path/closed-keys.ts): the lap's last segment counts.
+  const keys = motionKeys(o);
   const n = keys.length;
   const lengths = segmentLengths(o);
   const speeds = new Float64Array(n);
@@ -33,7 +35,12 @@ export function pinnedTiming(o: SceneObject): PinnedTiming | undefined {
   return { problem: undefined, durationSec: t };
 }
 
-/** Arc length of each segment, by the same tangents, cubics and quadrature as core/motion/prepare.ts. */
+const segments = new MotionSegments();
+
+/**
+ * Arc length of each segment, by the same tangents, cubics and quadrature as core/motion/prepare.ts:
+ * keys.length − 1 of them, and for a closed path one more, from the last key back to key 0.
+ */
 export function segmentLengths(o: SceneObject): Float64Array {
   const keys = o.keyframes;
   const n = keys.length;
@@ -42,14 +49,10 @@ export function segmentLengths(o: SceneObject): Float64Array {
     positions.set(keys[i]!.position, 3 * i);
     scales[i] = keys[i]!.tangent;
   }
-  const tangents = new Float64Array(3 * n);
-  computeTangents(o.interpolation.path, positions, scales, n, tangents, new Float64Array(n));
-  const straight = n < 3 || o.interpolation.path === 'linear';
   const cubic = new Float64Array(CUBIC_STRIDE);
-  const out = new Float64Array(Math.max(0, n - 1));
+  const out = new Float64Array(segments.reset(o.interpolation.path, positions, scales, n, isClosed(o)));
   for (let i = 0; i < out.length; i++) {
-    if (straight) linearCoefficients(positions, 3 * i, cubic, 0);
-    else hermiteCoefficients(positions, 3 * i, tangents, 3 * i, cubic, 0);
+    segments.cubic(i, cubic, 0);
     out[i] = segmentLength(cubic, 0);
   }
   return out;

@@ -5,7 +5,7 @@
 // the command line) goes through parseScene or validateSceneJson.
 import { checkField, checkRecord, INVALID, isPlainObject, Report, type JsonObject } from './check-fields.ts';
 import { findDuplicateKeys } from './duplicate-keys.ts';
-import { checkDurations, checkPins } from './duration-limit.ts';
+import { checkDurations, checkPins, closedRaw } from './duration-limit.ts';
 import { describeValue, ROOT, SceneError } from './errors.ts';
 import { locateJsonError } from './json-error.ts';
 import { checkOrientations } from './orientation-check.ts';
@@ -104,18 +104,23 @@ function checkStandstill(json: JsonObject, r: Report): void {
   objects.forEach((o: unknown, oi) => {
     const keys = isPlainObject(o) ? o['keyframes'] : undefined;
     if (!Array.isArray(keys) || keys.length > LIMITS.maxKeyframesPerObject) return;
-    for (let i = 1; i < keys.length; i++) {
+    const n = keys.length;
+    // A closed path runs on from the last key back to key 0 (two keys closed: the same pair twice, checked once).
+    const last = closedRaw(o) && n >= 3 ? n : n - 1;
+    for (let i = 1; i <= last; i++) {
       const a: unknown = keys[i - 1];
-      const b: unknown = keys[i];
+      const b: unknown = keys[i % n];
       if (!isPlainObject(a) || !isPlainObject(b)) continue;
       const va = a['speed'] ?? DEFAULTS.speed, vb = b['speed'] ?? DEFAULTS.speed;
       if (!isSpeed(va) || !isSpeed(vb) || va + vb >= LIMITS.minSpeedSum) continue;
       const pa = a['position'];
       const pb = b['position'];
       if (!isVec3(pa) || !isVec3(pb) || (pa[0] === pb[0] && pa[1] === pb[1] && pa[2] === pb[2])) continue;
-      r.add(`objects[${oi}].keyframes[${i}].speed`, va === 0 && vb === 0
-        ? `keys ${i - 1} and ${i} both have speed 0 but lie apart, so the object would never arrive`
-        : `keys ${i - 1} and ${i} lie apart but their speeds (${va} and ${vb}) add up to less than ${LIMITS.minSpeedSum}, so the object would never arrive`);
+      const j = i % n;
+      const closing = j === 0 ? ' (the closed path runs on from the last key back to key 0)' : '';
+      r.add(`objects[${oi}].keyframes[${j}].speed`, va === 0 && vb === 0
+        ? `keys ${i - 1} and ${j} both have speed 0 but lie apart, so the object would never arrive${closing}`
+        : `keys ${i - 1} and ${j} lie apart but their speeds (${va} and ${vb}) add up to less than ${LIMITS.minSpeedSum}, so the object would never arrive${closing}`);
     }
   });
 }

@@ -4,6 +4,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { objectArb } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
+import { isClosed } from '../path/closed-keys.ts';
 import { prepareMotion } from '../motion/prepare.ts';
 import { durationBeyondSec, exactDurationSec, TimingBuffers, type TimingInput } from './duration.ts';
 
@@ -16,7 +17,7 @@ function inputOf(o: SceneObject): TimingInput {
     b.speeds[i] = k.speed;
     b.holds[i] = k.hold;
   });
-  return b.input(o.interpolation.path, o.keyframes.length);
+  return b.input(o.interpolation.path, o.keyframes.length, isClosed(o));
 }
 
 describe('object duration', () => {

@@ -3,10 +3,11 @@
 // prepare builds are the expensive part. A cheap upper bound comes first (the control polygon of
 // each Bézier segment is at least as long as the curve); only objects whose bound passes the limit
 // get their exact length, by the same quadrature and in the same order as core/motion/prepare.ts,
-// so the number is the one playback uses.
+// so the number is the one playback uses. A closed path's segment from the last key back to key 0
+// counts like any other (path/motion-segments.ts).
 import type { PathInterpolation } from '../model/types.ts';
-import { CUBIC_STRIDE, hermiteCoefficients, linearCoefficients } from '../path/hermite.ts';
-import { computeTangents } from '../path/tangents.ts';
+import { CUBIC_STRIDE } from '../path/hermite.ts';
+import { MotionSegments } from '../path/motion-segments.ts';
 import { segmentLength } from './arc-length.ts';
 import { segmentDurationSec } from './speed-profile.ts';
 
@@ -18,6 +19,8 @@ export interface TimingInput {
   readonly tangentScales: Float64Array;
   readonly speeds: Float64Array;
   readonly holds: Float64Array;
+  /** Whether the path runs on from the last key back to key 0 (path/closed-keys.ts isClosed). */
+  readonly closed: boolean;
 }
 
 /**
@@ -37,39 +40,39 @@ export function durationBeyondSec(input: TimingInput, limitSec: number, scratch:
   let holds = 0;
   for (let i = 0; i < n; i++) holds += input.holds[i]!;
   if (holds > limitSec) return exactDurationSec(input, scratch);
-  const tangents = scratch.tangents(n);
-  computeTangents(input.path, input.positions, input.tangentScales, n, tangents, scratch.work(n));
+  const { segments, cubic: c } = scratch;
+  const count = segments.reset(input.path, input.positions, input.tangentScales, n, input.closed);
   let bound = holds;
   const p = input.positions;
-  for (let i = 0; i + 1 < n; i++) {
-    const a = 3 * i, b = a + 3;
+  for (let i = 0; i < count; i++) {
+    const a = 3 * i, b = i + 1 === n ? 0 : a + 3;
     if (p[a] === p[b] && p[a + 1] === p[b + 1] && p[a + 2] === p[b + 2]) continue; // a point: no travel
-    // Hermite → Bézier: B1 = P0 + m0 / 3, B2 = P1 − m1 / 3; the polygon P0 B1 B2 P1 is at least as long as the curve.
-    const dx = p[b]! - p[a]!, dy = p[b + 1]! - p[a + 1]!, dz = p[b + 2]! - p[a + 2]!;
-    const m0x = tangents[a]! / 3, m0y = tangents[a + 1]! / 3, m0z = tangents[a + 2]! / 3;
-    const m1x = tangents[b]! / 3, m1y = tangents[b + 1]! / 3, m1z = tangents[b + 2]! / 3;
-    const polygon = Math.hypot(m0x, m0y, m0z) + Math.hypot(dx - m0x - m1x, dy - m0y - m1y, dz - m0z - m1z) + Math.hypot(m1x, m1y, m1z);
-    bound += (2 * polygon) / (input.speeds[i]! + input.speeds[i + 1]!);
+    // Power basis → Bézier (per axis Q = a u³ + b u² + c u + d): B0 = d, B1 = d + c/3,
+    // B2 = d + (2c + b)/3, B3 = a + b + c + d; the polygon B0 B1 B2 B3 is at least as long as the curve.
+    segments.cubic(i, c, 0);
+    const polygon = Math.hypot(c[2]! / 3, c[6]! / 3, c[10]! / 3)
+      + Math.hypot((c[2]! + c[1]!) / 3, (c[6]! + c[5]!) / 3, (c[10]! + c[9]!) / 3)
+      + Math.hypot(c[0]! + (2 * c[1]! + c[2]!) / 3, c[4]! + (2 * c[5]! + c[6]!) / 3, c[8]! + (2 * c[9]! + c[10]!) / 3);
+    bound += (2 * polygon) / (input.speeds[i]! + input.speeds[i + 1 === n ? 0 : i + 1]!);
   }
   bound *= BOUND_SLACK;
   return bound > limitSec ? exactDurationSec(input, scratch) : bound;
 }
 
-/** The duration as core/motion/prepare.ts lays it out: hold h_0, segment 0, hold h_1, …, hold h_{n−1}. */
+/**
+ * The duration as core/motion/prepare.ts lays it out: hold h_0, segment 0, hold h_1, …, hold h_{n−1},
+ * and for a closed path the segment back to key 0 (whose hold is the one at the start).
+ */
 export function exactDurationSec(input: TimingInput, scratch: DurationScratch = SHARED): number {
   const n = input.count;
-  const p = input.positions;
-  const tangents = scratch.tangents(n);
-  computeTangents(input.path, p, input.tangentScales, n, tangents, scratch.work(n));
-  const straight = n < 3 || input.path === 'linear';
-  const cubic = scratch.cubic;
+  const { segments, cubic } = scratch;
+  const count = segments.reset(input.path, input.positions, input.tangentScales, n, input.closed);
   let t = 0;
   for (let i = 0; i < n; i++) {
     t += input.holds[i]!;
-    if (i === n - 1) break;
-    if (straight) linearCoefficients(p, 3 * i, cubic, 0);
-    else hermiteCoefficients(p, 3 * i, tangents, 3 * i, cubic, 0);
-    t += segmentDurationSec(segmentLength(cubic, 0), input.speeds[i]!, input.speeds[i + 1]!);
+    if (i >= count) break;
+    segments.cubic(i, cubic, 0);
+    t += segmentDurationSec(segmentLength(cubic, 0), input.speeds[i]!, input.speeds[i + 1 === n ? 0 : i + 1]!);
   }
   return t;
 }
@@ -77,18 +80,7 @@ export function exactDurationSec(input: TimingInput, scratch: DurationScratch = 
 /** Buffers reused from object to object (the check runs over up to 100,000 objects). */
 export class DurationScratch {
   readonly cubic = new Float64Array(CUBIC_STRIDE);
-  private t = new Float64Array(0);
-  private w = new Float64Array(0);
-
-  tangents(n: number): Float64Array {
-    if (this.t.length < 3 * n) this.t = new Float64Array(3 * n);
-    return this.t;
-  }
-
-  work(n: number): Float64Array {
-    if (this.w.length < n) this.w = new Float64Array(n);
-    return this.w;
-  }
+  readonly segments = new MotionSegments();
 }
 
 const SHARED = new DurationScratch();
@@ -109,7 +101,7 @@ export class TimingBuffers {
     this.holds = new Float64Array(n);
   }
 
-  input(path: PathInterpolation, count: number): TimingInput {
-    return { path, count, positions: this.positions, tangentScales: this.tangentScales, speeds: this.speeds, holds: this.holds };
+  input(path: PathInterpolation, count: number, closed: boolean): TimingInput {
+    return { path, count, positions: this.positions, tangentScales: this.tangentScales, speeds: this.speeds, holds: this.holds, closed };
   }
 }
