@@ -5,7 +5,18 @@
 
 export type V3 = [number, number, number];
 export interface RefKey { position: V3; rotation: V3; speed: number; tangent: number; hold: number }
-export interface RefObject { path: 'linear' | 'catmull-rom' | 'natural'; rotation: 'euler' | 'quaternion'; keys: RefKey[] }
+export interface RefObject {
+  path: 'linear' | 'catmull-rom' | 'natural' | 'centripetal'; rotation: 'euler' | 'quaternion'; keys: RefKey[];
+  /** The path runs on from the last key back to key 0 (issue 12 §0). */
+  closed?: boolean;
+}
+
+const isClosedRef = (obj: RefObject): boolean => obj.closed === true && obj.keys.length >= 2;
+
+/** The keys the motion passes: a closed path meets key 0 again at the end, with no hold. */
+export function refLapKeys(obj: RefObject): RefKey[] {
+  return isClosedRef(obj) ? [...obj.keys, { ...obj.keys[0]!, hold: 0 }] : obj.keys;
+}
 
 const sub = (a: V3, b: V3): V3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const add = (a: V3, b: V3): V3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
@@ -16,27 +27,50 @@ export function refTangents(obj: RefObject): V3[] {
   const P = obj.keys.map((k) => k.position);
   const n = P.length;
   if (n < 3 || obj.path === 'linear') return P.map(() => [0, 0, 0]);
+  const closed = isClosedRef(obj);
+  const at = (i: number): V3 => P[(i + n) % n]!;
   const first = mul(sub(sub(mul(P[1]!, 2), P[2]!), P[0]!), 0.5);
   const last = mul(add(sub(P[n - 1]!, mul(P[n - 2]!, 2)), P[n - 3]!), 0.5);
   let m: V3[];
-  if (obj.path === 'catmull-rom') {
-    m = P.map((_, i) => (i === 0 ? first : i === n - 1 ? last : mul(sub(P[i + 1]!, P[i - 1]!), 0.5)));
+  if (obj.path === 'catmull-rom' || obj.path === 'centripetal') { // centripetal: per segment, in refSegments
+    m = P.map((_, i) => (closed ? mul(sub(at(i + 1), at(i - 1)), 0.5)
+      : i === 0 ? first : i === n - 1 ? last : mul(sub(P[i + 1]!, P[i - 1]!), 0.5)));
   } else {
-    // Dense system A m = r over all n tangents: rows 0 and n−1 fix the ends, the rest eq. 3.14.
+    // Dense system A m = r over all n tangents: eq. 3.14 in every row; open, rows 0 and n−1 fix the ends,
+    // closed, the rows wrap around.
     const A = Array.from({ length: n }, () => new Array<number>(n).fill(0));
     const r: V3[] = [];
     for (let i = 0; i < n; i++) {
-      if (i === 0 || i === n - 1) {
+      if (!closed && (i === 0 || i === n - 1)) {
         A[i]![i] = 1;
         r.push(i === 0 ? first : last);
       } else {
-        A[i]![i - 1] = 1; A[i]![i] = 4; A[i]![i + 1] = 1;
-        r.push(mul(sub(P[i + 1]!, P[i - 1]!), 3));
+        A[i]![(i - 1 + n) % n]! += 1; A[i]![i]! += 4; A[i]![(i + 1) % n]! += 1;
+        r.push(mul(sub(at(i + 1), at(i - 1)), 3));
       }
     }
     m = gaussSolve(A, r);
   }
   return m.map((t, i) => mul(t, obj.keys[i]!.tangent));
+}
+
+/**
+ * Centripetal Catmull-Rom (Yuksel, Schaefer, Keyser 2011) from P1 to P2: the curve through P0 … P3
+ * at knots t_{j+1} = t_j + |P_{j+1} − P_j|^0.5, its derivative at t1 and t2 times (t2 − t1) (the
+ * Hermite tangents on u ∈ [0, 1]). Knot intervals under 1e-4 are taken as the middle one (or 1),
+ * as three.js' CatmullRomCurve3 does for (nearly) coincident points.
+ */
+function refCentripetal(P0: V3, P1: V3, P2: V3, P3: V3): [V3, V3] {
+  let d1 = Math.sqrt(norm(sub(P2, P1)));
+  if (d1 < 1e-4) d1 = 1;
+  let d0 = Math.sqrt(norm(sub(P1, P0)));
+  let d2 = Math.sqrt(norm(sub(P3, P2)));
+  if (d0 < 1e-4) d0 = d1;
+  if (d2 < 1e-4) d2 = d1;
+  // Derivative of the Barry–Goldman pyramid at an end knot: the three chords' slopes combined.
+  const m1 = add(sub(mul(sub(P1, P0), 1 / d0), mul(sub(P2, P0), 1 / (d0 + d1))), mul(sub(P2, P1), 1 / d1));
+  const m2 = add(sub(mul(sub(P2, P1), 1 / d1), mul(sub(P3, P1), 1 / (d1 + d2))), mul(sub(P3, P2), 1 / d2));
+  return [mul(m1, d1), mul(m2, d1)];
 }
 
 function gaussSolve(A: number[][], r: V3[]): V3[] {
@@ -63,13 +97,26 @@ export interface RefSegment { p0: V3; p1: V3; m0: V3; m1: V3; point: boolean }
 
 export function refSegments(obj: RefObject): RefSegment[] {
   const m = refTangents(obj);
-  const straight = obj.keys.length < 3 || obj.path === 'linear';
+  const n = obj.keys.length;
+  const closed = isClosedRef(obj);
+  const straight = n < 3 || obj.path === 'linear';
+  const P = (i: number): V3 => obj.keys[(i + n) % n]!.position;
   const segs: RefSegment[] = [];
-  for (let i = 0; i + 1 < obj.keys.length; i++) {
-    const p0 = obj.keys[i]!.position, p1 = obj.keys[i + 1]!.position;
+  for (let i = 0; i < (closed ? n : n - 1); i++) {
+    const j = (i + 1) % n;
+    const p0 = P(i), p1 = P(j);
     const point = p0[0] === p1[0] && p0[1] === p1[1] && p0[2] === p1[2];
     const d = sub(p1, p0);
-    segs.push({ p0, p1, m0: point ? [0, 0, 0] : straight ? d : m[i]!, m1: point ? [0, 0, 0] : straight ? d : m[i + 1]!, point });
+    let m0 = straight ? d : m[i]!, m1 = straight ? d : m[j]!;
+    if (!straight && obj.path === 'centripetal') {
+      // An open path's ends: the reflected points 2 P0 − P1 and 2 P_{n−1} − P_{n−2}.
+      const before = closed || i > 0 ? P(i - 1) : sub(mul(p0, 2), p1);
+      const after = closed || i + 2 < n ? P(i + 2) : sub(mul(p1, 2), p0);
+      const [t0, t1] = refCentripetal(before, p0, p1, after);
+      m0 = mul(t0, obj.keys[i]!.tangent);
+      m1 = mul(t1, obj.keys[j]!.tangent);
+    }
+    segs.push({ p0, p1, m0: point ? [0, 0, 0] : m0, m1: point ? [0, 0, 0] : m1, point });
   }
   return segs;
 }
@@ -166,11 +213,12 @@ export function refTimeline(obj: RefObject): RefTimeline {
   const segs = refSegments(obj);
   const lengths = segs.map((s) => (s.point ? 0 : refArcLength(s, 0, 1)));
   const durations: number[] = [], starts: number[] = [];
+  const keys = refLapKeys(obj);
   let t = 0;
-  obj.keys.forEach((k, i) => {
+  keys.forEach((k, i) => {
     t += k.hold;
     if (i < segs.length) {
-      const v0 = k.speed, v1 = obj.keys[i + 1]!.speed;
+      const v0 = k.speed, v1 = keys[i + 1]!.speed;
       const T = lengths[i]! > 0 ? (2 * lengths[i]!) / (v0 + v1) : 0;
       starts.push(t); durations.push(T); t += T;
     }
@@ -183,19 +231,20 @@ export interface RefPose { position: V3; quaternion: [number, number, number, nu
 /** Pose at time t, and the distance along the whole path travelled by then. */
 export function refPose(obj: RefObject, t: number, tl = refTimeline(obj)): RefPose {
   const segs = refSegments(obj);
+  const keys = refLapKeys(obj);
   const keyPose = (i: number, distance: number): RefPose => ({
-    position: [...obj.keys[i]!.position] as V3, quaternion: refQuatFromEulerDeg(obj.keys[i]!.rotation), distance,
+    position: [...keys[i]!.position] as V3, quaternion: refQuatFromEulerDeg(keys[i]!.rotation), distance,
   });
   let before = 0;
   for (let i = 0; i < segs.length; i++) {
     if (t <= tl.starts[i]!) return keyPose(i, before);
     const tau = t - tl.starts[i]!, T = tl.durations[i]!;
     if (tau < T) {
-      const v0 = obj.keys[i]!.speed, v1 = obj.keys[i + 1]!.speed;
+      const v0 = keys[i]!.speed, v1 = keys[i + 1]!.speed;
       const s = v0 * tau + ((v1 - v0) * tau * tau) / (2 * T);
       const u = refInvert(segs[i]!, s, tl.lengths[i]!);
       const f = tau / T;
-      const r0 = obj.keys[i]!.rotation, r1 = obj.keys[i + 1]!.rotation;
+      const r0 = keys[i]!.rotation, r1 = keys[i + 1]!.rotation;
       const q = obj.rotation === 'euler'
         ? refQuatFromEulerDeg([0, 1, 2].map((a) => r0[a]! + f * (r1[a]! - r0[a]!)) as V3)
         : refSlerp(refQuatFromEulerDeg(r0), refQuatFromEulerDeg(r1), f);
@@ -203,5 +252,5 @@ export function refPose(obj: RefObject, t: number, tl = refTimeline(obj)): RefPo
     }
     before += tl.lengths[i]!;
   }
-  return keyPose(obj.keys.length - 1, before);
+  return keyPose(keys.length - 1, before);
 }

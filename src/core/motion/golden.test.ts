@@ -10,6 +10,7 @@ import { evaluatePose, prepareMotion } from './index.ts';
 const toRef = (o: SceneObject): RefObject => ({
   path: o.interpolation.path as RefObject['path'],
   rotation: o.interpolation.rotation,
+  closed: o.interpolation.closed === true,
   keys: o.keyframes.map((k) => ({
     position: [...k.position] as [number, number, number], rotation: [...k.rotation] as [number, number, number],
     speed: k.speed, tangent: k.tangent, hold: k.hold,

@@ -37,10 +37,17 @@ describe('motion properties', () => {
     fc.assert(fc.property(objectArb(3, 10), (object) => {
       const m = prepareMotion(object);
       const scale = 1 + m.pathLength;
+      const keys = m.keys; // a closed path's end in key 0 again
+      const point = (j: number) => keys[j]!.position.every((v, a) => v === keys[j + 1]!.position[a]);
       for (let i = 0; i + 2 < m.keyCount; i++) {
-        const keys = object.keyframes;
-        const point = (j: number) => keys[j]!.position.every((v, a) => v === keys[j + 1]!.position[a]);
         if (point(i) || point(i + 1) || object.interpolation.path === 'linear') continue;
+        if (object.interpolation.path === 'centripetal') {
+          // Each segment has its own knot interval, so the u-derivatives differ in length: G1, not C1.
+          const a = derivative(m, i, 1, 1), b = derivative(m, i + 1, 0, 1);
+          const la = Math.hypot(...a), lb = Math.hypot(...b);
+          if (la > 1e-6 * scale && lb > 1e-6 * scale) expect(close(a.map((v) => v / la), b.map((v) => v / lb), 1e-7)).toBe(true);
+          continue;
+        }
         expect(close(derivative(m, i, 1, 1), derivative(m, i + 1, 0, 1), 1e-9 * scale)).toBe(true);
         const equalScales = keys[i + 1]!.tangent === 1 && keys[i]!.tangent === 1 && keys[i + 2]!.tangent === 1;
         if (object.interpolation.path === 'natural' && equalScales) {
@@ -84,8 +91,8 @@ describe('motion properties', () => {
         // One-sided differences inside the segment, at its start and end.
         const v0 = (distanceAtSec(m, start + 2 * h) - distanceAtSec(m, start + h)) / h;
         const v1 = (distanceAtSec(m, start + duration - h) - distanceAtSec(m, start + duration - 2 * h)) / h;
-        expect(Math.abs(v0 - object.keyframes[i]!.speed)).toBeLessThan(1e-3);
-        expect(Math.abs(v1 - object.keyframes[i + 1]!.speed)).toBeLessThan(1e-3);
+        expect(Math.abs(v0 - m.keys[i]!.speed)).toBeLessThan(1e-3);
+        expect(Math.abs(v1 - m.keys[i + 1]!.speed)).toBeLessThan(1e-3);
       }
     }), { numRuns: 200 });
   });
