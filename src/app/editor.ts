@@ -486,7 +486,8 @@ export class Editor<V extends View = View> implements EditorApi {
 
   setInterpolation(patch: Partial<Interpolation>): void {
     const o = this.selected;
-    if (o) setInterpolation(this.store, o.id, patch);
+    // Refused when it would make the motion unplayable (closing a path whose ends both stand still).
+    if (o && !setInterpolation(this.store, o.id, patch) && this.store.refusal) this.say(this.store.refusal);
   }
 
   // --- multi-selection ---

@@ -57,6 +57,8 @@ describe('inbetween bake', () => {
     for (const args of [
       ['bake', fixture('negative-speed.inbetween.json')],
       ['bake', fixture('zero-speed-segment.inbetween.json')],
+      ['bake', fixture('closed-standstill.inbetween.json')],
+      ['bake', fixture('closed-too-long.inbetween.json')],
       ['bake', fixture('demo.inbetween.json'), '--fps', 'fast'],
       ['bake', fixture('demo.inbetween.json'), '--format', 'xml'],
       ['bake', 'no-such-file.json'],
@@ -70,6 +72,8 @@ describe('inbetween bake', () => {
       expect(res.stdout).toBe('');
     }
     expect(cli('bake', fixture('negative-speed.inbetween.json')).stderr).toMatch(/keyframes\[\d+\]\.speed: must be a number from 0 to 1000/);
+    // Refused as the validator words it, not as an internal error from the engine.
+    expect(cli('bake', fixture('closed-standstill.inbetween.json')).stderr).toMatch(/objects\[0\]\.keyframes\[0\]\.speed: keys 3 and 0 both have speed 0/);
   });
 });
 

@@ -41,6 +41,9 @@ describe('runValidate', () => {
     ['empty-keyframes.inbetween.json', ['objects[0].keyframes: must have at least 1 keyframe (got 0)']],
     ['huge-number.inbetween.json', ['objects[0].keyframes[0].position[1]: must be a finite number (got Infinity, a number too large to store)']],
     ['zero-speed-segment.inbetween.json', ['objects[1].keyframes[3].speed: keys 2 and 3 both have speed 0 but lie apart, so the object would never arrive']],
+    // A closed path's segment from the last key back to key 0 is checked like the others.
+    ['closed-standstill.inbetween.json', ['objects[0].keyframes[0].speed: keys 3 and 0 both have speed 0 but lie apart, so the object would never arrive (the closed path runs on from the last key back to key 0)']],
+    ['closed-too-long.inbetween.json', ['objects[0]: lasts 4.2e7 s; a scene may last at most 86,400 s (24 h): give it higher speeds or shorter holds']],
   ];
   it.each(bad)('%s: exit 1, every error on stderr', async (file, errors) => {
     const r = await run([file]);
