@@ -8,7 +8,7 @@ import type { SceneObject } from '../model/types.ts';
 import { evaluatePose, prepareMotion } from './index.ts';
 
 const toRef = (o: SceneObject): RefObject => ({
-  path: o.interpolation.path as RefObject['path'],
+  path: o.interpolation.path,
   rotation: o.interpolation.rotation,
   closed: o.interpolation.closed === true,
   keys: o.keyframes.map((k) => ({

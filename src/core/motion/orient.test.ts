@@ -180,6 +180,62 @@ describe('helix: the rotation-minimizing frame in closed form', () => {
   });
 });
 
+describe('helix: the engine\'s own frame against the closed form', () => {
+  // A natural or centripetal spline through 48 keys per turn of the helix (a cos θ, a sin θ, c θ),
+  // followed with orientation 'path'. The exact rotation-minimizing frame of the helix is Frenet
+  // rotated by −τ s (τ = c / (a² + c²), s = L θ arc length), from whatever normal the frame has at
+  // the first sample. The engine follows the spline, not the helix, so its forward differs from the
+  // helix tangent by the spline's tangent error. For key spacing h (rad), the Catmull-Rom chord
+  // (P_{i+1} − P_{i−1}) / 2 leans off the helix tangent by δ = atan(c / (a sin h / h)) − atan(c / a)
+  // ≈ (a c / L²) h² / 6 (7.1e-4 rad here), and the centripetal tangents of equally spaced keys are
+  // those chords; the natural (C2) spline is closer still (h³ against h²). So forward and up may be
+  // off by δ; the twist about forward (the rotation-minimizing part, up against the closed form's
+  // normal projected off the engine's forward) is a fourth-order error (measured 5.6e-4, 3.7e-5,
+  // 2.3e-6 rad at 24, 48, 96 keys per turn), held here to δ / 10. Half a turn at each end is left
+  // out: there the open spline's end tangents (eq. 3.18, or the reflected end points) are first order.
+  for (const path of ['natural', 'centripetal'] as const) {
+    it(`${path}: forward and up within δ of the helix's, the twist within δ / 10`, () => {
+      const a = 3, c = 0.8, L = Math.hypot(a, c), tau = c / (a * a + c * c), turns = 3, perTurn = 48;
+      const h = (2 * Math.PI) / perTurn;
+      const delta = Math.atan(c / ((a * Math.sin(h)) / h)) - Math.atan(c / a);
+      const keys = Array.from({ length: turns * perTurn + 1 }, (_, i) => {
+        const th = i * h;
+        return key([a * Math.cos(th), a * Math.sin(th), c * th], { speed: 2 });
+      });
+      const sm = new SceneMotion([oriented(keys, path, { mode: 'path', bank: 0 })]);
+      const tangent = (th: number): V3 => [-a * Math.sin(th) / L, a * Math.cos(th) / L, c / L];
+      const normal = (th: number): V3 => [-Math.cos(th), -Math.sin(th), 0];
+      const binormal = (th: number): V3 => {
+        const t = tangent(th), n = normal(th);
+        return [t[1] * n[2] - t[2] * n[1], t[2] * n[0] - t[0] * n[2], t[0] * n[1] - t[1] * n[0]];
+      };
+      const dot = (u: V3, v: V3) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+      let phi0: number | undefined, worstForward = 0, worstUp = 0, worstTwist = 0, previous = 0, samples = 0;
+      for (let k = 0; k <= 2000; k++) {
+        const f = engineFrame(sm, (k / 2000) * sm.durationSec);
+        let th = Math.atan2(f.out[1]!, f.out[0]!); // where on the helix: the angle about z, unwrapped
+        while (th < previous - Math.PI) th += 2 * Math.PI;
+        previous = th;
+        if (th < Math.PI || th > turns * 2 * Math.PI - Math.PI) continue;
+        // The frame's angle from N towards B, less the −τ s it has turned since s = 0.
+        phi0 ??= Math.atan2(dot(f.up, binormal(th)), dot(f.up, normal(th))) + tau * L * th;
+        const phi = phi0 - tau * L * th, n = normal(th), b = binormal(th);
+        const exact: V3 = [0, 1, 2].map((i) => n[i]! * Math.cos(phi) + b[i]! * Math.sin(phi)) as V3;
+        const along = dot(exact, f.forward);
+        const projected: V3 = [0, 1, 2].map((i) => exact[i]! - along * f.forward[i]!) as V3;
+        worstForward = Math.max(worstForward, angle(f.forward, tangent(th)));
+        worstUp = Math.max(worstUp, angle(f.up, exact));
+        worstTwist = Math.max(worstTwist, angle(f.up, projected));
+        samples++;
+      }
+      expect(samples).toBeGreaterThan(1000);
+      expect(worstForward).toBeLessThanOrEqual(1.05 * delta); // 5 %: between keys the lean is a little over the keys' δ
+      expect(worstUp).toBeLessThanOrEqual(1.05 * delta + delta / 10);
+      expect(worstTwist).toBeLessThanOrEqual(delta / 10);
+    });
+  }
+});
+
 describe('properties (fast-check)', () => {
   const coord = fc.double({ min: -20, max: 20, noNaN: true });
   const keysArb = fc.array(fc.tuple(coord, coord, coord), { minLength: 2, maxLength: 6 }).map((ps) => ps.map((p) => key(p, { speed: 2 })));
