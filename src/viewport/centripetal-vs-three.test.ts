@@ -46,4 +46,22 @@ describe('centripetal Catmull-Rom', () => {
   it('matches three.js on every segment of a closed path, the closing one included', () => {
     expect(maxDeviation(POINTS, true, [0, 1, 2, 3, 4, 5])).toBeLessThan(1e-12);
   });
+
+  it('follows three\'s guard for nearly coincident keys (knot interval under 1e-4): the segments beside them match', () => {
+    // Keys 2 and 3 are 1e-10 apart: dt = (1e-10)^0.5 = 1e-5 < 1e-4, replaced by the neighbouring interval.
+    const near: Vec3Tuple[] = [[0, 0, 0], [5, 1, 0], [9, 0, 1], [9 + 1e-10, 0, 1], [12, 4, 0], [15, 0, -1]];
+    expect(maxDeviation(near, false, [0, 1, 3, 4])).toBeLessThan(1e-9);
+    expect(maxDeviation(near, true, [0, 1, 3, 4, 5])).toBeLessThan(1e-9);
+  });
+
+  it('keys at exactly one point make a point segment (SPEC §2) where three loops; the segments beside it match three', () => {
+    const twin: Vec3Tuple[] = [[0, 0, 0], [5, 1, 0], [9, 0, 1], [9, 0, 1], [12, 4, 0], [15, 0, -1]];
+    expect(maxDeviation(twin, false, [0, 1, 3, 4])).toBeLessThan(1e-9);
+    const m = prepareMotion(object(twin, false));
+    const p = new Float64Array(3);
+    for (const u of [0.25, 0.5, 0.75]) {
+      cubicPoint(m.seg, 2 * SEG_STRIDE + SEG_CUBIC, u, p, 0);
+      expect(Array.from(p)).toEqual([9, 0, 1]);
+    }
+  });
 });
