@@ -180,7 +180,8 @@ export class TestEditor {
     for (let k = 0; k < m.keyCount; k++) out.push(keyArrivalSec(m, k));
     return out;
   }
-  setInterpolation(patch: Partial<Interpolation>): this { this.editor.setInterpolation(patch); return this; }
+  /** Path, rotation, ease, closed; a refusal lands in `refusal`. */
+  setInterpolation(patch: Partial<Interpolation>): this { this.refusal = this.editor.setInterpolation(patch); return this; }
   setEase(ease: Ease): this { this.editor.setKeyEase(ease); return this; }
   /** The Arrive at field: pins the current key; a refusal lands in `refusal`. */
   arriveAt(tSec: number): this { this.refusal = this.editor.setKeyArrival(tSec); return this; }

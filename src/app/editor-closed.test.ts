@@ -33,6 +33,7 @@ describe('a closed path\'s last segment in the editor', () => {
     const e = editor(false, 0);
     const before = e.doc;
     e.setInterpolation({ closed: true });
+    expect(e.refusal).toBe(MESSAGE);
     expect(e.doc).toBe(before);
     expect(e.selected?.interpolation.closed).toBeUndefined();
     expect(e.lastSaid).toBe(MESSAGE);

@@ -484,10 +484,12 @@ export class Editor<V extends View = View> implements EditorApi {
     this.session.batch(() => { this.session.setTimeDisplay(display); this.tell(BIT.time); });
   }
 
-  setInterpolation(patch: Partial<Interpolation>): void {
+  setInterpolation(patch: Partial<Interpolation>): string | undefined {
     const o = this.selected;
     // Refused when it would make the motion unplayable (closing a path whose ends both stand still).
-    if (o && !setInterpolation(this.store, o.id, patch) && this.store.refusal) this.say(this.store.refusal);
+    if (!o || setInterpolation(this.store, o.id, patch) || !this.store.refusal) return undefined;
+    this.say(this.store.refusal);
+    return this.store.refusal;
   }
 
   // --- multi-selection ---

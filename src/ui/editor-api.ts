@@ -124,7 +124,8 @@ export interface EditorApi {
   fitToDuration(sec: number, scope: 'all' | 'selected'): string | undefined;
   /** The current key's colour as `#rrggbb` (version 2); a message when refused. */
   setKeyColor(color: string): string | undefined;
-  setInterpolation(patch: Partial<Interpolation>): void;
+  /** Path, rotation, ease, closed; a message when refused (e.g. closing a path whose ends both stand still). */
+  setInterpolation(patch: Partial<Interpolation>): string | undefined;
   /** Version 2: mode, look-at target, axes and bank as one undo step; a message when refused. */
   setOrientation(patch: OrientationPatch): string | undefined;
   /** Scene settings as one undo step (the dialog checks the ranges first). */

@@ -102,7 +102,10 @@ export function createKeyframePanel(root: HTMLElement, api: EditorApi, shell: Sh
   pathSel.select.append(h('option', { value: 'centripetal' }, 'centripetal'));
   const closedId = uniqueId('closed');
   const closed = h('input', { id: closedId, type: 'checkbox' });
-  closed.addEventListener('change', () => api.setInterpolation({ closed: closed.checked }));
+  closed.addEventListener('change', () => {
+    // A refused change leaves the document as it was, and the box with it (the status line says why).
+    if (api.setInterpolation({ closed: closed.checked }) !== undefined) closed.checked = !closed.checked;
+  });
   interp.append(h('div', { class: 'field check-field' }, h('label', { for: closedId }, 'Closed path'), h('span', { class: 'field-input' }, closed)));
 
   // Version 2: Orientation, Target, axes, Bank, Roll, Field of view; and while the orientation is
