@@ -261,6 +261,22 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
     expect((await plane(p)).interpolation).toMatchObject({ path: 'catmull-rom', closed: true });
     expectNoErrors(errors);
   });
+
+  it('Closed path is refused where the last and first keys both stand still apart: the box stays unticked, the status line says why', async () => {
+    const p = b.page;
+    const stopped = structuredClone(SCENE);
+    stopped.objects[0]!.keyframes[0]!.speed = 0;
+    stopped.objects[0]!.keyframes[2]!.speed = 0;
+    await openScene(p, stopped);
+    const box = p.getByRole('checkbox', { name: 'Closed path' });
+    await box.click();
+    await expect(box.isChecked()).resolves.toBe(false);
+    expect((await plane(p)).interpolation.closed).toBeUndefined();
+    await expect(p.locator('#status').textContent()).resolves.toBe(
+      'Keys 3 and 1 of Plane would lie apart with speeds 0 and 0: the object would never arrive (its closed path runs on from the last key back to the first). Give one of them a speed above 0.',
+    );
+    expectNoErrors(errors);
+  });
 });
 
 describe('the Target choice in a scene of 5,000 objects', () => {
