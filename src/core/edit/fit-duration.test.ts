@@ -47,6 +47,17 @@ describe('Fit to duration', () => {
     expect(r.ok && Math.abs(duration(r.objects) - 4.5)).toBeLessThanOrEqual(1e-9);
   });
 
+  it('counts a closed path\'s way back to key 0, pinned or not', () => {
+    const loop = makeObject([key([0, 0, 0], { speed: 2 }), key([10, 0, 0], { speed: 4 }), key([10, 0, 8], { speed: 1 })], 'centripetal', 'euler', 'loop');
+    const closed = { ...loop, interpolation: { ...loop.interpolation, closed: true } };
+    const pinned = { ...closed, id: 'pinned' as ObjectId, keyframes: closed.keyframes.map((k, i) => (i === 1 ? { ...k, time: 3 } : k)) };
+    for (const objects of [[closed], [pinned]]) {
+      const r = fitToDuration(objects, 12);
+      expect(r.ok).toBe(true);
+      if (r.ok) expect(Math.abs(duration(r.objects) - 12)).toBeLessThanOrEqual(1e-9);
+    }
+  });
+
   it('on random scenes the rounded speeds still make the scene last the target within 1e-9 s (fast-check)', () => {
     const scenes = fc.array(objectArb(2, 6), { minLength: 1, maxLength: 4 })
       .map((objects) => objects.map((o, i) => ({ ...o, id: `o${i}` as ObjectId, name: `o${i}` })));
