@@ -72,4 +72,18 @@ describe('the closing segment of a closed path', () => {
     const slowBack = { ...o, keyframes: keys.map((k, i) => (i === 0 || i === 3 ? { ...k, speed: 1e-6 } : k)) };
     expect(playabilityProblem([slowBack], [o])).toMatch(/^Loop would last .* s; a scene may last at most 86,400 s/);
   });
+
+  it('centripetal paths, open or closed, count towards the 24 h limit too (the loader left them out)', () => {
+    for (const closed of [false, true]) {
+      const base = square({}, {}, closed);
+      const o: SceneObject = {
+        ...base, interpolation: { ...base.interpolation, path: 'centripetal' },
+        keyframes: base.keyframes.map((k, i) => (i === 1 || i === 2 ? { ...k, speed: 1e-6 } : k)),
+      };
+      const sec = prepareMotion(o).durationSec;
+      expect(sec).toBeGreaterThan(86_400);
+      expect(errorsOf(file(o))).toEqual([`objects[0]: lasts ${sec.toExponential(1).replace('e+', 'e')} s; a scene may last at most 86,400 s (24 h): give it higher speeds or shorter holds`]);
+    }
+  });
 });
+
