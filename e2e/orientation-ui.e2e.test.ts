@@ -264,9 +264,8 @@ describe('orientation in the keyframe window (issue 12 §3)', () => {
 
   it('Closed path is refused where the last and first keys both stand still apart: the box stays unticked, the status line says why', async () => {
     const p = b.page;
-    const stopped = structuredClone(SCENE);
-    stopped.objects[0]!.keyframes[0]!.speed = 0;
-    stopped.objects[0]!.keyframes[2]!.speed = 0;
+    const [plane0, ...rest] = SCENE.objects;
+    const stopped = { ...SCENE, objects: [{ ...plane0!, keyframes: plane0!.keyframes.map((k, i) => (i === 1 ? k : { ...k, speed: 0 })) }, ...rest] };
     await openScene(p, stopped);
     const box = p.getByRole('checkbox', { name: 'Closed path' });
     await box.click();

@@ -1,6 +1,7 @@
 // The editor's invariant for edits (DocumentStore): every object it holds can be played, baked and
 // exported, as every file it opens can. A message refuses the edit and is shown beside the field.
 import { objectTooLongSec, overLimitText } from './duration-limit.ts';
+import { isClosed } from '../path/closed-keys.ts';
 import { listSplice } from './list-splice.ts';
 import { pinnedTiming } from './pin-check.ts';
 import { neverEndingSegment, standstillProblem } from './standstill.ts';
@@ -22,7 +23,7 @@ export function playabilityProblem(all: readonly SceneObject[], allPrevious: rea
   if (standstill !== undefined) return standstill;
   for (let i = 0; i < objects.length; i++) {
     const o = objects[i]!;
-    if (o === previous[i] || neverEndingSegment(o.keyframes) >= 0) continue;
+    if (o === previous[i] || neverEndingSegment(o.keyframes, isClosed(o)) >= 0) continue;
     const problem = pinnedTiming(o)?.problem;
     // Keys counted from 1, as the keyframe window numbers them (the located file paths count from 0).
     if (problem !== undefined) return `Key ${problem.key + 1} of ${o.name} ${problem.message}.`;
