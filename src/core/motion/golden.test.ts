@@ -8,8 +8,9 @@ import type { SceneObject } from '../model/types.ts';
 import { evaluatePose, prepareMotion } from './index.ts';
 
 const toRef = (o: SceneObject): RefObject => ({
-  path: o.interpolation.path as RefObject['path'],
+  path: o.interpolation.path,
   rotation: o.interpolation.rotation,
+  closed: o.interpolation.closed === true,
   keys: o.keyframes.map((k) => ({
     position: [...k.position] as [number, number, number], rotation: [...k.rotation] as [number, number, number],
     speed: k.speed, tangent: k.tangent, hold: k.hold,
