@@ -260,6 +260,10 @@ describe('the editor', () => {
     const p = b.page;
     const before = await scene(p);
     const bad = JSON.stringify({ format: 'inbetween.scene', version: 1, objects: [{ id: 'a', type: 'cube', keyframes: [{ position: [0, 0, 0], speed: -2 }] }] });
+    // Shortcuts wait while a dialog is open (app.ts): none may be left over from the open before, and
+    // the scene it opened is saved (else Ctrl+O would ask about unsaved changes first).
+    expect(await p.locator('dialog[open]').evaluateAll((ds) => ds.map((d) => d.getAttribute('aria-label') ?? d.textContent))).toEqual([]);
+    expect(await p.title()).not.toMatch(/^•/);
     const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.keyboard.press('Control+o')]);
     await chooser.setFiles({ name: 'bad.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
     const dialog = p.getByRole('dialog', { name: /Could not open bad\.inbetween\.json/ });
