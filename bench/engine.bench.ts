@@ -313,15 +313,19 @@ results.edit_full_frame_ms_10000_objects = full10k!;
 // Version 2 (issue 12): the same objects in `path` mode (bank 0.5, so the bank term is paid) and in
 // `look-at` mode (each at the next object), against `keys` mode and the mixer of this run.
 const pathObjects = objects.map((o): SceneObject => ({ ...o, orientation: { mode: 'path', bank: 0.5 } }));
+// The default bank is 0: follow path without banking, whose cost is the frame alone.
+const pathUnbankedObjects = objects.map((o): SceneObject => ({ ...o, orientation: { mode: 'path', bank: 0 } }));
 const lookObjects = objects.map((o, i): SceneObject => ({ ...o, orientation: { mode: 'look-at', target: objects[(i + 1) % objects.length]!.id, bank: 0 } }));
-const orientRunners = [engineRunner(objects), engineRunner(pathObjects), engineRunner(lookObjects)];
+const orientRunners = [engineRunner(objects), engineRunner(pathObjects), engineRunner(lookObjects), engineRunner(pathUnbankedObjects)];
 orientRunners.forEach((run) => run(60));
-const [keysNs, pathNs, lookNs] = interleavedBest(orientRunners.map((run) => () => run(60)), 8);
+const [keysNs, pathNs, lookNs, pathUnbankedNs] = interleavedBest(orientRunners.map((run) => () => run(60)), 8);
 results.orient_keys_ns_per_object = keysNs!;
 results.orient_path_ns_per_object = pathNs!;
 results.orient_look_at_ns_per_object = lookNs!;
 results.orient_path_over_keys = pathNs! / keysNs!;
 results.orient_look_at_over_keys = lookNs! / keysNs!;
+results.orient_path_bank0_ns_per_object = pathUnbankedNs!;
+results.orient_path_bank0_over_keys = pathUnbankedNs! / keysNs!;
 const heap10k = heapMb(objects);
 results.heap_mb_10000_objects = heap10k.prepared;
 results.heap_mb_10000_objects_played = heap10k.played;
