@@ -12,6 +12,7 @@ import { join } from 'node:path';
 import { build, preview } from 'vite';
 import { launch } from '../e2e/browser.ts';
 import { freePort } from '../e2e/server.ts';
+import { scaleSceneFile } from '../test-support/scale-scene.ts';
 
 const COUNT = 100_000;
 const args = process.argv.slice(2);
@@ -19,24 +20,9 @@ const option = (name: string) => { const i = args.indexOf(name); return i >= 0 ?
 const baseRef = option('--base');
 const rounds = Number(option('--rounds') ?? 1);
 
-function scaleFile(): string {
-  const objects = Array.from({ length: COUNT }, (_, i) => {
-    const keys = 2 + (i % 7);
-    return {
-      id: `o${i}`, name: `Object ${i}`, type: ['cube', 'sphere', 'cone'][i % 3],
-      interpolation: { path: 'catmull-rom', rotation: 'euler' },
-      keyframes: Array.from({ length: keys }, (_, k) => ({
-        position: [(i % 300) - 150 + k * 2, (k * 7 + i) % 5, Math.floor(i / 300) % 300 - 150 + (k % 2) * 3],
-        rotation: [0, k * 30, 0], speed: 1 + ((i + k) % 5),
-      })),
-    };
-  });
-  return JSON.stringify({ format: 'inbetween.scene', version: 1, fps: 30, objects });
-}
-
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-bench-open-'));
 const path = join(dir, 'scale.inbetween.json');
-writeFileSync(path, scaleFile());
+writeFileSync(path, scaleSceneFile(COUNT));
 const roots: [string, string][] = [['this tree', process.cwd()]];
 if (baseRef) {
   const base = join(dir, 'base');

@@ -9,15 +9,11 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { sampleFile } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
+import { dropFiles, modelScene, modelsReady, objectCount, openScene, type ModelScene } from './model-helpers.ts';
 import { expectNoErrors, frames, openEditor, options } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
-
-interface ModelScene {
-  objects: { id: string; name: string; type: string; asset?: string; scale?: number }[];
-  assets?: { id: string; name: string; hash: string; bytes: string }[];
-}
 
 beforeAll(async () => {
   b = await launch({ width: 1100, height: 700 });
@@ -27,33 +23,6 @@ beforeAll(async () => {
 afterAll(async () => {
   await b?.close();
 });
-
-const modelScene = (p: Page) => p.evaluate(() => window.inbetween.getScene() as unknown as ModelScene);
-const objectCount = (p: Page) => p.evaluate(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length);
-const modelsReady = (p: Page) => p.waitForFunction(() => window.inbetween.getView().modelsReady);
-
-async function dropFiles(p: Page, files: { name: string; bytes: Uint8Array }[]): Promise<void> {
-  await p.evaluate((list) => {
-    const dt = new DataTransfer();
-    for (const f of list) dt.items.add(new File([new Uint8Array(f.bytes)], f.name));
-    const target = document.querySelector('#viewport canvas') ?? document.body;
-    target.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
-    target.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, files.map((f) => ({ name: f.name, bytes: [...f.bytes] })));
-}
-
-/** Opens `objects` (and `assets`) as a scene by dropping its file, discarding unsaved work when asked. */
-async function openScene(p: Page, objects: unknown[], assets?: unknown[]): Promise<void> {
-  const text = JSON.stringify({ format: 'inbetween.scene', version: 2, fps: 30, objects, ...(assets ? { assets } : {}) });
-  await dropFiles(p, [{ name: 'models.inbetween.json', bytes: new TextEncoder().encode(text) }]);
-  const discard = p.getByRole('button', { name: 'Discard changes' });
-  for (let i = 0; i < 600; i++) {
-    if (await discard.isVisible()) await discard.click();
-    if (await p.evaluate(() => document.title.startsWith('models.inbetween.json')) && (await objectCount(p)) === objects.length) return;
-    await p.waitForTimeout(100);
-  }
-  throw new Error('the scene did not open');
-}
 
 /** Drops a sample model onto the view and waits for its object. */
 async function importSample(p: Page, name: 'Box' | 'BoxTextured'): Promise<ModelScene> {

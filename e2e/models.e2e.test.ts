@@ -8,15 +8,11 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { readModel } from '../src/io/models/read-model.ts';
 import { compressedSample, sampleFile } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
-import { changedPixels, expectNoErrors, frames, openEditor, options, scene, typeValue, viewPixels } from './helpers.ts';
+import { dropFiles, modelScene, modelsReady, openScene } from './model-helpers.ts';
+import { changedPixels, expectNoErrors, frames, openEditor, options, typeValue, viewPixels } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
-
-interface ModelScene {
-  objects: { id: string; name: string; type: string; asset?: string; scale?: number; keyframes: { position: number[] }[] }[];
-  assets?: { id: string; name: string; hash: string; bytes: string }[];
-}
 
 beforeAll(async () => {
   b = await launch({ width: 1100, height: 700 });
@@ -27,25 +23,9 @@ afterAll(async () => {
   await b?.close();
 });
 
-const modelScene = (p: Page) => scene(p) as unknown as Promise<ModelScene>;
 const view = (p: Page) => p.evaluate(() => window.inbetween.getView());
-const modelsReady = (p: Page) => p.waitForFunction(() => window.inbetween.getView().modelsReady);
 
 const selectedRow = (p: Page) => p.getByRole('listbox', { name: 'Objects' }).getByRole('option', { selected: true });
-const objectCount = (p: Page) => p.evaluate(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length);
-
-/** Opens `objects` (and `assets`) as a scene by dropping its file, discarding unsaved work when asked. */
-async function openScene(p: Page, objects: unknown[], assets?: unknown[]): Promise<void> {
-  const text = JSON.stringify({ format: 'inbetween.scene', version: 2, fps: 30, objects, ...(assets ? { assets } : {}) });
-  await dropFiles(p, [{ name: 'models.inbetween.json', bytes: new TextEncoder().encode(text) }]);
-  const discard = p.getByRole('button', { name: 'Discard changes' });
-  for (let i = 0; i < 600; i++) {
-    if (await discard.isVisible()) await discard.click();
-    if (await p.evaluate(() => document.title.startsWith('models.inbetween.json')) && (await objectCount(p)) === objects.length) return;
-    await p.waitForTimeout(100);
-  }
-  throw new Error('the scene did not open');
-}
 
 /**
  * A scene of no objects, the camera wheeled in on its target (where an import puts the model), so
@@ -57,16 +37,6 @@ async function emptyScene(p: Page): Promise<void> {
   await p.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   for (let i = 0; i < 8; i++) await p.mouse.wheel(0, -400);
   await frames(p, 4);
-}
-
-async function dropFiles(p: Page, files: { name: string; bytes: Uint8Array }[]): Promise<void> {
-  await p.evaluate((list) => {
-    const dt = new DataTransfer();
-    for (const f of list) dt.items.add(new File([new Uint8Array(f.bytes)], f.name));
-    const target = document.querySelector('#viewport canvas') ?? document.body;
-    target.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
-    target.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, files.map((f) => ({ name: f.name, bytes: [...f.bytes] })));
 }
 
 describe('models in the editor', () => {

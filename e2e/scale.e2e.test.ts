@@ -26,6 +26,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
 import { button, expectNoErrors, field, openEditor, type SceneJson } from './helpers.ts';
+import { scaleSceneFile } from '../test-support/scale-scene.ts';
 
 const COUNT = 100_000;
 let b: Browser;
@@ -33,22 +34,6 @@ let p: Page;
 let errors: string[];
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-e2e-scale-'));
 const path = join(dir, 'scale.inbetween.json');
-
-/** 2–8 keys per object on catmull-rom paths, a fixed pattern (the file is the same each run). */
-function bigFile(): string {
-  const objects = Array.from({ length: COUNT }, (_, i) => {
-    const keys = 2 + (i % 7);
-    return {
-      id: `o${i}`, name: `Object ${i}`, type: ['cube', 'sphere', 'cone'][i % 3],
-      interpolation: { path: 'catmull-rom', rotation: 'euler' },
-      keyframes: Array.from({ length: keys }, (_, k) => ({
-        position: [(i % 300) - 150 + k * 2, (k * 7 + i) % 5, Math.floor(i / 300) % 300 - 150 + (k % 2) * 3],
-        rotation: [0, k * 30, 0], speed: 1 + ((i + k) % 5),
-      })),
-    };
-  });
-  return JSON.stringify({ format: 'inbetween.scene', version: 1, fps: 30, objects });
-}
 
 /** Durations (ms) of the long tasks that started since `from` (a performance.now() of the page). */
 const longTasksSince = (from: number) => p.evaluate((t) => (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
@@ -63,7 +48,7 @@ const summary = () => p.evaluate(() => {
 const settle = () => p.waitForTimeout(600);
 
 beforeAll(async () => {
-  writeFileSync(path, bigFile());
+  writeFileSync(path, scaleSceneFile(COUNT));
   b = await launch({ width: 1280, height: 800 });
   p = b.page;
   await p.addInitScript(() => {
