@@ -321,6 +321,8 @@ describe('the numpad, Delete and the status bar (issue 10, item 7)', () => {
     const p = b.page;
     await p.getByRole('option', { name: 'Cube 1' }).click();
     await view(p).focus();
+    // Start from the perspective view (a retry of this test finds the view its first try left).
+    if ((await camera(p)).projection === 'orthographic') await p.keyboard.press('Numpad5');
     await p.keyboard.press('Home');
     const perspective = await viewPixels(p);
     await p.keyboard.press('Numpad5'); // NumLock off: "Clear"
