@@ -41,6 +41,24 @@ async function drag(x: number, y: number, dx: number, dy: number, options: { shi
 }
 
 /**
+ * The fastest drag a hand makes: onto (x, y), press, ten moves to (x2, y2) and release, all in one
+ * task of the page, so no frame is drawn between any of them.
+ */
+async function flick(x: number, y: number, x2: number, y2: number): Promise<void> {
+  await b.page.evaluate(({ x, y, x2, y2 }) => {
+    const canvas = document.querySelector('#viewport canvas');
+    if (!canvas) throw new Error('no canvas');
+    const send = (type: string, cx: number, cy: number, button: number, buttons: number) => canvas.dispatchEvent(new PointerEvent(type, {
+      clientX: cx, clientY: cy, button, buttons, pointerId: 1, pointerType: 'mouse', isPrimary: true, bubbles: true, cancelable: true, composed: true,
+    }));
+    send('pointermove', x, y, -1, 0);
+    send('pointerdown', x, y, 0, 1);
+    for (let i = 1; i <= 10; i++) send('pointermove', x + ((x2 - x) * i) / 10, y + ((y2 - y) * i) / 10, -1, 1);
+    send('pointerup', x2, y2, 0, 0);
+  }, { x, y, x2, y2 });
+}
+
+/**
  * The size TransformControls gives its handles at `at` (its own formula: proportional to the
  * distance from the camera; our gizmo size is 0.8).
  */
@@ -199,6 +217,57 @@ describe('direct manipulation in the 3D view', () => {
     expect((await cube()).keyframes[1]!.position).toEqual(before);
     await p.mouse.move(x2 + 40, y2);
     await p.mouse.up();
+    expect((await cube()).keyframes[1]!.position).toEqual(before);
+  });
+
+  // TransformControls found the handle under the pointer and the plane a drag follows where the
+  // last frame drawn left them, so a press before the view had drawn the gizmo's latest state
+  // started the drag on an old plane and the key went a wrong distance (src/viewport/gizmo.ts).
+  it('a gizmo drag that starts in the frame the pointer reached the x arrow and ends before the next one moves the key along x as far as the pointer went', async () => {
+    const p = b.page;
+    await selectCubeKey(2);
+    const before = (await cube()).keyframes[1]!.position;
+    // The last frames drawn: the pointer on the y arrow, then away from the gizmo.
+    const along = 0.45 * await gizmoScale(new Vector3(...before));
+    const [yx, yy] = await toScreen(p, [before[0]!, before[1]! + along, before[2]!]);
+    await p.mouse.move(yx, yy);
+    await frames(p);
+    await p.mouse.move(yx + 200, yy + 150);
+    await frames(p);
+    const [x, y, x2, y2] = await xArrowDrag(before, 3);
+    await flick(x, y, x2, y2);
+    const after = (await cube()).keyframes[1]!.position;
+    expect(Math.abs(after[0]! - before[0]! - 3)).toBeLessThan(0.3);
+    expect(after[1]).toBe(before[1]);
+    expect(after[2]).toBe(before[2]);
+    await button(p, 'Undo').click();
+    expect((await cube()).keyframes[1]!.position).toEqual(before);
+  });
+
+  it('after Ctrl+Z puts the key back under a resting pointer, a drag of the x arrow from there moves the key along x as far as the pointer went', async () => {
+    const p = b.page;
+    await selectCubeKey(2);
+    const before = (await cube()).keyframes[1]!.position;
+    const along = 0.45 * await gizmoScale(new Vector3(...before));
+    const [yx, yy] = await toScreen(p, [before[0]!, before[1]! + along, before[2]!]);
+    const [yx2, yy2] = await toScreen(p, [before[0]!, before[1]! + along + 2, before[2]!]);
+    await drag(yx, yy, yx2 - yx, yy2 - yy);
+    expect((await cube()).keyframes[1]!.position[1]).toBeGreaterThan(before[1]! + 1.5);
+    // The pointer rests where the x arrow will be once the key is back, and is not moved again.
+    const [x, y, x2, y2] = await xArrowDrag(before, 3);
+    await p.mouse.move(x, y);
+    await frames(p);
+    await p.keyboard.press('Control+z');
+    await frames(p);
+    expect((await cube()).keyframes[1]!.position).toEqual(before);
+    await p.mouse.down();
+    for (let i = 1; i <= 10; i++) await p.mouse.move(x + ((x2 - x) * i) / 10, y + ((y2 - y) * i) / 10);
+    await p.mouse.up();
+    const after = (await cube()).keyframes[1]!.position;
+    expect(Math.abs(after[0]! - before[0]! - 3)).toBeLessThan(0.3);
+    expect(after[1]).toBe(before[1]);
+    expect(after[2]).toBe(before[2]);
+    await button(p, 'Undo').click();
     expect((await cube()).keyframes[1]!.position).toEqual(before);
   });
 

@@ -6,7 +6,6 @@ import {
   OrthographicCamera, PerspectiveCamera, Scene, Vector3, WebGLRenderer, type BufferGeometry, type InstancedMesh, type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { Asset, SceneObject, Vec3Tuple } from '../core/model/types.ts';
 import { listSplice, type ListSplice } from '../core/model/list-splice.ts';
 import { KEY_STRIDE, type PreparedMotion } from '../core/motion/prepared-motion.ts';
@@ -18,6 +17,7 @@ import { BACKGROUND_COLOR, SELECTION_COLOR } from './colors.ts';
 import { CameraFly, framing, pathPoints } from './frame-camera.ts';
 import { FrameTicks } from './frame-ticks.ts';
 import { FrameAxes } from './frame-axes.ts';
+import { Gizmo } from './gizmo.ts';
 import { RollRing } from './roll-ring.ts';
 import { GroundLock, ORBIT_DEG_PER_PX } from './ground-lock.ts';
 import { createGridAndAxes } from './grid-axes.ts';
@@ -57,7 +57,7 @@ export class Viewport {
   /** The outlines of the other selected objects (multi-selection). */
   private readonly others: SelectionOutlines;
   private readonly selectionGeometries: BufferGeometry[];
-  private readonly gizmo: TransformControls;
+  private readonly gizmo: Gizmo;
   private readonly gizmoTarget = new Object3D();
   private motion: SceneMotion | undefined;
   private objects: readonly SceneObject[] = [];
@@ -150,7 +150,7 @@ export class Viewport {
     this.scene.add(this.ticks.points);
     this.scene.add(this.frameAxes.lines);
 
-    this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
+    this.gizmo = new Gizmo(() => this.viewCamera, this.renderer.domElement);
     this.gizmo.setSize(0.8);
     this.scene.add(this.gizmoTarget);
     this.scene.add(this.gizmo.getHelper());
