@@ -12,12 +12,13 @@ export interface Browser {
   close(): Promise<void>;
 }
 
-export async function launch(viewport = { width: 1280, height: 800 }): Promise<Browser> {
+/** `args`: flags besides CHROMIUM_ARGS (e2e/file-chooser exposes the page's garbage collector). */
+export async function launch(viewport = { width: 1280, height: 800 }, args: readonly string[] = []): Promise<Browser> {
   const dir = mkdtempSync(join(tmpdir(), 'inbetween-e2e-'));
   const context = await chromium.launchPersistentContext(dir, {
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
     headless: true,
-    args: CHROMIUM_ARGS,
+    args: [...CHROMIUM_ARGS, ...args],
     viewport,
   });
   const page = context.pages()[0] ?? (await context.newPage());

@@ -12,9 +12,11 @@ export default defineConfig({
     maxWorkers: 1,
     fileParallelism: false,
     testTimeout: 90_000,
-    // A browser test that fails is run once more (vitest reports it as retried): one fresh-clone
-    // run had "Open refuses a bad file" get no file chooser from Ctrl+O once (it passed in four runs
-    // alone; cause not found, see its comment). A test that fails twice still fails the run.
+    // A browser test that fails is run once more (vitest reports it as retried). The two flakes it
+    // was added for have been explained and fixed: Ctrl+O giving no file chooser (the page collected
+    // the chooser's detached input: io/file-chooser.ts, e2e/file-chooser) and a gizmo drag moving the
+    // key the wrong distance (the gizmo's plane as the last frame drew it: viewport/gizmo.ts,
+    // e2e/manipulation). A test that fails twice still fails the run.
     retry: 1,
     hookTimeout: 180_000,
   },

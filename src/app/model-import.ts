@@ -4,6 +4,7 @@
 // unless File ▸ Fit imported models to 2 units is turned off (app/fit-imports.ts): a model arrives
 // at a size that fits the view whatever its units. A refused model says why in a message and
 // leaves the scene as it was.
+import { chooseFiles } from '../io/file-chooser.ts';
 import { showMessage } from '../ui/dialogs.ts';
 import type { Editor } from './editor.ts';
 import type { View } from './view.ts';
@@ -27,16 +28,9 @@ export async function importFiles(editor: Editor<View>, files: readonly File[], 
 
 /** The file chooser of File ▸ Import model…: a model and, for a .gltf, the files it names. */
 export function chooseModelFiles(editor: Editor<View>, say: (text: string) => void): void {
-  const input = document.createElement('input');
-  input.type = 'file';
-  input.multiple = true;
-  input.accept = '.glb,.gltf,.bin,.png,.jpg,.jpeg,.webp,.ktx2';
-  input.setAttribute('aria-label', 'Import model');
-  input.addEventListener('change', () => {
-    const files = [...(input.files ?? [])];
-    if (files.length > 0) void importFiles(editor, files, say);
+  void chooseFiles('.glb,.gltf,.bin,.png,.jpg,.jpeg,.webp,.ktx2', { multiple: true, label: 'Import model' }).then((files) => {
+    if (files && files.length > 0) void importFiles(editor, files, say);
   });
-  input.click();
 }
 
 /**

@@ -2,6 +2,7 @@
 // picks the file (scene-loader.ts reads it). Autosave lives in autosave.ts; the session around
 // them in app/file-session.ts.
 import type { SceneDocument } from '../core/model/types.ts';
+import { chooseFiles } from './file-chooser.ts';
 import { sceneFileText, type SaveReply, type SaveRequest } from './file-text.ts';
 
 interface FileHandle {
@@ -121,19 +122,9 @@ export class SceneFiles {
     return { name: this.fileName, oversized };
   }
 
-  /**
-   * Open: asks for a file (undefined when the user cancels). An <input type=file>, not
-   * showOpenFilePicker: it works in every browser and in the browser tests' file chooser.
-   */
+  /** Open: asks for a file (undefined when the user cancels). */
   pick(): Promise<File | undefined> {
-    return new Promise((resolve) => {
-      const input = document.createElement('input');
-      input.type = 'file';
-      input.accept = '.json,application/json';
-      input.addEventListener('change', () => resolve(input.files?.[0]));
-      input.addEventListener('cancel', () => resolve(undefined));
-      input.click();
-    });
+    return chooseFiles('.json,application/json').then((files) => files?.[0]);
   }
 }
 
