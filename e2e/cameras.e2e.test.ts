@@ -11,7 +11,7 @@ import { PerspectiveCamera, Vector3 } from 'three';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { ROW_H, RULER_H } from '../src/ui/dope-sheet.ts';
 import { launch, type Browser } from './browser.ts';
-import { frames, openEditor, options, scene, state, time } from './helpers.ts';
+import { frames, openEditor, openSceneFile, options, scene, state, time } from './helpers.ts';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-cameras-'));
@@ -48,15 +48,7 @@ afterAll(async () => {
 
 /** File ▸ Open… of the test scene, past the question about unsaved edits when a test before made some. */
 async function openScene(): Promise<void> {
-  const p = b.page;
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const chooser = p.waitForEvent('filechooser');
-  await p.getByRole('menuitem', { name: /^Open/ }).click();
-  const discard = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
-  const first = await Promise.race([chooser.then(() => 'chooser'), discard.waitFor().then(() => 'ask')]);
-  if (first === 'ask') await discard.click();
-  await (await chooser).setFiles(file);
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects.at(-1)?.id === 'camera-1');
+  await openSceneFile(b.page, file);
 }
 
 /** Red pixels (the cube) of an RGB(A) picture: their centre as fractions of width and height, and how many. */

@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { expectNoErrors, openEditor } from './helpers.ts';
+import { expectNoErrors, openEditor, openSceneFile } from './helpers.ts';
 
 const SCENE = {
   format: 'inbetween.scene', version: 1, fps: 25,
@@ -29,10 +29,7 @@ beforeAll(async () => {
   p.on('download', (d) => downloads.push(d.suggestedFilename()));
   const file = join(dir, 'day.inbetween.json');
   writeFileSync(file, JSON.stringify(SCENE));
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-  await chooser.setFiles(file);
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { keyframes: unknown[] }[] }).objects[0]?.keyframes.length === 24);
+  await openSceneFile(p, file);
 });
 afterAll(async () => {
   await b?.close();

@@ -7,7 +7,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { expectNoErrors, frames, openEditor, options } from './helpers.ts';
+import { expectNoErrors, frames, openEditor, openSceneFile, options } from './helpers.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-live-'));
 let b: Browser;
@@ -35,10 +35,7 @@ beforeAll(async () => {
   const p = b.page;
   const file = join(dir, 'cross.inbetween.json');
   writeFileSync(file, JSON.stringify(SCENE));
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-  await chooser.setFiles(file);
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 2);
+  await openSceneFile(p, file);
   await p.getByRole('application', { name: '3D view' }).focus();
   await p.keyboard.press('Home');
   // The playhead in the middle, the sphere selected (its outline and key markers drawn).

@@ -13,7 +13,7 @@ import { encodeBase64 } from '../src/core/model/base64.ts';
 import { sha256Hex } from '../src/core/model/sha256.ts';
 import { manyTriangles } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, openEditor, options, scene, typeValue, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, field, openEditor, options, pickSceneFile, scene, typeValue, type SceneJson } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -52,22 +52,12 @@ const committed = (p: Page) => p.evaluate(() => window.inbetweenAutosave?.stats.
 const violations = (p: Page) => p.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
 
 /**
- * Opens a file through File ▸ Open… and the picker, discarding unsaved changes when asked. Whether
- * the editor asks is not read beforehand (the unsaved state can change meanwhile): whichever comes
- * first, the question or the picker, is answered. (Ctrl+O is covered in e2e/editing.)
+ * Opens a file through File ▸ Open… and the picker, discarding unsaved changes when asked, on the
+ * page in front (this file has two). (Ctrl+O is covered in e2e/editing.)
  */
 async function openFile(p: Page, name: string, text: string): Promise<void> {
   await p.bringToFront();
-  const chooser = p.waitForEvent('filechooser');
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  await p.getByRole('menuitem', { name: /^Open/ }).click();
-  const discard = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
-  const first = await Promise.race([
-    chooser.then(() => 'picker' as const),
-    discard.waitFor({ state: 'visible' }).then(() => 'question' as const),
-  ]);
-  if (first === 'question') await discard.click();
-  await (await chooser).setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
+  await pickSceneFile(p, { name, contents: text });
 }
 
 async function dropFile(p: Page, name: string, text: string): Promise<void> {
@@ -439,10 +429,7 @@ describe('files', () => {
     }, [from, to] as const);
     const pickBig = async () => {
       await big.bringToFront();
-      const chooser = big.waitForEvent('filechooser');
-      await big.getByRole('menuitem', { name: 'File' }).click();
-      await big.getByRole('menuitem', { name: /^Open/ }).click();
-      await (await chooser).setFiles(path);
+      await pickSceneFile(big, path);
     };
 
     beforeAll(async () => {

@@ -19,6 +19,36 @@ export async function openEditor(page: Page, url: string): Promise<string[]> {
   return errors;
 }
 
+/** A scene file for File ▸ Open…: a path on disk, or a name with its contents. */
+export type SceneFile = string | { name: string; contents: string | Buffer };
+
+/**
+ * File ▸ Open… and the file chooser with `file`, past the question about unsaved changes when the
+ * editor asks it (whether it asks is not read beforehand: whichever comes first, the question or
+ * the chooser, is answered). Resolves once the chooser has the file; the file may yet be refused.
+ */
+export async function pickSceneFile(page: Page, file: SceneFile): Promise<void> {
+  const chooser = page.waitForEvent('filechooser');
+  await page.getByRole('menuitem', { name: 'File', exact: true }).click();
+  await page.getByRole('menuitem', { name: /^Open/ }).click();
+  const discard = page.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
+  const first = await Promise.race([
+    chooser.then(() => 'picker' as const),
+    discard.waitFor({ state: 'visible' }).then(() => 'question' as const),
+  ]);
+  if (first === 'question') await discard.click();
+  await (await chooser).setFiles(typeof file === 'string' ? file : { name: file.name, mimeType: 'application/json', buffer: Buffer.from(file.contents) });
+}
+
+/** Opens `file` by File ▸ Open… (pickSceneFile); resolves once the editor has it open. */
+export async function openSceneFile(page: Page, file: SceneFile): Promise<void> {
+  // The file session marks the end of every open that succeeds (app/file-session.ts).
+  const opened = () => page.evaluate(() => performance.getEntriesByName('inbetween:opened').length);
+  const before = await opened();
+  await pickSceneFile(page, file);
+  await page.waitForFunction((n) => performance.getEntriesByName('inbetween:opened').length > n, before);
+}
+
 export const scene = (page: Page): Promise<SceneJson> => page.evaluate(() => window.inbetween.getScene() as unknown as SceneJson);
 export const time = (page: Page): Promise<number> => page.evaluate(() => window.inbetween.getTime());
 export const state = (page: Page): Promise<string> => page.evaluate(() => window.inbetween.getState());

@@ -6,7 +6,7 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, openEditor, options, scene, typeValue } from './helpers.ts';
+import { button, expectNoErrors, field, openEditor, options, pickSceneFile, scene, typeValue } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -35,13 +35,7 @@ afterAll(async () => {
 
 /** File ▸ Open… with these bytes, discarding unsaved changes when asked. */
 async function openFile(p: Page, name: string, bytes: Buffer | string): Promise<void> {
-  const chooser = p.waitForEvent('filechooser');
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  await p.getByRole('menuitem', { name: /^Open/ }).click();
-  const discard = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
-  const first = await Promise.race([chooser.then(() => 'picker' as const), discard.waitFor({ state: 'visible' }).then(() => 'question' as const)]);
-  if (first === 'question') await discard.click();
-  await (await chooser).setFiles({ name, mimeType: 'application/json', buffer: typeof bytes === 'string' ? Buffer.from(bytes) : bytes });
+  await pickSceneFile(p, { name, contents: bytes });
 }
 
 /** Opens a file that must be refused; returns the dialog's text and closes it. */

@@ -10,7 +10,7 @@ import { validateSceneJson } from '../src/core/model/index.ts';
 import { POSE_STRIDE, SceneMotion, samplePath } from '../src/core/motion/index.ts';
 import { HOME_POSITION } from '../src/viewport/camera-keys.ts';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, openEditor, options, scene, time, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, openEditor, openSceneFile, options, scene, time, type SceneJson } from './helpers.ts';
 
 type Page = Browser['page'];
 type Camera = { position: number[]; target: number[]; fov: number };
@@ -421,14 +421,7 @@ describe('frame ticks (item 11)', () => {
     const dir = mkdtempSync(join(tmpdir(), 'inbetween-ticks-'));
     const file = join(dir, 'ticks.inbetween.json');
     writeFileSync(file, JSON.stringify(FILE));
-    await p.getByRole('menuitem', { name: 'File', exact: true }).click();
-    const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click().then(async () => {
-      const discard = p.getByRole('button', { name: 'Discard changes' });
-      if (await discard.count()) await discard.click();
-    })]);
-    await chooser.setFiles(file);
-    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects[0]?.id === 'cube-1'
-      && (window.inbetween.getScene() as { fps: number }).fps === 5);
+    await openSceneFile(p, file);
     rmSync(dir, { recursive: true, force: true });
     await options(p).filter({ hasText: 'Cube 1' }).click();
     await view(p).focus();

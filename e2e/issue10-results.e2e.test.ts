@@ -9,7 +9,7 @@ import { keyArrivalSec } from '../src/core/motion/query.ts';
 import type { SceneObject } from '../src/core/model/types.ts';
 import { launch, type Browser } from './browser.ts';
 import { toScreen, viewCamera } from './view-camera.ts';
-import { button, expectNoErrors, field, frames, openEditor, scene, time, typeValue, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, field, frames, openEditor, openSceneFile, scene, time, typeValue, type SceneJson } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -252,12 +252,6 @@ describe('loading is not an edit (issue 10, item 1)', () => {
     const p = b.page;
     await selectCubeKey(3);
     await typeValue(p, 'Position X', '15');
-    const chooser = p.waitForEvent('filechooser');
-    await p.getByRole('menuitem', { name: 'File' }).click();
-    await p.getByRole('menuitem', { name: /^Open/ }).click();
-    const discard = p.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
-    const first = await Promise.race([chooser.then(() => 'picker' as const), discard.waitFor({ state: 'visible' }).then(() => 'question' as const)]);
-    if (first === 'question') await discard.click();
     const file = {
       format: 'inbetween.scene', version: 1, fps: 25,
       objects: [{
@@ -265,8 +259,7 @@ describe('loading is not an edit (issue 10, item 1)', () => {
         keyframes: [0, 10, 20].map((x) => ({ position: [x, 0, 0], rotation: [0, 0, 0], speed: 5, tangent: 1, hold: 0 })),
       }],
     };
-    await (await chooser).setFiles({ name: 'same-id.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
-    await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+    await openSceneFile(p, { name: 'same-id.inbetween.json', contents: JSON.stringify(file) });
     expect(await time(p)).toBe(0);
     await expect(p.evaluate(() => window.inbetween.getState())).resolves.toBe('stopped');
   });

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, frames, openEditor } from './helpers.ts';
+import { button, expectNoErrors, field, frames, openEditor, openSceneFile } from './helpers.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-v2-'));
 let b: Browser;
@@ -31,14 +31,7 @@ const getScene = (p: Page) => p.evaluate(() => window.inbetween.getScene() as un
 async function openScene(p: Page, json: unknown): Promise<void> {
   const file = join(dir, 'scene.inbetween.json');
   writeFileSync(file, JSON.stringify(json));
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const chooser = p.waitForEvent('filechooser');
-  await p.getByRole('menuitem', { name: /^Open/ }).click();
-  const discard = p.getByRole('alertdialog').getByRole('button', { name: 'Discard changes' });
-  const first = await Promise.race([chooser.then(() => 'picker' as const), discard.waitFor({ state: 'visible' }).then(() => 'question' as const)]);
-  if (first === 'question') await discard.click();
-  await (await chooser).setFiles(file);
-  await p.waitForFunction((n) => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === n, (json as Scene).objects.length);
+  await openSceneFile(p, file);
   await p.getByRole('application', { name: '3D view' }).focus();
   await p.keyboard.press('Home');
   await frames(p, 3);

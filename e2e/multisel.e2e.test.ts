@@ -9,7 +9,7 @@ import { GUTTER_W, ROW_H, RULER_H } from '../src/ui/dope-sheet.ts';
 import { Vector3 } from 'three';
 import { launch, type Browser } from './browser.ts';
 import { toScreen, viewCamera } from './view-camera.ts';
-import { button, expectNoErrors, field, frames, openEditor, options, typeValue } from './helpers.ts';
+import { button, expectNoErrors, field, frames, openEditor, openSceneFile, options, typeValue } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -37,10 +37,7 @@ const selection = (p: Page) => p.evaluate(() => window.inbetween.getSelection())
 const status = (p: Page) => p.locator('#status').textContent();
 
 async function load(p: Page): Promise<void> {
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-  await chooser.setFiles({ name: 'multi.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(SCENE)) });
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects[0]?.id === 'alpha');
+  await openSceneFile(p, { name: 'multi.inbetween.json', contents: JSON.stringify(SCENE) });
   await frames(p, 3);
 }
 

@@ -8,7 +8,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
 import { Vector3 } from 'three';
-import { button, changedPixels, expectNoErrors, field, frames, openEditor, typeValue, viewPixels } from './helpers.ts';
+import { button, changedPixels, expectNoErrors, field, frames, openEditor, openSceneFile, typeValue, viewPixels } from './helpers.ts';
 import { toScreen, viewCamera } from './view-camera.ts';
 import { BANK_COLOR } from '../src/ui/speed-graph.ts';
 
@@ -42,14 +42,7 @@ const choice = (p: Page, name: string) => p.getByRole('combobox', { name, exact:
 async function openScene(p: Page, json: unknown): Promise<void> {
   const file = join(dir, 'scene.inbetween.json');
   writeFileSync(file, JSON.stringify(json));
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const chooser = p.waitForEvent('filechooser');
-  await p.getByRole('menuitem', { name: /^Open/ }).click();
-  const discard = p.getByRole('alertdialog').getByRole('button', { name: 'Discard changes' });
-  const first = await Promise.race([chooser.then(() => 'picker' as const), discard.waitFor({ state: 'visible' }).then(() => 'question' as const)]);
-  if (first === 'question') await discard.click();
-  await (await chooser).setFiles(file);
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects[0]?.id === 'plane');
+  await openSceneFile(p, file);
   await frames(p, 3);
 }
 

@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, inject, it } from 'vitest';
 import { launch } from './browser.ts';
-import { openEditor } from './helpers.ts';
+import { openEditor, openSceneFile } from './helpers.ts';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const BIN = join(ROOT, 'bin', 'inbetween.mjs');
@@ -268,10 +268,7 @@ describe('the same frames as the editor', () => {
     try {
       const p = b.page;
       await openEditor(p, inject('baseUrl'));
-      await p.getByRole('menuitem', { name: 'File' }).click();
-      const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-      await chooser.setFiles(SCENE);
-      await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 2);
+      await openSceneFile(p, SCENE);
       await p.getByRole('application', { name: '3D view' }).focus();
       await p.keyboard.press('Home');
       await p.getByRole('menuitem', { name: 'File' }).click();

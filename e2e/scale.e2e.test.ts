@@ -25,7 +25,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, openEditor, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, field, openEditor, pickSceneFile, type SceneJson } from './helpers.ts';
 import { scaleSceneFile } from '../test-support/scale-scene.ts';
 
 const COUNT = 100_000;
@@ -73,10 +73,7 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
   it('opens: no main-thread task over 50 ms on an unloaded machine; the stages are logged', async () => {
     const from = await now();
     const t0 = Date.now();
-    const chooser = p.waitForEvent('filechooser');
-    await p.getByRole('menuitem', { name: 'File' }).click();
-    await p.getByRole('menuitem', { name: /^Open/ }).click();
-    await (await chooser).setFiles(path);
+    await pickSceneFile(p, path);
     await p.waitForFunction(() => document.title === 'scale.inbetween.json – Inbetween', undefined, { timeout: 120_000 });
     const wall = Date.now() - t0;
     await settle();

@@ -8,7 +8,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { GUTTER_W, ROW_H, RULER_H } from '../src/ui/dope-sheet.ts';
 import { SPEED_COLOR } from '../src/ui/speed-graph.ts';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, frames, openEditor, scene, typeValue } from './helpers.ts';
+import { button, expectNoErrors, field, frames, openEditor, openSceneFile, scene, typeValue } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -35,10 +35,7 @@ beforeAll(async () => {
   b = await launch({ width: 1280, height: 800 });
   errors = await openEditor(b.page, inject('baseUrl'));
   const p = b.page;
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-  await chooser.setFiles({ name: 'timing-ui.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(SCENE)) });
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: { id: string }[] }).objects[0]?.id === 'alpha');
+  await openSceneFile(p, { name: 'timing-ui.inbetween.json', contents: JSON.stringify(SCENE) });
   await frames(p, 3);
 });
 afterAll(async () => {

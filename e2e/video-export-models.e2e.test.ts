@@ -15,7 +15,7 @@ import { POSE_STRIDE, SceneMotion } from '../src/core/motion/index.ts';
 import { sampleFile } from '../src/io/models/model-fixtures.ts';
 import { readModel } from '../src/io/models/read-model.ts';
 import { launch, type Browser } from './browser.ts';
-import { openEditor } from './helpers.ts';
+import { openEditor, openSceneFile } from './helpers.ts';
 
 const W = 160;
 const H = 96;
@@ -42,10 +42,7 @@ beforeAll(async () => {
   const file = join(dir, 'crate.inbetween.json');
   writeFileSync(file, JSON.stringify(scene));
   const p = b.page;
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-  await chooser.setFiles(file);
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+  await openSceneFile(p, file);
   await p.waitForFunction(() => window.inbetween.getView().modelsReady);
   await p.getByRole('application', { name: '3D view' }).focus();
   await p.keyboard.press('Home');

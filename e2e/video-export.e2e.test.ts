@@ -10,7 +10,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { validateSceneJson } from '../src/core/model/index.ts';
 import { POSE_STRIDE, SceneMotion } from '../src/core/motion/index.ts';
 import { launch, type Browser } from './browser.ts';
-import { openEditor } from './helpers.ts';
+import { openEditor, openSceneFile } from './helpers.ts';
 
 const W = 160;
 const H = 96;
@@ -33,10 +33,7 @@ beforeAll(async () => {
   const file = join(dir, 'move.inbetween.json');
   writeFileSync(file, JSON.stringify(SCENE));
   const p = b.page;
-  await p.getByRole('menuitem', { name: 'File' }).click();
-  const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.getByRole('menuitem', { name: /^Open/ }).click()]);
-  await chooser.setFiles(file);
-  await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1);
+  await openSceneFile(p, file);
   // The home view zoomed in two steps (58 units away, about where the home view was before it
   // showed the whole demo; closer, the red x axis under the cube pulls the measured centre): the
   // camera the export copies (fov 45°, near 0.1, far 2000 as the viewport's).
