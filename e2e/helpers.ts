@@ -24,19 +24,17 @@ export type SceneFile = string | { name: string; contents: string | Buffer };
 
 /**
  * File ▸ Open… and the file chooser with `file`, past the question about unsaved changes when the
- * editor asks it (whether it asks is not read beforehand: whichever comes first, the question or
- * the chooser, is answered). Resolves once the chooser has the file; the file may yet be refused.
+ * editor asks it. Resolves once the chooser has the file; the file may yet be refused.
  */
 export async function pickSceneFile(page: Page, file: SceneFile): Promise<void> {
   const chooser = page.waitForEvent('filechooser');
   await page.getByRole('menuitem', { name: 'File', exact: true }).click();
   await page.getByRole('menuitem', { name: /^Open/ }).click();
+  // The question comes up in the click itself, before any chooser (ui/dialogs.ts showConfirm), so
+  // one look after the click says whether it was asked; nothing is left polling the page (the
+  // tests of long tasks measure right after an open).
   const discard = page.getByRole('alertdialog', { name: 'Discard unsaved changes?' }).getByRole('button', { name: 'Discard changes' });
-  const first = await Promise.race([
-    chooser.then(() => 'picker' as const),
-    discard.waitFor({ state: 'visible' }).then(() => 'question' as const),
-  ]);
-  if (first === 'question') await discard.click();
+  if (await discard.isVisible()) await discard.click();
   await (await chooser).setFiles(typeof file === 'string' ? file : { name: file.name, mimeType: 'application/json', buffer: Buffer.from(file.contents) });
 }
 
