@@ -19,7 +19,8 @@ const layer = (files, forbidden, message) => ({
 });
 
 export default tseslint.config(
-  { ignores: ['dist/**', 'node_modules/**', 'test-results/**'] },
+  // src/viewport/vendor: third-party files as generated (vendor/basis/README.md), not our code.
+  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'src/viewport/vendor/**'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {

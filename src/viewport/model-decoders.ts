@@ -1,15 +1,17 @@
 // The decoders three's GLTFLoader needs to draw compressed models (issue 15): Draco meshes, meshopt
 // buffers and KTX2/Basis textures. Their files are three's own copies (three/examples/jsm/libs;
-// Draco's glTF build, the smaller one),
-// which Vite serves from the app's origin (`?url`: emitted into the build as assets), so a model
-// never makes the editor fetch from anywhere else; the page's CSP allows their WebAssembly with
+// Draco's glTF build, the smaller one), except the Basis transcoder's JavaScript glue: three's
+// makes functions from strings, which the CSP forbids, so ours is three's patched to closures
+// (vendor/basis, made by `npm run vendor:basis`; its WebAssembly is three's). Vite serves them
+// from the app's origin (`?url`: emitted into the build as assets), so a model never makes the
+// editor fetch from anywhere else; the page's CSP allows their WebAssembly with
 // 'wasm-unsafe-eval' and keeps connect-src 'self'. Each decoder starts on the first model that
 // needs it, in a worker of its own (DRACOLoader, KTX2Loader) or inline (meshopt).
 import { LoadingManager, type WebGLRenderer } from 'three';
 import dracoWasmUrl from 'three/addons/libs/draco/gltf/draco_decoder.wasm?url';
 import dracoWrapperUrl from 'three/addons/libs/draco/gltf/draco_wasm_wrapper.js?url';
 import basisWasmUrl from 'three/addons/libs/basis/basis_transcoder.wasm?url';
-import basisJsUrl from 'three/addons/libs/basis/basis_transcoder.js?url';
+import basisJsUrl from './vendor/basis/basis_transcoder.js?url';
 import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
 import type { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
