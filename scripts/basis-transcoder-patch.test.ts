@@ -57,8 +57,8 @@ describe('the Basis transcoder the editor serves', () => {
 
   it('transcodes the KTX2 test texture where strings may not become code, to the same pixels as three\'s', async () => {
     const ours = await transcode(served, false);
-    expect([ours.width, ours.height]).toEqual([211, 211]);
-    expect(ours.rgba.length).toBe(211 * 211 * 4);
+    expect([ours.width, ours.height]).toEqual([256, 256]);
+    expect(ours.rgba.length).toBe(256 * 256 * 4);
     const theirs = await transcode(threeJs, true);
     expect(Buffer.from(ours.rgba).equals(Buffer.from(theirs.rgba))).toBe(true);
     // The texture is the logo, not one flat colour.

@@ -147,6 +147,6 @@ describe('KTX2 textures', () => {
     const r = await readModel([{ name: 'BoxTextured-ktx2.glb', bytes: await ktx2Sample() }]);
     if (!r.ok) throw new Error(r.errors.join('\n'));
     expect(r.info.extensions).toContain('KHR_texture_basisu');
-    expect([r.info.triangles, r.info.textures, r.info.largestTexture]).toEqual([12, 1, 211]);
+    expect([r.info.triangles, r.info.textures, r.info.largestTexture]).toEqual([12, 1, 256]);
   });
 });

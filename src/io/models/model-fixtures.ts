@@ -64,3 +64,12 @@ export async function ktx2Sample(): Promise<Uint8Array> {
   for (const texture of doc.getRoot().listTextures()) texture.setImage(ktx2).setMimeType('image/ktx2').setURI('logo.ktx2');
   return io.writeBinary(doc);
 }
+
+/** BoxTextured without its texture: what the view would draw if the texture were lost. */
+export async function untexturedSample(): Promise<Uint8Array> {
+  const io = new WebIO().registerExtensions(ALL_EXTENSIONS).setLogger(new Logger(Logger.Verbosity.SILENT));
+  const doc = await io.readJSON({ json: sampleJson('BoxTextured') as unknown as GLTF.IGLTF, resources: {} });
+  for (const material of doc.getRoot().listMaterials()) material.setBaseColorTexture(null);
+  for (const texture of doc.getRoot().listTextures()) texture.dispose();
+  return io.writeBinary(doc);
+}
