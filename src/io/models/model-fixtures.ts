@@ -73,3 +73,51 @@ export async function untexturedSample(): Promise<Uint8Array> {
   for (const texture of doc.getRoot().listTextures()) texture.dispose();
   return io.writeBinary(doc);
 }
+
+/** How many triangles `sphereModel(lon, lat)` has: two per quad, one per quad at each pole. */
+export const sphereTriangles = (lon: number, lat: number): number => 2 * lon * (lat - 1);
+
+/**
+ * A UV sphere of radius 1, `lon` × `lat` quads (`sphereTriangles` triangles, no degenerate one),
+ * with unit normals, UVs and BoxTextured's PNG as its texture: a big model with the cost of a real
+ * one (every triangle small on screen, unlike one large triangle repeated). Made in the test or
+ * bench that needs it, never stored: 1,000 × 501 is 1,000,000 triangles, a GLB of ~28 MB.
+ */
+export async function sphereModel(lon: number, lat: number): Promise<Uint8Array> {
+  const columns = lon + 1, rows = lat + 1;
+  const position = new Float32Array(columns * rows * 3);
+  const normal = new Float32Array(columns * rows * 3);
+  const uv = new Float32Array(columns * rows * 2);
+  for (let r = 0; r < rows; r++) {
+    const phi = (Math.PI * r) / lat;
+    for (let c = 0; c < columns; c++) {
+      const theta = (2 * Math.PI * c) / lon;
+      const i = r * columns + c;
+      const x = Math.sin(phi) * Math.cos(theta), y = Math.cos(phi), z = Math.sin(phi) * Math.sin(theta);
+      position.set([x, y, z], i * 3);
+      normal.set([x, y, z], i * 3);
+      uv.set([c / lon, r / lat], i * 2);
+    }
+  }
+  const indices = new Uint32Array(sphereTriangles(lon, lat) * 3);
+  let k = 0;
+  for (let r = 0; r < lat; r++) {
+    for (let c = 0; c < lon; c++) {
+      const a = r * columns + c, b = a + 1, d = a + columns, e = d + 1;
+      if (r > 0) { indices[k++] = a; indices[k++] = b; indices[k++] = d; }
+      if (r < lat - 1) { indices[k++] = b; indices[k++] = e; indices[k++] = d; }
+    }
+  }
+  const doc = new Document();
+  const buffer = doc.createBuffer();
+  const accessor = (type: 'VEC2' | 'VEC3' | 'SCALAR', array: Float32Array | Uint32Array) => doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
+  const png = sampleJson('BoxTextured') as { images: { uri: string }[] };
+  const image = Uint8Array.from(atob(png.images[0]!.uri.split(',')[1]!), (ch) => ch.charCodeAt(0));
+  const texture = doc.createTexture('logo').setImage(image).setMimeType('image/png');
+  const material = doc.createMaterial('globe').setBaseColorTexture(texture).setRoughnessFactor(0.8).setMetallicFactor(0);
+  const primitive = doc.createPrimitive().setMaterial(material).setIndices(accessor('SCALAR', indices))
+    .setAttribute('POSITION', accessor('VEC3', position)).setAttribute('NORMAL', accessor('VEC3', normal)).setAttribute('TEXCOORD_0', accessor('VEC2', uv));
+  const mesh = doc.createMesh('sphere').addPrimitive(primitive);
+  doc.createScene(`Sphere ${sphereTriangles(lon, lat)}`).addChild(doc.createNode('sphere').setMesh(mesh));
+  return new WebIO().writeBinary(doc);
+}

@@ -1,0 +1,107 @@
+// `npm run bench:models`: File ▸ Import model… to drawn, in headless Chromium (WebGL2 on
+// SwiftShader), for the team's sample models (../shared/models, else the copies in
+// src/io/models/fixtures), BoxTextured with a KTX2 texture, and UV spheres of 10,000 to 1,000,000
+// textured triangles made here with glTF Transform (src/io/models/model-fixtures.ts, never stored).
+// Each import gets a fresh browser on an empty scene, so every decoder starts cold as in a user's
+// first import. Per import: the time until the object is in the scene (read, checked, hashed,
+// added: one undo step), until the view has drawn it (the model parsed by three and two frames
+// shown), the longest main-thread task meanwhile, and one frame's time afterwards.
+// Options: `--rounds N` (default 2), `--max TRIANGLES` (default 1,000,000), `--no-build`, `--json`
+// (one JSON object as the last line). No figure is asserted; the machine's load average is printed
+// beside each, since a loaded machine stretches every time here.
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { loadavg, tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launch } from '../e2e/browser.ts';
+import { frames } from '../e2e/helpers.ts';
+import { openScene } from '../e2e/model-helpers.ts';
+import { buildAndServe } from '../e2e/server.ts';
+import { ktx2Sample, SAMPLES, sphereModel, sphereTriangles } from '../src/io/models/model-fixtures.ts';
+
+const args = process.argv.slice(2);
+const option = (name: string) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : undefined; };
+const rounds = Number(option('--rounds') ?? 2);
+const maxTriangles = Number(option('--max') ?? 1_000_000);
+/** Sphere sizes as [quads around, quads from pole to pole]: 2 × lon × (lat − 1) triangles. */
+const SPHERES: readonly [number, number][] = [[100, 51], [250, 201], [500, 251], [500, 501], [1000, 501]];
+
+const dir = mkdtempSync(join(tmpdir(), 'inbetween-bench-models-'));
+interface Model { name: string; path: string; bytes: number; triangles?: number }
+const models: Model[] = [];
+const shared = fileURLToPath(new URL('../../shared/models/', import.meta.url));
+for (const name of SAMPLES) {
+  const path = existsSync(join(shared, `${name}.gltf`)) ? join(shared, `${name}.gltf`)
+    : fileURLToPath(new URL(`../src/io/models/fixtures/${name}.gltf`, import.meta.url));
+  models.push({ name, path, bytes: readFileSync(path).byteLength });
+}
+const add = (name: string, bytes: Uint8Array, triangles?: number) => {
+  const path = join(dir, `${name}.glb`);
+  writeFileSync(path, bytes);
+  models.push({ name, path, bytes: bytes.byteLength, ...(triangles === undefined ? {} : { triangles }) });
+};
+add('BoxTextured-ktx2', await ktx2Sample());
+for (const [lon, lat] of SPHERES) {
+  const triangles = sphereTriangles(lon, lat);
+  if (triangles <= maxTriangles) add(`Sphere-${triangles}`, await sphereModel(lon, lat), triangles);
+}
+
+interface Result { model: string; bytes: number; round: number; added: number; drawn: number; longestTask: number; frame: number; load: number }
+const results: Result[] = [];
+const served = await buildAndServe({ skipBuild: args.includes('--no-build') });
+try {
+  for (let r = 0; r < rounds; r++) {
+    for (const m of models) {
+      const b = await launch({ width: 1280, height: 800 });
+      try {
+        const p = b.page;
+        p.on('dialog', (d) => void d.accept());
+        await p.addInitScript(() => {
+          const w = window as unknown as { longTasks: number[] };
+          w.longTasks = [];
+          new PerformanceObserver((list) => { for (const e of list.getEntries()) w.longTasks.push(Math.round(e.duration)); }).observe({ type: 'longtask' });
+        });
+        await p.goto(served.url);
+        await p.waitForFunction(() => window.inbetween !== undefined);
+        await openScene(p, []);
+        await frames(p, 4);
+        await p.evaluate(() => { (window as unknown as { longTasks: number[] }).longTasks.length = 0; });
+        const load = loadavg()[0]!;
+        const chooser = p.waitForEvent('filechooser');
+        await p.getByRole('menuitem', { name: 'File' }).click();
+        await p.getByRole('menuitem', { name: /^Import model/ }).click();
+        const fileChooser = await chooser;
+        const t0 = Date.now();
+        await fileChooser.setFiles(m.path);
+        await p.waitForFunction(() => (window.inbetween.getScene() as { objects: unknown[] }).objects.length === 1, undefined, { timeout: 600_000, polling: 20 });
+        const added = Date.now() - t0;
+        await p.waitForFunction(() => window.inbetween.getView().modelsReady, undefined, { timeout: 600_000, polling: 20 });
+        await frames(p, 2);
+        const drawn = Date.now() - t0;
+        const longestTask = await p.evaluate(() => Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks));
+        const t1 = Date.now();
+        await frames(p, 1);
+        const frame = Date.now() - t1;
+        results.push({ model: m.name, bytes: m.bytes, round: r + 1, added, drawn, longestTask, frame, load });
+        console.log(`${m.name} (${(m.bytes / 2 ** 20).toFixed(2)} MB${m.triangles ? `, ${m.triangles.toLocaleString('en')} triangles` : ''}), round ${r + 1}: in the scene after ${added} ms, drawn after ${drawn} ms; longest task ${longestTask} ms; a frame then ${frame} ms (load average ${load.toFixed(1)})`);
+      } finally {
+        await b.close();
+      }
+    }
+  }
+} finally {
+  await served.close();
+  rmSync(dir, { recursive: true, force: true });
+}
+
+const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2; };
+console.log('\nmedian over rounds: model, MB, in the scene ms, drawn ms, frame ms');
+const summary: Record<string, number> = {};
+for (const m of models) {
+  const mine = results.filter((x) => x.model === m.name);
+  const row = { added: median(mine.map((x) => x.added)), drawn: median(mine.map((x) => x.drawn)), frame: median(mine.map((x) => x.frame)) };
+  console.log(`${m.name}\t${(m.bytes / 2 ** 20).toFixed(2)}\t${row.added}\t${row.drawn}\t${row.frame}`);
+  summary[`models_import_drawn_ms_${m.name}`] = row.drawn;
+  summary[`models_import_added_ms_${m.name}`] = row.added;
+}
+if (args.includes('--json')) console.log(JSON.stringify({ ...summary, results }));
