@@ -4,8 +4,9 @@
 // textured triangles made here with glTF Transform (src/io/models/model-fixtures.ts, never stored).
 // Each import gets a fresh browser on an empty scene, so every decoder starts cold as in a user's
 // first import. Per import: the time until the object is in the scene (read, checked, hashed,
-// added: one undo step), until the view has drawn it (the model parsed by three and two frames
-// shown), the longest main-thread task meanwhile, and one frame's time afterwards.
+// added: one undo step), until the view has drawn it (the model parsed by three, two frames and
+// the pixels read back, which waits for the GPU), the longest main-thread task meanwhile, and the
+// time of a redraw afterwards (a wheel zoom to its pixels).
 // Options: `--rounds N` (default 2), `--max TRIANGLES` (default 1,000,000), `--no-build`, `--json`
 // (one JSON object as the last line). No figure is asserted; the machine's load average is printed
 // beside each, since a loaded machine stretches every time here.
@@ -13,8 +14,8 @@ import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'no
 import { loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import type { Page } from 'playwright-core';
 import { launch } from '../e2e/browser.ts';
-import { frames } from '../e2e/helpers.ts';
 import { openScene } from '../e2e/model-helpers.ts';
 import { buildAndServe } from '../e2e/server.ts';
 import { ktx2Sample, SAMPLES, sphereModel, sphereTriangles } from '../src/io/models/model-fixtures.ts';
@@ -23,7 +24,17 @@ const args = process.argv.slice(2);
 const option = (name: string) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : undefined; };
 const rounds = Number(option('--rounds') ?? 2);
 const maxTriangles = Number(option('--max') ?? 1_000_000);
+/**
+ * Waits `n` frames of the page. A string, not e2e/helpers' frames(): tsx (esbuild) wraps named
+ * functions in a `__name` helper the page does not have.
+ */
+const frames = (p: Page, n: number) => p.evaluate(`new Promise((resolve) => { let left = ${n}; const step = () => (--left <= 0 ? resolve() : requestAnimationFrame(step)); requestAnimationFrame(step); })`);
 /** Sphere sizes as [quads around, quads from pole to pole]: 2 × lon × (lat − 1) triangles. */
+/**
+ * Waits for the view's pixels: copying the WebGL canvas into a 2D one waits until the GPU (here
+ * SwiftShader, on the CPU) has finished drawing it, which a frame callback alone does not.
+ */
+const pixels = (p: Page) => p.evaluate(`(() => { const c = document.createElement('canvas'); c.width = c.height = 1; const x = c.getContext('2d'); x.drawImage(document.querySelector('#viewport canvas'), 0, 0, 1, 1); return x.getImageData(0, 0, 1, 1).data[0]; })()`);
 const SPHERES: readonly [number, number][] = [[100, 51], [250, 201], [500, 251], [500, 501], [1000, 501]];
 
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-bench-models-'));
@@ -77,10 +88,16 @@ try {
         const added = Date.now() - t0;
         await p.waitForFunction(() => window.inbetween.getView().modelsReady, undefined, { timeout: 600_000, polling: 20 });
         await frames(p, 2);
+        await pixels(p);
         const drawn = Date.now() - t0;
         const longestTask = await p.evaluate(() => Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks));
+        // One more frame drawn: the wheel zooms the view a little, which redraws it.
+        const box = (await p.locator('#viewport canvas').boundingBox())!;
+        await p.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
         const t1 = Date.now();
-        await frames(p, 1);
+        await p.mouse.wheel(0, -100);
+        await frames(p, 2);
+        await pixels(p);
         const frame = Date.now() - t1;
         results.push({ model: m.name, bytes: m.bytes, round: r + 1, added, drawn, longestTask, frame, load });
         console.log(`${m.name} (${(m.bytes / 2 ** 20).toFixed(2)} MB${m.triangles ? `, ${m.triangles.toLocaleString('en')} triangles` : ''}), round ${r + 1}: in the scene after ${added} ms, drawn after ${drawn} ms; longest task ${longestTask} ms; a frame then ${frame} ms (load average ${load.toFixed(1)})`);
