@@ -1,13 +1,15 @@
 // `npm run bench:models`: File ▸ Import model… to drawn, in headless Chromium (WebGL2 on
 // SwiftShader), for the team's sample models (../shared/models, else the copies in
 // src/io/models/fixtures), BoxTextured with a KTX2 texture, and UV spheres of 10,000 to 1,000,000
-// textured triangles made here with glTF Transform (src/io/models/model-fixtures.ts, never stored).
+// textured triangles made here with glTF Transform (src/io/models/model-fixtures.ts, never stored),
+// the largest of them also Draco- and meshopt-compressed (`--no-compressed` leaves those out).
 // Each import gets a fresh browser on an empty scene, so every decoder starts cold as in a user's
 // first import. Per import: the time until the object is in the scene (read, checked, hashed,
 // added: one undo step), until the view has drawn it (the model parsed by three, two frames and
 // the pixels read back, which waits for the GPU), the longest main-thread task meanwhile, and the
 // time of a redraw afterwards (a wheel zoom to its pixels).
-// Options: `--rounds N` (default 2), `--max TRIANGLES` (default 1,000,000), `--no-build`, `--json`
+// Options: `--rounds N` (default 2), `--max TRIANGLES` (default 1,000,000), `--only REGEX` (the
+// models whose names match), `--no-build`, `--json`
 // (one JSON object as the last line). No figure is asserted; the machine's load average is printed
 // beside each, since a loaded machine stretches every time here.
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -18,12 +20,13 @@ import type { Page } from 'playwright-core';
 import { launch } from '../e2e/browser.ts';
 import { openScene } from '../e2e/model-helpers.ts';
 import { buildAndServe } from '../e2e/server.ts';
-import { ktx2Sample, SAMPLES, sphereModel, sphereTriangles } from '../src/io/models/model-fixtures.ts';
+import { compressModel, ktx2Sample, SAMPLES, sphereModel, sphereTriangles } from '../src/io/models/model-fixtures.ts';
 
 const args = process.argv.slice(2);
 const option = (name: string) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : undefined; };
 const rounds = Number(option('--rounds') ?? 2);
 const maxTriangles = Number(option('--max') ?? 1_000_000);
+const only = new RegExp(option('--only') ?? '');
 /**
  * Waits `n` frames of the page. A string, not e2e/helpers' frames(): tsx (esbuild) wraps named
  * functions in a `__name` helper the page does not have.
@@ -52,9 +55,16 @@ const add = (name: string, bytes: Uint8Array, triangles?: number) => {
   models.push({ name, path, bytes: bytes.byteLength, ...(triangles === undefined ? {} : { triangles }) });
 };
 add('BoxTextured-ktx2', await ktx2Sample());
-for (const [lon, lat] of SPHERES) {
-  const triangles = sphereTriangles(lon, lat);
-  if (triangles <= maxTriangles) add(`Sphere-${triangles}`, await sphereModel(lon, lat), triangles);
+const spheres = SPHERES.filter(([lon, lat]) => sphereTriangles(lon, lat) <= maxTriangles);
+for (const [lon, lat] of spheres) add(`Sphere-${sphereTriangles(lon, lat)}`, await sphereModel(lon, lat), sphereTriangles(lon, lat));
+// The largest sphere compressed as well, as big models often come: both decoders then run in the
+// page, glTF Transform's (reading the import) and three's (drawing it).
+const largest = spheres.at(-1);
+if (largest && !args.includes('--no-compressed')) {
+  const glb = await sphereModel(largest[0], largest[1]);
+  for (const compression of ['draco', 'meshopt'] as const) {
+    add(`Sphere-${sphereTriangles(largest[0], largest[1])}-${compression}`, await compressModel(glb, compression), sphereTriangles(largest[0], largest[1]));
+  }
 }
 
 interface Result { model: string; bytes: number; round: number; added: number; drawn: number; longestTask: number; frame: number; load: number }
@@ -62,7 +72,7 @@ const results: Result[] = [];
 const served = await buildAndServe({ skipBuild: args.includes('--no-build') });
 try {
   for (let r = 0; r < rounds; r++) {
-    for (const m of models) {
+    for (const m of models.filter((x) => only.test(x.name))) {
       const b = await launch({ width: 1280, height: 800 });
       try {
         const p = b.page;
@@ -100,7 +110,7 @@ try {
         await pixels(p);
         const frame = Date.now() - t1;
         results.push({ model: m.name, bytes: m.bytes, round: r + 1, added, drawn, longestTask, frame, load });
-        console.log(`${m.name} (${(m.bytes / 2 ** 20).toFixed(2)} MB${m.triangles ? `, ${m.triangles.toLocaleString('en')} triangles` : ''}), round ${r + 1}: in the scene after ${added} ms, drawn after ${drawn} ms; longest task ${longestTask} ms; a frame then ${frame} ms (load average ${load.toFixed(1)})`);
+        console.log(`${m.name} (${(m.bytes / 2 ** 20).toFixed(2)} MB${m.triangles ? `, ${m.triangles.toLocaleString('en')} triangles` : ''}), round ${r + 1}: in the scene after ${added} ms, drawn after ${drawn} ms; longest task ${longestTask} ms; a redraw (wheel zoom, two frames) ${frame} ms (load average ${load.toFixed(1)})`);
       } finally {
         await b.close();
       }
@@ -112,9 +122,9 @@ try {
 }
 
 const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2; };
-console.log('\nmedian over rounds: model, MB, in the scene ms, drawn ms, frame ms');
+console.log('\nmedian over rounds: model, MB, in the scene ms, drawn ms, redraw ms');
 const summary: Record<string, number> = {};
-for (const m of models) {
+for (const m of models.filter((x) => only.test(x.name))) {
   const mine = results.filter((x) => x.model === m.name);
   const row = { added: median(mine.map((x) => x.added)), drawn: median(mine.map((x) => x.drawn)), frame: median(mine.map((x) => x.frame)) };
   console.log(`${m.name}\t${(m.bytes / 2 ** 20).toFixed(2)}\t${row.added}\t${row.drawn}\t${row.frame}`);

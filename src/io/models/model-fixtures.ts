@@ -39,6 +39,11 @@ export type Compression = 'draco' | 'meshopt';
  * Khronos originals, never stored.
  */
 export async function compressedSample(name: SampleName, compression: Compression): Promise<Uint8Array> {
+  return compressModel(new TextEncoder().encode(JSON.stringify(sampleJson(name))), compression);
+}
+
+/** `model` (a GLB, or a self-contained glTF's text) as a GLB compressed by glTF Transform's draco() or meshopt(). */
+export async function compressModel(model: Uint8Array, compression: Compression): Promise<Uint8Array> {
   const io = new WebIO().registerExtensions(ALL_EXTENSIONS).registerDependencies({
     'draco3d.encoder': await draco3d.createEncoderModule(),
     'draco3d.decoder': await draco3d.createDecoderModule(),
@@ -47,7 +52,9 @@ export async function compressedSample(name: SampleName, compression: Compressio
   }).setLogger(new Logger(Logger.Verbosity.SILENT));
   await MeshoptEncoder.ready;
   await MeshoptDecoder.ready;
-  const doc = await io.readJSON({ json: sampleJson(name) as unknown as GLTF.IGLTF, resources: {} });
+  const isGlb = model[0] === 0x67 && model[1] === 0x6c && model[2] === 0x54 && model[3] === 0x46;
+  const doc = isGlb ? await io.readBinary(model)
+    : await io.readJSON({ json: JSON.parse(new TextDecoder().decode(model)) as GLTF.IGLTF, resources: {} });
   await doc.transform(compression === 'draco' ? draco() : meshopt({ encoder: MeshoptEncoder }));
   return io.writeBinary(doc);
 }
