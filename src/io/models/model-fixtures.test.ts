@@ -18,10 +18,11 @@ describe('sphereModel', () => {
     expect([read.info.triangles, read.info.textures]).toEqual([1600, 1]);
 
     const primitive = (await new WebIO().readBinary(glb)).getRoot().listMeshes()[0]!.listPrimitives()[0]!;
-    const p = primitive.getAttribute('POSITION')!.getArray()!;
-    const n = primitive.getAttribute('NORMAL')!.getArray()!;
-    const uv = primitive.getAttribute('TEXCOORD_0')!.getArray()!;
-    const idx = primitive.getIndices()!.getArray()!;
+    // glTF Transform's TypedArray type does not resolve for the linter: read the arrays as what they are.
+    const p = primitive.getAttribute('POSITION')!.getArray() as Float32Array;
+    const n = primitive.getAttribute('NORMAL')!.getArray() as Float32Array;
+    const uv = primitive.getAttribute('TEXCOORD_0')!.getArray() as Float32Array;
+    const idx = primitive.getIndices()!.getArray() as Uint32Array;
     let smallest = Infinity;
     for (let t = 0; t < idx.length; t += 3) {
       const [a, b, c] = [idx[t]! * 3, idx[t + 1]! * 3, idx[t + 2]! * 3];
