@@ -11,13 +11,25 @@ export const MAX_ERRORS = 1000;
 /** Unknown fields may hold any JSON, nested up to this deep. */
 export const MAX_EXTRA_DEPTH = 100;
 
+/**
+ * Where a value sits: a path's text, or a parent and a key joined into text only when an error is
+ * reported. A valid file reports nothing, and building a text path for each of its 10⁷ values was
+ * most of the check of a 100,000-object file.
+ */
+export type Where = string | { readonly parent: Where; readonly key: string | number };
+
+export const child = (parent: Where, key: string | number): Where => ({ parent, key });
+
+export const pathText = (where: Where): string =>
+  typeof where === 'string' ? where : joinPath(pathText(where.parent), where.key);
+
 export class Report {
   readonly errors: SceneError[] = [];
   total = 0;
 
-  add(path: string, message: string): void {
+  add(where: Where, message: string): void {
     this.total++;
-    if (this.errors.length < MAX_ERRORS) this.errors.push(new SceneError(displayPath(path), message));
+    if (this.errors.length < MAX_ERRORS) this.errors.push(new SceneError(displayPath(pathText(where)), message));
   }
 
   /** The kept errors, with a last line that counts the ones left out. */
@@ -85,7 +97,7 @@ const has = (o: JsonObject, key: string): boolean => Object.hasOwn(o, key);
  * Checks `value` against `field`; returns the checked value or INVALID (after reporting why).
  * `checked` holds the fields of the same record checked so far (a default may come from one).
  */
-export function checkField(field: Field, value: unknown, path: string, r: Report, checked: JsonObject): Checked {
+export function checkField(field: Field, value: unknown, path: Where, r: Report, checked: JsonObject): Checked {
   if (value === undefined) {
     if (field.kind === 'record' && !field.required && field.absentWhenMissing !== true) return checkRecord(field, {}, path, r);
     if (field.kind === 'string' && field.defaultFrom !== undefined) return defaultFrom(field, field.defaultFrom, path, r, checked);
@@ -96,10 +108,7 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
     r.add(path, `is missing (must be ${expected(field)})`);
     return INVALID;
   }
-  const bad = (): typeof INVALID => {
-    r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
-    return INVALID;
-  };
+  const bad = (): typeof INVALID => refuse(field, value, path, r);
   switch (field.kind) {
     case 'literal':
       return value === field.value ? value : bad();
@@ -143,7 +152,13 @@ export function checkField(field: Field, value: unknown, path: string, r: Report
  * A missing string that takes a sibling's value (the name takes the id) obeys its own limits too.
  * A sibling that was itself refused is not in `checked`: it reported its own error.
  */
-function defaultFrom(field: StringField, source: string, path: string, r: Report, checked: JsonObject): Checked {
+/** Reports that `value` is not what `field` must be. */
+function refuse(field: Field, value: unknown, path: Where, r: Report): typeof INVALID {
+  r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
+  return INVALID;
+}
+
+function defaultFrom(field: StringField, source: string, path: Where, r: Report, checked: JsonObject): Checked {
   const from = has(checked, source) ? checked[source] : undefined;
   if (typeof from !== 'string') return INVALID;
   if (field.maxLength !== undefined && from.length > field.maxLength) {
@@ -153,25 +168,29 @@ function defaultFrom(field: StringField, source: string, path: string, r: Report
   return from;
 }
 
-function checkVec3(field: Vec3Field, value: unknown, path: string, r: Report, bad: () => typeof INVALID): Checked {
+function checkVec3(field: Vec3Field, value: unknown, path: Where, r: Report, bad: () => typeof INVALID): Checked {
   if (!Array.isArray(value)) return bad();
   if (value.length !== 3) {
     r.add(path, `must be an array of 3 finite numbers (got ${plural(value.length, 'item')})`);
     return INVALID;
   }
   let ok = true;
-  const out = value.map((c: unknown, i) => {
-    if (typeof c === 'number' && Math.abs(c) <= field.limit) return c + 0;
-    r.add(joinPath(path, i), Number.isFinite(c) && typeof c === 'number'
+  const out = [0, 0, 0];
+  for (let i = 0; i < 3; i++) {
+    const c: unknown = value[i];
+    if (typeof c === 'number' && Math.abs(c) <= field.limit) {
+      out[i] = c + 0;
+      continue;
+    }
+    r.add(child(path, i), Number.isFinite(c) && typeof c === 'number'
       ? `must be a number from ${-field.limit} to ${field.limit} (got ${describeValue(c)})`
       : `must be a finite number (got ${describeValue(c)})`);
     ok = false;
-    return 0;
-  });
+  }
   return ok ? out : INVALID;
 }
 
-function checkBytes(field: BytesField, value: unknown, path: string, r: Report, bad: () => typeof INVALID, checked: JsonObject): Checked {
+function checkBytes(field: BytesField, value: unknown, path: Where, r: Report, bad: () => typeof INVALID, checked: JsonObject): Checked {
   if (typeof value !== 'string') return bad();
   // The size before the work: a 400 MB text is refused at once, not decoded first.
   if (base64Length(value) > field.maxBytes) {
@@ -184,33 +203,45 @@ function checkBytes(field: BytesField, value: unknown, path: string, r: Report, 
     return INVALID;
   }
   // A hash that was itself refused is not in `checked`: it reported its own error.
-  const hash = field.hashIn === undefined ? undefined : checked[field.hashIn];
-  if (typeof hash === 'string') {
+  const hashIn = field.hashIn;
+  const hash = hashIn === undefined ? undefined : checked[hashIn];
+  if (hashIn !== undefined && typeof hash === 'string') {
     const actual = sha256Hex(out);
     if (actual !== hash) {
-      r.add(`${path.slice(0, path.lastIndexOf('.') + 1)}${field.hashIn}`, `does not match its bytes (their SHA-256 is ${actual})`);
+      r.add(sibling(path, hashIn), `does not match its bytes (their SHA-256 is ${actual})`);
       return INVALID;
     }
   }
   return out;
 }
 
-export function checkRecord(field: RecordField, value: unknown, path: string, r: Report): Checked {
-  if (!isPlainObject(value)) {
-    r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
-    return INVALID;
-  }
+/** The field next to the one at `path`, in the same record. */
+function sibling(path: Where, name: string): Where {
+  if (typeof path !== 'string') return child(path.parent, name);
+  return `${path.slice(0, path.lastIndexOf('.') + 1)}${name}`;
+}
+
+/** Each record's fields as a list, made once per record kind (not once per record checked). */
+const fieldLists = new WeakMap<RecordField, readonly (readonly [string, Field])[]>();
+const fieldsOf = (field: RecordField): readonly (readonly [string, Field])[] => {
+  let list = fieldLists.get(field);
+  if (list === undefined) fieldLists.set(field, list = Object.entries(field.fields));
+  return list;
+};
+
+export function checkRecord(field: RecordField, value: unknown, path: Where, r: Report): Checked {
+  if (!isPlainObject(value)) return refuse(field, value, path, r);
   const out: JsonObject = {};
   let ok = true;
-  for (const [name, f] of Object.entries(field.fields)) {
-    const v = checkField(f, has(value, name) ? value[name] : undefined, joinPath(path, name), r, out);
+  for (const [name, f] of fieldsOf(field)) {
+    const v = checkField(f, has(value, name) ? value[name] : undefined, child(path, name), r, out);
     if (v === INVALID) ok = false;
     else if (v !== ABSENT) out[name] = v;
   }
   const extra: [string, unknown][] = [];
   for (const key of Object.keys(value)) {
     if (has(field.fields, key)) continue;
-    if (checkJson(value[key], joinPath(path, key), r, 1, new Set())) extra.push([key, copyJson(value[key])]);
+    if (checkJson(value[key], child(path, key), r, 1, new Set())) extra.push([key, copyJson(value[key])]);
     else ok = false; // and not copied: it may be cyclic
   }
   // fromEntries defines own properties, so a key such as "__proto__" stays data.
@@ -218,11 +249,8 @@ export function checkRecord(field: RecordField, value: unknown, path: string, r:
   return ok ? out : INVALID;
 }
 
-function checkList(field: ListField, value: unknown, path: string, r: Report): Checked {
-  if (!Array.isArray(value)) {
-    r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
-    return INVALID;
-  }
+function checkList(field: ListField, value: unknown, path: Where, r: Report): Checked {
+  if (!Array.isArray(value)) return refuse(field, value, path, r);
   if (value.length > field.maxItems) {
     r.add(path, `must have at most ${plural(field.maxItems, field.itemNoun)} (got ${value.length})`);
     return INVALID;
@@ -235,7 +263,7 @@ function checkList(field: ListField, value: unknown, path: string, r: Report): C
   const seen = new Map<string, number>();
   const out: unknown[] = [];
   for (let i = 0; i < value.length; i++) {
-    const itemPath = joinPath(path, i);
+    const itemPath = child(path, i);
     const v = checkRecord(field.item, value[i], itemPath, r);
     if (v === INVALID) ok = false;
     else out.push(v);
@@ -246,7 +274,7 @@ function checkList(field: ListField, value: unknown, path: string, r: Report): C
       const first = seen.get(id);
       if (first === undefined) seen.set(id, i);
       else {
-        r.add(joinPath(itemPath, key), `${describeValue(id)} is already the ${key} of ${joinPath(path, first)}`);
+        r.add(child(itemPath, key), `${describeValue(id)} is already the ${key} of ${joinPath(pathText(path), first)}`);
         ok = false;
       }
     }
@@ -255,7 +283,7 @@ function checkList(field: ListField, value: unknown, path: string, r: Report): C
 }
 
 /** Unknown fields are kept as they are, so they must be JSON that writes back the same. */
-function checkJson(value: unknown, path: string, r: Report, depth: number, open: Set<object>): boolean {
+function checkJson(value: unknown, path: Where, r: Report, depth: number, open: Set<object>): boolean {
   if (value === null || typeof value === 'string' || typeof value === 'boolean') return true;
   if (typeof value === 'number') {
     if (Number.isFinite(value)) return true;
@@ -273,9 +301,9 @@ function checkJson(value: unknown, path: string, r: Report, depth: number, open:
   open.add(value);
   let ok = true;
   if (Array.isArray(value)) {
-    for (let i = 0; i < value.length; i++) ok = checkJson(value[i], joinPath(path, i), r, depth + 1, open) && ok;
+    for (let i = 0; i < value.length; i++) ok = checkJson(value[i], child(path, i), r, depth + 1, open) && ok;
   } else {
-    for (const k of Object.keys(value)) ok = checkJson(value[k], joinPath(path, k), r, depth + 1, open) && ok;
+    for (const k of Object.keys(value)) ok = checkJson(value[k], child(path, k), r, depth + 1, open) && ok;
   }
   open.delete(value);
   return ok;
