@@ -44,7 +44,7 @@ const parseMs = bestOf(() => void JSON.parse(text));
 const validateMs = bestOf(() => validateSceneJson(json));
 const readMs = bestOf(() => parseScene(text));
 const duplicatesMs = bestOf(() => findDuplicateKeys(text, () => {}));
-const durationsMs = bestOf(() => checkDurations(json as Record<string, unknown>, new Report()));
+const durationsMs = bestOf(() => checkDurations((json as { objects: unknown[] }).objects, 0, new Report()));
 console.log(`${OBJECTS.toLocaleString('en')} objects, ${mb} MB`);
 console.log(`JSON.parse alone          ${parseMs.toFixed(0)} ms`);
 console.log(`validateSceneJson          ${validateMs.toFixed(0)} ms`);

@@ -97,7 +97,7 @@ const has = (o: JsonObject, key: string): boolean => Object.hasOwn(o, key);
  * Checks `value` against `field`; returns the checked value or INVALID (after reporting why).
  * `checked` holds the fields of the same record checked so far (a default may come from one).
  */
-export function checkField(field: Field, value: unknown, path: Where, r: Report, checked: JsonObject): Checked {
+export function checkField(field: Field, value: unknown, path: Where, r: Report, checked: JsonObject, unchecked?: ListField): Checked {
   if (value === undefined) {
     if (field.kind === 'record' && !field.required && field.absentWhenMissing !== true) return checkRecord(field, {}, path, r);
     if (field.kind === 'string' && field.defaultFrom !== undefined) return defaultFrom(field, field.defaultFrom, path, r, checked);
@@ -142,9 +142,9 @@ export function checkField(field: Field, value: unknown, path: Where, r: Report,
       if (typeof value === 'string') return value.length > 0 ? value : bad();
       return checkVec3({ ...field, kind: 'vec3', required: true }, value, path, r, bad);
     case 'record':
-      return checkRecord(field, value, path, r);
+      return checkRecord(field, value, path, r, unchecked);
     case 'list':
-      return checkList(field, value, path, r);
+      return checkList(field, value, path, r, unchecked);
   }
 }
 
@@ -229,12 +229,17 @@ const fieldsOf = (field: RecordField): readonly (readonly [string, Field])[] => 
   return list;
 };
 
-export function checkRecord(field: RecordField, value: unknown, path: Where, r: Report): Checked {
+/**
+ * `unchecked`: a list whose items are taken as they are (their checks run elsewhere, as the
+ * loading workers check a big file's objects a chunk at a time); the list itself, its length and
+ * its unique ids are checked.
+ */
+export function checkRecord(field: RecordField, value: unknown, path: Where, r: Report, unchecked?: ListField): Checked {
   if (!isPlainObject(value)) return refuse(field, value, path, r);
   const out: JsonObject = {};
   let ok = true;
   for (const [name, f] of fieldsOf(field)) {
-    const v = checkField(f, has(value, name) ? value[name] : undefined, child(path, name), r, out);
+    const v = checkField(f, has(value, name) ? value[name] : undefined, child(path, name), r, out, unchecked);
     if (v === INVALID) ok = false;
     else if (v !== ABSENT) out[name] = v;
   }
@@ -249,7 +254,7 @@ export function checkRecord(field: RecordField, value: unknown, path: Where, r: 
   return ok ? out : INVALID;
 }
 
-function checkList(field: ListField, value: unknown, path: Where, r: Report): Checked {
+function checkList(field: ListField, value: unknown, path: Where, r: Report, unchecked?: ListField): Checked {
   if (!Array.isArray(value)) return refuse(field, value, path, r);
   if (value.length > field.maxItems) {
     r.add(path, `must have at most ${plural(field.maxItems, field.itemNoun)} (got ${value.length})`);
@@ -264,7 +269,7 @@ function checkList(field: ListField, value: unknown, path: Where, r: Report): Ch
   const out: unknown[] = [];
   for (let i = 0; i < value.length; i++) {
     const itemPath = child(path, i);
-    const v = checkRecord(field.item, value[i], itemPath, r);
+    const v: unknown = field === unchecked ? value[i] : checkRecord(field.item, value[i], itemPath, r);
     if (v === INVALID) ok = false;
     else out.push(v);
     const key = field.uniqueBy;

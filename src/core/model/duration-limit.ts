@@ -3,11 +3,11 @@
 // frame loop, bake or float32 glTF time can hold.
 import { isClosed } from '../path/closed-keys.ts';
 import { durationBeyondSec, TimingBuffers } from '../timing/duration.ts';
-import type { Report, JsonObject } from './check-fields.ts';
+import type { Report } from './check-fields.ts';
 import { isPlainObject } from './check-fields.ts';
 import { pinnedTiming } from './pin-check.ts';
 import { DEFAULTS, keyframeSchema, LIMITS } from './schema.ts';
-import type { PathInterpolation, SceneDocument, SceneObject } from './types.ts';
+import type { PathInterpolation, SceneObject } from './types.ts';
 
 /** "1.2e9 s" for huge numbers, "86,400.1 s" near the limit (rounded up, so it never reads as the limit itself). */
 export function formatLongSec(sec: number): string {
@@ -45,11 +45,10 @@ export function objectTooLongSec(o: SceneObject): number | undefined {
  * and keys are valid take part (the others report their own errors), and none with a segment that
  * never ends (checkStandstill reports it).
  */
-export function checkDurations(json: JsonObject, r: Report): void {
-  const objects = json['objects'];
-  if (!Array.isArray(objects) || objects.length > LIMITS.maxObjects) return;
-  for (let oi = 0; oi < objects.length; oi++) {
-    const o: unknown = objects[oi];
+export function checkDurations(objects: readonly unknown[], base: number, r: Report): void {
+  for (let i = 0; i < objects.length; i++) {
+    const o: unknown = objects[i];
+    const oi = base + i;
     if (!isPlainObject(o)) continue;
     const path = pathOf(o['interpolation']);
     const keys = o['keyframes'];
@@ -114,8 +113,9 @@ const samePoint = (p: Float64Array, i: number, j: number): boolean =>
  * Objects with pinned keys, once the scene is otherwise valid: the first pin each cannot meet, at
  * that key's `time`, else its duration from the solved speeds against the limit.
  */
-export function checkPins(scene: SceneDocument, r: Report): void {
-  scene.objects.forEach((o, oi) => {
+export function checkPins(objects: readonly SceneObject[], base: number, r: Report): void {
+  objects.forEach((o, i) => {
+    const oi = base + i;
     const pinned = pinnedTiming(o);
     if (pinned === undefined) return;
     if (pinned.problem !== undefined) r.add(`objects[${oi}].keyframes[${pinned.problem.key}].time`, pinned.problem.message);

@@ -2,18 +2,18 @@
 // names an object must name one of this file, look-at needs a target, and the up axis must not
 // lie along the forward axis. Checked on the raw JSON after the migrations, next to the schema's
 // own errors, so every problem is listed at once.
-import { isPlainObject, Report, type JsonObject } from './check-fields.ts';
+import { isPlainObject, Report } from './check-fields.ts';
 import { describeValue } from './errors.ts';
-import { LIMITS } from './schema.ts';
 
 const AXIS_LETTER = /^[+-]([xyz])$/;
 
-export function checkOrientations(json: JsonObject, r: Report): void {
-  const objects = json['objects'];
-  if (!Array.isArray(objects) || objects.length > LIMITS.maxObjects) return;
-  const ids = new Set<string>();
-  for (const o of objects) if (isPlainObject(o) && typeof o['id'] === 'string') ids.add(o['id']);
-  objects.forEach((o: unknown, i) => {
+/**
+ * `objects` are the file's from index `base` on; `ids`: the object ids of the file that look-at
+ * targets name (validate.ts objectContext).
+ */
+export function checkOrientations(objects: readonly unknown[], base: number, ids: ReadonlySet<string>, r: Report): void {
+  objects.forEach((o: unknown, oi) => {
+    const i = base + oi;
     if (!isPlainObject(o) || !isPlainObject(o['orientation'])) return;
     const or = o['orientation'];
     const at = `objects[${i}].orientation`;

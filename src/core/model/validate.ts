@@ -3,7 +3,7 @@
 // longer than 24 h, a pinned key that cannot be reached). All errors are collected; a file either loads completely or not at all.
 // Never throws for bad input. Every reader (the editor's open and paste, the autosave restore,
 // the command line) goes through parseScene or validateSceneJson.
-import { checkField, checkRecord, INVALID, isPlainObject, Report, type JsonObject } from './check-fields.ts';
+import { checkField, checkRecord, child, INVALID, isPlainObject, Report, type JsonObject } from './check-fields.ts';
 import { findDuplicateKeys } from './duplicate-keys.ts';
 import { checkDurations, checkPins, closedRaw } from './duration-limit.ts';
 import { describeValue, ROOT, SceneError } from './errors.ts';
@@ -11,7 +11,7 @@ import { locateJsonError } from './json-error.ts';
 import { checkOrientations } from './orientation-check.ts';
 import { migrate, MIGRATIONS, type Migration } from './migrations.ts';
 import { DEFAULTS, LIMITS, sceneSchema } from './schema.ts';
-import { CURRENT_VERSION, type SceneDocument } from './types.ts';
+import { CURRENT_VERSION, type SceneDocument, type SceneObject } from './types.ts';
 
 export type SceneResult =
   | { readonly ok: true; readonly scene: SceneDocument; readonly warnings: readonly SceneError[] }
@@ -26,6 +26,17 @@ const fail = (errors: readonly SceneError[]): SceneResult => ({ ok: false, error
 
 /** Parses and validates the text of a `*.inbetween.json` file. */
 export function parseScene(text: string, options: ReadOptions = {}): SceneResult {
+  const read = readSceneText(text);
+  return read.ok ? validateSceneJson(read.json, options) : read;
+}
+
+/**
+ * The JSON of a file's text, with the checks only the text allows (its size, JSON syntax, no key
+ * twice in an object): parseScene's first half, for the loading worker, which checks the rest
+ * with validateSceneHead and validateObjects.
+ */
+export function readSceneText(text: string): { readonly ok: true; readonly json: unknown } | { readonly ok: false; readonly errors: readonly SceneError[] } {
+  const fail = (errors: readonly SceneError[]) => ({ ok: false as const, errors });
   if (typeof text !== 'string') return fail([new SceneError(ROOT, `must be text (got ${describeValue(text)})`)]);
   // A file with models may be larger by their base64 text (checked once it is parsed, below).
   const tooLarge = () => fail([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytes / 2 ** 20} MB (the limit for a scene file)`)]);
@@ -50,47 +61,129 @@ export function parseScene(text: string, options: ReadOptions = {}): SceneResult
     `duplicate key ${describeValue(d.key)} at line ${d.line}, column ${d.column}: a key may appear only once in an object`));
   if (duplicates.total > 0) return fail(duplicates.list());
   if (large && text.length - assetTextLength(json) > LIMITS.maxFileBytes) return tooLarge();
-  return validateSceneJson(json, options);
+  return { ok: true, json };
 }
 
 /** Validates an already parsed value (a file's JSON, or a document handed over by other code). */
 export function validateSceneJson(value: unknown, options: ReadOptions = {}): SceneResult {
   const r = new Report();
+  const warnings: SceneError[] = [];
+  const json = migrated(value, options, r, warnings);
+  if (json === undefined) return fail(r.list());
+  const checked = checkRecord(sceneSchema, json, '', r);
+  const objects = json['objects'];
+  if (Array.isArray(objects) && objects.length <= LIMITS.maxObjects) checkObjectRules(objects, 0, objectContext(json, objects), r);
+  if (checked === INVALID || r.total > 0) return fail(r.list());
+  checkPins((checked as SceneDocument).objects, 0, r);
+  if (r.total > 0) return fail(r.list());
+  return { ok: true, scene: checked as SceneDocument, warnings };
+}
+
+/**
+ * The JSON brought to the current version (`undefined`, with the error in `r`, when that cannot be
+ * done). A missing or malformed version is reported and the rest checked against the current rules.
+ */
+function migrated(value: unknown, options: ReadOptions, r: Report, warnings: SceneError[]): JsonObject | undefined {
   if (!isPlainObject(value)) {
     r.add('', `must be an object (got ${describeValue(value)})`);
-    return fail(r.list());
+    return undefined;
   }
-  const warnings: SceneError[] = [];
-  let json: JsonObject;
   const steps = options.migrations ?? MIGRATIONS;
   const m = migrate(value, steps);
   if (m.ok) {
-    json = m.json;
     if (m.from !== CURRENT_VERSION && !steps.every((s) => s.from < m.from || s.quiet === true)) {
       warnings.push(new SceneError('version', `migrated from version ${m.from} to ${CURRENT_VERSION}; saving writes version ${CURRENT_VERSION}`));
     }
-  } else {
-    const v = value['version'];
-    const malformed = typeof v !== 'number' || !Number.isInteger(v);
-    // A newer or unmigratable file would be checked against the wrong rules: stop here. A missing
-    // or malformed version is checked against the current rules, so every error is listed.
-    if (!malformed) {
-      checkField(sceneSchema.fields.format, value['format'], 'format', r, value);
-      r.add(m.error.path, m.error.message);
-      return fail(r.list());
-    }
-    r.add(m.error.path, m.error.message);
-    json = { ...value, version: CURRENT_VERSION };
+    return m.json;
   }
-  const checked = checkRecord(sceneSchema, json, '', r);
-  checkStandstill(json, r);
-  checkModelRefs(json, r);
-  checkDurations(json, r);
-  checkOrientations(json, r);
-  if (checked === INVALID || r.total > 0) return fail(r.list());
-  checkPins(checked as SceneDocument, r);
-  if (r.total > 0) return fail(r.list());
-  return { ok: true, scene: checked as SceneDocument, warnings };
+  const v = value['version'];
+  const malformed = typeof v !== 'number' || !Number.isInteger(v);
+  // A newer or unmigratable file would be checked against the wrong rules: stop here. A missing
+  // or malformed version is checked against the current rules, so every error is listed.
+  if (!malformed) {
+    checkField(sceneSchema.fields.format, value['format'], 'format', r, value);
+    r.add(m.error.path, m.error.message);
+    return undefined;
+  }
+  r.add(m.error.path, m.error.message);
+  return { ...value, version: CURRENT_VERSION };
+}
+
+/**
+ * What checking some of a file's objects needs to know of the others and of the file: its assets'
+ * ids, and which of the ids that look-at targets name belong to an object of the file. Plain
+ * arrays, so it travels to the loading workers (a few ids, not 100,000).
+ */
+export interface ObjectContext {
+  readonly assetIds: readonly string[];
+  readonly targetIds: readonly string[];
+}
+
+export function objectContext(json: JsonObject, objects: readonly unknown[]): ObjectContext {
+  const assets = json['assets'];
+  const assetIds: string[] = [];
+  if (Array.isArray(assets)) for (const a of assets) if (isPlainObject(a) && typeof a['id'] === 'string') assetIds.push(a['id']);
+  const targets = new Set<string>();
+  for (const o of objects) {
+    const or = isPlainObject(o) ? o['orientation'] : undefined;
+    if (isPlainObject(or) && typeof or['target'] === 'string') targets.add(or['target']);
+  }
+  const targetIds: string[] = [];
+  if (targets.size > 0) for (const o of objects) if (isPlainObject(o) && typeof o['id'] === 'string' && targets.has(o['id'])) targetIds.push(o['id']);
+  return { assetIds, targetIds };
+}
+
+/**
+ * The rules of objects the schema cannot say, for `objects`, which are the file's objects from
+ * index `base` on (all of them, or a loading worker's chunk): the paths name their place in the file.
+ */
+function checkObjectRules(objects: readonly unknown[], base: number, context: ObjectContext, r: Report): void {
+  checkStandstill(objects, base, r);
+  checkModelRefs(objects, base, new Set(context.assetIds), r);
+  checkDurations(objects, base, r);
+  checkOrientations(objects, base, new Set(context.targetIds), r);
+}
+
+export type HeadResult =
+  | {
+    readonly ok: true;
+    /** The checked scene, but its `objects` are the file's, not yet checked: validateObjects checks them. */
+    readonly scene: SceneDocument;
+    readonly context: ObjectContext;
+    readonly warnings: readonly SceneError[];
+  }
+  /** The file is refused: validateSceneJson says why (with every error, in its order). */
+  | { readonly ok: false };
+
+/**
+ * validateSceneJson in two parts, so a big file's objects can be checked a chunk at a time, in
+ * several workers: this part checks all but the objects' records (the version, the scene's own
+ * fields, the list of objects, its length and unique ids); validateObjects checks the records.
+ * The file is valid when both pass, and then the records are those validateSceneJson gives.
+ */
+export function validateSceneHead(value: unknown, options: ReadOptions = {}): HeadResult {
+  const r = new Report();
+  const warnings: SceneError[] = [];
+  const json = migrated(value, options, r, warnings);
+  if (json === undefined) return { ok: false };
+  const checked = checkRecord(sceneSchema, json, '', r, sceneSchema.fields.objects);
+  if (checked === INVALID || r.total > 0) return { ok: false };
+  const scene = checked as SceneDocument;
+  return { ok: true, scene, context: objectContext(json, scene.objects), warnings };
+}
+
+/**
+ * Checks objects [at, at + objects.length) of a file whose head passed validateSceneHead: the
+ * checks validateSceneJson makes of them, with the same paths (`objects[at + i]…`).
+ */
+export function validateObjects(objects: readonly unknown[], at: number, context: ObjectContext): { readonly ok: true; readonly objects: SceneObject[] } | { readonly ok: false; readonly errors: readonly SceneError[] } {
+  const r = new Report();
+  const item = sceneSchema.fields.objects.item;
+  const out = new Array<SceneObject>(objects.length);
+  for (let i = 0; i < objects.length; i++) out[i] = checkRecord(item, objects[i], child('objects', at + i), r) as SceneObject;
+  checkObjectRules(objects, at, context, r);
+  if (r.total === 0) checkPins(out, at, r);
+  return r.total > 0 ? { ok: false, errors: r.list() } : { ok: true, objects: out };
 }
 
 /**
@@ -98,10 +191,9 @@ export function validateSceneJson(value: unknown, options: ReadOptions = {}): Sc
  * (T_i = 2 L_i / (v_i + v_{i+1}), SPEC §2). Checked on the raw JSON so it is reported alongside
  * any other error; only keys whose speed and position are themselves valid take part.
  */
-function checkStandstill(json: JsonObject, r: Report): void {
-  const objects = json['objects'];
-  if (!Array.isArray(objects) || objects.length > LIMITS.maxObjects) return;
-  objects.forEach((o: unknown, oi) => {
+function checkStandstill(objects: readonly unknown[], base: number, r: Report): void {
+  objects.forEach((o: unknown, i) => {
+    const oi = base + i;
     const keys = isPlainObject(o) ? o['keyframes'] : undefined;
     if (!Array.isArray(keys) || keys.length > LIMITS.maxKeyframesPerObject) return;
     const n = keys.length;
@@ -143,13 +235,9 @@ const MODEL_FIELDS = ['asset', 'scale', 'pivot'] as const;
  * A model names one of the scene's assets; `asset`, `scale` and `pivot` belong to models only
  * (on a cube they would do nothing, silently). Checked on the raw JSON, beside every other error.
  */
-function checkModelRefs(json: JsonObject, r: Report): void {
-  const objects = json['objects'];
-  if (!Array.isArray(objects) || objects.length > LIMITS.maxObjects) return;
-  const assets = json['assets'];
-  const ids = new Set<string>();
-  if (Array.isArray(assets)) for (const a of assets) if (isPlainObject(a) && typeof a['id'] === 'string') ids.add(a['id']);
-  objects.forEach((o: unknown, i) => {
+function checkModelRefs(objects: readonly unknown[], base: number, ids: ReadonlySet<string>, r: Report): void {
+  objects.forEach((o: unknown, oi) => {
+    const i = base + oi;
     if (!isPlainObject(o)) return;
     const type = o['type'];
     const asset = o['asset'];
