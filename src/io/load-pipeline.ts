@@ -1,12 +1,14 @@
-// Loading a scene, as a stream of messages: read the text (or the autosave), parse and check it
-// like any file, then prepare the motion of a chunk of objects at a time and hand each chunk over
-// with its packed motion, its hot records at t = 0 and its sampled paths for the 3D view. It runs
-// in a worker (load-worker.ts) for big scenes, so the page never waits for it, with helper workers
-// that prepare a share of the chunks (preparing is most of an open: both cores work on it), and on
-// the page itself for small ones (scene-loader.ts assembles the chunks either way).
+// Loading a scene, as a stream of messages: read the text (or the autosave), parse it and check all
+// but its objects' records, then check and prepare a chunk of objects at a time and hand each chunk
+// over with its packed motion, its hot records at t = 0 and its sampled paths for the 3D view. It
+// runs in a worker (load-worker.ts) for big scenes, so the page never waits for it, with helper
+// workers that check and prepare a share of the chunks (checking and preparing are most of an open:
+// every core works on them), and on the page itself for small ones (scene-loader.ts assembles the
+// chunks either way). A file that any check refuses is checked again whole (validateSceneJson), so
+// its errors are every error, in the order and form of any other reader.
 import { decodeSceneBytes } from '../core/model/decode.ts';
 import { LIMITS } from '../core/model/schema.ts';
-import { parseScene } from '../core/model/validate.ts';
+import { readSceneText, validateObjects, validateSceneHead, validateSceneJson, type ObjectContext } from '../core/model/validate.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from '../core/motion/evaluate.ts';
 import { prepareMotion } from '../core/motion/prepare.ts';
@@ -38,7 +40,7 @@ export type LoadMessage =
    * any orientation (SceneMotion.evaluate's layout).
    */
   | { readonly type: 'chunk'; readonly at: number; readonly point: number; readonly line: number; readonly keys: number; readonly objects: string; readonly motions: PackedMotions; readonly hot: Float64Array; readonly poses: Float32Array; readonly pathPositions: Float32Array; readonly pathIndex: Uint32Array; readonly times: ChunkTimes }
-  /** All `chunks` are on their way (some from helpers); the reading and checking took `times` ms. */
+  /** All `chunks` are on their way (some from helpers) and all passed their check; the reading and the loading worker's check (all but the objects' records) took `times` ms. */
   | { readonly type: 'end'; readonly chunks: number; readonly times: { readonly read: number; readonly check: number } }
   /** Something this code did not expect (a bug, or the browser ran out of memory). */
   | { readonly type: 'failed'; readonly message: string };
@@ -83,10 +85,17 @@ export async function runLoad(request: LoadRequest, post: Post, pause: () => Pro
     } else text = request.text;
     post({ type: 'progress', fraction: READ_DONE });
     const t1 = performance.now();
-    const r = parseScene(text);
-    if (!r.ok) return post({ type: 'refused', errors: r.errors.map((e) => e.toString()) });
+    const read = readSceneText(text);
+    if (!read.ok) return post({ type: 'refused', errors: read.errors.map((e) => e.toString()) });
+    // Every error, as any reader lists them: the whole check again, only for a refused file.
+    const refuse = () => {
+      const r = validateSceneJson(read.json);
+      post(r.ok ? { type: 'failed', message: 'a check refused a file that the whole check accepts' } : { type: 'refused', errors: r.errors.map((e) => e.toString()) });
+    };
+    const head = validateSceneHead(read.json);
+    if (!head.ok) return refuse();
     post({ type: 'progress', fraction: CHECK_DONE });
-    await stream(r.scene, undefined, post, pause, helpers, { read: t1 - t0, check: performance.now() - t1 });
+    await stream(head.scene, undefined, post, pause, helpers, { read: t1 - t0, check: performance.now() - t1 }, { context: head.context, refuse });
   } catch (e) {
     post({ type: 'failed', message: e instanceof Error ? e.message : String(e) });
   }
@@ -116,6 +125,8 @@ async function loadAutosave(post: Post, pause: () => Promise<void>, helpers: rea
  * path index entry) and its objects as JSON text. Text, not objects: a structured clone of 2,000
  * small records costs the receiving thread about 3× what JSON.parse of the same records does
  * (V8 builds the objects either way, but JSON.parse does it in one pass over a flat string).
+ * `check`: the objects are a file's, not yet checked (validateObjects checks them first, with
+ * this context); without it they are checked records (an autosave).
  */
 export interface PrepareJob {
   readonly at: number;
@@ -124,24 +135,42 @@ export interface PrepareJob {
   readonly samples: number;
   readonly keys: number;
   readonly objects: string;
+  readonly check?: ObjectContext;
 }
 
-/** Hands a chunk to a helper worker (load-worker.ts), which prepares it and posts it to the page itself. */
-export type Helper = (job: PrepareJob) => void;
+/**
+ * Hands a chunk to a helper worker (load-worker.ts), which checks and prepares it and posts it to
+ * the page itself; it answers whether the chunk passed its check (false: nothing was posted).
+ */
+export type Helper = (job: PrepareJob) => Promise<boolean>;
 
-/** Milliseconds of a chunk's preparation, by stage, as the preparing worker measured them. */
+/** Milliseconds of a chunk's check and preparation, by stage, as the preparing worker measured them. */
 export interface ChunkTimes {
+  readonly check: number;
   readonly prepare: number;
   readonly sample: number;
   readonly pack: number;
 }
 
 /**
- * Prepares a chunk: the motions, their hot records and poses at t = 0 (where a freshly opened scene
- * is shown first: the page's first frame then only reads them), the sampled paths, all packed for
- * transfer.
+ * Checks a chunk (when it is a file's: `job.check`) and prepares it: the motions, their hot records
+ * and poses at t = 0 (where a freshly opened scene is shown first: the page's first frame then only
+ * reads them), the sampled paths, all packed for transfer. `raw` are the chunk's objects (`text`,
+ * when given, their JSON). False, and nothing posted, when the check refuses the chunk.
  */
-export function prepareChunk(job: PrepareJob, chunk: readonly SceneObject[], post: Post): void {
+export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unknown[], post: Post, text?: string): boolean {
+  const tc = performance.now();
+  let chunk: readonly SceneObject[];
+  let objects: string;
+  if (job.check) {
+    const r = validateObjects(raw, job.at, job.check);
+    if (!r.ok) return false;
+    chunk = r.objects;
+    objects = JSON.stringify(chunk);
+  } else {
+    chunk = raw as readonly SceneObject[];
+    objects = text ?? JSON.stringify(chunk);
+  }
   const t0 = performance.now();
   const motions = chunk.map((o) => prepareMotion(o));
   const hot = new Float64Array(chunk.length * HOT_STRIDE);
@@ -158,32 +187,56 @@ export function prepareChunk(job: PrepareJob, chunk: readonly SceneObject[], pos
   samplePaths(motions, job.samples, job.point, pathPositions, 0, pathIndex, 0);
   const t2 = performance.now();
   const packed = packMotions(motions);
-  const times: ChunkTimes = { prepare: t1 - t0, sample: t2 - t1, pack: performance.now() - t2 };
-  post({ type: 'chunk', at: job.at, point: job.point, line: job.line, keys: job.keys, objects: job.objects, motions: packed, hot, poses, pathPositions, pathIndex, times },
+  const times: ChunkTimes = { check: t0 - tc, prepare: t1 - t0, sample: t2 - t1, pack: performance.now() - t2 };
+  post({ type: 'chunk', at: job.at, point: job.point, line: job.line, keys: job.keys, objects, motions: packed, hot, poses, pathPositions, pathIndex, times },
     [packed.ints.buffer, packed.floats.buffer, hot.buffer, poses.buffer, pathPositions.buffer, pathIndex.buffer]);
+  return true;
 }
 
-/** A helper worker's side: one job in, one chunk (or a failure) out. */
-export function runHelperJob(job: PrepareJob, post: Post): void {
+/**
+ * A helper worker's side: one job in, one chunk (or a failure) out; returns whether the chunk
+ * passed its check (a failure has been said to the page, which ends the load: true).
+ */
+export function runHelperJob(job: PrepareJob, post: Post): boolean {
   try {
-    prepareChunk(job, JSON.parse(job.objects) as SceneObject[], post);
+    return prepareChunk(job, JSON.parse(job.objects) as unknown[], post, job.objects);
   } catch (e) {
     post({ type: 'failed', message: e instanceof Error ? e.message : String(e) });
+    return true;
   }
 }
 
 /**
- * Plans the chunks, then prepares them: every (helpers + 1)-th chunk here, the others in the
- * helpers, each round's helper jobs sent before this worker starts its own, so all work at once.
- * Posts 'end' with the number of chunks once its own are posted; the page waits for the helpers' too.
+ * Keys of an object not yet checked, for the plan and the buffers' sizes: at least 1, as every
+ * object has (one without keys, or without a list of them, is refused by its chunk's check).
  */
-async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: boolean; generation: number }) | undefined, post: Post, pause: () => Promise<void>, helpers: readonly Helper[], times: { read: number; check: number }): Promise<void> {
-  const { objects, ...meta } = doc;
+const keyCount = (o: unknown): number => {
+  const keys = typeof o === 'object' && o !== null ? (o as { keyframes?: unknown }).keyframes : undefined;
+  return Array.isArray(keys) ? Math.max(1, keys.length) : 1;
+};
+
+/** A file's objects, not yet checked: the context of their check, and how to refuse the file. */
+interface Unchecked {
+  readonly context: ObjectContext;
+  readonly refuse: () => void;
+}
+
+/**
+ * Plans the chunks, then checks (`unchecked`: the objects are a file's) and prepares them: every
+ * (helpers + 1)-th chunk here, the others in the helpers, each round's helper jobs sent before this
+ * worker starts its own, so all work at once. Posts 'end' with the number of chunks once its own
+ * are posted and every helper's passed its check (the page waits for the helpers' chunks too); a
+ * chunk refused refuses the file.
+ */
+async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: boolean; generation: number }) | undefined, post: Post, pause: () => Promise<void>, helpers: readonly Helper[], times: { read: number; check: number }, unchecked?: Unchecked): Promise<void> {
+  const { objects: records, ...meta } = doc;
+  const objects: readonly unknown[] = records;
   const samples = samplesPerSegment(objects.length);
   let totalKeys = 0, totalPoints = 0;
   for (const o of objects) {
-    totalKeys += o.keyframes.length;
-    totalPoints += pathPoints(o.keyframes.length, samples);
+    const keys = keyCount(o);
+    totalKeys += keys;
+    totalPoints += pathPoints(keys, samples);
   }
   const totalIndices = 2 * (totalKeys - objects.length) * samples; // every segment: samples lines of two ends
   // The models' bytes are this worker's own copies (decoded from the file or the store): handed
@@ -193,12 +246,12 @@ async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: b
   const plan: { from: number; to: number; job: Omit<PrepareJob, 'objects'> }[] = [];
   for (let from = 0, point = 0, line = 0; from < objects.length;) {
     let to = from, keys = 0, points = 0;
-    while (to < objects.length && to - from < CHUNK_OBJECTS && (to === from || keys + objects[to]!.keyframes.length <= CHUNK_KEYS)) {
-      keys += objects[to]!.keyframes.length;
-      points += pathPoints(objects[to]!.keyframes.length, samples);
+    while (to < objects.length && to - from < CHUNK_OBJECTS && (to === from || keys + keyCount(objects[to]) <= CHUNK_KEYS)) {
+      keys += keyCount(objects[to]);
+      points += pathPoints(keyCount(objects[to]), samples);
       to++;
     }
-    plan.push({ from, to, job: { at: from, point, line, samples, keys } });
+    plan.push({ from, to, job: { at: from, point, line, samples, keys, ...(unchecked ? { check: unchecked.context } : {}) } });
     point += points;
     line += 2 * (keys - (to - from)) * samples;
     from = to;
@@ -208,11 +261,13 @@ async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: b
     const { from, to, job } = plan[c]!;
     return { ...job, objects: JSON.stringify(objects.slice(from, to)) };
   };
+  const verdicts: Promise<boolean>[] = [];
   for (let round = 0; round * ways < plan.length; round++) {
-    for (let h = 1; h < ways && round * ways + h < plan.length; h++) helpers[h - 1]!(jobOf(round * ways + h));
+    for (let h = 1; h < ways && round * ways + h < plan.length; h++) verdicts.push(helpers[h - 1]!(jobOf(round * ways + h)));
     const c = round * ways;
-    prepareChunk(jobOf(c), objects.slice(plan[c]!.from, plan[c]!.to), post);
+    if (!prepareChunk(plan[c]!.job, objects.slice(plan[c]!.from, plan[c]!.to), post)) return unchecked!.refuse();
     await pause();
   }
+  if (!(await Promise.all(verdicts)).every(Boolean)) return unchecked!.refuse();
   post({ type: 'end', chunks: plan.length, times });
 }

@@ -1,7 +1,8 @@
 // The loading worker: runs load-pipeline.ts off the page's thread and posts its messages back,
 // handing the prepared motion over by transfer (no copy). The same script is a helper: started
-// with a port, it prepares the chunks the loading worker sends there and posts them to the page.
-import { runHelperJob, runLoad, type LoadMessage, type PrepareJob } from './load-pipeline.ts';
+// with a port, it checks and prepares the chunks the loading worker sends there, posts them to the
+// page and answers the loading worker on the port whether each passed its check.
+import { runHelperJob, runLoad, type Helper, type LoadMessage, type PrepareJob } from './load-pipeline.ts';
 import type { WorkerRequest } from './scene-loader.ts';
 
 const scope = self as unknown as {
@@ -17,9 +18,28 @@ scope.onmessage = (e) => {
   post({ type: 'progress', fraction: 0 });
   const r = e.data;
   if (r.role === 'helper') {
-    r.port.onmessage = (m: MessageEvent<PrepareJob>) => runHelperJob(m.data, post);
+    const port = r.port;
+    port.onmessage = (m: MessageEvent<PrepareJob>) => port.postMessage({ at: m.data.at, passed: runHelperJob(m.data, post) } satisfies Verdict);
     return;
   }
-  const helpers = r.helpers.map((port) => (job: PrepareJob) => port.postMessage(job));
-  void runLoad(r.request, post, undefined, helpers);
+  void runLoad(r.request, post, undefined, r.helpers.map(helperOn));
 };
+
+/** A helper's answer to a job: whether the chunk at `at` passed its check. */
+interface Verdict {
+  readonly at: number;
+  readonly passed: boolean;
+}
+
+/** Sends jobs to the helper at the other end of `port`; each job's promise is its verdict. */
+function helperOn(port: MessagePort): Helper {
+  const waiting = new Map<number, (passed: boolean) => void>();
+  port.onmessage = (m: MessageEvent<Verdict>) => {
+    waiting.get(m.data.at)?.(m.data.passed);
+    waiting.delete(m.data.at);
+  };
+  return (job) => new Promise((resolve) => {
+    waiting.set(job.at, resolve);
+    port.postMessage(job);
+  });
+}

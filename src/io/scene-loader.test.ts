@@ -130,11 +130,18 @@ describe('loadScene', () => {
 /** Helpers on the page: each runs the jobs it got after the current task, the newest first if `lifo`. */
 function pageHelpers(count: number, post: (m: LoadMessage) => void, order: 'fifo' | 'lifo'): Helper[] {
   return Array.from({ length: count }, () => {
-    const queue: PrepareJob[] = [];
-    return (job: PrepareJob) => {
-      queue.push(job);
-      if (queue.length === 1) setTimeout(() => { while (queue.length > 0) runHelperJob((order === 'fifo' ? queue.shift() : queue.pop())!, post); }, 0);
-    };
+    const queue: { job: PrepareJob; answer: (passed: boolean) => void }[] = [];
+    return (job: PrepareJob) => new Promise<boolean>((answer) => {
+      queue.push({ job, answer });
+      if (queue.length === 1) {
+        setTimeout(() => {
+          while (queue.length > 0) {
+            const next = (order === 'fifo' ? queue.shift() : queue.pop())!;
+            next.answer(runHelperJob(next.job, post));
+          }
+        }, 0);
+      }
+    });
   });
 }
 
@@ -163,12 +170,70 @@ describe('runLoad with helpers', () => {
     }
   });
 
+  /** Runs a load with `helpers` page helpers to its outcome, and says whether 'end' came. */
+  async function withHelpers(text: string, helpers: number): Promise<{ outcome: LoadOutcome; ended: boolean; chunks: number }> {
+    const assembler = new SceneAssembler(undefined, helpers + 1);
+    let outcome: LoadOutcome | undefined;
+    let ended = false, chunks = 0;
+    const take = (m: LoadMessage) => {
+      if (m.type === 'end') ended = true;
+      if (m.type === 'chunk') chunks++;
+      outcome ??= assembler.take(m);
+    };
+    await runLoad({ kind: 'text', text }, take, () => new Promise((resolve) => setTimeout(resolve, 0)), pageHelpers(helpers, take, 'fifo'));
+    while (outcome === undefined) await new Promise((resolve) => setTimeout(resolve, 1));
+    return { outcome, ended, chunks };
+  }
+
+  it('the workers check the objects of their chunks: a bad object anywhere refuses the file with every error parseScene lists', async () => {
+    const objects = Array.from({ length: 4 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 2, i));
+    const json = JSON.parse(textOf(sceneOf(objects))) as { objects: Record<string, unknown>[] };
+    // In the loading worker's first chunk, in a helper's chunk (the second), a rule beyond the
+    // schema (speeds that never arrive) in the last chunk, and an id twice across chunks.
+    json.objects[5]!['type'] = 'pyramid';
+    (json.objects[CHUNK_OBJECTS + 1]!['keyframes'] as Record<string, unknown>[])[1]!['speed'] = -2;
+    for (const k of json.objects[4 * CHUNK_OBJECTS - 1]!['keyframes'] as Record<string, unknown>[]) k['speed'] = 0;
+    json.objects[3 * CHUNK_OBJECTS]!['id'] = 'o2';
+    const text = JSON.stringify(json);
+    const expected = parseScene(text);
+    if (expected.ok) throw new Error('the test file should be refused');
+    for (const helpers of [0, 1, 3]) {
+      const { outcome, ended } = await withHelpers(text, helpers);
+      expect(outcome).toEqual({ kind: 'refused', errors: expected.errors.map(String) });
+      expect(ended).toBe(false);
+    }
+    // Each refusal alone, in a helper's chunk only: the file is refused all the same.
+    const one = JSON.parse(textOf(sceneOf(objects))) as { objects: Record<string, unknown>[] };
+    (one.objects[CHUNK_OBJECTS + 7]!['keyframes'] as Record<string, unknown>[])[0]!['position'] = [0, Number.MAX_VALUE, 0];
+    const { outcome } = await withHelpers(JSON.stringify(one), 1);
+    expect(outcome).toEqual({ kind: 'refused', errors: [`objects[${CHUNK_OBJECTS + 7}].keyframes[0].position[1]: must be a number from -1000000000 to 1000000000 (got 1.7976931348623157e+308)`] });
+  });
+
+  it('a look-at target in another chunk: the chunks\' checks pass as the whole check does', async () => {
+    const objects = Array.from({ length: 3 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 2, i));
+    const json = JSON.parse(textOf(sceneOf(objects))) as { objects: Record<string, unknown>[] };
+    json.objects[2 * CHUNK_OBJECTS + 3]!['orientation'] = { mode: 'look-at', target: 'o1' };
+    json.objects[4]!['orientation'] = { mode: 'look-at', target: `o${2 * CHUNK_OBJECTS + 9}` };
+    const text = JSON.stringify(json);
+    const whole = parseScene(text);
+    if (!whole.ok) throw new Error(whole.errors.join('\n'));
+    const { outcome, ended, chunks } = await withHelpers(text, 2);
+    if (outcome.kind !== 'loaded') throw new Error(JSON.stringify(outcome));
+    expect(ended).toBe(true);
+    expect(chunks).toBe(3);
+    expect(outcome.doc).toEqual(whole.scene);
+    // A target that names no object, in a helper's chunk: refused with its place.
+    json.objects[CHUNK_OBJECTS + 2]!['orientation'] = { mode: 'look-at', target: 'nobody' };
+    const refused = await withHelpers(JSON.stringify(json), 2);
+    expect(refused.outcome).toEqual({ kind: 'refused', errors: [`objects[${CHUNK_OBJECTS + 2}].orientation.target: no object with id "nobody"`] });
+  });
+
   it('a helper that fails fails the load', async () => {
     const text = textOf(sceneOf(Array.from({ length: 3 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 2, i))));
     const assembler = new SceneAssembler();
     let outcome: LoadOutcome | undefined;
     const take = (m: LoadMessage) => { outcome ??= assembler.take(m); };
-    const broken: Helper = (job) => runHelperJob({ ...job, objects: '[{"id":' }, take);
+    const broken: Helper = (job) => Promise.resolve(runHelperJob({ ...job, objects: '[{"id":' }, take));
     await runLoad({ kind: 'text', text }, take, async () => {}, [broken]);
     expect(outcome?.kind).toBe('failed');
   });

@@ -20,14 +20,16 @@ export type WorkerRequest =
   | { readonly role: 'helper'; readonly port: MessagePort };
 
 /**
- * Where an open spends its time, in milliseconds: in the workers (read, check; the sums over the
- * chunks of prepare, sample and pack, which ran in `workers` workers side by side) and on the page
- * (`page`: taking the chunks in, the sum over all of them; `longestChunk`: the longest of those).
+ * Where an open spends its time, in milliseconds: in the workers (read; check: the loading worker's
+ * parse and check of all but the objects' records; the sums over the chunks of checkObjects,
+ * prepare, sample and pack, which ran in `workers` workers side by side) and on the page (`page`:
+ * taking the chunks in, the sum over all of them; `longestChunk`: the longest of those).
  */
 export interface LoadTimes {
   readonly workers: number;
   readonly read: number;
   readonly check: number;
+  readonly checkObjects: number;
   readonly prepare: number;
   readonly sample: number;
   readonly pack: number;
@@ -97,7 +99,7 @@ export class SceneAssembler {
   private chunks = 0;
   private keysIn = 0;
   private expected = -1;
-  private times = { workers: 1, read: 0, check: 0, prepare: 0, sample: 0, pack: 0, page: 0, longestChunk: 0 };
+  private times = { workers: 1, read: 0, check: 0, checkObjects: 0, prepare: 0, sample: 0, pack: 0, page: 0, longestChunk: 0 };
 
   constructor(private readonly onProgress?: (fraction: number) => void, workers = 1) {
     this.times.workers = workers;
@@ -146,6 +148,7 @@ export class SceneAssembler {
         this.chunks++;
         this.keysIn += m.keys;
         const t = this.times;
+        t.checkObjects += m.times.check;
         t.prepare += m.times.prepare;
         t.sample += m.times.sample;
         t.pack += m.times.pack;
