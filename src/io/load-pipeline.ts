@@ -65,9 +65,9 @@ export function tooLargeMessage(bytes: number): string {
 }
 
 /**
- * Runs one load and posts what it finds. `pause` is awaited between chunks (on the page it yields
- * to the event loop; in a worker there is nothing to yield to). `helpers` prepare a share of the
- * chunks in other workers. Never throws.
+ * Runs one load and posts what it finds. `pause` is awaited between chunks: it yields to the event
+ * loop, on the page for the page's sake, in the loading worker to hear the helpers' answers.
+ * `helpers` check and prepare a share of the chunks in other workers. Never throws.
  */
 export async function runLoad(request: LoadRequest, post: Post, pause: () => Promise<void> = async () => {}, helpers: readonly Helper[] = []): Promise<void> {
   try {
@@ -88,14 +88,24 @@ export async function runLoad(request: LoadRequest, post: Post, pause: () => Pro
     const read = readSceneText(text);
     if (!read.ok) return post({ type: 'refused', errors: read.errors.map((e) => e.toString()) });
     // Every error, as any reader lists them: the whole check again, only for a refused file.
+    // Every error, as parseScene lists them: the whole check again, only for a refused file.
     const refuse = () => {
-      const r = validateSceneJson(read.json);
+      const text = read.textErrors();
+      const r = text.length > 0 ? { ok: false as const, errors: text } : validateSceneJson(read.json);
       post(r.ok ? { type: 'failed', message: 'a check refused a file that the whole check accepts' } : { type: 'refused', errors: r.errors.map((e) => e.toString()) });
     };
     const head = validateSceneHead(read.json);
     if (!head.ok) return refuse();
     post({ type: 'progress', fraction: CHECK_DONE });
-    await stream(head.scene, undefined, post, pause, helpers, { read: t1 - t0, check: performance.now() - t1 }, { context: head.context, refuse });
+    const times = { read: t1 - t0, check: performance.now() - t1 };
+    // The scan for repeated keys runs once the helpers have their first chunks, and counts as check.
+    const textPasses = () => {
+      const t = performance.now();
+      const passes = read.textErrors().length === 0;
+      times.check += performance.now() - t;
+      return passes;
+    };
+    await stream(head.scene, undefined, post, pause, helpers, times, { context: head.context, refuse, textPasses });
   } catch (e) {
     post({ type: 'failed', message: e instanceof Error ? e.message : String(e) });
   }
@@ -219,7 +229,12 @@ const keyCount = (o: unknown): number => {
 interface Unchecked {
   readonly context: ObjectContext;
   readonly refuse: () => void;
+  /** The checks of the file's text still to make (repeated keys): false when they refuse it. */
+  readonly textPasses: () => boolean;
 }
+
+/** Chunks each helper has been given and not yet answered: one to work on, one waiting. */
+const AHEAD = 2;
 
 /**
  * Plans the chunks, then checks (`unchecked`: the objects are a file's) and prepares them: every
@@ -256,15 +271,25 @@ async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: b
     line += 2 * (keys - (to - from)) * samples;
     from = to;
   }
-  const ways = helpers.length + 1;
   const jobOf = (c: number): PrepareJob => {
     const { from, to, job } = plan[c]!;
     return { ...job, objects: JSON.stringify(objects.slice(from, to)) };
   };
+  // The chunks go out in order, to whoever is free: each helper gets its next chunk when it
+  // answers one (heard between this worker's own chunks), so this worker, which also did the
+  // serial part of the check, takes what is left, and all finish at about the same time.
+  let next = 0;
   const verdicts: Promise<boolean>[] = [];
-  for (let round = 0; round * ways < plan.length; round++) {
-    for (let h = 1; h < ways && round * ways + h < plan.length; h++) verdicts.push(helpers[h - 1]!(jobOf(round * ways + h)));
-    const c = round * ways;
+  const give = (h: number) => {
+    if (next >= plan.length) return;
+    const answer = helpers[h]!(jobOf(next++));
+    verdicts.push(answer);
+    void answer.then((passed) => { if (passed) give(h); });
+  };
+  for (let k = 0; k < AHEAD; k++) for (let h = 0; h < helpers.length; h++) give(h);
+  if (unchecked && !unchecked.textPasses()) return unchecked.refuse();
+  while (next < plan.length) {
+    const c = next++;
     if (!prepareChunk(plan[c]!.job, objects.slice(plan[c]!.from, plan[c]!.to), post)) return unchecked!.refuse();
     await pause();
   }

@@ -22,8 +22,20 @@ scope.onmessage = (e) => {
     port.onmessage = (m: MessageEvent<PrepareJob>) => port.postMessage({ at: m.data.at, passed: runHelperJob(m.data, post) } satisfies Verdict);
     return;
   }
-  void runLoad(r.request, post, undefined, r.helpers.map(helperOn));
+  void runLoad(r.request, post, yieldTask, r.helpers.map(helperOn));
 };
+
+/**
+ * Lets the tasks waiting in this worker run (the helpers' answers), by a message to itself: a
+ * setTimeout would wait 4 ms once nested, a few hundred times per open.
+ */
+const wakeUp = new MessageChannel();
+let wake: (() => void) | undefined;
+wakeUp.port1.onmessage = () => wake?.();
+const yieldTask = () => new Promise<void>((resolve) => {
+  wake = resolve;
+  wakeUp.port2.postMessage(0);
+});
 
 /** A helper's answer to a job: whether the chunk at `at` passed its check. */
 interface Verdict {

@@ -207,6 +207,12 @@ describe('runLoad with helpers', () => {
     (one.objects[CHUNK_OBJECTS + 7]!['keyframes'] as Record<string, unknown>[])[0]!['position'] = [0, Number.MAX_VALUE, 0];
     const { outcome } = await withHelpers(JSON.stringify(one), 1);
     expect(outcome).toEqual({ kind: 'refused', errors: [`objects[${CHUNK_OBJECTS + 7}].keyframes[0].position[1]: must be a number from -1000000000 to 1000000000 (got 1.7976931348623157e+308)`] });
+    // A key twice in an object (found in the text, once the helpers have their chunks).
+    const twice = textOf(sceneOf(objects)).replace('"id": "o2500"', '"id": "o2500", "id": "o2500"');
+    const parsed = parseScene(twice);
+    if (parsed.ok) throw new Error('the test file should be refused');
+    expect(parsed.errors.map(String)).toEqual([expect.stringMatching(/^objects\[2500\]: duplicate key "id" at line \d+/)]);
+    expect((await withHelpers(twice, 1)).outcome).toEqual({ kind: 'refused', errors: parsed.errors.map(String) });
   });
 
   it('a look-at target in another chunk: the chunks\' checks pass as the whole check does', async () => {

@@ -27,15 +27,19 @@ const fail = (errors: readonly SceneError[]): SceneResult => ({ ok: false, error
 /** Parses and validates the text of a `*.inbetween.json` file. */
 export function parseScene(text: string, options: ReadOptions = {}): SceneResult {
   const read = readSceneText(text);
-  return read.ok ? validateSceneJson(read.json, options) : read;
+  if (!read.ok) return read;
+  const refused = read.textErrors();
+  return refused.length > 0 ? fail(refused) : validateSceneJson(read.json, options);
 }
 
 /**
- * The JSON of a file's text, with the checks only the text allows (its size, JSON syntax, no key
- * twice in an object): parseScene's first half, for the loading worker, which checks the rest
- * with validateSceneHead and validateObjects.
+ * The JSON of a file's text, with the checks only the text allows: its size and JSON syntax at
+ * once, and in `textErrors` (none when the file passes) no key twice in an object and the size
+ * beyond its models. parseScene's first half, for the loading worker, which can hand out the
+ * objects' chunks before it scans the text for keys, and checks the rest with validateSceneHead
+ * and validateObjects.
  */
-export function readSceneText(text: string): { readonly ok: true; readonly json: unknown } | { readonly ok: false; readonly errors: readonly SceneError[] } {
+export function readSceneText(text: string): { readonly ok: true; readonly json: unknown; readonly textErrors: () => readonly SceneError[] } | { readonly ok: false; readonly errors: readonly SceneError[] } {
   const fail = (errors: readonly SceneError[]) => ({ ok: false as const, errors });
   if (typeof text !== 'string') return fail([new SceneError(ROOT, `must be text (got ${describeValue(text)})`)]);
   // A file with models may be larger by their base64 text (checked once it is parsed, below).
@@ -55,13 +59,16 @@ export function readSceneText(text: string): { readonly ok: true; readonly json:
       : `${at.message} at line ${at.line}, column ${at.column}`;
     return fail([new SceneError(ROOT, `not valid JSON: ${message}`)]);
   }
-  // JSON.parse kept the last of equal keys: which one the author meant is unknown, so refuse.
-  const duplicates = new Report();
-  findDuplicateKeys(body, (d) => duplicates.add(d.path,
-    `duplicate key ${describeValue(d.key)} at line ${d.line}, column ${d.column}: a key may appear only once in an object`));
-  if (duplicates.total > 0) return fail(duplicates.list());
-  if (large && text.length - assetTextLength(json) > LIMITS.maxFileBytes) return tooLarge();
-  return { ok: true, json };
+  const textErrors = (): readonly SceneError[] => {
+    // JSON.parse kept the last of equal keys: which one the author meant is unknown, so refuse.
+    const duplicates = new Report();
+    findDuplicateKeys(body, (d) => duplicates.add(d.path,
+      `duplicate key ${describeValue(d.key)} at line ${d.line}, column ${d.column}: a key may appear only once in an object`));
+    if (duplicates.total > 0) return duplicates.list();
+    if (large && text.length - assetTextLength(json) > LIMITS.maxFileBytes) return tooLarge().errors;
+    return [];
+  };
+  return { ok: true, json, textErrors };
 }
 
 /** Validates an already parsed value (a file's JSON, or a document handed over by other code). */
