@@ -4,6 +4,9 @@
 // `inbetween:open-times` mark, app/file-session.ts). `--base REF` builds the git ref REF as well
 // and opens the file in both, alternately, `--rounds N` times each, so the two are compared in one
 // run on the same machine (state ratios, not absolute times: a loaded machine stretches both).
+// `--workers N[,M…]`: the page is told it has N cores (navigator.hardwareConcurrency), so it
+// starts N − 1 preparing helpers beside the loading worker; each count is opened in turn, every
+// round (default: the machine's own count).
 // The file is generated into the temp folder; each open gets a fresh browser.
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
@@ -19,6 +22,7 @@ const args = process.argv.slice(2);
 const option = (name: string) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : undefined; };
 const baseRef = option('--base');
 const rounds = Number(option('--rounds') ?? 1);
+const workerCounts: (number | undefined)[] = option('--workers')?.split(',').map(Number) ?? [undefined];
 
 const dir = mkdtempSync(join(tmpdir(), 'inbetween-bench-open-'));
 const path = join(dir, 'scale.inbetween.json');
@@ -39,9 +43,10 @@ for (const [, root] of roots) {
 }
 
 for (let r = 0; r < rounds; r++) {
-  for (let w = 0; w < roots.length; w++) {
+  for (const workers of workerCounts) for (let w = 0; w < roots.length; w++) {
     const b = await launch();
     const p = b.page;
+    if (workers !== undefined) await p.addInitScript((n) => { Object.defineProperty(navigator, 'hardwareConcurrency', { get: () => n }); }, workers);
     await p.addInitScript(() => {
       const w = window as unknown as { longTasks: number[] };
       w.longTasks = [];
@@ -62,7 +67,7 @@ for (let r = 0; r < rounds; r++) {
     const long = await p.evaluate(() => (window as unknown as { longTasks: number[] }).longTasks);
     const stages = await p.evaluate(() => (performance.getEntriesByName('inbetween:open-times').at(-1) as PerformanceMark | undefined)?.detail as Record<string, number> | undefined);
     const shown = stages ? `; stages (ms): ${Object.entries(stages).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')}` : '';
-    console.log(`${roots[w]![0]}: ${wall} ms to a playable scene (load average ${load.toFixed(1)}); ${long.length} tasks over 50 ms, longest ${Math.max(0, ...long)} ms${shown}`);
+    console.log(`${roots[w]![0]}${workers === undefined ? '' : ` (${workers} cores)`}: ${wall} ms to a playable scene (load average ${load.toFixed(1)}); ${long.length} tasks over 50 ms, longest ${Math.max(0, ...long)} ms${shown}`);
     await b.close();
   }
 }
