@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { decodeBase64, encodeBase64 } from './base64.ts';
 import { sha256Hex } from './sha256.ts';
-import { parseScene, validateSceneJson } from './validate.ts';
+import { parseScene, validateObjects, validateSceneHead, validateSceneJson } from './validate.ts';
 import { serializeScene, toSceneJson } from './write.ts';
 
 const bytes = Uint8Array.from({ length: 1000 }, (_, i) => (i * 7919) & 255);
@@ -96,5 +96,48 @@ describe('base64 of asset bytes', () => {
     }
     expect(decodeBase64('abc')).toBe('is not base64: its length (3) is not a multiple of 4');
     expect(decodeBase64('ab=c')).toBe('is not base64: character 2 is "="');
+  });
+});
+
+describe('the check in parts (the loading workers: validateSceneHead, then validateObjects by chunk)', () => {
+  /** Head, then chunks of `size` objects: accepted exactly when validateSceneJson accepts, with its scene. */
+  const inParts = (json: unknown, size: number) => {
+    const head = validateSceneHead(json);
+    if (!head.ok) return { ok: false };
+    const objects: readonly unknown[] = head.scene.objects, out: unknown[] = [];
+    for (let at = 0; at < objects.length; at += size) {
+      const r = validateObjects(objects.slice(at, at + size), at, head.context);
+      if (!r.ok) return { ok: false, errors: r.errors.map(String) };
+      out.push(...r.objects);
+    }
+    return { ok: true, scene: { ...head.scene, objects: out } };
+  };
+  const cube = (id: string, more: Record<string, unknown> = {}) => ({ id, type: 'cube', keyframes: [{ position: [0, 0, 0] }, { position: [4, 0, 0] }], ...more });
+  const good = () => [
+    cube('a', { orientation: { mode: 'look-at', target: 'e' } }), model(), cube('c'),
+    cube('d', { keyframes: [{ position: [0, 0, 0] }, { position: [4, 0, 0], time: 3 }] }), cube('e', { orientation: { mode: 'look-at', target: 'a' } }),
+  ];
+  const variants: [string, (objects: Record<string, unknown>[]) => void][] = [
+    ['valid', () => {}],
+    ['a look-at target that names no object', (o) => { o[4]!['orientation'] = { mode: 'look-at', target: 'nobody' }; }],
+    ['a model whose asset is missing', (o) => { o[1]!['asset'] = 'bus'; }],
+    ['an asset on a cube', (o) => { o[2]!['asset'] = 'truck'; }],
+    ['a pin that cannot be met', (o) => { o[3]!['keyframes'] = [{ position: [0, 0, 0], speed: 0.001 }, { position: [4000, 0, 0], time: 0.001, speed: 0.001 }]; }],
+    ['an id twice, in different chunks', (o) => { o[4]!['id'] = 'a'; }],
+    ['speeds that never arrive', (o) => { o[2]!['keyframes'] = [{ position: [0, 0, 0], speed: 0 }, { position: [4, 0, 0], speed: 0 }]; }],
+  ];
+  it.each(variants)('%s: the same verdict and scene in chunks of 1, 2 and all', (name, change) => {
+    const objects = good();
+    change(objects);
+    const json = scene(objects);
+    const whole = validateSceneJson(json);
+    expect(whole.ok).toBe(name === 'valid');
+    for (const size of [1, 2, objects.length]) {
+      const parts = inParts(json, size);
+      expect(parts.ok).toBe(whole.ok);
+      if (whole.ok) expect(parts).toEqual({ ok: true, scene: whole.scene });
+      // A chunk's errors are the whole check's, where it found any of its own.
+      else if ('errors' in parts) for (const e of parts.errors!) expect(errors(json)).toContain(e);
+    }
   });
 });

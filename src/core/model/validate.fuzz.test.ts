@@ -8,7 +8,7 @@ import { objectTooLongSec } from './duration-limit.ts';
 import { locateJsonError } from './json-error.ts';
 import { sceneJsonSchema } from './json-schema.ts';
 import { CURRENT_VERSION, type Keyframe, type ObjectId, type SceneDocument, type SceneObject } from './types.ts';
-import { parseScene, validateSceneJson, type SceneResult } from './validate.ts';
+import { parseScene, validateObjects, validateSceneHead, validateSceneJson, type SceneResult } from './validate.ts';
 import { serializeScene, toSceneJson } from './write.ts';
 
 /** INBETWEEN_FUZZ_SCALE=10 runs ten times as many cases. */
@@ -193,12 +193,29 @@ describe('mutations never throw and never half-load', () => {
     seen.refused = 0;
   };
 
-  it(`mutated scene values (${RUNS.valueMutations} cases)`, () => {
-    fc.assert(fc.property(sceneArb, fc.array(mutationArb, { minLength: 1, maxLength: 4 }), (doc, ms) => {
+  /**
+   * The loading workers' check of a file, in parts: validateSceneHead, then validateObjects over
+   * chunks of `size` objects. It must accept what validateSceneJson accepts, with the same scene.
+   */
+  const inParts = (json: unknown, size: number): { ok: true; scene: SceneDocument; warnings: unknown[] } | { ok: false } => {
+    const head = validateSceneHead(json);
+    if (!head.ok) return head;
+    const objects: readonly unknown[] = head.scene.objects, out: SceneObject[] = [];
+    for (let at = 0; at < objects.length; at += size) {
+      const r = validateObjects(objects.slice(at, at + size), at, head.context);
+      if (!r.ok) return { ok: false };
+      out.push(...r.objects);
+    }
+    return { ok: true, scene: { ...head.scene, objects: out }, warnings: [...head.warnings] };
+  };
+
+  it(`mutated scene values (${RUNS.valueMutations} cases); the check in chunks says the same`, () => {
+    fc.assert(fc.property(sceneArb, fc.array(mutationArb, { minLength: 1, maxLength: 4 }), fc.integer({ min: 1, max: 4 }), (doc, ms, size) => {
       const json = mutate(toSceneJson(doc), ms);
       const r = validateSceneJson(json);
       assertOutcome(r);
       expect(schemaAccepts(json) || !r.ok).toBe(true);
+      expect(inParts(json, size)).toEqual(r.ok ? { ok: true, scene: r.scene, warnings: r.warnings } : { ok: false });
     }), { numRuns: RUNS.valueMutations });
     expectBothOutcomes();
   });
