@@ -46,7 +46,8 @@ for (let r = 0; r < rounds; r++) {
   for (const workers of workerCounts) for (let w = 0; w < roots.length; w++) {
     const b = await launch();
     const p = b.page;
-    if (workers !== undefined) await p.addInitScript((n) => { Object.defineProperty(navigator, 'hardwareConcurrency', { get: () => n }); }, workers);
+    // As text: tsx wraps a function's inner arrows in a helper the page does not have.
+    if (workers !== undefined) await p.addInitScript(`Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get() { return ${workers}; }, configurable: true });`);
     await p.addInitScript(() => {
       const w = window as unknown as { longTasks: number[] };
       w.longTasks = [];
