@@ -87,7 +87,6 @@ export async function runLoad(request: LoadRequest, post: Post, pause: () => Pro
     const t1 = performance.now();
     const read = readSceneText(text);
     if (!read.ok) return post({ type: 'refused', errors: read.errors.map((e) => e.toString()) });
-    // Every error, as any reader lists them: the whole check again, only for a refused file.
     // Every error, as parseScene lists them: the whole check again, only for a refused file.
     const refuse = () => {
       const text = read.textErrors();
@@ -237,11 +236,10 @@ interface Unchecked {
 const AHEAD = 2;
 
 /**
- * Plans the chunks, then checks (`unchecked`: the objects are a file's) and prepares them: every
- * (helpers + 1)-th chunk here, the others in the helpers, each round's helper jobs sent before this
- * worker starts its own, so all work at once. Posts 'end' with the number of chunks once its own
- * are posted and every helper's passed its check (the page waits for the helpers' chunks too); a
- * chunk refused refuses the file.
+ * Plans the chunks, then checks (`unchecked`: the objects are a file's) and prepares them, here
+ * and in the helpers, handed out in order to whoever is free. Posts 'end' with the number of
+ * chunks once its own are posted and every helper's passed its check (the page waits for the
+ * helpers' chunks too); a chunk refused refuses the file.
  */
 async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: boolean; generation: number }) | undefined, post: Post, pause: () => Promise<void>, helpers: readonly Helper[], times: { read: number; check: number }, unchecked?: Unchecked): Promise<void> {
   const { objects: records, ...meta } = doc;
