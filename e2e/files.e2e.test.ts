@@ -553,6 +553,33 @@ describe('files', () => {
         rmSync(sparse, { force: true });
       }
     });
+
+    it('a 100,000-object file with bad objects deep inside (checked in the loading workers) is refused with every error and its place; the scene stays', async () => {
+      const bad = join(dir, 'bad-deep.inbetween.json');
+      const objects: Record<string, unknown>[] = Array.from({ length: 100_000 }, (_, i) => obj(`o${i}`, `Object ${i}`, i % 100));
+      (objects[54_321]!['keyframes'] as Record<string, unknown>[])[1]!['speed'] = -2;
+      objects[99_999]!['id'] = 'o7';
+      writeFileSync(bad, file(objects));
+      try {
+        const before = await title(big);
+        const count = await big.evaluate(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length);
+        await big.bringToFront();
+        const chooser = big.waitForEvent('filechooser');
+        await big.getByRole('menuitem', { name: 'File' }).click();
+        await big.getByRole('menuitem', { name: /^Open/ }).click();
+        await (await chooser).setFiles(bad);
+        const dialog = big.getByRole('dialog', { name: 'Could not open bad-deep.inbetween.json' });
+        await dialog.waitFor({ timeout: 120_000 });
+        const text = await dialog.textContent();
+        expect(text).toContain('objects[54321].keyframes[1].speed: must be a number from 0 to 1000 (got -2)');
+        expect(text).toContain('objects[99999].id: "o7" is already the id of objects[7]');
+        await dialog.getByRole('button', { name: 'Close' }).click();
+        expect(await title(big)).toBe(before);
+        expect(await big.evaluate(() => (window.inbetween.getScene() as unknown as SceneJson).objects.length)).toBe(count);
+      } finally {
+        rmSync(bad, { force: true });
+      }
+    });
   });
 
   it('autosaving one edit at 10,000 objects costs the main thread at most 16 ms, also with a 20 MB model in the scene', async () => {
