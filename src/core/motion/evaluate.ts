@@ -11,7 +11,7 @@
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { EASE_SMOOTH } from '../timing/ease.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
-import { ensurePieces } from './pieces.ts';
+import { writePiece } from './pieces.ts';
 import {
   KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE, segmentAt,
   type PreparedMotion,
@@ -176,14 +176,17 @@ function writeHold(hot: Float64Array, h: number, out: PoseArray, o: number): voi
   out[o + 6] = hot[r + 6]!;
 }
 
-/** hot[h + H_S], an s outside the piece's window: clamped to [0, L] there, and the piece that holds it copied in. */
+/**
+ * hot[h + H_S], an s outside the piece's window: clamped to [0, L] there, and the piece that holds it
+ * written in with its window (pieces.ts derives it from the segment's shape).
+ */
 function clampAndLoadPiece(m: PreparedMotion, hot: Float64Array, h: number): void {
   const length = m.seg[hot[h + H_SEGMENT]! * SEG_STRIDE + SEG_LENGTH]!;
   let s = hot[h + H_S]!;
   if (s > length) s = length;
   else if (s < 0) s = 0;
   hot[h + H_S] = s;
-  if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) loadPiece(m, s, hot, h);
+  if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) writePiece(m, hot[h + H_SEGMENT]!, hot, h + H_S, h + H_PIECE, h + H_S1);
 }
 
 function slerp(hot: Float64Array, r: number, f: number, out: PoseArray, q: number): void {
@@ -263,23 +266,6 @@ function loadHold(m: PreparedMotion, key: number, t0: number, t1: number, hot: F
   hot[h + H_PHASE] = PHASE_HOLD;
   hot[h + H_SEGMENT] = key;
   for (let k = 0; k < KEY_STRIDE; k++) hot[h + H_ROT + k] = m.keyPose[key * KEY_STRIDE + k]!;
-}
-
-/** Finds the piece of the current segment that holds s (binary search) and copies it in, with its window. */
-function loadPiece(m: PreparedMotion, s: number, hot: Float64Array, h: number): void {
-  const i = hot[h + H_SEGMENT]!;
-  ensurePieces(m, i); // built on the segment's first entry (pieces.ts)
-  const pieces = m.pieces;
-  const first = m.pieceStart[i]!, end = m.pieceStart[i + 1]!;
-  let lo = first, hi = end - 1;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (pieces[mid * PIECE_STRIDE]! <= s) lo = mid;
-    else hi = mid - 1;
-  }
-  const p = lo * PIECE_STRIDE;
-  hot[h + H_S1] = lo + 1 < end ? pieces[p + PIECE_STRIDE]! : m.seg[i * SEG_STRIDE + SEG_LENGTH]!;
-  for (let k = 0; k < PIECE_STRIDE; k++) hot[h + H_PIECE + k] = pieces[p + k]!;
 }
 
 /** One object on its own (bake, tests, single refresh): its private hot record. */

@@ -1,7 +1,7 @@
 // Records → typed arrays for one object (SPEC §2). Preparing computes the path, the segment
-// lengths and the timing; the arc-length pieces (the expensive part) are built when a segment is
-// first entered (pieces.ts). Pieces already built are kept per segment when the segment's cubic did
-// not change, so moving one key of a catmull-rom path drops only the tables of the segments it touches.
+// lengths and the timing; the arc-length table (the expensive part) is built when a segment is
+// first entered (pieces.ts). What a built segment keeps is kept per segment when the segment's cubic
+// did not change, so moving one key of a catmull-rom path drops only the tables of the segments it touches.
 // All numbers of one object live in one buffer, viewed by the fields: a typed array with a buffer of
 // its own costs about 200 bytes besides its numbers (a view of a shared one about 100).
 
@@ -20,7 +20,7 @@ import {
   type PreparedMotion,
 } from './prepared-motion.ts';
 
-/** The pieces of a motion none of whose segments is built yet (never written: building replaces it). */
+/** The stored pieces of a motion with none (never written: storing replaces it). */
 const NO_PIECES = new Float64Array(0);
 
 /**
@@ -38,10 +38,10 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   const segCount = Math.max(0, n - 1);
   const positions = new Float64Array(3 * n);
   const scales = new Float64Array(n);
-  // One buffer: the floats, then pieceStart (segCount + 1 int32s), then the byte flags speedSolved
+  // One buffer: the floats, then pieceShape (segCount int32s), then the byte flags speedSolved
   // (n) and ease (segCount).
   const floatCount = (KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segCount;
-  const intAt = 8 * floatCount, flagAt = intAt + 4 * (segCount + 1);
+  const intAt = 8 * floatCount, flagAt = intAt + 4 * segCount;
   const buffer = new ArrayBuffer(flagAt + n + segCount);
   let f = 0;
   const floatView = (length: number) => {
@@ -53,7 +53,7 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   const tangents = floatView(3 * n);
   const seg = floatView(SEG_STRIDE * segCount);
   const speeds = floatView(n);
-  const pieceStart = new Int32Array(buffer, intAt, segCount + 1);
+  const pieceShape = new Int32Array(buffer, intAt, segCount);
   const speedSolved = new Uint8Array(buffer, flagAt, n);
   const ease = new Uint8Array(buffer, flagAt + n, segCount);
   for (let i = 0; i < n; i++) {
@@ -95,7 +95,7 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     if (!reusable) reuseFrom[i] = -1;
     if (reuseFrom[i]! < 0) rebuiltSegments++;
   }
-  const pieces = keptPieces(previous, reuseFrom, pieceStart);
+  const storedPieces = keptPieces(previous, reuseFrom, pieceShape);
 
   keySpeeds(keys, seg, SEG_STRIDE, SEG_LENGTH, speeds, speedSolved);
   ease.set(segmentEases(object, keys));
@@ -110,8 +110,8 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     keyPose,
     tangents,
     seg,
-    pieces,
-    pieceStart,
+    pieceShape,
+    storedPieces,
     pathLength,
     fitTolerance,
     durationSec,
@@ -124,25 +124,29 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
 }
 
 /**
- * The pieces `previous` had built for the segments kept from it (reuseFrom[i] ≥ 0: its segment),
- * in segment order; fills pieceStart (segments with none get none: built on entry).
+ * What `previous` had built for the segments kept from it (reuseFrom[i] ≥ 0: its segment): their
+ * shape codes into pieceShape (segments not kept get 0: built on entry), and the pieces of the
+ * stored ones, which it returns.
  */
-function keptPieces(previous: PreparedMotion | undefined, reuseFrom: Int32Array, pieceStart: Int32Array): Float64Array {
+function keptPieces(previous: PreparedMotion | undefined, reuseFrom: Int32Array, pieceShape: Int32Array): Float64Array {
   const segCount = reuseFrom.length;
-  let count = 0;
+  let stored = 0;
   for (let i = 0; i < segCount; i++) {
-    pieceStart[i] = count;
     const j = reuseFrom[i]!;
-    if (j >= 0) count += previous!.pieceStart[j + 1]! - previous!.pieceStart[j]!;
+    const shape = j >= 0 ? previous!.pieceShape[j]! : 0;
+    pieceShape[i] = shape;
+    if (shape < 0) stored += 1 + previous!.storedPieces[-shape - 1]! * PIECE_STRIDE;
   }
-  pieceStart[segCount] = count;
-  if (count === 0) return NO_PIECES;
-  const pieces = new Float64Array(count * PIECE_STRIDE);
+  if (stored === 0) return NO_PIECES;
+  const pieces = new Float64Array(stored);
+  let at = 0;
   for (let i = 0; i < segCount; i++) {
-    const j = reuseFrom[i]!;
-    if (j < 0) continue;
-    const from = previous!.pieceStart[j]! * PIECE_STRIDE, to = previous!.pieceStart[j + 1]! * PIECE_STRIDE;
-    pieces.set(previous!.pieces.subarray(from, to), pieceStart[i]! * PIECE_STRIDE);
+    const shape = pieceShape[i]!;
+    if (shape >= 0) continue;
+    const from = -shape - 1, length = 1 + previous!.storedPieces[from]! * PIECE_STRIDE;
+    pieces.set(previous!.storedPieces.subarray(from, from + length), at);
+    pieceShape[i] = -(at + 1);
+    at += length;
   }
   return pieces;
 }

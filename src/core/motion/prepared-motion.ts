@@ -30,12 +30,13 @@ export interface PreparedMotion {
   readonly tangents: Float64Array;
   readonly seg: Float64Array;
   /**
-   * Pieces of u(s), PIECE_STRIDE numbers each (timing/inverse-table.ts), the built segments' in
-   * segment order. Replaced (one segment longer) when a segment is first entered (pieces.ts).
+   * Per segment how to get its arc-length pieces (motion/pieces.ts): 0 until the segment is first
+   * entered, then its shape code (≥ 2; each piece derived from it on entry) or, for a segment a
+   * shape cannot give, −(where its pieces start in storedPieces).
    */
-  pieces: Float64Array;
-  /** Segment i's pieces are [pieceStart[i], pieceStart[i + 1]); none (equal) until it is built. */
-  readonly pieceStart: Int32Array;
+  readonly pieceShape: Int32Array;
+  /** The pieces of the few segments kept as pieces (pieces.ts); replaced, one segment longer, as they are built. */
+  storedPieces: Float64Array;
   readonly pathLength: number;
   /** Absolute arc-length error the pieces were fitted to (a fraction of pathLength). */
   readonly fitTolerance: number;

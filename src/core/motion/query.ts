@@ -3,7 +3,7 @@
 
 import { cubicPoint } from '../path/hermite.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
-import { ensurePieces } from './pieces.ts';
+import { writePiece } from './pieces.ts';
 import { distanceAt } from '../timing/speed-profile.ts';
 import { EASE_SMOOTH, easedAcceleration, easedDistance, easedSpeed, timeAtDistance } from '../timing/ease.ts';
 import {
@@ -172,13 +172,14 @@ export function sampleTiming(m: PreparedMotion, perSegment: number): Float64Arra
 
 /** The curve parameter u on segment `segment` at distance s from its start (the prepared inverse). */
 export function parameterAtDistance(m: PreparedMotion, segment: number, s: number): number {
-  ensurePieces(m, segment);
-  const first = m.pieceStart[segment]!, end = m.pieceStart[segment + 1]!;
-  let j = first;
-  while (j + 1 < end && m.pieces[(j + 1) * PIECE_STRIDE]! <= s) j++;
-  const p = j * PIECE_STRIDE;
-  const sigma = Math.min(1, Math.max(0, (s - m.pieces[p]!) * m.pieces[p + 1]!));
+  const io = pieceScratch;
+  io[0] = s;
+  writePiece(m, segment, io, 0, 2, 1);
+  const sigma = Math.min(1, Math.max(0, (s - io[2]!) * io[3]!));
   let u = 0;
-  for (let k = PIECE_STRIDE - 1; k >= 2; k--) u = u * sigma + m.pieces[p + k]!;
+  for (let k = PIECE_STRIDE - 1; k >= 2; k--) u = u * sigma + io[2 + k]!;
   return Math.min(1, Math.max(0, u));
 }
+
+/** s, the window's end, then the piece (parameterAtDistance; single-threaded). */
+const pieceScratch = new Float64Array(2 + PIECE_STRIDE);

@@ -1,18 +1,18 @@
 // Prepared motions packed into two flat arrays, so a worker can prepare a scene and hand the result
 // over by transferring two buffers instead of cloning five small arrays per object. Unpacking makes
 // views into those buffers: no copy, the same numbers bit for bit (the two byte flag arrays are copied).
-// Only the arc-length pieces built so far travel (pieces.ts); the page builds the others on entry.
+// Only what the segments built so far keep travels (their shape codes, a few stored pieces: pieces.ts);
+// the page builds the others on entry.
 
 import type { RotationInterpolation, SceneObject } from '../model/types.ts';
-import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import { motionKeys } from '../path/closed-keys.ts';
 import { KEY_STRIDE, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
 export interface PackedMotions {
   readonly count: number;
-  /** Per object: keyCount, pieceCount, rotation (0 euler, 1 quaternion), rebuiltSegments, pieceStart, speedSolved, ease. */
+  /** Per object: keyCount, storedLength, rotation (0 euler, 1 quaternion), rebuiltSegments, pieceShape, speedSolved, ease. */
   readonly ints: Int32Array;
-  /** Per object: pathLength, fitTolerance, durationSec, keyPose, tangents, seg, pieces, speeds. */
+  /** Per object: pathLength, fitTolerance, durationSec, keyPose, tangents, seg, storedPieces, speeds. */
   readonly floats: Float64Array;
 }
 
@@ -24,8 +24,8 @@ const segCount = (keyCount: number) => Math.max(0, keyCount - 1);
 function sizes(m: PreparedMotion): { ints: number; floats: number } {
   const segs = segCount(m.keyCount);
   return {
-    ints: INT_HEAD + segs + 1 + m.keyCount + segs,
-    floats: FLOAT_HEAD + KEY_STRIDE * m.keyCount + 3 * m.keyCount + SEG_STRIDE * segs + m.pieces.length + m.keyCount,
+    ints: INT_HEAD + segs + m.keyCount + segs,
+    floats: FLOAT_HEAD + KEY_STRIDE * m.keyCount + 3 * m.keyCount + SEG_STRIDE * segs + m.storedPieces.length + m.keyCount,
   };
 }
 
@@ -41,11 +41,11 @@ export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
   let i = 0, f = 0;
   for (const m of motions) {
     ints[i++] = m.keyCount;
-    ints[i++] = m.pieces.length / PIECE_STRIDE;
+    ints[i++] = m.storedPieces.length;
     ints[i++] = m.rotation === 'quaternion' ? 1 : 0;
     ints[i++] = m.rebuiltSegments;
-    ints.set(m.pieceStart, i);
-    i += m.pieceStart.length;
+    ints.set(m.pieceShape, i);
+    i += m.pieceShape.length;
     ints.set(m.speedSolved, i);
     i += m.keyCount;
     ints.set(m.ease, i);
@@ -53,7 +53,7 @@ export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
     floats[f++] = m.pathLength;
     floats[f++] = m.fitTolerance;
     floats[f++] = m.durationSec;
-    for (const a of [m.keyPose, m.tangents, m.seg, m.pieces, m.speeds]) {
+    for (const a of [m.keyPose, m.tangents, m.seg, m.storedPieces, m.speeds]) {
       floats.set(a, f);
       f += a.length;
     }
@@ -74,14 +74,14 @@ export function unpackMotions(packed: PackedMotions, sources: readonly SceneObje
   };
   for (let k = 0; k < packed.count; k++) {
     const source = sources[k]!;
-    const keyCount = ints[i]!, pieceCount = ints[i + 1]!;
+    const keyCount = ints[i]!, storedLength = ints[i + 1]!;
     const rotation: RotationInterpolation = ints[i + 2] === 1 ? 'quaternion' : 'euler';
     const rebuiltSegments = ints[i + 3]!;
     const segs = segCount(keyCount);
     const keys = motionKeys(source);
     if (keyCount !== keys.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${keys.length}`);
-    const pieceStart = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs + 1);
-    i += INT_HEAD + segs + 1;
+    const pieceShape = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs);
+    i += INT_HEAD + segs;
     // Flags are bytes in the record but ints in the package: copied back (a few bytes per key).
     const speedSolved = Uint8Array.from(ints.subarray(i, i + keyCount));
     i += keyCount;
@@ -94,10 +94,10 @@ export function unpackMotions(packed: PackedMotions, sources: readonly SceneObje
       keyPose: view(KEY_STRIDE * keyCount),
       tangents: view(3 * keyCount),
       seg: view(SEG_STRIDE * segs),
-      pieces: view(PIECE_STRIDE * pieceCount),
+      storedPieces: view(storedLength),
       speeds: view(keyCount),
       speedSolved, ease,
-      pieceStart, pathLength, fitTolerance, durationSec, rebuiltSegments,
+      pieceShape, pathLength, fitTolerance, durationSec, rebuiltSegments,
       hot: undefined,
     };
   }

@@ -25,18 +25,57 @@ export function gaussPanel(c: Float64Array, o: number, ua: number, ub: number): 
   return sum * half;
 }
 
-function adaptive(c: Float64Array, o: number, ua: number, ub: number, whole: number, tol: number, depth: number): number {
-  const mid = (ua + ub) / 2;
-  const left = gaussPanel(c, o, ua, mid), right = gaussPanel(c, o, mid, ub);
-  const both = left + right;
-  if (depth >= MAX_DEPTH || Math.abs(both - whole) <= tol) return both;
-  return adaptive(c, o, ua, mid, left, tol / 2, depth + 1) + adaptive(c, o, mid, ub, right, tol / 2, depth + 1);
-}
+// The adaptive rule's pending panels, as a stack (ua, ub, whole, tol, depth, state, right per
+// panel) rather than recursion: a recursive call passes and returns its numbers boxed (an
+// allocation each), and arcLength also runs inside playback (pieceAtDistance in inverse-table.ts).
+// The sums are formed in the order the recursion formed them (left half + right half), bit for bit.
+const FRAME = 7;
+const panels = new Float64Array(FRAME * (MAX_DEPTH + 2));
+const sums = new Float64Array(MAX_DEPTH + 3);
 
 /** ∫_{ua}^{ub} |Q′(u)| du with absolute error about tol (segment coefficients at c[o..]). */
 export function arcLength(c: Float64Array, o: number, ua: number, ub: number, tol: number): number {
   if (ub <= ua) return 0;
-  return adaptive(c, o, ua, ub, gaussPanel(c, o, ua, ub), tol, 0);
+  const st = panels;
+  pushPanel(st, 0, ua, ub, gaussPanel(c, o, ua, ub), tol, 0);
+  let top = 0, sp = 0; // top: the panel on top of the stack; sp: the sums pending
+  while (top >= 0) {
+    const f = top * FRAME;
+    const state = st[f + 5]!;
+    if (state === 0) {
+      // A panel split in two halves until both agree with the whole (as before, 30 levels at most).
+      const a = st[f]!, b = st[f + 1]!, mid = (a + b) / 2;
+      const left = gaussPanel(c, o, a, mid), right = gaussPanel(c, o, mid, b);
+      const both = left + right;
+      if (st[f + 4]! >= MAX_DEPTH || Math.abs(both - st[f + 2]!) <= st[f + 3]!) {
+        sums[sp++] = both;
+        top--;
+        continue;
+      }
+      st[f + 5] = 1;
+      st[f + 6] = right;
+      pushPanel(st, f + FRAME, a, mid, left, st[f + 3]! / 2, st[f + 4]! + 1);
+      top++;
+    } else if (state === 1) {
+      st[f + 5] = 2;
+      pushPanel(st, f + FRAME, (st[f]! + st[f + 1]!) / 2, st[f + 1]!, st[f + 6]!, st[f + 3]! / 2, st[f + 4]! + 1);
+      top++;
+    } else {
+      const right = sums[--sp]!, left = sums[--sp]!;
+      sums[sp++] = left + right;
+      top--;
+    }
+  }
+  return sums[0]!;
+}
+
+function pushPanel(st: Float64Array, f: number, ua: number, ub: number, whole: number, tol: number, depth: number): void {
+  st[f] = ua;
+  st[f + 1] = ub;
+  st[f + 2] = whole;
+  st[f + 3] = tol;
+  st[f + 4] = depth;
+  st[f + 5] = 0;
 }
 
 /** A tolerance that is tiny against the segment's own size (and never zero). */

@@ -1,10 +1,14 @@
 // The inverse of the arc length, u(s), for one segment: the arc-length reparameterisation of
-// thesis 3.2, done accurately. The segment is cut into pieces in u; on each piece u is a degree-5
+// thesis 3.2, done accurately. The segment is cut into pieces in u; on each piece u is a degree-7
 // polynomial in σ = (s − s_start) / width, interpolated at the Chebyshev–Lobatto nodes from the
 // arc lengths of Chebyshev–Lobatto nodes in u. A piece whose fit misses the
 // true arc length by more than the tolerance anywhere between the nodes is halved, so pieces pile up
 // only where the curve needs them (near cusps). Evaluation is then one polynomial: no iteration
 // per frame.
+//
+// Building also records the shape of the halving (which pieces were split, in the order they were
+// visited) in one int: with it, `pieceAtDistance` derives any one piece again, the same numbers bit
+// for bit, without the fits that decided the split (core/motion/pieces.ts keeps only this code).
 
 import { arcLength, gaussPanel, quadratureTolerance } from './arc-length.ts';
 
@@ -18,12 +22,13 @@ export const FIT_TOLERANCE = 5e-7;
 const MAX_SPLIT_DEPTH = 24;
 /** World units; below this a segment gets a single linear piece (its squares would underflow). */
 const TINY_LENGTH = 1e-9;
-const INITIAL_PIECES = 1;
 
 /** Growable output for the pieces of one object's segments. */
 export class PieceList {
   data = new Float64Array(64 * PIECE_STRIDE);
   count = 0;
+  /** The shape code of the segment the last buildInverseTable built (SHAPE_* below). */
+  shape = 0;
   push(sStart: number, invWidth: number, coef: Float64Array): void {
     if ((this.count + 1) * PIECE_STRIDE > this.data.length) {
       const grown = new Float64Array(this.data.length * 2);
@@ -38,9 +43,30 @@ export class PieceList {
   }
 }
 
+// The shape code of a segment's halving: bit k (k = 0, 1, …) tells whether the k-th piece visited
+// (depth first, left half first: the order the pieces come out in) was split (1) or kept (0), and
+// one more 1 bit above the last marks the end. A kept piece is derived again from its place alone
+// when it is a fit (its coefficients depend on its u range and width only) or has zero width; a
+// piece kept as a straight line because it is shorter than the tolerance, or kept unfitted at the
+// depth limit, depends on more than that, so such a segment has no code (SHAPE_NONE) and its
+// caller stores its pieces instead, as does a segment of more than MAX_CODE_PIECES pieces.
+/** No code: the segment's pieces cannot be derived from a shape (see above); store them. */
+export const SHAPE_NONE = 1;
+/** 2 · pieces − 1 bits and the end bit fit in a positive int32. */
+const MAX_CODE_BITS = 30;
+let shapeBits = 0;
+let shapeLength = 0;
+let shapeDerivable = true;
+
+function recordPiece(split: boolean): void {
+  if (shapeLength < MAX_CODE_BITS && split) shapeBits |= 1 << shapeLength;
+  shapeLength++;
+}
+
 /**
  * Appends the pieces of the segment with cubic coefficients c[o..] and length `length` to `list`,
- * fitted to an absolute arc-length error `tolerance`. Returns the number of pieces (at least 1).
+ * fitted to an absolute arc-length error `tolerance`, and sets list.shape to the segment's shape
+ * code (≥ 2) or SHAPE_NONE. Returns the number of pieces (at least 1).
  */
 export function buildInverseTable(c: Float64Array, o: number, length: number, tolerance: number, list: PieceList): number {
   const before = list.count;
@@ -49,18 +75,17 @@ export function buildInverseTable(c: Float64Array, o: number, length: number, to
     // A point, or a segment far below anything visible: u = σ is exact enough and cannot hang.
     linearFit(0, 1, coef);
     list.push(0, length > 0 ? 1 / length : 0, coef);
+    list.shape = 0b10; // one piece, kept (pieceAtDistance knows it from the length)
     return 1;
   }
   // Never looser than the segment's own length allows: a fit is always meaningful locally.
   const tolS = Math.min(tolerance, FIT_TOLERANCE * 64 * length);
   const qTol = quadratureTolerance(length);
-  let sA = 0;
-  for (let p = 0; p < INITIAL_PIECES; p++) {
-    const ua = p / INITIAL_PIECES, ub = (p + 1) / INITIAL_PIECES;
-    const width = p === INITIAL_PIECES - 1 ? length - sA : arcLength(c, o, ua, ub, qTol);
-    buildPiece(c, o, ua, ub, sA, width, tolS, qTol, 0, coef, list);
-    sA += width;
-  }
+  shapeBits = 0;
+  shapeLength = 0;
+  shapeDerivable = true;
+  buildPiece(c, o, 0, 1, 0, length, tolS, qTol, 0, coef, list);
+  list.shape = shapeDerivable && shapeLength < MAX_CODE_BITS ? shapeBits | (1 << shapeLength) : SHAPE_NONE;
   return list.count - before;
 }
 
@@ -72,18 +97,80 @@ function buildPiece(
     coef.fill(0);
     coef[0] = ua;
     list.push(sA, 0, coef);
+    recordPiece(false);
     return;
   }
   // A piece shorter than the tolerance needs no fit: even a straight line is within it.
-  const needsSplit = width > tolS ? !fitPiece(c, o, ua, ub, width, tolS, coef) : (linearFit(ua, ub, coef), false);
+  const fits = width > tolS;
+  const needsSplit = fits ? !fitPiece(c, o, ua, ub, width, tolS, coef) : (linearFit(ua, ub, coef), false);
   if (depth < MAX_SPLIT_DEPTH && needsSplit) {
+    recordPiece(true);
     const um = (ua + ub) / 2;
     const wLeft = Math.min(width, arcLength(c, o, ua, um, qTol));
     buildPiece(c, o, ua, um, sA, wLeft, tolS, qTol, depth + 1, coef, list);
     buildPiece(c, o, um, ub, sA + wLeft, width - wLeft, tolS, qTol, depth + 1, coef, list);
     return;
   }
+  recordPiece(false);
+  if (!fits || needsSplit) shapeDerivable = false;
   list.push(sA, 1 / width, coef);
+}
+
+// Scratch for pieceAtDistance (playback is single-threaded and not re-entrant).
+const refit = new Float64Array(NODES);
+
+/**
+ * The piece of the segment (cubic c[o..], length `length`, shape code `shape` ≥ 2 from
+ * buildInverseTable) that holds distance io[sAt]: the last piece whose start is ≤ s, as a search
+ * of the built table finds it. Writes its PIECE_STRIDE numbers to io[pieceAt..] and where its window
+ * ends (the next piece's start, or `length` for the last) to io[endAt]: the same numbers bit for bit
+ * as buildInverseTable's, with one arc length per halving on the way down and one fit's nodes (no
+ * checks), instead of the fits of every piece. Numbers travel through `io`, not as arguments or
+ * results (a call's numbers are boxed: an allocation each), so playback allocates nothing.
+ */
+export function pieceAtDistance(c: Float64Array, o: number, length: number, shape: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+  if (!(length > TINY_LENGTH)) {
+    io[pieceAt] = 0;
+    io[pieceAt + 1] = length > 0 ? 1 / length : 0;
+    linearFit(0, 1, refit);
+    for (let k = 0; k < NODES; k++) io[pieceAt + 2 + k] = refit[k]!;
+    io[endAt] = length;
+    return;
+  }
+  const s = io[sAt]!;
+  const qTol = quadratureTolerance(length);
+  // The halving replayed down to the piece that holds s, with buildPiece's arithmetic.
+  let ua = 0, ub = 1, sA = 0, width = length, end = length, bit = 0;
+  while (width > 0 && ((shape >> bit) & 1) === 1) {
+    const um = (ua + ub) / 2;
+    const wLeft = Math.min(width, arcLength(c, o, ua, um, qTol));
+    if (s >= sA + wLeft) {
+      // The right half: its pieces start at sA + wLeft and later; skip the left half's bits.
+      let open = 1;
+      bit++;
+      while (open > 0) open += ((shape >> bit++) & 1) === 1 ? 1 : -1;
+      ua = um;
+      sA += wLeft;
+      width -= wLeft;
+    } else {
+      bit++;
+      ub = um;
+      end = sA + wLeft;
+      width = wLeft;
+    }
+  }
+  io[pieceAt] = sA;
+  if (width > 0) {
+    io[pieceAt + 1] = 1 / width;
+    fitNodes(c, o, ua, ub, width);
+    interpolate(nodeSigma, nodeU, refit);
+  } else {
+    io[pieceAt + 1] = 0;
+    refit.fill(0);
+    refit[0] = ua;
+  }
+  for (let k = 0; k < NODES; k++) io[pieceAt + 2 + k] = refit[k]!;
+  io[endAt] = end;
 }
 
 // Scratch for fitPiece (prepare is single-threaded and not re-entrant).
@@ -98,14 +185,8 @@ const dd = new Float64Array(NODES);
  * `width` also fails, since it means the fixed rule missed a feature (a near-cusp) of |Q′|.
  */
 function fitPiece(c: Float64Array, o: number, ua: number, ub: number, width: number, tolS: number, coef: Float64Array): boolean {
-  let s = 0;
-  for (let k = 0; k < NODES; k++) {
-    nodeU[k] = ua + (ub - ua) * NODE_SIGMA[k]!;
-    if (k > 0) s += gaussPanel(c, o, nodeU[k - 1]!, nodeU[k]!);
-    nodeSigma[k] = s / width;
-  }
+  const s = fitNodes(c, o, ua, ub, width);
   if (Math.abs(s - width) > tolS / 4) return false;
-  nodeSigma[NODES - 1] = 1;
   interpolate(nodeSigma, nodeU, coef);
   for (let k = 0; k < NODES - 1; k++) {
     const sigma = (nodeSigma[k]! + nodeSigma[k + 1]!) / 2;
@@ -115,6 +196,21 @@ function fitPiece(c: Float64Array, o: number, ua: number, ub: number, width: num
     if (Math.abs(sFit - sigma * width) > tolS) return false;
   }
   return true;
+}
+
+/**
+ * The nodes of a fit on [ua, ub] of arc length `width` into nodeU and nodeSigma (the last σ set to
+ * 1), from 8-point Gauss–Legendre on each gap; returns the summed gaps, which fitPiece checks.
+ */
+function fitNodes(c: Float64Array, o: number, ua: number, ub: number, width: number): number {
+  let s = 0;
+  for (let k = 0; k < NODES; k++) {
+    nodeU[k] = ua + (ub - ua) * NODE_SIGMA[k]!;
+    if (k > 0) s += gaussPanel(c, o, nodeU[k - 1]!, nodeU[k]!);
+    nodeSigma[k] = s / width;
+  }
+  nodeSigma[NODES - 1] = 1;
+  return s;
 }
 
 function linearFit(ua: number, ub: number, coef: Float64Array): void {
