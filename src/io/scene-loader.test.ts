@@ -158,7 +158,7 @@ describe('runLoad with helpers', () => {
       expect(outcome.hot).toEqual(alone.hot);
       expect(outcome.paths.positions).toEqual(alone.paths.positions);
       expect(outcome.paths.index).toEqual(alone.paths.index);
-      expect(outcome.motions.map((m) => [m.source.id, m.durationSec, Array.from(m.pieces)])).toEqual(alone.motions.map((m) => [m.source.id, m.durationSec, Array.from(m.pieces)]));
+      expect(outcome.motions.map((m) => [m.source.id, m.durationSec, Array.from(m.pieceShape), Array.from(m.storedPieces)])).toEqual(alone.motions.map((m) => [m.source.id, m.durationSec, Array.from(m.pieceShape), Array.from(m.storedPieces)]));
       expect(outcome.times.workers).toBe(helpers + 1);
     }
   });

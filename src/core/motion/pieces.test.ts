@@ -1,12 +1,13 @@
-// Lazy arc-length pieces (pieces.ts): preparing builds none, entering a segment builds its own,
-// and a lazily built motion plays bit for bit as one whose pieces were all built up front.
+// Arc-length pieces (pieces.ts): preparing builds none, entering a segment builds its table once and
+// keeps only its shape (one int), and every piece derived from the shape is the built table's, bit
+// for bit: a motion plays exactly as one that keeps its whole table (as every motion did before).
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { key, makeObject, objectArb } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
-import { PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
+import { PIECE_STRIDE, PieceList, SHAPE_NONE, buildInverseTable } from '../timing/inverse-table.ts';
 import { evaluatePose } from './evaluate.ts';
-import { ensureAllPieces, ensurePieces, hasPieces } from './pieces.ts';
+import { ensureAllPieces, ensurePieces, hasPieces, writePiece } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { SEG_CUBIC, SEG_DURATION, SEG_LENGTH, SEG_START, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { parameterAtDistance } from './query.ts';
@@ -26,91 +27,154 @@ function playheadTimes(duration: number, seeds: readonly number[]): number[] {
   return times;
 }
 
-/** The whole table built the eager way: every segment in order, straight from inverse-table.ts. */
-function eagerTable(m: PreparedMotion): { pieces: number[]; starts: number[] } {
+/** Segment i's whole table built the eager way, straight from inverse-table.ts. */
+function eagerTable(m: PreparedMotion, i: number): Float64Array {
   const list = new PieceList();
-  const starts: number[] = [];
-  for (let i = 0; i < m.keyCount - 1; i++) {
-    starts.push(list.count);
-    buildInverseTable(m.seg, i * SEG_STRIDE + SEG_CUBIC, m.seg[i * SEG_STRIDE + SEG_LENGTH]!, m.fitTolerance, list);
-  }
-  starts.push(list.count);
-  return { pieces: Array.from(list.data.subarray(0, list.count * PIECE_STRIDE)), starts };
+  const count = buildInverseTable(m.seg, i * SEG_STRIDE + SEG_CUBIC, m.seg[i * SEG_STRIDE + SEG_LENGTH]!, m.fitTolerance, list);
+  return list.data.slice(0, count * PIECE_STRIDE);
 }
 
-describe('lazy arc-length pieces', () => {
-  it('preparing builds none; the first entry into a segment builds that segment only', () => {
+/**
+ * The same motion keeping every segment's whole table (each "stored", as before pieces were derived):
+ * playback then looks pieces up by binary search in the built tables, the old way.
+ */
+function keepingTables(object: SceneObject): PreparedMotion {
+  const m = prepareMotion(object);
+  storeUnbuilt(m);
+  return m;
+}
+
+/** Stores the whole table of every segment of m not built yet (after an edit: the ones it rebuilt). */
+function storeUnbuilt(m: PreparedMotion): void {
+  const blocks = Array.from(m.storedPieces);
+  for (let i = 0; i < m.keyCount - 1; i++) {
+    if (hasPieces(m, i)) continue;
+    const table = eagerTable(m, i);
+    m.pieceShape[i] = -(blocks.length + 1);
+    blocks.push(table.length / PIECE_STRIDE, ...table);
+  }
+  m.storedPieces = Float64Array.from(blocks);
+}
+
+/** The piece writePiece gives at s: [start, 1/width, c0 … c7, window end]. */
+function pieceAt(m: PreparedMotion, i: number, s: number): number[] {
+  const io = new Float64Array(2 + PIECE_STRIDE);
+  io[0] = s;
+  writePiece(m, i, io, 0, 2, 1);
+  return [...io.subarray(2), io[1]!];
+}
+
+describe('arc-length pieces derived from a segment shape', () => {
+  it('preparing builds none; the first entry into a segment builds that segment only, and keeps one int for it', () => {
     const m = prepareMotion(wavy(8));
-    expect(m.pieces.length).toBe(0);
     expect(built(m)).toEqual([false, false, false, false, false, false, false]);
     const so = 3 * SEG_STRIDE;
     evaluatePose(m, m.seg[so + SEG_START]! + m.seg[so + SEG_DURATION]! / 2, new Float64Array(POSE_STRIDE), 0);
     expect(built(m)).toEqual([false, false, false, true, false, false, false]);
-    const third = Array.from(m.pieces);
-    expect(third.length).toBeGreaterThan(0);
+    expect(m.pieceShape[3]).toBeGreaterThan(1);
+    expect(m.storedPieces.length).toBe(0);
     // Leaving and entering it again (a seek back into it) builds nothing more for it.
+    const shape = m.pieceShape[3];
     evaluatePose(m, 0, new Float64Array(POSE_STRIDE), 0);
     evaluatePose(m, m.seg[so + SEG_START]! + m.seg[so + SEG_DURATION]! / 3, new Float64Array(POSE_STRIDE), 0);
     expect(built(m)).toEqual([true, false, false, true, false, false, false]);
-    expect(Array.from(m.pieces.subarray(m.pieceStart[3]! * PIECE_STRIDE, m.pieceStart[4]! * PIECE_STRIDE))).toEqual(third);
+    expect(m.pieceShape[3]).toBe(shape);
   });
 
-  it('segments entered in any order end as the table an eager preparation builds, bit for bit', () => {
+  it('every piece derived from the shape is the built table\'s, bit for bit, with the next piece\'s start as its window end', () => {
     fc.assert(fc.property(objectArb(2, 9), fc.array(fc.nat(), { maxLength: 12 }), (object, order) => {
       const m = prepareMotion(object);
       const segs = m.keyCount - 1;
       for (const k of order) ensurePieces(m, k % segs);
       ensureAllPieces(m);
-      const eager = eagerTable(m);
-      expect(Array.from(m.pieces)).toEqual(eager.pieces);
-      expect(Array.from(m.pieceStart)).toEqual(eager.starts);
+      for (let i = 0; i < segs; i++) {
+        const table = eagerTable(m, i), count = table.length / PIECE_STRIDE;
+        const length = m.seg[i * SEG_STRIDE + SEG_LENGTH]!;
+        for (let p = 0; p < count; p++) {
+          const start = table[p * PIECE_STRIDE]!, end = p + 1 < count ? table[(p + 1) * PIECE_STRIDE]! : length;
+          // A piece of zero width is never the last one starting at its start: a search passes over it.
+          if (!(end > start) && p + 1 < count) continue;
+          expect(pieceAt(m, i, start)).toEqual([...table.subarray(p * PIECE_STRIDE, (p + 1) * PIECE_STRIDE), end]);
+        }
+      }
     }), { numRuns: 150 });
   });
 
-  it('a lazily prepared motion plays bit for bit as one whose pieces were built first, forward, backward and seeking', () => {
+  it('at any distance, the piece is the one a search of the built table finds (the last starting at or before it)', () => {
+    fc.assert(fc.property(objectArb(2, 7), fc.array(fc.double({ min: -0.1, max: 1.1, noNaN: true }), { minLength: 1, maxLength: 30 }), (object, fractions) => {
+      const m = prepareMotion(object), kept = keepingTables(object);
+      for (let i = 0; i < m.keyCount - 1; i++) {
+        const length = m.seg[i * SEG_STRIDE + SEG_LENGTH]!;
+        for (const f of fractions) {
+          expect(pieceAt(m, i, f * length)).toEqual(pieceAt(kept, i, f * length));
+          expect(parameterAtDistance(m, i, f * length)).toBe(parameterAtDistance(kept, i, f * length));
+        }
+      }
+    }), { numRuns: 120 });
+  });
+
+  it('a motion plays bit for bit as one keeping its whole tables, forward, backward and seeking', () => {
     fc.assert(fc.property(objectArb(1, 8), fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 1, maxLength: 40 }), (object, seeds) => {
-      const lazy = prepareMotion(object);
-      const eager = prepareMotion(object);
-      ensureAllPieces(eager);
+      const derived = prepareMotion(object);
+      const kept = keepingTables(object);
       const a = new Float64Array(POSE_STRIDE), b = new Float64Array(POSE_STRIDE);
-      for (const t of playheadTimes(lazy.durationSec, seeds)) {
-        evaluatePose(lazy, t, a, 0);
-        evaluatePose(eager, t, b, 0);
+      for (const t of playheadTimes(derived.durationSec, seeds)) {
+        evaluatePose(derived, t, a, 0);
+        evaluatePose(kept, t, b, 0);
         expect(Array.from(a)).toEqual(Array.from(b));
       }
-      ensureAllPieces(lazy);
-      expect(Array.from(lazy.pieces)).toEqual(Array.from(eager.pieces));
     }), { numRuns: 200 });
   });
 
-  it('a whole scene (path and look-at orientation too) plays the same lazily as eagerly', () => {
+  it('a segment whose pieces a shape cannot give keeps them, and plays the same', () => {
+    // A cusp (the keys fold back on themselves) needs many pieces, some shorter than the tolerance.
+    const cusp = makeObject([key([0, 0, 0]), key([10, 0, 0]), key([0, 0.000001, 0]), key([10, 0.000002, 0]), key([20, 5, 1])], 'catmull-rom', 'euler', 'cusp');
+    const m = prepareMotion(cusp);
+    ensureAllPieces(m);
+    const list = new PieceList();
+    const shapes = Array.from({ length: m.keyCount - 1 }, (_, i) => {
+      buildInverseTable(m.seg, i * SEG_STRIDE + SEG_CUBIC, m.seg[i * SEG_STRIDE + SEG_LENGTH]!, m.fitTolerance, list);
+      return list.shape;
+    });
+    expect(shapes).toContain(SHAPE_NONE);
+    shapes.forEach((shape, i) => expect(m.pieceShape[i]! < 0).toBe(shape === SHAPE_NONE));
+    expect(m.storedPieces.length).toBeGreaterThan(0);
+    const kept = keepingTables(cusp);
+    const a = new Float64Array(POSE_STRIDE), b = new Float64Array(POSE_STRIDE);
+    for (const t of playheadTimes(m.durationSec, [0.3, 0.7, 0.51])) {
+      evaluatePose(m, t, a, 0);
+      evaluatePose(kept, t, b, 0);
+      expect(Array.from(a)).toEqual(Array.from(b));
+    }
+  });
+
+  it('a whole scene (path and look-at orientation too) plays the same as one keeping its tables', () => {
     const objects = Array.from({ length: 6 }, (_, i): SceneObject => {
       const o = wavy(5 + i, `o${i}`);
       if (i % 3 === 1) return { ...o, orientation: { mode: 'path', bank: 0.5 } };
       if (i % 3 === 2) return { ...o, orientation: { mode: 'look-at', target: 'o0' as SceneObject['id'], bank: 0 } };
       return o;
     });
-    const lazy = new SceneMotion(objects), eager = new SceneMotion(objects);
-    for (let i = 0; i < eager.count; i++) ensureAllPieces(eager.motion(i));
+    const derived = new SceneMotion(objects), kept = new SceneMotion();
+    kept.adopt(objects, objects.map(keepingTables));
     const a = new Float64Array(objects.length * POSE_STRIDE), b = new Float64Array(objects.length * POSE_STRIDE);
-    for (const t of playheadTimes(lazy.durationSec, [0.9, 0.1, 0.5, 0.33, 1, 0])) {
-      lazy.evaluate(t, a);
-      eager.evaluate(t, b);
+    for (const t of playheadTimes(derived.durationSec, [0.9, 0.1, 0.5, 0.33, 1, 0])) {
+      derived.evaluate(t, a);
+      kept.evaluate(t, b);
       expect(Array.from(a)).toEqual(Array.from(b));
     }
   });
 
   it('the inverse a query asks for is built when asked, and is the one playback uses', () => {
-    const lazy = prepareMotion(wavy(6)), eager = prepareMotion(wavy(6));
-    ensureAllPieces(eager);
+    const lazy = prepareMotion(wavy(6)), kept = keepingTables(wavy(6));
     for (const i of [4, 0, 2]) {
       const length = lazy.seg[i * SEG_STRIDE + SEG_LENGTH]!;
-      for (const f of [0, 0.25, 0.61, 1]) expect(parameterAtDistance(lazy, i, f * length)).toBe(parameterAtDistance(eager, i, f * length));
+      for (const f of [0, 0.25, 0.61, 1]) expect(parameterAtDistance(lazy, i, f * length)).toBe(parameterAtDistance(kept, i, f * length));
     }
     expect(built(lazy)).toEqual([true, false, true, false, true]);
   });
 
-  it('an edit keeps the pieces built for the segments whose shape did not change', () => {
+  it('an edit keeps what was built for the segments whose shape did not change', () => {
     const object = wavy(20, 'long');
     const scene = new SceneMotion([object]);
     ensureAllPieces(scene.motion(0));
@@ -121,19 +185,16 @@ describe('lazy arc-length pieces', () => {
     expect(after.rebuiltSegments).toBe(4);
     // Segments 8–11 use key 10 or its tangent: dropped, to be built on entry; the rest are kept.
     expect(built(after)).toEqual(Array.from({ length: 19 }, (_, i) => i < 8 || i > 11));
-    for (const i of [0, 7, 12, 18]) {
-      const piecesOf = (m: PreparedMotion) => Array.from(m.pieces.subarray(m.pieceStart[i]! * PIECE_STRIDE, m.pieceStart[i + 1]! * PIECE_STRIDE));
-      expect(piecesOf(after)).toEqual(piecesOf(before));
-    }
+    for (const i of [0, 7, 12, 18]) expect(after.pieceShape[i]).toBe(before.pieceShape[i]);
     ensureAllPieces(after);
     const fresh = prepareMotion(moved);
     ensureAllPieces(fresh);
-    expect(Array.from(after.pieces)).toEqual(Array.from(fresh.pieces));
+    expect(Array.from(after.pieceShape)).toEqual(Array.from(fresh.pieceShape));
   });
 });
 
 describe('SceneMotion.buildAhead', () => {
-  it('builds the pieces no playback needed yet, a few at a time, again after an edit, and plays the same', () => {
+  it('builds the segments no playback needed yet, a few at a time, again after an edit, and plays the same', () => {
     const objects = [wavy(5, 'a'), wavy(3, 'b'), wavy(4, 'c')];
     const scene = new SceneMotion(objects), reference = new SceneMotion(objects);
     const segments = () => Array.from({ length: scene.count }, (_, k) => built(scene.motion(k)));
@@ -156,5 +217,52 @@ describe('SceneMotion.buildAhead', () => {
       reference.evaluate(t, b);
       expect(Array.from(a)).toEqual(Array.from(b));
     }
+  });
+});
+
+describe('SceneMotion.deriveAhead', () => {
+  it('derives the piece each playing object needs next; playing forward, backward, looping, seeking and editing gives the same numbers as a scene keeping its tables', () => {
+    fc.assert(fc.property(fc.array(objectArb(2, 7), { minLength: 1, maxLength: 5 }), fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 1, maxLength: 12 }), fc.nat(), (list, seeds, budget) => {
+      const objects = list.map((o, i) => ({ ...o, id: `o${i}` as SceneObject['id'] }));
+      const scene = new SceneMotion(objects), kept = new SceneMotion();
+      kept.adopt(objects, objects.map(keepingTables));
+      const duration = scene.durationSec;
+      const a = new Float64Array(objects.length * POSE_STRIDE), b = new Float64Array(objects.length * POSE_STRIDE);
+      const frame = (t: number) => {
+        scene.evaluate(t, a);
+        kept.evaluate(t, b);
+        expect(Array.from(a)).toEqual(Array.from(b));
+        // Idle time between frames, sometimes too short to derive all that waits.
+        scene.deriveAhead(budget % 4 === 0 ? Infinity : 1 + (budget % 3));
+      };
+      const forward = Array.from({ length: 121 }, (_, f) => (f / 120) * duration);
+      // Forward twice (a loop), backward, seeks.
+      for (const t of [...forward, ...forward, ...[...forward].reverse(), ...seeds.map((x) => x * duration * 1.1)]) frame(t);
+      // An edit (one object's key moved) and playing on.
+      const edited = objects.map((o, i) => (i === 0 ? { ...o, keyframes: o.keyframes.map((k, j) => (j === 1 ? { ...k, position: [k.position[0] + 1, k.position[1], k.position[2]] as const } : k)) } : o));
+      // The reference goes through the same edit: the segments it kept keep their tables (as
+      // before), the ones it rebuilt get whole tables.
+      scene.sync(edited);
+      kept.sync(edited);
+      for (let i = 0; i < kept.count; i++) storeUnbuilt(kept.motion(i));
+      for (const t of forward) frame(t);
+    }), { numRuns: 60 });
+  });
+
+  it('has nothing left to derive once the next pieces are derived, and something again once playback moved on', () => {
+    const objects = [wavy(6, 'a'), wavy(9, 'b')];
+    const scene = new SceneMotion(objects);
+    const out = new Float64Array(2 * POSE_STRIDE);
+    scene.deriveAhead(Infinity);
+    scene.evaluate(0.5, out);
+    // Each object asked for the piece after the one it entered.
+    expect(scene.deriveAhead(Infinity)).toBe(2);
+    expect(scene.deriveAhead(Infinity)).toBe(0);
+    let asked = 0;
+    for (let f = 0; f < 600; f++) {
+      scene.evaluate(0.5 + f / 60, out);
+      asked += scene.deriveAhead(Infinity);
+    }
+    expect(asked).toBeGreaterThan(2);
   });
 });

@@ -54,14 +54,50 @@ export function ensureAllPieces(m: PreparedMotion): void {
  * The piece of segment i that holds distance s = io[sAt] (the last piece starting at or before s):
  * its PIECE_STRIDE numbers into io[pieceAt..] and the end of its window (the next piece's start, or
  * the segment's length for the last) into io[endAt]. Builds the segment first if it never was.
+ * When io is a scene's hot records (PiecesAhead), the piece is copied from the one derived ahead for
+ * this record if that is it, and the piece after it is asked for next.
  * Numbers go through io, not as arguments: playback calls this and allocates nothing.
  */
 export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+  const ahead = aheadOf.get(io);
+  // The record that holds these offsets.
+  const slot = ahead === undefined ? -1 : Math.floor(sAt / ahead.recordStride);
+  if (ahead === undefined || slot >= ahead.records) {
+    derivePiece(m, i, io, sAt, pieceAt, endAt);
+    return;
+  }
+  const d = ahead.data, a = slot * AHEAD_STRIDE, s = io[sAt]!;
+  if (ahead.owners[slot] === m && d[a] === i && s >= d[a + 1]! && s < d[a + 1 + PIECE_STRIDE]!) {
+    for (let k = 0; k < PIECE_STRIDE; k++) io[pieceAt + k] = d[a + 1 + k]!;
+    io[endAt] = d[a + 1 + PIECE_STRIDE]!;
+  } else {
+    derivePiece(m, i, io, sAt, pieceAt, endAt);
+  }
+  // Going forward, this record needs the next piece next: from this window's end, or the next
+  // segment's first. It waits in the queue for deriveAhead (written here, not passed: no boxing).
+  const end = io[endAt]!;
+  let next = i, from = end;
+  if (!(end < m.seg[i * SEG_STRIDE + SEG_LENGTH]!)) {
+    next = i + 1;
+    from = 0;
+  }
+  if (next >= m.keyCount - 1) return;
+  d[a] = next;
+  d[a + 1] = from;
+  ahead.owners[slot] = undefined;
+  if (ahead.waiting[slot] === undefined) {
+    ahead.queue[(ahead.queueHead + ahead.queued) % ahead.records] = slot;
+    ahead.queued++;
+  }
+  ahead.waiting[slot] = m;
+}
+
+function derivePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
   ensurePieces(m, i);
   const so = i * SEG_STRIDE;
   const shape = m.pieceShape[i]!;
   if (shape > 0) {
-    pieceAtDistance(m.seg, so + SEG_CUBIC, m.seg[so + SEG_LENGTH]!, shape, io, sAt, pieceAt, endAt);
+    pieceAtDistance(m.seg, so + SEG_CUBIC, so + SEG_LENGTH, shape, io, sAt, pieceAt, endAt);
     return;
   }
   // A stored segment: a binary search over its pieces' starts.
@@ -74,6 +110,70 @@ export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: 
     else hi = mid - 1;
   }
   const p = first + lo * PIECE_STRIDE;
-  io[endAt] = lo + 1 < count ? pieces[p + PIECE_STRIDE]! : m.seg[so + SEG_LENGTH]!;
+  const end = lo + 1 < count ? pieces[p + PIECE_STRIDE]! : m.seg[so + SEG_LENGTH]!;
   for (let k = 0; k < PIECE_STRIDE; k++) io[pieceAt + k] = pieces[p + k]!;
+  io[endAt] = end;
+}
+
+/** Per record: the segment, the piece (PIECE_STRIDE numbers), the end of its window. */
+const AHEAD_STRIDE = PIECE_STRIDE + 2;
+
+/**
+ * Pieces derived ahead for a scene's hot records (SceneMotion), one per record: the piece its
+ * playhead needs next going forward. A frame that leaves its piece asks for the next (writePiece
+ * queues it), idle time derives it (deriveWaiting), and the frame that reaches it copies it instead
+ * of deriving it (several µs). 12 numbers per record; a piece belongs to one motion and segment.
+ */
+export class PiecesAhead {
+  /** Per record: the segment, the piece, its window's end; while waiting: the segment and the s asked for. */
+  readonly data: Float64Array;
+  /** The motion whose piece data holds, undefined while it waits. */
+  readonly owners: (PreparedMotion | undefined)[];
+  /** The motion a waiting record's piece is for (undefined: not waiting). */
+  readonly waiting: (PreparedMotion | undefined)[];
+  /** Waiting records, oldest first (a ring of `queued` from queueHead). */
+  readonly queue: Int32Array;
+  queueHead = 0;
+  queued = 0;
+  constructor(readonly recordStride: number, readonly records: number) {
+    this.data = new Float64Array(records * AHEAD_STRIDE);
+    this.owners = new Array<PreparedMotion | undefined>(records).fill(undefined);
+    this.waiting = new Array<PreparedMotion | undefined>(records).fill(undefined);
+    this.queue = new Int32Array(records);
+  }
+}
+
+/** The PiecesAhead of a scene's hot records, by the array that holds them. */
+const aheadOf = new WeakMap<Float64Array, PiecesAhead>();
+
+/**
+ * The PiecesAhead for `hot` (records of `recordStride` numbers), with room for `records` of them:
+ * made on first use, and again when the scene's hot array was replaced or has more records in use
+ * (frames then derive their pieces until idle time has derived the next ones).
+ */
+export function piecesAhead(hot: Float64Array, recordStride: number, records: number): PiecesAhead {
+  const known = aheadOf.get(hot);
+  if (known !== undefined && known.records >= records) return known;
+  const ahead = new PiecesAhead(recordStride, Math.max(records, 1));
+  aheadOf.set(hot, ahead);
+  return ahead;
+}
+
+/** Derives up to `max` of the pieces waiting in `ahead`, oldest first. Returns how many. */
+export function deriveWaiting(ahead: PiecesAhead, max: number): number {
+  let done = 0;
+  const d = ahead.data;
+  while (ahead.queued > 0 && done < max) {
+    const slot = ahead.queue[ahead.queueHead]!;
+    ahead.queueHead = (ahead.queueHead + 1) % ahead.records;
+    ahead.queued--;
+    const m = ahead.waiting[slot]!;
+    ahead.waiting[slot] = undefined;
+    const a = slot * AHEAD_STRIDE;
+    // The s asked for sits where the piece goes: derivePiece reads it before it writes the piece.
+    derivePiece(m, d[a]! | 0, d, a + 1, a + 1, a + 1 + PIECE_STRIDE);
+    ahead.owners[slot] = m;
+    done++;
+  }
+  return done;
 }

@@ -33,7 +33,8 @@ describe('SceneMotion', () => {
     const fresh = prepareMotion(edited);
     ensureAllPieces(scene.motion(0));
     ensureAllPieces(fresh);
-    expect(Array.from(scene.motion(0).pieces)).toEqual(Array.from(fresh.pieces));
+    expect(Array.from(scene.motion(0).pieceShape)).toEqual(Array.from(fresh.pieceShape));
+    expect(Array.from(scene.motion(0).storedPieces)).toEqual(Array.from(fresh.storedPieces));
     expect(Array.from(scene.motion(0).seg)).toEqual(Array.from(fresh.seg));
     // Only the segments whose shape the moved key touches got new arc-length tables.
     expect(scene.motion(0).rebuiltSegments).toBeLessThan(3);

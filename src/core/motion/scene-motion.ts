@@ -9,7 +9,7 @@ import {
   MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, orientLookAt, orientPath, prepareFov, prepareOrientation,
   recordOrients, recordTarget, relinkRecord, type PreparedOrientation,
 } from './orient.ts';
-import { ensurePieces, hasPieces } from './pieces.ts';
+import { deriveWaiting, ensurePieces, hasPieces, piecesAhead } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
@@ -112,6 +112,16 @@ export class SceneMotion {
       this.aheadFrom++;
     }
     return built;
+  }
+
+  /**
+   * Derives up to `maxPieces` of the arc-length pieces that playing objects will need next going
+   * forward (the piece after the one each is in: pieces.ts, PiecesAhead), so the frame that reaches
+   * one copies it instead of deriving it. For idle time, like buildAhead: returns how many it
+   * derived, 0 when none is waiting.
+   */
+  deriveAhead(maxPieces: number): number {
+    return deriveWaiting(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces);
   }
 
   motion(index: number): PreparedMotion {

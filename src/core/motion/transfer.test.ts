@@ -26,7 +26,7 @@ describe('packMotions / unpackMotions', () => {
         const o = motions[i]!;
         expect(m.source).toBe(objects[i]);
         for (const k of ['keyCount', 'rotation', 'pathLength', 'fitTolerance', 'durationSec', 'rebuiltSegments'] as const) expect(m[k]).toBe(o[k]);
-        for (const k of ['keyPose', 'tangents', 'seg', 'pieces', 'pieceStart'] as const) expect(Array.from(m[k])).toEqual(Array.from(o[k]));
+        for (const k of ['keyPose', 'tangents', 'seg', 'pieceShape', 'storedPieces'] as const) expect(Array.from(m[k])).toEqual(Array.from(o[k]));
       });
     }));
   });
@@ -45,8 +45,8 @@ describe('packMotions / unpackMotions', () => {
       for (let i = 0; i < objects.length; i++) {
         ensureAllPieces(scene.motion(i));
         ensureAllPieces(reference.motion(i));
-        expect(Array.from(scene.motion(i).pieces)).toEqual(Array.from(reference.motion(i).pieces));
-        expect(Array.from(scene.motion(i).pieceStart)).toEqual(Array.from(reference.motion(i).pieceStart));
+        expect(Array.from(scene.motion(i).pieceShape)).toEqual(Array.from(reference.motion(i).pieceShape));
+        expect(Array.from(scene.motion(i).storedPieces)).toEqual(Array.from(reference.motion(i).storedPieces));
       }
     }), { numRuns: 60 });
   });

@@ -35,30 +35,65 @@ const sums = new Float64Array(MAX_DEPTH + 3);
 
 /** ∫_{ua}^{ub} |Q′(u)| du with absolute error about tol (segment coefficients at c[o..]). */
 export function arcLength(c: Float64Array, o: number, ua: number, ub: number, tol: number): number {
-  if (ub <= ua) return 0;
+  const io = callIo;
+  io[0] = ua;
+  io[1] = ub;
+  io[2] = tol;
+  arcLengthIo(c, o, io, 0);
+  return io[3]!;
+}
+
+const callIo = new Float64Array(4);
+
+/**
+ * arcLength with its numbers in io: ua, ub, tol at io[at..at+2], the length written to io[at + 3].
+ * For playback (pieceAtDistance): no number passes through a call (the panel rule reads its ends
+ * from the stack and writes its sum there), so it allocates nothing.
+ */
+export function arcLengthIo(c: Float64Array, o: number, io: Float64Array, at: number): void {
   const st = panels;
-  pushPanel(st, 0, ua, ub, gaussPanel(c, o, ua, ub), tol, 0);
+  if (io[at + 1]! <= io[at]!) {
+    io[at + 3] = 0;
+    return;
+  }
+  // The root panel: its ends, then its 8-point value as `whole`.
+  st[0] = io[at]!;
+  st[1] = io[at + 1]!;
+  panelAt(c, o, st, 0, 1, 2);
+  st[3] = io[at + 2]!;
+  st[4] = 0;
+  st[5] = 0;
   let top = 0, sp = 0; // top: the panel on top of the stack; sp: the sums pending
   while (top >= 0) {
-    const f = top * FRAME;
+    const f = top * FRAME, g = f + FRAME;
     const state = st[f + 5]!;
     if (state === 0) {
-      // A panel split in two halves until both agree with the whole (as before, 30 levels at most).
-      const a = st[f]!, b = st[f + 1]!, mid = (a + b) / 2;
-      const left = gaussPanel(c, o, a, mid), right = gaussPanel(c, o, mid, b);
-      const both = left + right;
+      // A panel split in two halves until both agree with the whole (as before, 30 levels at
+      // most). The next slot gets the left half (its ends and value); the right half's value goes to f + 6.
+      st[g] = st[f]!;
+      st[g + 1] = (st[f]! + st[f + 1]!) / 2;
+      panelAt(c, o, st, g, g + 1, g + 2);
+      panelAt(c, o, st, g + 1, f + 1, f + 6);
+      const both = st[g + 2]! + st[f + 6]!;
       if (st[f + 4]! >= MAX_DEPTH || Math.abs(both - st[f + 2]!) <= st[f + 3]!) {
         sums[sp++] = both;
         top--;
         continue;
       }
       st[f + 5] = 1;
-      st[f + 6] = right;
-      pushPanel(st, f + FRAME, a, mid, left, st[f + 3]! / 2, st[f + 4]! + 1);
+      // The left half next, as the recursion went (its ends and whole are in place already).
+      st[g + 3] = st[f + 3]! / 2;
+      st[g + 4] = st[f + 4]! + 1;
+      st[g + 5] = 0;
       top++;
     } else if (state === 1) {
       st[f + 5] = 2;
-      pushPanel(st, f + FRAME, (st[f]! + st[f + 1]!) / 2, st[f + 1]!, st[f + 6]!, st[f + 3]! / 2, st[f + 4]! + 1);
+      st[g] = (st[f]! + st[f + 1]!) / 2;
+      st[g + 1] = st[f + 1]!;
+      st[g + 2] = st[f + 6]!;
+      st[g + 3] = st[f + 3]! / 2;
+      st[g + 4] = st[f + 4]! + 1;
+      st[g + 5] = 0;
       top++;
     } else {
       const right = sums[--sp]!, left = sums[--sp]!;
@@ -66,16 +101,16 @@ export function arcLength(c: Float64Array, o: number, ua: number, ub: number, to
       top--;
     }
   }
-  return sums[0]!;
+  io[at + 3] = sums[0]!;
 }
 
-function pushPanel(st: Float64Array, f: number, ua: number, ub: number, whole: number, tol: number, depth: number): void {
-  st[f] = ua;
-  st[f + 1] = ub;
-  st[f + 2] = whole;
-  st[f + 3] = tol;
-  st[f + 4] = depth;
-  st[f + 5] = 0;
+/** gaussPanel over [b[ua], b[ub]] into b[out], its numbers in the array (see arcLengthIo). */
+function panelAt(c: Float64Array, o: number, b: Float64Array, ua: number, ub: number, out: number): void {
+  const a = b[ua]!, z = b[ub]!;
+  const half = (z - a) / 2, mid = (a + z) / 2;
+  let sum = 0;
+  for (let k = 0; k < 8; k++) sum += GL_W[k]! * cubicSpeed(c, o, mid + half * GL_X[k]!);
+  b[out] = sum * half;
 }
 
 /** A tolerance that is tiny against the segment's own size (and never zero). */

@@ -10,7 +10,7 @@
 // visited) in one int: with it, `pieceAtDistance` derives any one piece again, the same numbers bit
 // for bit, without the fits that decided the split (core/motion/pieces.ts keeps only this code).
 
-import { arcLength, gaussPanel, quadratureTolerance } from './arc-length.ts';
+import { arcLength, arcLengthIo, gaussPanel, quadratureTolerance } from './arc-length.ts';
 
 /** One piece: [sStart, 1 / width, c0 … c7] with u(σ) = c0 + c1 σ + … + c7 σ⁷. */
 export const PIECE_STRIDE = 10;
@@ -116,44 +116,50 @@ function buildPiece(
   list.push(sA, 1 / width, coef);
 }
 
-// Scratch for pieceAtDistance (playback is single-threaded and not re-entrant).
+// Scratch for pieceAtDistance (playback is single-threaded and not re-entrant): the fit, and the
+// numbers handed to arcLengthIo and fitNodes (ua, ub, tol or width, result).
 const refit = new Float64Array(NODES);
+const numbers = new Float64Array(4);
 
 /**
- * The piece of the segment (cubic c[o..], length `length`, shape code `shape` ≥ 2 from
+ * The piece of the segment (cubic c[o..], length c[lengthAt], shape code `shape` ≥ 2 from
  * buildInverseTable) that holds distance io[sAt]: the last piece whose start is ≤ s, as a search
  * of the built table finds it. Writes its PIECE_STRIDE numbers to io[pieceAt..] and where its window
- * ends (the next piece's start, or `length` for the last) to io[endAt]: the same numbers bit for bit
- * as buildInverseTable's, with one arc length per halving on the way down and one fit's nodes (no
- * checks), instead of the fits of every piece. Numbers travel through `io`, not as arguments or
- * results (a call's numbers are boxed: an allocation each), so playback allocates nothing.
+ * ends (the next piece's start, or the length for the last) to io[endAt]: the same numbers bit for
+ * bit as buildInverseTable's, from one arc length per halving on the way down and one fit's nodes
+ * (no checks), instead of the fits of every piece. Numbers travel through arrays, not as arguments
+ * or results (a call's numbers are boxed: an allocation each), so playback allocates nothing.
  */
-export function pieceAtDistance(c: Float64Array, o: number, length: number, shape: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+export function pieceAtDistance(c: Float64Array, o: number, lengthAt: number, shape: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+  const length = c[lengthAt]!;
   if (!(length > TINY_LENGTH)) {
     io[pieceAt] = 0;
     io[pieceAt + 1] = length > 0 ? 1 / length : 0;
-    linearFit(0, 1, refit);
+    refit.fill(0);
+    refit[1] = 1;
     for (let k = 0; k < NODES; k++) io[pieceAt + 2 + k] = refit[k]!;
     io[endAt] = length;
     return;
   }
   const s = io[sAt]!;
-  const qTol = quadratureTolerance(length);
+  const n = numbers;
+  n[2] = quadratureTolerance(length);
   // The halving replayed down to the piece that holds s, with buildPiece's arithmetic.
   let ua = 0, ub = 1, sA = 0, width = length, end = length, bit = 0;
   while (width > 0 && ((shape >> bit) & 1) === 1) {
     const um = (ua + ub) / 2;
-    const wLeft = Math.min(width, arcLength(c, o, ua, um, qTol));
+    n[0] = ua;
+    n[1] = um;
+    arcLengthIo(c, o, n, 0);
+    const wLeft = Math.min(width, n[3]!);
+    bit++;
     if (s >= sA + wLeft) {
       // The right half: its pieces start at sA + wLeft and later; skip the left half's bits.
-      let open = 1;
-      bit++;
-      while (open > 0) open += ((shape >> bit++) & 1) === 1 ? 1 : -1;
+      for (let open = 1; open > 0; bit++) open += ((shape >> bit) & 1) === 1 ? 1 : -1;
       ua = um;
       sA += wLeft;
       width -= wLeft;
     } else {
-      bit++;
       ub = um;
       end = sA + wLeft;
       width = wLeft;
@@ -162,7 +168,10 @@ export function pieceAtDistance(c: Float64Array, o: number, length: number, shap
   io[pieceAt] = sA;
   if (width > 0) {
     io[pieceAt + 1] = 1 / width;
-    fitNodes(c, o, ua, ub, width);
+    n[0] = ua;
+    n[1] = ub;
+    n[2] = width;
+    fitNodes(c, o, n);
     interpolate(nodeSigma, nodeU, refit);
   } else {
     io[pieceAt + 1] = 0;
@@ -185,7 +194,12 @@ const dd = new Float64Array(NODES);
  * `width` also fails, since it means the fixed rule missed a feature (a near-cusp) of |Q′|.
  */
 function fitPiece(c: Float64Array, o: number, ua: number, ub: number, width: number, tolS: number, coef: Float64Array): boolean {
-  const s = fitNodes(c, o, ua, ub, width);
+  const n = fitNumbers;
+  n[0] = ua;
+  n[1] = ub;
+  n[2] = width;
+  fitNodes(c, o, n);
+  const s = n[3]!;
   if (Math.abs(s - width) > tolS / 4) return false;
   interpolate(nodeSigma, nodeU, coef);
   for (let k = 0; k < NODES - 1; k++) {
@@ -198,11 +212,15 @@ function fitPiece(c: Float64Array, o: number, ua: number, ub: number, width: num
   return true;
 }
 
+const fitNumbers = new Float64Array(4);
+
 /**
- * The nodes of a fit on [ua, ub] of arc length `width` into nodeU and nodeSigma (the last σ set to
- * 1), from 8-point Gauss–Legendre on each gap; returns the summed gaps, which fitPiece checks.
+ * The nodes of a fit on [ua, ub] of arc length `width` (n[0], n[1], n[2]) into nodeU and nodeSigma
+ * (the last σ set to 1), from 8-point Gauss–Legendre on each gap; the summed gaps, which fitPiece
+ * checks, into n[3]. Numbers in an array: pieceAtDistance calls this during playback.
  */
-function fitNodes(c: Float64Array, o: number, ua: number, ub: number, width: number): number {
+function fitNodes(c: Float64Array, o: number, n: Float64Array): void {
+  const ua = n[0]!, ub = n[1]!, width = n[2]!;
   let s = 0;
   for (let k = 0; k < NODES; k++) {
     nodeU[k] = ua + (ub - ua) * NODE_SIGMA[k]!;
@@ -210,7 +228,7 @@ function fitNodes(c: Float64Array, o: number, ua: number, ub: number, width: num
     nodeSigma[k] = s / width;
   }
   nodeSigma[NODES - 1] = 1;
-  return s;
+  n[3] = s;
 }
 
 function linearFit(ua: number, ub: number, coef: Float64Array): void {
