@@ -3,7 +3,9 @@
 
 import * as THREE from 'three';
 import { SceneMotion, POSE_STRIDE, keyArrivalSec } from '../src/core/motion/index.ts';
-import { ensureAllPieces } from '../src/core/motion/pieces.ts';
+import { ensureAllPieces, writePiece } from '../src/core/motion/pieces.ts';
+import { SEG_LENGTH, SEG_STRIDE } from '../src/core/motion/prepared-motion.ts';
+import { PIECE_STRIDE } from '../src/core/timing/inverse-table.ts';
 import { segmentLengths } from '../src/core/model/pin-check.ts';
 import { solvePins } from '../src/core/timing/pins.ts';
 import type { Keyframe, SceneObject } from '../src/core/model/types.ts';
@@ -24,17 +26,32 @@ function bestOf(rounds: number, run: () => number): number {
 /** A frame-loop runner: each call measures `frames` frames and returns ns per object. */
 type Runner = (frames: number) => number;
 
-function engineRunner(objects: SceneObject[], startSec = 0): Runner {
+/** What engineRunner does between frames, the page's idle time: the next arc-length pieces are derived (pieces.ts). */
+type Idle = 'derive-ahead' | 'none';
+/** ns per object and frame spent deriving pieces ahead between the frames of all runs so far (idle time, not timed as frames). */
+const aheadSpent = { ns: 0, objectFrames: 0 };
+
+function engineRunner(objects: SceneObject[], startSec = 0, idle: Idle = 'derive-ahead'): Runner {
   const motion = new SceneMotion(objects);
-  // The frame loop once every segment has been entered (its pieces built: first_entry_ns_per_segment
+  // The frame loop once every segment has been entered (its table built: first_entry_ns_per_segment
   // reports that cost), so the figure is the steady per-frame cost, as before pieces were lazy.
   enterEverySegment(motion);
   const out = new Float32Array(objects.length * POSE_STRIDE);
   let t = startSec;
   return (frames) => {
-    const start = process.hrtime.bigint();
-    for (let f = 0; f < frames; f++) motion.evaluate((t += 1 / 60), out);
-    return Number(process.hrtime.bigint() - start) / frames / objects.length;
+    let ns = 0n;
+    for (let f = 0; f < frames; f++) {
+      if (idle === 'derive-ahead') {
+        const idleStart = process.hrtime.bigint();
+        motion.deriveAhead(Infinity);
+        aheadSpent.ns += Number(process.hrtime.bigint() - idleStart);
+        aheadSpent.objectFrames += objects.length;
+      }
+      const start = process.hrtime.bigint();
+      motion.evaluate((t += 1 / 60), out);
+      ns += process.hrtime.bigint() - start;
+    }
+    return Number(ns) / frames / objects.length;
   };
 }
 
@@ -213,10 +230,11 @@ function prepareVersusGetLengths(objects: readonly SceneObject[], rounds: number
 }
 
 /**
- * Heap (JS heap and array buffers) of a SceneMotion of `objects`, right after preparing and after
- * every segment has been entered once (a played-through scene, all arc-length pieces built).
+ * Heap (JS heap and array buffers) of a SceneMotion of `objects`, right after preparing, after
+ * every segment has been entered once (a played-through scene, every arc-length table built), and
+ * while playing: 10 s of frames with the next pieces derived between them (pieces.ts, PiecesAhead).
  */
-function heapMb(objects: SceneObject[]): { prepared: number; played: number } {
+function heapMb(objects: SceneObject[]): { prepared: number; played: number; playing: number } {
   const gc = (globalThis as { gc?: () => void }).gc;
   if (gc === undefined) throw new Error('run with node --expose-gc (npm run bench does)');
   const used = () => { gc(); gc(); const m = process.memoryUsage(); return m.heapUsed + m.arrayBuffers; };
@@ -225,8 +243,50 @@ function heapMb(objects: SceneObject[]): { prepared: number; played: number } {
   const prepared = used();
   enterEverySegment(motion);
   const played = used();
+  const out = new Float32Array(objects.length * POSE_STRIDE);
+  for (let f = 0; f < 600; f++) {
+    motion.deriveAhead(Infinity);
+    motion.evaluate(f / 60, out);
+  }
+  const playing = used() - out.byteLength;
   if (motion.count !== objects.length) throw new Error('unreachable');
-  return { prepared: (prepared - before) / (1 << 20), played: (played - before) / (1 << 20) };
+  const mb = (bytes: number) => (bytes - before) / (1 << 20);
+  return { prepared: mb(prepared), played: mb(played), playing: mb(playing) };
+}
+
+/**
+ * What deriving a built segment's pieces again costs (pieces.ts: a segment keeps its shape, not its
+ * pieces): every piece of every segment of `objects`, in order, as playing it forward does with no
+ * idle time to derive them ahead. ns per segment and per piece, best of `rounds`.
+ */
+function rederiveNs(objects: readonly SceneObject[], rounds: number): { perSegment: number; perPiece: number } {
+  const motion = new SceneMotion(objects);
+  enterEverySegment(motion);
+  const io = new Float64Array(2 + PIECE_STRIDE);
+  let segments = 0, pieces = 0;
+  const run = () => {
+    segments = 0;
+    pieces = 0;
+    const start = process.hrtime.bigint();
+    for (let k = 0; k < motion.count; k++) {
+      const m = motion.motion(k);
+      for (let i = 0; i < m.keyCount - 1; i++) {
+        const length = m.seg[i * SEG_STRIDE + SEG_LENGTH]!;
+        segments++;
+        // From the first piece, each window's end is where the next one starts.
+        io[0] = 0;
+        for (;;) {
+          writePiece(m, i, io, 0, 2, 1);
+          pieces++;
+          if (!(io[1]! < length) || !(io[1]! > io[0]!)) break;
+          io[0] = io[1]!;
+        }
+      }
+    }
+    return Number(process.hrtime.bigint() - start);
+  };
+  const best = bestOf(rounds, run);
+  return { perSegment: best / segments, perPiece: best / pieces };
 }
 
 /**
@@ -290,6 +350,18 @@ const loop = frameLoopNs(engineRunner(objects), threeMixerRunner(objects, motion
 results.engine_ns_per_object = loop.engine;
 results.three_mixer_ns_per_object = loop.mixer;
 results.mixer_over_engine = results.three_mixer_ns_per_object / results.engine_ns_per_object;
+// The idle time those frames had between them (the next arc-length pieces derived: pieces.ts), and
+// the same frames with no idle time at all (a video export, or a scene too big for idle time), in
+// alternating rounds: every frame then derives the pieces it enters itself.
+results.engine_ahead_idle_ns_per_object = aheadSpent.ns / aheadSpent.objectFrames;
+{
+  const withIdle = engineRunner(objects), noIdle = engineRunner(objects, 0, 'none');
+  withIdle(60);
+  noIdle(60);
+  const [withNs, noNs] = interleavedBest([() => withIdle(60), () => noIdle(60)], 8);
+  results.engine_no_idle_ns_per_object = noNs!;
+  results.engine_no_idle_over_idle = noNs! / withNs!;
+}
 // The same objects after their last key, every one in its final hold: a hold already standing in
 // the output is not written again (core/motion/evaluate.ts), so this is the loop's own cost.
 const [travelNs, heldNs] = interleavedBest([engineRunner(objects), engineRunner(objects, 1e6)].map((run) => { run(60); return () => run(60); }), 8);
@@ -329,6 +401,10 @@ results.orient_path_bank0_over_keys = pathUnbankedNs! / keysNs!;
 const heap10k = heapMb(objects);
 results.heap_mb_10000_objects = heap10k.prepared;
 results.heap_mb_10000_objects_played = heap10k.played;
+results.heap_mb_10000_objects_playing = heap10k.playing;
+const rederive = rederiveNs(objects.slice(0, 1000), 3);
+results.rederive_ns_per_segment = rederive.perSegment;
+results.rederive_ns_per_piece = rederive.perPiece;
 Object.assign(results, timingFigures(objects));
 results.prepare_ms_10000_objects = prepareMs;
 const prep = prepareVersusGetLengths(objects.slice(0, 1000), 5);
@@ -341,5 +417,6 @@ results.prepare_and_first_entry_over_three_getlengths = (prep.prepare + prep.fir
 const heap100k = heapMb(randomObjects(100_000, KEYS, 2));
 results.heap_mb_100000_objects = heap100k.prepared;
 results.heap_mb_100000_objects_played = heap100k.played;
+results.heap_mb_100000_objects_playing = heap100k.playing;
 for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);
 console.log(JSON.stringify(results));

@@ -179,10 +179,11 @@ export function startApp(): Editor<Viewport> {
     requestAnimationFrame(loop);
   };
   requestAnimationFrame(loop);
-  // Arc-length pieces no frame has needed yet are built in idle time (core/motion/pieces.ts), so a
-  // jump of the playhead later finds them ready instead of building one per object in one frame.
+  // Arc-length tables no frame has needed yet are built in idle time (core/motion/pieces.ts), so a
+  // jump of the playhead later finds them ready instead of building one per object in one frame;
+  // and the piece each playing object needs next is derived there, so a frame copies it.
   const ahead = (deadline: IdleDeadline) => {
-    while (deadline.timeRemaining() > 2 && editor.motion.buildAhead(32) > 0);
+    while (deadline.timeRemaining() > 2 && editor.motion.deriveAhead(64) + editor.motion.buildAhead(32) > 0);
     requestIdleCallback(ahead);
   };
   requestIdleCallback(ahead);
