@@ -81,6 +81,24 @@ describe('arc-length pieces derived from a segment shape', () => {
     expect(m.pieceShape[3]).toBe(shape);
   });
 
+  it('a played-through scene keeps one int per segment for its pieces, not its tables (the heap of issue 17)', () => {
+    // Random 8-key objects as the heap bench plays them: every segment entered once.
+    const random = (seed: number) => () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    const r = random(7);
+    const objects = Array.from({ length: 300 }, (_, o) => makeObject(Array.from({ length: 8 }, () => key([r() * 80 - 40, r() * 20, r() * 80 - 40], { speed: 1 + r() * 9 })), 'catmull-rom', 'euler', `o${o}`));
+    const scene = new SceneMotion(objects);
+    let tableBytes = 0, keptBytes = 0;
+    for (let k = 0; k < scene.count; k++) {
+      const m = scene.motion(k);
+      ensureAllPieces(m);
+      for (let i = 0; i < m.keyCount - 1; i++) tableBytes += eagerTable(m, i).byteLength;
+      keptBytes += m.pieceShape.byteLength + m.storedPieces.byteLength;
+    }
+    // About 490 bytes of table per segment; kept: 4 bytes per segment and the rare stored table.
+    expect(tableBytes / (300 * 7)).toBeGreaterThan(300);
+    expect(keptBytes).toBeLessThan(tableBytes / 20);
+  });
+
   it('every piece derived from the shape is the built table\'s, bit for bit, with the next piece\'s start as its window end', () => {
     fc.assert(fc.property(objectArb(2, 9), fc.array(fc.nat(), { maxLength: 12 }), (object, order) => {
       const m = prepareMotion(object);

@@ -1,0 +1,41 @@
+// arcLength runs its adaptive rule on a stack instead of recursing (so playback can call it without
+// allocating): it must give the recursion's numbers bit for bit.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { arcLength, arcLengthIo, gaussPanel, quadratureTolerance, segmentLength } from './arc-length.ts';
+
+/** The recursive rule arcLength used before, kept here as the reference. */
+function recursive(c: Float64Array, o: number, ua: number, ub: number, whole: number, tol: number, depth: number): number {
+  const mid = (ua + ub) / 2;
+  const left = gaussPanel(c, o, ua, mid), right = gaussPanel(c, o, mid, ub);
+  const both = left + right;
+  if (depth >= 30 || Math.abs(both - whole) <= tol) return both;
+  return recursive(c, o, ua, mid, left, tol / 2, depth + 1) + recursive(c, o, mid, ub, right, tol / 2, depth + 1);
+}
+
+const reference = (c: Float64Array, ua: number, ub: number, tol: number) => (ub <= ua ? 0 : recursive(c, 0, ua, ub, gaussPanel(c, 0, ua, ub), tol, 0));
+
+const coefficient = fc.double({ min: -50, max: 50, noNaN: true });
+const cubic = fc.array(coefficient, { minLength: 12, maxLength: 12 }).map((a) => Float64Array.from(a));
+
+describe('arcLength on a stack', () => {
+  it('gives the recursive rule\'s length bit for bit, on any cubic and interval, at the tolerances the engine uses', () => {
+    fc.assert(fc.property(cubic, fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.integer({ min: -14, max: -2 }), (c, a, b, exponent) => {
+      const tol = 10 ** exponent * gaussPanel(c, 0, 0, 1) + 1e-18;
+      const ua = Math.min(a, b), ub = Math.max(a, b);
+      expect(arcLength(c, 0, ua, ub, tol)).toBe(reference(c, ua, ub, tol));
+      const io = Float64Array.of(ua, ub, tol, NaN);
+      arcLengthIo(c, 0, io, 0);
+      expect(io[3]).toBe(reference(c, ua, ub, tol));
+    }), { numRuns: 400 });
+  });
+
+  it('a cusp (the speed falls to zero inside) splits deep and still agrees; an empty interval is 0', () => {
+    // x = (u − 0.3)³ · 3: the speed 9 (u − 0.3)² vanishes at u = 0.3.
+    const c = Float64Array.of(3, -2.7, 0.81, -0.081, 0, 0, 0, 0, 0, 0, 0, 0);
+    const tol = quadratureTolerance(segmentLength(c, 0));
+    expect(arcLength(c, 0, 0, 1, tol)).toBe(reference(c, 0, 1, tol));
+    expect(arcLength(c, 0, 0.5, 0.5, tol)).toBe(0);
+    expect(arcLength(c, 0, 0.7, 0.2, tol)).toBe(0);
+  });
+});
