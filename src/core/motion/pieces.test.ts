@@ -239,7 +239,7 @@ describe('SceneMotion.buildAhead', () => {
 });
 
 describe('SceneMotion.deriveAhead', () => {
-  it('derives the piece each playing object needs next; playing forward, backward, looping, seeking and editing gives the same numbers as a scene keeping its tables', () => {
+  it('derives the piece each playing object needs next; playing forward, backward, looping, seeking, editing, deleting and adding gives the same numbers as a scene keeping its tables', () => {
     fc.assert(fc.property(fc.array(objectArb(2, 7), { minLength: 1, maxLength: 5 }), fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 1, maxLength: 12 }), fc.nat(), (list, seeds, budget) => {
       const objects = list.map((o, i) => ({ ...o, id: `o${i}` as SceneObject['id'] }));
       const scene = new SceneMotion(objects), kept = new SceneMotion();
@@ -263,7 +263,13 @@ describe('SceneMotion.deriveAhead', () => {
       scene.sync(edited);
       kept.sync(edited);
       for (let i = 0; i < kept.count; i++) storeUnbuilt(kept.motion(i));
-      for (const t of forward) frame(t);
+      for (const t of forward.slice(0, 60)) frame(t);
+      // The first object deleted and a new one added (records stay in their slots; a freed one is reused).
+      const spliced = [...edited.slice(1), { ...edited[0]!, id: 'added' as SceneObject['id'] }];
+      scene.sync(spliced);
+      kept.sync(spliced);
+      for (let i = 0; i < kept.count; i++) storeUnbuilt(kept.motion(i));
+      for (const t of forward.slice(60)) frame(t);
     }), { numRuns: 60 });
   });
 

@@ -85,7 +85,8 @@ export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: 
   d[a] = next;
   d[a + 1] = from;
   ahead.owners[slot] = undefined;
-  if (ahead.waiting[slot] === undefined) {
+  if (ahead.inQueue[slot] === 0) {
+    ahead.inQueue[slot] = 1;
     ahead.queue[(ahead.queueHead + ahead.queued) % ahead.records] = slot;
     ahead.queued++;
   }
@@ -131,8 +132,10 @@ export class PiecesAhead {
   readonly owners: (PreparedMotion | undefined)[];
   /** The motion a waiting record's piece is for (undefined: not waiting). */
   readonly waiting: (PreparedMotion | undefined)[];
-  /** Waiting records, oldest first (a ring of `queued` from queueHead). */
+  /** Waiting records, oldest first (a ring of `queued` from queueHead), each at most once. */
   readonly queue: Int32Array;
+  /** Per record: 1 while it is in the queue (a forgotten one stays there until its turn). */
+  readonly inQueue: Uint8Array;
   queueHead = 0;
   queued = 0;
   constructor(readonly recordStride: number, readonly records: number) {
@@ -140,6 +143,7 @@ export class PiecesAhead {
     this.owners = new Array<PreparedMotion | undefined>(records).fill(undefined);
     this.waiting = new Array<PreparedMotion | undefined>(records).fill(undefined);
     this.queue = new Int32Array(records);
+    this.inQueue = new Uint8Array(records);
   }
 }
 
@@ -167,7 +171,9 @@ export function deriveWaiting(ahead: PiecesAhead, max: number): number {
     const slot = ahead.queue[ahead.queueHead]!;
     ahead.queueHead = (ahead.queueHead + 1) % ahead.records;
     ahead.queued--;
-    const m = ahead.waiting[slot]!;
+    ahead.inQueue[slot] = 0;
+    const m = ahead.waiting[slot];
+    if (m === undefined) continue; // forgotten while it waited
     ahead.waiting[slot] = undefined;
     const a = slot * AHEAD_STRIDE;
     // The s asked for sits where the piece goes: derivePiece reads it before it writes the piece.
@@ -176,4 +182,15 @@ export function deriveWaiting(ahead: PiecesAhead, max: number): number {
     done++;
   }
   return done;
+}
+
+/**
+ * Record `slot` of `hot` was given another preparation or freed: its piece derived ahead and its
+ * wait are dropped (they would keep the old motion alive, and could never be used).
+ */
+export function forgetAhead(hot: Float64Array, slot: number): void {
+  const ahead = aheadOf.get(hot);
+  if (ahead === undefined || slot >= ahead.records) return;
+  ahead.owners[slot] = undefined;
+  ahead.waiting[slot] = undefined;
 }

@@ -9,7 +9,7 @@ import {
   MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, orientLookAt, orientPath, prepareFov, prepareOrientation,
   recordOrients, recordTarget, relinkRecord, type PreparedOrientation,
 } from './orient.ts';
-import { deriveWaiting, ensurePieces, hasPieces, piecesAhead } from './pieces.ts';
+import { deriveWaiting, ensurePieces, forgetAhead, hasPieces, piecesAhead } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
@@ -197,6 +197,7 @@ export class SceneMotion {
     }
     for (const gone of byId.values()) {
       this.freeSlots.push(gone.slot);
+      forgetAhead(this.hot, gone.slot);
       if (gone.rec >= 0) this.freeRecords.push(gone.rec);
     }
     const motions = new Array<PreparedMotion>(inserted);
@@ -228,6 +229,7 @@ export class SceneMotion {
         fovs[j] = prepareFov(object, DEFAULTS.fovDeg);
         this.durations[i] = m.durationSec;
         clearHotRecord(this.hot, slot * HOT_STRIDE);
+        forgetAhead(this.hot, slot);
         this.recordAt[i] = this.placeRecord(orients[j], previous?.rec ?? -1);
       }
       this.frameKind[i] = this.kindOf(orients[j], this.recordAt[i]);
@@ -383,6 +385,7 @@ export class SceneMotion {
     this.frameKind[i] = this.kindOf(p, this.recordAt[i]);
     this.fovs[i] = prepareFov(object, DEFAULTS.fovDeg);
     clearHotRecord(this.hot, slot * HOT_STRIDE);
+    forgetAhead(this.hot, slot);
   }
 
   /**

@@ -49,10 +49,10 @@ export class PieceList {
 // when it is a fit (its coefficients depend on its u range and width only) or has zero width; a
 // piece kept as a straight line because it is shorter than the tolerance, or kept unfitted at the
 // depth limit, depends on more than that, so such a segment has no code (SHAPE_NONE) and its
-// caller stores its pieces instead, as does a segment of more than MAX_CODE_PIECES pieces.
+// caller stores its pieces instead, as does a segment of more than 15 pieces (MAX_CODE_BITS).
 /** No code: the segment's pieces cannot be derived from a shape (see above); store them. */
 export const SHAPE_NONE = 1;
-/** 2 · pieces − 1 bits and the end bit fit in a positive int32. */
+/** Bits a code may use before its end bit: 2 · pieces − 1 < 30, so at most 15 pieces, and the code stays a positive int32. */
 const MAX_CODE_BITS = 30;
 let shapeBits = 0;
 let shapeLength = 0;
