@@ -1,13 +1,14 @@
 // The arc-length pieces of a segment are not kept: a segment keeps only the shape of its halving,
 // one int (timing/inverse-table.ts), and the piece the playhead is in is derived from it when the
 // playhead (or a query) enters that piece, the same numbers bit for bit as the built table's. So a
-// played-through scene holds no more than a prepared one (10,000 objects × 8 keys: 31 MB, not 65 MB
-// with every piece kept), and a segment entered again costs no rebuild of its table.
+// played-through scene holds no more than a prepared one (10,000 objects × 8 keys: 30 MB, where
+// keeping every table took 65 MB), and a segment entered again builds no table.
 //
-// The shape comes from building the segment's whole table once, on its first entry (about 25 µs
-// per segment; buildAhead does it in idle time). A segment whose pieces a shape cannot give (more
-// than 15 pieces, a piece kept as a straight line or unfitted at the depth limit: a few in 10,000)
-// keeps its pieces instead, in `storedPieces`.
+// The shape comes from building the segment's whole table once, on its first entry (buildAhead does
+// it in idle time). Deriving a piece costs a few µs (its arc lengths), so a scene derives the piece
+// each object needs next in idle time too (PiecesAhead, below) and a frame copies it. A segment whose
+// pieces a shape cannot give (more than 15 pieces, a piece kept as a straight line or unfitted at
+// the depth limit: 19 of the bench scene's 70,000) keeps its pieces instead, in `storedPieces`.
 //
 // pieceShape[i]: 0 until segment i is built; ≥ 2 its shape code; < 0 its pieces are stored at
 // storedPieces[−code − 1]: their count, then PIECE_STRIDE numbers each.
