@@ -278,7 +278,7 @@ function rederiveNs(objects: readonly SceneObject[], rounds: number): { perSegme
         for (;;) {
           writePiece(m, i, io, 0, 2, 1);
           pieces++;
-          if (!(io[1]! < length) || !(io[1]! > io[0]!)) break;
+          if (!(io[1]! < length) || !(io[1]! > io[0])) break;
           io[0] = io[1]!;
         }
       }
