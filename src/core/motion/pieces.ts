@@ -1,44 +1,197 @@
-// The arc-length pieces of a segment are built when the playhead (or a query) first needs them,
-// not when the object is prepared: preparing computes lengths and timing only (a few µs per
-// segment), and the degree-7 inverse u(s) (timing/inverse-table.ts, about 25 µs per segment)
-// waits until the segment is entered. A segment whose pieces are not built yet has none:
-// pieceStart[i] === pieceStart[i + 1]; a built one has at least one. Pieces stay in segment order
-// whatever order the segments are entered in, so a fully entered motion holds exactly the array an
-// eager preparation would (the same pieces, bit for bit).
+// The arc-length pieces of a segment are not kept: a segment keeps only the shape of its halving,
+// one int (timing/inverse-table.ts), and the piece the playhead is in is derived from it when the
+// playhead (or a query) enters that piece, the same numbers bit for bit as the built table's. So a
+// played-through scene holds no more than a prepared one (10,000 objects × 8 keys: 30 MB, where
+// keeping every table took 65 MB), and a segment entered again builds no table.
+//
+// The shape comes from building the segment's whole table once, on its first entry (buildAhead does
+// it in idle time). Deriving a piece costs a few µs (its arc lengths), so a scene derives the piece
+// each object needs next in idle time too (PiecesAhead, below) and a frame copies it. A segment whose
+// pieces a shape cannot give (more than 15 pieces, a piece kept as a straight line or unfitted at
+// the depth limit: 19 of the bench scene's 70,000) keeps its pieces instead, in `storedPieces`.
+//
+// pieceShape[i]: 0 until segment i is built; ≥ 2 its shape code; < 0 its pieces are stored at
+// storedPieces[−code − 1]: their count, then PIECE_STRIDE numbers each.
 
-import { PIECE_STRIDE, PieceList, buildInverseTable } from '../timing/inverse-table.ts';
+import { PIECE_STRIDE, PieceList, SHAPE_NONE, buildInverseTable, pieceAtDistance } from '../timing/inverse-table.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
-// One segment's pieces are built here, then copied into the motion at their place (prepare and
-// playback are single-threaded and do not re-enter).
+// One segment's table is built here (prepare and playback are single-threaded and do not re-enter).
 const scratch = new PieceList();
 
-/** Whether segment i of m has its arc-length pieces. */
+/** Whether segment i of m has been built (its shape, or its stored pieces, are known). */
 export function hasPieces(m: PreparedMotion, i: number): boolean {
-  return m.pieceStart[i] !== m.pieceStart[i + 1];
+  return m.pieceShape[i] !== 0;
 }
 
 /**
- * Builds segment i's pieces if it has none yet, and inserts them in order (m.pieces is replaced by
- * an array one segment longer; pieceStart after i shifts). Allocates once per segment, never per frame.
+ * Builds segment i's table if it was never built, and keeps its shape (or, rarely, its pieces).
+ * Allocates once per segment (a stored segment grows storedPieces), never per frame.
  */
 export function ensurePieces(m: PreparedMotion, i: number): void {
-  const ps = m.pieceStart;
-  if (ps[i] !== ps[i + 1]) return;
+  if (m.pieceShape[i] !== 0) return;
   scratch.count = 0;
   const so = i * SEG_STRIDE;
   const count = buildInverseTable(m.seg, so + SEG_CUBIC, m.seg[so + SEG_LENGTH]!, m.fitTolerance, scratch);
-  const at = ps[i]! * PIECE_STRIDE, added = count * PIECE_STRIDE;
-  const old = m.pieces;
-  const grown = new Float64Array(old.length + added);
-  grown.set(old.subarray(0, at));
-  grown.set(scratch.data.subarray(0, added), at);
-  grown.set(old.subarray(at), at + added);
-  m.pieces = grown;
-  for (let k = i + 1; k < ps.length; k++) ps[k] = ps[k]! + count;
+  if (scratch.shape !== SHAPE_NONE) {
+    m.pieceShape[i] = scratch.shape;
+    return;
+  }
+  const old = m.storedPieces;
+  const grown = new Float64Array(old.length + 1 + count * PIECE_STRIDE);
+  grown.set(old);
+  grown[old.length] = count;
+  grown.set(scratch.data.subarray(0, count * PIECE_STRIDE), old.length + 1);
+  m.storedPieces = grown;
+  m.pieceShape[i] = -(old.length + 1);
 }
 
-/** Builds every segment's pieces that is not built yet (a played-through motion; bench and tests). */
+/** Builds every segment that was never built (bench and tests: a played-through motion). */
 export function ensureAllPieces(m: PreparedMotion): void {
   for (let i = 0; i < m.keyCount - 1; i++) ensurePieces(m, i);
+}
+
+/**
+ * The piece of segment i that holds distance s = io[sAt] (the last piece starting at or before s):
+ * its PIECE_STRIDE numbers into io[pieceAt..] and the end of its window (the next piece's start, or
+ * the segment's length for the last) into io[endAt]. Builds the segment first if it never was.
+ * When io is a scene's hot records (PiecesAhead), the piece is copied from the one derived ahead for
+ * this record if that is it, and the piece after it is asked for next.
+ * Numbers go through io, not as arguments: playback calls this and allocates nothing.
+ */
+export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+  const ahead = aheadOf.get(io);
+  // The record that holds these offsets.
+  const slot = ahead === undefined ? -1 : Math.floor(sAt / ahead.recordStride);
+  if (ahead === undefined || slot >= ahead.records) {
+    derivePiece(m, i, io, sAt, pieceAt, endAt);
+    return;
+  }
+  const d = ahead.data, a = slot * AHEAD_STRIDE, s = io[sAt]!;
+  if (ahead.owners[slot] === m && d[a] === i && s >= d[a + 1]! && s < d[a + 1 + PIECE_STRIDE]!) {
+    for (let k = 0; k < PIECE_STRIDE; k++) io[pieceAt + k] = d[a + 1 + k]!;
+    io[endAt] = d[a + 1 + PIECE_STRIDE]!;
+  } else {
+    derivePiece(m, i, io, sAt, pieceAt, endAt);
+  }
+  // Going forward, this record needs the next piece next: from this window's end, or the next
+  // segment's first. It waits in the queue for deriveAhead (written here, not passed: no boxing).
+  const end = io[endAt]!;
+  let next = i, from = end;
+  if (!(end < m.seg[i * SEG_STRIDE + SEG_LENGTH]!)) {
+    next = i + 1;
+    from = 0;
+  }
+  if (next >= m.keyCount - 1) return;
+  d[a] = next;
+  d[a + 1] = from;
+  ahead.owners[slot] = undefined;
+  if (ahead.inQueue[slot] === 0) {
+    ahead.inQueue[slot] = 1;
+    ahead.queue[(ahead.queueHead + ahead.queued) % ahead.records] = slot;
+    ahead.queued++;
+  }
+  ahead.waiting[slot] = m;
+}
+
+function derivePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+  ensurePieces(m, i);
+  const so = i * SEG_STRIDE;
+  const shape = m.pieceShape[i]!;
+  if (shape > 0) {
+    pieceAtDistance(m.seg, so + SEG_CUBIC, so + SEG_LENGTH, shape, io, sAt, pieceAt, endAt);
+    return;
+  }
+  // A stored segment: a binary search over its pieces' starts.
+  const pieces = m.storedPieces, s = io[sAt]!;
+  const first = -shape, count = pieces[first - 1]!;
+  let lo = 0, hi = count - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (pieces[first + mid * PIECE_STRIDE]! <= s) lo = mid;
+    else hi = mid - 1;
+  }
+  const p = first + lo * PIECE_STRIDE;
+  const end = lo + 1 < count ? pieces[p + PIECE_STRIDE]! : m.seg[so + SEG_LENGTH]!;
+  for (let k = 0; k < PIECE_STRIDE; k++) io[pieceAt + k] = pieces[p + k]!;
+  io[endAt] = end;
+}
+
+/** Per record: the segment, the piece (PIECE_STRIDE numbers), the end of its window. */
+const AHEAD_STRIDE = PIECE_STRIDE + 2;
+
+/**
+ * Pieces derived ahead for a scene's hot records (SceneMotion), one per record: the piece its
+ * playhead needs next going forward. A frame that leaves its piece asks for the next (writePiece
+ * queues it), idle time derives it (deriveWaiting), and the frame that reaches it copies it instead
+ * of deriving it (several µs). 12 numbers per record; a piece belongs to one motion and segment.
+ */
+export class PiecesAhead {
+  /** Per record: the segment, the piece, its window's end; while waiting: the segment and the s asked for. */
+  readonly data: Float64Array;
+  /** The motion whose piece data holds, undefined while it waits. */
+  readonly owners: (PreparedMotion | undefined)[];
+  /** The motion a waiting record's piece is for (undefined: not waiting). */
+  readonly waiting: (PreparedMotion | undefined)[];
+  /** Waiting records, oldest first (a ring of `queued` from queueHead), each at most once. */
+  readonly queue: Int32Array;
+  /** Per record: 1 while it is in the queue (a forgotten one stays there until its turn). */
+  readonly inQueue: Uint8Array;
+  queueHead = 0;
+  queued = 0;
+  constructor(readonly recordStride: number, readonly records: number) {
+    this.data = new Float64Array(records * AHEAD_STRIDE);
+    this.owners = new Array<PreparedMotion | undefined>(records).fill(undefined);
+    this.waiting = new Array<PreparedMotion | undefined>(records).fill(undefined);
+    this.queue = new Int32Array(records);
+    this.inQueue = new Uint8Array(records);
+  }
+}
+
+/** The PiecesAhead of a scene's hot records, by the array that holds them. */
+const aheadOf = new WeakMap<Float64Array, PiecesAhead>();
+
+/**
+ * The PiecesAhead for `hot` (records of `recordStride` numbers), with room for `records` of them:
+ * made on first use, and again when the scene's hot array was replaced or has more records in use
+ * (frames then derive their pieces until idle time has derived the next ones).
+ */
+export function piecesAhead(hot: Float64Array, recordStride: number, records: number): PiecesAhead {
+  const known = aheadOf.get(hot);
+  if (known !== undefined && known.records >= records) return known;
+  const ahead = new PiecesAhead(recordStride, Math.max(records, 1));
+  aheadOf.set(hot, ahead);
+  return ahead;
+}
+
+/** Derives up to `max` of the pieces waiting in `ahead`, oldest first. Returns how many. */
+export function deriveWaiting(ahead: PiecesAhead, max: number): number {
+  let done = 0;
+  const d = ahead.data;
+  while (ahead.queued > 0 && done < max) {
+    const slot = ahead.queue[ahead.queueHead]!;
+    ahead.queueHead = (ahead.queueHead + 1) % ahead.records;
+    ahead.queued--;
+    ahead.inQueue[slot] = 0;
+    const m = ahead.waiting[slot];
+    if (m === undefined) continue; // forgotten while it waited
+    ahead.waiting[slot] = undefined;
+    const a = slot * AHEAD_STRIDE;
+    // The s asked for sits where the piece goes: derivePiece reads it before it writes the piece.
+    derivePiece(m, d[a]! | 0, d, a + 1, a + 1, a + 1 + PIECE_STRIDE);
+    ahead.owners[slot] = m;
+    done++;
+  }
+  return done;
+}
+
+/**
+ * Record `slot` of `hot` was given another preparation or freed: its piece derived ahead and its
+ * wait are dropped (they would keep the old motion alive, and could never be used).
+ */
+export function forgetAhead(hot: Float64Array, slot: number): void {
+  const ahead = aheadOf.get(hot);
+  if (ahead === undefined || slot >= ahead.records) return;
+  ahead.owners[slot] = undefined;
+  ahead.waiting[slot] = undefined;
 }

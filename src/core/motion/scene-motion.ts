@@ -9,7 +9,7 @@ import {
   MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, orientLookAt, orientPath, prepareFov, prepareOrientation,
   recordOrients, recordTarget, relinkRecord, type PreparedOrientation,
 } from './orient.ts';
-import { ensurePieces, hasPieces } from './pieces.ts';
+import { deriveWaiting, ensurePieces, forgetAhead, hasPieces, piecesAhead } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
 import type { PreparedMotion } from './prepared-motion.ts';
@@ -114,6 +114,16 @@ export class SceneMotion {
     return built;
   }
 
+  /**
+   * Derives up to `maxPieces` of the arc-length pieces that playing objects will need next going
+   * forward (the piece after the one each is in: pieces.ts, PiecesAhead), so the frame that reaches
+   * one copies it instead of deriving it. For idle time, like buildAhead: returns how many it
+   * derived, 0 when none is waiting.
+   */
+  deriveAhead(maxPieces: number): number {
+    return deriveWaiting(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces);
+  }
+
   motion(index: number): PreparedMotion {
     const m = this.motions[index];
     if (m === undefined) throw new RangeError(`no object at index ${index}`);
@@ -187,6 +197,7 @@ export class SceneMotion {
     }
     for (const gone of byId.values()) {
       this.freeSlots.push(gone.slot);
+      forgetAhead(this.hot, gone.slot);
       if (gone.rec >= 0) this.freeRecords.push(gone.rec);
     }
     const motions = new Array<PreparedMotion>(inserted);
@@ -218,6 +229,7 @@ export class SceneMotion {
         fovs[j] = prepareFov(object, DEFAULTS.fovDeg);
         this.durations[i] = m.durationSec;
         clearHotRecord(this.hot, slot * HOT_STRIDE);
+        forgetAhead(this.hot, slot);
         this.recordAt[i] = this.placeRecord(orients[j], previous?.rec ?? -1);
       }
       this.frameKind[i] = this.kindOf(orients[j], this.recordAt[i]);
@@ -373,6 +385,7 @@ export class SceneMotion {
     this.frameKind[i] = this.kindOf(p, this.recordAt[i]);
     this.fovs[i] = prepareFov(object, DEFAULTS.fovDeg);
     clearHotRecord(this.hot, slot * HOT_STRIDE);
+    forgetAhead(this.hot, slot);
   }
 
   /**
