@@ -57,10 +57,17 @@ const R_LO = 10; // the knot interval holds lo ≤ u < hi
 const R_HI = 11;
 const R_U0 = 12;
 const R_INV_WIDTH = 13;
-const R_Q = 14; // the knot frame's quaternion (4)
-const R_A = 18; // its tangent (3)
-const R_R = 21; // its normal (3)
-const R_C = 24; // θ's coefficients (FIT_TERMS)
+const R_Q = 14; // the knot frame's quaternion with the plain axes, forward +x and up +y (4)
+// Q′(u) in the knot frame (its tangent a, normal r and side a × r): per axis the quadratic's
+// coefficients k2, k1, k0 (3 × 3). Q″ in that frame is its derivative, 2 k2 u + k1.
+const R_D = 18;
+const R_C = 27; // θ's coefficients (FIT_TERMS)
+const R_TINY = R_C + FIT_TERMS; // below this |Q′|², Q′ counts as zero (the segment's own scale)
+const R_HALF_COS = R_TINY + 1; // cos and sin of half the phase's constant angle: closing twist and roll at its start
+const R_HALF_SIN = R_TINY + 2;
+const R_VARIES = R_TINY + 3; // 1 when roll or the closing twist changes along the phase
+const R_PLAIN = R_TINY + 4; // 1 for forward +x, up +y: no axes quaternion to apply
+const R_AXES = R_TINY + 5; // the quaternion taking the local axes to the plain ones (4)
 // look-at, in the knot interval's place
 const R_TARGET = 10; // target index (−1 a fixed point, −2 an id not in the scene)
 const R_POINT = 11; // the fixed point (3)
@@ -69,7 +76,7 @@ const R_AXIS_COLUMN = 19; // per local axis x, y, z: 0 forward, 1 up, 2 forward 
 const R_AXIS_SIGN = 22; // (3)
 const R_HAS_ROLL = 25; // 1 when a key has a roll (else a look-at frame never reads the hot record)
 const R_PLAIN_AXES = 26; // 1 for forward +x, up +y: the frame's columns are the rotation's
-export const REC_STRIDE = R_C + FIT_TERMS;
+export const REC_STRIDE = R_AXES + 4;
 
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
@@ -78,6 +85,8 @@ export interface PreparedOrientation {
   readonly axisSign: Float64Array;
   /** The local forward axis as a vector. */
   readonly forward: Float64Array;
+  /** The rotation taking the local forward and up axes to +x and +y (the identity for the default axes). */
+  readonly axesQuaternion: Float64Array;
   /** Per motion key: roll in radians. */
   readonly roll: Float64Array;
   readonly bank: number;
@@ -126,8 +135,10 @@ export function prepareOrientation(object: SceneObject, m: PreparedMotion): Prep
   }
   const keys = motionKeys(object);
   const target = o.target;
+  const axesQuaternion = new Float64Array(4);
+  frameQuaternion(axisColumn, 0, axisSign, 0, 1, 0, 0, 0, 1, 0, axesQuaternion, 0);
   const base = {
-    axisColumn, axisSign, forward: Float64Array.from(F), roll: Float64Array.from(keys, (k) => (k.roll ?? 0) * DEG), bank: o.bank,
+    axisColumn, axisSign, forward: Float64Array.from(F), axesQuaternion, roll: Float64Array.from(keys, (k) => (k.roll ?? 0) * DEG), bank: o.bank,
     targetIndex: typeof target === 'string' ? -2 : -1,
     targetId: typeof target === 'string' ? target : undefined,
     targetPoint: Float64Array.from(Array.isArray(target) ? target : [0, 0, 0]),
@@ -262,7 +273,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         stack.pop();
         const cf = FIT.c;
         if (!cf.every(Number.isFinite)) cf.fill(0);
-        frameQuaternion(axisColumn, 0, axisSign, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, q, 0);
+        frameQuaternion(PLAIN_COLUMN, 0, PLAIN_SIGN, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, q, 0);
         out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, ...cf);
         // The frame at ub: the reference (minimal rotation onto the tangent there) twisted by θ(1).
         const e = FIT.end;
@@ -377,6 +388,10 @@ function frameQuaternion(
   );
 }
 
+/** The plain axes (forward +x, up +y) for frameQuaternion: the knot frames are stored with these. */
+const PLAIN_COLUMN = Int8Array.of(0, 1, 2);
+const PLAIN_SIGN = Float64Array.of(1, 1, 1);
+
 // Per-frame scratch.
 const COLS = new Float64Array(9);
 const TARGET = new Float64Array(7);
@@ -392,6 +407,9 @@ export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number
   if (p.mode === MODE_PATH) {
     rec[ro + R_LO] = Infinity;
     rec[ro + R_HI] = -Infinity;
+    const c = p.axisColumn, sg = p.axisSign;
+    rec[ro + R_PLAIN] = c[0] === 0 && c[1] === 1 && c[2] === 2 && sg[0] === 1 && sg[1] === 1 && sg[2] === 1 ? 1 : 0;
+    for (let n = 0; n < 4; n++) rec[ro + R_AXES + n] = p.axesQuaternion[n]!;
     return;
   }
   for (let b = 0; b < 3; b++) {
@@ -429,6 +447,10 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
   if (p.mode !== MODE_PATH) return;
   rec[ro + R_LO] = Infinity;
   rec[ro + R_HI] = -Infinity;
+  const constant = rec[ro + R_TWIST0]! + rec[ro + R_ROLL0]!;
+  rec[ro + R_HALF_COS] = Math.cos(0.5 * constant);
+  rec[ro + R_HALF_SIN] = Math.sin(0.5 * constant);
+  rec[ro + R_VARIES] = rec[ro + R_ROLL_RATE] !== 0 || rec[ro + R_TWIST] !== 0 ? 1 : 0;
   if (code < 0) {
     // At key k the frame the path arrived with, turned by the closing twist and the key's roll.
     const f = p.keyFrame, q = 4 * k;
@@ -436,8 +458,11 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
   }
 }
 
-/** Finds segment i's knot interval that holds u (binary search) and copies it into the record. */
-function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number): void {
+/**
+ * Finds segment i's knot interval that holds u (binary search) and copies it into the record,
+ * with Q′ of the segment's cubic (hot[h + H_CUBIC..]) in the knot frame.
+ */
+function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number, hot: Float64Array, h: number): void {
   const iv = p.intervals;
   const first = p.intervalStart[i]!, end = p.intervalStart[i + 1]!;
   let lo = first, hi = end - 1;
@@ -453,11 +478,19 @@ function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: 
   rec[ro + R_U0] = u0;
   rec[ro + R_INV_WIDTH] = 1 / (u1 - u0);
   for (let n = 0; n < 4; n++) rec[ro + R_Q + n] = iv[b + IV_Q + n]!;
-  for (let n = 0; n < 3; n++) {
-    rec[ro + R_A + n] = iv[b + IV_A + n]!;
-    rec[ro + R_R + n] = iv[b + IV_R + n]!;
-  }
   for (let n = 0; n < FIT_TERMS; n++) rec[ro + R_C + n] = iv[b + IV_C + n]!;
+  const ax = iv[b + IV_A]!, ay = iv[b + IV_A + 1]!, az = iv[b + IV_A + 2]!;
+  const rx = iv[b + IV_R]!, ry = iv[b + IV_R + 1]!, rz = iv[b + IV_R + 2]!;
+  const c = h + H_CUBIC;
+  // Per knot-frame axis w (a, r, a × r): w · Q′(u) = 3 (w · C3) u² + 2 (w · C2) u + w · C1, Cn the cubic's coefficient vectors.
+  for (let n = 0; n < 3; n++) {
+    const wx = n === 0 ? ax : n === 1 ? rx : ay * rz - az * ry;
+    const wy = n === 0 ? ay : n === 1 ? ry : az * rx - ax * rz;
+    const wz = n === 0 ? az : n === 1 ? rz : ax * ry - ay * rx;
+    for (let k = 0; k < 3; k++) rec[ro + R_D + 3 * n + k] = (3 - k) * (wx * hot[c + k]! + wy * hot[c + 4 + k]! + wz * hot[c + 8 + k]!);
+  }
+  const px = hot[c + 3]!, py = hot[c + 7]!, pz = hot[c + 11]!;
+  rec[ro + R_TINY] = 1e-24 * (px * px + py * py + pz * pz + 1);
 }
 
 /** out[o..o+3] = q ⊗ (the rotation by `angle` about the local forward axis), normalised. */
@@ -475,9 +508,37 @@ function writeTwisted(
   out[o] = x * l; out[o + 1] = y * l; out[o + 2] = z * l; out[o + 3] = w * l;
 }
 
+// Taylor coefficients of sin x / x and cos x in z = x², to x¹⁵ and x¹⁶: below |x| = SMALL_ANGLE the
+// first term left out is under 7e-17 (sin) and 3e-18 (cos), so these agree with Math.sin and
+// Math.cos to rounding (orient.test.ts checks it on a dense sweep) at a few multiplies. Evaluated
+// by Estrin's scheme (pairs, then z², z⁴) rather than Horner's: a frame's time is mostly the
+// latency of its longest chain of dependent multiplies, and this halves the chain.
+const SMALL_ANGLE = 0.8;
+const S1 = -1 / 6, S2 = 1 / 120, S3 = -1 / 5040, S4 = 1 / 362880, S5 = -1 / 39916800, S6 = 1 / 6227020800, S7 = -1 / 1307674368000;
+const C1 = -1 / 2, C2 = 1 / 24, C3 = -1 / 720, C4 = 1 / 40320, C5 = -1 / 3628800, C6 = 1 / 479001600, C7 = -1 / 87178291200, C8 = 1 / 20922789888000;
+
+/** sin x for |x| ≤ SMALL_ANGLE (exported for its accuracy test). */
+export function sinSmall(x: number): number {
+  const z = x * x, z2 = z * z;
+  return x + x * z * ((S1 + z * S2) + z2 * (S3 + z * S4) + z2 * z2 * (S5 + z * S6 + z2 * S7));
+}
+
+/** cos x for |x| ≤ SMALL_ANGLE (exported for its accuracy test). */
+export function cosSmall(x: number): number {
+  const z = x * x, z2 = z * z;
+  return 1 + z * ((C1 + z * C2) + z2 * (C3 + z * C4) + z2 * z2 * ((C5 + z * C6) + z2 * (C7 + z * C8)));
+}
+
 /**
  * `path`: the object's quaternion into out[q..q+3], reading its record rec[ro..] and the hot
  * record hot[h..] that evaluatePositionWithHot has just refreshed at the same tSec.
+ *
+ * Worked in the knot frame (a, r, a × r), where the record holds Q′ (loadInterval): with
+ * d = Q′(u) there (components da, dr, ds, |d| = D), the minimal rotation taking a to the tangent
+ * is the quaternion (0, −ds, dr, D + da) up to its length, and the twist about the tangent by
+ * the angle α is (sin α/2, 0, 0, cos α/2) after it. The result is knot ⊗ minimal ⊗ twist (⊗ the
+ * local axes), normalised once at the end. No world tangent, no rotated normal, and no sine or
+ * cosine call where the angles are small (β/2 within a knot interval, φ/2 ≤ 40°).
  */
 export function orientPath(
   p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, q: number,
@@ -491,58 +552,76 @@ export function orientPath(
     return;
   }
   const u = hot[h + H_U]!;
-  if (!(u >= rec[ro + R_LO]! && u < rec[ro + R_HI]!)) loadInterval(p, rec, ro, i, u);
-  const c = hot, o = h + H_CUBIC;
-  const dx = (3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!;
-  const dy = (3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!;
-  const dz = (3 * c[o + 8]! * u + 2 * c[o + 9]!) * u + c[o + 10]!;
-  const speed2 = dx * dx + dy * dy + dz * dz;
-  const ax = rec[ro + R_A]!, ay = rec[ro + R_A + 1]!, az = rec[ro + R_A + 2]!;
-  let tx = ax, ty = ay, tz = az;
-  // Q′ = 0 here (a segment's end at rest): the knot's tangent.
-  if (speed2 > 1e-24 * (c[o + 3]! * c[o + 3]! + c[o + 7]! * c[o + 7]! + c[o + 11]! * c[o + 11]! + 1)) {
-    const l = 1 / Math.sqrt(speed2);
-    tx = dx * l; ty = dy * l; tz = dz * l;
-  }
-  // The minimal rotation taking a to t: the quaternion (a × t, 1 + a·t), normalised at the end.
-  const n = 1 + ax * tx + ay * ty + az * tz;
-  let mx = ay * tz - az * ty, my = az * tx - ax * tz, mz = ax * ty - ay * tx, mw = n;
-  if (!(mx * mx + my * my + mz * mz + mw * mw > 1e-24)) { mx = 0; my = 0; mz = 0; mw = 1; } // a reversal (a cusp): no minimal rotation
+  if (!(u >= rec[ro + R_LO]! && u < rec[ro + R_HI]!)) loadInterval(p, rec, ro, i, u, hot, h);
+  const d = ro + R_D;
+  const da = (rec[d]! * u + rec[d + 1]!) * u + rec[d + 2]!;
+  let dr = (rec[d + 3]! * u + rec[d + 4]!) * u + rec[d + 5]!;
+  let ds = (rec[d + 6]! * u + rec[d + 7]!) * u + rec[d + 8]!;
+  const speed2 = da * da + dr * dr + ds * ds;
+  const D = Math.sqrt(speed2);
+  let W = D + da;
+  // Q′ = 0 here (a segment's end at rest): the knot's tangent. The tangent reversed (a cusp): no minimal rotation.
+  if (!(speed2 > rec[ro + R_TINY]!) || !(W > 5e-25 * D)) { dr = 0; ds = 0; W = 1; }
+  // The length of the minimal rotation's quaternion: the twist and the knot frame are unit (to
+  // rounding), so this normalises the result, worked out beside the twist rather than after it.
+  const norm = 1 / Math.sqrt(W * W + dr * dr + ds * ds);
   const sigma = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!;
-  const cc = ro + R_C;
-  const beta = sigma * sigma * (rec[cc]! + sigma * (rec[cc + 1]! + sigma * (rec[cc + 2]! + sigma * (rec[cc + 3]! + sigma * (rec[cc + 4]! + sigma * rec[cc + 5]!)))));
-  // Roll is linear in the segment's time fraction, the closing twist in the arc length.
-  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
-  let angle = beta + rec[ro + R_TWIST0]! + rec[ro + R_TWIST]! * hot[h + H_S]! + rec[ro + R_ROLL0]! + f * rec[ro + R_ROLL_RATE]!;
+  const cc = ro + R_C, s2 = sigma * sigma;
+  const beta = s2 * ((rec[cc]! + sigma * rec[cc + 1]!) + s2 * (rec[cc + 2]! + sigma * rec[cc + 3]!) + s2 * s2 * (rec[cc + 4]! + sigma * rec[cc + 5]!));
+  const hb = 0.5 * beta;
+  const small = hb < SMALL_ANGLE && hb > -SMALL_ANGLE;
+  const cb = small ? cosSmall(hb) : Math.cos(hb), sb = small ? sinSmall(hb) : Math.sin(hb);
+  // Half the twist angle: β, then the phase's constant part (closing twist and roll at its start).
+  const hc = rec[ro + R_HALF_COS]!, hs = rec[ro + R_HALF_SIN]!;
+  let C = cb * hc - sb * hs, S = sb * hc + cb * hs;
+  if (rec[ro + R_VARIES] === 1) {
+    // Roll is linear in the segment's time fraction, the closing twist in the arc length.
+    const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
+    const hv = 0.5 * (rec[ro + R_TWIST]! * hot[h + H_S]! + f * rec[ro + R_ROLL_RATE]!);
+    const cv = Math.cos(hv), sv = Math.sin(hv);
+    const c2 = C * cv - S * sv;
+    S = S * cv + C * sv;
+    C = c2;
+  }
   const bank = rec[ro + R_BANK]!;
   if (bank !== 0 && speed2 > 0) {
     // Bank, φ = bank · atan(v² κ / g), written out here rather than in a helper: a call V8 does not
-    // inline passes and returns its numbers boxed, ten allocations per object and frame.
-    // v is the engine's speed at tSec (evaluate.ts speedWithHot: the segment's own profile, linear
-    // or smooth); κ the signed curvature towards the side axis t × r of the frame turned by beta.
-    // The reference normal: r_knot turned by the minimal rotation a → t (Rodrigues, rmf.ts
-    // minimalRotate), with the axis a × t = (mx, my, mz).
-    const rx = rec[ro + R_R]!, ry = rec[ro + R_R + 1]!, rz = rec[ro + R_R + 2]!;
-    const k = n > 1e-12 ? (mx * rx + my * ry + mz * rz) / n : 0;
-    const cs = n - 1;
-    const px = cs * rx + (my * rz - mz * ry) + k * mx, py = cs * ry + (mz * rx - mx * rz) + k * my, pz = cs * rz + (mx * ry - my * rx) + k * mz;
-    const sx = ty * pz - tz * py, sy = tz * px - tx * pz, sz = tx * py - ty * px;
-    const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
-    // The side axis after the turn by beta: s cos β − r sin β.
-    const cb = Math.cos(beta), sb = Math.sin(beta);
-    const kappa = (cb * (ddx * sx + ddy * sy + ddz * sz) - sb * (ddx * px + ddy * py + ddz * pz)) / speed2;
+    // inline passes and returns its numbers boxed. v is the engine's speed at tSec (evaluate.ts
+    // speedWithHot: the segment's own profile, linear or smooth); κ the signed curvature towards
+    // the side axis of the frame turned by β: with e = Q″ in the knot frame, the reference frame's
+    // normal p and side σ (the knot's r and a × r turned by the minimal rotation),
+    //   κ = (cos β e·σ − sin β e·p) / D²,  e·σ = es − ds K / D,  e·p = er − dr K / D,
+    //   K = ea + (er dr + es ds) / (D + da),
+    // here with one division (the numerator and denominator times D (D + da)).
+    const ea = 2 * rec[d]! * u + rec[d + 1]!, er = 2 * rec[d + 3]! * u + rec[d + 4]!, es = 2 * rec[d + 6]! * u + rec[d + 7]!;
+    const k = ea * W + er * dr + es * ds, dw = D * W;
+    const cosBeta = cb * cb - sb * sb, sinBeta = 2 * sb * cb;
     const v = speedWithHot(hot, h, tSec);
-    const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
-    angle += phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
+    const x = (v * v * (cosBeta * (es * dw - ds * k) - sinBeta * (er * dw - dr * k))) / (GRAVITY * speed2 * dw);
+    let phi = bank * Math.atan(x);
+    phi = phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
+    const cp = cosSmall(0.5 * phi), sp = sinSmall(0.5 * phi);
+    const c2 = C * cp - S * sp;
+    S = S * cp + C * sp;
+    C = c2;
   }
-  // q = m ⊗ q_knot, then the twist about the local forward axis.
+  // minimal ⊗ twist = (W S, S dr − C ds, C dr + S ds, W C), normalised; then knot ⊗ that.
+  const nw = norm * W, nr = norm * dr, ns = norm * ds;
+  const lx = nw * S, ly = S * nr - C * ns, lz = C * nr + S * ns, lw = nw * C;
   const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
-  writeTwisted(rec, ro,
-    mw * kx + mx * kw + my * kz - mz * ky,
-    mw * ky - mx * kz + my * kw + mz * kx,
-    mw * kz + mx * ky - my * kx + mz * kw,
-    mw * kw - mx * kx - my * ky - mz * kz,
-    angle, out, q);
+  let x = kw * lx + kx * lw + ky * lz - kz * ly;
+  let y = kw * ly - kx * lz + ky * lw + kz * lx;
+  let z = kw * lz + kx * ly - ky * lx + kz * lw;
+  let w = kw * lw - kx * lx - ky * ly - kz * lz;
+  if (rec[ro + R_PLAIN] !== 1) {
+    const g = ro + R_AXES, gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
+    const x2 = w * gx + x * gw + y * gz - z * gy;
+    const y2 = w * gy - x * gz + y * gw + z * gx;
+    const z2 = w * gz + x * gy - y * gx + z * gw;
+    w = w * gw - x * gx - y * gy - z * gz;
+    x = x2; y = y2; z = z2;
+  }
+  out[q] = x; out[q + 1] = y; out[q + 2] = z; out[q + 3] = w;
 }
 
 /** The quaternion of the rotation matrix with columns (m00, m10, m20), (m01, m11, m21), (m02, m12, m22), into out[q..q+3]. */
