@@ -8,7 +8,8 @@
 // knots the frame is the knot's frame turned by the minimal rotation that takes its tangent a to
 // the current tangent t (cheap and exact for a planar turn), then twisted about t by θ(σ), the
 // angle between that reference and the rotation-minimizing frame: a smooth function with θ(0) =
-// θ′(0) = 0, stored as a degree-7 polynomial in σ = (u − u_j) / (u_{j+1} − u_j). Its rate has a closed form
+// θ′(0) = 0, stored as a degree-7 polynomial in σ = (u − u_j) / (u_{j+1} − u_j) of T = tan(θ / 4),
+// from which the half-angle twist is (2T, 1 − T²) / (1 + T²) without a sine or cosine. Its rate has a closed form
 // (the holonomy of the great-circle reference, rmf.ts twistRate), integrated at prepare time by
 // Gauss–Legendre quadrature. Like the arc-length pieces, the current knot interval is copied into
 // a scene-wide per-object record when the playhead enters it, so a frame reads that record and
@@ -34,9 +35,9 @@ const MAX_BANK = (80 * Math.PI) / 180;
 const DEG = Math.PI / 180;
 
 // A knot interval in the cold table: u0, u1, the knot frame's quaternion (through the local
-// axes), its tangent a and normal r, and θ's coefficients c2 … c7.
+// axes), its tangent a and normal r, and the coefficients c2 … c7 of T = tan(θ / 4).
 const IV_U0 = 0, IV_U1 = 1, IV_Q = 2, IV_A = 6, IV_R = 9, IV_C = 12;
-/** θ(σ) = σ² (c2 + σ (c3 + … + σ c7)): six coefficients. */
+/** T(σ) = tan(θ(σ) / 4) = σ² (c2 + σ (c3 + … + σ c7)): six coefficients. */
 const FIT_TERMS = 6;
 const IV_STRIDE = IV_C + FIT_TERMS;
 
@@ -61,13 +62,14 @@ const R_Q = 14; // the knot frame's quaternion with the plain axes, forward +x a
 // Q′(u) in the knot frame (its tangent a, normal r and side a × r): per axis the quadratic's
 // coefficients k2, k1, k0 (3 × 3). Q″ in that frame is its derivative, 2 k2 u + k1.
 const R_D = 18;
-const R_C = 27; // θ's coefficients (FIT_TERMS)
+const R_C = 27; // the coefficients of T = tan(θ / 4) (FIT_TERMS)
 const R_TINY = R_C + FIT_TERMS; // below this |Q′|², Q′ counts as zero (the segment's own scale)
-const R_HALF_COS = R_TINY + 1; // cos and sin of half the phase's constant angle: closing twist and roll at its start
-const R_HALF_SIN = R_TINY + 2;
-const R_VARIES = R_TINY + 3; // 1 when roll or the closing twist changes along the phase
-const R_PLAIN = R_TINY + 4; // 1 for forward +x, up +y: no axes quaternion to apply
-const R_AXES = R_TINY + 5; // the quaternion taking the local axes to the plain ones (4)
+const R_VARIES = R_TINY + 1; // 1 when roll or the closing twist changes along the phase
+const R_PLAIN = R_TINY + 2; // 1 when R_G is the identity (no constant twist in the phase, the default axes)
+// What the phase applies after the frame's own rotation: the twist by its constant angle
+// (closing twist and roll at its start), then the local axes onto the plain ones (4).
+const R_G = R_TINY + 3;
+const R_AXES = R_TINY + 7; // the quaternion taking the local axes to the plain ones (4)
 // look-at, in the knot interval's place
 const R_TARGET = 10; // target index (−1 a fixed point, −2 an id not in the scene)
 const R_POINT = 11; // the fixed point (3)
@@ -187,11 +189,12 @@ function invert(rows: number[][]): Float64Array {
 }
 
 /** Prepare-time scratch for one knot interval's fit. */
-const FIT = { theta: new Float64Array(SUB + 1), c: new Float64Array(FIT_TERMS), end: new Float64Array(3), ok: false };
+const FIT = { theta: new Float64Array(SUB + 1), quarter: new Float64Array(SUB + 1), c: new Float64Array(FIT_TERMS), end: new Float64Array(3), ok: false };
 
 /**
- * Fits θ on [ua, ub] of the cubic at seg[c..] from the knot tangent a: θ at the part ends by
- * quadrature of rmf.ts twistRate, the polynomial through the even ones, checked at the odd ones.
+ * Fits T = tan(θ / 4) on [ua, ub] of the cubic at seg[c..] from the knot tangent a: θ at the part
+ * ends by quadrature of rmf.ts twistRate, the polynomial through T at the even ones, checked
+ * (as the angle 4 atan T) at the odd ones.
  * FIT.end is the unit tangent at ub; FIT.ok whether the fit and the turn are within bounds.
  */
 function fitInterval(seg: Float64Array, c: number, ua: number, ub: number, a: Float64Array): void {
@@ -208,10 +211,12 @@ function fitInterval(seg: Float64Array, c: number, ua: number, ub: number, a: Fl
     }
     th[e + 1] = th[e]! + (sum * w) / SUB;
   }
+  const tq = FIT.quarter;
+  for (let e = 0; e <= SUB; e++) tq[e] = Math.tan(th[e]! / 4);
   const cf = FIT.c;
   for (let r = 0; r < FIT_TERMS; r++) {
     let sum = 0;
-    for (let k = 0; k < FIT_TERMS; k++) sum += FIT_INVERSE[FIT_TERMS * r + k]! * th[2 * (k + 1)]!;
+    for (let k = 0; k < FIT_TERMS; k++) sum += FIT_INVERSE[FIT_TERMS * r + k]! * tq[2 * (k + 1)]!;
     cf[r] = sum;
   }
   let worst = 0;
@@ -221,10 +226,11 @@ function fitInterval(seg: Float64Array, c: number, ua: number, ub: number, a: Fl
   FIT.ok = worst <= TOLERANCE && Math.min(minCos, endCos) > Math.cos(MAX_TURN);
 }
 
+/** θ at σ from the fitted T = tan(θ / 4). */
 function theta(c: ArrayLike<number>, s: number): number {
   let v = 0;
   for (let k = FIT_TERMS - 1; k >= 0; k--) v = c[k]! + s * v;
-  return s * s * v;
+  return 4 * Math.atan(s * s * v);
 }
 
 const TANGENT = new Float64Array(3);
@@ -407,8 +413,6 @@ export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number
   if (p.mode === MODE_PATH) {
     rec[ro + R_LO] = Infinity;
     rec[ro + R_HI] = -Infinity;
-    const c = p.axisColumn, sg = p.axisSign;
-    rec[ro + R_PLAIN] = c[0] === 0 && c[1] === 1 && c[2] === 2 && sg[0] === 1 && sg[1] === 1 && sg[2] === 1 ? 1 : 0;
     for (let n = 0; n < 4; n++) rec[ro + R_AXES + n] = p.axesQuaternion[n]!;
     return;
   }
@@ -448,8 +452,14 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
   rec[ro + R_LO] = Infinity;
   rec[ro + R_HI] = -Infinity;
   const constant = rec[ro + R_TWIST0]! + rec[ro + R_ROLL0]!;
-  rec[ro + R_HALF_COS] = Math.cos(0.5 * constant);
-  rec[ro + R_HALF_SIN] = Math.sin(0.5 * constant);
+  // G = (the twist by the constant angle) ⊗ (the axes quaternion).
+  const c = Math.cos(0.5 * constant), sn = Math.sin(0.5 * constant), g = ro + R_AXES;
+  const gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
+  rec[ro + R_G] = c * gx + sn * gw;
+  rec[ro + R_G + 1] = c * gy - sn * gz;
+  rec[ro + R_G + 2] = c * gz + sn * gy;
+  rec[ro + R_G + 3] = c * gw - sn * gx;
+  rec[ro + R_PLAIN] = constant === 0 && gx === 0 && gy === 0 && gz === 0 && gw === 1 ? 1 : 0;
   rec[ro + R_VARIES] = rec[ro + R_ROLL_RATE] !== 0 || rec[ro + R_TWIST] !== 0 ? 1 : 0;
   if (code < 0) {
     // At key k the frame the path arrived with, turned by the closing twist and the key's roll.
@@ -508,22 +518,22 @@ function writeTwisted(
   out[o] = x * l; out[o + 1] = y * l; out[o + 2] = z * l; out[o + 3] = w * l;
 }
 
-// Taylor coefficients of sin x / x and cos x in z = x², to x¹⁵ and x¹⁶: below |x| = SMALL_ANGLE the
+// Taylor coefficients of sin x / x and cos x in z = x², to x¹⁵ and x¹⁶: below |x| = 0.8 the
 // first term left out is under 7e-17 (sin) and 3e-18 (cos), so these agree with Math.sin and
 // Math.cos to rounding (orient.test.ts checks it on a dense sweep) at a few multiplies. Evaluated
 // by Estrin's scheme (pairs, then z², z⁴) rather than Horner's: a frame's time is mostly the
 // latency of its longest chain of dependent multiplies, and this halves the chain.
-const SMALL_ANGLE = 0.8;
 const S1 = -1 / 6, S2 = 1 / 120, S3 = -1 / 5040, S4 = 1 / 362880, S5 = -1 / 39916800, S6 = 1 / 6227020800, S7 = -1 / 1307674368000;
 const C1 = -1 / 2, C2 = 1 / 24, C3 = -1 / 720, C4 = 1 / 40320, C5 = -1 / 3628800, C6 = 1 / 479001600, C7 = -1 / 87178291200, C8 = 1 / 20922789888000;
+const MAX_HALF_BANK = MAX_BANK / 2;
 
-/** sin x for |x| ≤ SMALL_ANGLE (exported for its accuracy test). */
+/** sin x for |x| ≤ 0.8 (exported for its accuracy test). */
 export function sinSmall(x: number): number {
   const z = x * x, z2 = z * z;
   return x + x * z * ((S1 + z * S2) + z2 * (S3 + z * S4) + z2 * z2 * (S5 + z * S6 + z2 * S7));
 }
 
-/** cos x for |x| ≤ SMALL_ANGLE (exported for its accuracy test). */
+/** cos x for |x| ≤ 0.8 (exported for its accuracy test). */
 export function cosSmall(x: number): number {
   const z = x * x, z2 = z * z;
   return 1 + z * ((C1 + z * C2) + z2 * (C3 + z * C4) + z2 * z2 * ((C5 + z * C6) + z2 * (C7 + z * C8)));
@@ -536,9 +546,10 @@ export function cosSmall(x: number): number {
  * Worked in the knot frame (a, r, a × r), where the record holds Q′ (loadInterval): with
  * d = Q′(u) there (components da, dr, ds, |d| = D), the minimal rotation taking a to the tangent
  * is the quaternion (0, −ds, dr, D + da) up to its length, and the twist about the tangent by
- * the angle α is (sin α/2, 0, 0, cos α/2) after it. The result is knot ⊗ minimal ⊗ twist (⊗ the
- * local axes), normalised once at the end. No world tangent, no rotated normal, and no sine or
- * cosine call where the angles are small (β/2 within a knot interval, φ/2 ≤ 40°).
+ * β is (2T, 0, 0, 1 − T²) up to its length 1 + T², T = tan(β / 4) the fitted polynomial. The
+ * result is knot ⊗ minimal ⊗ twist (⊗ bank ⊗ the phase's G), scaled once by both lengths. No
+ * world tangent, no rotated normal, no sine or cosine call, and short chains of dependent
+ * multiplies (a frame's time is mostly their latency).
  */
 export function orientPath(
   p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, q: number,
@@ -562,27 +573,29 @@ export function orientPath(
   let W = D + da;
   // Q′ = 0 here (a segment's end at rest): the knot's tangent. The tangent reversed (a cusp): no minimal rotation.
   if (!(speed2 > rec[ro + R_TINY]!) || !(W > 5e-25 * D)) { dr = 0; ds = 0; W = 1; }
-  // The length of the minimal rotation's quaternion: the twist and the knot frame are unit (to
-  // rounding), so this normalises the result, worked out beside the twist rather than after it.
-  const norm = 1 / Math.sqrt(W * W + dr * dr + ds * ds);
   const sigma = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!;
   const cc = ro + R_C, s2 = sigma * sigma;
-  const beta = s2 * ((rec[cc]! + sigma * rec[cc + 1]!) + s2 * (rec[cc + 2]! + sigma * rec[cc + 3]!) + s2 * s2 * (rec[cc + 4]! + sigma * rec[cc + 5]!));
-  const hb = 0.5 * beta;
-  const small = hb < SMALL_ANGLE && hb > -SMALL_ANGLE;
-  const cb = small ? cosSmall(hb) : Math.cos(hb), sb = small ? sinSmall(hb) : Math.sin(hb);
-  // Half the twist angle: β, then the phase's constant part (closing twist and roll at its start).
-  const hc = rec[ro + R_HALF_COS]!, hs = rec[ro + R_HALF_SIN]!;
-  let C = cb * hc - sb * hs, S = sb * hc + cb * hs;
+  const T = s2 * ((rec[cc]! + sigma * rec[cc + 1]!) + s2 * (rec[cc + 2]! + sigma * rec[cc + 3]!) + s2 * s2 * (rec[cc + 4]! + sigma * rec[cc + 5]!));
+  const T2 = T * T;
+  const S0 = 2 * T, C0 = 1 - T2;
+  // 1 / both lengths (the knot frame, G and the other twists are unit).
+  const scale = 1 / (Math.sqrt(W * W + dr * dr + ds * ds) * (1 + T2));
+  let S = S0, C = C0;
   if (rec[ro + R_VARIES] === 1) {
     // Roll is linear in the segment's time fraction, the closing twist in the arc length.
     const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
     const hv = 0.5 * (rec[ro + R_TWIST]! * hot[h + H_S]! + f * rec[ro + R_ROLL_RATE]!);
     const cv = Math.cos(hv), sv = Math.sin(hv);
-    const c2 = C * cv - S * sv;
-    S = S * cv + C * sv;
-    C = c2;
+    S = S0 * cv + C0 * sv;
+    C = C0 * cv - S0 * sv;
   }
+  // minimal ⊗ twist = (W S, S dr − C ds, C dr + S ds, W C); then knot ⊗ that.
+  const lx = W * S, ly = S * dr - C * ds, lz = C * dr + S * ds, lw = W * C;
+  const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
+  let x = kw * lx + kx * lw + ky * lz - kz * ly;
+  let y = kw * ly - kx * lz + ky * lw + kz * lx;
+  let z = kw * lz + kx * ly - ky * lx + kz * lw;
+  let w = kw * lw - kx * lx - ky * ly - kz * lz;
   const bank = rec[ro + R_BANK]!;
   if (bank !== 0 && speed2 > 0) {
     // Bank, φ = bank · atan(v² κ / g), written out here rather than in a helper: a call V8 does not
@@ -592,36 +605,29 @@ export function orientPath(
     // normal p and side σ (the knot's r and a × r turned by the minimal rotation),
     //   κ = (cos β e·σ − sin β e·p) / D²,  e·σ = es − ds K / D,  e·p = er − dr K / D,
     //   K = ea + (er dr + es ds) / (D + da),
-    // here with one division (the numerator and denominator times D (D + da)).
+    // here with one division: numerator and denominator times D (D + da) (1 + T²)², since
+    // cos β and sin β are (C0² − S0², 2 S0 C0) / (1 + T²)².
     const ea = 2 * rec[d]! * u + rec[d + 1]!, er = 2 * rec[d + 3]! * u + rec[d + 4]!, es = 2 * rec[d + 6]! * u + rec[d + 7]!;
-    const k = ea * W + er * dr + es * ds, dw = D * W;
-    const cosBeta = cb * cb - sb * sb, sinBeta = 2 * sb * cb;
+    const k = ea * W + er * dr + es * ds, dw = D * W, n2 = (1 + T2) * (1 + T2);
     const v = speedWithHot(hot, h, tSec);
-    const x = (v * v * (cosBeta * (es * dw - ds * k) - sinBeta * (er * dw - dr * k))) / (GRAVITY * speed2 * dw);
-    let phi = bank * Math.atan(x);
-    phi = phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
-    const cp = cosSmall(0.5 * phi), sp = sinSmall(0.5 * phi);
-    const c2 = C * cp - S * sp;
-    S = S * cp + C * sp;
-    C = c2;
+    const kappa = ((C0 * C0 - S0 * S0) * (es * dw - ds * k) - 2 * S0 * C0 * (er * dw - dr * k)) / (speed2 * dw * n2);
+    let hp = 0.5 * bank * Math.atan((v * v * kappa) / GRAVITY);
+    hp = hp > MAX_HALF_BANK ? MAX_HALF_BANK : hp < -MAX_HALF_BANK ? -MAX_HALF_BANK : hp;
+    // Then the twist by φ about forward: ⊗ (sin φ/2, 0, 0, cos φ/2).
+    const cp = cosSmall(hp), sp = sinSmall(hp);
+    const x2 = w * sp + x * cp, y2 = y * cp + z * sp, z2 = z * cp - y * sp;
+    w = w * cp - x * sp;
+    x = x2; y = y2; z = z2;
   }
-  // minimal ⊗ twist = (W S, S dr − C ds, C dr + S ds, W C), normalised; then knot ⊗ that.
-  const nw = norm * W, nr = norm * dr, ns = norm * ds;
-  const lx = nw * S, ly = S * nr - C * ns, lz = C * nr + S * ns, lw = nw * C;
-  const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
-  let x = kw * lx + kx * lw + ky * lz - kz * ly;
-  let y = kw * ly - kx * lz + ky * lw + kz * lx;
-  let z = kw * lz + kx * ly - ky * lx + kz * lw;
-  let w = kw * lw - kx * lx - ky * ly - kz * lz;
   if (rec[ro + R_PLAIN] !== 1) {
-    const g = ro + R_AXES, gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
+    const g = ro + R_G, gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
     const x2 = w * gx + x * gw + y * gz - z * gy;
     const y2 = w * gy - x * gz + y * gw + z * gx;
     const z2 = w * gz + x * gy - y * gx + z * gw;
     w = w * gw - x * gx - y * gy - z * gz;
     x = x2; y = y2; z = z2;
   }
-  out[q] = x; out[q + 1] = y; out[q + 2] = z; out[q + 3] = w;
+  out[q] = x * scale; out[q + 1] = y * scale; out[q + 2] = z * scale; out[q + 3] = w * scale;
 }
 
 /** The quaternion of the rotation matrix with columns (m00, m10, m20), (m01, m11, m21), (m02, m12, m22), into out[q..q+3]. */
