@@ -74,10 +74,9 @@ const R_AXES = R_TINY + 7; // the quaternion taking the local axes to the plain 
 const R_TARGET = 10; // target index (−1 a fixed point, −2 an id not in the scene)
 const R_POINT = 11; // the fixed point (3)
 const R_LAST = 14; // the last valid quaternion (4), and at +4 1 once there is one
-const R_AXIS_COLUMN = 19; // per local axis x, y, z: 0 forward, 1 up, 2 forward × up (3)
-const R_AXIS_SIGN = 22; // (3)
-const R_HAS_ROLL = 25; // 1 when a key has a roll (else a look-at frame never reads the hot record)
-const R_PLAIN_AXES = 26; // 1 for forward +x, up +y: the frame's columns are the rotation's
+const R_HAS_ROLL = 19; // 1 when a key has a roll (else a look-at frame never reads the hot record)
+const R_PLAIN_AXES = 20; // 1 for forward +x, up +y: no axes quaternion to apply
+const R_LOOK_AXES = 21; // the quaternion taking the local axes to the plain ones (4)
 export const REC_STRIDE = R_AXES + 4;
 
 export interface PreparedOrientation {
@@ -416,11 +415,8 @@ export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number
     for (let n = 0; n < 4; n++) rec[ro + R_AXES + n] = p.axesQuaternion[n]!;
     return;
   }
-  for (let b = 0; b < 3; b++) {
-    rec[ro + R_AXIS_COLUMN + b] = p.axisColumn[b]!;
-    rec[ro + R_AXIS_SIGN + b] = p.axisSign[b]!;
-    rec[ro + R_POINT + b] = p.targetPoint[b]!;
-  }
+  for (let b = 0; b < 3; b++) rec[ro + R_POINT + b] = p.targetPoint[b]!;
+  for (let n = 0; n < 4; n++) rec[ro + R_LOOK_AXES + n] = p.axesQuaternion[n]!;
   rec[ro + R_TARGET] = p.targetIndex;
   rec[ro + R_HAS_ROLL] = p.roll.some((r) => r !== 0) ? 1 : 0;
   const c = p.axisColumn, sg = p.axisSign;
@@ -683,39 +679,52 @@ export function orientLookAt(
   const ty = targetPose === undefined ? rec[ro + R_POINT + 1]! : targetPose[to + 1]!;
   const tz = targetPose === undefined ? rec[ro + R_POINT + 2]! : targetPose[to + 2]!;
   const fx = tx - out[o]!, fy = ty - out[o + 1]!, fz = tz - out[o + 2]!;
-  const l = Math.sqrt(fx * fx + fy * fy + fz * fz);
+  const h2 = fx * fx + fz * fz;
+  const l = Math.sqrt(h2 + fy * fy), hz = Math.sqrt(h2);
   const scale = Math.abs(tx) + Math.abs(ty) + Math.abs(tz) + 1;
   // The target on the object, or straight above or below it: the last valid orientation stays.
-  if (!(l > 1e-9 * scale) || Math.abs(fy / l) > 1 - 1e-12) {
+  if (!(l > 1e-9 * scale) || Math.abs(fy) > (1 - 1e-12) * l) {
     keepLast(m, rec, ro, tSec, hot, h, out, o);
     return;
   }
-  const il = 1 / l;
-  const Tx = fx * il, Ty = fy * il, Tz = fz * il;
-  // World +Y made orthogonal to the forward direction, then turned by the roll about it.
-  const rl = Math.sqrt(1 - Ty * Ty), k = -Ty / rl;
-  let Rx = k * Tx, Ry = rl, Rz = k * Tz;
-  let roll = 0;
+  // Forward along f, up world +Y made orthogonal to it: the turn by the heading ψ about +Y, then
+  // by the pitch θ about the turned +z, cos ψ = fx / hz, sin ψ = −fz / hz, cos θ = hz / l, sin θ = fy / l.
+  // Its quaternion is (0, sin ψ/2, 0, cos ψ/2) ⊗ (0, 0, sin θ/2, cos θ/2) = (a c, a b′, b c, b b′)
+  // with (b, a) ∝ (cos ψ/2, sin ψ/2) and (b′, c) ∝ (cos θ/2, sin θ/2), each from the half-angle
+  // identity (1 + cos, sin) ∝ (cos/2, sin/2) (for ψ near ±π its twin (sin, 1 − cos)), so no
+  // matrix, no branch on its diagonal and two square roots side by side.
+  let b: number, a: number;
+  if (fx >= 0) {
+    b = hz + fx; a = -fz;
+  } else {
+    b = Math.abs(fz); a = fz > 0 ? fx - hz : hz - fx;
+  }
+  const bp = l + hz, c = fy;
+  const n = 1 / Math.sqrt((b * b + a * a) * (bp * bp + c * c));
+  let x = a * c * n, y = a * bp * n, z = b * c * n, w = b * bp * n;
   if (rec[ro + R_HAS_ROLL] === 1) {
     const hold = inHold(hot, h);
     const code = hold ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
     if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
-    roll = rec[ro + R_ROLL0]!;
+    let roll = rec[ro + R_ROLL0]!;
     if (!hold) roll += (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]! * rec[ro + R_ROLL_RATE]!;
+    // The roll about forward (+x before the axes): ⊗ (sin roll/2, 0, 0, cos roll/2).
+    const cr = Math.cos(0.5 * roll), sr = Math.sin(0.5 * roll);
+    const x2 = w * sr + x * cr, y2 = y * cr + z * sr, z2 = z * cr - y * sr;
+    w = w * cr - x * sr;
+    x = x2; y = y2; z = z2;
   }
-  if (roll !== 0) {
-    const c = Math.cos(roll), s = Math.sin(roll);
-    const sx = Ty * Rz - Tz * Ry, sy = Tz * Rx - Tx * Rz, sz = Tx * Ry - Ty * Rx;
-    Rx = c * Rx + s * sx; Ry = c * Ry + s * sy; Rz = c * Rz + s * sz;
+  if (rec[ro + R_PLAIN_AXES] !== 1) {
+    const g = ro + R_LOOK_AXES, gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
+    const x2 = w * gx + x * gw + y * gz - z * gy;
+    const y2 = w * gy - x * gz + y * gw + z * gx;
+    const z2 = w * gz + x * gy - y * gx + z * gw;
+    w = w * gw - x * gx - y * gy - z * gz;
+    x = x2; y = y2; z = z2;
   }
-  if (rec[ro + R_PLAIN_AXES] === 1) {
-    // The default axes (most objects): the matrix is (forward, up, forward × up) as it stands.
-    shepperd(Tx, Ty, Tz, Rx, Ry, Rz, Ty * Rz - Tz * Ry, Tz * Rx - Tx * Rz, Tx * Ry - Ty * Rx, out, o + 3);
-  } else {
-    frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, Tx, Ty, Tz, Rx, Ry, Rz, out, o + 3);
-  }
+  out[o + 3] = x; out[o + 4] = y; out[o + 5] = z; out[o + 6] = w;
   const last = ro + R_LAST;
-  for (let n = 0; n < 4; n++) rec[last + n] = out[o + 3 + n]!;
+  rec[last] = x; rec[last + 1] = y; rec[last + 2] = z; rec[last + 3] = w;
   rec[last + 4] = 1;
 }
 
