@@ -601,13 +601,15 @@ export function orientPath(
     // normal p and side σ (the knot's r and a × r turned by the minimal rotation),
     //   κ = (cos β e·σ − sin β e·p) / D²,  e·σ = es − ds K / D,  e·p = er − dr K / D,
     //   K = ea + (er dr + es ds) / (D + da),
-    // here with one division: numerator and denominator times D (D + da) (1 + T²)², since
-    // cos β and sin β are (C0² − S0², 2 S0 C0) / (1 + T²)².
+    // here with numerator and denominator times D (D + da) (1 + T²)², since cos β and sin β are
+    // (C0² − S0², 2 S0 C0) / (1 + T²)². The one division, by g D³ (D + da) (1 + T²)², is
+    // ready before the numerator is, so it is a reciprocal beside it rather than a division after it.
     const ea = 2 * rec[d]! * u + rec[d + 1]!, er = 2 * rec[d + 3]! * u + rec[d + 4]!, es = 2 * rec[d + 6]! * u + rec[d + 7]!;
     const k = ea * W + er * dr + es * ds, dw = D * W, n2 = (1 + T2) * (1 + T2);
     const v = speedWithHot(hot, h, tSec);
-    const kappa = ((C0 * C0 - S0 * S0) * (es * dw - ds * k) - 2 * S0 * C0 * (er * dw - dr * k)) / (speed2 * dw * n2);
-    let hp = 0.5 * bank * Math.atan((v * v * kappa) / GRAVITY);
+    const per = (v * v) / (GRAVITY * speed2 * dw * n2);
+    const turn = ((C0 * C0 - S0 * S0) * (es * dw - ds * k) - 2 * S0 * C0 * (er * dw - dr * k)) * per;
+    let hp = 0.5 * bank * Math.atan(turn);
     hp = hp > MAX_HALF_BANK ? MAX_HALF_BANK : hp < -MAX_HALF_BANK ? -MAX_HALF_BANK : hp;
     // Then the twist by φ about forward: ⊗ (sin φ/2, 0, 0, cos φ/2).
     const cp = cosSmall(hp), sp = sinSmall(hp);
