@@ -6,7 +6,7 @@ import type { Keyframe, Orientation, PathInterpolation, SceneObject } from '../m
 import { HOT_STRIDE, H_SEGMENT, H_U, inHold } from './evaluate.ts';
 import { SceneMotion } from './index.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE } from './prepared-motion.ts';
-import { doubleReflect } from './rmf.ts';
+import { cosSmall, sinSmall } from './orient.ts';
 
 const rotateByQ = (q: ArrayLike<number>, o: number, v: V3): V3 => {
   const x = q[o]!, y = q[o + 1]!, z = q[o + 2]!, w = q[o + 3]!;
@@ -145,38 +145,6 @@ describe('path frame tables (issue 12 §1 performance)', () => {
     const seen = new Map<number, number[]>();
     for (const t of times) { forward.evaluate(t, a); seen.set(t, Array.from(a)); }
     for (const t of shuffled) { jumping.evaluate(t, b); expect(Array.from(b)).toEqual(seen.get(t)); }
-  });
-});
-
-describe('helix: the rotation-minimizing frame in closed form', () => {
-  it('double reflection at the engine\'s sample spacing matches Frenet rotated by −τ s, τ = c / (a² + c²)', () => {
-    const a = 3, c = 0.8, L = Math.hypot(a, c);
-    const tau = c / (a * a + c * c);
-    // The right-handed helix (a cos θ, a sin θ, c θ), arc length s = L θ.
-    const point = (th: number): V3 => [a * Math.cos(th), a * Math.sin(th), c * th];
-    const tangent = (th: number): V3 => [-a * Math.sin(th) / L, a * Math.cos(th) / L, c / L];
-    const normal = (th: number): V3 => [-Math.cos(th), -Math.sin(th), 0];
-    const binormal = (th: number): V3 => {
-      const t = tangent(th), n = normal(th);
-      return [t[1] * n[2] - t[2] * n[1], t[2] * n[0] - t[0] * n[2], t[0] * n[1] - t[1] * n[0]];
-    };
-    // The tangent turns by a/L per radian of θ; 0.02 rad per step, as orient.ts samples.
-    const steps = Math.ceil((4 * Math.PI * a) / L / 0.02);
-    const f = new Float64Array(9);
-    f.set(point(0), 0); f.set(tangent(0), 3); f.set(normal(0), 6);
-    let worst = 0;
-    for (let k = 1; k <= steps; k++) {
-      const th = (k / steps) * 4 * Math.PI;
-      const x = point(th), t = tangent(th);
-      const r = new Float64Array(3);
-      doubleReflect(f, 0, x[0], x[1], x[2], t[0], t[1], t[2], r, 0);
-      f.set(x, 0); f.set(t, 3); f.set(r, 6);
-      // Arc length s = L θ; the RMF normal is N cos(τ s) − B sin(τ s) … rotated by −τ s about t.
-      const s = L * th, n = normal(th), b = binormal(th);
-      const exact: V3 = [0, 1, 2].map((i) => n[i]! * Math.cos(-tau * s) + b[i]! * Math.sin(-tau * s)) as V3;
-      worst = Math.max(worst, angle([r[0]!, r[1]!, r[2]!], exact));
-    }
-    expect(worst).toBeLessThan(1e-6);
   });
 });
 
@@ -365,5 +333,75 @@ describe('cameras: fov per key', () => {
     expect(sm.fovAt(0, 4.5)).toBe(90);
     expect(sm.isCamera(0)).toBe(true);
     expect(HOT_STRIDE).toBeGreaterThan(0);
+  });
+});
+
+describe('the per-frame shortcuts agree with the library functions (issue 12 performance)', () => {
+  it('sinSmall and cosSmall match Math.sin and Math.cos to rounding on |x| ≤ 0.8 (dense sweep and fast-check)', () => {
+    let worst = 0;
+    for (let i = 0; i <= 1_600_000; i++) {
+      const x = -0.8 + i * 1e-6;
+      worst = Math.max(worst, Math.abs(sinSmall(x) - Math.sin(x)), Math.abs(cosSmall(x) - Math.cos(x)));
+    }
+    expect(worst).toBeLessThanOrEqual(2.3e-16);
+    fc.assert(fc.property(fc.double({ min: -0.8, max: 0.8, noNaN: true }), (x) => {
+      expect(Math.abs(sinSmall(x) - Math.sin(x))).toBeLessThanOrEqual(2.3e-16);
+      expect(Math.abs(cosSmall(x) - Math.cos(x))).toBeLessThanOrEqual(2.3e-16);
+    }), { numRuns: 2000 });
+  });
+
+  const AXES = ['+x', '-x', '+y', '-y', '+z', '-z'] as const;
+  const VEC: Record<(typeof AXES)[number], V3> = { '+x': [1, 0, 0], '-x': [-1, 0, 0], '+y': [0, 1, 0], '-y': [0, -1, 0], '+z': [0, 0, 1], '-z': [0, 0, -1] };
+  const axesArb = fc.tuple(fc.constantFrom(...AXES), fc.constantFrom(...AXES)).filter(([f, u]) => f[1] !== u[1]);
+  const coord = fc.double({ min: -20, max: 20, noNaN: true });
+
+  it('look-at: the local forward axis points at the target and up is world +Y made orthogonal, turned by the roll, for any direction and axes', () => {
+    // Directions all round, those straight behind (−x, the heading ±180°) included.
+    const dirArb = fc.oneof(fc.tuple(coord, coord, coord), fc.tuple(fc.double({ min: -20, max: -0.1, noNaN: true }), coord, fc.double({ min: -1e-9, max: 1e-9, noNaN: true })));
+    fc.assert(fc.property(fc.tuple(coord, coord, coord), dirArb, axesArb, fc.double({ min: -360, max: 360, noNaN: true }), (from, dir, [forward, up], roll) => {
+      const to: V3 = [from[0] + dir[0], from[1] + dir[1], from[2] + dir[2]];
+      const ref = referenceLookAt(from, to, (roll * Math.PI) / 180);
+      if (ref === undefined || Math.hypot(...dir) < 1e-6) return;
+      const sm = new SceneMotion([oriented([key(from, { roll })], 'linear', { mode: 'look-at', target: to, forward, up, bank: 0 })]);
+      const out = new Float64Array(7);
+      sm.evaluate(0, out);
+      expect(Math.abs(Math.hypot(out[3]!, out[4]!, out[5]!, out[6]!) - 1)).toBeLessThan(1e-14);
+      expect(angle(rotateByQ(out, 3, VEC[forward]), ref.t)).toBeLessThan(1e-9);
+      expect(angle(rotateByQ(out, 3, VEC[up]), ref.r)).toBeLessThan(1e-9);
+    }), { numRuns: 300 });
+  });
+
+  it('bank: the banked frame is the unbanked one turned about forward by φ = bank · atan(v² κ / 9.81) within 1e-9, κ from the path, for any axes', () => {
+    // Keys all at one speed, so v is that speed exactly; κ = Q″ · (forward × up of the unbanked frame) / |Q′|².
+    // Coordinates in hundredths (fast-check's doubles crowd near 0, where nothing banks).
+    const at = fc.integer({ min: -2000, max: 2000 }).map((v) => v / 100);
+    const keysArb = fc.array(fc.tuple(at, at, at), { minLength: 3, maxLength: 6 });
+    let banked = 0;
+    fc.assert(fc.property(keysArb, fc.integer({ min: 50, max: 800 }).map((v) => v / 100), fc.integer({ min: 0, max: 100 }).map((v) => v / 100), axesArb,
+      fc.constantFrom<PathInterpolation>('catmull-rom', 'natural', 'centripetal'), fc.double({ min: 0.02, max: 0.98, noNaN: true }),
+      (points, speed, bank, [forward, up], path, frac) => {
+        const keys = points.map((p) => key(p, { speed }));
+        const withBank = new SceneMotion([oriented(keys, path, { mode: 'path', forward, up, bank })]);
+        const flat = new SceneMotion([oriented(keys, path, { mode: 'path', forward, up, bank: 0 })]);
+        const t = frac * withBank.durationSec;
+        const a = engineFrame(withBank, t), b = engineFrame(flat, t);
+        if (a.hold) return;
+        const m = withBank.motion(0), o = a.segment * SEG_STRIDE + SEG_CUBIC, u = a.u;
+        const d1 = [0, 1, 2].map((k) => (3 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) * u + m.seg[o + 4 * k + 2]!) as V3;
+        const d2 = [0, 1, 2].map((k) => 6 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) as V3;
+        const speed2 = d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2;
+        if (speed2 < 1e-6) return;
+        const f = rotateByQ(b.out, 3, VEC[forward]), r = rotateByQ(b.out, 3, VEC[up]);
+        const side: V3 = [f[1] * r[2] - f[2] * r[1], f[2] * r[0] - f[0] * r[2], f[0] * r[1] - f[1] * r[0]];
+        const kappa = (d2[0] * side[0] + d2[1] * side[1] + d2[2] * side[2]) / speed2;
+        const cap = (80 * Math.PI) / 180;
+        const phi = Math.max(-cap, Math.min(cap, bank * Math.atan((speed * speed * kappa) / 9.81)));
+        const ra = rotateByQ(a.out, 3, VEC[up]);
+        const turned = Math.atan2(ra[0] * side[0] + ra[1] * side[1] + ra[2] * side[2], ra[0] * r[0] + ra[1] * r[1] + ra[2] * r[2]);
+        expect(angle(rotateByQ(a.out, 3, VEC[forward]), f)).toBeLessThan(1e-9);
+        expect(Math.abs(turned - phi)).toBeLessThan(1e-9);
+        if (Math.abs(phi) > 0.01) banked++;
+      }), { numRuns: 150 });
+    expect(banked).toBeGreaterThan(50);
   });
 });

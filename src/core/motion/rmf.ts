@@ -1,47 +1,7 @@
-// The rotation-minimizing frame's building blocks (issue 12 §1) for orient.ts: double reflection
-// (the helix test's and the docs' reference step), the minimal rotation at corners, and the
-// twist rate the knot intervals integrate; plain numbers in and out, no allocation.
-//
-// Double reflection (Wang, Jüttler, Zheng and Liu, ACM TOG 2008): from the frame (x0, t0, r0) to the
-// point x1 with unit tangent t1, reflect in the plane bisecting x0 x1 (v1 = x1 − x0), then in the
-// plane that takes the reflected tangent to t1 (v2 = t1 − t0ᴸ):
-//   r0ᴸ = r0 − (2 / v1·v1) (v1·r0) v1,   t0ᴸ = t0 − (2 / v1·v1) (v1·t0) v1,
-//   r1  = r0ᴸ − (2 / v2·v2) (v2·r0ᴸ) v2.
-// Fourth order in the step. Where x1 = x0 (a corner of a linear path, a key between two
-// segments) the first reflection is undefined and a single reflection would flip the frame, so
-// the frame turns by the minimal rotation that takes t0 to t1 (Rodrigues about t0 × t1).
-
-/**
- * out[o..o+2] = the normal carried from the frame f[i0..i0+8] (x0, t0, r0, three numbers each) to
- * (x1, t1) by double reflection, orthonormal to t1.
- */
-export function doubleReflect(
-  f: Float64Array, i0: number,
-  x1x: number, x1y: number, x1z: number, t1x: number, t1y: number, t1z: number,
-  out: Float64Array, o: number,
-): void {
-  const v1x = x1x - f[i0]!, v1y = x1y - f[i0 + 1]!, v1z = x1z - f[i0 + 2]!;
-  const c1 = v1x * v1x + v1y * v1y + v1z * v1z;
-  const scale = f[i0]! * f[i0]! + f[i0 + 1]! * f[i0 + 1]! + f[i0 + 2]! * f[i0 + 2]! + 1;
-  if (!(c1 > 1e-28 * scale)) {
-    minimalRotate(f, i0 + 3, f, i0 + 6, t1x, t1y, t1z, out, o);
-    return;
-  }
-  const t = i0 + 3, r = i0 + 6;
-  const k1r = (2 / c1) * (v1x * f[r]! + v1y * f[r + 1]! + v1z * f[r + 2]!);
-  const k1t = (2 / c1) * (v1x * f[t]! + v1y * f[t + 1]! + v1z * f[t + 2]!);
-  const rlx = f[r]! - k1r * v1x, rly = f[r + 1]! - k1r * v1y, rlz = f[r + 2]! - k1r * v1z;
-  const v2x = t1x - (f[t]! - k1t * v1x), v2y = t1y - (f[t + 1]! - k1t * v1y), v2z = t1z - (f[t + 2]! - k1t * v1z);
-  const c2 = v2x * v2x + v2y * v2y + v2z * v2z;
-  let rx = rlx, ry = rly, rz = rlz;
-  if (c2 > 1e-30) {
-    const k2 = (2 / c2) * (v2x * rlx + v2y * rly + v2z * rlz);
-    rx -= k2 * v2x;
-    ry -= k2 * v2y;
-    rz -= k2 * v2z;
-  }
-  orthonormalize(rx, ry, rz, t1x, t1y, t1z, out, o);
-}
+// The rotation-minimizing frame's building blocks (issue 12 §1) for orient.ts' prepare step: the
+// minimal rotation at corners and knots, and the twist rate the knot intervals integrate; plain
+// numbers in and out, no allocation. (Double reflection, the fourth-order sampling step the engine
+// used before its knot intervals, is gone: only its own test called it.)
 
 /** out = r0[ri..] turned by the minimal rotation taking the unit t0[ti..] to the unit t1, about t0 × t1. */
 export function minimalRotate(
