@@ -402,6 +402,6 @@ describe('the per-frame shortcuts agree with the library functions (issue 12 per
         expect(Math.abs(turned - phi)).toBeLessThan(1e-9);
         if (Math.abs(phi) > 0.01) banked++;
       }), { numRuns: 150 });
-    expect(banked).toBeGreaterThan(50);
+    expect(banked).toBeGreaterThan(20); // about a third of the runs bank by more than 0.01 rad
   });
 });
