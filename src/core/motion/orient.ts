@@ -8,7 +8,8 @@
 // knots the frame is the knot's frame turned by the minimal rotation that takes its tangent a to
 // the current tangent t (cheap and exact for a planar turn), then twisted about t by θ(σ), the
 // angle between that reference and the rotation-minimizing frame: a smooth function with θ(0) =
-// θ′(0) = 0, stored as a degree-7 polynomial in σ = (u − u_j) / (u_{j+1} − u_j). Its rate has a closed form
+// θ′(0) = 0, stored as a degree-7 polynomial in σ = (u − u_j) / (u_{j+1} − u_j) of T = tan(θ / 4),
+// from which the half-angle twist is (2T, 1 − T²) / (1 + T²) without a sine or cosine. Its rate has a closed form
 // (the holonomy of the great-circle reference, rmf.ts twistRate), integrated at prepare time by
 // Gauss–Legendre quadrature. Like the arc-length pieces, the current knot interval is copied into
 // a scene-wide per-object record when the playhead enters it, so a frame reads that record and
@@ -34,9 +35,9 @@ const MAX_BANK = (80 * Math.PI) / 180;
 const DEG = Math.PI / 180;
 
 // A knot interval in the cold table: u0, u1, the knot frame's quaternion (through the local
-// axes), its tangent a and normal r, and θ's coefficients c2 … c7.
+// axes), its tangent a and normal r, and the coefficients c2 … c7 of T = tan(θ / 4).
 const IV_U0 = 0, IV_U1 = 1, IV_Q = 2, IV_A = 6, IV_R = 9, IV_C = 12;
-/** θ(σ) = σ² (c2 + σ (c3 + … + σ c7)): six coefficients. */
+/** T(σ) = tan(θ(σ) / 4) = σ² (c2 + σ (c3 + … + σ c7)): six coefficients. */
 const FIT_TERMS = 6;
 const IV_STRIDE = IV_C + FIT_TERMS;
 
@@ -57,19 +58,26 @@ const R_LO = 10; // the knot interval holds lo ≤ u < hi
 const R_HI = 11;
 const R_U0 = 12;
 const R_INV_WIDTH = 13;
-const R_Q = 14; // the knot frame's quaternion (4)
-const R_A = 18; // its tangent (3)
-const R_R = 21; // its normal (3)
-const R_C = 24; // θ's coefficients (FIT_TERMS)
+const R_Q = 14; // the knot frame's quaternion with the plain axes, forward +x and up +y (4)
+// Q′(u) in the knot frame (its tangent a, normal r and side a × r): per axis the quadratic's
+// coefficients k2, k1, k0 (3 × 3). Q″ in that frame is its derivative, 2 k2 u + k1.
+const R_D = 18;
+const R_C = 27; // the coefficients of T = tan(θ / 4) (FIT_TERMS)
+const R_TINY = R_C + FIT_TERMS; // below this |Q′|², Q′ counts as zero (the segment's own scale)
+const R_VARIES = R_TINY + 1; // 1 when roll or the closing twist changes along the phase
+const R_PLAIN = R_TINY + 2; // 1 when R_G is the identity (no constant twist in the phase, the default axes)
+// What the phase applies after the frame's own rotation: the twist by its constant angle
+// (closing twist and roll at its start), then the local axes onto the plain ones (4).
+const R_G = R_TINY + 3;
+const R_AXES = R_TINY + 7; // the quaternion taking the local axes to the plain ones (4)
 // look-at, in the knot interval's place
 const R_TARGET = 10; // target index (−1 a fixed point, −2 an id not in the scene)
 const R_POINT = 11; // the fixed point (3)
 const R_LAST = 14; // the last valid quaternion (4), and at +4 1 once there is one
-const R_AXIS_COLUMN = 19; // per local axis x, y, z: 0 forward, 1 up, 2 forward × up (3)
-const R_AXIS_SIGN = 22; // (3)
-const R_HAS_ROLL = 25; // 1 when a key has a roll (else a look-at frame never reads the hot record)
-const R_PLAIN_AXES = 26; // 1 for forward +x, up +y: the frame's columns are the rotation's
-export const REC_STRIDE = R_C + FIT_TERMS;
+const R_HAS_ROLL = 19; // 1 when a key has a roll (else a look-at frame never reads the hot record)
+const R_PLAIN_AXES = 20; // 1 for forward +x, up +y: no axes quaternion to apply
+const R_LOOK_AXES = 21; // the quaternion taking the local axes to the plain ones (4)
+export const REC_STRIDE = R_AXES + 4;
 
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
@@ -78,6 +86,8 @@ export interface PreparedOrientation {
   readonly axisSign: Float64Array;
   /** The local forward axis as a vector. */
   readonly forward: Float64Array;
+  /** The rotation taking the local forward and up axes to +x and +y (the identity for the default axes). */
+  readonly axesQuaternion: Float64Array;
   /** Per motion key: roll in radians. */
   readonly roll: Float64Array;
   readonly bank: number;
@@ -126,8 +136,10 @@ export function prepareOrientation(object: SceneObject, m: PreparedMotion): Prep
   }
   const keys = motionKeys(object);
   const target = o.target;
+  const axesQuaternion = new Float64Array(4);
+  frameQuaternion(axisColumn, 0, axisSign, 0, 1, 0, 0, 0, 1, 0, axesQuaternion, 0);
   const base = {
-    axisColumn, axisSign, forward: Float64Array.from(F), roll: Float64Array.from(keys, (k) => (k.roll ?? 0) * DEG), bank: o.bank,
+    axisColumn, axisSign, forward: Float64Array.from(F), axesQuaternion, roll: Float64Array.from(keys, (k) => (k.roll ?? 0) * DEG), bank: o.bank,
     targetIndex: typeof target === 'string' ? -2 : -1,
     targetId: typeof target === 'string' ? target : undefined,
     targetPoint: Float64Array.from(Array.isArray(target) ? target : [0, 0, 0]),
@@ -176,11 +188,12 @@ function invert(rows: number[][]): Float64Array {
 }
 
 /** Prepare-time scratch for one knot interval's fit. */
-const FIT = { theta: new Float64Array(SUB + 1), c: new Float64Array(FIT_TERMS), end: new Float64Array(3), ok: false };
+const FIT = { theta: new Float64Array(SUB + 1), quarter: new Float64Array(SUB + 1), c: new Float64Array(FIT_TERMS), end: new Float64Array(3), ok: false };
 
 /**
- * Fits θ on [ua, ub] of the cubic at seg[c..] from the knot tangent a: θ at the part ends by
- * quadrature of rmf.ts twistRate, the polynomial through the even ones, checked at the odd ones.
+ * Fits T = tan(θ / 4) on [ua, ub] of the cubic at seg[c..] from the knot tangent a: θ at the part
+ * ends by quadrature of rmf.ts twistRate, the polynomial through T at the even ones, checked
+ * (as the angle 4 atan T) at the odd ones.
  * FIT.end is the unit tangent at ub; FIT.ok whether the fit and the turn are within bounds.
  */
 function fitInterval(seg: Float64Array, c: number, ua: number, ub: number, a: Float64Array): void {
@@ -197,10 +210,12 @@ function fitInterval(seg: Float64Array, c: number, ua: number, ub: number, a: Fl
     }
     th[e + 1] = th[e]! + (sum * w) / SUB;
   }
+  const tq = FIT.quarter;
+  for (let e = 0; e <= SUB; e++) tq[e] = Math.tan(th[e]! / 4);
   const cf = FIT.c;
   for (let r = 0; r < FIT_TERMS; r++) {
     let sum = 0;
-    for (let k = 0; k < FIT_TERMS; k++) sum += FIT_INVERSE[FIT_TERMS * r + k]! * th[2 * (k + 1)]!;
+    for (let k = 0; k < FIT_TERMS; k++) sum += FIT_INVERSE[FIT_TERMS * r + k]! * tq[2 * (k + 1)]!;
     cf[r] = sum;
   }
   let worst = 0;
@@ -210,10 +225,11 @@ function fitInterval(seg: Float64Array, c: number, ua: number, ub: number, a: Fl
   FIT.ok = worst <= TOLERANCE && Math.min(minCos, endCos) > Math.cos(MAX_TURN);
 }
 
+/** θ at σ from the fitted T = tan(θ / 4). */
 function theta(c: ArrayLike<number>, s: number): number {
   let v = 0;
   for (let k = FIT_TERMS - 1; k >= 0; k--) v = c[k]! + s * v;
-  return s * s * v;
+  return 4 * Math.atan(s * s * v);
 }
 
 const TANGENT = new Float64Array(3);
@@ -262,7 +278,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         stack.pop();
         const cf = FIT.c;
         if (!cf.every(Number.isFinite)) cf.fill(0);
-        frameQuaternion(axisColumn, 0, axisSign, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, q, 0);
+        frameQuaternion(PLAIN_COLUMN, 0, PLAIN_SIGN, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, q, 0);
         out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, ...cf);
         // The frame at ub: the reference (minimal rotation onto the tangent there) twisted by θ(1).
         const e = FIT.end;
@@ -377,6 +393,10 @@ function frameQuaternion(
   );
 }
 
+/** The plain axes (forward +x, up +y) for frameQuaternion: the knot frames are stored with these. */
+const PLAIN_COLUMN = Int8Array.of(0, 1, 2);
+const PLAIN_SIGN = Float64Array.of(1, 1, 1);
+
 // Per-frame scratch.
 const COLS = new Float64Array(9);
 const TARGET = new Float64Array(7);
@@ -392,13 +412,11 @@ export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number
   if (p.mode === MODE_PATH) {
     rec[ro + R_LO] = Infinity;
     rec[ro + R_HI] = -Infinity;
+    for (let n = 0; n < 4; n++) rec[ro + R_AXES + n] = p.axesQuaternion[n]!;
     return;
   }
-  for (let b = 0; b < 3; b++) {
-    rec[ro + R_AXIS_COLUMN + b] = p.axisColumn[b]!;
-    rec[ro + R_AXIS_SIGN + b] = p.axisSign[b]!;
-    rec[ro + R_POINT + b] = p.targetPoint[b]!;
-  }
+  for (let b = 0; b < 3; b++) rec[ro + R_POINT + b] = p.targetPoint[b]!;
+  for (let n = 0; n < 4; n++) rec[ro + R_LOOK_AXES + n] = p.axesQuaternion[n]!;
   rec[ro + R_TARGET] = p.targetIndex;
   rec[ro + R_HAS_ROLL] = p.roll.some((r) => r !== 0) ? 1 : 0;
   const c = p.axisColumn, sg = p.axisSign;
@@ -429,6 +447,16 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
   if (p.mode !== MODE_PATH) return;
   rec[ro + R_LO] = Infinity;
   rec[ro + R_HI] = -Infinity;
+  const constant = rec[ro + R_TWIST0]! + rec[ro + R_ROLL0]!;
+  // G = (the twist by the constant angle) ⊗ (the axes quaternion).
+  const c = Math.cos(0.5 * constant), sn = Math.sin(0.5 * constant), g = ro + R_AXES;
+  const gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
+  rec[ro + R_G] = c * gx + sn * gw;
+  rec[ro + R_G + 1] = c * gy - sn * gz;
+  rec[ro + R_G + 2] = c * gz + sn * gy;
+  rec[ro + R_G + 3] = c * gw - sn * gx;
+  rec[ro + R_PLAIN] = constant === 0 && gx === 0 && gy === 0 && gz === 0 && gw === 1 ? 1 : 0;
+  rec[ro + R_VARIES] = rec[ro + R_ROLL_RATE] !== 0 || rec[ro + R_TWIST] !== 0 ? 1 : 0;
   if (code < 0) {
     // At key k the frame the path arrived with, turned by the closing twist and the key's roll.
     const f = p.keyFrame, q = 4 * k;
@@ -436,8 +464,11 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
   }
 }
 
-/** Finds segment i's knot interval that holds u (binary search) and copies it into the record. */
-function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number): void {
+/**
+ * Finds segment i's knot interval that holds u (binary search) and copies it into the record,
+ * with Q′ of the segment's cubic (hot[h + H_CUBIC..]) in the knot frame.
+ */
+function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number, hot: Float64Array, h: number): void {
   const iv = p.intervals;
   const first = p.intervalStart[i]!, end = p.intervalStart[i + 1]!;
   let lo = first, hi = end - 1;
@@ -453,11 +484,19 @@ function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: 
   rec[ro + R_U0] = u0;
   rec[ro + R_INV_WIDTH] = 1 / (u1 - u0);
   for (let n = 0; n < 4; n++) rec[ro + R_Q + n] = iv[b + IV_Q + n]!;
-  for (let n = 0; n < 3; n++) {
-    rec[ro + R_A + n] = iv[b + IV_A + n]!;
-    rec[ro + R_R + n] = iv[b + IV_R + n]!;
-  }
   for (let n = 0; n < FIT_TERMS; n++) rec[ro + R_C + n] = iv[b + IV_C + n]!;
+  const ax = iv[b + IV_A]!, ay = iv[b + IV_A + 1]!, az = iv[b + IV_A + 2]!;
+  const rx = iv[b + IV_R]!, ry = iv[b + IV_R + 1]!, rz = iv[b + IV_R + 2]!;
+  const c = h + H_CUBIC;
+  // Per knot-frame axis w (a, r, a × r): w · Q′(u) = 3 (w · C3) u² + 2 (w · C2) u + w · C1, Cn the cubic's coefficient vectors.
+  for (let n = 0; n < 3; n++) {
+    const wx = n === 0 ? ax : n === 1 ? rx : ay * rz - az * ry;
+    const wy = n === 0 ? ay : n === 1 ? ry : az * rx - ax * rz;
+    const wz = n === 0 ? az : n === 1 ? rz : ax * ry - ay * rx;
+    for (let k = 0; k < 3; k++) rec[ro + R_D + 3 * n + k] = (3 - k) * (wx * hot[c + k]! + wy * hot[c + 4 + k]! + wz * hot[c + 8 + k]!);
+  }
+  const px = hot[c + 3]!, py = hot[c + 7]!, pz = hot[c + 11]!;
+  rec[ro + R_TINY] = 1e-24 * (px * px + py * py + pz * pz + 1);
 }
 
 /** out[o..o+3] = q ⊗ (the rotation by `angle` about the local forward axis), normalised. */
@@ -475,9 +514,38 @@ function writeTwisted(
   out[o] = x * l; out[o + 1] = y * l; out[o + 2] = z * l; out[o + 3] = w * l;
 }
 
+// Taylor coefficients of sin x / x and cos x in z = x², to x¹⁵ and x¹⁶: below |x| = 0.8 the
+// first term left out is under 7e-17 (sin) and 3e-18 (cos), so these agree with Math.sin and
+// Math.cos to rounding (orient.test.ts checks it on a dense sweep) at a few multiplies. Evaluated
+// by Estrin's scheme (pairs, then z², z⁴) rather than Horner's: a frame's time is mostly the
+// latency of its longest chain of dependent multiplies, and this halves the chain.
+const S1 = -1 / 6, S2 = 1 / 120, S3 = -1 / 5040, S4 = 1 / 362880, S5 = -1 / 39916800, S6 = 1 / 6227020800, S7 = -1 / 1307674368000;
+const C1 = -1 / 2, C2 = 1 / 24, C3 = -1 / 720, C4 = 1 / 40320, C5 = -1 / 3628800, C6 = 1 / 479001600, C7 = -1 / 87178291200, C8 = 1 / 20922789888000;
+const MAX_HALF_BANK = MAX_BANK / 2;
+
+/** sin x for |x| ≤ 0.8 (exported for its accuracy test). */
+export function sinSmall(x: number): number {
+  const z = x * x, z2 = z * z;
+  return x + x * z * ((S1 + z * S2) + z2 * (S3 + z * S4) + z2 * z2 * (S5 + z * S6 + z2 * S7));
+}
+
+/** cos x for |x| ≤ 0.8 (exported for its accuracy test). */
+export function cosSmall(x: number): number {
+  const z = x * x, z2 = z * z;
+  return 1 + z * ((C1 + z * C2) + z2 * (C3 + z * C4) + z2 * z2 * ((C5 + z * C6) + z2 * (C7 + z * C8)));
+}
+
 /**
  * `path`: the object's quaternion into out[q..q+3], reading its record rec[ro..] and the hot
  * record hot[h..] that evaluatePositionWithHot has just refreshed at the same tSec.
+ *
+ * Worked in the knot frame (a, r, a × r), where the record holds Q′ (loadInterval): with
+ * d = Q′(u) there (components da, dr, ds, |d| = D), the minimal rotation taking a to the tangent
+ * is the quaternion (0, −ds, dr, D + da) up to its length, and the twist about the tangent by
+ * β is (2T, 0, 0, 1 − T²) up to its length 1 + T², T = tan(β / 4) the fitted polynomial. The
+ * result is knot ⊗ minimal ⊗ twist (⊗ bank ⊗ the phase's G), scaled once by both lengths. No
+ * world tangent, no rotated normal, no sine or cosine call, and short chains of dependent
+ * multiplies (a frame's time is mostly their latency).
  */
 export function orientPath(
   p: PreparedOrientation, rec: Float64Array, ro: number, tSec: number, hot: Float64Array, h: number, out: Float32Array | Float64Array, q: number,
@@ -491,58 +559,73 @@ export function orientPath(
     return;
   }
   const u = hot[h + H_U]!;
-  if (!(u >= rec[ro + R_LO]! && u < rec[ro + R_HI]!)) loadInterval(p, rec, ro, i, u);
-  const c = hot, o = h + H_CUBIC;
-  const dx = (3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!;
-  const dy = (3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!;
-  const dz = (3 * c[o + 8]! * u + 2 * c[o + 9]!) * u + c[o + 10]!;
-  const speed2 = dx * dx + dy * dy + dz * dz;
-  const ax = rec[ro + R_A]!, ay = rec[ro + R_A + 1]!, az = rec[ro + R_A + 2]!;
-  let tx = ax, ty = ay, tz = az;
-  // Q′ = 0 here (a segment's end at rest): the knot's tangent.
-  if (speed2 > 1e-24 * (c[o + 3]! * c[o + 3]! + c[o + 7]! * c[o + 7]! + c[o + 11]! * c[o + 11]! + 1)) {
-    const l = 1 / Math.sqrt(speed2);
-    tx = dx * l; ty = dy * l; tz = dz * l;
-  }
-  // The minimal rotation taking a to t: the quaternion (a × t, 1 + a·t), normalised at the end.
-  const n = 1 + ax * tx + ay * ty + az * tz;
-  let mx = ay * tz - az * ty, my = az * tx - ax * tz, mz = ax * ty - ay * tx, mw = n;
-  if (!(mx * mx + my * my + mz * mz + mw * mw > 1e-24)) { mx = 0; my = 0; mz = 0; mw = 1; } // a reversal (a cusp): no minimal rotation
+  if (!(u >= rec[ro + R_LO]! && u < rec[ro + R_HI]!)) loadInterval(p, rec, ro, i, u, hot, h);
+  const d = ro + R_D;
+  const da = (rec[d]! * u + rec[d + 1]!) * u + rec[d + 2]!;
+  let dr = (rec[d + 3]! * u + rec[d + 4]!) * u + rec[d + 5]!;
+  let ds = (rec[d + 6]! * u + rec[d + 7]!) * u + rec[d + 8]!;
+  const speed2 = da * da + dr * dr + ds * ds;
+  const D = Math.sqrt(speed2);
+  let W = D + da;
+  // Q′ = 0 here (a segment's end at rest): the knot's tangent. The tangent reversed (a cusp): no minimal rotation.
+  if (!(speed2 > rec[ro + R_TINY]!) || !(W > 5e-25 * D)) { dr = 0; ds = 0; W = 1; }
   const sigma = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!;
-  const cc = ro + R_C;
-  const beta = sigma * sigma * (rec[cc]! + sigma * (rec[cc + 1]! + sigma * (rec[cc + 2]! + sigma * (rec[cc + 3]! + sigma * (rec[cc + 4]! + sigma * rec[cc + 5]!)))));
-  // Roll is linear in the segment's time fraction, the closing twist in the arc length.
-  const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
-  let angle = beta + rec[ro + R_TWIST0]! + rec[ro + R_TWIST]! * hot[h + H_S]! + rec[ro + R_ROLL0]! + f * rec[ro + R_ROLL_RATE]!;
+  const cc = ro + R_C, s2 = sigma * sigma;
+  const T = s2 * ((rec[cc]! + sigma * rec[cc + 1]!) + s2 * (rec[cc + 2]! + sigma * rec[cc + 3]!) + s2 * s2 * (rec[cc + 4]! + sigma * rec[cc + 5]!));
+  const T2 = T * T;
+  const S0 = 2 * T, C0 = 1 - T2;
+  // 1 / both lengths (the knot frame, G and the other twists are unit).
+  const scale = 1 / (Math.sqrt(W * W + dr * dr + ds * ds) * (1 + T2));
+  let S = S0, C = C0;
+  if (rec[ro + R_VARIES] === 1) {
+    // Roll is linear in the segment's time fraction, the closing twist in the arc length.
+    const f = (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]!;
+    const hv = 0.5 * (rec[ro + R_TWIST]! * hot[h + H_S]! + f * rec[ro + R_ROLL_RATE]!);
+    const cv = Math.cos(hv), sv = Math.sin(hv);
+    S = S0 * cv + C0 * sv;
+    C = C0 * cv - S0 * sv;
+  }
+  // minimal ⊗ twist = (W S, S dr − C ds, C dr + S ds, W C); then knot ⊗ that.
+  const lx = W * S, ly = S * dr - C * ds, lz = C * dr + S * ds, lw = W * C;
+  const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
+  let x = kw * lx + kx * lw + ky * lz - kz * ly;
+  let y = kw * ly - kx * lz + ky * lw + kz * lx;
+  let z = kw * lz + kx * ly - ky * lx + kz * lw;
+  let w = kw * lw - kx * lx - ky * ly - kz * lz;
   const bank = rec[ro + R_BANK]!;
   if (bank !== 0 && speed2 > 0) {
     // Bank, φ = bank · atan(v² κ / g), written out here rather than in a helper: a call V8 does not
-    // inline passes and returns its numbers boxed, ten allocations per object and frame.
-    // v is the engine's speed at tSec (evaluate.ts speedWithHot: the segment's own profile, linear
-    // or smooth); κ the signed curvature towards the side axis t × r of the frame turned by beta.
-    // The reference normal: r_knot turned by the minimal rotation a → t (Rodrigues, rmf.ts
-    // minimalRotate), with the axis a × t = (mx, my, mz).
-    const rx = rec[ro + R_R]!, ry = rec[ro + R_R + 1]!, rz = rec[ro + R_R + 2]!;
-    const k = n > 1e-12 ? (mx * rx + my * ry + mz * rz) / n : 0;
-    const cs = n - 1;
-    const px = cs * rx + (my * rz - mz * ry) + k * mx, py = cs * ry + (mz * rx - mx * rz) + k * my, pz = cs * rz + (mx * ry - my * rx) + k * mz;
-    const sx = ty * pz - tz * py, sy = tz * px - tx * pz, sz = tx * py - ty * px;
-    const ddx = 6 * c[o]! * u + 2 * c[o + 1]!, ddy = 6 * c[o + 4]! * u + 2 * c[o + 5]!, ddz = 6 * c[o + 8]! * u + 2 * c[o + 9]!;
-    // The side axis after the turn by beta: s cos β − r sin β.
-    const cb = Math.cos(beta), sb = Math.sin(beta);
-    const kappa = (cb * (ddx * sx + ddy * sy + ddz * sz) - sb * (ddx * px + ddy * py + ddz * pz)) / speed2;
+    // inline passes and returns its numbers boxed. v is the engine's speed at tSec (evaluate.ts
+    // speedWithHot: the segment's own profile, linear or smooth); κ the signed curvature towards
+    // the side axis of the frame turned by β: with e = Q″ in the knot frame, the reference frame's
+    // normal p and side σ (the knot's r and a × r turned by the minimal rotation),
+    //   κ = (cos β e·σ − sin β e·p) / D²,  e·σ = es − ds K / D,  e·p = er − dr K / D,
+    //   K = ea + (er dr + es ds) / (D + da),
+    // here with numerator and denominator times D (D + da) (1 + T²)², since cos β and sin β are
+    // (C0² − S0², 2 S0 C0) / (1 + T²)². The one division, by g D³ (D + da) (1 + T²)², is
+    // ready before the numerator is, so it is a reciprocal beside it rather than a division after it.
+    const ea = 2 * rec[d]! * u + rec[d + 1]!, er = 2 * rec[d + 3]! * u + rec[d + 4]!, es = 2 * rec[d + 6]! * u + rec[d + 7]!;
+    const k = ea * W + er * dr + es * ds, dw = D * W, n2 = (1 + T2) * (1 + T2);
     const v = speedWithHot(hot, h, tSec);
-    const phi = bank * Math.atan((v * v * kappa) / GRAVITY);
-    angle += phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
+    const per = (v * v) / (GRAVITY * speed2 * dw * n2);
+    const turn = ((C0 * C0 - S0 * S0) * (es * dw - ds * k) - 2 * S0 * C0 * (er * dw - dr * k)) * per;
+    let hp = 0.5 * bank * Math.atan(turn);
+    hp = hp > MAX_HALF_BANK ? MAX_HALF_BANK : hp < -MAX_HALF_BANK ? -MAX_HALF_BANK : hp;
+    // Then the twist by φ about forward: ⊗ (sin φ/2, 0, 0, cos φ/2).
+    const cp = cosSmall(hp), sp = sinSmall(hp);
+    const x2 = w * sp + x * cp, y2 = y * cp + z * sp, z2 = z * cp - y * sp;
+    w = w * cp - x * sp;
+    x = x2; y = y2; z = z2;
   }
-  // q = m ⊗ q_knot, then the twist about the local forward axis.
-  const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
-  writeTwisted(rec, ro,
-    mw * kx + mx * kw + my * kz - mz * ky,
-    mw * ky - mx * kz + my * kw + mz * kx,
-    mw * kz + mx * ky - my * kx + mz * kw,
-    mw * kw - mx * kx - my * ky - mz * kz,
-    angle, out, q);
+  if (rec[ro + R_PLAIN] !== 1) {
+    const g = ro + R_G, gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
+    const x2 = w * gx + x * gw + y * gz - z * gy;
+    const y2 = w * gy - x * gz + y * gw + z * gx;
+    const z2 = w * gz + x * gy - y * gx + z * gw;
+    w = w * gw - x * gx - y * gy - z * gz;
+    x = x2; y = y2; z = z2;
+  }
+  out[q] = x * scale; out[q + 1] = y * scale; out[q + 2] = z * scale; out[q + 3] = w * scale;
 }
 
 /** The quaternion of the rotation matrix with columns (m00, m10, m20), (m01, m11, m21), (m02, m12, m22), into out[q..q+3]. */
@@ -598,39 +681,52 @@ export function orientLookAt(
   const ty = targetPose === undefined ? rec[ro + R_POINT + 1]! : targetPose[to + 1]!;
   const tz = targetPose === undefined ? rec[ro + R_POINT + 2]! : targetPose[to + 2]!;
   const fx = tx - out[o]!, fy = ty - out[o + 1]!, fz = tz - out[o + 2]!;
-  const l = Math.sqrt(fx * fx + fy * fy + fz * fz);
+  const h2 = fx * fx + fz * fz;
+  const l = Math.sqrt(h2 + fy * fy), hz = Math.sqrt(h2);
   const scale = Math.abs(tx) + Math.abs(ty) + Math.abs(tz) + 1;
   // The target on the object, or straight above or below it: the last valid orientation stays.
-  if (!(l > 1e-9 * scale) || Math.abs(fy / l) > 1 - 1e-12) {
+  if (!(l > 1e-9 * scale) || Math.abs(fy) > (1 - 1e-12) * l) {
     keepLast(m, rec, ro, tSec, hot, h, out, o);
     return;
   }
-  const il = 1 / l;
-  const Tx = fx * il, Ty = fy * il, Tz = fz * il;
-  // World +Y made orthogonal to the forward direction, then turned by the roll about it.
-  const rl = Math.sqrt(1 - Ty * Ty), k = -Ty / rl;
-  let Rx = k * Tx, Ry = rl, Rz = k * Tz;
-  let roll = 0;
+  // Forward along f, up world +Y made orthogonal to it: the turn by the heading ψ about +Y, then
+  // by the pitch θ about the turned +z, cos ψ = fx / hz, sin ψ = −fz / hz, cos θ = hz / l, sin θ = fy / l.
+  // Its quaternion is (0, sin ψ/2, 0, cos ψ/2) ⊗ (0, 0, sin θ/2, cos θ/2) = (a c, a b′, b c, b b′)
+  // with (b, a) ∝ (cos ψ/2, sin ψ/2) and (b′, c) ∝ (cos θ/2, sin θ/2), each from the half-angle
+  // identity (1 + cos, sin) ∝ (cos/2, sin/2) (for ψ near ±π its twin (sin, 1 − cos)), so no
+  // matrix, no branch on its diagonal and two square roots side by side.
+  let b: number, a: number;
+  if (fx >= 0) {
+    b = hz + fx; a = -fz;
+  } else {
+    b = Math.abs(fz); a = fz > 0 ? fx - hz : hz - fx;
+  }
+  const bp = l + hz, c = fy;
+  const n = 1 / Math.sqrt((b * b + a * a) * (bp * bp + c * c));
+  let x = a * c * n, y = a * bp * n, z = b * c * n, w = b * bp * n;
   if (rec[ro + R_HAS_ROLL] === 1) {
     const hold = inHold(hot, h);
     const code = hold ? -1 - hot[h + H_SEGMENT]! : hot[h + H_SEGMENT]!;
     if (rec[ro + R_LOADED] !== code) loadPhase(p, rec, ro, code);
-    roll = rec[ro + R_ROLL0]!;
+    let roll = rec[ro + R_ROLL0]!;
     if (!hold) roll += (tSec - hot[h + H_START]!) * hot[h + H_INV_DURATION]! * rec[ro + R_ROLL_RATE]!;
+    // The roll about forward (+x before the axes): ⊗ (sin roll/2, 0, 0, cos roll/2).
+    const cr = Math.cos(0.5 * roll), sr = Math.sin(0.5 * roll);
+    const x2 = w * sr + x * cr, y2 = y * cr + z * sr, z2 = z * cr - y * sr;
+    w = w * cr - x * sr;
+    x = x2; y = y2; z = z2;
   }
-  if (roll !== 0) {
-    const c = Math.cos(roll), s = Math.sin(roll);
-    const sx = Ty * Rz - Tz * Ry, sy = Tz * Rx - Tx * Rz, sz = Tx * Ry - Ty * Rx;
-    Rx = c * Rx + s * sx; Ry = c * Ry + s * sy; Rz = c * Rz + s * sz;
+  if (rec[ro + R_PLAIN_AXES] !== 1) {
+    const g = ro + R_LOOK_AXES, gx = rec[g]!, gy = rec[g + 1]!, gz = rec[g + 2]!, gw = rec[g + 3]!;
+    const x2 = w * gx + x * gw + y * gz - z * gy;
+    const y2 = w * gy - x * gz + y * gw + z * gx;
+    const z2 = w * gz + x * gy - y * gx + z * gw;
+    w = w * gw - x * gx - y * gy - z * gz;
+    x = x2; y = y2; z = z2;
   }
-  if (rec[ro + R_PLAIN_AXES] === 1) {
-    // The default axes (most objects): the matrix is (forward, up, forward × up) as it stands.
-    shepperd(Tx, Ty, Tz, Rx, Ry, Rz, Ty * Rz - Tz * Ry, Tz * Rx - Tx * Rz, Tx * Ry - Ty * Rx, out, o + 3);
-  } else {
-    frameQuaternion(rec, ro + R_AXIS_COLUMN, rec, ro + R_AXIS_SIGN, Tx, Ty, Tz, Rx, Ry, Rz, out, o + 3);
-  }
+  out[o + 3] = x; out[o + 4] = y; out[o + 5] = z; out[o + 6] = w;
   const last = ro + R_LAST;
-  for (let n = 0; n < 4; n++) rec[last + n] = out[o + 3 + n]!;
+  rec[last] = x; rec[last + 1] = y; rec[last + 2] = z; rec[last + 3] = w;
   rec[last + 4] = 1;
 }
 
