@@ -346,7 +346,9 @@ const motion = new SceneMotion(objects);
 const prepareMs = performance.now() - t0;
 log(`prepared ${OBJECTS} objects × ${KEYS} keys in ${prepareMs.toFixed(0)} ms`);
 const results: Record<string, number> = {};
-const loop = frameLoopNs(engineRunner(objects), threeMixerRunner(objects, motion));
+// engine_ns_per_object keeps its meaning, a frame's whole cost: the runner derives no pieces ahead
+// in idle time, so every piece a frame enters is derived in that frame (what the mixer is compared with).
+const loop = frameLoopNs(engineRunner(objects, 0, 'none'), threeMixerRunner(objects, motion));
 results.engine_ns_per_object = loop.engine;
 results.three_mixer_ns_per_object = loop.mixer;
 results.mixer_over_engine = results.three_mixer_ns_per_object / results.engine_ns_per_object;
@@ -360,6 +362,7 @@ results.engine_ahead_idle_ns_per_object = aheadSpent.ns / aheadSpent.objectFrame
   noIdle(60);
   const [withNs, noNs] = interleavedBest([() => withIdle(60), () => noIdle(60)], 8);
   results.engine_no_idle_ns_per_object = noNs!;
+  results.engine_with_idle_ns_per_object = withNs!;
   results.engine_no_idle_over_idle = noNs! / withNs!;
 }
 // The same objects after their last key, every one in its final hold: a hold already standing in
