@@ -29,6 +29,8 @@ import { button, expectNoErrors, field, openEditor, pickSceneFile, type SceneJso
 import { scaleSceneFile } from '../test-support/scale-scene.ts';
 
 const COUNT = 100_000;
+/** Where the play test pauses: past the first keys of most objects. */
+const PLAY_TO_SEC = 4;
 let b: Browser;
 let p: Page;
 let errors: string[];
@@ -57,6 +59,12 @@ beforeAll(async () => {
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
     }).observe({ type: 'longtask' });
+    // The frame loop's evaluation spans (app/editor.ts FRAME_SPANS), kept by this test: the page keeps the latest only.
+    const e = window as unknown as { evaluateMs: { start: number; ms: number }[] };
+    e.evaluateMs = [];
+    new PerformanceObserver((list) => {
+      for (const x of list.getEntries()) if (x.name === 'frame evaluate') e.evaluateMs.push({ start: x.startTime, ms: x.duration });
+    }).observe({ type: 'measure' });
   });
   p.on('dialog', (d) => void d.accept());
   errors = await openEditor(p, `${inject('baseUrl')}?bench`);
@@ -105,14 +113,32 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     return tasks[name];
   };
 
-  it('plays 30 frames (evaluated and posed, not drawn); its long tasks are logged (a frame evaluates every object)', async () => {
-    await step('play', async () => {
+  it('plays right after the open, through the keys most objects reach first: no task over 50 ms on an unloaded machine', async () => {
+    // The frames are evaluated and posed, not drawn. Many objects reach a key in the same few
+    // frames (1–4 s into this scene): each then enters a segment whose arc-length pieces were not
+    // built (the open builds those at the playhead only). The frames build the pieces of the
+    // segments the playhead enters next, a slice each (core/motion/ahead.ts).
+    let frames = 0;
+    const from = await now();
+    const long = await step('play', async () => {
       await button(p, 'Play').click();
-      await p.evaluate(() => window.inbetweenBench?.advance(30));
+      while (frames < 600 && (frames < 30 || await p.evaluate(() => window.inbetween.getTime()) < PLAY_TO_SEC)) {
+        await p.evaluate(() => window.inbetweenBench?.advance(10));
+        frames += 10;
+      }
       await button(p, 'Pause').click();
     });
     await button(p, 'Play').waitFor();
-  }, 120_000);
+    const t = await p.evaluate(() => window.inbetween.getTime());
+    const evaluate = await p.evaluate((t0) => (window as unknown as { evaluateMs: { start: number; ms: number }[] }).evaluateMs
+      .filter((x) => x.start >= t0).map((x) => x.ms), from);
+    console.log(`play: ${frames} frames to ${t.toFixed(2)} s; evaluation per frame: longest ${Math.round(Math.max(0, ...evaluate))} ms, ${evaluate.filter((x) => x > 50).length} over 50 ms in ${evaluate.length}`);
+    expect(t).toBeGreaterThanOrEqual(PLAY_TO_SEC);
+    expect(frames).toBeGreaterThanOrEqual(30);
+    const load = loadavg()[0]!, cores = availableParallelism();
+    if (load <= cores) expect(Math.max(0, ...long)).toBeLessThan(50);
+    else console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms, not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
+  }, 300_000);
 
   it('takes a typed value with no task over 50 ms (the playhead goes to the key: poses in slices)', async () => {
     const long = await step('edit', async () => {

@@ -179,9 +179,11 @@ export function startApp(): Editor<Viewport> {
     requestAnimationFrame(loop);
   };
   requestAnimationFrame(loop);
-  // Arc-length pieces no frame has needed yet are built in idle time (core/motion/pieces.ts), so a
-  // jump of the playhead later finds them ready instead of building one per object in one frame.
+  // Arc-length pieces no frame has needed yet are built in idle time (core/motion/pieces.ts): first
+  // those of the segments the playhead enters next (so Play right after an open finds them), then
+  // the rest in object order, so a jump of the playhead later finds them ready too.
   const ahead = (deadline: IdleDeadline) => {
+    while (deadline.timeRemaining() > 2 && editor.buildAhead(deadline.timeRemaining() - 2) > 0);
     while (deadline.timeRemaining() > 2 && editor.motion.buildAhead(32) > 0);
     requestIdleCallback(ahead);
   };

@@ -27,6 +27,7 @@ import type { Ease, Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocum
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
+import { PiecesAhead } from '../core/motion/ahead.ts';
 import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, KeyAt, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -99,6 +100,8 @@ export class Editor<V extends View = View> implements EditorApi {
   private groupMove: { object: ObjectId; key: number; from: Vec3Tuple }[] = [];
   private groupFrom: Vec3Tuple | undefined;
   private lastFrameMs = -1;
+  /** The segments ahead of the playhead whose arc-length pieces are built (core/motion/ahead.ts). */
+  private readonly ahead = new PiecesAhead();
   /** The next free id per type, kept up with each edit (no look through every id per Add). */
   private readonly ids = new ObjectIds();
   /** Set while undo or redo replays a step, so the status line says which. */
@@ -964,7 +967,26 @@ export class Editor<V extends View = View> implements EditorApi {
     const wasPlaying = this.player.state;
     this.player.tick(dt);
     this.refreshPoses();
+    if (this.player.playing) this.buildAhead(Editor.aheadMsPerFrame);
     this.session.playerChanged(this.player.state !== wasPlaying ? TIME_AND_PLAYER : TIME_ONLY);
+  }
+
+  /**
+   * Per played frame, this long (ms) goes to building the arc-length pieces of the segments the
+   * playhead enters next (core/motion/ahead.ts). Without it the frame where many objects reach a
+   * key built all their next segments at once: 0.3–0.8 s frames at 100,000 objects on a loaded
+   * 2-core machine (issue 17's 50 ms). What is not built ahead in time is built on entry.
+   */
+  static aheadMsPerFrame = 8;
+
+  /**
+   * Builds, for up to `ms`, the pieces of the segments the playhead enters next in the play
+   * direction (forward when it stands). Returns how many it built. The page also calls it in idle time.
+   */
+  buildAhead(ms: number): number {
+    const deadline = performance.now() + ms;
+    const direction = this.player.state === 'playing-backward' ? -1 : 1;
+    return this.ahead.run(this.motion, this.player.timeSec, direction, () => performance.now() < deadline);
   }
 
   /**
@@ -1093,6 +1115,8 @@ export class Editor<V extends View = View> implements EditorApi {
   }
 
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined, known?: ListSplice): void {
+    // A changed object is prepared afresh: its segments may have lost their pieces.
+    this.ahead.forget();
     const objects = doc.objects;
     // Where the lists differ, from the store's changes (or found once by pointer comparisons), and
     // handed to everything that follows.

@@ -1,0 +1,40 @@
+// Played frames build the arc-length pieces of the segments the playhead enters next (Editor.buildAhead,
+// core/motion/ahead.ts), so the frame where many objects reach a key does not build them all (issue 17).
+import { describe, expect, it } from 'vitest';
+import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
+import { hasPieces } from '../core/motion/pieces.ts';
+import { SEG_START, SEG_STRIDE } from '../core/motion/prepared-motion.ts';
+import { TestEditor } from '../../test-support/test-editor.ts';
+
+const scene = (n: number) => createScene(Array.from({ length: n }, (_, i) => createObject(
+  (['cube', 'sphere', 'cone'] as const)[i % 3]!, `o-${i}`, `Object ${i}`,
+  Array.from({ length: 6 }, (_, k) => ({ ...defaultKeyframe([i + k * 2, (k * 7 + i) % 5, (k % 2) * 3]), speed: 1 + ((i + k) % 5) })),
+)));
+
+/** Whether every segment travelled in [a, b] has its pieces. */
+function builtWithin(t: TestEditor, a: number, b: number): boolean {
+  const motion = t.editor.motion;
+  for (let i = 0; i < motion.count; i++) {
+    const m = motion.motion(i);
+    for (let k = 0; k < m.keyCount - 1; k++) {
+      const start = m.seg[k * SEG_STRIDE + SEG_START]!;
+      const end = k + 2 < m.keyCount ? m.seg[(k + 1) * SEG_STRIDE + SEG_START]! : m.durationSec;
+      if (start <= b && end >= a && !hasPieces(m, k)) return false;
+    }
+  }
+  return true;
+}
+
+describe('Editor: played frames build ahead of the playhead', () => {
+  it('a frame of play builds the segments entered in the next second, forward and backward', () => {
+    const t = new TestEditor(scene(40));
+    t.play().tick(16, 3);
+    const now = t.timeSec;
+    expect(now).toBeGreaterThan(0);
+    expect(builtWithin(t, now, now + 1)).toBe(true);
+
+    t.pause().seek(t.editor.durationSec - 0.5).playBackward().tick(16, 3);
+    const back = t.timeSec;
+    expect(builtWithin(t, back - 1, back)).toBe(true);
+  });
+});

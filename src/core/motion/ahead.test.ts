@@ -1,0 +1,86 @@
+// Building ahead of the playhead (ahead.ts): the segments the playhead enters next get their
+// pieces before it enters them, in the play direction, within the time it is given; and a motion
+// built ahead plays bit for bit as one built on entry.
+import { describe, expect, it } from 'vitest';
+import { key, makeObject } from '../../../test-support/arbitraries.ts';
+import type { SceneObject } from '../model/types.ts';
+import { AHEAD_SEC, PiecesAhead } from './ahead.ts';
+import { hasPieces } from './pieces.ts';
+import { SEG_START, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
+
+/** Objects of 6 keys whose keys are reached at different times (speeds differ per object). */
+const objects = (n: number): SceneObject[] => Array.from({ length: n }, (_, o) => makeObject(
+  Array.from({ length: 6 }, (_, i) => key([i * 3 + o, Math.sin(i * 1.7 + o) * 5, Math.cos(i * 0.9) * 6], { speed: 2 + ((i + o) % 4) })),
+  'catmull-rom', 'euler', `o${o}`));
+
+/** Segment k of m is travelled somewhere in [a, b]. */
+const overlaps = (m: PreparedMotion, k: number, a: number, b: number) => {
+  const start = m.seg[k * SEG_STRIDE + SEG_START]!;
+  const end = k + 2 < m.keyCount ? m.seg[(k + 1) * SEG_STRIDE + SEG_START]! : m.durationSec;
+  return start <= b && end >= a;
+};
+const segments = (motion: SceneMotion) => Array.from({ length: motion.count }, (_, i) => motion.motion(i))
+  .flatMap((m) => Array.from({ length: m.keyCount - 1 }, (_, k) => ({ m, k })));
+const always = () => true;
+
+describe('PiecesAhead', () => {
+  it('builds every segment the playhead enters within the look-ahead, and none far beyond it', () => {
+    const motion = new SceneMotion(objects(20));
+    const t = 1.2;
+    expect(new PiecesAhead().run(motion, t, 1, always)).toBeGreaterThan(0);
+    for (const { m, k } of segments(motion)) {
+      if (overlaps(m, k, t, t + AHEAD_SEC)) expect(hasPieces(m, k)).toBe(true);
+      if (!overlaps(m, k, t - 1e-9, t + 2 * AHEAD_SEC)) expect(hasPieces(m, k)).toBe(false);
+    }
+  });
+
+  it('looks behind the playhead when it plays backward', () => {
+    const motion = new SceneMotion(objects(20));
+    const t = 5;
+    new PiecesAhead().run(motion, t, -1, always);
+    for (const { m, k } of segments(motion)) {
+      if (overlaps(m, k, t - AHEAD_SEC, t)) expect(hasPieces(m, k)).toBe(true);
+      if (!overlaps(m, k, t - 2 * AHEAD_SEC, t + 1e-9)) expect(hasPieces(m, k)).toBe(false);
+    }
+  });
+
+  it('stops when it has no time left and goes on from there in the next call', () => {
+    const motion = new SceneMotion(objects(200));
+    const ahead = new PiecesAhead();
+    let asked = 0;
+    const first = ahead.run(motion, 1, 1, () => ++asked <= 2);
+    const total = first + ahead.run(motion, 1, 1, always);
+    const want = segments(new SceneMotion(objects(200))).length;
+    expect(first).toBeGreaterThan(0);
+    expect(total).toBeGreaterThan(first);
+    expect(total).toBeLessThan(want);
+    for (const { m, k } of segments(motion)) if (overlaps(m, k, 1, 1 + AHEAD_SEC)) expect(hasPieces(m, k)).toBe(true);
+    // Inside the span it made sure of, a later call has nothing to do.
+    expect(ahead.run(motion, 1.1, 1, always)).toBe(0);
+  });
+
+  it('after forget(), builds again what an edit threw away', () => {
+    const list = objects(5);
+    const motion = new SceneMotion(list);
+    const ahead = new PiecesAhead();
+    ahead.run(motion, 0, 1, always);
+    const moved = list.map((o) => ({ ...o, keyframes: o.keyframes.map((k) => ({ ...k, position: [k.position[0] + 1, k.position[1], k.position[2]] as const })) }));
+    motion.sync(moved);
+    ahead.forget();
+    expect(ahead.run(motion, 0, 1, always)).toBeGreaterThan(0);
+  });
+
+  it('changes no pose: frames played with pieces built ahead equal frames built on entry', () => {
+    const ahead = new SceneMotion(objects(30)), entry = new SceneMotion(objects(30));
+    const builder = new PiecesAhead();
+    const a = new Float32Array(30 * POSE_STRIDE), b = new Float32Array(30 * POSE_STRIDE);
+    for (let f = 0; f <= 300; f++) {
+      const t = f / 30;
+      ahead.evaluate(t, a);
+      builder.run(ahead, t, 1, always);
+      entry.evaluate(t, b);
+      expect(Array.from(a)).toEqual(Array.from(b));
+    }
+  });
+});
