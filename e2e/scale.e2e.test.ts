@@ -11,11 +11,14 @@
 // Asserted: no task over 50 ms for a typed edit, an add, a delete, an undo and a redo. Edits cost
 // what they change (the store's splices, edits3), and a typed edit that takes the playhead to its
 // key poses the 100,000 objects 10,000 per task (Editor.posesPerTask): that re-evaluation was the
-// 75–297 ms task. Logged only: play, where each frame evaluates every object in one task (the
-// engine's cost per frame, issue 17 target 4). Measured on this 2-core machine shared with other
-// helpers (load average 9–11), edits3: play one task of 55 ms; typed edit, add, delete, undo, redo:
-// none (before edits3, same load: edit 99–285 ms, add 65–154 ms, and delete 68, undo 58, redo 103 ms
-// in one run). Run alone before (scale17 merged): play none, typed edit 75 ms, add none.
+// 75–297 ms task. Measured on this 2-core machine shared with other helpers (load average 9–11),
+// edits3: typed edit, add, delete, undo, redo: none (before edits3, same load: edit 99–285 ms, add
+// 65–154 ms, and delete 68, undo 58, redo 103 ms in one run).
+//
+// Play, right after the open, to 4 s: asserted like the open (load average ≤ cores). Its long frames
+// were the frames where many objects reach a key and enter a segment whose arc-length pieces were
+// never built: one frame built them all. Now the frames and idle time build the segments ahead of
+// the playhead (core/motion/ahead.ts). See the play test for the figures.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.

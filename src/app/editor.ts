@@ -977,7 +977,7 @@ export class Editor<V extends View = View> implements EditorApi {
    * key built all their next segments at once: 0.3–0.8 s frames at 100,000 objects on a loaded
    * 2-core machine (issue 17's 50 ms). What is not built ahead in time is built on entry.
    */
-  static aheadMsPerFrame = 8;
+  static aheadMsPerFrame = 16;
 
   /**
    * Builds, for up to `ms`, the pieces of the segments the playhead enters next in the play

@@ -12,7 +12,7 @@ import { SEG_START, SEG_STRIDE } from './prepared-motion.ts';
 import type { SceneMotion } from './scene-motion.ts';
 
 /** How far ahead of the playhead (scene seconds) a scan looks: one scan of every object per this much play. */
-export const AHEAD_SEC = 1.5;
+export const AHEAD_SEC = 1;
 
 /**
  * The span of scene time around the playhead whose segments are known to have their pieces, and
@@ -57,7 +57,7 @@ export class PiecesAhead {
     const n = motion.count;
     while (this.next < n) {
       if (!more()) return built;
-      const end = Math.min(n, this.next + 16);
+      const end = Math.min(n, this.next + 4);
       for (let i = this.next; i < end; i++) built += buildOverlapping(motion, i, this.scanFrom, this.scanTo);
       this.next = end;
     }
