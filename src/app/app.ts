@@ -160,16 +160,15 @@ export function startApp(): Editor<Viewport> {
       return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far, projection: viewport.projection };
     },
   });
-  // Arc-length pieces no frame has needed yet are built in idle time (core/motion/pieces.ts): first
-  // those of the segments the playhead enters next (so Play right after an open finds them), then
-  // the rest in object order, so a jump of the playhead later finds them ready too. The ?bench
-  // page does it too: it is the editor's work, not the drawing's.
-  const ahead = (deadline: IdleDeadline) => {
+  // Idle time builds first the arc-length pieces of the segments the playhead enters next
+  // (core/motion/ahead.ts), so Play right after an open finds them; the callback below then builds
+  // the rest in object order. The ?bench page does this too: it is the editor's work, not the
+  // drawing's. 10 ms of the idle period are left clear (one object's segments can overrun it).
+  const next = (deadline: IdleDeadline) => {
     while (deadline.timeRemaining() > 10 && editor.buildAhead(deadline.timeRemaining() - 10) > 0);
-    while (deadline.timeRemaining() > 2 && editor.motion.buildAhead(32) > 0);
-    requestIdleCallback(ahead);
+    requestIdleCallback(next);
   };
-  requestIdleCallback(ahead);
+  requestIdleCallback(next);
   const bench = new URLSearchParams(location.search).has('bench');
   // The automation surface appears once the autosaved session is back, so a test never reads
   // the start-up scene that the restore is about to replace.
@@ -189,5 +188,12 @@ export function startApp(): Editor<Viewport> {
     requestAnimationFrame(loop);
   };
   requestAnimationFrame(loop);
+  // Arc-length pieces no frame has needed yet are built in idle time (core/motion/pieces.ts), so a
+  // jump of the playhead later finds them ready instead of building one per object in one frame.
+  const ahead = (deadline: IdleDeadline) => {
+    while (deadline.timeRemaining() > 2 && editor.motion.buildAhead(32) > 0);
+    requestIdleCallback(ahead);
+  };
+  requestIdleCallback(ahead);
   return editor;
 }

@@ -27,7 +27,7 @@ import type { Ease, Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocum
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
-import { PiecesAhead } from '../core/motion/ahead.ts';
+import { SegmentsAhead } from '../core/motion/ahead.ts';
 import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, KeyAt, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -101,7 +101,7 @@ export class Editor<V extends View = View> implements EditorApi {
   private groupFrom: Vec3Tuple | undefined;
   private lastFrameMs = -1;
   /** The segments ahead of the playhead whose arc-length pieces are built (core/motion/ahead.ts). */
-  private readonly ahead = new PiecesAhead();
+  private readonly ahead = new SegmentsAhead();
   /** The next free id per type, kept up with each edit (no look through every id per Add). */
   private readonly ids = new ObjectIds();
   /** Set while undo or redo replays a step, so the status line says which. */

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
-import { AHEAD_SEC, PiecesAhead } from './ahead.ts';
+import { AHEAD_SEC, SegmentsAhead } from './ahead.ts';
 import { hasPieces } from './pieces.ts';
 import { SEG_START, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
@@ -24,11 +24,11 @@ const segments = (motion: SceneMotion) => Array.from({ length: motion.count }, (
   .flatMap((m) => Array.from({ length: m.keyCount - 1 }, (_, k) => ({ m, k })));
 const always = () => true;
 
-describe('PiecesAhead', () => {
+describe('SegmentsAhead', () => {
   it('builds every segment the playhead enters within the look-ahead, and none far beyond it', () => {
     const motion = new SceneMotion(objects(20));
     const t = 1.2;
-    expect(new PiecesAhead().run(motion, t, 1, always)).toBeGreaterThan(0);
+    expect(new SegmentsAhead().run(motion, t, 1, always)).toBeGreaterThan(0);
     for (const { m, k } of segments(motion)) {
       if (overlaps(m, k, t, t + AHEAD_SEC)) expect(hasPieces(m, k)).toBe(true);
       if (!overlaps(m, k, t - 1e-9, t + 2 * AHEAD_SEC)) expect(hasPieces(m, k)).toBe(false);
@@ -38,7 +38,7 @@ describe('PiecesAhead', () => {
   it('looks behind the playhead when it plays backward', () => {
     const motion = new SceneMotion(objects(20));
     const t = 5;
-    new PiecesAhead().run(motion, t, -1, always);
+    new SegmentsAhead().run(motion, t, -1, always);
     for (const { m, k } of segments(motion)) {
       if (overlaps(m, k, t - AHEAD_SEC, t)) expect(hasPieces(m, k)).toBe(true);
       if (!overlaps(m, k, t - 2 * AHEAD_SEC, t + 1e-9)) expect(hasPieces(m, k)).toBe(false);
@@ -47,7 +47,7 @@ describe('PiecesAhead', () => {
 
   it('stops when it has no time left and goes on from there in the next call', () => {
     const motion = new SceneMotion(objects(200));
-    const ahead = new PiecesAhead();
+    const ahead = new SegmentsAhead();
     let asked = 0;
     const first = ahead.run(motion, 1, 1, () => ++asked <= 2);
     const total = first + ahead.run(motion, 1, 1, always);
@@ -63,7 +63,7 @@ describe('PiecesAhead', () => {
   it('after forget(), builds again what an edit threw away', () => {
     const list = objects(5);
     const motion = new SceneMotion(list);
-    const ahead = new PiecesAhead();
+    const ahead = new SegmentsAhead();
     ahead.run(motion, 0, 1, always);
     const moved = list.map((o) => ({ ...o, keyframes: o.keyframes.map((k) => ({ ...k, position: [k.position[0] + 1, k.position[1], k.position[2]] as const })) }));
     motion.sync(moved);
@@ -73,7 +73,7 @@ describe('PiecesAhead', () => {
 
   it('changes no pose: frames played with pieces built ahead equal frames built on entry', () => {
     const ahead = new SceneMotion(objects(30)), entry = new SceneMotion(objects(30));
-    const builder = new PiecesAhead();
+    const builder = new SegmentsAhead();
     const a = new Float32Array(30 * POSE_STRIDE), b = new Float32Array(30 * POSE_STRIDE);
     for (let f = 0; f <= 300; f++) {
       const t = f / 30;

@@ -18,7 +18,7 @@ export const AHEAD_SEC = 1;
  * The span of scene time around the playhead whose segments are known to have their pieces, and
  * the scan in progress that widens it. Kept between frames; forget() after any change of the motion.
  */
-export class PiecesAhead {
+export class SegmentsAhead {
   /** Every segment that overlaps [from, to] has its pieces (empty when from > to). */
   private from = 1;
   private to = 0;
