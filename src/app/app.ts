@@ -163,9 +163,10 @@ export function startApp(): Editor<Viewport> {
   // Idle time builds first the arc-length pieces of the segments the playhead enters next
   // (core/motion/ahead.ts), so Play right after an open finds them; the callback below then builds
   // the rest in object order. The ?bench page does this too: it is the editor's work, not the
-  // drawing's. 10 ms of the idle period are left clear (one object's segments can overrun it).
+  // drawing's. At most 20 ms per idle period, and 10 ms of it left clear: on a loaded machine the
+  // wall time of a task stretches, and a whole 50 ms idle period would become a long task.
   const next = (deadline: IdleDeadline) => {
-    while (deadline.timeRemaining() > 10 && editor.buildAhead(deadline.timeRemaining() - 10) > 0);
+    while (deadline.timeRemaining() > 10 && editor.buildAhead(Math.min(20, deadline.timeRemaining() - 10), 3) > 0);
     requestIdleCallback(next);
   };
   requestIdleCallback(next);

@@ -973,20 +973,21 @@ export class Editor<V extends View = View> implements EditorApi {
 
   /**
    * Per played frame, this long (ms) goes to building the arc-length pieces of the segments the
-   * playhead enters next (core/motion/ahead.ts). Without it the frame where many objects reach a
-   * key built all their next segments at once: 0.3–0.8 s frames at 100,000 objects on a loaded
-   * 2-core machine (issue 17's 50 ms). What is not built ahead in time is built on entry.
+   * playhead enters in the next second (core/motion/ahead.ts). Without it the frame where many
+   * objects reach a key built all their next segments at once: 0.2–0.9 s frames at 100,000 objects
+   * on the 2-core machine (issue 17's 50 ms). What is not built ahead in time is built on entry.
    */
   static aheadMsPerFrame = 16;
 
   /**
-   * Builds, for up to `ms`, the pieces of the segments the playhead enters next in the play
-   * direction (forward when it stands). Returns how many it built. The page also calls it in idle time.
+   * Builds, for up to `ms`, the pieces of the segments the playhead enters within `reachSec`, in the
+   * play direction (forward when it stands), nearest first. Returns how many it built. The page
+   * also calls it in idle time, with a longer reach.
    */
-  buildAhead(ms: number): number {
+  buildAhead(ms: number, reachSec = 1): number {
     const deadline = performance.now() + ms;
     const direction = this.player.state === 'playing-backward' ? -1 : 1;
-    return this.ahead.run(this.motion, this.player.timeSec, direction, () => performance.now() < deadline);
+    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, () => performance.now() < deadline);
   }
 
   /**

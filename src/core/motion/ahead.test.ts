@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
-import { AHEAD_SEC, SegmentsAhead } from './ahead.ts';
+import { AHEAD_STEP_SEC, SegmentsAhead } from './ahead.ts';
 import { hasPieces } from './pieces.ts';
 import { SEG_START, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
@@ -23,25 +23,27 @@ const overlaps = (m: PreparedMotion, k: number, a: number, b: number) => {
 const segments = (motion: SceneMotion) => Array.from({ length: motion.count }, (_, i) => motion.motion(i))
   .flatMap((m) => Array.from({ length: m.keyCount - 1 }, (_, k) => ({ m, k })));
 const always = () => true;
+/** How far ahead the tests ask for (s). */
+const REACH = 1;
 
 describe('SegmentsAhead', () => {
-  it('builds every segment the playhead enters within the look-ahead, and none far beyond it', () => {
+  it('builds every segment the playhead enters within the reach, and none beyond its last step', () => {
     const motion = new SceneMotion(objects(20));
     const t = 1.2;
-    expect(new SegmentsAhead().run(motion, t, 1, always)).toBeGreaterThan(0);
+    expect(new SegmentsAhead().run(motion, t, 1, REACH, always)).toBeGreaterThan(0);
     for (const { m, k } of segments(motion)) {
-      if (overlaps(m, k, t, t + AHEAD_SEC)) expect(hasPieces(m, k)).toBe(true);
-      if (!overlaps(m, k, t - 1e-9, t + 2 * AHEAD_SEC)) expect(hasPieces(m, k)).toBe(false);
+      if (overlaps(m, k, t, t + REACH)) expect(hasPieces(m, k)).toBe(true);
+      if (!overlaps(m, k, t - 1e-9, t + REACH + AHEAD_STEP_SEC)) expect(hasPieces(m, k)).toBe(false);
     }
   });
 
   it('looks behind the playhead when it plays backward', () => {
     const motion = new SceneMotion(objects(20));
     const t = 5;
-    new SegmentsAhead().run(motion, t, -1, always);
+    new SegmentsAhead().run(motion, t, -1, REACH, always);
     for (const { m, k } of segments(motion)) {
-      if (overlaps(m, k, t - AHEAD_SEC, t)) expect(hasPieces(m, k)).toBe(true);
-      if (!overlaps(m, k, t - 2 * AHEAD_SEC, t + 1e-9)) expect(hasPieces(m, k)).toBe(false);
+      if (overlaps(m, k, t - REACH, t)) expect(hasPieces(m, k)).toBe(true);
+      if (!overlaps(m, k, t - REACH - AHEAD_STEP_SEC, t + 1e-9)) expect(hasPieces(m, k)).toBe(false);
     }
   });
 
@@ -49,26 +51,26 @@ describe('SegmentsAhead', () => {
     const motion = new SceneMotion(objects(200));
     const ahead = new SegmentsAhead();
     let asked = 0;
-    const first = ahead.run(motion, 1, 1, () => ++asked <= 2);
-    const total = first + ahead.run(motion, 1, 1, always);
+    const first = ahead.run(motion, 1, 1, REACH, () => ++asked <= 2);
+    const total = first + ahead.run(motion, 1, 1, REACH, always);
     const want = segments(new SceneMotion(objects(200))).length;
     expect(first).toBeGreaterThan(0);
     expect(total).toBeGreaterThan(first);
     expect(total).toBeLessThan(want);
-    for (const { m, k } of segments(motion)) if (overlaps(m, k, 1, 1 + AHEAD_SEC)) expect(hasPieces(m, k)).toBe(true);
+    for (const { m, k } of segments(motion)) if (overlaps(m, k, 1, 1 + REACH)) expect(hasPieces(m, k)).toBe(true);
     // Inside the span it made sure of, a later call has nothing to do.
-    expect(ahead.run(motion, 1.1, 1, always)).toBe(0);
+    expect(ahead.run(motion, 1, 1, REACH, always)).toBe(0);
   });
 
   it('after forget(), builds again what an edit threw away', () => {
     const list = objects(5);
     const motion = new SceneMotion(list);
     const ahead = new SegmentsAhead();
-    ahead.run(motion, 0, 1, always);
+    ahead.run(motion, 0, 1, REACH, always);
     const moved = list.map((o) => ({ ...o, keyframes: o.keyframes.map((k) => ({ ...k, position: [k.position[0] + 1, k.position[1], k.position[2]] as const })) }));
     motion.sync(moved);
     ahead.forget();
-    expect(ahead.run(motion, 0, 1, always)).toBeGreaterThan(0);
+    expect(ahead.run(motion, 0, 1, REACH, always)).toBeGreaterThan(0);
   });
 
   it('changes no pose: frames played with pieces built ahead equal frames built on entry', () => {
@@ -78,7 +80,7 @@ describe('SegmentsAhead', () => {
     for (let f = 0; f <= 300; f++) {
       const t = f / 30;
       ahead.evaluate(t, a);
-      builder.run(ahead, t, 1, always);
+      builder.run(ahead, t, 1, REACH, always);
       entry.evaluate(t, b);
       expect(Array.from(a)).toEqual(Array.from(b));
     }

@@ -11,8 +11,8 @@ import { ensurePieces, hasPieces } from './pieces.ts';
 import { SEG_START, SEG_STRIDE } from './prepared-motion.ts';
 import type { SceneMotion } from './scene-motion.ts';
 
-/** How far ahead of the playhead (scene seconds) a scan looks: one scan of every object per this much play. */
-export const AHEAD_SEC = 1;
+/** One scan of every object makes sure of this much more scene time (s): nearer segments are built first. */
+export const AHEAD_STEP_SEC = 0.25;
 
 /**
  * The span of scene time around the playhead whose segments are known to have their pieces, and
@@ -35,36 +35,35 @@ export class SegmentsAhead {
   }
 
   /**
-   * Builds the pieces of segments the playhead enters within AHEAD_SEC of tSec going `direction`
-   * (1 forward, −1 backward), while `more()` says there is time left (it is asked between objects).
-   * Returns how many segments it built.
+   * Builds the pieces of the segments the playhead enters within `reachSec` of tSec going
+   * `direction` (1 forward, −1 backward), nearest first (a scan per AHEAD_STEP_SEC), while `more()`
+   * says there is time left (it is asked every few objects). Returns how many segments it built.
    */
-  run(motion: SceneMotion, tSec: number, direction: 1 | -1, more: () => boolean): number {
+  run(motion: SceneMotion, tSec: number, direction: 1 | -1, reachSec: number, more: () => boolean): number {
     if (tSec < this.from || tSec > this.to) {
       // A seek, a loop's wrap or a first frame: nothing is known around the new playhead.
       this.from = this.to = tSec;
       this.next = -1;
     }
-    if (this.next < 0) {
-      // Nothing to do while the playhead is well inside the known span; else one scan widens it
-      // by twice the look-ahead, so the objects are scanned once per AHEAD_SEC of play.
-      if (direction > 0 ? tSec + AHEAD_SEC <= this.to : tSec - AHEAD_SEC >= this.from) return 0;
-      this.scanFrom = direction > 0 ? this.to : tSec - 2 * AHEAD_SEC;
-      this.scanTo = direction > 0 ? tSec + 2 * AHEAD_SEC : this.from;
-      this.next = 0;
-    }
     let built = 0;
     const n = motion.count;
-    while (this.next < n) {
-      if (!more()) return built;
-      const end = Math.min(n, this.next + 4);
-      for (let i = this.next; i < end; i++) built += buildOverlapping(motion, i, this.scanFrom, this.scanTo);
-      this.next = end;
+    for (;;) {
+      if (this.next < 0) {
+        if ((direction > 0 ? this.to - tSec : tSec - this.from) >= reachSec) return built;
+        this.scanFrom = direction > 0 ? this.to : this.from - AHEAD_STEP_SEC;
+        this.scanTo = direction > 0 ? this.to + AHEAD_STEP_SEC : this.from;
+        this.next = 0;
+      }
+      while (this.next < n) {
+        if (!more()) return built;
+        const end = Math.min(n, this.next + 4);
+        for (let i = this.next; i < end; i++) built += buildOverlapping(motion, i, this.scanFrom, this.scanTo);
+        this.next = end;
+      }
+      this.next = -1;
+      this.from = Math.min(this.from, this.scanFrom);
+      this.to = Math.max(this.to, this.scanTo);
     }
-    this.next = -1;
-    this.from = Math.min(this.from, this.scanFrom);
-    this.to = Math.max(this.to, this.scanTo);
-    return built;
   }
 }
 
