@@ -975,7 +975,9 @@ export class Editor<V extends View = View> implements EditorApi {
    * Per played frame, this long (ms) goes to building the arc-length pieces of the segments the
    * playhead enters in the next second (core/motion/ahead.ts). Without it the frame where many
    * objects reach a key built all their next segments at once: 0.2–0.9 s frames at 100,000 objects
-   * on the 2-core machine (issue 17's 50 ms). What is not built ahead in time is built on entry.
+   * on the 2-core machine (issue 17's 50 ms). Measured there (e2e/scale): 8 ms fell behind (frames
+   * of 0.1–0.2 s again), 20 ms while behind made most frames 50–70 ms; 16 ms did best. What is not
+   * built ahead in time is built on entry.
    */
   static aheadMsPerFrame = 16;
 
