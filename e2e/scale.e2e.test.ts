@@ -18,7 +18,11 @@
 // Play, right after the open, to 4 s: asserted like the open (load average ≤ cores). Its long frames
 // were the frames where many objects reach a key and enter a segment whose arc-length pieces were
 // never built: one frame built them all. Now the frames and idle time build the segments ahead of
-// the playhead (core/motion/ahead.ts). See the play test for the figures.
+// the playhead (core/motion/ahead.ts), the work spread over the frames and idle time before.
+// Measured here in one A/B each (old main, then this code, the same test), play to ~4 s:
+// load 0.5–0.8: longest 292 → 168 ms, tasks over 50 ms 19 in 90 frames → 13 in 110 (both assert
+// and FAIL: not met yet; a play frame of 100,000 objects without building is ~30 ms here, which
+// leaves too little for the ~0.5 s of building per second of play); load ~3: 398 → 76 ms, 21 → 11.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.
