@@ -11,11 +11,18 @@
 // Asserted: no task over 50 ms for a typed edit, an add, a delete, an undo and a redo. Edits cost
 // what they change (the store's splices, edits3), and a typed edit that takes the playhead to its
 // key poses the 100,000 objects 10,000 per task (Editor.posesPerTask): that re-evaluation was the
-// 75–297 ms task. Logged only: play, where each frame evaluates every object in one task (the
-// engine's cost per frame, issue 17 target 4). Measured on this 2-core machine shared with other
-// helpers (load average 9–11), edits3: play one task of 55 ms; typed edit, add, delete, undo, redo:
-// none (before edits3, same load: edit 99–285 ms, add 65–154 ms, and delete 68, undo 58, redo 103 ms
-// in one run). Run alone before (scale17 merged): play none, typed edit 75 ms, add none.
+// 75–297 ms task. Measured on this 2-core machine shared with other helpers (load average 9–11),
+// edits3: typed edit, add, delete, undo, redo: none (before edits3, same load: edit 99–285 ms, add
+// 65–154 ms, and delete 68, undo 58, redo 103 ms in one run).
+//
+// Play, right after the open, to 4 s: asserted like the open (load average ≤ cores). Its long frames
+// were the frames where many objects reach a key and enter a segment whose arc-length pieces were
+// never built: one frame built them all. Now the frames and idle time build the segments ahead of
+// the playhead (core/motion/ahead.ts), the work spread over the frames and idle time before.
+// Measured here in one A/B each (old main, then this code, the same test), play to ~4 s:
+// load 0.5–0.8: longest 292 → 168 ms, tasks over 50 ms 19 in 90 frames → 13 in 110 (both assert
+// and FAIL: not met yet; a play frame of 100,000 objects without building is ~30 ms here, which
+// leaves too little for the ~0.5 s of building per second of play); load ~3: 398 → 76 ms, 21 → 11.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.
@@ -29,6 +36,8 @@ import { button, expectNoErrors, field, openEditor, pickSceneFile, type SceneJso
 import { scaleSceneFile } from '../test-support/scale-scene.ts';
 
 const COUNT = 100_000;
+/** Where the play test pauses: past the first keys of most objects. */
+const PLAY_TO_SEC = 4;
 let b: Browser;
 let p: Page;
 let errors: string[];
@@ -57,6 +66,12 @@ beforeAll(async () => {
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
     }).observe({ type: 'longtask' });
+    // The frame loop's evaluation spans (app/editor.ts FRAME_SPANS), kept by this test: the page keeps the latest only.
+    const e = window as unknown as { evaluateMs: { start: number; ms: number }[] };
+    e.evaluateMs = [];
+    new PerformanceObserver((list) => {
+      for (const x of list.getEntries()) if (x.name === 'frame evaluate') e.evaluateMs.push({ start: x.startTime, ms: x.duration });
+    }).observe({ type: 'measure' });
   });
   p.on('dialog', (d) => void d.accept());
   errors = await openEditor(p, `${inject('baseUrl')}?bench`);
@@ -105,14 +120,32 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     return tasks[name];
   };
 
-  it('plays 30 frames (evaluated and posed, not drawn); its long tasks are logged (a frame evaluates every object)', async () => {
-    await step('play', async () => {
+  it('plays right after the open, through the keys most objects reach first: no task over 50 ms on an unloaded machine', async () => {
+    // The frames are evaluated and posed, not drawn. Many objects reach a key in the same few
+    // frames (1–4 s into this scene): each then enters a segment whose arc-length pieces were not
+    // built (the open builds those at the playhead only). The frames build the pieces of the
+    // segments the playhead enters next, a slice each (core/motion/ahead.ts).
+    let frames = 0;
+    const from = await now();
+    const long = await step('play', async () => {
       await button(p, 'Play').click();
-      await p.evaluate(() => window.inbetweenBench?.advance(30));
+      while (frames < 600 && (frames < 30 || await p.evaluate(() => window.inbetween.getTime()) < PLAY_TO_SEC)) {
+        await p.evaluate(() => window.inbetweenBench?.advance(10));
+        frames += 10;
+      }
       await button(p, 'Pause').click();
     });
     await button(p, 'Play').waitFor();
-  }, 120_000);
+    const t = await p.evaluate(() => window.inbetween.getTime());
+    const evaluate = await p.evaluate((t0) => (window as unknown as { evaluateMs: { start: number; ms: number }[] }).evaluateMs
+      .filter((x) => x.start >= t0).map((x) => x.ms), from);
+    console.log(`play: ${frames} frames to ${t.toFixed(2)} s; evaluation per frame: longest ${Math.round(Math.max(0, ...evaluate))} ms, ${evaluate.filter((x) => x > 50).length} over 50 ms in ${evaluate.length}`);
+    expect(t).toBeGreaterThanOrEqual(PLAY_TO_SEC);
+    expect(frames).toBeGreaterThanOrEqual(30);
+    const load = loadavg()[0]!, cores = availableParallelism();
+    if (load <= cores) expect(Math.max(0, ...long)).toBeLessThan(50);
+    else console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms, not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
+  }, 300_000);
 
   it('takes a typed value with no task over 50 ms (the playhead goes to the key: poses in slices)', async () => {
     const long = await step('edit', async () => {
