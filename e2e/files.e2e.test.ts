@@ -13,7 +13,7 @@ import { encodeBase64 } from '../src/core/model/base64.ts';
 import { sha256Hex } from '../src/core/model/sha256.ts';
 import { manyTriangles } from '../src/io/models/model-fixtures.ts';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, openEditor, options, pickSceneFile, scene, typeValue, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, field, openEditor, options, pickSceneFile, recordLongTasks, scene, typeValue, type SceneJson } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -435,13 +435,7 @@ describe('files', () => {
     beforeAll(async () => {
       writeFileSync(path, file(Array.from({ length: 100_000 }, (_, i) => obj(`o${i}`, `Object ${i}`, i % 100))));
       big = await b.context.newPage();
-      await big.addInitScript(() => {
-        const w = window as unknown as { longTasks: { start: number; ms: number }[] };
-        w.longTasks = [];
-        new PerformanceObserver((list) => {
-          for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
-        }).observe({ type: 'longtask' });
-      });
+      await recordLongTasks(big);
       await openEditor(big, `${inject('baseUrl')}?bench`);
     });
     afterAll(async () => {
@@ -604,13 +598,7 @@ describe('files', () => {
     // this bound is meant to catch.
     expect(costs[4]).toBeLessThanOrEqual(16);
     // and it comes back after a reload, restored in the loading worker: no long task on the page
-    await p.addInitScript(() => {
-      const w = window as unknown as { longTasks: { start: number; ms: number }[] };
-      w.longTasks = [];
-      new PerformanceObserver((list) => {
-        for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
-      }).observe({ type: 'longtask' });
-    });
+    await recordLongTasks(p);
     await p.reload();
     await p.waitForFunction(() => window.inbetween !== undefined, undefined, { timeout: 60_000 });
     const restoring = await p.evaluate(() => {

@@ -63,6 +63,20 @@ export async function typeValue(page: Page, name: string, value: string): Promis
 }
 
 /** Waits for two animation frames, so what changed has been drawn. */
+/** A main-thread task over 50 ms, as the page's PerformanceObserver saw it (ms from navigation). */
+export interface LongTask { start: number; ms: number }
+
+/** From the page's next load on, every long task is kept in `window.longTasks` (LongTask[]). */
+export async function recordLongTasks(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { longTasks: LongTask[] };
+    w.longTasks = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
+    }).observe({ type: 'longtask' });
+  });
+}
+
 export async function frames(page: Page, n = 2): Promise<void> {
   await page.evaluate((count) => new Promise<void>((resolve) => {
     let left = count;

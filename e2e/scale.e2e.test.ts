@@ -32,7 +32,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launch, type Browser } from './browser.ts';
-import { button, expectNoErrors, field, openEditor, pickSceneFile, type SceneJson } from './helpers.ts';
+import { button, expectNoErrors, field, openEditor, pickSceneFile, recordLongTasks, type LongTask, type SceneJson } from './helpers.ts';
 import { scaleSceneFile } from '../test-support/scale-scene.ts';
 
 const COUNT = 100_000;
@@ -45,7 +45,7 @@ const dir = mkdtempSync(join(tmpdir(), 'inbetween-e2e-scale-'));
 const path = join(dir, 'scale.inbetween.json');
 
 /** Durations (ms) of the long tasks that started since `from` (a performance.now() of the page). */
-const longTasksSince = (from: number) => p.evaluate((t) => (window as unknown as { longTasks: { start: number; ms: number }[] }).longTasks
+const longTasksSince = (from: number) => p.evaluate((t) => (window as unknown as { longTasks: LongTask[] }).longTasks
   .filter((x) => x.start >= t).map((x) => Math.round(x.ms)), from);
 const now = () => p.evaluate(() => performance.now());
 /** The object count and the first object's first speed, read in the page (the whole scene is 40 MB of JSON). */
@@ -60,12 +60,8 @@ beforeAll(async () => {
   writeFileSync(path, scaleSceneFile(COUNT));
   b = await launch({ width: 1280, height: 800 });
   p = b.page;
+  await recordLongTasks(p);
   await p.addInitScript(() => {
-    const w = window as unknown as { longTasks: { start: number; ms: number }[] };
-    w.longTasks = [];
-    new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) w.longTasks.push({ start: e.startTime, ms: e.duration });
-    }).observe({ type: 'longtask' });
     // The frame loop's evaluation spans (app/editor.ts FRAME_SPANS), kept by this test: the page keeps the latest only.
     const e = window as unknown as { evaluateMs: { start: number; ms: number }[] };
     e.evaluateMs = [];

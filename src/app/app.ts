@@ -160,16 +160,20 @@ export function startApp(): Editor<Viewport> {
       return { position: c.position.toArray(), target: viewport.controls.target.toArray(), fov: c.fov, near: c.near, far: c.far, projection: viewport.projection };
     },
   });
-  // Idle time builds first the arc-length pieces of the segments the playhead enters next
-  // (core/motion/ahead.ts), so Play right after an open finds them; the callback below then builds
-  // the rest in object order. The ?bench page does this too: it is the editor's work, not the
-  // drawing's. At most 20 ms per idle period, and 10 ms of it left clear: on a loaded machine the
-  // wall time of a task stretches, and a whole 50 ms idle period would become a long task.
-  const next = (deadline: IdleDeadline) => {
-    while (deadline.timeRemaining() > 10 && editor.buildAhead(Math.min(20, deadline.timeRemaining() - 10), 3) > 0);
-    requestIdleCallback(next);
+  // Idle time, nearest need first: the arc-length pieces of the segments the playhead enters next
+  // (core/motion/ahead.ts, so Play right after an open finds them), then the piece each playing
+  // object needs next (derived ahead, so a frame copies it), then the segments no frame has needed
+  // yet in object order (so a later jump of the playhead finds them). The ?bench page does this too:
+  // it is the editor's work, not the drawing's. At most 20 ms per call, and 10 ms of the idle period
+  // left clear: on a loaded machine the wall time of a task stretches, and a whole 50 ms idle period
+  // would become a long task.
+  const idle = (deadline: IdleDeadline) => {
+    const left = () => deadline.timeRemaining() - 10;
+    while (left() > 0 && (editor.buildAhead(Math.min(20, left()), 3) > 0
+      || editor.motion.deriveAhead(64) + editor.motion.buildAhead(32) > 0));
+    requestIdleCallback(idle);
   };
-  requestIdleCallback(next);
+  requestIdleCallback(idle);
   const bench = new URLSearchParams(location.search).has('bench');
   // The automation surface appears once the autosaved session is back, so a test never reads
   // the start-up scene that the restore is about to replace.
@@ -189,13 +193,5 @@ export function startApp(): Editor<Viewport> {
     requestAnimationFrame(loop);
   };
   requestAnimationFrame(loop);
-  // Arc-length tables no frame has needed yet are built in idle time (core/motion/pieces.ts), so a
-  // jump of the playhead later finds them ready instead of building one per object in one frame;
-  // and the piece each playing object needs next is derived there, so a frame copies it.
-  const ahead = (deadline: IdleDeadline) => {
-    while (deadline.timeRemaining() > 2 && editor.motion.deriveAhead(64) + editor.motion.buildAhead(32) > 0);
-    requestIdleCallback(ahead);
-  };
-  requestIdleCallback(ahead);
   return editor;
 }
