@@ -20,6 +20,7 @@ import { isClosed, motionKeys } from '../path/closed-keys.ts';
 import { H_CUBIC, H_INV_DURATION, H_S, H_SEGMENT, H_START, H_U, evaluateWithHot, inHold, speedWithHot } from './evaluate.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { minimalRotate, twistRate } from './rmf.ts';
+import { BANK_PIECE, BANK_TERMS, BP_C, BP_FITTED, BP_S0, BP_S1, arcLength, fitBank } from './bank-fit.ts';
 
 export const MODE_PATH = 1;
 export const MODE_LOOK_AT = 2;
@@ -34,12 +35,20 @@ const GRAVITY = 9.81;
 const MAX_BANK = (80 * Math.PI) / 180;
 const DEG = Math.PI / 180;
 
-// A knot interval in the cold table: u0, u1, the knot frame's quaternion (through the local
-// axes), its tangent a and normal r, and the coefficients c2 … c7 of T = tan(θ / 4).
-const IV_U0 = 0, IV_U1 = 1, IV_Q = 2, IV_A = 6, IV_R = 9, IV_C = 12;
-/** T(σ) = tan(θ(σ) / 4) = σ² (c2 + σ (c3 + … + σ c7)): six coefficients. */
+// A frame piece in the cold table: a knot interval, or with bank a part of one (bank-fit.ts): u0,
+// u1, the knot frame's quaternion (through the local axes), its tangent a and normal r, the
+// coefficients of its twist polynomial, and whether the twist holds the bank (1) or the frame works
+// the bank out itself (0). The twist polynomial without bank is the θ fit, T(σ) = tan(θ / 4) =
+// σ² (c2 + … + σ⁵ c7) (FIT_TERMS numbers); with bank > 0 it is T(z) = tan((θ + φ) / 4), or θ's
+// alone where φ has no fit, of degree 11 in z = (u − mid) · 2 / (u1 − u0) ∈ [−1, 1] (T_TERMS numbers).
+const IV_U0 = 0, IV_U1 = 1, IV_Q = 2, IV_A = 6, IV_R = 9, IV_BANKED = 12, IV_C = 13;
+/** The θ fit of a knot interval: T(σ) = tan(θ(σ) / 4) = σ² (c2 + σ (c3 + … + σ c7)): six coefficients. */
 const FIT_TERMS = 6;
+/** A banked piece's T(z): the fit of θ + φ, or the θ fit re-expressed in z. */
+const T_TERMS = BANK_TERMS;
+/** Numbers per piece: without bank, and with. */
 const IV_STRIDE = IV_C + FIT_TERMS;
+const IV_STRIDE_BANKED = IV_C + T_TERMS;
 
 // The per-object record a frame reads (one REC_STRIDE slot per oriented object, side by side in
 // the scene's array, like the hot records): constants, then what the playhead's phase and knot
@@ -56,13 +65,13 @@ const R_TWIST0 = 9; // the closing twist at the phase's key: twist · arc length
 // path: the knot interval (hold: R_Q is the final orientation at the key)
 const R_LO = 10; // the knot interval holds lo ≤ u < hi
 const R_HI = 11;
-const R_U0 = 12;
+const R_U0 = 12; // the piece's u0 and 1 / its width (σ); banked: its middle and 2 / its width (z)
 const R_INV_WIDTH = 13;
 const R_Q = 14; // the knot frame's quaternion with the plain axes, forward +x and up +y (4)
 // Q′(u) in the knot frame (its tangent a, normal r and side a × r): per axis the quadratic's
 // coefficients k2, k1, k0 (3 × 3). Q″ in that frame is its derivative, 2 k2 u + k1.
 const R_D = 18;
-const R_C = 27; // the coefficients of T = tan(θ / 4) (FIT_TERMS)
+const R_C = 27; // the coefficients of T(σ) (FIT_TERMS); banked: the first FIT_TERMS of T(z)
 const R_TINY = R_C + FIT_TERMS; // below this |Q′|², Q′ counts as zero (the segment's own scale)
 const R_VARIES = R_TINY + 1; // 1 when roll or the closing twist changes along the phase
 const R_PLAIN = R_TINY + 2; // 1 when R_G is the identity (no constant twist in the phase, the default axes)
@@ -77,7 +86,11 @@ const R_LAST = 14; // the last valid quaternion (4), and at +4 1 once there is o
 const R_HAS_ROLL = 19; // 1 when a key has a roll (else a look-at frame never reads the hot record)
 const R_PLAIN_AXES = 20; // 1 for forward +x, up +y: no axes quaternion to apply
 const R_LOOK_AXES = 21; // the quaternion taking the local axes to the plain ones (4)
-export const REC_STRIDE = R_AXES + 4;
+// path with bank > 0: 1 (T is T(z)), and T(z)'s other coefficients (T_TERMS − FIT_TERMS), at the end
+// so that a record without bank reads no more cache lines than before.
+const R_WIDE = R_AXES + 4;
+const R_CX = R_WIDE + 1;
+export const REC_STRIDE = R_CX + T_TERMS - FIT_TERMS;
 
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
@@ -98,7 +111,7 @@ export interface PreparedOrientation {
   readonly keyLength: Float64Array;
   /** Per key the quaternion of the frame the path arrives with (the start frame at key 0), before roll and closing twist. */
   readonly keyFrame: Float64Array;
-  /** Segment i's knot intervals are [intervalStart[i], intervalStart[i + 1]), IV_STRIDE numbers each in intervals. */
+  /** Segment i's pieces are [intervalStart[i], intervalStart[i + 1]), pieceStride numbers each in intervals. */
   readonly intervalStart: Int32Array;
   readonly intervals: Float64Array;
   /** Closed paths: the closing twist spread evenly, radians per unit of arc length. */
@@ -150,7 +163,7 @@ export function prepareOrientation(object: SceneObject, m: PreparedMotion): Prep
       intervalStart: new Int32Array(m.keyCount), intervals: new Float64Array(0), twistPerLength: 0,
     };
   }
-  return { mode: MODE_PATH, ...base, ...preparePathFrames(m, isClosed(object), axisColumn, axisSign) };
+  return { mode: MODE_PATH, ...base, ...preparePathFrames(m, isClosed(object), axisColumn, axisSign, o.bank) };
 }
 
 interface PathFrames {
@@ -232,10 +245,34 @@ function theta(c: ArrayLike<number>, s: number): number {
   return 4 * Math.atan(s * s * v);
 }
 
+/**
+ * The θ fit T(σ) = σ² (c2 + … + σ⁵ c7) on the part [s0, s1] of its interval as the piece's T(z),
+ * σ = mid + half · z: the same polynomial, composed (Horner's scheme on polynomials).
+ */
+function thetaInZ(c: ArrayLike<number>, s0: number, s1: number): number[] {
+  const mid = 0.5 * (s0 + s1), half = 0.5 * (s1 - s0);
+  const sigmaCoeffs = [0, 0, ...Array.from({ length: T_TERMS - 2 }, (_, k) => (k < FIT_TERMS ? c[k]! : 0))];
+  let out = new Array<number>(T_TERMS).fill(0);
+  for (let j = T_TERMS - 1; j >= 0; j--) {
+    // out ← out · (mid + half z) + a_j
+    const next = new Array<number>(T_TERMS).fill(0);
+    for (let k = 0; k < T_TERMS; k++) {
+      next[k] = next[k]! + out[k]! * mid;
+      if (k + 1 < T_TERMS) next[k + 1] = next[k + 1]! + out[k]! * half;
+    }
+    next[0] = next[0]! + sigmaCoeffs[j]!;
+    out = next;
+  }
+  return out;
+}
+
 const TANGENT = new Float64Array(3);
 
-/** The rotation-minimizing frame along the whole path: knot intervals per segment, their θ fits, and the frame at each key. */
-export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn: Int8Array, axisSign: Float64Array): PathFrames {
+/**
+ * The rotation-minimizing frame along the whole path: knot intervals per segment, their θ fits, the
+ * frame at each key, and with bank > 0 each interval's fitted bank.
+ */
+export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn: Int8Array, axisSign: Float64Array, bank = 0): PathFrames {
   const segCount = Math.max(0, m.keyCount - 1);
   const seg = m.seg;
   const keyLength = new Float64Array(m.keyCount);
@@ -252,12 +289,13 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
   const r0 = new Float64Array(3);
   startNormal(t0, r0);
   const a = Float64Array.from(t0), r = Float64Array.from(r0), next = new Float64Array(3);
-  const out: number[] = [];
+  const out: number[] = [], bankPieces: number[] = [];
+  const stride = bank > 0 ? IV_STRIDE_BANKED : IV_STRIDE;
   const q = new Float64Array(4);
   frameQuaternion(axisColumn, 0, axisSign, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, keyFrame, 0);
   const stack: number[] = [];
   for (let i = 0; i < segCount; i++) {
-    intervalStart[i] = out.length / IV_STRIDE;
+    intervalStart[i] = out.length / stride;
     const c = i * SEG_STRIDE + SEG_CUBIC;
     if (seg[i * SEG_STRIDE + SEG_LENGTH]! > 0) {
       // A corner at the key (or the start of a segment after a point): the minimal rotation onto the new tangent.
@@ -267,7 +305,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
       }
       const pieces = Math.max(1, Math.ceil(totalTurn(seg, c) / (0.8 * MAX_TURN)));
       for (let k = pieces; k >= 1; k--) stack.push(k / pieces);
-      let ua = 0;
+      let ua = 0, sAtUa = 0;
       while (stack.length > 0) {
         const ub = stack[stack.length - 1]!;
         fitInterval(seg, c, ua, ub, a);
@@ -279,7 +317,20 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         const cf = FIT.c;
         if (!cf.every(Number.isFinite)) cf.fill(0);
         frameQuaternion(PLAIN_COLUMN, 0, PLAIN_SIGN, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, q, 0);
-        out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, ...cf);
+        // The interval's pieces: itself, or with bank the parts bank-fit.ts fitted θ + φ on.
+        bankPieces.length = 0;
+        if (bank > 0) {
+          fitBank({ m, i, c, ua, ub, a, r, theta: (sigma) => theta(cf, sigma), sAtUa, bank }, bankPieces);
+          sAtUa += arcLength(seg, c, ua, ub);
+        } else {
+          out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, 0, ...cf);
+        }
+        for (let b = 0; b < bankPieces.length; b += BANK_PIECE) {
+          const s0 = bankPieces[b + BP_S0]!, s1 = bankPieces[b + BP_S1]!, banked = bankPieces[b + BP_FITTED]!;
+          out.push(ua + s0 * (ub - ua), ub - (1 - s1) * (ub - ua), q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, banked);
+          if (banked === 1) for (let k = 0; k < T_TERMS; k++) out.push(bankPieces[b + BP_C + k]!);
+          else out.push(...thetaInZ(cf, s0, s1));
+        }
         // The frame at ub: the reference (minimal rotation onto the tangent there) twisted by θ(1).
         const e = FIT.end;
         minimalRotate(a, 0, r, 0, e[0]!, e[1]!, e[2]!, r, 0);
@@ -290,7 +341,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
     }
     frameQuaternion(axisColumn, 0, axisSign, 0, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, keyFrame, 4 * (i + 1));
   }
-  intervalStart[segCount] = out.length / IV_STRIDE;
+  intervalStart[segCount] = out.length / stride;
   let twistPerLength = 0;
   const length = keyLength[m.keyCount - 1]!;
   if (closed && length > 0) {
@@ -406,6 +457,7 @@ export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number
   rec.fill(0, ro, ro + REC_STRIDE);
   rec[ro + R_MODE] = p.mode === MODE_PATH && !p.hasFrame ? 0 : p.mode;
   rec[ro + R_BANK] = p.bank;
+  rec[ro + R_WIDE] = p.mode === MODE_PATH && p.bank > 0 ? 1 : 0;
   rec[ro + R_TWIST] = p.twistPerLength;
   for (let b = 0; b < 3; b++) rec[ro + R_FORWARD + b] = p.forward[b]!;
   rec[ro + R_LOADED] = NaN; // matches no phase
@@ -469,22 +521,26 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
  * with Q′ of the segment's cubic (hot[h + H_CUBIC..]) in the knot frame.
  */
 function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number, hot: Float64Array, h: number): void {
-  const iv = p.intervals;
+  const iv = p.intervals, stride = p.bank > 0 ? IV_STRIDE_BANKED : IV_STRIDE;
   const first = p.intervalStart[i]!, end = p.intervalStart[i + 1]!;
   let lo = first, hi = end - 1;
   while (lo < hi) {
     const mid = (lo + hi + 1) >> 1;
-    if (iv[mid * IV_STRIDE + IV_U0]! <= u) lo = mid;
+    if (iv[mid * stride + IV_U0]! <= u) lo = mid;
     else hi = mid - 1;
   }
-  const b = lo * IV_STRIDE;
+  const b = lo * stride;
   const u0 = iv[b + IV_U0]!, u1 = iv[b + IV_U1]!;
   rec[ro + R_LO] = lo === first ? -Infinity : u0;
   rec[ro + R_HI] = lo + 1 < end ? u1 : Infinity;
-  rec[ro + R_U0] = u0;
-  rec[ro + R_INV_WIDTH] = 1 / (u1 - u0);
+  const wide = rec[ro + R_WIDE] === 1;
+  rec[ro + R_U0] = wide ? 0.5 * (u0 + u1) : u0;
+  rec[ro + R_INV_WIDTH] = (wide ? 2 : 1) / (u1 - u0);
   for (let n = 0; n < 4; n++) rec[ro + R_Q + n] = iv[b + IV_Q + n]!;
   for (let n = 0; n < FIT_TERMS; n++) rec[ro + R_C + n] = iv[b + IV_C + n]!;
+  if (wide) for (let n = FIT_TERMS; n < T_TERMS; n++) rec[ro + R_CX + n - FIT_TERMS] = iv[b + IV_C + n]!;
+  // The bank is in T where it was fitted; elsewhere the frame works it out.
+  rec[ro + R_BANK] = iv[b + IV_BANKED] === 1 ? 0 : p.bank;
   const ax = iv[b + IV_A]!, ay = iv[b + IV_A + 1]!, az = iv[b + IV_A + 2]!;
   const rx = iv[b + IV_R]!, ry = iv[b + IV_R + 1]!, rz = iv[b + IV_R + 2]!;
   const c = h + H_CUBIC;
@@ -569,13 +625,20 @@ export function orientPath(
   let W = D + da;
   // Q′ = 0 here (a segment's end at rest): the knot's tangent. The tangent reversed (a cusp): no minimal rotation.
   if (!(speed2 > rec[ro + R_TINY]!) || !(W > 5e-25 * D)) { dr = 0; ds = 0; W = 1; }
-  const sigma = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!;
-  const cc = ro + R_C, s2 = sigma * sigma;
-  const T = s2 * ((rec[cc]! + sigma * rec[cc + 1]!) + s2 * (rec[cc + 2]! + sigma * rec[cc + 3]!) + s2 * s2 * (rec[cc + 4]! + sigma * rec[cc + 5]!));
+  const cc = ro + R_C;
+  let T: number;
+  if (rec[ro + R_WIDE] === 1) {
+    // Banked: θ + φ (bank-fit.ts) in z.
+    const z = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!, z2 = z * z, z4 = z2 * z2, cx = ro + R_CX;
+    T = (rec[cc]! + z * rec[cc + 1]!) + z2 * (rec[cc + 2]! + z * rec[cc + 3]!)
+      + z4 * (((rec[cc + 4]! + z * rec[cc + 5]!) + z2 * (rec[cx]! + z * rec[cx + 1]!))
+        + z4 * ((rec[cx + 2]! + z * rec[cx + 3]!) + z2 * (rec[cx + 4]! + z * rec[cx + 5]!)));
+  } else {
+    const sigma = (u - rec[ro + R_U0]!) * rec[ro + R_INV_WIDTH]!, s2 = sigma * sigma;
+    T = s2 * ((rec[cc]! + sigma * rec[cc + 1]!) + s2 * (rec[cc + 2]! + sigma * rec[cc + 3]!) + s2 * s2 * (rec[cc + 4]! + sigma * rec[cc + 5]!));
+  }
   const T2 = T * T;
   const S0 = 2 * T, C0 = 1 - T2;
-  // 1 / both lengths (the knot frame, G and the other twists are unit).
-  const scale = 1 / (Math.sqrt(W * W + dr * dr + ds * ds) * (1 + T2));
   let S = S0, C = C0;
   if (rec[ro + R_VARIES] === 1) {
     // Roll is linear in the segment's time fraction, the closing twist in the arc length.
@@ -585,6 +648,8 @@ export function orientPath(
     S = S0 * cv + C0 * sv;
     C = C0 * cv - S0 * sv;
   }
+  // 1 / both lengths (the knot frame, G and the other twists are unit).
+  const scale = 1 / (Math.sqrt(W * W + dr * dr + ds * ds) * (1 + T2));
   // minimal ⊗ twist = (W S, S dr − C ds, C dr + S ds, W C); then knot ⊗ that.
   const lx = W * S, ly = S * dr - C * ds, lz = C * dr + S * ds, lw = W * C;
   const kx = rec[ro + R_Q]!, ky = rec[ro + R_Q + 1]!, kz = rec[ro + R_Q + 2]!, kw = rec[ro + R_Q + 3]!;
@@ -594,7 +659,7 @@ export function orientPath(
   let w = kw * lw - kx * lx - ky * ly - kz * lz;
   const bank = rec[ro + R_BANK]!;
   if (bank !== 0 && speed2 > 0) {
-    // Bank, φ = bank · atan(v² κ / g), written out here rather than in a helper: a call V8 does not
+    // Bank where no fit holds (bank-fit.ts), φ = bank · atan(v² κ / g), written out here rather than in a helper: a call V8 does not
     // inline passes and returns its numbers boxed. v is the engine's speed at tSec (evaluate.ts
     // speedWithHot: the segment's own profile, linear or smooth); κ the signed curvature towards
     // the side axis of the frame turned by β: with e = Q″ in the knot frame, the reference frame's

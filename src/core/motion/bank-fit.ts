@@ -1,0 +1,208 @@
+// The bank angle φ = bank · atan(v² κ / g) of `path` mode (docs/motion.md "Bank"), fitted at
+// prepare time per knot interval, so that a frame reads a polynomial instead of working out κ and
+// calling Math.atan, Math.sin and Math.cos (the bank cost half as much again as the whole frame).
+//
+// Along a segment, the position u fixes everything φ depends on: κ(u) from the path and its
+// rotation-minimizing frame, and v from the arc length s(u), since the segment's speed profile is a
+// function of s (the object passes each point of a segment once). So φ is a smooth function of the
+// knot interval's σ, like the frame's own twist θ, and both turn the frame about its forward axis:
+// so the piece's twist polynomial holds their sum, T = tan((θ + φ) / 4) as a degree-7 polynomial
+// per piece [σ0, σ1] of the knot interval in z ∈ [−1, 1] (interpolated at the Chebyshev points, so
+// the coefficients are well conditioned), and a banked frame costs what an unbanked one costs.
+//
+// Each piece is checked against φ worked out directly at points it was not made at; where it misses
+// by more than BANK_TOLERANCE it is halved, up to MAX_DEPTH times (φ is steep where the path bends
+// hard at a low parameter speed). Where even that misses (the ±80° cap's kink, a segment end at
+// rest on a smooth profile, a cusp) the piece keeps the direct per-frame formula (orient.ts
+// orientPath), so the frame is always within BANK_TOLERANCE of φ at its own u.
+//
+// The one difference from the direct formula: v is the speed where the object is (at s(u)), the
+// direct formula's the speed at the frame's time; they differ by the arc-length pieces' error
+// (≤ 1e-6 of the path's length) times the acceleration, and not at all at constant speed.
+import { EASE_SMOOTH } from '../timing/ease.ts';
+import { SEG_DURATION, SEG_HALF_ACCEL, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+import { minimalRotate } from './rmf.ts';
+
+const GRAVITY = 9.81;
+const MAX_BANK = (80 * Math.PI) / 180;
+/** Largest error (rad) of a fitted φ at the check points; the frame's own twist fit is held to 1e-7. */
+export const BANK_TOLERANCE = 1e-9;
+export const BANK_TERMS = 12;
+/** A bank piece: σ0, σ1, 1 when fitted (else 0: the direct formula), then the BANK_TERMS coefficients of T = tan((θ + φ) / 4) in z. */
+export const BANK_PIECE = 3 + BANK_TERMS;
+export const BP_S0 = 0, BP_S1 = 1, BP_FITTED = 2, BP_C = 3;
+/** A knot interval splits into at most 2^MAX_DEPTH bank pieces. */
+const MAX_DEPTH = 4;
+
+/** The Chebyshev points in z, and in σ. */
+const NODE_Z = Array.from({ length: BANK_TERMS }, (_, j) => Math.cos((Math.PI * (j + 0.5)) / BANK_TERMS));
+/** Where a piece's fit is checked, in its own z: both ends, and midway between the Chebyshev points. */
+const CHECK_Z = [1, -1, ...NODE_Z.slice(1).map((z, j) => 0.5 * (z + NODE_Z[j]!))];
+
+// Gauss–Legendre, 5 points on [0, 1], for the arc length.
+const GL_A = 0.906179845938664, GL_B = 0.538469310105683;
+const GL_X = [0.5 - 0.5 * GL_A, 0.5 - 0.5 * GL_B, 0.5, 0.5 + 0.5 * GL_B, 0.5 + 0.5 * GL_A];
+const GL_W = [0.11846344252809454, 0.23931433524968324, 0.28444444444444444, 0.23931433524968324, 0.11846344252809454];
+/** Parts of [u0, u1] the arc length is integrated over: 5-point Gauss–Legendre on each. */
+const ARC_PARTS = 4;
+
+/** |Q′(u)| of the cubic at seg[c..] (per axis the power-basis coefficients of u³, u², u, 1). */
+function speedOfParameter(seg: Float64Array, c: number, u: number): number {
+  const dx = (3 * seg[c]! * u + 2 * seg[c + 1]!) * u + seg[c + 2]!;
+  const dy = (3 * seg[c + 4]! * u + 2 * seg[c + 5]!) * u + seg[c + 6]!;
+  const dz = (3 * seg[c + 8]! * u + 2 * seg[c + 9]!) * u + seg[c + 10]!;
+  return Math.sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+/** The arc length of the cubic at seg[c..] from u0 to u1 (a knot interval turns by at most 1 rad: smooth). */
+export function arcLength(seg: Float64Array, c: number, u0: number, u1: number): number {
+  const w = (u1 - u0) / ARC_PARTS;
+  let sum = 0;
+  for (let p = 0; p < ARC_PARTS; p++) {
+    for (let g = 0; g < 5; g++) sum += GL_W[g]! * speedOfParameter(seg, c, u0 + (p + GL_X[g]!) * w);
+  }
+  return sum * w;
+}
+
+/**
+ * The speed on segment i at arc length s from its start: the engine's profile (evaluate.ts), linear
+ * (s = τ (v₀ + A τ), so v² = v₀² + 4 A s) or smooth (solved for the time fraction, Newton kept
+ * inside its bracket).
+ */
+export function speedAtLength(m: PreparedMotion, i: number, s: number): number {
+  const v0 = m.speeds[i]!, so = i * SEG_STRIDE;
+  if (m.ease[i] !== EASE_SMOOTH) return Math.sqrt(Math.max(0, v0 * v0 + 4 * m.seg[so + SEG_HALF_ACCEL]! * s));
+  const T = m.seg[so + SEG_DURATION]!, dv = m.speeds[i + 1]! - v0, accel = dv * T;
+  // s(x) = T v₀ x + accel x³ (1 − x / 2), increasing in the fraction x (its derivative is T v(x) ≥ 0).
+  let lo = 0, hi = 1, x = 0.5;
+  for (let n = 0; n < 60; n++) {
+    const f = T * v0 * x + accel * x * x * x * (1 - 0.5 * x) - s;
+    if (f > 0) hi = x;
+    else lo = x;
+    const d = T * (v0 + dv * x * x * (3 - 2 * x));
+    let next = d > 0 ? x - f / d : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (Math.abs(next - x) < 1e-16) { x = next; break; }
+    x = next;
+  }
+  return v0 + dv * x * x * (3 - 2 * x);
+}
+
+/** What fitBank needs of one knot interval [ua, ub] of segment i. */
+export interface BankInterval {
+  readonly m: PreparedMotion;
+  readonly i: number;
+  /** The segment's cubic: m.seg offset. */
+  readonly c: number;
+  readonly ua: number;
+  readonly ub: number;
+  /** The knot frame's tangent and normal. */
+  readonly a: Float64Array;
+  readonly r: Float64Array;
+  /** θ(σ), the twist from the reference frame to the rotation-minimizing one (orient.ts, fitted). */
+  readonly theta: (sigma: number) => number;
+  /** Arc length from the segment's start to ua. */
+  readonly sAtUa: number;
+  readonly bank: number;
+}
+
+const T = new Float64Array(3), P = new Float64Array(3);
+
+/**
+ * φ at σ exactly as the frame's direct formula (orient.ts orientPath) defines it: κ = Q″ · side / |Q′|²,
+ * side = forward × up of the unbanked frame (the reference turned by θ), v from s(u); NaN where
+ * Q′ = 0 or the tangent reverses (the direct formula's own special cases).
+ */
+function bankAt(job: BankInterval, sigma: number): number {
+  const { m, c, ua, ub, a, r } = job, seg = m.seg;
+  const u = ua + sigma * (ub - ua);
+  const dx = (3 * seg[c]! * u + 2 * seg[c + 1]!) * u + seg[c + 2]!;
+  const dy = (3 * seg[c + 4]! * u + 2 * seg[c + 5]!) * u + seg[c + 6]!;
+  const dz = (3 * seg[c + 8]! * u + 2 * seg[c + 9]!) * u + seg[c + 10]!;
+  const speed2 = dx * dx + dy * dy + dz * dz;
+  const px = seg[c + 3]!, py = seg[c + 7]!, pz = seg[c + 11]!;
+  if (!(speed2 > 1e-20 * (px * px + py * py + pz * pz + 1))) return NaN;
+  const D = Math.sqrt(speed2);
+  T[0] = dx / D; T[1] = dy / D; T[2] = dz / D;
+  if (a[0]! * T[0] + a[1]! * T[1] + a[2]! * T[2] < -0.99) return NaN;
+  minimalRotate(a, 0, r, 0, T[0], T[1], T[2], P, 0);
+  const th = job.theta(sigma), ct = Math.cos(th), st = Math.sin(th);
+  // The side of the frame turned by θ: t × (p cos θ + (t × p) sin θ) = (t × p) cos θ − p sin θ.
+  const qx = T[1] * P[2]! - T[2] * P[1]!, qy = T[2] * P[0]! - T[0] * P[2]!, qz = T[0] * P[1]! - T[1] * P[0]!;
+  const sx = qx * ct - P[0]! * st, sy = qy * ct - P[1]! * st, sz = qz * ct - P[2]! * st;
+  const ex = 6 * seg[c]! * u + 2 * seg[c + 1]!, ey = 6 * seg[c + 4]! * u + 2 * seg[c + 5]!, ez = 6 * seg[c + 8]! * u + 2 * seg[c + 9]!;
+  const kappa = (ex * sx + ey * sy + ez * sz) / speed2;
+  const v = speedAtLength(m, job.i, job.sAtUa + arcLength(seg, c, ua, u));
+  const phi = job.bank * Math.atan((v * v * kappa) / GRAVITY);
+  return phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
+}
+
+const VALUES = new Float64Array(BANK_TERMS);
+
+/** Appends the knot interval's pieces (BANK_PIECE numbers each, in order of σ, covering [0, 1]) to out. */
+export function fitBank(job: BankInterval, out: number[]): void {
+  fitPiece(job, 0, 1, 0, out);
+}
+
+function fitPiece(job: BankInterval, s0: number, s1: number, depth: number, out: number[]): void {
+  const mid = 0.5 * (s0 + s1), half = 0.5 * (s1 - s0);
+  let ok = true;
+  for (let j = 0; j < BANK_TERMS && ok; j++) {
+    const sigma = mid + half * NODE_Z[j]!;
+    const twist = job.theta(sigma) + bankAt(job, sigma);
+    ok = Number.isFinite(twist);
+    VALUES[j] = Math.tan(twist / 4);
+  }
+  const coeffs = ok ? monomials(chebyshev(VALUES)) : undefined;
+  if (coeffs !== undefined) {
+    for (const z of CHECK_Z) {
+      const sigma = mid + half * z;
+      const twist = job.theta(sigma) + bankAt(job, sigma);
+      if (!(Math.abs(4 * Math.atan(bankQuarter(coeffs, 0, z)) - twist) <= BANK_TOLERANCE)) { ok = false; break; }
+    }
+  }
+  if (!ok && depth < MAX_DEPTH) {
+    fitPiece(job, s0, mid, depth + 1, out);
+    fitPiece(job, mid, s1, depth + 1, out);
+    return;
+  }
+  out.push(s0, s1, ok ? 1 : 0);
+  for (let k = 0; k < BANK_TERMS; k++) out.push(ok ? coeffs![k]! : 0);
+}
+
+/** T at z from the coefficients at c[o..] (Estrin's scheme, as the frame evaluates it). */
+export function bankQuarter(c: ArrayLike<number>, o: number, z: number): number {
+  const z2 = z * z, z4 = z2 * z2;
+  return (c[o]! + z * c[o + 1]!) + z2 * (c[o + 2]! + z * c[o + 3]!)
+    + z4 * (((c[o + 4]! + z * c[o + 5]!) + z2 * (c[o + 6]! + z * c[o + 7]!))
+      + z4 * ((c[o + 8]! + z * c[o + 9]!) + z2 * (c[o + 10]! + z * c[o + 11]!)));
+}
+
+/** Chebyshev coefficients of the interpolant through the values at NODE_Z. */
+function chebyshev(values: Float64Array): Float64Array {
+  const c = new Float64Array(BANK_TERMS);
+  for (let k = 0; k < BANK_TERMS; k++) {
+    let sum = 0;
+    for (let j = 0; j < BANK_TERMS; j++) sum += values[j]! * Math.cos((Math.PI * k * (j + 0.5)) / BANK_TERMS);
+    c[k] = ((k === 0 ? 1 : 2) / BANK_TERMS) * sum;
+  }
+  return c;
+}
+
+/** Σ c_k T_k(z) as monomial coefficients in z (T_{k+1} = 2z T_k − T_{k−1}); well conditioned at degree 7 on [−1, 1]. */
+function monomials(c: Float64Array): Float64Array {
+  const out = new Float64Array(BANK_TERMS);
+  let prev = new Float64Array(BANK_TERMS), cur = new Float64Array(BANK_TERMS);
+  prev[0] = 1;
+  cur[1] = 1;
+  out[0] = c[0]!;
+  out[1] = c[1]!;
+  for (let k = 2; k < BANK_TERMS; k++) {
+    const next = new Float64Array(BANK_TERMS);
+    for (let i = 0; i < BANK_TERMS; i++) next[i] = (i > 0 ? 2 * cur[i - 1]! : 0) - prev[i]!;
+    for (let i = 0; i < BANK_TERMS; i++) out[i] = out[i]! + c[k]! * next[i]!;
+    prev = cur;
+    cur = next;
+  }
+  return out;
+}
