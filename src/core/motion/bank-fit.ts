@@ -45,6 +45,8 @@ const GL_X = [0.5 - 0.5 * GL_A, 0.5 - 0.5 * GL_B, 0.5, 0.5 + 0.5 * GL_B, 0.5 + 0
 const GL_W = [0.11846344252809454, 0.23931433524968324, 0.28444444444444444, 0.23931433524968324, 0.11846344252809454];
 /** Parts of [u0, u1] the arc length is integrated over: 5-point Gauss–Legendre on each. */
 const ARC_PARTS = 4;
+/** A knot interval's arc length is tabled at this many equal steps of σ (then 5 points from the step before). */
+const ARC_STEPS = 32;
 
 /** |Q′(u)| of the cubic at seg[c..] (per axis the power-basis coefficients of u³, u², u, 1). */
 function speedOfParameter(seg: Float64Array, c: number, u: number): number {
@@ -106,6 +108,18 @@ export interface BankInterval {
   readonly bank: number;
 }
 
+/** The job's arc length from the segment's start at σ = k / ARC_STEPS, k = 0 … ARC_STEPS (made by fitBank). */
+const ARC_TABLE = new Float64Array(ARC_STEPS + 1);
+
+/** Arc length from the segment's start to σ, from ARC_TABLE and 5 Gauss–Legendre points over the rest. */
+function lengthAt(job: BankInterval, sigma: number): number {
+  const k = Math.min(ARC_STEPS - 1, Math.max(0, Math.floor(sigma * ARC_STEPS)));
+  const w = job.ub - job.ua, u0 = job.ua + (k / ARC_STEPS) * w, du = job.ua + sigma * w - u0;
+  let sum = 0;
+  for (let g = 0; g < 5; g++) sum += GL_W[g]! * speedOfParameter(job.m.seg, job.c, u0 + GL_X[g]! * du);
+  return ARC_TABLE[k]! + sum * du;
+}
+
 const T = new Float64Array(3), P = new Float64Array(3);
 
 /**
@@ -132,15 +146,22 @@ function bankAt(job: BankInterval, sigma: number): number {
   const sx = qx * ct - P[0]! * st, sy = qy * ct - P[1]! * st, sz = qz * ct - P[2]! * st;
   const ex = 6 * seg[c]! * u + 2 * seg[c + 1]!, ey = 6 * seg[c + 4]! * u + 2 * seg[c + 5]!, ez = 6 * seg[c + 8]! * u + 2 * seg[c + 9]!;
   const kappa = (ex * sx + ey * sy + ez * sz) / speed2;
-  const v = speedAtLength(m, job.i, job.sAtUa + arcLength(seg, c, ua, u));
+  const v = speedAtLength(m, job.i, lengthAt(job, sigma));
   const phi = job.bank * Math.atan((v * v * kappa) / GRAVITY);
   return phi > MAX_BANK ? MAX_BANK : phi < -MAX_BANK ? -MAX_BANK : phi;
 }
 
-const VALUES = new Float64Array(BANK_TERMS);
+const VALUES = new Float64Array(BANK_TERMS), COEFFS = new Float64Array(BANK_TERMS);
 
 /** Appends the knot interval's pieces (BANK_PIECE numbers each, in order of σ, covering [0, 1]) to out. */
 export function fitBank(job: BankInterval, out: number[]): void {
+  const w = (job.ub - job.ua) / ARC_STEPS;
+  ARC_TABLE[0] = job.sAtUa;
+  for (let k = 0; k < ARC_STEPS; k++) {
+    let sum = 0;
+    for (let g = 0; g < 5; g++) sum += GL_W[g]! * speedOfParameter(job.m.seg, job.c, job.ua + (k + GL_X[g]!) * w);
+    ARC_TABLE[k + 1] = ARC_TABLE[k]! + sum * w;
+  }
   fitPiece(job, 0, 1, 0, out);
 }
 
@@ -153,8 +174,9 @@ function fitPiece(job: BankInterval, s0: number, s1: number, depth: number, out:
     ok = Number.isFinite(twist);
     VALUES[j] = Math.tan(twist / 4);
   }
-  const coeffs = ok ? monomials(chebyshev(VALUES)) : undefined;
-  if (coeffs !== undefined) {
+  const coeffs = COEFFS;
+  if (ok) {
+    interpolate(VALUES, coeffs);
     for (const z of CHECK_Z) {
       const sigma = mid + half * z;
       const twist = job.theta(sigma) + bankAt(job, sigma);
@@ -167,7 +189,7 @@ function fitPiece(job: BankInterval, s0: number, s1: number, depth: number, out:
     return;
   }
   out.push(s0, s1, ok ? 1 : 0);
-  for (let k = 0; k < BANK_TERMS; k++) out.push(ok ? coeffs![k]! : 0);
+  for (let k = 0; k < BANK_TERMS; k++) out.push(ok ? coeffs[k]! : 0);
 }
 
 /** T at z from the coefficients at c[o..] (Estrin's scheme, as the frame evaluates it). */
@@ -178,31 +200,31 @@ export function bankQuarter(c: ArrayLike<number>, o: number, z: number): number 
       + z4 * ((c[o + 8]! + z * c[o + 9]!) + z2 * (c[o + 10]! + z * c[o + 11]!)));
 }
 
-/** Chebyshev coefficients of the interpolant through the values at NODE_Z. */
-function chebyshev(values: Float64Array): Float64Array {
-  const c = new Float64Array(BANK_TERMS);
-  for (let k = 0; k < BANK_TERMS; k++) {
-    let sum = 0;
-    for (let j = 0; j < BANK_TERMS; j++) sum += values[j]! * Math.cos((Math.PI * k * (j + 0.5)) / BANK_TERMS);
-    c[k] = ((k === 0 ? 1 : 2) / BANK_TERMS) * sum;
-  }
-  return c;
-}
-
-/** Σ c_k T_k(z) as monomial coefficients in z (T_{k+1} = 2z T_k − T_{k−1}); well conditioned at degree 7 on [−1, 1]. */
-function monomials(c: Float64Array): Float64Array {
-  const out = new Float64Array(BANK_TERMS);
-  let prev = new Float64Array(BANK_TERMS), cur = new Float64Array(BANK_TERMS);
-  prev[0] = 1;
-  cur[1] = 1;
-  out[0] = c[0]!;
-  out[1] = c[1]!;
-  for (let k = 2; k < BANK_TERMS; k++) {
-    const next = new Float64Array(BANK_TERMS);
-    for (let i = 0; i < BANK_TERMS; i++) next[i] = (i > 0 ? 2 * cur[i - 1]! : 0) - prev[i]!;
-    for (let i = 0; i < BANK_TERMS; i++) out[i] = out[i]! + c[k]! * next[i]!;
-    prev = cur;
-    cur = next;
+/**
+ * The matrix taking the values at NODE_Z to the interpolant's monomial coefficients in z, row-major:
+ * the Chebyshev coefficients (a cosine transform), then Σ c_k T_k(z) in monomials (T_{k+1} = 2z T_k −
+ * T_{k−1}); well conditioned at this degree on [−1, 1]. Made once.
+ */
+const TO_MONOMIALS = (() => {
+  const n = BANK_TERMS;
+  const T: number[][] = [[1, ...new Array<number>(n - 1).fill(0)], [0, 1, ...new Array<number>(n - 2).fill(0)]];
+  for (let k = 2; k < n; k++) T.push(T[k - 1]!.map((_, i) => (i > 0 ? 2 * T[k - 1]![i - 1]! : 0) - T[k - 2]![i]!));
+  const out = new Float64Array(n * n);
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j < n; j++) {
+      let sum = 0;
+      for (let k = 0; k < n; k++) sum += T[k]![i]! * ((k === 0 ? 1 : 2) / n) * Math.cos((Math.PI * k * (j + 0.5)) / n);
+      out[i * n + j] = sum;
+    }
   }
   return out;
+})();
+
+/** The interpolant's monomial coefficients in z through the values at NODE_Z, into out. */
+function interpolate(values: Float64Array, out: Float64Array): void {
+  for (let i = 0; i < BANK_TERMS; i++) {
+    let sum = 0;
+    for (let j = 0; j < BANK_TERMS; j++) sum += TO_MONOMIALS[i * BANK_TERMS + j]! * values[j]!;
+    out[i] = sum;
+  }
 }
