@@ -6,7 +6,8 @@ import type { Keyframe, Orientation, PathInterpolation, SceneObject } from '../m
 import { HOT_STRIDE, H_SEGMENT, H_U, inHold } from './evaluate.ts';
 import { SceneMotion } from './index.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE } from './prepared-motion.ts';
-import { cosSmall, sinSmall } from './orient.ts';
+import { bankFittedShare, cosSmall, prepareOrientation, sinSmall } from './orient.ts';
+import { distanceAtSec, prepareMotion } from './index.ts';
 
 const rotateByQ = (q: ArrayLike<number>, o: number, v: V3): V3 => {
   const x = q[o]!, y = q[o + 1]!, z = q[o + 2]!, w = q[o + 3]!;
@@ -94,13 +95,14 @@ describe('path orientation against the independent reference (fine-step ODE of t
   });
 });
 
+// Random paths like the bench's (8 keys in a 80 × 20 × 80 box, speeds 1–10): they turn sharply.
+const random = (seed: number, n = 8): Keyframe[] => {
+  let state = seed;
+  const next = () => ((state = (Math.imul(state, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  return Array.from({ length: n }, () => key([next() * 80 - 40, next() * 20, next() * 80 - 40], { speed: 1 + next() * 9 }));
+};
+
 describe('path frame tables (issue 12 §1 performance)', () => {
-  // Random paths like the bench's (8 keys in a 80 × 20 × 80 box, speeds 1–10): they turn sharply.
-  const random = (seed: number, n = 8): Keyframe[] => {
-    let state = seed;
-    const next = () => ((state = (Math.imul(state, 1664525) + 1013904223) >>> 0) / 2 ** 32);
-    return Array.from({ length: n }, () => key([next() * 80 - 40, next() * 20, next() * 80 - 40], { speed: 1 + next() * 9 }));
-  };
   const tableBytes = (sm: SceneMotion) => {
     const p = (sm as unknown as { orients: Record<string, unknown>[] }).orients[0]!;
     return Object.values(p).reduce<number>((sum, v) => sum + (ArrayBuffer.isView(v) ? v.byteLength : 0), 0);
@@ -403,5 +405,52 @@ describe('the per-frame shortcuts agree with the library functions (issue 12 per
         if (Math.abs(phi) > 0.01) banked++;
       }), { numRuns: 150 });
     expect(banked).toBeGreaterThan(20); // about a third of the runs bank by more than 0.01 rad
+  });
+
+  it('bank with changing speeds and either ease: φ from the engine\'s speed at that moment, within 2e-6 rad (the bank is fitted at the object\'s arc length)', () => {
+    // v is the numeric derivative of the engine's exact distance; κ as above. The fit takes v where the
+    // object is (its arc length s(u)), which differs from v at the frame's time by the arc-length
+    // pieces' error times the acceleration: well below 2e-6 rad on these paths.
+    const at = fc.integer({ min: -1000, max: 1000 }).map((v) => v / 100);
+    const keysArb = fc.array(fc.tuple(at, at, at, fc.integer({ min: 50, max: 800 }).map((v) => v / 100)), { minLength: 3, maxLength: 5 });
+    let banked = 0;
+    fc.assert(fc.property(keysArb, fc.integer({ min: 1, max: 100 }).map((v) => v / 100), fc.constantFrom<'linear' | 'smooth'>('linear', 'smooth'),
+      fc.constantFrom<PathInterpolation>('catmull-rom', 'natural', 'centripetal'), fc.double({ min: 0.02, max: 0.98, noNaN: true }),
+      (points, bank, ease, path, frac) => {
+        const keys = points.map(([x, y, z, speed]) => key([x, y, z], { speed }));
+        const object = (b: number): SceneObject => ({ ...oriented(keys, path, { mode: 'path', bank: b }), interpolation: { path, rotation: 'euler', closed: false, ease } });
+        const withBank = new SceneMotion([object(bank)]), flat = new SceneMotion([object(0)]);
+        const t = frac * withBank.durationSec;
+        const a = engineFrame(withBank, t), b = engineFrame(flat, t);
+        if (a.hold) return;
+        const m = withBank.motion(0), o = a.segment * SEG_STRIDE + SEG_CUBIC, u = a.u;
+        const d1 = [0, 1, 2].map((k) => (3 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) * u + m.seg[o + 4 * k + 2]!) as V3;
+        const d2 = [0, 1, 2].map((k) => 6 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) as V3;
+        const speed2 = d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2;
+        if (speed2 < 1e-6) return;
+        const dt = 1e-5 * withBank.durationSec;
+        const v = (distanceAtSec(m, t + dt) - distanceAtSec(m, t - dt)) / (2 * dt);
+        const f = rotateByQ(b.out, 3, [1, 0, 0]), r = rotateByQ(b.out, 3, [0, 1, 0]);
+        const side: V3 = [f[1] * r[2] - f[2] * r[1], f[2] * r[0] - f[0] * r[2], f[0] * r[1] - f[1] * r[0]];
+        const kappa = (d2[0] * side[0] + d2[1] * side[1] + d2[2] * side[2]) / speed2;
+        const cap = (80 * Math.PI) / 180;
+        const phi = Math.max(-cap, Math.min(cap, bank * Math.atan((v * v * kappa) / 9.81)));
+        const ra = rotateByQ(a.out, 3, [0, 1, 0]);
+        const turned = Math.atan2(ra[0] * side[0] + ra[1] * side[1] + ra[2] * side[2], ra[0] * r[0] + ra[1] * r[1] + ra[2] * r[2]);
+        expect(Math.abs(turned - phi)).toBeLessThan(2e-6);
+        if (Math.abs(phi) > 0.01) banked++;
+      }), { numRuns: 80 });
+    expect(banked).toBeGreaterThan(10);
+  });
+
+  it('fits the bank into the twist on almost all of a random path, so a banked frame skips the direct formula there; never a NaN', () => {
+    for (let seed = 1; seed <= 12; seed++) {
+      const object = oriented(random(seed), 'catmull-rom', { mode: 'path', bank: 0.5 });
+      const m = prepareMotion(object);
+      const p = prepareOrientation(object, m)!;
+      expect(p.intervals.every(Number.isFinite)).toBe(true);
+      expect(bankFittedShare(p)).toBeGreaterThan(0.9);
+      expect(bankFittedShare(prepareOrientation({ ...object, orientation: { mode: 'path', bank: 0 } }, m)!)).toBe(0);
+    }
   });
 });

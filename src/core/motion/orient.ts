@@ -452,6 +452,22 @@ const PLAIN_SIGN = Float64Array.of(1, 1, 1);
 const COLS = new Float64Array(9);
 const TARGET = new Float64Array(7);
 
+/**
+ * The share of a `path` preparation's curve parameter (summed over its segments) where the bank
+ * is fitted into the twist (bank-fit.ts), so frames there skip the direct formula; 0 without bank.
+ */
+export function bankFittedShare(p: PreparedOrientation): number {
+  if (p.mode !== MODE_PATH || !(p.bank > 0)) return 0;
+  const iv = p.intervals;
+  let all = 0, fitted = 0;
+  for (let b = 0; b < iv.length; b += IV_STRIDE_BANKED) {
+    const w = iv[b + IV_U1]! - iv[b + IV_U0]!;
+    all += w;
+    if (iv[b + IV_BANKED] === 1) fitted += w;
+  }
+  return all > 0 ? fitted / all : 0;
+}
+
 /** Writes object p's constants into its record rec[ro..ro+REC_STRIDE) and marks its phase and interval cache empty. */
 export function initRecord(p: PreparedOrientation, rec: Float64Array, ro: number): void {
   rec.fill(0, ro, ro + REC_STRIDE);
