@@ -102,6 +102,25 @@ const random = (seed: number, n = 8): Keyframe[] => {
   return Array.from({ length: n }, () => key([next() * 80 - 40, next() * 20, next() * 80 - 40], { speed: 1 + next() * 9 }));
 };
 
+/**
+ * For a banked frame a and the same object's unbanked frame b at one time: κ = Q″ · side / |Q′|²
+ * (side = forward × up of b) at a's curve parameter, and the angle a's up is turned from b's about
+ * forward; undefined where Q′ is about 0.
+ */
+function bankOfFrames(sm: SceneMotion, a: ReturnType<typeof engineFrame>, b: ReturnType<typeof engineFrame>, forward: V3, up: V3) {
+  const m = sm.motion(0), o = a.segment * SEG_STRIDE + SEG_CUBIC, u = a.u;
+  const d1 = [0, 1, 2].map((k) => (3 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) * u + m.seg[o + 4 * k + 2]!) as V3;
+  const d2 = [0, 1, 2].map((k) => 6 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) as V3;
+  const speed2 = d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2;
+  if (speed2 < 1e-6) return undefined;
+  const f = rotateByQ(b.out, 3, forward), r = rotateByQ(b.out, 3, up);
+  const side: V3 = [f[1] * r[2] - f[2] * r[1], f[2] * r[0] - f[0] * r[2], f[0] * r[1] - f[1] * r[0]];
+  const kappa = (d2[0] * side[0] + d2[1] * side[1] + d2[2] * side[2]) / speed2;
+  const ra = rotateByQ(a.out, 3, up);
+  const turned = Math.atan2(ra[0] * side[0] + ra[1] * side[1] + ra[2] * side[2], ra[0] * r[0] + ra[1] * r[1] + ra[2] * r[2]);
+  return { kappa, turned, f };
+}
+
 describe('path frame tables (issue 12 §1 performance)', () => {
   const tableBytes = (sm: SceneMotion) => {
     const p = (sm as unknown as { orients: Record<string, unknown>[] }).orients[0]!;
@@ -388,18 +407,11 @@ describe('the per-frame shortcuts agree with the library functions (issue 12 per
         const t = frac * withBank.durationSec;
         const a = engineFrame(withBank, t), b = engineFrame(flat, t);
         if (a.hold) return;
-        const m = withBank.motion(0), o = a.segment * SEG_STRIDE + SEG_CUBIC, u = a.u;
-        const d1 = [0, 1, 2].map((k) => (3 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) * u + m.seg[o + 4 * k + 2]!) as V3;
-        const d2 = [0, 1, 2].map((k) => 6 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) as V3;
-        const speed2 = d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2;
-        if (speed2 < 1e-6) return;
-        const f = rotateByQ(b.out, 3, VEC[forward]), r = rotateByQ(b.out, 3, VEC[up]);
-        const side: V3 = [f[1] * r[2] - f[2] * r[1], f[2] * r[0] - f[0] * r[2], f[0] * r[1] - f[1] * r[0]];
-        const kappa = (d2[0] * side[0] + d2[1] * side[1] + d2[2] * side[2]) / speed2;
+        const bent = bankOfFrames(withBank, a, b, VEC[forward], VEC[up]);
+        if (bent === undefined) return;
+        const { kappa, turned, f } = bent;
         const cap = (80 * Math.PI) / 180;
         const phi = Math.max(-cap, Math.min(cap, bank * Math.atan((speed * speed * kappa) / 9.81)));
-        const ra = rotateByQ(a.out, 3, VEC[up]);
-        const turned = Math.atan2(ra[0] * side[0] + ra[1] * side[1] + ra[2] * side[2], ra[0] * r[0] + ra[1] * r[1] + ra[2] * r[2]);
         expect(angle(rotateByQ(a.out, 3, VEC[forward]), f)).toBeLessThan(1e-9);
         expect(Math.abs(turned - phi)).toBeLessThan(1e-9);
         if (Math.abs(phi) > 0.01) banked++;
@@ -423,20 +435,13 @@ describe('the per-frame shortcuts agree with the library functions (issue 12 per
         const t = frac * withBank.durationSec;
         const a = engineFrame(withBank, t), b = engineFrame(flat, t);
         if (a.hold) return;
-        const m = withBank.motion(0), o = a.segment * SEG_STRIDE + SEG_CUBIC, u = a.u;
-        const d1 = [0, 1, 2].map((k) => (3 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) * u + m.seg[o + 4 * k + 2]!) as V3;
-        const d2 = [0, 1, 2].map((k) => 6 * m.seg[o + 4 * k]! * u + 2 * m.seg[o + 4 * k + 1]!) as V3;
-        const speed2 = d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2;
-        if (speed2 < 1e-6) return;
-        const dt = 1e-5 * withBank.durationSec;
+        const bent = bankOfFrames(withBank, a, b, [1, 0, 0], [0, 1, 0]);
+        if (bent === undefined) return;
+        const { kappa, turned } = bent;
+        const m = withBank.motion(0), dt = 1e-5 * withBank.durationSec;
         const v = (distanceAtSec(m, t + dt) - distanceAtSec(m, t - dt)) / (2 * dt);
-        const f = rotateByQ(b.out, 3, [1, 0, 0]), r = rotateByQ(b.out, 3, [0, 1, 0]);
-        const side: V3 = [f[1] * r[2] - f[2] * r[1], f[2] * r[0] - f[0] * r[2], f[0] * r[1] - f[1] * r[0]];
-        const kappa = (d2[0] * side[0] + d2[1] * side[1] + d2[2] * side[2]) / speed2;
         const cap = (80 * Math.PI) / 180;
         const phi = Math.max(-cap, Math.min(cap, bank * Math.atan((v * v * kappa) / 9.81)));
-        const ra = rotateByQ(a.out, 3, [0, 1, 0]);
-        const turned = Math.atan2(ra[0] * side[0] + ra[1] * side[1] + ra[2] * side[2], ra[0] * r[0] + ra[1] * r[1] + ra[2] * r[2]);
         expect(Math.abs(turned - phi)).toBeLessThan(2e-6);
         if (Math.abs(phi) > 0.01) banked++;
       }), { numRuns: 80 });
