@@ -90,7 +90,8 @@ const R_LOOK_AXES = 21; // the quaternion taking the local axes to the plain one
 // so that a record without bank reads no more cache lines than before.
 const R_WIDE = R_AXES + 4;
 const R_CX = R_WIDE + 1;
-export const REC_STRIDE = R_CX + T_TERMS - FIT_TERMS;
+const R_PIECE = R_CX + T_TERMS - FIT_TERMS; // the piece loaded last (loadInterval tries its neighbours first)
+export const REC_STRIDE = R_PIECE + 1;
 
 export interface PreparedOrientation {
   readonly mode: typeof MODE_PATH | typeof MODE_LOOK_AT;
@@ -539,12 +540,22 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
 function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number, hot: Float64Array, h: number): void {
   const iv = p.intervals, stride = p.bank > 0 ? IV_STRIDE_BANKED : IV_STRIDE;
   const first = p.intervalStart[i]!, end = p.intervalStart[i + 1]!;
-  let lo = first, hi = end - 1;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (iv[mid * stride + IV_U0]! <= u) lo = mid;
-    else hi = mid - 1;
+  // Playing, the piece wanted is mostly the one after (or before) the last: one cold line to
+  // check, where the binary search would read several.
+  const next = rec[ro + R_PIECE]! + 1, before = next - 2;
+  let lo: number;
+  if (next >= first && next < end && (next === first || iv[next * stride + IV_U0]! <= u) && (next === end - 1 || u < iv[next * stride + IV_U1]!)) lo = next;
+  else if (before >= first && before < end && (before === first || iv[before * stride + IV_U0]! <= u) && (before === end - 1 || u < iv[before * stride + IV_U1]!)) lo = before;
+  else {
+    lo = first;
+    let hi = end - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (iv[mid * stride + IV_U0]! <= u) lo = mid;
+      else hi = mid - 1;
+    }
   }
+  rec[ro + R_PIECE] = lo;
   const b = lo * stride;
   const u0 = iv[b + IV_U0]!, u1 = iv[b + IV_U1]!;
   rec[ro + R_LO] = lo === first ? -Infinity : u0;
