@@ -73,6 +73,11 @@ declare global {
       edits(n: number, rounds: number, load?: boolean): Promise<EditCostResult>;
       /** Runs the frame loop without drawing for `frames` animation frames (the ?bench page has none of its own). */
       advance(frames: number): Promise<void>;
+      /**
+       * The motion's work ahead handed to the worker since the page opened (app/tables-ahead.ts):
+       * tables and pieces sent, entries answered, pieces a waiting record took; undefined without one.
+       */
+      workAhead(): { tables: number; pieces: number; answered: number; filled: number } | undefined;
     };
   }
 }
@@ -180,6 +185,7 @@ export function installBenchHooks(editor: Editor, viewport: Viewport): void {
         undoMs: median(costs.undo), redoMs: median(costs.redo), autosaveDiffMs: median(costs.diff),
       };
     },
+    workAhead: () => (editor.aheadRequests === undefined ? undefined : { ...editor.aheadRequests.counts }),
     advance: (frames) => new Promise((resolve) => {
       let left = frames;
       const step = (now: number) => {

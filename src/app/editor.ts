@@ -28,6 +28,7 @@ import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { SegmentsAhead } from '../core/motion/ahead.ts';
+import type { AheadRequests } from '../core/motion/tables-elsewhere.ts';
 import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, KeyAt, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -102,6 +103,12 @@ export class Editor<V extends View = View> implements EditorApi {
   private lastFrameMs = -1;
   /** The segments ahead of the playhead whose arc-length pieces are built (core/motion/ahead.ts). */
   private readonly ahead = new SegmentsAhead();
+  /**
+   * Where the motion's work ahead is done (those segments' tables, and the pieces the playing
+   * objects need next): undefined, here (in the frames' and idle time's slices); the page sets a
+   * worker's (app/tables-ahead.ts), so the frames only hand it over.
+   */
+  aheadRequests: AheadRequests | undefined;
   /** The next free id per type, kept up with each edit (no look through every id per Add). */
   private readonly ids = new ObjectIds();
   /** Set while undo or redo replays a step, so the status line says which. */
@@ -980,6 +987,8 @@ export class Editor<V extends View = View> implements EditorApi {
    * built ahead in time is built on entry.
    */
   static aheadMsPerFrame = 16;
+  /** With a worker (aheadRequests): the most pieces one call of buildAhead hands over. */
+  static piecesSentPerCall = 50_000;
 
   /**
    * Builds, for up to `ms`, the pieces of the segments the playhead enters within `reachSec`, in the
@@ -989,7 +998,10 @@ export class Editor<V extends View = View> implements EditorApi {
   buildAhead(ms: number, reachSec = 1): number {
     const deadline = performance.now() + ms;
     const direction = this.player.state === 'playing-backward' ? -1 : 1;
-    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, () => performance.now() < deadline);
+    const requests = this.aheadRequests;
+    // The pieces first: the records wait for them since this frame, and a worker answers in order.
+    if (requests !== undefined) this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall);
+    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, () => performance.now() < deadline, requests);
   }
 
   /**

@@ -7,12 +7,23 @@
 // and no object is ever posed without its pieces. Building order changes nothing in the result:
 // pieces stay in segment order, bit for bit the eager ones (pieces.ts).
 
+//
+// With a SegmentBuilder (tables-elsewhere.ts: a worker) the scan only hands the segments over and
+// the builder's answers arrive later; a span is then "sent", and a segment entered before its
+// answer is built on entry as before.
+
 import { ensurePieces, hasPieces } from './pieces.ts';
-import { SEG_START, SEG_STRIDE } from './prepared-motion.ts';
+import { SEG_START, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import type { SceneMotion } from './scene-motion.ts';
+import type { SegmentBuilder } from './tables-elsewhere.ts';
 
 /** One scan of every object makes sure of this much more scene time (s): nearer segments are built first. */
 export const AHEAD_STEP_SEC = 0.25;
+/**
+ * The same with a builder elsewhere, which takes a segment in a fraction of the time it takes to
+ * build it: a scan reads every object (~0.2 µs each at 100,000 objects), so fewer, wider ones.
+ */
+export const AHEAD_STEP_SEC_ELSEWHERE = 1;
 
 /**
  * The span of scene time around the playhead whose segments are known to have their pieces, and
@@ -26,6 +37,11 @@ export class SegmentsAhead {
   private scanFrom = 0;
   private scanTo = 0;
   private next = -1;
+  /** For a builder: the scan takes only segments starting after newAfter and ending before newBefore. */
+  private newAfter = -Infinity;
+  private newBefore = Infinity;
+  /** The span is only the playhead's point (no scan made sure of it yet). */
+  private fresh = true;
 
   /** The motion changed (an edit, a new document): what was known built may not be any more. */
   forget(): void {
@@ -37,39 +53,57 @@ export class SegmentsAhead {
   /**
    * Builds the pieces of the segments the playhead enters within `reachSec` of tSec going
    * `direction` (1 forward, −1 backward), nearest first (a scan per AHEAD_STEP_SEC), while `more()`
-   * says there is time left (it is asked every few objects). Returns how many segments it built.
+   * says there is time left (it is asked every few objects). Returns how many segments it built,
+   * or with a `builder`, handed to it (and flushed before it returns).
    */
-  run(motion: SceneMotion, tSec: number, direction: 1 | -1, reachSec: number, more: () => boolean): number {
+  run(motion: SceneMotion, tSec: number, direction: 1 | -1, reachSec: number, more: () => boolean, builder?: SegmentBuilder): number {
+    if (builder === undefined) return this.scan(motion, tSec, direction, reachSec, more, undefined);
+    const taken = this.scan(motion, tSec, direction, reachSec, () => builder.ready && more(), builder);
+    builder.flush();
+    return taken;
+  }
+
+  private scan(motion: SceneMotion, tSec: number, direction: 1 | -1, reachSec: number, more: () => boolean, builder: SegmentBuilder | undefined): number {
     if (tSec < this.from || tSec > this.to) {
       // A seek, a loop's wrap or a first frame: nothing is known around the new playhead.
       this.from = this.to = tSec;
       this.next = -1;
+      this.fresh = true;
     }
     let built = 0;
     const n = motion.count;
     for (;;) {
       if (this.next < 0) {
         if ((direction > 0 ? this.to - tSec : tSec - this.from) >= reachSec) return built;
-        this.scanFrom = direction > 0 ? this.to : this.from - AHEAD_STEP_SEC;
-        this.scanTo = direction > 0 ? this.to + AHEAD_STEP_SEC : this.from;
+        const step = builder === undefined ? AHEAD_STEP_SEC : AHEAD_STEP_SEC_ELSEWHERE;
+        this.scanFrom = direction > 0 ? this.to : this.from - step;
+        this.scanTo = direction > 0 ? this.to + step : this.from;
+        // A builder keeps no mark of what it was given: a segment that reaches into the span made
+        // sure of already was handed over by an earlier scan, so only the others are taken.
+        this.newAfter = this.fresh || direction < 0 ? -Infinity : this.to;
+        this.newBefore = this.fresh || direction > 0 ? Infinity : this.from;
         this.next = 0;
       }
       while (this.next < n) {
         if (!more()) return built;
         const end = Math.min(n, this.next + 4);
-        for (let i = this.next; i < end; i++) built += buildOverlapping(motion, i, this.scanFrom, this.scanTo);
+        for (let i = this.next; i < end; i++) {
+          built += builder === undefined
+            ? buildOverlapping(motion.motion(i), this.scanFrom, this.scanTo)
+            : takeOverlapping(motion.motion(i), this.scanFrom, this.scanTo, this.newAfter, this.newBefore, builder);
+        }
         this.next = end;
       }
       this.next = -1;
+      this.fresh = false;
       this.from = Math.min(this.from, this.scanFrom);
       this.to = Math.max(this.to, this.scanTo);
     }
   }
 }
 
-/** Builds object i's segments that overlap [a, b] and have no pieces yet; returns how many. */
-function buildOverlapping(motion: SceneMotion, i: number, a: number, b: number): number {
-  const m = motion.motion(i);
+/** Builds m's segments that overlap [a, b] and have no pieces yet; returns how many. */
+function buildOverlapping(m: PreparedMotion, a: number, b: number): number {
   const segs = m.keyCount - 1, seg = m.seg;
   let built = 0;
   for (let k = 0; k < segs; k++) {
@@ -82,4 +116,22 @@ function buildOverlapping(motion: SceneMotion, i: number, a: number, b: number):
     built++;
   }
   return built;
+}
+
+/**
+ * Hands `builder` m's segments that overlap [a, b], have no pieces yet, start after `after` and end
+ * before `before` (not handed over by an earlier scan); returns how many.
+ */
+function takeOverlapping(m: PreparedMotion, a: number, b: number, after: number, before: number, builder: SegmentBuilder): number {
+  const segs = m.keyCount - 1, seg = m.seg;
+  let taken = 0;
+  for (let k = 0; k < segs; k++) {
+    const start = seg[k * SEG_STRIDE + SEG_START]!;
+    if (start > b) break;
+    const endSec = k + 1 < segs ? seg[(k + 1) * SEG_STRIDE + SEG_START]! : m.durationSec;
+    if (endSec < a || !(start > after) || !(endSec < before) || hasPieces(m, k)) continue;
+    builder.take(m, k);
+    taken++;
+  }
+  return taken;
 }

@@ -46,6 +46,16 @@ export function ensurePieces(m: PreparedMotion, i: number): void {
   m.pieceShape[i] = -(old.length + 1);
 }
 
+/**
+ * Segment i's shape code, built elsewhere (tables-elsewhere.ts) from the same numbers: kept if the
+ * segment is still unbuilt. 0 (no code: its pieces must be stored) builds it here.
+ */
+export function adoptShape(m: PreparedMotion, i: number, shape: number): void {
+  if (m.pieceShape[i] !== 0) return;
+  if (shape === 0) ensurePieces(m, i);
+  else m.pieceShape[i] = shape;
+}
+
 /** Builds every segment that was never built (bench and tests: a played-through motion). */
 export function ensureAllPieces(m: PreparedMotion): void {
   for (let i = 0; i < m.keyCount - 1; i++) ensurePieces(m, i);
@@ -167,22 +177,62 @@ export function piecesAhead(hot: Float64Array, recordStride: number, records: nu
 /** Derives up to `max` of the pieces waiting in `ahead`, oldest first. Returns how many. */
 export function deriveWaiting(ahead: PiecesAhead, max: number): number {
   let done = 0;
-  const d = ahead.data;
-  while (ahead.queued > 0 && done < max) {
+  while (done < max) {
+    const slot = nextWaiting(ahead);
+    if (slot < 0) break;
+    deriveSlot(ahead, slot);
+    done++;
+  }
+  return done;
+}
+
+/**
+ * Takes the oldest record off `ahead`'s queue that still waits for its piece and returns it (−1 when
+ * none does). It goes on waiting (`waiting[slot]`) until deriveSlot or fillSlot gives it its piece.
+ */
+export function nextWaiting(ahead: PiecesAhead): number {
+  while (ahead.queued > 0) {
     const slot = ahead.queue[ahead.queueHead]!;
     ahead.queueHead = (ahead.queueHead + 1) % ahead.records;
     ahead.queued--;
     ahead.inQueue[slot] = 0;
-    const m = ahead.waiting[slot];
-    if (m === undefined) continue; // forgotten while it waited
-    ahead.waiting[slot] = undefined;
-    const a = slot * AHEAD_STRIDE;
-    // The s asked for sits where the piece goes: derivePiece reads it before it writes the piece.
-    derivePiece(m, d[a]! | 0, d, a + 1, a + 1, a + 1 + PIECE_STRIDE);
-    ahead.owners[slot] = m;
-    done++;
+    if (ahead.waiting[slot] !== undefined) return slot; // else forgotten while it waited
   }
-  return done;
+  return -1;
+}
+
+/** Derives the piece record `slot` waits for, here. */
+export function deriveSlot(ahead: PiecesAhead, slot: number): void {
+  const m = ahead.waiting[slot];
+  if (m === undefined) return;
+  ahead.waiting[slot] = undefined;
+  const d = ahead.data, a = slot * AHEAD_STRIDE;
+  // The s asked for sits where the piece goes: derivePiece reads it before it writes the piece.
+  derivePiece(m, d[a]! | 0, d, a + 1, a + 1, a + 1 + PIECE_STRIDE);
+  ahead.owners[slot] = m;
+}
+
+/** The segment and the distance record `slot` waits for a piece at (read them before it is given one). */
+export function waitingSegment(ahead: PiecesAhead, slot: number): number {
+  return ahead.data[slot * AHEAD_STRIDE]! | 0;
+}
+export function waitingDistance(ahead: PiecesAhead, slot: number): number {
+  return ahead.data[slot * AHEAD_STRIDE + 1]!;
+}
+
+/**
+ * Gives record `slot` the piece derived elsewhere (tables-elsewhere.ts) for motion m's segment k at
+ * distance s: PIECE_STRIDE numbers and the window's end from piece[at..]. Only while the record still
+ * waits for exactly that (a frame that needed it first derived it itself and asked for the next).
+ * Returns whether it was taken.
+ */
+export function fillSlot(ahead: PiecesAhead, slot: number, m: PreparedMotion, k: number, s: number, piece: Float64Array, at: number): boolean {
+  const d = ahead.data, a = slot * AHEAD_STRIDE;
+  if (slot >= ahead.records || ahead.waiting[slot] !== m || d[a] !== k || d[a + 1] !== s) return false;
+  ahead.waiting[slot] = undefined;
+  for (let j = 0; j <= PIECE_STRIDE; j++) d[a + 1 + j] = piece[at + j]!;
+  ahead.owners[slot] = m;
+  return true;
 }
 
 /**

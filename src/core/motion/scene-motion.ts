@@ -9,6 +9,7 @@ import {
   MODE_LOOK_AT, MODE_PATH, REC_STRIDE, TARGET_SCRATCH, fovAt, initRecord, orient, orientLookAt, orientPath, prepareFov, prepareOrientation,
   recordOrients, recordTarget, relinkRecord, type PreparedOrientation,
 } from './orient.ts';
+import type { AheadRequests } from './tables-elsewhere.ts';
 import { deriveWaiting, ensurePieces, forgetAhead, hasPieces, piecesAhead } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { DEFAULTS } from '../model/schema.ts';
@@ -122,6 +123,14 @@ export class SceneMotion {
    */
   deriveAhead(maxPieces: number): number {
     return deriveWaiting(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces);
+  }
+
+  /**
+   * Hands up to `maxPieces` of the pieces deriveAhead would derive to `requests` (a worker:
+   * tables-elsewhere.ts) instead. Returns how many it handed over.
+   */
+  sendPiecesAhead(requests: AheadRequests, maxPieces: number): number {
+    return requests.takePieces(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces);
   }
 
   motion(index: number): PreparedMotion {

@@ -1,0 +1,39 @@
+// The worker that does the motion's work ahead of the playhead (core/motion/tables-elsewhere.ts):
+// a batch of segments in, their shape codes and the pieces asked for written over it, and back.
+// Batches of pieces go before batches of tables: a playing record waits for its piece now, a table
+// is for a segment entered later. One batch per task, so a batch that arrives meanwhile is heard.
+import { answerBatch, isTableBatch, type AheadBatch } from '../core/motion/tables-elsewhere.ts';
+
+const scope = self as unknown as {
+  onmessage: ((e: MessageEvent<AheadBatch>) => void) | null;
+  postMessage(message: AheadBatch, transfer: Transferable[]): void;
+};
+
+const pieces: AheadBatch[] = [];
+const tables: AheadBatch[] = [];
+let pieceHead = 0, tableHead = 0;
+// A message to itself ends the task (a setTimeout would wait 4 ms once nested).
+const next = new MessageChannel();
+let scheduled = false;
+
+const schedule = () => {
+  if (scheduled) return;
+  scheduled = true;
+  next.port2.postMessage(0);
+};
+
+next.port1.onmessage = () => {
+  scheduled = false;
+  const batch = pieceHead < pieces.length ? pieces[pieceHead++] : tables[tableHead++];
+  if (pieceHead === pieces.length) pieces.length = pieceHead = 0;
+  if (tableHead === tables.length) tables.length = tableHead = 0;
+  if (batch === undefined) return;
+  answerBatch(batch);
+  scope.postMessage(batch, [batch.data.buffer]);
+  if (pieceHead < pieces.length || tableHead < tables.length) schedule();
+};
+
+scope.onmessage = (e) => {
+  (isTableBatch(e.data) ? tables : pieces).push(e.data);
+  schedule();
+};
