@@ -19,8 +19,7 @@ const objects = (n: number): SceneObject[] => Array.from({ length: n }, (_, o) =
 /** A worker stand-in: batches wait in `queue` until answer() runs them (the worker's own function). */
 function fakeWorker() {
   const queue: AheadBatch[] = [];
-  let requests: AheadRequests;
-  requests = new AheadRequests((b) => queue.push(b), 64, 4);
+  const requests = new AheadRequests((b) => queue.push(b), 64, 4);
   return {
     requests,
     queue,
