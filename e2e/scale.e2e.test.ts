@@ -116,11 +116,12 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     return tasks[name];
   };
 
-  it('plays right after the open, through the keys most objects reach first; its long tasks are logged (50 ms not met yet)', async () => {
+  it('plays right after the open, through the keys most objects reach first: no main-thread task over 50 ms on an unloaded machine', async () => {
     // The frames are evaluated and posed, not drawn. Many objects reach a key in the same few
-    // frames (1–4 s into this scene): each then enters a segment whose arc-length pieces were not
-    // built (the open builds those at the playhead only). The frames build the pieces of the
-    // segments the playhead enters next, a slice each (core/motion/ahead.ts).
+    // frames (1–4 s into this scene): each then enters a segment whose arc-length table was not
+    // built (the open builds those at the playhead only), and every object changes piece about
+    // twice a second. Workers build those tables and derive those pieces ahead of the playhead
+    // (core/motion/tables-elsewhere.ts); the frames hand the work over and take the answers.
     let frames = 0;
     const from = await now();
     const long = await step('play', async () => {
@@ -136,11 +137,18 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     const evaluate = await p.evaluate((t0) => (window as unknown as { evaluateMs: { start: number; ms: number }[] }).evaluateMs
       .filter((x) => x.start >= t0).map((x) => x.ms), from);
     console.log(`play: ${frames} frames to ${t.toFixed(2)} s; evaluation per frame: longest ${Math.round(Math.max(0, ...evaluate))} ms, ${evaluate.filter((x) => x > 50).length} over 50 ms in ${evaluate.length}`);
+    const ahead = await p.evaluate(() => window.inbetweenBench?.workAhead());
+    console.log(`play: work ahead in the workers: ${JSON.stringify(ahead)}`);
     expect(t).toBeGreaterThanOrEqual(PLAY_TO_SEC);
     expect(frames).toBeGreaterThanOrEqual(30);
-    // Logged, not asserted: issue 17's 50 ms is not met while playing (longest 148–168 ms at load
-    // average < 1 here, see the header); an assertion would fail on every quiet machine.
-    console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms (not asserted: not met yet) at load average ${loadavg()[0]!.toFixed(1)} on ${availableParallelism()} cores`);
+    // The workers did the work: most pieces the records waited for came from them.
+    expect(ahead?.filled).toBeGreaterThan(0);
+    // The same rule as the open's (above): a long task is wall time, so asserted only where the
+    // machine is not loaded.
+    const load = loadavg()[0]!, cores = availableParallelism();
+    console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms, at load average ${load.toFixed(1)} on ${cores} cores`);
+    if (load <= cores) expect(Math.max(0, ...long)).toBeLessThan(50);
+    else console.log(`play: not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
   }, 300_000);
 
   it('takes a typed value with no task over 50 ms (the playhead goes to the key: poses in slices)', async () => {

@@ -25,7 +25,7 @@ import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboa
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
 import { createFileSession } from './file-session.ts';
-import { workAheadInWorker } from './tables-ahead.ts';
+import { workAheadInWorkers } from './tables-ahead.ts';
 import { chooseModelFiles, installModelDrop } from './model-import.ts';
 
 export interface InbetweenAutomation {
@@ -168,7 +168,7 @@ export function startApp(): Editor<Viewport> {
   // it is the editor's work, not the drawing's. At most 20 ms per call, and 10 ms of the idle period
   // left clear: on a loaded machine the wall time of a task stretches, and a whole 50 ms idle period
   // would become a long task.
-  workAheadInWorker(editor);
+  workAheadInWorkers(editor);
   const idle = (deadline: IdleDeadline) => {
     const left = () => deadline.timeRemaining() - 10;
     while (left() > 0 && (editor.buildAhead(Math.min(20, left()), 3) > 0

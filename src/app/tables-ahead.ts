@@ -1,25 +1,40 @@
-// Starts the worker that does the motion's work ahead of the playhead (the tables of the segments
-// it enters next, the pieces the playing objects need next) and hands the editor its side
-// (core/motion/tables-elsewhere.ts). Without workers, or if it fails, the editor does that work
+// Starts the workers that do the motion's work ahead of the playhead (the tables of the segments
+// it enters next, the pieces the playing objects need next) and hands the editor their side
+// (core/motion/tables-elsewhere.ts). Without workers, or if they fail, the editor does that work
 // itself, in its frames' and idle time's slices, as before.
 import { AheadRequests, type AheadBatch } from '../core/motion/tables-elsewhere.ts';
 import type { Editor } from './editor.ts';
 
-export function workAheadInWorker(editor: Editor): void {
+/**
+ * Workers: one per core beside the page's, at least one, at most 3. Playing 100,000 objects asks
+ * ~1.2 s of this work per second of play (tables-elsewhere.ts), more than one core: on the 2-core
+ * machine two workers beside the page's frames (~0.3 core) keep up where one fell behind.
+ */
+export function aheadWorkers(cores = navigator.hardwareConcurrency || 2): number {
+  return Math.max(2, Math.min(3, cores - 1));
+}
+
+export function workAheadInWorkers(editor: Editor, count = aheadWorkers()): void {
   if (typeof Worker === 'undefined') return;
-  let worker: Worker;
+  const workers: Worker[] = [];
   try {
-    // The URL written out here, where Vite finds the worker to bundle.
-    worker = new Worker(new URL('./tables-worker.ts', import.meta.url), { type: 'module', name: 'motion ahead' });
+    for (let i = 0; i < count; i++) {
+      // The URL written out here, where Vite finds the worker to bundle.
+      workers.push(new Worker(new URL('./tables-worker.ts', import.meta.url), { type: 'module', name: `motion ahead ${i + 1}` }));
+    }
   } catch {
+    for (const w of workers) w.terminate();
     return;
   }
-  const requests = new AheadRequests((batch) => worker.postMessage(batch, [batch.data.buffer]));
-  worker.onmessage = (e: MessageEvent<AheadBatch>) => requests.receive(e.data);
-  worker.onerror = () => {
-    worker.terminate();
-    requests.drop();
-    if (editor.aheadRequests === requests) editor.aheadRequests = undefined;
-  };
+  let next = 0;
+  const requests = new AheadRequests((batch) => workers[next++ % workers.length]!.postMessage(batch, [batch.data.buffer]));
+  for (const worker of workers) {
+    worker.onmessage = (e: MessageEvent<AheadBatch>) => requests.receive(e.data);
+    worker.onerror = () => {
+      for (const w of workers) w.terminate();
+      requests.drop();
+      if (editor.aheadRequests === requests) editor.aheadRequests = undefined;
+    };
+  }
   editor.aheadRequests = requests;
 }
