@@ -165,12 +165,15 @@ export function startApp(): Editor<Viewport> {
   // (core/motion/ahead.ts, so Play right after an open finds them), then the piece each playing
   // object needs next (derived ahead, so a frame copies it), then the segments no frame has needed
   // yet in object order (so a later jump of the playhead finds them). The ?bench page does this too:
-  // it is the editor's work, not the drawing's. At most 20 ms per call, and 10 ms of the idle period
-  // left clear: on a loaded machine the wall time of a task stretches, and a whole 50 ms idle period
-  // would become a long task.
+  // it is the editor's work, not the drawing's. At most 20 ms per idle period, and 10 ms of it left
+  // clear: on a loaded machine the wall time of a task stretches, and so it does beside the
+  // workers of the work ahead (app/tables-ahead.ts: two of them and the page share two cores, so a
+  // task's wall time is up to 1.5× its own), and a whole 50 ms idle period would become a long task.
+  // With the workers, the first two hand their work over (a few ms) and only the last is done here.
   workAheadInWorkers(editor);
   const idle = (deadline: IdleDeadline) => {
-    const left = () => deadline.timeRemaining() - 10;
+    const end = performance.now() + 20;
+    const left = () => Math.min(deadline.timeRemaining() - 10, end - performance.now());
     while (left() > 0 && (editor.buildAhead(Math.min(20, left()), 3) > 0
       || editor.motion.deriveAhead(64) + editor.motion.buildAhead(32) > 0));
     requestIdleCallback(idle);

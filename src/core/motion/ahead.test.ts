@@ -4,10 +4,19 @@
 import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
 import type { SceneObject } from '../model/types.ts';
-import { AHEAD_STEP_SEC, SegmentsAhead } from './ahead.ts';
+import { AHEAD_STEP_SEC, AHEAD_STEP_SEC_ELSEWHERE, SegmentsAhead } from './ahead.ts';
 import { hasPieces } from './pieces.ts';
 import { SEG_START, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
+import type { SegmentBuilder } from './tables-elsewhere.ts';
+
+/** A builder elsewhere that only records what it is given (nothing gets built). */
+function recorder(): SegmentBuilder & { taken: { m: PreparedMotion; k: number }[]; flushes: number } {
+  const r = { taken: [] as { m: PreparedMotion; k: number }[], flushes: 0, ready: true,
+    take: (m: PreparedMotion, k: number) => { r.taken.push({ m, k }); },
+    flush: () => { r.flushes++; } };
+  return r;
+}
 
 /** Objects of 6 keys whose keys are reached at different times (speeds differ per object). */
 const objects = (n: number): SceneObject[] => Array.from({ length: n }, (_, o) => makeObject(
@@ -83,6 +92,28 @@ describe('SegmentsAhead', () => {
       builder.run(ahead, t, 1, REACH, always);
       entry.evaluate(t, b);
       expect(Array.from(a)).toEqual(Array.from(b));
+    }
+  });
+
+  it('with a builder elsewhere, hands over each segment within the reach once, forward and backward, over several calls', () => {
+    for (const direction of [1, -1] as const) {
+      const motion = new SceneMotion(objects(40));
+      const ahead = new SegmentsAhead();
+      const b = recorder();
+      const t = 3.1, reach = 2.5;
+      let asked = 0;
+      // Stopped every 7 objects and called again, at a playhead that moves inside the span.
+      for (let call = 0; call < 200; call++) ahead.run(motion, t + direction * call * 0.001, direction, reach, () => ++asked % 7 !== 0, b);
+      const a = direction > 0 ? t : t - reach - AHEAD_STEP_SEC_ELSEWHERE, z = direction > 0 ? t + reach + AHEAD_STEP_SEC_ELSEWHERE : t;
+      const keys = b.taken.map(({ m, k }) => `${m.source.id}/${k}`);
+      expect(new Set(keys).size).toBe(keys.length);
+      for (const { m, k } of segments(motion)) {
+        const near = direction > 0 ? overlaps(m, k, t, t + reach) : overlaps(m, k, t - reach, t);
+        if (near) expect(keys).toContain(`${m.source.id}/${k}`);
+        if (!overlaps(m, k, a - 1e-9, z + 1e-9)) expect(keys).not.toContain(`${m.source.id}/${k}`);
+        expect(hasPieces(m, k)).toBe(false);
+      }
+      expect(b.flushes).toBeGreaterThan(0);
     }
   });
 });

@@ -64,7 +64,12 @@ export class SegmentsAhead {
   }
 
   private scan(motion: SceneMotion, tSec: number, direction: 1 | -1, reachSec: number, more: () => boolean, builder: SegmentBuilder | undefined): number {
-    if (tSec < this.from || tSec > this.to) {
+    // A scan in progress makes sure of its window too: a playhead that moved into it is not a seek
+    // (the scan goes on; starting again would hand a builder the same segments every frame).
+    const scanning = this.next >= 0;
+    const lo = scanning ? Math.min(this.from, this.scanFrom) : this.from;
+    const hi = scanning ? Math.max(this.to, this.scanTo) : this.to;
+    if (tSec < lo || tSec > hi) {
       // A seek, a loop's wrap or a first frame: nothing is known around the new playhead.
       this.from = this.to = tSec;
       this.next = -1;
