@@ -75,9 +75,10 @@ declare global {
       advance(frames: number): Promise<void>;
       /**
        * The motion's work ahead handed to the worker since the page opened (app/tables-ahead.ts):
-       * tables and pieces sent, entries answered, pieces a waiting record took; undefined without one.
+       * tables and pieces sent, entries answered, pieces a waiting record took, the workers' milliseconds
+       * on them; undefined without workers.
        */
-      workAhead(): { tables: number; pieces: number; answered: number; filled: number } | undefined;
+      workAhead(): { tables: number; pieces: number; answered: number; filled: number; workerMs: number } | undefined;
     };
   }
 }

@@ -26,8 +26,7 @@ export function workAheadInWorkers(editor: Editor, count = aheadWorkers()): void
     for (const w of workers) w.terminate();
     return;
   }
-  let next = 0;
-  const requests = new AheadRequests((batch) => workers[next++ % workers.length]!.postMessage(batch, [batch.data.buffer]));
+  const requests = new AheadRequests((batch, w) => workers[w]!.postMessage(batch, [batch.data.buffer]), workers.length);
   for (const worker of workers) {
     worker.onmessage = (e: MessageEvent<AheadBatch>) => requests.receive(e.data);
     worker.onerror = () => {

@@ -2,13 +2,15 @@
 // a batch of segments in, their shape codes and the pieces asked for written over it, and back.
 // Batches of pieces go before batches of tables: a playing record waits for its piece now, a table
 // is for a segment entered later. One batch per task, so a batch that arrives meanwhile is heard.
-import { answerBatch, isTableBatch, type AheadBatch } from '../core/motion/tables-elsewhere.ts';
+import { BuiltTables, answerBatch, isTableBatch, type AheadBatch } from '../core/motion/tables-elsewhere.ts';
 
 const scope = self as unknown as {
   onmessage: ((e: MessageEvent<AheadBatch>) => void) | null;
   postMessage(message: AheadBatch, transfer: Transferable[]): void;
 };
 
+// The tables this worker built: the page sends all of a motion's segments to the same worker.
+const built = new BuiltTables();
 const pieces: AheadBatch[] = [];
 const tables: AheadBatch[] = [];
 let pieceHead = 0, tableHead = 0;
@@ -28,7 +30,9 @@ next.port1.onmessage = () => {
   if (pieceHead === pieces.length) pieces.length = pieceHead = 0;
   if (tableHead === tables.length) tables.length = tableHead = 0;
   if (batch === undefined) return;
-  answerBatch(batch);
+  const t0 = performance.now();
+  answerBatch(batch, built);
+  batch.ms = performance.now() - t0;
   scope.postMessage(batch, [batch.data.buffer]);
   if (pieceHead < pieces.length || tableHead < tables.length) schedule();
 };

@@ -9,26 +9,30 @@ import { SegmentsAhead } from './ahead.ts';
 import { ensurePieces, hasPieces } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
-import { AheadRequests, answerBatch, type AheadBatch } from './tables-elsewhere.ts';
+import { AheadRequests, BuiltTables, answerBatch, type AheadBatch } from './tables-elsewhere.ts';
 
 /** Objects whose keys are reached at different times, some with sharp turns (many pieces). */
 const objects = (n: number): SceneObject[] => Array.from({ length: n }, (_, o) => makeObject(
   Array.from({ length: 3 + (o % 5) }, (_, i) => key([i * 3 + o, Math.sin(i * 1.7 + o) * (2 + (o % 7)), Math.cos(i * 0.9) * 6], { speed: 1 + ((i + o) % 4) })),
   'catmull-rom', 'euler', `o${o}`));
 
-/** A worker stand-in: batches wait in `queue` until answer() runs them (the worker's own function). */
-function fakeWorker() {
-  const queue: AheadBatch[] = [];
-  const requests = new AheadRequests((b) => queue.push(b), 64, 4);
+/**
+ * `workers` worker stand-ins, each with its own kept tables (of at most `keep` numbers): batches
+ * wait in `queue` until answer() runs them (the workers' own function).
+ */
+function fakeWorker(workers = 1, keep = 4_000_000) {
+  const queue: { batch: AheadBatch; worker: number }[] = [];
+  const built = Array.from({ length: workers }, () => new BuiltTables(keep));
+  const requests = new AheadRequests((batch, worker) => queue.push({ batch, worker }), workers, 64, 4);
   return {
     requests,
     queue,
     /** Answers up to `n` batches, oldest first. */
     answer(n = Infinity) {
       for (let i = 0; i < n && queue.length > 0; i++) {
-        const b = queue.shift()!;
-        answerBatch(b);
-        requests.receive(b);
+        const { batch, worker } = queue.shift()!;
+        answerBatch(batch, built[worker]);
+        requests.receive(batch);
       }
     },
   };
@@ -53,9 +57,10 @@ describe('AheadRequests and answerBatch', () => {
   });
 
   it('a scene played with its work ahead done elsewhere poses every object exactly as one doing it in its frames', () => {
-    for (const lag of [0, 1, 3]) {
+    // Pieces looked up in the workers' kept tables, derived there (keeping none), one or two workers.
+    for (const [lag, workers, keep] of [[0, 1, 4_000_000], [1, 2, 4_000_000], [3, 2, 0], [1, 1, 2_000]] as const) {
       const n = 60;
-      const w = fakeWorker();
+      const w = fakeWorker(workers, keep);
       const elsewhere = new SceneMotion(objects(n)), here = new SceneMotion(objects(n));
       const ahead = new SegmentsAhead();
       const a = new Float32Array(n * POSE_STRIDE), b = new Float32Array(n * POSE_STRIDE);
@@ -76,7 +81,7 @@ describe('AheadRequests and answerBatch', () => {
 
   it('an answer for a motion an edit replaced, or after a seek, changes no pose', () => {
     const n = 30;
-    const w = fakeWorker();
+    const w = fakeWorker(2);
     const list = objects(n);
     const elsewhere = new SceneMotion(list), here = new SceneMotion(list);
     const ahead = new SegmentsAhead();

@@ -25,14 +25,19 @@ import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepar
  * the table only). The answer is written over the entry: the code (0: none, SHAPE_NONE), then for a
  * piece its PIECE_STRIDE numbers and the end of its window.
  */
-export const ENTRY_STRIDE = 16;
-const LENGTH = 12, TOLERANCE = 13, SHAPE = 14, DISTANCE = 15;
+export const ENTRY_STRIDE = 17;
+/** KEY: the segment's name for the worker's BuiltTables (−1: none), the same for every request of it. */
+const LENGTH = 12, TOLERANCE = 13, SHAPE = 14, DISTANCE = 15, KEY = 16;
+/** Segments per motion a key can name (motion number × this + segment). */
+const KEYS_PER_MOTION = 65_536;
 
 /** A batch of `count` entries; the answer comes back in the same buffer, by transfer. */
 export interface AheadBatch {
   readonly id: number;
   readonly count: number;
   readonly data: Float64Array;
+  /** In an answer: the worker's milliseconds on it. */
+  ms?: number;
 }
 
 /** Whether a batch holds tables only (no piece asked for): the worker answers batches of pieces first. */
@@ -53,24 +58,95 @@ export interface SegmentBuilder {
 const scratch = new PieceList();
 const entry = new Float64Array(ENTRY_STRIDE);
 
-/** The worker's side: answers each entry of `batch` in place (see ENTRY_STRIDE). */
-export function answerBatch(batch: AheadBatch): void {
+/**
+ * The whole tables a worker built, by segment key: [shape code, piece count, pieces…]. A piece asked
+ * for again is then looked up (a binary search) instead of derived (2–3 µs), and the table it comes
+ * from is the one the code was made from, so it is the derived piece bit for bit (pieces.test.ts).
+ * Kept in the worker, not the page: the page's heap keeps one int per segment (pieces.ts). At most
+ * `maxNumbers` numbers; the oldest built go first (the playhead has passed them). Only the tables a
+ * worker builds anyway are kept (a segment that came with its code gets its piece derived: building
+ * its whole table again to keep it costs 4–5 pieces' derivations).
+ */
+export class BuiltTables {
+  private readonly tables = new Map<number, Float64Array>();
+  /** Keys in the order they were kept, from `oldest` on (a Map's own order slows down as its front is deleted). */
+  private order: number[] = [];
+  private oldest = 0;
+  private numbers = 0;
+  constructor(private readonly maxNumbers = 4_000_000) {}
+
+  get(key: number): Float64Array | undefined {
+    return this.tables.get(key);
+  }
+
+  /** The table just built into `list` (its pieces from the start), with its code. */
+  keep(key: number, shape: number, list: PieceList): Float64Array {
+    const table = new Float64Array(2 + list.count * PIECE_STRIDE);
+    table[0] = shape;
+    table[1] = list.count;
+    table.set(list.data.subarray(0, list.count * PIECE_STRIDE), 2);
+    const before = this.tables.get(key);
+    if (before !== undefined) this.numbers -= before.length;
+    else this.order.push(key);
+    this.tables.set(key, table);
+    this.numbers += table.length;
+    while (this.numbers > this.maxNumbers && this.oldest < this.order.length) {
+      const old = this.order[this.oldest++]!;
+      const t = this.tables.get(old);
+      if (t !== undefined) this.numbers -= t.length;
+      this.tables.delete(old);
+    }
+    if (this.oldest > 65_536 && this.oldest * 2 > this.order.length) {
+      this.order = this.order.slice(this.oldest);
+      this.oldest = 0;
+    }
+    return table;
+  }
+}
+
+/**
+ * The worker's side: answers each entry of `batch` in place (see ENTRY_STRIDE), from `built` where
+ * it has the segment's table; a segment without a code is built (and kept there).
+ */
+export function answerBatch(batch: AheadBatch, built = new BuiltTables(0)): void {
   const d = batch.data;
   for (let j = 0; j < batch.count; j++) {
     const o = j * ENTRY_STRIDE;
     for (let k = 0; k < ENTRY_STRIDE; k++) entry[k] = d[o + k]!;
-    let shape = entry[SHAPE]!;
-    if (shape === 0) {
+    const key = entry[KEY]!;
+    let table = key >= 0 ? built.get(key) : undefined;
+    let shape = table === undefined ? entry[SHAPE]! : table[0]!;
+    if (table === undefined && shape === 0) {
       scratch.count = 0;
       buildInverseTable(entry, 0, entry[LENGTH]!, entry[TOLERANCE]!, scratch);
       shape = scratch.shape === SHAPE_NONE ? 0 : scratch.shape;
+      if (shape !== 0 && key >= 0) table = built.keep(key, shape, scratch);
     }
     d[o] = shape;
-    if (shape === 0 || Number.isNaN(entry[DISTANCE]!)) continue;
+    const s = entry[DISTANCE]!;
+    if (shape === 0 || Number.isNaN(s)) continue;
+    if (table !== undefined) {
+      pieceOfTable(table, s, entry[LENGTH]!, d, o + 1);
+      continue;
+    }
     // pieceAtDistance reads the distance from where the piece goes, before it writes the piece.
-    d[o + 1] = entry[DISTANCE]!;
+    d[o + 1] = s;
     pieceAtDistance(entry, 0, LENGTH, shape, d, o + 1, o + 1, o + 1 + PIECE_STRIDE);
   }
+}
+
+/** The piece of `table` (BuiltTables) that holds distance s, and its window's end, into out[at..]. */
+function pieceOfTable(table: Float64Array, s: number, length: number, out: Float64Array, at: number): void {
+  const count = table[1]!;
+  let lo = 0, hi = count - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (table[2 + mid * PIECE_STRIDE]! <= s) lo = mid;
+    else hi = mid - 1;
+  }
+  const p = 2 + lo * PIECE_STRIDE;
+  for (let k = 0; k < PIECE_STRIDE; k++) out[at + k] = table[p + k]!;
+  out[at + PIECE_STRIDE] = lo + 1 < count ? table[p + PIECE_STRIDE]! : length;
 }
 
 /** A batch as the page fills and keeps it: per entry the motion, segment, distance and record. */
@@ -98,27 +174,33 @@ class Batch {
 
 /**
  * The page's side: fills batches with segments to build (take, from SegmentsAhead) and pieces the
- * records wait for (takePieces), sends them with `post`, and puts each answer where it belongs. At
- * most `tablesInFlight` batches of tables ahead are unanswered at a time (the worker answers in
- * order, and pieces, which are needed sooner, should not wait behind far-off tables).
+ * records wait for (takePieces), sends them with `post` to one of `workers` workers (all of one
+ * motion's to the same one, which keeps its tables: BuiltTables), and puts each answer where it
+ * belongs. At most `tablesInFlight` batches of tables and `piecesInFlight` pieces are unanswered at
+ * a time: a worker that falls behind would only answer too late (the frames do that work then).
  */
 export class AheadRequests implements SegmentBuilder {
   private nextId = 1;
   private readonly sent = new Map<number, Batch>();
   private tableBatches = 0;
   private piecesSent = 0;
-  private filling: Batch;
+  /** Per worker, the batch being filled. */
+  private readonly filling: Batch[] = [];
   private readonly spare: Float64Array[] = [];
-  /** Counts since the start, for the benchmarks: entries sent and answered, pieces given to waiting records. */
-  readonly counts = { tables: 0, pieces: 0, answered: 0, filled: 0 };
+  /** Each motion's number: its segments' keys, and which worker gets them. */
+  private readonly numbers = new WeakMap<PreparedMotion, number>();
+  private nextNumber = 0;
+  /** Counts since the start, for the benchmarks: entries sent and answered, pieces given to waiting records, the workers' ms. */
+  readonly counts = { tables: 0, pieces: 0, answered: 0, filled: 0, workerMs: 0 };
 
   constructor(
-    private readonly post: (batch: AheadBatch) => void,
-    private readonly batchSize = 256,
+    private readonly post: (batch: AheadBatch, worker: number) => void,
+    private readonly workers = 1,
+    private readonly batchSize = 1024,
     private readonly tablesInFlight = 16,
-    private readonly piecesInFlight = 16_384,
+    private readonly piecesInFlight = 65_536,
   ) {
-    this.filling = this.fresh();
+    for (let w = 0; w < workers; w++) this.filling.push(this.fresh());
   }
 
   get ready(): boolean {
@@ -131,7 +213,7 @@ export class AheadRequests implements SegmentBuilder {
   }
 
   take(m: PreparedMotion, k: number): void {
-    this.add(m, k, Number.NaN, -1);
+    this.add(m, k, Number.NaN, -1, undefined);
   }
 
   /**
@@ -140,33 +222,19 @@ export class AheadRequests implements SegmentBuilder {
    */
   takePieces(ahead: PiecesAhead, max: number): number {
     let taken = 0;
-    // A worker that falls behind answers too late to be of use (the frames derive those pieces
-    // themselves): past this many unanswered, the records wait in the queue for the next call.
     while (taken < max && this.piecesSent < this.piecesInFlight) {
       const slot = nextWaiting(ahead);
       if (slot < 0) break;
       const m = ahead.waiting[slot]!, k = waitingSegment(ahead, slot);
-      if (m.pieceShape[k]! < 0) {
-        deriveSlot(ahead, slot);
-        continue;
-      }
-      if (this.filling.ahead !== ahead && this.filling.ahead !== undefined) this.flush();
-      this.filling.ahead = ahead;
-      this.add(m, k, waitingDistance(ahead, slot), slot);
-      taken++;
+      if (this.add(m, k, waitingDistance(ahead, slot), slot, ahead)) taken++;
+      else deriveSlot(ahead, slot);
     }
     this.flush();
     return taken;
   }
 
   flush(): void {
-    const f = this.filling;
-    if (f.count === 0) return;
-    this.sent.set(f.id, f);
-    if (f.tables) this.tableBatches++;
-    else this.piecesSent += f.count;
-    this.post({ id: f.id, count: f.count, data: f.data });
-    this.filling = this.fresh();
+    for (let w = 0; w < this.workers; w++) this.send(w);
   }
 
   /** An answer came (`data` is the batch's buffer, given back): each entry goes where it belongs. */
@@ -178,6 +246,7 @@ export class AheadRequests implements SegmentBuilder {
     else this.piecesSent -= batch.count;
     const d = answer.data;
     this.counts.answered += batch.count;
+    this.counts.workerMs += answer.ms ?? 0;
     for (let j = 0; j < batch.count; j++) {
       const o = j * ENTRY_STRIDE, m = batch.motions[j]!, k = batch.segments[j]!, slot = batch.slots[j]!;
       const shape = d[o]!;
@@ -191,37 +260,60 @@ export class AheadRequests implements SegmentBuilder {
     if (this.spare.length < 8) this.spare.push(d);
   }
 
-  /** The worker is gone: nothing sent will be answered (frames build and derive what they need). */
+  /** The workers are gone: nothing sent will be answered (frames build and derive what they need). */
   drop(): void {
     this.sent.clear();
     this.tableBatches = 0;
     this.piecesSent = 0;
-    this.filling = this.fresh();
+    for (let w = 0; w < this.workers; w++) this.filling[w] = this.fresh();
   }
 
-  private add(m: PreparedMotion, k: number, s: number, slot: number): void {
-    let f = this.filling;
-    // A batch holds tables or pieces, not both (only tables count against tablesInFlight).
-    if (f.count > 0 && f.tables !== (slot < 0)) {
-      this.flush();
-      f = this.filling;
+  private send(w: number): void {
+    const f = this.filling[w]!;
+    if (f.count === 0) return;
+    this.sent.set(f.id, f);
+    if (f.tables) this.tableBatches++;
+    this.post({ id: f.id, count: f.count, data: f.data }, w);
+    this.filling[w] = this.fresh();
+  }
+
+  /** Adds segment k of m to the batch of its worker; false (nothing added) for a piece of a segment kept as stored pieces. */
+  private add(m: PreparedMotion, k: number, s: number, slot: number, ahead: PiecesAhead | undefined): boolean {
+    const shape = m.pieceShape[k]!;
+    if (shape < 0) return false;
+    let number = this.numbers.get(m);
+    if (number === undefined) {
+      number = this.nextNumber++;
+      this.numbers.set(m, number);
     }
+    const w = number % this.workers;
+    let f = this.filling[w]!;
+    // A batch holds tables or pieces (only tables count against tablesInFlight), of one PiecesAhead.
+    if (f.count > 0 && (f.tables !== (slot < 0) || f.ahead !== ahead)) {
+      this.send(w);
+      f = this.filling[w]!;
+    }
+    f.ahead = ahead;
     const o = f.count * ENTRY_STRIDE, so = k * SEG_STRIDE, d = f.data;
     for (let c = 0; c < 12; c++) d[o + c] = m.seg[so + SEG_CUBIC + c]!;
     d[o + LENGTH] = m.seg[so + SEG_LENGTH]!;
     d[o + TOLERANCE] = m.fitTolerance;
-    const shape = m.pieceShape[k]!;
     d[o + SHAPE] = shape;
-    f.shapes[f.count] = shape;
     d[o + DISTANCE] = s;
+    d[o + KEY] = k < KEYS_PER_MOTION ? number * KEYS_PER_MOTION + k : -1;
+    f.shapes[f.count] = shape;
     f.distances[f.count] = s;
     f.motions.push(m);
     f.segments[f.count] = k;
     f.slots[f.count] = slot;
     f.count++;
     if (slot < 0) this.counts.tables++;
-    else this.counts.pieces++;
-    if (f.count === this.batchSize) this.flush();
+    else {
+      this.counts.pieces++;
+      this.piecesSent++;
+    }
+    if (f.count === this.batchSize) this.send(w);
+    return true;
   }
 
   private fresh(): Batch {
