@@ -166,10 +166,9 @@ export function startApp(): Editor<Viewport> {
   // object needs next (derived ahead, so a frame copies it), then the segments no frame has needed
   // yet in object order (so a later jump of the playhead finds them). The ?bench page does this too:
   // it is the editor's work, not the drawing's. At most 20 ms per idle period, and 10 ms of it left
-  // clear: on a loaded machine the wall time of a task stretches, and so it does beside the
-  // workers of the work ahead (app/tables-ahead.ts: two of them and the page share two cores, so a
-  // task's wall time is up to 1.5× its own), and a whole 50 ms idle period would become a long task.
-  // With the workers, the first two hand their work over (a few ms) and only the last is done here.
+  // clear: on a loaded machine the wall time of a task stretches (the workers of the work ahead,
+  // app/tables-ahead.ts, run beside it too), and a whole 50 ms idle period would become a long
+  // task. With the workers, the first two are handed over (a few ms) and only the last is done here.
   workAheadInWorkers(editor);
   const idle = (deadline: IdleDeadline) => {
     const end = performance.now() + 20;

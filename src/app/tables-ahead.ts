@@ -7,11 +7,13 @@ import type { Editor } from './editor.ts';
 
 /**
  * Workers: one per core beside the page's, at least one, at most 3. Playing 100,000 objects asks
- * ~1.2 s of this work per second of play (tables-elsewhere.ts), more than one core: on the 2-core
- * machine two workers beside the page's frames (~0.3 core) keep up where one fell behind.
+ * ~0.7 s of this work per second of play once a worker keeps the tables it builds (BuiltTables:
+ * most pieces are then looked up): one worker beside the page's thread on the 2-core machine, so
+ * the page's tasks keep a core to themselves (beside two workers, a task of the page would get
+ * two thirds of one: 1.5× its time in wall time).
  */
 export function aheadWorkers(cores = navigator.hardwareConcurrency || 2): number {
-  return Math.max(2, Math.min(3, cores - 1));
+  return Math.max(1, Math.min(3, cores - 1));
 }
 
 export function workAheadInWorkers(editor: Editor, count = aheadWorkers()): void {
