@@ -15,14 +15,13 @@
 // edits3: typed edit, add, delete, undo, redo: none (before edits3, same load: edit 99–285 ms, add
 // 65–154 ms, and delete 68, undo 58, redo 103 ms in one run).
 //
-// Play, right after the open, to 4 s: its long tasks are logged, not asserted (not met yet). Its long frames
-// were the frames where many objects reach a key and enter a segment whose arc-length pieces were
-// never built: one frame built them all. Now the frames and idle time build the segments ahead of
-// the playhead (core/motion/ahead.ts), the work spread over the frames and idle time before.
-// Measured here in one A/B each (old main, then this code, the same test), play to ~4 s:
-// load 0.5–0.8: longest 292 → 168 ms, tasks over 50 ms 19 in 90 frames → 13 in 110 (both assert
-// and FAIL: not met yet; a play frame of 100,000 objects without building is ~30 ms here, which
-// leaves too little for the ~0.5 s of building per second of play); load ~3: 398 → 76 ms, 21 → 11.
+// Play, right after the open, to 4 s: no task over 50 ms, asserted under the open's load rule. Its
+// long frames were the frames where many objects reach a key and enter a segment whose arc-length
+// table was never built, or change piece (every object does about twice a second): ~1.3 s of CPU
+// per second of play on top of posing (~7 ms a frame), more than the page's thread can spare. The
+// tables and pieces ahead of the playhead are now made in a worker (core/motion/tables-elsewhere.ts):
+// the frames hand them over and take the answers, and do on entry only what came too late.
+// Before (main at dbc2dc5): load 0.5–0.8, longest 148–292 ms, 13–19 tasks over 50 ms in 90–110 frames.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.

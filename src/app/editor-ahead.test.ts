@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { createObject, createScene, defaultKeyframe } from '../core/model/factory.ts';
 import { hasPieces } from '../core/motion/pieces.ts';
 import { SEG_START, SEG_STRIDE } from '../core/motion/prepared-motion.ts';
+import { AheadRequests, answerBatch, BuiltTables, type AheadBatch } from '../core/motion/tables-elsewhere.ts';
 import { TestEditor } from '../../test-support/test-editor.ts';
 
 const scene = (n: number) => createScene(Array.from({ length: n }, (_, i) => createObject(
@@ -36,5 +37,31 @@ describe('Editor: played frames build ahead of the playhead', () => {
     t.pause().seek(t.editor.durationSec - 0.5).playBackward().tick(16, 3);
     const back = t.timeSec;
     expect(builtWithin(t, back - 1, back)).toBe(true);
+  });
+
+  it('with a worker (aheadRequests), frames hand the work over and pose every object exactly as without', () => {
+    const here = new TestEditor(scene(60)), there = new TestEditor(scene(60));
+    const queue: AheadBatch[] = [];
+    const built = new BuiltTables();
+    const requests = new AheadRequests((batch) => queue.push(batch));
+    there.editor.aheadRequests = requests;
+    here.play();
+    there.play();
+    for (let f = 0; f < 240; f++) {
+      here.tick(16);
+      there.tick(16);
+      expect(Array.from(there.view.poses)).toEqual(Array.from(here.view.poses));
+      // The worker answers a batch every other frame.
+      if (f % 2 === 0) {
+        const batch = queue.shift();
+        if (batch !== undefined) {
+          answerBatch(batch, built);
+          requests.receive(batch);
+        }
+      }
+    }
+    expect(there.timeSec).toBeGreaterThan(3);
+    expect(requests.counts.tables).toBeGreaterThan(0);
+    expect(requests.counts.filled).toBeGreaterThan(0);
   });
 });
