@@ -999,9 +999,10 @@ export class Editor<V extends View = View> implements EditorApi {
     const deadline = performance.now() + ms;
     const direction = this.player.state === 'playing-backward' ? -1 : 1;
     const requests = this.aheadRequests;
+    const more = () => performance.now() < deadline;
     // The pieces first: the records wait for them since this frame, and a worker answers in order.
-    if (requests !== undefined) this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall);
-    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, () => performance.now() < deadline, requests);
+    if (requests !== undefined) this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall, more);
+    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, more, requests);
   }
 
   /**

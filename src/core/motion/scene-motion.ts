@@ -127,10 +127,10 @@ export class SceneMotion {
 
   /**
    * Hands up to `maxPieces` of the pieces deriveAhead would derive to `requests` (a worker:
-   * tables-elsewhere.ts) instead. Returns how many it handed over.
+   * tables-elsewhere.ts) instead, while `more()` says there is time. Returns how many it handed over.
    */
-  sendPiecesAhead(requests: AheadRequests, maxPieces: number): number {
-    return requests.takePieces(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces);
+  sendPiecesAhead(requests: AheadRequests, maxPieces: number, more?: () => boolean): number {
+    return requests.takePieces(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces, more);
   }
 
   motion(index: number): PreparedMotion {

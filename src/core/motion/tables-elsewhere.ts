@@ -197,8 +197,8 @@ export class AheadRequests implements SegmentBuilder {
     private readonly post: (batch: AheadBatch, worker: number) => void,
     private readonly workers = 1,
     private readonly batchSize = 1024,
-    private readonly tablesInFlight = 16,
-    private readonly piecesInFlight = 65_536,
+    private readonly tablesInFlight = 8,
+    private readonly piecesInFlight = 32_768,
   ) {
     for (let w = 0; w < workers; w++) this.filling.push(this.fresh());
   }
@@ -217,12 +217,15 @@ export class AheadRequests implements SegmentBuilder {
   }
 
   /**
-   * Sends up to `max` of the pieces waiting in `ahead` (oldest first), and flushes; a record of a
-   * segment kept as stored pieces gets its piece here (a binary search). Returns how many it took.
+   * Sends up to `max` of the pieces waiting in `ahead` (oldest first) while `more()` says there is
+   * time, and flushes; a record of a segment kept as stored pieces gets its piece here (a binary
+   * search). Returns how many it took; the others wait in the queue for the next call.
    */
-  takePieces(ahead: PiecesAhead, max: number): number {
+  takePieces(ahead: PiecesAhead, max: number, more: () => boolean = () => true): number {
     let taken = 0;
-    while (taken < max && this.piecesSent < this.piecesInFlight) {
+    // ~0.5–1 µs a piece: `more` is asked every 256, so a frame after which thousands of objects
+    // changed piece does not become a long task of its own.
+    while (taken < max && this.piecesSent < this.piecesInFlight && ((taken & 255) !== 255 || more())) {
       const slot = nextWaiting(ahead);
       if (slot < 0) break;
       const m = ahead.waiting[slot]!, k = waitingSegment(ahead, slot);
