@@ -168,7 +168,7 @@ export function startApp(): Editor<Viewport> {
   // it is the editor's work, not the drawing's. At most 20 ms per idle period, and 10 ms of it left
   // clear: on a loaded machine the wall time of a task stretches (the workers of the work ahead,
   // app/tables-ahead.ts, run beside it too), and a whole 50 ms idle period would become a long
-  // task. With the workers, the first two are handed over (a few ms) and only the last is done here.
+  // task. While playing with the workers, the first two are handed over (a few ms).
   workAheadInWorkers(editor);
   const idle = (deadline: IdleDeadline) => {
     const end = performance.now() + 20;

@@ -998,7 +998,10 @@ export class Editor<V extends View = View> implements EditorApi {
   buildAhead(ms: number, reachSec = 1): number {
     const deadline = performance.now() + ms;
     const direction = this.player.state === 'playing-backward' ? -1 : 1;
-    const requests = this.aheadRequests;
+    // Only while playing: standing, idle time builds here in its slices as before, and the worker
+    // stays idle, so an edit's tasks do not share the cores with it on a busy machine (e2e/scale:
+    // the edits right after play took 75–141 ms beside a worker building 3 s ahead, at load 9).
+    const requests = this.player.playing ? this.aheadRequests : undefined;
     const more = () => performance.now() < deadline;
     // The pieces first: the records wait for them since this frame, and a worker answers in order.
     if (requests !== undefined) this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall, more);
