@@ -1002,9 +1002,16 @@ export class Editor<V extends View = View> implements EditorApi {
     // stays idle, so an edit's tasks do not share the cores with it on a busy machine (e2e/scale:
     // the edits right after play took 75–141 ms beside a worker building 3 s ahead, at load 9).
     const requests = this.player.playing ? this.aheadRequests : undefined;
-    const more = () => performance.now() < deadline;
-    // The pieces first: the records wait for them since this frame, and a worker answers in order.
-    if (requests !== undefined) this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall, more);
+    let until = deadline;
+    const more = () => performance.now() < until;
+    if (requests !== undefined) {
+      // The pieces first (the records wait for them since this frame), in two thirds of the time at
+      // most: the scan for the tables ahead keeps the rest (at 100,000 objects on a loaded machine
+      // handing over a frame's pieces took all of it, and the tables were then built on entry).
+      until = performance.now() + (ms * 2) / 3;
+      this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall, more);
+      until = Math.max(deadline, performance.now() + ms / 3);
+    }
     return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, more, requests);
   }
 
