@@ -1005,11 +1005,12 @@ export class Editor<V extends View = View> implements EditorApi {
     let until = deadline;
     const more = () => performance.now() < until;
     if (requests !== undefined) {
-      // The pieces first (the records wait for them since this frame), in two thirds of the time at
-      // most: the scan for the tables ahead keeps the rest (at 100,000 objects on a loaded machine
-      // handing over a frame's pieces took all of it, and the tables were then built on entry).
-      until = performance.now() + (ms * 2) / 3;
-      this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall, more);
+      // The pieces first: the records wait for them since this frame. All of them (up to the
+      // workers' limit): handing one over costs the page about a third of deriving it when it is
+      // reached, so a frame that stops early makes a later frame longer (e2e/scale, load 4.5: 25
+      // frames over 50 ms in 41 with two thirds of the budget for it, 6–12 in 100–120 with all).
+      this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall);
+      // The scan for the tables ahead keeps at least a third of the time.
       until = Math.max(deadline, performance.now() + ms / 3);
     }
     return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, more, requests);
