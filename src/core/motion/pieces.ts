@@ -212,10 +212,12 @@ export function deriveSlot(ahead: PiecesAhead, slot: number): void {
   ahead.owners[slot] = m;
 }
 
-/** The segment and the distance record `slot` waits for a piece at (read them before it is given one). */
+/** The segment record `slot` waits for a piece of (read it before the record is given one). */
 export function waitingSegment(ahead: PiecesAhead, slot: number): number {
   return ahead.data[slot * AHEAD_STRIDE]! | 0;
 }
+
+/** The distance record `slot` waits for the piece at. */
 export function waitingDistance(ahead: PiecesAhead, slot: number): number {
   return ahead.data[slot * AHEAD_STRIDE + 1]!;
 }

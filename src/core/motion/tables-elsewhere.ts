@@ -1,14 +1,15 @@
 // The motion's work ahead of the playhead, done on another thread (app/tables-worker.ts). Playing
 // 100,000 objects, a frame poses every object in ~7 ms, but each second of play also enters ~50,000
-// segments whose arc-length table was never built (13 µs each on the 2-core machine) and ~150,000
+// segments whose arc-length table was never built (13 µs each on the 2-core machine) and ~200,000
 // pieces that are derived from their segment's shape code (2–3 µs each, pieces.ts): 1–1.5 s of
 // work per second of play, which the page's frames cannot take on beside the posing (issue 17: no
 // task over 50 ms while playing), and the idle time between frames is too short for it.
 //
 // Both need only the segment's own numbers: its cubic, length and fit tolerance give its shape code
 // (buildInverseTable), and with the code a distance gives its piece (pieceAtDistance). So the page
-// copies 16 numbers out per segment or piece, and 12 come back: the code, and the piece with the end
-// of its window. The worker runs the same functions on the same doubles, so what it sends is what
+// copies 17 numbers out per segment or piece, and 12 come back: the code, and the piece with the end
+// of its window. A worker keeps the tables it builds (BuiltTables), so most pieces are a lookup
+// there. The worker runs the same functions on the same doubles, so what it sends is what
 // ensurePieces would keep and derivePiece would write, bit for bit.
 //
 // A segment the frame enters before its answer came is built on entry, and a piece a frame reaches
@@ -205,11 +206,6 @@ export class AheadRequests implements SegmentBuilder {
 
   get ready(): boolean {
     return this.tableBatches < this.tablesInFlight;
-  }
-
-  /** Batches sent and not answered yet. */
-  get inFlight(): number {
-    return this.sent.size;
   }
 
   take(m: PreparedMotion, k: number): void {
