@@ -54,12 +54,16 @@ export class SegmentsAhead {
    * Builds the pieces of the segments the playhead enters within `reachSec` of tSec going
    * `direction` (1 forward, −1 backward), nearest first (a scan per AHEAD_STEP_SEC), while `more()`
    * says there is time left (it is asked every few objects). Returns how many segments it built,
-   * or with a `builder`, handed to it (and flushed before it returns).
+   * or with a `builder`, handed to it (and flushed before it returns); while the builder takes no
+   * more, it builds them itself.
    */
   run(motion: SceneMotion, tSec: number, direction: 1 | -1, reachSec: number, more: () => boolean, builder?: SegmentBuilder): number {
     if (builder === undefined) return this.scan(motion, tSec, direction, reachSec, more, undefined);
-    const taken = this.scan(motion, tSec, direction, reachSec, () => builder.ready && more(), builder);
+    let taken = this.scan(motion, tSec, direction, reachSec, () => builder.ready && more(), builder);
     builder.flush();
+    // The builder is behind: the time left builds here, as without it (else the frames where many
+    // objects reach a key would build all their tables on entry: e2e/scale, 0.8–1.2 s frames).
+    if (!builder.ready) taken += this.scan(motion, tSec, direction, reachSec, more, undefined);
     return taken;
   }
 

@@ -104,15 +104,22 @@ describe('AheadRequests and answerBatch', () => {
     }
   });
 
-  it('takes no more segments while its batches of tables are unanswered', () => {
+  it('takes no more segments while its batches of tables are unanswered: the scan builds the rest itself', () => {
     const w = fakeWorker();
     const motion = new SceneMotion(objects(200));
     const ahead = new SegmentsAhead();
     ahead.run(motion, 0, 1, 5, () => true, w.requests);
     expect(w.requests.ready).toBe(false);
     expect(w.queue.length).toBe(4);
+    const handed = w.queue.reduce((n, q) => n + q.batch.count, 0);
+    let built = 0, segments = 0;
+    for (let i = 0; i < motion.count; i++) {
+      const m = motion.motion(i);
+      for (let k = 0; k < m.keyCount - 1; k++, segments++) if (hasPieces(m, k)) built++;
+    }
+    expect(built).toBeGreaterThan(0);
+    expect(built + handed).toBeGreaterThanOrEqual(segments * 0.5);
     w.answer();
     expect(w.requests.ready).toBe(true);
-    expect(ahead.run(motion, 0, 1, 5, () => true, w.requests)).toBeGreaterThan(0);
   });
 });
