@@ -1,7 +1,9 @@
 // The worker that does the motion's work ahead of the playhead (core/motion/tables-elsewhere.ts):
 // a batch of segments in, their shape codes and the pieces asked for written over it, and back.
-// Batches of pieces go before batches of tables: a playing record waits for its piece now, a table
-// is for a segment entered later. One batch per task, so a batch that arrives meanwhile is heard.
+// Batches of tables go before batches of pieces: a table missing when its segment is entered costs
+// the page's frame a whole build (13 µs), a missing piece a derivation (2–3 µs), and the page keeps
+// at most a few batches of tables unanswered, so pieces wait behind them briefly. One batch per
+// task, so a batch that arrives meanwhile is heard.
 import { BuiltTables, answerBatch, isTableBatch, type AheadBatch } from '../core/motion/tables-elsewhere.ts';
 
 const scope = self as unknown as {
@@ -26,7 +28,7 @@ const schedule = () => {
 
 next.port1.onmessage = () => {
   scheduled = false;
-  const batch = pieceHead < pieces.length ? pieces[pieceHead++] : tables[tableHead++];
+  const batch = tableHead < tables.length ? tables[tableHead++] : pieces[pieceHead++];
   if (pieceHead === pieces.length) pieces.length = pieceHead = 0;
   if (tableHead === tables.length) tables.length = tableHead = 0;
   if (batch === undefined) return;
