@@ -1010,8 +1010,8 @@ export class Editor<V extends View = View> implements EditorApi {
       // reached, so a frame that stops early makes a later frame longer (e2e/scale, load 4.5: 25
       // frames over 50 ms in 41 with two thirds of the budget for it, 6–12 in 100–120 with all).
       this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall);
-      // The scan for the tables ahead keeps at least a third of the time.
-      until = Math.max(deadline, performance.now() + ms / 3);
+      // The scan for the tables ahead: a third of the time (it mostly hands them over).
+      until = performance.now() + ms / 3;
     }
     return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, more, requests);
   }
