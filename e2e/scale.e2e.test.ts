@@ -22,6 +22,10 @@
 // tables and pieces ahead of the playhead are now made in a worker (core/motion/tables-elsewhere.ts):
 // the frames hand them over and take the answers, and do on entry only what came too late.
 // Before (main at dbc2dc5): load 0.5–0.8, longest 148–292 ms, 13–19 tasks over 50 ms in 90–110 frames.
+// Measured here (old main, then this code, alternating, the same test): load 1.9–2.5, longest
+// 135–231 → 108–118 ms, tasks over 50 ms 33–38 in 80–90 frames → 19–32 in 100–110. NOT MET: most
+// frames still take 50–100 ms here (posing ~7 ms, handing ~8,000 pieces over, the pieces the worker
+// answered too late), so this assertion fails where the load average is at most the core count.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.
