@@ -15,14 +15,17 @@
 // edits3: typed edit, add, delete, undo, redo: none (before edits3, same load: edit 99–285 ms, add
 // 65–154 ms, and delete 68, undo 58, redo 103 ms in one run).
 //
-// Play, right after the open, to 4 s: its long tasks are logged, not asserted (not met yet). Its long frames
-// were the frames where many objects reach a key and enter a segment whose arc-length pieces were
-// never built: one frame built them all. Now the frames and idle time build the segments ahead of
-// the playhead (core/motion/ahead.ts), the work spread over the frames and idle time before.
-// Measured here in one A/B each (old main, then this code, the same test), play to ~4 s:
-// load 0.5–0.8: longest 292 → 168 ms, tasks over 50 ms 19 in 90 frames → 13 in 110 (both assert
-// and FAIL: not met yet; a play frame of 100,000 objects without building is ~30 ms here, which
-// leaves too little for the ~0.5 s of building per second of play); load ~3: 398 → 76 ms, 21 → 11.
+// Play, right after the open, to 4 s: no task over 50 ms, asserted under the open's load rule. Its
+// long frames were the frames where many objects reach a key and enter a segment whose arc-length
+// table was never built, or change piece (every object does about twice a second): ~1.3 s of CPU
+// per second of play on top of posing (~7 ms a frame), more than the page's thread can spare. The
+// tables and pieces ahead of the playhead are now made in a worker (core/motion/tables-elsewhere.ts):
+// the frames hand them over and take the answers, and do on entry only what came too late.
+// Before (main at dbc2dc5): load 0.5–0.8, longest 148–292 ms, 13–19 tasks over 50 ms in 90–110 frames.
+// Measured here (old main, then this code, alternating, the same test): load 1.9–2.5, longest
+// 135–231 → 108–118 ms, tasks over 50 ms 33–38 in 80–90 frames → 19–32 in 100–110. NOT MET: most
+// frames still take 50–100 ms here (posing ~7 ms, handing ~8,000 pieces over, the pieces the worker
+// answered too late), so this assertion fails where the load average is at most the core count.
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.
@@ -116,11 +119,12 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     return tasks[name];
   };
 
-  it('plays right after the open, through the keys most objects reach first; its long tasks are logged (50 ms not met yet)', async () => {
+  it('plays right after the open, through the keys most objects reach first: no main-thread task over 50 ms on an unloaded machine', async () => {
     // The frames are evaluated and posed, not drawn. Many objects reach a key in the same few
-    // frames (1–4 s into this scene): each then enters a segment whose arc-length pieces were not
-    // built (the open builds those at the playhead only). The frames build the pieces of the
-    // segments the playhead enters next, a slice each (core/motion/ahead.ts).
+    // frames (1–4 s into this scene): each then enters a segment whose arc-length table was not
+    // built (the open builds those at the playhead only), and every object changes piece about
+    // twice a second. Workers build those tables and derive those pieces ahead of the playhead
+    // (core/motion/tables-elsewhere.ts); the frames hand the work over and take the answers.
     let frames = 0;
     const from = await now();
     const long = await step('play', async () => {
@@ -136,11 +140,18 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     const evaluate = await p.evaluate((t0) => (window as unknown as { evaluateMs: { start: number; ms: number }[] }).evaluateMs
       .filter((x) => x.start >= t0).map((x) => x.ms), from);
     console.log(`play: ${frames} frames to ${t.toFixed(2)} s; evaluation per frame: longest ${Math.round(Math.max(0, ...evaluate))} ms, ${evaluate.filter((x) => x > 50).length} over 50 ms in ${evaluate.length}`);
+    const ahead = await p.evaluate(() => window.inbetweenBench?.workAhead());
+    console.log(`play: work ahead in the workers: ${JSON.stringify(ahead)}`);
     expect(t).toBeGreaterThanOrEqual(PLAY_TO_SEC);
     expect(frames).toBeGreaterThanOrEqual(30);
-    // Logged, not asserted: issue 17's 50 ms is not met while playing (longest 148–168 ms at load
-    // average < 1 here, see the header); an assertion would fail on every quiet machine.
-    console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms (not asserted: not met yet) at load average ${loadavg()[0]!.toFixed(1)} on ${availableParallelism()} cores`);
+    // The workers did the work: most pieces the records waited for came from them.
+    expect(ahead?.filled).toBeGreaterThan(0);
+    // The same rule as the open's (above): a long task is wall time, so asserted only where the
+    // machine is not loaded.
+    const load = loadavg()[0]!, cores = availableParallelism();
+    console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms, at load average ${load.toFixed(1)} on ${cores} cores`);
+    if (load <= cores) expect(Math.max(0, ...long)).toBeLessThan(50);
+    else console.log(`play: not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
   }, 300_000);
 
   it('takes a typed value with no task over 50 ms (the playhead goes to the key: poses in slices)', async () => {

@@ -25,6 +25,7 @@ import { copyToClipboard, installClipboard, pasteFromClipboard } from './clipboa
 import { demoScene } from './demo.ts';
 import { Editor } from './editor.ts';
 import { createFileSession } from './file-session.ts';
+import { workAheadInWorkers } from './tables-ahead.ts';
 import { chooseModelFiles, installModelDrop } from './model-import.ts';
 
 export interface InbetweenAutomation {
@@ -164,11 +165,14 @@ export function startApp(): Editor<Viewport> {
   // (core/motion/ahead.ts, so Play right after an open finds them), then the piece each playing
   // object needs next (derived ahead, so a frame copies it), then the segments no frame has needed
   // yet in object order (so a later jump of the playhead finds them). The ?bench page does this too:
-  // it is the editor's work, not the drawing's. At most 20 ms per call, and 10 ms of the idle period
-  // left clear: on a loaded machine the wall time of a task stretches, and a whole 50 ms idle period
-  // would become a long task.
+  // it is the editor's work, not the drawing's. At most 20 ms per idle period, and 10 ms of it left
+  // clear: on a loaded machine the wall time of a task stretches (the workers of the work ahead,
+  // app/tables-ahead.ts, run beside it too), and a whole 50 ms idle period would become a long
+  // task. While playing with the workers, the first two are handed over (a few ms).
+  workAheadInWorkers(editor);
   const idle = (deadline: IdleDeadline) => {
-    const left = () => deadline.timeRemaining() - 10;
+    const end = performance.now() + 20;
+    const left = () => Math.min(deadline.timeRemaining() - 10, end - performance.now());
     while (left() > 0 && (editor.buildAhead(Math.min(20, left()), 3) > 0
       || editor.motion.deriveAhead(64) + editor.motion.buildAhead(32) > 0));
     requestIdleCallback(idle);

@@ -28,6 +28,7 @@ import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { SegmentsAhead } from '../core/motion/ahead.ts';
+import type { AheadRequests } from '../core/motion/tables-elsewhere.ts';
 import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, KeyAt, PlayState, SceneSettings } from '../ui/editor-api.ts';
 import type { NumpadView } from '../viewport/numpad-views.ts';
@@ -102,6 +103,12 @@ export class Editor<V extends View = View> implements EditorApi {
   private lastFrameMs = -1;
   /** The segments ahead of the playhead whose arc-length pieces are built (core/motion/ahead.ts). */
   private readonly ahead = new SegmentsAhead();
+  /**
+   * Where the motion's work ahead is done (those segments' tables, and the pieces the playing
+   * objects need next): undefined, here (in the frames' and idle time's slices); the page sets a
+   * worker's (app/tables-ahead.ts), so the frames only hand it over.
+   */
+  aheadRequests: AheadRequests | undefined;
   /** The next free id per type, kept up with each edit (no look through every id per Add). */
   private readonly ids = new ObjectIds();
   /** Set while undo or redo replays a step, so the status line says which. */
@@ -980,6 +987,8 @@ export class Editor<V extends View = View> implements EditorApi {
    * built ahead in time is built on entry.
    */
   static aheadMsPerFrame = 16;
+  /** With a worker (aheadRequests): the most pieces one call of buildAhead hands over. */
+  static piecesSentPerCall = 50_000;
 
   /**
    * Builds, for up to `ms`, the pieces of the segments the playhead enters within `reachSec`, in the
@@ -989,7 +998,22 @@ export class Editor<V extends View = View> implements EditorApi {
   buildAhead(ms: number, reachSec = 1): number {
     const deadline = performance.now() + ms;
     const direction = this.player.state === 'playing-backward' ? -1 : 1;
-    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, () => performance.now() < deadline);
+    // Only while playing: standing, idle time builds here in its slices as before, and the worker
+    // stays idle, so an edit's tasks do not share the cores with it on a busy machine (e2e/scale:
+    // the edits right after play took 75–141 ms beside a worker building 3 s ahead, at load 9).
+    const requests = this.player.playing ? this.aheadRequests : undefined;
+    let until = deadline;
+    const more = () => performance.now() < until;
+    if (requests !== undefined) {
+      // The pieces first: the records wait for them since this frame. All of them (up to the
+      // workers' limit): handing one over costs the page about a third of deriving it when it is
+      // reached, so a frame that stops early makes a later frame longer (e2e/scale, load 4.5: 25
+      // frames over 50 ms in 41 with two thirds of the budget for it, 6–12 in 100–120 with all).
+      this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall);
+      // The scan for the tables ahead: a third of the time (it mostly hands them over).
+      until = performance.now() + ms / 3;
+    }
+    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, more, requests);
   }
 
   /**
