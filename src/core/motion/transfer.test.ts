@@ -26,7 +26,7 @@ describe('packMotions / unpackMotions', () => {
         const o = motions[i]!;
         expect(m.source).toBe(objects[i]);
         for (const k of ['keyCount', 'rotation', 'pathLength', 'fitTolerance', 'durationSec', 'rebuiltSegments'] as const) expect(m[k]).toBe(o[k]);
-        for (const k of ['keyPose', 'tangents', 'seg', 'pieceShape', 'storedPieces'] as const) expect(Array.from(m[k])).toEqual(Array.from(o[k]));
+        for (const k of ['keyPose', 'tangents', 'seg', 'pieceShape', 'storedPieces', 'speedSolved', 'ease'] as const) expect(Array.from(m[k])).toEqual(Array.from(o[k]));
       });
     }));
   });
