@@ -2,6 +2,7 @@
 // allocating): it must give the recursion's numbers bit for bit.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { cubicSpeed } from '../path/hermite.ts';
 import { arcLength, arcLengthIo, gaussPanel, quadratureTolerance, segmentLength } from './arc-length.ts';
 
 /** The recursive rule arcLength used before, kept here as the reference. */
@@ -17,6 +18,27 @@ const reference = (c: Float64Array, ua: number, ub: number, tol: number) => (ub 
 
 const coefficient = fc.double({ min: -50, max: 50, noNaN: true });
 const cubic = fc.array(coefficient, { minLength: 12, maxLength: 12 }).map((a) => Float64Array.from(a));
+
+describe('gaussPanel', () => {
+  // The rule as it was written before, with cubicSpeed at each node: the panel now reads the
+  // derivative's coefficients once, and must give the same numbers bit for bit.
+  const X = [-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498, 0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363];
+  const W = [0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620, 0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763];
+  const byNodes = (c: Float64Array, o: number, ua: number, ub: number) => {
+    const half = (ub - ua) / 2, mid = (ua + ub) / 2;
+    let sum = 0;
+    for (let k = 0; k < 8; k++) sum += W[k]! * cubicSpeed(c, o, mid + half * X[k]!);
+    return sum * half;
+  };
+
+  it('gives the node-by-node rule\'s value bit for bit, on any cubic and interval', () => {
+    const wide = fc.oneof(coefficient, fc.double({ min: -1e9, max: 1e9, noNaN: true }), fc.constantFrom(0, -0, 1e-300));
+    fc.assert(fc.property(fc.array(wide, { minLength: 14, maxLength: 14 }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), (a, u0, u1) => {
+      const c = Float64Array.from(a);
+      expect(gaussPanel(c, 2, u0, u1)).toBe(byNodes(c, 2, u0, u1));
+    }), { numRuns: 3000 });
+  });
+});
 
 describe('arcLength on a stack', () => {
   it('gives the recursive rule\'s length bit for bit, on any cubic and interval, at the tolerances the engine uses', () => {

@@ -3,25 +3,37 @@
 // |Q′| is the square root of a quartic: smooth, except where Q′ vanishes (a cusp), where the
 // adaptive split concentrates panels.
 
-import { cubicSpeed } from '../path/hermite.ts';
-
 // 8-point Gauss–Legendre nodes and weights on [-1, 1] (Abramowitz & Stegun, table 25.4).
-const GL_X = [
+const GL_X = Float64Array.of(
   -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
   0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363,
-];
-const GL_W = [
+);
+const GL_W = Float64Array.of(
   0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
   0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763,
-];
+);
 
 const MAX_DEPTH = 30;
 
-/** Fixed 8-point rule on [ua, ub]: exact to rounding for smooth |Q′| on a short interval. */
+/**
+ * Fixed 8-point rule on [ua, ub]: exact to rounding for smooth |Q′| on a short interval. |Q′| is
+ * cubicSpeed's, with the derivative's coefficients (3a, 2b, c per axis) read once per panel rather
+ * than once per node: the same operations in the same order, so the same numbers bit for bit
+ * (arc-length.test.ts), at about two thirds of the cost (this is most of preparing a segment).
+ */
 export function gaussPanel(c: Float64Array, o: number, ua: number, ub: number): number {
   const half = (ub - ua) / 2, mid = (ua + ub) / 2;
+  const ax = 3 * c[o]!, bx = 2 * c[o + 1]!, cx = c[o + 2]!;
+  const ay = 3 * c[o + 4]!, by = 2 * c[o + 5]!, cy = c[o + 6]!;
+  const az = 3 * c[o + 8]!, bz = 2 * c[o + 9]!, cz = c[o + 10]!;
   let sum = 0;
-  for (let k = 0; k < 8; k++) sum += GL_W[k]! * cubicSpeed(c, o, mid + half * GL_X[k]!);
+  for (let k = 0; k < 8; k++) {
+    const u = mid + half * GL_X[k]!;
+    const dx = (ax * u + bx) * u + cx;
+    const dy = (ay * u + by) * u + cy;
+    const dz = (az * u + bz) * u + cz;
+    sum += GL_W[k]! * Math.sqrt(dx * dx + dy * dy + dz * dz);
+  }
   return sum * half;
 }
 
@@ -106,11 +118,7 @@ export function arcLengthIo(c: Float64Array, o: number, io: Float64Array, at: nu
 
 /** gaussPanel over [b[ua], b[ub]] into b[out], its numbers in the array (see arcLengthIo). */
 function panelAt(c: Float64Array, o: number, b: Float64Array, ua: number, ub: number, out: number): void {
-  const a = b[ua]!, z = b[ub]!;
-  const half = (z - a) / 2, mid = (a + z) / 2;
-  let sum = 0;
-  for (let k = 0; k < 8; k++) sum += GL_W[k]! * cubicSpeed(c, o, mid + half * GL_X[k]!);
-  b[out] = sum * half;
+  b[out] = gaussPanel(c, o, b[ua]!, b[ub]!);
 }
 
 /** A tolerance that is tiny against the segment's own size (and never zero). */
