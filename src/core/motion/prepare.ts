@@ -36,8 +36,7 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   const closed = isClosed(object);
   const n = keys.length;
   const segCount = Math.max(0, n - 1);
-  const positions = new Float64Array(3 * n);
-  const scales = new Float64Array(n);
+  const { positions, scales, work } = scratchFor(n);
   // One buffer: the floats, then pieceShape (segCount int32s), then the byte flags speedSolved
   // (n) and ease (segCount).
   const floatCount = (KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segCount;
@@ -65,11 +64,10 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
   }
   const kind = object.interpolation.path;
   const own = closed ? n - 1 : n; // the record's keys
-  if (kind !== 'centripetal') computeTangents(kind, positions, scales, own, tangents, new Float64Array(n), closed);
+  if (kind !== 'centripetal') computeTangents(kind, positions, scales, own, tangents, work, closed);
   if (closed) tangents.copyWithin(3 * own, 0, 3);
 
   const straight = own < 3 || kind === 'linear';
-  const centripetalM = new Float64Array(6);
   const reuseFrom = new Int32Array(segCount).fill(-1);
   let pathLength = 0;
   for (let i = 0; i < segCount; i++) {
@@ -121,6 +119,20 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     rebuiltSegments,
     hot: undefined,
   };
+}
+
+// Scratch for one preparation (preparing is single-threaded and not re-entrant): the keys'
+// positions and tangent scales, the natural spline's sweep, a centripetal segment's tangents.
+// Allocating them per object was about a tenth of preparing an object of a few keys.
+let scratch = { positions: new Float64Array(3 * 16), scales: new Float64Array(16), work: new Float64Array(16) };
+const centripetalM = new Float64Array(6);
+
+function scratchFor(n: number): typeof scratch {
+  if (scratch.scales.length < n) {
+    const size = Math.max(n, 2 * scratch.scales.length);
+    scratch = { positions: new Float64Array(3 * size), scales: new Float64Array(size), work: new Float64Array(size) };
+  }
+  return scratch;
 }
 
 /**
