@@ -85,12 +85,9 @@ export async function frames(page: Page, n = 2): Promise<void> {
   }), n);
 }
 
-/**
- * The 3D view's pixels, shrunk to 96×60 grey levels, and the share of pixels that differ from
- * the background: enough to say "not blank" and "changed".
- */
-export async function viewPixels(page: Page): Promise<{ grey: number[]; nonBackground: number }> {
-  await frames(page);
+/** The 3D view shrunk to 96×60, as RGB triples row by row, after `settle` frames. */
+export async function viewRgb(page: Page, settle = 2): Promise<number[]> {
+  await frames(page, settle);
   return page.evaluate(() => {
     const gl = document.querySelector<HTMLCanvasElement>('#viewport canvas');
     if (!gl) throw new Error('no canvas');
@@ -102,16 +99,27 @@ export async function viewPixels(page: Page): Promise<{ grey: number[]; nonBackg
     if (!ctx) throw new Error('no 2d context');
     ctx.drawImage(gl, 0, 0, w, h);
     const data = ctx.getImageData(0, 0, w, h).data;
-    const grey: number[] = [];
-    let differ = 0;
-    const [br, bg, bb] = [data[0] ?? 0, data[1] ?? 0, data[2] ?? 0];
-    for (let i = 0; i < data.length; i += 4) {
-      const r = data[i] ?? 0, g = data[i + 1] ?? 0, b = data[i + 2] ?? 0;
-      grey.push(Math.round(r * 0.3 + g * 0.59 + b * 0.11));
-      if (Math.abs(r - br) + Math.abs(g - bg) + Math.abs(b - bb) > 30) differ++;
-    }
-    return { grey, nonBackground: differ / (w * h) };
+    const rgb: number[] = [];
+    for (let i = 0; i < data.length; i += 4) rgb.push(data[i]!, data[i + 1]!, data[i + 2]!);
+    return rgb;
   });
+}
+
+/**
+ * The 3D view's pixels, shrunk to 96×60 grey levels, and the share of pixels that differ from
+ * the background (the first pixel's colour): enough to say "not blank" and "changed".
+ */
+export async function viewPixels(page: Page): Promise<{ grey: number[]; nonBackground: number }> {
+  const rgb = await viewRgb(page);
+  const grey: number[] = [];
+  let differ = 0;
+  const [br, bg, bb] = [rgb[0] ?? 0, rgb[1] ?? 0, rgb[2] ?? 0];
+  for (let i = 0; i < rgb.length; i += 3) {
+    const r = rgb[i]!, g = rgb[i + 1]!, b = rgb[i + 2]!;
+    grey.push(Math.round(r * 0.3 + g * 0.59 + b * 0.11));
+    if (Math.abs(r - br) + Math.abs(g - bg) + Math.abs(b - bb) > 30) differ++;
+  }
+  return { grey, nonBackground: differ / (rgb.length / 3) };
 }
 
 /** How many of the shrunk pixels changed by more than a few grey levels. */

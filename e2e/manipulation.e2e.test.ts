@@ -67,6 +67,16 @@ async function gizmoScale(at: Vector3): Promise<number> {
   return (at.distanceTo(camera.position) * Math.min(1.9 * Math.tan((Math.PI * camera.fov) / 360), 7) * 0.8) / 4;
 }
 
+/** The cube's key 1 moved 3 units along x from `before` (y and z unchanged); Undo puts it back. */
+async function expectMovedAlongXAndUndo(before: readonly number[]): Promise<void> {
+  const after = (await cube()).keyframes[1]!.position;
+  expect(Math.abs(after[0]! - before[0]! - 3)).toBeLessThan(0.3);
+  expect(after[1]).toBe(before[1]);
+  expect(after[2]).toBe(before[2]);
+  await button(b.page, 'Undo').click();
+  expect((await cube()).keyframes[1]!.position).toEqual(before);
+}
+
 /**
  * A press on the gizmo's +x arrow at the key (its pick zone runs from 0 to 0.6 of the handle size
  * along +x) and the screen point `units` further along x: [x, y, x2, y2].
@@ -236,12 +246,7 @@ describe('direct manipulation in the 3D view', () => {
     await frames(p);
     const [x, y, x2, y2] = await xArrowDrag(before, 3);
     await flick(x, y, x2, y2);
-    const after = (await cube()).keyframes[1]!.position;
-    expect(Math.abs(after[0]! - before[0]! - 3)).toBeLessThan(0.3);
-    expect(after[1]).toBe(before[1]);
-    expect(after[2]).toBe(before[2]);
-    await button(p, 'Undo').click();
-    expect((await cube()).keyframes[1]!.position).toEqual(before);
+    await expectMovedAlongXAndUndo(before);
   });
 
   it('after Ctrl+Z puts the key back under a resting pointer, a drag of the x arrow from there moves the key along x as far as the pointer went', async () => {
@@ -263,12 +268,7 @@ describe('direct manipulation in the 3D view', () => {
     await p.mouse.down();
     for (let i = 1; i <= 10; i++) await p.mouse.move(x + ((x2 - x) * i) / 10, y + ((y2 - y) * i) / 10);
     await p.mouse.up();
-    const after = (await cube()).keyframes[1]!.position;
-    expect(Math.abs(after[0]! - before[0]! - 3)).toBeLessThan(0.3);
-    expect(after[1]).toBe(before[1]);
-    expect(after[2]).toBe(before[2]);
-    await button(p, 'Undo').click();
-    expect((await cube()).keyframes[1]!.position).toEqual(before);
+    await expectMovedAlongXAndUndo(before);
   });
 
   it('dragging the end of a tangent handle changes the key\'s tangent length', async () => {

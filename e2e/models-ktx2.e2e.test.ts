@@ -9,7 +9,7 @@ import { ktx2Sample, sampleFile, untexturedSample } from '../src/io/models/model
 import { stringEvaluation } from '../scripts/basis-transcoder-patch.ts';
 import { launch, type Browser } from './browser.ts';
 import { modelScene, modelsReady, openScene } from './model-helpers.ts';
-import { expectNoErrors, frames, openEditor } from './helpers.ts';
+import { expectNoErrors, frames, openEditor, viewRgb } from './helpers.ts';
 
 let b: Browser;
 let errors: string[];
@@ -23,22 +23,6 @@ afterAll(async () => {
   await b?.close();
 });
 
-/** The 3D view shrunk to 96×60, as RGB triples. */
-async function viewRgb(p: Page): Promise<number[]> {
-  await frames(p, 3);
-  return p.evaluate(() => {
-    const gl = document.querySelector<HTMLCanvasElement>('#viewport canvas')!;
-    const c = document.createElement('canvas');
-    c.width = 96;
-    c.height = 60;
-    const ctx = c.getContext('2d', { willReadFrequently: true })!;
-    ctx.drawImage(gl, 0, 0, 96, 60);
-    const data = ctx.getImageData(0, 0, 96, 60).data;
-    const rgb: number[] = [];
-    for (let i = 0; i < data.length; i += 4) rgb.push(data[i]!, data[i + 1]!, data[i + 2]!);
-    return rgb;
-  });
-}
 
 /** How many pixels of `a` and `b` differ by more than `by` in some channel. */
 function differing(a: number[], b: number[], by = 40): number {
@@ -101,18 +85,18 @@ describe('KTX2 textures in the view', () => {
     });
     await openScene(p, []);
     await closeUp(p);
-    const empty = await viewRgb(p);
+    const empty = await viewRgb(p, 3);
 
     // The same box three ways, at the same spot: its PNG texture, no texture, its KTX2 texture.
     await importModel(p, 'BoxTextured.gltf', sampleFile('BoxTextured').bytes);
-    const png = await viewRgb(p);
+    const png = await viewRgb(p, 3);
     await undoImport(p);
     await importModel(p, 'BoxUntextured.glb', await untexturedSample());
-    const untextured = await viewRgb(p);
+    const untextured = await viewRgb(p, 3);
     await undoImport(p);
     const ktx2 = await ktx2Sample();
     const ms = await importModel(p, 'BoxKtx2.glb', ktx2);
-    const drawn = await viewRgb(p);
+    const drawn = await viewRgb(p, 3);
     console.log(`File ▸ Import model… of BoxTextured with a KTX2 texture (${ktx2.byteLength} bytes): drawn after ${ms} ms`);
     expect((await modelScene(p)).objects[0]).toMatchObject({ type: 'model', name: 'BoxKtx2' });
 

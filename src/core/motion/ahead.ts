@@ -97,9 +97,10 @@ export class SegmentsAhead {
         if (!more()) return built;
         const end = Math.min(n, this.next + 4);
         for (let i = this.next; i < end; i++) {
+          // Built here: every segment in the window without pieces; handed over: only those no earlier scan handed over.
           built += builder === undefined
-            ? buildOverlapping(motion.motion(i), this.scanFrom, this.scanTo)
-            : takeOverlapping(motion.motion(i), this.scanFrom, this.scanTo, this.newAfter, this.newBefore, builder);
+            ? eachOverlapping(motion.motion(i), this.scanFrom, this.scanTo, -Infinity, Infinity, undefined)
+            : eachOverlapping(motion.motion(i), this.scanFrom, this.scanTo, this.newAfter, this.newBefore, builder);
         }
         this.next = end;
       }
@@ -111,36 +112,22 @@ export class SegmentsAhead {
   }
 }
 
-/** Builds m's segments that overlap [a, b] and have no pieces yet; returns how many. */
-function buildOverlapping(m: PreparedMotion, a: number, b: number): number {
+/**
+ * m's segments that overlap [a, b], have no pieces yet, start after `after` and end before `before`:
+ * handed to `builder`, or without one built here; returns how many.
+ */
+function eachOverlapping(m: PreparedMotion, a: number, b: number, after: number, before: number, builder: SegmentBuilder | undefined): number {
   const segs = m.keyCount - 1, seg = m.seg;
-  let built = 0;
+  let count = 0;
   for (let k = 0; k < segs; k++) {
     const start = seg[k * SEG_STRIDE + SEG_START]!;
     if (start > b) break;
     // Segment k is travelled from its start to the next one's (the last to the motion's end).
     const endSec = k + 1 < segs ? seg[(k + 1) * SEG_STRIDE + SEG_START]! : m.durationSec;
-    if (endSec < a || hasPieces(m, k)) continue;
-    ensurePieces(m, k);
-    built++;
-  }
-  return built;
-}
-
-/**
- * Hands `builder` m's segments that overlap [a, b], have no pieces yet, start after `after` and end
- * before `before` (not handed over by an earlier scan); returns how many.
- */
-function takeOverlapping(m: PreparedMotion, a: number, b: number, after: number, before: number, builder: SegmentBuilder): number {
-  const segs = m.keyCount - 1, seg = m.seg;
-  let taken = 0;
-  for (let k = 0; k < segs; k++) {
-    const start = seg[k * SEG_STRIDE + SEG_START]!;
-    if (start > b) break;
-    const endSec = k + 1 < segs ? seg[(k + 1) * SEG_STRIDE + SEG_START]! : m.durationSec;
     if (endSec < a || !(start > after) || !(endSec < before) || hasPieces(m, k)) continue;
-    builder.take(m, k);
-    taken++;
+    if (builder === undefined) ensurePieces(m, k);
+    else builder.take(m, k);
+    count++;
   }
-  return taken;
+  return count;
 }

@@ -6,7 +6,7 @@
 // rotation-minimizing frame, and v from the arc length s(u), since the segment's speed profile is a
 // function of s (the object passes each point of a segment once). So φ is a smooth function of the
 // knot interval's σ, like the frame's own twist θ, and both turn the frame about its forward axis:
-// so the piece's twist polynomial holds their sum, T = tan((θ + φ) / 4) as a degree-7 polynomial
+// so the piece's twist polynomial holds their sum, T = tan((θ + φ) / 4) as a degree-11 polynomial
 // per piece [σ0, σ1] of the knot interval in z ∈ [−1, 1] (interpolated at the Chebyshev points, so
 // the coefficients are well conditioned), and a banked frame costs what an unbanked one costs.
 //
@@ -19,14 +19,16 @@
 // The one difference from the direct formula: v is the speed where the object is (at s(u)), the
 // direct formula's the speed at the frame's time; they differ by the arc-length pieces' error
 // (≤ 1e-6 of the path's length) times the acceleration, and not at all at constant speed.
-import { EASE_SMOOTH } from '../timing/ease.ts';
-import { SEG_DURATION, SEG_HALF_ACCEL, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+import { gaussPanel } from '../timing/arc-length.ts';
+import { easedSpeed } from '../timing/ease.ts';
+import { SEG_DURATION, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
+import { timeAtDistanceOnSegment } from './query.ts';
 import { minimalRotate } from './rmf.ts';
 
 const GRAVITY = 9.81;
 const MAX_BANK = (80 * Math.PI) / 180;
 /** Largest error (rad) of a fitted φ at the check points; the frame's own twist fit is held to 1e-7. */
-export const BANK_TOLERANCE = 1e-9;
+const BANK_TOLERANCE = 1e-9;
 export const BANK_TERMS = 12;
 /** A bank piece: σ0, σ1, 1 when fitted (else 0: the direct formula), then the BANK_TERMS coefficients of T = tan((θ + φ) / 4) in z. */
 export const BANK_PIECE = 3 + BANK_TERMS;
@@ -39,55 +41,13 @@ const NODE_Z = Array.from({ length: BANK_TERMS }, (_, j) => Math.cos((Math.PI * 
 /** Where a piece's fit is checked, in its own z: both ends, and midway between the Chebyshev points. */
 const CHECK_Z = [1, -1, ...NODE_Z.slice(1).map((z, j) => 0.5 * (z + NODE_Z[j]!))];
 
-// Gauss–Legendre, 5 points on [0, 1], for the arc length.
-const GL_A = 0.906179845938664, GL_B = 0.538469310105683;
-const GL_X = [0.5 - 0.5 * GL_A, 0.5 - 0.5 * GL_B, 0.5, 0.5 + 0.5 * GL_B, 0.5 + 0.5 * GL_A];
-const GL_W = [0.11846344252809454, 0.23931433524968324, 0.28444444444444444, 0.23931433524968324, 0.11846344252809454];
-/** Parts of [u0, u1] the arc length is integrated over: 5-point Gauss–Legendre on each. */
-const ARC_PARTS = 4;
-/** A knot interval's arc length is tabled at this many equal steps of σ (then 5 points from the step before). */
+/** A knot interval's arc length is tabled at this many equal steps of σ (then one 8-point panel from the step before). */
 const ARC_STEPS = 32;
 
-/** |Q′(u)| of the cubic at seg[c..] (per axis the power-basis coefficients of u³, u², u, 1). */
-function speedOfParameter(seg: Float64Array, c: number, u: number): number {
-  const dx = (3 * seg[c]! * u + 2 * seg[c + 1]!) * u + seg[c + 2]!;
-  const dy = (3 * seg[c + 4]! * u + 2 * seg[c + 5]!) * u + seg[c + 6]!;
-  const dz = (3 * seg[c + 8]! * u + 2 * seg[c + 9]!) * u + seg[c + 10]!;
-  return Math.sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-/** The arc length of the cubic at seg[c..] from u0 to u1 (a knot interval turns by at most 1 rad: smooth). */
-export function arcLength(seg: Float64Array, c: number, u0: number, u1: number): number {
-  const w = (u1 - u0) / ARC_PARTS;
-  let sum = 0;
-  for (let p = 0; p < ARC_PARTS; p++) {
-    for (let g = 0; g < 5; g++) sum += GL_W[g]! * speedOfParameter(seg, c, u0 + (p + GL_X[g]!) * w);
-  }
-  return sum * w;
-}
-
-/**
- * The speed on segment i at arc length s from its start: the engine's profile (evaluate.ts), linear
- * (s = τ (v₀ + A τ), so v² = v₀² + 4 A s) or smooth (solved for the time fraction, Newton kept
- * inside its bracket).
- */
-export function speedAtLength(m: PreparedMotion, i: number, s: number): number {
-  const v0 = m.speeds[i]!, so = i * SEG_STRIDE;
-  if (m.ease[i] !== EASE_SMOOTH) return Math.sqrt(Math.max(0, v0 * v0 + 4 * m.seg[so + SEG_HALF_ACCEL]! * s));
-  const T = m.seg[so + SEG_DURATION]!, dv = m.speeds[i + 1]! - v0, accel = dv * T;
-  // s(x) = T v₀ x + accel x³ (1 − x / 2), increasing in the fraction x (its derivative is T v(x) ≥ 0).
-  let lo = 0, hi = 1, x = 0.5;
-  for (let n = 0; n < 60; n++) {
-    const f = T * v0 * x + accel * x * x * x * (1 - 0.5 * x) - s;
-    if (f > 0) hi = x;
-    else lo = x;
-    const d = T * (v0 + dv * x * x * (3 - 2 * x));
-    let next = d > 0 ? x - f / d : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (Math.abs(next - x) < 1e-16) { x = next; break; }
-    x = next;
-  }
-  return v0 + dv * x * x * (3 - 2 * x);
+/** The engine's speed on segment i at arc length s from its start (its ease's profile, at the time it is there). */
+function speedAtLength(m: PreparedMotion, i: number, s: number): number {
+  const T = m.seg[i * SEG_STRIDE + SEG_DURATION]!;
+  return easedSpeed(m.ease[i]!, timeAtDistanceOnSegment(m, i, s), m.speeds[i]!, m.speeds[i + 1]!, T);
 }
 
 /** What fitBank needs of one knot interval [ua, ub] of segment i. */
@@ -111,13 +71,11 @@ export interface BankInterval {
 /** The job's arc length from the segment's start at σ = k / ARC_STEPS, k = 0 … ARC_STEPS (made by fitBank). */
 const ARC_TABLE = new Float64Array(ARC_STEPS + 1);
 
-/** Arc length from the segment's start to σ, from ARC_TABLE and 5 Gauss–Legendre points over the rest. */
+/** Arc length from the segment's start to σ, from ARC_TABLE and one Gauss–Legendre panel over the rest. */
 function lengthAt(job: BankInterval, sigma: number): number {
   const k = Math.min(ARC_STEPS - 1, Math.max(0, Math.floor(sigma * ARC_STEPS)));
-  const w = job.ub - job.ua, u0 = job.ua + (k / ARC_STEPS) * w, du = job.ua + sigma * w - u0;
-  let sum = 0;
-  for (let g = 0; g < 5; g++) sum += GL_W[g]! * speedOfParameter(job.m.seg, job.c, u0 + GL_X[g]! * du);
-  return ARC_TABLE[k]! + sum * du;
+  const w = job.ub - job.ua;
+  return ARC_TABLE[k]! + gaussPanel(job.m.seg, job.c, job.ua + (k / ARC_STEPS) * w, job.ua + sigma * w);
 }
 
 const T = new Float64Array(3), P = new Float64Array(3);
@@ -153,16 +111,16 @@ function bankAt(job: BankInterval, sigma: number): number {
 
 const VALUES = new Float64Array(BANK_TERMS), COEFFS = new Float64Array(BANK_TERMS);
 
-/** Appends the knot interval's pieces (BANK_PIECE numbers each, in order of σ, covering [0, 1]) to out. */
-export function fitBank(job: BankInterval, out: number[]): void {
+/**
+ * Appends the knot interval's pieces (BANK_PIECE numbers each, in order of σ, covering [0, 1]) to
+ * out; returns the arc length from the segment's start to ub (the next interval's sAtUa).
+ */
+export function fitBank(job: BankInterval, out: number[]): number {
   const w = (job.ub - job.ua) / ARC_STEPS;
   ARC_TABLE[0] = job.sAtUa;
-  for (let k = 0; k < ARC_STEPS; k++) {
-    let sum = 0;
-    for (let g = 0; g < 5; g++) sum += GL_W[g]! * speedOfParameter(job.m.seg, job.c, job.ua + (k + GL_X[g]!) * w);
-    ARC_TABLE[k + 1] = ARC_TABLE[k]! + sum * w;
-  }
+  for (let k = 0; k < ARC_STEPS; k++) ARC_TABLE[k + 1] = ARC_TABLE[k]! + gaussPanel(job.m.seg, job.c, job.ua + k * w, job.ua + (k + 1) * w);
   fitPiece(job, 0, 1, 0, out);
+  return ARC_TABLE[ARC_STEPS]!;
 }
 
 function fitPiece(job: BankInterval, s0: number, s1: number, depth: number, out: number[]): void {
@@ -193,7 +151,7 @@ function fitPiece(job: BankInterval, s0: number, s1: number, depth: number, out:
 }
 
 /** T at z from the coefficients at c[o..] (Estrin's scheme, as the frame evaluates it). */
-export function bankQuarter(c: ArrayLike<number>, o: number, z: number): number {
+function bankQuarter(c: ArrayLike<number>, o: number, z: number): number {
   const z2 = z * z, z4 = z2 * z2;
   return (c[o]! + z * c[o + 1]!) + z2 * (c[o + 2]! + z * c[o + 3]!)
     + z4 * (((c[o + 4]! + z * c[o + 5]!) + z2 * (c[o + 6]! + z * c[o + 7]!))

@@ -20,7 +20,7 @@ import { isClosed, motionKeys } from '../path/closed-keys.ts';
 import { H_CUBIC, H_INV_DURATION, H_S, H_SEGMENT, H_START, H_U, evaluateWithHot, inHold, speedWithHot } from './evaluate.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 import { minimalRotate, twistRate } from './rmf.ts';
-import { BANK_PIECE, BANK_TERMS, BP_C, BP_FITTED, BP_S0, BP_S1, arcLength, fitBank } from './bank-fit.ts';
+import { BANK_PIECE, BANK_TERMS, BP_C, BP_FITTED, BP_S0, BP_S1, fitBank } from './bank-fit.ts';
 
 export const MODE_PATH = 1;
 export const MODE_LOOK_AT = 2;
@@ -321,8 +321,7 @@ export function preparePathFrames(m: PreparedMotion, closed: boolean, axisColumn
         // The interval's pieces: itself, or with bank the parts bank-fit.ts fitted θ + φ on.
         bankPieces.length = 0;
         if (bank > 0) {
-          fitBank({ m, i, c, ua, ub, a, r, theta: (sigma) => theta(cf, sigma), sAtUa, bank }, bankPieces);
-          sAtUa += arcLength(seg, c, ua, ub);
+          sAtUa = fitBank({ m, i, c, ua, ub, a, r, theta: (sigma) => theta(cf, sigma), sAtUa, bank }, bankPieces);
         } else {
           out.push(ua, ub, q[0]!, q[1]!, q[2]!, q[3]!, a[0]!, a[1]!, a[2]!, r[0]!, r[1]!, r[2]!, 0, ...cf);
         }
@@ -538,7 +537,7 @@ function loadPhase(p: PreparedOrientation, rec: Float64Array, ro: number, code: 
  * with Q′ of the segment's cubic (hot[h + H_CUBIC..]) in the knot frame.
  */
 function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: number, u: number, hot: Float64Array, h: number): void {
-  const iv = p.intervals, stride = p.bank > 0 ? IV_STRIDE_BANKED : IV_STRIDE;
+  const wide = rec[ro + R_WIDE] === 1, iv = p.intervals, stride = wide ? IV_STRIDE_BANKED : IV_STRIDE;
   const first = p.intervalStart[i]!, end = p.intervalStart[i + 1]!;
   // Playing, the piece wanted is mostly the one after (or before) the last: one cold line to
   // check, where the binary search would read several.
@@ -560,7 +559,6 @@ function loadInterval(p: PreparedOrientation, rec: Float64Array, ro: number, i: 
   const u0 = iv[b + IV_U0]!, u1 = iv[b + IV_U1]!;
   rec[ro + R_LO] = lo === first ? -Infinity : u0;
   rec[ro + R_HI] = lo + 1 < end ? u1 : Infinity;
-  const wide = rec[ro + R_WIDE] === 1;
   rec[ro + R_U0] = wide ? 0.5 * (u0 + u1) : u0;
   rec[ro + R_INV_WIDTH] = (wide ? 2 : 1) / (u1 - u0);
   for (let n = 0; n < 4; n++) rec[ro + R_Q + n] = iv[b + IV_Q + n]!;
