@@ -15,17 +15,15 @@
 // edits3: typed edit, add, delete, undo, redo: none (before edits3, same load: edit 99–285 ms, add
 // 65–154 ms, and delete 68, undo 58, redo 103 ms in one run).
 //
-// Play, right after the open, to 4 s: its long tasks are logged, not asserted (not met yet). Its
-// long frames were the frames where many objects reach a key and enter a segment whose arc-length
-// table was never built, or change piece (every object does about twice a second): ~1.3 s of CPU
-// per second of play on top of posing (~7 ms a frame), more than the page's thread can spare. The
-// tables and pieces ahead of the playhead are now made in a worker (core/motion/tables-elsewhere.ts):
-// the frames hand them over and take the answers, and do on entry only what came too late.
-// Before (main at dbc2dc5): load 0.5–0.8, longest 148–292 ms, 13–19 tasks over 50 ms in 90–110 frames.
-// Measured here (old main, then this code, alternating, the same test): load 1.9–2.5, longest
-// 135–231 → 108–118 ms, tasks over 50 ms 33–38 in 80–90 frames → 19–32 in 100–110. NOT MET: most
-// frames still take 50–100 ms here (posing ~7 ms, handing ~8,000 pieces over, the pieces the worker
-// answered too late), so a 50 ms assertion would fail on every quiet machine.
+// Play, right after the open, to 4 s: asserted like the open (no task over 50 ms where the machine
+// is not loaded, else logged). Its long frames were the frames where many objects reach a key and
+// enter a segment whose arc-length table was never built, or change piece (every object does about
+// twice a second): ~1.3 s of CPU per second of play on top of posing (~7 ms a frame). Workers build
+// those tables and pieces ahead of the playhead (core/motion/tables-elsewhere.ts), and above
+// Editor.posesPerTask objects a played frame is evaluated in slices of Editor.playSliceMs per
+// animation frame (the view shows the last whole frame meanwhile), so no task holds a whole frame.
+// Before the slices (main at 703a79a, load 1.8–2.5): longest task 104–134 ms, 25–27 over 50 ms in
+// 110 frames. With them: see the closing note of issue 17 (the test logs the figures).
 // The page runs with ?bench, where the editor draws no frames (SwiftShader needs seconds for one
 // frame of this scene, which would be the drawing's cost, not the editor's); the bench hooks advance
 // the frame loop without drawing while playing.
@@ -67,9 +65,14 @@ beforeAll(async () => {
   await p.addInitScript(() => {
     // The frame loop's evaluation spans (app/editor.ts FRAME_SPANS), kept by this test: the page keeps the latest only.
     const e = window as unknown as { evaluateMs: { start: number; ms: number }[] };
+    const f = window as unknown as { playedMs: { start: number; ms: number }[] };
     e.evaluateMs = [];
+    f.playedMs = [];
     new PerformanceObserver((list) => {
-      for (const x of list.getEntries()) if (x.name === 'frame evaluate') e.evaluateMs.push({ start: x.startTime, ms: x.duration });
+      for (const x of list.getEntries()) {
+        if (x.name === 'frame evaluate') e.evaluateMs.push({ start: x.startTime, ms: x.duration });
+        if (x.name === 'frame played') f.playedMs.push({ start: x.startTime, ms: x.duration });
+      }
     }).observe({ type: 'measure' });
   });
   p.on('dialog', (d) => void d.accept());
@@ -119,12 +122,13 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     return tasks[name];
   };
 
-  it('plays right after the open, through the keys most objects reach first, the workers building ahead; its long tasks are logged (50 ms not met yet)', async () => {
+  it('plays right after the open, through the keys most objects reach first, with no main-thread task over 50 ms on an unloaded machine', async () => {
     // The frames are evaluated and posed, not drawn. Many objects reach a key in the same few
     // frames (1–4 s into this scene): each then enters a segment whose arc-length table was not
     // built (the open builds those at the playhead only), and every object changes piece about
     // twice a second. Workers build those tables and derive those pieces ahead of the playhead
-    // (core/motion/tables-elsewhere.ts); the frames hand the work over and take the answers.
+    // (core/motion/tables-elsewhere.ts); the frames hand the work over and take the answers, and
+    // each played frame is evaluated in slices (Editor.playSliceMs).
     let frames = 0;
     const from = await now();
     const long = await step('play', async () => {
@@ -137,18 +141,22 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     });
     await button(p, 'Play').waitFor();
     const t = await p.evaluate(() => window.inbetween.getTime());
-    const evaluate = await p.evaluate((t0) => (window as unknown as { evaluateMs: { start: number; ms: number }[] }).evaluateMs
-      .filter((x) => x.start >= t0).map((x) => x.ms), from);
-    console.log(`play: ${frames} frames to ${t.toFixed(2)} s; evaluation per frame: longest ${Math.round(Math.max(0, ...evaluate))} ms, ${evaluate.filter((x) => x > 50).length} over 50 ms in ${evaluate.length}`);
+    const since = (name: 'evaluateMs' | 'playedMs') => p.evaluate(([key, t0]) => (window as unknown as Record<string, { start: number; ms: number }[]>)[key]!
+      .filter((x) => x.start >= t0).map((x) => x.ms), [name, from] as const);
+    const evaluate = await since('evaluateMs'), played = await since('playedMs');
+    console.log(`play: ${frames} animation frames to ${t.toFixed(2)} s; evaluation per task: longest ${Math.round(Math.max(0, ...evaluate))} ms in ${evaluate.length}; `
+      + `${played.length} played frames evaluated in slices, each whole after ${Math.round(Math.min(...played))}–${Math.round(Math.max(...played))} ms (median ${Math.round(played.sort((a, b) => a - b)[played.length >> 1] ?? 0)})`);
     const ahead = await p.evaluate(() => window.inbetweenBench?.workAhead());
     console.log(`play: work ahead in the workers: ${JSON.stringify(ahead)}`);
     expect(t).toBeGreaterThanOrEqual(PLAY_TO_SEC);
     expect(frames).toBeGreaterThanOrEqual(30);
+    // The frames were evaluated in slices, and the playhead moved frame by frame, not in one jump.
+    expect(played.length).toBeGreaterThanOrEqual(10);
     // The workers did the work: most pieces the records waited for came from them.
     expect(ahead?.filled).toBeGreaterThan(0);
-    // Logged, not asserted: issue 17's 50 ms is not met while playing (longest 108–118 ms at load
-    // average ~2 here, see the header); an assertion would fail on every quiet machine.
-    console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms (not asserted: not met yet) at load average ${loadavg()[0]!.toFixed(1)} on ${availableParallelism()} cores`);
+    const load = loadavg()[0]!, cores = availableParallelism();
+    if (load <= cores) expect(Math.max(0, ...long)).toBeLessThan(50);
+    else console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms, not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
   }, 300_000);
 
   it('takes a typed value with no task over 50 ms (the playhead goes to the key: poses in slices)', async () => {

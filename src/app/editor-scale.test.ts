@@ -128,3 +128,55 @@ describe('Editor: above posesPerTask objects, a standing playhead is posed in sl
     }
   });
 });
+
+describe('Editor: above posesPerTask objects, a played frame is evaluated in slices', () => {
+  it('spreads each frame over animation frames, shows only whole frames, and every one equals the whole scene at its time', () => {
+    const keptPoses = Editor.posesPerTask, keptSlice = Editor.playSliceMs;
+    // Every slice of 512 objects passes the deadline: a frame of 1,200 objects takes three animation frames.
+    Editor.posesPerTask = 8;
+    Editor.playSliceMs = 0;
+    try {
+      // Holds on key 1 of every third object: a hold stands in one of the two buffers the frames
+      // alternate between, so each frame must write it again (not skip it as already posed).
+      const objects = scene(1200).objects.map((o, i) => (i % 3 === 0 ? { ...o, keyframes: o.keyframes.map((k, j) => (j === 1 ? { ...k, hold: 0.3 } : k)) } : o));
+      const t = new TestEditor(createScene(objects));
+      const evaluateAll = vi.spyOn(t.editor.motion, 'evaluate');
+      const setPoses = vi.spyOn(t.view, 'setPoses');
+      t.editor.play();
+      setPoses.mockClear();
+      const reference = new SceneMotion(t.objects);
+      const want = new Float32Array(objects.length * POSE_STRIDE);
+      let now = 1000, whole = 0, midFrame = 0, frameStarts = true;
+      const times = new Set<number>();
+      for (let call = 0; call < 300 && t.state === 'playing'; call++) {
+        const before = t.timeSec;
+        t.editor.advance((now += 20));
+        // The playhead moves only where a frame starts, and waits for it to be whole.
+        if (!frameStarts) expect(t.timeSec).toBe(before);
+        frameStarts = setPoses.mock.calls.length > 0;
+        if (!frameStarts) {
+          // Mid-frame: the view keeps the frame before.
+          expect(t.editor.posesSettled).toBe(false);
+          midFrame++;
+          continue;
+        }
+        setPoses.mockClear();
+        whole++;
+        times.add(t.timeSec);
+        expect(t.editor.posesSettled).toBe(true);
+        reference.evaluate(t.timeSec, want);
+        expect(Array.from(t.view.poses.subarray(0, want.length))).toEqual(Array.from(want));
+      }
+      // Three animation frames per played frame: 100 in 300 calls (fewer once the scene ends).
+      expect(whole).toBeGreaterThan(20);
+      expect(midFrame).toBe(2 * whole);
+      expect(times.size).toBe(whole);
+      // The frames went through the holds of key 1 and past them.
+      expect(Math.max(...times)).toBeGreaterThan(2);
+      expect(evaluateAll.mock.calls.length).toBeLessThanOrEqual(2); // play() itself, and the end of the scene
+    } finally {
+      Editor.posesPerTask = keptPoses;
+      Editor.playSliceMs = keptSlice;
+    }
+  });
+});

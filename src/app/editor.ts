@@ -53,8 +53,11 @@ interface TimeDrag {
 const TIME_ONLY: SessionChanges = Object.freeze({ time: true });
 const TIME_AND_PLAYER: SessionChanges = Object.freeze({ time: true, player: true });
 
-/** User-timing names of the frame loop's spans (DevTools' Performance panel; `npm run bench:viewport`). */
-export const FRAME_SPANS = Object.freeze({ frame: 'frame', evaluate: 'frame evaluate', render: 'frame render' });
+/**
+ * User-timing names of the frame loop's spans (DevTools' Performance panel; `npm run bench:viewport`).
+ * `played`: a played frame evaluated in slices (Editor.playSliceMs), from its first slice to the frame whole.
+ */
+export const FRAME_SPANS = Object.freeze({ frame: 'frame', evaluate: 'frame evaluate', render: 'frame render', played: 'frame played' });
 
 // The panels' notices as bits, so a notice is one of a few frozen objects (none made per frame).
 const BIT = { doc: 1, history: 2, selection: 4, time: 8, player: 16, view: 32 } as const;
@@ -966,16 +969,79 @@ export class Editor<V extends View = View> implements EditorApi {
     span(FRAME_SPANS.frame, t0, t2);
   }
 
-  /** The frame without drawing: while playing, the playhead moves in real time and every object is posed. */
+  /**
+   * The frame without drawing: while playing, the playhead moves in real time and every object is
+   * posed. Above posesPerTask objects a played frame is evaluated over as many animation frames as
+   * it needs, playSliceMs of work in each (playFrameInSlices): the view shows the last whole frame
+   * meanwhile, and the playhead moves on when the frame is whole.
+   */
   advance(nowMs: number): void {
     if (!this.player.playing) return;
+    if (this.playing !== undefined) {
+      this.continuePlayedFrame(performance.now() + Editor.playSliceMs);
+      return;
+    }
     const dt = this.lastFrameMs < 0 ? 0 : Math.min(0.25, (nowMs - this.lastFrameMs) / 1000);
     this.lastFrameMs = nowMs;
     const wasPlaying = this.player.state;
     this.player.tick(dt);
+    const changes = this.player.state !== wasPlaying ? TIME_AND_PLAYER : TIME_ONLY;
+    if (this.player.playing && this.motion.count > Editor.posesPerTask) {
+      this.playFrameInSlices(changes);
+      return;
+    }
     this.refreshPoses();
     if (this.player.playing) this.buildAhead(Editor.aheadMsPerFrame);
-    this.session.playerChanged(this.player.state !== wasPlaying ? TIME_AND_PLAYER : TIME_ONLY);
+    this.session.playerChanged(changes);
+  }
+
+  /**
+   * Per animation frame while a played frame is evaluated in slices, this long (ms) goes to it
+   * (then the rest of the frame's work ahead, buildAhead). A frame of 100,000 objects whose objects
+   * enter new segments and pieces took 50–230 ms as one task on the 2-core machine (issue 17: no
+   * task over 50 ms while playing); in slices, the page answers input between them.
+   */
+  static playSliceMs = 12;
+  /** The played frame being evaluated in slices: its time, the buffer it fills, the next object. */
+  private playing: { t: number; buffer: Float32Array; next: number; holds: number; changes: SessionChanges; startMs: number } | undefined;
+
+  private playFrameInSlices(changes: SessionChanges): void {
+    this.stopSlices();
+    if (this.sliceBuffer.length < this.poses.length) this.sliceBuffer = new Float32Array(this.poses.length);
+    const buffer = this.sliceBuffer;
+    this.posedAt = NaN; // until the frame is whole, the poses shown are of the frame before
+    this.playing = { t: this.player.timeSec, buffer, next: 0, holds: this.motion.beginEvaluate(buffer), changes, startMs: performance.now() };
+    this.continuePlayedFrame(performance.now() + Editor.playSliceMs);
+  }
+
+  /** Evaluates the played frame on until `deadline`; once every object is posed, the view takes the frame. */
+  private continuePlayedFrame(deadline: number): void {
+    const job = this.playing!;
+    const motion = this.motion, n = motion.count;
+    const t0 = performance.now();
+    // The clock is read every 512 objects: an object that enters a new segment costs microseconds.
+    while (job.next < n) {
+      const end = Math.min(n, job.next + 512);
+      motion.evaluateRange(job.t, job.buffer, job.next, end, job.holds);
+      job.next = end;
+      if (performance.now() >= deadline) break;
+    }
+    if (job.next < n) {
+      span(FRAME_SPANS.evaluate, t0, performance.now());
+      return;
+    }
+    motion.evaluateLookAts(job.t, job.buffer);
+    this.playing = undefined;
+    this.sliceBuffer = this.poses;
+    this.poses = job.buffer;
+    this.posedAt = job.t;
+    const looks = this.evaluateLooks();
+    const t1 = performance.now();
+    span(FRAME_SPANS.evaluate, t0, t1);
+    span(FRAME_SPANS.played, job.startMs, t1);
+    this.view.setPoses(this.poses, looks);
+    this.buildAhead(Math.max(4, deadline - performance.now()));
+    this.session.playerChanged(job.changes);
   }
 
   /**
@@ -1005,11 +1071,11 @@ export class Editor<V extends View = View> implements EditorApi {
     let until = deadline;
     const more = () => performance.now() < until;
     if (requests !== undefined) {
-      // The pieces first: the records wait for them since this frame. All of them (up to the
-      // workers' limit): handing one over costs the page about a third of deriving it when it is
-      // reached, so a frame that stops early makes a later frame longer (e2e/scale, load 4.5: 25
-      // frames over 50 ms in 41 with two thirds of the budget for it, 6–12 in 100–120 with all).
-      this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall);
+      // The pieces first: the records wait for them since this frame. As many as the time allows
+      // (up to the workers' limit): handing one over costs the page about a third of deriving it
+      // when it is reached, but thousands at once were a long task of their own (~1 µs each); what
+      // is left is handed over by the next call or idle time, or derived by the frame that reaches it.
+      this.motion.sendPiecesAhead(requests, Editor.piecesSentPerCall, more);
       // The scan for the tables ahead: a third of the time (it mostly hands them over).
       until = performance.now() + ms / 3;
     }
@@ -1078,6 +1144,7 @@ export class Editor<V extends View = View> implements EditorApi {
   }
 
   private stopSlices(): void {
+    this.playing = undefined;
     if (!this.slicing) return;
     clearTimeout(this.slicing.timer);
     this.slicing = undefined;
@@ -1085,7 +1152,7 @@ export class Editor<V extends View = View> implements EditorApi {
 
   /** Whether every pose is evaluated for the playhead (no evaluation in slices under way). */
   get posesSettled(): boolean {
-    return this.slicing === undefined;
+    return this.slicing === undefined && this.playing === undefined;
   }
 
   /**
@@ -1142,6 +1209,7 @@ export class Editor<V extends View = View> implements EditorApi {
   }
 
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined, known?: ListSplice): void {
+    this.stopSlices(); // an evaluation in slices is of the document before
     // A changed object is prepared afresh: its segments may have lost their pieces.
     this.ahead.forget();
     const objects = doc.objects;

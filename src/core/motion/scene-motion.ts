@@ -501,12 +501,29 @@ export class SceneMotion {
 
   /** Writes every object's pose at tSec into out (length ≥ count · POSE_STRIDE). */
   evaluate(tSec: number, out: Float32Array | Float64Array): void {
-    const motions = this.motions, hot = this.hot, frameKind = this.frameKind, slots = this.slots;
-    const records = this.records, recordAt = this.recordAt, orients = this.orients;
-    // A hold writes the same pose every frame: into the buffer the last frame wrote, it is written once.
+    const holds = this.beginEvaluate(out);
+    this.evaluateRange(tSec, out, 0, this.motions.length, holds);
+    this.evaluateLookAts(tSec, out);
+  }
+
+  /**
+   * The start of a whole evaluation into out, which may then be done in parts: evaluateRange over
+   * every object (in any number of calls, with what this returns), then evaluateLookAts. A hold
+   * writes the same pose every frame: into the buffer the last evaluation wrote, it is written
+   * once. The mode is fixed here for the whole evaluation, not per part: a later part must not
+   * take `out` for the buffer whose holds it marked.
+   */
+  beginEvaluate(out: Float32Array | Float64Array): number {
     const holds = out === this.posedInto ? POSE_SKIP_HELD : POSE_MARK;
     this.posedInto = out;
-    for (let i = 0, o = 0; i < motions.length; i++, o += POSE_STRIDE) {
+    return holds;
+  }
+
+  /** Objects [from, to) at tSec into out, `holds` from beginEvaluate; look-at orientations are evaluateLookAts'. */
+  evaluateRange(tSec: number, out: Float32Array | Float64Array, from: number, to: number, holds: number): void {
+    const motions = this.motions, hot = this.hot, frameKind = this.frameKind, slots = this.slots;
+    const records = this.records, recordAt = this.recordAt, orients = this.orients;
+    for (let i = from, o = from * POSE_STRIDE; i < to; i++, o += POSE_STRIDE) {
       const h = slots[i]! * HOT_STRIDE;
       const kind = frameKind[i];
       if (kind === FRAME_TYPED) {
@@ -517,7 +534,12 @@ export class SceneMotion {
         if (kind === FRAME_PATH) orientPath(orients[i]!, records, recordAt[i]!, tSec, hot, h, out, o + 3);
       }
     }
-    // Version 2: look-at orientations, once every position at tSec is known.
+  }
+
+  /** Version 2: the look-at orientations at tSec, once every position at tSec stands in out. */
+  evaluateLookAts(tSec: number, out: Float32Array | Float64Array): void {
+    const motions = this.motions, hot = this.hot, slots = this.slots;
+    const records = this.records, recordAt = this.recordAt, orients = this.orients;
     const oriented = this.oriented;
     for (let k = 0; k < oriented.length; k++) {
       const i = oriented[k]!, ro = recordAt[i]!;
