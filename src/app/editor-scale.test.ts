@@ -119,9 +119,10 @@ describe('Editor: above posesPerTask objects, a standing playhead is posed in sl
       vi.runAllTimers();
       expectPosesOfWholeScene(t);
       expect(evaluateAll).not.toHaveBeenCalled();
-      // Playing evaluates each frame whole.
+      // Playing, the frames are evaluated in the animation frames' slices (below), not here.
       t.editor.play();
-      expect(evaluateAll).toHaveBeenCalledTimes(1);
+      vi.runAllTimers();
+      expect(evaluateAll).not.toHaveBeenCalled();
     } finally {
       Editor.posesPerTask = kept;
       vi.useRealTimers();
@@ -146,7 +147,8 @@ describe('Editor: above posesPerTask objects, a played frame is evaluated in sli
       setPoses.mockClear();
       const reference = new SceneMotion(t.objects);
       const want = new Float32Array(objects.length * POSE_STRIDE);
-      let now = 1000, whole = 0, midFrame = 0, frameStarts = true;
+      let now = 1000, whole = 0, calls = 0, frameStarts = true;
+      const callsPerFrame: number[] = [];
       const times = new Set<number>();
       for (let call = 0; call < 300 && t.state === 'playing'; call++) {
         const before = t.timeSec;
@@ -157,23 +159,26 @@ describe('Editor: above posesPerTask objects, a played frame is evaluated in sli
         if (!frameStarts) {
           // Mid-frame: the view keeps the frame before.
           expect(t.editor.posesSettled).toBe(false);
-          midFrame++;
+          calls++;
           continue;
         }
         setPoses.mockClear();
+        callsPerFrame.push(calls + 1);
+        calls = 0;
         whole++;
         times.add(t.timeSec);
         expect(t.editor.posesSettled).toBe(true);
         reference.evaluate(t.timeSec, want);
         expect(Array.from(t.view.poses.subarray(0, want.length))).toEqual(Array.from(want));
       }
-      // Three animation frames per played frame: 100 in 300 calls (fewer once the scene ends).
+      // Three slices per played frame, one per animation frame: 100 frames in 300 calls (fewer once the scene ends).
       expect(whole).toBeGreaterThan(20);
-      expect(midFrame).toBe(2 * whole);
-      expect(times.size).toBe(whole);
+      // Each frame after the first (whose first slice ran in play()) took three animation frames.
+      expect(callsPerFrame.slice(1).every((c) => c === 3)).toBe(true);
+      expect(times.size).toBe(whole - 1); // the first tick after Play moves the playhead by 0
       // The frames went through the holds of key 1 and past them.
       expect(Math.max(...times)).toBeGreaterThan(2);
-      expect(evaluateAll.mock.calls.length).toBeLessThanOrEqual(2); // play() itself, and the end of the scene
+      expect(evaluateAll.mock.calls.length).toBeLessThanOrEqual(1); // the end of the scene (standing: evaluated whole above 1,000 objects only with looks)
     } finally {
       Editor.posesPerTask = keptPoses;
       Editor.playSliceMs = keptSlice;

@@ -1086,7 +1086,8 @@ export class Editor<V extends View = View> implements EditorApi {
    * Above this many objects, every pose evaluated again while the player stands (a seek, an edit
    * that moves the playhead to its key, a pause) is done in tasks of this many objects, so no
    * task evaluates 100,000 objects at once (60–300 ms on a loaded 2-core machine; the 50 ms of
-   * issue 17). Playing evaluates each frame whole. Tests lower it.
+   * issue 17). Playing, a frame is evaluated in the animation frames' slices instead
+   * (playFrameInSlices). Tests lower it.
    */
   static posesPerTask = 10_000;
   /** The evaluation in slices under way: its timer and the buffer it fills. */
@@ -1097,9 +1098,16 @@ export class Editor<V extends View = View> implements EditorApi {
   private refreshPoses(inSlices = true): void {
     this.stopSlices();
     const n = this.motion.count;
-    if (inSlices && !this.player.playing && !this.motion.hasLooks && n > Editor.posesPerTask) {
-      this.refreshPosesInSlices(n);
-      return;
+    if (inSlices && n > Editor.posesPerTask) {
+      // Playing (Play pressed, a seek while playing): the frame is done in the animation frames' slices.
+      if (this.player.playing) {
+        this.playFrameInSlices(TIME_ONLY);
+        return;
+      }
+      if (!this.motion.hasLooks) {
+        this.refreshPosesInSlices(n);
+        return;
+      }
     }
     const t0 = performance.now();
     this.motion.evaluate(this.player.timeSec, this.poses);
