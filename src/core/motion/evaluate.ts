@@ -11,7 +11,7 @@
 import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
 import { EASE_SMOOTH } from '../timing/ease.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
-import { writePiece } from './pieces.ts';
+import { hasPieces, writePiece } from './pieces.ts';
 import {
   KEY_STRIDE, SEG_CUBIC, SEG_DURATION, SEG_HALF_ACCEL, SEG_LENGTH, SEG_ROT_CONST, SEG_START, SEG_STRIDE, segmentAt,
   type PreparedMotion,
@@ -181,12 +181,27 @@ function writeHold(hot: Float64Array, h: number, out: PoseArray, o: number): voi
  * written in with its window (pieces.ts derives it from the segment's shape).
  */
 function clampAndLoadPiece(m: PreparedMotion, hot: Float64Array, h: number): void {
-  const length = m.seg[hot[h + H_SEGMENT]! * SEG_STRIDE + SEG_LENGTH]!;
+  const i = hot[h + H_SEGMENT]!;
+  const length = m.seg[i * SEG_STRIDE + SEG_LENGTH]!;
   let s = hot[h + H_S]!;
   if (s > length) s = length;
   else if (s < 0) s = 0;
   hot[h + H_S] = s;
-  if (!(s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!)) writePiece(m, hot[h + H_SEGMENT]!, hot, h + H_S, h + H_PIECE, h + H_S1);
+  if (s >= hot[h + H_PIECE]! && s < hot[h + H_S1]!) return;
+  if (s === 0 && !hasPieces(m, i)) writeStartPiece(hot, h + H_PIECE, h + H_S1);
+  else writePiece(m, i, hot, h + H_S, h + H_PIECE, h + H_S1);
+}
+
+/**
+ * At the very start of a segment u is 0, and that needs no arc-length table: a segment's first
+ * piece starts at s = 0 with c0 = u(0) = 0 exactly (timing/inverse-table.ts interpolates at σ = 0),
+ * so this piece (σ = 0, every coefficient 0) gives the same u, bit for bit. Its window [0, 0) holds
+ * no s, so the next s loads the real piece. An open poses every object at t = 0, most of them at a
+ * segment's start: their tables are built when the playhead moves on (or ahead of it), not in the open.
+ */
+function writeStartPiece(hot: Float64Array, pieceAt: number, endAt: number): void {
+  for (let k = 0; k < PIECE_STRIDE; k++) hot[pieceAt + k] = 0;
+  hot[endAt] = 0;
 }
 
 function slerp(hot: Float64Array, r: number, f: number, out: PoseArray, q: number): void {

@@ -73,12 +73,37 @@ describe('arc-length pieces derived from a segment shape', () => {
     expect(built(m)).toEqual([false, false, false, true, false, false, false]);
     expect(m.pieceShape[3]).toBeGreaterThan(1);
     expect(m.storedPieces.length).toBe(0);
-    // Leaving and entering it again (a seek back into it) builds nothing more for it.
+    // Leaving and entering it again (a seek back into it) builds nothing more for it; the very
+    // start of segment 0 (t = 0) needs no table, a moment later does.
     const shape = m.pieceShape[3];
     evaluatePose(m, 0, new Float64Array(POSE_STRIDE), 0);
+    expect(built(m)).toEqual([false, false, false, true, false, false, false]);
+    evaluatePose(m, 0.01, new Float64Array(POSE_STRIDE), 0);
     evaluatePose(m, m.seg[so + SEG_START]! + m.seg[so + SEG_DURATION]! / 3, new Float64Array(POSE_STRIDE), 0);
     expect(built(m)).toEqual([true, false, false, true, false, false, false]);
     expect(m.pieceShape[3]).toBe(shape);
+  });
+
+  it('poses an object at the very start of a segment without its table, bit for bit as with it, and builds it a moment later', () => {
+    fc.assert(fc.property(objectArb(2, 8), fc.boolean(), (object, smooth) => {
+      const o: SceneObject = smooth ? { ...object, interpolation: { ...object.interpolation, ease: 'smooth' } } : object;
+      const lazy = prepareMotion(o), eager = prepareMotion(o);
+      ensureAllPieces(eager);
+      const a = new Float64Array(POSE_STRIDE), b = new Float64Array(POSE_STRIDE);
+      for (let i = 0; i < lazy.keyCount - 1; i++) {
+        const t = lazy.seg[i * SEG_STRIDE + SEG_START]!;
+        if (!(lazy.seg[i * SEG_STRIDE + SEG_DURATION]! > 0)) continue;
+        evaluatePose(lazy, t, a, 0);
+        evaluatePose(eager, t, b, 0);
+        for (let k = 0; k < POSE_STRIDE; k++) expect(Object.is(a[k], b[k])).toBe(true);
+        expect(hasPieces(lazy, i)).toBe(false);
+        const later = t + lazy.seg[i * SEG_STRIDE + SEG_DURATION]! / 7;
+        evaluatePose(lazy, later, a, 0);
+        evaluatePose(eager, later, b, 0);
+        expect(Array.from(a)).toEqual(Array.from(b));
+        if (later > t) expect(hasPieces(lazy, i)).toBe(true); // a segment too short for a later double is all start
+      }
+    }), { numRuns: 150 });
   });
 
   it('a played-through scene keeps one int per segment for its pieces, not its tables (the heap of issue 17)', () => {
