@@ -64,4 +64,39 @@ describe('Editor: played frames build ahead of the playhead', () => {
     expect(requests.counts.tables).toBeGreaterThan(0);
     expect(requests.counts.filled).toBeGreaterThan(0);
   });
+
+  it('standing (idle time after an open), the worker takes the segments at the playhead, and the rest of the reach is built here', () => {
+    // Fast objects: their first segments end well within the worker's first second.
+    const fast = createScene(scene(40).objects.map((o) => ({ ...o, keyframes: o.keyframes.map((k) => ({ ...k, speed: k.speed * 6 })) })));
+    const t = new TestEditor(fast);
+    const queue: AheadBatch[] = [];
+    const requests = new AheadRequests((batch) => queue.push(batch));
+    t.editor.aheadRequests = requests;
+    // The open poses t = 0 without tables: nothing is built yet.
+    expect(builtWithin(t, 0, 0)).toBe(false);
+    t.editor.buildAhead(1000, 3);
+    // Every segment at the playhead was handed to the worker; those that end within its first
+    // second are not built here (the later ones overlap the reach built here as well)…
+    expect(requests.counts.tables).toBeGreaterThanOrEqual(40);
+    const motion = t.editor.motion;
+    let leftToWorker = 0;
+    for (let i = 0; i < motion.count; i++) {
+      const m = motion.motion(i);
+      const end = m.keyCount > 2 ? m.seg[SEG_STRIDE + SEG_START]! : m.durationSec;
+      if (end < 1) {
+        expect(hasPieces(m, 0)).toBe(false);
+        leftToWorker++;
+      }
+    }
+    expect(leftToWorker).toBeGreaterThan(0);
+    expect(builtWithin(t, 1.01, 3)).toBe(true);
+    // …and its answers build them; later segments (1–3 s ahead) were built here.
+    const built = new BuiltTables();
+    for (const batch of queue.splice(0)) {
+      answerBatch(batch, built);
+      requests.receive(batch);
+    }
+    expect(builtWithin(t, 0, 3)).toBe(true);
+  });
 });
+

@@ -27,7 +27,7 @@ import type { Ease, Interpolation, Keyframe, ObjectId, PrimitiveType, SceneDocum
 import { keyArrivalSec } from '../core/motion/query.ts';
 import { LOOK_STRIDE } from '../core/motion/look.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
-import { SegmentsAhead } from '../core/motion/ahead.ts';
+import { AHEAD_STEP_SEC_ELSEWHERE, SegmentsAhead } from '../core/motion/ahead.ts';
 import type { AheadRequests } from '../core/motion/tables-elsewhere.ts';
 import { round3 } from '../core/math/round.ts';
 import type { Changes, EditorApi, KeyAt, PlayState, SceneSettings } from '../ui/editor-api.ts';
@@ -1064,12 +1064,19 @@ export class Editor<V extends View = View> implements EditorApi {
   buildAhead(ms: number, reachSec = 1): number {
     const deadline = performance.now() + ms;
     const direction = this.player.state === 'playing-backward' ? -1 : 1;
-    // Only while playing: standing, idle time builds here in its slices as before, and the worker
-    // stays idle, so an edit's tasks do not share the cores with it on a busy machine (e2e/scale:
-    // the edits right after play took 75–141 ms beside a worker building 3 s ahead, at load 9).
+    // The worker builds the tables ahead while playing. Standing, it takes only the segments at the
+    // playhead (the scan's first step): after an open none of them is built (the open poses t = 0
+    // without tables, evaluate.ts), and Play would build them all in its first frames (e2e/scale:
+    // 1.1 s to the first whole frame). Further ahead, idle time builds here in its slices as before,
+    // so an edit's tasks do not share the cores with a worker building 3 s ahead on a busy machine
+    // (e2e/scale: the edits right after play took 75–141 ms beside one, at load 9).
     const requests = this.player.playing ? this.aheadRequests : undefined;
     let until = deadline;
     const more = () => performance.now() < until;
+    let built = 0;
+    if (requests === undefined && this.aheadRequests !== undefined) {
+      built = this.ahead.run(this.motion, this.player.timeSec, direction, Math.min(reachSec, AHEAD_STEP_SEC_ELSEWHERE), more, this.aheadRequests);
+    }
     if (requests !== undefined) {
       // The pieces first: the records wait for them since this frame. As many as the time allows
       // (up to the workers' limit): handing one over costs the page about a third of deriving it
@@ -1079,7 +1086,7 @@ export class Editor<V extends View = View> implements EditorApi {
       // The scan for the tables ahead: a third of the time (it mostly hands them over).
       until = performance.now() + ms / 3;
     }
-    return this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, more, requests);
+    return built + this.ahead.run(this.motion, this.player.timeSec, direction, reachSec, more, requests);
   }
 
   /**
