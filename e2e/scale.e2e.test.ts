@@ -125,8 +125,8 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
   it('plays right after the open, through the keys most objects reach first, with no main-thread task over 50 ms on an unloaded machine', async () => {
     // The frames are evaluated and posed, not drawn. Many objects reach a key in the same few
     // frames (1–4 s into this scene): each then enters a segment whose arc-length table was not
-    // built (the open builds those at the playhead only), and every object changes piece about
-    // twice a second. Workers build those tables and derive those pieces ahead of the playhead
+    // built (the open builds none; standing, the worker builds those at the playhead), and every
+    // object changes piece about twice a second. Workers build those tables and derive those pieces ahead of the playhead
     // (core/motion/tables-elsewhere.ts); the frames hand the work over and take the answers, and
     // each played frame is evaluated in slices (Editor.playSliceMs).
     let frames = 0;
