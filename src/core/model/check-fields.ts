@@ -4,7 +4,7 @@
 import { describeValue, displayPath, joinPath, plural, SceneError } from './errors.ts';
 import { base64Length, decodeBase64 } from './base64.ts';
 import { sha256Hex } from './sha256.ts';
-import type { BytesField, Field, ListField, RecordField, StringField, Vec3Field } from './schema-dsl.ts';
+import type { BytesField, Field, ListField, LiteralField, RecordField, StringField } from './schema-dsl.ts';
 
 /** Errors beyond this many are counted, not kept: a broken 64 MB file must not make 10⁷ errors. */
 export const MAX_ERRORS = 1000;
@@ -93,113 +93,204 @@ export const COLOR_PATTERN = /^#[0-9a-fA-F]{6}$/;
 
 const has = (o: JsonObject, key: string): boolean => Object.hasOwn(o, key);
 
+/** What a missing value becomes: decided once per field, in the order the format's rules give. */
+type Missing = 'record-defaults' | 'default-from' | 'default' | 'default-copy' | 'absent' | 'error';
+
+/**
+ * One field as the walk reads it, made once per field of the schema. The schema's Field objects
+ * have a shape per kind, so reading them in the loop over 10⁷ values was megamorphic; every Slot
+ * has the same shape, with what each kind needs (and neutral values for the others).
+ */
+class Slot {
+  readonly kind: Field['kind'];
+  readonly missing: Missing;
+  readonly fallback: unknown;
+  readonly min: number;
+  readonly max: number;
+  readonly exclusiveMin: boolean;
+  readonly limit: number;
+  readonly values: readonly string[];
+  readonly minLength: number;
+  readonly maxLength: number | undefined;
+  readonly pattern: RegExp | undefined;
+  /** A record's own fields, or a list's item's. */
+  readonly plan: Plan | undefined;
+
+  constructor(readonly field: Field) {
+    this.kind = field.kind;
+    const fallback: unknown = 'default' in field ? field.default : undefined;
+    this.fallback = fallback;
+    this.missing = field.kind === 'record' && !field.required && field.absentWhenMissing !== true ? 'record-defaults'
+      : field.kind === 'string' && field.defaultFrom !== undefined ? 'default-from'
+        : fallback !== undefined ? (Array.isArray(fallback) ? 'default-copy' : 'default')
+          : !field.required ? 'absent' : 'error';
+    const numeric = field.kind === 'number' || field.kind === 'integer';
+    this.min = numeric ? field.min : 0;
+    this.max = numeric ? field.max : 0;
+    this.exclusiveMin = field.kind === 'number' && field.exclusiveMin === true;
+    this.limit = field.kind === 'vec3' || field.kind === 'id-or-point' ? field.limit : 0;
+    this.values = field.kind === 'enum' ? field.values : [];
+    this.minLength = field.kind === 'string' ? field.minLength : 0;
+    this.maxLength = field.kind === 'string' ? field.maxLength : undefined;
+    this.pattern = field.kind === 'string' ? field.pattern : undefined;
+    this.plan = field.kind === 'record' ? planOf(field) : field.kind === 'list' ? planOf(field.item) : undefined;
+  }
+}
+
+/** A record's fields as arrays (names and slots in the schema's order), made once per record kind. */
+class Plan {
+  readonly names: string[] = [];
+  readonly slots: Slot[] = [];
+  readonly known: ReadonlySet<string>;
+
+  constructor(readonly field: RecordField) {
+    for (const [name, f] of Object.entries(field.fields)) {
+      this.names.push(name);
+      this.slots.push(slotOf(f));
+    }
+    this.known = new Set(this.names);
+  }
+}
+
+const slots = new WeakMap<Field, Slot>();
+const plans = new WeakMap<RecordField, Plan>();
+
+function slotOf(field: Field): Slot {
+  let s = slots.get(field);
+  if (s === undefined) slots.set(field, s = new Slot(field));
+  return s;
+}
+
+function planOf(field: RecordField): Plan {
+  let p = plans.get(field);
+  if (p === undefined) plans.set(field, p = new Plan(field));
+  return p;
+}
+
+/**
+ * Where a value sits is handed down as its container's place and its key (null: the place
+ * itself), and joined into a Where only when something is reported or a container needs it for
+ * its own values: a valid record allocates no path for its numbers, strings and points.
+ */
+type Key = string | number | null;
+
+const at = (parent: Where, key: Key): Where => (key === null ? parent : child(parent, key));
+
 /**
  * Checks `value` against `field`; returns the checked value or INVALID (after reporting why).
  * `checked` holds the fields of the same record checked so far (a default may come from one).
  */
 export function checkField(field: Field, value: unknown, path: Where, r: Report, checked: JsonObject, unchecked?: ListField): Checked {
-  if (value === undefined) {
-    if (field.kind === 'record' && !field.required && field.absentWhenMissing !== true) return checkRecord(field, {}, path, r);
-    if (field.kind === 'string' && field.defaultFrom !== undefined) return defaultFrom(field, field.defaultFrom, path, r, checked);
-    if ('default' in field && field.default !== undefined) {
-      return Array.isArray(field.default) ? [...field.default] : field.default;
-    }
-    if (!field.required) return ABSENT;
-    r.add(path, `is missing (must be ${expected(field)})`);
-    return INVALID;
-  }
-  const bad = (): typeof INVALID => refuse(field, value, path, r);
-  switch (field.kind) {
-    case 'literal':
-      return value === field.value ? value : bad();
-    case 'integer':
-      return typeof value === 'number' && Number.isInteger(value) && value >= field.min && value <= field.max
-        ? value + 0 : bad();
+  return checkSlot(slotOf(field), value, path, null, r, checked, unchecked);
+}
+
+function checkSlot(s: Slot, value: unknown, parent: Where, key: Key, r: Report, checked: JsonObject, unchecked: ListField | undefined): Checked {
+  if (value === undefined) return missingValue(s, parent, key, r, checked);
+  switch (s.kind) {
     case 'number':
       // `+ 0` turns -0 into 0, so what is read always writes back the same.
-      return typeof value === 'number' && Number.isFinite(value) && value <= field.max
-        && (field.exclusiveMin === true ? value > field.min : value >= field.min)
-        ? value + 0 : bad();
-    case 'color':
-      return typeof value === 'string' && COLOR_PATTERN.test(value) ? value : bad();
-    case 'boolean':
-      return typeof value === 'boolean' ? value : bad();
+      return typeof value === 'number' && Number.isFinite(value) && value <= s.max
+        && (s.exclusiveMin ? value > s.min : value >= s.min)
+        ? value + 0 : refuse(s.field, value, at(parent, key), r);
+    case 'enum':
+      return typeof value === 'string' && s.values.includes(value) ? value : refuse(s.field, value, at(parent, key), r);
+    case 'vec3':
+      return checkVec3(s, value, parent, key, r);
     case 'string':
-      if (typeof value !== 'string' || value.length < field.minLength) return bad();
+      if (typeof value !== 'string' || value.length < s.minLength) return refuse(s.field, value, at(parent, key), r);
       // The length, not the text: an id of 10 million characters gets a one-line message at once.
-      if (field.maxLength !== undefined && value.length > field.maxLength) {
-        r.add(path, `must be a string of at most ${field.maxLength} characters (got ${value.length} characters)`);
+      if (s.maxLength !== undefined && value.length > s.maxLength) {
+        r.add(at(parent, key), `must be a string of at most ${s.maxLength} characters (got ${value.length} characters)`);
         return INVALID;
       }
-      return field.pattern === undefined || field.pattern.test(value) ? value : bad();
-    case 'bytes':
-      return checkBytes(field, value, path, r, bad, checked);
-    case 'enum':
-      return typeof value === 'string' && field.values.includes(value) ? value : bad();
-    case 'vec3':
-      return checkVec3(field, value, path, r, bad);
-    case 'id-or-point':
-      if (typeof value === 'string') return value.length > 0 ? value : bad();
-      return checkVec3({ ...field, kind: 'vec3', required: true }, value, path, r, bad);
+      return s.pattern === undefined || s.pattern.test(value) ? value : refuse(s.field, value, at(parent, key), r);
     case 'record':
-      return checkRecord(field, value, path, r, unchecked);
+      return walkRecord(s.plan!, value, at(parent, key), r, unchecked);
     case 'list':
-      return checkList(field, value, path, r, unchecked);
+      return checkList(s.field as ListField, s.plan!, value, at(parent, key), r, unchecked);
+    case 'literal':
+      return value === (s.field as LiteralField).value ? value : refuse(s.field, value, at(parent, key), r);
+    case 'integer':
+      return typeof value === 'number' && Number.isInteger(value) && value >= s.min && value <= s.max
+        ? value + 0 : refuse(s.field, value, at(parent, key), r);
+    case 'color':
+      return typeof value === 'string' && COLOR_PATTERN.test(value) ? value : refuse(s.field, value, at(parent, key), r);
+    case 'boolean':
+      return typeof value === 'boolean' ? value : refuse(s.field, value, at(parent, key), r);
+    case 'bytes':
+      return checkBytes(s.field as BytesField, value, parent, key, r, checked);
+    case 'id-or-point':
+      if (typeof value === 'string') return value.length > 0 ? value : refuse(s.field, value, at(parent, key), r);
+      return checkVec3(s, value, parent, key, r);
   }
 }
 
-/**
- * A missing string that takes a sibling's value (the name takes the id) obeys its own limits too.
- * A sibling that was itself refused is not in `checked`: it reported its own error.
- */
+function missingValue(s: Slot, parent: Where, key: Key, r: Report, checked: JsonObject): Checked {
+  switch (s.missing) {
+    case 'absent': return ABSENT;
+    case 'default': return s.fallback;
+    case 'default-copy': return [...(s.fallback as readonly unknown[])];
+    case 'record-defaults': return walkRecord(s.plan!, {}, at(parent, key), r, undefined);
+    case 'default-from': return defaultFrom(s.field as StringField, parent, key, r, checked);
+    case 'error':
+      r.add(at(parent, key), `is missing (must be ${expected(s.field)})`);
+      return INVALID;
+  }
+}
+
 /** Reports that `value` is not what `field` must be. */
 function refuse(field: Field, value: unknown, path: Where, r: Report): typeof INVALID {
   r.add(path, `must be ${expected(field)} (got ${describeValue(value)})`);
   return INVALID;
 }
 
-function defaultFrom(field: StringField, source: string, path: Where, r: Report, checked: JsonObject): Checked {
+/**
+ * A missing string that takes a sibling's value (the name takes the id) obeys its own limits too.
+ * A sibling that was itself refused is not in `checked`: it reported its own error.
+ */
+function defaultFrom(field: StringField, parent: Where, key: Key, r: Report, checked: JsonObject): Checked {
+  const source = field.defaultFrom!;
   const from = has(checked, source) ? checked[source] : undefined;
   if (typeof from !== 'string') return INVALID;
   if (field.maxLength !== undefined && from.length > field.maxLength) {
-    r.add(path, `is missing, so it takes the ${source}, which is longer than the ${field.maxLength} characters allowed here (got ${from.length} characters)`);
+    r.add(at(parent, key), `is missing, so it takes the ${source}, which is longer than the ${field.maxLength} characters allowed here (got ${from.length} characters)`);
     return INVALID;
   }
   return from;
 }
 
-function checkVec3(field: Vec3Field, value: unknown, path: Where, r: Report, bad: () => typeof INVALID): Checked {
-  if (!Array.isArray(value)) return bad();
+/** A point (a vec3, or the point of an id-or-point): three numbers within ±limit, -0 read as 0. */
+function checkVec3(s: Slot, value: unknown, parent: Where, key: Key, r: Report): Checked {
+  if (!Array.isArray(value)) return refuse(s.field, value, at(parent, key), r);
   if (value.length !== 3) {
-    r.add(path, `must be an array of 3 finite numbers (got ${plural(value.length, 'item')})`);
+    r.add(at(parent, key), `must be an array of 3 finite numbers (got ${plural(value.length, 'item')})`);
     return INVALID;
   }
-  let ok = true;
-  const out = [0, 0, 0];
+  const x: unknown = value[0], y: unknown = value[1], z: unknown = value[2];
+  const limit = s.limit;
+  if (typeof x === 'number' && Math.abs(x) <= limit && typeof y === 'number' && Math.abs(y) <= limit
+    && typeof z === 'number' && Math.abs(z) <= limit) return [x + 0, y + 0, z + 0];
+  const path = at(parent, key);
   for (let i = 0; i < 3; i++) {
     const c: unknown = value[i];
-    if (typeof c === 'number' && Math.abs(c) <= field.limit) {
-      out[i] = c + 0;
-      continue;
-    }
+    if (typeof c === 'number' && Math.abs(c) <= limit) continue;
     r.add(child(path, i), Number.isFinite(c) && typeof c === 'number'
-      ? `must be a number from ${-field.limit} to ${field.limit} (got ${describeValue(c)})`
+      ? `must be a number from ${-limit} to ${limit} (got ${describeValue(c)})`
       : `must be a finite number (got ${describeValue(c)})`);
-    ok = false;
   }
-  return ok ? out : INVALID;
+  return INVALID;
 }
 
-function checkBytes(field: BytesField, value: unknown, path: Where, r: Report, bad: () => typeof INVALID, checked: JsonObject): Checked {
-  if (typeof value !== 'string') return bad();
+function checkBytes(field: BytesField, value: unknown, parent: Where, key: Key, r: Report, checked: JsonObject): Checked {
+  if (typeof value !== 'string') return refuse(field, value, at(parent, key), r);
   // The size before the work: a 400 MB text is refused at once, not decoded first.
   if (base64Length(value) > field.maxBytes) {
-    r.add(path, `must be at most ${field.maxBytes / 2 ** 20} MB (got ${(base64Length(value) / 2 ** 20).toFixed(1)} MB)`);
+    r.add(at(parent, key), `must be at most ${field.maxBytes / 2 ** 20} MB (got ${(base64Length(value) / 2 ** 20).toFixed(1)} MB)`);
     return INVALID;
   }
   const out = decodeBase64(value);
   if (typeof out === 'string') {
-    r.add(path, out);
+    r.add(at(parent, key), out);
     return INVALID;
   }
   // A hash that was itself refused is not in `checked`: it reported its own error.
@@ -208,7 +299,7 @@ function checkBytes(field: BytesField, value: unknown, path: Where, r: Report, b
   if (hashIn !== undefined && typeof hash === 'string') {
     const actual = sha256Hex(out);
     if (actual !== hash) {
-      r.add(sibling(path, hashIn), `does not match its bytes (their SHA-256 is ${actual})`);
+      r.add(key === null ? sibling(parent, hashIn) : child(parent, hashIn), `does not match its bytes (their SHA-256 is ${actual})`);
       return INVALID;
     }
   }
@@ -221,40 +312,58 @@ function sibling(path: Where, name: string): Where {
   return `${path.slice(0, path.lastIndexOf('.') + 1)}${name}`;
 }
 
-/** Each record's fields as a list, made once per record kind (not once per record checked). */
-const fieldLists = new WeakMap<RecordField, readonly (readonly [string, Field])[]>();
-const fieldsOf = (field: RecordField): readonly (readonly [string, Field])[] => {
-  let list = fieldLists.get(field);
-  if (list === undefined) fieldLists.set(field, list = Object.entries(field.fields));
-  return list;
-};
-
 /**
  * `unchecked`: a list whose items are taken as they are (their checks run elsewhere, as the
  * loading workers check a big file's objects a chunk at a time); the list itself, its length and
  * its unique ids are checked.
  */
 export function checkRecord(field: RecordField, value: unknown, path: Where, r: Report, unchecked?: ListField): Checked {
-  if (!isPlainObject(value)) return refuse(field, value, path, r);
+  return walkRecord(planOf(field), value, path, r, unchecked);
+}
+
+function walkRecord(plan: Plan, value: unknown, path: Where, r: Report, unchecked: ListField | undefined): Checked {
+  if (!isPlainObject(value)) return refuse(plan.field, value, path, r);
   const out: JsonObject = {};
   let ok = true;
-  for (const [name, f] of fieldsOf(field)) {
-    const v = checkField(f, has(value, name) ? value[name] : undefined, child(path, name), r, out, unchecked);
-    if (v === INVALID) ok = false;
-    else if (v !== ABSENT) out[name] = v;
+  const names = plan.names, fieldSlots = plan.slots;
+  for (let i = 0; i < names.length; i++) {
+    const name = names[i]!;
+    // An own field only: the lookup first, and hasOwn only for what it found (most fields are absent).
+    let v: unknown = value[name];
+    if (v !== undefined && !has(value, name)) v = undefined;
+    const c = checkSlot(fieldSlots[i]!, v, path, name, r, out, unchecked);
+    if (c === INVALID) ok = false;
+    else if (c !== ABSENT) out[name] = c;
   }
+  if (hasUnknownKeys(plan, value) && !keepExtra(plan, value, path, r, out)) ok = false;
+  return ok ? out : INVALID;
+}
+
+/**
+ * Whether the record may hold fields the schema does not know. for-in visits every key
+ * Object.keys gives (and inherited ones), without building an array: a record of known fields only
+ * answers false here, and the others take keepExtra's exact walk.
+ */
+function hasUnknownKeys(plan: Plan, value: JsonObject): boolean {
+  for (const key in value) if (!plan.known.has(key)) return true;
+  return false;
+}
+
+/** Unknown fields go into `extra`, checked as JSON; false when one of them is not. */
+function keepExtra(plan: Plan, value: JsonObject, path: Where, r: Report, out: JsonObject): boolean {
+  let ok = true;
   const extra: [string, unknown][] = [];
   for (const key of Object.keys(value)) {
-    if (has(field.fields, key)) continue;
+    if (has(plan.field.fields, key)) continue;
     if (checkJson(value[key], child(path, key), r, 1, new Set())) extra.push([key, copyJson(value[key])]);
     else ok = false; // and not copied: it may be cyclic
   }
   // fromEntries defines own properties, so a key such as "__proto__" stays data.
   if (extra.length > 0) out['extra'] = Object.fromEntries(extra);
-  return ok ? out : INVALID;
+  return ok;
 }
 
-function checkList(field: ListField, value: unknown, path: Where, r: Report, unchecked?: ListField): Checked {
+function checkList(field: ListField, itemPlan: Plan, value: unknown, path: Where, r: Report, unchecked: ListField | undefined): Checked {
   if (!Array.isArray(value)) return refuse(field, value, path, r);
   if (value.length > field.maxItems) {
     r.add(path, `must have at most ${plural(field.maxItems, field.itemNoun)} (got ${value.length})`);
@@ -265,21 +374,22 @@ function checkList(field: ListField, value: unknown, path: Where, r: Report, unc
     r.add(path, `must have at least ${plural(field.minItems, field.itemNoun)} (got ${value.length})`);
     ok = false;
   }
-  const seen = new Map<string, number>();
+  const key = field.uniqueBy;
+  const seen = key === undefined ? undefined : new Map<string, number>();
+  const taken = field === unchecked;
   const out: unknown[] = [];
   for (let i = 0; i < value.length; i++) {
-    const itemPath = child(path, i);
-    const v: unknown = field === unchecked ? value[i] : checkRecord(field.item, value[i], itemPath, r);
+    const v: unknown = taken ? value[i] : walkRecord(itemPlan, value[i], child(path, i), r, undefined);
     if (v === INVALID) ok = false;
     else out.push(v);
-    const key = field.uniqueBy;
+    if (seen === undefined) continue;
     const item: unknown = value[i];
-    if (key !== undefined && isPlainObject(item) && typeof item[key] === 'string' && item[key] !== '') {
-      const id = item[key];
+    if (isPlainObject(item) && typeof item[key!] === 'string' && item[key!] !== '') {
+      const id = item[key!] as string;
       const first = seen.get(id);
       if (first === undefined) seen.set(id, i);
       else {
-        r.add(child(itemPath, key), `${describeValue(id)} is already the ${key} of ${joinPath(pathText(path), first)}`);
+        r.add(child(child(path, i), key!), `${describeValue(id)} is already the ${key} of ${joinPath(pathText(path), first)}`);
         ok = false;
       }
     }
