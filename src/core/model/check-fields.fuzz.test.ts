@@ -225,6 +225,20 @@ describe('the schema walk gives exactly what main\'s walk gave', () => {
     expectSameWalk(sceneSchema, { format: 'inbetween.scene', version: 2, objects }, '', sceneSchema.fields.objects);
   });
 
+  it('for valid lists longer than those made at their size, and for lists with holes', () => {
+    for (const length of [1023, 1024, 1025, 1100]) {
+      const keys = Array.from({ length }, (_, i) => ({ position: [i, -0, 0], speed: 1 + (i % 3) }));
+      expectSameWalk(objectSchema, { id: 'o1', type: 'cube', keyframes: keys }, child('objects', 0));
+      const objects = Array.from({ length }, (_, i) => ({ id: `o${i}`, type: 'cone', keyframes: [{ position: [0, 0, i] }] }));
+      expectSameWalk(sceneSchema, { format: 'inbetween.scene', version: 2, objects }, '');
+      expectSameWalk(sceneSchema, { format: 'inbetween.scene', version: 2, objects }, '', sceneSchema.fields.objects);
+    }
+    const sparse: unknown[] = [{ id: 'a', type: 'cube', keyframes: [{ position: [0, 0, 0] }] }];
+    sparse[2] = { id: 'b', type: 'cube', keyframes: [{ position: [1, 0, 0] }] };
+    expectSameWalk(sceneSchema, { format: 'inbetween.scene', version: 2, objects: sparse }, '');
+    expectSameWalk(sceneSchema, { format: 'inbetween.scene', version: 2, objects: sparse }, '', sceneSchema.fields.objects);
+  });
+
   it('for schemas the scene does not use: a name longer than its source allows, bytes whose hash sits beside them', () => {
     const wide = record('Wide', { id: text({ maxLength: 500 }, 'id'), name: text({ maxLength: 10, defaultFrom: 'id' }, 'name') }, {}, 'wide');
     for (const id of ['short', 'x'.repeat(11), 7]) expectSameWalk(wide, { id }, 'w');

@@ -141,14 +141,15 @@ class Slot {
 class Plan {
   readonly names: string[] = [];
   readonly slots: Slot[] = [];
-  readonly known: ReadonlySet<string>;
+  /** The names as keys of a prototype-less object ("__proto__" is not one of them): a look-up per key read. */
+  readonly known = Object.create(null) as Record<string, true | undefined>;
 
   constructor(readonly field: RecordField) {
     for (const [name, f] of Object.entries(field.fields)) {
       this.names.push(name);
       this.slots.push(slotOf(f));
+      this.known[name] = true;
     }
-    this.known = new Set(this.names);
   }
 }
 
@@ -331,7 +332,9 @@ function walkRecord(plan: Plan, value: unknown, path: Where, r: Report, unchecke
     // An own field only: the lookup first, and hasOwn only for what it found (most fields are absent).
     let v: unknown = value[name];
     if (v !== undefined && !has(value, name)) v = undefined;
-    const c = checkSlot(fieldSlots[i]!, v, path, name, r, out, unchecked);
+    const s = fieldSlots[i]!;
+    if (v === undefined && s.missing === 'absent') continue; // most optional fields of most records
+    const c = checkSlot(s, v, path, name, r, out, unchecked);
     if (c === INVALID) ok = false;
     else if (c !== ABSENT) out[name] = c;
   }
@@ -345,7 +348,7 @@ function walkRecord(plan: Plan, value: unknown, path: Where, r: Report, unchecke
  * answers false here, and the others take keepExtra's exact walk.
  */
 function hasUnknownKeys(plan: Plan, value: JsonObject): boolean {
-  for (const key in value) if (!plan.known.has(key)) return true;
+  for (const key in value) if (plan.known[key] !== true) return true;
   return false;
 }
 
@@ -363,6 +366,9 @@ function keepExtra(plan: Plan, value: JsonObject, path: Where, r: Report, out: J
   return ok;
 }
 
+/** Lists up to this long are made at their size. */
+const SIZED_LIST = 1024;
+
 function checkList(field: ListField, itemPlan: Plan, value: unknown, path: Where, r: Report, unchecked: ListField | undefined): Checked {
   if (!Array.isArray(value)) return refuse(field, value, path, r);
   if (value.length > field.maxItems) {
@@ -377,10 +383,15 @@ function checkList(field: ListField, itemPlan: Plan, value: unknown, path: Where
   const key = field.uniqueBy;
   const seen = key === undefined ? undefined : new Map<string, number>();
   const taken = field === unchecked;
-  const out: unknown[] = [];
+  // Made at its size (a list that grows by push keeps room for 17 items, memory the collector
+  // then moves for every object's keys); only a long one grows, as `new Array(100_000)` would be
+  // a slow dictionary array. The list is returned only when every item passed, so full either way.
+  const sized = value.length <= SIZED_LIST;
+  const out: unknown[] = sized ? new Array<unknown>(value.length) : [];
   for (let i = 0; i < value.length; i++) {
     const v: unknown = taken ? value[i] : walkRecord(itemPlan, value[i], child(path, i), r, undefined);
     if (v === INVALID) ok = false;
+    else if (sized) out[i] = v;
     else out.push(v);
     if (seen === undefined) continue;
     const item: unknown = value[i];
