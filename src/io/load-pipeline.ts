@@ -47,9 +47,14 @@ export type LoadMessage =
 
 export type Post = (message: LoadMessage, transfer?: Transferable[]) => void;
 
-/** A chunk holds this many keys at most (or one object, if that has more): its hand-over stays short. */
-export const CHUNK_KEYS = 10_000;
-export const CHUNK_OBJECTS = 1_000;
+/**
+ * A chunk holds this many keys at most (or one object, if that has more): its hand-over stays
+ * short. Taking a chunk in is the page's task (JSON.parse of its records, the unpacking): beside
+ * two workers that check and prepare at full speed on two cores it stretches 3× (e2e/scale,
+ * 100,000 objects: 58–68 ms for chunks of 10,000 keys once the check got faster), so half that.
+ */
+export const CHUNK_KEYS = 5_000;
+export const CHUNK_OBJECTS = 500;
 /** Shares of the progress bar: reading, then parsing and checking, then preparing (counted by the page, as chunks arrive). */
 const READ_DONE = 0.05;
 export const CHECK_DONE = 0.25;

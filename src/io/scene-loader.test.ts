@@ -208,10 +208,11 @@ describe('runLoad with helpers', () => {
     const { outcome } = await withHelpers(JSON.stringify(one), 1);
     expect(outcome).toEqual({ kind: 'refused', errors: [`objects[${CHUNK_OBJECTS + 7}].keyframes[0].position[1]: must be a number from -1000000000 to 1000000000 (got 1.7976931348623157e+308)`] });
     // A key twice in an object (found in the text, once the helpers have their chunks).
-    const twice = textOf(sceneOf(objects)).replace('"id": "o2500"', '"id": "o2500", "id": "o2500"');
+    const late = 2 * CHUNK_OBJECTS + CHUNK_OBJECTS / 2; // in the third chunk
+    const twice = textOf(sceneOf(objects)).replace(`"id": "o${late}"`, `"id": "o${late}", "id": "o${late}"`);
     const parsed = parseScene(twice);
     if (parsed.ok) throw new Error('the test file should be refused');
-    expect(parsed.errors.map(String)).toEqual([expect.stringMatching(/^objects\[2500\]: duplicate key "id" at line \d+/)]);
+    expect(parsed.errors.map(String)).toEqual([expect.stringMatching(new RegExp(`^objects\\[${late}\\]: duplicate key "id" at line \\d+`))]);
     expect((await withHelpers(twice, 1)).outcome).toEqual({ kind: 'refused', errors: parsed.errors.map(String) });
   });
 
