@@ -977,7 +977,7 @@ export class Editor<V extends View = View> implements EditorApi {
    */
   advance(nowMs: number): void {
     if (!this.player.playing) return;
-    if (this.playing !== undefined) {
+    if (this.playedFrame !== undefined) {
       this.continuePlayedFrame(performance.now() + Editor.playSliceMs);
       return;
     }
@@ -1003,20 +1003,20 @@ export class Editor<V extends View = View> implements EditorApi {
    */
   static playSliceMs = 12;
   /** The played frame being evaluated in slices: its time, the buffer it fills, the next object. */
-  private playing: { t: number; buffer: Float32Array; next: number; holds: number; changes: SessionChanges; startMs: number } | undefined;
+  private playedFrame: { t: number; buffer: Float32Array; next: number; holds: number; changes: SessionChanges; startMs: number } | undefined;
 
   private playFrameInSlices(changes: SessionChanges): void {
     this.stopSlices();
     if (this.sliceBuffer.length < this.poses.length) this.sliceBuffer = new Float32Array(this.poses.length);
     const buffer = this.sliceBuffer;
     this.posedAt = NaN; // until the frame is whole, the poses shown are of the frame before
-    this.playing = { t: this.player.timeSec, buffer, next: 0, holds: this.motion.beginEvaluate(buffer), changes, startMs: performance.now() };
+    this.playedFrame = { t: this.player.timeSec, buffer, next: 0, holds: this.motion.beginEvaluate(buffer), changes, startMs: performance.now() };
     this.continuePlayedFrame(performance.now() + Editor.playSliceMs);
   }
 
   /** Evaluates the played frame on until `deadline`; once every object is posed, the view takes the frame. */
   private continuePlayedFrame(deadline: number): void {
-    const job = this.playing!;
+    const job = this.playedFrame!;
     const motion = this.motion, n = motion.count;
     const t0 = performance.now();
     // The clock is read every 512 objects: an object that enters a new segment costs microseconds.
@@ -1031,7 +1031,7 @@ export class Editor<V extends View = View> implements EditorApi {
       return;
     }
     motion.evaluateLookAts(job.t, job.buffer);
-    this.playing = undefined;
+    this.playedFrame = undefined;
     this.sliceBuffer = this.poses;
     this.poses = job.buffer;
     this.posedAt = job.t;
@@ -1159,7 +1159,7 @@ export class Editor<V extends View = View> implements EditorApi {
   }
 
   private stopSlices(): void {
-    this.playing = undefined;
+    this.playedFrame = undefined;
     if (!this.slicing) return;
     clearTimeout(this.slicing.timer);
     this.slicing = undefined;
@@ -1167,7 +1167,7 @@ export class Editor<V extends View = View> implements EditorApi {
 
   /** Whether every pose is evaluated for the playhead (no evaluation in slices under way). */
   get posesSettled(): boolean {
-    return this.slicing === undefined && this.playing === undefined;
+    return this.slicing === undefined && this.playedFrame === undefined;
   }
 
   /**
