@@ -61,3 +61,12 @@ describe('arcLength on a stack', () => {
     expect(arcLength(c, 0, 0.7, 0.2, tol)).toBe(0);
   });
 });
+
+describe('segmentLength of a cubic that is not a number', () => {
+  it('answers NaN at once instead of halving to the depth limit (a record no check passed: prepareMotion of raw JSON hung)', () => {
+    const c = new Float64Array(12).fill(1);
+    c[5] = Number.NaN;
+    // The old split went on to 2^30 panels (the test's timeout ends it).
+    expect(segmentLength(c, 0)).toBeNaN();
+  });
+});

@@ -87,7 +87,9 @@ export function arcLengthIo(c: Float64Array, o: number, io: Float64Array, at: nu
       panelAt(c, o, st, g, g + 1, g + 2);
       panelAt(c, o, st, g + 1, f + 1, f + 6);
       const both = st[g + 2]! + st[f + 6]!;
-      if (st[f + 4]! >= MAX_DEPTH || Math.abs(both - st[f + 2]!) <= st[f + 3]!) {
+      // "Not above the tolerance", not "at most": a NaN (a cubic that is not a number, from a
+      // record no check passed) ends the split at once, where it would halve 2^30 panels.
+      if (st[f + 4]! >= MAX_DEPTH || !(Math.abs(both - st[f + 2]!) > st[f + 3]!)) {
         sums[sp++] = both;
         top--;
         continue;
