@@ -986,11 +986,8 @@ export class Editor<V extends View = View> implements EditorApi {
     const wasPlaying = this.player.state;
     this.player.tick(dt);
     const changes = this.player.state !== wasPlaying ? TIME_AND_PLAYER : TIME_ONLY;
-    if (this.player.playing && this.motion.count > Editor.posesPerTask) {
-      this.playFrameInSlices(changes);
-      return;
-    }
-    this.refreshPoses();
+    // A frame in slices tells the session, and builds ahead, once it is whole.
+    if (this.refreshPoses(true, changes)) return;
     if (this.player.playing) this.buildAhead(Editor.aheadMsPerFrame);
     this.session.playerChanged(changes);
   }
@@ -1006,9 +1003,7 @@ export class Editor<V extends View = View> implements EditorApi {
   private playedFrame: { t: number; buffer: Float32Array; next: number; holds: number; changes: SessionChanges; startMs: number } | undefined;
 
   private playFrameInSlices(changes: SessionChanges): void {
-    this.stopSlices();
-    if (this.sliceBuffer.length < this.poses.length) this.sliceBuffer = new Float32Array(this.poses.length);
-    const buffer = this.sliceBuffer;
+    const buffer = this.sliceTarget();
     this.posedAt = NaN; // until the frame is whole, the poses shown are of the frame before
     this.playedFrame = { t: this.player.timeSec, buffer, next: 0, holds: this.motion.beginEvaluate(buffer), changes, startMs: performance.now() };
     this.continuePlayedFrame(performance.now() + Editor.playSliceMs);
@@ -1032,14 +1027,11 @@ export class Editor<V extends View = View> implements EditorApi {
     }
     motion.evaluateLookAts(job.t, job.buffer);
     this.playedFrame = undefined;
-    this.sliceBuffer = this.poses;
-    this.poses = job.buffer;
-    this.posedAt = job.t;
     const looks = this.evaluateLooks();
     const t1 = performance.now();
     span(FRAME_SPANS.evaluate, t0, t1);
     span(FRAME_SPANS.played, job.startMs, t1);
-    this.view.setPoses(this.poses, looks);
+    this.showSliced(job.buffer, job.t, looks);
     this.buildAhead(Math.max(4, deadline - performance.now()));
     this.session.playerChanged(job.changes);
   }
@@ -1101,19 +1093,23 @@ export class Editor<V extends View = View> implements EditorApi {
   private slicing: { timer: ReturnType<typeof setTimeout> } | undefined;
   private sliceBuffer: Float32Array = new Float32Array(0);
 
-  /** `inSlices`: false for a new document (New, Open), which is shown whole in its first frame. */
-  private refreshPoses(inSlices = true): void {
+  /**
+   * `inSlices`: false for a new document (New, Open), which is shown whole in its first frame.
+   * Returns true when it started a played frame in slices (playFrameInSlices), which tells the
+   * session `changes` once it is whole.
+   */
+  private refreshPoses(inSlices = true, changes: SessionChanges = TIME_ONLY): boolean {
     this.stopSlices();
     const n = this.motion.count;
     if (inSlices && n > Editor.posesPerTask) {
-      // Playing (Play pressed, a seek while playing): the frame is done in the animation frames' slices.
+      // Playing (a frame, Play pressed, a seek while playing): the frame is done in the animation frames' slices.
       if (this.player.playing) {
-        this.playFrameInSlices(TIME_ONLY);
-        return;
+        this.playFrameInSlices(changes);
+        return true;
       }
       if (!this.motion.hasLooks) {
         this.refreshPosesInSlices(n);
-        return;
+        return false;
       }
     }
     const t0 = performance.now();
@@ -1121,6 +1117,21 @@ export class Editor<V extends View = View> implements EditorApi {
     this.posedAt = this.player.timeSec;
     const looks = this.evaluateLooks();
     span(FRAME_SPANS.evaluate, t0, performance.now());
+    this.view.setPoses(this.poses, looks);
+    return false;
+  }
+
+  /** The second buffer that evaluations in slices fill, as large as the poses. */
+  private sliceTarget(): Float32Array {
+    if (this.sliceBuffer.length < this.poses.length) this.sliceBuffer = new Float32Array(this.poses.length);
+    return this.sliceBuffer;
+  }
+
+  /** A buffer filled in slices, now whole for time t: it becomes the poses, the view takes it. */
+  private showSliced(buffer: Float32Array, t: number, looks: Float32Array | undefined): void {
+    this.sliceBuffer = this.poses;
+    this.poses = buffer;
+    this.posedAt = t;
     this.view.setPoses(this.poses, looks);
   }
 
@@ -1138,8 +1149,7 @@ export class Editor<V extends View = View> implements EditorApi {
       this.motion.evaluateObject(sel, t, this.poses);
       this.view.setPoses(this.poses, undefined, [sel]);
     }
-    if (this.sliceBuffer.length < this.poses.length) this.sliceBuffer = new Float32Array(this.poses.length);
-    const buffer = this.sliceBuffer;
+    const buffer = this.sliceTarget();
     let next = 0;
     const step = () => {
       const end = Math.min(n, next + Editor.posesPerTask);
@@ -1150,10 +1160,7 @@ export class Editor<V extends View = View> implements EditorApi {
         return;
       }
       this.slicing = undefined;
-      this.sliceBuffer = this.poses;
-      this.poses = buffer;
-      this.posedAt = t;
-      this.view.setPoses(this.poses, undefined);
+      this.showSliced(buffer, t, undefined);
     };
     this.slicing = { timer: setTimeout(step, 0) };
   }
