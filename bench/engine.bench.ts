@@ -352,10 +352,9 @@ const loop = frameLoopNs(engineRunner(objects, 0, 'none'), threeMixerRunner(obje
 results.engine_ns_per_object = loop.engine;
 results.three_mixer_ns_per_object = loop.mixer;
 results.mixer_over_engine = results.three_mixer_ns_per_object / results.engine_ns_per_object;
-// The idle time those frames had between them (the next arc-length pieces derived: pieces.ts), and
-// the same frames with no idle time at all (a video export, or a scene too big for idle time), in
-// alternating rounds: every frame then derives the pieces it enters itself.
-results.engine_ahead_idle_ns_per_object = aheadSpent.ns / aheadSpent.objectFrames;
+// The same frames with idle time between them (the next arc-length pieces derived: pieces.ts) and
+// with none at all (a video export, or a scene too big for idle time), in alternating rounds:
+// without it every frame derives the pieces it enters itself.
 {
   const withIdle = engineRunner(objects), noIdle = engineRunner(objects, 0, 'none');
   withIdle(60);
@@ -364,6 +363,9 @@ results.engine_ahead_idle_ns_per_object = aheadSpent.ns / aheadSpent.objectFrame
   results.engine_no_idle_ns_per_object = noNs!;
   results.engine_with_idle_ns_per_object = withNs!;
   results.engine_no_idle_over_idle = noNs! / withNs!;
+  // The idle time those frames with it had, per object and frame. Read here, after they ran: read
+  // before (where it was), no runner had derived ahead yet, and the key was 0 / 0, NaN.
+  results.engine_ahead_idle_ns_per_object = aheadSpent.ns / aheadSpent.objectFrames;
 }
 // The same objects after their last key, every one in its final hold: a hold already standing in
 // the output is not written again (core/motion/evaluate.ts), so this is the loop's own cost.
@@ -423,3 +425,9 @@ results.heap_mb_100000_objects_played = heap100k.played;
 results.heap_mb_100000_objects_playing = heap100k.playing;
 for (const [k, v] of Object.entries(results)) log(`${k.padEnd(36)} ${v < 1e-3 ? v.toExponential(2) : v.toFixed(3)}`);
 console.log(JSON.stringify(results));
+// A figure that is not a number is a broken measurement (JSON writes NaN as null): say so, by name.
+const broken = Object.entries(results).filter(([, v]) => !Number.isFinite(v)).map(([k]) => k);
+if (broken.length > 0) {
+  console.error(`not measured (not a finite number): ${broken.join(', ')}`);
+  process.exitCode = 1;
+}

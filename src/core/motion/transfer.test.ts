@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { objectArb } from '../../../test-support/arbitraries.ts';
 import type { ObjectId, SceneObject } from '../model/types.ts';
+import type { PreparedMotion } from './prepared-motion.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { ensureAllPieces } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
@@ -49,6 +50,20 @@ describe('packMotions / unpackMotions', () => {
         expect(Array.from(scene.motion(i).storedPieces)).toEqual(Array.from(reference.motion(i).storedPieces));
       }
     }), { numRuns: 60 });
+  });
+
+  it('an unpacked motion keeps its views: pieces built into one stay there, and no other motion sees them', () => {
+    const objects = fc.sample(objectArb(3, 6), 3);
+    const back = unpackMotions(structuredClone(packMotions(objects.map((o) => prepareMotion(o)))), objects);
+    const [first, second] = back as [PreparedMotion, PreparedMotion];
+    expect(first.seg).toBe(first.seg); // one view, made on the first read
+    const before = Array.from(second.storedPieces);
+    ensureAllPieces(first); // replaces first.storedPieces where its segments need stored pieces
+    const built = first.storedPieces;
+    expect(first.storedPieces).toBe(built);
+    expect(Array.from(first.pieceShape).every((code) => code !== 0)).toBe(true);
+    expect(Array.from(second.storedPieces)).toEqual(before);
+    expect(Array.from(second.pieceShape).every((code) => code === 0)).toBe(true);
   });
 
   it('refuses motions that do not fit their objects', () => {

@@ -5,7 +5,7 @@
 // Only what the segments built so far keep travels (their shape codes, a few stored pieces: pieces.ts);
 // the page builds the others on entry.
 
-import type { RotationInterpolation, SceneObject } from '../model/types.ts';
+import type { Keyframe, RotationInterpolation, SceneObject } from '../model/types.ts';
 import { motionKeys } from '../path/closed-keys.ts';
 import { KEY_STRIDE, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
@@ -70,42 +70,90 @@ export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
 /** The motions of `packed`, whose objects are `sources` in the same order (views, not copies). */
 export function unpackMotions(packed: PackedMotions, sources: readonly SceneObject[]): PreparedMotion[] {
   if (sources.length !== packed.count) throw new RangeError(`${packed.count} motions for ${sources.length} objects`);
-  const { ints, bytes, floats } = packed;
+  const { ints, floats } = packed;
   const out = new Array<PreparedMotion>(packed.count);
   let i = 0, b = 0, f = 0;
-  const view = (length: number) => {
-    const a = floats.subarray(f, f + length);
-    f += length;
-    return a;
-  };
   for (let k = 0; k < packed.count; k++) {
     const source = sources[k]!;
     const keyCount = ints[i]!, storedLength = ints[i + 1]!;
-    const rotation: RotationInterpolation = ints[i + 2] === 1 ? 'quaternion' : 'euler';
-    const rebuiltSegments = ints[i + 3]!;
     const segs = segCount(keyCount);
     const keys = motionKeys(source);
     if (keyCount !== keys.length) throw new RangeError(`motion ${k} has ${keyCount} keys, its object ${keys.length}`);
-    const pieceShape = ints.subarray(i + INT_HEAD, i + INT_HEAD + segs);
+    out[k] = new UnpackedMotion(packed, source, keys, i, b, f);
     i += INT_HEAD + segs;
-    const speedSolved = bytes.subarray(b, b + keyCount);
-    b += keyCount;
-    const ease = bytes.subarray(b, b + segs);
-    b += segs;
-    const pathLength = floats[f]!, fitTolerance = floats[f + 1]!, durationSec = floats[f + 2]!;
-    f += FLOAT_HEAD;
-    out[k] = {
-      source, keys, keyCount, rotation,
+    b += keyCount + segs;
+    f += FLOAT_HEAD + KEY_STRIDE * keyCount + 3 * keyCount + SEG_STRIDE * segs + storedLength + keyCount;
+  }
+  if (i !== ints.length || b !== packed.bytes.length || f !== floats.length) throw new RangeError('packed motions have data left over');
+  return out;
+}
+
+/**
+ * A motion unpacked from PackedMotions, its arrays views into the packed buffers, each made when
+ * it is first read. An open of 100,000 objects made 800,000 views on the page at once (e2e/scale),
+ * all of them kept, so every collection during the open had to copy or mark them; most are first
+ * read when the playhead enters a segment, or never.
+ */
+class UnpackedMotion implements PreparedMotion {
+  readonly keyCount: number;
+  readonly rotation: RotationInterpolation;
+  readonly rebuiltSegments: number;
+  readonly pathLength: number;
+  readonly fitTolerance: number;
+  readonly durationSec: number;
+  hot: Float64Array | undefined = undefined;
+  private views: Views | undefined = undefined;
+
+  constructor(private readonly packed: PackedMotions, readonly source: SceneObject, readonly keys: readonly Keyframe[],
+    private readonly intAt: number, private readonly byteAt: number, private readonly floatAt: number) {
+    const { ints, floats } = packed;
+    this.keyCount = ints[intAt]!;
+    this.rotation = ints[intAt + 2] === 1 ? 'quaternion' : 'euler';
+    this.rebuiltSegments = ints[intAt + 3]!;
+    this.pathLength = floats[floatAt]!;
+    this.fitTolerance = floats[floatAt + 1]!;
+    this.durationSec = floats[floatAt + 2]!;
+  }
+
+  get keyPose(): Float64Array { return this.unpacked().keyPose; }
+  get tangents(): Float64Array { return this.unpacked().tangents; }
+  get seg(): Float64Array { return this.unpacked().seg; }
+  get pieceShape(): Int32Array { return this.unpacked().pieceShape; }
+  get storedPieces(): Float64Array { return this.unpacked().storedPieces; }
+  set storedPieces(pieces: Float64Array) { this.unpacked().storedPieces = pieces; }
+  get speeds(): Float64Array { return this.unpacked().speeds; }
+  get speedSolved(): Uint8Array { return this.unpacked().speedSolved; }
+  get ease(): Uint8Array { return this.unpacked().ease; }
+
+  /** All views at once, when the first is read: a motion read at all is mostly read whole. */
+  private unpacked(): Views {
+    if (this.views !== undefined) return this.views;
+    const { ints, bytes, floats } = this.packed;
+    const keyCount = this.keyCount, segs = segCount(keyCount);
+    const i = this.intAt, b = this.byteAt;
+    let f = this.floatAt + FLOAT_HEAD;
+    const view = (length: number) => floats.subarray(f, (f += length));
+    this.views = {
+      pieceShape: ints.subarray(i + INT_HEAD, i + INT_HEAD + segs),
+      speedSolved: bytes.subarray(b, b + keyCount),
+      ease: bytes.subarray(b + keyCount, b + keyCount + segs),
       keyPose: view(KEY_STRIDE * keyCount),
       tangents: view(3 * keyCount),
       seg: view(SEG_STRIDE * segs),
-      storedPieces: view(storedLength),
+      storedPieces: view(ints[i + 1]!),
       speeds: view(keyCount),
-      speedSolved, ease,
-      pieceShape, pathLength, fitTolerance, durationSec, rebuiltSegments,
-      hot: undefined,
     };
+    return this.views;
   }
-  if (i !== ints.length || b !== bytes.length || f !== floats.length) throw new RangeError('packed motions have data left over');
-  return out;
+}
+
+interface Views {
+  readonly keyPose: Float64Array;
+  readonly tangents: Float64Array;
+  readonly seg: Float64Array;
+  readonly pieceShape: Int32Array;
+  storedPieces: Float64Array;
+  readonly speeds: Float64Array;
+  readonly speedSolved: Uint8Array;
+  readonly ease: Uint8Array;
 }
