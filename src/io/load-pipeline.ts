@@ -7,8 +7,12 @@
 // chunks either way). A file that any check refuses is checked again whole (validateSceneJson), so
 // its errors are every error, in the order and form of any other reader.
 import { decodeSceneBytes } from '../core/model/decode.ts';
+import { findDuplicateKeys } from '../core/model/duplicate-keys.ts';
 import { LIMITS } from '../core/model/schema.ts';
-import { readSceneText, validateObjects, validateSceneHead, validateSceneJson, type ObjectContext } from '../core/model/validate.ts';
+import { isPlainObject } from '../core/model/check-fields.ts';
+import { objectsNeedNoMigration } from '../core/model/migrations.ts';
+import { chunkText, type ObjectSpans } from '../core/model/split-objects.ts';
+import { readSceneText, readSceneTextSplit, validateObjects, validateSceneHead, validateSceneJson, type ObjectContext } from '../core/model/validate.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from '../core/motion/evaluate.ts';
 import { prepareMotion } from '../core/motion/prepare.ts';
@@ -90,26 +94,38 @@ export async function runLoad(request: LoadRequest, post: Post, pause: () => Pro
     } else text = request.text;
     post({ type: 'progress', fraction: READ_DONE });
     const t1 = performance.now();
-    const read = readSceneText(text);
-    if (!read.ok) return post({ type: 'refused', errors: read.errors.map((e) => e.toString()) });
+    // A file of the usual shape is split into its objects' texts, which the workers parse a chunk
+    // at a time side by side (split-objects.ts); any other is read whole here first.
+    const split = readSceneTextSplit(text);
+    if (split !== undefined && !split.ok) return post({ type: 'refused', errors: split.errors.map((e) => e.toString()) });
+    const parts = split?.ok === true && isPlainObject(split.head) && objectsNeedNoMigration(split.head['version']) ? split : undefined;
+    const read = parts === undefined ? readSceneText(text) : undefined;
+    if (read !== undefined && !read.ok) return post({ type: 'refused', errors: read.errors.map((e) => e.toString()) });
     // Every error, as parseScene lists them: the whole check again, only for a refused file.
     const refuse = () => {
-      const text = read.textErrors();
-      const r = text.length > 0 ? { ok: false as const, errors: text } : validateSceneJson(read.json);
+      const whole = read ?? readSceneText(text);
+      if (!whole.ok) return post({ type: 'refused', errors: whole.errors.map((e) => e.toString()) });
+      const textErrors = whole.textErrors();
+      const r = textErrors.length > 0 ? { ok: false as const, errors: textErrors } : validateSceneJson(whole.json);
       post(r.ok ? { type: 'failed', message: 'a check refused a file that the whole check accepts' } : { type: 'refused', errors: r.errors.map((e) => e.toString()) });
     };
-    const head = validateSceneHead(read.json);
-    if (!head.ok) return refuse();
+    const head = validateSceneHead(parts?.head ?? read!.json);
+    if (!head.ok || (parts !== undefined && parts.spans.starts.length > LIMITS.maxObjects)) return refuse();
     post({ type: 'progress', fraction: CHECK_DONE });
     const times = { read: t1 - t0, check: performance.now() - t1 };
     // The scan for repeated keys runs once the helpers have their first chunks, and counts as check.
     const textPasses = () => {
       const t = performance.now();
-      const passes = read.textErrors().length === 0;
+      const passes = (parts?.headErrors ?? read!.textErrors)().length === 0;
       times.check += performance.now() - t;
       return passes;
     };
-    await stream(head.scene, undefined, post, pause, helpers, times, { context: head.context, refuse, textPasses });
+    // Split, each chunk scans its objects' text for repeated keys (the loading worker scans the
+    // rest), and knows no other chunk's ids: the look-at targets and the ids' uniqueness are
+    // checked once all are in (stream).
+    const context = parts === undefined ? head.context : { ...head.context, targetsLater: true };
+    const source = parts === undefined ? recordSource(head.scene.objects) : spanSource(parts.body, parts.spans);
+    await stream(head.scene, source, undefined, post, pause, helpers, times, { context, refuse, textPasses, scanKeys: parts !== undefined });
   } catch (e) {
     post({ type: 'failed', message: e instanceof Error ? e.message : String(e) });
   }
@@ -128,7 +144,7 @@ async function loadAutosave(post: Post, pause: () => Promise<void>, helpers: rea
     if (r === 'unreadable') return post({ type: 'unreadable' });
     post({ type: 'progress', fraction: CHECK_DONE });
     const times = { read: t1 - t0, check: performance.now() - t1 };
-    await stream(r.doc, { fileName: r.fileName, dirty: r.dirty, leftovers: r.leftovers, generation: r.generation }, post, pause, helpers, times);
+    await stream(r.doc, recordSource(r.doc.objects), { fileName: r.fileName, dirty: r.dirty, leftovers: r.leftovers, generation: r.generation }, post, pause, helpers, times);
   } finally {
     db.close();
   }
@@ -150,13 +166,25 @@ export interface PrepareJob {
   readonly keys: number;
   readonly objects: string;
   readonly check?: ObjectContext;
+  /** The objects' text is a slice of the file's (readSceneTextSplit): scanned for repeated keys here. */
+  readonly scanKeys?: boolean;
+}
+
+/**
+ * A chunk that passed its check. `ids` and `targets` where its check left the checks across
+ * chunks for later (ObjectContext.targetsLater): its objects' ids, and the ids its look-at targets name.
+ */
+export interface ChunkPassed {
+  readonly ids?: readonly string[];
+  readonly targets?: readonly string[];
 }
 
 /**
  * Hands a chunk to a helper worker (load-worker.ts), which checks and prepares it and posts it to
- * the page itself; it answers whether the chunk passed its check (false: nothing was posted).
+ * the page itself; it answers whether the chunk passed its check (undefined: it did not, and
+ * nothing was posted).
  */
-export type Helper = (job: PrepareJob) => Promise<boolean>;
+export type Helper = (job: PrepareJob) => Promise<ChunkPassed | undefined>;
 
 /** Milliseconds of a chunk's check and preparation, by stage, as the preparing worker measured them. */
 export interface ChunkTimes {
@@ -170,17 +198,22 @@ export interface ChunkTimes {
  * Checks a chunk (when it is a file's: `job.check`) and prepares it: the motions, their hot records
  * and poses at t = 0 (where a freshly opened scene is shown first: the page's first frame then only
  * reads them), the sampled paths, all packed for transfer. `raw` are the chunk's objects (`text`,
- * when given, their JSON). False, and nothing posted, when the check refuses the chunk.
+ * when given, their JSON; a chunk of `job.scanKeys` needs it). Undefined, and nothing posted,
+ * when the check refuses the chunk.
  */
-export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unknown[], post: Post, text?: string): boolean {
+export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unknown[], post: Post, text?: string): ChunkPassed | undefined {
   const tc = performance.now();
   let chunk: readonly SceneObject[];
   let objects: string;
+  let passed: ChunkPassed = {};
   if (job.check) {
+    // Only whether a key repeats: the whole check says where, if one does.
+    if (job.scanKeys === true && (text === undefined || findDuplicateKeys(text, () => {}) > 0)) return undefined;
     const r = validateObjects(raw, job.at, job.check);
-    if (!r.ok) return false;
+    if (!r.ok) return undefined;
     chunk = r.objects;
     objects = JSON.stringify(chunk);
+    if (job.check.targetsLater === true) passed = idsOf(chunk);
   } else {
     chunk = raw as readonly SceneObject[];
     objects = text ?? JSON.stringify(chunk);
@@ -204,19 +237,56 @@ export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unk
   const times: ChunkTimes = { check: t0 - tc, prepare: t1 - t0, sample: t2 - t1, pack: performance.now() - t2 };
   post({ type: 'chunk', at: job.at, point: job.point, line: job.line, keys: job.keys, objects, motions: packed, hot, poses, pathPositions, pathIndex, times },
     [packed.ints.buffer, packed.bytes.buffer, packed.floats.buffer, hot.buffer, poses.buffer, pathPositions.buffer, pathIndex.buffer]);
+  return passed;
+}
+
+/** What the checks across chunks need of these checked objects (ChunkPassed). */
+function idsOf(objects: readonly SceneObject[]): ChunkPassed {
+  const ids: string[] = [], targets: string[] = [];
+  for (const o of objects) {
+    ids.push(o.id);
+    const target = o.orientation?.target;
+    if (typeof target === 'string' && target !== '') targets.push(target);
+  }
+  return { ids, targets };
+}
+
+/**
+ * The checks across chunks that a split file's chunks left for later (ObjectContext.targetsLater),
+ * as the whole check makes them: no object id twice (empty ids aside), and every look-at target
+ * that names an object names one of the file's.
+ */
+function idsHold(chunks: readonly ChunkPassed[]): boolean {
+  const ids = new Set<string>();
+  let named = 0;
+  for (const c of chunks) for (const id of c.ids ?? []) {
+    if (id === '') continue;
+    ids.add(id);
+    named++;
+  }
+  if (ids.size !== named) return false;
+  for (const c of chunks) for (const target of c.targets ?? []) if (!ids.has(target)) return false;
   return true;
 }
 
 /**
  * A helper worker's side: one job in, one chunk (or a failure) out; returns whether the chunk
- * passed its check (a failure has been said to the page, which ends the load: true).
+ * passed its check (a failure has been said to the page, which ends the load: passed). A file's
+ * chunk is its own slice of the file's text, which may not be JSON: then it did not pass.
  */
-export function runHelperJob(job: PrepareJob, post: Post): boolean {
+export function runHelperJob(job: PrepareJob, post: Post): ChunkPassed | undefined {
   try {
-    return prepareChunk(job, JSON.parse(job.objects) as unknown[], post, job.objects);
+    let raw: unknown[];
+    try {
+      raw = JSON.parse(job.objects) as unknown[];
+    } catch (e) {
+      if (job.check) return undefined;
+      throw e;
+    }
+    return prepareChunk(job, raw, post, job.objects);
   } catch (e) {
     post({ type: 'failed', message: e instanceof Error ? e.message : String(e) });
-    return true;
+    return {};
   }
 }
 
@@ -229,12 +299,53 @@ const keyCount = (o: unknown): number => {
   return Array.isArray(keys) ? Math.max(1, keys.length) : 1;
 };
 
+/**
+ * A scene's objects as the chunks need them: how many keys each has (before any check), and a run
+ * of them as JSON text (a helper's job) or as values (this worker's own chunk; undefined where
+ * their text is not JSON).
+ */
+interface ObjectSource {
+  readonly count: number;
+  keyCount(i: number): number;
+  text(from: number, to: number): string;
+  values(from: number, to: number): { readonly raw: readonly unknown[]; readonly text?: string } | undefined;
+}
+
+/** Objects already parsed (a file read whole, an autosave). */
+function recordSource(objects: readonly unknown[]): ObjectSource {
+  return {
+    count: objects.length,
+    keyCount: (i) => keyCount(objects[i]),
+    text: (from, to) => JSON.stringify(objects.slice(from, to)),
+    values: (from, to) => ({ raw: objects.slice(from, to) }),
+  };
+}
+
+/** A split file's objects (readSceneTextSplit): slices of its text, parsed where they are checked. */
+function spanSource(body: string, spans: ObjectSpans): ObjectSource {
+  return {
+    count: spans.starts.length,
+    keyCount: (i) => Math.max(1, spans.keys[i]!),
+    text: (from, to) => chunkText(body, spans, from, to),
+    values: (from, to) => {
+      const text = chunkText(body, spans, from, to);
+      try {
+        return { raw: JSON.parse(text) as unknown[], text };
+      } catch {
+        return undefined;
+      }
+    },
+  };
+}
+
 /** A file's objects, not yet checked: the context of their check, and how to refuse the file. */
 interface Unchecked {
   readonly context: ObjectContext;
   readonly refuse: () => void;
   /** The checks of the file's text still to make (repeated keys): false when they refuse it. */
   readonly textPasses: () => boolean;
+  /** Each chunk scans its objects' text for repeated keys (PrepareJob.scanKeys). */
+  readonly scanKeys?: boolean;
 }
 
 /** Chunks each helper has been given and not yet answered: one to work on, one waiting. */
@@ -246,43 +357,43 @@ const AHEAD = 2;
  * chunks once its own are posted and every helper's passed its check (the page waits for the
  * helpers' chunks too); a chunk refused refuses the file.
  */
-async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: boolean; generation: number }) | undefined, post: Post, pause: () => Promise<void>, helpers: readonly Helper[], times: { read: number; check: number }, unchecked?: Unchecked): Promise<void> {
-  const { objects: records, ...meta } = doc;
-  const objects: readonly unknown[] = records;
-  const samples = samplesPerSegment(objects.length);
+async function stream(doc: SceneDocument, source: ObjectSource, session: (SessionInfo & { leftovers: boolean; generation: number }) | undefined, post: Post, pause: () => Promise<void>, helpers: readonly Helper[], times: { read: number; check: number }, unchecked?: Unchecked): Promise<void> {
+  const { objects: _records, ...meta } = doc;
+  const count = source.count;
+  const samples = samplesPerSegment(count);
   let totalKeys = 0, totalPoints = 0;
-  for (const o of objects) {
-    const keys = keyCount(o);
+  for (let i = 0; i < count; i++) {
+    const keys = source.keyCount(i);
     totalKeys += keys;
     totalPoints += pathPoints(keys, samples);
   }
-  const totalIndices = 2 * (totalKeys - objects.length) * samples; // every segment: samples lines of two ends
+  const totalIndices = 2 * (totalKeys - count) * samples; // every segment: samples lines of two ends
   // The models' bytes are this worker's own copies (decoded from the file or the store): handed
   // over, not copied, so a 20 MB model costs the page no structured clone.
   const assetBuffers = (meta.assets ?? []).map((x) => x.bytes.buffer).filter((b, i, all): b is ArrayBuffer => b instanceof ArrayBuffer && all.indexOf(b) === i);
-  post({ type: 'begin', meta, count: objects.length, keys: totalKeys, samples, pathPoints: totalPoints, pathIndices: totalIndices, ...(session ? { session } : {}) }, assetBuffers);
+  post({ type: 'begin', meta, count, keys: totalKeys, samples, pathPoints: totalPoints, pathIndices: totalIndices, ...(session ? { session } : {}) }, assetBuffers);
   const plan: { from: number; to: number; job: Omit<PrepareJob, 'objects'> }[] = [];
-  for (let from = 0, point = 0, line = 0; from < objects.length;) {
+  for (let from = 0, point = 0, line = 0; from < count;) {
     let to = from, keys = 0, points = 0;
-    while (to < objects.length && to - from < CHUNK_OBJECTS && (to === from || keys + keyCount(objects[to]) <= CHUNK_KEYS)) {
-      keys += keyCount(objects[to]);
-      points += pathPoints(keyCount(objects[to]), samples);
+    while (to < count && to - from < CHUNK_OBJECTS && (to === from || keys + source.keyCount(to) <= CHUNK_KEYS)) {
+      keys += source.keyCount(to);
+      points += pathPoints(source.keyCount(to), samples);
       to++;
     }
-    plan.push({ from, to, job: { at: from, point, line, samples, keys, ...(unchecked ? { check: unchecked.context } : {}) } });
+    plan.push({ from, to, job: { at: from, point, line, samples, keys, ...(unchecked ? { check: unchecked.context } : {}), ...(unchecked?.scanKeys === true ? { scanKeys: true } : {}) } });
     point += points;
     line += 2 * (keys - (to - from)) * samples;
     from = to;
   }
   const jobOf = (c: number): PrepareJob => {
     const { from, to, job } = plan[c]!;
-    return { ...job, objects: JSON.stringify(objects.slice(from, to)) };
+    return { ...job, objects: source.text(from, to) };
   };
   // The chunks go out in order, to whoever is free: each helper gets its next chunk when it
   // answers one (heard between this worker's own chunks), so this worker, which also did the
   // serial part of the check, takes what is left, and all finish at about the same time.
   let next = 0;
-  const verdicts: Promise<boolean>[] = [];
+  const verdicts: Promise<ChunkPassed | undefined>[] = [];
   const give = (h: number) => {
     if (next >= plan.length) return;
     const answer = helpers[h]!(jobOf(next++));
@@ -291,11 +402,17 @@ async function stream(doc: SceneDocument, session: (SessionInfo & { leftovers: b
   };
   for (let k = 0; k < AHEAD; k++) for (let h = 0; h < helpers.length; h++) give(h);
   if (unchecked && !unchecked.textPasses()) return unchecked.refuse();
+  const own: ChunkPassed[] = [];
   while (next < plan.length) {
-    const c = next++;
-    if (!prepareChunk(plan[c]!.job, objects.slice(plan[c]!.from, plan[c]!.to), post)) return unchecked!.refuse();
+    const { from, to, job } = plan[next++]!;
+    const values = source.values(from, to);
+    const passed = values === undefined ? undefined : prepareChunk(job, values.raw, post, values.text);
+    if (passed === undefined) return unchecked!.refuse();
+    own.push(passed);
     await pause();
   }
-  if (!(await Promise.all(verdicts)).every(Boolean)) return unchecked!.refuse();
+  const answers = await Promise.all(verdicts);
+  if (!answers.every((a) => a !== undefined)) return unchecked!.refuse();
+  if (unchecked?.context.targetsLater === true && !idsHold([...own, ...answers])) return unchecked.refuse();
   post({ type: 'end', chunks: plan.length, times });
 }

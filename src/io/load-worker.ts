@@ -2,7 +2,7 @@
 // handing the prepared motion over by transfer (no copy). The same script is a helper: started
 // with a port, it checks and prepares the chunks the loading worker sends there, posts them to the
 // page and answers the loading worker on the port whether each passed its check.
-import { runHelperJob, runLoad, type Helper, type LoadMessage, type PrepareJob } from './load-pipeline.ts';
+import { runHelperJob, runLoad, type ChunkPassed, type Helper, type LoadMessage, type PrepareJob } from './load-pipeline.ts';
 import type { WorkerRequest } from './scene-loader.ts';
 
 const scope = self as unknown as {
@@ -37,15 +37,15 @@ const yieldTask = () => new Promise<void>((resolve) => {
   wakeUp.port2.postMessage(0);
 });
 
-/** A helper's answer to a job: whether the chunk at `at` passed its check. */
+/** A helper's answer to a job: whether the chunk at `at` passed its check (undefined: it did not). */
 interface Verdict {
   readonly at: number;
-  readonly passed: boolean;
+  readonly passed: ChunkPassed | undefined;
 }
 
 /** Sends jobs to the helper at the other end of `port`; each job's promise is its verdict. */
 function helperOn(port: MessagePort): Helper {
-  const waiting = new Map<number, (passed: boolean) => void>();
+  const waiting = new Map<number, (passed: ChunkPassed | undefined) => void>();
   port.onmessage = (m: MessageEvent<Verdict>) => {
     waiting.get(m.data.at)?.(m.data.passed);
     waiting.delete(m.data.at);

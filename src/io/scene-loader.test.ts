@@ -10,7 +10,7 @@ import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { pathPoints, samplePaths, samplesPerSegment } from '../viewport/path-samples.ts';
 import { Autosave } from './autosave.ts';
-import { CHUNK_KEYS, CHUNK_OBJECTS, runHelperJob, runLoad, type Helper, type LoadMessage, type PrepareJob } from './load-pipeline.ts';
+import { CHUNK_KEYS, CHUNK_OBJECTS, runHelperJob, runLoad, type ChunkPassed, type Helper, type LoadMessage, type PrepareJob } from './load-pipeline.ts';
 import { loadScene, SceneAssembler, type LoadedScene, type LoadOutcome } from './scene-loader.ts';
 
 const object = (id: string, keys: number, x = 0): SceneObject => createObject(id.length % 2 ? 'cube' : 'cone', id, id,
@@ -130,8 +130,8 @@ describe('loadScene', () => {
 /** Helpers on the page: each runs the jobs it got after the current task, the newest first if `lifo`. */
 function pageHelpers(count: number, post: (m: LoadMessage) => void, order: 'fifo' | 'lifo'): Helper[] {
   return Array.from({ length: count }, () => {
-    const queue: { job: PrepareJob; answer: (passed: boolean) => void }[] = [];
-    return (job: PrepareJob) => new Promise<boolean>((answer) => {
+    const queue: { job: PrepareJob; answer: (passed: ChunkPassed | undefined) => void }[] = [];
+    return (job: PrepareJob) => new Promise<ChunkPassed | undefined>((answer) => {
       queue.push({ job, answer });
       if (queue.length === 1) {
         setTimeout(() => {
@@ -233,6 +233,47 @@ describe('runLoad with helpers', () => {
     json.objects[CHUNK_OBJECTS + 2]!['orientation'] = { mode: 'look-at', target: 'nobody' };
     const refused = await withHelpers(JSON.stringify(json), 2);
     expect(refused.outcome).toEqual({ kind: 'refused', errors: [`objects[${CHUNK_OBJECTS + 2}].orientation.target: no object with id "nobody"`] });
+  });
+
+  it('a big file is parsed a chunk at a time (split-objects.ts): broken text in any chunk, or an id twice in one, refuses it with parseScene\'s errors', async () => {
+    const objects = Array.from({ length: 3 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 2, i));
+    const good = textOf(sceneOf(objects));
+    const cases = [
+      // A number that is not JSON, in a helper's chunk and in the last (the loading worker's own).
+      good.replace(`"id": "o${CHUNK_OBJECTS + 3}"`, `"id": "o${CHUNK_OBJECTS + 3}", "hold": 01`),
+      good.replace(`"id": "o${3 * CHUNK_OBJECTS - 2}"`, `"id": "o${3 * CHUNK_OBJECTS - 2}",, "x": 1`),
+      // A bracket missing inside an object: its chunk's text does not parse.
+      good.replace(`"id": "o${CHUNK_OBJECTS + 9}"`, `"id": "o${CHUNK_OBJECTS + 9}", "extra": [1, 2`),
+      // The same id twice in one chunk (each chunk checks its records, not their ids).
+      good.replace(`"id": "o${CHUNK_OBJECTS + 20}"`, `"id": "o${CHUNK_OBJECTS + 21}"`),
+      // A key twice outside the objects (the loading worker scans that part of the text).
+      good.replace('"fps": 30', '"fps": 30, "fps": 24'),
+    ];
+    for (const text of cases) {
+      expect(text).not.toBe(good);
+      const expected = parseScene(text);
+      if (expected.ok) throw new Error('the test file should be refused');
+      for (const helpers of [0, 2]) expect((await withHelpers(text, helpers)).outcome).toEqual({ kind: 'refused', errors: expected.errors.map(String) });
+    }
+  });
+
+  it('files the split does not take are read whole: the same document or the same errors', async () => {
+    const objects = Array.from({ length: CHUNK_OBJECTS + 10 }, (_, i) => object(`o${i}`, 2, i));
+    const json = JSON.parse(textOf(sceneOf(objects))) as Record<string, unknown>;
+    const v1 = JSON.stringify({ ...json, version: 1 });
+    const escaped = JSON.stringify(json).replace('"objects":', '"obj\\u0065cts":');
+    const twice = JSON.stringify(json).replace('"objects":', '"objects":[],"objects":');
+    const newer = JSON.stringify({ ...json, version: 99 });
+    for (const text of [v1, escaped, twice, newer]) {
+      const expected = parseScene(text);
+      const { outcome } = await withHelpers(text, 1);
+      if (expected.ok) {
+        if (outcome.kind !== 'loaded') throw new Error(JSON.stringify(outcome));
+        expect(outcome.doc).toEqual(expected.scene);
+      } else expect(outcome).toEqual({ kind: 'refused', errors: expected.errors.map(String) });
+    }
+    expect(parseScene(escaped).ok).toBe(true);
+    expect(parseScene(v1).ok).toBe(true);
   });
 
   it('a helper that fails fails the load', async () => {

@@ -1,6 +1,6 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { checkMigrations, migrate, MIGRATIONS, type Migration } from './migrations.ts';
+import { checkMigrations, migrate, MIGRATIONS, objectsNeedNoMigration, type Migration } from './migrations.ts';
 import { CURRENT_VERSION } from './types.ts';
 import { parseScene, validateSceneJson } from './validate.ts';
 
@@ -171,5 +171,18 @@ describe('version 1 → 2 (SPEC §7)', () => {
       if (a.ok && b.ok) expect(a.scene, name).toEqual(b.scene);
       else if (!a.ok && !b.ok) expect(a.errors.map(String), name).toEqual(b.errors.map(String));
     }
+  });
+
+  it('says when a file\'s objects need no migration (a big file\'s workers then check them as written)', () => {
+    expect(objectsNeedNoMigration(CURRENT_VERSION)).toBe(true);
+    expect(objectsNeedNoMigration(1)).toBe(true); // version 2 leaves the objects as they are
+    const steps: Migration[] = [
+      { from: 1, description: 'keeps them', keepsObjects: true, up: (json) => ({ ...json }) },
+      { from: 2, description: 'renames a field of every object', up: (json) => ({ ...json }) },
+    ];
+    expect(objectsNeedNoMigration(2, steps, 3)).toBe(false);
+    expect(objectsNeedNoMigration(1, steps, 3)).toBe(false);
+    expect(objectsNeedNoMigration(3, steps, 3)).toBe(true);
+    for (const v of [0, 4, 1.5, '2', undefined]) expect(objectsNeedNoMigration(v, steps, 3)).toBe(false);
   });
 });

@@ -15,6 +15,11 @@ export interface Migration {
    * reading it is not worth a warning (`inbetween validate` would otherwise warn on every such file).
    */
   readonly quiet?: boolean;
+  /**
+   * The step leaves the objects as they are: a big file's loading workers may then check its
+   * objects as written (io/load-pipeline.ts parses them a chunk at a time, apart from the rest).
+   */
+  readonly keepsObjects?: boolean;
   up(json: JsonObject): JsonObject;
 }
 
@@ -27,6 +32,7 @@ export const MIGRATIONS: readonly Migration[] = [
     // `exportHelpers`. A version-1 file therefore reads unchanged.
     description: 'version 2 adds optional fields; nothing changes',
     quiet: true,
+    keepsObjects: true,
     up: (json) => ({ ...json }),
   },
 ];
@@ -90,4 +96,15 @@ export function checkMigrations(steps: readonly Migration[], target: number = CU
     problems.push(`the last step must lead to version ${target}`);
   }
   return problems;
+}
+
+/**
+ * Whether the objects of a file of this `version` need no migration: it is the current version,
+ * or every step from it on keeps the objects. False for a version no step reads (the whole check
+ * then says why).
+ */
+export function objectsNeedNoMigration(version: unknown, steps: readonly Migration[] = MIGRATIONS, target: number = CURRENT_VERSION): boolean {
+  if (typeof version !== 'number' || !Number.isInteger(version) || version > target) return false;
+  for (let v = version; v < target; v++) if (steps.find((s) => s.from === v)?.keepsObjects !== true) return false;
+  return true;
 }

@@ -9,16 +9,17 @@ const AXIS_LETTER = /^[+-]([xyz])$/;
 
 /**
  * `objects` are the file's from index `base` on; `ids`: the object ids of the file that look-at
- * targets name (validate.ts objectContext).
+ * targets name (validate.ts objectContext); undefined: those are checked later, once every chunk
+ * of the file is known (ObjectContext.targetsLater).
  */
-export function checkOrientations(objects: readonly unknown[], base: number, ids: ReadonlySet<string>, r: Report): void {
+export function checkOrientations(objects: readonly unknown[], base: number, ids: ReadonlySet<string> | undefined, r: Report): void {
   objects.forEach((o: unknown, oi) => {
     const i = base + oi;
     if (!isPlainObject(o) || !isPlainObject(o['orientation'])) return;
     const or = o['orientation'];
     const at = `objects[${i}].orientation`;
     const target = or['target'];
-    if (typeof target === 'string' && target !== '' && !ids.has(target)) {
+    if (typeof target === 'string' && target !== '' && ids !== undefined && !ids.has(target)) {
       r.add(`${at}.target`, `no object with id ${describeValue(target)}`);
     }
     if (or['mode'] === 'look-at' && target === undefined) {

@@ -5,6 +5,7 @@
 // the command line) goes through parseScene or validateSceneJson.
 import { checkField, checkRecord, child, INVALID, isPlainObject, Report, type JsonObject } from './check-fields.ts';
 import { findDuplicateKeys } from './duplicate-keys.ts';
+import { headText, splitObjects, type ObjectSpans } from './split-objects.ts';
 import { checkDurations, checkPins, closedRaw } from './duration-limit.ts';
 import { describeValue, ROOT, SceneError } from './errors.ts';
 import { locateJsonError } from './json-error.ts';
@@ -23,6 +24,7 @@ export interface ReadOptions {
 }
 
 const fail = (errors: readonly SceneError[]): SceneResult => ({ ok: false, errors });
+const refusal = (errors: readonly SceneError[]) => ({ ok: false as const, errors });
 
 /** Parses and validates the text of a `*.inbetween.json` file. */
 export function parseScene(text: string, options: ReadOptions = {}): SceneResult {
@@ -40,15 +42,9 @@ export function parseScene(text: string, options: ReadOptions = {}): SceneResult
  * and validateObjects.
  */
 export function readSceneText(text: string): { readonly ok: true; readonly json: unknown; readonly textErrors: () => readonly SceneError[] } | { readonly ok: false; readonly errors: readonly SceneError[] } {
-  const fail = (errors: readonly SceneError[]) => ({ ok: false as const, errors });
-  if (typeof text !== 'string') return fail([new SceneError(ROOT, `must be text (got ${describeValue(text)})`)]);
-  // A file with models may be larger by their base64 text (checked once it is parsed, below).
-  const tooLarge = () => fail([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytes / 2 ** 20} MB (the limit for a scene file)`)]);
-  const large = exceedsUtf8Bytes(text, LIMITS.maxFileBytes);
-  if (large && exceedsUtf8Bytes(text, LIMITS.maxFileBytesWithAssets)) {
-    return fail([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytesWithAssets / 2 ** 20} MB with its models, or ${LIMITS.maxFileBytes / 2 ** 20} MB without them (the limits for a scene file)`)]);
-  }
-  const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text; // a UTF-8 byte order mark
+  const size = checkTextSize(text);
+  if (!size.ok) return size;
+  const body = size.body;
   let json: unknown;
   try {
     json = JSON.parse(body);
@@ -57,18 +53,67 @@ export function readSceneText(text: string): { readonly ok: true; readonly json:
     const message = body.trim() === '' ? 'the text is empty' : at === null
       ? (e instanceof Error ? e.message : String(e))
       : `${at.message} at line ${at.line}, column ${at.column}`;
-    return fail([new SceneError(ROOT, `not valid JSON: ${message}`)]);
+    return refusal([new SceneError(ROOT, `not valid JSON: ${message}`)]);
   }
-  const textErrors = (): readonly SceneError[] => {
+  return { ok: true, json, textErrors: textChecks(text, body, size.large, json) };
+}
+
+/**
+ * readSceneText for the loading workers, which parse a big file's objects themselves, a chunk at a
+ * time side by side (split-objects.ts): `head` is the file's JSON with its objects as [], `spans`
+ * where each object's text lies in `body` (the text without a byte order mark). Undefined where the
+ * file is not shaped for that, or its head is not valid JSON: readSceneText then reads it whole
+ * (and says what is wrong). `headErrors` are textErrors for all but the objects, whose texts their
+ * chunks scan for repeated keys (findDuplicateKeys): none means the file passes them; any is
+ * said, with every other error, by reading the file whole.
+ */
+export function readSceneTextSplit(text: string): { readonly ok: true; readonly head: unknown; readonly body: string; readonly spans: ObjectSpans; readonly headErrors: () => readonly SceneError[] } | { readonly ok: false; readonly errors: readonly SceneError[] } | undefined {
+  if (typeof text !== 'string') return undefined;
+  const size = checkTextSize(text);
+  if (!size.ok) return size;
+  const body = size.body;
+  const spans = splitObjects(body);
+  if (spans === undefined) return undefined;
+  const headJson = headText(body, spans);
+  let head: unknown;
+  try {
+    head = JSON.parse(headJson);
+  } catch {
+    return undefined;
+  }
+  // A second "objects" (which JSON.parse would keep) is in the head: read whole, where the scan
+  // for repeated keys refuses it.
+  if (!isPlainObject(head) || !Array.isArray(head['objects']) || head['objects'].length > 0) return undefined;
+  return { ok: true, head, body, spans, headErrors: textChecks(text, headJson, size.large, head) };
+}
+
+/** The size checks of a file's text, and the text without a UTF-8 byte order mark. */
+function checkTextSize(text: string): { readonly ok: true; readonly body: string; readonly large: boolean } | { readonly ok: false; readonly errors: readonly SceneError[] } {
+  if (typeof text !== 'string') return refusal([new SceneError(ROOT, `must be text (got ${describeValue(text)})`)]);
+  const large = exceedsUtf8Bytes(text, LIMITS.maxFileBytes);
+  if (large && exceedsUtf8Bytes(text, LIMITS.maxFileBytesWithAssets)) {
+    return refusal([new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytesWithAssets / 2 ** 20} MB with its models, or ${LIMITS.maxFileBytes / 2 ** 20} MB without them (the limits for a scene file)`)]);
+  }
+  return { ok: true, body: text.charCodeAt(0) === 0xfeff ? text.slice(1) : text, large };
+}
+
+/**
+ * The checks of textErrors: no key twice in an object of `scanned` (the file's text, or all of it
+ * but its objects), and the size of `text` beyond the models' text (`json` holds the assets).
+ */
+function textChecks(text: string, scanned: string, large: boolean, json: unknown): () => readonly SceneError[] {
+  return () => {
     // JSON.parse kept the last of equal keys: which one the author meant is unknown, so refuse.
     const duplicates = new Report();
-    findDuplicateKeys(body, (d) => duplicates.add(d.path,
+    findDuplicateKeys(scanned, (d) => duplicates.add(d.path,
       `duplicate key ${describeValue(d.key)} at line ${d.line}, column ${d.column}: a key may appear only once in an object`));
     if (duplicates.total > 0) return duplicates.list();
-    if (large && text.length - assetTextLength(json) > LIMITS.maxFileBytes) return tooLarge().errors;
+    // A file with models may be larger by their base64 text.
+    if (large && text.length - assetTextLength(json) > LIMITS.maxFileBytes) {
+      return [new SceneError(ROOT, `the file is too large: more than ${LIMITS.maxFileBytes / 2 ** 20} MB (the limit for a scene file)`)];
+    }
     return [];
   };
-  return { ok: true, json, textErrors };
 }
 
 /** Validates an already parsed value (a file's JSON, or a document handed over by other code). */
@@ -124,6 +169,12 @@ function migrated(value: unknown, options: ReadOptions, r: Report, warnings: Sce
 export interface ObjectContext {
   readonly assetIds: readonly string[];
   readonly targetIds: readonly string[];
+  /**
+   * The loading workers of a file whose objects they parse themselves (readSceneTextSplit) know
+   * no other chunk's ids: a look-at target that names an object is checked once all chunks are
+   * in (load-pipeline.ts), with the object ids, which are unique then too.
+   */
+  readonly targetsLater?: boolean;
 }
 
 export function objectContext(json: JsonObject, objects: readonly unknown[]): ObjectContext {
@@ -148,7 +199,7 @@ function checkObjectRules(objects: readonly unknown[], base: number, context: Ob
   checkStandstill(objects, base, r);
   checkModelRefs(objects, base, new Set(context.assetIds), r);
   checkDurations(objects, base, r);
-  checkOrientations(objects, base, new Set(context.targetIds), r);
+  checkOrientations(objects, base, context.targetsLater === true ? undefined : new Set(context.targetIds), r);
 }
 
 export type HeadResult =
