@@ -77,6 +77,49 @@ export async function recordLongTasks(page: Page): Promise<void> {
   });
 }
 
+/** A main-thread task over 50 ms in a Chromium trace, and how much of it V8's garbage collector took. */
+export interface TracedTask { readonly ms: number; readonly gcMs: number }
+
+interface TraceEvent { name: string; ph: string; ts: number; dur?: number; pid: number; tid: number; args?: { name?: string } }
+
+/** A task the thread ran, as the trace names it ('toplevel' category). */
+const isTask = (e: TraceEvent) => e.name === 'ThreadControllerImpl::RunTask' || e.name === 'RunTask';
+
+/**
+ * Traces the page's main thread (Chromium's own trace, over the DevTools protocol) until stop(),
+ * which gives its tasks over 50 ms, each with the time of the garbage collections inside it
+ * (MinorGC: scavenges of the young generation; MajorGC: mark-compact pauses). A long task's
+ * length alone cannot tell the page's own work from the collector's.
+ */
+export async function traceLongTasks(page: Page): Promise<{ stop(): Promise<TracedTask[]> }> {
+  const cdp = await page.context().newCDPSession(page);
+  const events: TraceEvent[] = [];
+  cdp.on('Tracing.dataCollected', (d) => { events.push(...(d.value as unknown as TraceEvent[])); });
+  await cdp.send('Tracing.start', { categories: 'toplevel,devtools.timeline', transferMode: 'ReportEvents' });
+  return {
+    async stop() {
+      const done = new Promise<void>((resolve) => cdp.once('Tracing.tracingComplete', () => resolve()));
+      await cdp.send('Tracing.end');
+      await done;
+      await cdp.detach();
+      // The page's main thread: of the renderers' main threads, the one that ran the most.
+      const mains = events.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+      const busy = (m: TraceEvent) => events.reduce((n, e) => n + (e.pid === m.pid && e.tid === m.tid && isTask(e) ? e.dur ?? 0 : 0), 0);
+      const main = mains.sort((a, b) => busy(b) - busy(a))[0];
+      if (main === undefined) return [];
+      const on = events.filter((e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.dur !== undefined);
+      const gc = on.filter((e) => e.name === 'MinorGC' || e.name === 'MajorGC');
+      const long = on.filter((e) => isTask(e) && e.dur! > 50_000);
+      // The outermost only: a task's event nests in another of the same task.
+      const outer = long.filter((t) => !long.some((u) => u !== t && u.ts <= t.ts && u.ts + u.dur! >= t.ts + t.dur! && (u.dur! > t.dur! || u.ts < t.ts)));
+      return outer.map((t) => ({
+        ms: t.dur! / 1000,
+        gcMs: gc.filter((g) => g.ts >= t.ts && g.ts + g.dur! <= t.ts + t.dur!).reduce((n, g) => n + g.dur!, 0) / 1000,
+      }));
+    },
+  };
+}
+
 export async function frames(page: Page, n = 2): Promise<void> {
   await page.evaluate((count) => new Promise<void>((resolve) => {
     let left = count;
