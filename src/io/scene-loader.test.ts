@@ -1,12 +1,14 @@
 // The loading pipeline and its assembler, run on the page's side (Node has no Worker): what
 // arrives is exactly what the editor would have built itself.
+import fc from 'fast-check';
 import { IDBFactory } from 'fake-indexeddb';
 import { afterEach, describe, expect, it } from 'vitest';
+import { objectArb } from '../../test-support/arbitraries.ts';
 import { createObject, createScene, defaultKeyframe } from '../../test-support/records.ts';
 import { LIMITS } from '../core/model/schema.ts';
 import { parseScene } from '../core/model/validate.ts';
 import { serializeScene } from '../core/model/write.ts';
-import type { SceneDocument, SceneObject } from '../core/model/types.ts';
+import type { ObjectId, SceneDocument, SceneObject } from '../core/model/types.ts';
 import { POSE_STRIDE, SceneMotion } from '../core/motion/scene-motion.ts';
 import { pathPoints, samplePaths, samplesPerSegment } from '../viewport/path-samples.ts';
 import { Autosave } from './autosave.ts';
@@ -274,6 +276,32 @@ describe('runLoad with helpers', () => {
     }
     expect(parseScene(escaped).ok).toBe(true);
     expect(parseScene(v1).ok).toBe(true);
+  });
+
+  it('any file, whole or broken: the split load gives what parseScene gives (the document, or every error)', async () => {
+    // Files of two and more chunks with random objects, look-at targets across chunks, an id taken
+    // twice, and text broken at a random place (a character deleted, doubled or replaced).
+    const random = fc.sample(fc.tuple(
+      fc.array(objectArb(1, 4), { minLength: CHUNK_OBJECTS + 5, maxLength: CHUNK_OBJECTS + 40 }),
+      fc.nat(), fc.nat(), fc.constantFrom('none', 'target', 'id twice', 'delete', 'double', '}', ']', ',', '"', '0'),
+      fc.boolean(),
+    ), { numRuns: 30, seed: 17 });
+    for (const [records, at, other, how, pretty] of random) {
+      const objects = records.map((o, i) => ({ ...o, id: `o${i}` as ObjectId }));
+      if (how === 'target') objects[at % objects.length] = { ...objects[at % objects.length]!, orientation: { mode: 'look-at', target: other % 3 === 0 ? 'nobody' : `o${other % objects.length}`, bank: 0 } };
+      if (how === 'id twice') objects[at % objects.length] = { ...objects[at % objects.length]!, id: `o${other % objects.length}` as ObjectId };
+      let text = pretty ? textOf(sceneOf(objects)) : JSON.stringify(JSON.parse(textOf(sceneOf(objects))));
+      const i = at % text.length;
+      if (how === 'delete') text = text.slice(0, i) + text.slice(i + 1);
+      else if (how === 'double') text = text.slice(0, i + 1) + text.slice(i);
+      else if (how.length === 1) text = text.slice(0, i) + how + text.slice(i + 1);
+      const expected = parseScene(text);
+      const { outcome } = await withHelpers(text, at % 2);
+      if (expected.ok) {
+        if (outcome.kind !== 'loaded') throw new Error(`${how} at ${i}: ${JSON.stringify(outcome).slice(0, 500)}`);
+        expect(outcome.doc).toEqual(expected.scene);
+      } else expect(outcome, `${how} at ${i}`).toEqual({ kind: 'refused', errors: expected.errors.map(String) });
+    }
   });
 
   it('a helper that fails fails the load', async () => {
