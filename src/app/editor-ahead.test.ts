@@ -39,6 +39,25 @@ describe('Editor: played frames build ahead of the playhead', () => {
     expect(builtWithin(t, back - 1, back)).toBe(true);
   });
 
+  it('playing backward, the pieces derived ahead in idle time are the ones before: the frames find them', () => {
+    const t = new TestEditor(scene(40));
+    t.seek(t.editor.durationSec - 0.1).playBackward();
+    for (let f = 0; f < 240; f++) {
+      t.tick(16, 1);
+      t.editor.motion.deriveAhead(Infinity); // the page's idle time between frames (app.ts)
+    }
+    expect(t.timeSec).toBeLessThan(t.editor.durationSec - 3);
+    const backward = t.editor.motion.piecesFoundAhead;
+    expect(backward).toBeGreaterThan(40);
+    // Forward again: the direction follows the play.
+    t.pause().play();
+    for (let f = 0; f < 120; f++) {
+      t.tick(16, 1);
+      t.editor.motion.deriveAhead(Infinity);
+    }
+    expect(t.editor.motion.piecesFoundAhead).toBeGreaterThan(backward + 20);
+  });
+
   it('with a worker (aheadRequests), frames hand the work over and pose every object exactly as without', () => {
     const here = new TestEditor(scene(60)), there = new TestEditor(scene(60));
     const queue: AheadBatch[] = [];

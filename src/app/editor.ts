@@ -1056,6 +1056,8 @@ export class Editor<V extends View = View> implements EditorApi {
   buildAhead(ms: number, reachSec = 1): number {
     const deadline = performance.now() + ms;
     const direction = this.player.state === 'playing-backward' ? -1 : 1;
+    // The pieces derived ahead (here in idle time, or in the worker) are those of this direction.
+    this.motion.setAheadDirection(direction);
     // The worker builds the tables ahead while playing. Standing, it takes only the segments at the
     // playhead (the scan's first step): after an open none of them is built (the open poses t = 0
     // without tables, evaluate.ts), and Play would build them all in its first frames (e2e/scale:

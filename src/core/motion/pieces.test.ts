@@ -279,8 +279,13 @@ describe('SceneMotion.deriveAhead', () => {
         scene.deriveAhead(budget % 4 === 0 ? Infinity : 1 + (budget % 3));
       };
       const forward = Array.from({ length: 121 }, (_, f) => (f / 120) * duration);
-      // Forward twice (a loop), backward, seeks.
-      for (const t of [...forward, ...forward, ...[...forward].reverse(), ...seeds.map((x) => x * duration * 1.1)]) frame(t);
+      // Forward twice (a loop), backward (the pieces ahead are then the ones before, or still the
+      // ones after: either gives the same numbers), seeks.
+      for (const t of [...forward, ...forward]) frame(t);
+      if (budget % 2 === 0) scene.setAheadDirection(-1);
+      for (const t of [...forward].reverse()) frame(t);
+      scene.setAheadDirection(1);
+      for (const t of seeds.map((x) => x * duration * 1.1)) frame(t);
       // An edit (one object's key moved) and playing on.
       const edited = objects.map((o, i) => (i === 0 ? { ...o, keyframes: o.keyframes.map((k, j) => (j === 1 ? { ...k, position: [k.position[0] + 1, k.position[1], k.position[2]] as const } : k)) } : o));
       // The reference goes through the same edit: the segments it kept keep their tables (as
@@ -296,6 +301,26 @@ describe('SceneMotion.deriveAhead', () => {
       for (let i = 0; i < kept.count; i++) storeUnbuilt(kept.motion(i));
       for (const t of forward.slice(60)) frame(t);
     }), { numRuns: 60 });
+  });
+
+  it('playing backward, the frames find the pieces derived ahead once the direction says so', () => {
+    const objects = [wavy(8, 'a'), wavy(11, 'b'), wavy(5, 'c')];
+    /** Plays from the end to 0 at 60 frames a second with idle time between frames; returns the pieces found ahead, and the pieces the frames entered. */
+    const playBackward = (direction: 1 | -1) => {
+      const scene = new SceneMotion(objects), out = new Float64Array(3 * POSE_STRIDE);
+      for (let i = 0; i < scene.count; i++) ensureAllPieces(scene.motion(i));
+      scene.setAheadDirection(direction);
+      const frames = Math.ceil(scene.durationSec * 60);
+      for (let f = frames; f >= 0; f--) {
+        scene.evaluate(f / 60, out);
+        scene.deriveAhead(Infinity);
+      }
+      return scene.piecesFoundAhead;
+    };
+    const backward = playBackward(-1), asIfForward = playBackward(1);
+    // Each object changes piece dozens of times on the way: nearly every change finds its piece.
+    expect(backward).toBeGreaterThan(30);
+    expect(asIfForward).toBeLessThan(backward / 5);
   });
 
   it('has nothing left to derive once the next pieces are derived, and something again once playback moved on', () => {

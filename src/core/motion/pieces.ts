@@ -81,18 +81,31 @@ export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: 
   if (ahead.owners[slot] === m && d[a] === i && s >= d[a + 1]! && s < d[a + 1 + PIECE_STRIDE]!) {
     for (let k = 0; k < PIECE_STRIDE; k++) io[pieceAt + k] = d[a + 1 + k]!;
     io[endAt] = d[a + 1 + PIECE_STRIDE]!;
+    ahead.found++;
   } else {
     derivePiece(m, i, io, sAt, pieceAt, endAt);
   }
-  // Going forward, this record needs the next piece next: from this window's end, or the next
-  // segment's first. It waits in the queue for deriveAhead (written here, not passed: no boxing).
-  const end = io[endAt]!;
-  let next = i, from = end;
-  if (!(end < m.seg[i * SEG_STRIDE + SEG_LENGTH]!)) {
-    next = i + 1;
-    from = 0;
+  // This record needs the piece next that the playhead meets next. Going forward: from this
+  // window's end, or the next segment's first. Going backward: the piece before this window's
+  // start (an s just below it), or the previous segment's last (at its length). It waits in the
+  // queue for deriveAhead (written here, not passed: no boxing).
+  let next = i, from: number;
+  if (ahead.direction < 0) {
+    const start = io[pieceAt]!;
+    if (start > 0) from = start * (1 - 2 ** -52); // below start by at least an ulp, above the piece before's start
+    else {
+      next = i - 1;
+      if (next < 0) return;
+      from = m.seg[next * SEG_STRIDE + SEG_LENGTH]!;
+    }
+  } else {
+    from = io[endAt]!;
+    if (!(from < m.seg[i * SEG_STRIDE + SEG_LENGTH]!)) {
+      next = i + 1;
+      from = 0;
+    }
+    if (next >= m.keyCount - 1) return;
   }
-  if (next >= m.keyCount - 1) return;
   d[a] = next;
   d[a + 1] = from;
   ahead.owners[slot] = undefined;
@@ -132,7 +145,7 @@ const AHEAD_STRIDE = PIECE_STRIDE + 2;
 
 /**
  * Pieces derived ahead for a scene's hot records (SceneMotion), one per record: the piece its
- * playhead needs next going forward. A frame that leaves its piece asks for the next (writePiece
+ * playhead needs next, in the direction of play (`direction`). A frame that leaves its piece asks for the next (writePiece
  * queues it), idle time derives it (deriveWaiting), and the frame that reaches it copies it instead
  * of deriving it (several µs). 12 numbers per record; a piece belongs to one motion and segment.
  */
@@ -149,6 +162,10 @@ export class PiecesAhead {
   readonly inQueue: Uint8Array;
   queueHead = 0;
   queued = 0;
+  /** 1: the pieces asked for are the next going forward; −1: going backward (SceneMotion.setAheadDirection). */
+  direction = 1;
+  /** Pieces the frames took from those derived ahead, since this was made (tests, benchmarks). */
+  found = 0;
   constructor(readonly recordStride: number, readonly records: number) {
     this.data = new Float64Array(records * AHEAD_STRIDE);
     this.owners = new Array<PreparedMotion | undefined>(records).fill(undefined);

@@ -116,10 +116,10 @@ export class SceneMotion {
   }
 
   /**
-   * Derives up to `maxPieces` of the arc-length pieces that playing objects will need next going
-   * forward (the piece after the one each is in: pieces.ts, PiecesAhead), so the frame that reaches
-   * one copies it instead of deriving it. For idle time, like buildAhead: returns how many it
-   * derived, 0 when none is waiting.
+   * Derives up to `maxPieces` of the arc-length pieces that playing objects will need next in the
+   * direction of play (setAheadDirection: the piece after the one each is in, or before it: pieces.ts,
+   * PiecesAhead), so the frame that reaches one copies it instead of deriving it. For idle time,
+   * like buildAhead: returns how many it derived, 0 when none is waiting.
    */
   deriveAhead(maxPieces: number): number {
     return deriveWaiting(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces);
@@ -131,6 +131,20 @@ export class SceneMotion {
    */
   sendPiecesAhead(requests: AheadRequests, maxPieces: number, more?: () => boolean): number {
     return requests.takePieces(piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed), maxPieces, more);
+  }
+
+  /**
+   * Which pieces deriveAhead and sendPiecesAhead make ready: the next ones going forward (1) or
+   * backward (−1). Pieces asked for before a change are derived all the same; the frames that do
+   * not meet them derive their own.
+   */
+  setAheadDirection(direction: 1 | -1): void {
+    piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed).direction = direction;
+  }
+
+  /** Pieces the frames took from those derived ahead (pieces.ts PiecesAhead), since the hot records were last replaced. */
+  get piecesFoundAhead(): number {
+    return piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed).found;
   }
 
   motion(index: number): PreparedMotion {
