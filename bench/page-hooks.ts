@@ -76,9 +76,10 @@ declare global {
       /**
        * The motion's work ahead handed to the worker since the page opened (app/tables-ahead.ts):
        * tables and pieces sent, entries answered, pieces a waiting record took, the workers' milliseconds
-       * on them; undefined without workers.
+       * on them, and (`found`) the pieces the frames took from those derived ahead, here or there
+       * (SceneMotion.piecesFoundAhead); undefined without workers.
        */
-      workAhead(): { tables: number; pieces: number; answered: number; filled: number; workerMs: number } | undefined;
+      workAhead(): { tables: number; pieces: number; answered: number; filled: number; workerMs: number; found: number } | undefined;
     };
   }
 }
@@ -186,7 +187,7 @@ export function installBenchHooks(editor: Editor, viewport: Viewport): void {
         undoMs: median(costs.undo), redoMs: median(costs.redo), autosaveDiffMs: median(costs.diff),
       };
     },
-    workAhead: () => (editor.aheadRequests === undefined ? undefined : { ...editor.aheadRequests.counts }),
+    workAhead: () => (editor.aheadRequests === undefined ? undefined : { ...editor.aheadRequests.counts, found: editor.motion.piecesFoundAhead }),
     advance: (frames) => new Promise((resolve) => {
       let left = frames;
       const step = (now: number) => {

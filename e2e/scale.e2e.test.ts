@@ -171,6 +171,30 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     else console.log(`play: longest task ${Math.max(0, ...long)} ms, ${long.filter((x) => x > 50).length} over 50 ms, not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
   }, 300_000);
 
+  it('plays backward from there with no main-thread task over 50 ms on an unloaded machine; its frames find the pieces derived ahead', async () => {
+    // Backward, the pieces made ready are the ones before each object's (SceneMotion.setAheadDirection).
+    const before = await p.evaluate(() => window.inbetweenBench?.workAhead());
+    const start = await p.evaluate(() => window.inbetween.getTime());
+    let frames = 0;
+    const long = await step('play backward', async () => {
+      await button(p, 'Play backward').click();
+      while (frames < 400 && (frames < 30 || await p.evaluate(() => window.inbetween.getTime()) > start - 2)) {
+        await p.evaluate(() => window.inbetweenBench?.advance(10));
+        frames += 10;
+      }
+      await button(p, 'Pause').click();
+    });
+    const after = await p.evaluate(() => window.inbetweenBench?.workAhead());
+    const t = await p.evaluate(() => window.inbetween.getTime());
+    const found = (after?.found ?? 0) - (before?.found ?? 0);
+    console.log(`play backward: ${frames} animation frames from ${start.toFixed(2)} to ${t.toFixed(2)} s; pieces the frames found derived ahead: ${found}`);
+    expect(t).toBeLessThan(start);
+    expect(found).toBeGreaterThan(0);
+    const load = loadavg()[0]!, cores = availableParallelism();
+    if (load <= cores) expect(Math.max(0, ...long)).toBeLessThan(50);
+    else console.log(`play backward: longest task ${Math.max(0, ...long)} ms, not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
+  }, 300_000);
+
   it('takes a typed value with no task over 50 ms (the playhead goes to the key: poses in slices)', async () => {
     const long = await step('edit', async () => {
       await field(p, 'Speed').fill('7');
