@@ -53,11 +53,8 @@ export function splitObjects(text: string): ObjectSpans | undefined {
       if (expectKey && depth === 1) {
         expectKey = false;
         if (end - i === 8 && text.startsWith('objects', i + 1)) {
-          const colon = skipSpace(text, end + 1);
-          if (text.charCodeAt(colon) !== COLON) return undefined;
-          const value = skipSpace(text, colon + 1);
-          if (text.charCodeAt(value) !== OPEN_ARRAY) return undefined;
-          open = value;
+          open = arrayAfterKey(text, end);
+          if (open < 0) return undefined;
         }
       }
       i = end;
@@ -86,12 +83,9 @@ function splitItems(text: string, open: number): ObjectSpans | undefined {
       if (expectKey && depth === 1) {
         expectKey = false;
         // A record's "keyframes" array: its items are counted as they open.
-        if (end - i === 10 && text.startsWith('keyframes', i + 1)) {
-          const colon = skipSpace(text, end + 1);
-          if (text.charCodeAt(colon) === COLON && text.charCodeAt(skipSpace(text, colon + 1)) === OPEN_ARRAY) {
-            counting = true;
-            keyCount = 0; // a second "keyframes" counts afresh, as JSON.parse keeps the last
-          }
+        if (end - i === 10 && text.startsWith('keyframes', i + 1) && arrayAfterKey(text, end) >= 0) {
+          counting = true;
+          keyCount = 0; // a second "keyframes" counts afresh, as JSON.parse keeps the last
         }
       }
       i = end;
@@ -148,6 +142,14 @@ export function headText(text: string, spans: ObjectSpans): string {
 /** Objects [from, to) as the JSON text of an array. */
 export function chunkText(text: string, spans: ObjectSpans, from: number, to: number): string {
   return from >= to ? '[]' : `[${text.slice(spans.starts[from], spans.ends[to - 1])}]`;
+}
+
+/** Where the array opens that is the value of the key whose closing quote is at `quote`; −1 where the value is not an array. */
+function arrayAfterKey(text: string, quote: number): number {
+  const colon = skipSpace(text, quote + 1);
+  if (text.charCodeAt(colon) !== COLON) return -1;
+  const value = skipSpace(text, colon + 1);
+  return text.charCodeAt(value) === OPEN_ARRAY ? value : -1;
 }
 
 function skipSpace(text: string, i: number): number {
