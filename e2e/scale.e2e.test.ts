@@ -205,30 +205,42 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     expect(long).toEqual([]);
   }, 120_000);
 
+  // A retry makes its edit again and checks the change it made, not the count the first attempt
+  // left: an add that was too slow once already added its cube. Undo and redo first take back what
+  // the failed attempt did, so the retry undoes (redoes) the same step.
+  const attempts: Record<string, number> = {};
+  const again = (name: string) => (attempts[name] = (attempts[name] ?? 0) + 1) > 1;
+
   it('adds an object with no task over 50 ms', async () => {
+    const before = (await summary()).count;
     const long = await step('add', () => button(p, 'Add cube').click());
-    expect((await summary()).count).toBe(COUNT + 1);
+    expect((await summary()).count).toBe(before + 1);
     expect(long).toEqual([]);
   }, 120_000);
 
   it('deletes it with no task over 50 ms', async () => {
+    const before = (await summary()).count;
     const long = await step('delete', async () => {
       await p.getByRole('listbox', { name: 'Objects' }).focus();
       await p.keyboard.press('Delete');
     });
-    expect((await summary()).count).toBe(COUNT);
+    expect((await summary()).count).toBe(before - 1);
     expect(long).toEqual([]);
   }, 120_000);
 
   it('undoes the delete with no task over 50 ms', async () => {
+    if (again('undo')) await p.keyboard.press('Control+Shift+z');
+    const before = (await summary()).count;
     const long = await step('undo', () => p.keyboard.press('Control+z'));
-    expect((await summary()).count).toBe(COUNT + 1);
+    expect((await summary()).count).toBe(before + 1);
     expect(long).toEqual([]);
   }, 120_000);
 
   it('redoes it with no task over 50 ms', async () => {
+    if (again('redo')) await p.keyboard.press('Control+z');
+    const before = (await summary()).count;
     const long = await step('redo', () => p.keyboard.press('Control+Shift+z'));
-    expect((await summary()).count).toBe(COUNT);
+    expect((await summary()).count).toBe(before - 1);
     expect(long).toEqual([]);
     expectNoErrors(errors);
   }, 120_000);

@@ -323,6 +323,22 @@ describe('SceneMotion.deriveAhead', () => {
     expect(asIfForward).toBeLessThan(backward / 5);
   });
 
+  it('adding an object keeps the pieces derived ahead (their store has room for more records)', () => {
+    const objects = [wavy(8, 'a'), wavy(11, 'b'), wavy(5, 'c')];
+    const scene = new SceneMotion(objects), out = new Float64Array(4 * POSE_STRIDE);
+    for (let f = 0; f < 300; f++) {
+      scene.evaluate(f / 60, out);
+      scene.deriveAhead(Infinity);
+    }
+    const found = scene.piecesFoundAhead;
+    expect(found).toBeGreaterThan(10);
+    scene.sync([...objects, wavy(6, 'd')]);
+    // The same store: what was derived ahead is still there, and so is its count.
+    expect(scene.piecesFoundAhead).toBe(found);
+    scene.evaluate(300 / 60, out);
+    expect(scene.piecesFoundAhead).toBeGreaterThanOrEqual(found);
+  });
+
   it('has nothing left to derive once the next pieces are derived, and something again once playback moved on', () => {
     const objects = [wavy(6, 'a'), wavy(9, 'b')];
     const scene = new SceneMotion(objects);

@@ -179,14 +179,17 @@ export class PiecesAhead {
 const aheadOf = new WeakMap<Float64Array, PiecesAhead>();
 
 /**
- * The PiecesAhead for `hot` (records of `recordStride` numbers), with room for `records` of them:
- * made on first use, and again when the scene's hot array was replaced or has more records in use
+ * The PiecesAhead for `hot` (records of `recordStride` numbers), with room for `records` of them
+ * and some more: made on first use, and again when the scene's hot array was replaced or has more
+ * records in use than that room
  * (frames then derive their pieces until idle time has derived the next ones).
  */
 export function piecesAhead(hot: Float64Array, recordStride: number, records: number): PiecesAhead {
   const known = aheadOf.get(hot);
   if (known !== undefined && known.records >= records) return known;
-  const ahead = new PiecesAhead(recordStride, Math.max(records, 1));
+  // With room for more, as the hot records have (SceneMotion.adopt): at 100,000 objects a new one
+  // is ~12 MB to clear, and it drops every piece derived ahead; adding an object should cost neither.
+  const ahead = new PiecesAhead(recordStride, records + Math.max(16, records >> 4));
   aheadOf.set(hot, ahead);
   return ahead;
 }
