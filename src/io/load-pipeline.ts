@@ -15,9 +15,8 @@ import { chunkText, type ObjectSpans } from '../core/model/split-objects.ts';
 import { readSceneText, readSceneTextSplit, validateObjects, validateSceneHead, validateSceneJson, type ObjectContext } from '../core/model/validate.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from '../core/motion/evaluate.ts';
-import { prepareMotion } from '../core/motion/prepare.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
-import { packMotions, type PackedMotions } from '../core/motion/transfer.ts';
+import { preparePacked, type PackedMotions } from '../core/motion/transfer.ts';
 import { pathPoints, samplePaths, samplesPerSegment } from '../viewport/path-samples.ts';
 import { checkRestored, openAutosaveDb, readAutosave, type SessionInfo } from './autosave-db.ts';
 
@@ -219,7 +218,8 @@ export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unk
     objects = text ?? JSON.stringify(chunk);
   }
   const t0 = performance.now();
-  const motions = chunk.map((o) => prepareMotion(o));
+  const prepared = preparePacked(chunk);
+  const motions = prepared.motions;
   const hot = new Float64Array(chunk.length * HOT_STRIDE);
   const poses = new Float32Array(chunk.length * POSE_STRIDE);
   for (let i = 0; i < motions.length; i++) {
@@ -233,7 +233,7 @@ export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unk
   const pathIndex = new Uint32Array(2 * (job.keys - chunk.length) * job.samples);
   samplePaths(motions, job.samples, job.point, pathPositions, 0, pathIndex, 0);
   const t2 = performance.now();
-  const packed = packMotions(motions);
+  const packed = prepared.pack();
   const times: ChunkTimes = { check: t0 - tc, prepare: t1 - t0, sample: t2 - t1, pack: performance.now() - t2 };
   post({ type: 'chunk', at: job.at, point: job.point, line: job.line, keys: job.keys, objects, motions: packed, hot, poses, pathPositions, pathIndex, times },
     [packed.ints.buffer, packed.bytes.buffer, packed.floats.buffer, hot.buffer, poses.buffer, pathPositions.buffer, pathIndex.buffer]);

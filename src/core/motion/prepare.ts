@@ -20,25 +20,24 @@ import {
   type PreparedMotion,
 } from './prepared-motion.ts';
 
-/** The stored pieces of a motion with none (never written: storing replaces it). */
-const NO_PIECES = new Float64Array(0);
-
 /**
- * Prepares one object for playback: ready to evaluate at any time, its arc-length pieces built per
- * segment on first entry (pieces.ts). `previous`, when given, is the same object's last
- * preparation: segments whose cubic is unchanged keep the pieces it had built.
- * Throws RangeError for a segment that could never end (both speeds 0, keys apart); the scene
- * validator refuses such files first.
+ * The arrays a preparation fills, for n keys and segCount segments, all zero (a key's pose, its
+ * tangent and speed, a segment's record: KEY_STRIDE, 3, 1 and SEG_STRIDE numbers each; per segment
+ * its piece shape and ease, per key whether its speed was solved). prepareMotion makes them in one
+ * buffer of its own unless it is given them (core/motion/transfer.ts: in the buffers a worker hands over).
  */
-export function prepareMotion(object: SceneObject, previous?: PreparedMotion): PreparedMotion {
-  // A closed path runs through key 0 again at the end (path/closed-keys.ts): n = record keys + 1.
-  const keys = motionKeys(object);
-  const closed = isClosed(object);
-  const n = keys.length;
-  const segCount = Math.max(0, n - 1);
-  const { positions, scales, work } = scratchFor(n);
-  // One buffer: the floats, then pieceShape (segCount int32s), then the byte flags speedSolved
-  // (n) and ease (segCount).
+export interface MotionArrays {
+  readonly keyPose: Float64Array;
+  readonly tangents: Float64Array;
+  readonly seg: Float64Array;
+  readonly speeds: Float64Array;
+  readonly pieceShape: Int32Array;
+  readonly speedSolved: Uint8Array;
+  readonly ease: Uint8Array;
+}
+
+/** MotionArrays in one buffer: the floats, then pieceShape (segCount int32s), then the byte flags speedSolved (n) and ease (segCount). */
+function motionArrays(n: number, segCount: number): MotionArrays {
   const floatCount = (KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segCount;
   const intAt = 8 * floatCount, flagAt = intAt + 4 * segCount;
   const buffer = new ArrayBuffer(flagAt + n + segCount);
@@ -48,13 +47,35 @@ export function prepareMotion(object: SceneObject, previous?: PreparedMotion): P
     f += length;
     return view;
   };
-  const keyPose = floatView(KEY_STRIDE * n);
-  const tangents = floatView(3 * n);
-  const seg = floatView(SEG_STRIDE * segCount);
-  const speeds = floatView(n);
-  const pieceShape = new Int32Array(buffer, intAt, segCount);
-  const speedSolved = new Uint8Array(buffer, flagAt, n);
-  const ease = new Uint8Array(buffer, flagAt + n, segCount);
+  return {
+    keyPose: floatView(KEY_STRIDE * n),
+    tangents: floatView(3 * n),
+    seg: floatView(SEG_STRIDE * segCount),
+    speeds: floatView(n),
+    pieceShape: new Int32Array(buffer, intAt, segCount),
+    speedSolved: new Uint8Array(buffer, flagAt, n),
+    ease: new Uint8Array(buffer, flagAt + n, segCount),
+  };
+}
+
+/** The stored pieces of a motion with none (never written: storing replaces it). */
+const NO_PIECES = new Float64Array(0);
+
+/**
+ * Prepares one object for playback: ready to evaluate at any time, its arc-length pieces built per
+ * segment on first entry (pieces.ts). `previous`, when given, is the same object's last
+ * preparation: segments whose cubic is unchanged keep the pieces it had built.
+ * Throws RangeError for a segment that could never end (both speeds 0, keys apart); the scene
+ * validator refuses such files first. `into`: the arrays to fill (zero), instead of its own.
+ */
+export function prepareMotion(object: SceneObject, previous?: PreparedMotion, into?: MotionArrays): PreparedMotion {
+  // A closed path runs through key 0 again at the end (path/closed-keys.ts): n = record keys + 1.
+  const keys = motionKeys(object);
+  const closed = isClosed(object);
+  const n = keys.length;
+  const segCount = Math.max(0, n - 1);
+  const { positions, scales, work } = scratchFor(n);
+  const { keyPose, tangents, seg, speeds, pieceShape, speedSolved, ease } = into ?? motionArrays(n, segCount);
   for (let i = 0; i < n; i++) {
     const k = keys[i]!;
     positions.set(k.position, 3 * i);

@@ -7,7 +7,8 @@ import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from './evaluate.ts';
 import { ensureAllPieces } from './pieces.ts';
 import { prepareMotion } from './prepare.ts';
 import { POSE_STRIDE, SceneMotion } from './scene-motion.ts';
-import { packMotions, unpackMotions } from './transfer.ts';
+import { PIECE_STRIDE } from '../timing/inverse-table.ts';
+import { packMotions, preparePacked, unpackMotions } from './transfer.ts';
 
 const poses = (scene: SceneMotion, t: number) => {
   const out = new Float64Array(scene.count * POSE_STRIDE);
@@ -64,6 +65,34 @@ describe('packMotions / unpackMotions', () => {
     expect(Array.from(first.pieceShape).every((code) => code !== 0)).toBe(true);
     expect(Array.from(second.storedPieces)).toEqual(before);
     expect(Array.from(second.pieceShape).every((code) => code === 0)).toBe(true);
+  });
+
+  it('preparePacked: motions prepared straight into the buffers pack to what packMotions gives, bit for bit, also after some pieces were built', () => {
+    fc.assert(fc.property(fc.array(objectArb(1, 8), { minLength: 0, maxLength: 6 }), fc.nat(), (objects, seed) => {
+      const { motions, pack } = preparePacked(objects);
+      const plain = objects.map((o) => prepareMotion(o));
+      motions.forEach((m, i) => {
+        for (const k of ['keyCount', 'rotation', 'pathLength', 'fitTolerance', 'durationSec', 'rebuiltSegments'] as const) expect(m[k]).toBe(plain[i]![k]);
+        for (const k of ['keyPose', 'tangents', 'seg', 'pieceShape', 'storedPieces', 'speeds', 'speedSolved', 'ease'] as const) expect(Array.from(m[k])).toEqual(Array.from(plain[i]![k]));
+      });
+      // Pieces built before the hand-over (a shape written in place, or pieces stored: copied).
+      if (seed % 2 === 1) motions.forEach((m, i) => { if (i % 2 === 0) { ensureAllPieces(m); ensureAllPieces(plain[i]!); } });
+      const packed = pack(), reference = packMotions(plain);
+      expect(packed.count).toBe(reference.count);
+      expect(Array.from(packed.ints)).toEqual(Array.from(reference.ints));
+      expect(Array.from(packed.bytes)).toEqual(Array.from(reference.bytes));
+      expect(Array.from(packed.floats)).toEqual(Array.from(reference.floats));
+    }));
+    // A motion that stored pieces before the hand-over (rare: a segment no shape gives) is copied.
+    const objects = fc.sample(objectArb(3, 5), 3);
+    const { motions, pack } = preparePacked(objects);
+    const plain = objects.map((o) => prepareMotion(o));
+    const stored = Float64Array.from({ length: 1 + PIECE_STRIDE }, (_, k) => (k === 0 ? 1 : k / 7));
+    motions[1]!.storedPieces = stored;
+    plain[1]!.storedPieces = stored;
+    const packed = pack(), reference = packMotions(plain);
+    expect(Array.from(packed.floats)).toEqual(Array.from(reference.floats));
+    expect(Array.from(packed.ints)).toEqual(Array.from(reference.ints));
   });
 
   it('refuses motions that do not fit their objects', () => {

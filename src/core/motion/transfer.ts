@@ -7,6 +7,7 @@
 
 import type { Keyframe, RotationInterpolation, SceneObject } from '../model/types.ts';
 import { motionKeys } from '../path/closed-keys.ts';
+import { prepareMotion } from './prepare.ts';
 import { KEY_STRIDE, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
 export interface PackedMotions {
@@ -65,6 +66,65 @@ export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
     }
   }
   return { count: motions.length, ints, bytes, floats };
+}
+
+/**
+ * Prepares `objects` straight into the buffers they are handed over in: each motion's arrays are
+ * views into them, so `pack()` only writes each motion's few numbers (its arrays are in place, and
+ * nothing is copied), where packMotions would copy every array. A loading worker's chunk
+ * (io/load-pipeline.ts): the motions may be evaluated and sampled before pack(); a segment's piece
+ * shapes are written in place, and a motion that stored pieces meanwhile (storedPieces replaced)
+ * is packed by copying, as packMotions does.
+ */
+export function preparePacked(objects: readonly SceneObject[]): { readonly motions: PreparedMotion[]; readonly pack: () => PackedMotions } {
+  let intLength = 0, byteLength = 0, floatLength = 0;
+  const counts = new Int32Array(objects.length);
+  for (let k = 0; k < objects.length; k++) {
+    const n = motionKeys(objects[k]!).length, segs = segCount(n);
+    counts[k] = n;
+    intLength += INT_HEAD + segs;
+    byteLength += n + segs;
+    floatLength += FLOAT_HEAD + (KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segs;
+  }
+  const ints = new Int32Array(intLength), bytes = new Uint8Array(byteLength), floats = new Float64Array(floatLength);
+  const motions: PreparedMotion[] = [];
+  let i = 0, b = 0, f = 0;
+  for (let k = 0; k < objects.length; k++) {
+    const n = counts[k]!, segs = segCount(n);
+    const at = f + FLOAT_HEAD;
+    motions.push(prepareMotion(objects[k]!, undefined, {
+      pieceShape: ints.subarray(i + INT_HEAD, i + INT_HEAD + segs),
+      speedSolved: bytes.subarray(b, b + n),
+      ease: bytes.subarray(b + n, b + n + segs),
+      keyPose: floats.subarray(at, at + KEY_STRIDE * n),
+      tangents: floats.subarray(at + KEY_STRIDE * n, at + (KEY_STRIDE + 3) * n),
+      seg: floats.subarray(at + (KEY_STRIDE + 3) * n, at + (KEY_STRIDE + 3) * n + SEG_STRIDE * segs),
+      // No stored pieces (a fresh preparation has none), so the speeds come right after the segments.
+      speeds: floats.subarray(at + (KEY_STRIDE + 3) * n + SEG_STRIDE * segs, at + (KEY_STRIDE + 4) * n + SEG_STRIDE * segs),
+    }));
+    i += INT_HEAD + segs;
+    b += n + segs;
+    f = at + (KEY_STRIDE + 4) * n + SEG_STRIDE * segs;
+  }
+  return {
+    motions,
+    pack: () => {
+      if (motions.some((m) => m.storedPieces.length > 0)) return packMotions(motions);
+      let h = 0, g = 0;
+      for (const m of motions) {
+        ints[h] = m.keyCount;
+        ints[h + 1] = 0;
+        ints[h + 2] = m.rotation === 'quaternion' ? 1 : 0;
+        ints[h + 3] = m.rebuiltSegments;
+        floats[g] = m.pathLength;
+        floats[g + 1] = m.fitTolerance;
+        floats[g + 2] = m.durationSec;
+        h += INT_HEAD + segCount(m.keyCount);
+        g += FLOAT_HEAD + (KEY_STRIDE + 4) * m.keyCount + SEG_STRIDE * segCount(m.keyCount);
+      }
+      return { count: motions.length, ints, bytes, floats };
+    },
+  };
 }
 
 /** The motions of `packed`, whose objects are `sources` in the same order (views, not copies). */
