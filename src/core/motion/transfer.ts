@@ -25,19 +25,31 @@ const FLOAT_HEAD = 3;
 
 const segCount = (keyCount: number) => Math.max(0, keyCount - 1);
 
-function sizes(m: PreparedMotion): { ints: number; bytes: number; floats: number } {
-  const segs = segCount(m.keyCount);
+/** What a motion of `keyCount` keys and `stored` stored-piece numbers takes in each packed array. */
+function sizes(keyCount: number, stored: number): { ints: number; bytes: number; floats: number } {
+  const segs = segCount(keyCount);
   return {
     ints: INT_HEAD + segs,
-    bytes: m.keyCount + segs,
-    floats: FLOAT_HEAD + KEY_STRIDE * m.keyCount + 3 * m.keyCount + SEG_STRIDE * segs + m.storedPieces.length + m.keyCount,
+    bytes: keyCount + segs,
+    floats: FLOAT_HEAD + (KEY_STRIDE + 3 + 1) * keyCount + SEG_STRIDE * segs + stored,
   };
+}
+
+/** A motion's numbers ahead of its arrays: ints[i..i + INT_HEAD) and floats[f..f + FLOAT_HEAD). */
+function writeHead(m: PreparedMotion, ints: Int32Array, i: number, floats: Float64Array, f: number): void {
+  ints[i] = m.keyCount;
+  ints[i + 1] = m.storedPieces.length;
+  ints[i + 2] = m.rotation === 'quaternion' ? 1 : 0;
+  ints[i + 3] = m.rebuiltSegments;
+  floats[f] = m.pathLength;
+  floats[f + 1] = m.fitTolerance;
+  floats[f + 2] = m.durationSec;
 }
 
 export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
   let intLength = 0, byteLength = 0, floatLength = 0;
   for (const m of motions) {
-    const s = sizes(m);
+    const s = sizes(m.keyCount, m.storedPieces.length);
     intLength += s.ints;
     byteLength += s.bytes;
     floatLength += s.floats;
@@ -47,19 +59,15 @@ export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
   const floats = new Float64Array(floatLength);
   let i = 0, b = 0, f = 0;
   for (const m of motions) {
-    ints[i++] = m.keyCount;
-    ints[i++] = m.storedPieces.length;
-    ints[i++] = m.rotation === 'quaternion' ? 1 : 0;
-    ints[i++] = m.rebuiltSegments;
+    writeHead(m, ints, i, floats, f);
+    i += INT_HEAD;
+    f += FLOAT_HEAD;
     ints.set(m.pieceShape, i);
     i += m.pieceShape.length;
     bytes.set(m.speedSolved, b);
     b += m.keyCount;
     bytes.set(m.ease, b);
     b += m.ease.length;
-    floats[f++] = m.pathLength;
-    floats[f++] = m.fitTolerance;
-    floats[f++] = m.durationSec;
     for (const a of [m.keyPose, m.tangents, m.seg, m.storedPieces, m.speeds]) {
       floats.set(a, f);
       f += a.length;
@@ -77,51 +85,37 @@ export function packMotions(motions: readonly PreparedMotion[]): PackedMotions {
  * is packed by copying, as packMotions does.
  */
 export function preparePacked(objects: readonly SceneObject[]): { readonly motions: PreparedMotion[]; readonly pack: () => PackedMotions } {
-  let intLength = 0, byteLength = 0, floatLength = 0;
-  const counts = new Int32Array(objects.length);
+  // Where each motion starts in the ints and the floats (its head; its arrays follow).
+  const intAt = new Int32Array(objects.length + 1), byteAt = new Int32Array(objects.length + 1), floatAt = new Int32Array(objects.length + 1);
+  const keyCounts = new Int32Array(objects.length);
   for (let k = 0; k < objects.length; k++) {
-    const n = motionKeys(objects[k]!).length, segs = segCount(n);
-    counts[k] = n;
-    intLength += INT_HEAD + segs;
-    byteLength += n + segs;
-    floatLength += FLOAT_HEAD + (KEY_STRIDE + 3 + 1) * n + SEG_STRIDE * segs;
+    keyCounts[k] = motionKeys(objects[k]!).length;
+    const s = sizes(keyCounts[k]!, 0); // a fresh preparation stores no pieces
+    intAt[k + 1] = intAt[k]! + s.ints;
+    byteAt[k + 1] = byteAt[k]! + s.bytes;
+    floatAt[k + 1] = floatAt[k]! + s.floats;
   }
-  const ints = new Int32Array(intLength), bytes = new Uint8Array(byteLength), floats = new Float64Array(floatLength);
-  const motions: PreparedMotion[] = [];
-  let i = 0, b = 0, f = 0;
+  const ints = new Int32Array(intAt[objects.length]!), bytes = new Uint8Array(byteAt[objects.length]!), floats = new Float64Array(floatAt[objects.length]!);
+  const motions = new Array<PreparedMotion>(objects.length);
   for (let k = 0; k < objects.length; k++) {
-    const n = counts[k]!, segs = segCount(n);
-    const at = f + FLOAT_HEAD;
-    motions.push(prepareMotion(objects[k]!, undefined, {
-      pieceShape: ints.subarray(i + INT_HEAD, i + INT_HEAD + segs),
+    const n = keyCounts[k]!, i = intAt[k]! + INT_HEAD, b = byteAt[k]!;
+    // The floats as unpackMotions reads them: keyPose, tangents, seg, (no stored pieces,) speeds.
+    const pose = floatAt[k]! + FLOAT_HEAD, tangents = pose + KEY_STRIDE * n, seg = tangents + 3 * n, speeds = floatAt[k + 1]! - n;
+    motions[k] = prepareMotion(objects[k]!, undefined, {
+      pieceShape: ints.subarray(i, intAt[k + 1]),
       speedSolved: bytes.subarray(b, b + n),
-      ease: bytes.subarray(b + n, b + n + segs),
-      keyPose: floats.subarray(at, at + KEY_STRIDE * n),
-      tangents: floats.subarray(at + KEY_STRIDE * n, at + (KEY_STRIDE + 3) * n),
-      seg: floats.subarray(at + (KEY_STRIDE + 3) * n, at + (KEY_STRIDE + 3) * n + SEG_STRIDE * segs),
-      // No stored pieces (a fresh preparation has none), so the speeds come right after the segments.
-      speeds: floats.subarray(at + (KEY_STRIDE + 3) * n + SEG_STRIDE * segs, at + (KEY_STRIDE + 4) * n + SEG_STRIDE * segs),
-    }));
-    i += INT_HEAD + segs;
-    b += n + segs;
-    f = at + (KEY_STRIDE + 4) * n + SEG_STRIDE * segs;
+      ease: bytes.subarray(b + n, byteAt[k + 1]),
+      keyPose: floats.subarray(pose, tangents),
+      tangents: floats.subarray(tangents, seg),
+      seg: floats.subarray(seg, speeds),
+      speeds: floats.subarray(speeds, floatAt[k + 1]),
+    });
   }
   return {
     motions,
     pack: () => {
       if (motions.some((m) => m.storedPieces.length > 0)) return packMotions(motions);
-      let h = 0, g = 0;
-      for (const m of motions) {
-        ints[h] = m.keyCount;
-        ints[h + 1] = 0;
-        ints[h + 2] = m.rotation === 'quaternion' ? 1 : 0;
-        ints[h + 3] = m.rebuiltSegments;
-        floats[g] = m.pathLength;
-        floats[g + 1] = m.fitTolerance;
-        floats[g + 2] = m.durationSec;
-        h += INT_HEAD + segCount(m.keyCount);
-        g += FLOAT_HEAD + (KEY_STRIDE + 4) * m.keyCount + SEG_STRIDE * segCount(m.keyCount);
-      }
+      motions.forEach((m, k) => writeHead(m, ints, intAt[k]!, floats, floatAt[k]!));
       return { count: motions.length, ints, bytes, floats };
     },
   };
