@@ -12,15 +12,29 @@ export function quatFromEulerXYZDeg(out: NumArray, o: number, xDeg: number, yDeg
   quatFromHalfAnglesXYZ(out, o, xDeg * HALF_DEG_TO_RAD, yDeg * HALF_DEG_TO_RAD, zDeg * HALF_DEG_TO_RAD);
 }
 
+/** Scratch for quatFromHalfAnglesXYZ (single-threaded, not re-entrant). */
+const HALF_ANGLES = new Float64Array(3);
+
+/** As quatFromEulerXYZDeg, from half angles in radians. */
+export function quatFromHalfAnglesXYZ(out: NumArray, o: number, hx: number, hy: number, hz: number): void {
+  HALF_ANGLES[0] = hx;
+  HALF_ANGLES[1] = hy;
+  HALF_ANGLES[2] = hz;
+  quatFromHalfAnglesIn(HALF_ANGLES, 0, out, o);
+}
+
 /**
- * As quatFromEulerXYZDeg, from half angles in radians (what the per-frame euler path keeps).
+ * As quatFromHalfAnglesXYZ, the half angles read from angles[a..a+2]: what the per-frame euler path
+ * calls. Its numbers travel in arrays because V8 does not always inline this into the frame (it did
+ * not once the frame had also run oriented objects), and a call it does not inline passes each
+ * number argument boxed, an allocation per object and frame (engine bench, issue 17).
  * Sine and cosine of each angle come from one Math.tan of its half (t = tan(h/2):
  * sin h = 2t / (1 + t²), cos h = (1 − t²) / (1 + t²)), three library calls instead of six
  * (engine bench: 63–66 instead of 85–92 ns per object). At h/2 = π/2 Math.tan returns 1.6e16, giving
  * sin h ≈ 1e-16 and cos h = −1.
  */
-export function quatFromHalfAnglesXYZ(out: NumArray, o: number, hx: number, hy: number, hz: number): void {
-  const t1 = Math.tan(hx * 0.5), t2 = Math.tan(hy * 0.5), t3 = Math.tan(hz * 0.5);
+export function quatFromHalfAnglesIn(angles: Float64Array, a: number, out: NumArray, o: number): void {
+  const t1 = Math.tan(angles[a]! * 0.5), t2 = Math.tan(angles[a + 1]! * 0.5), t3 = Math.tan(angles[a + 2]! * 0.5);
   // Every component is a product of one sine or cosine per axis, so the three 1 / (1 + t²)
   // factors multiply into one: a single division.
   const k = 1 / ((1 + t1 * t1) * (1 + t2 * t2) * (1 + t3 * t3));

@@ -8,7 +8,7 @@
 // travelling object with Euler rotation reads the first 37 of its 44 numbers, and a frame writes
 // nothing back (only an oriented object stores u and s for orient.ts).
 
-import { quatFromHalfAnglesXYZ } from '../math/quat.ts';
+import { quatFromHalfAnglesIn } from '../math/quat.ts';
 import { EASE_SMOOTH } from '../timing/ease.ts';
 import { PIECE_STRIDE } from '../timing/inverse-table.ts';
 import { hasPieces, writePiece } from './pieces.ts';
@@ -20,6 +20,8 @@ import {
 export type PoseArray = Float32Array | Float64Array;
 
 const HALF_DEG_TO_RAD = Math.PI / 360;
+/** The rotation's numbers of this frame's object: euler half angles, or slerp's fraction (single-threaded, not re-entrant). */
+const HALF_ANGLES = new Float64Array(3);
 
 // Hot record layout. The fields orient.ts reads after a frame's evaluation are exported.
 const H_T0 = 0; // the record is valid for t0 ≤ t < t1
@@ -143,8 +145,16 @@ export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Arr
     return;
   }
   const f = tau * hot[h + H_INV_DURATION]!;
-  if (kind === ROT_EULER) quatFromHalfAnglesXYZ(out, o + 3, hot[r]! + f * hot[r + 3]!, hot[r + 1]! + f * hot[r + 4]!, hot[r + 2]! + f * hot[r + 5]!);
-  else slerp(hot, r, f, out, o + 3);
+  if (kind === ROT_EULER) {
+    // Through an array, not as arguments (quatFromHalfAnglesIn says why).
+    HALF_ANGLES[0] = hot[r]! + f * hot[r + 3]!;
+    HALF_ANGLES[1] = hot[r + 1]! + f * hot[r + 4]!;
+    HALF_ANGLES[2] = hot[r + 2]! + f * hot[r + 5]!;
+    quatFromHalfAnglesIn(HALF_ANGLES, 0, out, o + 3);
+  } else {
+    HALF_ANGLES[0] = f;
+    slerp(hot, r, HALF_ANGLES, out, o + 3);
+  }
 }
 
 /** As evaluateWithHot without the typed rotation (POSE_POSITION), for an object whose orientation orient.ts writes. */
@@ -204,7 +214,9 @@ function writeStartPiece(hot: Float64Array, pieceAt: number, endAt: number): voi
   hot[endAt] = 0;
 }
 
-function slerp(hot: Float64Array, r: number, f: number, out: PoseArray, q: number): void {
+/** Slerp at the fraction at[0] (an array, not an argument: see quatFromHalfAnglesIn). */
+function slerp(hot: Float64Array, r: number, at: Float64Array, out: PoseArray, q: number): void {
+  const f = at[0]!;
   const theta = hot[r + 8]!, invSin = hot[r + 9]!;
   let w0 = 1 - f, w1 = f;
   if (invSin > 0) {
