@@ -13,7 +13,7 @@
 // pieceShape[i]: 0 until segment i is built; ≥ 2 its shape code; < 0 its pieces are stored at
 // storedPieces[−code − 1]: their count, then PIECE_STRIDE numbers each.
 
-import { PIECE_STRIDE, PieceList, SHAPE_NONE, buildInverseTable, pieceAtDistance } from '../timing/inverse-table.ts';
+import { DESCENT_STRIDE, PIECE_STRIDE, PieceList, SHAPE_NONE, buildInverseTable, pieceAtDistance } from '../timing/inverse-table.ts';
 import { SEG_CUBIC, SEG_LENGTH, SEG_STRIDE, type PreparedMotion } from './prepared-motion.ts';
 
 // One segment's table is built here (prepare and playback are single-threaded and do not re-enter).
@@ -74,7 +74,7 @@ export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: 
   // The record that holds these offsets.
   const slot = ahead === undefined ? -1 : Math.floor(sAt / ahead.recordStride);
   if (ahead === undefined || slot >= ahead.records) {
-    derivePiece(m, i, io, sAt, pieceAt, endAt);
+    derivePiece(m, i, io, sAt, pieceAt, endAt, undefined, 0);
     return;
   }
   const d = ahead.data, a = slot * AHEAD_STRIDE, s = io[sAt]!;
@@ -83,7 +83,7 @@ export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: 
     io[endAt] = d[a + 1 + PIECE_STRIDE]!;
     ahead.found++;
   } else {
-    derivePiece(m, i, io, sAt, pieceAt, endAt);
+    derivePiece(m, i, io, sAt, pieceAt, endAt, ahead, slot);
   }
   // This record needs the piece next that the playhead meets next. Going forward: from this
   // window's end, or the next segment's first. Going backward: the piece before this window's
@@ -117,12 +117,26 @@ export function writePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: 
   ahead.waiting[slot] = m;
 }
 
-function derivePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+/**
+ * Segment i's piece at io[sAt] into io (writePiece's arguments). With `ahead`, record `slot`'s
+ * descent memo there is used and kept (pieceAtDistance): it holds motion m's segment i, or is
+ * cleared for it first.
+ */
+function derivePiece(m: PreparedMotion, i: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number, ahead: PiecesAhead | undefined, slot: number): void {
   ensurePieces(m, i);
   const so = i * SEG_STRIDE;
   const shape = m.pieceShape[i]!;
   if (shape > 0) {
-    pieceAtDistance(m.seg, so + SEG_CUBIC, so + SEG_LENGTH, shape, io, sAt, pieceAt, endAt);
+    if (ahead === undefined) {
+      pieceAtDistance(m.seg, so + SEG_CUBIC, so + SEG_LENGTH, shape, io, sAt, pieceAt, endAt);
+      return;
+    }
+    if (ahead.descentOwner[slot] !== m || ahead.descentSegment[slot] !== i) {
+      ahead.descentOwner[slot] = m;
+      ahead.descentSegment[slot] = i;
+      ahead.descent.fill(-1, slot * DESCENT_STRIDE, (slot + 1) * DESCENT_STRIDE);
+    }
+    pieceAtDistance(m.seg, so + SEG_CUBIC, so + SEG_LENGTH, shape, io, sAt, pieceAt, endAt, ahead.descent, slot * DESCENT_STRIDE);
     return;
   }
   // A stored segment: a binary search over its pieces' starts.
@@ -166,7 +180,18 @@ export class PiecesAhead {
   direction = 1;
   /** Pieces the frames took from those derived ahead, since this was made (tests, benchmarks). */
   found = 0;
+  /**
+   * Per record: the left-half lengths of the last descent to a piece (DESCENT_STRIDE numbers,
+   * pieceAtDistance's memo), of segment descentSegment[slot] of motion descentOwner[slot]: frames
+   * and idle time derive one record's pieces in order, and neighbours share the upper halvings.
+   */
+  readonly descent: Float64Array;
+  readonly descentOwner: (PreparedMotion | undefined)[];
+  readonly descentSegment: Int32Array;
   constructor(readonly recordStride: number, readonly records: number) {
+    this.descent = new Float64Array(records * DESCENT_STRIDE);
+    this.descentOwner = new Array<PreparedMotion | undefined>(records).fill(undefined);
+    this.descentSegment = new Int32Array(records);
     this.data = new Float64Array(records * AHEAD_STRIDE);
     this.owners = new Array<PreparedMotion | undefined>(records).fill(undefined);
     this.waiting = new Array<PreparedMotion | undefined>(records).fill(undefined);
@@ -228,7 +253,7 @@ export function deriveSlot(ahead: PiecesAhead, slot: number): void {
   ahead.waiting[slot] = undefined;
   const d = ahead.data, a = slot * AHEAD_STRIDE;
   // The s asked for sits where the piece goes: derivePiece reads it before it writes the piece.
-  derivePiece(m, d[a]! | 0, d, a + 1, a + 1, a + 1 + PIECE_STRIDE);
+  derivePiece(m, d[a]! | 0, d, a + 1, a + 1, a + 1 + PIECE_STRIDE, ahead, slot);
   ahead.owners[slot] = m;
 }
 
@@ -266,4 +291,5 @@ export function forgetAhead(hot: Float64Array, slot: number): void {
   if (ahead === undefined || slot >= ahead.records) return;
   ahead.owners[slot] = undefined;
   ahead.waiting[slot] = undefined;
+  ahead.descentOwner[slot] = undefined;
 }

@@ -528,6 +528,9 @@ export class SceneMotion {
    * take `out` for the buffer whose holds it marked.
    */
   beginEvaluate(out: Float32Array | Float64Array): number {
+    // Made here, not only when idle time first derives ahead: the records' descent memos live in
+    // it (pieces.ts), which frames with no idle time (an export, the engine bench) use too.
+    piecesAhead(this.hot, HOT_STRIDE, this.slotsUsed);
     const holds = out === this.posedInto ? POSE_SKIP_HELD : POSE_MARK;
     this.posedInto = out;
     return holds;

@@ -116,6 +116,16 @@ function buildPiece(
   list.push(sA, 1 / width, coef);
 }
 
+/**
+ * Levels of a segment's halving whose left-half lengths a descent memo keeps (pieceAtDistance's
+ * `memo`): DESCENT_STRIDE numbers, a (bit, length) pair per level, the bit being where that halving
+ * sits in the shape code (so it names the half). Pieces are met in order, and the next piece's
+ * descent shares the levels above the two pieces' common halving: with the memo, the lengths of
+ * those levels are not worked out again (with the same arithmetic, so the same numbers).
+ */
+export const DESCENT_LEVELS = 3;
+export const DESCENT_STRIDE = 2 * DESCENT_LEVELS;
+
 // Scratch for pieceAtDistance (playback is single-threaded and not re-entrant): the fit, and the
 // numbers handed to arcLengthIo and fitNodes (ua, ub, tol or width, result).
 const refit = new Float64Array(NODES);
@@ -129,8 +139,14 @@ const numbers = new Float64Array(4);
  * bit as buildInverseTable's, from one arc length per halving on the way down and one fit's nodes
  * (no checks), instead of the fits of every piece. Numbers travel through arrays, not as arguments
  * or results (a call's numbers are boxed: an allocation each), so playback allocates nothing.
+ * `memo` (DESCENT_STRIDE numbers at memoAt, bits set to −1 for a segment not descended yet) keeps
+ * the descent's left-half lengths for the next piece of the same segment: the caller owns it per
+ * segment and clears it when the segment changes.
  */
-export function pieceAtDistance(c: Float64Array, o: number, lengthAt: number, shape: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number): void {
+export function pieceAtDistance(
+  c: Float64Array, o: number, lengthAt: number, shape: number, io: Float64Array, sAt: number, pieceAt: number, endAt: number,
+  memo?: Float64Array, memoAt = 0,
+): void {
   const length = c[lengthAt]!;
   if (!(length > TINY_LENGTH)) {
     io[pieceAt] = 0;
@@ -145,12 +161,22 @@ export function pieceAtDistance(c: Float64Array, o: number, lengthAt: number, sh
   const n = numbers;
   n[2] = quadratureTolerance(length);
   // The halving replayed down to the piece that holds s, with buildPiece's arithmetic.
-  let ua = 0, ub = 1, sA = 0, width = length, end = length, bit = 0;
+  let ua = 0, ub = 1, sA = 0, width = length, end = length, bit = 0, depth = 0;
   while (width > 0 && ((shape >> bit) & 1) === 1) {
     const um = (ua + ub) / 2;
-    n[0] = ua;
-    n[1] = um;
-    arcLengthIo(c, o, n, 0);
+    const m = memoAt + 2 * depth;
+    if (memo !== undefined && depth < DESCENT_LEVELS && memo[m] === bit) {
+      n[3] = memo[m + 1]!;
+    } else {
+      n[0] = ua;
+      n[1] = um;
+      arcLengthIo(c, o, n, 0);
+      if (memo !== undefined && depth < DESCENT_LEVELS) {
+        memo[m] = bit;
+        memo[m + 1] = n[3]!;
+      }
+    }
+    depth++;
     const wLeft = Math.min(width, n[3]!);
     bit++;
     if (s >= sA + wLeft) {
