@@ -251,9 +251,11 @@ describe('the editor', () => {
       p.keyboard.press('Control+o'),
     ]);
     await chooser.setFiles({ name: 'mine.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(text) });
-    await p.waitForFunction(() => (window.inbetween.getScene().objects as unknown[]).length === 2);
+    // The count comes from what was saved, not from the test before: a retry starts from another scene.
+    const count = (saved.objects as unknown[]).length;
+    await p.waitForFunction((n) => (window.inbetween.getScene().objects as unknown[]).length === n, count);
     expect(await scene(p)).toEqual(saved);
-    await expect(options(p).count()).resolves.toBe(2);
+    await expect(options(p).count()).resolves.toBe(count);
   });
 
   it('Open refuses a bad file, lists its errors and keeps the scene', async () => {
