@@ -12,6 +12,7 @@ import { LIMITS } from '../core/model/schema.ts';
 import { isPlainObject } from '../core/model/check-fields.ts';
 import { objectsNeedNoMigration } from '../core/model/migrations.ts';
 import { chunkText, type ObjectSpans } from '../core/model/split-objects.ts';
+import { packPlainRecords, unpackPlainRecords, type PlainRecords } from '../core/model/plain-records.ts';
 import { readSceneText, readSceneTextSplit, validateObjects, validateSceneHead, validateSceneJson, type ObjectContext } from '../core/model/validate.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from '../core/motion/evaluate.ts';
@@ -42,7 +43,7 @@ export type LoadMessage =
    * `objects` is the records' JSON text (see PrepareJob); `poses` their poses at t = 0 before
    * any orientation (SceneMotion.evaluate's layout).
    */
-  | { readonly type: 'chunk'; readonly at: number; readonly point: number; readonly line: number; readonly keys: number; readonly objects: string; readonly motions: PackedMotions; readonly hot: Float64Array; readonly poses: Float32Array; readonly pathPositions: Float32Array; readonly pathIndex: Uint32Array; readonly times: ChunkTimes }
+  | { readonly type: 'chunk'; readonly at: number; readonly point: number; readonly line: number; readonly keys: number; readonly objects: ChunkRecords; readonly motions: PackedMotions; readonly hot: Float64Array; readonly poses: Float32Array; readonly pathPositions: Float32Array; readonly pathIndex: Uint32Array; readonly times: ChunkTimes }
   /** All `chunks` are on their way (some from helpers) and all passed their check; the reading and the loading worker's check (all but the objects' records) took `times` ms. */
   | { readonly type: 'end'; readonly chunks: number; readonly times: { readonly read: number; readonly check: number } }
   /** Something this code did not expect (a bug, or the browser ran out of memory). */
@@ -170,6 +171,18 @@ export interface PrepareJob {
 }
 
 /**
+ * A prepared chunk's checked records on their way to the page: packed when all are plain
+ * (core/model/plain-records.ts: the page builds them several times faster than it parses their
+ * JSON, and V8 puts them straight in the old generation), else their JSON text.
+ */
+export type ChunkRecords = string | PlainRecords;
+
+/** The records of a chunk message, as objects (the page's side of ChunkRecords). */
+export function chunkObjects(records: ChunkRecords): SceneObject[] {
+  return typeof records === 'string' ? JSON.parse(records) as SceneObject[] : unpackPlainRecords(records);
+}
+
+/**
  * A chunk that passed its check. `ids` and `targets` where its check left the checks across
  * chunks for later (ObjectContext.targetsLater): its objects' ids, and the ids its look-at targets name.
  */
@@ -203,7 +216,7 @@ export interface ChunkTimes {
 export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unknown[], post: Post, text?: string): ChunkPassed | undefined {
   const tc = performance.now();
   let chunk: readonly SceneObject[];
-  let objects: string;
+  let objects: ChunkRecords;
   let passed: ChunkPassed = {};
   if (job.check) {
     // Only whether a key repeats: the whole check says where, if one does.
@@ -211,11 +224,11 @@ export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unk
     const r = validateObjects(raw, job.at, job.check);
     if (!r.ok) return undefined;
     chunk = r.objects;
-    objects = JSON.stringify(chunk);
+    objects = packPlainRecords(chunk) ?? JSON.stringify(chunk);
     if (job.check.targetsLater === true) passed = idsOf(chunk);
   } else {
     chunk = raw as readonly SceneObject[];
-    objects = text ?? JSON.stringify(chunk);
+    objects = packPlainRecords(chunk) ?? text ?? JSON.stringify(chunk);
   }
   const t0 = performance.now();
   const prepared = preparePacked(chunk);
@@ -235,8 +248,9 @@ export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unk
   const t2 = performance.now();
   const packed = prepared.pack();
   const times: ChunkTimes = { check: t0 - tc, prepare: t1 - t0, sample: t2 - t1, pack: performance.now() - t2 };
-  post({ type: 'chunk', at: job.at, point: job.point, line: job.line, keys: job.keys, objects, motions: packed, hot, poses, pathPositions, pathIndex, times },
-    [packed.ints.buffer, packed.bytes.buffer, packed.floats.buffer, hot.buffer, poses.buffer, pathPositions.buffer, pathIndex.buffer]);
+  const transfer: Transferable[] = [packed.ints.buffer, packed.bytes.buffer, packed.floats.buffer, hot.buffer, poses.buffer, pathPositions.buffer, pathIndex.buffer];
+  if (typeof objects !== 'string') transfer.push(objects.numbers.buffer, objects.ints.buffer, objects.lengths.buffer);
+  post({ type: 'chunk', at: job.at, point: job.point, line: job.line, keys: job.keys, objects, motions: packed, hot, poses, pathPositions, pathIndex, times }, transfer);
   return passed;
 }
 

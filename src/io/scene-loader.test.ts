@@ -187,6 +187,30 @@ describe('runLoad with helpers', () => {
     return { outcome, ended, chunks };
   }
 
+  it('chunks of plain records travel packed, others as JSON text; either way the page gets parseScene\'s records, key order included', async () => {
+    const plain = Array.from({ length: 2 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 2 + (i % 3), i));
+    // The second chunk holds one object of another shape (an orientation): that chunk goes as JSON.
+    const mixed = plain.map((o, i) => (i === CHUNK_OBJECTS + 3 ? { ...o, orientation: { mode: 'path' as const, bank: 0.5 } } : o));
+    for (const [objects, kinds] of [[plain, ['packed', 'packed']], [mixed, ['packed', 'json']]] as const) {
+      const text = textOf(sceneOf([...objects]));
+      const assembler = new SceneAssembler(undefined, 2);
+      const sent: string[] = [];
+      let outcome: LoadOutcome | undefined;
+      const take = (m: LoadMessage) => {
+        if (m.type === 'chunk') sent[m.at / CHUNK_OBJECTS] = typeof m.objects === 'string' ? 'json' : 'packed';
+        outcome ??= assembler.take(m);
+      };
+      await runLoad({ kind: 'text', text }, take, () => new Promise((resolve) => setTimeout(resolve, 0)), pageHelpers(1, take, 'fifo'));
+      while (outcome === undefined) await new Promise((resolve) => setTimeout(resolve, 1));
+      if (outcome.kind !== 'loaded') throw new Error(outcome.kind);
+      const parsed = parseScene(text);
+      if (!parsed.ok) throw new Error('bad test scene');
+      expect(sent).toEqual(kinds);
+      expect(outcome.doc.objects).toStrictEqual(parsed.scene.objects);
+      expect(JSON.stringify(outcome.doc.objects)).toBe(JSON.stringify(parsed.scene.objects));
+    }
+  });
+
   it('the workers check the objects of their chunks: a bad object anywhere refuses the file with every error parseScene lists', async () => {
     const objects = Array.from({ length: 4 * CHUNK_OBJECTS }, (_, i) => object(`o${i}`, 2, i));
     const json = JSON.parse(textOf(sceneOf(objects))) as { objects: Record<string, unknown>[] };

@@ -10,7 +10,7 @@ import { unpackMotions } from '../core/motion/transfer.ts';
 import { meshOf } from '../viewport/instances.ts';
 import type { SampledPaths } from '../viewport/overlays.ts';
 import type { SessionInfo } from './autosave-db.ts';
-import { CHECK_DONE, runLoad, type DocumentMeta, type LoadMessage, type LoadRequest } from './load-pipeline.ts';
+import { CHECK_DONE, chunkObjects, runLoad, type DocumentMeta, type LoadMessage, type LoadRequest } from './load-pipeline.ts';
 
 export type { LoadRequest } from './load-pipeline.ts';
 
@@ -130,7 +130,7 @@ export class SceneAssembler {
         return undefined;
       case 'chunk': {
         const t0 = performance.now();
-        const objects = JSON.parse(m.objects) as SceneObject[];
+        const objects = chunkObjects(m.objects);
         const at = m.at;
         if (!this.meta || at + objects.length > this.count || objects.length !== m.motions.count) return { kind: 'failed', message: 'the loader sent objects it had not announced' };
         const motions = unpackMotions(m.motions, objects);
