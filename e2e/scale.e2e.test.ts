@@ -1,11 +1,12 @@
 // 100,000 objects of 2–8 keys: main-thread tasks over 50 ms while opening, playing, editing, adding,
 // deleting, undoing and redoing (issue 17), read from a PerformanceObserver of long tasks.
 //
-// The open: two workers prepare the chunks, the page takes each in (JSON text, a few ms), adopts
-// the motion aside and swaps in one short task (app/file-session.ts). Its tasks, less the garbage
-// collections inside them (read from a Chromium trace: the page parses 100,000 records, ~130 MB,
-// and V8's scavenges and mark-compact pauses of them take 30–70 ms each while both cores run the
-// loading workers), are asserted under 50 ms where the machine is not loaded, else logged, with
+// The open: two workers prepare the chunks, the page takes each in (packed records it builds, or
+// JSON text: core/model/plain-records.ts; a few ms), adopts the motion aside and swaps in one short
+// task (app/file-session.ts). Its tasks, less the garbage collections inside them (read from a
+// Chromium trace: the page keeps 100,000 records, ~130 MB, and V8's mark-compact pauses of them
+// still take 21–59 ms now and then while both cores run the loading workers; scavenges 7–25 ms),
+// are asserted under 50 ms where the machine is not loaded, else logged, with
 // the time of each stage and the collections. Measured here
 // with `npm run bench:open -- --base c32f2ad` and its forerunner (load average 9–15 from other
 // sessions, main in the same run): 28–44 s → 18–41 s to a playable scene (1.0–1.5×: the cores were
@@ -116,8 +117,8 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     // page stretches with the load (here, beside seven other sessions' builds and tests, 3–5×),
     // so the 50 ms of issue 17 is asserted only where the machine is not loaded; else it is logged.
     // What is asserted is the page's own work in each task: V8's collections of the 100,000 records
-    // the page parses (scavenges and mark-compact pauses of 30–70 ms, while both cores run the
-    // loading workers) are logged above, and issue 17's note says they still make tasks over 50 ms.
+    // the page builds (mark-compact pauses of 21–59 ms now and then, while both cores run the
+    // loading workers) are logged above, and issue 17's note says they can still make tasks over 50 ms.
     const load = loadavg()[0]!, cores = availableParallelism();
     const own = traced.map((x) => x.ms - x.gcMs);
     if (load <= cores) expect(Math.max(0, ...own)).toBeLessThan(50);
