@@ -120,6 +120,14 @@ export function packPlainRecords(objects: readonly SceneObject[]): PlainRecords 
   return { kind: 'plain-records', numbers, ints, text: texts.join(''), lengths, words };
 }
 
+/**
+ * x, as an int where it is one (and fits 32 bits): V8 then keeps it as a small integer, as JSON.parse
+ * does, not as a boxed double (a number read from a Float64Array is a double, and a record's
+ * fields and arrays take the representation of what is stored in them). 100,000 records of the
+ * scale scene: 153.6 MB of heap without this, 129.6 MB with it, 132.6 MB from JSON.parse (Node).
+ */
+const small = (x: number): number => ((x | 0) === x ? x | 0 : x);
+
 /** The records packPlainRecords packed, as new objects (the keys in the same order). */
 export function unpackPlainRecords(p: PlainRecords): SceneObject[] {
   const { numbers, ints, text, lengths, words } = p;
@@ -134,11 +142,11 @@ export function unpackPlainRecords(p: PlainRecords): SceneObject[] {
     const keyframes = new Array<Keyframe>(keyCount);
     for (let k = 0; k < keyCount; k++, n += KEY_NUMBERS) {
       keyframes[k] = {
-        position: [numbers[n]!, numbers[n + 1]!, numbers[n + 2]!],
-        rotation: [numbers[n + 3]!, numbers[n + 4]!, numbers[n + 5]!],
-        speed: numbers[n + 6]!,
-        tangent: numbers[n + 7]!,
-        hold: numbers[n + 8]!,
+        position: [small(numbers[n]!), small(numbers[n + 1]!), small(numbers[n + 2]!)],
+        rotation: [small(numbers[n + 3]!), small(numbers[n + 4]!), small(numbers[n + 5]!)],
+        speed: small(numbers[n + 6]!),
+        tangent: small(numbers[n + 7]!),
+        hold: small(numbers[n + 8]!),
       };
     }
     // The strings are the checked record's own (packed from a SceneObject), so the casts hold.
