@@ -91,7 +91,12 @@ afterAll(async () => {
 describe('100,000 objects of 2–8 keys, not drawn', () => {
   const tasks: Record<string, number[]> = {};
 
-  it('opens: no main-thread task over 50 ms of the page\'s own work on an unloaded machine (garbage collection logged); the stages are logged', async () => {
+  /**
+   * Opens the scale file by File ▸ Open… and logs what it cost: wall time to a playable scene, the
+   * long tasks, the collections in them (a Chromium trace) and the stages. Asserts the page's own
+   * work per task under 50 ms where the machine is not loaded (see below), else logs it.
+   */
+  const measuredOpen = async (name: string): Promise<void> => {
     const from = await now();
     const trace = await traceLongTasks(p);
     const t0 = Date.now();
@@ -100,15 +105,15 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     await p.waitForFunction((t) => performance.getEntriesByName('inbetween:opened').some((e) => e.startTime >= t), from, { timeout: 120_000 });
     const wall = Date.now() - t0;
     await settle();
-    tasks.open = await longTasksSince(from);
+    tasks[name] = await longTasksSince(from);
     const traced = await trace.stop();
-    console.log(`open ${COUNT} objects (2–8 keys): ${wall} ms to a playable scene; tasks over 50 ms: ${JSON.stringify(tasks.open)}; `
+    console.log(`${name} ${COUNT} objects (2–8 keys): ${wall} ms to a playable scene; tasks over 50 ms: ${JSON.stringify(tasks[name])}; `
       + `in the trace (ms, of it garbage collection): ${JSON.stringify(traced.map((x) => [Math.round(x.ms), Math.round(x.gcMs)]))}`);
     // Where the time went (app/file-session.ts): read and check in the loading worker, the sums over
     // the chunks of prepare, sample and pack (in `workers` workers side by side), the page's share
     // of taking the chunks in (and its longest chunk), the motion adopted aside, the final swap.
     const stages = await p.evaluate(() => (performance.getEntriesByName('inbetween:open-times').at(-1) as PerformanceMark | undefined)?.detail as Record<string, number> | undefined);
-    console.log(`open stages (ms): ${Object.entries(stages ?? {}).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')}`);
+    console.log(`${name} stages (ms): ${Object.entries(stages ?? {}).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')}`);
     expect(stages?.workers).toBeGreaterThanOrEqual(1);
     expect(await p.title()).toBe('scale.inbetween.json – Inbetween');
     expect((await summary()).count).toBe(COUNT);
@@ -122,7 +127,11 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     const load = loadavg()[0]!, cores = availableParallelism();
     const own = traced.map((x) => x.ms - x.gcMs);
     if (load <= cores) expect(Math.max(0, ...own)).toBeLessThan(50);
-    else console.log(`open: longest task ${Math.max(0, ...tasks.open)} ms (${Math.round(Math.max(0, ...own))} ms without collections), not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
+    else console.log(`${name}: longest task ${Math.max(0, ...tasks[name])} ms (${Math.round(Math.max(0, ...own))} ms without collections), not asserted at load average ${load.toFixed(1)} on ${cores} cores`);
+  };
+
+  it('opens: no main-thread task over 50 ms of the page\'s own work on an unloaded machine (garbage collection logged); the stages are logged', async () => {
+    await measuredOpen('open');
   }, 180_000);
 
   /** Runs `act`, lets what follows it run, and returns the long tasks (ms) that started meanwhile. */
@@ -245,4 +254,12 @@ describe('100,000 objects of 2–8 keys, not drawn', () => {
     expect(long).toEqual([]);
     expectNoErrors(errors);
   }, 120_000);
+
+  // The same file again, over the open scene (unsaved edits discarded): every object has the old
+  // id and type, so the change is not structural and the view used to drop the worker's paths and
+  // sample 100,000 again in the swap (158–267 ms; viewport/overlays.ts updatePaths).
+  it('opens the same file again over the open scene: no main-thread task over 50 ms of the page\'s own work on an unloaded machine', async () => {
+    await measuredOpen('reopen');
+    expectNoErrors(errors);
+  }, 180_000);
 });

@@ -76,4 +76,32 @@ describe('an offer at an open that replaces a scene', () => {
     expect(buffers(layer).positions).toBe(offer.positions);
     expect(buffers(layer).index).toBe(offer.index);
   });
+
+  it('survives the in-place update the view tries when the new scene has the old ids and types (a file opened over itself)', () => {
+    // More changed objects than an in-place update takes, all with the old ids and types: the
+    // view calls updatePaths with every index (a change that is not structural), which declines.
+    const many = Array.from({ length: 80 }, (_, i) => ({ ...objects[i % objects.length]!, id: `m${i}` as ObjectId }));
+    const layer = new OverlayLayer();
+    layer.rebuildPaths(new SceneMotion(many));
+    const reopened = many.map((o) => ({ ...o }));
+    const after = new SceneMotion(reopened);
+    const offer = sampled(after);
+    layer.offerPaths(offer);
+    expect(layer.updatePaths(after, reopened.map((_, i) => i))).toBe(false);
+    layer.rebuildPaths(after);
+    expect(buffers(layer).positions).toBe(offer.positions);
+    expect(buffers(layer).index).toBe(offer.index);
+  });
+
+  it('is dropped by an edit the view updates in place (it was for a whole new scene)', () => {
+    const layer = new OverlayLayer();
+    const motion = new SceneMotion(objects);
+    layer.rebuildPaths(motion);
+    // For these very motions, so a rebuild would take it if it were still offered.
+    const offer = sampled(motion);
+    layer.offerPaths(offer);
+    expect(layer.updatePaths(motion, [0])).toBe(true);
+    layer.rebuildPaths(motion);
+    expect(buffers(layer).positions).not.toBe(offer.positions);
+  });
 });

@@ -212,12 +212,15 @@ export class OverlayLayer {
    * did not change (an edit of a key's values); returns false when a full rebuild is needed.
    */
   updatePaths(motion: SceneMotion, changed: readonly number[]): boolean {
-    this.offered = undefined; // an offer is for a whole new scene, never for an edit
+    // Declined, an offer stays for the rebuild that follows (which takes it only if it is for these
+    // very motions): a file opened over a scene of the same ids and types is every object changed,
+    // and dropping the offer here had the page sample 100,000 paths again (~150 ms in the swap).
     if (changed.length > 64 || motion.count > this.pointStart.length) return false;
     for (const i of changed) {
       const segs = segmentCount(motion.motion(i));
       if ((segs > 0 ? segs * this.samples + 1 : 0) !== this.pointCount[i]) return false;
     }
+    this.offered = undefined; // an offer is for a whole new scene, never for an edit
     const attr = this.paths.geometry.getAttribute('position') as BufferAttribute;
     const pos = attr.array as Float32Array;
     for (const i of changed) {

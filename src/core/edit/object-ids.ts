@@ -7,6 +7,8 @@ import { nextObjectId } from '../model/factory.ts';
 import type { ObjectId, ObjectType, SceneObject } from '../model/types.ts';
 
 const TYPES: readonly ObjectType[] = ['cube', 'sphere', 'cone', 'camera', 'model'];
+/** Ids a splice's run may bring and take before they are gathered again instead of followed. */
+const FOLLOW_RUN = 4096;
 
 export class ObjectIds {
   /** Per type, the ids of the scene with its prefix (`cube-…`); undefined until first asked. */
@@ -21,16 +23,17 @@ export class ObjectIds {
    */
   follow(before: readonly SceneObject[], objects: readonly SceneObject[], splice: ListSplice | undefined): void {
     this.objects = objects;
-    if (!splice) {
-      // A new document (New, Open): gathered on the first Add (one indexOf per id, a few ms at
-      // 100,000), not in the open's own task.
+    const { head, removed, inserted } = splice ?? { head: 0, removed: 0, inserted: 0 };
+    if (!splice || removed + inserted > FOLLOW_RUN) {
+      // A new document (New, Open, or a run this long: an open over a scene of as many objects):
+      // gathered on the first Add (one indexOf per id, a few ms at 100,000), not in this task.
+      // Following 100,000 ids out and 100,000 in was 41–54 ms of an open's swap.
       this.next.clear();
       this.byType = undefined;
       return;
     }
     const byType = this.byType;
     if (!byType) return;
-    const { head, removed, inserted } = splice;
     for (let i = head; i < head + removed; i++) this.take(byType, before[i]!.id, -1);
     for (let i = head; i < head + inserted; i++) this.take(byType, objects[i]!.id, 1);
   }

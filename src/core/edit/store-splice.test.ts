@@ -119,4 +119,15 @@ describe('ObjectIds', () => {
       }
     }), { numRuns: 200 });
   });
+
+  it('gives the same after a run too long to follow (a file opened over a scene of as many objects)', () => {
+    const ids = new ObjectIds();
+    const before = Array.from({ length: 6000 }, (_, i) => obj(`cube-${i + 1}`));
+    ids.follow([], before, undefined);
+    expect(ids.nextFor('cube')).toEqual(nextObjectId('cube', before.map((o) => o.id)));
+    // Every record replaced (new records, the same count): a run of 6,000 out and 6,000 in.
+    const after = Array.from({ length: 6000 }, (_, i) => obj(i === 5999 ? 'sphere-9' : `cube-${i + 1}`));
+    ids.follow(before, after, listSplice(before, after));
+    for (const t of ['cube', 'sphere', 'camera'] as const) expect(ids.nextFor(t)).toEqual(nextObjectId(t, after.map((o) => o.id)));
+  });
 });
