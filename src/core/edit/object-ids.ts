@@ -23,8 +23,7 @@ export class ObjectIds {
    */
   follow(before: readonly SceneObject[], objects: readonly SceneObject[], splice: ListSplice | undefined): void {
     this.objects = objects;
-    const { head, removed, inserted } = splice ?? { head: 0, removed: 0, inserted: 0 };
-    if (!splice || removed + inserted > FOLLOW_RUN) {
+    if (!splice || splice.removed + splice.inserted > FOLLOW_RUN) {
       // A new document (New, Open, or a run this long: an open over a scene of as many objects):
       // gathered on the first Add (one indexOf per id, a few ms at 100,000), not in this task.
       // Following 100,000 ids out and 100,000 in was 41–54 ms of an open's swap.
@@ -34,6 +33,7 @@ export class ObjectIds {
     }
     const byType = this.byType;
     if (!byType) return;
+    const { head, removed, inserted } = splice;
     for (let i = head; i < head + removed; i++) this.take(byType, before[i]!.id, -1);
     for (let i = head; i < head + inserted; i++) this.take(byType, objects[i]!.id, 1);
   }

@@ -21,7 +21,7 @@ export type PoseArray = Float32Array | Float64Array;
 
 const HALF_DEG_TO_RAD = Math.PI / 360;
 /** The rotation's numbers of this frame's object: euler half angles, or slerp's fraction (single-threaded, not re-entrant). */
-const HALF_ANGLES = new Float64Array(3);
+const ROTATION_NUMBERS = new Float64Array(3);
 
 // Hot record layout. The fields orient.ts reads after a frame's evaluation are exported.
 const H_T0 = 0; // the record is valid for t0 ≤ t < t1
@@ -147,13 +147,13 @@ export function evaluateWithHot(m: PreparedMotion, tSec: number, hot: Float64Arr
   const f = tau * hot[h + H_INV_DURATION]!;
   if (kind === ROT_EULER) {
     // Through an array, not as arguments (quatFromHalfAnglesIn says why).
-    HALF_ANGLES[0] = hot[r]! + f * hot[r + 3]!;
-    HALF_ANGLES[1] = hot[r + 1]! + f * hot[r + 4]!;
-    HALF_ANGLES[2] = hot[r + 2]! + f * hot[r + 5]!;
-    quatFromHalfAnglesIn(HALF_ANGLES, 0, out, o + 3);
+    ROTATION_NUMBERS[0] = hot[r]! + f * hot[r + 3]!;
+    ROTATION_NUMBERS[1] = hot[r + 1]! + f * hot[r + 4]!;
+    ROTATION_NUMBERS[2] = hot[r + 2]! + f * hot[r + 5]!;
+    quatFromHalfAnglesIn(ROTATION_NUMBERS, 0, out, o + 3);
   } else {
-    HALF_ANGLES[0] = f;
-    slerp(hot, r, HALF_ANGLES, out, o + 3);
+    ROTATION_NUMBERS[0] = f;
+    slerp(hot, r, ROTATION_NUMBERS, out, o + 3);
   }
 }
 

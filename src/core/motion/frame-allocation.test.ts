@@ -15,15 +15,21 @@ const gc = vm.runInNewContext('gc') as () => void;
 
 const OBJECTS = 10_000;
 
-function play(objects: readonly SceneObject[], frames: number, from = 0): SceneMotion {
+/** A motion of `objects` with every segment entered once (its first entry allocates; a frame must not). */
+function entered(objects: readonly SceneObject[]): SceneMotion {
   const motion = new SceneMotion(objects);
   for (let i = 0; i < motion.count; i++) ensureAllPieces(motion.motion(i));
+  return motion;
+}
+
+/** `frames` frames of `objects` with idle time between them (pieces derived ahead), as the editor plays. */
+function play(objects: readonly SceneObject[], frames: number): void {
+  const motion = entered(objects);
   const out = new Float32Array(objects.length * POSE_STRIDE);
   for (let f = 0; f < frames; f++) {
     motion.deriveAhead(Infinity);
-    motion.evaluate((from + f) / 60, out);
+    motion.evaluate(f / 60, out);
   }
-  return motion;
 }
 
 describe('a played frame', () => {
@@ -33,8 +39,7 @@ describe('a played frame', () => {
     play(objects.map((o, i) => ({ ...o, orientation: { mode: 'look-at' as const, target: objects[(i + 1) % OBJECTS]!.id, bank: 0 } })), 200);
     const smooth = objects.map((o) => ({ ...o, interpolation: { ...o.interpolation, ease: 'smooth' as const } }));
     for (const scene of [objects, smooth]) {
-      const motion = new SceneMotion(scene);
-      for (let i = 0; i < motion.count; i++) ensureAllPieces(motion.motion(i));
+      const motion = entered(scene);
       const out = new Float32Array(OBJECTS * POSE_STRIDE);
       for (let f = 0; f < 100; f++) motion.evaluate(f / 60, out);
       gc();
