@@ -13,7 +13,8 @@ import { isPlainObject } from '../core/model/check-fields.ts';
 import { objectsNeedNoMigration } from '../core/model/migrations.ts';
 import { chunkText, type ObjectSpans } from '../core/model/split-objects.ts';
 import { packPlainRecords, unpackPlainRecords, type PlainRecords } from '../core/model/plain-records.ts';
-import { readSceneText, readSceneTextSplit, validateObjects, validateSceneHead, validateSceneJson, type ObjectContext } from '../core/model/validate.ts';
+import { plainRecordsPass, readSceneText, readSceneTextSplit, validateObjects, validateSceneHead, validateSceneJson, type ObjectContext } from '../core/model/validate.ts';
+import { readPlainText } from '../core/model/plain-text.ts';
 import type { SceneDocument, SceneObject } from '../core/model/types.ts';
 import { HOT_STRIDE, clearHotRecord, evaluateWithHot } from '../core/motion/evaluate.ts';
 import { POSE_STRIDE } from '../core/motion/scene-motion.ts';
@@ -209,24 +210,36 @@ export interface ChunkTimes {
 /**
  * Checks a chunk (when it is a file's: `job.check`) and prepares it: the motions, their hot records
  * and poses at t = 0 (where a freshly opened scene is shown first: the page's first frame then only
- * reads them), the sampled paths, all packed for transfer. `raw` are the chunk's objects (`text`,
- * when given, their JSON; a chunk of `job.scanKeys` needs it). Undefined, and nothing posted,
- * when the check refuses the chunk.
+ * reads them), the sampled paths, all packed for transfer. `raw` are the chunk's objects, or
+ * undefined where only `text`, their JSON, is given (a chunk of `job.scanKeys` needs the text: a
+ * chunk of plain objects is read from it directly, any other parsed). Undefined, and nothing
+ * posted, when the check refuses the chunk (text that is not JSON included).
  */
-export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unknown[], post: Post, text?: string): ChunkPassed | undefined {
+export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unknown[] | undefined, post: Post, text?: string): ChunkPassed | undefined {
   const tc = performance.now();
   let chunk: readonly SceneObject[];
   let objects: ChunkRecords;
   let passed: ChunkPassed = {};
   if (job.check) {
-    // Only whether a key repeats: the whole check says where, if one does.
-    if (job.scanKeys === true && (text === undefined || findDuplicateKeys(text, () => {}) > 0)) return undefined;
-    const r = validateObjects(raw, job.at, job.check);
-    if (!r.ok) return undefined;
-    chunk = r.objects;
-    objects = packPlainRecords(chunk) ?? JSON.stringify(chunk);
+    const plain = job.scanKeys === true && text !== undefined ? readCheckedPlainText(text, job.at, job.check) : undefined;
+    if (plain !== undefined) {
+      chunk = plain.records;
+      objects = plain.packed;
+    } else {
+      // Not JSON: refused (the whole check says why).
+      raw ??= parsedOrUndefined(text);
+      if (raw === undefined) return undefined;
+      // Only whether a key repeats: the whole check says where, if one does.
+      if (job.scanKeys === true && (text === undefined || findDuplicateKeys(text, () => {}) > 0)) return undefined;
+      const r = validateObjects(raw, job.at, job.check);
+      if (!r.ok) return undefined;
+      chunk = r.objects;
+      objects = packPlainRecords(chunk) ?? JSON.stringify(chunk);
+    }
     if (job.check.targetsLater === true) passed = idsOf(chunk);
   } else {
+    // Checked records (an autosave's): their text is this code's own JSON, so a parse that throws is a bug.
+    raw ??= JSON.parse(text!) as unknown[];
     chunk = raw as readonly SceneObject[];
     objects = packPlainRecords(chunk) ?? text ?? JSON.stringify(chunk);
   }
@@ -252,6 +265,27 @@ export function prepareChunk(job: Omit<PrepareJob, 'objects'>, raw: readonly unk
   if (typeof objects !== 'string') transfer.push(objects.numbers.buffer, objects.ints.buffer, objects.lengths.buffer);
   post({ type: 'chunk', at: job.at, point: job.point, line: job.line, keys: job.keys, objects, motions: packed, hot, poses, pathPositions, pathIndex, times }, transfer);
   return passed;
+}
+
+/**
+ * A file's chunk whose objects are all of the plainest shape, read from its text at once
+ * (core/model/plain-text.ts) and checked for the rules besides the schema's: its checked records,
+ * and those packed for the page. Undefined for any other chunk, which takes the full check.
+ */
+function readCheckedPlainText(text: string, at: number, context: ObjectContext): { records: SceneObject[]; packed: PlainRecords } | undefined {
+  const packed = readPlainText(text);
+  if (packed === undefined) return undefined;
+  const records = unpackPlainRecords(packed);
+  return plainRecordsPass(records, at, context) ? { records, packed } : undefined;
+}
+
+function parsedOrUndefined(text: string | undefined): unknown[] | undefined {
+  if (text === undefined) return undefined;
+  try {
+    return JSON.parse(text) as unknown[];
+  } catch {
+    return undefined;
+  }
 }
 
 /** What the checks across chunks need of these checked objects (ChunkPassed). */
@@ -290,14 +324,7 @@ function idsHold(chunks: readonly ChunkPassed[]): boolean {
  */
 export function runHelperJob(job: PrepareJob, post: Post): ChunkPassed | undefined {
   try {
-    let raw: unknown[];
-    try {
-      raw = JSON.parse(job.objects) as unknown[];
-    } catch (e) {
-      if (job.check) return undefined;
-      throw e;
-    }
-    return prepareChunk(job, raw, post, job.objects);
+    return prepareChunk(job, undefined, post, job.objects);
   } catch (e) {
     post({ type: 'failed', message: e instanceof Error ? e.message : String(e) });
     return {};
@@ -315,14 +342,14 @@ const keyCount = (o: unknown): number => {
 
 /**
  * A scene's objects as the chunks need them: how many keys each has (before any check), and a run
- * of them as JSON text (a helper's job) or as values (this worker's own chunk; undefined where
- * their text is not JSON).
+ * of them as JSON text (a helper's job) or as this worker's own chunk: values, or their text
+ * (a file's, which prepareChunk reads or parses).
  */
 interface ObjectSource {
   readonly count: number;
   keyCount(i: number): number;
   text(from: number, to: number): string;
-  values(from: number, to: number): { readonly raw: readonly unknown[]; readonly text?: string } | undefined;
+  values(from: number, to: number): { readonly raw?: readonly unknown[]; readonly text?: string };
 }
 
 /** Objects already parsed (a file read whole, an autosave). */
@@ -341,14 +368,7 @@ function spanSource(body: string, spans: ObjectSpans): ObjectSource {
     count: spans.starts.length,
     keyCount: (i) => Math.max(1, spans.keys[i]!),
     text: (from, to) => chunkText(body, spans, from, to),
-    values: (from, to) => {
-      const text = chunkText(body, spans, from, to);
-      try {
-        return { raw: JSON.parse(text) as unknown[], text };
-      } catch {
-        return undefined;
-      }
-    },
+    values: (from, to) => ({ text: chunkText(body, spans, from, to) }),
   };
 }
 
@@ -420,7 +440,7 @@ async function stream(doc: SceneDocument, source: ObjectSource, session: (Sessio
   while (next < plan.length) {
     const { from, to, job } = plan[next++]!;
     const values = source.values(from, to);
-    const passed = values === undefined ? undefined : prepareChunk(job, values.raw, post, values.text);
+    const passed = prepareChunk(job, values.raw, post, values.text);
     if (passed === undefined) return unchecked!.refuse();
     own.push(passed);
     await pause();

@@ -245,6 +245,17 @@ export function validateObjects(objects: readonly unknown[], at: number, context
 }
 
 /**
+ * Whether records of objects [at, at + objects.length) that are already of the checked form (as
+ * plain-text.ts reads them) pass the rules the schema cannot say: the rest of validateObjects.
+ */
+export function plainRecordsPass(objects: readonly SceneObject[], at: number, context: ObjectContext): boolean {
+  const r = new Report();
+  checkObjectRules(objects, at, context, r);
+  if (r.total === 0) checkPins(objects, at, r);
+  return r.total === 0;
+}
+
+/**
  * Two consecutive keys that lie apart with speeds adding up to (almost) 0 make a segment that takes forever
  * (T_i = 2 L_i / (v_i + v_{i+1}), SPEC §2). Checked on the raw JSON so it is reported alongside
  * any other error; only keys whose speed and position are themselves valid take part.
