@@ -1234,8 +1234,6 @@ export class Editor<V extends View = View> implements EditorApi {
 
   private onDocument(doc: SceneDocument, previous: SceneDocument | undefined, known?: ListSplice): void {
     this.stopSlices(); // an evaluation in slices is of the document before
-    // A changed object is prepared afresh: its segments may have lost their pieces.
-    this.ahead.forget();
     const objects = doc.objects;
     // Where the lists differ, from the store's changes (or found once by pointer comparisons), and
     // handed to everything that follows.
@@ -1248,6 +1246,10 @@ export class Editor<V extends View = View> implements EditorApi {
     const poseCount = this.motion.count;
     this.ids.follow(previous?.objects ?? [], objects, splice);
     this.motion.sync(objects, splice);
+    // A changed object is prepared afresh, without pieces: those of its segments ahead are built
+    // again (the others keep theirs); a new document has none.
+    if (previous && splice) this.ahead.spliced(this.motion, splice.head, splice.removed, splice.inserted);
+    else this.ahead.forget();
     const start = this.startPoses !== undefined && this.startPoses.length >= objects.length * POSE_STRIDE && this.player.timeSec === 0 ? this.startPoses : undefined;
     if (start) this.poses = start;
     else if (this.poses.length < objects.length * POSE_STRIDE) {

@@ -82,6 +82,47 @@ describe('SegmentsAhead', () => {
     expect(ahead.run(motion, 0, 1, REACH, always)).toBeGreaterThan(0);
   });
 
+  it('after an edit of one object (changed, added or deleted), builds that object\'s segments in the span at once and scans no other again', () => {
+    const list = objects(40);
+    const motion = new SceneMotion(list);
+    const ahead = new SegmentsAhead();
+    const t = 1.5;
+    ahead.run(motion, t, 1, REACH, always);
+    const changed = { ...list[7]!, keyframes: list[7]!.keyframes.map((k) => ({ ...k, speed: k.speed + 1 })) };
+    const added = makeObject(list[3]!.keyframes.map((k) => ({ ...k, position: [k.position[0], k.position[1] + 2, k.position[2]] as const })), 'catmull-rom', 'euler', 'new');
+    const edits: { objects: SceneObject[]; head: number; removed: number; inserted: number }[] = [
+      { objects: list.map((o, i) => (i === 7 ? changed : o)), head: 7, removed: 1, inserted: 1 },
+      { objects: [...list.slice(0, 12), added, ...list.slice(12)], head: 12, removed: 0, inserted: 1 },
+      { objects: list, head: 12, removed: 1, inserted: 0 },
+    ];
+    let asked = 0;
+    for (const edit of edits) {
+      motion.sync(edit.objects, { head: edit.head, removed: edit.removed, inserted: edit.inserted, tail: edit.objects.length - edit.head - edit.inserted });
+      ahead.spliced(motion, edit.head, edit.removed, edit.inserted);
+      for (const { m, k } of segments(motion)) if (overlaps(m, k, t, t + REACH)) expect(hasPieces(m, k)).toBe(true);
+      // Nothing is left to build, and no scan of the 40 objects starts again.
+      expect(ahead.run(motion, t, 1, REACH, () => (asked++, true))).toBe(0);
+    }
+    expect(asked).toBe(0);
+    // Without spliced (the old way), the same edit set off a scan of every object.
+    ahead.forget();
+    ahead.run(motion, t, 1, REACH, () => (asked++, true));
+    expect(asked).toBeGreaterThanOrEqual(40 / 4);
+  });
+
+  it('a scan in progress goes on at its place after an edit before it, and still builds every segment in its window', () => {
+    const list = objects(200);
+    const motion = new SceneMotion(list);
+    const ahead = new SegmentsAhead();
+    let asked = 0;
+    // One scan's reach, so only its window is built; it stops 36 objects in.
+    ahead.run(motion, 1, 1, AHEAD_STEP_SEC, () => ++asked <= 10);
+    motion.sync(list.slice(1), { head: 0, removed: 1, inserted: 0, tail: 199 });
+    ahead.spliced(motion, 0, 1, 0);
+    ahead.run(motion, 1, 1, AHEAD_STEP_SEC, always);
+    for (const { m, k } of segments(motion)) if (overlaps(m, k, 1, 1 + AHEAD_STEP_SEC)) expect(hasPieces(m, k)).toBe(true);
+  });
+
   it('changes no pose: frames played with pieces built ahead equal frames built on entry', () => {
     const ahead = new SceneMotion(objects(30)), entry = new SceneMotion(objects(30));
     const builder = new SegmentsAhead();

@@ -24,6 +24,8 @@ export const AHEAD_STEP_SEC = 0.25;
  * build it: a scan reads every object (~0.2 µs each at 100,000 objects), so fewer, wider ones.
  */
 export const AHEAD_STEP_SEC_ELSEWHERE = 1;
+/** SegmentsAhead.spliced builds the segments of at most this many new objects at once (an edit's task). */
+const SPLICED_BUILT_AT_ONCE = 64;
 
 /**
  * The span of scene time around the playhead whose segments are known to have their pieces, and
@@ -48,6 +50,26 @@ export class SegmentsAhead {
     this.from = 1;
     this.to = 0;
     this.next = -1;
+  }
+
+  /**
+   * An edit replaced objects [head, head + removed) by the motions now at [head, head + inserted)
+   * (SceneMotion.sync prepared those afresh, without pieces; every other object kept its motion and
+   * its pieces). The span stays known: the new objects' segments in it (and in the window of a scan
+   * in progress) are built here, so an edit of one object at 100,000 does not make idle time scan
+   * them all again (e2e/scale: 240 ms of scans after each delete). Many objects: forget().
+   */
+  spliced(motion: SceneMotion, head: number, removed: number, inserted: number): void {
+    if (inserted > SPLICED_BUILT_AT_ONCE) {
+      this.forget();
+      return;
+    }
+    const scanning = this.next >= 0;
+    const from = scanning ? Math.min(this.from, this.scanFrom) : this.from;
+    const to = scanning ? Math.max(this.to, this.scanTo) : this.to;
+    if (from <= to) for (let i = head; i < head + inserted; i++) eachOverlapping(motion.motion(i), from, to, -Infinity, Infinity, undefined);
+    // The scan in progress goes on with the object it would have looked at next, at its new place.
+    if (scanning && this.next > head) this.next = this.next >= head + removed ? this.next + inserted - removed : head + inserted;
   }
 
   /**
