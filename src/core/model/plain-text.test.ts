@@ -186,6 +186,14 @@ describe('plain objects read from their text (plain-text.ts)', () => {
       expect(packed, t).toBeDefined();
       expect(Object.is(packed!.numbers[0], expected + 0), t).toBe(true);
     }
+    // A fraction of 100,000 digits against an exponent of 7 digits: the true value is 10^899,999
+    // (Infinity, refused), not the 1 that a cut exponent would make of it (found in review).
+    const zeros = '0'.repeat(99_999);
+    for (const [t, expected] of [[`0.${zeros}1e1000000`, undefined], [`0.${zeros}5e1000009`, undefined], [`0.${zeros}1e100000`, 1], [`0.${zeros}1e99999`, 0.1]] as const) {
+      const packed = readPlainText(`[{"id":"a","type":"cube","keyframes":[{"position":[${t},0,0]}]}]`);
+      expect(packed?.numbers[0], t.slice(-12)).toBe(expected);
+      expect(readPlainText(`[{"id":"a","type":"cube","keyframes":[{"position":[0,0,0],"speed":${t}}]}]`)?.numbers[6], t.slice(-12)).toBe(expected);
+    }
     fc.assert(fc.property(fc.double({ min: -1e9, max: 1e9, noNaN: true }).chain(numberText), (t) => {
       const packed = readPlainText(`[{"id":"a","type":"cube","keyframes":[{"position":[${t},0,0]}]}]`);
       expect(Object.is(packed!.numbers[0], (JSON.parse(t) as number) + 0)).toBe(true);

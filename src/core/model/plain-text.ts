@@ -280,6 +280,8 @@ class PlainTextReader {
         c = text.charCodeAt(++i);
       } while (c >= ZERO && c <= NINE);
     }
+    // An exponent of more digits than this is not added up (it would lose its digits): Number() reads it.
+    let longExponent = false;
     if (c === LOWER_E || c === UPPER_E) {
       c = text.charCodeAt(++i);
       const minus = c === MINUS;
@@ -288,13 +290,14 @@ class PlainTextReader {
       let exponent = 0;
       do {
         if (exponent < 100_000) exponent = exponent * 10 + (c - ZERO);
+        else longExponent = true;
         c = text.charCodeAt(++i);
       } while (c >= ZERO && c <= NINE);
       scale += minus ? -exponent : exponent;
     }
     this.at = i;
     let v: number;
-    if (digits <= EXACT_DIGITS && scale >= -22 && scale <= 22) {
+    if (!longExponent && digits <= EXACT_DIGITS && scale >= -22 && scale <= 22) {
       v = scale >= 0 ? mantissa * POW10[scale]! : mantissa / POW10[-scale]!;
       if (negative) v = -v;
     } else {
