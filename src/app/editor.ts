@@ -1246,9 +1246,10 @@ export class Editor<V extends View = View> implements EditorApi {
     const poseCount = this.motion.count;
     this.ids.follow(previous?.objects ?? [], objects, splice);
     this.motion.sync(objects, splice);
-    // A changed object is prepared afresh, without pieces: those of its segments ahead are built
-    // again (the others keep theirs); a new document has none.
-    if (previous && splice) this.ahead.spliced(this.motion, splice.head, splice.removed, splice.inserted);
+    // An edit (the store's splice, `known`): the objects it changed are prepared afresh, without
+    // pieces, so those of their segments ahead are built again (the others keep theirs). A new
+    // document (a reset: no splice) comes with motions of its own (an open takes the loader's).
+    if (previous && known) this.ahead.spliced(this.motion, known.head, known.removed, known.inserted);
     else this.ahead.forget();
     const start = this.startPoses !== undefined && this.startPoses.length >= objects.length * POSE_STRIDE && this.player.timeSec === 0 ? this.startPoses : undefined;
     if (start) this.poses = start;
