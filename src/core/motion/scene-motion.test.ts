@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { key, makeObject } from '../../../test-support/arbitraries.ts';
+import { listSplice, type ListSplice } from '../model/list-splice.ts';
 import type { SceneObject } from '../model/types.ts';
 import { POSE_STRIDE, SceneMotion, keyArrivalSec, prepareMotion } from './index.ts';
 import { ensureAllPieces } from './pieces.ts';
@@ -124,6 +125,35 @@ describe('SceneMotion', () => {
       fresh.evaluate(t, want);
       expect(Array.from(out.subarray(0, list.length * POSE_STRIDE))).toEqual(Array.from(want.subarray(0, list.length * POSE_STRIDE)));
       expect(scene.durationSec).toBe(fresh.durationSec);
+    }
+  });
+
+  it('the scene\'s duration follows every edit: the longest object deleted, made shorter in place, added, or changed with others moved in the same sync', () => {
+    // Object i lasts about (i + 1) · 5 s: the last one is the longest.
+    const make = (id: string, length: number) => makeObject([key([0, 0, 0], { speed: 1 }), key([length, 0, 0], { speed: 1 })], 'linear', 'euler', id);
+    let list = Array.from({ length: 12 }, (_, i) => make(`o${i}`, (i + 1) * 5));
+    const scene = new SceneMotion(list);
+    const check = (what: string) => expect(scene.durationSec, what).toBe(new SceneMotion(list).durationSec);
+    const longest = () => list.reduce((best, o, i) => (scene.motion(i).durationSec > scene.motion(best).durationSec ? i : best), 0);
+    const edits: [string, () => SceneObject[], ListSplice | undefined][] = [
+      ['the longest deleted', () => list.filter((_, i) => i !== longest()), undefined],
+      ['the longest made shorter in place', () => list.map((o, i) => (i === longest() ? make(o.id, 1) : o)), undefined],
+      ['a longer one added', () => [...list.slice(0, 3), make('long', 500), ...list.slice(3)], { head: 3, removed: 0, inserted: 1, tail: list.length - 3 }],
+      ['a shorter one added', () => [...list.slice(0, 2), make('short', 2), ...list.slice(2)], { head: 2, removed: 0, inserted: 1, tail: list.length - 2 }],
+      ['the longest made shorter while two others swap', () => {
+        const i = longest(), next = list.map((o, k) => (k === i ? make(o.id, 3) : o));
+        const a = (i + 2) % next.length, b = (i + 3) % next.length;
+        [next[a], next[b]] = [next[b]!, next[a]!];
+        return next;
+      }, undefined],
+      ['a shorter one deleted', () => list.filter((o) => o.id !== 'short'), undefined],
+      ['the new longest deleted', () => { const i = longest(); return list.filter((_, k) => k !== i); }, undefined],
+    ];
+    for (const [what, next, known] of edits) {
+      const before = list;
+      list = next();
+      scene.sync(list, known ?? (list.length !== before.length ? listSplice(before, list) : undefined));
+      check(what);
     }
   });
 

@@ -161,22 +161,26 @@ export class SceneMotion {
     }
     // Where the caller knows the run that differs (listSplice from the same lists), only it is looked at.
     const from = known?.head ?? 0, to = known ? known.head + known.inserted : objects.length;
-    let first = -1, last = -1;
+    let first = -1, last = -1, gone = -Infinity, came = -Infinity;
     for (let i = from; i < to; i++) {
       const object = objects[i]!;
       if (object === this.sources[i]) continue;
       const previous = this.motions[i]!;
       if (previous.source.id !== object.id) {
-        // Objects moved: match them by id (below), over the run that differs.
+        // Objects moved: match them by id (below), over the run that differs. The durations placed
+        // so far changed where the splice does not see them go: every one is looked at.
         this.splice(objects);
+        if (first >= 0) this.updateDuration();
         return;
       }
+      gone = Math.max(gone, this.durations[i]!);
       this.place(i, this.slots[i]!, object, previous);
+      came = Math.max(came, this.durations[i]!);
       if (first < 0) first = i;
       last = i;
     }
     if (first < 0) return;
-    this.updateDuration();
+    this.runDurationsChanged(gone, came);
     // No object came or went: the run of changed places is a splice of equal length.
     this.relink(first, last + 1 - first, last + 1 - first);
     this.aheadFrom = Math.min(this.aheadFrom, first);
@@ -203,6 +207,8 @@ export class SceneMotion {
     }
     const n = objects.length;
     const oldCount = this.motions.length;
+    let gone = -Infinity;
+    for (let i = head; i < head + removed; i++) gone = Math.max(gone, this.durations[i]!);
     this.reserve(n);
     // The numbers after the run move to their new places (typed arrays, so a memmove).
     this.slots.copyWithin(head + inserted, head + removed, oldCount);
@@ -264,7 +270,9 @@ export class SceneMotion {
     spliceInto(this.looks, head, removed, looks);
     spliceInto(this.orients, head, removed, orients);
     spliceInto(this.fovs, head, removed, fovs);
-    this.updateDuration();
+    let came = -Infinity;
+    for (let i = head; i < head + inserted; i++) came = Math.max(came, this.durations[i]!);
+    this.runDurationsChanged(gone, came);
     this.relink(head, removed, inserted);
     this.aheadFrom = Math.min(this.aheadFrom, head);
   }
@@ -581,6 +589,16 @@ export class SceneMotion {
     const pose = target === index ? out : TARGET_SCRATCH;
     const at = target === index ? index * POSE_STRIDE : 0;
     orient(p, this.motions[index]!, this.records, this.recordAt[index]!, tSec, this.hot, h, out, index * POSE_STRIDE, target >= 0 ? pose : undefined, at);
+  }
+
+  /**
+   * The durations of a run of objects changed: `gone` is the longest of those before, `came` of
+   * those after (−∞ for none). Every object is looked at again only where the longest may have
+   * gone: an edit of one object at 100,000 scanned them all (0.18 ms per edit in Node, issue 17).
+   */
+  private runDurationsChanged(gone: number, came: number): void {
+    if (gone < this.longestSec) this.longestSec = Math.max(this.longestSec, came);
+    else this.updateDuration();
   }
 
   private updateDuration(): void {
