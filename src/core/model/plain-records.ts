@@ -20,7 +20,7 @@ const OBJECT_KEYS = ['id', 'name', 'type', 'interpolation', 'keyframes'] as cons
 const INTERPOLATION_KEYS = ['path', 'rotation'] as const;
 const KEY_KEYS = ['position', 'rotation', 'speed', 'tangent', 'hold'] as const;
 /** Numbers per key: position (3), rotation (3), speed, tangent, hold. */
-const KEY_NUMBERS = 9;
+export const KEY_NUMBERS = 9;
 /** Ints per record: its key count, then the indexes in `words` of its type, path and rotation. */
 const RECORD_INTS = 4;
 

@@ -25,23 +25,23 @@
 // of ten up to 10²², so one multiplication or division rounds it correctly (Clinger's fast path);
 // any other goes through Number(), which reads as JSON.parse does.
 
-import type { PlainRecords } from './plain-records.ts';
-import { DEFAULTS, LIMITS } from './schema.ts';
+import { KEY_NUMBERS, type PlainRecords } from './plain-records.ts';
+import { DEFAULTS, interpolationSchema, LIMITS, objectSchema } from './schema.ts';
 
 const QUOTE = 0x22, BACKSLASH = 0x5c, COMMA = 0x2c, COLON = 0x3a, MINUS = 0x2d, PLUS = 0x2b, DOT = 0x2e;
 const OPEN_OBJECT = 0x7b, CLOSE_OBJECT = 0x7d, OPEN_ARRAY = 0x5b, CLOSE_ARRAY = 0x5d;
 const SPACE = 0x20, TAB = 0x09, LF = 0x0a, CR = 0x0d;
 const ZERO = 0x30, NINE = 0x39, LOWER_E = 0x65, UPPER_E = 0x45;
 
-/** Numbers per key, in plain-records.ts' order: position (3), rotation (3), speed, tangent, hold. */
-const KEY_NUMBERS = 9;
 const POW10 = Array.from({ length: 23 }, (_, k) => 10 ** k);
 /** Every integer of this many digits or fewer is exact in a double. */
 const EXACT_DIGITS = 15;
 
-const TYPE_WORDS = ['cube', 'sphere', 'cone', 'camera'];
-const PATH_WORDS = ['linear', 'catmull-rom', 'natural', 'centripetal'];
-const ROTATION_WORDS = ['euler', 'quaternion'];
+// The schema's own values, so a value it adds is read here too. Not "model": a model needs an
+// asset, which this reader does not take.
+const TYPE_WORDS = objectSchema.fields.type.values.filter((t) => t !== 'model');
+const PATH_WORDS = interpolationSchema.fields.path.values;
+const ROTATION_WORDS = interpolationSchema.fields.rotation.values;
 /** The records' `words`: a record's ints index its type, path and rotation in this one list. */
 const WORDS: readonly string[] = [...TYPE_WORDS, ...PATH_WORDS, ...ROTATION_WORDS];
 const DEFAULT_PATH = PATH_WORDS.indexOf(DEFAULTS.path);
